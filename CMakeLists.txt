@@ -1,0 +1,32 @@
+# Sightline: a C++20 visibility engine (z-buffer, BSP painter, Embree ray caster).
+cmake_minimum_required(VERSION 3.25)
+project(sightline VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SIGHTLINE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SIGHTLINE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SIGHTLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SightlineDependencies)
+include(SightlineWarnings)
+
+add_subdirectory(mesh)
+add_subdirectory(raster)
+add_subdirectory(app)
+
+if(SIGHTLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SIGHTLINE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

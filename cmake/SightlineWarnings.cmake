@@ -1,0 +1,22 @@
+# Shared compile settings: one interface target every Sightline target links.
+add_library(sightline_warnings INTERFACE)
+target_compile_options(sightline_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # No fused multiply-add contraction: the fast and reference rasterizers must round identically.
+  -ffp-contract=off)
+# glm: radians everywhere, no experimental warnings.
+target_compile_definitions(sightline_warnings INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+
+if(SIGHTLINE_SANITIZE)
+  target_compile_options(sightline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Helper: a static library per top-level folder, aliased as sightline::<name>.
+function(sightline_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(sightline_${name} STATIC ${ARG_SOURCES})
+  add_library(sightline::${name} ALIAS sightline_${name})
+  target_include_directories(sightline_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sightline_${name} PUBLIC sightline_warnings ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()

@@ -1,0 +1,56 @@
+#include "mesh/camera_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+#include "mesh/error.hpp"
+
+namespace sightline {
+
+void fit_clip_planes(Camera& camera, const Bounds& bounds) {
+  const double diagonal = std::max(bounds.diagonal(), 1e-30);
+  const double nearest = bounds.distance_to(camera.eye);
+  const double farthest = bounds.farthest_distance(camera.eye);
+  // A point at distance d from the eye has view depth <= d, so [near, far] covers the box.
+  camera.far = farthest * 1.01 + 1e-6 * diagonal;
+  camera.near = std::max(nearest * 0.99, 1e-4 * diagonal);
+  if (camera.near >= camera.far) camera.near = camera.far * 1e-4;
+}
+
+Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_deg) {
+  if (bounds.empty()) throw Error("", "cannot frame an empty scene");
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fov_y_deg = fov_y_deg;
+  camera.up = {0.0, 1.0, 0.0};
+  camera.target = bounds.center();
+  const double radius = std::max(0.5 * bounds.diagonal(), 1e-9 * std::max(1.0, glm::length(camera.target)));
+  // Fit the bounding sphere into the narrower of the two fields of view.
+  const double half_fov_y = 0.5 * fov_y_deg * std::numbers::pi / 180.0;
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  const double half_fov_x = std::atan(std::tan(half_fov_y) * aspect);
+  const double half_fov = std::min(half_fov_y, half_fov_x);
+  const double distance = 1.05 * radius / std::sin(half_fov);
+  const glm::dvec3 direction = glm::normalize(glm::dvec3(0.55, 0.45, 1.0));
+  camera.eye = camera.target + distance * direction;
+  fit_clip_planes(camera, bounds);
+  return camera;
+}
+
+Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::string& subject,
+                      std::optional<int> width, std::optional<int> height) {
+  Camera camera = spec.camera;
+  if (width) camera.width = *width;
+  if (height) camera.height = *height;
+  if (!spec.has_clip) {
+    if (bounds.empty()) throw Error(subject, "camera has no near/far and the scene is empty");
+    fit_clip_planes(camera, bounds);
+  }
+  validate_camera(camera, subject);
+  return camera;
+}
+
+}  // namespace sightline

@@ -1,0 +1,27 @@
+// Completing cameras from the scene: automatic framing and clip planes fitted to the bounds.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "mesh/bounds.hpp"
+#include "mesh/camera.hpp"
+
+namespace sightline {
+
+// A camera that sees the whole box: looks at its centre from a fixed oblique direction
+// (+X, +Y, +Z octant), at a distance where the bounding sphere fits the vertical and horizontal
+// field of view, with clip planes fitted by fit_clip_planes. Throws Error for an empty box.
+Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_deg = 45.0);
+
+// Sets near/far so that the whole box lies inside [near, far] when seen from camera.eye:
+// far just beyond the farthest corner, near just before the nearest point (or a small fraction
+// of the box diagonal when the eye is inside or very close to the box).
+void fit_clip_planes(Camera& camera, const Bounds& bounds);
+
+// Completes a spec: size from the override or the spec or the default 1024x768, clip planes from
+// the spec or fitted to the bounds; then validates (throws Error naming subject).
+Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::string& subject,
+                      std::optional<int> width = std::nullopt, std::optional<int> height = std::nullopt);
+
+}  // namespace sightline

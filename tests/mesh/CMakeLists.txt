@@ -1,0 +1,4 @@
+sightline_test_executable(mesh
+  SOURCES
+    camera_test.cpp
+  DEPS sightline::mesh)
