@@ -21,6 +21,8 @@ include(SightlineWarnings)
 
 add_subdirectory(mesh)
 add_subdirectory(raster)
+add_subdirectory(raycast)
+add_subdirectory(bsp)
 add_subdirectory(app)
 
 if(SIGHTLINE_BUILD_TESTS)

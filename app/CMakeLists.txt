@@ -1,3 +1,26 @@
-# The `sightline` command: a thin main over the libraries.
+# The `sightline` command: a thin main over the libraries. The visibility check and the commands
+# are libraries so the tests can drive them in-process.
+sightline_library(check
+  SOURCES
+    check/check_report.cpp
+    check/check_views.cpp
+    check/diff_image.cpp
+    check/frame_comparison.cpp
+    check/pixel_classifier.cpp
+  PUBLIC_DEPS sightline::raster nlohmann_json::nlohmann_json
+  PRIVATE_DEPS sightline::bsp fmt::fmt)
+
+sightline_library(app_commands
+  SOURCES
+    check_command.cpp
+    cli.cpp
+    info_command.cpp
+    output_file.cpp
+    render_command.cpp
+    render_methods.cpp
+    scene_input.cpp
+  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
+  PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb)
+
 add_executable(sightline main.cpp)
-target_link_libraries(sightline PRIVATE sightline::raster CLI11::CLI11 fmt::fmt)
+target_link_libraries(sightline PRIVATE sightline::app_commands)

@@ -2,11 +2,13 @@
 find_package(Threads REQUIRED)
 # OpenMesh first: CGAL ships a FindOpenMesh module that would shadow OpenMesh's own config.
 find_package(OpenMesh CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
 
 # Debian's OpenImageIO CMake target names a missing /usr/include/opencv4; pkg-config is clean.
 find_package(PkgConfig REQUIRED)

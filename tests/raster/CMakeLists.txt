@@ -1,4 +1,8 @@
 sightline_test_executable(raster
   SOURCES
+    clip_homogeneous_test.cpp
     frame_test.cpp
+    image_io_test.cpp
+    triangle_setup_test.cpp
+    zbuffer_reference_test.cpp
   DEPS sightline::raster)

@@ -1,0 +1,51 @@
+// sightline info SCENE: the per-mesh report (counts, defects, topology) and the scene's cameras.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "mesh/scene_loader.hpp"
+
+namespace sightline::app {
+namespace {
+
+void print_report(const Scene& scene) {
+  fmt::print("scene {}: {} meshes, {} vertices, {} triangles\n", scene.source.string(), scene.meshes.size(),
+             scene.vertices.size(), scene.triangles.size());
+  fmt::print("bounds min ({:.6g}, {:.6g}, {:.6g}) max ({:.6g}, {:.6g}, {:.6g}), diagonal {:.6g}\n", scene.bounds.min.x,
+             scene.bounds.min.y, scene.bounds.min.z, scene.bounds.max.x, scene.bounds.max.y, scene.bounds.max.z,
+             scene.bounds.diagonal());
+  for (const SceneMesh& m : scene.meshes) {
+    const MeshReport& r = m.report;
+    fmt::print("\nmesh '{}' ({}, {})\n", m.name, m.file.string(), r.format);
+    fmt::print("  ids {}..{}: {} vertices, {} faces (max degree {}), {} triangles\n", m.first_triangle,
+               m.triangle_count ? m.first_triangle + m.triangle_count - 1 : m.first_triangle, r.vertices, r.faces,
+               r.max_face_degree, r.triangles);
+    fmt::print("  {}, {}; signed volume {:.6g}\n", r.closed ? "closed" : "open",
+               r.consistently_oriented ? "consistently oriented" : "NOT consistently oriented", r.signed_volume);
+    fmt::print("  defects: {} degenerate triangles, {} duplicate triangles, {} boundary edges, {} non-manifold edges, "
+               "{} inconsistent edges, {} unreferenced vertices\n",
+               r.degenerate_triangles, r.duplicate_triangles, r.boundary_edges, r.nonmanifold_edges,
+               r.inconsistent_edges, r.unreferenced_vertices);
+    fmt::print("  back-face culling: {}\n",
+               (r.closed && r.consistently_oriented && r.signed_volume != 0.0)
+                   ? "automatic when the eye is outside the mesh"
+                   : "never automatic (not a closed, oriented solid)");
+  }
+  if (!scene.cameras.empty()) {
+    fmt::print("\ncameras:");
+    for (const NamedCamera& c : scene.cameras) fmt::print(" {}", c.name);
+    fmt::print("\n");
+  }
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& root, CommandContext& /*context*/) {
+  auto scene_path = std::make_shared<std::string>();
+  CLI::App* cmd = root.add_subcommand("info", "Print the mesh report of a scene");
+  cmd->add_option("scene", *scene_path, "Scene JSON or mesh file")->required();
+  cmd->callback([scene_path] { print_report(load_scene(*scene_path)); });
+}
+
+}  // namespace sightline::app

@@ -1,0 +1,112 @@
+// sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
+//                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/output_file.hpp"
+#include "app/render_methods.hpp"
+#include "app/scene_input.hpp"
+#include "mesh/error.hpp"
+#include "mesh/scene_loader.hpp"
+#include "raster/image_io.hpp"
+
+namespace sightline::app {
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  std::string camera;
+  std::string method = "zbuffer";
+  std::string out, aov, stats;
+  int repeat = 1;
+  int threads = 0;
+  std::optional<int> width, height;
+  RenderSettings settings;
+};
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void run_render(const RenderArgs& args) {
+  if (args.width.has_value() != args.height.has_value())
+    throw UsageError("--width and --height go together");
+  const int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+
+  const Scene scene = load_scene(args.scene);
+  const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
+
+  // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
+  std::vector<double> frame_ms;
+  RenderOutcome outcome;
+  for (int r = 0; r < args.repeat; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    outcome = render_with(args.method, scene, chosen.camera, args.settings);
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  const Frame& frame = outcome.frame;
+
+  if (!args.out.empty()) raster::write_color_image(frame, args.out);
+  if (!args.aov.empty()) raster::write_aov_exr(frame, args.aov);
+  const double median_ms = median(frame_ms);
+  const std::size_t covered = covered_pixels(frame);
+  if (!args.stats.empty()) {
+    nlohmann::json stats = outcome.stats;
+    stats["frame_ms"] = median_ms;
+    stats["frame_ms_runs"] = frame_ms;
+    stats["method"] = args.method;
+    stats["camera"] = chosen.name;
+    stats["width"] = frame.width;
+    stats["height"] = frame.height;
+    stats["threads"] = threads;
+    stats["repeat"] = args.repeat;
+    stats["pixels"]["covered"] = covered;
+    stats["scene"] = {{"file", scene.source.string()}, {"triangles", scene.triangles.size()},
+                      {"meshes", scene.meshes.size()}};
+    write_text_file(args.stats, stats.dump(2) + "\n");
+  }
+  fmt::print("{}: {}x{} with {} from camera '{}': {:.3f} ms per frame (median of {}), {} pixels covered\n",
+             args.scene, frame.width, frame.height, args.method, chosen.name, median_ms, args.repeat, covered);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& root, CommandContext& /*context*/) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = root.add_subcommand("render", "Render a scene from one camera");
+  cmd->add_option("scene", args->scene, "Scene JSON or mesh file (.obj .off .ply .stl)")->required();
+  cmd->add_option("--camera", args->camera,
+                  "Camera JSON file, or the name of a camera in the scene (default: the scene's first camera, "
+                  "else automatic framing)");
+  cmd->add_option("--method", args->method, "Renderer")->check(CLI::IsMember(method_names()))->capture_default_str();
+  cmd->add_option("--out", args->out, "Colour image (PNG, or any extension OpenImageIO writes)");
+  cmd->add_option("--aov", args->aov, "OpenEXR with R,G,B (half), Z (float32 linear depth) and id (uint32)");
+  cmd->add_option("--repeat", args->repeat, "Render N times; frame_ms is the median")->check(CLI::Range(1, 100000));
+  cmd->add_option("--stats", args->stats, "Write timings and counters as JSON");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--width", args->width, "Image width (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_option("--height", args->height, "Image height (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
+  cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
+      ->check(CLI::Range(1, raster::kMaxSubpixelBits))
+      ->capture_default_str();
+  const std::map<std::string, raster::CullMode> cull_modes{
+      {"auto", raster::CullMode::Auto}, {"on", raster::CullMode::On}, {"off", raster::CullMode::Off}};
+  cmd->add_option("--cull", args->settings.cull,
+                  "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
+      ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
+  cmd->callback([args] { run_render(*args); });
+}
+
+}  // namespace sightline::app

@@ -1,0 +1,35 @@
+// The renderers the commands can choose by name, behind one call that also reports statistics.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mesh/camera.hpp"
+#include "mesh/scene.hpp"
+#include "raster/backface.hpp"
+#include "raster/fixed_point.hpp"
+#include "raster/frame.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace sightline::app {
+
+struct RenderSettings {
+  int subpixel_bits = raster::kDefaultSubpixelBits;
+  raster::CullMode cull = raster::CullMode::Auto;
+  raycast::RayCasterOptions raycast;
+};
+
+struct RenderOutcome {
+  Frame frame;
+  nlohmann::json stats;  // per-method counters and stage timings (ms)
+};
+
+// Names accepted by render_with, in a stable order.
+const std::vector<std::string>& method_names();
+
+// Renders one frame. Throws UsageError for an unknown method.
+RenderOutcome render_with(const std::string& method, const Scene& scene, const Camera& camera,
+                          const RenderSettings& settings);
+
+}  // namespace sightline::app

@@ -1,0 +1,43 @@
+#include "raster/backface.hpp"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace sightline::raster {
+namespace {
+
+// Distance from the eye to the farthest point of the near-plane rectangle: any point of the near
+// plane inside the frustum is at most this far from the eye.
+double near_rectangle_radius(const Camera& camera) {
+  const double tan_y = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
+  const double tan_x = tan_y * static_cast<double>(camera.width) / static_cast<double>(camera.height);
+  return camera.near * std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y);
+}
+
+}  // namespace
+
+double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye) {
+  return glm::dot(glm::cross(p1 - p0, p2 - p0), eye - p0);
+}
+
+std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode) {
+  std::vector<CulledFaces> decisions(scene.meshes.size(), CulledFaces::None);
+  if (mode == CullMode::Off) return decisions;
+  const double near_radius = near_rectangle_radius(camera);
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const SceneMesh& mesh = scene.meshes[m];
+    const CulledFaces oriented = mesh.report.signed_volume < 0.0 ? CulledFaces::Front : CulledFaces::Back;
+    if (mode == CullMode::On) {
+      decisions[m] = oriented;
+      continue;
+    }
+    const bool solid = mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0;
+    // The margin keeps the decision safe against rounding in the box and the near radius.
+    const bool eye_clear = mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
+    if (solid && eye_clear) decisions[m] = oriented;
+  }
+  return decisions;
+}
+
+}  // namespace sightline::raster

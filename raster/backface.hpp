@@ -1,0 +1,38 @@
+// Back-face culling: which faces of each mesh may be skipped for a given eye point.
+//
+// Culling is safe only when no visible point of a mesh can be on a face turned away from the
+// eye: the mesh is closed and consistently oriented, the eye is outside its bounding box, and the
+// near plane (within the view frustum) does not cut into it. Then every ray from the eye enters
+// the solid before it leaves it, so the first hit is always on a face turned towards the eye. For
+// an inward-facing closed mesh (negative signed volume) the faces turned towards the eye are the
+// ones wound clockwise, so the culled side flips.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/camera.hpp"
+#include "mesh/scene.hpp"
+
+namespace sightline::raster {
+
+enum class CullMode { Auto, On, Off };
+
+// Which winding to skip: Back = faces whose counter-clockwise side points away from the eye.
+enum class CulledFaces : std::uint8_t { None, Back, Front };
+
+// Per-mesh decision. Auto: as described above. On: Back for every mesh whose signed volume is not
+// negative, Front for the others (the user asserts the eye is outside). Off: None.
+std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode);
+
+// Facing of world triangle (p0, p1, p2) from `eye`: > 0 when its counter-clockwise side faces the
+// eye, < 0 when it faces away, 0 edge-on.
+double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye);
+
+// True when a triangle with facing f is skipped under decision d (edge-on triangles are skipped
+// whenever culling is on: they cover no area).
+inline bool is_culled(CulledFaces d, double f) {
+  return (d == CulledFaces::Back && f <= 0.0) || (d == CulledFaces::Front && f >= 0.0);
+}
+
+}  // namespace sightline::raster

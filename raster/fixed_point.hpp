@@ -1,0 +1,53 @@
+// Screen-space fixed point for the rasterizer.
+//
+// A screen position is an int64 in units of 2^-S pixel (S = sub-pixel bits, 1..16, default 8 as in
+// GL/D3D), measured from the image centre, x right and y down. Pixel (x, y) samples its centre
+// ((2x + 1 - W) * 2^(S-1), (2y + 1 - H) * 2^(S-1)), an exact integer. Coordinates stay within
+// +-2^29 units (the guard band is sized for it), so edge functions, products of two coordinate
+// differences (<= 2^30 each), fit in int64 with room to spare.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "raster/clip_homogeneous.hpp"
+#include "raster/view_transform.hpp"
+
+namespace sightline::raster {
+
+inline constexpr int kDefaultSubpixelBits = 8;
+inline constexpr int kMaxSubpixelBits = 16;
+inline constexpr std::int64_t kMaxFixedCoordinate = std::int64_t{1} << 29;
+
+struct ScreenMapping {
+  int width = 1, height = 1;
+  int subpixel_bits = kDefaultSubpixelBits;
+  double fixed_per_ndc_x = 1.0;  // W * 2^(S-1): NDC x -> fixed units
+  double fixed_per_ndc_y = 1.0;  // H * 2^(S-1)
+};
+
+struct FixedPoint {
+  std::int64_t x = 0, y = 0;
+};
+
+// Precondition: 1 <= subpixel_bits <= kMaxSubpixelBits, image sides <= kMaxImageSide.
+ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits);
+
+// The clip volume whose guard band keeps snapped coordinates within kMaxFixedCoordinate (with a
+// 1/8 margin for rounding in clipping).
+ClipVolume make_clip_volume(const ViewTransform& view, const ScreenMapping& mapping);
+
+// Perspective divide and snap to the nearest fixed-point position (ties to even). Precondition: w > 0.
+inline FixedPoint snap_to_fixed(const ClipPoint& p, const ScreenMapping& m) {
+  return {std::llrint((p.x / p.w) * m.fixed_per_ndc_x), std::llrint(-(p.y / p.w) * m.fixed_per_ndc_y)};
+}
+
+// Fixed-point coordinates of pixel centres.
+inline std::int64_t sample_x(int x, const ScreenMapping& m) {
+  return static_cast<std::int64_t>(2 * x + 1 - m.width) << (m.subpixel_bits - 1);
+}
+inline std::int64_t sample_y(int y, const ScreenMapping& m) {
+  return static_cast<std::int64_t>(2 * y + 1 - m.height) << (m.subpixel_bits - 1);
+}
+
+}  // namespace sightline::raster

@@ -1,0 +1,35 @@
+// Image output through OpenImageIO, and reading back for tests and tools.
+//
+// Formats:
+// - Colour image (--out): 8-bit RGBA written in the format named by the extension (PNG, EXR,
+//   TIFF, ...); the frame's colour buffer as is (sRGB).
+// - AOV (--aov frame.exr): OpenEXR with channels R, G, B (half, or float), Z (float32 linear view
+//   depth, +inf for no hit) and id (uint32 primitive id, 0xFFFFFFFF for no hit), scanline order,
+//   row 0 at the top.
+// Every write goes to a temporary file beside the target and is renamed into place only when
+// complete, so a failure never leaves a partial output file behind.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "raster/frame.hpp"
+
+namespace sightline::raster {
+
+enum class AovColorFormat { Half, Float };
+
+// Throws Error(path, what) when the format is unknown or the file cannot be written.
+void write_color_image(const Frame& frame, const std::filesystem::path& path);
+void write_rgba8_image(int width, int height, const std::vector<Rgba8>& pixels, const std::filesystem::path& path);
+void write_aov_exr(const Frame& frame, const std::filesystem::path& path, AovColorFormat color = AovColorFormat::Half);
+
+// Reads an image as 8-bit RGBA (converting as needed). Throws Error on failure.
+std::vector<Rgba8> read_rgba8_image(const std::filesystem::path& path, int& width, int& height);
+
+// Reads an AOV file written by write_aov_exr (colour is converted back to 8-bit sRGB codes).
+// Throws Error when a channel is missing or mistyped.
+Frame read_aov_exr(const std::filesystem::path& path);
+
+}  // namespace sightline::raster

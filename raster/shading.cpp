@@ -1,0 +1,43 @@
+#include "raster/shading.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace sightline::raster {
+namespace {
+
+constexpr float kAmbient = 0.18f;
+constexpr float kDiffuse = 0.82f;
+
+}  // namespace
+
+glm::vec3 shade_primitive(const Scene& scene, std::uint32_t id, const glm::dvec3& eye) {
+  const Triangle& t = scene.triangles[id];
+  const glm::dvec3 p0 = scene.vertices[t[0]], p1 = scene.vertices[t[1]], p2 = scene.vertices[t[2]];
+  const glm::dvec3 normal = glm::cross(p1 - p0, p2 - p0);
+  const glm::dvec3 to_eye = eye - (p0 + p1 + p2) / 3.0;
+  const double lengths = glm::length(normal) * glm::length(to_eye);
+  const double cosine = lengths > 0.0 ? std::abs(glm::dot(normal, to_eye)) / lengths : 0.0;
+  const float intensity = kAmbient + kDiffuse * static_cast<float>(std::min(cosine, 1.0));
+  return scene.mesh_of(id).color * intensity;
+}
+
+std::uint8_t linear_to_srgb8(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float srgb = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(srgb * 255.0f));
+}
+
+void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame) {
+  for (std::size_t i = 0; i < frame.pixel_count(); ++i) {
+    if (frame.id[i] == kNoHit) {
+      frame.color[i] = kBackground;
+      continue;
+    }
+    const glm::vec3 c = shade_primitive(scene, frame.id[i], camera.eye);
+    frame.color[i] = {linear_to_srgb8(c.x), linear_to_srgb8(c.y), linear_to_srgb8(c.z), 255};
+  }
+}
+
+}  // namespace sightline::raster

@@ -1,0 +1,71 @@
+#include "raster/triangle_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace sightline::raster {
+namespace {
+
+// Smallest pixel index whose sample coordinate is >= fixed (axis of `size` pixels).
+int first_pixel_at_or_after(std::int64_t fixed, int size, int subpixel_bits) {
+  // Sample of pixel i is (i + 0.5 - size / 2) * 2^S; all terms are exact dyadic doubles.
+  const double i = std::ceil(std::ldexp(static_cast<double>(fixed), -subpixel_bits) + 0.5 * size - 0.5);
+  return static_cast<int>(std::clamp(i, -1.0, static_cast<double>(size)));
+}
+
+// Largest pixel index whose sample coordinate is <= fixed.
+int last_pixel_at_or_before(std::int64_t fixed, int size, int subpixel_bits) {
+  const double i = std::floor(std::ldexp(static_cast<double>(fixed), -subpixel_bits) + 0.5 * size - 0.5);
+  return static_cast<int>(std::clamp(i, -1.0, static_cast<double>(size)));
+}
+
+}  // namespace
+
+bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& mapping, TriangleSetup& out) {
+  // Snap.
+  std::array<FixedPoint, 3> v{snap_to_fixed(clip[0], mapping), snap_to_fixed(clip[1], mapping),
+                              snap_to_fixed(clip[2], mapping)};
+  std::array<double, 3> inv_w{1.0 / clip[0].w, 1.0 / clip[1].w, 1.0 / clip[2].w};
+  std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+  if (area2 == 0) return false;
+  out.mirrored = area2 < 0;
+  if (out.mirrored) {
+    std::swap(v[1], v[2]);
+    std::swap(inv_w[1], inv_w[2]);
+    area2 = -area2;
+  }
+
+  // Pixel bounds of the samples the triangle can cover.
+  const std::int64_t min_fx = std::min({v[0].x, v[1].x, v[2].x}), max_fx = std::max({v[0].x, v[1].x, v[2].x});
+  const std::int64_t min_fy = std::min({v[0].y, v[1].y, v[2].y}), max_fy = std::max({v[0].y, v[1].y, v[2].y});
+  const int s = mapping.subpixel_bits;
+  out.min_x = std::max(first_pixel_at_or_after(min_fx, mapping.width, s), 0);
+  out.max_x = std::min(last_pixel_at_or_before(max_fx, mapping.width, s), mapping.width - 1);
+  out.min_y = std::max(first_pixel_at_or_after(min_fy, mapping.height, s), 0);
+  out.max_y = std::min(last_pixel_at_or_before(max_fy, mapping.height, s), mapping.height - 1);
+  if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
+
+  // Edge functions and the top-left rule.
+  for (int i = 0; i < 3; ++i) {
+    const FixedPoint& from = v[(i + 1) % 3];
+    const FixedPoint& to = v[(i + 2) % 3];
+    const std::int64_t dx = to.x - from.x, dy = to.y - from.y;
+    out.a[i] = -dy;
+    out.b[i] = dx;
+    out.c[i] = dy * from.x - dx * from.y;
+    const bool top = dy == 0 && dx > 0;  // horizontal, interior below (y down)
+    const bool left = dy < 0;            // going up: the interior is to its right
+    out.bias[i] = (top || left) ? 0 : 1;
+  }
+
+  // Perspective-correct depth weights.
+  const double area = static_cast<double>(area2);
+  for (int i = 0; i < 3; ++i) out.depth_weight[i] = static_cast<float>(inv_w[i] / area);
+  out.vertex = v;
+  out.area2 = area2;
+  out.inv_w = inv_w;
+  return true;
+}
+
+}  // namespace sightline::raster

@@ -1,0 +1,71 @@
+// The exact scalar z-buffer: the reference every faster path must equal pixel for pixel.
+#include <chrono>
+#include <fmt/format.h>
+
+#include "mesh/error.hpp"
+#include "raster/rasterize_triangle.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raster/shading.hpp"
+
+namespace sightline::raster {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+}  // namespace
+
+void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth) {
+  depth.resize(inv_w.size());
+  for (std::size_t i = 0; i < inv_w.size(); ++i) depth[i] = inv_w[i] > 0.0f ? 1.0f / inv_w[i] : kNoDepth;
+}
+
+Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
+                               ZBufferStats* stats) {
+  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
+    throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  ZBufferStats local;
+  ZBufferStats& s = stats ? *stats : local;
+  s = {};
+
+  // Transform every vertex once.
+  auto start = Clock::now();
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  s.transform_ms = elapsed_ms(start);
+
+  // Rasterize primitives in id order; the strict > keeps the first-drawn triangle on ties.
+  start = Clock::now();
+  Frame frame = make_frame(camera.width, camera.height);
+  std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
+  SetupBatch batch;
+  const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
+  for (std::uint32_t id = 0; id < primitive_count; ++id) {
+    const std::size_t n = setup_primitive(scene, prepared, id, batch, s.primitives);
+    for (std::size_t k = 0; k < n; ++k) {
+      const TriangleSetup& t = batch[k];
+      for_each_covered_pixel(t, prepared.mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+        ++s.pixels_tested;
+        const std::size_t i = frame.index(x, y);
+        const float z = t.inv_w_at(e0, e1, e2);
+        if (z > inv_w[i]) {
+          inv_w[i] = z;
+          frame.id[i] = id;
+          ++s.pixels_written;
+        }
+      });
+    }
+  }
+  s.raster_ms = elapsed_ms(start);
+
+  // Resolve depth and colour.
+  start = Clock::now();
+  inverse_depth_to_linear(inv_w, frame.depth);
+  resolve_colors(scene, camera, frame);
+  s.resolve_ms = elapsed_ms(start);
+  return frame;
+}
+
+}  // namespace sightline::raster

@@ -1,0 +1,7 @@
+# sightline::raycast — the Embree 3 primary-ray caster (Embree stays private to this folder).
+sightline_library(raycast
+  SOURCES
+    embree_device.cpp
+    ray_caster.cpp
+  PUBLIC_DEPS sightline::raster
+  PRIVATE_DEPS embree fmt::fmt TBB::tbb)

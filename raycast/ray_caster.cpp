@@ -1,0 +1,236 @@
+#include "raycast/ray_caster.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <limits>
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+#include <vector>
+
+#include "mesh/error.hpp"
+#include "raster/shading.hpp"
+#include "raster/view_transform.hpp"
+#include "raycast/embree_device_p.hpp"
+
+namespace sightline::raycast {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+RTCBuildQuality embree_quality(BuildQuality q) {
+  switch (q) {
+    case BuildQuality::Low: return RTC_BUILD_QUALITY_LOW;
+    case BuildQuality::Medium: return RTC_BUILD_QUALITY_MEDIUM;
+    case BuildQuality::High: return RTC_BUILD_QUALITY_HIGH;
+  }
+  return RTC_BUILD_QUALITY_MEDIUM;
+}
+
+// Packet shape over the image: 16 rays = 4x4 pixels, 8 = 4x2, 4 = 2x2, 1 = 1x1.
+struct TileShape {
+  int width, height;
+};
+
+TileShape tile_shape(int packet_size) {
+  switch (packet_size) {
+    case 1: return {1, 1};
+    case 4: return {2, 2};
+    case 8: return {4, 2};
+    case 16: return {4, 4};
+  }
+  throw Error("--packet", fmt::format("packet size must be 1, 4, 8 or 16, got {}", packet_size));
+}
+
+}  // namespace
+
+struct RayCaster::Impl {
+  EmbreeErrors errors;
+  DeviceHandle device;
+  SceneHandle scene;
+  glm::dvec3 local_origin{0.0};
+  std::vector<std::uint32_t> first_id_of_geometry;  // geomID -> first global primitive id
+  RayCasterOptions options;
+  const Scene* source = nullptr;
+  double build_ms = 0.0;
+
+  std::uint32_t global_id(unsigned geom_id, unsigned prim_id) const { return first_id_of_geometry[geom_id] + prim_id; }
+
+  template <int N, class RayHitN, class IntersectN>
+  void trace_tile(const raster::ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
+                  std::uint64_t& hits, IntersectN&& intersect_n) const;
+};
+
+RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  m.source = &scene;
+  tile_shape(options.packet_size);  // validates
+  create_device(m.device, m.errors);
+  const auto start = Clock::now();
+  m.scene.scene = rtcNewScene(m.device.device);
+  m.errors.check("rtcNewScene");
+  rtcSetSceneFlags(m.scene.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+  rtcSetSceneBuildQuality(m.scene.scene, embree_quality(options.quality));
+  m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
+
+  // One Embree geometry per mesh, geomID = mesh index, with its own vertices (float, local origin).
+  for (const SceneMesh& mesh : scene.meshes) {
+    RTCGeometry geometry = rtcNewGeometry(m.device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                 3 * sizeof(float), std::max<std::size_t>(mesh.vertex_count, 1)));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), mesh.triangle_count));
+    m.errors.check("allocating Embree geometry buffers");
+    for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
+      const glm::dvec3 p = scene.vertices[mesh.first_vertex + v] - m.local_origin;
+      vertices[3 * v + 0] = static_cast<float>(p.x);
+      vertices[3 * v + 1] = static_cast<float>(p.y);
+      vertices[3 * v + 2] = static_cast<float>(p.z);
+    }
+    for (std::uint32_t t = 0; t < mesh.triangle_count; ++t)
+      for (int k = 0; k < 3; ++k) indices[3 * t + k] = scene.triangles[mesh.first_triangle + t][k] - mesh.first_vertex;
+    rtcCommitGeometry(geometry);
+    const unsigned geom_id = rtcAttachGeometry(m.scene.scene, geometry);
+    rtcReleaseGeometry(geometry);
+    SL_CHECK(geom_id == m.first_id_of_geometry.size());
+    m.first_id_of_geometry.push_back(mesh.first_triangle);
+  }
+  rtcCommitScene(m.scene.scene);
+  m.errors.check("building the Embree scene");
+  m.build_ms = elapsed_ms(start);
+}
+
+RayCaster::~RayCaster() = default;
+
+double RayCaster::build_ms() const { return impl_->build_ms; }
+
+glm::dvec3 RayCaster::local_origin() const { return impl_->local_origin; }
+
+template <int N, class RayHitN, class IntersectN>
+void RayCaster::Impl::trace_tile(const raster::ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
+                                 std::uint64_t& hits, IntersectN&& intersect_n) const {
+  alignas(64) RayHitN packet;
+  alignas(64) int valid[N];
+  const glm::dvec3 origin = view.eye - local_origin;
+  for (int k = 0; k < N; ++k) {
+    const int x = x0 + k % shape.width, y = y0 + k / shape.width;
+    valid[k] = (x < frame.width && y < frame.height) ? -1 : 0;
+    const glm::dvec3 d = view.pixel_ray_direction(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
+    packet.ray.org_x[k] = static_cast<float>(origin.x);
+    packet.ray.org_y[k] = static_cast<float>(origin.y);
+    packet.ray.org_z[k] = static_cast<float>(origin.z);
+    packet.ray.dir_x[k] = static_cast<float>(d.x);
+    packet.ray.dir_y[k] = static_cast<float>(d.y);
+    packet.ray.dir_z[k] = static_cast<float>(d.z);
+    packet.ray.tnear[k] = static_cast<float>(view.near);
+    packet.ray.tfar[k] = static_cast<float>(view.far);
+    packet.ray.time[k] = 0.0f;
+    packet.ray.mask[k] = 0xFFFFFFFFu;
+    packet.ray.id[k] = static_cast<unsigned>(k);
+    packet.ray.flags[k] = 0;
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  intersect_n(valid, packet);
+  for (int k = 0; k < N; ++k) {
+    if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+    const std::size_t i = frame.index(x0 + k % shape.width, y0 + k / shape.width);
+    frame.id[i] = global_id(packet.hit.geomID[k], packet.hit.primID[k]);
+    frame.depth[i] = packet.ray.tfar[k];
+    ++hits;
+  }
+}
+
+Frame RayCaster::render(const Camera& camera, RayCastStats* stats) const {
+  const Impl& m = *impl_;
+  const raster::ViewTransform view = raster::make_view_transform(camera);
+  Frame frame = make_frame(camera.width, camera.height);
+  const TileShape shape = tile_shape(m.options.packet_size);
+  const int tiles_x = (camera.width + shape.width - 1) / shape.width;
+  const int tiles_y = (camera.height + shape.height - 1) / shape.height;
+  tbb::combinable<std::uint64_t> hit_counts([] { return std::uint64_t{0}; });
+
+  // Trace: tile rows in parallel; each pixel is written by the one task that owns its tile.
+  const auto start = Clock::now();
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = m.options.coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    std::uint64_t& hits = hit_counts.local();
+    for (int ty = rows.begin(); ty != rows.end(); ++ty)
+      for (int tx = 0; tx < tiles_x; ++tx) {
+        const int x0 = tx * shape.width, y0 = ty * shape.height;
+        switch (m.options.packet_size) {
+          case 16:
+            m.trace_tile<16, RTCRayHit16>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit16& p) {
+              rtcIntersect16(valid, m.scene.scene, &context, &p);
+            });
+            break;
+          case 8:
+            m.trace_tile<8, RTCRayHit8>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit8& p) {
+              rtcIntersect8(valid, m.scene.scene, &context, &p);
+            });
+            break;
+          case 4:
+            m.trace_tile<4, RTCRayHit4>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit4& p) {
+              rtcIntersect4(valid, m.scene.scene, &context, &p);
+            });
+            break;
+          default:
+            m.trace_tile<1, RTCRayHit16>(view, x0, y0, shape, frame, hits, [&](int*, RTCRayHit16& p) {
+              RTCRayHit single{};
+              single.ray = {p.ray.org_x[0], p.ray.org_y[0], p.ray.org_z[0], p.ray.tnear[0], p.ray.dir_x[0],
+                            p.ray.dir_y[0], p.ray.dir_z[0], 0.0f, p.ray.tfar[0], 0xFFFFFFFFu, 0, 0};
+              single.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+              single.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+              rtcIntersect1(m.scene.scene, &context, &single);
+              p.ray.tfar[0] = single.ray.tfar;
+              p.hit.geomID[0] = single.hit.geomID;
+              p.hit.primID[0] = single.hit.primID;
+            });
+        }
+      }
+  });
+  const double trace_ms = elapsed_ms(start);
+
+  const auto resolve_start = Clock::now();
+  raster::resolve_colors(*m.source, camera, frame);
+  if (stats) {
+    stats->build_ms = m.build_ms;
+    stats->trace_ms = trace_ms;
+    stats->resolve_ms = elapsed_ms(resolve_start);
+    stats->rays = frame.pixel_count();
+    stats->hits = hit_counts.combine(std::plus<>());
+  }
+  return frame;
+}
+
+std::optional<RayHit> RayCaster::intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
+                                           double t_far) const {
+  const Impl& m = *impl_;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  const glm::dvec3 o = origin - m.local_origin;
+  RTCRayHit rh{};
+  rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
+            static_cast<float>(direction.x), static_cast<float>(direction.y), static_cast<float>(direction.z), 0.0f,
+            static_cast<float>(t_far), 0xFFFFFFFFu, 0, 0};
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(m.scene.scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return RayHit{m.global_id(rh.hit.geomID, rh.hit.primID), rh.ray.tfar, rh.hit.u, rh.hit.v};
+}
+
+Frame render_raycast(const Scene& scene, const Camera& camera, const RayCasterOptions& options, RayCastStats* stats) {
+  const RayCaster caster(scene, options);
+  return caster.render(camera, stats);
+}
+
+}  // namespace sightline::raycast

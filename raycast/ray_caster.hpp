@@ -1,0 +1,73 @@
+// The Embree 3 primary-ray caster: one ray per pixel centre, the per-pixel visibility reference.
+//
+// Rays leave the eye through pixel centres along ViewTransform::pixel_ray_direction (forward
+// component 1), so the hit distance t is the linear view depth and [near, far] is [tnear, tfar].
+// Vertices are handed to Embree as float32 relative to the scene's bounding-box centre (the
+// "local origin"), so a scene far from the world origin keeps its float precision.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "mesh/camera.hpp"
+#include "mesh/scene.hpp"
+#include "raster/frame.hpp"
+
+namespace sightline::raycast {
+
+enum class BuildQuality { Low, Medium, High };
+
+struct RayCasterOptions {
+  BuildQuality quality = BuildQuality::High;
+  bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal and intersection
+  bool coherent = true;  // RTC_INTERSECT_CONTEXT_FLAG_COHERENT for primary-ray packets
+  int packet_size = 16;  // rays per Embree call: 1, 4, 8 or 16 (16 = 4x4 pixel tiles)
+};
+
+struct RayHit {
+  std::uint32_t id = kNoHit;  // global primitive id
+  double t = 0.0;             // ray parameter at the hit
+  double u = 0.0, v = 0.0;    // Embree barycentrics of vertices 1 and 2
+};
+
+struct RayCastStats {
+  double build_ms = 0.0;  // BVH build (scene commit), paid once per RayCaster
+  double trace_ms = 0.0;  // primary rays of the last render
+  double resolve_ms = 0.0;
+  std::uint64_t rays = 0;
+  std::uint64_t hits = 0;
+};
+
+// Owns an Embree device and a committed scene; immutable after construction, so render() and
+// intersect() may be called from several threads. Embree errors become sightline::Error("embree", ...).
+class RayCaster {
+ public:
+  RayCaster(const Scene& scene, const RayCasterOptions& options = {});
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  // One ray per pixel centre, over 4x4 tiles on all threads (TBB). Deterministic: each pixel's
+  // result depends on its own ray only. Precondition: validate_camera(camera) passed.
+  Frame render(const Camera& camera, RayCastStats* stats = nullptr) const;
+
+  // Nearest hit of one ray (world space) with t in [t_near, t_far].
+  std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
+                                  double t_far) const;
+
+  double build_ms() const;
+  // The point vertices and rays are made relative to before conversion to float32.
+  glm::dvec3 local_origin() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// Builds a ray caster and renders one frame (build time included in stats->build_ms).
+Frame render_raycast(const Scene& scene, const Camera& camera, const RayCasterOptions& options = {},
+                     RayCastStats* stats = nullptr);
+
+}  // namespace sightline::raycast

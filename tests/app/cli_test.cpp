@@ -1,0 +1,142 @@
+// End-to-end tests of the sightline command, run in-process through run_cli.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "mesh/scene_loader.hpp"
+#include "raster/image_io.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace sightline::app {
+namespace {
+
+namespace fs = std::filesystem;
+using sightline::testing::data_dir;
+
+struct CliResult {
+  int status = 0;
+  std::string out, err;
+};
+
+CliResult run(std::vector<std::string> args) {
+  args.insert(args.begin(), "sightline");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  CliResult r;
+  r.status = run_cli(static_cast<int>(argv.size()), argv.data());
+  r.out = ::testing::internal::GetCapturedStdout();
+  r.err = ::testing::internal::GetCapturedStderr();
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / (std::string("sightline_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const char* name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+const std::string kDefaultScene = (data_dir() / "default" / "scene.json").string();
+
+TEST_F(Cli, RenderWritesImageAovAndStats) {
+  const CliResult r = run({"render", kDefaultScene, "--out", path("f.png"), "--aov", path("f.exr"), "--stats",
+                           path("s.json"), "--repeat", "3"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(path("f.png")));
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+  EXPECT_GT(stats.at("frame_ms").get<double>(), 0.0);
+  EXPECT_EQ(stats.at("frame_ms_runs").size(), 3u);
+  EXPECT_GT(stats.at("triangles").at("in").get<int>(), 0);
+  EXPECT_GT(stats.at("pixels").at("covered").get<int>(), 0);
+  // The AOV holds exactly what the renderer produced.
+  const Scene scene = load_scene(kDefaultScene);
+  const Frame aov = raster::read_aov_exr(path("f.exr"));
+  EXPECT_EQ(aov.width, 960);
+  EXPECT_EQ(aov.height, 540);
+  EXPECT_EQ(stats.at("pixels").at("covered").get<std::size_t>(), covered_pixels(aov));
+}
+
+TEST_F(Cli, InfoPrintsTheMeshReport) {
+  const CliResult r = run({"info", kDefaultScene});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("mesh 'torus'"), std::string::npos);
+  EXPECT_NE(r.out.find("closed"), std::string::npos);
+  EXPECT_NE(r.out.find("open"), std::string::npos);  // the terrain
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run({}).status, 2);
+  EXPECT_EQ(run({"render"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--no-such-flag"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--cull", "sometimes"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--subpixel-bits", "0"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--method", "magic"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--width", "100"}).status, 2);
+}
+
+TEST_F(Cli, HelpExitsWithZero) {
+  EXPECT_EQ(run({"--help"}).status, 0);
+  EXPECT_EQ(run({"render", "--help"}).status, 0);
+  EXPECT_EQ(run({"info", "--help"}).status, 0);
+}
+
+TEST_F(Cli, MissingSceneIsAnErrorNamingTheFile) {
+  const CliResult r = run({"render", path("nope.json"), "--out", path("f.png")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("sightline: error: "), std::string::npos);
+  EXPECT_NE(r.err.find("nope.json"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("f.png")));
+}
+
+TEST_F(Cli, EveryBadFixtureFailsCleanlyAndWritesNothing) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(data_dir() / "bad")) {
+    const std::string name = entry.path().filename().string();
+    if (name == "README.md") continue;
+    const bool camera_file = name.rfind("camera_", 0) == 0;
+    const std::vector<std::string> args =
+        camera_file ? std::vector<std::string>{"render", kDefaultScene, "--camera", entry.path().string(), "--out", path("f.png")}
+                    : std::vector<std::string>{"render", entry.path().string(), "--out", path("f.png")};
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("sightline: error: "), std::string::npos) << name;
+    EXPECT_NE(r.err.find(name), std::string::npos) << name << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("f.png"))) << name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST_F(Cli, SceneCameraCanBeChosenByName) {
+  const CliResult r = run({"render", kDefaultScene, "--camera", "top", "--aov", path("top.exr")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Frame f = raster::read_aov_exr(path("top.exr"));
+  EXPECT_EQ(f.width, 640);
+  EXPECT_EQ(f.height, 640);
+}
+
+TEST_F(Cli, BareMeshFileIsFramedAutomatically) {
+  const CliResult r = run({"render", (data_dir() / "default" / "sphere.ply").string(), "--width", "64", "--height", "48",
+                           "--aov", path("s.exr")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Frame f = raster::read_aov_exr(path("s.exr"));
+  EXPECT_GT(covered_pixels(f), 64u * 48u / 8);
+  EXPECT_LT(covered_pixels(f), 64u * 48u);
+  // Framing leaves a margin: the border rows are empty.
+  for (int x = 0; x < 64; ++x) EXPECT_EQ(f.id[f.index(x, 0)], kNoHit);
+}
+
+}  // namespace
+}  // namespace sightline::app

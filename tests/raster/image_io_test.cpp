@@ -1,0 +1,84 @@
+#include "raster/image_io.hpp"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+
+#include "mesh/error.hpp"
+
+namespace sightline::raster {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sightline_image_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static Frame sample_frame() {
+    Frame f = make_frame(7, 5);
+    for (std::size_t i = 0; i < f.pixel_count(); i += 2) {
+      f.id[i] = static_cast<std::uint32_t>(i * 1000003u);
+      f.depth[i] = 0.1f + static_cast<float>(i) * 1.25f;
+      f.color[i] = {static_cast<std::uint8_t>(i * 7), static_cast<std::uint8_t>(255 - i), 3, 255};
+    }
+    f.id[1] = 0xFFFFFFFEu;  // the largest valid id survives the round trip
+    f.depth[1] = 3.0e38f;
+    return f;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ImageIo, AovRoundTripKeepsIdsAndDepthsBitExact) {
+  const Frame f = sample_frame();
+  write_aov_exr(f, dir_ / "frame.exr");
+  const Frame back = read_aov_exr(dir_ / "frame.exr");
+  EXPECT_EQ(back.width, f.width);
+  EXPECT_EQ(back.height, f.height);
+  EXPECT_EQ(back.id, f.id);
+  EXPECT_EQ(back.depth, f.depth);  // includes +inf for no hit
+  EXPECT_EQ(back.color, f.color);  // 8-bit codes survive half precision
+}
+
+TEST_F(ImageIo, AovFloatColourRoundTrips) {
+  const Frame f = sample_frame();
+  write_aov_exr(f, dir_ / "frame.exr", AovColorFormat::Float);
+  EXPECT_EQ(read_aov_exr(dir_ / "frame.exr").color, f.color);
+}
+
+TEST_F(ImageIo, PngRoundTripIsExact) {
+  const Frame f = sample_frame();
+  write_color_image(f, dir_ / "frame.png");
+  int w = 0, h = 0;
+  EXPECT_EQ(read_rgba8_image(dir_ / "frame.png", w, h), f.color);
+  EXPECT_EQ(w, 7);
+  EXPECT_EQ(h, 5);
+}
+
+TEST_F(ImageIo, UnknownExtensionIsAnErrorAndLeavesNoFile) {
+  EXPECT_THROW(write_color_image(sample_frame(), dir_ / "frame.notaformat"), Error);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(ImageIo, AovMustBeExr) {
+  EXPECT_THROW(write_aov_exr(sample_frame(), dir_ / "frame.png"), Error);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(ImageIo, ReadingAMissingFileNamesIt) {
+  try {
+    read_aov_exr(dir_ / "missing.exr");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.exr"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sightline::raster
