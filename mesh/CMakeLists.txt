@@ -1,8 +1,17 @@
-# sightline::mesh — scene input: mesh files (OpenMesh for OFF/PLY), scene and camera JSON, reports.
+# sightline::mesh — scene input: mesh files (OpenMesh for PLY), scene and camera JSON, reports.
 sightline_library(mesh
   SOURCES
     error.cpp
     camera.cpp
     camera_fit.cpp
+    mesh_file.cpp
+    mesh_report.cpp
+    openmesh_importer_p.cpp
+    read_file.cpp
+    read_obj.cpp
+    read_off.cpp
+    read_ply.cpp
+    read_stl.cpp
+    triangulate.cpp
   PUBLIC_DEPS glm::glm
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore)

@@ -1,4 +1,10 @@
 sightline_test_executable(mesh
   SOURCES
     camera_test.cpp
-  DEPS sightline::mesh)
+    mesh_report_test.cpp
+    read_obj_test.cpp
+    read_off_test.cpp
+    read_ply_test.cpp
+    read_stl_test.cpp
+    triangulate_test.cpp
+  DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)

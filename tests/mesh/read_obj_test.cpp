@@ -1,0 +1,109 @@
+// OBJ reader: faces exactly as written (quads, relative indices, slash forms), nothing dropped.
+#include <gtest/gtest.h>
+
+#include "mesh/mesh_file.hpp"
+#include "tests/mesh/mesh_test_util.hpp"
+
+namespace sightline {
+namespace {
+
+using testing::Faces;
+using testing::faces_of;
+using testing::TempDir;
+
+MeshData read_obj_text(const TempDir& dir, const std::string& text) { return read_mesh_file(dir.write("m.obj", text)); }
+
+TEST(ObjReader, ReadsQuadsNegativeIndicesAndAllSlashForms) {
+  TempDir dir;
+  const MeshData mesh = read_obj_text(dir,
+                                      "# a unit square and a triangle above it\n"
+                                      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                      "vt 0 0\nvn 0 0 1\n"
+                                      "f 1/1/1 2/1/1 3//1 4/1\n"
+                                      "v 0.5 0.5 1.25\n"
+                                      "f -5 -4 -1\n");
+  EXPECT_EQ(mesh.format, "obj");
+  ASSERT_EQ(mesh.positions.size(), 5u);
+  EXPECT_EQ(mesh.positions[2], glm::dvec3(1, 1, 0));
+  EXPECT_EQ(mesh.positions[4], glm::dvec3(0.5, 0.5, 1.25));
+  EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 2, 3}, {0, 1, 4}}));
+  EXPECT_FALSE(mesh.welded_positions);
+}
+
+TEST(ObjReader, KeepsDegenerateAndNonManifoldFacesInFileOrder) {
+  TempDir dir;
+  // Face 1 repeats a vertex; faces 0, 2 and 3 share edge 1-2 (non-manifold).
+  const MeshData mesh = read_obj_text(dir,
+                                      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 1 1\n"
+                                      "f 1 2 3\nf 1 2 2\nf 2 3 4\nf 3 2 5\n");
+  EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 2}, {0, 1, 1}, {1, 2, 3}, {2, 1, 4}}));
+}
+
+TEST(ObjReader, SkipsOtherStatementsCommentsAndVertexExtras) {
+  TempDir dir;
+  const MeshData mesh = read_obj_text(dir,
+                                      "mtllib scene.mtl\no thing\ng group\ns 1\nusemtl red\n"
+                                      "v 0 0 0 1.0\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0  # comment after data\n"
+                                      "vp 0.5\nl 1 2\np 3\ncstype bezier\n"
+                                      "f 1 2 3 # trailing comment\n");
+  EXPECT_EQ(mesh.positions.size(), 3u);
+  EXPECT_EQ(mesh.positions[1], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 2}}));
+}
+
+TEST(ObjReader, JoinsLinesEndingInBackslash) {
+  TempDir dir;
+  const MeshData mesh = read_obj_text(dir, "v 0 0 0\nv 1 0 \\\n 0\nv 0 1 0\nv 1 1 0\nf 1 2 \\\r\n 4 3\n");
+  EXPECT_EQ(mesh.positions[1], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 3, 2}}));
+}
+
+TEST(ObjReader, AcceptsFacesBeforeTheVerticesTheyUse) {
+  TempDir dir;
+  const MeshData mesh = read_obj_text(dir, "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 2}}));
+}
+
+TEST(ObjReader, RejectsFaceWithTwoVerticesNamingTheLine) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf 1 2\n"), "line 3: face 0 has 2 vertices (at least 3 needed)");
+}
+
+TEST(ObjReader, RejectsOutOfRangeIndexAsWritten) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"),
+                  "line 5: face 1 uses vertex 9 (mesh has 3)");
+}
+
+TEST(ObjReader, RejectsIndexZero) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), "line 4: vertex index 0 is invalid");
+}
+
+TEST(ObjReader, RejectsRelativeIndexBeforeTheFirstVertex) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"), "relative vertex index -3 points before");
+}
+
+TEST(ObjReader, RejectsGarbageTokens) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 zero 0\n"), "line 1: expected a number, got 'zero'");
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n"), "line 4: bad face vertex '3x'");
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/a\n"), "bad face vertex '3/a'");
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0\n"), "line 1: vertex has 2 numbers");
+}
+
+TEST(ObjReader, RejectsNonFiniteCoordinate) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv nan 0 0\n"), "line 2: non-finite coordinate 'nan'");
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 1e999 0\n"), "line 1: non-finite coordinate '1e999'");
+}
+
+TEST(ObjReader, RejectsFileWithoutFaces) {
+  TempDir dir;
+  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), "mesh has no faces");
+  SL_EXPECT_ERROR(read_obj_text(dir, ""), "mesh has no faces");
+}
+
+}  // namespace
+}  // namespace sightline
