@@ -4,6 +4,8 @@ sightline_library(mesh
     error.cpp
     camera.cpp
     camera_fit.cpp
+    camera_json.cpp
+    json_read.cpp
     mesh_file.cpp
     mesh_report.cpp
     openmesh_importer_p.cpp
@@ -12,6 +14,7 @@ sightline_library(mesh
     read_off.cpp
     read_ply.cpp
     read_stl.cpp
+    scene_loader.cpp
     triangulate.cpp
   PUBLIC_DEPS glm::glm
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore)

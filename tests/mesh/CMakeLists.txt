@@ -1,10 +1,12 @@
 sightline_test_executable(mesh
   SOURCES
+    camera_json_test.cpp
     camera_test.cpp
     mesh_report_test.cpp
     read_obj_test.cpp
     read_off_test.cpp
     read_ply_test.cpp
     read_stl_test.cpp
+    scene_loader_test.cpp
     triangulate_test.cpp
   DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,211 @@
+// load_scene: a scene JSON (meshes with transforms, colours, opacities, and named cameras) or a
+// bare mesh file, flattened into one world-space triangle list with global primitive ids.
+#include "mesh/scene_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "mesh/camera_fields_p.hpp"
+#include "mesh/error.hpp"
+#include "mesh/json_read_p.hpp"
+#include "mesh/mesh_file.hpp"
+#include "mesh/mesh_report.hpp"
+#include "mesh/read_file_p.hpp"
+
+namespace sightline {
+namespace {
+
+// A mesh entry of the scene file, checked, before its mesh is read.
+struct MeshEntry {
+  std::string name;
+  std::filesystem::path file;  // resolved against the scene file's directory
+  glm::dmat4 transform{1.0};
+  glm::vec3 color{0.8f, 0.8f, 0.8f};
+  float opacity = 1.0f;
+};
+
+// "transform": [[4 numbers] x 4] (rows as written). Only affine matrices: a projective last row
+// would need a per-vertex divide and can flip triangles.
+glm::dmat4 parse_matrix(const JsonField& field) {
+  if (field.size() != 4) field.fail(fmt::format("expected 4 rows of 4 numbers, got {} rows", field.size()));
+  glm::dmat4 m(1.0);
+  for (std::size_t r = 0; r < 4; ++r) {
+    const JsonField row = field.at(r);
+    row.expect_array();
+    if (row.size() != 4) row.fail(fmt::format("expected 4 numbers, got {}", row.size()));
+    for (std::size_t c = 0; c < 4; ++c) m[static_cast<int>(c)][static_cast<int>(r)] = row.at(c).number();  // glm: m[column][row]
+  }
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    field.fail("the last row must be [0, 0, 0, 1] (only affine transforms are supported)");
+  return m;
+}
+
+// "transform": {"translate": [x,y,z], "rotate_deg": [rx,ry,rz], "scale": s or [sx,sy,sz]},
+// composed as T * Rz * Ry * Rx * S.
+glm::dmat4 parse_trs(const JsonField& field) {
+  field.expect_object({"translate", "rotate_deg", "scale"});
+  glm::dvec3 translate(0.0), rotate_deg(0.0), scale(1.0);
+  if (field.has("translate")) translate = field["translate"].vec3();
+  if (field.has("rotate_deg")) rotate_deg = field["rotate_deg"].vec3();
+  if (field.has("scale")) {
+    const JsonField s = field["scale"];
+    scale = s.json().is_number() ? glm::dvec3(s.number()) : s.vec3();
+  }
+  const glm::dmat4 identity(1.0);
+  const glm::dmat4 t = glm::translate(identity, translate);
+  const glm::dmat4 rz = glm::rotate(identity, glm::radians(rotate_deg.z), glm::dvec3(0, 0, 1));
+  const glm::dmat4 ry = glm::rotate(identity, glm::radians(rotate_deg.y), glm::dvec3(0, 1, 0));
+  const glm::dmat4 rx = glm::rotate(identity, glm::radians(rotate_deg.x), glm::dvec3(1, 0, 0));
+  return t * rz * ry * rx * glm::scale(identity, scale);
+}
+
+glm::dmat4 parse_transform(const JsonField& field) {
+  glm::dmat4 m(1.0);
+  if (field.json().is_array())
+    m = parse_matrix(field);
+  else if (field.json().is_object())
+    m = parse_trs(field);
+  else
+    field.fail(fmt::format("expected a 4x4 array of rows or an object with translate, rotate_deg and scale, got {}",
+                           field.json().type_name()));
+  // Singular: the linear part's determinant is zero relative to the size of its columns.
+  const glm::dmat3 linear(m);
+  const double det = glm::determinant(linear);
+  const double scale = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
+  if (!std::isfinite(det) || !(std::abs(det) > 1e-12 * scale))
+    field.fail(fmt::format("the matrix is singular (determinant {})", det));
+  return m;
+}
+
+MeshEntry parse_mesh_entry(const JsonField& field, const std::filesystem::path& scene_dir) {
+  field.expect_object({"file", "name", "transform", "color", "opacity"});
+  MeshEntry entry;
+  const std::filesystem::path file = field.required("file").string();
+  entry.file = file.is_absolute() ? file : (scene_dir / file).lexically_normal();
+  entry.name = field.has("name") ? field["name"].string() : file.stem().string();
+  if (field.has("transform")) entry.transform = parse_transform(field["transform"]);
+  if (field.has("color")) {
+    const JsonField color = field["color"];
+    const glm::dvec3 c = color.vec3();
+    for (std::size_t i = 0; i < 3; ++i) color.at(i).number_in(0.0, 1.0);
+    entry.color = glm::vec3(c);
+  }
+  if (field.has("opacity")) entry.opacity = static_cast<float>(field["opacity"].number_in(0.0, 1.0));
+  return entry;
+}
+
+struct SceneFile {
+  std::vector<MeshEntry> meshes;
+  std::vector<NamedCamera> cameras;
+};
+
+// Parses and checks the whole scene JSON before any mesh is read, so a typo costs no loading.
+SceneFile parse_scene_json(const std::filesystem::path& path) {
+  const std::string subject = path.string();
+  const Json json = parse_json_text(read_file_bytes(path), subject);
+  const JsonField root(json, "", subject);
+  root.expect_object({"meshes", "cameras"});
+  SceneFile scene;
+  const JsonField meshes = root.required("meshes");
+  meshes.expect_array();
+  if (meshes.size() == 0) meshes.fail("the scene lists no meshes");
+  const std::filesystem::path dir = path.parent_path();
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    scene.meshes.push_back(parse_mesh_entry(meshes.at(i), dir));
+    if (!std::filesystem::exists(scene.meshes.back().file))
+      meshes.at(i)["file"].fail(fmt::format("mesh file '{}' not found (looked for {})",
+                                            json["meshes"][i]["file"].get<std::string>(),
+                                            scene.meshes.back().file.string()));
+  }
+  if (root.has("cameras")) {
+    const JsonField cameras = root["cameras"];
+    if (!cameras.json().is_object()) cameras.fail(fmt::format("expected an object of named cameras, got {}",
+                                                              cameras.json().type_name()));
+    for (const auto& [name, value] : cameras.json().items())
+      scene.cameras.push_back({name, parse_camera_fields(cameras[name])});
+  }
+  return scene;
+}
+
+// Appends one mesh, transformed to world space, with global vertex and triangle ids.
+void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject) {
+  const MeshData data = read_mesh_file(entry.file);
+  const std::vector<Triangle> local = triangulate_faces(data);
+  if (scene.triangles.size() + local.size() > kMaxTrianglesPerScene)
+    throw Error(scene_subject, fmt::format("the scene has more than {} triangles", kMaxTrianglesPerScene));
+  if (scene.vertices.size() + data.positions.size() >= kNoHit)
+    throw Error(scene_subject, "the scene has more than 2^32 - 1 vertices");
+
+  SceneMesh mesh;
+  mesh.name = entry.name;
+  mesh.file = entry.file;
+  mesh.transform = entry.transform;
+  mesh.color = entry.color;
+  mesh.opacity = entry.opacity;
+  mesh.first_vertex = static_cast<std::uint32_t>(scene.vertices.size());
+  mesh.vertex_count = static_cast<std::uint32_t>(data.positions.size());
+  mesh.first_triangle = static_cast<std::uint32_t>(scene.triangles.size());
+  mesh.triangle_count = static_cast<std::uint32_t>(local.size());
+
+  // World positions, in double.
+  for (std::size_t v = 0; v < data.positions.size(); ++v) {
+    const glm::dvec3 p(entry.transform * glm::dvec4(data.positions[v], 1.0));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(entry.file.string(), fmt::format("vertex {} is not finite after the mesh's transform", v));
+    scene.vertices.push_back(p);
+  }
+  const std::span<const glm::dvec3> world(scene.vertices.data() + mesh.first_vertex, mesh.vertex_count);
+
+  // Triangles with global indices; bounds over the vertices they use.
+  const auto mesh_index = static_cast<std::uint32_t>(scene.meshes.size());
+  for (const Triangle& t : local) {
+    scene.triangles.push_back({t[0] + mesh.first_vertex, t[1] + mesh.first_vertex, t[2] + mesh.first_vertex});
+    scene.triangle_mesh.push_back(mesh_index);
+    for (const std::uint32_t v : t) mesh.bounds.extend(world[v]);
+  }
+
+  // Report: file facts plus the analysis of the world-space triangles.
+  mesh.report = analyze_mesh(world, local);
+  mesh.report.format = data.format;
+  mesh.report.vertices = data.positions.size();
+  mesh.report.faces = data.face_count();
+  for (std::size_t f = 0; f < data.face_count(); ++f)
+    mesh.report.max_face_degree =
+        std::max<std::size_t>(mesh.report.max_face_degree, data.face_starts[f + 1] - data.face_starts[f]);
+  scene.bounds.extend(mesh.bounds);
+  scene.meshes.push_back(std::move(mesh));
+}
+
+bool has_json_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".json";
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path) {
+  Scene scene;
+  scene.source = path;
+  const std::string subject = path.string();
+  if (!has_json_extension(path)) {
+    // A bare mesh file: one mesh named after the file, identity transform, default look.
+    MeshEntry entry;
+    entry.name = path.stem().string();
+    entry.file = path;
+    append_mesh(scene, entry, subject);
+  } else {
+    const SceneFile file = parse_scene_json(path);
+    scene.cameras = file.cameras;
+    for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject);
+  }
+  if (scene.triangles.empty()) throw Error(subject, "the scene has no triangles");
+  return scene;
+}
+
+}  // namespace sightline

@@ -1,0 +1,109 @@
+// Camera JSON: fields, defaults, the width/height and near/far pairs, type errors with their
+// JSON path, and writing a camera back out.
+#include "mesh/camera_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/mesh/mesh_test_util.hpp"
+
+namespace sightline {
+namespace {
+
+using testing::TempDir;
+
+TEST(CameraJson, ParsesEveryField) {
+  const CameraSpec spec = parse_camera_json(
+      R"({"eye":[1,2,3],"target":[0,0.5,0],"up":[0,0,1],"fov_y_deg":30,"width":640,"height":480,"near":0.5,"far":50})",
+      "cam.json");
+  EXPECT_EQ(spec.camera.eye, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(spec.camera.target, glm::dvec3(0, 0.5, 0));
+  EXPECT_EQ(spec.camera.up, glm::dvec3(0, 0, 1));
+  EXPECT_EQ(spec.camera.fov_y_deg, 30.0);
+  EXPECT_EQ(spec.camera.width, 640);
+  EXPECT_EQ(spec.camera.height, 480);
+  EXPECT_EQ(spec.camera.near, 0.5);
+  EXPECT_EQ(spec.camera.far, 50.0);
+  EXPECT_TRUE(spec.has_size);
+  EXPECT_TRUE(spec.has_clip);
+}
+
+TEST(CameraJson, DefaultsUpFovSizeAndClip) {
+  const CameraSpec spec = parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0]})", "cam.json");
+  EXPECT_EQ(spec.camera.up, glm::dvec3(0, 1, 0));
+  EXPECT_EQ(spec.camera.fov_y_deg, 45.0);
+  EXPECT_FALSE(spec.has_size);
+  EXPECT_FALSE(spec.has_clip);
+}
+
+TEST(CameraJson, AcceptsIntegralNumbersWrittenWithAFraction) {
+  const CameraSpec spec = parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":64.0,"height":48})", "c");
+  EXPECT_EQ(spec.camera.width, 64);
+}
+
+TEST(CameraJson, RoundTripsThroughCameraToJson) {
+  Camera c;
+  c.eye = {0.1, -2.5e-7, 3.0 / 7.0};
+  c.target = {1e10, 2, 3};
+  c.up = {0, 0, 1};
+  c.fov_y_deg = 33.3;
+  c.width = 17;
+  c.height = 19;
+  c.near = 1.0 / 3.0;
+  c.far = 12345.678;
+  const CameraSpec back = parse_camera_json(camera_to_json(c), "round trip");
+  EXPECT_EQ(back.camera.eye, c.eye);
+  EXPECT_EQ(back.camera.target, c.target);
+  EXPECT_EQ(back.camera.up, c.up);
+  EXPECT_EQ(back.camera.fov_y_deg, c.fov_y_deg);
+  EXPECT_EQ(back.camera.width, c.width);
+  EXPECT_EQ(back.camera.height, c.height);
+  EXPECT_EQ(back.camera.near, c.near);
+  EXPECT_EQ(back.camera.far, c.far);
+  EXPECT_TRUE(back.has_size && back.has_clip);
+}
+
+TEST(CameraJson, RejectsHalfPairs) {
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":64})", "cam.json"),
+                  "cam.json: width given without height");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"far":9})", "cam.json"),
+                  "cam.json: far given without near");
+}
+
+TEST(CameraJson, RejectsWrongTypesNamingTheField) {
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0],"target":[0,0,0]})", "c.json"), "c.json: eye: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,"0",5],"target":[0,0,0]})", "c.json"),
+                  "c.json: eye[1]: expected a number, got string");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":{}})", "c.json"),
+                  "target: expected an array of 3 numbers, got object");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov_y_deg":"wide"})", "c.json"),
+                  "fov_y_deg: expected a number, got string");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":640.5,"height":480})", "c.json"),
+                  "width: expected an integer, got 640.5");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":true,"height":480})", "c.json"),
+                  "width: expected an integer, got boolean");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":1e12,"height":480})", "c.json"),
+                  "width: 1000000000000.0 is out of the integer range");
+  SL_EXPECT_ERROR(parse_camera_json(R"([1,2])", "c.json"), "c.json: expected a JSON object at the top level, got array");
+}
+
+TEST(CameraJson, RejectsMissingAndUnknownKeys) {
+  SL_EXPECT_ERROR(parse_camera_json(R"({"target":[0,0,0]})", "c.json"), "c.json: missing required key 'eye'");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"),
+                  "c.json: unknown top-level key 'fov' (expected eye, target, up, fov_y_deg, width, height, near or far)");
+}
+
+TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {
+  SL_EXPECT_ERROR(parse_camera_json("{\n  \"eye\": [0, 0, 5],\n  \"target\": [0, 0 0]\n}", "c.json"),
+                  "c.json: line 3, column 19: JSON syntax error");
+}
+
+TEST(CameraJson, LoadCameraFileNamesTheFile) {
+  TempDir dir;
+  const auto path = dir.write("view.json", R"({"eye":[0,0,5],"target":[0,0,0],"near":0.1,"far":10})");
+  EXPECT_EQ(load_camera_file(path).camera.far, 10.0);
+  SL_EXPECT_ERROR(load_camera_file(dir.path() / "nope.json"), "nope.json: file not found");
+  SL_EXPECT_ERROR(load_camera_file(dir.write("bad.json", "{")), "bad.json: line 1, column 2: JSON syntax error");
+}
+
+}  // namespace
+}  // namespace sightline
