@@ -1,6 +1,7 @@
 #include "raster/shading.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -24,9 +25,18 @@ glm::vec3 shade_primitive(const Scene& scene, std::uint32_t id, const glm::dvec3
 }
 
 std::uint8_t linear_to_srgb8(float linear) {
+  // 4096 linear steps are finer than any 8-bit sRGB step (the smallest is ~1/3300 near black).
+  static const std::array<std::uint8_t, 4097> table = [] {
+    std::array<std::uint8_t, 4097> t{};
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double c = static_cast<double>(i) / 4096.0;
+      const double srgb = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+      t[i] = static_cast<std::uint8_t>(std::lround(srgb * 255.0));
+    }
+    return t;
+  }();
   const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float srgb = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-  return static_cast<std::uint8_t>(std::lround(srgb * 255.0f));
+  return table[static_cast<std::size_t>(std::lround(c * 4096.0f))];
 }
 
 void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame) {

@@ -20,6 +20,35 @@ int last_pixel_at_or_before(std::int64_t fixed, int size, int subpixel_bits) {
   return static_cast<int>(std::clamp(i, -1.0, static_cast<double>(size)));
 }
 
+// 1/w of the unsnapped triangle's screen-space plane at each snapped vertex. `snapped` and
+// `inv_w` are in the (possibly mirrored) setup order; `clip` is in the caller's order.
+std::array<double, 3> exact_plane_inv_w(const std::array<ClipPoint, 3>& clip, const ScreenMapping& mapping,
+                                        const std::array<FixedPoint, 3>& snapped, const std::array<double, 3>& inv_w,
+                                        bool mirrored) {
+  std::array<std::array<double, 2>, 3> u;  // unsnapped positions in fixed units, setup order
+  for (int i = 0; i < 3; ++i) {
+    const ClipPoint& p = clip[mirrored && i > 0 ? 3 - i : i];
+    u[i] = {(p.x / p.w) * mapping.fixed_per_ndc_x, -(p.y / p.w) * mapping.fixed_per_ndc_y};
+  }
+  const auto cross = [](const std::array<double, 2>& a, const std::array<double, 2>& b, double px, double py) {
+    return (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0]);
+  };
+  const double area = cross(u[0], u[1], u[2][0], u[2][1]);
+  if (!(std::abs(area) > 0.0)) return inv_w;  // degenerate before snapping: keep the vertex values
+  std::array<double, 3> result{};
+  for (int j = 0; j < 3; ++j) {
+    const double px = static_cast<double>(snapped[j].x), py = static_cast<double>(snapped[j].y);
+    // Barycentrics of the snapped vertex in the unsnapped triangle (close to a unit vector).
+    const double l0 = cross(u[1], u[2], px, py) / area, l1 = cross(u[2], u[0], px, py) / area;
+    const double l2 = 1.0 - l0 - l1;
+    // Positive weights keep the per-sample sum free of cancellation; a vertex can only go
+    // non-positive through absurd extrapolation, where its own 1/w is the better value.
+    const double value = l0 * inv_w[0] + l1 * inv_w[1] + l2 * inv_w[2];
+    result[j] = value > 0.0 ? value : inv_w[j];
+  }
+  return result;
+}
+
 }  // namespace
 
 bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& mapping, TriangleSetup& out) {
@@ -59,9 +88,13 @@ bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& m
     out.bias[i] = (top || left) ? 0 : 1;
   }
 
-  // Perspective-correct depth weights.
+  // Depth weights. Snapping decides coverage only: each snapped vertex gets the 1/w of the exact
+  // (unsnapped) plane at its snapped position, so the interpolated depth is the true depth at the
+  // sample, not that of a plane tilted by snapping. Any affine function is a combination of the
+  // three edge functions, so the per-sample expression stays the same.
+  const std::array<double, 3> plane_inv_w = exact_plane_inv_w(clip, mapping, v, inv_w, out.mirrored);
   const double area = static_cast<double>(area2);
-  for (int i = 0; i < 3; ++i) out.depth_weight[i] = static_cast<float>(inv_w[i] / area);
+  for (int i = 0; i < 3; ++i) out.depth_weight[i] = static_cast<float>(plane_inv_w[i] / area);
   out.vertex = v;
   out.area2 = area2;
   out.inv_w = inv_w;

@@ -11,9 +11,12 @@
 //
 // Depth is 1/w (reversed: larger is nearer), interpolated perspective-correctly as
 //   inv_w(P) = (depth_weight[0] * float(E_0) + depth_weight[1] * float(E_1)) + depth_weight[2] * float(E_2),
-// with depth_weight[i] = float((1 / w_i) / area2). Every term is >= 0 inside the triangle, so
-// there is no cancellation: the result is within a few float32 ulps (~2e-7 relative) of the exact
-// value at every depth. The fast rasterizer must evaluate exactly this expression.
+// with depth_weight[i] = float(q_i / area2), where q_i is the 1/w of the *unsnapped* triangle's
+// screen-space plane at snapped vertex i. Snapping thus decides coverage only: the depth at a
+// sample is the true depth there, not that of a plane tilted by moving the vertices. Every term
+// is >= 0 inside the triangle, so there is no cancellation: the result is within a few float32
+// ulps (~2e-7 relative) of the exact value at every depth. The fast rasterizer must evaluate
+// exactly this expression.
 #pragma once
 
 #include <array>

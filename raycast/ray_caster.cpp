@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
@@ -60,6 +61,17 @@ struct RayCaster::Impl {
   double build_ms = 0.0;
 
   std::uint32_t global_id(unsigned geom_id, unsigned prim_id) const { return first_id_of_geometry[geom_id] + prim_id; }
+
+  // Depth of the pixel ray's intersection with the plane of triangle id, in double; the float32
+  // distance from Embree when the ray is parallel to the plane.
+  float refined_depth(std::uint32_t id, const glm::dvec3& eye, const glm::dvec3& direction, float embree_t) const {
+    const Triangle& t = source->triangles[id];
+    const glm::dvec3 a = source->vertices[t[0]], b = source->vertices[t[1]], c = source->vertices[t[2]];
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double denominator = glm::dot(n, direction);
+    if (denominator == 0.0) return embree_t;
+    return static_cast<float>(glm::dot(n, a - eye) / denominator);
+  }
 
   template <int N, class RayHitN, class IntersectN>
   void trace_tile(const raster::ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
@@ -140,9 +152,12 @@ void RayCaster::Impl::trace_tile(const raster::ViewTransform& view, int x0, int 
   intersect_n(valid, packet);
   for (int k = 0; k < N; ++k) {
     if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-    const std::size_t i = frame.index(x0 + k % shape.width, y0 + k / shape.width);
+    const int x = x0 + k % shape.width, y = y0 + k / shape.width;
+    const std::size_t i = frame.index(x, y);
     frame.id[i] = global_id(packet.hit.geomID[k], packet.hit.primID[k]);
-    frame.depth[i] = packet.ray.tfar[k];
+    // The direction's forward component is 1, so the ray parameter is the linear depth.
+    frame.depth[i] = options.refine_depth ? refined_depth(frame.id[i], view.eye, view.pixel_ray_direction(x, y), packet.ray.tfar[k])
+                                          : packet.ray.tfar[k];
     ++hits;
   }
 }

@@ -23,6 +23,10 @@ struct RayCasterOptions {
   bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal and intersection
   bool coherent = true;  // RTC_INTERSECT_CONTEXT_FLAG_COHERENT for primary-ray packets
   int packet_size = 16;  // rays per Embree call: 1, 4, 8 or 16 (16 = 4x4 pixel tiles)
+  // Embree decides which triangle is hit; its float32 hit distance is off by up to ~2e-5 relative
+  // at grazing angles (float32 vertices and rays). With refine_depth the depth is recomputed in
+  // double from the hit triangle's plane and the exact pixel ray (~1e-16 before storing as float).
+  bool refine_depth = true;
 };
 
 struct RayHit {

@@ -23,4 +23,5 @@ endfunction()
 
 add_subdirectory(mesh)
 add_subdirectory(raster)
+add_subdirectory(raycast)
 add_subdirectory(app)

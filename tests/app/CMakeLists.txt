@@ -2,3 +2,9 @@ sightline_test_executable(app
   SOURCES
     cli_test.cpp
   DEPS sightline::app_commands)
+
+sightline_test_executable(check
+  SOURCES
+    check/data_agreement_test.cpp
+    check/frame_comparison_test.cpp
+  DEPS sightline::check sightline::raycast sightline::raster)

@@ -51,6 +51,12 @@ void expect_grid_watertight(int n, double lo, double hi, double jitter, unsigned
       count_coverage(t0, m, counts);
       count_coverage(t1, m, counts);
     }
+  // The outer boundary as the rasterizer sees it: snapped to 2^-S pixel (from the image centre).
+  const auto snapped = [&](double coordinate) {
+    return std::nearbyint(std::ldexp(coordinate - kSize / 2, subpixel_bits)) / std::ldexp(1.0, subpixel_bits) + kSize / 2;
+  };
+  lo = snapped(lo);
+  hi = snapped(hi);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
       const double cx = x + 0.5, cy = y + 0.5;
@@ -89,7 +95,9 @@ TEST(TriangleSetup, FanAroundAPixelCentreCoversEachCentreOnce) {
   for (const auto& a : rim)
     for (int s = 1; s < 5; ++s) {
       const int x = 32 + a[0] * s / 5, y = 32 + a[1] * s / 5;
-      if ((a[0] * s) % 5 == 0 && (a[1] * s) % 5 == 0) EXPECT_EQ(counts[y * kSize + x], 1) << x << "," << y;
+      if ((a[0] * s) % 5 == 0 && (a[1] * s) % 5 == 0) {
+        EXPECT_EQ(counts[y * kSize + x], 1) << x << "," << y;
+      }
     }
   for (int c : counts) EXPECT_LE(c, 1);
 }

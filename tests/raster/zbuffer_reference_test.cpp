@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <random>
 
+#include "mesh/error.hpp"
 #include "raster/primitive_setup.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -63,20 +64,33 @@ TEST(ZBufferReference, TiltedPlaneDepthMatchesTheRayIntersection) {
   const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(0, 1, 0))), v = glm::cross(n, u);
   Scene scene;
   scene.source = "test";
-  append_mesh(scene, {p0 - 20.0 * u - 20.0 * v, p0 + 20.0 * u - 20.0 * v, p0 + 20.0 * u + 20.0 * v, p0 - 20.0 * u + 20.0 * v},
+  append_mesh(scene, {p0 - 200.0 * u - 200.0 * v, p0 + 200.0 * u - 200.0 * v, p0 + 200.0 * u + 200.0 * v, p0 - 200.0 * u + 200.0 * v},
               {{0, 1, 2}, {0, 2, 3}});
-  const Camera camera = forward_camera(128, 96);
+  const Camera camera = forward_camera(128, 96, 0.5, 1000);
   const Frame f = render(scene, camera);
   const ViewTransform view = make_view_transform(camera);
-  double worst = 0;
+  const auto exact_depth = [&](double x, double y) {
+    const glm::dvec3 d = view.pixel_ray_direction(0, 0) + x * (view.pixel_ray_direction(1, 0) - view.pixel_ray_direction(0, 0)) +
+                         y * (view.pixel_ray_direction(0, 1) - view.pixel_ray_direction(0, 0));
+    return glm::dot(n, p0) / glm::dot(n, d);
+  };
+  // Snapping moves each vertex by at most sqrt(2) * 2^-9 px, which shifts the interpolated plane
+  // by at most |grad depth| times that; float32 1/w adds a few ulps.
+  const double snap_px = std::sqrt(2.0) * std::ldexp(1.0, -(kDefaultSubpixelBits + 1));
+  int covered = 0;
+  double worst_ratio = 0;
   for (int y = 0; y < camera.height; ++y)
     for (int x = 0; x < camera.width; ++x) {
-      const glm::dvec3 d = view.pixel_ray_direction(x, y);
-      const double t = glm::dot(n, p0) / glm::dot(n, d);
-      worst = std::max(worst, std::abs(f.depth[f.index(x, y)] - t) / t);
+      const double t = exact_depth(x, y);
+      const double gradient = std::hypot(exact_depth(x + 1, y) - t, exact_depth(x, y + 1) - t);
+      const float got = f.depth[f.index(x, y)];
+      ASSERT_TRUE(std::isfinite(got)) << x << "," << y;
+      ++covered;
+      const double bound = gradient * snap_px + 4e-7 * t;
+      worst_ratio = std::max(worst_ratio, std::abs(got - t) / bound);
     }
-  // Snapping vertices (+-1/512 px) tilts the plane slightly; float32 1/w adds ~1e-7.
-  EXPECT_LT(worst, 2e-6);
+  EXPECT_EQ(covered, camera.width * camera.height);
+  EXPECT_LE(worst_ratio, 1.0);
 }
 
 TEST(ZBufferReference, EqualDepthKeepsTheTriangleDrawnFirst) {
@@ -86,7 +100,9 @@ TEST(ZBufferReference, EqualDepthKeepsTheTriangleDrawnFirst) {
   append_quad(scene, -1, -1, 1, 1, -3, "second");
   const Frame f = render(scene, forward_camera());
   for (std::size_t i = 0; i < f.pixel_count(); ++i)
-    if (f.id[i] != kNoHit) EXPECT_LT(f.id[i], 2u);
+    if (f.id[i] != kNoHit) {
+      EXPECT_LT(f.id[i], 2u);
+    }
   EXPECT_GT(covered_pixels(f), 0u);
 }
 
@@ -99,7 +115,9 @@ TEST(ZBufferReference, NearerTriangleWinsWhateverTheDrawingOrder) {
     const Frame f = render(scene, forward_camera());
     const std::uint32_t near_mesh = near_first ? 0 : 1;
     for (std::size_t i = 0; i < f.pixel_count(); ++i)
-      if (f.id[i] != kNoHit) ASSERT_EQ(f.id[i] / 2, near_mesh);
+      if (f.id[i] != kNoHit) {
+        ASSERT_EQ(f.id[i] / 2, near_mesh);
+      }
   }
 }
 
@@ -124,7 +142,9 @@ TEST(ZBufferReference, GroundCrossingTheNearPlaneHasNoHolesOrSpikes) {
       const double far_edge_row = camera.height * 0.5 * (1.0 + 1.0 / 60.0);
       if (std::abs(y + 0.5 - far_edge_row) < 1.0) continue;
       if (hit != (f.id[i] != kNoHit)) ++mismatches;
-      if (hit && f.id[i] != kNoHit) EXPECT_NEAR(f.depth[i], t, t * 2e-6) << x << "," << y;
+      if (hit && f.id[i] != kNoHit) {
+        EXPECT_NEAR(f.depth[i], t, t * 2e-6) << x << "," << y;
+      }
     }
   EXPECT_EQ(mismatches, 0);
 }
@@ -183,7 +203,7 @@ TEST(ZBufferReference, CheckerInPerspectiveMatchesTheAnalyticTexture) {
   scene.source = "test";
   append_mesh(scene, {c00, c10, c11, c01}, {{0, 1, 2}, {0, 2, 3}});
   const std::array<std::array<glm::dvec2, 3>, 2> uv{{{glm::dvec2{0, 0}, {1, 0}, {1, 1}}, {glm::dvec2{0, 0}, {1, 1}, {0, 1}}}};
-  const Camera camera = forward_camera(200, 200, 0.5, 50);
+  const Camera camera = forward_camera(320, 320, 0.5, 50);
   const PreparedView prepared = prepare_view(scene, camera, kDefaultSubpixelBits, CullMode::Off);
   const glm::dvec3 n = glm::normalize(glm::cross(c10 - c00, c01 - c00));
   double worst_uv = 0, worst_affine = 0;
@@ -198,7 +218,8 @@ TEST(ZBufferReference, CheckerInPerspectiveMatchesTheAnalyticTexture) {
       const auto b = t.perspective_barycentrics(e0, e1, e2);
       const glm::dvec2 got = b[0] * uv[id][0] + b[1] * uv[id][1] + b[2] * uv[id][2];
       // Affine weights: edge functions alone, mapped back to the original vertex order.
-      const double a0 = double(e0) / t.area2, a1 = double(e1) / t.area2, a2 = double(e2) / t.area2;
+      const double area = static_cast<double>(t.area2);
+      const double a0 = static_cast<double>(e0) / area, a1 = static_cast<double>(e1) / area, a2 = static_cast<double>(e2) / area;
       const glm::dvec2 affine = a0 * uv[id][0] + (t.mirrored ? a2 : a1) * uv[id][1] + (t.mirrored ? a1 : a2) * uv[id][2];
       const glm::dvec3 d = prepared.view.pixel_ray_direction(x, y);
       const glm::dvec3 p = d * (glm::dot(n, c00) / glm::dot(n, d));

@@ -1,0 +1,59 @@
+// Random test scenes with fixed seeds: triangle soups with depth complexity, interpenetration,
+// slivers, sub-pixel and huge triangles.
+#pragma once
+
+#include <glm/geometric.hpp>
+#include <random>
+#include <string>
+
+#include "tests/support/scene_builder.hpp"
+
+namespace sightline::testing {
+
+// `count` random triangles inside the box [-1, 1]^3 (sizes from tiny to the whole box, some
+// slivers), as one open mesh. Interpenetration is everywhere.
+inline Scene random_soup(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
+  std::vector<glm::dvec3> vertices;
+  std::vector<Triangle> triangles;
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
+    const double scale = std::pow(10.0, -3.0 + 3.3 * size01(rng));  // 1e-3 .. 2
+    glm::dvec3 a{unit(rng), unit(rng), unit(rng)}, b{unit(rng), unit(rng), unit(rng)};
+    glm::dvec3 c{unit(rng), unit(rng), unit(rng)};
+    if (i % 7 == 0) c = a + (b - a) * size01(rng) + 1e-4 * c;  // a sliver
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    vertices.push_back(centre + scale * a);
+    vertices.push_back(centre + scale * b);
+    vertices.push_back(centre + scale * c);
+    triangles.push_back({base, base + 1, base + 2});
+  }
+  Scene scene;
+  scene.source = "random-soup-" + std::to_string(seed);
+  append_mesh(scene, vertices, triangles, "soup");
+  return scene;
+}
+
+// A camera looking at the box [-1, 1]^3 from a random direction; sometimes from inside it, with the
+// near plane cutting triangles.
+inline Camera random_camera(unsigned seed, int width, int height) {
+  std::mt19937 rng(seed * 7919u + 17u);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  glm::dvec3 direction{unit(rng), unit(rng), unit(rng)};
+  if (glm::length(direction) < 0.1) direction = {0.3, 0.5, 1.0};
+  direction = glm::normalize(direction);
+  const double distance = (seed % 4 == 0) ? 0.6 : 4.0;
+  Camera c;
+  c.eye = distance * direction;
+  c.target = {unit(rng) * 0.2, unit(rng) * 0.2, unit(rng) * 0.2};
+  c.up = std::abs(direction.y) > 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  c.fov_y_deg = 40.0 + 30.0 * (unit(rng) + 1.0);
+  c.width = width;
+  c.height = height;
+  c.near = (seed % 4 == 0) ? 0.05 : 0.5;
+  c.far = 20.0;
+  return c;
+}
+
+}  // namespace sightline::testing
