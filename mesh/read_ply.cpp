@@ -109,6 +109,10 @@ PlyHeader parse_header(std::string_view bytes, const std::string& subject) {
   PlyHeader header;
   if (scan.next_on_line() != "ply" || !scan.next_on_line().empty())
     throw Error(subject, "not a PLY file: the first line is not 'ply'");
+  // Without this check a missing end_header shows up as the first body token being a bad keyword.
+  if (bytes.substr(0, kMaxHeaderBytes).find("\nend_header") == std::string_view::npos)
+    throw Error(subject, bytes.size() > kMaxHeaderBytes ? "PLY header has no end_header line in its first 1 MiB"
+                                                        : "PLY header has no end_header line");
   scan.skip_line();
   bool have_format = false;
   for (;;) {

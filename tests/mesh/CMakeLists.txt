@@ -1,7 +1,9 @@
 sightline_test_executable(mesh
   SOURCES
+    bad_input_test.cpp
     camera_json_test.cpp
     camera_test.cpp
+    mesh_file_test.cpp
     mesh_report_test.cpp
     read_obj_test.cpp
     read_off_test.cpp
