@@ -122,8 +122,9 @@ TEST(BadInput, EveryFixtureHasAnExpectedProblemAndAReadmeLine) {
     readme_lines.clear();
     readme_lines.seekg(0);
     EXPECT_FALSE(row.empty()) << name << " is not listed in data/bad/README.md";
-    if (expected_problems().contains(name))
+    if (expected_problems().contains(name)) {
       EXPECT_NE(row.find(expected_problems().at(name)), std::string::npos) << "README row for " << name << ": " << row;
+    }
   }
   for (const auto& [name, problem] : expected_problems()) EXPECT_TRUE(names.contains(name)) << name << " is missing";
 }
