@@ -10,5 +10,6 @@ sightline_test_executable(mesh
     read_ply_test.cpp
     read_stl_test.cpp
     scene_loader_test.cpp
+    shared_meshes_test.cpp
     triangulate_test.cpp
   DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)
