@@ -1,0 +1,14 @@
+# Google Benchmark programs (outside the test run). Each prints throughput and error counters side
+# by side; see README "Benchmarks" for the commands and figures.
+function(sightline_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark sightline_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIGHTLINE_TEST_SCALE=1)
+endfunction()
+
+sightline_bench(raycast_bench raycast_bench.cpp)
+target_link_libraries(raycast_bench PRIVATE sightline::raycast nlohmann_json::nlohmann_json)
+
+sightline_bench(check_bench check_bench.cpp)
+target_link_libraries(check_bench PRIVATE sightline::check sightline::raycast nlohmann_json::nlohmann_json)
