@@ -6,6 +6,7 @@
 #include "mesh/mesh_report.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <glm/geometric.hpp>
 #include <vector>
 
@@ -19,6 +20,23 @@ bool has_repeated_index(const Triangle& t) { return t[0] == t[1] || t[1] == t[2]
 // Directed edge a -> b as a key: edges compare equal (key >> 1) whatever their direction.
 std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
   return a < b ? (std::uint64_t{a} << 32 | std::uint64_t{b} << 1) : (std::uint64_t{b} << 32 | std::uint64_t{a} << 1 | 1u);
+}
+
+// LSD radix sort, 16 bits per pass, skipping passes in which every key has the same digit
+// (edge keys of a mesh with few vertices have empty high digits). O(n) against std::sort's
+// O(n log n): it is most of analyze_mesh's time on a 10M-triangle mesh.
+void radix_sort(std::vector<std::uint64_t>& keys) {
+  std::vector<std::uint64_t> buffer(keys.size());
+  std::vector<std::size_t> count(1u << 16);
+  for (int shift = 0; shift < 64; shift += 16) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const std::uint64_t k : keys) ++count[(k >> shift) & 0xFFFFu];
+    if (std::find(count.begin(), count.end(), keys.size()) != count.end()) continue;
+    std::size_t sum = 0;
+    for (std::size_t& c : count) sum += std::exchange(c, sum);
+    for (const std::uint64_t k : keys) buffer[count[(k >> shift) & 0xFFFFu]++] = k;
+    keys.swap(buffer);
+  }
 }
 
 // Counts triangles whose sorted index triple equals an earlier triangle's.
@@ -41,7 +59,7 @@ void analyze_edges(std::span<const Triangle> triangles, MeshReport& report) {
     keys.push_back(edge_key(t[1], t[2]));
     keys.push_back(edge_key(t[2], t[0]));
   }
-  std::sort(keys.begin(), keys.end());
+  radix_sort(keys);
 
   std::size_t edges = 0;
   for (std::size_t i = 0; i < keys.size();) {

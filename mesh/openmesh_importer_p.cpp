@@ -5,7 +5,7 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
-#include <iostream>
+#include <cctype>
 #include <mutex>
 #include <sstream>
 #include <streambuf>
@@ -47,6 +47,7 @@ class RecordingImporter final : public OpenMesh::IO::BaseImporter {
     // Counts were checked against the file size before OpenMesh ran, so this cannot explode.
     mesh_.positions.reserve(vertices);
     mesh_.face_starts.reserve(std::size_t{faces} + 1);
+    mesh_.face_indices.reserve(3 * std::size_t{faces});  // exact for triangle meshes
   }
 
   std::size_t n_vertices() const override { return mesh_.positions.size(); }
@@ -125,35 +126,31 @@ class MemoryBuffer final : public std::streambuf {
   }
 };
 
-// Routes OpenMesh's error stream into a string for the duration of one read (and away from
-// stderr: its messages end up in our Error text instead).
+// Routes OpenMesh's error stream into a string for the duration of one read, away from stderr:
+// its messages end up in our Error text instead. The stream's buffer is swapped rather than a
+// target connected, because OpenMesh's mostream::disconnect leaks the target connect allocated.
 class CapturedOpenMeshErrors {
  public:
-  CapturedOpenMeshErrors() {
-    ::omerr().connect(text_);
-    had_cerr_ = ::omerr().disconnect(std::cerr);
-  }
-  ~CapturedOpenMeshErrors() {
-    ::omerr().flush();
-    ::omerr().disconnect(text_);
-    if (had_cerr_) ::omerr().connect(std::cerr);
-  }
+  CapturedOpenMeshErrors() : previous_(::omerr().rdbuf(&text_)) {}
+  ~CapturedOpenMeshErrors() { ::omerr().rdbuf(previous_); }
   CapturedOpenMeshErrors(const CapturedOpenMeshErrors&) = delete;
   CapturedOpenMeshErrors& operator=(const CapturedOpenMeshErrors&) = delete;
 
-  std::string text() {
-    ::omerr().flush();
+  std::string text() const {
     std::string s = text_.str();
     // One line: newlines become "; ", trailing separators go.
-    for (char& c : s)
-      if (c == '\n' || c == '\r') c = ';';
-    while (!s.empty() && (s.back() == ';' || s.back() == ' ')) s.pop_back();
-    return s;
+    std::string out;
+    for (const char c : s) {
+      if (c == '\r') continue;
+      out += c == '\n' ? std::string("; ") : std::string(1, c);
+    }
+    while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+    return out;
   }
 
  private:
-  std::ostringstream text_;
-  bool had_cerr_ = false;
+  std::stringbuf text_;
+  std::streambuf* previous_;
 };
 
 std::mutex& openmesh_mutex() {
@@ -176,7 +173,9 @@ MeshData read_with_openmesh(std::string_view bytes, const std::string& extension
   const bool ok = OpenMesh::IO::IOManager().read(stream, extension, importer, options);
   if (!ok) {
     const std::string messages = errors.text();
-    throw Error(subject, "OpenMesh's " + extension + " reader failed" +
+    std::string format = extension;
+    for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    throw Error(subject, "OpenMesh's " + format + " reader failed" +
                              (messages.empty() ? std::string() : ": " + messages));
   }
   return mesh;

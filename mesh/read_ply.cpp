@@ -198,7 +198,8 @@ void check_header(PlyHeader& header, const std::string& subject) {
   const auto vertex = find_element(header, "vertex");
   if (!vertex) throw Error(subject, "PLY header has no 'vertex' element");
   const auto face = find_element(header, "face");
-  if (!face || header.elements[*face].count == 0) throw Error(subject, "mesh has no faces");
+  if (!face) throw Error(subject, "mesh has no faces: the PLY header has no 'face' element");
+  if (header.elements[*face].count == 0) throw Error(subject, "mesh has no faces");
   if (*face < *vertex) throw Error(subject, "the 'face' element comes before the 'vertex' element (not supported)");
   header.vertex_element = *vertex;
   header.face_element = *face;
@@ -235,6 +236,10 @@ void check_header(PlyHeader& header, const std::string& subject) {
         throw Error(subject, fmt::format("list property '{}' of element '{}' is not supported (OpenMesh's PLY "
                                          "reader cannot skip lists)",
                                          element.properties[p].name, element.name));
+    // OpenMesh loops over every record, even of an element without properties.
+    if (element.properties.empty() && element.count > 0)
+      throw Error(subject, fmt::format("element '{}' declares {} records but no properties", element.name,
+                                       element.count));
     // OpenMesh counts records in unsigned int.
     if (element.count >= kMaxVerticesPerMesh)
       throw Error(subject, fmt::format("element '{}' declares {} records, more than the {} accepted", element.name,
@@ -471,9 +476,20 @@ MeshData read_ply(std::string& bytes, const std::string& subject) {
   const BodyScan scan = header.format == PlyFormat::Ascii ? walk_ascii(header, bytes, subject)
                                                           : walk_binary(header, bytes, subject);
 
-  // OpenMesh reads the same bytes behind a header it parses correctly.
-  bytes.replace(0, header.body_offset, canonical_header(header));
-  MeshData mesh = read_with_openmesh(bytes, "ply", subject);
+  // OpenMesh reads the same bytes behind a header it parses correctly. It is written over the
+  // end of the original header when it fits, so the body is not copied; it fits unless the
+  // original is as terse and has short property names we rename.
+  const std::string canonical = canonical_header(header);
+  std::string_view stream = bytes;
+  if (canonical.size() <= header.body_offset) {
+    const std::size_t start = header.body_offset - canonical.size();
+    bytes.replace(start, canonical.size(), canonical);
+    stream.remove_prefix(start);
+  } else {
+    bytes.replace(0, header.body_offset, canonical);
+    stream = bytes;
+  }
+  MeshData mesh = read_with_openmesh(stream, "ply", subject);
   mesh.format = header.format == PlyFormat::Ascii                ? "ply-ascii"
                 : header.format == PlyFormat::BinaryLittleEndian ? "ply-binary-le"
                                                                  : "ply-binary-be";

@@ -152,6 +152,10 @@ void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_
   mesh.first_triangle = static_cast<std::uint32_t>(scene.triangles.size());
   mesh.triangle_count = static_cast<std::uint32_t>(local.size());
 
+  scene.vertices.reserve(scene.vertices.size() + data.positions.size());
+  scene.triangles.reserve(scene.triangles.size() + local.size());
+  scene.triangle_mesh.reserve(scene.triangle_mesh.size() + local.size());
+
   // World positions, in double.
   for (std::size_t v = 0; v < data.positions.size(); ++v) {
     const glm::dvec3 p(entry.transform * glm::dvec4(data.positions[v], 1.0));

@@ -3,6 +3,7 @@ sightline_test_executable(mesh
     bad_input_test.cpp
     camera_json_test.cpp
     camera_test.cpp
+    corrupt_input_test.cpp
     mesh_file_test.cpp
     mesh_report_test.cpp
     read_obj_test.cpp

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "mesh/mesh_file.hpp"
+#include "mesh/openmesh_importer_p.hpp"
 #include "tests/mesh/mesh_test_util.hpp"
 
 namespace sightline {
@@ -210,7 +211,10 @@ TEST(PlyReader, RejectsBrokenHeaders) {
   text.replace(text.find("comment"), 7, "remark");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("c.ply", text)), "header line 3: unknown header keyword 'remark'");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("d.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n")),
-                  "mesh has no faces");
+                  "mesh has no faces: the PLY header has no 'face' element");
+  text = ascii_ply();
+  text.replace(text.find("element vertex"), 0, "element nothing 2000000000\n");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", text)), "element 'nothing' declares 2000000000 records but no properties");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("e.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
                                                     "vertex_indices\nelement vertex 3\nproperty float x\nproperty "
                                                     "float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n")),
@@ -225,6 +229,15 @@ TEST(PlyReader, RejectsAsciiRecordsWithWrongTokens) {
   text = ascii_ply();
   text.replace(text.find("\n3 0 1 1\n"), 9, "\n2 0 1\n");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", text)), "line 17: face 1 has 2 vertices (at least 3 needed)");
+}
+
+// When OpenMesh itself fails, its own messages (captured from its error stream, not printed)
+// explain why; here on a list count type it does not know, given to it directly.
+TEST(PlyReader, OpenMeshFailuresCarryOpenMeshsMessages) {
+  const std::string bytes = binary_ply<std::uint32_t, std::int32_t>(false, "uint", "int");
+  SL_EXPECT_ERROR(read_with_openmesh(bytes, "ply", "m.ply"),
+                  "m.ply: OpenMesh's PLY reader failed: Unsupported Index type for property list: uint; [PLYReader] : "
+                  "Unable to parse header");
 }
 
 }  // namespace

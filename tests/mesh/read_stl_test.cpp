@@ -104,6 +104,13 @@ TEST(StlReader, RejectsTruncatedBinary) {
                   "truncated: binary STL declares 4 facets (284 bytes) but the file has 264 bytes");
 }
 
+TEST(StlReader, RejectsTruncatedBinaryWhoseHeaderStartsWithSolid) {
+  TempDir dir;
+  std::string bytes = binary_stl(kFacets, "solid but binary");
+  bytes.resize(bytes.size() - 50);
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", bytes)), "truncated: binary STL declares 4 facets (284 bytes)");
+}
+
 TEST(StlReader, RejectsNonFiniteBinaryCoordinate) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
