@@ -107,7 +107,8 @@ int JsonField::integer() const {
   if (!value_->is_number()) wrong_type("an integer");
   const double v = value_->get<double>();
   if (v != std::floor(v)) fail(fmt::format("expected an integer, got {}", describe(*value_)));
-  if (!(v >= -2147483648.0 && v <= 2147483647.0)) fail(fmt::format("{} is out of the integer range", describe(*value_)));
+  if (!(v >= -2147483648.0 && v <= 2147483647.0))
+    fail(fmt::format("{} is out of the integer range", describe(*value_)));
   return static_cast<int>(v);
 }
 

@@ -41,11 +41,11 @@ class JsonField {
   std::size_t size() const { return value_->size(); }
   JsonField at(std::size_t index) const;
 
-  double number() const;                        // a finite number
+  double number() const;  // a finite number
   double number_in(double low, double high) const;
-  int integer() const;                          // an integer value that fits in int
-  std::string string() const;                   // a non-empty string
-  glm::dvec3 vec3() const;                      // an array of 3 finite numbers
+  int integer() const;         // an integer value that fits in int
+  std::string string() const;  // a non-empty string
+  glm::dvec3 vec3() const;     // an array of 3 finite numbers
 
  private:
   std::string child_path(std::string_view key) const;

@@ -16,7 +16,8 @@ namespace {
 
 std::string lowercase_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -32,8 +33,8 @@ void check_declared_count(std::uint64_t count, std::uint64_t min_bytes_each, std
                           const char* what, const std::string& subject) {
   // Division, not multiplication: count * min_bytes_each may overflow on a lying header.
   if (min_bytes_each > 0 && count > bytes_available / min_bytes_each)
-    throw Error(subject, fmt::format("declares {} {} but only {} bytes of data follow (at least {} per element)",
-                                     count, what, bytes_available, min_bytes_each));
+    throw Error(subject, fmt::format("declares {} {} but only {} bytes of data follow (at least {} per element)", count,
+                                     what, bytes_available, min_bytes_each));
 }
 
 void check_mesh_data(const MeshData& mesh, const std::string& subject) {
@@ -54,10 +55,12 @@ void check_mesh_data(const MeshData& mesh, const std::string& subject) {
     triangles += degree - 2;
     for (std::uint32_t k = begin; k < end; ++k)
       if (mesh.face_indices[k] >= vertex_count)
-        throw Error(subject, fmt::format("face {} uses vertex {} (mesh has {})", f, mesh.face_indices[k], vertex_count));
+        throw Error(subject,
+                    fmt::format("face {} uses vertex {} (mesh has {})", f, mesh.face_indices[k], vertex_count));
   }
   if (triangles > kMaxTrianglesPerScene)
-    throw Error(subject, fmt::format("mesh has {} triangles, more than the {} accepted", triangles, kMaxTrianglesPerScene));
+    throw Error(subject,
+                fmt::format("mesh has {} triangles, more than the {} accepted", triangles, kMaxTrianglesPerScene));
 
   // Coordinates.
   for (std::size_t v = 0; v < vertex_count; ++v)

@@ -19,7 +19,8 @@ bool has_repeated_index(const Triangle& t) { return t[0] == t[1] || t[1] == t[2]
 
 // Directed edge a -> b as a key: edges compare equal (key >> 1) whatever their direction.
 std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return a < b ? (std::uint64_t{a} << 32 | std::uint64_t{b} << 1) : (std::uint64_t{b} << 32 | std::uint64_t{a} << 1 | 1u);
+  return a < b ? (std::uint64_t{a} << 32 | std::uint64_t{b} << 1)
+               : (std::uint64_t{b} << 32 | std::uint64_t{a} << 1 | 1u);
 }
 
 // LSD radix sort, 16 bits per pass, skipping passes in which every key has the same digit
@@ -69,9 +70,12 @@ void analyze_edges(std::span<const Triangle> triangles, MeshReport& report) {
     for (; j < keys.size() && (keys[j] >> 1) == (keys[i] >> 1); ++j) backward += keys[j] & 1u;
     const std::size_t incident = j - i;
     ++edges;
-    if (incident == 1) ++report.boundary_edges;
-    else if (incident > 2) ++report.nonmanifold_edges;
-    else if (backward != 1) ++report.inconsistent_edges;
+    if (incident == 1)
+      ++report.boundary_edges;
+    else if (incident > 2)
+      ++report.nonmanifold_edges;
+    else if (backward != 1)
+      ++report.inconsistent_edges;
     i = j;
   }
   report.closed = edges > 0 && report.boundary_edges == 0 && report.nonmanifold_edges == 0;

@@ -104,7 +104,10 @@ class OffParser {
     if (numbers < 3) fail(fmt::format("vertex {} has {} coordinates (expected x y z)", v, numbers));
     for (const double c : xyz)
       if (!std::isfinite(c))
-        fail(fmt::format("vertex {} has a non-finite coordinate ({})", v, std::isnan(c) ? "nan" : c > 0 ? "inf" : "-inf"));
+        fail(fmt::format("vertex {} has a non-finite coordinate ({})", v,
+                         std::isnan(c) ? "nan"
+                         : c > 0       ? "inf"
+                                       : "-inf"));
     scan_.skip_line();
     return {xyz[0], xyz[1], xyz[2]};
   }
@@ -113,7 +116,8 @@ class OffParser {
   void read_face(std::size_t f, MeshData& mesh) {
     const std::string_view count_token = first_token_of_record("face", f, face_count_);
     std::int64_t degree = 0;
-    if (!parse_int64(count_token, degree)) fail(fmt::format("face {}: expected a vertex count, got {}", f, quote_token(count_token)));
+    if (!parse_int64(count_token, degree))
+      fail(fmt::format("face {}: expected a vertex count, got {}", f, quote_token(count_token)));
     if (degree < 3) fail(fmt::format("face {} has {} vertices (at least 3 needed)", f, degree));
     if (static_cast<std::uint64_t>(degree) > kMaxFaceDegree)
       fail(fmt::format("face {} has {} vertices (at most {})", f, degree, kMaxFaceDegree));
@@ -121,7 +125,8 @@ class OffParser {
       const std::string_view token = scan_.next_on_line();
       std::int64_t index = 0;
       if (token.empty()) fail(fmt::format("face {} lists {} of its {} vertices", f, k, degree));
-      if (!parse_int64(token, index)) fail(fmt::format("face {}: expected a vertex index, got {}", f, quote_token(token)));
+      if (!parse_int64(token, index))
+        fail(fmt::format("face {}: expected a vertex index, got {}", f, quote_token(token)));
       if (index < 0 || static_cast<std::uint64_t>(index) >= vertex_count_)
         fail(fmt::format("face {} uses vertex {} (mesh has {})", f, index, vertex_count_));
       mesh.face_indices.push_back(static_cast<std::uint32_t>(index));

@@ -1,18 +1,20 @@
-// PLY reader (ascii, binary little and big endian) through OpenMesh, behind a pre-scan of ours.
+// PLY reader (ascii, binary little and big endian): OpenMesh's reader behind a pre-scan of ours.
 //
-// OpenMesh's PLY reader is not hardened, so before it runs we parse the header and walk the body
-// ourselves, and reject what it would mishandle: a binary face list count of 4 billion (OpenMesh
-// would loop on it), a truncated body (OpenMesh reads garbage past the end), list properties
-// other than the face's vertex indices (OpenMesh skips one scalar instead of the whole list), an
-// index out of range, a non-finite coordinate. Found by trying OpenMesh 9.0: its header parser
-// also misplaces the binary body by one byte when a comment is the last header line, fails on
-// trailing blanks, accepts only uchar/uint8/uint16/int list counts, desyncs on a colour or
-// normal of a type it does not convert, and reads no indices when a face property precedes the
-// index list (that one we must reject: it is in the body's layout). So OpenMesh never sees the file's own header: we hand it
-// a canonical one describing the same bytes (property types spelled its way, list counts mapped
-// to its types of the same width, every property it need not interpret renamed so it is skipped
-// by size, comments and the elements after `face` dropped since it never reads them).
-// Afterwards OpenMesh's counts must equal the pre-scan's exactly.
+// OpenMesh 9's PLY reader is not hardened. On crafted files it loops on a garbage binary list
+// count, reads past the end of a truncated body, and skips one scalar for a list it does not
+// know; and it misreads without any error when a comment is the last header line (the binary
+// body starts a byte late), a header line has trailing blanks, the list count type is not
+// uchar/uint8/uint16/int, a colour or normal has a type it does not convert, or a face property
+// precedes the index list. So, in order:
+//  1. Parse the header ourselves; reject unknown types, lists other than the face's vertex
+//     indices (up to the end of the face element), a face property before the index list, and
+//     vertices after faces.
+//  2. Walk the body (binary: every record inside the file, list counts 3..65536; ascii: every
+//     token a number of the right kind) and check every index and coordinate.
+//  3. Give OpenMesh a canonical header describing the same bytes: types spelled its way, list
+//     counts as its type of the same width, every property it need not interpret renamed so it
+//     is skipped by size, comments and the elements after `face` dropped.
+//  4. Require OpenMesh's vertex, face and index counts to equal the pre-scan's.
 //
 // OpenMesh reads PLY coordinates as float, so double coordinates lose precision beyond float's
 // 24 bits. That is acceptable for rendering; a coordinate outside the float range is an error.
@@ -40,11 +42,21 @@ constexpr std::size_t kMaxHeaderBytes = std::size_t{1} << 20;
 
 std::optional<PlyType> parse_type(std::string_view name) {
   static constexpr std::array<std::pair<std::string_view, PlyType>, 16> kNames = {{
-      {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
-      {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},     {"int16", PlyType::Int16},
-      {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
-      {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
-      {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+      {"char", PlyType::Int8},
+      {"int8", PlyType::Int8},
+      {"uchar", PlyType::UInt8},
+      {"uint8", PlyType::UInt8},
+      {"short", PlyType::Int16},
+      {"int16", PlyType::Int16},
+      {"ushort", PlyType::UInt16},
+      {"uint16", PlyType::UInt16},
+      {"int", PlyType::Int32},
+      {"int32", PlyType::Int32},
+      {"uint", PlyType::UInt32},
+      {"uint32", PlyType::UInt32},
+      {"float", PlyType::Float32},
+      {"float32", PlyType::Float32},
+      {"double", PlyType::Float64},
       {"float64", PlyType::Float64},
   }};
   for (const auto& [n, t] : kNames)
@@ -84,14 +96,13 @@ struct PlyElement {
   std::string name;
   std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
-  std::size_t line = 0;
 };
 
 struct PlyHeader {
   PlyFormat format = PlyFormat::Ascii;
   std::vector<PlyElement> elements;
-  std::size_t body_offset = 0;       // first byte after the end_header line
-  std::size_t lines = 0;             // header lines, to number ascii body lines
+  std::size_t body_offset = 0;  // first byte after the end_header line
+  std::size_t lines = 0;        // header lines, to number ascii body lines
   std::size_t vertex_element = 0;
   std::size_t face_element = 0;
   std::array<std::size_t, 3> xyz{};  // property indices of x, y, z in the vertex element
@@ -100,6 +111,29 @@ struct PlyHeader {
 
 [[noreturn]] void header_error(const std::string& subject, const TextScanner& scan, const std::string& what) {
   throw Error(subject, fmt::format("header line {}: {}", scan.line(), what));
+}
+
+// "property <type> <name>" or "property list <count type> <entry type> <name>" (args after "property").
+PlyProperty parse_property(const std::vector<std::string_view>& args, const std::string& subject,
+                           const TextScanner& scan) {
+  PlyProperty property;
+  property.is_list = !args.empty() && args[0] == "list";
+  if (args.size() != (property.is_list ? 4u : 2u))
+    header_error(subject, scan,
+                 property.is_list ? "expected 'property list <count type> <entry type> <name>'"
+                                  : "expected 'property <type> <name>'");
+  const std::size_t type_arg = property.is_list ? 2 : 0;
+  const auto type = parse_type(args[type_arg]);
+  if (!type) header_error(subject, scan, "unsupported property type " + quote_token(args[type_arg]));
+  property.type = *type;
+  property.name = std::string(args[type_arg + 1]);
+  if (property.is_list) {
+    const auto count_type = parse_type(args[1]);
+    if (!count_type || is_float(*count_type))
+      header_error(subject, scan, "list count type " + quote_token(args[1]) + " is not an integer type");
+    property.count_type = *count_type;
+  }
+  return property;
 }
 
 // Reads the header line by line; syntax only (semantic checks follow in check_header).
@@ -134,37 +168,25 @@ PlyHeader parse_header(std::string_view bytes, const std::string& subject) {
     if (keyword == "format") {
       if (have_format) fail("a second format line");
       if (args.size() != 2) fail("expected 'format <ascii|binary_little_endian|binary_big_endian> 1.0'");
-      if (args[0] == "ascii") header.format = PlyFormat::Ascii;
-      else if (args[0] == "binary_little_endian") header.format = PlyFormat::BinaryLittleEndian;
-      else if (args[0] == "binary_big_endian") header.format = PlyFormat::BinaryBigEndian;
-      else fail("unknown format " + quote_token(args[0]));
+      if (args[0] == "ascii")
+        header.format = PlyFormat::Ascii;
+      else if (args[0] == "binary_little_endian")
+        header.format = PlyFormat::BinaryLittleEndian;
+      else if (args[0] == "binary_big_endian")
+        header.format = PlyFormat::BinaryBigEndian;
+      else
+        fail("unknown format " + quote_token(args[0]));
       if (args[1] != "1.0" && args[1] != "1") fail("unsupported PLY version " + quote_token(args[1]));
       have_format = true;
     } else if (keyword == "element") {
       std::int64_t count = 0;
-      if (args.size() != 2 || !parse_int64(args[1], count) || count < 0)
-        fail("expected 'element <name> <count>'");
+      if (args.size() != 2 || !parse_int64(args[1], count) || count < 0) fail("expected 'element <name> <count>'");
       for (const PlyElement& e : header.elements)
         if (e.name == args[0]) fail("a second element named " + quote_token(args[0]));
-      header.elements.push_back({std::string(args[0]), static_cast<std::uint64_t>(count), {}, scan.line()});
+      header.elements.push_back({std::string(args[0]), static_cast<std::uint64_t>(count), {}});
     } else if (keyword == "property") {
       if (header.elements.empty()) fail("property before any element");
-      PlyProperty property;
-      const bool is_list = !args.empty() && args[0] == "list";
-      if (args.size() != (is_list ? 4u : 2u))
-        fail(is_list ? "expected 'property list <count type> <entry type> <name>'" : "expected 'property <type> <name>'");
-      const std::size_t type_arg = is_list ? 2 : 0;
-      const auto type = parse_type(args[type_arg]);
-      if (!type) fail("unsupported property type " + quote_token(args[type_arg]));
-      property.type = *type;
-      property.is_list = is_list;
-      property.name = std::string(args[type_arg + 1]);
-      if (is_list) {
-        const auto count_type = parse_type(args[1]);
-        if (!count_type || is_float(*count_type))
-          fail("list count type " + quote_token(args[1]) + " is not an integer type");
-        property.count_type = *count_type;
-      }
+      PlyProperty property = parse_property(args, subject, scan);
       for (const PlyProperty& p : header.elements.back().properties)
         if (p.name == property.name) fail("a second property named " + quote_token(property.name));
       header.elements.back().properties.push_back(std::move(property));
@@ -217,11 +239,10 @@ void check_header(PlyHeader& header, const std::string& subject) {
   const PlyElement& f = header.elements[*face];
   auto indices = find_property(f, "vertex_indices");
   if (!indices) indices = find_property(f, "vertex_index");
-  if (!indices || !f.properties[*indices].is_list)
-    throw Error(subject, "face element has no 'vertex_indices' list");
+  if (!indices || !f.properties[*indices].is_list) throw Error(subject, "face element has no 'vertex_indices' list");
   if (is_float(f.properties[*indices].type))
-    throw Error(subject, fmt::format("face vertex indices are {}, not an integer type",
-                                     type_name(f.properties[*indices].type)));
+    throw Error(subject,
+                fmt::format("face vertex indices are {}, not an integer type", type_name(f.properties[*indices].type)));
   header.index_property = *indices;
   if (*indices != 0)
     throw Error(subject, fmt::format("face property '{}' comes before the vertex index list (not supported: OpenMesh's "
@@ -238,8 +259,8 @@ void check_header(PlyHeader& header, const std::string& subject) {
                                          element.properties[p].name, element.name));
     // OpenMesh loops over every record, even of an element without properties.
     if (element.properties.empty() && element.count > 0)
-      throw Error(subject, fmt::format("element '{}' declares {} records but no properties", element.name,
-                                       element.count));
+      throw Error(subject,
+                  fmt::format("element '{}' declares {} records but no properties", element.name, element.count));
     // OpenMesh counts records in unsigned int.
     if (element.count >= kMaxVerticesPerMesh)
       throw Error(subject, fmt::format("element '{}' declares {} records, more than the {} accepted", element.name,
@@ -257,14 +278,20 @@ std::string canonical_header(const PlyHeader& header) {
   for (std::size_t e = 0; e <= header.face_element; ++e) {
     const PlyElement& element = header.elements[e];
     const bool is_vertex = e == header.vertex_element, is_face = e == header.face_element;
-    out += fmt::format("element {} {}\n", is_vertex ? "vertex" : is_face ? "face" : fmt::format("skip{}", e),
+    out += fmt::format("element {} {}\n",
+                       is_vertex ? "vertex"
+                       : is_face ? "face"
+                                 : fmt::format("skip{}", e),
                        element.count);
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const PlyProperty& property = element.properties[p];
       if (is_face && p == header.index_property) {
         // Same width, OpenMesh's spelling; counts are 3..65536 (checked), the same in any of them.
         const std::size_t width = type_size(property.count_type);
-        out += fmt::format("property list {} {} vertex_indices\n", width == 1 ? "uchar" : width == 2 ? "uint16" : "int",
+        out += fmt::format("property list {} {} vertex_indices\n",
+                           width == 1   ? "uchar"
+                           : width == 2 ? "uint16"
+                                        : "int",
                            type_name(property.type));
         continue;
       }
@@ -329,7 +356,8 @@ const char* non_finite_name(double v) { return std::isnan(v) ? "nan" : (v > 0 ? 
 
 void check_coordinate(double value, std::uint64_t vertex, const std::string& subject, const std::string& where) {
   if (!std::isfinite(value))
-    throw Error(subject, fmt::format("{}vertex {} has a non-finite coordinate ({})", where, vertex, non_finite_name(value)));
+    throw Error(subject,
+                fmt::format("{}vertex {} has a non-finite coordinate ({})", where, vertex, non_finite_name(value)));
   if (std::abs(value) > FLT_MAX)
     throw Error(subject, fmt::format("{}vertex {} coordinate {} is outside the float range (OpenMesh reads PLY "
                                      "coordinates as float)",
@@ -351,8 +379,8 @@ void check_face_degree(std::int64_t degree, std::uint64_t face, const std::strin
   if (degree < 3)
     throw Error(subject, fmt::format("{}face {} has {} vertices (at least 3 needed)", where, face, degree));
   if (static_cast<std::uint64_t>(degree) > kMaxFaceDegree)
-    throw Error(subject, fmt::format("{}face {} has a vertex count of {} (at most {}): the data is corrupt", where, face,
-                                     degree, kMaxFaceDegree));
+    throw Error(subject, fmt::format("{}face {} has a vertex count of {} (at most {}): the data is corrupt", where,
+                                     face, degree, kMaxFaceDegree));
 }
 
 void check_vertex_index(std::int64_t index, std::uint64_t face, std::uint64_t vertices, const std::string& subject,
@@ -375,7 +403,9 @@ BodyScan walk_binary(const PlyHeader& header, std::string_view bytes, const std:
   const std::size_t size = bytes.size();
   std::size_t offset = header.body_offset;
   BodyScan scan;
-  auto truncated = [&](std::size_t element, std::uint64_t record) { throw_truncated(header, element, record, size, subject); };
+  auto truncated = [&](std::size_t element, std::uint64_t record) {
+    throw_truncated(header, element, record, size, subject);
+  };
   for (std::size_t e = 0; e < header.face_element; ++e) {
     // Fixed-size records (no lists before the face element).
     const PlyElement& element = header.elements[e];
@@ -390,7 +420,8 @@ BodyScan walk_binary(const PlyHeader& header, std::string_view bytes, const std:
     if (e == header.vertex_element)
       for (std::uint64_t v = 0; v < element.count; ++v)
         for (const std::size_t p : header.xyz)
-          check_coordinate(in.number(offset + v * record_bytes + starts[p], element.properties[p].type), v, subject, "");
+          check_coordinate(in.number(offset + v * record_bytes + starts[p], element.properties[p].type), v, subject,
+                           "");
     offset += static_cast<std::size_t>(element.count) * record_bytes;
   }
 
@@ -429,8 +460,8 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
       auto next = [&] {
         const std::string_view token = scan.next();
         if (token.empty())
-          throw Error(subject, fmt::format("truncated: the file ends in {} {} of {}", record_noun(header, e), r,
-                                           element.count));
+          throw Error(subject,
+                      fmt::format("truncated: the file ends in {} {} of {}", record_noun(header, e), r, element.count));
         return token;
       };
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -439,13 +470,15 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
           std::int64_t degree = 0;
           const std::string_view count_token = next();
           if (!parse_int64(count_token, degree))
-            throw Error(subject, where() + fmt::format("face {}: expected a vertex count, got {}", r, quote_token(count_token)));
+            throw Error(subject,
+                        where() + fmt::format("face {}: expected a vertex count, got {}", r, quote_token(count_token)));
           check_face_degree(degree, r, subject, where());
           for (std::int64_t k = 0; k < degree; ++k) {
             const std::string_view token = next();
             std::int64_t index = 0;
             if (!parse_int64(token, index))
-              throw Error(subject, where() + fmt::format("face {}: expected a vertex index, got {}", r, quote_token(token)));
+              throw Error(subject,
+                          where() + fmt::format("face {}: expected a vertex index, got {}", r, quote_token(token)));
             check_vertex_index(index, r, vertices, subject, where());
           }
           result.corners += static_cast<std::uint64_t>(degree);
@@ -458,8 +491,7 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
           throw Error(subject, where() + fmt::format("{} {} property '{}': expected {} number, got {}",
                                                      record_noun(header, e), r, property.name,
                                                      is_float(property.type) ? "a" : "an integer", quote_token(token)));
-        if (e == header.vertex_element &&
-            (p == header.xyz[0] || p == header.xyz[1] || p == header.xyz[2]))
+        if (e == header.vertex_element && (p == header.xyz[0] || p == header.xyz[1] || p == header.xyz[2]))
           check_coordinate(value, r, subject, where());
       }
     }
@@ -473,8 +505,8 @@ MeshData read_ply(std::string& bytes, const std::string& subject) {
   // Pre-scan: header, then the whole body up to the faces.
   PlyHeader header = parse_header(bytes, subject);
   check_header(header, subject);
-  const BodyScan scan = header.format == PlyFormat::Ascii ? walk_ascii(header, bytes, subject)
-                                                          : walk_binary(header, bytes, subject);
+  const BodyScan scan =
+      header.format == PlyFormat::Ascii ? walk_ascii(header, bytes, subject) : walk_binary(header, bytes, subject);
 
   // OpenMesh reads the same bytes behind a header it parses correctly. It is written over the
   // end of the original header when it fits, so the body is not copied; it fits unless the

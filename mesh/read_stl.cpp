@@ -108,8 +108,8 @@ MeshData read_binary(std::string_view bytes, std::uint32_t facets, const std::st
       const glm::dvec3 p(load_f32_le(corner), load_f32_le(corner + 4), load_f32_le(corner + 8));
       for (int i = 0; i < 3; ++i)
         if (!std::isfinite(p[i]))
-          throw Error(subject, fmt::format("facet {} vertex {} has a non-finite coordinate ({})", f, c,
-                                           non_finite_name(p[i])));
+          throw Error(subject,
+                      fmt::format("facet {} vertex {} has a non-finite coordinate ({})", f, c, non_finite_name(p[i])));
       mesh.face_indices.push_back(welder.index_of(p));
     }
     mesh.face_starts.push_back(static_cast<std::uint32_t>(mesh.face_indices.size()));
@@ -192,7 +192,8 @@ class AsciiParser {
       for (int i = 0; i < 3; ++i) p[i] = number();  // in order: argument evaluation order is unspecified
       for (int i = 0; i < 3; ++i)
         if (!std::isfinite(p[i]))
-          fail(fmt::format("facet {} vertex {} has a non-finite coordinate ({})", facet, corners, non_finite_name(p[i])));
+          fail(fmt::format("facet {} vertex {} has a non-finite coordinate ({})", facet, corners,
+                           non_finite_name(p[i])));
       if (corners >= kMaxFaceDegree) fail(fmt::format("facet {} has more than {} vertices", facet, kMaxFaceDegree));
       mesh.face_indices.push_back(welder.index_of(p));
     }
@@ -215,16 +216,17 @@ MeshData read_stl(std::string_view bytes, const std::string& subject) {
     const std::uint64_t expected = kBinaryHeaderBytes + std::uint64_t{facets} * kBinaryFacetBytes;
     if (bytes.size() == expected) {
       if (facets > kMaxTrianglesPerScene)
-        throw Error(subject, fmt::format("binary STL has {} facets, more than the {} accepted", facets,
-                                         kMaxTrianglesPerScene));
+        throw Error(subject,
+                    fmt::format("binary STL has {} facets, more than the {} accepted", facets, kMaxTrianglesPerScene));
       return read_binary(bytes, facets, subject);
     }
     if (!looks_like_ascii(bytes)) {
       if (bytes.size() < expected)
-        throw Error(subject, fmt::format("truncated: binary STL declares {} facets ({} bytes) but the file has {} bytes",
-                                         facets, expected, bytes.size()));
-      throw Error(subject, fmt::format("binary STL declares {} facets ({} bytes) but the file has {} bytes",
-                                       facets, expected, bytes.size()));
+        throw Error(subject,
+                    fmt::format("truncated: binary STL declares {} facets ({} bytes) but the file has {} bytes", facets,
+                                expected, bytes.size()));
+      throw Error(subject, fmt::format("binary STL declares {} facets ({} bytes) but the file has {} bytes", facets,
+                                       expected, bytes.size()));
     }
   } else if (!looks_like_ascii(bytes)) {
     throw Error(subject, fmt::format("not an STL file: {} bytes is too short for binary STL and it does not "

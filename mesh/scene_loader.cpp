@@ -38,7 +38,8 @@ glm::dmat4 parse_matrix(const JsonField& field) {
     const JsonField row = field.at(r);
     row.expect_array();
     if (row.size() != 4) row.fail(fmt::format("expected 4 numbers, got {}", row.size()));
-    for (std::size_t c = 0; c < 4; ++c) m[static_cast<int>(c)][static_cast<int>(r)] = row.at(c).number();  // glm: m[column][row]
+    for (std::size_t c = 0; c < 4; ++c)
+      m[static_cast<int>(c)][static_cast<int>(r)] = row.at(c).number();  // glm: m[column][row]
   }
   if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
     field.fail("the last row must be [0, 0, 0, 1] (only affine transforms are supported)");
@@ -124,8 +125,8 @@ SceneFile parse_scene_json(const std::filesystem::path& path) {
   }
   if (root.has("cameras")) {
     const JsonField cameras = root["cameras"];
-    if (!cameras.json().is_object()) cameras.fail(fmt::format("expected an object of named cameras, got {}",
-                                                              cameras.json().type_name()));
+    if (!cameras.json().is_object())
+      cameras.fail(fmt::format("expected an object of named cameras, got {}", cameras.json().type_name()));
     for (const auto& [name, value] : cameras.json().items())
       scene.cameras.push_back({name, parse_camera_fields(cameras[name])});
   }
@@ -187,7 +188,8 @@ void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_
 
 bool has_json_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".json";
 }
 

@@ -61,8 +61,8 @@ class TextScanner {
     }
   }
 
-  std::size_t line() const { return line_; }      // 1-based line of the scan position
-  std::size_t offset() const { return pos_; }     // byte offset of the scan position
+  std::size_t line() const { return line_; }   // 1-based line of the scan position
+  std::size_t offset() const { return pos_; }  // byte offset of the scan position
 
  private:
   static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }

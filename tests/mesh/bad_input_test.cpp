@@ -30,7 +30,8 @@ const std::map<std::string, std::string>& expected_problems() {
       {"camera_missing_eye.json", "missing required key 'eye'"},
       {"camera_near_zero.json", "near must be > 0, got 0"},
       {"camera_non_integer_size.json", "width: expected an integer, got 640.5"},
-      {"camera_syntax_error.json", "line 3, column 12: JSON syntax error while parsing object - unexpected string literal; expected '}'"},
+      {"camera_syntax_error.json",
+       "line 3, column 12: JSON syntax error while parsing object - unexpected string literal; expected '}'"},
       {"camera_unknown_key.json", "unknown top-level key 'fov'"},
       {"camera_up_parallel.json", "camera up vector is parallel to the view direction"},
       {"camera_width_without_height.json", "width given without height"},
@@ -59,7 +60,8 @@ const std::map<std::string, std::string>& expected_problems() {
       {"scene_missing_mesh.json", "meshes[0].file: mesh file 'does_not_exist.ply' not found"},
       {"scene_no_meshes.json", "meshes: the scene lists no meshes"},
       {"scene_singular_transform.json", "meshes[0].transform: the matrix is singular (determinant 0)"},
-      {"scene_syntax_error.json", "line 3, column 75: JSON syntax error while parsing object key - unexpected '}'; expected string literal"},
+      {"scene_syntax_error.json",
+       "line 3, column 75: JSON syntax error while parsing object key - unexpected '}'; expected string literal"},
       {"scene_unknown_key.json", "unknown top-level key 'mesh' (expected meshes or cameras)"},
       {"scene_wrong_types.json", "meshes[0].opacity: expected a number, got string"},
       {"stl_ascii_syntax_error.stl", "line 5: expected 'vertex' or 'endloop', got 'vertx'"},
@@ -156,8 +158,10 @@ INSTANTIATE_TEST_SUITE_P(BadInput, BadInputFixture, ::testing::ValuesIn(fixture_
 TEST(BadInput, MissingFileIsReportedForScenesMeshesAndCameras) {
   const std::filesystem::path missing = bad_dir() / "no_such_file.ply";
   EXPECT_EQ(load_like_the_cli(missing), missing.string() + ": file not found");
-  EXPECT_EQ(load_like_the_cli(bad_dir() / "no_such_scene.json"), (bad_dir() / "no_such_scene.json").string() + ": file not found");
-  EXPECT_EQ(load_like_the_cli(bad_dir() / "camera_none.json"), (bad_dir() / "camera_none.json").string() + ": file not found");
+  EXPECT_EQ(load_like_the_cli(bad_dir() / "no_such_scene.json"),
+            (bad_dir() / "no_such_scene.json").string() + ": file not found");
+  EXPECT_EQ(load_like_the_cli(bad_dir() / "camera_none.json"),
+            (bad_dir() / "camera_none.json").string() + ": file not found");
 }
 
 }  // namespace

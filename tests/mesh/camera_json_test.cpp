@@ -70,7 +70,8 @@ TEST(CameraJson, RejectsHalfPairs) {
 }
 
 TEST(CameraJson, RejectsWrongTypesNamingTheField) {
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0],"target":[0,0,0]})", "c.json"), "c.json: eye: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0],"target":[0,0,0]})", "c.json"),
+                  "c.json: eye: expected 3 numbers, got 2");
   SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,"0",5],"target":[0,0,0]})", "c.json"),
                   "c.json: eye[1]: expected a number, got string");
   SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":{}})", "c.json"),
@@ -83,13 +84,15 @@ TEST(CameraJson, RejectsWrongTypesNamingTheField) {
                   "width: expected an integer, got boolean");
   SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":1e12,"height":480})", "c.json"),
                   "width: 1000000000000.0 is out of the integer range");
-  SL_EXPECT_ERROR(parse_camera_json(R"([1,2])", "c.json"), "c.json: expected a JSON object at the top level, got array");
+  SL_EXPECT_ERROR(parse_camera_json(R"([1,2])", "c.json"),
+                  "c.json: expected a JSON object at the top level, got array");
 }
 
 TEST(CameraJson, RejectsMissingAndUnknownKeys) {
   SL_EXPECT_ERROR(parse_camera_json(R"({"target":[0,0,0]})", "c.json"), "c.json: missing required key 'eye'");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"),
-                  "c.json: unknown top-level key 'fov' (expected eye, target, up, fov_y_deg, width, height, near or far)");
+  SL_EXPECT_ERROR(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"),
+      "c.json: unknown top-level key 'fov' (expected eye, target, up, fov_y_deg, width, height, near or far)");
 }
 
 TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {

@@ -28,17 +28,26 @@ std::string cube_ply(const char* format) {
   const bool ascii = std::string(format) == "ascii";
   Bytes b(std::string(format) == "binary_big_endian");
   b.text(std::string("ply\nformat ") + format + " 1.0\nelement vertex 8\nproperty float x\nproperty float y\n")
-      .text("property float z\nproperty uchar red\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n");
+      .text(
+          "property float z\nproperty uchar red\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n");
   const int v[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
   for (const auto& p : v) {
-    if (ascii) b.text(std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " 255\n");
-    else b.put(static_cast<float>(p[0])).put(static_cast<float>(p[1])).put(static_cast<float>(p[2])).put<std::uint8_t>(255);
+    if (ascii)
+      b.text(std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " 255\n");
+    else
+      b.put(static_cast<float>(p[0]))
+          .put(static_cast<float>(p[1]))
+          .put(static_cast<float>(p[2]))
+          .put<std::uint8_t>(255);
   }
   for (const auto& q : f) {
-    if (ascii) b.text("4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
-                      std::to_string(q[3]) + "\n");
-    else b.put<std::uint8_t>(4).put<std::int32_t>(q[0]).put<std::int32_t>(q[1]).put<std::int32_t>(q[2]).put<std::int32_t>(q[3]);
+    if (ascii)
+      b.text("4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
+             std::to_string(q[3]) + "\n");
+    else
+      b.put<std::uint8_t>(4).put<std::int32_t>(q[0]).put<std::int32_t>(q[1]).put<std::int32_t>(q[2]).put<std::int32_t>(
+          q[3]);
   }
   return b.str();
 }
@@ -61,7 +70,8 @@ std::string cube_stl(bool binary) {
   for (const auto& tri : t) {
     b.text("facet normal 0 0 0\nouter loop\n");
     for (const int i : tri)
-      b.text("vertex " + std::to_string(v[i][0]) + " " + std::to_string(v[i][1]) + " " + std::to_string(v[i][2]) + "\n");
+      b.text("vertex " + std::to_string(v[i][0]) + " " + std::to_string(v[i][1]) + " " + std::to_string(v[i][2]) +
+             "\n");
     b.text("endloop\nendfacet\n");
   }
   b.text("endsolid cube\n");

@@ -81,7 +81,8 @@ using Faces = std::vector<std::vector<std::uint32_t>>;
 inline Faces faces_of(const MeshData& mesh) {
   Faces faces;
   for (std::size_t f = 0; f < mesh.face_count(); ++f)
-    faces.emplace_back(mesh.face_indices.begin() + mesh.face_starts[f], mesh.face_indices.begin() + mesh.face_starts[f + 1]);
+    faces.emplace_back(mesh.face_indices.begin() + mesh.face_starts[f],
+                       mesh.face_indices.begin() + mesh.face_starts[f + 1]);
   return faces;
 }
 
@@ -101,7 +102,7 @@ std::string error_message(F&& f) {
 
 // Expects `statement` to throw sightline::Error whose message contains `fragment`.
 #define SL_EXPECT_ERROR(statement, fragment)                                                         \
-  do {                                                                                              \
+  do {                                                                                               \
     const std::string sl_message_ = ::sightline::testing::error_message([&] { (void)(statement); }); \
     EXPECT_NE(sl_message_.find(fragment), std::string::npos) << "message: " << sl_message_;          \
   } while (false)

@@ -14,8 +14,7 @@ using testing::faces_of;
 using testing::TempDir;
 
 // A quad, a face repeating a vertex, and two triangles that put a third face on edge 1-2.
-const std::string kOff =
-    "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1.25\n4 0 1 2 3\n3 0 1 1\n3 1 2 4\n3 2 1 4\n";
+const std::string kOff = "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1.25\n4 0 1 2 3\n3 0 1 1\n3 1 2 4\n3 2 1 4\n";
 const Faces kFaces = {{0, 1, 2, 3}, {0, 1, 1}, {1, 2, 4}, {2, 1, 4}};
 
 TEST(OffReader, ReadsExactlyKeepingDegenerateAndNonManifoldFaces) {
@@ -92,9 +91,11 @@ TEST(OffReader, RejectsHugeDeclaredCountsBeforeAllocating) {
 TEST(OffReader, RejectsOtherHeaders) {
   TempDir dir;
   SL_EXPECT_ERROR(read_mesh_file(dir.write("a.off", "PLY\n3 1 0\n")), "not an OFF file");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.off", "4OFF\n3 1 0\n")), "(vertices of dimension other than 3) is not supported");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.off", "4OFF\n3 1 0\n")),
+                  "(vertices of dimension other than 3) is not supported");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("c.off", "OFF BINARY\n")), "binary OFF is not supported");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.off", "OFF\nthree 1 0\n")), "line 2: expected the number of vertices, got 'three'");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.off", "OFF\nthree 1 0\n")),
+                  "line 2: expected the number of vertices, got 'three'");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("e.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")), "mesh has no faces");
 }
 

@@ -84,8 +84,10 @@ TEST(PlyReader, ReadsBinaryBigEndianExactly) {
 
 TEST(PlyReader, ReadsListCountTypesOpenMeshDoesNotKnow) {
   TempDir dir;
-  expect_known_mesh(read_mesh_file(dir.write("a.ply", binary_ply<std::uint32_t, std::uint32_t>(false, "uint", "uint"))));
-  expect_known_mesh(read_mesh_file(dir.write("b.ply", binary_ply<std::uint16_t, std::int16_t>(true, "ushort", "short"))));
+  expect_known_mesh(
+      read_mesh_file(dir.write("a.ply", binary_ply<std::uint32_t, std::uint32_t>(false, "uint", "uint"))));
+  expect_known_mesh(
+      read_mesh_file(dir.write("b.ply", binary_ply<std::uint16_t, std::int16_t>(true, "ushort", "short"))));
   expect_known_mesh(read_mesh_file(dir.write("c.ply", binary_ply<std::int8_t, std::uint8_t>(false, "int8", "uint8"))));
 }
 
@@ -153,7 +155,8 @@ TEST(PlyReader, RejectsHugeDeclaredCountInATinyFile) {
   TempDir dir;
   std::string bytes = binary_ply(false);
   bytes.replace(bytes.find("vertex 5"), 8, "vertex 1000000000");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)), "truncated: vertex 9 of 1000000000 ends past the end of the file (byte 294)");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)),
+                  "truncated: vertex 9 of 1000000000 ends past the end of the file (byte 294)");
   std::string text = ascii_ply();
   text.replace(text.find("face 4"), 6, "face 199999999");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", text)), "truncated: the file ends in face 4 of 199999999");
@@ -188,7 +191,8 @@ TEST(PlyReader, RejectsWhatOpenMeshWouldMisread) {
   TempDir dir;
   std::string face_first = ascii_ply();
   face_first.replace(face_first.find("property list"), 0, "property uchar flags\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", face_first)), "face property 'flags' comes before the vertex index list");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", face_first)),
+                  "face property 'flags' comes before the vertex index list");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", ascii_ply("property list uchar float texcoord\n"))),
                   "list property 'texcoord' of element 'face' is not supported");
   std::string text = ascii_ply();
@@ -214,10 +218,12 @@ TEST(PlyReader, RejectsBrokenHeaders) {
                   "mesh has no faces: the PLY header has no 'face' element");
   text = ascii_ply();
   text.replace(text.find("element vertex"), 0, "element nothing 2000000000\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", text)), "element 'nothing' declares 2000000000 records but no properties");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("e.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
-                                                    "vertex_indices\nelement vertex 3\nproperty float x\nproperty "
-                                                    "float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n")),
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", text)),
+                  "element 'nothing' declares 2000000000 records but no properties");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("e.ply",
+                                           "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
+                                           "vertex_indices\nelement vertex 3\nproperty float x\nproperty "
+                                           "float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n")),
                   "the 'face' element comes before the 'vertex' element");
 }
 
@@ -225,7 +231,8 @@ TEST(PlyReader, RejectsAsciiRecordsWithWrongTokens) {
   TempDir dir;
   std::string text = ascii_ply();
   text.replace(text.find("\n0 1 0\n"), 7, "\n0 one 0\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)), "line 14: vertex 3 property 'y': expected a number, got 'one'");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)),
+                  "line 14: vertex 3 property 'y': expected a number, got 'one'");
   text = ascii_ply();
   text.replace(text.find("\n3 0 1 1\n"), 9, "\n2 0 1\n");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", text)), "line 17: face 1 has 2 vertices (at least 3 needed)");

@@ -90,9 +90,9 @@ TEST(StlReader, ReadsAsciiWithSeveralSolidsPolygonLoopsAndUppercaseKeywords) {
 
 TEST(StlReader, MergesNegativeAndPositiveZero) {
   TempDir dir;
-  const MeshData mesh = read_mesh_file(dir.write(
-      "m.stl", binary_stl({{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)},
-                           {glm::vec3(-0.0f, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}})));
+  const MeshData mesh = read_mesh_file(
+      dir.write("m.stl", binary_stl({{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)},
+                                     {glm::vec3(-0.0f, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}})));
   EXPECT_EQ(faces_of(mesh), (Faces{{0, 1, 2}, {0, 2, 3}}));
 }
 
@@ -114,19 +114,21 @@ TEST(StlReader, RejectsTruncatedBinaryWhoseHeaderStartsWithSolid) {
 TEST(StlReader, RejectsNonFiniteBinaryCoordinate) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", binary_stl({kFacets[0], {glm::vec3(0), glm::vec3(nan), glm::vec3(1)}}))),
-                  "facet 1 vertex 1 has a non-finite coordinate (nan)");
+  SL_EXPECT_ERROR(
+      read_mesh_file(dir.write("m.stl", binary_stl({kFacets[0], {glm::vec3(0), glm::vec3(nan), glm::vec3(1)}}))),
+      "facet 1 vertex 1 has a non-finite coordinate (nan)");
 }
 
 TEST(StlReader, RejectsAsciiSyntaxErrorsNamingTheLine) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertx 1 0 0\n")),
-                  "line 5: expected 'vertex' or 'endloop', got 'vertx'");
+  SL_EXPECT_ERROR(
+      read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertx 1 0 0\n")),
+      "line 5: expected 'vertex' or 'endloop', got 'vertx'");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")),
                   "line 5: unexpected end of file, expected 'vertex' or 'endloop'");
-  SL_EXPECT_ERROR(
-      read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n")),
-      "line 6: facet 0 has 2 vertices (at least 3 needed)");
+  SL_EXPECT_ERROR(read_mesh_file(dir.write(
+                      "m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n")),
+                  "line 6: facet 0 has 2 vertices (at least 3 needed)");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\n")),
                   "line 4: facet 0 vertex 0 has a non-finite coordinate (nan)");
 }

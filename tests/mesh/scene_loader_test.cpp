@@ -25,7 +25,9 @@ Scene load_one(const TempDir& dir, const std::string& mesh_json) {
   return load_scene(dir.write("scene.json", R"({"meshes": [)" + mesh_json + "]}"));
 }
 
-glm::dvec3 world_of_first_vertex_plus(const Scene& s, std::size_t v) { return s.vertices[s.meshes[0].first_vertex + v]; }
+glm::dvec3 world_of_first_vertex_plus(const Scene& s, std::size_t v) {
+  return s.vertices[s.meshes[0].first_vertex + v];
+}
 
 TEST(SceneLoader, BareMeshFileIsAOneMeshScene) {
   TempDir dir;
@@ -52,7 +54,8 @@ TEST(SceneLoader, IdsAreGlobalInSceneOrder) {
   dir.write("tri.obj", kTriangleObj);
   dir.write("square.off", kSquareOff);
   const Scene scene = load_scene(dir.write(
-      "scene.json", R"({"meshes": [{"file": "square.off"}, {"file": "tri.obj"}, {"file": "square.off", "name": "again"}]})"));
+      "scene.json",
+      R"({"meshes": [{"file": "square.off"}, {"file": "tri.obj"}, {"file": "square.off", "name": "again"}]})"));
   ASSERT_EQ(scene.meshes.size(), 3u);
   EXPECT_EQ(scene.triangles, (std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {7, 8, 9}, {7, 9, 10}}));
   EXPECT_EQ(scene.triangle_mesh, (std::vector<std::uint32_t>{0, 0, 1, 2, 2}));
@@ -86,9 +89,11 @@ TEST(SceneLoader, TrsAppliesScaleThenRotateXThenYThenZThenTranslate) {
   s = load_one(dir, R"({"file": "tri.obj", "transform": {"rotate_deg": [0,90,90]}})");
   EXPECT_NEAR(glm::length(world_of_first_vertex_plus(s, 1) - glm::dvec3(0, 0, -1)), 0.0, 1e-12);
   // The whole composition against glm.
-  s = load_one(dir, R"({"file": "tri.obj", "transform": {"translate": [1,2,3], "rotate_deg": [10,20,30], "scale": 3}})");
+  s = load_one(dir,
+               R"({"file": "tri.obj", "transform": {"translate": [1,2,3], "rotate_deg": [10,20,30], "scale": 3}})");
   const glm::dmat4 I(1.0);
-  const glm::dmat4 expected = glm::translate(I, glm::dvec3(1, 2, 3)) * glm::rotate(I, glm::radians(30.0), glm::dvec3(0, 0, 1)) *
+  const glm::dmat4 expected = glm::translate(I, glm::dvec3(1, 2, 3)) *
+                              glm::rotate(I, glm::radians(30.0), glm::dvec3(0, 0, 1)) *
                               glm::rotate(I, glm::radians(20.0), glm::dvec3(0, 1, 0)) *
                               glm::rotate(I, glm::radians(10.0), glm::dvec3(1, 0, 0)) * glm::scale(I, glm::dvec3(3));
   EXPECT_EQ(s.meshes[0].transform, expected);
@@ -160,8 +165,10 @@ TEST(SceneLoader, ReportsWrongTypesWithTheirJsonPath) {
   SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj"}, {"file": "tri.obj", "opacity": "half"})"),
                   "scene.json: meshes[1].opacity: expected a number, got string");
   SL_EXPECT_ERROR(load_one(dir, R"({"file": 7})"), "meshes[0].file: expected a string, got number");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 0]})"), "meshes[0].color: expected 3 numbers, got 2");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 1.5, 0]})"), "meshes[0].color[1]: 1.5 is outside [0, 1]");
+  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 0]})"),
+                  "meshes[0].color: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 1.5, 0]})"),
+                  "meshes[0].color[1]: 1.5 is outside [0, 1]");
   SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "opacity": 2})"), "meshes[0].opacity: 2 is outside [0, 1]");
   SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": "identity"})"),
                   "meshes[0].transform: expected a 4x4 array of rows or an object");
@@ -172,8 +179,9 @@ TEST(SceneLoader, ReportsWrongTypesWithTheirJsonPath) {
   SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": "big"}})"),
                   "meshes[0].transform.scale: expected an array of 3 numbers, got string");
   dir.write("tri.obj", kTriangleObj);
-  SL_EXPECT_ERROR(load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "cameras": {"top": {"eye": [0, 0]}}})")),
-                  "s.json: cameras.top.eye: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR(
+      load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "cameras": {"top": {"eye": [0, 0]}}})")),
+      "s.json: cameras.top.eye: expected 3 numbers, got 2");
   SL_EXPECT_ERROR(load_scene(dir.write("s.json", R"({"meshes": {"file": "tri.obj"}})")),
                   "s.json: meshes: expected an array, got object");
 }
@@ -205,7 +213,8 @@ TEST(SceneLoader, RejectsEmptyAndMissingMeshLists) {
   TempDir dir;
   SL_EXPECT_ERROR(load_scene(dir.write("a.json", R"({"meshes": []})")), "a.json: meshes: the scene lists no meshes");
   SL_EXPECT_ERROR(load_scene(dir.write("b.json", R"({"cameras": {}})")), "b.json: missing required key 'meshes'");
-  SL_EXPECT_ERROR(load_scene(dir.write("c.json", R"({"meshes": [{}]})")), "c.json: meshes[0]: missing required key 'file'");
+  SL_EXPECT_ERROR(load_scene(dir.write("c.json", R"({"meshes": [{}]})")),
+                  "c.json: meshes[0]: missing required key 'file'");
 }
 
 TEST(SceneLoader, MissingMeshNamesBothSceneAndMesh) {

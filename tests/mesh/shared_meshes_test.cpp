@@ -49,7 +49,8 @@ TEST(MeshSharedCorpus, EveryPlyReportMatchesTheManifest) {
     EXPECT_EQ(r.max_face_degree, stats.at("max_face_degree").get<std::size_t>());
     EXPECT_EQ(r.unreferenced_vertices, stats.at("unreferenced_vertices").get<std::size_t>());
     const double volume = stats.at("signed_volume").get<double>();
-    EXPECT_NEAR(r.signed_volume, volume, 1e-6 * std::max(std::abs(volume), std::pow(stats.at("diag").get<double>(), 3)));
+    EXPECT_NEAR(r.signed_volume, volume,
+                1e-6 * std::max(std::abs(volume), std::pow(stats.at("diag").get<double>(), 3)));
     ++checked;
 
     // The manifest's edges are polygon edges, including the distinct-vertex edges of faces that
@@ -57,7 +58,8 @@ TEST(MeshSharedCorpus, EveryPlyReportMatchesTheManifest) {
     // vertex takes no part (it never covers a pixel). So only triangle meshes without such faces
     // are compared (49 of the 60 today); of the 11 others, 8 differ, e.g. beast.ply, whose
     // hexagons fan into back-to-back triangle pairs at valence-2 vertices.
-    if (stats.at("max_face_degree").get<std::size_t>() != 3 || stats.at("faces_with_repeated_vertex").get<std::size_t>() != 0)
+    if (stats.at("max_face_degree").get<std::size_t>() != 3 ||
+        stats.at("faces_with_repeated_vertex").get<std::size_t>() != 0)
       continue;
     ++edges_checked;
     EXPECT_EQ(r.closed, stats.at("closed").get<bool>());
@@ -113,11 +115,13 @@ TEST(MeshSharedCorpus, WallholeNgonsAreEarClippedWithinTheirArea) {
     for (std::size_t k = 0; k + 2 < n; ++k, ++next) {
       const Triangle& t = triangles[next];
       const double area = 0.5 * glm::dot(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                                    mesh.positions[t[2]] - mesh.positions[t[0]]), normal);
+                                                    mesh.positions[t[2]] - mesh.positions[t[0]]),
+                                         normal);
       EXPECT_GE(area, -1e-9 * polygon_area);
       sum += std::abs(area);
       fan_sum += std::abs(0.5 * glm::dot(glm::cross(mesh.positions[face[k + 1]] - mesh.positions[face[0]],
-                                                    mesh.positions[face[k + 2]] - mesh.positions[face[0]]), normal));
+                                                    mesh.positions[face[k + 2]] - mesh.positions[face[0]]),
+                                         normal));
     }
     EXPECT_NEAR(sum, polygon_area, 1e-9 * polygon_area) << "face " << f;
     if (fan_sum > polygon_area * (1 + 1e-9)) ++concave;

@@ -100,8 +100,7 @@ TEST(Triangulate, FansFacesWithRepeatedIndicesAndZeroArea) {
   mesh.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {1, 1, 0}};
   mesh.face_indices = {0, 1, 1, 4, 3, /*collinear:*/ 0, 1, 2, 3};
   mesh.face_starts = {0, 5, 9};
-  EXPECT_EQ(triangulate_faces(mesh),
-            (std::vector<Triangle>{{0, 1, 1}, {0, 1, 4}, {0, 4, 3}, {0, 1, 2}, {0, 2, 3}}));
+  EXPECT_EQ(triangulate_faces(mesh), (std::vector<Triangle>{{0, 1, 1}, {0, 1, 4}, {0, 4, 3}, {0, 1, 2}, {0, 2, 3}}));
 }
 
 TEST(Triangulate, KeepsFaceOrderAcrossMixedFaces) {
