@@ -133,5 +133,27 @@ TEST(Triangulate, RandomSimplePolygonsAreCoveredExactly) {
   }
 }
 
+TEST(Triangulate, LargeConcavePolygonsAreCoveredExactly) {
+  // A comb: a straight base of 101 collinear vertices, then 100 teeth.
+  std::vector<glm::dvec3> comb;
+  for (int i = 0; i <= 100; ++i) comb.push_back({2.0 * i, 0, 0});
+  for (int i = 100; i >= 0; --i) {
+    comb.push_back({2.0 * i, 10, 0});
+    if (i > 0) comb.push_back({2.0 * i - 1, 1, 0});
+  }
+  expect_valid_triangulation(comb, triangulate_faces(polygon_mesh(comb)));
+
+  // A 5000-vertex star: many grid cells.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radius(0.2, 1.0);
+  std::vector<glm::dvec3> star;
+  for (int i = 0; i < 5000; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / 5000;
+    const double r = radius(rng);
+    star.push_back({r * std::cos(angle), r * std::sin(angle), 0.0});
+  }
+  expect_valid_triangulation(star, triangulate_faces(polygon_mesh(star)));
+}
+
 }  // namespace
 }  // namespace sightline
