@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include "mesh/error.hpp"
+#include "raster/depth_sort.hpp"
 #include "raster/render_zbuffer.hpp"
+#include "raster/scanline_surfaces.hpp"
+#include "raster/warnock.hpp"
 
 namespace sightline::app {
 namespace {
@@ -37,10 +40,51 @@ RenderOutcome render_raycast(const Scene& scene, const Camera& camera, const Ren
   return outcome;
 }
 
+raster::SurfaceOptions surface_options(const RenderSettings& settings) {
+  return {settings.subpixel_bits, settings.cull};
+}
+
+RenderOutcome render_depth_sort(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  raster::DepthSortStats s;
+  RenderOutcome outcome{raster::render_depth_sort(scene, camera, surface_options(settings), &s), {}};
+  outcome.stats = {{"polygons", {{"in", s.polygons.triangles_in}, {"culled_backface", s.polygons.culled_backface},
+                                 {"rejected_outcode", s.polygons.rejected_outcode}, {"edge_on", s.polygons.edge_on},
+                                 {"clipped_near", s.polygons.clipped_near}, {"painted", s.painted}}},
+                   {"ordering", {{"pairs_examined", s.pairs_examined},
+                                 {"passed_test", {{"1_depth", s.passed_test[1]}, {"2_bounds", s.passed_test[2]},
+                                                  {"3_behind_plane", s.passed_test[3]}, {"4_in_front_of_plane", s.passed_test[4]},
+                                                  {"5_projections_disjoint", s.passed_test[5]},
+                                                  {"6_behind_over_overlap", s.passed_test[6]}}},
+                                 {"reordered", s.reordered}, {"splits", s.splits},
+                                 {"orient3d_calls", s.orient.calls}, {"orient3d_exact", s.orient.exact_fallbacks}}},
+                   {"stages_ms", {{"sort", s.sort_ms}, {"paint", s.paint_ms}, {"resolve", s.resolve_ms}}}};
+  return outcome;
+}
+
+RenderOutcome render_scanline(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  raster::ScanlineStats s;
+  RenderOutcome outcome{raster::render_scanline(scene, camera, surface_options(settings), &s), {}};
+  outcome.stats = {{"triangles", primitive_stats_json(s.primitives)},
+                   {"scan", {{"runs", s.runs}, {"segments", s.segments}, {"overlap_segments", s.overlap_segments},
+                             {"coherent_segments", s.coherent_segments}, {"pixel_compares", s.pixel_compares}}},
+                   {"stages_ms", {{"setup", s.setup_ms}, {"scan", s.scan_ms}, {"resolve", s.resolve_ms}}}};
+  return outcome;
+}
+
+RenderOutcome render_warnock(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  raster::WarnockStats s;
+  RenderOutcome outcome{raster::render_warnock(scene, camera, surface_options(settings), &s), {}};
+  outcome.stats = {{"triangles", primitive_stats_json(s.primitives)},
+                   {"areas", {{"examined", s.areas}, {"empty", s.empty}, {"single", s.single}, {"surrounder", s.surrounder},
+                              {"pixels", s.pixels}, {"classifications", s.classified}, {"max_level", s.max_level}}},
+                   {"stages_ms", {{"setup", s.setup_ms}, {"subdivide", s.subdivide_ms}, {"resolve", s.resolve_ms}}}};
+  return outcome;
+}
+
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names{"zbuffer", "raycast"};
+  static const std::vector<std::string> names{"zbuffer", "raycast", "depthsort", "scanline", "warnock"};
   return names;
 }
 
@@ -48,6 +92,9 @@ RenderOutcome render_with(const std::string& method, const Scene& scene, const C
                           const RenderSettings& settings) {
   if (method == "zbuffer") return render_zbuffer(scene, camera, settings);
   if (method == "raycast") return render_raycast(scene, camera, settings);
+  if (method == "depthsort") return render_depth_sort(scene, camera, settings);
+  if (method == "scanline") return render_scanline(scene, camera, settings);
+  if (method == "warnock") return render_warnock(scene, camera, settings);
   throw UsageError(fmt::format("unknown method '{}' (known: {})", method, fmt::join(method_names(), ", ")));
 }
 

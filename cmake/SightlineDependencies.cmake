@@ -13,6 +13,8 @@ find_package(embree 3 CONFIG REQUIRED)
 # Debian's OpenImageIO CMake target names a missing /usr/include/opencv4; pkg-config is clean.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# GMP rationals: the exact fallback of raster/exact_orient.cpp (CGAL uses GMP too).
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 
 if(SIGHTLINE_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -1,6 +1,7 @@
 #include "raster/backface.hpp"
 
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <numbers>
 
@@ -13,6 +14,17 @@ double near_rectangle_radius(const Camera& camera) {
   const double tan_y = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
   const double tan_x = tan_y * static_cast<double>(camera.width) / static_cast<double>(camera.height);
   return camera.near * std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y);
+}
+
+// Smallest view depth of the box's eight corners (the box is beyond the near plane when this is).
+double nearest_corner_depth(const Bounds& box, const Camera& camera) {
+  const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 8; ++i) {
+    const glm::dvec3 corner{(i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y, (i & 4) ? box.max.z : box.min.z};
+    nearest = std::min(nearest, glm::dot(corner - camera.eye, forward));
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -33,9 +45,11 @@ std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera
       continue;
     }
     const bool solid = mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0;
-    // The margin keeps the decision safe against rounding in the box and the near radius.
-    const bool eye_clear = mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
-    if (solid && eye_clear) decisions[m] = oriented;
+    // Either the whole box lies beyond the near plane, or no point of the near rectangle reaches
+    // it; both leave the eye outside. The margins keep the decision safe against rounding.
+    const bool beyond_near = nearest_corner_depth(mesh.bounds, camera) > camera.near * (1.0 + 1e-9);
+    const bool out_of_reach = mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
+    if (solid && (beyond_near || out_of_reach)) decisions[m] = oriented;
   }
   return decisions;
 }

@@ -1,8 +1,9 @@
 // Back-face culling: which faces of each mesh may be skipped for a given eye point.
 //
 // Culling is safe only when no visible point of a mesh can be on a face turned away from the
-// eye: the mesh is closed and consistently oriented, the eye is outside its bounding box, and the
-// near plane (within the view frustum) does not cut into it. Then every ray from the eye enters
+// eye: the mesh is closed and consistently oriented, the eye is outside it and the near plane
+// does not cut into it — checked conservatively on its bounding box: the whole box lies beyond
+// the near plane, or it is farther from the eye than any point of the near-plane rectangle. Then every ray from the eye enters
 // the solid before it leaves it, so the first hit is always on a face turned towards the eye. For
 // an inward-facing closed mesh (negative signed volume) the faces turned towards the eye are the
 // ones wound clockwise, so the culled side flips.

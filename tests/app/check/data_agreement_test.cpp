@@ -1,5 +1,5 @@
-// Every scene in data/ (all its cameras and a ring of sphere views): the z-buffer has zero error
-// pixels against the ray caster, and depths agree to 1e-5.
+// Every scene in data/ (all its cameras and a ring of sphere views): every rasterizing method has
+// zero error pixels against the ray caster, and depths agree to 1e-6.
 #include <filesystem>
 #include <gtest/gtest.h>
 
@@ -7,7 +7,10 @@
 #include "app/check/frame_comparison.hpp"
 #include "mesh/camera_fit.hpp"
 #include "mesh/scene_loader.hpp"
+#include "raster/depth_sort.hpp"
 #include "raster/render_zbuffer.hpp"
+#include "raster/scanline_surfaces.hpp"
+#include "raster/warnock.hpp"
 #include "raycast/ray_caster.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -26,14 +29,20 @@ std::vector<fs::path> data_scenes() {
 
 void expect_no_errors(const Scene& scene, const raycast::RayCaster& caster, const Camera& camera, const std::string& what) {
   const Frame reference = caster.render(camera);
-  const Frame method = raster::render_zbuffer_reference(scene, camera, {});
-  const FrameComparison c = compare_frames(scene, camera, method, reference, raster::kDefaultSubpixelBits, caster.local_origin());
-  EXPECT_EQ(c.stats.all().error, 0u) << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
-  EXPECT_LT(c.stats.depth_rel_max, 1e-6) << what;
-  EXPECT_GT(c.stats.covered_reference, 0u) << what;
+  const std::pair<const char*, Frame> methods[] = {
+      {"zbuffer", raster::render_zbuffer_reference(scene, camera, {})},
+      {"depthsort", raster::render_depth_sort(scene, camera, {})},
+      {"scanline", raster::render_scanline(scene, camera, {})},
+      {"warnock", raster::render_warnock(scene, camera, {})}};
+  for (const auto& [name, frame] : methods) {
+    const FrameComparison c = compare_frames(scene, camera, frame, reference, raster::kDefaultSubpixelBits, caster.local_origin());
+    EXPECT_EQ(c.stats.all().error, 0u) << name << ", " << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
+    EXPECT_LT(c.stats.depth_rel_max, 1e-6) << name << ", " << what;
+    EXPECT_GT(c.stats.covered_reference, 0u) << what;
+  }
 }
 
-TEST(DataAgreement, ZBufferHasNoErrorPixelsOnEveryDataSceneAndCamera) {
+TEST(DataAgreement, EveryMethodHasNoErrorPixelsOnEveryDataSceneAndCamera) {
   const auto scenes = data_scenes();
   ASSERT_FALSE(scenes.empty());
   for (const fs::path& path : scenes) {

@@ -1,0 +1,352 @@
+#include "raster/depth_sort.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <list>
+
+#include "mesh/error.hpp"
+#include "raster/clip_polygon.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raster/shading.hpp"
+
+namespace sightline::raster {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+struct Item {
+  std::size_t polygon = 0;
+  double zmin = 0.0, zmax = 0.0;                 // view depth range
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;  // projected bounding box (NDC)
+  int eye_side = 0;                              // side of the plane the eye is on
+  bool moved = false;                            // moved in front once already
+};
+
+class DepthSorter {
+ public:
+  DepthSorter(std::vector<ViewPolygon>& polygons, const ViewTransform& view, DepthSortStats& stats)
+      : polygons_(polygons), view_(view), stats_(stats) {}
+
+  std::vector<std::size_t> run();
+
+ private:
+  Item make_item(std::size_t polygon);
+  int side(const Item& plane_of, const glm::dvec3& p) {
+    const auto& pl = polygons_[plane_of.polygon].plane;
+    return orient3d(pl[0], pl[1], pl[2], p, &stats_.orient);
+  }
+  const std::vector<glm::dvec3>& vertices(const Item& item) const { return polygons_[item.polygon].vertices; }
+  bool wholly_behind(const Item& p, const Item& q);    // p on the far side of q's plane (or on it)
+  bool wholly_in_front(const Item& q, const Item& p);  // q on the eye's side of p's plane (or on it)
+  bool separated_by_edge_of(const Item& owner, const Item& other);
+  int proof_p_cannot_hide_q(const Item& p, const Item& q);
+  bool behind_over_overlap(const Item& p, const Item& q);
+  bool straddles(const Item& x, const Item& plane_of);
+  // The side of plane_of's plane x was cut to, or 0 when x was not cut by it: a piece's crossing
+  // vertices are rounded and may test a hair off the plane that cut it.
+  int cut_side(const Item& x, const Item& plane_of) const {
+    const std::uint32_t plane_id = polygons_[plane_of.polygon].id;
+    for (const Cut& cut : polygons_[x.polygon].cuts)
+      if (cut.plane_owner == plane_id) return cut.side;
+    return 0;
+  }
+  std::vector<std::size_t> split(const Item& x, const Item& plane_of);
+  void insert_sorted(std::size_t item);
+
+  std::vector<ViewPolygon>& polygons_;
+  const ViewTransform& view_;
+  DepthSortStats& stats_;
+  std::vector<Item> items_;
+  std::list<std::size_t> sorted_;    // not yet painted, farthest zmax first
+  std::vector<std::size_t> pending_;  // moved in front: the top is painted next
+};
+
+Item DepthSorter::make_item(std::size_t polygon) {
+  Item item;
+  item.polygon = polygon;
+  item.zmin = std::numeric_limits<double>::infinity();
+  item.zmax = -item.zmin;
+  item.x0 = item.y0 = item.zmin;
+  item.x1 = item.y1 = item.zmax;
+  for (const glm::dvec3& v : polygons_[polygon].vertices) {
+    const ClipPoint c = view_.to_clip(v);
+    item.zmin = std::min(item.zmin, c.w);
+    item.zmax = std::max(item.zmax, c.w);
+    item.x0 = std::min(item.x0, c.x / c.w);
+    item.x1 = std::max(item.x1, c.x / c.w);
+    item.y0 = std::min(item.y0, c.y / c.w);
+    item.y1 = std::max(item.y1, c.y / c.w);
+  }
+  item.eye_side = side(item, view_.eye);
+  return item;
+}
+
+bool DepthSorter::wholly_behind(const Item& p, const Item& q) {
+  if (const int known = cut_side(p, q)) return known != q.eye_side;
+  for (const glm::dvec3& v : vertices(p))
+    if (side(q, v) == q.eye_side) return false;
+  return true;
+}
+
+bool DepthSorter::wholly_in_front(const Item& q, const Item& p) {
+  if (const int known = cut_side(q, p)) return known != -p.eye_side;
+  for (const glm::dvec3& v : vertices(q))
+    if (side(p, v) == -p.eye_side) return false;
+  return true;
+}
+
+bool DepthSorter::separated_by_edge_of(const Item& owner, const Item& other) {
+  // A plane through the eye and an edge of `owner` with all of `other` on the outer side (or on
+  // it) separates the two projections: they overlap in no interior point.
+  const auto& v = vertices(owner);
+  const std::size_t n = v.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const glm::dvec3& a = v[k];
+    const glm::dvec3& b = v[(k + 1) % n];
+    int inner = 0;
+    for (std::size_t j = 0; j < n && inner == 0; ++j)
+      if (j != k && j != (k + 1) % n) inner = orient3d(view_.eye, a, b, v[j], &stats_.orient);
+    if (inner == 0) continue;
+    bool separated = true;
+    for (const glm::dvec3& q : vertices(other))
+      if (orient3d(view_.eye, a, b, q, &stats_.orient) == inner) {
+        separated = false;
+        break;
+      }
+    if (separated) return true;
+  }
+  return false;
+}
+
+int DepthSorter::proof_p_cannot_hide_q(const Item& p, const Item& q) {
+  // Only "Q wholly nearer": P may come from the pending stack and be the nearer one itself.
+  if (q.zmax <= p.zmin) return 1;
+  // Bounding boxes: a margin keeps rounding from calling touching boxes disjoint.
+  const double margin = 1e-12;
+  if (p.x1 + margin < q.x0 || q.x1 + margin < p.x0 || p.y1 + margin < q.y0 || q.y1 + margin < p.y0) return 2;
+  if (wholly_behind(p, q)) return 3;
+  if (wholly_in_front(q, p)) return 4;
+  if (separated_by_edge_of(p, q) || separated_by_edge_of(q, p)) return 5;
+  // Beyond Newell's five: compare the planes over the overlap of the projections, which settles
+  // every pair whose faces do not actually cross there (the infinite-plane tests 3 and 4 fail
+  // for a tilted floor triangle behind a wall, and splitting on them explodes).
+  if (behind_over_overlap(p, q)) return 6;
+  return 0;
+}
+
+bool DepthSorter::behind_over_overlap(const Item& p, const Item& q) {
+  // The projections of P and Q (NDC) intersect in a convex polygon; over it, each plane's 1/w is
+  // an affine function of the screen position, so P is behind Q all over the overlap exactly when
+  // it is behind at the overlap's vertices. Empty overlap: nothing to hide.
+  using Point = std::array<double, 2>;
+  const auto project = [&](const Item& item) {
+    std::vector<Point> out;
+    for (const glm::dvec3& v : vertices(item)) {
+      const ClipPoint c = view_.to_clip(v);
+      out.push_back({c.x / c.w, c.y / c.w});
+    }
+    // Counter-clockwise on screen, whatever the polygon's facing.
+    double area = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Point& a = out[i];
+      const Point& b = out[(i + 1) % out.size()];
+      area += a[0] * b[1] - a[1] * b[0];
+    }
+    if (area < 0.0) std::reverse(out.begin(), out.end());
+    return out;
+  };
+  std::vector<Point> overlap = project(p);
+  const std::vector<Point> window = project(q);
+  std::vector<Point> scratch;
+  const auto lerp = [](const Point& a, const Point& b, double t) { return Point{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}; };
+  for (std::size_t k = 0; k < window.size() && overlap.size() >= 3; ++k) {
+    const Point& a = window[k];
+    const Point& b = window[(k + 1) % window.size()];
+    scratch.resize(overlap.size() + 1);
+    const std::size_t n = clip_to_half_space(overlap.data(), overlap.size(), scratch.data(), [&](const Point& v) {
+      return (b[0] - a[0]) * (v[1] - a[1]) - (b[1] - a[1]) * (v[0] - a[0]);
+    }, lerp);
+    scratch.resize(n);
+    overlap.swap(scratch);
+  }
+  if (overlap.size() < 3) return true;
+  const auto inv_w = [&](const Item& item, const Point& ndc) {
+    const auto& pl = polygons_[item.polygon].plane;
+    const glm::dvec3 n = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
+    const glm::dvec3 d = view_.forward + view_.right * (ndc[0] / view_.scale_x) + view_.up * (ndc[1] / view_.scale_y);
+    return glm::dot(n, d) / glm::dot(n, pl[0] - view_.eye);
+  };
+  // Touching (equal 1/w, to rounding) counts as behind: either order paints the same there.
+  for (const Point& v : overlap)
+    if (inv_w(p, v) > inv_w(q, v) * (1.0 + 1e-12)) return false;
+  return true;
+}
+
+bool DepthSorter::straddles(const Item& x, const Item& plane_of) {
+  if (cut_side(x, plane_of) != 0) return false;
+  bool front = false, back = false;
+  for (const glm::dvec3& v : vertices(x)) {
+    const int s = side(plane_of, v);
+    front = front || s > 0;
+    back = back || s < 0;
+  }
+  return front && back;
+}
+
+std::vector<std::size_t> DepthSorter::split(const Item& x, const Item& plane_of) {
+  // Sides come from the exact predicate; the crossing point is interpolated in double from the
+  // plane distances, once per edge, so both pieces share it bit for bit.
+  const std::array<glm::dvec3, 3> pl = polygons_[plane_of.polygon].plane;  // copies: polygons_ grows below
+  const std::uint32_t plane_owner = polygons_[plane_of.polygon].id;
+  const glm::dvec3 normal = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
+  const std::vector<glm::dvec3> v = vertices(x);
+  const std::size_t n = v.size();
+  std::vector<int> sides(n);
+  for (std::size_t i = 0; i < n; ++i) sides[i] = side(plane_of, v[i]);
+  std::vector<glm::dvec3> front, back;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3& a = v[i];
+    const glm::dvec3& b = v[(i + 1) % n];
+    const int sa = sides[i], sb = sides[(i + 1) % n];
+    if (sa >= 0) front.push_back(a);
+    if (sa <= 0) back.push_back(a);
+    if (sa * sb < 0) {
+      const double da = glm::dot(normal, a - pl[0]), db = glm::dot(normal, b - pl[0]);
+      const double t = std::clamp(da / (da - db), 0.0, 1.0);
+      const glm::dvec3 crossing = a + t * (b - a);
+      front.push_back(crossing);
+      back.push_back(crossing);
+    }
+  }
+  std::vector<std::size_t> pieces;
+  const ViewPolygon parent = polygons_[x.polygon];  // copy: polygons_ grows below
+  for (const auto& [piece, side] : {std::pair{&front, 1}, std::pair{&back, -1}}) {
+    if (piece->size() < 3) continue;
+    ViewPolygon child{parent.id, parent.plane, std::move(*piece), parent.cuts};
+    child.cuts.push_back({plane_owner, pl, side});
+    polygons_.push_back(std::move(child));
+    items_.push_back(make_item(polygons_.size() - 1));
+    pieces.push_back(items_.size() - 1);
+  }
+  ++stats_.splits;
+  return pieces;
+}
+
+void DepthSorter::insert_sorted(std::size_t item) {
+  auto it = sorted_.begin();
+  while (it != sorted_.end() && items_[*it].zmax >= items_[item].zmax) ++it;
+  sorted_.insert(it, item);
+}
+
+std::vector<std::size_t> DepthSorter::run() {
+  // Sort by farthest depth (ties by id, then by polygon order, so the order is deterministic).
+  for (std::size_t i = 0; i < polygons_.size(); ++i) items_.push_back(make_item(i));
+  std::vector<std::size_t> initial(items_.size());
+  for (std::size_t i = 0; i < initial.size(); ++i) initial[i] = i;
+  std::stable_sort(initial.begin(), initial.end(), [&](std::size_t a, std::size_t b) {
+    if (items_[a].zmax != items_[b].zmax) return items_[a].zmax > items_[b].zmax;
+    return polygons_[items_[a].polygon].id < polygons_[items_[b].polygon].id;
+  });
+  sorted_.assign(initial.begin(), initial.end());
+  const std::size_t split_budget = 16 * polygons_.size() + 4096;
+
+  std::vector<std::size_t> order;
+  // Every pass paints a polygon, moves one or splits one; moves are bounded by the marks and
+  // splits by the budget, so this bound is only a last defence against a hang.
+  const std::uint64_t pass_budget = 64 * (split_budget + polygons_.size()) + 1'000'000;
+  std::uint64_t passes = 0;
+  while (!pending_.empty() || !sorted_.empty()) {
+    if (++passes > pass_budget)
+      throw Error("depth sort", fmt::format("no progress after {} passes ({} painted, {} moves, {} splits)", passes,
+                                            order.size(), stats_.reordered, stats_.splits));
+    const bool from_pending = !pending_.empty();
+    const std::size_t p = from_pending ? pending_.back() : sorted_.front();
+    // The polygons P may have to wait for: the rest of the pending stack, then the sorted list
+    // up to the first one wholly nearer than P (the list is sorted, so no later one overlaps).
+    std::vector<std::size_t> candidates(pending_.rbegin() + (from_pending ? 1 : 0), pending_.rend());
+    for (auto it = std::next(sorted_.begin(), from_pending ? 0 : 1); it != sorted_.end(); ++it) {
+      if (items_[*it].zmax <= items_[p].zmin) break;
+      candidates.push_back(*it);
+    }
+    bool painted_now = true;
+    for (const std::size_t q : candidates) {
+      ++stats_.pairs_examined;
+      if (const int test = proof_p_cannot_hide_q(items_[p], items_[q])) {
+        ++stats_.passed_test[test];
+        continue;
+      }
+      // P may hide Q. Q goes first if it cannot hide P, unless it was moved before (a cycle).
+      const bool q_may_go_first = wholly_behind(items_[q], items_[p]) || wholly_in_front(items_[p], items_[q]) ||
+                                  behind_over_overlap(items_[q], items_[p]);
+      if (q_may_go_first && !items_[q].moved) {
+        std::erase(pending_, q);
+        sorted_.remove(q);
+        items_[q].moved = true;
+        pending_.push_back(q);
+        ++stats_.reordered;
+        painted_now = false;
+        break;
+      }
+      // A cycle or interpenetration: split one polygon by the other's plane.
+      const std::size_t victim = straddles(items_[p], items_[q]) ? p : (straddles(items_[q], items_[p]) ? q : SIZE_MAX);
+      if (victim == SIZE_MAX) continue;  // touching only (coplanar or sharing an edge): any order is right
+      if (stats_.splits >= split_budget)
+        throw Error("depth sort", fmt::format("more than {} splits for {} polygons; the scene is pathological for depth sort",
+                                              split_budget, initial.size()));
+      const std::vector<std::size_t> pieces = split(items_[victim], items_[victim == p ? q : p]);
+      std::erase(pending_, victim);
+      sorted_.remove(victim);
+      for (const std::size_t piece : pieces) insert_sorted(piece);
+      painted_now = false;
+      break;
+    }
+    if (!painted_now) continue;
+    if (from_pending)
+      pending_.pop_back();
+    else
+      sorted_.pop_front();
+    order.push_back(items_[p].polygon);
+  }
+  return order;
+}
+
+}  // namespace
+
+std::vector<std::size_t> depth_sort_order(std::vector<ViewPolygon>& polygons, const ViewTransform& view,
+                                          DepthSortStats& stats) {
+  return DepthSorter(polygons, view, stats).run();
+}
+
+Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceOptions& options, DepthSortStats* stats) {
+  DepthSortStats local;
+  DepthSortStats& s = stats ? *stats : local;
+  s = {};
+  auto start = Clock::now();
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  std::vector<ViewPolygon> polygons = make_view_polygons(scene, prepared, s.polygons);
+  const std::vector<std::size_t> order = depth_sort_order(polygons, prepared.view, s);
+  s.sort_ms = elapsed_ms(start);
+
+  // Paint back to front: later polygons overwrite earlier ones, no depth test.
+  start = Clock::now();
+  Frame frame = make_frame(camera.width, camera.height);
+  std::vector<float> inv_w(frame.pixel_count(), 0.0f);
+  for (const std::size_t index : order) paint_view_polygon(scene, polygons[index], prepared, inv_w, frame.id, s.paint);
+  s.painted = order.size();
+  s.paint_ms = elapsed_ms(start);
+
+  start = Clock::now();
+  inverse_depth_to_linear(inv_w, frame.depth);
+  resolve_colors(scene, camera, frame);
+  s.resolve_ms = elapsed_ms(start);
+  return frame;
+}
+
+}  // namespace sightline::raster
