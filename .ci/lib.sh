@@ -9,7 +9,8 @@ LOG_DIR=$BUILD_DIR/logs
 # Debian 12 packages the build, tests, benchmarks and reports need.
 PACKAGES=(cmake ninja-build g++ pkg-config
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev)
+  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
+  clang libclang-rt-14-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
@@ -38,11 +39,13 @@ run_logged() {  # run_logged NAME CMD...: quiet unless it fails
   fi
 }
 
+ccache_launcher() {  # prints the CMake flag that uses ccache, when it is installed
+  if command -v ccache >/dev/null; then echo "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"; fi
+}
+
 configure_and_build() {
-  local launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
-    run_logged configure cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
+    run_logged configure cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $(ccache_launcher)
   fi
   # Leave a core free for the rest of the machine only if there are many; builds use all of them.
   run_logged build cmake --build "$BUILD_DIR" --parallel "$(nproc)"

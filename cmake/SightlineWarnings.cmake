@@ -7,7 +7,12 @@ target_compile_options(sightline_warnings INTERFACE
 # glm: radians everywhere, no experimental warnings.
 target_compile_definitions(sightline_warnings INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
-if(SIGHTLINE_SANITIZE)
+if(SIGHTLINE_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz executables add -fsanitize=fuzzer (main).
+  target_compile_options(sightline_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                      -fno-sanitize-recover=undefined)
+  target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
+elseif(SIGHTLINE_SANITIZE)
   target_compile_options(sightline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
 endif()

@@ -1,0 +1,20 @@
+# libFuzzer targets, one per input parser (configure with CXX=clang++ -DSIGHTLINE_FUZZ=ON; see
+# .ci/fuzz). Every library is built with ASan + UBSan and fuzzer coverage in this configuration.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SIGHTLINE_FUZZ needs clang: configure with CXX=clang++")
+endif()
+
+function(sightline_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS} sightline_warnings)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+sightline_fuzzer(obj DEPS sightline::mesh)
+sightline_fuzzer(off DEPS sightline::mesh)
+sightline_fuzzer(ply DEPS sightline::mesh)
+sightline_fuzzer(stl DEPS sightline::mesh)
+sightline_fuzzer(camera_json DEPS sightline::mesh)
+sightline_fuzzer(scene_json DEPS sightline::mesh)
