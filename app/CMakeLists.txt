@@ -19,6 +19,9 @@ sightline_library(app_commands
     render_command.cpp
     render_methods.cpp
     scene_input.cpp
+    stress/stress_cases.cpp
+    stress/stress_runner.cpp
+    stress_command.cpp
   PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
   PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb)
 

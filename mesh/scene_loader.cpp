@@ -1,6 +1,7 @@
 // load_scene: a scene JSON (meshes with transforms, colours, opacities, and named cameras) or a
 // bare mesh file, flattened into one world-space triangle list with global primitive ids.
 #include "mesh/scene_loader.hpp"
+#include "mesh/scene_limits.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -211,6 +212,7 @@ Scene load_scene(const std::filesystem::path& path) {
     for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject);
   }
   if (scene.triangles.empty()) throw Error(subject, "the scene has no triangles");
+  check_scene_precision(scene, subject);
   return scene;
 }
 

@@ -1,10 +1,17 @@
 #include "raster/frame.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
+
+#include "mesh/scene_limits.hpp"
 
 namespace sightline {
 
 Frame make_frame(int width, int height) {
+  // Colour, depth and id, plus about as much again in every renderer's working buffers.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  check_memory_estimate(2 * pixels * (sizeof(Rgba8) + sizeof(float) + sizeof(std::uint32_t)),
+                        fmt::format("a {}x{} frame", width, height), "image");
   Frame frame;
   frame.width = width;
   frame.height = height;

@@ -8,3 +8,9 @@ sightline_test_executable(check
     check/data_agreement_test.cpp
     check/frame_comparison_test.cpp
   DEPS sightline::check sightline::raycast sightline::raster)
+
+sightline_test_executable(stress
+  LABEL stress
+  SOURCES
+    stress/stress_runner_test.cpp
+  DEPS sightline::app_commands sightline::check)

@@ -1,0 +1,96 @@
+#include "app/stress/stress_runner.hpp"
+
+#include <fmt/format.h>
+
+#include "app/render_methods.hpp"
+#include "mesh/error.hpp"
+#include "mesh/scene_limits.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace sightline::stress {
+namespace {
+
+CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& methods) {
+  CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false};
+  // Refusal cases pass exactly when the engine refuses them up front.
+  try {
+    check_scene_precision(c.scene, c.scene.source.string());
+  } catch (const Error& e) {
+    out.refusal = e.what();
+    out.passed = c.expect_refusal;
+    return out;
+  }
+  if (c.expect_refusal) return out;
+
+  const raycast::RayCaster caster(c.scene);
+  for (const std::string& method : methods) out.methods.push_back({method, {}, {}, {}});
+  for (const Camera& camera : c.cameras) {
+    const Frame reference = caster.render(camera);
+    for (MethodOutcome& m : out.methods) {
+      try {
+        const app::RenderOutcome rendered = app::render_with(m.method, c.scene, camera, {});
+        const check::FrameComparison cmp = check::compare_frames(c.scene, camera, rendered.frame, reference,
+                                                                 raster::kDefaultSubpixelBits, caster.local_origin());
+        m.stats += cmp.stats;
+        if (m.first_error.empty() && !cmp.errors.empty()) m.first_error = cmp.errors.front().reason;
+      } catch (const std::exception& e) {
+        m.failure = e.what();
+      }
+    }
+  }
+  out.passed = true;
+  for (const MethodOutcome& m : out.methods) out.passed = out.passed && m.failure.empty() && m.stats.all().error == 0;
+  return out;
+}
+
+}  // namespace
+
+std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<std::string>& methods) {
+  std::vector<CaseOutcome> outcomes;
+  for (const StressCase& c : cases) outcomes.push_back(run_case(c, methods));
+  return outcomes;
+}
+
+nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsigned seed) {
+  nlohmann::json cases = nlohmann::json::array();
+  std::size_t passed = 0;
+  for (const CaseOutcome& o : outcomes) {
+    nlohmann::json jc{{"family", o.family},   {"severity", o.severity}, {"expectation", o.expectation},
+                      {"passed", o.passed},   {"expect_refusal", o.expect_refusal}};
+    if (!o.refusal.empty()) jc["refusal"] = o.refusal;
+    for (const MethodOutcome& m : o.methods) {
+      const check::ClassCounts all = m.stats.all();
+      nlohmann::json jm{{"covered_reference", m.stats.covered_reference},
+                        {"edge", all.edge},
+                        {"depth_tie", all.depth_tie},
+                        {"error", all.error},
+                        {"depth_rel_max", m.stats.depth_rel_max}};
+      if (!m.first_error.empty()) jm["first_error"] = m.first_error;
+      if (!m.failure.empty()) jm["failure"] = m.failure;
+      jc["methods"][m.method] = jm;
+    }
+    passed += o.passed ? 1 : 0;
+    cases.push_back(jc);
+  }
+  return {{"seed", seed}, {"reference", "raycast"}, {"cases", cases}, {"passed", passed}, {"total", outcomes.size()}};
+}
+
+std::string stress_report_table(const std::vector<CaseOutcome>& outcomes) {
+  std::string out = "| family | severity | method | covered px | edge | depth_tie | error | result |\n|---|---|---|---:|---:|---:|---:|---|\n";
+  for (const CaseOutcome& o : outcomes) {
+    if (o.methods.empty()) {
+      out += fmt::format("| {} | {} | (all) | | | | | {}: {} |\n", o.family, o.severity, o.passed ? "pass, refused" : "FAIL",
+                         o.refusal.empty() ? "not refused" : o.refusal);
+      continue;
+    }
+    for (const MethodOutcome& m : o.methods) {
+      const check::ClassCounts all = m.stats.all();
+      const std::string result = !m.failure.empty() ? "FAIL: " + m.failure : (all.error ? "FAIL: " + m.first_error : "pass");
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", o.family, o.severity, m.method, m.stats.covered_reference,
+                         all.edge, all.depth_tie, all.error, result);
+    }
+  }
+  return out;
+}
+
+}  // namespace sightline::stress

@@ -1,0 +1,34 @@
+// Running the stress cases: every method against the ray caster on every case and camera, each
+// case judged against its stated expectation.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/check/frame_comparison.hpp"
+#include "app/stress/stress_cases.hpp"
+
+namespace sightline::stress {
+
+struct MethodOutcome {
+  std::string method;
+  check::ComparisonStats stats;  // summed over the case's cameras
+  std::string first_error;       // reason of the first error pixel, if any
+  std::string failure;           // an exception the method threw, if any
+};
+
+struct CaseOutcome {
+  std::string family, severity, expectation;
+  bool expect_refusal = false;
+  std::string refusal;  // the error the engine gave (refusal cases)
+  std::vector<MethodOutcome> methods;
+  bool passed = false;
+};
+
+std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<std::string>& methods);
+
+nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsigned seed);
+std::string stress_report_table(const std::vector<CaseOutcome>& outcomes);
+
+}  // namespace sightline::stress

@@ -1,0 +1,57 @@
+#include "mesh/scene_builder.hpp"
+
+#include <fmt/format.h>
+
+#include "mesh/error.hpp"
+#include "mesh/mesh_file.hpp"
+#include "mesh/mesh_report.hpp"
+
+namespace sightline {
+
+std::uint32_t append_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices, const std::vector<Triangle>& triangles,
+                          const std::string& name, glm::vec3 color, float opacity) {
+  if (scene.triangles.size() + triangles.size() > kMaxTrianglesPerScene)
+    throw Error(name, fmt::format("more than {} triangles in the scene", kMaxTrianglesPerScene));
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::uint32_t v : triangles[t])
+      if (v >= vertices.size())
+        throw Error(name, fmt::format("triangle {} uses vertex {} (mesh has {})", t, v, vertices.size()));
+  SceneMesh mesh;
+  mesh.name = name;
+  mesh.color = color;
+  mesh.opacity = opacity;
+  mesh.first_vertex = static_cast<std::uint32_t>(scene.vertices.size());
+  mesh.vertex_count = static_cast<std::uint32_t>(vertices.size());
+  mesh.first_triangle = static_cast<std::uint32_t>(scene.triangles.size());
+  mesh.triangle_count = static_cast<std::uint32_t>(triangles.size());
+  mesh.report = analyze_mesh(vertices, triangles);
+  mesh.report.format = "generated";
+  mesh.report.vertices = vertices.size();
+  mesh.report.faces = mesh.report.triangles = triangles.size();
+  mesh.report.max_face_degree = triangles.empty() ? 0 : 3;
+  for (const Triangle& t : triangles)
+    for (std::uint32_t v : t) mesh.bounds.extend(vertices[v]);
+  const auto mesh_index = static_cast<std::uint32_t>(scene.meshes.size());
+  for (const Triangle& t : triangles) {
+    scene.triangles.push_back({t[0] + mesh.first_vertex, t[1] + mesh.first_vertex, t[2] + mesh.first_vertex});
+    scene.triangle_mesh.push_back(mesh_index);
+  }
+  scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
+  scene.bounds.extend(mesh.bounds);
+  scene.meshes.push_back(std::move(mesh));
+  return scene.meshes.back().first_triangle;
+}
+
+std::uint32_t append_box(Scene& scene, glm::dvec3 lo, glm::dvec3 hi, const std::string& name, glm::vec3 color) {
+  std::vector<glm::dvec3> v;
+  for (int i = 0; i < 8; ++i) v.push_back({(i & 4) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 1) ? hi.z : lo.z});
+  static constexpr std::uint32_t kQuads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  std::vector<Triangle> t;
+  for (const auto& q : kQuads) {
+    t.push_back({q[0], q[1], q[2]});
+    t.push_back({q[0], q[2], q[3]});
+  }
+  return append_mesh(scene, v, t, name, color);
+}
+
+}  // namespace sightline

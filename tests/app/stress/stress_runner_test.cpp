@@ -1,0 +1,44 @@
+#include "app/stress/stress_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <set>
+
+#include "mesh/error.hpp"
+#include "mesh/scene_limits.hpp"
+
+namespace sightline::stress {
+namespace {
+
+TEST(StressCases, EveryFamilyIsPresentWithItsSeverities) {
+  const auto cases = make_stress_cases(1, 64);
+  std::set<std::string> families;
+  for (const StressCase& c : cases) {
+    families.insert(c.family);
+    EXPECT_FALSE(c.expectation.empty()) << c.family;
+    EXPECT_FALSE(c.cameras.empty()) << c.family;
+    if (!c.expect_refusal) EXPECT_NO_THROW(check_scene_precision(c.scene, c.family));
+  }
+  EXPECT_EQ(families.size(), 12u);
+}
+
+TEST(StressCases, BeyondTheSupportedOffsetTheSceneIsRefused) {
+  bool found = false;
+  for (const StressCase& c : make_stress_cases(1, 64))
+    if (c.expect_refusal) {
+      found = true;
+      EXPECT_THROW(check_scene_precision(c.scene, c.family), Error);
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(StressSuite, EveryFamilyPassesAtEverySeverityForEveryMethod) {
+  const auto outcomes = run_stress(make_stress_cases(7, 128), {"zbuffer", "depthsort", "scanline", "warnock"});
+  for (const CaseOutcome& o : outcomes) {
+    EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
+    for (const MethodOutcome& m : o.methods)
+      EXPECT_EQ(m.stats.all().error, 0u) << o.family << " " << o.severity << " " << m.method << ": " << m.first_error << m.failure;
+  }
+}
+
+}  // namespace
+}  // namespace sightline::stress
