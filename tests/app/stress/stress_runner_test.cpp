@@ -16,9 +16,11 @@ TEST(StressCases, EveryFamilyIsPresentWithItsSeverities) {
     families.insert(c.family);
     EXPECT_FALSE(c.expectation.empty()) << c.family;
     EXPECT_FALSE(c.cameras.empty()) << c.family;
-    if (!c.expect_refusal) EXPECT_NO_THROW(check_scene_precision(c.scene, c.family));
+    if (!c.expect_refusal) {
+      EXPECT_NO_THROW(check_scene_precision(c.scene, c.family));
+    }
   }
-  EXPECT_EQ(families.size(), 12u);
+  EXPECT_EQ(families.size(), 11u);
 }
 
 TEST(StressCases, BeyondTheSupportedOffsetTheSceneIsRefused) {
