@@ -35,6 +35,11 @@ struct CheckArgs {
 
 std::vector<std::string> split_methods(const std::string& list) {
   std::vector<std::string> methods;
+  if (list == "all") {
+    for (const std::string& m : method_names())
+      if (m != "raycast") methods.push_back(m);
+    return methods;
+  }
   std::stringstream in(list);
   for (std::string m; std::getline(in, m, ',');) {
     if (m.empty()) continue;
@@ -110,7 +115,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("scene", args->scene, "Scene JSON or mesh file")->required();
   cmd->add_option("--camera", args->camera, "Camera JSON file or scene camera name (default: first scene camera or auto)");
   cmd->add_option("--views", args->views, "Check N deterministic views on a sphere around the scene")->check(CLI::Range(1, 10000));
-  cmd->add_option("--methods", args->methods, "Comma-separated methods to check")->capture_default_str();
+  cmd->add_option("--methods", args->methods, "Comma-separated methods to check, or 'all'")->capture_default_str();
   cmd->add_option("--report", args->report, "Write the JSON report here");
   cmd->add_option("--diff-dir", args->diff_dir, "Write one PNG per view and method with disagreements coloured by class");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));

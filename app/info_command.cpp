@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/render_methods.hpp"
 #include "mesh/scene_loader.hpp"
 
 namespace sightline::app {
@@ -41,7 +42,15 @@ void print_report(const Scene& scene) {
 
 }  // namespace
 
+void add_methods_command(CLI::App& root) {
+  CLI::App* cmd = root.add_subcommand("methods", "List the renderers, one per line (raycast is the check's reference)");
+  cmd->callback([] {
+    for (const std::string& m : method_names()) fmt::print("{}\n", m);
+  });
+}
+
 void add_info_command(CLI::App& root, CommandContext& /*context*/) {
+  add_methods_command(root);
   auto scene_path = std::make_shared<std::string>();
   CLI::App* cmd = root.add_subcommand("info", "Print the mesh report of a scene");
   cmd->add_option("scene", *scene_path, "Scene JSON or mesh file")->required();
