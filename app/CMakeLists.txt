@@ -12,6 +12,10 @@ sightline_library(check
 
 sightline_library(app_commands
   SOURCES
+    bench/generated_scenes.cpp
+    bench/methods_bench.cpp
+    bench/plot.cpp
+    bench_command.cpp
     check_command.cpp
     cli.cpp
     info_command.cpp

@@ -20,6 +20,7 @@ int run_cli(int argc, char** argv) {
   add_info_command(root, context);
   add_check_command(root, context);
   add_stress_command(root, context);
+  add_bench_command(root, context);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,5 +16,6 @@ void add_render_command(CLI::App& root, CommandContext& context);
 void add_info_command(CLI::App& root, CommandContext& context);
 void add_check_command(CLI::App& root, CommandContext& context);
 void add_stress_command(CLI::App& root, CommandContext& context);
+void add_bench_command(CLI::App& root, CommandContext& context);
 
 }  // namespace sightline::app

@@ -57,8 +57,18 @@ class DepthSorter {
       if (cut.plane_owner == plane_id) return cut.side;
     return 0;
   }
-  std::vector<std::size_t> split(const Item& x, const Item& plane_of);
+  // Splits x by the plane through pl (owned by triangle plane_owner); returns the new items, the
+  // piece on the plane's positive side first.
+  std::vector<std::size_t> split(const Item& x, std::array<glm::dvec3, 3> pl, std::uint32_t plane_owner);
+  // Which polygon to split by which other's plane to break the conflict between P and Q
+  // (SIZE_MAX when none straddles: the polygons only touch).
+  std::pair<std::size_t, std::size_t> choose_split(std::size_t p, std::size_t q);
   void insert_sorted(std::size_t item);
+  // Takes an item out of the pending stack or the sorted list. The stack is a chain (each entry
+  // must be painted before the one below it), which is what makes a marked polygon's return a
+  // cycle; so when a split takes an entry from the middle, the entries above it go back to the
+  // sorted list unmarked, and the stack that stays is still a chain.
+  void remove_unpainted(std::size_t item);
 
   std::vector<ViewPolygon>& polygons_;
   const ViewTransform& view_;
@@ -169,7 +179,7 @@ bool DepthSorter::behind_over_overlap(const Item& p, const Item& q) {
   for (std::size_t k = 0; k < window.size() && overlap.size() >= 3; ++k) {
     const Point& a = window[k];
     const Point& b = window[(k + 1) % window.size()];
-    scratch.resize(overlap.size() + 1);
+    scratch.resize(2 * overlap.size());  // Sutherland-Hodgman emits up to 2n vertices (rounded pieces may be non-convex)
     const std::size_t n = clip_to_half_space(overlap.data(), overlap.size(), scratch.data(), [&](const Point& v) {
       return (b[0] - a[0]) * (v[1] - a[1]) - (b[1] - a[1]) * (v[0] - a[0]);
     }, lerp);
@@ -200,16 +210,26 @@ bool DepthSorter::straddles(const Item& x, const Item& plane_of) {
   return front && back;
 }
 
-std::vector<std::size_t> DepthSorter::split(const Item& x, const Item& plane_of) {
+std::pair<std::size_t, std::size_t> DepthSorter::choose_split(std::size_t p, std::size_t q) {
+  if (straddles(items_[p], items_[q])) return {p, q};
+  if (straddles(items_[q], items_[p])) return {q, p};
+  const auto at = std::find(pending_.begin(), pending_.end(), q);
+  if (at == pending_.end()) return {SIZE_MAX, SIZE_MAX};
+  const std::vector<std::size_t> cycle(at, pending_.end());
+  for (const std::size_t a : cycle)
+    for (const std::size_t b : cycle)
+      if (a != b && straddles(items_[a], items_[b])) return {a, b};
+  return {SIZE_MAX, SIZE_MAX};
+}
+
+std::vector<std::size_t> DepthSorter::split(const Item& x, std::array<glm::dvec3, 3> pl, std::uint32_t plane_owner) {  // pl by value: polygons_ grows below
   // Sides come from the exact predicate; the crossing point is interpolated in double from the
   // plane distances, once per edge, so both pieces share it bit for bit.
-  const std::array<glm::dvec3, 3> pl = polygons_[plane_of.polygon].plane;  // copies: polygons_ grows below
-  const std::uint32_t plane_owner = polygons_[plane_of.polygon].id;
   const glm::dvec3 normal = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
-  const std::vector<glm::dvec3> v = vertices(x);
+  const std::vector<glm::dvec3> v = vertices(x);  // copy: polygons_ grows below
   const std::size_t n = v.size();
   std::vector<int> sides(n);
-  for (std::size_t i = 0; i < n; ++i) sides[i] = side(plane_of, v[i]);
+  for (std::size_t i = 0; i < n; ++i) sides[i] = orient3d(pl[0], pl[1], pl[2], v[i], &stats_.orient);
   std::vector<glm::dvec3> front, back;
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec3& a = v[i];
@@ -219,7 +239,8 @@ std::vector<std::size_t> DepthSorter::split(const Item& x, const Item& plane_of)
     if (sa <= 0) back.push_back(a);
     if (sa * sb < 0) {
       const double da = glm::dot(normal, a - pl[0]), db = glm::dot(normal, b - pl[0]);
-      const double t = std::clamp(da / (da - db), 0.0, 1.0);
+      // The exact sides differ, but the double distances can be equal (both rounding to zero).
+      const double t = da != db ? std::clamp(da / (da - db), 0.0, 1.0) : 0.5;
       const glm::dvec3 crossing = a + t * (b - a);
       front.push_back(crossing);
       back.push_back(crossing);
@@ -237,6 +258,19 @@ std::vector<std::size_t> DepthSorter::split(const Item& x, const Item& plane_of)
   }
   ++stats_.splits;
   return pieces;
+}
+
+void DepthSorter::remove_unpainted(std::size_t item) {
+  const auto at = std::find(pending_.begin(), pending_.end(), item);
+  if (at == pending_.end()) {
+    sorted_.remove(item);
+    return;
+  }
+  for (auto above = std::next(at); above != pending_.end(); ++above) {
+    items_[*above].moved = false;
+    insert_sorted(*above);
+  }
+  pending_.erase(at, pending_.end());
 }
 
 void DepthSorter::insert_sorted(std::size_t item) {
@@ -286,23 +320,26 @@ std::vector<std::size_t> DepthSorter::run() {
       const bool q_may_go_first = wholly_behind(items_[q], items_[p]) || wholly_in_front(items_[p], items_[q]) ||
                                   behind_over_overlap(items_[q], items_[p]);
       if (q_may_go_first && !items_[q].moved) {
-        std::erase(pending_, q);
-        sorted_.remove(q);
+        remove_unpainted(q);
         items_[q].moved = true;
         pending_.push_back(q);
         ++stats_.reordered;
         painted_now = false;
         break;
       }
-      // A cycle or interpenetration: split one polygon by the other's plane.
-      const std::size_t victim = straddles(items_[p], items_[q]) ? p : (straddles(items_[q], items_[p]) ? q : SIZE_MAX);
+      // A cycle or interpenetration: split one polygon by another's plane. P and Q first; when
+      // neither straddles the other's plane the cycle runs through the pending stack (each entry
+      // must be painted before the one below it, and Q before P), and some pair in it must
+      // straddle: polygons none of which straddles another's plane always have a valid order
+      // (the BSP argument), so a cycle without a straddling pair cannot exist.
+      const auto [victim, cutter] = choose_split(p, q);
       if (victim == SIZE_MAX) continue;  // touching only (coplanar or sharing an edge): any order is right
       if (stats_.splits >= split_budget)
         throw Error("depth sort", fmt::format("more than {} splits for {} polygons; the scene is pathological for depth sort",
                                               split_budget, initial.size()));
-      const std::vector<std::size_t> pieces = split(items_[victim], items_[victim == p ? q : p]);
-      std::erase(pending_, victim);
-      sorted_.remove(victim);
+      const std::vector<std::size_t> pieces =
+          split(items_[victim], polygons_[items_[cutter].polygon].plane, polygons_[items_[cutter].polygon].id);
+      remove_unpainted(victim);
       for (const std::size_t piece : pieces) insert_sorted(piece);
       painted_now = false;
       break;

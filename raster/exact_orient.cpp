@@ -3,6 +3,8 @@
 #include <cmath>
 #include <gmpxx.h>
 
+#include "mesh/error.hpp"
+
 namespace sightline::raster {
 namespace {
 
@@ -37,6 +39,9 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
   if (det > bound) return 1;
   if (det < -bound) return -1;
   if (stats) ++stats->exact_fallbacks;
+  // GMP cannot take NaN or infinity (it raises SIGFPE); those are a caller's bug.
+  for (const glm::dvec3* p : {&a, &b, &c, &d})
+    SL_CHECK(std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->z));
   return exact_sign(a, b, c, d);
 }
 

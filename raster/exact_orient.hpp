@@ -17,7 +17,8 @@ struct OrientStats {
 };
 
 // Sign (-1, 0, +1) of det[b - a, c - a, d - a]: +1 when d is on the side of plane (a, b, c) its
-// normal (b - a) x (c - a) points to. Exact for all finite inputs. Counts into stats when given.
+// normal (b - a) x (c - a) points to. Exact for all finite inputs (a non-finite input is an
+// InternalError). Counts into stats when given.
 int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
              OrientStats* stats = nullptr);
 

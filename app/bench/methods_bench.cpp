@@ -1,0 +1,120 @@
+#include "app/bench/methods_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+#include "app/bench/generated_scenes.hpp"
+#include "app/bench/plot.hpp"
+#include "app/check/frame_comparison.hpp"
+#include "app/output_file.hpp"
+#include "app/render_methods.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace sightline::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::size_t> sizes(const MethodsBenchOptions& o) {
+  std::vector<std::size_t> out;
+  for (std::size_t n = o.min_triangles; n <= o.max_triangles; n *= 4) out.push_back(n);
+  if (out.empty() || out.back() != o.max_triangles) out.push_back(o.max_triangles);
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
+  std::vector<std::string> methods = options.methods;
+  if (methods.empty()) methods = app::method_names();
+  const Camera camera = generated_scene_camera(options.width, options.height);
+  std::vector<MethodPoint> points;
+  for (const std::string family : {"sphere", "soup"}) {
+    std::map<std::string, std::pair<std::size_t, double>> last;  // method -> (triangles, ms) of its last run
+    for (const std::size_t n : sizes(options)) {
+      const Scene scene = family == std::string("sphere") ? make_sphere_scene(n) : make_soup_scene(n);
+      const raycast::RayCaster caster(scene);
+      const Frame reference = caster.render(camera);
+      for (const std::string& method : methods) {
+        MethodPoint p{family, method, scene.triangles.size(), 0.0, 0, 0, 0, 0, {}};
+        // Predict from the last size with an exponent of 2 (the worst of the object-space methods).
+        if (const auto it = last.find(method); it != last.end()) {
+          const double predicted_s = it->second.second * 1e-3 * std::pow(double(p.triangles) / double(it->second.first), 2.0);
+          if (predicted_s > options.budget_s) {
+            p.skipped = fmt::format("predicted {:.0f} s > {:.0f} s budget", predicted_s, options.budget_s);
+            points.push_back(p);
+            last[method] = {p.triangles, predicted_s * 1e3};
+            continue;
+          }
+        }
+        std::vector<double> runs;
+        app::RenderOutcome outcome;
+        for (int r = 0; r < options.repeat; ++r) {
+          const auto start = Clock::now();
+          outcome = app::render_with(method, scene, camera, {});
+          runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+          if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
+        }
+        p.frame_ms = median(runs);
+        const check::FrameComparison c = check::compare_frames(scene, camera, outcome.frame, reference,
+                                                               raster::kDefaultSubpixelBits, caster.local_origin());
+        p.covered = c.stats.covered_reference;
+        p.edge = c.stats.all().edge;
+        p.depth_tie = c.stats.all().depth_tie;
+        p.error = c.stats.all().error;
+        last[method] = {p.triangles, p.frame_ms};
+        points.push_back(p);
+      }
+    }
+  }
+  return points;
+}
+
+std::string write_methods_report(const std::vector<MethodPoint>& points, const MethodsBenchOptions& options,
+                                 const std::filesystem::path& dir) {
+  std::string csv = "family,method,triangles,frame_ms,covered_px,edge_px,depth_tie_px,error_px,skipped\n";
+  for (const MethodPoint& p : points)
+    csv += fmt::format("{},{},{},{:.4f},{},{},{},{},{}\n", p.family, p.method, p.triangles, p.frame_ms, p.covered, p.edge,
+                       p.depth_tie, p.error, p.skipped);
+  app::write_text_file(dir / "methods.csv", csv);
+
+  // Table and fitted exponents.
+  std::string md = fmt::format("## Methods against triangle count ({}x{}, median of {} frames; error pixels against the "
+                               "Embree ray caster)\n\n| family | method | triangles | frame ms | error px | edge px | "
+                               "depth_tie px | note |\n|---|---|---:|---:|---:|---:|---:|---|\n",
+                               options.width, options.height, options.repeat);
+  for (const MethodPoint& p : points)
+    md += p.skipped.empty() ? fmt::format("| {} | {} | {} | {:.2f} | {} | {} | {} | |\n", p.family, p.method, p.triangles,
+                                          p.frame_ms, p.error, p.edge, p.depth_tie)
+                            : fmt::format("| {} | {} | {} | | | | | stopped: {} |\n", p.family, p.method, p.triangles, p.skipped);
+  md += "\n| family | method | fitted exponent of time in triangles (t ~ n^k) |\n|---|---|---:|\n";
+  PlotSpec plot{"frame time against triangle count", "triangles", "frame ms", true, true, {}};
+  std::map<std::pair<std::string, std::string>, PlotSeries> series;
+  for (const MethodPoint& p : points) {
+    if (!p.skipped.empty()) continue;
+    PlotSeries& s = series[{p.family, p.method}];
+    s.title = p.method + " (" + p.family + ")";
+    s.x.push_back(double(p.triangles));
+    s.y.push_back(std::max(p.frame_ms, 1e-3));
+  }
+  for (auto& [key, s] : series) {
+    md += fmt::format("| {} | {} | {:.2f} |\n", key.first, key.second, log_log_slope(s.x, s.y));
+    plot.series.push_back(s);
+  }
+  if (plot_png(plot, dir / "methods_time.png"))
+    md += "\n![frame time against triangle count](methods_time.png)\n";
+  else
+    md += "\n(gnuplot not installed: no plot)\n";
+  app::write_text_file(dir / "methods.md", md);
+  return md;
+}
+
+}  // namespace sightline::bench
