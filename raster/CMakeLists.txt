@@ -1,13 +1,22 @@
-# sightline::raster — frame, camera transform, homogeneous clipping, fixed-point z-buffer, image I/O.
+# sightline::raster — frame, camera transform, homogeneous clipping, fixed-point z-buffer, image I/O,
+# and the classic 2D raster algorithms (lines, circles, fills, clipping).
 sightline_library(raster
   SOURCES
     backface.cpp
+    circle_midpoint.cpp
     clip_homogeneous.cpp
+    clip_line_cohen_sutherland.cpp
+    clip_line_liang_barsky.cpp
+    clip_polygon_2d.cpp
     fixed_point.cpp
     frame.cpp
     image_io.cpp
+    line_dda.cpp
+    line_midpoint.cpp
+    polygon_fill.cpp
     primitive_setup.cpp
     shading.cpp
+    span_fill.cpp
     triangle_setup.cpp
     view_transform.cpp
     zbuffer_reference.cpp

@@ -11,8 +11,10 @@
 namespace sightline::raster {
 
 // Clips polygon `in[0..count)` to the half-space signed_distance(v) >= 0 and writes the result to
-// `out`, which must have room for count + 1 vertices. Returns the output vertex count (0 when the
-// polygon is wholly outside). lerp(a, b, t) returns a + t * (b - a) for t in [0, 1].
+// `out`, which must have room for count + 1 vertices when the polygon is convex (it crosses the
+// plane at most twice) and 2 * count in general (a concave one can cross it on every edge).
+// Returns the output vertex count (0 when the polygon is wholly outside).
+// lerp(a, b, t) returns a + t * (b - a) for t in [0, 1].
 // Vertices on the plane (distance 0) are kept; a degenerate output (< 3 vertices) is possible
 // and left to the caller.
 template <class Vertex, class SignedDistance, class Lerp>

@@ -1,8 +1,20 @@
 sightline_test_executable(raster
   SOURCES
+    circle_midpoint_test.cpp
     clip_homogeneous_test.cpp
+    clip_line_test.cpp
     frame_test.cpp
     image_io_test.cpp
+    line_midpoint_test.cpp
+    polygon_fill_test.cpp
+    span_fill_test.cpp
     triangle_setup_test.cpp
     zbuffer_reference_test.cpp
   DEPS sightline::raster)
+
+# Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
+# slow to compile and the raster library itself never sees it.
+sightline_test_executable(clip_polygon_2d
+  SOURCES
+    clip_polygon_2d_test.cpp
+  DEPS sightline::raster CGAL::CGAL fmt::fmt)
