@@ -1,5 +1,6 @@
 // sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
 //                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
+//                  [--wireframe]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -18,6 +19,7 @@
 #include "mesh/error.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/image_io.hpp"
+#include "raster/wireframe.hpp"
 
 namespace sightline::app {
 namespace {
@@ -31,6 +33,7 @@ struct RenderArgs {
   int threads = 0;
   std::optional<int> width, height;
   RenderSettings settings;
+  bool wireframe = false;
 };
 
 double median(std::vector<double> values) {
@@ -56,6 +59,9 @@ void run_render(const RenderArgs& args) {
     outcome = render_with(args.method, scene, chosen.camera, args.settings);
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
+  // The overlay goes on the colour image after timing: it is a view of the frame, not rendering.
+  raster::WireframeStats wireframe;
+  if (args.wireframe) wireframe = raster::draw_wireframe(scene, chosen.camera, outcome.frame);
   const Frame& frame = outcome.frame;
 
   if (!args.out.empty()) raster::write_color_image(frame, args.out);
@@ -73,6 +79,10 @@ void run_render(const RenderArgs& args) {
     stats["threads"] = threads;
     stats["repeat"] = args.repeat;
     stats["pixels"]["covered"] = covered;
+    if (args.wireframe)
+      stats["wireframe"] = {{"triangles", wireframe.triangles},     {"edges", wireframe.edges},
+                            {"near_clipped", wireframe.near_clipped}, {"behind_near", wireframe.behind_near},
+                            {"off_screen", wireframe.off_screen},   {"pixels", wireframe.pixels}};
     stats["scene"] = {{"file", scene.source.string()}, {"triangles", scene.triangles.size()},
                       {"meshes", scene.meshes.size()}};
     write_text_file(args.stats, stats.dump(2) + "\n");
@@ -106,6 +116,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--cull", args->settings.cull,
                   "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
       ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
+  cmd->add_flag("--wireframe", args->wireframe, "Overlay the visible triangle edges on the colour (depth and ids are unchanged)");
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -1,5 +1,5 @@
 # sightline::raster — frame, camera transform, homogeneous clipping, fixed-point z-buffer, image I/O,
-# and the classic 2D raster algorithms (lines, circles, fills, clipping).
+# and the classic 2D raster algorithms (lines, circles, fills, clipping) with the wireframe overlay.
 sightline_library(raster
   SOURCES
     backface.cpp
@@ -19,6 +19,7 @@ sightline_library(raster
     span_fill.cpp
     triangle_setup.cpp
     view_transform.cpp
+    wireframe.cpp
     zbuffer_reference.cpp
   PUBLIC_DEPS sightline::mesh glm::glm
   PRIVATE_DEPS fmt::fmt PkgConfig::OIIO)

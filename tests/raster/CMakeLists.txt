@@ -9,6 +9,7 @@ sightline_test_executable(raster
     polygon_fill_test.cpp
     span_fill_test.cpp
     triangle_setup_test.cpp
+    wireframe_test.cpp
     zbuffer_reference_test.cpp
   DEPS sightline::raster)
 
