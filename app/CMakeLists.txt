@@ -14,6 +14,9 @@ sightline_library(app_commands
   SOURCES
     check_command.cpp
     cli.cpp
+    draw/drawing_json.cpp
+    draw/render_drawing.cpp
+    draw_command.cpp
     info_command.cpp
     output_file.cpp
     render_command.cpp

@@ -1,6 +1,7 @@
 sightline_test_executable(app
   SOURCES
     cli_test.cpp
+    draw/drawing_test.cpp
     render_wireframe_test.cpp
   DEPS sightline::app_commands)
 
