@@ -8,5 +8,6 @@ sightline_test_executable(app
 sightline_test_executable(check
   SOURCES
     check/data_agreement_test.cpp
+    check/diff_image_test.cpp
     check/frame_comparison_test.cpp
   DEPS sightline::check sightline::raycast sightline::raster)
