@@ -66,8 +66,11 @@ WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& f
       ++stats.edges;
       const std::optional<ClipSegment> near_part = clip_to_near(corner[e], corner[(e + 1) % 3], volume, stats);
       if (!near_part) continue;
-      const auto on_screen = clip_line_liang_barsky(to_pixel_point(near_part->a, frame.width, frame.height),
-                                                    to_pixel_point(near_part->b, frame.width, frame.height), viewport);
+      // Cohen-Sutherland: nearly every edge is wholly on screen, its trivial accept is the cheapest
+      // test there is (bench/clip2d_bench.cpp: half of Liang-Barsky's time on inside segments).
+      const auto on_screen =
+          clip_line_cohen_sutherland(to_pixel_point(near_part->a, frame.width, frame.height),
+                                     to_pixel_point(near_part->b, frame.width, frame.height), viewport);
       if (!on_screen) {
         ++stats.off_screen;
         continue;

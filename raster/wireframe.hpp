@@ -3,7 +3,7 @@
 //
 // For every triangle that won at least one pixel, each edge is clipped against the near plane in
 // homogeneous clip space (raster/clip_homogeneous.hpp), projected to pixel coordinates, clipped to
-// the viewport with Liang-Barsky (raster/clip_line.hpp), and walked with the midpoint line
+// the viewport with Cohen-Sutherland (raster/clip_line.hpp), and walked with the midpoint line
 // (raster/line_midpoint.hpp). A line pixel is coloured only where the frame's id is that triangle,
 // so hidden parts of edges never show and every edge is seen exactly where its triangle is.
 #pragma once
