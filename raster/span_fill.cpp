@@ -40,6 +40,17 @@ struct Vector<std::uint8_t> {
     return static_cast<unsigned>(_mm_movemask_epi8(eq));
   }
 };
+
+// The hit bits of four consecutive vectors from p, lane k of vector j at bit j * kLanes + k.
+template <bool kEqual, class V, class T>
+std::uint64_t four_masks(const T* p, __m128i splat) {
+  constexpr int L = V::kLanes;
+  const std::uint64_t equal = std::uint64_t{V::equal_mask(p, splat)} | std::uint64_t{V::equal_mask(p + L, splat)} << L |
+                              std::uint64_t{V::equal_mask(p + 2 * L, splat)} << (2 * L) |
+                              std::uint64_t{V::equal_mask(p + 3 * L, splat)} << (3 * L);
+  constexpr std::uint64_t kAll = 4 * L == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << (4 * L)) - 1;
+  return kEqual ? equal : ~equal & kAll;
+}
 #endif
 
 // First i in [begin, end) with (row[i] == value) == kEqual, else end.
@@ -50,10 +61,14 @@ int scan_right(const T* row, int begin, int end, T value) {
   using V = Vector<T>;
   constexpr unsigned kAll = (1u << V::kLanes) - 1;
   const __m128i splat = V::splat(value);
+  for (; i + 4 * V::kLanes <= end; i += 4 * V::kLanes) {  // 64 bytes per test on long runs
+    const std::uint64_t hits = four_masks<kEqual, V>(row + i, splat);
+    if (hits) return i + static_cast<int>(std::countr_zero(hits));
+  }
   for (; i + V::kLanes <= end; i += V::kLanes) {
     const unsigned equal = V::equal_mask(row + i, splat);
     const unsigned hits = kEqual ? equal : ~equal & kAll;
-    if (hits) return i + std::countr_zero(hits);
+    if (hits) return i + static_cast<int>(std::countr_zero(hits));
   }
 #endif
   for (; i < end; ++i)
@@ -69,6 +84,10 @@ int scan_left(const T* row, int begin, int end, T value) {
   using V = Vector<T>;
   constexpr unsigned kAll = (1u << V::kLanes) - 1;
   const __m128i splat = V::splat(value);
+  for (; i - 4 * V::kLanes >= end; i -= 4 * V::kLanes) {  // lanes i - 4 kLanes + 1 .. i
+    const std::uint64_t hits = four_masks<kEqual, V>(row + i - 4 * V::kLanes + 1, splat);
+    if (hits) return i - 4 * V::kLanes + static_cast<int>(std::bit_width(hits));
+  }
   for (; i - V::kLanes >= end; i -= V::kLanes) {  // lanes i - kLanes + 1 .. i
     const unsigned equal = V::equal_mask(row + i - V::kLanes + 1, splat);
     const unsigned hits = kEqual ? equal : ~equal & kAll;
