@@ -18,6 +18,9 @@ sightline_library(app_commands
     bench_command.cpp
     check_command.cpp
     cli.cpp
+    draw/drawing_json.cpp
+    draw/render_drawing.cpp
+    draw_command.cpp
     info_command.cpp
     output_file.cpp
     render_command.cpp

@@ -17,5 +17,6 @@ void add_info_command(CLI::App& root, CommandContext& context);
 void add_check_command(CLI::App& root, CommandContext& context);
 void add_stress_command(CLI::App& root, CommandContext& context);
 void add_bench_command(CLI::App& root, CommandContext& context);
+void add_draw_command(CLI::App& root, CommandContext& context);
 
 }  // namespace sightline::app

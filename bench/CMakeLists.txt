@@ -12,3 +12,7 @@ target_link_libraries(raycast_bench PRIVATE sightline::raycast nlohmann_json::nl
 
 sightline_bench(check_bench check_bench.cpp)
 target_link_libraries(check_bench PRIVATE sightline::check sightline::raycast nlohmann_json::nlohmann_json)
+
+# The 2D raster algorithms (lines, circles, fills, clipping): one executable, raster2d_bench.
+sightline_bench(raster2d_bench raster2d_bench.cpp clip2d_bench.cpp)
+target_link_libraries(raster2d_bench PRIVATE sightline::raster)

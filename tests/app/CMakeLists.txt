@@ -1,11 +1,14 @@
 sightline_test_executable(app
   SOURCES
     cli_test.cpp
+    draw/drawing_test.cpp
+    render_wireframe_test.cpp
   DEPS sightline::app_commands)
 
 sightline_test_executable(check
   SOURCES
     check/data_agreement_test.cpp
+    check/diff_image_test.cpp
     check/frame_comparison_test.cpp
   DEPS sightline::check sightline::raycast sightline::raster)
 

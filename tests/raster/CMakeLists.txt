@@ -1,12 +1,25 @@
 sightline_test_executable(raster
   SOURCES
+    circle_midpoint_test.cpp
     clip_homogeneous_test.cpp
+    clip_line_test.cpp
     depth_sort_test.cpp
     exact_orient_test.cpp
     frame_test.cpp
     image_io_test.cpp
     image_space_methods_test.cpp
+    line_midpoint_test.cpp
+    polygon_fill_test.cpp
     row_span_test.cpp
+    span_fill_test.cpp
     triangle_setup_test.cpp
+    wireframe_test.cpp
     zbuffer_reference_test.cpp
   DEPS sightline::raster sightline::check sightline::raycast PkgConfig::GMP)
+
+# Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
+# slow to compile and the raster library itself never sees it.
+sightline_test_executable(clip_polygon_2d
+  SOURCES
+    clip_polygon_2d_test.cpp
+  DEPS sightline::raster CGAL::CGAL fmt::fmt)
