@@ -6,7 +6,7 @@
 // (repeated vertices included), but it alters valid files without any error: a `#` comment line
 // makes it read garbage counts, counts on the "OFF" line ("OFF 8 6 0") become 0 and 0, and a face
 // colour in a plain OFF file is read as the next face's vertex count, after which every face is
-// wrong (see OffReader.OpenMeshMisreadsOffCommentsAndFaceColours in tests/mesh/read_off_test.cpp).
+// wrong (see OffReader.OpenMeshMisreadsOffComments and ...FaceColours in tests/mesh/read_off_test.cpp).
 // Detecting all of that takes a full parse, so this reader is that parse. Records are read one
 // per line, as every OFF writer we know writes them; that is what makes face colours unambiguous.
 #include <cmath>

@@ -45,12 +45,17 @@ TEST(OffReader, AcceptsCommentsCountsOnTheHeaderLineColoursAndPrefixes) {
 
 // The reason read_off.cpp exists: OpenMesh's OFF reader keeps repeated vertices, but misreads
 // valid files without reporting an error. If this test starts failing, OpenMesh was fixed.
-TEST(OffReader, OpenMeshMisreadsOffCommentsAndFaceColours) {
-  const MeshData plain = read_with_openmesh(kOff, "off", "m.off");
-  EXPECT_EQ(faces_of(plain), kFaces);  // verbatim: the repeated vertex is kept
-
+TEST(OffReader, OpenMeshMisreadsOffComments) {
+#ifdef SIGHTLINE_SANITIZED
+  GTEST_SKIP() << "OpenMesh walks ~32k garbage faces here: instant in Release, ~500 s under ASan";
+#endif
   const std::string with_comment = "OFF\n# comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   EXPECT_NE(read_with_openmesh(with_comment, "off", "m.off").positions.size(), 3u);
+}
+
+TEST(OffReader, OpenMeshMisreadsOffFaceColours) {
+  const MeshData plain = read_with_openmesh(kOff, "off", "m.off");
+  EXPECT_EQ(faces_of(plain), kFaces);  // verbatim: the repeated vertex is kept
 
   const std::string with_colour = "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n3 2 1 0\n";
   const MeshData coloured = read_with_openmesh(with_colour, "off", "m.off");
