@@ -14,7 +14,11 @@ if(SIGHTLINE_FUZZ)
   target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
 elseif(SIGHTLINE_SANITIZE)
   target_compile_definitions(sightline_warnings INTERFACE SIGHTLINE_SANITIZED=1)
-  target_compile_options(sightline_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize=vptr: CGAL's arrangement DCEL (used by the 2D clipping oracle) downcasts its
+  # in-place list nodes to derived face types; UBSan's vptr check reports that as a bad downcast
+  # though the object is the derived type CGAL allocated. Every other UBSan check stays on.
+  target_compile_options(sightline_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+                                                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
