@@ -1,5 +1,5 @@
 // sightline check SCENE [--camera CAM | --views N] [--methods zbuffer,...] [--report report.json]
-//                 [--diff-dir DIR]: every method against the Embree ray caster, per pixel.
+//                 [--diff-dir DIR] [--raster fast|reference]: every method against the Embree ray caster, per pixel.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <fmt/format.h>
@@ -119,6 +119,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
       ->check(CLI::Range(1, raster::kMaxSubpixelBits))
       ->capture_default_str();
+  add_raster_option(*cmd, args->settings);
   cmd->callback([args, &context] { context.exit_status = run_check(*args); });
 }
 

@@ -1,5 +1,6 @@
 // sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
 //                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
+//                  [--raster fast|reference]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -101,6 +102,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
       ->check(CLI::Range(1, raster::kMaxSubpixelBits))
       ->capture_default_str();
+  add_raster_option(*cmd, args->settings);
   const std::map<std::string, raster::CullMode> cull_modes{
       {"auto", raster::CullMode::Auto}, {"on", raster::CullMode::On}, {"off", raster::CullMode::Off}};
   cmd->add_option("--cull", args->settings.cull,

@@ -1,6 +1,8 @@
 #include "app/render_methods.hpp"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <map>
 
 #include "mesh/error.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -15,15 +17,38 @@ nlohmann::json primitive_stats_json(const raster::PrimitiveStats& p) {
           {"rasterized", p.rasterized}};
 }
 
+nlohmann::json binning_stats_json(const raster::BinningStats& b) {
+  return {{"isa", b.isa},
+          {"tiles", b.tiles},
+          {"tiles_untouched", b.tiles_untouched},
+          {"setup_triangles", b.setup_triangles},
+          {"bin_entries", b.bin_entries},
+          {"binning_bytes", b.binning_bytes},
+          {"tile_edge_rejected", b.tile_edge_rejected},
+          {"tile_depth_rejected", b.tile_depth_rejected},
+          {"blocks_visited", b.blocks_visited},
+          {"blocks_edge_rejected", b.blocks_edge_rejected},
+          {"blocks_depth_rejected", b.blocks_depth_rejected},
+          {"blocks_rasterized", b.blocks_rasterized},
+          {"triangles_depth_rejected", b.triangles_depth_rejected}};
+}
+
 RenderOutcome render_zbuffer(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
   raster::ZBufferOptions options;
   options.subpixel_bits = settings.subpixel_bits;
   options.cull = settings.cull;
+  options.path = settings.raster;
   raster::ZBufferStats s;
-  RenderOutcome outcome{raster::render_zbuffer_reference(scene, camera, options, &s), {}};
-  outcome.stats = {{"triangles", primitive_stats_json(s.primitives)},
+  RenderOutcome outcome{raster::render_zbuffer(scene, camera, options, &s), {}};
+  const bool fast = settings.raster == raster::RasterPath::Fast;
+  outcome.stats = {{"raster", fast ? "fast" : "reference"},
+                   {"triangles", primitive_stats_json(s.primitives)},
                    {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}}},
                    {"stages_ms", {{"transform", s.transform_ms}, {"raster", s.raster_ms}, {"resolve", s.resolve_ms}}}};
+  if (fast) {
+    outcome.stats["binning"] = binning_stats_json(s.binning);
+    outcome.stats["stages_ms"]["setup"] = s.setup_ms;
+  }
   return outcome;
 }
 
@@ -38,6 +63,17 @@ RenderOutcome render_raycast(const Scene& scene, const Camera& camera, const Ren
 }
 
 }  // namespace
+
+void add_raster_option(CLI::App& command, RenderSettings& settings) {
+  const std::map<std::string, raster::RasterPath> paths{{"fast", raster::RasterPath::Fast},
+                                                        {"reference", raster::RasterPath::Reference}};
+  command
+      .add_option("--raster", settings.raster,
+                  "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
+                  "both give identical id and depth buffers")
+      ->transform(CLI::CheckedTransformer(paths, CLI::ignore_case))
+      ->default_str("fast");
+}
 
 const std::vector<std::string>& method_names() {
   static const std::vector<std::string> names{"zbuffer", "raycast"};

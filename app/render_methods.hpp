@@ -10,13 +10,19 @@
 #include "raster/backface.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/frame.hpp"
+#include "raster/render_zbuffer.hpp"
 #include "raycast/ray_caster.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace sightline::app {
 
 struct RenderSettings {
   int subpixel_bits = raster::kDefaultSubpixelBits;
   raster::CullMode cull = raster::CullMode::Auto;
+  raster::RasterPath raster = raster::RasterPath::Fast;  // z-buffer: fast (tiled, SIMD) or the scalar reference
   raycast::RayCasterOptions raycast;
 };
 
@@ -24,6 +30,9 @@ struct RenderOutcome {
   Frame frame;
   nlohmann::json stats;  // per-method counters and stage timings (ms)
 };
+
+// Adds --raster reference|fast (the z-buffer path) to a command, bound to settings.raster.
+void add_raster_option(CLI::App& command, RenderSettings& settings);
 
 // Names accepted by render_with, in a stable order.
 const std::vector<std::string>& method_names();

@@ -2,6 +2,7 @@
 // slivers, sub-pixel and huge triangles.
 #pragma once
 
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <random>
 #include <string>
@@ -32,6 +33,67 @@ inline Scene random_soup(unsigned seed, int count) {
   Scene scene;
   scene.source = "random-soup-" + std::to_string(seed);
   append_mesh(scene, vertices, triangles, "soup");
+  return scene;
+}
+
+// `count` triangles much larger than the view: vertices up to `reach` from the origin in every
+// direction, so most cross the near plane, leave the guard band or cover the whole screen. Seen
+// from random_camera they exercise clipping, the int64 edge tiers and the huge-triangle paths.
+inline Scene huge_triangle_soup(unsigned seed, int count, double reach = 1e4) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
+  std::vector<glm::dvec3> vertices;
+  std::vector<Triangle> triangles;
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
+    const double scale = std::pow(reach, size01(rng));  // 1 .. reach
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    for (int k = 0; k < 3; ++k) vertices.push_back(centre + scale * glm::dvec3{unit(rng), unit(rng), unit(rng)});
+    triangles.push_back({base, base + 1, base + 2});
+  }
+  Scene scene;
+  scene.source = "huge-soup-" + std::to_string(seed);
+  append_mesh(scene, vertices, triangles, "huge");
+  return scene;
+}
+
+// An n x n grid of quads (2 n^2 triangles, shared vertices, random diagonals) over [-1, 1]^2 in
+// the plane z = 0, heights jittered by `jitter`: watertight, so every covered pixel is decided by
+// the top-left rule on a shared edge. With a large n its triangles are smaller than a pixel.
+inline Scene triangle_grid(unsigned seed, int n, double jitter) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<glm::dvec3> vertices;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      vertices.push_back({-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, jitter * unit(rng)});
+  std::vector<Triangle> triangles;
+  const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (rng() & 1) {
+        triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+        triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      } else {
+        triangles.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+    }
+  Scene scene;
+  scene.source = "grid-" + std::to_string(seed);
+  append_mesh(scene, vertices, triangles, "grid");
+  return scene;
+}
+
+// `base` followed by a second copy of all its triangles (same vertices, later ids): every pixel
+// is an exact depth tie, which the first-drawn triangle must win.
+inline Scene with_duplicates(const Scene& base) {
+  Scene scene;
+  scene.source = base.source.string() + "-twice";
+  std::vector<Triangle> local;
+  for (const Triangle& t : base.triangles) local.push_back(t);
+  append_mesh(scene, base.vertices, local, "first");
+  append_mesh(scene, base.vertices, local, "second");
   return scene;
 }
 

@@ -1,0 +1,89 @@
+// The fast z-buffer's data between its stages: set-up triangles as compact records, the work of
+// one screen tile, and the per-instruction-set tile rasterizers.
+//
+// Everything here is plain data with no inline functions, because this header is included by
+// translation units compiled with different instruction-set flags (tile_kernels_*.cpp): an inline
+// function emitted by an AVX-512 unit could otherwise be picked by the linker for all callers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace sightline::raster::binned {
+
+inline constexpr int kTileSize = 64;  // pixels per tile side: 64 x 64 x (4 B depth + 4 B id) = 32 KiB, L1-sized
+inline constexpr int kBlockSize = 8;  // pixels per block side, the unit of trivial reject and coarse depth
+inline constexpr int kBlocksPerTileSide = kTileSize / kBlockSize;
+inline constexpr int kBlocksPerTile = kBlocksPerTileSide * kBlocksPerTileSide;
+inline constexpr int kPixelsPerBlock = kBlockSize * kBlockSize;
+
+// Which lanes can hold every edge value the kernels compute for a triangle (see tier_of in
+// zbuffer_renderer.cpp for the bound): 32-bit integers, integers exact in a double, or int64.
+enum Tier : std::uint8_t { kTier32 = 0, kTier53 = 1, kTier64 = 2 };
+
+// One set-up triangle (raster/triangle_setup.hpp) as the tile loop reads it. Edge i at sample P
+// is E_i = a[i] * P.x + b[i] * P.y + c[i] (exact in int64); P is covered when every E_i >= the
+// bit i of `bias`; its depth is (dw[0] * float(E_0) + dw[1] * float(E_1)) + dw[2] * float(E_2).
+struct Triangle {
+  std::int64_t c[3];
+  std::int64_t area2;                       // E_0 + E_1 + E_2 at every sample, > 0
+  std::int32_t a[3], b[3];                  // |a|, |b| <= 2^30 (coordinates stay within +-2^29)
+  float dw[3];                              // depth weights, >= 0
+  float z_bound;                            // >= every depth the kernels can compute for a covered sample
+  std::uint32_t id;                         // primitive id
+  std::uint16_t min_x, max_x, min_y, max_y;  // inclusive pixel bounds, inside the image
+  std::uint8_t bias;                        // bit i: bias of edge i (0 on top-left edges, else 1)
+  std::uint8_t tier;                        // Tier
+  std::uint16_t reserved;                   // zero
+};
+static_assert(sizeof(Triangle) == 88);
+
+// Counters of one tile, summed over tiles.
+struct TileCounters {
+  std::uint64_t triangles = 0;
+  std::uint64_t tile_edge_rejected = 0;
+  std::uint64_t tile_depth_rejected = 0;
+  std::uint64_t blocks_visited = 0;
+  std::uint64_t blocks_edge_rejected = 0;
+  std::uint64_t blocks_depth_rejected = 0;
+  std::uint64_t blocks_rasterized = 0;
+  std::uint64_t pixels_tested = 0;
+  std::uint64_t pixels_written = 0;
+};
+
+// One tile's work: the triangles binned to it, in drawing order, and where its pixels go.
+// Bin entry e names record (e & kLocalMask) of chunk (e >> kChunkShift).
+inline constexpr int kChunkShift = 24;
+inline constexpr std::uint32_t kLocalMask = (1u << kChunkShift) - 1;
+
+struct TileJob {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;         // pixels [x0, x1) x [y0, y1), inside the image
+  const std::uint32_t* entries = nullptr;
+  std::size_t entry_count = 0;
+  const Triangle* const* chunk_records = nullptr;
+  std::uint8_t* const* chunk_drawn = nullptr;   // per record: set to 1 once a block of it is rasterized
+  std::uint8_t* const* chunk_hidden = nullptr;  // per record: set to 1 when the coarse depth test rejects it somewhere
+  int width = 1, height = 1, subpixel_bits = 8;  // the screen mapping (raster/fixed_point.hpp)
+  float* depth = nullptr;                      // frame buffers, row-major, width * height
+  std::uint32_t* id = nullptr;
+};
+
+// A worker's tile buffers: block-major (64 blocks of 8 x 8, each row-major), reversed 1/w depth.
+struct alignas(64) TileScratch {
+  float z[kBlocksPerTile * kPixelsPerBlock];
+  std::uint32_t id[kBlocksPerTile * kPixelsPerBlock];
+  float block_min[kBlocksPerTile];             // lower bound of z in the block (0 until every pixel is written)
+  std::uint64_t block_written[kBlocksPerTile];  // pixels written at least once
+  std::uint64_t block_valid[kBlocksPerTile];    // pixels inside the image
+};
+
+using TileFunction = void (*)(const TileJob& job, TileScratch& scratch, TileCounters& counters);
+
+// The tile rasterizers, one per instruction set; each fills job's pixels of the frame with depth
+// (linear, +inf for no hit) and id. The AVX2 and AVX-512 ones may only be called on CPUs that
+// have those instructions (raster/raster_isa.hpp).
+TileFunction tile_function_scalar();
+TileFunction tile_function_avx2();
+TileFunction tile_function_avx512();
+
+}  // namespace sightline::raster::binned

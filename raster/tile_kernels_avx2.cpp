@@ -1,0 +1,193 @@
+// The AVX2 tile rasterizer (compiled with -mavx2, chosen at run time). One block row per vector.
+//
+// Tier 32 (binning.cpp: area2 + R < 2^31): 8 int32 lanes, exact because every edge value in a
+// surviving block lies in [-R, area2 + R]; int32 -> float rounds once, as the reference does.
+// Tier 53 (area2 + R < 2^53): doubles hold every edge value exactly, so the sums stay exact and
+// double -> float rounds once, which equals the reference's int64 -> float. AVX2 has no
+// int64 -> float conversion, so tier 64 (edge values beyond 2^53, only for huge triangles at
+// high sub-pixel precision) uses the exact scalar kernel.
+#include <immintrin.h>
+
+#include "raster/tile_loop_p.hpp"
+
+namespace sightline::raster::binned {
+namespace {
+
+// All-ones in lane i when bit i of `bits` is set.
+inline __m256i lanes_of(unsigned bits) {
+  const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), bit), bit);
+}
+
+// Depth test and store of one block row: `covered` lanes whose depth beats the buffer.
+inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z, std::uint32_t* id, int row,
+                           BlockResult& r) {
+  float* zp = z + 8 * row;
+  auto* ip = reinterpret_cast<__m256i*>(id + 8 * row);
+  const __m256 old = _mm256_load_ps(zp);
+  const __m256 w = _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(depth, old, _CMP_GT_OQ));
+  const auto written = static_cast<unsigned>(_mm256_movemask_ps(w));
+  r.tested += static_cast<std::uint32_t>(__builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(covered)))));
+  if (!written) return;
+  _mm256_store_ps(zp, _mm256_blendv_ps(old, depth, w));
+  _mm256_store_si256(ip, _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(_mm256_load_si256(ip)),
+                                                              _mm256_castsi256_ps(ids), w)));
+  r.written += static_cast<std::uint32_t>(__builtin_popcount(written));
+  r.written_mask |= std::uint64_t{written} << (8 * row);
+}
+
+struct Avx2Kernels {
+  struct Prepared {
+    __m256i offset32[3];  // tier 32: a * step * column
+    __m256d offset53[3][2];  // tier 53: a * step * column, columns 0-3 and 4-7
+    std::int32_t row_step32[3];  // b * step
+    std::int64_t row_step64[3];
+    std::int64_t step;
+  };
+
+  static void prepare(const Triangle& t, std::int64_t step, Prepared& p) {
+    p.step = step;
+    for (int i = 0; i < 3; ++i) {  // the other tiers' members, zero
+      p.offset32[i] = _mm256_setzero_si256();
+      p.offset53[i][0] = p.offset53[i][1] = _mm256_setzero_pd();
+      p.row_step32[i] = 0;
+      p.row_step64[i] = t.b[i] * step;
+    }
+    if (t.tier == kTier32) {
+      const __m256i column = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+      for (int i = 0; i < 3; ++i) {
+        // |a| * step and |b| * step are at most R / 7 < 2^31 in tier 32.
+        p.offset32[i] = _mm256_mullo_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(t.a[i] * step)), column);
+        p.row_step32[i] = static_cast<std::int32_t>(t.b[i] * step);
+      }
+    } else if (t.tier == kTier53) {
+      for (int i = 0; i < 3; ++i) {
+        const auto a_step = static_cast<double>(t.a[i] * step);  // exact: |a| * step < 2^47
+        p.offset53[i][0] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(0, 1, 2, 3));
+        p.offset53[i][1] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(4, 5, 6, 7));
+      }
+    }
+  }
+
+  static BlockResult raster(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                            float* z, std::uint32_t* id) {
+    if (t.tier == kTier32) return raster32(t, p, e, lanes, z, id);
+    if (t.tier == kTier53) return raster53(t, p, e, lanes, z, id);
+    return raster_block_scalar(t, p.step, e, lanes, z, id);
+  }
+
+  static __m256 depth_of(const Triangle& t, __m256 f0, __m256 f1, __m256 f2) {
+    return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(t.dw[0]), f0), _mm256_mul_ps(_mm256_set1_ps(t.dw[1]), f1)),
+                         _mm256_mul_ps(_mm256_set1_ps(t.dw[2]), f2));
+  }
+
+  static BlockResult raster32(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              float* z, std::uint32_t* id) {
+    BlockResult r;
+    // E >= bias as E > bias - 1.
+    const __m256i below0 = _mm256_set1_epi32((t.bias & 1) - 1), below1 = _mm256_set1_epi32(((t.bias >> 1) & 1) - 1),
+                  below2 = _mm256_set1_epi32(((t.bias >> 2) & 1) - 1);
+    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
+    const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
+               e2 = static_cast<std::int32_t>(e[2]);
+    for (int row = 0; row < kBlockSize; ++row) {
+      const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
+      if (!bits) continue;
+      const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * p.row_step32[0]), p.offset32[0]);
+      const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * p.row_step32[1]), p.offset32[1]);
+      const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * p.row_step32[2]), p.offset32[2]);
+      const __m256i covered = _mm256_and_si256(
+          _mm256_and_si256(_mm256_cmpgt_epi32(v0, below0), _mm256_cmpgt_epi32(v1, below1)),
+          _mm256_and_si256(_mm256_cmpgt_epi32(v2, below2), lanes_of(bits)));
+      if (_mm256_testz_si256(covered, covered)) continue;
+      const __m256 depth = depth_of(t, _mm256_cvtepi32_ps(v0), _mm256_cvtepi32_ps(v1), _mm256_cvtepi32_ps(v2));
+      depth_test_row(depth, covered, ids, z, id, row, r);
+    }
+    return r;
+  }
+
+  static BlockResult raster53(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              float* z, std::uint32_t* id) {
+    BlockResult r;
+    const __m256d bias[3] = {_mm256_set1_pd(t.bias & 1), _mm256_set1_pd((t.bias >> 1) & 1), _mm256_set1_pd((t.bias >> 2) & 1)};
+    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    for (int row = 0; row < kBlockSize; ++row) {
+      const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
+      if (!bits) continue;
+      __m256d v[3][2];
+      unsigned inside = bits;
+      for (int i = 0; i < 3; ++i) {
+        // An edge value in the block: |.| < 2^53, so the conversion and the sums are exact.
+        const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * p.row_step64[i]));
+        v[i][0] = _mm256_add_pd(base, p.offset53[i][0]);
+        v[i][1] = _mm256_add_pd(base, p.offset53[i][1]);
+        inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][0], bias[i], _CMP_GE_OQ))) |
+                  static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][1], bias[i], _CMP_GE_OQ))) << 4;
+      }
+      if (!inside) continue;
+      __m256 f[3];
+      for (int i = 0; i < 3; ++i) f[i] = _mm256_set_m128(_mm256_cvtpd_ps(v[i][1]), _mm256_cvtpd_ps(v[i][0]));
+      depth_test_row(depth_of(t, f[0], f[1], f[2]), lanes_of(inside), ids, z, id, row, r);
+    }
+    return r;
+  }
+
+  static void clear_block(float* z, std::uint32_t* id) {
+    for (int q = 0; q < 8; ++q) {
+      _mm256_store_ps(z + 8 * q, _mm256_setzero_ps());
+      _mm256_store_si256(reinterpret_cast<__m256i*>(id + 8 * q), _mm256_set1_epi32(-1));
+    }
+  }
+
+  static float block_min(const float* z, std::uint64_t valid) {
+    const __m256 inf = _mm256_set1_ps(__builtin_inff());
+    __m256 m = inf;
+    for (int q = 0; q < 8; ++q) {
+      const __m256 v = _mm256_loadu_ps(z + 8 * q);
+      m = _mm256_min_ps(m, _mm256_blendv_ps(inf, v, _mm256_castsi256_ps(lanes_of(static_cast<unsigned>(valid >> (8 * q)) & 0xFFu))));
+    }
+    __m128 h = _mm_min_ps(_mm256_castps256_ps128(m), _mm256_extractf128_ps(m, 1));
+    h = _mm_min_ps(h, _mm_movehl_ps(h, h));
+    h = _mm_min_ss(h, _mm_shuffle_ps(h, h, 1));
+    return _mm_cvtss_f32(h);
+  }
+
+  static void write_tile(const TileJob& job, const TileScratch& s, std::uint64_t ready) {
+    const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps(), inf = _mm256_set1_ps(__builtin_inff());
+    const __m256i no_hit = _mm256_set1_epi32(-1);
+    for (int y = job.y0; y < job.y1; ++y) {
+      const int ty = y - job.y0;
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(job.width);
+      for (int x = job.x0; x < job.x1; x += kBlockSize) {
+        const int b = (ty / kBlockSize) * kBlocksPerTileSide + (x - job.x0) / kBlockSize;
+        __m256 depth = inf;
+        __m256i ids = no_hit;
+        if ((ready >> b) & 1) {
+          const int p = b * kPixelsPerBlock + (ty % kBlockSize) * kBlockSize;
+          const __m256 inv_w = _mm256_load_ps(s.z + p);
+          depth = _mm256_blendv_ps(inf, _mm256_div_ps(one, inv_w), _mm256_cmp_ps(inv_w, zero, _CMP_GT_OQ));
+          ids = _mm256_load_si256(reinterpret_cast<const __m256i*>(s.id + p));
+        }
+        if (job.x1 - x >= 8) {
+          _mm256_storeu_ps(job.depth + row + x, depth);
+          _mm256_storeu_si256(reinterpret_cast<__m256i*>(job.id + row + x), ids);
+        } else {
+          const __m256i columns = lanes_of((1u << (job.x1 - x)) - 1);
+          _mm256_maskstore_ps(job.depth + row + x, columns, depth);
+          _mm256_maskstore_epi32(reinterpret_cast<int*>(job.id + row + x), columns, ids);
+        }
+      }
+    }
+  }
+};
+
+void rasterize_tile_avx2(const TileJob& job, TileScratch& scratch, TileCounters& counters) {
+  rasterize_tile<Avx2Kernels>(job, scratch, counters);
+}
+
+}  // namespace
+
+TileFunction tile_function_avx2() { return &rasterize_tile_avx2; }
+
+}  // namespace sightline::raster::binned

@@ -1,0 +1,169 @@
+// The AVX-512 tile rasterizer (F, DQ, VL, BW; compiled with those flags, chosen at run time).
+//
+// Tier 32 (binning.cpp: area2 + R < 2^31): 16 int32 lanes cover two rows of a block; exact,
+// because every edge value in a surviving block lies in [-R, area2 + R]. int32 -> float is the
+// same single rounding as the reference's int64 -> float for these values.
+// Tiers 53 and 64: 8 int64 lanes cover one row; vcvtqq2ps rounds int64 -> float once, exactly as
+// static_cast<float>(int64). Depth: (dw0 * f0 + dw1 * f1) + dw2 * f2 in float, never fused
+// (-ffp-contract=off), then the strict > test, masked stores of depth and id.
+// GCC 12 reports the _mm512_undefined_* placeholders inside its own intrinsics (cvtepi32_ps,
+// reduce_min_ps) as maybe-uninitialized; the warning is about the header, not this code.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include "raster/tile_loop_p.hpp"
+
+namespace sightline::raster::binned {
+namespace {
+
+struct Avx512Kernels {
+  struct Prepared {
+    __m512i offset32[3];  // tier 32: a * step * column + b * step * (lane / 8)
+    __m512i offset64[3];  // tiers 53, 64: a * step * column
+    std::int32_t pair_step32[3];  // 2 * b * step
+    std::int64_t row_step64[3];   // b * step
+    std::int64_t step;
+  };
+
+  static void prepare(const Triangle& t, std::int64_t step, Prepared& p) {
+    p.step = step;
+    for (int i = 0; i < 3; ++i) {  // the other tier's members, zero
+      p.offset32[i] = p.offset64[i] = _mm512_setzero_si512();
+      p.pair_step32[i] = 0;
+      p.row_step64[i] = 0;
+    }
+    if (t.tier == kTier32) {
+      const __m512i column = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
+      for (int i = 0; i < 3; ++i) {
+        // |a| * step and 2 |b| * step are at most R < 2^31 in tier 32.
+        const auto a_step = static_cast<std::int32_t>(t.a[i] * step), b_step = static_cast<std::int32_t>(t.b[i] * step);
+        const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(a_step), column);
+        p.offset32[i] = _mm512_mask_add_epi32(across, 0xFF00, across, _mm512_set1_epi32(b_step));
+        p.pair_step32[i] = 2 * b_step;
+      }
+    } else {
+      const __m512i column = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+      for (int i = 0; i < 3; ++i) {
+        p.offset64[i] = _mm512_mullo_epi64(_mm512_set1_epi64(t.a[i] * step), column);
+        p.row_step64[i] = t.b[i] * step;
+      }
+    }
+  }
+
+  static BlockResult raster(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                            float* z, std::uint32_t* id) {
+    return t.tier == kTier32 ? raster32(t, p, e, lanes, z, id) : raster64(t, p, e, lanes, z, id);
+  }
+
+  static BlockResult raster32(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              float* z, std::uint32_t* id) {
+    BlockResult r;
+    const __m512 dw0 = _mm512_set1_ps(t.dw[0]), dw1 = _mm512_set1_ps(t.dw[1]), dw2 = _mm512_set1_ps(t.dw[2]);
+    const __m512i bias0 = _mm512_set1_epi32(t.bias & 1), bias1 = _mm512_set1_epi32((t.bias >> 1) & 1),
+                  bias2 = _mm512_set1_epi32((t.bias >> 2) & 1);
+    const __m512i ids = _mm512_set1_epi32(static_cast<int>(t.id));
+    // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
+    const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
+               e2 = static_cast<std::int32_t>(e[2]);
+    for (int pair = 0; pair < 4; ++pair) {
+      __mmask16 m = static_cast<__mmask16>(lanes >> (16 * pair));
+      if (!m) continue;
+      const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * p.pair_step32[0]), p.offset32[0]);
+      const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * p.pair_step32[1]), p.offset32[1]);
+      const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * p.pair_step32[2]), p.offset32[2]);
+      m = _mm512_mask_cmpge_epi32_mask(m, v0, bias0);
+      m = _mm512_mask_cmpge_epi32_mask(m, v1, bias1);
+      m = _mm512_mask_cmpge_epi32_mask(m, v2, bias2);
+      if (!m) continue;
+      const __m512 depth = _mm512_add_ps(
+          _mm512_add_ps(_mm512_mul_ps(dw0, _mm512_cvtepi32_ps(v0)), _mm512_mul_ps(dw1, _mm512_cvtepi32_ps(v1))),
+          _mm512_mul_ps(dw2, _mm512_cvtepi32_ps(v2)));
+      float* zp = z + 16 * pair;
+      const __mmask16 w = _mm512_mask_cmp_ps_mask(m, depth, _mm512_load_ps(zp), _CMP_GT_OQ);
+      _mm512_mask_store_ps(zp, w, depth);
+      _mm512_mask_store_epi32(id + 16 * pair, w, ids);
+      r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));
+      r.written += static_cast<std::uint32_t>(__builtin_popcount(w));
+      r.written_mask |= std::uint64_t{w} << (16 * pair);
+    }
+    return r;
+  }
+
+  static BlockResult raster64(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              float* z, std::uint32_t* id) {
+    BlockResult r;
+    const __m256 dw0 = _mm256_set1_ps(t.dw[0]), dw1 = _mm256_set1_ps(t.dw[1]), dw2 = _mm256_set1_ps(t.dw[2]);
+    const __m512i bias0 = _mm512_set1_epi64(t.bias & 1), bias1 = _mm512_set1_epi64((t.bias >> 1) & 1),
+                  bias2 = _mm512_set1_epi64((t.bias >> 2) & 1);
+    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    for (int row = 0; row < kBlockSize; ++row) {
+      __mmask8 m = static_cast<__mmask8>(lanes >> (8 * row));
+      if (!m) continue;
+      const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * p.row_step64[0]), p.offset64[0]);
+      const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * p.row_step64[1]), p.offset64[1]);
+      const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * p.row_step64[2]), p.offset64[2]);
+      m = _mm512_mask_cmpge_epi64_mask(m, v0, bias0);
+      m = _mm512_mask_cmpge_epi64_mask(m, v1, bias1);
+      m = _mm512_mask_cmpge_epi64_mask(m, v2, bias2);
+      if (!m) continue;
+      const __m256 depth = _mm256_add_ps(
+          _mm256_add_ps(_mm256_mul_ps(dw0, _mm512_cvtepi64_ps(v0)), _mm256_mul_ps(dw1, _mm512_cvtepi64_ps(v1))),
+          _mm256_mul_ps(dw2, _mm512_cvtepi64_ps(v2)));
+      float* zp = z + 8 * row;
+      const __mmask8 w = _mm256_mask_cmp_ps_mask(m, depth, _mm256_load_ps(zp), _CMP_GT_OQ);
+      _mm256_mask_store_ps(zp, w, depth);
+      _mm256_mask_store_epi32(id + 8 * row, w, ids);
+      r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));
+      r.written += static_cast<std::uint32_t>(__builtin_popcount(w));
+      r.written_mask |= std::uint64_t{w} << (8 * row);
+    }
+    return r;
+  }
+
+  static void clear_block(float* z, std::uint32_t* id) {
+    for (int q = 0; q < 4; ++q) {
+      _mm512_store_ps(z + 16 * q, _mm512_setzero_ps());
+      _mm512_store_si512(id + 16 * q, _mm512_set1_epi32(-1));
+    }
+  }
+
+  static float block_min(const float* z, std::uint64_t valid) {
+    __m512 m = _mm512_set1_ps(__builtin_inff());
+    for (int q = 0; q < 4; ++q)
+      m = _mm512_mask_min_ps(m, static_cast<__mmask16>(valid >> (16 * q)), m, _mm512_loadu_ps(z + 16 * q));
+    return _mm512_reduce_min_ps(m);
+  }
+
+  static void write_tile(const TileJob& job, const TileScratch& s, std::uint64_t ready) {
+    const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps(), inf = _mm256_set1_ps(__builtin_inff());
+    const __m256i no_hit = _mm256_set1_epi32(-1);
+    for (int y = job.y0; y < job.y1; ++y) {
+      const int ty = y - job.y0;
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(job.width);
+      for (int x = job.x0; x < job.x1; x += kBlockSize) {
+        const int b = (ty / kBlockSize) * kBlocksPerTileSide + (x - job.x0) / kBlockSize;
+        const auto columns = static_cast<__mmask8>(job.x1 - x >= 8 ? 0xFF : (1u << (job.x1 - x)) - 1);
+        __m256 depth = inf;
+        __m256i ids = no_hit;
+        if ((ready >> b) & 1) {
+          const int p = b * kPixelsPerBlock + (ty % kBlockSize) * kBlockSize;
+          const __m256 inv_w = _mm256_load_ps(s.z + p);
+          depth = _mm256_mask_blend_ps(_mm256_cmp_ps_mask(inv_w, zero, _CMP_GT_OQ), inf, _mm256_div_ps(one, inv_w));
+          ids = _mm256_load_si256(reinterpret_cast<const __m256i*>(s.id + p));
+        }
+        _mm256_mask_storeu_ps(job.depth + row + x, columns, depth);
+        _mm256_mask_storeu_epi32(job.id + row + x, columns, ids);
+      }
+    }
+  }
+};
+
+void rasterize_tile_avx512(const TileJob& job, TileScratch& scratch, TileCounters& counters) {
+  rasterize_tile<Avx512Kernels>(job, scratch, counters);
+}
+
+}  // namespace
+
+TileFunction tile_function_avx512() { return &rasterize_tile_avx512; }
+
+}  // namespace sightline::raster::binned

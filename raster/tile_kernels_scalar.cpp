@@ -1,0 +1,65 @@
+// The portable tile rasterizer: the shared tile loop with one pixel at a time, int64 edge
+// functions and the reference's depth expression. Used where the CPU has no AVX2, and as the
+// oracle-by-construction the SIMD kernels are tested against.
+#include "raster/tile_loop_p.hpp"
+
+namespace sightline::raster::binned {
+namespace {
+
+struct ScalarKernels {
+  struct Prepared {
+    std::int64_t step = 0;
+  };
+
+  static void prepare(const Triangle& /*t*/, std::int64_t step, Prepared& p) { p.step = step; }
+
+  static BlockResult raster(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                            float* z, std::uint32_t* id) {
+    return raster_block_scalar(t, p.step, e, lanes, z, id);
+  }
+
+  static void clear_block(float* z, std::uint32_t* id) {
+    for (int p = 0; p < kPixelsPerBlock; ++p) {
+      z[p] = 0.0f;  // reversed depth: 0 is infinitely far
+      id[p] = kNoHitId;
+    }
+  }
+
+  static float block_min(const float* z, std::uint64_t valid) {
+    float m = __builtin_inff();
+    for (int p = 0; p < kPixelsPerBlock; ++p)
+      if (((valid >> p) & 1) && z[p] < m) m = z[p];
+    return m;
+  }
+
+  static void write_tile(const TileJob& job, const TileScratch& s, std::uint64_t ready) {
+    for (int y = job.y0; y < job.y1; ++y) {
+      const int ty = y - job.y0;
+      float* depth = job.depth + static_cast<std::size_t>(y) * job.width;
+      std::uint32_t* id = job.id + static_cast<std::size_t>(y) * job.width;
+      for (int x = job.x0; x < job.x1; ++x) {
+        const int tx = x - job.x0;
+        const int b = (ty / kBlockSize) * kBlocksPerTileSide + tx / kBlockSize;
+        if ((ready >> b) & 1) {
+          const int p = b * kPixelsPerBlock + (ty % kBlockSize) * kBlockSize + tx % kBlockSize;
+          const float inv_w = s.z[p];
+          depth[x] = inv_w > 0.0f ? 1.0f / inv_w : __builtin_inff();
+          id[x] = s.id[p];
+        } else {
+          depth[x] = __builtin_inff();
+          id[x] = kNoHitId;
+        }
+      }
+    }
+  }
+};
+
+void rasterize_tile_scalar(const TileJob& job, TileScratch& scratch, TileCounters& counters) {
+  rasterize_tile<ScalarKernels>(job, scratch, counters);
+}
+
+}  // namespace
+
+TileFunction tile_function_scalar() { return &rasterize_tile_scalar; }
+
+}  // namespace sightline::raster::binned

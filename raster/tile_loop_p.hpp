@@ -1,0 +1,216 @@
+// The tile loop every instruction set shares: for each triangle binned to a tile, in drawing
+// order, visit the 8x8 blocks its pixel bounds overlap, reject blocks wholly outside an edge or
+// behind everything already drawn there (coarse depth), and hand the rest to the kernel K.
+// Hierarchy: tile (binning rejected the tiles a triangle misses) -> block -> pixel.
+//
+// Included only by tile_kernels_*.cpp. Everything is in an anonymous namespace, so each of those
+// translation units gets its own copy, compiled with its own instruction-set flags.
+//
+// Kernel interface (K):
+//   K::Prepared                       per-triangle constants, made once per (triangle, tile)
+//   K::prepare(t, step, prepared)     sets every member of prepared
+//   K::raster(t, prepared, e, lanes, z, id) -> BlockResult: depth-test the pixels of one block
+//       whose bit is set in `lanes` (bit 8 * row + column); e[i] = E_i at the block's first sample
+//   K::block_min(z, valid)            min of z over the pixels set in `valid`
+//   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
+#pragma once
+
+#include <cstdint>
+
+#include "raster/binned_triangle_p.hpp"
+
+namespace sightline::raster::binned {
+namespace {
+
+struct BlockResult {
+  std::uint32_t tested = 0, written = 0;
+  std::uint64_t written_mask = 0;
+};
+
+inline constexpr std::uint32_t kNoHitId = 0xFFFFFFFFu;  // sightline::kNoHit (mesh/scene.hpp)
+
+inline std::int64_t min_i64(std::int64_t a, std::int64_t b) { return a < b ? a : b; }
+inline std::int64_t max_i64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
+inline int min_int(int a, int b) { return a < b ? a : b; }
+inline int max_int(int a, int b) { return a > b ? a : b; }
+
+// Fixed-point coordinate of the centre of pixel `pixel` on an axis of `size` pixels
+// (raster/fixed_point.hpp: (2 p + 1 - size) * 2^(S-1)).
+inline std::int64_t sample_coordinate(int pixel, int size, int subpixel_bits) {
+  return static_cast<std::int64_t>(2 * pixel + 1 - size) * (std::int64_t{1} << (subpixel_bits - 1));
+}
+
+// Bit 8 * row + column for the pixels [c0, c1] x [r0, r1] of a block.
+inline std::uint64_t rect_mask(int c0, int c1, int r0, int r1) {
+  const std::uint64_t row = ((std::uint64_t{1} << (c1 - c0 + 1)) - 1) << c0;
+  const std::uint64_t columns = row * 0x0101010101010101ull;
+  const int rows = r1 - r0 + 1;
+  const std::uint64_t row_span = rows == 8 ? ~std::uint64_t{0} : ((std::uint64_t{1} << (8 * rows)) - 1) << (8 * r0);
+  return columns & row_span;
+}
+
+// Trivial reject of a rectangle of samples, and its coarse depth bound. e[i] is E_i at the
+// rectangle's first sample, dx and dy its extent in fixed units. Returns false when no sample can
+// be covered: some edge is below its bias everywhere, or above area2 everywhere (the three edge
+// functions sum to area2, so then another one is negative). Otherwise *bound is an upper bound
+// of every depth a kernel can compute at a covered sample of the rectangle.
+inline bool classify_rect(const Triangle& t, const std::int64_t e[3], std::int64_t dx, std::int64_t dy, double* bound) {
+  double z = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t ex = t.a[i] * dx, ey = t.b[i] * dy;  // |.| <= 2^30 * 2^22
+    const std::int64_t lo = e[i] + min_i64(ex, 0) + min_i64(ey, 0);
+    const std::int64_t hi = e[i] + max_i64(ex, 0) + max_i64(ey, 0);
+    if (hi < ((t.bias >> i) & 1) || lo > t.area2) return false;
+    // A covered sample has bias_i <= E_i <= min(hi, area2), and dw_i >= 0.
+    z += static_cast<double>(t.dw[i]) * static_cast<double>(min_i64(hi, t.area2));
+  }
+  // z is within 2^-50 of sum dw_i * max E_i (non-negative terms, 8 roundings); a kernel's float
+  // result is within (1 + 2^-24)^4 of the exact sum dw_i * E_i, plus 2^-148 for subnormals.
+  const double margin_bound = z * (1.0 + 0x1p-18) + 0x1p-125;
+  const double triangle_bound = t.z_bound;
+  *bound = margin_bound < triangle_bound ? margin_bound : triangle_bound;
+  return true;
+}
+
+// The exact per-pixel kernel: the reference's arithmetic on one block (every tier).
+inline BlockResult raster_block_scalar(const Triangle& t, std::int64_t step, const std::int64_t e[3],
+                                       std::uint64_t lanes, float* z, std::uint32_t* id) {
+  BlockResult result;
+  const std::int64_t bias0 = t.bias & 1, bias1 = (t.bias >> 1) & 1, bias2 = (t.bias >> 2) & 1;
+  for (int row = 0; row < kBlockSize; ++row) {
+    const unsigned row_lanes = static_cast<unsigned>(lanes >> (kBlockSize * row)) & 0xFFu;
+    if (row_lanes == 0) continue;
+    const std::int64_t r0 = e[0] + t.b[0] * step * row, r1 = e[1] + t.b[1] * step * row, r2 = e[2] + t.b[2] * step * row;
+    for (int column = 0; column < kBlockSize; ++column) {
+      if (!((row_lanes >> column) & 1u)) continue;
+      const std::int64_t e0 = r0 + t.a[0] * step * column, e1 = r1 + t.a[1] * step * column,
+                         e2 = r2 + t.a[2] * step * column;
+      if (e0 < bias0 || e1 < bias1 || e2 < bias2) continue;
+      ++result.tested;
+      const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
+                          t.dw[2] * static_cast<float>(e2);
+      const int p = kBlockSize * row + column;
+      if (depth > z[p]) {  // strict: the triangle drawn first keeps ties
+        z[p] = depth;
+        id[p] = t.id;
+        ++result.written;
+        result.written_mask |= std::uint64_t{1} << p;
+      }
+    }
+  }
+  return result;
+}
+
+// Sets the flag of a record. Tiles of one triangle run on several threads; they only ever store
+// 1, and a relaxed atomic store is a plain move on x86.
+inline void mark(std::uint8_t* const* chunk_flags, std::uint32_t entry) {
+  __atomic_store_n(&chunk_flags[entry >> kChunkShift][entry & kLocalMask], std::uint8_t{1}, __ATOMIC_RELAXED);
+}
+
+// Sets valid masks and an empty coarse depth for a tile of tw x th pixels.
+inline void begin_tile(int tw, int th, TileScratch& s) {
+  for (int b = 0; b < kBlocksPerTile; ++b) {
+    const int columns = min_int(max_int(tw - (b % kBlocksPerTileSide) * kBlockSize, 0), kBlockSize);
+    const int rows = min_int(max_int(th - (b / kBlocksPerTileSide) * kBlockSize, 0), kBlockSize);
+    const bool inside = columns > 0 && rows > 0;
+    s.block_valid[b] = inside ? rect_mask(0, columns - 1, 0, rows - 1) : 0;
+    s.block_min[b] = inside ? 0.0f : __builtin_inff();  // outside blocks never hold anything back
+    s.block_written[b] = 0;
+  }
+}
+
+template <class K>
+void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& n) {
+  const int tw = job.x1 - job.x0, th = job.y1 - job.y0;
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  const std::int64_t sx0 = sample_coordinate(job.x0, job.width, job.subpixel_bits);
+  const std::int64_t sy0 = sample_coordinate(job.y0, job.height, job.subpixel_bits);
+  begin_tile(tw, th, s);
+  std::uint64_t ready = 0;  // blocks cleared and drawn into
+  float tile_min = 0.0f;    // min of block_min: nothing nearer than this is hidden in the whole tile
+  bool tile_min_stale = false;
+
+  for (std::size_t k = 0; k < job.entry_count; ++k) {
+    const std::uint32_t entry = job.entries[k];
+    const Triangle& t = job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
+    ++n.triangles;
+    // The triangle's pixel bounds in tile coordinates (binning made them non-empty).
+    const int rx0 = max_int(t.min_x - job.x0, 0), rx1 = min_int(t.max_x - job.x0, tw - 1);
+    const int ry0 = max_int(t.min_y - job.y0, 0), ry1 = min_int(t.max_y - job.y0, th - 1);
+
+    // Tile-level coarse depth.
+    if (tile_min_stale) {
+      tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
+      tile_min_stale = false;
+    }
+    std::int64_t e_tile[3];  // E_i at the tile's first sample, |.| <= 2^61
+    for (int i = 0; i < 3; ++i) e_tile[i] = t.a[i] * sx0 + t.b[i] * sy0 + t.c[i];
+    double rect_bound = t.z_bound;
+    const bool one_block = (rx0 >> 3) == (rx1 >> 3) && (ry0 >> 3) == (ry1 >> 3);
+    if (!one_block) {
+      std::int64_t e_rect[3];
+      for (int i = 0; i < 3; ++i) e_rect[i] = e_tile[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
+      if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
+        ++n.tile_edge_rejected;
+        continue;
+      }
+    }
+    if (rect_bound <= static_cast<double>(tile_min)) {
+      ++n.tile_depth_rejected;
+      mark(job.chunk_hidden, entry);
+      continue;
+    }
+
+    typename K::Prepared prepared;
+    K::prepare(t, step, prepared);
+    bool drawn = false;
+    for (int by = ry0 >> 3; by <= ry1 >> 3; ++by)
+      for (int bx = rx0 >> 3; bx <= rx1 >> 3; ++bx) {
+        ++n.blocks_visited;
+        const int b = by * kBlocksPerTileSide + bx;
+        const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+        const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+        std::int64_t e_block[3], e_sub[3];
+        for (int i = 0; i < 3; ++i) {
+          e_block[i] = e_tile[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
+          e_sub[i] = e_block[i] + t.a[i] * step * c0 + t.b[i] * step * r0;
+        }
+        // Trivial reject, then coarse depth: skip when nothing can beat what the block holds.
+        double bound = 0.0;
+        if (!classify_rect(t, e_sub, step * (c1 - c0), step * (r1 - r0), &bound)) {
+          ++n.blocks_edge_rejected;
+          continue;
+        }
+        if (bound <= static_cast<double>(s.block_min[b])) {
+          ++n.blocks_depth_rejected;
+          mark(job.chunk_hidden, entry);
+          continue;
+        }
+        if (!((ready >> b) & 1)) {
+          K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+          ready |= std::uint64_t{1} << b;
+        }
+        if (!drawn) {
+          drawn = true;
+          mark(job.chunk_drawn, entry);
+        }
+        ++n.blocks_rasterized;
+        const BlockResult r = K::raster(t, prepared, e_block, rect_mask(c0, c1, r0, r1), s.z + b * kPixelsPerBlock,
+                                        s.id + b * kPixelsPerBlock);
+        n.pixels_tested += r.tested;
+        n.pixels_written += r.written;
+        if (r.written == 0) continue;
+        // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the
+        // block is full (before that it is 0).
+        s.block_written[b] |= r.written_mask;
+        if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+          s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+          tile_min_stale = true;
+        }
+      }
+  }
+  K::write_tile(job, s, ready);
+}
+
+}  // namespace
+}  // namespace sightline::raster::binned

@@ -1,0 +1,224 @@
+#include "raster/zbuffer_renderer.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "mesh/error.hpp"
+#include "raster/binned_triangle_p.hpp"
+#include "raster/binning_p.hpp"
+#include "raster/fast_setup_p.hpp"
+#include "raster/shading.hpp"
+
+namespace sightline::raster {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+binned::TileFunction tile_function(RasterIsa isa) {
+  switch (isa) {
+    case RasterIsa::Avx512: return binned::tile_function_avx512();
+    case RasterIsa::Avx2: return binned::tile_function_avx2();
+    default: return binned::tile_function_scalar();
+  }
+}
+
+// Consecutive primitive ids per chunk: at least 4096, at most 256 chunks (bin entries name the
+// chunk in 8 bits and the record in 24).
+std::uint32_t chunk_size_for(std::size_t primitives) {
+  const std::size_t by_count = (primitives + 255) / 256;
+  return static_cast<std::uint32_t>(std::max<std::size_t>(4096, by_count));
+}
+
+void add(binned::TileCounters& sum, const binned::TileCounters& c) {
+  sum.triangles += c.triangles;
+  sum.tile_edge_rejected += c.tile_edge_rejected;
+  sum.tile_depth_rejected += c.tile_depth_rejected;
+  sum.blocks_visited += c.blocks_visited;
+  sum.blocks_edge_rejected += c.blocks_edge_rejected;
+  sum.blocks_depth_rejected += c.blocks_depth_rejected;
+  sum.blocks_rasterized += c.blocks_rasterized;
+  sum.pixels_tested += c.pixels_tested;
+  sum.pixels_written += c.pixels_written;
+}
+
+}  // namespace
+
+struct ZBufferRenderer::Impl {
+  PreparedView prepared;
+  std::vector<SetupChunk> chunks;
+  std::vector<const binned::Triangle*> chunk_records;
+  std::vector<std::uint8_t*> chunk_drawn, chunk_hidden;
+  std::vector<std::uint32_t> tile_begin;  // bins: entries[tile_begin[t], tile_begin[t + 1])
+  std::vector<std::uint32_t> entries;
+  std::vector<binned::TileCounters> tile_counters;
+  tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
+
+  void set_up(const Scene& scene, const TileGrid& grid);
+  void bin(const TileGrid& grid);
+  void rasterize(const TileGrid& grid, binned::TileFunction tile, Frame& frame);
+  void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
+};
+
+void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
+  const std::size_t primitives = scene.triangles.size();
+  const std::uint32_t size = chunk_size_for(primitives);
+  const std::size_t count = (primitives + size - 1) / size;
+  SL_CHECK(count <= 256 && std::size_t{size} * (kMaxClippedVertices - 2) < (std::size_t{1} << binned::kChunkShift));
+  chunks.resize(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    chunks[c].begin = static_cast<std::uint32_t>(c * size);
+    chunks[c].end = static_cast<std::uint32_t>(std::min(primitives, (c + 1) * size));
+  }
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t c) {
+    SetupChunk& chunk = chunks[c];
+    setup_chunk(scene, prepared, grid, chunk);
+    chunk.drawn.assign(chunk.records.size(), 0);
+    chunk.hidden.assign(chunk.records.size(), 0);
+  });
+}
+
+void ZBufferRenderer::Impl::bin(const TileGrid& grid) {
+  // Prefix sums: tile by tile, chunk by chunk, so each bin lists its triangles in id order.
+  const auto tiles = static_cast<std::size_t>(grid.count());
+  tile_begin.resize(tiles + 1);
+  std::uint64_t running = 0;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    tile_begin[t] = static_cast<std::uint32_t>(running);
+    for (SetupChunk& chunk : chunks) {
+      const std::uint32_t n = chunk.tile_count[t];
+      chunk.tile_count[t] = static_cast<std::uint32_t>(running);  // now the write cursor
+      running += n;
+    }
+  }
+  if (running >= (std::uint64_t{1} << 32)) throw Error("z-buffer", "more than 2^32 (triangle, tile) pairs in one frame");
+  tile_begin[tiles] = static_cast<std::uint32_t>(running);
+  entries.resize(running);
+  tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
+    SetupChunk& chunk = chunks[c];
+    const std::uint32_t tag = static_cast<std::uint32_t>(c) << binned::kChunkShift;
+    for (std::size_t k = 0; k < chunk.records.size(); ++k)
+      for_each_binned_tile(chunk.records[k], grid,
+                           [&](int tile) { entries[chunk.tile_count[tile]++] = tag | static_cast<std::uint32_t>(k); });
+  });
+  chunk_records.resize(chunks.size());
+  chunk_drawn.resize(chunks.size());
+  chunk_hidden.resize(chunks.size());
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    chunk_records[c] = chunks[c].records.data();
+    chunk_drawn[c] = chunks[c].drawn.data();
+    chunk_hidden[c] = chunks[c].hidden.data();
+  }
+}
+
+void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction tile, Frame& frame) {
+  const auto tiles = static_cast<std::size_t>(grid.count());
+  tile_counters.assign(tiles, {});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    std::unique_ptr<binned::TileScratch>& s = scratch.local();
+    if (!s) s = std::make_unique<binned::TileScratch>();
+    for (std::size_t t = range.begin(); t < range.end(); ++t) {
+      binned::TileJob job;
+      const int tx = static_cast<int>(t % grid.columns), ty = static_cast<int>(t / grid.columns);
+      job.x0 = tx * binned::kTileSize;
+      job.y0 = ty * binned::kTileSize;
+      job.x1 = std::min(job.x0 + binned::kTileSize, grid.width);
+      job.y1 = std::min(job.y0 + binned::kTileSize, grid.height);
+      job.entries = entries.data() + tile_begin[t];
+      job.entry_count = tile_begin[t + 1] - tile_begin[t];
+      job.chunk_records = chunk_records.data();
+      job.chunk_drawn = chunk_drawn.data();
+      job.chunk_hidden = chunk_hidden.data();
+      job.width = grid.width;
+      job.height = grid.height;
+      job.subpixel_bits = grid.subpixel_bits;
+      job.depth = frame.depth.data();
+      job.id = frame.id.data();
+      tile(job, *s, tile_counters[t]);
+    }
+  });
+}
+
+void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s) const {
+  binned::TileCounters sum;
+  for (const binned::TileCounters& c : tile_counters) add(sum, c);
+  BinningStats& b = s.binning;
+  b.tiles = static_cast<std::uint64_t>(grid.count());
+  for (int t = 0; t < grid.count(); ++t)
+    if (tile_begin[t + 1] == tile_begin[t]) ++b.tiles_untouched;
+  b.bin_entries = entries.size();
+  b.tile_depth_rejected = sum.tile_depth_rejected;
+  b.blocks_visited = sum.blocks_visited;
+  b.blocks_edge_rejected = sum.blocks_edge_rejected;
+  b.blocks_depth_rejected = sum.blocks_depth_rejected;
+  b.blocks_rasterized = sum.blocks_rasterized;
+  b.tile_edge_rejected = sum.tile_edge_rejected;
+  std::uint64_t records = 0;
+  for (const SetupChunk& chunk : chunks) {
+    s.primitives += chunk.primitives;
+    b.tile_edge_rejected += chunk.tile_edge_rejected;
+    records += chunk.records.size();
+    for (std::size_t k = 0; k < chunk.records.size(); ++k)
+      if (chunk.hidden[k] && !chunk.drawn[k]) ++b.triangles_depth_rejected;
+  }
+  b.setup_triangles = records;
+  b.binning_bytes = records * (sizeof(binned::Triangle) + 2) + entries.size() * sizeof(std::uint32_t) +
+                    tile_begin.size() * sizeof(std::uint32_t) + chunks.size() * grid.count() * sizeof(std::uint32_t);
+  s.pixels_tested = sum.pixels_tested;
+  s.pixels_written = sum.pixels_written;
+}
+
+ZBufferRenderer::ZBufferRenderer() : impl_(std::make_unique<Impl>()) {}
+ZBufferRenderer::~ZBufferRenderer() = default;
+
+void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
+                             ZBufferStats* stats) {
+  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
+    throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  const RasterIsa isa = resolve_isa(options.isa);
+  ZBufferStats local;
+  ZBufferStats& s = stats ? *stats : local;
+  s = {};
+  s.binning.isa = isa_name(isa);
+  Impl& m = *impl_;
+
+  // Transform every vertex once.
+  auto start = Clock::now();
+  prepare_view_into(scene, camera, options.subpixel_bits, options.cull, m.prepared);
+  s.transform_ms = elapsed_ms(start);
+
+  // Set up and bin.
+  start = Clock::now();
+  const TileGrid grid = make_tile_grid(camera.width, camera.height, options.subpixel_bits);
+  m.set_up(scene, grid);
+  m.bin(grid);
+  s.setup_ms = elapsed_ms(start);
+
+  // Rasterize tiles; each writes its own pixels of depth and id.
+  start = Clock::now();
+  frame.width = camera.width;
+  frame.height = camera.height;
+  frame.depth.resize(frame.pixel_count());
+  frame.id.resize(frame.pixel_count());
+  m.rasterize(grid, tile_function(isa), frame);
+  s.raster_ms = elapsed_ms(start);
+
+  // Shade.
+  start = Clock::now();
+  if (options.resolve_colors) {
+    frame.color.resize(frame.pixel_count());
+    resolve_colors(scene, camera, frame);
+  } else {
+    frame.color.clear();
+  }
+  s.resolve_ms = elapsed_ms(start);
+  m.collect_stats(grid, s);
+}
+
+}  // namespace sightline::raster

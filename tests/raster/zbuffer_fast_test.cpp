@@ -1,0 +1,242 @@
+// The fast z-buffer equals the scalar reference bit for bit (id and depth buffers, and the
+// primitive and pixel-write counters), with every instruction set this CPU has, at one and two
+// threads: on every scene and camera in data/, on random scenes with fixed seeds (triangles
+// crossing the near plane, huge, slivers, sub-pixel, exact depth ties) and on the real meshes.
+#include <cstring>
+#include <filesystem>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "mesh/camera_fit.hpp"
+#include "mesh/error.hpp"
+#include "mesh/scene_loader.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raster/zbuffer_renderer.hpp"
+#include "tests/support/random_scenes.hpp"
+#include "tests/support/scene_builder.hpp"
+#include "tests/support/shared_meshes.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace sightline::raster {
+namespace {
+
+namespace fs = std::filesystem;
+using sightline::testing::append_mesh;
+
+std::vector<RasterIsa> available_isas() {
+  std::vector<RasterIsa> isas;
+  for (RasterIsa isa : {RasterIsa::Scalar, RasterIsa::Avx2, RasterIsa::Avx512})
+    if (isa_supported(isa)) isas.push_back(isa);
+  return isas;
+}
+
+// "" when the id and depth buffers are bit-identical, else where and how they first differ.
+std::string first_difference(const Frame& fast, const Frame& reference) {
+  if (fast.width != reference.width || fast.height != reference.height) return "frame sizes differ";
+  std::size_t count = 0, first = 0;
+  for (std::size_t i = 0; i < reference.pixel_count(); ++i)
+    if (fast.id[i] != reference.id[i] || std::memcmp(&fast.depth[i], &reference.depth[i], sizeof(float)) != 0)
+      if (count++ == 0) first = i;
+  if (count == 0) return "";
+  return fmt::format("{} pixels differ; first ({}, {}): id {} vs {}, depth {:a} vs {:a}", count,
+                     first % reference.width, first / reference.width, fast.id[first], reference.id[first],
+                     fast.depth[first], reference.depth[first]);
+}
+
+void expect_same_primitive_stats(const PrimitiveStats& f, const PrimitiveStats& r, const std::string& what) {
+  EXPECT_EQ(f.triangles_in, r.triangles_in) << what;
+  EXPECT_EQ(f.culled_backface, r.culled_backface) << what;
+  EXPECT_EQ(f.rejected_outcode, r.rejected_outcode) << what;
+  EXPECT_EQ(f.clipped, r.clipped) << what;
+  EXPECT_EQ(f.clipped_away, r.clipped_away) << what;
+  EXPECT_EQ(f.degenerate, r.degenerate) << what;
+  EXPECT_EQ(f.rasterized, r.rasterized) << what;
+}
+
+// Renders with the reference, then with the fast path on every instruction set at 1 and 2
+// threads, and expects identical ids, depth bits, colours and counters. Returns the number of
+// covered pixels (so callers can check the view shows something).
+std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                                         const std::string& what) {
+  ZBufferOptions options;
+  options.subpixel_bits = subpixel_bits;
+  options.cull = cull;
+  options.path = RasterPath::Reference;
+  ZBufferStats reference_stats;
+  const Frame reference = render_zbuffer(scene, camera, options, &reference_stats);
+  options.path = RasterPath::Fast;
+  for (RasterIsa isa : available_isas())
+    for (int threads : {1, 2}) {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+      options.isa = isa;
+      ZBufferStats stats;
+      const Frame fast = render_zbuffer(scene, camera, options, &stats);
+      const std::string where = fmt::format("{} (S={}, {}, {} thread(s))", what, subpixel_bits, isa_name(isa), threads);
+      EXPECT_EQ(first_difference(fast, reference), "") << where;
+      EXPECT_TRUE(fast.color == reference.color) << where;
+      EXPECT_EQ(stats.pixels_written, reference_stats.pixels_written) << where;
+      EXPECT_LE(stats.pixels_tested, reference_stats.pixels_tested) << where;
+      expect_same_primitive_stats(stats.primitives, reference_stats.primitives, where);
+    }
+  return covered_pixels(reference);
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnEveryDataSceneAndCamera) {
+  int views = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(sightline::testing::data_dir())) {
+    if (entry.path().filename() != "scene.json") continue;
+    const Scene scene = load_scene(entry.path());
+    for (const NamedCamera& named : scene.cameras) {
+      const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
+      for (int s : {4, 8, 16})
+        EXPECT_GT(expect_fast_equals_reference(scene, camera, s, CullMode::Auto, entry.path().string() + " " + named.name), 0u);
+      ++views;
+    }
+  }
+  EXPECT_GE(views, 5);
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnRandomSoupsIncludingNearPlaneCuts) {
+  const int cases = 6 * sightline::testing::test_scale();
+  for (int seed = 1; seed <= cases; ++seed) {
+    const Scene scene = sightline::testing::random_soup(static_cast<unsigned>(seed), 400);
+    // Odd sizes leave partial tiles and blocks at the right and bottom edges.
+    const Camera camera = sightline::testing::random_camera(static_cast<unsigned>(seed), 203 + 16 * seed, 117 + 9 * seed);
+    for (int s : {4, 8, 16})
+      expect_fast_equals_reference(scene, camera, s, CullMode::Off, fmt::format("soup seed {}", seed));
+  }
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnHugeTrianglesThatCrossTheNearPlaneAndTheGuardBand) {
+  const int cases = 4 * sightline::testing::test_scale();
+  for (int seed = 1; seed <= cases; ++seed) {
+    const Scene scene = sightline::testing::huge_triangle_soup(static_cast<unsigned>(seed), 60, seed % 2 ? 1e3 : 1e7);
+    const Camera camera = sightline::testing::random_camera(static_cast<unsigned>(seed) + 100, 256, 192);
+    for (int s : {4, 8, 16}) expect_fast_equals_reference(scene, camera, s, CullMode::Off, fmt::format("huge seed {}", seed));
+  }
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnSubPixelGridsAndExactTies) {
+  for (int n : {8, 60, 300}) {
+    const Scene grid = sightline::testing::triangle_grid(static_cast<unsigned>(n), n, 0.02);
+    Camera camera;
+    camera.eye = {0.3, -0.4, 2.2};
+    camera.target = {0, 0, 0};
+    camera.width = 173;
+    camera.height = 131;
+    camera.near = 0.5;
+    camera.far = 10;
+    for (int s : {4, 8, 16}) {
+      EXPECT_GT(expect_fast_equals_reference(grid, camera, s, CullMode::Off, fmt::format("grid {}", n)), 0u);
+      expect_fast_equals_reference(sightline::testing::with_duplicates(grid), camera, s, CullMode::Off,
+                                   fmt::format("grid {} twice", n));
+    }
+  }
+}
+
+TEST(ZBufferFast, TiesGoToTheTriangleDrawnFirstAcrossTileBoundaries) {
+  // Two coplanar copies of a quad spanning many tiles: every covered pixel must keep mesh "first".
+  Scene scene;
+  scene.source = "test";
+  const std::vector<glm::dvec3> quad{{-3, -2, -5}, {3, -2, -5}, {3, 2, -6}, {-3, 2, -6}};
+  append_mesh(scene, quad, {{0, 1, 2}, {0, 2, 3}}, "first");
+  append_mesh(scene, quad, {{0, 1, 2}, {0, 2, 3}}, "second");
+  Camera camera;
+  camera.eye = {0, 0, 0};
+  camera.target = {0, 0, -1};
+  camera.width = 300;
+  camera.height = 200;
+  camera.near = 0.5;
+  camera.far = 50;
+  const Frame f = render_zbuffer(scene, camera);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < f.pixel_count(); ++i)
+    if (f.id[i] != kNoHit) {
+      ++covered;
+      ASSERT_LT(f.id[i], 2u);
+    }
+  EXPECT_GT(covered, f.pixel_count() / 2);
+  expect_fast_equals_reference(scene, camera, 8, CullMode::Off, "coplanar copies");
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnEveryRealMeshAndSuggestedCamera) {
+  SL_REQUIRE_SHARED_MESHES();
+  const fs::path dir = sightline::testing::shared_meshes_dir();
+  int views = 0;
+  for (const auto& view : sightline::testing::shared_mesh_views(dir)) {
+    const Scene scene = load_scene(dir / view.file);
+    const Camera camera = resolve_camera(view.spec, scene.bounds, view.file, 480, 360);
+    const std::string what = view.file + " " + view.camera_name;
+    EXPECT_GT(expect_fast_equals_reference(scene, camera, 8, CullMode::Auto, what), 0u) << what;
+    ++views;
+  }
+  EXPECT_GE(views, 60);
+}
+
+TEST(ZBufferFast, EqualsTheReferenceOnLargeMeshesAtFullHdAndEverySubpixelPrecision) {
+  SL_REQUIRE_SHARED_MESHES();
+  const fs::path dir = sightline::testing::shared_meshes_dir();
+  for (const auto& view : sightline::testing::shared_mesh_views(dir)) {
+    const bool chosen = view.file == "objects/stanford_bunny.ply" ||
+                        (view.file == "scenes/oa_sago2.ply" && view.camera_name == "inside_spawn") ||
+                        (view.file == "scenes/q3_20kdm2.ply" && view.camera_name == "inside_spawn");
+    if (!chosen) continue;
+    const Scene scene = load_scene(dir / view.file);
+    const Camera camera = resolve_camera(view.spec, scene.bounds, view.file, 1920, 1080);
+    for (int s : {4, 16}) expect_fast_equals_reference(scene, camera, s, CullMode::Auto, view.file + " " + view.camera_name);
+  }
+}
+
+TEST(ZBufferFast, ARendererReusedAcrossSizesAndScenesGivesFreshResults) {
+  ZBufferRenderer renderer;
+  Frame frame;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Scene scene = sightline::testing::random_soup(static_cast<unsigned>(seed), 300);
+    const Camera camera = sightline::testing::random_camera(static_cast<unsigned>(seed), 100 + 60 * seed, 250 - 50 * seed);
+    ZBufferOptions options;
+    options.cull = CullMode::Off;
+    renderer.render(scene, camera, options, frame);
+    options.path = RasterPath::Reference;
+    EXPECT_EQ(first_difference(frame, render_zbuffer(scene, camera, options)), "") << "seed " << seed;
+  }
+}
+
+TEST(ZBufferFast, RejectsBadOptionsLikeTheReference) {
+  const Scene scene = sightline::testing::random_soup(1, 10);
+  const Camera camera = sightline::testing::random_camera(1, 32, 32);
+  ZBufferOptions options;
+  options.subpixel_bits = 0;
+  EXPECT_THROW(render_zbuffer(scene, camera, options), Error);
+  options.subpixel_bits = 17;
+  EXPECT_THROW(render_zbuffer(scene, camera, options), Error);
+}
+
+TEST(ZBufferFast, CountsWhatItSkips) {
+  // A closed box seen from outside behind a wall: back faces culled, the box hidden behind
+  // the wall rejected by the coarse depth test, most tiles of a wide image untouched.
+  Scene scene;
+  scene.source = "test";
+  append_mesh(scene, {{-0.6, -0.6, -3}, {0.6, -0.6, -3}, {0.6, 0.6, -3}, {-0.6, 0.6, -3}}, {{0, 1, 2}, {0, 2, 3}}, "wall");
+  sightline::testing::append_box(scene, {-0.5, -0.5, -8}, {0.5, 0.5, -7});
+  append_mesh(scene, {{-1, -1, 5}, {1, -1, 5}, {0, 1, 5}}, {{0, 1, 2}}, "behind the eye");
+  Camera camera;
+  camera.eye = {0, 0, 0};
+  camera.target = {0, 0, -1};
+  camera.fov_y_deg = 20;
+  camera.width = 1024;
+  camera.height = 256;
+  camera.near = 0.5;
+  camera.far = 50;
+  ZBufferStats stats;
+  render_zbuffer(scene, camera, {}, &stats);
+  EXPECT_EQ(stats.primitives.culled_backface, 10u);  // all but the box's face towards the eye
+  EXPECT_EQ(stats.primitives.rejected_outcode, 1u);
+  EXPECT_GT(stats.binning.triangles_depth_rejected, 0u);
+  EXPECT_GT(stats.binning.tiles_untouched, 0u);
+  EXPECT_EQ(stats.binning.tiles, 16u * 4u);
+  expect_fast_equals_reference(scene, camera, 8, CullMode::Auto, "wall and box");
+}
+
+}  // namespace
+}  // namespace sightline::raster
