@@ -11,6 +11,9 @@ sightline_library(raster
     primitive_setup.cpp
     raster_isa.cpp
     render_zbuffer.cpp
+    setup_kernels_avx2.cpp
+    setup_kernels_avx512.cpp
+    setup_kernels_scalar.cpp
     shading.cpp
     tile_kernels_avx2.cpp
     tile_kernels_avx512.cpp
@@ -25,6 +28,6 @@ sightline_library(raster
 # Per-instruction-set kernels: their own flags, chosen at run time (raster/raster_isa.cpp). No FMA
 # flag anywhere, and -ffp-contract=off from sightline_warnings, so float operations round exactly
 # as in the scalar reference.
-set_source_files_properties(tile_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
-set_source_files_properties(tile_kernels_avx512.cpp PROPERTIES
+set_source_files_properties(tile_kernels_avx2.cpp setup_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+set_source_files_properties(tile_kernels_avx512.cpp setup_kernels_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw;-mavx2;-mpopcnt")

@@ -21,22 +21,21 @@ inline constexpr int kPixelsPerBlock = kBlockSize * kBlockSize;
 // zbuffer_renderer.cpp for the bound): 32-bit integers, integers exact in a double, or int64.
 enum Tier : std::uint8_t { kTier32 = 0, kTier53 = 1, kTier64 = 2 };
 
-// One set-up triangle (raster/triangle_setup.hpp) as the tile loop reads it. Edge i at sample P
-// is E_i = a[i] * P.x + b[i] * P.y + c[i] (exact in int64); P is covered when every E_i >= the
-// bit i of `bias`; its depth is (dw[0] * float(E_0) + dw[1] * float(E_1)) + dw[2] * float(E_2).
-struct Triangle {
-  std::int64_t c[3];
-  std::int64_t area2;                       // E_0 + E_1 + E_2 at every sample, > 0
-  std::int32_t a[3], b[3];                  // |a|, |b| <= 2^30 (coordinates stay within +-2^29)
+// One set-up triangle (raster/triangle_setup.hpp) as binning stores it: one cache line. The
+// edge functions follow from the snapped vertices (binned_edges_p.hpp): edge i runs from vertex
+// i + 1 to vertex i + 2, E_i(P) = a_i P.x + b_i P.y + c_i with a_i = -dy, b_i = dx,
+// c_i = dy x_from - dx y_from, exact in int64; P is covered when every E_i >= its top-left bias,
+// and its depth is (dw[0] * float(E_0) + dw[1] * float(E_1)) + dw[2] * float(E_2).
+struct alignas(64) Triangle {
+  std::int32_t x[3], y[3];                  // snapped vertices, ordered so that area2 > 0; |.| <= 2^29
   float dw[3];                              // depth weights, >= 0
   float z_bound;                            // >= every depth the kernels can compute for a covered sample
   std::uint32_t id;                         // primitive id
   std::uint16_t min_x, max_x, min_y, max_y;  // inclusive pixel bounds, inside the image
-  std::uint8_t bias;                        // bit i: bias of edge i (0 on top-left edges, else 1)
   std::uint8_t tier;                        // Tier
-  std::uint16_t reserved;                   // zero
+  std::uint8_t reserved[11];                // zero
 };
-static_assert(sizeof(Triangle) == 88);
+static_assert(sizeof(Triangle) == 64);
 
 // Counters of one tile, summed over tiles.
 struct TileCounters {

@@ -1,26 +1,32 @@
 #include "raster/binning_p.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
 #include "mesh/error.hpp"
+#include "raster/binned_edges_p.hpp"
 
 namespace sightline::raster {
 namespace {
 
-// The kernels' lanes for t (binned::Tier). Inside a block that survives the trivial reject of
-// tile_loop_p.hpp, every edge has max >= bias and min <= area2 over the block, and its values
-// span at most R = (|a| + |b|) * 7 * step across the block's 8 x 8 samples; so every value the
-// kernels compute there lies in [-R, area2 + R]. When area2 + R < 2^31 the kernels may use int32
-// lanes, when it is < 2^53 doubles hold every value exactly, else they need int64.
-std::uint8_t tier_of(const binned::Triangle& t, int subpixel_bits) {
-  std::int64_t span = 0;
-  for (int i = 0; i < 3; ++i)
-    span = std::max(span, std::int64_t{std::abs(t.a[i])} + std::int64_t{std::abs(t.b[i])});
-  const std::int64_t range = span * (binned::kBlockSize - 1) * (std::int64_t{1} << subpixel_bits);  // <= 2^53.8
-  const std::int64_t reach = t.area2 + range;                                                          // <= 2^62
+// The kernels' lanes for t (binned::Tier). Every block the tile loop visits holds a sample Q of
+// t's pixel bounds, which lie inside the bounding box of its vertices (width bw, height bh); as
+// E_i(Q) = a_i (Q.x - x_from) + b_i (Q.y - y_from) with the vertex `from` in the box,
+// |E_i(Q)| <= |a_i| bw + |b_i| bh. Every lane of the block is within 7 pixels of Q in x and y,
+// so |E_i| <= |a_i| (bw + 7 step) + |b_i| (bh + 7 step) =: reach_i there. With reach = max_i
+// reach_i: int32 lanes are exact when reach < 2^31, doubles when reach < 2^53, else the kernels
+// need int64 (|E| < 2^62 for every sample within the guard band). setup_lanes_impl_p.hpp
+// computes the same bound.
+std::uint8_t tier_of(const binned::Triangle& t, const binned::Edges& e, int subpixel_bits) {
+  const std::int64_t pad = 7 * (std::int64_t{1} << subpixel_bits);
+  const std::int64_t bw = std::max({t.x[0], t.x[1], t.x[2]}) - std::min({t.x[0], t.x[1], t.x[2]}) + pad;
+  const std::int64_t bh = std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]}) + pad;
+  std::int64_t reach = 0;
+  for (int i = 0; i < 3; ++i)  // each term <= 2^30 (2^30 + 2^19)
+    reach = std::max(reach, std::int64_t{std::abs(e.a[i])} * bw + std::int64_t{std::abs(e.b[i])} * bh);
   if (reach < (std::int64_t{1} << 31)) return binned::kTier32;
   if (reach < (std::int64_t{1} << 53)) return binned::kTier53;
   return binned::kTier64;
@@ -29,9 +35,9 @@ std::uint8_t tier_of(const binned::Triangle& t, int subpixel_bits) {
 // An upper bound of every depth the kernels compute at a covered sample: there every E_i >= 0
 // and they sum to area2, so sum dw_i E_i <= max dw * area2; the float evaluation adds at most
 // (1 + 2^-24)^4 relative and 2^-148 absolute (subnormals). Rounded up to float.
-float depth_bound(const binned::Triangle& t) {
+float depth_bound(const binned::Triangle& t, const binned::Edges& e) {
   const double max_weight = std::max({t.dw[0], t.dw[1], t.dw[2]});
-  const double bound = max_weight * static_cast<double>(t.area2) * (1.0 + 0x1p-18) + 0x1p-125;
+  const double bound = max_weight * static_cast<double>(e.area2) * (1.0 + 0x1p-18) + 0x1p-125;
   float f = static_cast<float>(bound);
   if (static_cast<double>(f) < bound) f = std::nextafter(f, std::numeric_limits<float>::infinity());
   return f;
@@ -52,38 +58,25 @@ TileGrid make_tile_grid(int width, int height, int subpixel_bits) {
 binned::Triangle make_record(const TriangleSetup& t, std::uint32_t id, int subpixel_bits) {
   binned::Triangle r{};
   for (int i = 0; i < 3; ++i) {
-    // Snapped coordinates lie within +-2^29 (raster/fixed_point.hpp), so |a|, |b| <= 2^30.
-    SL_DCHECK(std::abs(t.a[i]) <= (std::int64_t{1} << 30) && std::abs(t.b[i]) <= (std::int64_t{1} << 30));
-    r.a[i] = static_cast<std::int32_t>(t.a[i]);
-    r.b[i] = static_cast<std::int32_t>(t.b[i]);
-    r.c[i] = t.c[i];
+    // Snapped coordinates lie within +-2^29 (raster/fixed_point.hpp).
+    SL_DCHECK(std::abs(t.vertex[i].x) <= (std::int64_t{1} << 29) && std::abs(t.vertex[i].y) <= (std::int64_t{1} << 29));
+    r.x[i] = static_cast<std::int32_t>(t.vertex[i].x);
+    r.y[i] = static_cast<std::int32_t>(t.vertex[i].y);
     r.dw[i] = t.depth_weight[i];
-    r.bias = static_cast<std::uint8_t>(r.bias | (t.bias[i] << i));
   }
-  r.area2 = t.area2;
   r.id = id;
   r.min_x = static_cast<std::uint16_t>(t.min_x);
   r.max_x = static_cast<std::uint16_t>(t.max_x);
   r.min_y = static_cast<std::uint16_t>(t.min_y);
   r.max_y = static_cast<std::uint16_t>(t.max_y);
-  r.tier = tier_of(r, subpixel_bits);
-  r.z_bound = depth_bound(r);
+  finish_record(r, subpixel_bits);
   return r;
 }
 
-bool may_cover_rect(const binned::Triangle& t, int x0, int y0, int x1, int y1, const TileGrid& grid) {
-  const int s = grid.subpixel_bits;
-  const std::int64_t step = std::int64_t{1} << s;
-  const std::int64_t sx = static_cast<std::int64_t>(2 * x0 + 1 - grid.width) << (s - 1);  // sample_x
-  const std::int64_t sy = static_cast<std::int64_t>(2 * y0 + 1 - grid.height) << (s - 1);
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t e = t.a[i] * sx + t.b[i] * sy + t.c[i];
-    const std::int64_t ex = t.a[i] * step * (x1 - x0), ey = t.b[i] * step * (y1 - y0);
-    const std::int64_t lo = e + std::min<std::int64_t>(ex, 0) + std::min<std::int64_t>(ey, 0);
-    const std::int64_t hi = e + std::max<std::int64_t>(ex, 0) + std::max<std::int64_t>(ey, 0);
-    if (hi < ((t.bias >> i) & 1) || lo > t.area2) return false;
-  }
-  return true;
+void finish_record(binned::Triangle& r, int subpixel_bits) {
+  const binned::Edges e = binned::expand(r);
+  r.tier = tier_of(r, e, subpixel_bits);
+  r.z_bound = depth_bound(r, e);
 }
 
 }  // namespace sightline::raster

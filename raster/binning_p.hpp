@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "raster/binned_edges_p.hpp"
 #include "raster/binned_triangle_p.hpp"
 #include "raster/triangle_setup.hpp"
 
@@ -21,12 +22,29 @@ TileGrid make_tile_grid(int width, int height, int subpixel_bits);
 // The record of a set-up triangle of primitive `id` (see binned::Triangle for its contract).
 binned::Triangle make_record(const TriangleSetup& t, std::uint32_t id, int subpixel_bits);
 
+// Sets r.tier and r.z_bound from its other fields.
+void finish_record(binned::Triangle& r, int subpixel_bits);
+
 // True when some sample of the pixel rectangle [x0, x1] x [y0, y1] may be covered by t (false
 // means certainly none: an edge is below its bias, or above area2, at every sample).
-bool may_cover_rect(const binned::Triangle& t, int x0, int y0, int x1, int y1, const TileGrid& grid);
+inline bool may_cover_rect(const binned::Edges& t, int x0, int y0, int x1, int y1, const TileGrid& grid) {
+  const int s = grid.subpixel_bits;
+  const std::int64_t step = std::int64_t{1} << s;
+  const std::int64_t sx = static_cast<std::int64_t>(2 * x0 + 1 - grid.width) << (s - 1);  // sample_x
+  const std::int64_t sy = static_cast<std::int64_t>(2 * y0 + 1 - grid.height) << (s - 1);
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t e = t.a[i] * sx + t.b[i] * sy + t.c[i];
+    const std::int64_t ex = t.a[i] * step * (x1 - x0), ey = t.b[i] * step * (y1 - y0);
+    const std::int64_t lo = e + (ex < 0 ? ex : 0) + (ey < 0 ? ey : 0);
+    const std::int64_t hi = e + (ex > 0 ? ex : 0) + (ey > 0 ? ey : 0);
+    if (hi < ((t.bias >> i) & 1) || lo > t.area2) return false;
+  }
+  return true;
+}
 
 // Calls visit(tile index) for every tile t is binned to, in row-major order; returns how many
 // tiles of its bounds were skipped because it certainly misses them.
+// (Only for the portable translation units: binned::Edges is local to each.)
 template <class Visit>
 std::uint32_t for_each_binned_tile(const binned::Triangle& t, const TileGrid& grid, Visit&& visit) {
   constexpr int kT = binned::kTileSize;
@@ -35,12 +53,13 @@ std::uint32_t for_each_binned_tile(const binned::Triangle& t, const TileGrid& gr
     visit(ty0 * grid.columns + tx0);
     return 0;
   }
+  const binned::Edges edges = binned::expand(t);
   std::uint32_t skipped = 0;
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
       const int x0 = tx * kT > t.min_x ? tx * kT : t.min_x, x1 = tx * kT + kT - 1 < t.max_x ? tx * kT + kT - 1 : t.max_x;
       const int y0 = ty * kT > t.min_y ? ty * kT : t.min_y, y1 = ty * kT + kT - 1 < t.max_y ? ty * kT + kT - 1 : t.max_y;
-      if (may_cover_rect(t, x0, y0, x1, y1, grid))
+      if (may_cover_rect(edges, x0, y0, x1, y1, grid))
         visit(ty * grid.columns + tx);
       else
         ++skipped;

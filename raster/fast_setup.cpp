@@ -1,38 +1,153 @@
 #include "raster/fast_setup_p.hpp"
 
+#include <algorithm>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace sightline::raster {
+namespace {
 
-void prepare_view_into(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull, PreparedView& out) {
-  out.view = make_view_transform(camera);
-  out.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
-  out.volume = make_clip_volume(out.view, out.mapping);
-  out.clip.resize(scene.vertices.size());
-  out.outcodes.resize(scene.vertices.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.vertices.size(), 16384),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                        out.clip[i] = out.view.to_clip(scene.vertices[i]);
-                        out.outcodes[i] = static_cast<std::uint8_t>(outcode(out.clip[i], out.volume));
-                      }
-                    });
-  out.culling = decide_culling(scene, camera, cull);
+lanes::ViewConstants view_constants(const PreparedView& p) {
+  lanes::ViewConstants k;
+  for (int i = 0; i < 3; ++i) {
+    k.eye[i] = p.view.eye[i];
+    k.right[i] = p.view.right[i];
+    k.up[i] = p.view.up[i];
+    k.forward[i] = p.view.forward[i];
+  }
+  k.scale_x = p.view.scale_x;
+  k.scale_y = p.view.scale_y;
+  k.near = p.volume.near;
+  k.far = p.volume.far;
+  k.guard_x = p.volume.guard_x;
+  k.guard_y = p.volume.guard_y;
+  k.fixed_per_ndc_x = p.mapping.fixed_per_ndc_x;
+  k.fixed_per_ndc_y = p.mapping.fixed_per_ndc_y;
+  return k;
 }
 
-void setup_chunk(const Scene& scene, const PreparedView& prepared, const TileGrid& grid, SetupChunk& chunk) {
-  chunk.records.clear();
+lanes::Constants lane_constants(const PreparedView& p) {
+  lanes::Constants k;
+  const int s = p.mapping.subpixel_bits;
+  k.subpixel_bits = s;
+  k.offset_x = (p.mapping.width - 1) * (1 << (s - 1));
+  k.offset_y = (p.mapping.height - 1) * (1 << (s - 1));
+  k.width_px = p.mapping.width;
+  k.height_px = p.mapping.height;
+  k.max_x = p.mapping.width - 1;
+  k.max_y = p.mapping.height - 1;
+  for (int i = 0; i < 3; ++i) k.eye[i] = p.view.eye[i];
+  return k;
+}
+
+void store_lane(const lanes::SetupLanes& l, int j, std::uint32_t id, binned::Triangle& r) {
+  for (int v = 0; v < 3; ++v) {
+    r.x[v] = l.sx[v][j];
+    r.y[v] = l.sy[v][j];
+    r.dw[v] = l.dw[v][j];
+  }
+  r.z_bound = l.z_bound[j];
+  r.id = id;
+  r.min_x = static_cast<std::uint16_t>(l.min_x[j]);
+  r.max_x = static_cast<std::uint16_t>(l.max_x[j]);
+  r.min_y = static_cast<std::uint16_t>(l.min_y[j]);
+  r.max_y = static_cast<std::uint16_t>(l.max_y[j]);
+  r.tier = static_cast<std::uint8_t>(l.tier[j]);
+}
+
+}  // namespace
+
+void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                       const lanes::Functions& kernels, FrontEnd& front) {
+  PreparedView& p = front.prepared;
+  p.view = make_view_transform(camera);
+  p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
+  p.volume = make_clip_volume(p.view, p.mapping);
+  p.culling = decide_culling(scene, camera, cull);
+  front.kernels = kernels;
+  const std::size_t n = scene.vertices.size();
+  front.screen.resize(n);
+  front.outcode.resize(n);
+  const lanes::ViewConstants k = view_constants(p);
+  const auto* xyz = reinterpret_cast<const double*>(scene.vertices.data());
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    kernels.transform(xyz, r.begin(), r.end(), k, front.screen.data(), front.outcode.data());
+  });
+}
+
+void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, SetupChunk& chunk) {
+  const PreparedView& p = front.prepared;
+  chunk.record_count = 0;
+  // Room for one record per primitive; clipped primitives (up to 7 each) grow it.
+  if (chunk.records.size() < chunk.end - chunk.begin) chunk.records.resize(chunk.end - chunk.begin);
   chunk.primitives = {};
   chunk.tile_edge_rejected = 0;
   chunk.tile_count.assign(static_cast<std::size_t>(grid.count()), 0);
-  SetupBatch batch;
-  for (std::uint32_t id = chunk.begin; id < chunk.end; ++id) {
-    const std::size_t n = setup_primitive(scene, prepared, id, batch, chunk.primitives);
-    for (std::size_t k = 0; k < n; ++k) {
-      chunk.records.push_back(make_record(batch[k], id, grid.subpixel_bits));
-      chunk.tile_edge_rejected +=
-          for_each_binned_tile(chunk.records.back(), grid, [&](int tile) { ++chunk.tile_count[tile]; });
+  if (!chunk.lanes) chunk.lanes = std::make_unique<lanes::SetupLanes>();
+  lanes::SetupLanes& l = *chunk.lanes;
+  const lanes::Constants k = lane_constants(p);
+  // The next record slot; counts its tiles once filled.
+  const auto next_record = [&]() -> binned::Triangle& {
+    if (chunk.record_count == chunk.records.size()) chunk.records.resize(chunk.records.size() + 64);
+    return chunk.records[chunk.record_count++];
+  };
+  const auto count_tiles = [&](const binned::Triangle& r) {
+    chunk.tile_edge_rejected += for_each_binned_tile(r, grid, [&](int tile) { ++chunk.tile_count[tile]; });
+  };
+  std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
+  SetupBatch clipped;
+  for (std::uint32_t base = chunk.begin; base < chunk.end; base += lanes::kLanes) {
+    const int n = static_cast<int>(std::min<std::uint32_t>(lanes::kLanes, chunk.end - base));
+    // Gather the lanes.
+    for (int j = 0; j < n; ++j) {
+      const Triangle& t = scene.triangles[base + j];
+      const CulledFaces culling = p.culling[scene.triangle_mesh[base + j]];
+      l.cull[j] = static_cast<std::int32_t>(culling);
+      code_or[j] = static_cast<std::uint8_t>(front.outcode[t[0]] | front.outcode[t[1]] | front.outcode[t[2]]);
+      code_and[j] = static_cast<std::uint8_t>(front.outcode[t[0]] & front.outcode[t[1]] & front.outcode[t[2]]);
+      for (int v = 0; v < 3; ++v) {
+        const std::uint32_t i = t[v];
+        const lanes::ScreenVertex& sv = front.screen[i];
+        l.fx[v][j] = sv.fx;
+        l.fy[v][j] = sv.fy;
+        l.ux[v][j] = sv.ux;
+        l.uy[v][j] = sv.uy;
+        l.iw[v][j] = sv.iw;
+        const glm::dvec3& world = culling != CulledFaces::None ? scene.vertices[i] : glm::dvec3(0.0);
+        l.px[v][j] = world.x;
+        l.py[v][j] = world.y;
+        l.pz[v][j] = world.z;
+      }
+    }
+    front.kernels.setup(l, n, k);
+    // In id order, as setup_primitive: cull, reject, clip if needed, else the lane's setup.
+    for (int j = 0; j < n; ++j) {
+      const std::uint32_t id = base + static_cast<std::uint32_t>(j);
+      PrimitiveStats& s = chunk.primitives;
+      ++s.triangles_in;
+      if (l.culled[j]) {
+        ++s.culled_backface;
+      } else if (code_and[j] != 0) {
+        ++s.rejected_outcode;
+      } else if (code_or[j] != 0) {
+        const Triangle& t = scene.triangles[id];
+        const std::array<ClipPoint, 3> clip{p.view.to_clip(scene.vertices[t[0]]), p.view.to_clip(scene.vertices[t[1]]),
+                                            p.view.to_clip(scene.vertices[t[2]])};
+        const std::size_t count = setup_clip_triangle(clip, code_or[j], 0, p, clipped, s);
+        for (std::size_t c = 0; c < count; ++c) {
+          binned::Triangle& r = next_record();
+          r = make_record(clipped[c], id, grid.subpixel_bits);
+          count_tiles(r);
+        }
+      } else if (!l.valid[j]) {
+        ++s.degenerate;
+      } else {
+        ++s.rasterized;
+        binned::Triangle& r = next_record();
+        store_lane(l, j, id, r);
+        count_tiles(r);
+      }
     }
   }
 }

@@ -1,8 +1,12 @@
-// The fast z-buffer's front end: every vertex transformed once (in parallel), then primitives
-// set up chunk by chunk, in id order within a chunk, into binned records with their tile counts.
+// The fast z-buffer's front end: every vertex transformed once (threads, SIMD), then primitives
+// set up in chunks of consecutive ids (threads), 64 at a time in SIMD lanes, into binned records
+// with their tile counts. Triangles that cross the near/far planes or leave the guard band take
+// the scalar clipping path of raster/primitive_setup.hpp, so every primitive is set up exactly as
+// setup_primitive does it.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mesh/camera.hpp"
@@ -10,24 +14,36 @@
 #include "raster/binned_triangle_p.hpp"
 #include "raster/binning_p.hpp"
 #include "raster/primitive_setup.hpp"
+#include "raster/setup_lanes_p.hpp"
 
 namespace sightline::raster {
+
+// Per-vertex results of the vertex pass, structure of arrays.
+struct FrontEnd {
+  PreparedView prepared;  // view, mapping, clip volume, culling decisions (clip/outcodes unused)
+  lanes::Functions kernels{};
+  std::vector<lanes::ScreenVertex> screen;
+  std::vector<std::uint8_t> outcode;
+};
 
 // The set-up triangles of primitives [begin, end), in drawing order, and their tile counts.
 struct SetupChunk {
   std::uint32_t begin = 0, end = 0;
-  std::vector<binned::Triangle> records;
+  std::vector<binned::Triangle> records;  // the first record_count are this frame's (the rest: capacity)
+  std::size_t record_count = 0;
   std::vector<std::uint8_t> drawn, hidden;  // per record, set by the tile loop
   std::vector<std::uint32_t> tile_count;    // per tile: records binned there; then the bin write cursor
   PrimitiveStats primitives;
   std::uint64_t tile_edge_rejected = 0;
+  std::unique_ptr<lanes::SetupLanes> lanes;  // scratch
 };
 
-// prepare_view (raster/primitive_setup.hpp) into `out`, reusing its buffers, vertices in parallel.
-void prepare_view_into(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull, PreparedView& out);
+// Transforms every vertex (in parallel) into `front`, reusing its buffers.
+void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                       const lanes::Functions& kernels, FrontEnd& front);
 
-// Sets up primitives [chunk.begin, chunk.end) exactly as setup_primitive does, appends their
-// records and counts the tiles each is binned to. Clears the chunk's previous contents.
-void setup_chunk(const Scene& scene, const PreparedView& prepared, const TileGrid& grid, SetupChunk& chunk);
+// Sets up primitives [chunk.begin, chunk.end) exactly as setup_primitive does, replaces the
+// chunk's records with theirs and counts the tiles each is binned to.
+void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, SetupChunk& chunk);
 
 }  // namespace sightline::raster

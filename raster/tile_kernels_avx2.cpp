@@ -28,7 +28,6 @@ inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z,
   const __m256 w = _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(depth, old, _CMP_GT_OQ));
   const auto written = static_cast<unsigned>(_mm256_movemask_ps(w));
   r.tested += static_cast<std::uint32_t>(__builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(covered)))));
-  if (!written) return;
   _mm256_store_ps(zp, _mm256_blendv_ps(old, depth, w));
   _mm256_store_si256(ip, _mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(_mm256_load_si256(ip)),
                                                               _mm256_castsi256_ps(ids), w)));
@@ -45,7 +44,7 @@ struct Avx2Kernels {
     std::int64_t step;
   };
 
-  static void prepare(const Triangle& t, std::int64_t step, Prepared& p) {
+  static void prepare(const Edges& t, std::int64_t step, Prepared& p) {
     p.step = step;
     for (int i = 0; i < 3; ++i) {  // the other tiers' members, zero
       p.offset32[i] = _mm256_setzero_si256();
@@ -69,20 +68,20 @@ struct Avx2Kernels {
     }
   }
 
-  static BlockResult raster(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                            float* z, std::uint32_t* id) {
-    if (t.tier == kTier32) return raster32(t, p, e, lanes, z, id);
-    if (t.tier == kTier53) return raster53(t, p, e, lanes, z, id);
-    return raster_block_scalar(t, p.step, e, lanes, z, id);
+  static BlockResult raster(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0,
+                            int r1, float* z, std::uint32_t* id) {
+    if (t.tier == kTier32) return raster32(t, p, e, lanes, r0, r1, z, id);
+    if (t.tier == kTier53) return raster53(t, p, e, lanes, r0, r1, z, id);
+    return raster_block_scalar(t, p.step, e, lanes, r0, r1, z, id);
   }
 
-  static __m256 depth_of(const Triangle& t, __m256 f0, __m256 f1, __m256 f2) {
+  static __m256 depth_of(const Edges& t, __m256 f0, __m256 f1, __m256 f2) {
     return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(t.dw[0]), f0), _mm256_mul_ps(_mm256_set1_ps(t.dw[1]), f1)),
                          _mm256_mul_ps(_mm256_set1_ps(t.dw[2]), f2));
   }
 
-  static BlockResult raster32(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                              float* z, std::uint32_t* id) {
+  static BlockResult raster32(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
     // E >= bias as E > bias - 1.
     const __m256i below0 = _mm256_set1_epi32((t.bias & 1) - 1), below1 = _mm256_set1_epi32(((t.bias >> 1) & 1) - 1),
@@ -91,30 +90,27 @@ struct Avx2Kernels {
     // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
                e2 = static_cast<std::int32_t>(e[2]);
-    for (int row = 0; row < kBlockSize; ++row) {
+    for (int row = r0; row <= r1; ++row) {
       const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      if (!bits) continue;
       const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * p.row_step32[0]), p.offset32[0]);
       const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * p.row_step32[1]), p.offset32[1]);
       const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * p.row_step32[2]), p.offset32[2]);
       const __m256i covered = _mm256_and_si256(
           _mm256_and_si256(_mm256_cmpgt_epi32(v0, below0), _mm256_cmpgt_epi32(v1, below1)),
           _mm256_and_si256(_mm256_cmpgt_epi32(v2, below2), lanes_of(bits)));
-      if (_mm256_testz_si256(covered, covered)) continue;
       const __m256 depth = depth_of(t, _mm256_cvtepi32_ps(v0), _mm256_cvtepi32_ps(v1), _mm256_cvtepi32_ps(v2));
       depth_test_row(depth, covered, ids, z, id, row, r);
     }
     return r;
   }
 
-  static BlockResult raster53(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                              float* z, std::uint32_t* id) {
+  static BlockResult raster53(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
     const __m256d bias[3] = {_mm256_set1_pd(t.bias & 1), _mm256_set1_pd((t.bias >> 1) & 1), _mm256_set1_pd((t.bias >> 2) & 1)};
     const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
-    for (int row = 0; row < kBlockSize; ++row) {
+    for (int row = r0; row <= r1; ++row) {
       const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      if (!bits) continue;
       __m256d v[3][2];
       unsigned inside = bits;
       for (int i = 0; i < 3; ++i) {
@@ -125,7 +121,6 @@ struct Avx2Kernels {
         inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][0], bias[i], _CMP_GE_OQ))) |
                   static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][1], bias[i], _CMP_GE_OQ))) << 4;
       }
-      if (!inside) continue;
       __m256 f[3];
       for (int i = 0; i < 3; ++i) f[i] = _mm256_set_m128(_mm256_cvtpd_ps(v[i][1]), _mm256_cvtpd_ps(v[i][0]));
       depth_test_row(depth_of(t, f[0], f[1], f[2]), lanes_of(inside), ids, z, id, row, r);

@@ -25,7 +25,7 @@ struct Avx512Kernels {
     std::int64_t step;
   };
 
-  static void prepare(const Triangle& t, std::int64_t step, Prepared& p) {
+  static void prepare(const Edges& t, std::int64_t step, Prepared& p) {
     p.step = step;
     for (int i = 0; i < 3; ++i) {  // the other tier's members, zero
       p.offset32[i] = p.offset64[i] = _mm512_setzero_si512();
@@ -50,13 +50,13 @@ struct Avx512Kernels {
     }
   }
 
-  static BlockResult raster(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                            float* z, std::uint32_t* id) {
-    return t.tier == kTier32 ? raster32(t, p, e, lanes, z, id) : raster64(t, p, e, lanes, z, id);
+  static BlockResult raster(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0,
+                            int r1, float* z, std::uint32_t* id) {
+    return t.tier == kTier32 ? raster32(t, p, e, lanes, r0, r1, z, id) : raster64(t, p, e, lanes, r0, r1, z, id);
   }
 
-  static BlockResult raster32(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                              float* z, std::uint32_t* id) {
+  static BlockResult raster32(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
     const __m512 dw0 = _mm512_set1_ps(t.dw[0]), dw1 = _mm512_set1_ps(t.dw[1]), dw2 = _mm512_set1_ps(t.dw[2]);
     const __m512i bias0 = _mm512_set1_epi32(t.bias & 1), bias1 = _mm512_set1_epi32((t.bias >> 1) & 1),
@@ -65,16 +65,14 @@ struct Avx512Kernels {
     // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
                e2 = static_cast<std::int32_t>(e[2]);
-    for (int pair = 0; pair < 4; ++pair) {
+    for (int pair = r0 / 2; pair <= r1 / 2; ++pair) {  // no branch on masks: small triangles mispredict
       __mmask16 m = static_cast<__mmask16>(lanes >> (16 * pair));
-      if (!m) continue;
       const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * p.pair_step32[0]), p.offset32[0]);
       const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * p.pair_step32[1]), p.offset32[1]);
       const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * p.pair_step32[2]), p.offset32[2]);
       m = _mm512_mask_cmpge_epi32_mask(m, v0, bias0);
       m = _mm512_mask_cmpge_epi32_mask(m, v1, bias1);
       m = _mm512_mask_cmpge_epi32_mask(m, v2, bias2);
-      if (!m) continue;
       const __m512 depth = _mm512_add_ps(
           _mm512_add_ps(_mm512_mul_ps(dw0, _mm512_cvtepi32_ps(v0)), _mm512_mul_ps(dw1, _mm512_cvtepi32_ps(v1))),
           _mm512_mul_ps(dw2, _mm512_cvtepi32_ps(v2)));
@@ -89,23 +87,21 @@ struct Avx512Kernels {
     return r;
   }
 
-  static BlockResult raster64(const Triangle& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
-                              float* z, std::uint32_t* id) {
+  static BlockResult raster64(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+                              int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
     const __m256 dw0 = _mm256_set1_ps(t.dw[0]), dw1 = _mm256_set1_ps(t.dw[1]), dw2 = _mm256_set1_ps(t.dw[2]);
     const __m512i bias0 = _mm512_set1_epi64(t.bias & 1), bias1 = _mm512_set1_epi64((t.bias >> 1) & 1),
                   bias2 = _mm512_set1_epi64((t.bias >> 2) & 1);
     const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
-    for (int row = 0; row < kBlockSize; ++row) {
+    for (int row = r0; row <= r1; ++row) {
       __mmask8 m = static_cast<__mmask8>(lanes >> (8 * row));
-      if (!m) continue;
       const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * p.row_step64[0]), p.offset64[0]);
       const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * p.row_step64[1]), p.offset64[1]);
       const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * p.row_step64[2]), p.offset64[2]);
       m = _mm512_mask_cmpge_epi64_mask(m, v0, bias0);
       m = _mm512_mask_cmpge_epi64_mask(m, v1, bias1);
       m = _mm512_mask_cmpge_epi64_mask(m, v2, bias2);
-      if (!m) continue;
       const __m256 depth = _mm256_add_ps(
           _mm256_add_ps(_mm256_mul_ps(dw0, _mm512_cvtepi64_ps(v0)), _mm256_mul_ps(dw1, _mm512_cvtepi64_ps(v1))),
           _mm256_mul_ps(dw2, _mm512_cvtepi64_ps(v2)));

@@ -9,14 +9,16 @@
 // Kernel interface (K):
 //   K::Prepared                       per-triangle constants, made once per (triangle, tile)
 //   K::prepare(t, step, prepared)     sets every member of prepared
-//   K::raster(t, prepared, e, lanes, z, id) -> BlockResult: depth-test the pixels of one block
-//       whose bit is set in `lanes` (bit 8 * row + column); e[i] = E_i at the block's first sample
+//   K::raster(t, prepared, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one
+//       block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1;
+//       e[i] = E_i at the block's first sample
 //   K::block_min(z, valid)            min of z over the pixels set in `valid`
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
 #pragma once
 
 #include <cstdint>
 
+#include "raster/binned_edges_p.hpp"
 #include "raster/binned_triangle_p.hpp"
 
 namespace sightline::raster::binned {
@@ -54,7 +56,7 @@ inline std::uint64_t rect_mask(int c0, int c1, int r0, int r1) {
 // be covered: some edge is below its bias everywhere, or above area2 everywhere (the three edge
 // functions sum to area2, so then another one is negative). Otherwise *bound is an upper bound
 // of every depth a kernel can compute at a covered sample of the rectangle.
-inline bool classify_rect(const Triangle& t, const std::int64_t e[3], std::int64_t dx, std::int64_t dy, double* bound) {
+inline bool classify_rect(const Edges& t, const std::int64_t e[3], std::int64_t dx, std::int64_t dy, double* bound) {
   double z = 0.0;
   for (int i = 0; i < 3; ++i) {
     const std::int64_t ex = t.a[i] * dx, ey = t.b[i] * dy;  // |.| <= 2^30 * 2^22
@@ -73,18 +75,18 @@ inline bool classify_rect(const Triangle& t, const std::int64_t e[3], std::int64
 }
 
 // The exact per-pixel kernel: the reference's arithmetic on one block (every tier).
-inline BlockResult raster_block_scalar(const Triangle& t, std::int64_t step, const std::int64_t e[3],
-                                       std::uint64_t lanes, float* z, std::uint32_t* id) {
+inline BlockResult raster_block_scalar(const Edges& t, std::int64_t step, const std::int64_t e[3],
+                                       std::uint64_t lanes, int r0, int r1, float* z, std::uint32_t* id) {
   BlockResult result;
   const std::int64_t bias0 = t.bias & 1, bias1 = (t.bias >> 1) & 1, bias2 = (t.bias >> 2) & 1;
-  for (int row = 0; row < kBlockSize; ++row) {
+  for (int row = r0; row <= r1; ++row) {
     const unsigned row_lanes = static_cast<unsigned>(lanes >> (kBlockSize * row)) & 0xFFu;
     if (row_lanes == 0) continue;
-    const std::int64_t r0 = e[0] + t.b[0] * step * row, r1 = e[1] + t.b[1] * step * row, r2 = e[2] + t.b[2] * step * row;
+    const std::int64_t w0 = e[0] + t.b[0] * step * row, w1 = e[1] + t.b[1] * step * row, w2 = e[2] + t.b[2] * step * row;
     for (int column = 0; column < kBlockSize; ++column) {
       if (!((row_lanes >> column) & 1u)) continue;
-      const std::int64_t e0 = r0 + t.a[0] * step * column, e1 = r1 + t.a[1] * step * column,
-                         e2 = r2 + t.a[2] * step * column;
+      const std::int64_t e0 = w0 + t.a[0] * step * column, e1 = w1 + t.a[1] * step * column,
+                         e2 = w2 + t.a[2] * step * column;
       if (e0 < bias0 || e1 < bias1 || e2 < bias2) continue;
       ++result.tested;
       const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
@@ -119,41 +121,91 @@ inline void begin_tile(int tw, int th, TileScratch& s) {
   }
 }
 
+inline constexpr std::size_t kPrefetchAhead = 8;  // records
+
+// Depth-tests one block of t (the pixels set in `lanes`) and keeps the coarse depth up to date.
 template <class K>
-void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& n) {
+inline void raster_block(const Edges& t, const typename K::Prepared& prepared, const std::int64_t e_block[3],
+                         std::uint64_t lanes, int r0, int r1, int b, TileScratch& s, bool& tile_min_stale,
+                         TileCounters& n) {
+  ++n.blocks_rasterized;
+  const BlockResult r =
+      K::raster(t, prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+  n.pixels_tested += r.tested;
+  n.pixels_written += r.written;
+  if (r.written == 0) return;
+  // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the block
+  // is full (before that it is 0).
+  s.block_written[b] |= r.written_mask;
+  if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+    s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+    tile_min_stale = true;
+  }
+}
+
+template <class K>
+void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) {
   const int tw = job.x1 - job.x0, th = job.y1 - job.y0;
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
   const std::int64_t sx0 = sample_coordinate(job.x0, job.width, job.subpixel_bits);
   const std::int64_t sy0 = sample_coordinate(job.y0, job.height, job.subpixel_bits);
   begin_tile(tw, th, s);
+  TileCounters n;
   std::uint64_t ready = 0;  // blocks cleared and drawn into
   float tile_min = 0.0f;    // min of block_min: nothing nearer than this is hidden in the whole tile
   bool tile_min_stale = false;
 
   for (std::size_t k = 0; k < job.entry_count; ++k) {
+    if (k + kPrefetchAhead < job.entry_count) {  // records of a tile are scattered: fetch ahead
+      const std::uint32_t ahead = job.entries[k + kPrefetchAhead];
+      __builtin_prefetch(&job.chunk_records[ahead >> kChunkShift][ahead & kLocalMask]);
+    }
     const std::uint32_t entry = job.entries[k];
-    const Triangle& t = job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
+    const Triangle& record = job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
     ++n.triangles;
     // The triangle's pixel bounds in tile coordinates (binning made them non-empty).
-    const int rx0 = max_int(t.min_x - job.x0, 0), rx1 = min_int(t.max_x - job.x0, tw - 1);
-    const int ry0 = max_int(t.min_y - job.y0, 0), ry1 = min_int(t.max_y - job.y0, th - 1);
+    const int rx0 = max_int(record.min_x - job.x0, 0), rx1 = min_int(record.max_x - job.x0, tw - 1);
+    const int ry0 = max_int(record.min_y - job.y0, 0), ry1 = min_int(record.max_y - job.y0, th - 1);
+    const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
+    const Edges t = expand(record);
+    std::int64_t e_tile[3];  // E_i at the tile's first sample, |.| <= 2^61
+    for (int i = 0; i < 3; ++i) e_tile[i] = t.a[i] * sx0 + t.b[i] * sy0 + t.c[i];
 
-    // Tile-level coarse depth.
+    // One block (most triangles of a mesh): its bounds are the trivial reject, z_bound the depth test.
+    if (bx0 == bx1 && by0 == by1) {
+      const int b = by0 * kBlocksPerTileSide + bx0;
+      ++n.blocks_visited;
+      if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
+        ++n.blocks_depth_rejected;
+        mark(job.chunk_hidden, entry);
+        continue;
+      }
+      if (!((ready >> b) & 1)) {
+        K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+        ready |= std::uint64_t{1} << b;
+      }
+      mark(job.chunk_drawn, entry);
+      std::int64_t e_block[3];
+      for (int i = 0; i < 3; ++i) e_block[i] = e_tile[i] + t.a[i] * step * (bx0 * kBlockSize) + t.b[i] * step * (by0 * kBlockSize);
+      typename K::Prepared prepared;
+      K::prepare(t, step, prepared);
+      const int r0 = ry0 - by0 * kBlockSize, r1 = ry1 - by0 * kBlockSize;
+      const std::uint64_t lanes = rect_mask(rx0 - bx0 * kBlockSize, rx1 - bx0 * kBlockSize, r0, r1);
+      raster_block<K>(t, prepared, e_block, lanes, r0, r1, b, s, tile_min_stale, n);
+      continue;
+    }
+
+    // Tile-level trivial reject and coarse depth over the triangle's part of the tile.
     if (tile_min_stale) {
       tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
       tile_min_stale = false;
     }
-    std::int64_t e_tile[3];  // E_i at the tile's first sample, |.| <= 2^61
-    for (int i = 0; i < 3; ++i) e_tile[i] = t.a[i] * sx0 + t.b[i] * sy0 + t.c[i];
-    double rect_bound = t.z_bound;
-    const bool one_block = (rx0 >> 3) == (rx1 >> 3) && (ry0 >> 3) == (ry1 >> 3);
-    if (!one_block) {
-      std::int64_t e_rect[3];
-      for (int i = 0; i < 3; ++i) e_rect[i] = e_tile[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
-      if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
-        ++n.tile_edge_rejected;
-        continue;
-      }
+    double rect_bound = 0.0;
+    std::int64_t e_rect[3];
+    for (int i = 0; i < 3; ++i) e_rect[i] = e_tile[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
+    if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
+      ++n.tile_edge_rejected;
+      continue;
     }
     if (rect_bound <= static_cast<double>(tile_min)) {
       ++n.tile_depth_rejected;
@@ -164,8 +216,8 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& n) {
     typename K::Prepared prepared;
     K::prepare(t, step, prepared);
     bool drawn = false;
-    for (int by = ry0 >> 3; by <= ry1 >> 3; ++by)
-      for (int bx = rx0 >> 3; bx <= rx1 >> 3; ++bx) {
+    for (int by = by0; by <= by1; ++by)
+      for (int bx = bx0; bx <= bx1; ++bx) {
         ++n.blocks_visited;
         const int b = by * kBlocksPerTileSide + bx;
         const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
@@ -194,22 +246,11 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& n) {
           drawn = true;
           mark(job.chunk_drawn, entry);
         }
-        ++n.blocks_rasterized;
-        const BlockResult r = K::raster(t, prepared, e_block, rect_mask(c0, c1, r0, r1), s.z + b * kPixelsPerBlock,
-                                        s.id + b * kPixelsPerBlock);
-        n.pixels_tested += r.tested;
-        n.pixels_written += r.written;
-        if (r.written == 0) continue;
-        // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the
-        // block is full (before that it is 0).
-        s.block_written[b] |= r.written_mask;
-        if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
-          s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
-          tile_min_stale = true;
-        }
+        raster_block<K>(t, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, tile_min_stale, n);
       }
   }
   K::write_tile(job, s, ready);
+  counters = n;
 }
 
 }  // namespace

@@ -21,6 +21,14 @@ double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
 }
 
+lanes::Functions setup_functions(RasterIsa isa) {
+  switch (isa) {
+    case RasterIsa::Avx512: return lanes::functions_avx512();
+    case RasterIsa::Avx2: return lanes::functions_avx2();
+    default: return lanes::functions_scalar();
+  }
+}
+
 binned::TileFunction tile_function(RasterIsa isa) {
   switch (isa) {
     case RasterIsa::Avx512: return binned::tile_function_avx512();
@@ -51,7 +59,7 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
 }  // namespace
 
 struct ZBufferRenderer::Impl {
-  PreparedView prepared;
+  FrontEnd front;
   std::vector<SetupChunk> chunks;
   std::vector<const binned::Triangle*> chunk_records;
   std::vector<std::uint8_t*> chunk_drawn, chunk_hidden;
@@ -78,9 +86,9 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
   }
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t c) {
     SetupChunk& chunk = chunks[c];
-    setup_chunk(scene, prepared, grid, chunk);
-    chunk.drawn.assign(chunk.records.size(), 0);
-    chunk.hidden.assign(chunk.records.size(), 0);
+    setup_chunk(scene, front, grid, chunk);
+    chunk.drawn.assign(chunk.record_count, 0);
+    chunk.hidden.assign(chunk.record_count, 0);
   });
 }
 
@@ -103,7 +111,7 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid) {
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
     SetupChunk& chunk = chunks[c];
     const std::uint32_t tag = static_cast<std::uint32_t>(c) << binned::kChunkShift;
-    for (std::size_t k = 0; k < chunk.records.size(); ++k)
+    for (std::size_t k = 0; k < chunk.record_count; ++k)
       for_each_binned_tile(chunk.records[k], grid,
                            [&](int tile) { entries[chunk.tile_count[tile]++] = tag | static_cast<std::uint32_t>(k); });
   });
@@ -163,8 +171,8 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   for (const SetupChunk& chunk : chunks) {
     s.primitives += chunk.primitives;
     b.tile_edge_rejected += chunk.tile_edge_rejected;
-    records += chunk.records.size();
-    for (std::size_t k = 0; k < chunk.records.size(); ++k)
+    records += chunk.record_count;
+    for (std::size_t k = 0; k < chunk.record_count; ++k)
       if (chunk.hidden[k] && !chunk.drawn[k]) ++b.triangles_depth_rejected;
   }
   b.setup_triangles = records;
@@ -190,7 +198,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
 
   // Transform every vertex once.
   auto start = Clock::now();
-  prepare_view_into(scene, camera, options.subpixel_bits, options.cull, m.prepared);
+  prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
   s.transform_ms = elapsed_ms(start);
 
   // Set up and bin.

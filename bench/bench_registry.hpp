@@ -1,0 +1,19 @@
+// The benchmark scenes by key, built once per process and shared by the z-buffer benchmarks and
+// the peers (bench/peers/), so every renderer sees exactly the same triangles and camera.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bench/bench_scenes.hpp"
+
+namespace sightline::bench {
+
+// Keys of the scenes every renderer is compared on (generated, then real meshes).
+const std::vector<std::string>& comparison_scene_keys();
+
+// The scene of `key` (see bench_registry.cpp for the list); throws Error for a real mesh when
+// ../shared/meshes is absent. Built on first use, then cached.
+const BenchScene& bench_scene(const std::string& key);
+
+}  // namespace sightline::bench
