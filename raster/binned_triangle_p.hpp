@@ -21,21 +21,26 @@ inline constexpr int kPixelsPerBlock = kBlockSize * kBlockSize;
 // zbuffer_renderer.cpp for the bound): 32-bit integers, integers exact in a double, or int64.
 enum Tier : std::uint8_t { kTier32 = 0, kTier53 = 1, kTier64 = 2 };
 
-// One set-up triangle (raster/triangle_setup.hpp) as binning stores it: one cache line. The
-// edge functions follow from the snapped vertices (binned_edges_p.hpp): edge i runs from vertex
-// i + 1 to vertex i + 2, E_i(P) = a_i P.x + b_i P.y + c_i with a_i = -dy, b_i = dx,
-// c_i = dy x_from - dx y_from, exact in int64; P is covered when every E_i >= its top-left bias,
-// and its depth is (dw[0] * float(E_0) + dw[1] * float(E_1)) + dw[2] * float(E_2).
+// One set-up triangle (raster/triangle_setup.hpp) as binning stores it: one cache line. Edge i
+// runs from vertex i + 1 to vertex i + 2: E_i(P) = a_i P.x + b_i P.y + c_i with a_i = -dy,
+// b_i = dx, c_i = dy x_from - dx y_from, exact in int64 (binned_edges_p.hpp). A sample is covered
+// when every E_i >= its top-left bias; its depth is
+// (dw[0] * float(E_0) + dw[1] * float(E_1)) + dw[2] * float(E_2).
+//
+// head, for tier 32 (most triangles): E_0, E_1, E_2 at the sample of pixel (min_x, min_y), then
+// a_0..2, b_0..2 (all fit int32 in tier 32), so the tile loop starts from them directly;
+// other tiers: the snapped vertices x_0..2, y_0..2 (|.| <= 2^29), ordered so that area2 > 0.
 struct alignas(64) Triangle {
-  std::int32_t x[3], y[3];                  // snapped vertices, ordered so that area2 > 0; |.| <= 2^29
+  std::int32_t head[9];
   float dw[3];                              // depth weights, >= 0
   float z_bound;                            // >= every depth the kernels can compute for a covered sample
   std::uint32_t id;                         // primitive id
-  std::uint16_t min_x, max_x, min_y, max_y;  // inclusive pixel bounds, inside the image
-  std::uint8_t tier;                        // Tier
-  std::uint8_t reserved[11];                // zero
+  std::uint16_t min_x_tier;                 // bits 0-13: min_x; bits 14-15: Tier (image sides <= 2^14)
+  std::uint16_t max_x, min_y, max_y;        // inclusive pixel bounds, inside the image
 };
 static_assert(sizeof(Triangle) == 64);
+inline constexpr int kTierShift = 14;
+inline constexpr std::uint16_t kMinXMask = (1u << kTierShift) - 1;
 
 // Counters of one tile, summed over tiles.
 struct TileCounters {

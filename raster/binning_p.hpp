@@ -20,20 +20,14 @@ struct TileGrid {
 TileGrid make_tile_grid(int width, int height, int subpixel_bits);
 
 // The record of a set-up triangle of primitive `id` (see binned::Triangle for its contract).
-binned::Triangle make_record(const TriangleSetup& t, std::uint32_t id, int subpixel_bits);
-
-// Sets r.tier and r.z_bound from its other fields.
-void finish_record(binned::Triangle& r, int subpixel_bits);
+binned::Triangle make_record(const TriangleSetup& t, std::uint32_t id, const TileGrid& grid);
 
 // True when some sample of the pixel rectangle [x0, x1] x [y0, y1] may be covered by t (false
 // means certainly none: an edge is below its bias, or above area2, at every sample).
 inline bool may_cover_rect(const binned::Edges& t, int x0, int y0, int x1, int y1, const TileGrid& grid) {
-  const int s = grid.subpixel_bits;
-  const std::int64_t step = std::int64_t{1} << s;
-  const std::int64_t sx = static_cast<std::int64_t>(2 * x0 + 1 - grid.width) << (s - 1);  // sample_x
-  const std::int64_t sy = static_cast<std::int64_t>(2 * y0 + 1 - grid.height) << (s - 1);
+  const std::int64_t step = std::int64_t{1} << grid.subpixel_bits;
   for (int i = 0; i < 3; ++i) {
-    const std::int64_t e = t.a[i] * sx + t.b[i] * sy + t.c[i];
+    const std::int64_t e = t.e_first[i] + t.a[i] * step * (x0 - t.min_x) + t.b[i] * step * (y0 - t.min_y);
     const std::int64_t ex = t.a[i] * step * (x1 - x0), ey = t.b[i] * step * (y1 - y0);
     const std::int64_t lo = e + (ex < 0 ? ex : 0) + (ey < 0 ? ey : 0);
     const std::int64_t hi = e + (ex > 0 ? ex : 0) + (ey > 0 ? ey : 0);
@@ -48,16 +42,17 @@ inline bool may_cover_rect(const binned::Edges& t, int x0, int y0, int x1, int y
 template <class Visit>
 std::uint32_t for_each_binned_tile(const binned::Triangle& t, const TileGrid& grid, Visit&& visit) {
   constexpr int kT = binned::kTileSize;
-  const int tx0 = t.min_x / kT, tx1 = t.max_x / kT, ty0 = t.min_y / kT, ty1 = t.max_y / kT;
+  const int min_x = t.min_x_tier & binned::kMinXMask;
+  const int tx0 = min_x / kT, tx1 = t.max_x / kT, ty0 = t.min_y / kT, ty1 = t.max_y / kT;
   if (tx0 == tx1 && ty0 == ty1) {
     visit(ty0 * grid.columns + tx0);
     return 0;
   }
-  const binned::Edges edges = binned::expand(t);
+  const binned::Edges edges = binned::expand(t, grid.width, grid.height, grid.subpixel_bits);
   std::uint32_t skipped = 0;
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
-      const int x0 = tx * kT > t.min_x ? tx * kT : t.min_x, x1 = tx * kT + kT - 1 < t.max_x ? tx * kT + kT - 1 : t.max_x;
+      const int x0 = tx * kT > min_x ? tx * kT : min_x, x1 = tx * kT + kT - 1 < t.max_x ? tx * kT + kT - 1 : t.max_x;
       const int y0 = ty * kT > t.min_y ? ty * kT : t.min_y, y1 = ty * kT + kT - 1 < t.max_y ? ty * kT + kT - 1 : t.max_y;
       if (may_cover_rect(edges, x0, y0, x1, y1, grid))
         visit(ty * grid.columns + tx);

@@ -41,18 +41,14 @@ lanes::Constants lane_constants(const PreparedView& p) {
 }
 
 void store_lane(const lanes::SetupLanes& l, int j, std::uint32_t id, binned::Triangle& r) {
-  for (int v = 0; v < 3; ++v) {
-    r.x[v] = l.sx[v][j];
-    r.y[v] = l.sy[v][j];
-    r.dw[v] = l.dw[v][j];
-  }
+  for (int h = 0; h < 9; ++h) r.head[h] = l.head[h][j];
+  for (int v = 0; v < 3; ++v) r.dw[v] = l.dw[v][j];
   r.z_bound = l.z_bound[j];
   r.id = id;
-  r.min_x = static_cast<std::uint16_t>(l.min_x[j]);
+  r.min_x_tier = static_cast<std::uint16_t>(l.min_x[j] | l.tier[j] << binned::kTierShift);
   r.max_x = static_cast<std::uint16_t>(l.max_x[j]);
   r.min_y = static_cast<std::uint16_t>(l.min_y[j]);
   r.max_y = static_cast<std::uint16_t>(l.max_y[j]);
-  r.tier = static_cast<std::uint8_t>(l.tier[j]);
 }
 
 }  // namespace
@@ -137,7 +133,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
         const std::size_t count = setup_clip_triangle(clip, code_or[j], 0, p, clipped, s);
         for (std::size_t c = 0; c < count; ++c) {
           binned::Triangle& r = next_record();
-          r = make_record(clipped[c], id, grid.subpixel_bits);
+          r = make_record(clipped[c], id, grid);
           count_tiles(r);
         }
       } else if (!l.valid[j]) {

@@ -107,14 +107,32 @@ inline void edge_lanes(SetupLanes& l, int i, const Constants& k) {
   const I from_x[3] = {x1, x2, x0}, from_y[3] = {y1, y2, y0}, to_x[3] = {x2, x0, x1}, to_y[3] = {y2, y0, y1};
   const L reach_x = wide(hi(x0, x1, x2) - lo(x0, x1, x2)) + 7 * (std::int64_t{1} << s);
   const L reach_y = wide(hi(y0, y1, y2) - lo(y0, y1, y2)) + 7 * (std::int64_t{1} << s);
+  // Sample of pixel (min_x, min_y): (2 p + 1 - size) 2^(S-1).
+  const L sample_x = wide(2 * min_x + 1 - k.width_px) * (std::int64_t{1} << (s - 1));
+  const L sample_y = wide(2 * min_y + 1 - k.height_px) * (std::int64_t{1} << (s - 1));
   L reach{};
+  I e_first[3], a[3], b[3];
   for (int e = 0; e < 3; ++e) {
-    const I dx = to_x[e] - from_x[e], dy = to_y[e] - from_y[e];  // a = -dy, b = dx
+    const I dx = to_x[e] - from_x[e], dy = to_y[e] - from_y[e];
+    a[e] = -dy;
+    b[e] = dx;
+    const L c = wide(dy) * wide(from_x[e]) - wide(dx) * wide(from_y[e]);
+    // E at the first sample; kept only in tier 32, where it fits int32.
+    e_first[e] = __builtin_convertvector(wide(a[e]) * sample_x + wide(b[e]) * sample_y + c, I);
     const L ax = wide(dy < 0 ? -dy : dy), bx = wide(dx < 0 ? -dx : dx);
     const L r = ax * reach_x + bx * reach_y;
     reach = r > reach ? r : reach;
   }
-  store(&l.tier[i], __builtin_convertvector(reach < (std::int64_t{1} << 31) ? L{} : (reach < (std::int64_t{1} << 53) ? L{} + 1 : L{} + 2), I));
+  const L tier = reach < (std::int64_t{1} << 31) ? L{} : (reach < (std::int64_t{1} << 53) ? L{} + 1 : L{} + 2);
+  store(&l.tier[i], __builtin_convertvector(tier, I));
+  // binned::Triangle::head: tier 32 starts from E, a, b; the others from the vertices.
+  const I tier32 = __builtin_convertvector(tier == 0, I);
+  const I vertex_x[3] = {x0, x1, x2}, vertex_y[3] = {y0, y1, y2};
+  for (int e = 0; e < 3; ++e) {
+    store(&l.head[e][i], tier32 ? e_first[e] : vertex_x[e]);
+    store(&l.head[3 + e][i], tier32 ? a[e] : vertex_y[e]);
+    store(&l.head[6 + e][i], tier32 ? b[e] : I{});
+  }
 }
 
 // exact_plane_inv_w and the depth weights, in the setup order; the coarse depth bound z_bound.

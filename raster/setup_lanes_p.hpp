@@ -34,12 +34,13 @@ struct alignas(64) SetupLanes {
   // snapped area was negative).
   std::int32_t culled[kLanes];
   std::int32_t valid[kLanes];  // non-zero area and pixel bounds inside the image
-  std::int32_t sx[3][kLanes], sy[3][kLanes];
+  std::int32_t head[9][kLanes];  // binned::Triangle::head
   float dw[3][kLanes];
   float z_bound[kLanes];
   std::int32_t tier[kLanes];
   std::int32_t min_x[kLanes], max_x[kLanes], min_y[kLanes], max_y[kLanes];
   // Scratch between the loops.
+  std::int32_t sx[3][kLanes], sy[3][kLanes];  // snapped, setup order
   std::int64_t area2[kLanes];
   std::int32_t mirrored[kLanes];
 };

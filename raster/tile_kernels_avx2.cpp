@@ -36,43 +36,11 @@ inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z,
 }
 
 struct Avx2Kernels {
-  struct Prepared {
-    __m256i offset32[3];  // tier 32: a * step * column
-    __m256d offset53[3][2];  // tier 53: a * step * column, columns 0-3 and 4-7
-    std::int32_t row_step32[3];  // b * step
-    std::int64_t row_step64[3];
-    std::int64_t step;
-  };
-
-  static void prepare(const Edges& t, std::int64_t step, Prepared& p) {
-    p.step = step;
-    for (int i = 0; i < 3; ++i) {  // the other tiers' members, zero
-      p.offset32[i] = _mm256_setzero_si256();
-      p.offset53[i][0] = p.offset53[i][1] = _mm256_setzero_pd();
-      p.row_step32[i] = 0;
-      p.row_step64[i] = t.b[i] * step;
-    }
-    if (t.tier == kTier32) {
-      const __m256i column = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-      for (int i = 0; i < 3; ++i) {
-        // |a| * step and |b| * step are at most R / 7 < 2^31 in tier 32.
-        p.offset32[i] = _mm256_mullo_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(t.a[i] * step)), column);
-        p.row_step32[i] = static_cast<std::int32_t>(t.b[i] * step);
-      }
-    } else if (t.tier == kTier53) {
-      for (int i = 0; i < 3; ++i) {
-        const auto a_step = static_cast<double>(t.a[i] * step);  // exact: |a| * step < 2^47
-        p.offset53[i][0] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(0, 1, 2, 3));
-        p.offset53[i][1] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(4, 5, 6, 7));
-      }
-    }
-  }
-
-  static BlockResult raster(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0,
+  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
                             int r1, float* z, std::uint32_t* id) {
-    if (t.tier == kTier32) return raster32(t, p, e, lanes, r0, r1, z, id);
-    if (t.tier == kTier53) return raster53(t, p, e, lanes, r0, r1, z, id);
-    return raster_block_scalar(t, p.step, e, lanes, r0, r1, z, id);
+    if (t.tier == kTier32) return raster32(t, step, e, lanes, r0, r1, z, id);
+    if (t.tier == kTier53) return raster53(t, step, e, lanes, r0, r1, z, id);
+    return raster_block_scalar(t, step, e, lanes, r0, r1, z, id);
   }
 
   static __m256 depth_of(const Edges& t, __m256 f0, __m256 f1, __m256 f2) {
@@ -80,9 +48,17 @@ struct Avx2Kernels {
                          _mm256_mul_ps(_mm256_set1_ps(t.dw[2]), f2));
   }
 
-  static BlockResult raster32(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+  static BlockResult raster32(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
                               int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
+    // Lane offsets a * step * column; |a| step, |b| step <= reach / 7 < 2^31 in tier 32.
+    const __m256i column = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    __m256i offset[3];
+    std::int32_t row_step[3];
+    for (int i = 0; i < 3; ++i) {
+      offset[i] = _mm256_mullo_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(t.a[i] * step)), column);
+      row_step[i] = static_cast<std::int32_t>(t.b[i] * step);
+    }
     // E >= bias as E > bias - 1.
     const __m256i below0 = _mm256_set1_epi32((t.bias & 1) - 1), below1 = _mm256_set1_epi32(((t.bias >> 1) & 1) - 1),
                   below2 = _mm256_set1_epi32(((t.bias >> 2) & 1) - 1);
@@ -92,9 +68,9 @@ struct Avx2Kernels {
                e2 = static_cast<std::int32_t>(e[2]);
     for (int row = r0; row <= r1; ++row) {
       const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * p.row_step32[0]), p.offset32[0]);
-      const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * p.row_step32[1]), p.offset32[1]);
-      const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * p.row_step32[2]), p.offset32[2]);
+      const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * row_step[0]), offset[0]);
+      const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * row_step[1]), offset[1]);
+      const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * row_step[2]), offset[2]);
       const __m256i covered = _mm256_and_si256(
           _mm256_and_si256(_mm256_cmpgt_epi32(v0, below0), _mm256_cmpgt_epi32(v1, below1)),
           _mm256_and_si256(_mm256_cmpgt_epi32(v2, below2), lanes_of(bits)));
@@ -104,9 +80,15 @@ struct Avx2Kernels {
     return r;
   }
 
-  static BlockResult raster53(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+  static BlockResult raster53(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
                               int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
+    __m256d offset[3][2];  // a * step * column, columns 0-3 and 4-7: exact (|a| step < 2^47)
+    for (int i = 0; i < 3; ++i) {
+      const auto a_step = static_cast<double>(t.a[i] * step);
+      offset[i][0] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(0, 1, 2, 3));
+      offset[i][1] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(4, 5, 6, 7));
+    }
     const __m256d bias[3] = {_mm256_set1_pd(t.bias & 1), _mm256_set1_pd((t.bias >> 1) & 1), _mm256_set1_pd((t.bias >> 2) & 1)};
     const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
     for (int row = r0; row <= r1; ++row) {
@@ -115,9 +97,9 @@ struct Avx2Kernels {
       unsigned inside = bits;
       for (int i = 0; i < 3; ++i) {
         // An edge value in the block: |.| < 2^53, so the conversion and the sums are exact.
-        const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * p.row_step64[i]));
-        v[i][0] = _mm256_add_pd(base, p.offset53[i][0]);
-        v[i][1] = _mm256_add_pd(base, p.offset53[i][1]);
+        const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * t.b[i] * step));
+        v[i][0] = _mm256_add_pd(base, offset[i][0]);
+        v[i][1] = _mm256_add_pd(base, offset[i][1]);
         inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][0], bias[i], _CMP_GE_OQ))) |
                   static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][1], bias[i], _CMP_GE_OQ))) << 4;
       }

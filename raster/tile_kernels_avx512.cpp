@@ -17,47 +17,24 @@ namespace sightline::raster::binned {
 namespace {
 
 struct Avx512Kernels {
-  struct Prepared {
-    __m512i offset32[3];  // tier 32: a * step * column + b * step * (lane / 8)
-    __m512i offset64[3];  // tiers 53, 64: a * step * column
-    std::int32_t pair_step32[3];  // 2 * b * step
-    std::int64_t row_step64[3];   // b * step
-    std::int64_t step;
-  };
-
-  static void prepare(const Edges& t, std::int64_t step, Prepared& p) {
-    p.step = step;
-    for (int i = 0; i < 3; ++i) {  // the other tier's members, zero
-      p.offset32[i] = p.offset64[i] = _mm512_setzero_si512();
-      p.pair_step32[i] = 0;
-      p.row_step64[i] = 0;
-    }
-    if (t.tier == kTier32) {
-      const __m512i column = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
-      for (int i = 0; i < 3; ++i) {
-        // |a| * step and 2 |b| * step are at most R < 2^31 in tier 32.
-        const auto a_step = static_cast<std::int32_t>(t.a[i] * step), b_step = static_cast<std::int32_t>(t.b[i] * step);
-        const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(a_step), column);
-        p.offset32[i] = _mm512_mask_add_epi32(across, 0xFF00, across, _mm512_set1_epi32(b_step));
-        p.pair_step32[i] = 2 * b_step;
-      }
-    } else {
-      const __m512i column = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-      for (int i = 0; i < 3; ++i) {
-        p.offset64[i] = _mm512_mullo_epi64(_mm512_set1_epi64(t.a[i] * step), column);
-        p.row_step64[i] = t.b[i] * step;
-      }
-    }
-  }
-
-  static BlockResult raster(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0,
+  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
                             int r1, float* z, std::uint32_t* id) {
-    return t.tier == kTier32 ? raster32(t, p, e, lanes, r0, r1, z, id) : raster64(t, p, e, lanes, r0, r1, z, id);
+    return t.tier == kTier32 ? raster32(t, step, e, lanes, r0, r1, z, id) : raster64(t, step, e, lanes, r0, r1, z, id);
   }
 
-  static BlockResult raster32(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+  static BlockResult raster32(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
                               int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
+    // Lane offsets a * step * column + b * step * (lane / 8); |a| step, 2 |b| step <= reach < 2^31.
+    const __m512i column = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
+    __m512i offset[3];
+    std::int32_t pair_step[3];
+    for (int i = 0; i < 3; ++i) {
+      const auto a_step = static_cast<std::int32_t>(t.a[i] * step), b_step = static_cast<std::int32_t>(t.b[i] * step);
+      const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(a_step), column);
+      offset[i] = _mm512_mask_add_epi32(across, 0xFF00, across, _mm512_set1_epi32(b_step));
+      pair_step[i] = 2 * b_step;
+    }
     const __m512 dw0 = _mm512_set1_ps(t.dw[0]), dw1 = _mm512_set1_ps(t.dw[1]), dw2 = _mm512_set1_ps(t.dw[2]);
     const __m512i bias0 = _mm512_set1_epi32(t.bias & 1), bias1 = _mm512_set1_epi32((t.bias >> 1) & 1),
                   bias2 = _mm512_set1_epi32((t.bias >> 2) & 1);
@@ -67,9 +44,9 @@ struct Avx512Kernels {
                e2 = static_cast<std::int32_t>(e[2]);
     for (int pair = r0 / 2; pair <= r1 / 2; ++pair) {  // no branch on masks: small triangles mispredict
       __mmask16 m = static_cast<__mmask16>(lanes >> (16 * pair));
-      const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * p.pair_step32[0]), p.offset32[0]);
-      const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * p.pair_step32[1]), p.offset32[1]);
-      const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * p.pair_step32[2]), p.offset32[2]);
+      const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * pair_step[0]), offset[0]);
+      const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * pair_step[1]), offset[1]);
+      const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * pair_step[2]), offset[2]);
       m = _mm512_mask_cmpge_epi32_mask(m, v0, bias0);
       m = _mm512_mask_cmpge_epi32_mask(m, v1, bias1);
       m = _mm512_mask_cmpge_epi32_mask(m, v2, bias2);
@@ -87,18 +64,25 @@ struct Avx512Kernels {
     return r;
   }
 
-  static BlockResult raster64(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes,
+  static BlockResult raster64(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
                               int r0, int r1, float* z, std::uint32_t* id) {
     BlockResult r;
+    const __m512i column = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+    __m512i offset[3];
+    std::int64_t row_step[3];
+    for (int i = 0; i < 3; ++i) {
+      offset[i] = _mm512_mullo_epi64(_mm512_set1_epi64(t.a[i] * step), column);
+      row_step[i] = t.b[i] * step;
+    }
     const __m256 dw0 = _mm256_set1_ps(t.dw[0]), dw1 = _mm256_set1_ps(t.dw[1]), dw2 = _mm256_set1_ps(t.dw[2]);
     const __m512i bias0 = _mm512_set1_epi64(t.bias & 1), bias1 = _mm512_set1_epi64((t.bias >> 1) & 1),
                   bias2 = _mm512_set1_epi64((t.bias >> 2) & 1);
     const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
     for (int row = r0; row <= r1; ++row) {
       __mmask8 m = static_cast<__mmask8>(lanes >> (8 * row));
-      const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * p.row_step64[0]), p.offset64[0]);
-      const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * p.row_step64[1]), p.offset64[1]);
-      const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * p.row_step64[2]), p.offset64[2]);
+      const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * row_step[0]), offset[0]);
+      const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * row_step[1]), offset[1]);
+      const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * row_step[2]), offset[2]);
       m = _mm512_mask_cmpge_epi64_mask(m, v0, bias0);
       m = _mm512_mask_cmpge_epi64_mask(m, v1, bias1);
       m = _mm512_mask_cmpge_epi64_mask(m, v2, bias2);

@@ -7,15 +7,9 @@ namespace sightline::raster::binned {
 namespace {
 
 struct ScalarKernels {
-  struct Prepared {
-    std::int64_t step = 0;
-  };
-
-  static void prepare(const Edges& /*t*/, std::int64_t step, Prepared& p) { p.step = step; }
-
-  static BlockResult raster(const Edges& t, const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0,
+  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
                             int r1, float* z, std::uint32_t* id) {
-    return raster_block_scalar(t, p.step, e, lanes, r0, r1, z, id);
+    return raster_block_scalar(t, step, e, lanes, r0, r1, z, id);
   }
 
   static void clear_block(float* z, std::uint32_t* id) {

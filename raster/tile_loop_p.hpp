@@ -1,17 +1,16 @@
 // The tile loop every instruction set shares: for each triangle binned to a tile, in drawing
 // order, visit the 8x8 blocks its pixel bounds overlap, reject blocks wholly outside an edge or
 // behind everything already drawn there (coarse depth), and hand the rest to the kernel K.
-// Hierarchy: tile (binning rejected the tiles a triangle misses) -> block -> pixel.
+// Hierarchy: tile (binning skipped the tiles a triangle misses) -> block -> pixel.
 //
 // Included only by tile_kernels_*.cpp. Everything is in an anonymous namespace, so each of those
 // translation units gets its own copy, compiled with its own instruction-set flags.
 //
 // Kernel interface (K):
-//   K::Prepared                       per-triangle constants, made once per (triangle, tile)
-//   K::prepare(t, step, prepared)     sets every member of prepared
-//   K::raster(t, prepared, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one
-//       block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1;
-//       e[i] = E_i at the block's first sample
+//   K::raster(t, step, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one block
+//       whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i at
+//       the block's first sample (|E| within the triangle's tier at every sample of the block)
+//   K::clear_block(z, id)
 //   K::block_min(z, valid)            min of z over the pixels set in `valid`
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
 #pragma once
@@ -30,25 +29,20 @@ struct BlockResult {
 };
 
 inline constexpr std::uint32_t kNoHitId = 0xFFFFFFFFu;  // sightline::kNoHit (mesh/scene.hpp)
+inline constexpr std::size_t kPrefetchAhead = 8;        // records
+inline constexpr int kSmallBlocks = 4;                  // triangles over more blocks get the finer tests
 
 inline std::int64_t min_i64(std::int64_t a, std::int64_t b) { return a < b ? a : b; }
 inline std::int64_t max_i64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
 inline int min_int(int a, int b) { return a < b ? a : b; }
 inline int max_int(int a, int b) { return a > b ? a : b; }
 
-// Fixed-point coordinate of the centre of pixel `pixel` on an axis of `size` pixels
-// (raster/fixed_point.hpp: (2 p + 1 - size) * 2^(S-1)).
-inline std::int64_t sample_coordinate(int pixel, int size, int subpixel_bits) {
-  return static_cast<std::int64_t>(2 * pixel + 1 - size) * (std::int64_t{1} << (subpixel_bits - 1));
-}
-
 // Bit 8 * row + column for the pixels [c0, c1] x [r0, r1] of a block.
 inline std::uint64_t rect_mask(int c0, int c1, int r0, int r1) {
-  const std::uint64_t row = ((std::uint64_t{1} << (c1 - c0 + 1)) - 1) << c0;
-  const std::uint64_t columns = row * 0x0101010101010101ull;
-  const int rows = r1 - r0 + 1;
-  const std::uint64_t row_span = rows == 8 ? ~std::uint64_t{0} : ((std::uint64_t{1} << (8 * rows)) - 1) << (8 * r0);
-  return columns & row_span;
+  const std::uint64_t row = ((std::uint64_t{2} << c1) - 1) & ~((std::uint64_t{1} << c0) - 1);
+  const std::uint64_t rows = (r1 == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * r1 + 8)) - 1) &
+                             ~((std::uint64_t{1} << (8 * r0)) - 1);
+  return row * 0x0101010101010101ull & rows;
 }
 
 // Trivial reject of a rectangle of samples, and its coarse depth bound. e[i] is E_i at the
@@ -121,136 +115,145 @@ inline void begin_tile(int tw, int th, TileScratch& s) {
   }
 }
 
-inline constexpr std::size_t kPrefetchAhead = 8;  // records
+// State of one tile while its triangles are drawn.
+struct TileState {
+  std::uint64_t ready = 0;      // blocks cleared and drawn into
+  float tile_min = 0.0f;        // min of block_min: nothing nearer is hidden anywhere in the tile
+  bool tile_min_stale = false;
+  TileCounters n;
+};
 
-// Depth-tests one block of t (the pixels set in `lanes`) and keeps the coarse depth up to date.
+// Depth-tests one block of t (the pixels set in `lanes`, in rows r0..r1) and keeps the coarse
+// depth up to date.
 template <class K>
-inline void raster_block(const Edges& t, const typename K::Prepared& prepared, const std::int64_t e_block[3],
-                         std::uint64_t lanes, int r0, int r1, int b, TileScratch& s, bool& tile_min_stale,
-                         TileCounters& n) {
-  ++n.blocks_rasterized;
+inline void raster_block(const Edges& t, std::int64_t step, const std::int64_t e_block[3], std::uint64_t lanes, int r0,
+                         int r1, int b, TileScratch& s, TileState& state) {
+  if (!((state.ready >> b) & 1)) {
+    K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+    state.ready |= std::uint64_t{1} << b;
+  }
+  ++state.n.blocks_rasterized;
   const BlockResult r =
-      K::raster(t, prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
-  n.pixels_tested += r.tested;
-  n.pixels_written += r.written;
+      K::raster(t, step, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+  state.n.pixels_tested += r.tested;
+  state.n.pixels_written += r.written;
   if (r.written == 0) return;
   // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the block
   // is full (before that it is 0).
   s.block_written[b] |= r.written_mask;
   if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
     s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
-    tile_min_stale = true;
+    state.tile_min_stale = true;
   }
+}
+
+// A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
+// by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
+template <class K>
+void raster_blocks(const TileJob& job, std::uint32_t entry, const Edges& t, const std::int64_t e0[3], int rx0, int rx1,
+                   int ry0, int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  TileCounters& n = state.n;
+  if (state.tile_min_stale) {
+    state.tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
+    state.tile_min_stale = false;
+  }
+  std::int64_t e_rect[3];
+  for (int i = 0; i < 3; ++i) e_rect[i] = e0[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
+  double rect_bound = 0.0;
+  if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
+    ++n.tile_edge_rejected;
+    return;
+  }
+  if (rect_bound <= static_cast<double>(state.tile_min)) {
+    ++n.tile_depth_rejected;
+    mark(job.chunk_hidden, entry);
+    return;
+  }
+  bool drawn = false;
+  for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by)
+    for (int bx = rx0 / kBlockSize; bx <= rx1 / kBlockSize; ++bx) {
+      ++n.blocks_visited;
+      const int b = by * kBlocksPerTileSide + bx;
+      const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+      const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+      std::int64_t e_block[3], e_sub[3];
+      for (int i = 0; i < 3; ++i) {
+        e_block[i] = e0[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
+        e_sub[i] = e_block[i] + t.a[i] * step * c0 + t.b[i] * step * r0;
+      }
+      // Trivial reject, then coarse depth: skip when nothing can beat what the block holds.
+      double bound = 0.0;
+      if (!classify_rect(t, e_sub, step * (c1 - c0), step * (r1 - r0), &bound)) {
+        ++n.blocks_edge_rejected;
+        continue;
+      }
+      if (bound <= static_cast<double>(s.block_min[b])) {
+        ++n.blocks_depth_rejected;
+        mark(job.chunk_hidden, entry);
+        continue;
+      }
+      if (!drawn) {
+        drawn = true;
+        mark(job.chunk_drawn, entry);
+      }
+      raster_block<K>(t, step, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+    }
 }
 
 template <class K>
 void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) {
   const int tw = job.x1 - job.x0, th = job.y1 - job.y0;
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
-  const std::int64_t sx0 = sample_coordinate(job.x0, job.width, job.subpixel_bits);
-  const std::int64_t sy0 = sample_coordinate(job.y0, job.height, job.subpixel_bits);
   begin_tile(tw, th, s);
-  TileCounters n;
-  std::uint64_t ready = 0;  // blocks cleared and drawn into
-  float tile_min = 0.0f;    // min of block_min: nothing nearer than this is hidden in the whole tile
-  bool tile_min_stale = false;
-
+  TileState state;
   for (std::size_t k = 0; k < job.entry_count; ++k) {
     if (k + kPrefetchAhead < job.entry_count) {  // records of a tile are scattered: fetch ahead
       const std::uint32_t ahead = job.entries[k + kPrefetchAhead];
       __builtin_prefetch(&job.chunk_records[ahead >> kChunkShift][ahead & kLocalMask]);
     }
     const std::uint32_t entry = job.entries[k];
-    const Triangle& record = job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
-    ++n.triangles;
-    // The triangle's pixel bounds in tile coordinates (binning made them non-empty).
-    const int rx0 = max_int(record.min_x - job.x0, 0), rx1 = min_int(record.max_x - job.x0, tw - 1);
-    const int ry0 = max_int(record.min_y - job.y0, 0), ry1 = min_int(record.max_y - job.y0, th - 1);
+    const Edges t = expand(job.chunk_records[entry >> kChunkShift][entry & kLocalMask], job.width, job.height,
+                           job.subpixel_bits);
+    ++state.n.triangles;
+    // The triangle's pixel bounds in tile coordinates (binning made them non-empty), and E_i at
+    // the tile's pixel (0, 0).
+    const int rx0 = max_int(t.min_x - job.x0, 0), rx1 = min_int(t.max_x - job.x0, tw - 1);
+    const int ry0 = max_int(t.min_y - job.y0, 0), ry1 = min_int(t.max_y - job.y0, th - 1);
+    std::int64_t e0[3];
+    for (int i = 0; i < 3; ++i)
+      e0[i] = t.e_first[i] + t.a[i] * step * (job.x0 - t.min_x) + t.b[i] * step * (job.y0 - t.min_y);
     const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
-    const Edges t = expand(record);
-    std::int64_t e_tile[3];  // E_i at the tile's first sample, |.| <= 2^61
-    for (int i = 0; i < 3; ++i) e_tile[i] = t.a[i] * sx0 + t.b[i] * sy0 + t.c[i];
-
-    // One block (most triangles of a mesh): its bounds are the trivial reject, z_bound the depth test.
-    if (bx0 == bx1 && by0 == by1) {
-      const int b = by0 * kBlocksPerTileSide + bx0;
-      ++n.blocks_visited;
-      if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
-        ++n.blocks_depth_rejected;
-        mark(job.chunk_hidden, entry);
-        continue;
-      }
-      if (!((ready >> b) & 1)) {
-        K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
-        ready |= std::uint64_t{1} << b;
-      }
-      mark(job.chunk_drawn, entry);
-      std::int64_t e_block[3];
-      for (int i = 0; i < 3; ++i) e_block[i] = e_tile[i] + t.a[i] * step * (bx0 * kBlockSize) + t.b[i] * step * (by0 * kBlockSize);
-      typename K::Prepared prepared;
-      K::prepare(t, step, prepared);
-      const int r0 = ry0 - by0 * kBlockSize, r1 = ry1 - by0 * kBlockSize;
-      const std::uint64_t lanes = rect_mask(rx0 - bx0 * kBlockSize, rx1 - bx0 * kBlockSize, r0, r1);
-      raster_block<K>(t, prepared, e_block, lanes, r0, r1, b, s, tile_min_stale, n);
+    if ((bx1 - bx0 + 1) * (by1 - by0 + 1) > kSmallBlocks) {
+      raster_blocks<K>(job, entry, t, e0, rx0, rx1, ry0, ry1, s, state);
       continue;
     }
-
-    // Tile-level trivial reject and coarse depth over the triangle's part of the tile.
-    if (tile_min_stale) {
-      tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
-      tile_min_stale = false;
-    }
-    double rect_bound = 0.0;
-    std::int64_t e_rect[3];
-    for (int i = 0; i < 3; ++i) e_rect[i] = e_tile[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
-    if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
-      ++n.tile_edge_rejected;
-      continue;
-    }
-    if (rect_bound <= static_cast<double>(tile_min)) {
-      ++n.tile_depth_rejected;
-      mark(job.chunk_hidden, entry);
-      continue;
-    }
-
-    typename K::Prepared prepared;
-    K::prepare(t, step, prepared);
+    // A small triangle (most of a mesh's): its bounds are the trivial reject, z_bound the coarse
+    // depth test, block by block; finer tests would cost more than the kernel.
     bool drawn = false;
     for (int by = by0; by <= by1; ++by)
       for (int bx = bx0; bx <= bx1; ++bx) {
-        ++n.blocks_visited;
         const int b = by * kBlocksPerTileSide + bx;
-        const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
-        const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
-        std::int64_t e_block[3], e_sub[3];
-        for (int i = 0; i < 3; ++i) {
-          e_block[i] = e_tile[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
-          e_sub[i] = e_block[i] + t.a[i] * step * c0 + t.b[i] * step * r0;
-        }
-        // Trivial reject, then coarse depth: skip when nothing can beat what the block holds.
-        double bound = 0.0;
-        if (!classify_rect(t, e_sub, step * (c1 - c0), step * (r1 - r0), &bound)) {
-          ++n.blocks_edge_rejected;
-          continue;
-        }
-        if (bound <= static_cast<double>(s.block_min[b])) {
-          ++n.blocks_depth_rejected;
+        ++state.n.blocks_visited;
+        if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
+          ++state.n.blocks_depth_rejected;
           mark(job.chunk_hidden, entry);
           continue;
-        }
-        if (!((ready >> b) & 1)) {
-          K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
-          ready |= std::uint64_t{1} << b;
         }
         if (!drawn) {
           drawn = true;
           mark(job.chunk_drawn, entry);
         }
-        raster_block<K>(t, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, tile_min_stale, n);
+        std::int64_t e_block[3];
+        for (int i = 0; i < 3; ++i)
+          e_block[i] = e0[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
+        const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+        const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+        raster_block<K>(t, step, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
       }
   }
-  K::write_tile(job, s, ready);
-  counters = n;
+  K::write_tile(job, s, state.ready);
+  counters = state.n;
 }
 
 }  // namespace
