@@ -22,6 +22,7 @@ nlohmann::json binning_stats_json(const raster::BinningStats& b) {
           {"tiles", b.tiles},
           {"tiles_untouched", b.tiles_untouched},
           {"setup_triangles", b.setup_triangles},
+          {"kernel_tier", {{"int32", b.kernel_tier[0]}, {"double", b.kernel_tier[1]}, {"int64", b.kernel_tier[2]}}},
           {"bin_entries", b.bin_entries},
           {"binning_bytes", b.binning_bytes},
           {"tile_edge_rejected", b.tile_edge_rejected},

@@ -13,6 +13,10 @@ using Factory = std::function<BenchScene()>;
 const std::map<std::string, Factory>& factories() {
   static const std::map<std::string, Factory> f{
       {"sphere_1.3M", [] { return sphere_scene(1'300'000); }},
+      {"sphere_10k", [] { return sphere_scene(10'000); }},
+      {"sphere_100k", [] { return sphere_scene(100'000); }},
+      {"sphere_1M", [] { return sphere_scene(1'000'000); }},
+      {"sphere_10M", [] { return sphere_scene(10'000'000); }},
       {"soup_100k", [] { return overlapping_soup(100'000); }},
       {"subpixel_grid_1M", [] { return subpixel_grid(707, 600); }},
       {"small_16px_1M", [] { return small_triangles(1'000'000, 16.0); }},
@@ -37,6 +41,12 @@ const std::vector<std::string>& comparison_scene_keys() {
   static const std::vector<std::string> keys{"sphere_1.3M", "soup_100k", "subpixel_grid_1M", "city_49k",
                                              "bunny",       "igea",      "armadillo",        "q3_20kdm2",
                                              "oa_sago2",    "oa_ctf_inyard", "oa_dm1"};
+  return keys;
+}
+
+const std::vector<std::string>& throughput_scene_keys() {
+  static const std::vector<std::string> keys{"large_back_to_front_200", "large_front_to_back_200", "small_16px_1M",
+                                             "small_32px_500k"};
   return keys;
 }
 

@@ -39,10 +39,10 @@ inline Camera look_at(glm::dvec3 eye, glm::dvec3 target, int width, int height, 
   return c;
 }
 
-// A closed UV sphere of radius 1 with 2 * stacks * slices triangles (poles as thin quads' halves).
+// A closed UV sphere of radius 1 with 2 * slices * (stacks - 1) triangles, one vertex per pole.
 inline Scene uv_sphere(int stacks, int slices) {
-  std::vector<glm::dvec3> v;
-  for (int i = 0; i <= stacks; ++i) {
+  std::vector<glm::dvec3> v{{0, 1, 0}, {0, -1, 0}};  // poles
+  for (int i = 1; i < stacks; ++i) {
     const double theta = std::numbers::pi * i / stacks;
     for (int j = 0; j < slices; ++j) {
       const double phi = 2.0 * std::numbers::pi * j / slices;
@@ -50,12 +50,14 @@ inline Scene uv_sphere(int stacks, int slices) {
     }
   }
   std::vector<Triangle> t;
-  const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(i * slices + (j % slices)); };
-  for (int i = 0; i < stacks; ++i)
+  const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(2 + (i - 1) * slices + (j % slices)); };
+  for (int j = 0; j < slices; ++j) t.push_back({0, at(1, j + 1), at(1, j)});  // counter-clockwise from outside
+  for (int i = 1; i + 1 < stacks; ++i)
     for (int j = 0; j < slices; ++j) {
       t.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
       t.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
     }
+  for (int j = 0; j < slices; ++j) t.push_back({1, at(stacks - 1, j), at(stacks - 1, j + 1)});
   Scene scene;
   scene.source = "sphere";
   testing::append_mesh(scene, v, t, "sphere");
@@ -65,7 +67,8 @@ inline Scene uv_sphere(int stacks, int slices) {
 // A sphere of about `triangles` triangles filling most of a 1920 x 1080 view.
 inline BenchScene sphere_scene(std::size_t triangles, int width = 1920, int height = 1080) {
   const int stacks = std::max(2, static_cast<int>(std::sqrt(static_cast<double>(triangles) / 4.0)));
-  BenchScene b{"sphere_" + std::to_string(2 * stacks * 2 * stacks), uv_sphere(stacks, 2 * stacks), {}};
+  BenchScene b{"", uv_sphere(stacks, 2 * stacks), {}};
+  b.name = "sphere_" + std::to_string(b.scene.triangles.size());
   b.camera = look_at({0.4, 0.9, 2.6}, {0, 0, 0}, width, height, 0.5, 10);
   return b;
 }
@@ -170,7 +173,9 @@ inline BenchScene large_triangles(int count, bool back_to_front) {
 }
 
 // An occluder scene of the size software occlusion culling uses (~50k triangles): a city of
-// closed boxes on a ground plane, seen from street level, mostly hidden behind each other.
+// closed boxes on a ground plane, seen from street level, mostly hidden behind each other. As an
+// occlusion culler would, it draws the occluders roughly near to far (rows of blocks from the
+// camera's side), so the coarse depth test can skip what is behind.
 inline BenchScene occluder_city(int blocks_per_side = 64) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -179,8 +184,8 @@ inline BenchScene occluder_city(int blocks_per_side = 64) {
   const double spacing = 10.0, extent = spacing * blocks_per_side / 2;
   testing::append_mesh(b.scene, {{-extent, 0, -extent}, {extent, 0, -extent}, {extent, 0, extent}, {-extent, 0, extent}},
                        {{0, 2, 1}, {0, 3, 2}}, "ground");
-  for (int i = 0; i < blocks_per_side; ++i)
-    for (int j = 0; j < blocks_per_side; ++j) {
+  for (int j = blocks_per_side - 1; j >= 0; --j)  // the camera is at +z
+    for (int i = 0; i < blocks_per_side; ++i) {
       const double x = -extent + spacing * (i + 0.5), z = -extent + spacing * (j + 0.5);
       const double w = 2.0 + 3.0 * u01(rng), d = 2.0 + 3.0 * u01(rng), h = 4.0 + 40.0 * u01(rng) * u01(rng);
       testing::append_box(b.scene, {x - w, 0, z - d}, {x + w, h, z + d}, "building");

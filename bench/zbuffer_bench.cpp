@@ -1,124 +1,183 @@
-// Z-buffer benchmarks: the fast path (id + depth frame, colours resolved separately) against the
-// scalar reference, with throughput and error counters side by side. The peers in bench/peers/
-// render the same scenes in the same run (Embree packet ray casting, Mesa llvmpipe).
+// Z-buffer benchmarks: the fast path's id + depth frame (colours resolved separately) and the
+// scalar reference, with throughput and error counters side by side; the peers in bench/peers/
+// render the same scenes in the same run (Embree packet ray casting, Mesa llvmpipe), so
+// bench/ratio_table.py can turn one JSON output into ratios.
 //
-// Counters: mtri_per_s (scene triangles per second), gpx_tested_per_s (covered samples depth-
-// tested per second), mismatch_vs_reference (pixels whose id or depth bits differ from the
-// reference path: must be 0), error_vs_embree (pixels the exact classifier of `sightline check`
-// calls errors against the ray caster: must be 0), binning_bytes_per_tri, peak_rss_mb.
+// Counters: mtri_per_s (scene triangles / s), gpx_tested_per_s (covered samples depth-tested /
+// s), mismatch_vs_reference (pixels whose id or depth bits differ from the reference path: must
+// be 0), error_vs_embree (pixels the exact classifier of `sightline check` calls errors against
+// the ray caster: must be 0), binning_bytes_per_tri (set-up records, bins and tile counts per
+// set-up triangle), frame_buffers_mb (the id + depth frame), peak_rss_mb (process).
 #include <benchmark/benchmark.h>
-#include <cstring>
-#include <map>
-#include <mutex>
-#include <sys/resource.h>
+#include <numeric>
 #include <tbb/global_control.h>
 
-#include "app/check/frame_comparison.hpp"
+#include "bench/bench_accuracy.hpp"
 #include "bench/bench_registry.hpp"
+#include "bench/peers/peers.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/shading.hpp"
 #include "raster/zbuffer_renderer.hpp"
-#include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
 namespace {
 
-double peak_rss_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-std::uint64_t id_depth_mismatches(const Frame& a, const Frame& b) {
-  if (a.pixel_count() != b.pixel_count()) return std::max(a.pixel_count(), b.pixel_count());
-  std::uint64_t n = 0;
-  for (std::size_t i = 0; i < a.pixel_count(); ++i)
-    n += a.id[i] != b.id[i] || std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0;
-  return n;
-}
-
-// Error counters of the fast path on one scene, computed once per process.
-struct Accuracy {
-  std::uint64_t mismatch_vs_reference = 0;
-  std::uint64_t error_vs_embree = 0;
-};
-
-const Accuracy& accuracy_of(const BenchScene& b) {
-  static std::mutex mutex;
-  static std::map<const BenchScene*, Accuracy> cache;
-  const std::lock_guard lock(mutex);
-  if (const auto it = cache.find(&b); it != cache.end()) return it->second;
-  raster::ZBufferOptions options;
-  const Frame fast = raster::render_zbuffer(b.scene, b.camera, options);
-  options.path = raster::RasterPath::Reference;
-  const Frame reference = raster::render_zbuffer(b.scene, b.camera, options);
-  const raycast::RayCaster caster(b.scene);
-  const Frame cast = caster.render(b.camera);
-  const check::FrameComparison c =
-      check::compare_frames(b.scene, b.camera, fast, cast, options.subpixel_bits, caster.local_origin(), 0);
-  return cache[&b] = {id_depth_mismatches(fast, reference), c.stats.all().error};
-}
-
-void set_common_counters(benchmark::State& state, const BenchScene& b, const raster::ZBufferStats& s) {
-  const auto triangles = static_cast<double>(b.scene.triangles.size());
-  state.counters["triangles"] = triangles;
-  state.counters["mtri_per_s"] = benchmark::Counter(triangles * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["gpx_tested_per_s"] =
-      benchmark::Counter(static_cast<double>(s.pixels_tested) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["peak_rss_mb"] = peak_rss_mb();
-}
-
-// The id + depth frame of the fast path, buffers reused from frame to frame. Args: threads.
-void BM_ZBufferFast(benchmark::State& state, const std::string& key) {
-  const BenchScene* b = nullptr;
+const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key) {
   try {
-    b = &bench_scene(key);
+    return &bench_scene(key);
   } catch (const Error& e) {
     state.SkipWithError(e.what());
-    return;
+    return nullptr;
   }
-  const Accuracy& accuracy = accuracy_of(*b);
+}
+
+// The fast path's id + depth frame of `camera`, buffers reused from frame to frame, on
+// state.range(0) threads.
+void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera, bool check_accuracy) {
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   raster::ZBufferRenderer renderer;
   raster::ZBufferOptions options;
   options.resolve_colors = false;
   Frame frame;
   raster::ZBufferStats s;
-  renderer.render(b->scene, b->camera, options, frame, &s);  // warm the buffers
+  renderer.render(b.scene, camera, options, frame, &s);  // warm the buffers
   double setup_ms = 0, raster_ms = 0;
   for (auto _ : state) {
-    renderer.render(b->scene, b->camera, options, frame, &s);
+    renderer.render(b.scene, camera, options, frame, &s);
     benchmark::DoNotOptimize(frame.id.data());
     setup_ms += s.transform_ms + s.setup_ms;
     raster_ms += s.raster_ms;
   }
-  set_common_counters(state, *b, s);
   const auto iterations = static_cast<double>(state.iterations());
+  const auto triangles = static_cast<double>(b.scene.triangles.size());
+  state.counters["triangles"] = triangles;
+  state.counters["mtri_per_s"] = benchmark::Counter(triangles * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["gpx_tested_per_s"] =
+      benchmark::Counter(static_cast<double>(s.pixels_tested) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["setup_ms"] = setup_ms / iterations;
   state.counters["raster_ms"] = raster_ms / iterations;
   state.counters["binning_bytes_per_tri"] =
-      static_cast<double>(s.binning.binning_bytes) / std::max<double>(1.0, static_cast<double>(s.binning.setup_triangles));
-  state.counters["mismatch_vs_reference"] = static_cast<double>(accuracy.mismatch_vs_reference);
-  state.counters["error_vs_embree"] = static_cast<double>(accuracy.error_vs_embree);
-  state.SetLabel(b->name + " " + s.binning.isa);
+      static_cast<double>(s.binning.binning_bytes) / std::max(1.0, static_cast<double>(s.binning.setup_triangles));
+  state.counters["frame_buffers_mb"] = static_cast<double>(frame.pixel_count() * 8) / (1 << 20);
+  state.counters["peak_rss_mb"] = peak_rss_mb();
+  if (check_accuracy) {
+    raster::ZBufferOptions reference;
+    reference.path = raster::RasterPath::Reference;
+    state.counters["mismatch_vs_reference"] =
+        static_cast<double>(id_depth_mismatches(frame, raster::render_zbuffer(b.scene, camera, reference)));
+    state.counters["error_vs_embree"] = static_cast<double>(errors_vs_raycast(b, frame));
+  }
+  state.SetLabel(b.name + " " + s.binning.isa + " " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+}
+
+void BM_ZBufferFast(benchmark::State& state, const std::string& key) {
+  if (const BenchScene* b = scene_or_skip(state, key)) run_fast(state, *b, b->camera, true);
+}
+
+// Resolution scaling: the scene's camera at width x height (range 1, 2).
+void BM_ZBufferResolution(benchmark::State& state, const std::string& key) {
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
+  Camera camera = b->camera;
+  camera.width = static_cast<int>(state.range(1));
+  camera.height = static_cast<int>(state.range(2));
+  run_fast(state, *b, camera, false);
+}
+
+// The scalar reference: the whole call (it always shades); id_depth_ms is its own transform +
+// raster stage time, the figure to compare with the fast path's frame.
+void BM_ZBufferReference(benchmark::State& state, const std::string& key) {
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
+  raster::ZBufferOptions options;
+  options.path = raster::RasterPath::Reference;
+  raster::ZBufferStats s;
+  double id_depth_ms = 0;
+  for (auto _ : state) {
+    const Frame frame = raster::render_zbuffer(b->scene, b->camera, options, &s);
+    benchmark::DoNotOptimize(frame.id.data());
+    id_depth_ms += s.transform_ms + s.raster_ms;
+  }
+  state.counters["id_depth_ms"] = id_depth_ms / static_cast<double>(state.iterations());
+  state.counters["triangles"] = static_cast<double>(b->scene.triangles.size());
+  state.SetLabel(b->name);
+}
+
+// Colour resolve of the fast path's frame: the reference's serial loop, or the parallel cached one.
+void BM_ColorResolve(benchmark::State& state, const std::string& key) {
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
+  Frame frame = fast_frame(*b);
+  const bool parallel = state.range(0) != 0;
+  for (auto _ : state) {
+    if (parallel)
+      raster::resolve_colors_parallel(b->scene, b->camera, frame);
+    else
+      raster::resolve_colors(b->scene, b->camera, frame);
+    benchmark::DoNotOptimize(frame.color.data());
+  }
+  Frame serial = frame;
+  raster::resolve_colors(b->scene, b->camera, serial);
+  state.counters["color_mismatch_vs_serial"] = static_cast<double>(
+      std::inner_product(frame.color.begin(), frame.color.end(), serial.color.begin(), std::size_t{0}, std::plus<>(),
+                         [](const Rgba8& x, const Rgba8& y) { return x == y ? std::size_t{0} : std::size_t{1}; }));
+  state.SetLabel(b->name + (parallel ? " parallel" : " serial"));
+}
+
+template <class F>
+void add(const std::string& name, F&& f, const std::string& key) {
+  benchmark::RegisterBenchmark(name.c_str(), f, key)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+void register_zbuffer_benchmarks() {
+  for (const std::string& key : comparison_scene_keys()) {
+    benchmark::RegisterBenchmark(("zbuffer_fast/" + key).c_str(), BM_ZBufferFast, key)
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    add("zbuffer_reference/" + key, BM_ZBufferReference, key);
+  }
+  for (const std::string& key : throughput_scene_keys())
+    benchmark::RegisterBenchmark(("zbuffer_fast/" + key).c_str(), BM_ZBufferFast, key)
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (const char* key : {"sphere_10k", "sphere_100k", "sphere_1M", "sphere_10M"})
+    benchmark::RegisterBenchmark(("scaling_triangles/" + std::string(key)).c_str(), BM_ZBufferFast, std::string(key))
+        ->ArgName("threads")
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (const char* key : {"bunny", "sphere_1.3M"})
+    benchmark::RegisterBenchmark(("scaling_resolution/" + std::string(key)).c_str(), BM_ZBufferResolution, std::string(key))
+        ->ArgNames({"threads", "w", "h"})
+        ->Args({2, 640, 480})
+        ->Args({2, 1280, 720})
+        ->Args({2, 1920, 1080})
+        ->Args({2, 2560, 1440})
+        ->Args({2, 3840, 2160})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (const char* key : {"bunny", "oa_sago2", "sphere_1.3M"})
+    benchmark::RegisterBenchmark(("color_resolve/" + std::string(key)).c_str(), BM_ColorResolve, std::string(key))
+        ->ArgName("parallel")
+        ->Arg(0)
+        ->Arg(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
 }
 
 }  // namespace
-
-void register_zbuffer_benchmarks() {
-  for (const std::string& key : comparison_scene_keys())
-    for (int threads : {1, 2})
-      benchmark::RegisterBenchmark(("zbuffer_fast/" + key).c_str(), BM_ZBufferFast, key)
-          ->Arg(threads)
-          ->ArgName("threads")
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
-}
-
 }  // namespace sightline::bench
 
 int main(int argc, char** argv) {
   sightline::bench::register_zbuffer_benchmarks();
+  sightline::bench::register_embree_benchmarks();
+  sightline::bench::register_llvmpipe_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -53,24 +53,33 @@ struct TileCounters {
   std::uint64_t blocks_rasterized = 0;
   std::uint64_t pixels_tested = 0;
   std::uint64_t pixels_written = 0;
+  std::uint64_t triangles_depth_rejected = 0;  // copied slots whose every block failed the coarse depth test
 };
 
-// One tile's work: the triangles binned to it, in drawing order, and where its pixels go.
-// Bin entry e names record (e & kLocalMask) of chunk (e >> kChunkShift).
+// One tile's work: its bin, the triangles binned to it in drawing order as 64-byte slots. A
+// triangle within one tile is copied into its slot (the tile reads its bin sequentially); a
+// triangle over several tiles is a reference slot (tier kTierReference, head[0] = entry), naming
+// record (entry & kLocalMask) of chunk (entry >> kChunkShift).
+inline constexpr std::uint16_t kTierReference = 3;
 inline constexpr int kChunkShift = 24;
 inline constexpr std::uint32_t kLocalMask = (1u << kChunkShift) - 1;
 
+// Flags of a triangle's fate in a tile: drawn (some block rasterized), hidden (some block or the
+// whole tile rejected by the coarse depth test).
+inline constexpr std::uint8_t kDrawn = 1, kHidden = 2;
+
 struct TileJob {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;         // pixels [x0, x1) x [y0, y1), inside the image
-  const std::uint32_t* entries = nullptr;
-  std::size_t entry_count = 0;
+  const Triangle* slots = nullptr;
+  std::size_t slot_count = 0;
   const Triangle* const* chunk_records = nullptr;
-  std::uint8_t* const* chunk_drawn = nullptr;   // per record: set to 1 once a block of it is rasterized
-  std::uint8_t* const* chunk_hidden = nullptr;  // per record: set to 1 when the coarse depth test rejects it somewhere
+  std::uint8_t* const* chunk_flags = nullptr;  // per record: kDrawn | kHidden bits, one byte each (see below)
   int width = 1, height = 1, subpixel_bits = 8;  // the screen mapping (raster/fixed_point.hpp)
   float* depth = nullptr;                      // frame buffers, row-major, width * height
   std::uint32_t* id = nullptr;
 };
+// chunk_flags[c] holds two bytes per record of chunk c: [2 k] drawn, [2 k + 1] hidden, set to 1 by
+// any tile (several threads may store 1 concurrently; relaxed atomic stores).
 
 // A worker's tile buffers: block-major (64 blocks of 8 x 8, each row-major), reversed 1/w depth.
 struct alignas(64) TileScratch {

@@ -79,6 +79,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   if (chunk.records.size() < chunk.end - chunk.begin) chunk.records.resize(chunk.end - chunk.begin);
   chunk.primitives = {};
   chunk.tile_edge_rejected = 0;
+  chunk.tier_count[0] = chunk.tier_count[1] = chunk.tier_count[2] = 0;
   chunk.tile_count.assign(static_cast<std::size_t>(grid.count()), 0);
   if (!chunk.lanes) chunk.lanes = std::make_unique<lanes::SetupLanes>();
   lanes::SetupLanes& l = *chunk.lanes;
@@ -90,6 +91,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   };
   const auto count_tiles = [&](const binned::Triangle& r) {
     chunk.tile_edge_rejected += for_each_binned_tile(r, grid, [&](int tile) { ++chunk.tile_count[tile]; });
+    ++chunk.tier_count[r.min_x_tier >> binned::kTierShift];
   };
   std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
   SetupBatch clipped;

@@ -31,10 +31,12 @@ struct SetupChunk {
   std::uint32_t begin = 0, end = 0;
   std::vector<binned::Triangle> records;  // the first record_count are this frame's (the rest: capacity)
   std::size_t record_count = 0;
-  std::vector<std::uint8_t> drawn, hidden;  // per record, set by the tile loop
+  std::vector<std::uint8_t> flags;          // per record: drawn, hidden (binned::TileJob::chunk_flags)
   std::vector<std::uint32_t> tile_count;    // per tile: records binned there; then the bin write cursor
+  std::vector<std::uint32_t> referenced;    // records over several tiles (bins hold references to them)
   PrimitiveStats primitives;
   std::uint64_t tile_edge_rejected = 0;
+  std::uint64_t tier_count[3] = {0, 0, 0};  // records per binned::Tier
   std::unique_ptr<lanes::SetupLanes> lanes;  // scratch
 };
 

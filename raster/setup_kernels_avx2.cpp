@@ -3,6 +3,6 @@
 
 namespace sightline::raster::lanes {
 
-Functions functions_avx2() { return {&setup_lanes<4>, &transform_vertices}; }
+Functions functions_avx2() { return {&setup_lanes<4>, &transform_vertices<4>}; }
 
 }  // namespace sightline::raster::lanes

@@ -184,25 +184,54 @@ void setup_lanes(SetupLanes& l, int n, const Constants& k) {
 }
 
 // view_transform.hpp to_clip (glm::dot order), clip_homogeneous.cpp outcode and plane_distance,
-// fixed_point.hpp snap_to_fixed. llrint of |v| < 2^51 under round-to-nearest-even equals
+// fixed_point.hpp snap_to_fixed, for W vertices at a time (V = Vec<W>, or plain scalars with
+// W = 1 for the tail). llrint of |v| < 2^51 under round-to-nearest-even equals
 // (v + 1.5 * 2^52) - 1.5 * 2^52.
-inline void transform_vertices(const double* xyz, std::size_t begin, std::size_t end, const ViewConstants& k,
-                               ScreenVertex* screen, std::uint8_t* outcode) {
+template <class D, class L>
+inline void transform_lanes(D dx, D dy, D dz, const ViewConstants& k, D& ux, D& uy, D& iw, L& code) {
+  dx = dx - k.eye[0];
+  dy = dy - k.eye[1];
+  dz = dz - k.eye[2];
+  const D x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x;
+  const D y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y;
+  const D w = dx * k.forward[0] + dy * k.forward[1] + dz * k.forward[2];
+  const auto bit = [](auto outside, int b) { return outside ? L{} + b : L{}; };
+  code = bit(w - k.near < 0.0, 1) | bit(k.far - w < 0.0, 2) | bit(k.guard_x * w + x < 0.0, 4) |
+         bit(k.guard_x * w - x < 0.0, 8) | bit(k.guard_y * w + y < 0.0, 16) | bit(k.guard_y * w - y < 0.0, 32);
+  const auto inside = code == 0;
+  ux = inside ? (x / w) * k.fixed_per_ndc_x : D{} + 0.0;
+  uy = inside ? -(y / w) * k.fixed_per_ndc_y : D{} + 0.0;
+  iw = inside ? 1.0 / w : D{} + 1.0;
+}
+
+template <int W>
+void transform_vertices(const double* xyz, std::size_t begin, std::size_t end, const ViewConstants& k,
+                        ScreenVertex* screen, std::uint8_t* outcode) {
+  using D = typename Vec<W>::D;
+  using L = typename Vec<W>::L;
   constexpr double kRound = 0x1.8p52;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double dx = xyz[3 * i] - k.eye[0], dy = xyz[3 * i + 1] - k.eye[1], dz = xyz[3 * i + 2] - k.eye[2];
-    const double x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x;
-    const double y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y;
-    const double w = dx * k.forward[0] + dy * k.forward[1] + dz * k.forward[2];
-    const int code = static_cast<int>(w - k.near < 0.0) | static_cast<int>(k.far - w < 0.0) << 1 |
-                     static_cast<int>(k.guard_x * w + x < 0.0) << 2 | static_cast<int>(k.guard_x * w - x < 0.0) << 3 |
-                     static_cast<int>(k.guard_y * w + y < 0.0) << 4 | static_cast<int>(k.guard_y * w - y < 0.0) << 5;
-    const bool inside = code == 0;
-    const double ux = inside ? (x / w) * k.fixed_per_ndc_x : 0.0;
-    const double uy = inside ? -(y / w) * k.fixed_per_ndc_y : 0.0;
-    screen[i] = {ux, uy, inside ? 1.0 / w : 1.0,
-                 static_cast<std::int32_t>((ux + kRound) - kRound),  // |ux| < 2^30 inside the guard band
-                 static_cast<std::int32_t>((uy + kRound) - kRound)};
+  std::size_t i = begin;
+  for (; i + W <= end; i += W) {
+    D px, py, pz;
+    for (int j = 0; j < W; ++j) {  // de-interleave x y z
+      px[j] = xyz[3 * (i + j)];
+      py[j] = xyz[3 * (i + j) + 1];
+      pz[j] = xyz[3 * (i + j) + 2];
+    }
+    D ux, uy, iw;
+    L code;
+    transform_lanes<D, L>(px, py, pz, k, ux, uy, iw, code);
+    const D sx = (ux + kRound) - kRound, sy = (uy + kRound) - kRound;  // |ux| < 2^30 inside the guard band
+    for (int j = 0; j < W; ++j) {
+      screen[i + j] = {ux[j], uy[j], iw[j], static_cast<std::int32_t>(sx[j]), static_cast<std::int32_t>(sy[j])};
+      outcode[i + j] = static_cast<std::uint8_t>(code[j]);
+    }
+  }
+  for (; i < end; ++i) {  // the same operations one vertex at a time
+    double ux, uy, iw;
+    std::int64_t code;
+    transform_lanes<double, std::int64_t>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], k, ux, uy, iw, code);
+    screen[i] = {ux, uy, iw, static_cast<std::int32_t>((ux + kRound) - kRound), static_cast<std::int32_t>((uy + kRound) - kRound)};
     outcode[i] = static_cast<std::uint8_t>(code);
   }
 }

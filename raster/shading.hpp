@@ -21,4 +21,9 @@ std::uint8_t linear_to_srgb8(float linear);
 // Fills frame.color from frame.id: shaded, opaque, sRGB; background where there is no hit.
 void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame);
 
+// The same colours as resolve_colors, bit for bit, computed on all threads (TBB, rows split
+// among tasks) with a small per-task cache of shaded ids: neighbouring pixels mostly show the
+// same triangle. frame.color must already have frame.pixel_count() entries.
+void resolve_colors_parallel(const Scene& scene, const Camera& camera, Frame& frame);
+
 }  // namespace sightline::raster

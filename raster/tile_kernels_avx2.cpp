@@ -35,80 +35,102 @@ inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z,
   r.written_mask |= std::uint64_t{written} << (8 * row);
 }
 
-struct Avx2Kernels {
-  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
-                            int r1, float* z, std::uint32_t* id) {
-    if (t.tier == kTier32) return raster32(t, step, e, lanes, r0, r1, z, id);
-    if (t.tier == kTier53) return raster53(t, step, e, lanes, r0, r1, z, id);
-    return raster_block_scalar(t, step, e, lanes, r0, r1, z, id);
-  }
+inline __m256 depth_of(const __m256 dw[3], __m256 f0, __m256 f1, __m256 f2) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dw[0], f0), _mm256_mul_ps(dw[1], f1)), _mm256_mul_ps(dw[2], f2));
+}
 
-  static __m256 depth_of(const Edges& t, __m256 f0, __m256 f1, __m256 f2) {
-    return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(t.dw[0]), f0), _mm256_mul_ps(_mm256_set1_ps(t.dw[1]), f1)),
-                         _mm256_mul_ps(_mm256_set1_ps(t.dw[2]), f2));
-  }
+// Tier 32: 8 int32 lanes, one block row per vector.
+struct Lanes32 {
+  struct Prepared {
+    __m256i offset[3];          // a * step * column; |a| step, |b| step <= reach / 7 < 2^31
+    std::int32_t row_step[3];   // b * step
+    __m256 dw[3];
+    __m256i below[3];           // bias - 1: E >= bias as E > bias - 1
+    __m256i ids;
+  };
 
-  static BlockResult raster32(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
-                              int r0, int r1, float* z, std::uint32_t* id) {
-    BlockResult r;
-    // Lane offsets a * step * column; |a| step, |b| step <= reach / 7 < 2^31 in tier 32.
+  static Prepared prepare(const Edges& t, std::int64_t step) {
+    Prepared p;
     const __m256i column = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    __m256i offset[3];
-    std::int32_t row_step[3];
     for (int i = 0; i < 3; ++i) {
-      offset[i] = _mm256_mullo_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(t.a[i] * step)), column);
-      row_step[i] = static_cast<std::int32_t>(t.b[i] * step);
+      p.offset[i] = _mm256_mullo_epi32(_mm256_set1_epi32(static_cast<std::int32_t>(t.a[i] * step)), column);
+      p.row_step[i] = static_cast<std::int32_t>(t.b[i] * step);
+      p.dw[i] = _mm256_set1_ps(t.dw[i]);
+      p.below[i] = _mm256_set1_epi32(((t.bias >> i) & 1) - 1);
     }
-    // E >= bias as E > bias - 1.
-    const __m256i below0 = _mm256_set1_epi32((t.bias & 1) - 1), below1 = _mm256_set1_epi32(((t.bias >> 1) & 1) - 1),
-                  below2 = _mm256_set1_epi32(((t.bias >> 2) & 1) - 1);
-    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
-    // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
+    p.ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    return p;
+  }
+
+  static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
+                            std::uint32_t* id) {
+    BlockResult r;
+    // E at the block's first sample: an edge value of the block, so it fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
                e2 = static_cast<std::int32_t>(e[2]);
     for (int row = r0; row <= r1; ++row) {
       const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * row_step[0]), offset[0]);
-      const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * row_step[1]), offset[1]);
-      const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * row_step[2]), offset[2]);
+      const __m256i v0 = _mm256_add_epi32(_mm256_set1_epi32(e0 + row * p.row_step[0]), p.offset[0]);
+      const __m256i v1 = _mm256_add_epi32(_mm256_set1_epi32(e1 + row * p.row_step[1]), p.offset[1]);
+      const __m256i v2 = _mm256_add_epi32(_mm256_set1_epi32(e2 + row * p.row_step[2]), p.offset[2]);
       const __m256i covered = _mm256_and_si256(
-          _mm256_and_si256(_mm256_cmpgt_epi32(v0, below0), _mm256_cmpgt_epi32(v1, below1)),
-          _mm256_and_si256(_mm256_cmpgt_epi32(v2, below2), lanes_of(bits)));
-      const __m256 depth = depth_of(t, _mm256_cvtepi32_ps(v0), _mm256_cvtepi32_ps(v1), _mm256_cvtepi32_ps(v2));
-      depth_test_row(depth, covered, ids, z, id, row, r);
+          _mm256_and_si256(_mm256_cmpgt_epi32(v0, p.below[0]), _mm256_cmpgt_epi32(v1, p.below[1])),
+          _mm256_and_si256(_mm256_cmpgt_epi32(v2, p.below[2]), lanes_of(bits)));
+      const __m256 depth = depth_of(p.dw, _mm256_cvtepi32_ps(v0), _mm256_cvtepi32_ps(v1), _mm256_cvtepi32_ps(v2));
+      depth_test_row(depth, covered, p.ids, z, id, row, r);
     }
     return r;
   }
+};
 
-  static BlockResult raster53(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
-                              int r0, int r1, float* z, std::uint32_t* id) {
-    BlockResult r;
-    __m256d offset[3][2];  // a * step * column, columns 0-3 and 4-7: exact (|a| step < 2^47)
+// Tier 53: doubles hold every edge value exactly; two vectors of 4 per block row.
+struct Lanes53 {
+  struct Prepared {
+    __m256d offset[3][2];       // a * step * column, columns 0-3 and 4-7: exact (|a| step < 2^47)
+    std::int64_t row_step[3];   // b * step
+    __m256 dw[3];
+    __m256d bias[3];
+    __m256i ids;
+  };
+
+  static Prepared prepare(const Edges& t, std::int64_t step) {
+    Prepared p;
     for (int i = 0; i < 3; ++i) {
       const auto a_step = static_cast<double>(t.a[i] * step);
-      offset[i][0] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(0, 1, 2, 3));
-      offset[i][1] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(4, 5, 6, 7));
+      p.offset[i][0] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(0, 1, 2, 3));
+      p.offset[i][1] = _mm256_mul_pd(_mm256_set1_pd(a_step), _mm256_setr_pd(4, 5, 6, 7));
+      p.row_step[i] = t.b[i] * step;
+      p.dw[i] = _mm256_set1_ps(t.dw[i]);
+      p.bias[i] = _mm256_set1_pd((t.bias >> i) & 1);
     }
-    const __m256d bias[3] = {_mm256_set1_pd(t.bias & 1), _mm256_set1_pd((t.bias >> 1) & 1), _mm256_set1_pd((t.bias >> 2) & 1)};
-    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    p.ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    return p;
+  }
+
+  static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
+                            std::uint32_t* id) {
+    BlockResult r;
     for (int row = r0; row <= r1; ++row) {
-      const auto bits = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      __m256d v[3][2];
-      unsigned inside = bits;
+      unsigned inside = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
+      __m256 f[3];
       for (int i = 0; i < 3; ++i) {
         // An edge value in the block: |.| < 2^53, so the conversion and the sums are exact.
-        const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * t.b[i] * step));
-        v[i][0] = _mm256_add_pd(base, offset[i][0]);
-        v[i][1] = _mm256_add_pd(base, offset[i][1]);
-        inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][0], bias[i], _CMP_GE_OQ))) |
-                  static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(v[i][1], bias[i], _CMP_GE_OQ))) << 4;
+        const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * p.row_step[i]));
+        const __m256d lo = _mm256_add_pd(base, p.offset[i][0]), hi = _mm256_add_pd(base, p.offset[i][1]);
+        inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo, p.bias[i], _CMP_GE_OQ))) |
+                  static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(hi, p.bias[i], _CMP_GE_OQ))) << 4;
+        f[i] = _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo));
       }
-      __m256 f[3];
-      for (int i = 0; i < 3; ++i) f[i] = _mm256_set_m128(_mm256_cvtpd_ps(v[i][1]), _mm256_cvtpd_ps(v[i][0]));
-      depth_test_row(depth_of(t, f[0], f[1], f[2]), lanes_of(inside), ids, z, id, row, r);
+      depth_test_row(depth_of(p.dw, f[0], f[1], f[2]), lanes_of(inside), p.ids, z, id, row, r);
     }
     return r;
   }
+};
+
+struct Avx2Kernels {
+  using Tier32 = Lanes32;
+  using Tier53 = Lanes53;
+  using Tier64 = ScalarTier;  // AVX2 has no int64 -> float: the exact scalar kernel
 
   static void clear_block(float* z, std::uint32_t* id) {
     for (int q = 0; q < 8; ++q) {

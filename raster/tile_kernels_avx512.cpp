@@ -16,89 +16,113 @@
 namespace sightline::raster::binned {
 namespace {
 
-struct Avx512Kernels {
-  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
-                            int r1, float* z, std::uint32_t* id) {
-    return t.tier == kTier32 ? raster32(t, step, e, lanes, r0, r1, z, id) : raster64(t, step, e, lanes, r0, r1, z, id);
-  }
+// Tier 32: 16 int32 lanes, two block rows per vector.
+struct Lanes32 {
+  struct Prepared {
+    __m512i offset[3];       // a * step * column + b * step * (lane / 8); |a| step, 2 |b| step <= reach < 2^31
+    std::int32_t pair_step[3];  // 2 * b * step
+    __m512 dw[3];
+    __m512i bias[3];
+    __m512i ids;
+  };
 
-  static BlockResult raster32(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
-                              int r0, int r1, float* z, std::uint32_t* id) {
-    BlockResult r;
-    // Lane offsets a * step * column + b * step * (lane / 8); |a| step, 2 |b| step <= reach < 2^31.
+  static Prepared prepare(const Edges& t, std::int64_t step) {
+    Prepared p;
     const __m512i column = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
-    __m512i offset[3];
-    std::int32_t pair_step[3];
     for (int i = 0; i < 3; ++i) {
       const auto a_step = static_cast<std::int32_t>(t.a[i] * step), b_step = static_cast<std::int32_t>(t.b[i] * step);
       const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(a_step), column);
-      offset[i] = _mm512_mask_add_epi32(across, 0xFF00, across, _mm512_set1_epi32(b_step));
-      pair_step[i] = 2 * b_step;
+      p.offset[i] = _mm512_mask_add_epi32(across, 0xFF00, across, _mm512_set1_epi32(b_step));
+      p.pair_step[i] = 2 * b_step;
+      p.dw[i] = _mm512_set1_ps(t.dw[i]);
+      p.bias[i] = _mm512_set1_epi32((t.bias >> i) & 1);
     }
-    const __m512 dw0 = _mm512_set1_ps(t.dw[0]), dw1 = _mm512_set1_ps(t.dw[1]), dw2 = _mm512_set1_ps(t.dw[2]);
-    const __m512i bias0 = _mm512_set1_epi32(t.bias & 1), bias1 = _mm512_set1_epi32((t.bias >> 1) & 1),
-                  bias2 = _mm512_set1_epi32((t.bias >> 2) & 1);
-    const __m512i ids = _mm512_set1_epi32(static_cast<int>(t.id));
-    // E at the block's first sample, in [-R, area2 + R]: fits int32 in tier 32.
+    p.ids = _mm512_set1_epi32(static_cast<int>(t.id));
+    return p;
+  }
+
+  static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
+                            std::uint32_t* id) {
+    BlockResult r;
+    // E at the block's first sample: an edge value of the block, so it fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
                e2 = static_cast<std::int32_t>(e[2]);
     for (int pair = r0 / 2; pair <= r1 / 2; ++pair) {  // no branch on masks: small triangles mispredict
       __mmask16 m = static_cast<__mmask16>(lanes >> (16 * pair));
-      const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * pair_step[0]), offset[0]);
-      const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * pair_step[1]), offset[1]);
-      const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * pair_step[2]), offset[2]);
-      m = _mm512_mask_cmpge_epi32_mask(m, v0, bias0);
-      m = _mm512_mask_cmpge_epi32_mask(m, v1, bias1);
-      m = _mm512_mask_cmpge_epi32_mask(m, v2, bias2);
-      const __m512 depth = _mm512_add_ps(
-          _mm512_add_ps(_mm512_mul_ps(dw0, _mm512_cvtepi32_ps(v0)), _mm512_mul_ps(dw1, _mm512_cvtepi32_ps(v1))),
-          _mm512_mul_ps(dw2, _mm512_cvtepi32_ps(v2)));
+      const __m512i v0 = _mm512_add_epi32(_mm512_set1_epi32(e0 + pair * p.pair_step[0]), p.offset[0]);
+      const __m512i v1 = _mm512_add_epi32(_mm512_set1_epi32(e1 + pair * p.pair_step[1]), p.offset[1]);
+      const __m512i v2 = _mm512_add_epi32(_mm512_set1_epi32(e2 + pair * p.pair_step[2]), p.offset[2]);
+      m = _mm512_mask_cmpge_epi32_mask(m, v0, p.bias[0]);
+      m = _mm512_mask_cmpge_epi32_mask(m, v1, p.bias[1]);
+      m = _mm512_mask_cmpge_epi32_mask(m, v2, p.bias[2]);
+      const __m512 depth = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(p.dw[0], _mm512_cvtepi32_ps(v0)),
+                                                       _mm512_mul_ps(p.dw[1], _mm512_cvtepi32_ps(v1))),
+                                         _mm512_mul_ps(p.dw[2], _mm512_cvtepi32_ps(v2)));
       float* zp = z + 16 * pair;
       const __mmask16 w = _mm512_mask_cmp_ps_mask(m, depth, _mm512_load_ps(zp), _CMP_GT_OQ);
       _mm512_mask_store_ps(zp, w, depth);
-      _mm512_mask_store_epi32(id + 16 * pair, w, ids);
+      _mm512_mask_store_epi32(id + 16 * pair, w, p.ids);
       r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));
       r.written += static_cast<std::uint32_t>(__builtin_popcount(w));
       r.written_mask |= std::uint64_t{w} << (16 * pair);
     }
     return r;
   }
+};
 
-  static BlockResult raster64(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes,
-                              int r0, int r1, float* z, std::uint32_t* id) {
-    BlockResult r;
-    const __m512i column = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-    __m512i offset[3];
+// Tiers 53 and 64: 8 int64 lanes, one block row per vector.
+struct Lanes64 {
+  struct Prepared {
+    __m512i offset[3];  // a * step * column
     std::int64_t row_step[3];
+    __m256 dw[3];
+    __m512i bias[3];
+    __m256i ids;
+  };
+
+  static Prepared prepare(const Edges& t, std::int64_t step) {
+    Prepared p;
+    const __m512i column = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
     for (int i = 0; i < 3; ++i) {
-      offset[i] = _mm512_mullo_epi64(_mm512_set1_epi64(t.a[i] * step), column);
-      row_step[i] = t.b[i] * step;
+      p.offset[i] = _mm512_mullo_epi64(_mm512_set1_epi64(t.a[i] * step), column);
+      p.row_step[i] = t.b[i] * step;
+      p.dw[i] = _mm256_set1_ps(t.dw[i]);
+      p.bias[i] = _mm512_set1_epi64((t.bias >> i) & 1);
     }
-    const __m256 dw0 = _mm256_set1_ps(t.dw[0]), dw1 = _mm256_set1_ps(t.dw[1]), dw2 = _mm256_set1_ps(t.dw[2]);
-    const __m512i bias0 = _mm512_set1_epi64(t.bias & 1), bias1 = _mm512_set1_epi64((t.bias >> 1) & 1),
-                  bias2 = _mm512_set1_epi64((t.bias >> 2) & 1);
-    const __m256i ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    p.ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    return p;
+  }
+
+  static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
+                            std::uint32_t* id) {
+    BlockResult r;
     for (int row = r0; row <= r1; ++row) {
       __mmask8 m = static_cast<__mmask8>(lanes >> (8 * row));
-      const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * row_step[0]), offset[0]);
-      const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * row_step[1]), offset[1]);
-      const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * row_step[2]), offset[2]);
-      m = _mm512_mask_cmpge_epi64_mask(m, v0, bias0);
-      m = _mm512_mask_cmpge_epi64_mask(m, v1, bias1);
-      m = _mm512_mask_cmpge_epi64_mask(m, v2, bias2);
-      const __m256 depth = _mm256_add_ps(
-          _mm256_add_ps(_mm256_mul_ps(dw0, _mm512_cvtepi64_ps(v0)), _mm256_mul_ps(dw1, _mm512_cvtepi64_ps(v1))),
-          _mm256_mul_ps(dw2, _mm512_cvtepi64_ps(v2)));
+      const __m512i v0 = _mm512_add_epi64(_mm512_set1_epi64(e[0] + row * p.row_step[0]), p.offset[0]);
+      const __m512i v1 = _mm512_add_epi64(_mm512_set1_epi64(e[1] + row * p.row_step[1]), p.offset[1]);
+      const __m512i v2 = _mm512_add_epi64(_mm512_set1_epi64(e[2] + row * p.row_step[2]), p.offset[2]);
+      m = _mm512_mask_cmpge_epi64_mask(m, v0, p.bias[0]);
+      m = _mm512_mask_cmpge_epi64_mask(m, v1, p.bias[1]);
+      m = _mm512_mask_cmpge_epi64_mask(m, v2, p.bias[2]);
+      const __m256 depth = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(p.dw[0], _mm512_cvtepi64_ps(v0)),
+                                                       _mm256_mul_ps(p.dw[1], _mm512_cvtepi64_ps(v1))),
+                                         _mm256_mul_ps(p.dw[2], _mm512_cvtepi64_ps(v2)));
       float* zp = z + 8 * row;
       const __mmask8 w = _mm256_mask_cmp_ps_mask(m, depth, _mm256_load_ps(zp), _CMP_GT_OQ);
       _mm256_mask_store_ps(zp, w, depth);
-      _mm256_mask_store_epi32(id + 8 * row, w, ids);
+      _mm256_mask_store_epi32(id + 8 * row, w, p.ids);
       r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));
       r.written += static_cast<std::uint32_t>(__builtin_popcount(w));
       r.written_mask |= std::uint64_t{w} << (8 * row);
     }
     return r;
   }
+};
+
+struct Avx512Kernels {
+  using Tier32 = Lanes32;
+  using Tier53 = Lanes64;
+  using Tier64 = Lanes64;
 
   static void clear_block(float* z, std::uint32_t* id) {
     for (int q = 0; q < 4; ++q) {

@@ -1,16 +1,14 @@
 // The portable tile rasterizer: the shared tile loop with one pixel at a time, int64 edge
-// functions and the reference's depth expression. Used where the CPU has no AVX2, and as the
-// oracle-by-construction the SIMD kernels are tested against.
+// functions and the reference's depth expression. Used where the CPU has no AVX2.
 #include "raster/tile_loop_p.hpp"
 
 namespace sightline::raster::binned {
 namespace {
 
 struct ScalarKernels {
-  static BlockResult raster(const Edges& t, std::int64_t step, const std::int64_t e[3], std::uint64_t lanes, int r0,
-                            int r1, float* z, std::uint32_t* id) {
-    return raster_block_scalar(t, step, e, lanes, r0, r1, z, id);
-  }
+  using Tier32 = ScalarTier;
+  using Tier53 = ScalarTier;
+  using Tier64 = ScalarTier;
 
   static void clear_block(float* z, std::uint32_t* id) {
     for (int p = 0; p < kPixelsPerBlock; ++p) {

@@ -6,10 +6,12 @@
 // Included only by tile_kernels_*.cpp. Everything is in an anonymous namespace, so each of those
 // translation units gets its own copy, compiled with its own instruction-set flags.
 //
-// Kernel interface (K):
-//   K::raster(t, step, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one block
-//       whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i at
-//       the block's first sample (|E| within the triangle's tier at every sample of the block)
+// Kernel interface (K): for each tier T of K::Tier32, K::Tier53, K::Tier64 (binned::Tier: which
+// lanes hold the triangle's edge values exactly)
+//   T::Prepared T::prepare(t, step)   per-triangle constants, made once per (triangle, tile)
+//   T::raster(prepared, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one
+//       block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i at
+//       the block's first sample
 //   K::clear_block(z, id)
 //   K::block_min(z, valid)            min of z over the pixels set in `valid`
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
@@ -29,7 +31,7 @@ struct BlockResult {
 };
 
 inline constexpr std::uint32_t kNoHitId = 0xFFFFFFFFu;  // sightline::kNoHit (mesh/scene.hpp)
-inline constexpr std::size_t kPrefetchAhead = 8;        // records
+inline constexpr std::size_t kPrefetchAhead = 16;       // slots
 inline constexpr int kSmallBlocks = 4;                  // triangles over more blocks get the finer tests
 
 inline std::int64_t min_i64(std::int64_t a, std::int64_t b) { return a < b ? a : b; }
@@ -69,39 +71,57 @@ inline bool classify_rect(const Edges& t, const std::int64_t e[3], std::int64_t 
 }
 
 // The exact per-pixel kernel: the reference's arithmetic on one block (every tier).
-inline BlockResult raster_block_scalar(const Edges& t, std::int64_t step, const std::int64_t e[3],
-                                       std::uint64_t lanes, int r0, int r1, float* z, std::uint32_t* id) {
-  BlockResult result;
-  const std::int64_t bias0 = t.bias & 1, bias1 = (t.bias >> 1) & 1, bias2 = (t.bias >> 2) & 1;
-  for (int row = r0; row <= r1; ++row) {
-    const unsigned row_lanes = static_cast<unsigned>(lanes >> (kBlockSize * row)) & 0xFFu;
-    if (row_lanes == 0) continue;
-    const std::int64_t w0 = e[0] + t.b[0] * step * row, w1 = e[1] + t.b[1] * step * row, w2 = e[2] + t.b[2] * step * row;
-    for (int column = 0; column < kBlockSize; ++column) {
-      if (!((row_lanes >> column) & 1u)) continue;
-      const std::int64_t e0 = w0 + t.a[0] * step * column, e1 = w1 + t.a[1] * step * column,
-                         e2 = w2 + t.a[2] * step * column;
-      if (e0 < bias0 || e1 < bias1 || e2 < bias2) continue;
-      ++result.tested;
-      const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
-                          t.dw[2] * static_cast<float>(e2);
-      const int p = kBlockSize * row + column;
-      if (depth > z[p]) {  // strict: the triangle drawn first keeps ties
-        z[p] = depth;
-        id[p] = t.id;
-        ++result.written;
-        result.written_mask |= std::uint64_t{1} << p;
+struct ScalarTier {
+  struct Prepared {
+    const Edges* t;
+    std::int64_t step;
+  };
+  static Prepared prepare(const Edges& t, std::int64_t step) { return {&t, step}; }
+  static BlockResult raster(const Prepared& prepared, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1,
+                            float* z, std::uint32_t* id) {
+    const Edges& t = *prepared.t;
+    const std::int64_t step = prepared.step;
+    BlockResult result;
+    const std::int64_t bias0 = t.bias & 1, bias1 = (t.bias >> 1) & 1, bias2 = (t.bias >> 2) & 1;
+    for (int row = r0; row <= r1; ++row) {
+      const unsigned row_lanes = static_cast<unsigned>(lanes >> (kBlockSize * row)) & 0xFFu;
+      if (row_lanes == 0) continue;
+      const std::int64_t w0 = e[0] + t.b[0] * step * row, w1 = e[1] + t.b[1] * step * row,
+                         w2 = e[2] + t.b[2] * step * row;
+      for (int column = 0; column < kBlockSize; ++column) {
+        if (!((row_lanes >> column) & 1u)) continue;
+        const std::int64_t e0 = w0 + t.a[0] * step * column, e1 = w1 + t.a[1] * step * column,
+                           e2 = w2 + t.a[2] * step * column;
+        if (e0 < bias0 || e1 < bias1 || e2 < bias2) continue;
+        ++result.tested;
+        const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
+                            t.dw[2] * static_cast<float>(e2);
+        const int p = kBlockSize * row + column;
+        if (depth > z[p]) {  // strict: the triangle drawn first keeps ties
+          z[p] = depth;
+          id[p] = t.id;
+          ++result.written;
+          result.written_mask |= std::uint64_t{1} << p;
+        }
       }
     }
+    return result;
   }
-  return result;
-}
+};
 
-// Sets the flag of a record. Tiles of one triangle run on several threads; they only ever store
-// 1, and a relaxed atomic store is a plain move on x86.
-inline void mark(std::uint8_t* const* chunk_flags, std::uint32_t entry) {
-  __atomic_store_n(&chunk_flags[entry >> kChunkShift][entry & kLocalMask], std::uint8_t{1}, __ATOMIC_RELAXED);
-}
+// What became of a triangle in this tile: drawn (some block rasterized), hidden (some block or
+// the whole tile rejected by the coarse depth test). A triangle over several tiles (a reference
+// slot) records it in its record's flags: its tiles run on several threads, which only ever
+// store 1, and a relaxed atomic store is a plain move on x86.
+struct Fate {
+  std::uint8_t* record_flags = nullptr;
+  std::uint8_t seen = 0;
+  void mark(std::uint8_t what) {
+    if ((seen & what) != 0) return;
+    seen = static_cast<std::uint8_t>(seen | what);
+    if (record_flags) __atomic_store_n(&record_flags[what == kDrawn ? 0 : 1], std::uint8_t{1}, __ATOMIC_RELAXED);
+  }
+};
 
 // Sets valid masks and an empty coarse depth for a tile of tw x th pixels.
 inline void begin_tile(int tw, int th, TileScratch& s) {
@@ -123,18 +143,17 @@ struct TileState {
   TileCounters n;
 };
 
-// Depth-tests one block of t (the pixels set in `lanes`, in rows r0..r1) and keeps the coarse
-// depth up to date.
-template <class K>
-inline void raster_block(const Edges& t, std::int64_t step, const std::int64_t e_block[3], std::uint64_t lanes, int r0,
-                         int r1, int b, TileScratch& s, TileState& state) {
+// Depth-tests one block of a triangle (the pixels set in `lanes`, in rows r0..r1) and keeps the
+// coarse depth up to date.
+template <class K, class T>
+inline void raster_block(const typename T::Prepared& prepared, const std::int64_t e_block[3], std::uint64_t lanes,
+                         int r0, int r1, int b, TileScratch& s, TileState& state) {
   if (!((state.ready >> b) & 1)) {
     K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
     state.ready |= std::uint64_t{1} << b;
   }
   ++state.n.blocks_rasterized;
-  const BlockResult r =
-      K::raster(t, step, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+  const BlockResult r = T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
   state.n.pixels_tested += r.tested;
   state.n.pixels_written += r.written;
   if (r.written == 0) return;
@@ -149,9 +168,9 @@ inline void raster_block(const Edges& t, std::int64_t step, const std::int64_t e
 
 // A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
 // by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
-template <class K>
-void raster_blocks(const TileJob& job, std::uint32_t entry, const Edges& t, const std::int64_t e0[3], int rx0, int rx1,
-                   int ry0, int ry1, TileScratch& s, TileState& state) {
+template <class K, class T>
+void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typename T::Prepared& prepared,
+                   const std::int64_t e0[3], int rx0, int rx1, int ry0, int ry1, TileScratch& s, TileState& state) {
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
   TileCounters& n = state.n;
   if (state.tile_min_stale) {
@@ -167,10 +186,9 @@ void raster_blocks(const TileJob& job, std::uint32_t entry, const Edges& t, cons
   }
   if (rect_bound <= static_cast<double>(state.tile_min)) {
     ++n.tile_depth_rejected;
-    mark(job.chunk_hidden, entry);
+    fate.mark(kHidden);
     return;
   }
-  bool drawn = false;
   for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by)
     for (int bx = rx0 / kBlockSize; bx <= rx1 / kBlockSize; ++bx) {
       ++n.blocks_visited;
@@ -190,14 +208,48 @@ void raster_blocks(const TileJob& job, std::uint32_t entry, const Edges& t, cons
       }
       if (bound <= static_cast<double>(s.block_min[b])) {
         ++n.blocks_depth_rejected;
-        mark(job.chunk_hidden, entry);
+        fate.mark(kHidden);
         continue;
       }
-      if (!drawn) {
-        drawn = true;
-        mark(job.chunk_drawn, entry);
+      fate.mark(kDrawn);
+      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+    }
+}
+
+// One triangle in the tile: [rx0, rx1] x [ry0, ry1] its bounds there, e0[i] = E_i at the tile's
+// pixel (0, 0).
+template <class K, class T>
+void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::int64_t e0[3], int rx0, int rx1, int ry0,
+                   int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  const typename T::Prepared prepared = T::prepare(t, step);
+  const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
+  if ((bx1 - bx0 + 1) * (by1 - by0 + 1) > kSmallBlocks) {
+    raster_blocks<K, T>(job, fate, t, prepared, e0, rx0, rx1, ry0, ry1, s, state);
+    return;
+  }
+  // A small triangle (most of a mesh's): its bounds are the trivial reject, z_bound the coarse
+  // depth test, block by block; finer tests would cost more than the kernel.
+  std::int64_t across[3], down[3];  // E steps of one block
+  for (int i = 0; i < 3; ++i) {
+    across[i] = t.a[i] * step * kBlockSize;
+    down[i] = t.b[i] * step * kBlockSize;
+  }
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx) {
+      const int b = by * kBlocksPerTileSide + bx;
+      ++state.n.blocks_visited;
+      if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
+        ++state.n.blocks_depth_rejected;
+        fate.mark(kHidden);
+        continue;
       }
-      raster_block<K>(t, step, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+      fate.mark(kDrawn);
+      const std::int64_t e_block[3] = {e0[0] + across[0] * bx + down[0] * by, e0[1] + across[1] * bx + down[1] * by,
+                                       e0[2] + across[2] * bx + down[2] * by};
+      const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+      const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
 }
 
@@ -207,14 +259,23 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
   begin_tile(tw, th, s);
   TileState state;
-  for (std::size_t k = 0; k < job.entry_count; ++k) {
-    if (k + kPrefetchAhead < job.entry_count) {  // records of a tile are scattered: fetch ahead
-      const std::uint32_t ahead = job.entries[k + kPrefetchAhead];
-      __builtin_prefetch(&job.chunk_records[ahead >> kChunkShift][ahead & kLocalMask]);
+  for (std::size_t k = 0; k < job.slot_count; ++k) {
+    // The records of reference slots are scattered over the frame's set-up output: fetch ahead.
+    if (k + kPrefetchAhead < job.slot_count) {
+      const Triangle& ahead = job.slots[k + kPrefetchAhead];
+      if ((ahead.min_x_tier >> kTierShift) == kTierReference) {
+        const auto entry = static_cast<std::uint32_t>(ahead.head[0]);
+        __builtin_prefetch(&job.chunk_records[entry >> kChunkShift][entry & kLocalMask]);
+      }
     }
-    const std::uint32_t entry = job.entries[k];
-    const Edges t = expand(job.chunk_records[entry >> kChunkShift][entry & kLocalMask], job.width, job.height,
-                           job.subpixel_bits);
+    const Triangle* record = &job.slots[k];
+    Fate fate;
+    if ((record->min_x_tier >> kTierShift) == kTierReference) {
+      const auto entry = static_cast<std::uint32_t>(record->head[0]);
+      record = &job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
+      fate.record_flags = &job.chunk_flags[entry >> kChunkShift][2 * (entry & kLocalMask)];
+    }
+    const Edges t = expand(*record, job.width, job.height, job.subpixel_bits);
     ++state.n.triangles;
     // The triangle's pixel bounds in tile coordinates (binning made them non-empty), and E_i at
     // the tile's pixel (0, 0).
@@ -223,34 +284,12 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
     std::int64_t e0[3];
     for (int i = 0; i < 3; ++i)
       e0[i] = t.e_first[i] + t.a[i] * step * (job.x0 - t.min_x) + t.b[i] * step * (job.y0 - t.min_y);
-    const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
-    if ((bx1 - bx0 + 1) * (by1 - by0 + 1) > kSmallBlocks) {
-      raster_blocks<K>(job, entry, t, e0, rx0, rx1, ry0, ry1, s, state);
-      continue;
+    switch (t.tier) {
+      case kTier32: draw_triangle<K, typename K::Tier32>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state); break;
+      case kTier53: draw_triangle<K, typename K::Tier53>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state); break;
+      default: draw_triangle<K, typename K::Tier64>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state);
     }
-    // A small triangle (most of a mesh's): its bounds are the trivial reject, z_bound the coarse
-    // depth test, block by block; finer tests would cost more than the kernel.
-    bool drawn = false;
-    for (int by = by0; by <= by1; ++by)
-      for (int bx = bx0; bx <= bx1; ++bx) {
-        const int b = by * kBlocksPerTileSide + bx;
-        ++state.n.blocks_visited;
-        if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
-          ++state.n.blocks_depth_rejected;
-          mark(job.chunk_hidden, entry);
-          continue;
-        }
-        if (!drawn) {
-          drawn = true;
-          mark(job.chunk_drawn, entry);
-        }
-        std::int64_t e_block[3];
-        for (int i = 0; i < 3; ++i)
-          e_block[i] = e0[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
-        const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
-        const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
-        raster_block<K>(t, step, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
-      }
+    if (!fate.record_flags && fate.seen == kHidden) ++state.n.triangles_depth_rejected;
   }
   K::write_tile(job, s, state.ready);
   counters = state.n;

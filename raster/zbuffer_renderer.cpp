@@ -54,6 +54,7 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
   sum.blocks_rasterized += c.blocks_rasterized;
   sum.pixels_tested += c.pixels_tested;
   sum.pixels_written += c.pixels_written;
+  sum.triangles_depth_rejected += c.triangles_depth_rejected;
 }
 
 }  // namespace
@@ -62,9 +63,9 @@ struct ZBufferRenderer::Impl {
   FrontEnd front;
   std::vector<SetupChunk> chunks;
   std::vector<const binned::Triangle*> chunk_records;
-  std::vector<std::uint8_t*> chunk_drawn, chunk_hidden;
-  std::vector<std::uint32_t> tile_begin;  // bins: entries[tile_begin[t], tile_begin[t + 1])
-  std::vector<std::uint32_t> entries;
+  std::vector<std::uint8_t*> chunk_flags;
+  std::vector<std::uint32_t> tile_begin;  // bins: slots[tile_begin[t], tile_begin[t + 1])
+  std::vector<binned::Triangle> slots;
   std::vector<binned::TileCounters> tile_counters;
   tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
 
@@ -87,41 +88,61 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t c) {
     SetupChunk& chunk = chunks[c];
     setup_chunk(scene, front, grid, chunk);
-    chunk.drawn.assign(chunk.record_count, 0);
-    chunk.hidden.assign(chunk.record_count, 0);
+    chunk.flags.assign(2 * chunk.record_count, 0);
   });
 }
 
 void ZBufferRenderer::Impl::bin(const TileGrid& grid) {
-  // Prefix sums: tile by tile, chunk by chunk, so each bin lists its triangles in id order.
+  // Prefix sums, tile by tile and within a tile chunk by chunk, so that each bin lists its
+  // triangles in id order: totals per tile, their prefix, then each chunk's write cursor.
   const auto tiles = static_cast<std::size_t>(grid.count());
   tile_begin.resize(tiles + 1);
+  tbb::parallel_for(std::size_t{0}, tiles, [&](std::size_t t) {
+    std::uint64_t total = 0;
+    for (const SetupChunk& chunk : chunks) total += chunk.tile_count[t];
+    tile_begin[t + 1] = static_cast<std::uint32_t>(std::min<std::uint64_t>(total, ~std::uint32_t{0}));
+  });
   std::uint64_t running = 0;
+  tile_begin[0] = 0;
   for (std::size_t t = 0; t < tiles; ++t) {
-    tile_begin[t] = static_cast<std::uint32_t>(running);
+    running += tile_begin[t + 1];
+    if (running >= (std::uint64_t{1} << 32)) throw Error("z-buffer", "more than 2^32 (triangle, tile) pairs in one frame");
+    tile_begin[t + 1] = static_cast<std::uint32_t>(running);
+  }
+  tbb::parallel_for(std::size_t{0}, tiles, [&](std::size_t t) {
+    std::uint32_t cursor = tile_begin[t];
     for (SetupChunk& chunk : chunks) {
       const std::uint32_t n = chunk.tile_count[t];
-      chunk.tile_count[t] = static_cast<std::uint32_t>(running);  // now the write cursor
-      running += n;
+      chunk.tile_count[t] = cursor;
+      cursor += n;
     }
-  }
-  if (running >= (std::uint64_t{1} << 32)) throw Error("z-buffer", "more than 2^32 (triangle, tile) pairs in one frame");
-  tile_begin[tiles] = static_cast<std::uint32_t>(running);
-  entries.resize(running);
+  });
+  slots.resize(running);
+  // A triangle within one tile is copied into its slot, one over several tiles is referenced.
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
     SetupChunk& chunk = chunks[c];
+    chunk.referenced.clear();
     const std::uint32_t tag = static_cast<std::uint32_t>(c) << binned::kChunkShift;
-    for (std::size_t k = 0; k < chunk.record_count; ++k)
-      for_each_binned_tile(chunk.records[k], grid,
-                           [&](int tile) { entries[chunk.tile_count[tile]++] = tag | static_cast<std::uint32_t>(k); });
+    for (std::size_t k = 0; k < chunk.record_count; ++k) {
+      const binned::Triangle& r = chunk.records[k];
+      const int min_x = r.min_x_tier & binned::kMinXMask;
+      if (min_x / binned::kTileSize == r.max_x / binned::kTileSize && r.min_y / binned::kTileSize == r.max_y / binned::kTileSize) {
+        slots[chunk.tile_count[(r.min_y / binned::kTileSize) * grid.columns + min_x / binned::kTileSize]++] = r;
+        continue;
+      }
+      chunk.referenced.push_back(static_cast<std::uint32_t>(k));
+      for_each_binned_tile(r, grid, [&](int tile) {
+        binned::Triangle& slot = slots[chunk.tile_count[tile]++];
+        slot.head[0] = static_cast<std::int32_t>(tag | static_cast<std::uint32_t>(k));
+        slot.min_x_tier = binned::kTierReference << binned::kTierShift;
+      });
+    }
   });
   chunk_records.resize(chunks.size());
-  chunk_drawn.resize(chunks.size());
-  chunk_hidden.resize(chunks.size());
+  chunk_flags.resize(chunks.size());
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     chunk_records[c] = chunks[c].records.data();
-    chunk_drawn[c] = chunks[c].drawn.data();
-    chunk_hidden[c] = chunks[c].hidden.data();
+    chunk_flags[c] = chunks[c].flags.data();
   }
 }
 
@@ -138,11 +159,10 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
       job.y0 = ty * binned::kTileSize;
       job.x1 = std::min(job.x0 + binned::kTileSize, grid.width);
       job.y1 = std::min(job.y0 + binned::kTileSize, grid.height);
-      job.entries = entries.data() + tile_begin[t];
-      job.entry_count = tile_begin[t + 1] - tile_begin[t];
+      job.slots = slots.data() + tile_begin[t];
+      job.slot_count = tile_begin[t + 1] - tile_begin[t];
       job.chunk_records = chunk_records.data();
-      job.chunk_drawn = chunk_drawn.data();
-      job.chunk_hidden = chunk_hidden.data();
+      job.chunk_flags = chunk_flags.data();
       job.width = grid.width;
       job.height = grid.height;
       job.subpixel_bits = grid.subpixel_bits;
@@ -160,23 +180,25 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   b.tiles = static_cast<std::uint64_t>(grid.count());
   for (int t = 0; t < grid.count(); ++t)
     if (tile_begin[t + 1] == tile_begin[t]) ++b.tiles_untouched;
-  b.bin_entries = entries.size();
+  b.bin_entries = slots.size();
   b.tile_depth_rejected = sum.tile_depth_rejected;
   b.blocks_visited = sum.blocks_visited;
   b.blocks_edge_rejected = sum.blocks_edge_rejected;
   b.blocks_depth_rejected = sum.blocks_depth_rejected;
   b.blocks_rasterized = sum.blocks_rasterized;
   b.tile_edge_rejected = sum.tile_edge_rejected;
+  b.triangles_depth_rejected = sum.triangles_depth_rejected;  // within one tile
   std::uint64_t records = 0;
   for (const SetupChunk& chunk : chunks) {
     s.primitives += chunk.primitives;
     b.tile_edge_rejected += chunk.tile_edge_rejected;
     records += chunk.record_count;
-    for (std::size_t k = 0; k < chunk.record_count; ++k)
-      if (chunk.hidden[k] && !chunk.drawn[k]) ++b.triangles_depth_rejected;
+    for (int t = 0; t < 3; ++t) b.kernel_tier[t] += chunk.tier_count[t];
+    for (const std::uint32_t k : chunk.referenced)  // over several tiles: their record's fate
+      if (chunk.flags[2 * k + 1] && !chunk.flags[2 * k]) ++b.triangles_depth_rejected;
   }
   b.setup_triangles = records;
-  b.binning_bytes = records * (sizeof(binned::Triangle) + 2) + entries.size() * sizeof(std::uint32_t) +
+  b.binning_bytes = records * (sizeof(binned::Triangle) + 2) + slots.size() * sizeof(binned::Triangle) +
                     tile_begin.size() * sizeof(std::uint32_t) + chunks.size() * grid.count() * sizeof(std::uint32_t);
   s.pixels_tested = sum.pixels_tested;
   s.pixels_written = sum.pixels_written;
@@ -221,7 +243,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   start = Clock::now();
   if (options.resolve_colors) {
     frame.color.resize(frame.pixel_count());
-    resolve_colors(scene, camera, frame);
+    resolve_colors_parallel(scene, camera, frame);
   } else {
     frame.color.clear();
   }

@@ -84,6 +84,8 @@ TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run({"render", kDefaultScene, "--subpixel-bits", "0"}).status, 2);
   EXPECT_EQ(run({"render", kDefaultScene, "--method", "magic"}).status, 2);
   EXPECT_EQ(run({"render", kDefaultScene, "--width", "100"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--raster", "quick"}).status, 2);
+  EXPECT_EQ(run({"check", kDefaultScene, "--raster", "quick"}).status, 2);
 }
 
 TEST_F(Cli, HelpExitsWithZero) {
@@ -117,6 +119,30 @@ TEST_F(Cli, EveryBadFixtureFailsCleanlyAndWritesNothing) {
     ++checked;
   }
   EXPECT_GT(checked, 10);
+}
+
+TEST_F(Cli, BothRasterPathsWriteTheSameAovAndTheFastOneReportsWhatItSkipped) {
+  for (const char* raster : {"fast", "reference"}) {
+    const CliResult r = run({"render", kDefaultScene, "--raster", raster, "--aov", path((std::string(raster) + ".exr").c_str()),
+                             "--stats", path((std::string(raster) + ".json").c_str())});
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const Frame fast = raster::read_aov_exr(path("fast.exr")), reference = raster::read_aov_exr(path("reference.exr"));
+  EXPECT_EQ(fast.id, reference.id);
+  EXPECT_EQ(fast.depth, reference.depth);
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("fast.json")));
+  EXPECT_EQ(stats.at("raster"), "fast");
+  EXPECT_GT(stats.at("binning").at("tiles").get<int>(), 0);
+  EXPECT_TRUE(stats.at("binning").contains("triangles_depth_rejected"));
+  EXPECT_TRUE(stats.at("binning").contains("tiles_untouched"));
+  EXPECT_TRUE(stats.at("triangles").contains("culled_backface"));
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("reference.json"))).at("raster"), "reference");
+}
+
+TEST_F(Cli, CheckAcceptsEitherRasterPath) {
+  for (const char* raster : {"fast", "reference"})
+    EXPECT_EQ(run({"check", kDefaultScene, "--camera", "top", "--width", "160", "--height", "120", "--raster", raster}).status, 0)
+        << raster;
 }
 
 TEST_F(Cli, SceneCameraCanBeChosenByName) {

@@ -110,11 +110,26 @@ TEST(ZBufferFast, EqualsTheReferenceOnRandomSoupsIncludingNearPlaneCuts) {
 
 TEST(ZBufferFast, EqualsTheReferenceOnHugeTrianglesThatCrossTheNearPlaneAndTheGuardBand) {
   const int cases = 4 * sightline::testing::test_scale();
+  std::uint64_t tiers[3] = {0, 0, 0}, clipped = 0;
   for (int seed = 1; seed <= cases; ++seed) {
     const Scene scene = sightline::testing::huge_triangle_soup(static_cast<unsigned>(seed), 60, seed % 2 ? 1e3 : 1e7);
     const Camera camera = sightline::testing::random_camera(static_cast<unsigned>(seed) + 100, 256, 192);
-    for (int s : {4, 8, 16}) expect_fast_equals_reference(scene, camera, s, CullMode::Off, fmt::format("huge seed {}", seed));
+    for (int s : {4, 8, 16}) {
+      expect_fast_equals_reference(scene, camera, s, CullMode::Off, fmt::format("huge seed {}", seed));
+      ZBufferOptions options;
+      options.subpixel_bits = s;
+      options.cull = CullMode::Off;
+      ZBufferStats stats;
+      render_zbuffer(scene, camera, options, &stats);
+      for (int t = 0; t < 3; ++t) tiers[t] += stats.binning.kernel_tier[t];
+      clipped += stats.primitives.clipped;
+    }
   }
+  // Every kernel tier (int32, double, int64 lanes) and the clipping path were exercised.
+  EXPECT_GT(tiers[0], 0u);
+  EXPECT_GT(tiers[1], 0u);
+  EXPECT_GT(tiers[2], 0u);
+  EXPECT_GT(clipped, 0u);
 }
 
 TEST(ZBufferFast, EqualsTheReferenceOnSubPixelGridsAndExactTies) {
