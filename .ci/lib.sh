@@ -9,7 +9,7 @@ LOG_DIR=$BUILD_DIR/logs
 # Debian 12 packages the build, tests, benchmarks and reports need.
 PACKAGES=(cmake ninja-build g++ pkg-config
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev)
+  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
+#include <malloc.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -48,6 +49,11 @@ void run_render(const RenderArgs& args) {
 
   const Scene scene = load_scene(args.scene);
   const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
+
+  // Keep freed frames in the heap for the next repeat: in a VM, first touching fresh pages of a
+  // multi-megabyte frame costs more than rendering it (glibc would return them to the system).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
 
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
   std::vector<double> frame_ms;

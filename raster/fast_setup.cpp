@@ -94,31 +94,51 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
     ++chunk.tier_count[r.min_x_tier >> binned::kTierShift];
   };
   std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
+  int lane_of[lanes::kLanes];  // lane of the setup for triangles that need one
   SetupBatch clipped;
   for (std::uint32_t base = chunk.begin; base < chunk.end; base += lanes::kLanes) {
     const int n = static_cast<int>(std::min<std::uint32_t>(lanes::kLanes, chunk.end - base));
-    // Gather the lanes.
+    // Outcodes; back-face culling (world positions only where a mesh culls).
+    bool any_culling = false;
     for (int j = 0; j < n; ++j) {
       const Triangle& t = scene.triangles[base + j];
-      const CulledFaces culling = p.culling[scene.triangle_mesh[base + j]];
-      l.cull[j] = static_cast<std::int32_t>(culling);
       code_or[j] = static_cast<std::uint8_t>(front.outcode[t[0]] | front.outcode[t[1]] | front.outcode[t[2]]);
       code_and[j] = static_cast<std::uint8_t>(front.outcode[t[0]] & front.outcode[t[1]] & front.outcode[t[2]]);
+      const CulledFaces culling = p.culling[scene.triangle_mesh[base + j]];
+      l.cull[j] = static_cast<std::int32_t>(culling);
+      l.culled[j] = 0;
+      if (culling == CulledFaces::None) continue;
+      any_culling = true;
       for (int v = 0; v < 3; ++v) {
-        const std::uint32_t i = t[v];
-        const lanes::ScreenVertex& sv = front.screen[i];
-        l.fx[v][j] = sv.fx;
-        l.fy[v][j] = sv.fy;
-        l.ux[v][j] = sv.ux;
-        l.uy[v][j] = sv.uy;
-        l.iw[v][j] = sv.iw;
-        const glm::dvec3& world = culling != CulledFaces::None ? scene.vertices[i] : glm::dvec3(0.0);
+        const glm::dvec3& world = scene.vertices[t[v]];
         l.px[v][j] = world.x;
         l.py[v][j] = world.y;
         l.pz[v][j] = world.z;
       }
     }
-    front.kernels.setup(l, n, k);
+    if (any_culling) {
+      for (int j = 0; j < n; ++j)
+        if (l.cull[j] == 0)
+          for (int v = 0; v < 3; ++v) l.px[v][j] = l.py[v][j] = l.pz[v][j] = 0.0;  // not culled: f = 0
+      front.kernels.cull(l, n, k);
+    }
+    // Gather the triangles that need the lane setup (not culled, inside every plane) into lanes.
+    int m = 0;
+    for (int j = 0; j < n; ++j) {
+      lane_of[j] = -1;
+      if (l.culled[j] || code_or[j] != 0) continue;
+      const Triangle& t = scene.triangles[base + j];
+      for (int v = 0; v < 3; ++v) {
+        const lanes::ScreenVertex& sv = front.screen[t[v]];
+        l.fx[v][m] = sv.fx;
+        l.fy[v][m] = sv.fy;
+        l.ux[v][m] = sv.ux;
+        l.uy[v][m] = sv.uy;
+        l.iw[v][m] = sv.iw;
+      }
+      lane_of[j] = m++;
+    }
+    front.kernels.setup(l, m, k);
     // In id order, as setup_primitive: cull, reject, clip if needed, else the lane's setup.
     for (int j = 0; j < n; ++j) {
       const std::uint32_t id = base + static_cast<std::uint32_t>(j);
@@ -138,12 +158,12 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
           r = make_record(clipped[c], id, grid);
           count_tiles(r);
         }
-      } else if (!l.valid[j]) {
+      } else if (!l.valid[lane_of[j]]) {
         ++s.degenerate;
       } else {
         ++s.rasterized;
         binned::Triangle& r = next_record();
-        store_lane(l, j, id, r);
+        store_lane(l, lane_of[j], id, r);
         count_tiles(r);
       }
     }

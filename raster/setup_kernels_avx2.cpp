@@ -3,6 +3,6 @@
 
 namespace sightline::raster::lanes {
 
-Functions functions_avx2() { return {&setup_lanes<4>, &transform_vertices<4>}; }
+Functions functions_avx2() { return {&cull_all_lanes<4>, &setup_lanes<4>, &transform_vertices<4>}; }
 
 }  // namespace sightline::raster::lanes

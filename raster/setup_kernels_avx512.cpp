@@ -3,6 +3,6 @@
 
 namespace sightline::raster::lanes {
 
-Functions functions_avx512() { return {&setup_lanes<8>, &transform_vertices<8>}; }
+Functions functions_avx512() { return {&cull_all_lanes<8>, &setup_lanes<8>, &transform_vertices<8>}; }
 
 }  // namespace sightline::raster::lanes

@@ -3,6 +3,6 @@
 
 namespace sightline::raster::lanes {
 
-Functions functions_scalar() { return {&setup_lanes<2>, &transform_vertices<2>}; }
+Functions functions_scalar() { return {&cull_all_lanes<2>, &setup_lanes<2>, &transform_vertices<2>}; }
 
 }  // namespace sightline::raster::lanes

@@ -174,10 +174,15 @@ inline void depth_lanes(SetupLanes& l, int i) {
 }
 
 template <int W>
+void cull_all_lanes(SetupLanes& l, int n, const Constants& k) {
+  static_assert(kLanes % W == 0);
+  for (int i = 0; i < n; i += W) cull_lanes<W>(l, i, k);
+}
+
+template <int W>
 void setup_lanes(SetupLanes& l, int n, const Constants& k) {
   static_assert(kLanes % W == 0);
   for (int i = 0; i < n; i += W) {
-    cull_lanes<W>(l, i, k);
     edge_lanes<W>(l, i, k);
     depth_lanes<W>(l, i);
   }

@@ -45,6 +45,9 @@ struct alignas(64) SetupLanes {
   std::int32_t mirrored[kLanes];
 };
 
+// Back-face culling of lanes [0, count): sets culled from px, py, pz, cull.
+using CullFunction = void (*)(SetupLanes& lanes, int count, const Constants& k);
+// The setup of lanes [0, count): everything but culled, from fx, fy, ux, uy, iw.
 using SetupFunction = void (*)(SetupLanes& lanes, int count, const Constants& k);
 
 // The vertex pass: ViewTransform::to_clip, outcode, and for vertices inside every plane the
@@ -69,6 +72,7 @@ using TransformFunction = void (*)(const double* xyz, std::size_t begin, std::si
                                    ScreenVertex* screen, std::uint8_t* outcode);
 
 struct Functions {
+  CullFunction cull;
   SetupFunction setup;
   TransformFunction transform;
 };

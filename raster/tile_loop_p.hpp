@@ -39,11 +39,10 @@ inline std::int64_t max_i64(std::int64_t a, std::int64_t b) { return a > b ? a :
 inline int min_int(int a, int b) { return a < b ? a : b; }
 inline int max_int(int a, int b) { return a > b ? a : b; }
 
-// Bit 8 * row + column for the pixels [c0, c1] x [r0, r1] of a block.
+// Bit 8 * row + column for the pixels [c0, c1] x [r0, r1] of a block (0 <= c0 <= c1 <= 7, rows alike).
 inline std::uint64_t rect_mask(int c0, int c1, int r0, int r1) {
-  const std::uint64_t row = ((std::uint64_t{2} << c1) - 1) & ~((std::uint64_t{1} << c0) - 1);
-  const std::uint64_t rows = (r1 == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * r1 + 8)) - 1) &
-                             ~((std::uint64_t{1} << (8 * r0)) - 1);
+  const std::uint64_t row = (0xFFu >> (7 - c1)) & (0xFFu << c0);
+  const std::uint64_t rows = (~std::uint64_t{0} >> (8 * (7 - r1))) & (~std::uint64_t{0} << (8 * r0));
   return row * 0x0101010101010101ull & rows;
 }
 
@@ -239,7 +238,7 @@ void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::in
     for (int bx = bx0; bx <= bx1; ++bx) {
       const int b = by * kBlocksPerTileSide + bx;
       ++state.n.blocks_visited;
-      if (static_cast<double>(t.z_bound) <= static_cast<double>(s.block_min[b])) {
+      if (t.z_bound <= s.block_min[b]) {  // both floats: the same test as in double
         ++state.n.blocks_depth_rejected;
         fate.mark(kHidden);
         continue;

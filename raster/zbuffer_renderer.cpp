@@ -79,7 +79,8 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
   const std::size_t primitives = scene.triangles.size();
   const std::uint32_t size = chunk_size_for(primitives);
   const std::size_t count = (primitives + size - 1) / size;
-  SL_CHECK(count <= 256 && std::size_t{size} * (kMaxClippedVertices - 2) < (std::size_t{1} << binned::kChunkShift));
+  if (count > 256 || std::size_t{size} * (kMaxClippedVertices - 2) >= (std::size_t{1} << binned::kChunkShift))
+    throw Error("z-buffer", fmt::format("{} triangles are more than the fast path's bins can name", primitives));
   chunks.resize(count);
   for (std::size_t c = 0; c < count; ++c) {
     chunks[c].begin = static_cast<std::uint32_t>(c * size);

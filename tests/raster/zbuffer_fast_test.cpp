@@ -108,6 +108,14 @@ TEST(ZBufferFast, EqualsTheReferenceOnRandomSoupsIncludingNearPlaneCuts) {
   }
 }
 
+TEST(ZBufferFast, EqualsTheReferenceOnTinyAndOddImages) {
+  const Scene scene = sightline::testing::random_soup(21, 300);
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {7, 3}, {3, 65}, {64, 64}, {65, 129}, {130, 1}}) {
+    const Camera camera = sightline::testing::random_camera(21, w, h);
+    for (int s : {1, 8, 16}) expect_fast_equals_reference(scene, camera, s, CullMode::Off, fmt::format("{}x{}", w, h));
+  }
+}
+
 TEST(ZBufferFast, EqualsTheReferenceOnHugeTrianglesThatCrossTheNearPlaneAndTheGuardBand) {
   const int cases = 4 * sightline::testing::test_scale();
   std::uint64_t tiers[3] = {0, 0, 0}, clipped = 0;
