@@ -23,6 +23,8 @@ nlohmann::json binning_stats_json(const raster::BinningStats& b) {
           {"tiles_untouched", b.tiles_untouched},
           {"setup_triangles", b.setup_triangles},
           {"kernel_tier", {{"int32", b.kernel_tier[0]}, {"double", b.kernel_tier[1]}, {"int64", b.kernel_tier[2]}}},
+          {"point_triangles", b.point_triangles},
+          {"point_samples", b.point_samples},
           {"bin_entries", b.bin_entries},
           {"binning_bytes", b.binning_bytes},
           {"tile_edge_rejected", b.tile_edge_rejected},

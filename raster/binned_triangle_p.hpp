@@ -30,10 +30,15 @@ enum Tier : std::uint8_t { kTier32 = 0, kTier53 = 1, kTier64 = 2 };
 // head, for tier 32 (most triangles): E_0, E_1, E_2 at the sample of pixel (min_x, min_y), then
 // a_0..2, b_0..2 (all fit int32 in tier 32), so the tile loop starts from them directly;
 // other tiers: the snapped vertices x_0..2, y_0..2 (|.| <= 2^29), ordered so that area2 > 0.
+//
+// A point record (z_bound < 0) is a tier-32 triangle whose bounds hold at most 2 x 2 samples,
+// already rasterized by the setup: head[k] (k = 0..3) is the float depth, as bits, of sample
+// (min_x + k % 2, min_y + k / 2), and bit k of head[4] says whether it is covered; the tile loop
+// only depth-tests those samples.
 struct alignas(64) Triangle {
   std::int32_t head[9];
   float dw[3];                              // depth weights, >= 0
-  float z_bound;                            // >= every depth the kernels can compute for a covered sample
+  float z_bound;                            // >= every depth the kernels can compute for a covered sample; -1: points
   std::uint32_t id;                         // primitive id
   std::uint16_t min_x_tier;                 // bits 0-13: min_x; bits 14-15: Tier (image sides <= 2^14)
   std::uint16_t max_x, min_y, max_y;        // inclusive pixel bounds, inside the image
@@ -54,6 +59,7 @@ struct TileCounters {
   std::uint64_t pixels_tested = 0;
   std::uint64_t pixels_written = 0;
   std::uint64_t triangles_depth_rejected = 0;  // copied slots whose every block failed the coarse depth test
+  std::uint64_t point_samples = 0;             // covered samples of point records depth-tested
 };
 
 // One tile's work: its bin, the triangles binned to it in drawing order as 64-byte slots. A

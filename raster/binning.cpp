@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include "mesh/error.hpp"
@@ -73,6 +74,24 @@ binned::Triangle make_record(const TriangleSetup& t, std::uint32_t id, const Til
     r.dw[i] = t.depth_weight[i];
   }
   r.z_bound = depth_bound(t);
+  if (tier == binned::kTier32 && t.max_x - t.min_x <= 1 && t.max_y - t.min_y <= 1) {
+    // A point record: the reference's coverage and depth of the (at most) 2 x 2 samples.
+    std::int32_t covered = 0;
+    for (int k = 0; k < 4; ++k) {
+      r.head[k] = 0;
+      const int x = t.min_x + k % 2, y = t.min_y + k / 2;
+      if (x > t.max_x || y > t.max_y) continue;
+      const std::int64_t px = sx + (k % 2) * (std::int64_t{1} << grid.subpixel_bits);
+      const std::int64_t py = sy + (k / 2) * (std::int64_t{1} << grid.subpixel_bits);
+      const std::int64_t e0 = t.edge(0, px, py), e1 = t.edge(1, px, py), e2 = t.edge(2, px, py);
+      if (!t.covers(e0, e1, e2)) continue;
+      const float depth = t.inv_w_at(e0, e1, e2);
+      std::memcpy(&r.head[k], &depth, sizeof depth);
+      covered |= 1 << k;
+    }
+    r.head[4] = covered;
+    r.z_bound = -1.0f;
+  }
   r.id = id;
   r.min_x_tier = static_cast<std::uint16_t>(t.min_x | tier << binned::kTierShift);
   r.max_x = static_cast<std::uint16_t>(t.max_x);

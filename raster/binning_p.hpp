@@ -44,8 +44,9 @@ std::uint32_t for_each_binned_tile(const binned::Triangle& t, const TileGrid& gr
   constexpr int kT = binned::kTileSize;
   const int min_x = t.min_x_tier & binned::kMinXMask;
   const int tx0 = min_x / kT, tx1 = t.max_x / kT, ty0 = t.min_y / kT, ty1 = t.max_y / kT;
-  if (tx0 == tx1 && ty0 == ty1) {
-    visit(ty0 * grid.columns + tx0);
+  if ((tx0 == tx1 && ty0 == ty1) || t.z_bound < 0.0f) {  // one tile, or a point record (no edges, <= 2 x 2 tiles)
+    for (int ty = ty0; ty <= ty1; ++ty)
+      for (int tx = tx0; tx <= tx1; ++tx) visit(ty * grid.columns + tx);
     return 0;
   }
   const binned::Edges edges = binned::expand(t, grid.width, grid.height, grid.subpixel_bits);

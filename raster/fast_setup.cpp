@@ -80,6 +80,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   chunk.primitives = {};
   chunk.tile_edge_rejected = 0;
   chunk.tier_count[0] = chunk.tier_count[1] = chunk.tier_count[2] = 0;
+  chunk.point_count = 0;
   chunk.tile_count.assign(static_cast<std::size_t>(grid.count()), 0);
   if (!chunk.lanes) chunk.lanes = std::make_unique<lanes::SetupLanes>();
   lanes::SetupLanes& l = *chunk.lanes;
@@ -92,6 +93,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   const auto count_tiles = [&](const binned::Triangle& r) {
     chunk.tile_edge_rejected += for_each_binned_tile(r, grid, [&](int tile) { ++chunk.tile_count[tile]; });
     ++chunk.tier_count[r.min_x_tier >> binned::kTierShift];
+    chunk.point_count += r.z_bound < 0.0f;
   };
   std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
   int lane_of[lanes::kLanes];  // lane of the setup for triangles that need one

@@ -37,6 +37,7 @@ struct SetupChunk {
   PrimitiveStats primitives;
   std::uint64_t tile_edge_rejected = 0;
   std::uint64_t tier_count[3] = {0, 0, 0};  // records per binned::Tier
+  std::uint64_t point_count = 0;            // point records among them
   std::unique_ptr<lanes::SetupLanes> lanes;  // scratch
 };
 

@@ -43,6 +43,8 @@ struct BinningStats {
   std::uint64_t bin_entries = 0;            // (triangle, tile) pairs
   std::uint64_t setup_triangles = 0;        // set-up triangles binned (after clipping and fanning)
   std::uint64_t kernel_tier[3] = {0, 0, 0};  // ... whose edge values fit int32, a double, only int64
+  std::uint64_t point_triangles = 0;        // ... with at most 2 x 2 samples, rasterized during setup
+  std::uint64_t point_samples = 0;          // their covered samples depth-tested in the tiles
   std::uint64_t tile_edge_rejected = 0;     // tiles of a triangle's bounding box it misses, skipped in binning
   std::uint64_t tile_depth_rejected = 0;    // (triangle, tile) pairs skipped by the tile's coarse depth
   std::uint64_t blocks_visited = 0;         // 8x8 blocks of (triangle, tile) pairs

@@ -173,6 +173,48 @@ inline void depth_lanes(SetupLanes& l, int i) {
   store(&l.z_bound[i], f);
 }
 
+// Point records (binned_triangle_p.hpp): a tier-32 triangle with at most 2 x 2 samples in its
+// bounds gets their coverage (E_i >= bias_i, triangle_setup.hpp covers) and depth (inv_w_at:
+// (dw0 f(E0) + dw1 f(E1)) + dw2 f(E2)) here. E fits int32 in tier 32 (within 7 pixels of the
+// bounds), and int32 -> float rounds as the reference's int64 -> float.
+template <int W>
+inline void point_lanes(SetupLanes& l, int i, const Constants& k) {
+  using F = typename Vec<W>::F;
+  using I = typename Vec<W>::I;
+  const I min_x = load<I>(&l.min_x[i]), max_x = load<I>(&l.max_x[i]);
+  const I min_y = load<I>(&l.min_y[i]), max_y = load<I>(&l.max_y[i]);
+  const I eligible = (load<I>(&l.valid[i]) != 0) & (load<I>(&l.tier[i]) == 0) & (max_x - min_x <= 1) & (max_y - min_y <= 1);
+  bool any = false;
+  for (int j = 0; j < W; ++j) any = any || eligible[j] != 0;
+  if (!any) return;
+  const std::int32_t step = std::int32_t{1} << k.subpixel_bits;
+  I e[3], a_step[3], b_step[3], bias[3];
+  F dw[3];
+  for (int j = 0; j < 3; ++j) {
+    e[j] = load<I>(&l.head[j][i]);
+    const I a = load<I>(&l.head[3 + j][i]), b = load<I>(&l.head[6 + j][i]);
+    a_step[j] = a * step;  // |a| step <= reach < 2^31 in tier 32
+    b_step[j] = b * step;
+    bias[j] = 1 + ((a > 0) | ((a == 0) & (b > 0)));  // top or left edge: 0
+    dw[j] = load<F>(&l.dw[j][i]);
+  }
+  I covered{};
+  F depth[4];
+  for (int s = 0; s < 4; ++s) {
+    const int dx = s % 2, dy = s / 2;
+    const I v0 = e[0] + a_step[0] * dx + b_step[0] * dy, v1 = e[1] + a_step[1] * dx + b_step[1] * dy,
+            v2 = e[2] + a_step[2] * dx + b_step[2] * dy;
+    const I inside = (v0 >= bias[0]) & (v1 >= bias[1]) & (v2 >= bias[2]) & (min_x + dx <= max_x) & (min_y + dy <= max_y);
+    const F z = (dw[0] * __builtin_convertvector(v0, F) + dw[1] * __builtin_convertvector(v1, F)) +
+                dw[2] * __builtin_convertvector(v2, F);
+    depth[s] = inside ? z : F{};
+    covered |= inside & (1 << s);
+  }
+  for (int s = 0; s < 4; ++s) store(&l.head[s][i], eligible ? (I)depth[s] : load<I>(&l.head[s][i]));
+  store(&l.head[4][i], eligible ? covered : load<I>(&l.head[4][i]));
+  store(&l.z_bound[i], eligible ? F{} - 1.0f : load<F>(&l.z_bound[i]));
+}
+
 template <int W>
 void cull_all_lanes(SetupLanes& l, int n, const Constants& k) {
   static_assert(kLanes % W == 0);
@@ -185,6 +227,7 @@ void setup_lanes(SetupLanes& l, int n, const Constants& k) {
   for (int i = 0; i < n; i += W) {
     edge_lanes<W>(l, i, k);
     depth_lanes<W>(l, i);
+    point_lanes<W>(l, i, k);
   }
 }
 

@@ -165,6 +165,37 @@ inline void raster_block(const typename T::Prepared& prepared, const std::int64_
   }
 }
 
+// A point record (binned_triangle_p.hpp): depth-test its covered samples inside the tile.
+template <class K>
+void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScratch& s, TileState& state) {
+  const int x0 = (record.min_x_tier & kMinXMask) - job.x0, y0 = record.min_y - job.y0;
+  const auto covered = static_cast<std::uint32_t>(record.head[4]);
+  for (int k = 0; k < 4; ++k) {
+    const int x = x0 + k % 2, y = y0 + k / 2;
+    if (!((covered >> k) & 1) || x < 0 || y < 0 || x >= job.x1 - job.x0 || y >= job.y1 - job.y0) continue;
+    const int b = (y / kBlockSize) * kBlocksPerTileSide + x / kBlockSize, p = (y % kBlockSize) * kBlockSize + x % kBlockSize;
+    if (!((state.ready >> b) & 1)) {
+      K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+      state.ready |= std::uint64_t{1} << b;
+    }
+    fate.mark(kDrawn);
+    float depth;
+    __builtin_memcpy(&depth, &record.head[k], sizeof depth);
+    ++state.n.point_samples;
+    ++state.n.pixels_tested;
+    float& z = s.z[b * kPixelsPerBlock + p];
+    if (!(depth > z)) continue;  // strict: the triangle drawn first keeps ties
+    z = depth;
+    s.id[b * kPixelsPerBlock + p] = record.id;
+    ++state.n.pixels_written;
+    s.block_written[b] |= std::uint64_t{1} << p;
+    if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+      s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+      state.tile_min_stale = true;
+    }
+  }
+}
+
 // A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
 // by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
 template <class K, class T>
@@ -273,6 +304,10 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
       const auto entry = static_cast<std::uint32_t>(record->head[0]);
       record = &job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
       fate.record_flags = &job.chunk_flags[entry >> kChunkShift][2 * (entry & kLocalMask)];
+    }
+    if (record->z_bound < 0.0f) {
+      draw_points<K>(job, *record, fate, s, state);
+      continue;
     }
     const Edges t = expand(*record, job.width, job.height, job.subpixel_bits);
     ++state.n.triangles;

@@ -55,6 +55,7 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
   sum.pixels_tested += c.pixels_tested;
   sum.pixels_written += c.pixels_written;
   sum.triangles_depth_rejected += c.triangles_depth_rejected;
+  sum.point_samples += c.point_samples;
 }
 
 }  // namespace
@@ -189,12 +190,14 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   b.blocks_rasterized = sum.blocks_rasterized;
   b.tile_edge_rejected = sum.tile_edge_rejected;
   b.triangles_depth_rejected = sum.triangles_depth_rejected;  // within one tile
+  b.point_samples = sum.point_samples;
   std::uint64_t records = 0;
   for (const SetupChunk& chunk : chunks) {
     s.primitives += chunk.primitives;
     b.tile_edge_rejected += chunk.tile_edge_rejected;
     records += chunk.record_count;
     for (int t = 0; t < 3; ++t) b.kernel_tier[t] += chunk.tier_count[t];
+    b.point_triangles += chunk.point_count;
     for (const std::uint32_t k : chunk.referenced)  // over several tiles: their record's fate
       if (chunk.flags[2 * k + 1] && !chunk.flags[2 * k]) ++b.triangles_depth_rejected;
   }
