@@ -1,15 +1,25 @@
 // The fast z-buffer, bit-identical to render_zbuffer_reference (raster/render_zbuffer.hpp).
 //
-// Pipeline: vertices transformed once (threads) -> primitives set up in chunks of consecutive ids
-// (threads): cull, outcode reject, clip only across near/far or the guard band, snap, edge
-// functions, depth weights -> binned into 64 x 64 screen tiles, each tile's list in primitive-id
-// order -> tiles rasterized in parallel, each by one thread into an L1-sized buffer: 8 x 8 blocks
-// trivially rejected per edge and by a coarse depth bound (the block's farthest written depth),
-// SIMD edge functions and depth per block (AVX-512, AVX2 or scalar, chosen at run time).
+// Pipeline (sort-middle, as in tiled GPU and software rasterizers):
+// 1. Vertex pass (threads, SIMD lanes): clip coordinates, outcodes, snapped and unsnapped screen
+//    positions, 1/w (raster/setup_lanes_impl_p.hpp).
+// 2. Setup in chunks of consecutive primitive ids (threads): back-face culling and outcode reject,
+//    then 64 triangles at a time in SIMD lanes (AVX-512 / AVX2 / SSE2 vector extensions) the
+//    reference's snapping, bounds, edge functions and depth weights; the scalar clipper only for
+//    triangles crossing near/far or leaving the guard band. Triangles with at most 2x2 samples in
+//    their bounds are rasterized exactly right there ("point records").
+// 3. Binning into 64x64 tiles (two passes, prefix sums): each bin lists its triangles in
+//    primitive-id order; a triangle within one tile is copied into the bin, one over several is
+//    referenced.
+// 4. Tiles in parallel, each by one thread, in an L1-sized buffer of float 1/w and ids: 8x8 blocks
+//    trivially rejected per edge and by a coarse depth bound (the block's farthest written depth),
+//    SIMD edge functions in int32, double or int64 lanes as the triangle's edge values require
+//    (binning.cpp: tier_of), then linear depth and ids into the frame.
 // Why the result equals the reference: every pixel sees the same triangles in the same order with
 // the same integer edge values and the same float operations; the strict depth test keeps ties
 // for the triangle drawn first; and a skipped block or triangle is one that could not have
-// written a pixel.
+// written a pixel (every skip compares a proven upper bound of its depths with a lower bound of
+// the buffer's).
 //
 // A renderer keeps its buffers between frames: fresh multi-megabyte allocations cost more in page
 // faults than a whole frame of rendering.
