@@ -1,10 +1,11 @@
 // sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
 //                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
-//                  [--wireframe]
+//                  [--wireframe] [--raster fast|reference]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
+#include <malloc.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -50,6 +51,11 @@ void run_render(const RenderArgs& args) {
 
   const Scene scene = load_scene(args.scene);
   const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
+
+  // Keep freed frames in the heap for the next repeat: in a VM, first touching fresh pages of a
+  // multi-megabyte frame costs more than rendering it (glibc would return them to the system).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
 
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
   std::vector<double> frame_ms;
@@ -111,6 +117,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
       ->check(CLI::Range(1, raster::kMaxSubpixelBits))
       ->capture_default_str();
+  add_raster_option(*cmd, args->settings);
   const std::map<std::string, raster::CullMode> cull_modes{
       {"auto", raster::CullMode::Auto}, {"on", raster::CullMode::On}, {"off", raster::CullMode::Off}};
   cmd->add_option("--cull", args->settings.cull,

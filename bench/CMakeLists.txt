@@ -16,3 +16,15 @@ target_link_libraries(check_bench PRIVATE sightline::check sightline::raycast nl
 # The 2D raster algorithms (lines, circles, fills, clipping): one executable, raster2d_bench.
 sightline_bench(raster2d_bench raster2d_bench.cpp clip2d_bench.cpp)
 target_link_libraries(raster2d_bench PRIVATE sightline::raster)
+
+# zbuffer_bench: the z-buffer and its peers (bench/peers/) on the same scenes in one run, e.g.
+#   build/bench/zbuffer_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+sightline_bench(zbuffer_bench
+  bench_accuracy.cpp
+  bench_registry.cpp
+  peers/embree_peer.cpp
+  peers/llvmpipe_peer.cpp
+  zbuffer_bench.cpp)
+target_link_libraries(zbuffer_bench PRIVATE sightline::raster sightline::raycast sightline::check TBB::tbb
+  nlohmann_json::nlohmann_json PkgConfig::OSMESA)

@@ -3,6 +3,7 @@
 sightline_library(raster
   SOURCES
     backface.cpp
+    binning.cpp
     circle_midpoint.cpp
     clip_homogeneous.cpp
     clip_line_cohen_sutherland.cpp
@@ -10,6 +11,7 @@ sightline_library(raster
     clip_polygon_2d.cpp
     depth_sort.cpp
     exact_orient.cpp
+    fast_setup.cpp
     fixed_point.cpp
     frame.cpp
     image_io.cpp
@@ -17,15 +19,31 @@ sightline_library(raster
     line_midpoint.cpp
     polygon_fill.cpp
     primitive_setup.cpp
+    raster_isa.cpp
+    render_zbuffer.cpp
     scanline_surfaces.cpp
+    setup_kernels_avx2.cpp
+    setup_kernels_avx512.cpp
+    setup_kernels_scalar.cpp
     shading.cpp
     span_fill.cpp
     surface_list.cpp
+    tile_kernels_avx2.cpp
+    tile_kernels_avx512.cpp
+    tile_kernels_scalar.cpp
     triangle_setup.cpp
     view_polygons.cpp
     view_transform.cpp
     warnock.cpp
     wireframe.cpp
     zbuffer_reference.cpp
+    zbuffer_renderer.cpp
   PUBLIC_DEPS sightline::mesh glm::glm
-  PRIVATE_DEPS fmt::fmt PkgConfig::OIIO PkgConfig::GMP)
+  PRIVATE_DEPS fmt::fmt PkgConfig::OIIO PkgConfig::GMP TBB::tbb)
+
+# Per-instruction-set kernels: their own flags, chosen at run time (raster/raster_isa.cpp). No FMA
+# flag anywhere, and -ffp-contract=off from sightline_warnings, so float operations round exactly
+# as in the scalar reference.
+set_source_files_properties(tile_kernels_avx2.cpp setup_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+set_source_files_properties(tile_kernels_avx512.cpp setup_kernels_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-mavx512bw;-mavx2;-mpopcnt")

@@ -13,9 +13,11 @@ sightline_test_executable(raster
     row_span_test.cpp
     span_fill_test.cpp
     triangle_setup_test.cpp
+    fast_setup_test.cpp
     wireframe_test.cpp
+    zbuffer_fast_test.cpp
     zbuffer_reference_test.cpp
-  DEPS sightline::raster sightline::check sightline::raycast PkgConfig::GMP)
+  DEPS sightline::raster sightline::check sightline::raycast PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 
 # Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
 # slow to compile and the raster library itself never sees it.

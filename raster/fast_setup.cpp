@@ -1,0 +1,175 @@
+#include "raster/fast_setup_p.hpp"
+
+#include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace sightline::raster {
+namespace {
+
+lanes::ViewConstants view_constants(const PreparedView& p) {
+  lanes::ViewConstants k;
+  for (int i = 0; i < 3; ++i) {
+    k.eye[i] = p.view.eye[i];
+    k.right[i] = p.view.right[i];
+    k.up[i] = p.view.up[i];
+    k.forward[i] = p.view.forward[i];
+  }
+  k.scale_x = p.view.scale_x;
+  k.scale_y = p.view.scale_y;
+  k.near = p.volume.near;
+  k.far = p.volume.far;
+  k.guard_x = p.volume.guard_x;
+  k.guard_y = p.volume.guard_y;
+  k.fixed_per_ndc_x = p.mapping.fixed_per_ndc_x;
+  k.fixed_per_ndc_y = p.mapping.fixed_per_ndc_y;
+  return k;
+}
+
+lanes::Constants lane_constants(const PreparedView& p) {
+  lanes::Constants k;
+  const int s = p.mapping.subpixel_bits;
+  k.subpixel_bits = s;
+  k.offset_x = (p.mapping.width - 1) * (1 << (s - 1));
+  k.offset_y = (p.mapping.height - 1) * (1 << (s - 1));
+  k.width_px = p.mapping.width;
+  k.height_px = p.mapping.height;
+  k.max_x = p.mapping.width - 1;
+  k.max_y = p.mapping.height - 1;
+  for (int i = 0; i < 3; ++i) k.eye[i] = p.view.eye[i];
+  return k;
+}
+
+void store_lane(const lanes::SetupLanes& l, int j, std::uint32_t id, binned::Triangle& r) {
+  for (int h = 0; h < 9; ++h) r.head[h] = l.head[h][j];
+  for (int v = 0; v < 3; ++v) r.dw[v] = l.dw[v][j];
+  r.z_bound = l.z_bound[j];
+  r.id = id;
+  r.min_x_tier = static_cast<std::uint16_t>(l.min_x[j] | l.tier[j] << binned::kTierShift);
+  r.max_x = static_cast<std::uint16_t>(l.max_x[j]);
+  r.min_y = static_cast<std::uint16_t>(l.min_y[j]);
+  r.max_y = static_cast<std::uint16_t>(l.max_y[j]);
+}
+
+}  // namespace
+
+void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                       const lanes::Functions& kernels, FrontEnd& front) {
+  PreparedView& p = front.prepared;
+  p.view = make_view_transform(camera);
+  p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
+  p.volume = make_clip_volume(p.view, p.mapping);
+  p.culling = decide_culling(scene, camera, cull);
+  front.kernels = kernels;
+  const std::size_t n = scene.vertices.size();
+  front.screen.resize(n);
+  front.outcode.resize(n);
+  const lanes::ViewConstants k = view_constants(p);
+  const auto* xyz = reinterpret_cast<const double*>(scene.vertices.data());
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    kernels.transform(xyz, r.begin(), r.end(), k, front.screen.data(), front.outcode.data());
+  });
+}
+
+void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, SetupChunk& chunk) {
+  const PreparedView& p = front.prepared;
+  chunk.record_count = 0;
+  // Room for one record per primitive; clipped primitives (up to 7 each) grow it.
+  if (chunk.records.size() < chunk.end - chunk.begin) chunk.records.resize(chunk.end - chunk.begin);
+  chunk.primitives = {};
+  chunk.tile_edge_rejected = 0;
+  chunk.tier_count[0] = chunk.tier_count[1] = chunk.tier_count[2] = 0;
+  chunk.point_count = 0;
+  chunk.tile_count.assign(static_cast<std::size_t>(grid.count()), 0);
+  if (!chunk.lanes) chunk.lanes = std::make_unique<lanes::SetupLanes>();
+  lanes::SetupLanes& l = *chunk.lanes;
+  const lanes::Constants k = lane_constants(p);
+  // The next record slot; counts its tiles once filled.
+  const auto next_record = [&]() -> binned::Triangle& {
+    if (chunk.record_count == chunk.records.size()) chunk.records.resize(chunk.records.size() + 64);
+    return chunk.records[chunk.record_count++];
+  };
+  const auto count_tiles = [&](const binned::Triangle& r) {
+    chunk.tile_edge_rejected += for_each_binned_tile(r, grid, [&](int tile) { ++chunk.tile_count[tile]; });
+    ++chunk.tier_count[r.min_x_tier >> binned::kTierShift];
+    chunk.point_count += r.z_bound < 0.0f;
+  };
+  std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
+  int lane_of[lanes::kLanes];  // lane of the setup for triangles that need one
+  SetupBatch clipped;
+  for (std::uint32_t base = chunk.begin; base < chunk.end; base += lanes::kLanes) {
+    const int n = static_cast<int>(std::min<std::uint32_t>(lanes::kLanes, chunk.end - base));
+    // Outcodes; back-face culling (world positions only where a mesh culls).
+    bool any_culling = false;
+    for (int j = 0; j < n; ++j) {
+      const Triangle& t = scene.triangles[base + j];
+      code_or[j] = static_cast<std::uint8_t>(front.outcode[t[0]] | front.outcode[t[1]] | front.outcode[t[2]]);
+      code_and[j] = static_cast<std::uint8_t>(front.outcode[t[0]] & front.outcode[t[1]] & front.outcode[t[2]]);
+      const CulledFaces culling = p.culling[scene.triangle_mesh[base + j]];
+      l.cull[j] = static_cast<std::int32_t>(culling);
+      l.culled[j] = 0;
+      if (culling == CulledFaces::None) continue;
+      any_culling = true;
+      for (int v = 0; v < 3; ++v) {
+        const glm::dvec3& world = scene.vertices[t[v]];
+        l.px[v][j] = world.x;
+        l.py[v][j] = world.y;
+        l.pz[v][j] = world.z;
+      }
+    }
+    if (any_culling) {
+      for (int j = 0; j < n; ++j)
+        if (l.cull[j] == 0)
+          for (int v = 0; v < 3; ++v) l.px[v][j] = l.py[v][j] = l.pz[v][j] = 0.0;  // not culled: f = 0
+      front.kernels.cull(l, n, k);
+    }
+    // Gather the triangles that need the lane setup (not culled, inside every plane) into lanes.
+    int m = 0;
+    for (int j = 0; j < n; ++j) {
+      lane_of[j] = -1;
+      if (l.culled[j] || code_or[j] != 0) continue;
+      const Triangle& t = scene.triangles[base + j];
+      for (int v = 0; v < 3; ++v) {
+        const lanes::ScreenVertex& sv = front.screen[t[v]];
+        l.fx[v][m] = sv.fx;
+        l.fy[v][m] = sv.fy;
+        l.ux[v][m] = sv.ux;
+        l.uy[v][m] = sv.uy;
+        l.iw[v][m] = sv.iw;
+      }
+      lane_of[j] = m++;
+    }
+    front.kernels.setup(l, m, k);
+    // In id order, as setup_primitive: cull, reject, clip if needed, else the lane's setup.
+    for (int j = 0; j < n; ++j) {
+      const std::uint32_t id = base + static_cast<std::uint32_t>(j);
+      PrimitiveStats& s = chunk.primitives;
+      ++s.triangles_in;
+      if (l.culled[j]) {
+        ++s.culled_backface;
+      } else if (code_and[j] != 0) {
+        ++s.rejected_outcode;
+      } else if (code_or[j] != 0) {
+        const Triangle& t = scene.triangles[id];
+        const std::array<ClipPoint, 3> clip{p.view.to_clip(scene.vertices[t[0]]), p.view.to_clip(scene.vertices[t[1]]),
+                                            p.view.to_clip(scene.vertices[t[2]])};
+        const std::size_t count = setup_clip_triangle(clip, code_or[j], 0, p, clipped, s);
+        for (std::size_t c = 0; c < count; ++c) {
+          binned::Triangle& r = next_record();
+          r = make_record(clipped[c], id, grid);
+          count_tiles(r);
+        }
+      } else if (!l.valid[lane_of[j]]) {
+        ++s.degenerate;
+      } else {
+        ++s.rasterized;
+        binned::Triangle& r = next_record();
+        store_lane(l, lane_of[j], id, r);
+        count_tiles(r);
+      }
+    }
+  }
+}
+
+}  // namespace sightline::raster

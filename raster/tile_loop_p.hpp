@@ -1,0 +1,333 @@
+// The tile loop every instruction set shares: for each triangle binned to a tile, in drawing
+// order, visit the 8x8 blocks its pixel bounds overlap, reject blocks wholly outside an edge or
+// behind everything already drawn there (coarse depth), and hand the rest to the kernel K.
+// Hierarchy: tile (binning skipped the tiles a triangle misses) -> block -> pixel.
+//
+// Included only by tile_kernels_*.cpp. Everything is in an anonymous namespace, so each of those
+// translation units gets its own copy, compiled with its own instruction-set flags.
+//
+// Kernel interface (K): for each tier T of K::Tier32, K::Tier53, K::Tier64 (binned::Tier: which
+// lanes hold the triangle's edge values exactly)
+//   T::Prepared T::prepare(t, step)   per-triangle constants, made once per (triangle, tile)
+//   T::raster(prepared, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one
+//       block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i at
+//       the block's first sample
+//   K::clear_block(z, id)
+//   K::block_min(z, valid)            min of z over the pixels set in `valid`
+//   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
+#pragma once
+
+#include <cstdint>
+
+#include "raster/binned_edges_p.hpp"
+#include "raster/binned_triangle_p.hpp"
+
+namespace sightline::raster::binned {
+namespace {
+
+struct BlockResult {
+  std::uint32_t tested = 0, written = 0;
+  std::uint64_t written_mask = 0;
+};
+
+inline constexpr std::uint32_t kNoHitId = 0xFFFFFFFFu;  // sightline::kNoHit (mesh/scene.hpp)
+inline constexpr std::size_t kPrefetchAhead = 16;       // slots
+inline constexpr int kSmallBlocks = 4;                  // triangles over more blocks get the finer tests
+
+inline std::int64_t min_i64(std::int64_t a, std::int64_t b) { return a < b ? a : b; }
+inline std::int64_t max_i64(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
+inline int min_int(int a, int b) { return a < b ? a : b; }
+inline int max_int(int a, int b) { return a > b ? a : b; }
+
+// Bit 8 * row + column for the pixels [c0, c1] x [r0, r1] of a block (0 <= c0 <= c1 <= 7, rows alike).
+inline std::uint64_t rect_mask(int c0, int c1, int r0, int r1) {
+  const std::uint64_t row = (0xFFu >> (7 - c1)) & (0xFFu << c0);
+  const std::uint64_t rows = (~std::uint64_t{0} >> (8 * (7 - r1))) & (~std::uint64_t{0} << (8 * r0));
+  return row * 0x0101010101010101ull & rows;
+}
+
+// Trivial reject of a rectangle of samples, and its coarse depth bound. e[i] is E_i at the
+// rectangle's first sample, dx and dy its extent in fixed units. Returns false when no sample can
+// be covered: some edge is below its bias everywhere, or above area2 everywhere (the three edge
+// functions sum to area2, so then another one is negative). Otherwise *bound is an upper bound
+// of every depth a kernel can compute at a covered sample of the rectangle.
+inline bool classify_rect(const Edges& t, const std::int64_t e[3], std::int64_t dx, std::int64_t dy, double* bound) {
+  double z = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t ex = t.a[i] * dx, ey = t.b[i] * dy;  // |.| <= 2^30 * 2^22
+    const std::int64_t lo = e[i] + min_i64(ex, 0) + min_i64(ey, 0);
+    const std::int64_t hi = e[i] + max_i64(ex, 0) + max_i64(ey, 0);
+    if (hi < ((t.bias >> i) & 1) || lo > t.area2) return false;
+    // A covered sample has bias_i <= E_i <= min(hi, area2), and dw_i >= 0.
+    z += static_cast<double>(t.dw[i]) * static_cast<double>(min_i64(hi, t.area2));
+  }
+  // z is within 2^-50 of sum dw_i * max E_i (non-negative terms, 8 roundings); a kernel's float
+  // result is within (1 + 2^-24)^4 of the exact sum dw_i * E_i, plus 2^-148 for subnormals.
+  const double margin_bound = z * (1.0 + 0x1p-18) + 0x1p-125;
+  const double triangle_bound = t.z_bound;
+  *bound = margin_bound < triangle_bound ? margin_bound : triangle_bound;
+  return true;
+}
+
+// The exact per-pixel kernel: the reference's arithmetic on one block (every tier).
+struct ScalarTier {
+  struct Prepared {
+    const Edges* t;
+    std::int64_t step;
+  };
+  static Prepared prepare(const Edges& t, std::int64_t step) { return {&t, step}; }
+  static BlockResult raster(const Prepared& prepared, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1,
+                            float* z, std::uint32_t* id) {
+    const Edges& t = *prepared.t;
+    const std::int64_t step = prepared.step;
+    BlockResult result;
+    const std::int64_t bias0 = t.bias & 1, bias1 = (t.bias >> 1) & 1, bias2 = (t.bias >> 2) & 1;
+    for (int row = r0; row <= r1; ++row) {
+      const unsigned row_lanes = static_cast<unsigned>(lanes >> (kBlockSize * row)) & 0xFFu;
+      if (row_lanes == 0) continue;
+      const std::int64_t w0 = e[0] + t.b[0] * step * row, w1 = e[1] + t.b[1] * step * row,
+                         w2 = e[2] + t.b[2] * step * row;
+      for (int column = 0; column < kBlockSize; ++column) {
+        if (!((row_lanes >> column) & 1u)) continue;
+        const std::int64_t e0 = w0 + t.a[0] * step * column, e1 = w1 + t.a[1] * step * column,
+                           e2 = w2 + t.a[2] * step * column;
+        if (e0 < bias0 || e1 < bias1 || e2 < bias2) continue;
+        ++result.tested;
+        const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
+                            t.dw[2] * static_cast<float>(e2);
+        const int p = kBlockSize * row + column;
+        if (depth > z[p]) {  // strict: the triangle drawn first keeps ties
+          z[p] = depth;
+          id[p] = t.id;
+          ++result.written;
+          result.written_mask |= std::uint64_t{1} << p;
+        }
+      }
+    }
+    return result;
+  }
+};
+
+// What became of a triangle in this tile: drawn (some block rasterized), hidden (some block or
+// the whole tile rejected by the coarse depth test). A triangle over several tiles (a reference
+// slot) records it in its record's flags: its tiles run on several threads, which only ever
+// store 1, and a relaxed atomic store is a plain move on x86.
+struct Fate {
+  std::uint8_t* record_flags = nullptr;
+  std::uint8_t seen = 0;
+  void mark(std::uint8_t what) {
+    if ((seen & what) != 0) return;
+    seen = static_cast<std::uint8_t>(seen | what);
+    if (record_flags) __atomic_store_n(&record_flags[what == kDrawn ? 0 : 1], std::uint8_t{1}, __ATOMIC_RELAXED);
+  }
+};
+
+// Sets valid masks and an empty coarse depth for a tile of tw x th pixels.
+inline void begin_tile(int tw, int th, TileScratch& s) {
+  for (int b = 0; b < kBlocksPerTile; ++b) {
+    const int columns = min_int(max_int(tw - (b % kBlocksPerTileSide) * kBlockSize, 0), kBlockSize);
+    const int rows = min_int(max_int(th - (b / kBlocksPerTileSide) * kBlockSize, 0), kBlockSize);
+    const bool inside = columns > 0 && rows > 0;
+    s.block_valid[b] = inside ? rect_mask(0, columns - 1, 0, rows - 1) : 0;
+    s.block_min[b] = inside ? 0.0f : __builtin_inff();  // outside blocks never hold anything back
+    s.block_written[b] = 0;
+  }
+}
+
+// State of one tile while its triangles are drawn.
+struct TileState {
+  std::uint64_t ready = 0;      // blocks cleared and drawn into
+  float tile_min = 0.0f;        // min of block_min: nothing nearer is hidden anywhere in the tile
+  bool tile_min_stale = false;
+  TileCounters n;
+};
+
+// Depth-tests one block of a triangle (the pixels set in `lanes`, in rows r0..r1) and keeps the
+// coarse depth up to date.
+template <class K, class T>
+inline void raster_block(const typename T::Prepared& prepared, const std::int64_t e_block[3], std::uint64_t lanes,
+                         int r0, int r1, int b, TileScratch& s, TileState& state) {
+  if (!((state.ready >> b) & 1)) {
+    K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+    state.ready |= std::uint64_t{1} << b;
+  }
+  ++state.n.blocks_rasterized;
+  const BlockResult r = T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+  state.n.pixels_tested += r.tested;
+  state.n.pixels_written += r.written;
+  if (r.written == 0) return;
+  // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the block
+  // is full (before that it is 0).
+  s.block_written[b] |= r.written_mask;
+  if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+    s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+    state.tile_min_stale = true;
+  }
+}
+
+// A point record (binned_triangle_p.hpp): depth-test its covered samples inside the tile.
+template <class K>
+void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScratch& s, TileState& state) {
+  const int x0 = (record.min_x_tier & kMinXMask) - job.x0, y0 = record.min_y - job.y0;
+  const auto covered = static_cast<std::uint32_t>(record.head[4]);
+  for (int k = 0; k < 4; ++k) {
+    const int x = x0 + k % 2, y = y0 + k / 2;
+    if (!((covered >> k) & 1) || x < 0 || y < 0 || x >= job.x1 - job.x0 || y >= job.y1 - job.y0) continue;
+    const int b = (y / kBlockSize) * kBlocksPerTileSide + x / kBlockSize, p = (y % kBlockSize) * kBlockSize + x % kBlockSize;
+    if (!((state.ready >> b) & 1)) {
+      K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+      state.ready |= std::uint64_t{1} << b;
+    }
+    fate.mark(kDrawn);
+    float depth;
+    __builtin_memcpy(&depth, &record.head[k], sizeof depth);
+    ++state.n.point_samples;
+    ++state.n.pixels_tested;
+    float& z = s.z[b * kPixelsPerBlock + p];
+    if (!(depth > z)) continue;  // strict: the triangle drawn first keeps ties
+    z = depth;
+    s.id[b * kPixelsPerBlock + p] = record.id;
+    ++state.n.pixels_written;
+    s.block_written[b] |= std::uint64_t{1} << p;
+    if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+      s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+      state.tile_min_stale = true;
+    }
+  }
+}
+
+// A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
+// by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
+template <class K, class T>
+void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typename T::Prepared& prepared,
+                   const std::int64_t e0[3], int rx0, int rx1, int ry0, int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  TileCounters& n = state.n;
+  if (state.tile_min_stale) {
+    state.tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
+    state.tile_min_stale = false;
+  }
+  std::int64_t e_rect[3];
+  for (int i = 0; i < 3; ++i) e_rect[i] = e0[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
+  double rect_bound = 0.0;
+  if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
+    ++n.tile_edge_rejected;
+    return;
+  }
+  if (rect_bound <= static_cast<double>(state.tile_min)) {
+    ++n.tile_depth_rejected;
+    fate.mark(kHidden);
+    return;
+  }
+  for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by)
+    for (int bx = rx0 / kBlockSize; bx <= rx1 / kBlockSize; ++bx) {
+      ++n.blocks_visited;
+      const int b = by * kBlocksPerTileSide + bx;
+      const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+      const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+      std::int64_t e_block[3], e_sub[3];
+      for (int i = 0; i < 3; ++i) {
+        e_block[i] = e0[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
+        e_sub[i] = e_block[i] + t.a[i] * step * c0 + t.b[i] * step * r0;
+      }
+      // Trivial reject, then coarse depth: skip when nothing can beat what the block holds.
+      double bound = 0.0;
+      if (!classify_rect(t, e_sub, step * (c1 - c0), step * (r1 - r0), &bound)) {
+        ++n.blocks_edge_rejected;
+        continue;
+      }
+      if (bound <= static_cast<double>(s.block_min[b])) {
+        ++n.blocks_depth_rejected;
+        fate.mark(kHidden);
+        continue;
+      }
+      fate.mark(kDrawn);
+      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+    }
+}
+
+// One triangle in the tile: [rx0, rx1] x [ry0, ry1] its bounds there, e0[i] = E_i at the tile's
+// pixel (0, 0).
+template <class K, class T>
+void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::int64_t e0[3], int rx0, int rx1, int ry0,
+                   int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  const typename T::Prepared prepared = T::prepare(t, step);
+  const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
+  if ((bx1 - bx0 + 1) * (by1 - by0 + 1) > kSmallBlocks) {
+    raster_blocks<K, T>(job, fate, t, prepared, e0, rx0, rx1, ry0, ry1, s, state);
+    return;
+  }
+  // A small triangle (most of a mesh's): its bounds are the trivial reject, z_bound the coarse
+  // depth test, block by block; finer tests would cost more than the kernel.
+  std::int64_t across[3], down[3];  // E steps of one block
+  for (int i = 0; i < 3; ++i) {
+    across[i] = t.a[i] * step * kBlockSize;
+    down[i] = t.b[i] * step * kBlockSize;
+  }
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx) {
+      const int b = by * kBlocksPerTileSide + bx;
+      ++state.n.blocks_visited;
+      if (t.z_bound <= s.block_min[b]) {  // both floats: the same test as in double
+        ++state.n.blocks_depth_rejected;
+        fate.mark(kHidden);
+        continue;
+      }
+      fate.mark(kDrawn);
+      const std::int64_t e_block[3] = {e0[0] + across[0] * bx + down[0] * by, e0[1] + across[1] * bx + down[1] * by,
+                                       e0[2] + across[2] * bx + down[2] * by};
+      const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
+      const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+    }
+}
+
+template <class K>
+void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) {
+  const int tw = job.x1 - job.x0, th = job.y1 - job.y0;
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  begin_tile(tw, th, s);
+  TileState state;
+  for (std::size_t k = 0; k < job.slot_count; ++k) {
+    // The records of reference slots are scattered over the frame's set-up output: fetch ahead.
+    if (k + kPrefetchAhead < job.slot_count) {
+      const Triangle& ahead = job.slots[k + kPrefetchAhead];
+      if ((ahead.min_x_tier >> kTierShift) == kTierReference) {
+        const auto entry = static_cast<std::uint32_t>(ahead.head[0]);
+        __builtin_prefetch(&job.chunk_records[entry >> kChunkShift][entry & kLocalMask]);
+      }
+    }
+    const Triangle* record = &job.slots[k];
+    Fate fate;
+    if ((record->min_x_tier >> kTierShift) == kTierReference) {
+      const auto entry = static_cast<std::uint32_t>(record->head[0]);
+      record = &job.chunk_records[entry >> kChunkShift][entry & kLocalMask];
+      fate.record_flags = &job.chunk_flags[entry >> kChunkShift][2 * (entry & kLocalMask)];
+    }
+    if (record->z_bound < 0.0f) {
+      draw_points<K>(job, *record, fate, s, state);
+      continue;
+    }
+    const Edges t = expand(*record, job.width, job.height, job.subpixel_bits);
+    ++state.n.triangles;
+    // The triangle's pixel bounds in tile coordinates (binning made them non-empty), and E_i at
+    // the tile's pixel (0, 0).
+    const int rx0 = max_int(t.min_x - job.x0, 0), rx1 = min_int(t.max_x - job.x0, tw - 1);
+    const int ry0 = max_int(t.min_y - job.y0, 0), ry1 = min_int(t.max_y - job.y0, th - 1);
+    std::int64_t e0[3];
+    for (int i = 0; i < 3; ++i)
+      e0[i] = t.e_first[i] + t.a[i] * step * (job.x0 - t.min_x) + t.b[i] * step * (job.y0 - t.min_y);
+    switch (t.tier) {
+      case kTier32: draw_triangle<K, typename K::Tier32>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state); break;
+      case kTier53: draw_triangle<K, typename K::Tier53>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state); break;
+      default: draw_triangle<K, typename K::Tier64>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state);
+    }
+    if (!fate.record_flags && fate.seen == kHidden) ++state.n.triangles_depth_rejected;
+  }
+  K::write_tile(job, s, state.ready);
+  counters = state.n;
+}
+
+}  // namespace
+}  // namespace sightline::raster::binned
