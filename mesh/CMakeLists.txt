@@ -14,6 +14,7 @@ sightline_library(mesh
     read_off.cpp
     read_ply.cpp
     read_stl.cpp
+    scene_hash.cpp
     scene_loader.cpp
     triangulate.cpp
   PUBLIC_DEPS glm::glm
