@@ -1,27 +1,194 @@
+// Exact and filtered predicates over doubles. Three CGAL number types serve three purposes:
+// Interval_nt encloses constructed points, Mpzf evaluates sign predicates exactly (ring
+// operations only), and Exact_rational (Gmpq) handles the few computations that divide.
 #include "bsp/exact_geometry.hpp"
 
 #include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 
+#include <algorithm>
 #include <array>
+
+#include "mesh/error.hpp"
 
 namespace sightline::bsp {
 namespace {
 
 using Q = CGAL::Exact_rational;
+using Interval = CGAL::Interval_nt<false>;  // requires a Protect_FPU_rounding<true> scope
 
-struct QVec {
-  Q x, y, z;
+// A 3-vector over any of the number types; the predicates below are written once for all of them.
+template <class NT>
+struct Vec {
+  NT x, y, z;
 };
 
-QVec q(const glm::dvec3& v) { return {Q(v.x), Q(v.y), Q(v.z)}; }
-QVec sub(const QVec& a, const QVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-QVec add(const QVec& a, const QVec& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-QVec scale(const QVec& a, const Q& s) { return {a.x * s, a.y * s, a.z * s}; }
-Q dot(const QVec& a, const QVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-QVec cross(const QVec& a, const QVec& b) {
+template <class NT>
+Vec<NT> vec(const glm::dvec3& v) {
+  return {NT(v.x), NT(v.y), NT(v.z)};
+}
+template <class NT>
+Vec<NT> sub(const Vec<NT>& a, const Vec<NT>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class NT>
+Vec<NT> add(const Vec<NT>& a, const Vec<NT>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class NT>
+Vec<NT> scale(const Vec<NT>& a, const NT& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+template <class NT>
+NT dot(const Vec<NT>& a, const Vec<NT>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class NT>
+Vec<NT> cross(const Vec<NT>& a, const Vec<NT>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-int sign(const Q& v) { return CGAL::sign(v); }
+
+// A plane as a point on it and its (unnormalised) normal, both in NT.
+template <class NT>
+struct PlaneNT {
+  Vec<NT> point, normal;
+};
+
+template <class NT>
+PlaneNT<NT> plane_nt(const PlanePoints& p) {
+  const Vec<NT> a = vec<NT>(p[0]);
+  return {a, cross(sub(vec<NT>(p[1]), a), sub(vec<NT>(p[2]), a))};
+}
+
+// The common point x of three planes, as x = o + X / W with o = p0's point (Cramer's rule on
+// n_i . (x - o) = n_i . (a_i - o); the first right-hand side is zero by the choice of o).
+template <class NT>
+struct Meet {
+  Vec<NT> origin, numerator;
+  NT denominator;
+};
+
+template <class NT>
+Meet<NT> meet(const PlaneNT<NT>& p0, const PlaneNT<NT>& p1, const PlaneNT<NT>& p2) {
+  const NT h1 = dot(p1.normal, sub(p1.point, p0.point));
+  const NT h2 = dot(p2.normal, sub(p2.point, p0.point));
+  const Vec<NT> numerator = add(scale(cross(p2.normal, p0.normal), h1), scale(cross(p0.normal, p1.normal), h2));
+  return {p0.point, numerator, dot(p0.normal, cross(p1.normal, p2.normal))};
+}
+
+int sign_of(const CGAL::Mpzf& v) { return static_cast<int>(CGAL::sign(v)); }
+int sign_of(const Q& v) { return static_cast<int>(CGAL::sign(v)); }
+
+}  // namespace
+
+int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const PlaneNT<CGAL::Mpzf> plane = plane_nt<CGAL::Mpzf>({a, b, c});
+  return sign_of(dot(plane.normal, sub(vec<CGAL::Mpzf>(d), plane.point)));
+}
+
+FilteredPlane make_filtered_plane(const PlanePoints& points) {
+  FilteredPlane s;
+  s.points = points;
+  const glm::dvec3 u = points[1] - points[0], v = points[2] - points[0];
+  const double px0 = u.y * v.z, px1 = u.z * v.y;
+  const double py0 = u.z * v.x, py1 = u.x * v.z;
+  const double pz0 = u.x * v.y, pz1 = u.y * v.x;
+  s.normal = {px0 - px1, py0 - py1, pz0 - pz1};
+  s.permanent = {std::abs(px0) + std::abs(px1), std::abs(py0) + std::abs(py1), std::abs(pz0) + std::abs(pz1)};
+  s.abs_normal_sum = std::abs(s.normal.x) + std::abs(s.normal.y) + std::abs(s.normal.z);
+  s.permanent_sum = s.permanent.x + s.permanent.y + s.permanent.z;
+  // The bound in filtered_side assumes no product of three differences under- or overflows.
+  const auto in_range = [](double x) { return x == 0.0 || (std::abs(x) >= 0x1p-300 && std::abs(x) <= 0x1p300); };
+  s.filter_usable = in_range(u.x) && in_range(u.y) && in_range(u.z) && in_range(v.x) && in_range(v.y) && in_range(v.z);
+  return s;
+}
+
+int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStats& stats) {
+  ++stats.calls;
+  const int filtered = filtered_side(plane, p, 0.0);
+  if (filtered != kUndecided) return filtered;
+  ++stats.exact;
+  return orient3d_exact(plane.points[0], plane.points[1], plane.points[2], p);
+}
+
+int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  PredicateStats unused;
+  return side_of_point(make_filtered_plane({a, b, c}), d, unused);
+}
+
+int orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
+  using M = CGAL::Mpzf;
+  return sign_of((M(bx) - M(ax)) * (M(cy) - M(ay)) - (M(by) - M(ay)) * (M(cx) - M(ax)));
+}
+
+bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  // Filter: a computed normal component above its error bound (under 5 eps * permanent, see
+  // filtered_side) proves the exact cross product nonzero.
+  const FilteredPlane plane = make_filtered_plane({a, b, c});
+  if (plane.filter_usable)
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(plane.normal[i]) > 6.0 * 0x1p-53 * plane.permanent[i]) return false;
+  // The exact cross product vanishes: its three components are 2D orientations of projections.
+  return orient2d(a.x, a.y, b.x, b.y, c.x, c.y) == 0 && orient2d(a.y, a.z, b.y, b.z, c.y, c.z) == 0 &&
+         orient2d(a.z, a.x, b.z, b.x, c.z, c.x) == 0;
+}
+
+int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                               const PlanePoints& query) {
+  using M = CGAL::Mpzf;
+  const Meet<M> m = meet(plane_nt<M>(p0), plane_nt<M>(p1), plane_nt<M>(p2));
+  const int w = sign_of(m.denominator);
+  SL_CHECK(w != 0);
+  // query(x) * W = n_q . X + W * n_q . (o - a_q), and sign(query(x)) = sign of that * sign(W).
+  const PlaneNT<M> q = plane_nt<M>(query);
+  const M value = dot(q.normal, m.numerator) + m.denominator * dot(q.normal, sub(m.origin, q.point));
+  return sign_of(value) * w;
+}
+
+VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2) {
+  VertexBox box;
+  {
+    // Interval arithmetic needs upward rounding for its whole scope.
+    CGAL::Protect_FPU_rounding<true> rounding;
+    const Meet<Interval> m = meet(plane_nt<Interval>(p0), plane_nt<Interval>(p1), plane_nt<Interval>(p2));
+    const Vec<Interval> x = add(m.origin, Vec<Interval>{m.numerator.x / m.denominator, m.numerator.y / m.denominator,
+                                                        m.numerator.z / m.denominator});
+    const std::array<Interval, 3> c{x.x, x.y, x.z};
+    double radius = 0.0, magnitude = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      // Rounding is upward here, so (sup - inf) is an upper bound of the width.
+      radius = std::max(radius, c[i].sup() - c[i].inf());
+      magnitude = std::max(magnitude, std::max(std::abs(c[i].inf()), std::abs(c[i].sup())));
+      box.center[i] = c[i].inf() + 0.5 * (c[i].sup() - c[i].inf());
+    }
+    box.radius = radius;  // >= max distance from the centre, which lies inside each interval
+    // An infinite interval (the determinant's interval contains zero) falls through as well.
+    if (std::isfinite(radius) && radius <= 0x1p-40 * magnitude) return box;
+  }
+  // Nearly parallel planes: compute the point exactly and enclose each coordinate tightly.
+  const Meet<Q> m = meet(plane_nt<Q>(p0), plane_nt<Q>(p1), plane_nt<Q>(p2));
+  SL_CHECK(sign_of(m.denominator) != 0);
+  const Vec<Q> x = add(m.origin, scale(m.numerator, Q(Q(1) / m.denominator)));
+  const std::array<Q, 3> c{x.x, x.y, x.z};
+  box.radius = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const std::pair<double, double> bounds = CGAL::to_interval(c[i]);
+    box.center[i] = bounds.first + 0.5 * (bounds.second - bounds.first);
+    box.radius = std::max(box.radius, std::nextafter(bounds.second - bounds.first, HUGE_VAL));
+  }
+  box.exact_fallback = true;
+  return box;
+}
+
+// ---- Pixel-ray predicates for the visibility check (exact rationals: they divide) ----
+
+namespace {
+
+using QVec = Vec<Q>;
+
+QVec q(const glm::dvec3& v) { return vec<Q>(v); }
+int sign(const Q& v) { return sign_of(v); }
 
 // The exact camera: eye, basis and the pixel-centre ray direction.
 struct ExactView {
@@ -35,7 +202,7 @@ struct ExactView {
   QVec ray_direction(int x, int y) const {
     const Q ndc_x = (Q(2 * x + 1) / 2) / half_width - 1;
     const Q ndc_y = 1 - (Q(2 * y + 1) / 2) / half_height;
-    return add(forward, add(scale(right, ndc_x / scale_x), scale(up, ndc_y / scale_y)));
+    return add(forward, add(scale(right, Q(ndc_x / scale_x)), scale(up, Q(ndc_y / scale_y))));
   }
   Q depth(const QVec& p) const { return dot(sub(p, eye), forward); }
   // Screen position in pixels (x right, y down from the top-left corner). Precondition: depth > 0.
@@ -47,15 +214,6 @@ struct ExactView {
 };
 
 }  // namespace
-
-int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
-  const QVec qa = q(a);
-  return sign(dot(cross(sub(q(b), qa), sub(q(c), qa)), sub(q(d), qa)));
-}
-
-int orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
-  return sign((Q(bx) - Q(ax)) * (Q(cy) - Q(ay)) - (Q(by) - Q(ay)) * (Q(cx) - Q(ax)));
-}
 
 bool pixel_centre_near_segment(const raster::ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, double tolerance_px) {
