@@ -1,6 +1,12 @@
 # sightline::bsp — exact geometry (CGAL, private to the .cpp files) and the BSP tree.
 sightline_library(bsp
   SOURCES
+    bsp_tree.cpp
+    build_baseline.cpp
+    build_finalize.cpp
+    build_tree.cpp
     exact_geometry.cpp
+    render_painter.cpp
+    traversal.cpp
   PUBLIC_DEPS sightline::raster
-  PRIVATE_DEPS CGAL::CGAL fmt::fmt)
+  PRIVATE_DEPS CGAL::CGAL fmt::fmt TBB::tbb)

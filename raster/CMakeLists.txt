@@ -3,6 +3,7 @@ sightline_library(raster
   SOURCES
     backface.cpp
     clip_homogeneous.cpp
+    composite.cpp
     fixed_point.cpp
     frame.cpp
     image_io.cpp

@@ -1,0 +1,147 @@
+// The BSP tree of a static scene: an auto-partition (every splitting plane is the supporting plane
+// of an input triangle, as in Fuchs, Kedem and Naylor 1980), stored flat.
+//
+// Geometry is kept exact by representing fragments by planes (in the spirit of Sugihara and Iri's
+// and Bernstein and Fussell's plane-based polygons): a fragment of input triangle T is a convex
+// polygon in T's supporting plane whose every edge lies on a bounding plane, and every plane is
+// defined by three double points taken from the scene. A vertex is the common point of T's plane
+// and the planes of its two edges, so splitting never constructs a rounded point that could drift
+// off its planes; side-of-plane decisions on such vertices are exact predicates
+// (bsp/exact_geometry.hpp). Each corner also carries a double approximation (with an error
+// radius) for bounds and rasterization.
+//
+// Conventions: a plane's front is the side its normal (b - a) x (c - a) points to, a triangle's
+// normal is (v1 - v0) x (v2 - v0) (counter-clockwise seen from the front), child[1] holds the
+// front half-space, child[0] the back. Nodes are numbered in preorder (node, back subtree, front
+// subtree), so the tree never depends on how a parallel build was scheduled.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "bsp/exact_geometry.hpp"
+#include "mesh/bounds.hpp"
+#include "mesh/scene.hpp"
+
+namespace sightline::bsp {
+
+inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// The plane an edge of a fragment of triangle T lies on:
+// - Edge0..Edge2: T's own edge e (from vertex e to vertex e + 1), as the plane through those two
+//   vertices and T's apex point (see apex_point); the fragment is on T's side of it.
+// - SplitterFront / SplitterBack: the supporting plane of triangle U that cut the fragment; the
+//   fragment lies in front of / behind it.
+enum class PlaneKind : std::uint8_t { Edge0 = 0, Edge1 = 1, Edge2 = 2, SplitterFront = 3, SplitterBack = 4 };
+
+struct PlaneRef {
+  std::uint32_t bits = 0;  // triangle << 3 | kind; for the Edge kinds the triangle is T itself
+
+  static PlaneRef make(std::uint32_t triangle, PlaneKind kind) { return {(triangle << 3) | static_cast<std::uint32_t>(kind)}; }
+  std::uint32_t triangle() const { return bits >> 3; }
+  PlaneKind kind() const { return static_cast<PlaneKind>(bits & 7u); }
+  bool is_edge() const { return (bits & 7u) <= 2u; }
+  friend bool operator==(const PlaneRef&, const PlaneRef&) = default;
+};
+
+// Largest primitive id a PlaneRef can name.
+inline constexpr std::uint32_t kMaxTriangles = 1u << 29;
+
+// Corner k of a fragment: its vertex k and the plane of the edge from vertex k to vertex k + 1.
+// The exact vertex is the common point of T's plane and the planes of edges k - 1 and k; `point`
+// lies within `radius` (max norm) of it. Input vertices are exact (radius 0).
+struct FragmentCorner {
+  glm::dvec3 point{0.0};
+  float radius = 0.0f;
+  PlaneRef edge;
+};
+
+// Where a splitter cut a fragment of triangle T: the line where the two planes meet, as a point
+// on it (an end of the cut, within ulps) and a direction with the front piece on its left seen
+// from T's front. The direction is the better conditioned of the cut's two ends' difference and
+// the cross product of the two planes' normals (a cut that grazes a vertex can be far shorter
+// than the fragments on either side of it).
+struct Chord {
+  std::uint32_t splitter = kNone;
+  glm::dvec3 point{0.0}, direction{0.0};
+};
+
+// One step of a fragment's lineage: a chord cut an ancestor and the fragment lies on one side.
+// The steps of one lineage, followed through `parent`, list every cut its triangle went through
+// on the way to this fragment (including planes that no longer bound it).
+struct LineageStep {
+  std::uint32_t parent = kNone;  // the previous step (index below this one), kNone at the first cut
+  std::uint32_t chord = 0;
+  bool front = false;
+};
+
+struct Fragment {
+  std::uint32_t triangle = 0;  // original primitive id
+  std::uint32_t first_corner = 0, corner_count = 0;
+  std::uint32_t lineage = kNone;  // last lineage step; kNone when the triangle was never cut
+};
+
+struct Node {
+  std::uint32_t splitter = 0;                          // primitive id of the splitting plane
+  std::array<std::uint32_t, 2> child{kNone, kNone};    // [0] back, [1] front; kNone when empty
+  std::uint32_t first_fragment = 0, fragment_count = 0;  // the coplanar fragments (at least one)
+  std::array<float, 3> lo{}, hi{};                     // bounds of the subtree's geometry, rounded outward
+};
+
+struct BuildParameters {
+  std::uint32_t candidates = 5;      // K: planes sampled per node
+  std::uint64_t seed = 1;
+  double max_fragment_ratio = 16.0;  // fragments / input triangles before the build gives up
+};
+
+struct BuildStats {
+  std::uint64_t input_triangles = 0;       // triangles of the scene
+  std::uint64_t degenerate_triangles = 0;  // exactly collinear: no plane, left out of the tree
+  std::uint64_t nodes = 0;
+  std::uint64_t fragments = 0;
+  std::uint64_t splits = 0;                // fragments cut in two
+  std::uint64_t max_depth = 0;             // nodes on the longest root-to-leaf path
+  double mean_depth = 0.0;                 // depth of a fragment's node, averaged over fragments
+  PredicateStats predicates;               // side-of-plane tests (calls, exact fallbacks)
+  PredicateStats constructions;            // split vertices enclosed (calls, exact fallbacks)
+  double build_ms = 0.0;
+  std::uint32_t threads = 1;
+
+  double fragment_ratio() const {
+    const std::uint64_t used = input_triangles - degenerate_triangles;
+    return used ? static_cast<double>(fragments) / static_cast<double>(used) : 0.0;
+  }
+};
+
+struct BspTree {
+  std::vector<Node> nodes;  // nodes[0] is the root; empty when the scene has no usable triangle
+  std::vector<Fragment> fragments;
+  std::vector<FragmentCorner> corners;
+  std::vector<LineageStep> lineage;
+  std::vector<Chord> chords;
+  std::uint64_t scene_hash = 0;  // scene_content_hash of the scene it was built from
+  BuildParameters parameters;
+  BuildStats stats;
+
+  // Derived from the scene, not stored in files (attach_scene_planes): the splitter of each node.
+  std::vector<FilteredPlane> node_planes;
+};
+
+// The point that, with the two vertices of each edge of triangle T, defines T's edge planes: off
+// T's plane (decided exactly), about one edge length along T's normal. A pure function of T's
+// vertices. Precondition: T is not degenerate.
+glm::dvec3 apex_point(const glm::dvec3& v0, const glm::dvec3& v1, const glm::dvec3& v2);
+
+// Three double points defining plane `ref` of a fragment of triangle `own`. `apex` is
+// apex_point of `own` (only read for the Edge kinds).
+PlanePoints plane_points(const Scene& scene, std::uint32_t own, PlaneRef ref, const glm::dvec3& apex);
+
+// The supporting plane of triangle t.
+PlanePoints triangle_plane(const Scene& scene, std::uint32_t t);
+
+// Fills tree.node_planes from the scene. Precondition: the tree was built from this scene.
+void attach_scene_planes(BspTree& tree, const Scene& scene);
+
+}  // namespace sightline::bsp

@@ -1,0 +1,34 @@
+// Building the BSP tree of a scene (bsp/bsp_tree.hpp describes the tree).
+//
+// Each node's plane is the best of K candidates sampled from the node's fragments (the supporting
+// planes of their triangles), scored on a sample of the fragments by 8 * splits + |front - back|.
+// Candidates and samples come from a random stream seeded per node from the seed and the node's
+// path, so the tree depends on the scene, K and the seed only — not on the thread count: large
+// subtrees are built in parallel (TBB) and the nodes numbered canonically afterwards.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "bsp/bsp_tree.hpp"
+#include "mesh/scene.hpp"
+
+namespace sightline::bsp {
+
+// Live counters a caller may poll (from another thread) to show progress.
+struct BuildProgress {
+  std::atomic<std::uint64_t> placed{0};  // fragments settled in a node
+  std::atomic<std::uint64_t> total{0};   // fragments so far (input triangles + splits)
+};
+
+struct BuildOptions {
+  BuildParameters parameters;
+  BuildProgress* progress = nullptr;
+};
+
+// Builds the tree on the threads of the current TBB arena. Throws Error(scene file, ...) when K is
+// 0, the scene has kMaxTriangles triangles or more, or the fragments exceed
+// max_fragment_ratio * usable triangles + 1000 (a fragment explosion).
+BspTree build_tree(const Scene& scene, const BuildOptions& options);
+
+}  // namespace sightline::bsp

@@ -1,0 +1,169 @@
+#include "bsp/render_painter.hpp"
+
+#include <boost/container/small_vector.hpp>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "mesh/error.hpp"
+#include "raster/composite.hpp"
+#include "raster/rasterize_triangle.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raster/shading.hpp"
+
+namespace sightline::bsp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// One chord of a lineage as a screen-space test: the pixel is on the fragment's side when
+// (a + b * px + c * py >= 0) == front, with (px, py) the pixel centre.
+struct ChordTest {
+  double a = 0.0, b = 0.0, c = 0.0;
+  bool front = false;
+
+  bool keeps(double px, double py) const { return ((a + b * px) + c * py >= 0.0) == front; }
+};
+
+// The test of a chord for the fragments of triangle t seen from the view. The plane through the
+// eye and the chord's line, with normal N = (point - eye) x direction, separates the rays that hit
+// t's plane on the front side of the splitter from those that hit the back side: front exactly
+// when -sigma * N . d >= 0, where d is the pixel ray direction and sigma the side of t's plane the
+// eye is on (the chord has the front on its left seen from t's front). N . d is affine in the
+// pixel centre, and the coefficients depend on (chord, triangle, view) only, so every fragment of
+// t on either side of the cut computes bit-identical values.
+ChordTest chord_test(const Chord& chord, bool front, double sigma, const raster::ViewTransform& view) {
+  const glm::dvec3 n = glm::cross(chord.point - view.eye, chord.direction) * -sigma;
+  // d(px, py) = forward + right * u / scale_x + up * v / scale_y, u = 2 px / W - 1, v = 1 - 2 py / H.
+  const double along = glm::dot(n, view.forward), across = glm::dot(n, view.right) / view.scale_x,
+               upward = glm::dot(n, view.up) / view.scale_y;
+  return {along - across + upward, 2.0 * across / view.width, -2.0 * upward / view.height, front};
+}
+
+// The pixel rectangle a fragment can cover: its corners projected, one pixel of margin (far more
+// than the chord tests and snapping can move a boundary). Returns false when that cannot be
+// trusted (a corner at or behind the eye plane, or a loose corner), and the triangle's own
+// bounds should be used.
+struct PixelBox {
+  int min_x, max_x, min_y, max_y;
+};
+
+bool fragment_pixel_box(const BspTree& tree, const Fragment& f, const raster::ViewTransform& view, PixelBox& box) {
+  double lo_x = HUGE_VAL, hi_x = -HUGE_VAL, lo_y = HUGE_VAL, hi_y = -HUGE_VAL;
+  const double focal = 0.5 * std::max(view.width * view.scale_x, view.height * view.scale_y);
+  for (std::uint32_t k = f.first_corner; k < f.first_corner + f.corner_count; ++k) {
+    const FragmentCorner& c = tree.corners[k];
+    const raster::ClipPoint p = view.to_clip(c.point);
+    if (!(p.w > 0.5 * view.near)) return false;
+    // A loose corner (nearly parallel planes) could sit noticeably off its centre on screen.
+    if (static_cast<double>(c.radius) * 4.0 * focal > 0.25 * p.w) return false;
+    const double x = (p.x / p.w + 1.0) * 0.5 * view.width, y = (1.0 - p.y / p.w) * 0.5 * view.height;
+    lo_x = std::min(lo_x, x);
+    hi_x = std::max(hi_x, x);
+    lo_y = std::min(lo_y, y);
+    hi_y = std::max(hi_y, y);
+  }
+  // Pixel i's centre is i + 0.5.
+  const auto clamp_index = [](double v) { return static_cast<int>(std::clamp(v, -2.0, double(kMaxImageSide) + 2.0)); };
+  box = {clamp_index(std::floor(lo_x - 1.5)), clamp_index(std::ceil(hi_x + 0.5)), clamp_index(std::floor(lo_y - 1.5)),
+         clamp_index(std::ceil(hi_y + 0.5))};
+  return true;
+}
+
+struct Canvas {
+  std::vector<float> inv_w;
+  std::vector<glm::vec3> color;  // linear RGB
+  Frame frame;
+};
+
+// Draws fragment f of the tree (already known visible-side and in order) into the canvas.
+void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index, const raster::PreparedView& prepared,
+                   Canvas& canvas, PainterStats& s) {
+  const Fragment& f = tree.fragments[index];
+  raster::SetupBatch batch;
+  const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, s.primitives);
+  if (n == 0) return;
+
+  // The lineage's chords as pixel tests.
+  const raster::ViewTransform& view = prepared.view;
+  const Triangle& tri = scene.triangles[f.triangle];
+  const int facing = orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
+  const double sigma = facing < 0 ? -1.0 : 1.0;
+  boost::container::small_vector<ChordTest, 8> tests;
+  for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
+    tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
+  PixelBox box{0, view.width - 1, 0, view.height - 1};
+  if (!tests.empty() && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
+
+  const SceneMesh& mesh = scene.mesh_of(f.triangle);
+  const glm::vec3 shade = raster::shade_primitive(scene, f.triangle, view.eye);
+  const bool translucent = mesh.opacity < 1.0f;
+  for (std::size_t k = 0; k < n; ++k) {
+    raster::TriangleSetup t = batch[k];
+    t.min_x = std::max(t.min_x, box.min_x);
+    t.max_x = std::min(t.max_x, box.max_x);
+    t.min_y = std::max(t.min_y, box.min_y);
+    t.max_y = std::min(t.max_y, box.max_y);
+    raster::for_each_covered_pixel(t, prepared.mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+      ++s.pixels_tested;
+      const double px = x + 0.5, py = y + 0.5;
+      for (const ChordTest& test : tests)
+        if (!test.keeps(px, py)) return;
+      const std::size_t i = canvas.frame.index(x, y);
+      canvas.inv_w[i] = t.inv_w_at(e0, e1, e2);
+      canvas.frame.id[i] = f.triangle;
+      canvas.color[i] = translucent ? raster::composite_over(canvas.color[i], shade, mesh.opacity) : shade;
+      ++s.pixels_written;
+      if (translucent) ++s.pixels_blended;
+    });
+  }
+}
+
+}  // namespace
+
+bool has_translucency(const Scene& scene) {
+  return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const SceneMesh& m) { return m.opacity < 1.0f; });
+}
+
+Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
+                     PainterStats* stats) {
+  if (options.subpixel_bits < 1 || options.subpixel_bits > raster::kMaxSubpixelBits)
+    throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", raster::kMaxSubpixelBits, options.subpixel_bits));
+  SL_CHECK(tree.node_planes.size() == tree.nodes.size());
+  PainterStats local;
+  PainterStats& s = stats ? *stats : local;
+  s = {};
+
+  // Transform every vertex once; translucent meshes are never culled.
+  auto start = Clock::now();
+  raster::PreparedView prepared = raster::prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+    if (scene.meshes[m].opacity < 1.0f) prepared.culling[m] = raster::CulledFaces::None;
+  const ViewFrustum frustum = make_view_frustum(camera);
+  s.transform_ms = elapsed_ms(start);
+
+  // Back to front, no depth test.
+  start = Clock::now();
+  Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
+                std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
+                                       raster::background_linear()),
+                make_frame(camera.width, camera.height)};
+  visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
+                  [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);
+  s.draw_ms = elapsed_ms(start);
+
+  // Depth and colour.
+  start = Clock::now();
+  raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth);
+  for (std::size_t i = 0; i < canvas.frame.pixel_count(); ++i)
+    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = raster::encode_srgb8(canvas.color[i]);
+  s.resolve_ms = elapsed_ms(start);
+  return std::move(canvas.frame);
+}
+
+}  // namespace sightline::bsp

@@ -1,0 +1,55 @@
+// The painter's algorithm on a BSP tree: fragments drawn back to front from the eye with no depth
+// test, into the same Frame as every renderer (id = original primitive id, linear depth, colour).
+//
+// Rasterization is the z-buffer's: each fragment is drawn through its own triangle's set-up
+// (raster/primitive_setup.hpp: same culling, clipping, snapping, top-left fill rule and depth), and
+// a covered pixel belongs to the fragment when it lies on the fragment's side of every chord of
+// the fragment's lineage (bsp_tree.hpp: the cuts its triangle went through). Both sides of a cut
+// evaluate the same chord with the same expression and take complementary sides, so the pixels of
+// a triangle are shared out among its fragments exactly: no crack opens along a cut and no pixel
+// is drawn twice by one triangle (which matters for blending), T-junctions included.
+//
+// Transparency: fragments of meshes with opacity < 1 are composited over what is drawn behind
+// them (straight alpha, linear RGB, raster/composite.hpp); id and depth always take the last
+// fragment drawn, i.e. the nearest surface, translucent or not. Back-face culling never applies to
+// translucent meshes (their back faces show through).
+#pragma once
+
+#include <cstdint>
+
+#include "bsp/bsp_tree.hpp"
+#include "bsp/traversal.hpp"
+#include "mesh/camera.hpp"
+#include "mesh/scene.hpp"
+#include "raster/backface.hpp"
+#include "raster/fixed_point.hpp"
+#include "raster/frame.hpp"
+#include "raster/primitive_setup.hpp"
+
+namespace sightline::bsp {
+
+struct PainterOptions {
+  int subpixel_bits = raster::kDefaultSubpixelBits;
+  raster::CullMode cull = raster::CullMode::Auto;
+  bool frustum_culling = true;
+};
+
+struct PainterStats {
+  TraversalStats traversal;
+  raster::PrimitiveStats primitives;  // per drawn fragment: the set-up of its triangle
+  std::uint64_t pixels_tested = 0;    // covered by a fragment's triangle inside its bounds
+  std::uint64_t pixels_written = 0;   // ... and on the fragment's side of every chord
+  std::uint64_t pixels_blended = 0;   // written by a translucent fragment
+  double transform_ms = 0.0, draw_ms = 0.0, resolve_ms = 0.0;
+};
+
+// Renders the scene from the camera with the tree. Throws Error for options out of range.
+// Preconditions: validate_camera(camera) passed; the tree was built from this scene and
+// attach_scene_planes was called.
+Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
+                     PainterStats* stats = nullptr);
+
+// True when some mesh of the scene has opacity < 1.
+bool has_translucency(const Scene& scene);
+
+}  // namespace sightline::bsp
