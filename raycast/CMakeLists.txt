@@ -1,6 +1,7 @@
 # sightline::raycast — the Embree 3 primary-ray caster (Embree stays private to this folder).
 sightline_library(raycast
   SOURCES
+    all_hits.cpp
     embree_device.cpp
     ray_caster.cpp
   PUBLIC_DEPS sightline::raster

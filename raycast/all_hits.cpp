@@ -1,0 +1,184 @@
+#include "raycast/all_hits.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include "mesh/error.hpp"
+#include "raster/composite.hpp"
+#include "raster/shading.hpp"
+#include "raycast/embree_device_p.hpp"
+
+namespace sightline::raycast {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+struct RawHit {
+  unsigned geom_id, prim_id;
+  float t;
+};
+
+// The intersection context handed to Embree, extended with where the filter records hits
+// (Embree passes our context pointer back to the filter).
+struct GatherContext {
+  RTCIntersectContext context;
+  std::vector<RawHit>* hits;
+};
+
+void record_and_reject(const RTCFilterFunctionNArguments* args) {
+  auto* gather = reinterpret_cast<GatherContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    gather->hits->push_back({RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i),
+                             RTCRayN_tfar(args->ray, args->N, i)});
+    args->valid[i] = 0;  // reject: traversal continues past this hit
+  }
+}
+
+}  // namespace
+
+struct AllHitsCaster::Impl {
+  EmbreeErrors errors;
+  DeviceHandle device;
+  SceneHandle scene;
+  glm::dvec3 local_origin{0.0};
+  std::vector<std::uint32_t> first_id_of_geometry;
+  const Scene* source = nullptr;
+  double build_ms = 0.0;
+
+  // Depth where the ray meets the triangle's plane, in double (as the primary caster refines it).
+  double depth_of(std::uint32_t id, const raster::ViewTransform& view, const glm::dvec3& direction, float embree_t) const {
+    const Triangle& t = source->triangles[id];
+    const glm::dvec3 a = source->vertices[t[0]], b = source->vertices[t[1]], c = source->vertices[t[2]];
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double denominator = glm::dot(n, direction);
+    if (denominator == 0.0) return embree_t;
+    return glm::dot(n, a - view.eye) / denominator * glm::dot(direction, view.forward);
+  }
+};
+
+AllHitsCaster::AllHitsCaster(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.source = &scene;
+  create_device(m.device, m.errors);
+  const auto start = Clock::now();
+  m.scene.scene = rtcNewScene(m.device.device);
+  m.errors.check("rtcNewScene");
+  rtcSetSceneFlags(m.scene.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(m.scene.scene, RTC_BUILD_QUALITY_HIGH);
+  m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
+  // One geometry per mesh, float vertices relative to the local origin (as the primary caster).
+  for (const SceneMesh& mesh : scene.meshes) {
+    RTCGeometry geometry = rtcNewGeometry(m.device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                 3 * sizeof(float), std::max<std::size_t>(mesh.vertex_count, 1)));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), mesh.triangle_count));
+    m.errors.check("allocating Embree geometry buffers");
+    for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
+      const glm::dvec3 p = scene.vertices[mesh.first_vertex + v] - m.local_origin;
+      vertices[3 * v + 0] = static_cast<float>(p.x);
+      vertices[3 * v + 1] = static_cast<float>(p.y);
+      vertices[3 * v + 2] = static_cast<float>(p.z);
+    }
+    for (std::uint32_t t = 0; t < mesh.triangle_count; ++t)
+      for (int k = 0; k < 3; ++k) indices[3 * t + k] = scene.triangles[mesh.first_triangle + t][k] - mesh.first_vertex;
+    rtcSetGeometryIntersectFilterFunction(geometry, &record_and_reject);
+    rtcCommitGeometry(geometry);
+    const unsigned geom_id = rtcAttachGeometry(m.scene.scene, geometry);
+    rtcReleaseGeometry(geometry);
+    SL_CHECK(geom_id == m.first_id_of_geometry.size());
+    m.first_id_of_geometry.push_back(mesh.first_triangle);
+  }
+  rtcCommitScene(m.scene.scene);
+  m.errors.check("building the Embree scene");
+  m.build_ms = elapsed_ms(start);
+}
+
+AllHitsCaster::~AllHitsCaster() = default;
+
+std::vector<LayerHit> AllHitsCaster::hits(const raster::ViewTransform& view, int x, int y) const {
+  const Impl& m = *impl_;
+  std::vector<RawHit> raw;
+  GatherContext gather;
+  rtcInitIntersectContext(&gather.context);
+  gather.hits = &raw;
+  const glm::dvec3 o = view.eye - m.local_origin;
+  const glm::dvec3 d = view.pixel_ray_direction(x, y);
+  RTCRayHit rh{};
+  rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(view.near),
+            static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,
+            static_cast<float>(view.far), 0xFFFFFFFFu, 0, 0};
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(m.scene.scene, &gather.context, &rh);
+
+  // One entry per primitive, nearest first, ties by id.
+  std::vector<LayerHit> layers;
+  layers.reserve(raw.size());
+  for (const RawHit& h : raw) {
+    const std::uint32_t id = m.first_id_of_geometry[h.geom_id] + h.prim_id;
+    layers.push_back({id, m.depth_of(id, view, d, h.t)});
+  }
+  std::sort(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.id < b.id; });
+  layers.erase(std::unique(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.id == b.id; }),
+               layers.end());
+  std::stable_sort(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.depth < b.depth; });
+  return layers;
+}
+
+Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats) const {
+  const Impl& m = *impl_;
+  const raster::ViewTransform view = raster::make_view_transform(camera);
+  Frame frame = make_frame(camera.width, camera.height);
+  const glm::vec3 background = raster::background_linear();
+  struct Counts {
+    std::uint64_t hits = 0, max_layers = 0;
+  };
+  tbb::combinable<Counts> counts;
+  const auto start = Clock::now();
+  tbb::parallel_for(tbb::blocked_range<int>(0, camera.height), [&](const tbb::blocked_range<int>& rows) {
+    Counts& c = counts.local();
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < camera.width; ++x) {
+        const std::vector<LayerHit> layers = hits(view, x, y);
+        c.hits += layers.size();
+        c.max_layers = std::max<std::uint64_t>(c.max_layers, layers.size());
+        if (layers.empty()) continue;
+        // Back to front: an opaque layer replaces what is behind it, a translucent one blends over.
+        glm::vec3 color = background;
+        for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
+          const glm::vec3 shade = raster::shade_primitive(*m.source, it->id, camera.eye);
+          const float opacity = m.source->mesh_of(it->id).opacity;
+          color = opacity < 1.0f ? raster::composite_over(color, shade, opacity) : shade;
+        }
+        const std::size_t i = frame.index(x, y);
+        frame.color[i] = raster::encode_srgb8(color);
+        frame.id[i] = layers.front().id;
+        frame.depth[i] = static_cast<float>(layers.front().depth);
+      }
+  });
+  if (stats) {
+    stats->build_ms = m.build_ms;
+    stats->trace_ms = elapsed_ms(start);
+    stats->rays = frame.pixel_count();
+    const Counts total = counts.combine([](Counts a, const Counts& b) {
+      a.hits += b.hits;
+      a.max_layers = std::max(a.max_layers, b.max_layers);
+      return a;
+    });
+    stats->hits = total.hits;
+    stats->max_layers = total.max_layers;
+  }
+  return frame;
+}
+
+}  // namespace sightline::raycast

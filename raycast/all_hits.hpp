@@ -1,0 +1,55 @@
+// The ray-cast reference for transparency: every hit along each pixel's ray, gathered with an
+// Embree intersection filter that records the candidate hit and rejects it (so traversal goes on
+// to the next one), sorted by depth (ties by primitive id), and composited back to front with the
+// renderers' shading (raster/shading.hpp) and straight-alpha "over" (raster/composite.hpp).
+//
+// Ties in depth go to the lower primitive id as the nearer layer, the order in which the BSP
+// painter draws coplanar fragments. Hits are deduplicated per primitive (Embree may report a
+// primitive once per BVH leaf that references it).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mesh/camera.hpp"
+#include "mesh/scene.hpp"
+#include "raster/frame.hpp"
+#include "raster/view_transform.hpp"
+
+namespace sightline::raycast {
+
+struct LayerHit {
+  std::uint32_t id = kNoHit;
+  double depth = 0.0;  // linear view depth, from the triangle's plane in double
+};
+
+struct AllHitsStats {
+  double build_ms = 0.0, trace_ms = 0.0;
+  std::uint64_t rays = 0, hits = 0;
+  std::uint64_t max_layers = 0;  // most hits on one ray
+};
+
+// Owns its own Embree device and scene (the filter needs a scene of its own); immutable after
+// construction. Embree errors become sightline::Error("embree", ...).
+class AllHitsCaster {
+ public:
+  explicit AllHitsCaster(const Scene& scene);
+  ~AllHitsCaster();
+  AllHitsCaster(const AllHitsCaster&) = delete;
+  AllHitsCaster& operator=(const AllHitsCaster&) = delete;
+
+  // Every hit with near <= depth <= far on the ray through pixel (x, y), nearest first.
+  std::vector<LayerHit> hits(const raster::ViewTransform& view, int x, int y) const;
+
+  // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
+  // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.
+  Frame render(const Camera& camera, AllHitsStats* stats = nullptr) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sightline::raycast
