@@ -4,22 +4,26 @@ sightline_library(check
   SOURCES
     check/check_report.cpp
     check/check_views.cpp
+    check/color_comparison.cpp
     check/diff_image.cpp
     check/frame_comparison.cpp
     check/pixel_classifier.cpp
-  PUBLIC_DEPS sightline::raster nlohmann_json::nlohmann_json
+  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
   PRIVATE_DEPS sightline::bsp fmt::fmt)
 
 sightline_library(app_commands
   SOURCES
+    bsp_cache.cpp
+    bsp_command.cpp
     check_command.cpp
     cli.cpp
     info_command.cpp
     output_file.cpp
+    progress_bar.cpp
     render_command.cpp
     render_methods.cpp
     scene_input.cpp
-  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
+  PUBLIC_DEPS sightline::raster sightline::raycast sightline::bsp nlohmann_json::nlohmann_json
   PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb)
 
 add_executable(sightline main.cpp)

@@ -1,5 +1,6 @@
 // sightline check SCENE [--camera CAM | --views N] [--methods zbuffer,...] [--report report.json]
-//                 [--diff-dir DIR]: every method against the Embree ray caster, per pixel.
+//                 [--diff-dir DIR] [--bsp FILE.bsp]: every method against the Embree ray caster, per
+//                 pixel; methods that blend translucent meshes also against the all-hits composite.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <fmt/format.h>
@@ -9,7 +10,9 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "app/bsp_cache.hpp"
 #include "app/check/check_report.hpp"
+#include "app/check/color_comparison.hpp"
 #include "app/check/check_views.hpp"
 #include "app/check/diff_image.hpp"
 #include "app/check/frame_comparison.hpp"
@@ -20,6 +23,8 @@
 #include "mesh/error.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/image_io.hpp"
+#include "bsp/render_painter.hpp"
+#include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::app {
@@ -31,6 +36,7 @@ struct CheckArgs {
   int threads = 0;
   std::optional<int> width, height;
   RenderSettings settings;
+  std::string bsp_file;
 };
 
 std::vector<std::string> split_methods(const std::string& list) {
@@ -68,8 +74,11 @@ int run_check(const CheckArgs& args) {
     cameras.emplace_back(chosen.name, chosen.camera);
   }
 
-  // The reference: one BVH for all views.
+  // The reference: one BVH for all views (and one tree for the BSP painter).
   const raycast::RayCaster caster(scene, args.settings.raycast);
+  RenderSettings settings = args.settings;
+  settings.bsp = std::make_shared<BspCache>(args.bsp_file);
+  std::unique_ptr<raycast::AllHitsCaster> all_hits;  // built on first use, for blending methods
   std::vector<check::ViewResult> results;
   for (const auto& [name, camera] : cameras) {
     check::ViewResult view{name, camera, 0.0, {}};
@@ -78,14 +87,20 @@ int run_check(const CheckArgs& args) {
     view.reference_ms = ms_since(start);
     for (const std::string& method : methods) {
       start = std::chrono::steady_clock::now();
-      const RenderOutcome outcome = render_with(method, scene, camera, args.settings);
+      const RenderOutcome outcome = render_with(method, scene, camera, settings);
       const double frame_ms = ms_since(start);
       check::FrameComparison comparison = check::compare_frames(scene, camera, outcome.frame, reference,
                                                                 args.settings.subpixel_bits, caster.local_origin());
+      std::optional<check::ColorStats> color;
+      if (outcome.composited && bsp::has_translucency(scene)) {
+        if (!all_hits) all_hits = std::make_unique<raycast::AllHitsCaster>(scene);
+        color = check::compare_colors(scene, camera, outcome.frame, all_hits->render(camera), *all_hits,
+                                      args.settings.subpixel_bits, caster.local_origin());
+      }
       if (!args.diff_dir.empty())
         raster::write_rgba8_image(camera.width, camera.height, check::make_diff_image(reference, comparison.classes),
                                   std::filesystem::path(args.diff_dir) / fmt::format("{}_{}.png", name, method));
-      view.methods.push_back({method, std::move(comparison), frame_ms});
+      view.methods.push_back({method, std::move(comparison), frame_ms, color});
     }
     results.push_back(std::move(view));
   }
@@ -119,6 +134,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
       ->check(CLI::Range(1, raster::kMaxSubpixelBits))
       ->capture_default_str();
+  cmd->add_option("--bsp", args->bsp_file, "BSP tree file for the bsp method (default: next to the scene)");
   cmd->callback([args, &context] { context.exit_status = run_check(*args); });
 }
 

@@ -19,6 +19,7 @@ int run_cli(int argc, char** argv) {
   add_render_command(root, context);
   add_info_command(root, context);
   add_check_command(root, context);
+  add_bsp_command(root, context);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

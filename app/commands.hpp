@@ -15,5 +15,6 @@ struct CommandContext {
 void add_render_command(CLI::App& root, CommandContext& context);
 void add_info_command(CLI::App& root, CommandContext& context);
 void add_check_command(CLI::App& root, CommandContext& context);
+void add_bsp_command(CLI::App& root, CommandContext& context);
 
 }  // namespace sightline::app

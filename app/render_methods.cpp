@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "app/bsp_cache.hpp"
+#include "bsp/render_painter.hpp"
 #include "mesh/error.hpp"
 #include "raster/render_zbuffer.hpp"
 
@@ -37,10 +39,31 @@ RenderOutcome render_raycast(const Scene& scene, const Camera& camera, const Ren
   return outcome;
 }
 
+RenderOutcome render_bsp(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  const std::shared_ptr<BspCache> cache = settings.bsp ? settings.bsp : std::make_shared<BspCache>();
+  const bsp::BspTree& tree = cache->tree_for(scene);
+  bsp::PainterOptions options;
+  options.subpixel_bits = settings.subpixel_bits;
+  options.cull = settings.cull;
+  bsp::PainterStats s;
+  RenderOutcome outcome{bsp::render_painter(scene, tree, camera, options, &s), {}, true};
+  const bsp::TraversalStats& t = s.traversal;
+  outcome.stats = {{"tree", cache->report()},
+                   {"bsp", bsp_stats_json(tree.stats, tree.parameters)},
+                   {"traversal", {{"nodes_visited", t.nodes_visited}, {"subtrees_culled", t.subtrees_culled},
+                                  {"fragments_visited", t.fragments_visited}, {"eye_on_plane", t.eye_on_plane},
+                                  {"predicates", {{"calls", t.predicates.calls}, {"exact", t.predicates.exact}}}}},
+                   {"triangles", primitive_stats_json(s.primitives)},
+                   {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}, {"blended", s.pixels_blended}}},
+                   {"stages_ms", {{"tree", cache->report().value("ms", 0.0)}, {"transform", s.transform_ms},
+                                  {"draw", s.draw_ms}, {"resolve", s.resolve_ms}}}};
+  return outcome;
+}
+
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names{"zbuffer", "raycast"};
+  static const std::vector<std::string> names{"zbuffer", "raycast", "bsp"};
   return names;
 }
 
@@ -48,6 +71,7 @@ RenderOutcome render_with(const std::string& method, const Scene& scene, const C
                           const RenderSettings& settings) {
   if (method == "zbuffer") return render_zbuffer(scene, camera, settings);
   if (method == "raycast") return render_raycast(scene, camera, settings);
+  if (method == "bsp") return render_bsp(scene, camera, settings);
   throw UsageError(fmt::format("unknown method '{}' (known: {})", method, fmt::join(method_names(), ", ")));
 }
 

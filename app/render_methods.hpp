@@ -1,6 +1,7 @@
 // The renderers the commands can choose by name, behind one call that also reports statistics.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -14,15 +15,19 @@
 
 namespace sightline::app {
 
+class BspCache;
+
 struct RenderSettings {
   int subpixel_bits = raster::kDefaultSubpixelBits;
   raster::CullMode cull = raster::CullMode::Auto;
   raycast::RayCasterOptions raycast;
+  std::shared_ptr<BspCache> bsp;  // where "bsp" gets its tree (null: the default cache, per call)
 };
 
 struct RenderOutcome {
   Frame frame;
-  nlohmann::json stats;  // per-method counters and stage timings (ms)
+  nlohmann::json stats;     // per-method counters and stage timings (ms)
+  bool composited = false;  // colour blends translucent meshes (else they are drawn opaque)
 };
 
 // Names accepted by render_with, in a stable order.

@@ -29,6 +29,37 @@ std::vector<std::pair<std::string, ComparisonStats>> totals(const std::vector<Vi
 
 double percent(std::uint64_t part, std::uint64_t whole) { return whole ? 100.0 * double(part) / double(whole) : 0.0; }
 
+// Colour totals per method, for the methods that have them.
+std::vector<std::pair<std::string, ColorStats>> color_totals(const std::vector<ViewResult>& views) {
+  std::vector<std::pair<std::string, ColorStats>> out;
+  for (const ViewResult& v : views)
+    for (const MethodResult& m : v.methods) {
+      if (!m.color) continue;
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == m.method; });
+      if (it == out.end()) {
+        out.emplace_back(m.method, ColorStats{});
+        it = out.end() - 1;
+      }
+      it->second += *m.color;
+    }
+  return out;
+}
+
+nlohmann::json color_json(const ColorStats& c) {
+  nlohmann::json j = {{"reference", "raycast all hits, composited"},
+                      {"unit", "8-bit sRGB levels (1/255)"},
+                      {"pixels", c.pixels},
+                      {"above_one_level", c.above_one_level},
+                      {"explained_by_edges", c.explained},
+                      {"unexplained", c.unexplained()}};
+  for (int ch = 0; ch < 3; ++ch) {
+    const char* name = ch == 0 ? "r" : ch == 1 ? "g" : "b";
+    j["max"][name] = c.max_levels[static_cast<std::size_t>(ch)];
+    j["rms"][name] = c.rms_levels(ch);
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json comparison_json(const ComparisonStats& s) {
@@ -74,12 +105,14 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
                           {"reference_depth", std::isfinite(e.reference_depth) ? nlohmann::json(e.reference_depth) : nlohmann::json(nullptr)},
                           {"reason", e.reason}});
       jm["errors"] = errors;
+      if (m.color) jm["color"] = color_json(*m.color);
       jv["methods"][m.method] = jm;
     }
     view_list.push_back(jv);
   }
   report["views"] = view_list;
   for (const auto& [method, stats] : totals(views)) report["totals"][method] = comparison_json(stats);
+  for (const auto& [method, color] : color_totals(views)) report["totals"][method]["color"] = color_json(color);
   return report;
 }
 
@@ -92,6 +125,15 @@ std::string check_summary(const std::vector<ViewResult>& views) {
                        s.covered_reference, all.edge, all.depth_tie, all.error,
                        percent(all.edge + all.depth_tie, s.covered_reference), s.depth_rel_max, s.depth_rel_rms());
   }
+  const auto colors = color_totals(views);
+  if (!colors.empty())
+    out += fmt::format("{:<12} {:>22} {:>22} {:>12} {:>9} {:>12}\n", "colour", "max R/G/B (levels)", "rms R/G/B (levels)",
+                       "px > 1 level", "on edges", "unexplained");
+  for (const auto& [method, c] : colors)
+    out += fmt::format("{:<12} {:>22} {:>22} {:>12} {:>9} {:>12}\n", method,
+                       fmt::format("{:.0f}/{:.0f}/{:.0f}", c.max_levels[0], c.max_levels[1], c.max_levels[2]),
+                       fmt::format("{:.3f}/{:.3f}/{:.3f}", c.rms_levels(0), c.rms_levels(1), c.rms_levels(2)),
+                       c.above_one_level, c.explained, c.unexplained());
   for (const ViewResult& v : views)
     for (const MethodResult& m : v.methods)
       for (std::size_t k = 0; k < std::min<std::size_t>(m.comparison.errors.size(), 5); ++k) {

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/check/color_comparison.hpp"
 #include "app/check/frame_comparison.hpp"
 #include "mesh/camera.hpp"
 
@@ -14,6 +16,7 @@ struct MethodResult {
   std::string method;
   FrameComparison comparison;
   double frame_ms = 0.0;
+  std::optional<ColorStats> color;  // for compositing methods on scenes with translucent meshes
 };
 
 struct ViewResult {
@@ -30,7 +33,8 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
                                  const std::vector<ViewResult>& views);
 
 // A table with one row per method: covered pixels, edge, depth_tie, error, (edge + tie) / covered,
-// depth difference max and RMS; then the first error pixels if any.
+// depth difference max and RMS; a colour table for methods with a colour comparison; then the
+// first error pixels if any.
 std::string check_summary(const std::vector<ViewResult>& views);
 
 }  // namespace sightline::check

@@ -1,0 +1,48 @@
+// Getting the BSP tree of a scene for rendering: from the precomputed file next to the scene when
+// it is up to date, else built (saying so on stderr, with a progress bar on a terminal) and written
+// there for next time. The cache file is the scene file with the extension .bsp
+// (scene.json -> scene.bsp, bunny.ply -> bunny.bsp), or the --bsp path.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bsp/bsp_tree.hpp"
+#include "bsp/build_tree.hpp"
+#include "mesh/scene.hpp"
+
+namespace sightline::app {
+
+// scene.json -> scene.bsp (same directory).
+std::filesystem::path default_bsp_path(const std::filesystem::path& scene_file);
+
+// Builds the tree with a progress bar on stderr when that is a terminal (and the build takes over
+// a second). Throws what build_tree throws.
+bsp::BspTree build_tree_with_progress(const Scene& scene, const bsp::BuildParameters& parameters);
+
+// Holds one tree per run, so rendering several views loads or builds it once.
+class BspCache {
+ public:
+  // path_override: the --bsp file ("" for the default next to the scene).
+  explicit BspCache(std::string path_override = {}) : override_(std::move(path_override)) {}
+
+  // The tree for this scene: kept from an earlier call, loaded from the cache file, or built and
+  // written. A cache file that is missing, stale, corrupted or of another version is rebuilt (the
+  // reason goes to stderr); a cache that cannot be written is a warning, not an error.
+  const bsp::BspTree& tree_for(const Scene& scene);
+
+  // What happened on the last tree_for: {"file", "source": "memory" | "file" | "built", "ms"}.
+  const nlohmann::json& report() const { return report_; }
+
+ private:
+  std::string override_;
+  std::unique_ptr<bsp::BspTree> tree_;
+  nlohmann::json report_;
+};
+
+// The build statistics as JSON (for `bsp build --stats`, `render --stats` and `bsp info`).
+nlohmann::json bsp_stats_json(const bsp::BuildStats& stats, const bsp::BuildParameters& parameters);
+
+}  // namespace sightline::app
