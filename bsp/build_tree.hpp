@@ -28,7 +28,7 @@ struct BuildOptions {
 
 // Builds the tree on the threads of the current TBB arena. Throws Error(scene file, ...) when K is
 // 0, the scene has kMaxTriangles triangles or more, or the fragments exceed
-// max_fragment_ratio * usable triangles + 1000 (a fragment explosion).
+// max_fragment_ratio * usable triangles + 10000 (a fragment explosion).
 BspTree build_tree(const Scene& scene, const BuildOptions& options);
 
 }  // namespace sightline::bsp

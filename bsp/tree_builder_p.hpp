@@ -7,6 +7,7 @@
 // fragment is moved only when it is cut.
 #pragma once
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
@@ -54,6 +55,8 @@ class TreeBuilder {
   static constexpr std::size_t kScoreSample = 48;      // fragments a candidate is scored on, at least
   static constexpr double kSampleScale = 16.0;          // ... and 16 sqrt(n) of the node's n
   static constexpr std::int64_t kSplitWeight = 8;
+  // Small scenes may split quadratically (100 random triangles: 5000 fragments) without harm.
+  static constexpr std::uint64_t kFragmentSlack = 10000;
 
   TreeBuilder(const Scene& scene, const BuildOptions& options) : scene_(scene), options_(options) {}
 
@@ -89,7 +92,7 @@ class TreeBuilder {
       pools_.fragments.push_back(std::move(f));
     }
     const std::uint64_t usable = root.fragments.size();
-    fragment_limit_ = static_cast<std::uint64_t>(p.max_fragment_ratio * static_cast<double>(usable)) + 1000;
+    fragment_limit_ = static_cast<std::uint64_t>(p.max_fragment_ratio * static_cast<double>(usable)) + kFragmentSlack;
     fragment_limit_ = std::min<std::uint64_t>(fragment_limit_, kNone - 1);
     fragment_count_ = usable;
     if (options_.progress) options_.progress->total = usable;
@@ -102,7 +105,9 @@ class TreeBuilder {
     stats.splits = splits_;
     stats.predicates = totals_.predicates;
     stats.constructions = totals_.constructions;
-    stats.threads = static_cast<std::uint32_t>(tbb::this_task_arena::max_concurrency());
+    stats.threads = static_cast<std::uint32_t>(
+        std::min<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+                              tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     BspTree tree = finalize_tree(scene_, pools_, stats);
     tree.parameters = p;
     tree.stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
