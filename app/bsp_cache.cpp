@@ -33,12 +33,8 @@ bsp::BspTree build_tree_with_progress(const Scene& scene, const bsp::BuildParame
 const bsp::BspTree& BspCache::tree_for(const Scene& scene) {
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path path = override_.empty() ? default_bsp_path(scene.source) : std::filesystem::path(override_);
+  if (tree_ && tree_->scene_hash == scene_content_hash(scene)) return *tree_;  // the report stays as it was
   report_ = {{"file", path.string()}};
-  if (tree_ && tree_->scene_hash == scene_content_hash(scene)) {
-    report_["source"] = "memory";
-    report_["ms"] = ms_since(start);
-    return *tree_;
-  }
 
   // An up-to-date file: use it.
   std::string reason = "there is none";

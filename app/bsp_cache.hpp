@@ -33,7 +33,7 @@ class BspCache {
   // reason goes to stderr); a cache that cannot be written is a warning, not an error.
   const bsp::BspTree& tree_for(const Scene& scene);
 
-  // What happened on the last tree_for: {"file", "source": "memory" | "file" | "built", "ms"}.
+  // How the tree was obtained: {"file", "source": "file" | "built", "ms"}.
   const nlohmann::json& report() const { return report_; }
 
  private:

@@ -78,6 +78,7 @@ int run_check(const CheckArgs& args) {
   const raycast::RayCaster caster(scene, args.settings.raycast);
   RenderSettings settings = args.settings;
   settings.bsp = std::make_shared<BspCache>(args.bsp_file);
+  settings.record_layers = bsp::has_translucency(scene);
   std::unique_ptr<raycast::AllHitsCaster> all_hits;  // built on first use, for blending methods
   std::vector<check::ViewResult> results;
   for (const auto& [name, camera] : cameras) {
@@ -94,7 +95,7 @@ int run_check(const CheckArgs& args) {
       std::optional<check::ColorStats> color;
       if (outcome.composited && bsp::has_translucency(scene)) {
         if (!all_hits) all_hits = std::make_unique<raycast::AllHitsCaster>(scene);
-        color = check::compare_colors(scene, camera, outcome.frame, all_hits->render(camera), *all_hits,
+        color = check::compare_colors(scene, camera, outcome.frame, outcome.layers, all_hits->render(camera), *all_hits,
                                       args.settings.subpixel_bits, caster.local_origin());
       }
       if (!args.diff_dir.empty())

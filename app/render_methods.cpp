@@ -46,7 +46,9 @@ RenderOutcome render_bsp(const Scene& scene, const Camera& camera, const RenderS
   options.subpixel_bits = settings.subpixel_bits;
   options.cull = settings.cull;
   bsp::PainterStats s;
-  RenderOutcome outcome{bsp::render_painter(scene, tree, camera, options, &s), {}, true};
+  RenderOutcome outcome;
+  outcome.frame = bsp::render_painter(scene, tree, camera, options, &s, settings.record_layers ? &outcome.layers : nullptr);
+  outcome.composited = true;
   const bsp::TraversalStats& t = s.traversal;
   outcome.stats = {{"tree", cache->report()},
                    {"bsp", bsp_stats_json(tree.stats, tree.parameters)},

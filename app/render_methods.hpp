@@ -22,12 +22,14 @@ struct RenderSettings {
   raster::CullMode cull = raster::CullMode::Auto;
   raycast::RayCasterOptions raycast;
   std::shared_ptr<BspCache> bsp;  // where "bsp" gets its tree (null: the default cache, per call)
+  bool record_layers = false;     // compositing methods also return what they drew at each pixel
 };
 
 struct RenderOutcome {
   Frame frame;
   nlohmann::json stats;     // per-method counters and stage timings (ms)
   bool composited = false;  // colour blends translucent meshes (else they are drawn opaque)
+  std::vector<std::vector<std::uint32_t>> layers{};  // per pixel, drawing order (record_layers)
 };
 
 // Names accepted by render_with, in a stable order.

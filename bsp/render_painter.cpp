@@ -79,6 +79,7 @@ struct Canvas {
   std::vector<float> inv_w;
   std::vector<glm::vec3> color;  // linear RGB
   Frame frame;
+  PixelLayers* layers = nullptr;
 };
 
 // Draws fragment f of the tree (already known visible-side and in order) into the canvas.
@@ -118,6 +119,7 @@ void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index,
       canvas.inv_w[i] = t.inv_w_at(e0, e1, e2);
       canvas.frame.id[i] = f.triangle;
       canvas.color[i] = translucent ? raster::composite_over(canvas.color[i], shade, mesh.opacity) : shade;
+      if (canvas.layers) (*canvas.layers)[i].push_back(f.triangle);
       ++s.pixels_written;
       if (translucent) ++s.pixels_blended;
     });
@@ -131,7 +133,7 @@ bool has_translucency(const Scene& scene) {
 }
 
 Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
-                     PainterStats* stats) {
+                     PainterStats* stats, PixelLayers* layers) {
   if (options.subpixel_bits < 1 || options.subpixel_bits > raster::kMaxSubpixelBits)
     throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", raster::kMaxSubpixelBits, options.subpixel_bits));
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());
@@ -152,7 +154,8 @@ Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& came
   Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
                 std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
                                        raster::background_linear()),
-                make_frame(camera.width, camera.height)};
+                make_frame(camera.width, camera.height), layers};
+  if (layers) layers->assign(canvas.frame.pixel_count(), {});
   visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
                   [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);
   s.draw_ms = elapsed_ms(start);

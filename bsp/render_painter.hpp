@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
@@ -43,11 +44,15 @@ struct PainterStats {
   double transform_ms = 0.0, draw_ms = 0.0, resolve_ms = 0.0;
 };
 
+// Every primitive drawn at each pixel, in drawing order (for checks: what lies under the top).
+using PixelLayers = std::vector<std::vector<std::uint32_t>>;
+
 // Renders the scene from the camera with the tree. Throws Error for options out of range.
-// Preconditions: validate_camera(camera) passed; the tree was built from this scene and
-// attach_scene_planes was called.
+// `layers` (optional) receives what was drawn at each pixel. Preconditions:
+// validate_camera(camera) passed; the tree was built from this scene and attach_scene_planes was
+// called.
 Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
-                     PainterStats* stats = nullptr);
+                     PainterStats* stats = nullptr, PixelLayers* layers = nullptr);
 
 // True when some mesh of the scene has opacity < 1.
 bool has_translucency(const Scene& scene);

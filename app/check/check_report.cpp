@@ -128,7 +128,7 @@ std::string check_summary(const std::vector<ViewResult>& views) {
   const auto colors = color_totals(views);
   if (!colors.empty())
     out += fmt::format("{:<12} {:>22} {:>22} {:>12} {:>9} {:>12}\n", "colour", "max R/G/B (levels)", "rms R/G/B (levels)",
-                       "px > 1 level", "on edges", "unexplained");
+                       "px > 1 level", "explained", "unexplained");
   for (const auto& [method, c] : colors)
     out += fmt::format("{:<12} {:>22} {:>22} {:>12} {:>9} {:>12}\n", method,
                        fmt::format("{:.0f}/{:.0f}/{:.0f}", c.max_levels[0], c.max_levels[1], c.max_levels[2]),

@@ -1,5 +1,6 @@
 #include "app/check/color_comparison.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/check/pixel_classifier.hpp"
@@ -20,10 +21,15 @@ ColorStats& ColorStats::operator+=(const ColorStats& o) {
   }
   above_one_level += o.above_one_level;
   explained += o.explained;
+  if (unexplained_x < 0) {
+    unexplained_x = o.unexplained_x;
+    unexplained_y = o.unexplained_y;
+  }
   return *this;
 }
 
-ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame& method, const Frame& reference,
+ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame& method,
+                          const std::vector<std::vector<std::uint32_t>>& method_layers, const Frame& reference,
                           const raycast::AllHitsCaster& caster, int subpixel_bits, const glm::dvec3& local_origin) {
   SL_CHECK(method.width == reference.width && method.height == reference.height);
   const raster::ViewTransform view = raster::make_view_transform(camera);
@@ -51,12 +57,20 @@ ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame&
       }
       if (!above) continue;
       ++s.above_one_level;
-      bool explained = method.id[i] != kNoHit && on_an_edge(x, y, method.id[i]);
-      for (const raycast::LayerHit& layer : caster.hits(view, x, y)) {
-        if (explained) break;
-        explained = on_an_edge(x, y, layer.id);
+      // An edge of anything either side drew here, or two reference layers at a tie.
+      std::vector<std::uint32_t> candidates = method_layers.empty() ? std::vector<std::uint32_t>{} : method_layers[i];
+      if (method.id[i] != kNoHit) candidates.push_back(method.id[i]);
+      const std::vector<raycast::LayerHit> layers = caster.hits(view, x, y);
+      for (const raycast::LayerHit& layer : layers) candidates.push_back(layer.id);
+      bool explained = std::any_of(candidates.begin(), candidates.end(), [&](std::uint32_t id) { return on_an_edge(x, y, id); });
+      for (std::size_t k = 1; k < layers.size() && !explained; ++k)
+        explained = classifier.classify(x, y, layers[k - 1].id, layers[k].id).cls == PixelClass::DepthTie;
+      if (explained) {
+        ++s.explained;
+      } else if (s.unexplained_x < 0) {
+        s.unexplained_x = x;
+        s.unexplained_y = y;
       }
-      if (explained) ++s.explained;
     }
   return s;
 }

@@ -1,5 +1,6 @@
 sightline_test_executable(app
   SOURCES
+    bsp_command_test.cpp
     cli_test.cpp
   DEPS sightline::app_commands)
 

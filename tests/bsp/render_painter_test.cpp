@@ -1,14 +1,23 @@
-// The painter against the ray caster, per pixel: zero error pixels on every data/ scene.
+// The painter against the ray caster, per pixel: zero error pixels on every data/ scene, on random
+// interpenetrating soups, far from the origin and on the shared real meshes; the z-buffer's depth
+// bit for bit where both chose the same triangle; frustum culling changes nothing; translucent
+// meshes blend like the all-hits reference.
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "app/check/check_views.hpp"
+#include "app/check/color_comparison.hpp"
 #include "app/check/frame_comparison.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "mesh/camera_fit.hpp"
 #include "mesh/scene_loader.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
+#include "tests/bsp/stress_scenes.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace sightline::bsp {
@@ -46,8 +55,116 @@ TEST(RenderPainter, NoErrorPixelsOnEveryDataSceneAndCamera) {
       expect_no_errors(scene, tree, caster, resolve_camera(named.spec, scene.bounds, named.name),
                        path.string() + " camera " + named.name);
     int k = 0;
-    for (const Camera& camera : check::sphere_views(scene.bounds, 6, 320, 240))
+    for (const Camera& camera : check::sphere_views(scene.bounds, 8, 320, 240))
       expect_no_errors(scene, tree, caster, camera, path.string() + " sphere view " + std::to_string(k++));
+  }
+}
+
+TEST(RenderPainter, NoErrorPixelsOnRandomSoupsAndTheStressSet) {
+  std::vector<Scene> scenes = testing::stress_scenes();
+  for (const unsigned seed : {1u, 2u, 3u}) scenes.push_back(testing::random_soup(seed, 150));
+  for (const Scene& scene : scenes) {
+    const BspTree tree = build_tree(scene, {});
+    const raycast::RayCaster caster(scene);
+    for (unsigned k = 0; k < 3; ++k) {
+      Camera camera = testing::random_camera(k + 1, 200, 150);
+      // Aim at the scene wherever it is (the stress set includes copies 1e6 from the origin).
+      const glm::dvec3 shift = scene.bounds.center();
+      camera.eye = shift + camera.eye * std::max(1.0, scene.bounds.diagonal() / 3.0);
+      camera.target = shift + camera.target;
+      fit_clip_planes(camera, scene.bounds);
+      expect_no_errors(scene, tree, caster, camera, scene.source.string() + " camera " + std::to_string(k));
+    }
+  }
+}
+
+TEST(RenderPainter, DepthEqualsTheZBufferBitForBitWhereBothDrawTheSameTriangle) {
+  const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
+  const BspTree tree = build_tree(scene, {});
+  for (const NamedCamera& named : scene.cameras) {
+    const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
+    const Frame painter = render_painter(scene, tree, camera, {});
+    const Frame zbuffer = raster::render_zbuffer_reference(scene, camera, {});
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < painter.pixel_count(); ++i) {
+      if (painter.id[i] != zbuffer.id[i] || painter.id[i] == kNoHit) continue;
+      ++same;
+      EXPECT_EQ(painter.depth[i], zbuffer.depth[i]) << named.name << " pixel " << i;
+      if (scene.mesh_of(painter.id[i]).opacity == 1.0f) {
+        EXPECT_EQ(painter.color[i], zbuffer.color[i]);
+      }
+    }
+    EXPECT_GT(same, painter.pixel_count() / 10) << named.name;
+  }
+}
+
+TEST(RenderPainter, FrustumCullingSkipsSubtreesAndChangesNoPixel) {
+  const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
+  const BspTree tree = build_tree(scene, {});
+  std::uint64_t culled = 0;
+  for (const NamedCamera& named : scene.cameras) {
+    const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
+    PainterOptions all;
+    all.frustum_culling = false;
+    PainterStats with, without;
+    const Frame a = render_painter(scene, tree, camera, {}, &with);
+    const Frame b = render_painter(scene, tree, camera, all, &without);
+    EXPECT_EQ(a.id, b.id) << named.name;
+    EXPECT_EQ(a.depth, b.depth) << named.name;
+    EXPECT_EQ(a.color, b.color) << named.name;
+    EXPECT_EQ(without.traversal.subtrees_culled, 0u);
+    EXPECT_LE(with.traversal.fragments_visited, without.traversal.fragments_visited);
+    culled += with.traversal.subtrees_culled;
+  }
+  EXPECT_GT(culled, 0u) << "the near_cut and top cameras see part of the scene only";
+}
+
+TEST(RenderPainter, TranslucentMeshesBlendLikeTheAllHitsReference) {
+  const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
+  ASSERT_TRUE(has_translucency(scene));  // the veil
+  const BspTree tree = build_tree(scene, {});
+  const raycast::RayCaster caster(scene);
+  const raycast::AllHitsCaster all_hits(scene);
+  std::uint64_t blended = 0;
+  for (const NamedCamera& named : scene.cameras) {
+    const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
+    PainterStats stats;
+    PixelLayers layers;
+    const Frame painter = render_painter(scene, tree, camera, {}, &stats, &layers);
+    const check::ColorStats c = check::compare_colors(scene, camera, painter, layers, all_hits.render(camera), all_hits,
+                                                      raster::kDefaultSubpixelBits, caster.local_origin());
+    EXPECT_EQ(c.unexplained(), 0u) << named.name << ": pixel (" << c.unexplained_x << ", " << c.unexplained_y << ")";
+    EXPECT_LT(c.above_one_level, painter.pixel_count() / 200) << named.name;
+    blended += stats.pixels_blended;
+  }
+  EXPECT_GT(blended, 1000u);
+}
+
+// Scenes and cameras of the shared corpus that stress the painter: coplanar faces back to back,
+// levels full of coplanar walls seen from inside, a closed scan. Skipped when the corpus is absent.
+TEST(RenderPainter, NoErrorPixelsOnSharedMeshes) {
+  SL_REQUIRE_SHARED_MESHES();
+  const fs::path root = testing::shared_meshes_dir();
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(root / "manifest.json"));
+  for (const char* id : {"osc_back_to_back", "osc_back_to_back2", "caret_double_cube", "cornell_box", "oa_dm4", "fandisk"}) {
+    const auto entry = std::find_if(manifest.begin(), manifest.end(), [&](const nlohmann::json& e) { return e["id"] == id; });
+    ASSERT_NE(entry, manifest.end()) << id;
+    const Scene scene = load_scene(root / (*entry)["file"].get<std::string>());
+    const BspTree tree = build_tree(scene, {});
+    const raycast::RayCaster caster(scene);
+    std::vector<Camera> cameras = check::sphere_views(scene.bounds, 3, 320, 240);
+    for (const auto& [name, c] : (*entry)["cameras"].items()) {
+      CameraSpec spec;
+      for (int a = 0; a < 3; ++a) {
+        spec.camera.eye[a] = c["eye"][a];
+        spec.camera.target[a] = c["target"][a];
+        spec.camera.up[a] = c["up"][a];
+      }
+      spec.camera.fov_y_deg = c["fov_y_deg"];
+      cameras.push_back(resolve_camera(spec, scene.bounds, name, 320, 240));
+    }
+    for (std::size_t k = 0; k < cameras.size(); ++k)
+      expect_no_errors(scene, tree, caster, cameras[k], std::string(id) + " camera " + std::to_string(k));
   }
 }
 

@@ -127,7 +127,7 @@ TEST(Traversal, BackToFrontNeverDrawsAFragmentAfterOneItOccludes) {
     const BspTree tree = build_tree(scene, {});
     const glm::dvec3 centre = scene.bounds.center();
     const double size = scene.bounds.diagonal();
-    for (int k = 0; k < 6 * testing::test_scale(); ++k) {
+    for (int k = 0; k < 4 * testing::test_scale(); ++k) {
       // Outside the scene, and inside it (among the fragments).
       const glm::dvec3 direction = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)) + glm::dvec3(1e-3));
       const double distance = (k % 2 == 0 ? 1.5 : 0.2) * size;

@@ -9,6 +9,7 @@ sightline_test_executable(mesh
     read_off_test.cpp
     read_ply_test.cpp
     read_stl_test.cpp
+    scene_hash_test.cpp
     scene_loader_test.cpp
     triangulate_test.cpp
   DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)
