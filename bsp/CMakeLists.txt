@@ -11,3 +11,5 @@ sightline_library(bsp
     traversal.cpp
   PUBLIC_DEPS sightline::raster
   PRIVATE_DEPS CGAL::CGAL fmt::fmt TBB::tbb)
+# Interval arithmetic changes the rounding mode: keep the compiler from moving arithmetic across it.
+set_source_files_properties(exact_geometry.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)

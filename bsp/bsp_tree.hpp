@@ -104,7 +104,8 @@ struct BuildStats {
   std::uint64_t splits = 0;                // fragments cut in two
   std::uint64_t max_depth = 0;             // nodes on the longest root-to-leaf path
   double mean_depth = 0.0;                 // depth of a fragment's node, averaged over fragments
-  PredicateStats predicates;               // side-of-plane tests (calls, exact fallbacks)
+  PredicateStats predicates;               // side-of-plane tests of the partition (calls, exact fallbacks)
+  std::uint64_t score_estimates = 0;       // filter-only tests ranking candidate planes (never stored)
   PredicateStats constructions;            // split vertices enclosed (calls, exact fallbacks)
   double build_ms = 0.0;
   std::uint32_t threads = 1;
@@ -114,6 +115,27 @@ struct BuildStats {
     return used ? static_cast<double>(fragments) / static_cast<double>(used) : 0.0;
   }
 };
+
+// What the traversal reads per node, packed in a 48-byte record in preorder (derived from the
+// tree and the scene by attach_scene_planes; the bounds, read only while a subtree straddles the
+// frustum, stay in Node). In preorder a subtree is the range [node, subtree_end) and the back
+// child, when there is one, is the next node. The eye test is a float filter: with u the exact
+// unit normal of the splitter and a its first vertex, the computed normal . eye - offset is
+// within slack * |eye|_1 + slack_offset of u . (eye - a) (see attach_scene_planes); when that
+// cannot decide, the exact orient3d runs on the splitter's points.
+struct TraversalNode {
+  std::uint32_t front = kNone;          // front child
+  std::uint32_t subtree_end = 0;        // one past the subtree's last node
+  std::uint32_t subtree_fragments = 0;  // fragments in the subtree
+  std::uint32_t first_fragment = 0;
+  std::uint32_t fragment_count : 31 = 0;
+  std::uint32_t has_back : 1 = 0;       // the back child is this node + 1
+  std::array<float, 3> normal{};        // unit normal, rounded to float
+  float slack = 0.0f;                   // error per unit of |eye|_1 (+inf: always exact)
+  float slack_offset = 0.0f;            // error from the reference point's size
+  double offset = 0.0;                  // normal . a
+};
+static_assert(sizeof(TraversalNode) == 48);
 
 struct BspTree {
   std::vector<Node> nodes;  // nodes[0] is the root; empty when the scene has no usable triangle
@@ -125,8 +147,10 @@ struct BspTree {
   BuildParameters parameters;
   BuildStats stats;
 
-  // Derived from the scene, not stored in files (attach_scene_planes): the splitter of each node.
+  // Derived from the scene, not stored in files (attach_scene_planes): the splitter of each node
+  // (for exact eye tests) and the traversal's packed copy of the nodes.
   std::vector<FilteredPlane> node_planes;
+  std::vector<TraversalNode> traversal;
 };
 
 // The point that, with the two vertices of each edge of triangle T, defines T's edge planes: off
@@ -141,7 +165,8 @@ PlanePoints plane_points(const Scene& scene, std::uint32_t own, PlaneRef ref, co
 // The supporting plane of triangle t.
 PlanePoints triangle_plane(const Scene& scene, std::uint32_t t);
 
-// Fills tree.node_planes from the scene. Precondition: the tree was built from this scene.
+// Fills tree.node_planes and tree.traversal from the scene. Precondition: the tree was built
+// from this scene.
 void attach_scene_planes(BspTree& tree, const Scene& scene);
 
 }  // namespace sightline::bsp

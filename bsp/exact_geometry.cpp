@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfenv>
 
 #include "mesh/error.hpp"
 
@@ -80,11 +81,88 @@ Meet<NT> meet(const PlaneNT<NT>& p0, const PlaneNT<NT>& p1, const PlaneNT<NT>& p
 int sign_of(const CGAL::Mpzf& v) { return static_cast<int>(CGAL::sign(v)); }
 int sign_of(const Q& v) { return static_cast<int>(CGAL::sign(v)); }
 
+// Interval arithmetic in x87 extended precision (64-bit significand): the stage between the
+// double filter and Mpzf. Every operation rounds upward (the caller holds an UpwardRounding);
+// lower bounds are computed as negated upper bounds of the negated operands. This file is built
+// with -frounding-math so the compiler keeps these operations where the rounding mode is set.
+struct Extended {
+  long double lo, hi;
+  Extended() : lo(0), hi(0) {}
+  Extended(double v) : lo(v), hi(v) {}  // NOLINT: exact, as every double is a long double
+  Extended(long double l, long double h) : lo(l), hi(h) {}
+  friend Extended operator+(const Extended& a, const Extended& b) { return {-((-a.lo) + (-b.lo)), a.hi + b.hi}; }
+  friend Extended operator-(const Extended& a, const Extended& b) { return {-((-a.lo) + b.hi), a.hi + (-b.lo)}; }
+  // By the signs of the bounds: two products unless both straddle zero. down(x y) = -up(-x y).
+  friend Extended operator*(const Extended& a, const Extended& b) {
+    const auto product = [](long double x_lo, long double y_lo, long double x_hi, long double y_hi) {
+      return Extended(-((-x_lo) * y_lo), x_hi * y_hi);
+    };
+    if (a.lo >= 0) {
+      if (b.lo >= 0) return product(a.lo, b.lo, a.hi, b.hi);
+      if (b.hi <= 0) return product(a.hi, b.lo, a.lo, b.hi);
+      return product(a.hi, b.lo, a.hi, b.hi);
+    }
+    if (a.hi <= 0) {
+      if (b.lo >= 0) return product(a.lo, b.hi, a.hi, b.lo);
+      if (b.hi <= 0) return product(a.hi, b.hi, a.lo, b.lo);
+      return product(a.lo, b.hi, a.lo, b.lo);
+    }
+    if (b.lo >= 0) return product(a.lo, b.hi, a.hi, b.hi);
+    if (b.hi <= 0) return product(a.hi, b.lo, a.lo, b.lo);
+    return {std::min(-((-a.lo) * b.hi), -((-a.hi) * b.lo)), std::max(a.lo * b.lo, a.hi * b.hi)};
+  }
+};
+
+int sign_of(const Extended& v) {
+  if (v.lo > 0) return 1;
+  if (v.hi < 0) return -1;
+  return kUndecided;  // also for NaN (overflow)
+}
+
+class UpwardRounding {
+ public:
+  UpwardRounding() : saved_(std::fegetround()) { std::fesetround(FE_UPWARD); }
+  ~UpwardRounding() { std::fesetround(saved_); }
+  UpwardRounding(const UpwardRounding&) = delete;
+  UpwardRounding& operator=(const UpwardRounding&) = delete;
+
+ private:
+  int saved_;
+};
+
+template <class NT>
+int orient3d_in(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const PlaneNT<NT> plane = plane_nt<NT>({a, b, c});
+  return sign_of(dot(plane.normal, sub(vec<NT>(d), plane.point)));
+}
+
+// Sign of query at the meeting point of p0, p1, p2 (see side_of_plane_intersection); 0 from the
+// determinant means the planes do not meet in one point.
+template <class NT>
+int plane_intersection_side_in(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                               const PlanePoints& query) {
+  const Meet<NT> m = meet(plane_nt<NT>(p0), plane_nt<NT>(p1), plane_nt<NT>(p2));
+  const int w = sign_of(m.denominator);
+  if (w == kUndecided) return kUndecided;
+  SL_CHECK(w != 0);
+  // query(x) * W = n_q . X + W * n_q . (o - a_q), and sign(query(x)) = sign of that * sign(W).
+  const PlaneNT<NT> q = plane_nt<NT>(query);
+  const int value = sign_of(NT(dot(q.normal, m.numerator) + m.denominator * dot(q.normal, sub(m.origin, q.point))));
+  return value == kUndecided ? kUndecided : value * w;
+}
+
 }  // namespace
 
-int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
-  const PlaneNT<CGAL::Mpzf> plane = plane_nt<CGAL::Mpzf>({a, b, c});
-  return sign_of(dot(plane.normal, sub(vec<CGAL::Mpzf>(d), plane.point)));
+int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const UpwardRounding rounding;
+  return orient3d_in<Extended>(a, b, c, d);
+}
+
+int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                   PredicateStats* stats) {
+  if (const int extended = orient3d_estimate(a, b, c, d); extended != kUndecided) return extended;
+  if (stats) ++stats->multiprecision;
+  return orient3d_in<CGAL::Mpzf>(a, b, c, d);
 }
 
 FilteredPlane make_filtered_plane(const PlanePoints& points) {
@@ -109,7 +187,7 @@ int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStat
   const int filtered = filtered_side(plane, p, 0.0);
   if (filtered != kUndecided) return filtered;
   ++stats.exact;
-  return orient3d_exact(plane.points[0], plane.points[1], plane.points[2], p);
+  return orient3d_exact(plane.points[0], plane.points[1], plane.points[2], p, &stats);
 }
 
 int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
@@ -134,16 +212,17 @@ bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
          orient2d(a.z, a.x, b.z, b.x, c.z, c.x) == 0;
 }
 
+int side_of_plane_intersection_estimate(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                                        const PlanePoints& query) {
+  const UpwardRounding rounding;
+  return plane_intersection_side_in<Extended>(p0, p1, p2, query);
+}
+
 int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
-                               const PlanePoints& query) {
-  using M = CGAL::Mpzf;
-  const Meet<M> m = meet(plane_nt<M>(p0), plane_nt<M>(p1), plane_nt<M>(p2));
-  const int w = sign_of(m.denominator);
-  SL_CHECK(w != 0);
-  // query(x) * W = n_q . X + W * n_q . (o - a_q), and sign(query(x)) = sign of that * sign(W).
-  const PlaneNT<M> q = plane_nt<M>(query);
-  const M value = dot(q.normal, m.numerator) + m.denominator * dot(q.normal, sub(m.origin, q.point));
-  return sign_of(value) * w;
+                               const PlanePoints& query, PredicateStats* stats) {
+  if (const int extended = side_of_plane_intersection_estimate(p0, p1, p2, query); extended != kUndecided) return extended;
+  if (stats) ++stats->multiprecision;
+  return plane_intersection_side_in<CGAL::Mpzf>(p0, p1, p2, query);
 }
 
 VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2) {

@@ -6,9 +6,10 @@
 // (x, y) is eye + t * d with d = forward + right * ndc_x / scale_x + up * ndc_y / scale_y, exactly.
 //
 // Side-of-plane tests are filtered: a floating-point evaluation with a proven error bound decides
-// almost every case (in the style of Shewchuk's orient3d "A" bound, 1997), and only when the bound
-// cannot separate the value from zero does an exact evaluation run (CGAL::Mpzf: every predicate
-// here is a polynomial in the input doubles, so no division is needed).
+// almost every case (in the style of Shewchuk's orient3d "A" bound, 1997); what it cannot separate
+// from zero goes to interval arithmetic in extended precision (x87 long double, 11 more bits),
+// and only what that cannot decide either is evaluated exactly (CGAL::Mpzf: every predicate here
+// is a polynomial in the input doubles, so no division is needed).
 #pragma once
 
 #include <array>
@@ -25,8 +26,15 @@ namespace sightline::bsp {
 // that its normal (b - a) x (c - a) points to.
 int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
-// The same, always evaluated exactly (no filter): for callers that ran the filter themselves.
-int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+struct PredicateStats;
+
+// The same without the double filter, for callers that ran it themselves: the extended-precision
+// stage, then Mpzf (counted in stats->multiprecision when stats is given).
+int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                   PredicateStats* stats = nullptr);
+
+// The extended-precision stage alone: the exact sign, or kUndecided (for ranking heuristics).
+int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
 // Sign of det[b - a, c - a] in 2D.
 int orient2d(double ax, double ay, double bx, double by, double cx, double cy);
@@ -38,10 +46,12 @@ bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 // decide, so that they were evaluated exactly.
 struct PredicateStats {
   std::uint64_t calls = 0;
-  std::uint64_t exact = 0;
+  std::uint64_t exact = 0;           // the double filter could not decide
+  std::uint64_t multiprecision = 0;  // ... nor the extended-precision intervals: Mpzf decided
   PredicateStats& operator+=(const PredicateStats& o) {
     calls += o.calls;
     exact += o.exact;
+    multiprecision += o.multiprecision;
     return *this;
   }
 };
@@ -93,9 +103,14 @@ inline int filtered_side(const FilteredPlane& s, const glm::dvec3& p, double rad
 int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStats& stats);
 
 // Sign of `query`'s plane equation at the common point of the three planes p0, p1, p2, decided
-// exactly. Throws InternalError when the three planes do not meet in exactly one point.
+// exactly (extended-precision intervals, then Mpzf, counted in stats->multiprecision). Throws
+// InternalError when the three planes do not meet in exactly one point.
 int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
-                               const PlanePoints& query);
+                               const PlanePoints& query, PredicateStats* stats = nullptr);
+
+// The extended-precision stage alone: the exact sign, or kUndecided (for ranking heuristics).
+int side_of_plane_intersection_estimate(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                                        const PlanePoints& query);
 
 // A box around the common point of three planes: the true point is within `radius` (max norm) of
 // `center`. Interval arithmetic first; when that box is wider than about 2^-40 of the coordinates

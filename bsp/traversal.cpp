@@ -32,19 +32,75 @@ ViewFrustum make_view_frustum(const Camera& camera) {
   return f;
 }
 
-bool box_outside_frustum(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi) {
+std::uint32_t classify_box(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi,
+                           std::uint32_t mask) {
   const glm::dvec3 l(lo[0], lo[1], lo[2]), h(hi[0], hi[1], hi[2]);
-  if (!(glm::all(glm::lessThanEqual(l, h)))) return false;  // empty or NaN: never cull on it
-  for (const glm::dvec4& p : frustum.planes) {
+  if (!(glm::all(glm::lessThanEqual(l, h)))) return mask;  // empty or NaN: never decide on it
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    if (!(mask & (1u << i))) continue;
+    const glm::dvec4& p = frustum.planes[i];
     const glm::dvec3 n(p);
-    // The corner farthest along the normal decides; the margin (relative to the terms) covers
-    // rounding in this test and in the rasterizer's own clip decisions.
-    const glm::dvec3 corner(n.x >= 0 ? h.x : l.x, n.y >= 0 ? h.y : l.y, n.z >= 0 ? h.z : l.z);
-    const double value = glm::dot(n, corner) + p.w;
-    const double scale = std::abs(n.x * corner.x) + std::abs(n.y * corner.y) + std::abs(n.z * corner.z) + std::abs(p.w);
-    if (value < -1e-9 * scale) return true;
+    // The corners farthest along and against the normal decide.
+    const glm::dvec3 far(n.x >= 0 ? h.x : l.x, n.y >= 0 ? h.y : l.y, n.z >= 0 ? h.z : l.z);
+    const glm::dvec3 near(n.x >= 0 ? l.x : h.x, n.y >= 0 ? l.y : h.y, n.z >= 0 ? l.z : h.z);
+    const double margin = 1e-9 * (std::abs(n.x * far.x) + std::abs(n.y * far.y) + std::abs(n.z * far.z) +
+                                  std::abs(n.x * near.x) + std::abs(n.y * near.y) + std::abs(n.z * near.z) + std::abs(p.w));
+    if (glm::dot(n, far) + p.w < -margin) return kOutside;
+    if (glm::dot(n, near) + p.w > margin) mask &= ~(1u << i);  // wholly inside: children need not test it
   }
-  return false;
+  return mask;
+}
+
+void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+                   TraversalScratch& scratch, TraversalStats& stats) {
+  const std::size_t n = tree.traversal.size();
+  SL_CHECK(tree.nodes.size() == n);
+  scratch.start.resize(n);
+  scratch.planes.resize(n);
+  scratch.order.resize(tree.fragments.size());
+  if (n == 0) return;
+  scratch.start[0] = 0;
+  scratch.planes[0] = static_cast<std::uint8_t>(frustum ? kAllPlanes : 0u);
+  const bool back_to_front = order == VisitOrder::BackToFront;
+  const double eye_l1 = std::abs(eye.x) + std::abs(eye.y) + std::abs(eye.z);
+  std::uint32_t* out = scratch.order.data();
+  std::uint64_t visited = 0, culled = 0, fragments = 0;  // in registers, added to stats at the end
+  for (std::uint32_t i = 0; i < n;) {
+    const TraversalNode& node = tree.traversal[i];
+    const std::uint32_t begin = scratch.start[i];
+    // Cull the subtree (its places in the order stay empty), or narrow the planes its children test.
+    std::uint32_t planes = scratch.planes[i];
+    if (planes != 0 && (planes = classify_box(*frustum, tree.nodes[i].lo, tree.nodes[i].hi, planes)) == kOutside) {
+      ++culled;
+      std::fill(out + begin, out + begin + node.subtree_fragments, kNone);
+      i = node.subtree_end;
+      continue;
+    }
+    ++visited;
+    // Far side first back to front, near side first front to back.
+    const bool in_front = eye_side(tree, i, eye, eye_l1, stats) > 0;
+    const bool back_first = back_to_front == in_front;
+    const std::uint32_t back_fragments = node.has_back ? tree.traversal[i + 1].subtree_fragments : 0;
+    const std::uint32_t front_fragments = node.subtree_fragments - node.fragment_count - back_fragments;
+    const std::uint32_t own = begin + (back_first ? back_fragments : front_fragments);
+    const std::uint32_t after = own + node.fragment_count;
+    // The node's coplanar fragments: highest list position first back to front.
+    for (std::uint32_t k = 0; k < node.fragment_count; ++k)
+      out[own + k] = back_to_front ? node.first_fragment + node.fragment_count - 1 - k : node.first_fragment + k;
+    fragments += node.fragment_count;
+    if (node.has_back) {
+      scratch.start[i + 1] = back_first ? begin : after;
+      scratch.planes[i + 1] = static_cast<std::uint8_t>(planes);
+    }
+    if (node.front != kNone) {
+      scratch.start[node.front] = back_first ? after : begin;
+      scratch.planes[node.front] = static_cast<std::uint8_t>(planes);
+    }
+    ++i;  // preorder: every node's start was set by its parent before the sweep reaches it
+  }
+  stats.nodes_visited += visited;
+  stats.subtrees_culled += culled;
+  stats.fragments_visited += fragments;
 }
 
 std::vector<std::uint32_t> fragment_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,

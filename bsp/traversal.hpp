@@ -1,5 +1,5 @@
-// Visiting a BSP tree's fragments in visibility order from any eye point, with an explicit stack
-// (no recursion, so no depth limit).
+// Visiting a BSP tree's fragments in visibility order from any eye point, without recursion (no
+// depth limit) and in one sequential sweep over the nodes.
 //
 // At each node the eye's side of the splitting plane is decided exactly (filtered orient3d).
 // Back to front visits the far subtree, the node's coplanar fragments, then the near subtree;
@@ -9,6 +9,12 @@
 // list order (primitive id, then lineage), so the lowest id is drawn last and wins ties, as the
 // z-buffer's first-drawn rule does; front to back in increasing order. Subtrees whose bounds lie
 // wholly outside the view frustum are skipped.
+//
+// The order is the depth-first one, but it is computed in preorder: a node's fragments come after
+// everything its first-visited subtree holds, and every subtree knows how many fragments it
+// holds, so each node knows where in the order its own fragments go and where its children's
+// begin. The sweep reads the nodes front to back, as memory is laid out, where a depth-first walk
+// jumps around and waits on memory at every jump (4 to 5 times slower on large trees here).
 #pragma once
 
 #include <array>
@@ -31,9 +37,19 @@ struct ViewFrustum {
 // Precondition: validate_camera(camera) passed.
 ViewFrustum make_view_frustum(const Camera& camera);
 
-// True when the box [lo, hi] lies wholly outside one of the planes, by more than a margin that
-// covers the rounding of the test (so nothing the rasterizer could draw is ever culled).
-bool box_outside_frustum(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi);
+// Which of the planes in `mask` (bit i: plane i) the box [lo, hi] still straddles: the returned
+// mask drops the planes the box is wholly inside of, and is kOutside when the box lies wholly
+// outside one of them. Margins relative to the terms cover the rounding of the test (nothing the
+// rasterizer could draw is culled; a box merely near a plane is kept and tested again below).
+inline constexpr std::uint32_t kAllPlanes = 0x3Fu;
+inline constexpr std::uint32_t kOutside = 0xFFFFFFFFu;
+std::uint32_t classify_box(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi,
+                           std::uint32_t mask);
+
+// True when the box lies wholly outside the frustum.
+inline bool box_outside_frustum(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi) {
+  return classify_box(frustum, lo, hi, kAllPlanes) == kOutside;
+}
 
 struct TraversalStats {
   std::uint64_t nodes_visited = 0;
@@ -46,49 +62,45 @@ struct TraversalStats {
 
 enum class VisitOrder { BackToFront, FrontToBack };
 
-// Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly.
-inline int eye_side(const BspTree& tree, std::uint32_t n, const glm::dvec3& eye, TraversalStats& stats) {
-  const int side = side_of_point(tree.node_planes[n], eye, stats.predicates);
+// Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
+// float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1.
+inline int eye_side(const BspTree& tree, std::uint32_t n, const glm::dvec3& eye, double eye_l1, TraversalStats& stats) {
+  const TraversalNode& t = tree.traversal[n];
+  ++stats.predicates.calls;
+  const double value =
+      (static_cast<double>(t.normal[0]) * eye.x + static_cast<double>(t.normal[1]) * eye.y) + static_cast<double>(t.normal[2]) * eye.z;
+  const double distance = value - t.offset;
+  const double bound = static_cast<double>(t.slack) * eye_l1 + static_cast<double>(t.slack_offset);
+  if (distance > bound) return 1;
+  if (distance < -bound) return -1;  // NaN or an infinite bound fall through to the exact test
+  ++stats.predicates.exact;
+  const PlanePoints& p = tree.node_planes[n].points;
+  const int side = orient3d_exact(p[0], p[1], p[2], eye, &stats.predicates);
   if (side == 0) ++stats.eye_on_plane;
   return side >= 0 ? 1 : -1;
 }
+
+// Memory a traversal reuses from one view to the next.
+struct TraversalScratch {
+  std::vector<std::uint32_t> start;   // per node: where its subtree's fragments begin in the order
+  std::vector<std::uint8_t> planes;   // per node: the frustum planes its parent's box straddled
+  std::vector<std::uint32_t> order;   // fragment indices in order; kNone where culled
+};
+
+// Fills scratch.order with every fragment in the given order (kNone in the places of culled
+// subtrees; frustum may be null). Precondition: attach_scene_planes was called on the tree.
+void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+                   TraversalScratch& scratch, TraversalStats& stats);
 
 // Calls visit(fragment index) for every fragment of the tree in the given order (frustum may be
 // null: nothing is culled). Precondition: attach_scene_planes was called on the tree.
 template <class Visit>
 void visit_fragments(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
                      Visit&& visit, TraversalStats& stats) {
-  if (tree.nodes.empty()) return;
-  // Entries: a node to expand, or (high bit set) a node whose coplanar fragments are due.
-  constexpr std::uint32_t kEmit = 0x80000000u;
-  std::vector<std::uint32_t> stack{0};
-  const bool back_to_front = order == VisitOrder::BackToFront;
-  while (!stack.empty()) {
-    const std::uint32_t entry = stack.back();
-    stack.pop_back();
-    if (entry & kEmit) {
-      const Node& node = tree.nodes[entry & ~kEmit];
-      stats.fragments_visited += node.fragment_count;
-      if (back_to_front)
-        for (std::uint32_t f = node.first_fragment + node.fragment_count; f-- > node.first_fragment;) visit(f);
-      else
-        for (std::uint32_t f = node.first_fragment; f < node.first_fragment + node.fragment_count; ++f) visit(f);
-      continue;
-    }
-    const Node& node = tree.nodes[entry];
-    if (frustum && box_outside_frustum(*frustum, node.lo, node.hi)) {
-      ++stats.subtrees_culled;
-      continue;
-    }
-    ++stats.nodes_visited;
-    // Pushed in reverse: the first child to visit goes on top.
-    const int side = eye_side(tree, entry, eye, stats);
-    const std::uint32_t near_child = node.child[side > 0 ? 1 : 0], far_child = node.child[side > 0 ? 0 : 1];
-    const std::uint32_t first = back_to_front ? far_child : near_child, last = back_to_front ? near_child : far_child;
-    if (last != kNone) stack.push_back(last);
-    stack.push_back(entry | kEmit);
-    if (first != kNone) stack.push_back(first);
-  }
+  thread_local TraversalScratch scratch;
+  compute_order(tree, eye, order, frustum, scratch, stats);
+  for (const std::uint32_t f : scratch.order)
+    if (f != kNone) visit(f);
 }
 
 // The fragment indices in visit order, for callers that want a list (and for benchmarks).

@@ -104,6 +104,7 @@ class TreeBuilder {
     }
     stats.splits = splits_;
     stats.predicates = totals_.predicates;
+    stats.score_estimates = totals_.estimates;
     stats.constructions = totals_.constructions;
     stats.threads = static_cast<std::uint32_t>(
         std::min<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
@@ -145,22 +146,37 @@ class TreeBuilder {
     }
     const std::lock_guard lock(totals_mutex_);
     totals_.predicates += stats.predicates;
+    totals_.estimates += stats.estimates;
     totals_.constructions += stats.constructions;
     totals_.lost_fragments += stats.lost_fragments;
     splits_ += splits;
   }
 
-  // Sides of every corner of f; stops at the first proof of straddling when `early`.
-  Side classify(const SplitterPlane& s, const BuildFragment& f, int* sides, bool early, KernelStats& stats) const {
+  // Sides of every corner of f, exactly (the partition).
+  Side classify(const SplitterPlane& s, const BuildFragment& f, int* sides, KernelStats& stats) const {
     if (f.triangle == s.triangle) return Side::Coplanar;
     bool positive = false, negative = false;
     for (std::size_t k = 0; k < f.corners.size(); ++k) {
       sides[k] = Kernel::side(geometry_, s, f, k, stats);
       positive |= sides[k] > 0;
       negative |= sides[k] < 0;
-      if (early && positive && negative) return Side::Straddling;
     }
     if (positive && negative) return Side::Straddling;
+    return positive ? Side::Front : negative ? Side::Back : Side::Coplanar;
+  }
+
+  // The estimated side of a sampled fragment (corners [first, last) of the sample), stopping at
+  // the first sign of straddling.
+  Side estimate(const SplitterPlane& s, const std::vector<SampleCorner>& corners, std::size_t first, std::size_t last,
+                KernelStats& stats) const {
+    if (corners[first].triangle == s.triangle) return Side::Coplanar;
+    bool positive = false, negative = false;
+    for (std::size_t k = first; k < last; ++k) {
+      const int side = Kernel::estimate(geometry_, s, corners[k], stats);
+      positive |= side > 0;
+      negative |= side < 0;
+      if (positive && negative) return Side::Straddling;
+    }
     return positive ? Side::Front : negative ? Side::Back : Side::Coplanar;
   }
 
@@ -182,7 +198,19 @@ class TreeBuilder {
     } else {
       for (std::size_t i = 0; i < sample_size; ++i) sample.push_back(random.below(n));
     }
-    boost::container::small_vector<int, 16> sides;
+    // The sample's corners, copied once and scanned by every candidate.
+    std::vector<SampleCorner> corners;
+    std::vector<std::size_t> starts;
+    for (const std::size_t j : sample) {
+      const BuildFragment& f = pools_.fragments[list[j]];
+      starts.push_back(corners.size());
+      const std::size_t m = f.corners.size();
+      for (std::size_t q = 0; q < m; ++q) {
+        const BuildCorner& c = f.corners[q];
+        corners.push_back({c.point, c.radius, c.input, f.triangle, f.corners[(q + m - 1) % m].edge, c.edge});
+      }
+    }
+    starts.push_back(corners.size());
     std::size_t winner = candidates[0];
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
     for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -194,9 +222,7 @@ class TreeBuilder {
       std::int64_t front = 0, back = 0, straddling = 0;
       bool dropped = false;
       for (std::size_t j = 0; j < sample.size() && !dropped; ++j) {
-        const BuildFragment& f = pools_.fragments[list[sample[j]]];
-        sides.resize(f.corners.size());
-        switch (classify(s, f, sides.data(), true, stats)) {
+        switch (estimate(s, corners, starts[j], starts[j + 1], stats)) {
           case Side::Front: ++front; break;
           case Side::Back: ++back; break;
           case Side::Straddling: ++straddling; break;
@@ -230,7 +256,7 @@ class TreeBuilder {
     for (const std::uint32_t index : item.fragments) {
       BuildFragment& f = pools_.fragments[index];
       sides.resize(f.corners.size());
-      switch (classify(s, f, sides.data(), false, stats)) {
+      switch (classify(s, f, sides.data(), stats)) {
         case Side::Coplanar: node.coplanar.push_back(index); break;
         case Side::Straddling: split(s, index, sides, child, stats, splits); break;
         case Side::Front: child[1].fragments.push_back(index); break;

@@ -165,6 +165,49 @@ TEST(Traversal, EyeExactlyOnSplittingPlanesGivesAValidOrder) {
   }
 }
 
+// The sweep gives exactly the depth-first order, culled subtrees included: checked against a plain
+// depth-first walk over the stored nodes with orient3d and the frustum test on every box.
+std::vector<std::uint32_t> depth_first_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
+                                             const ViewFrustum* frustum) {
+  std::vector<std::uint32_t> result;
+  std::vector<std::pair<std::uint32_t, bool>> stack{{0, false}};  // (node, emit)
+  while (!stack.empty()) {
+    const auto [n, emit] = stack.back();
+    stack.pop_back();
+    const Node& node = tree.nodes[n];
+    if (emit) {
+      for (std::uint32_t k = 0; k < node.fragment_count; ++k)
+        result.push_back(order == VisitOrder::BackToFront ? node.first_fragment + node.fragment_count - 1 - k
+                                                          : node.first_fragment + k);
+      continue;
+    }
+    if (frustum && box_outside_frustum(*frustum, node.lo, node.hi)) continue;
+    const PlanePoints p = tree.node_planes[n].points;
+    const bool in_front = orient3d(p[0], p[1], p[2], eye) >= 0;
+    const std::uint32_t near = node.child[in_front ? 1 : 0], far = node.child[in_front ? 0 : 1];
+    const std::uint32_t first = order == VisitOrder::BackToFront ? far : near;
+    const std::uint32_t last = order == VisitOrder::BackToFront ? near : far;
+    if (last != kNone) stack.push_back({last, false});
+    stack.push_back({n, true});
+    if (first != kNone) stack.push_back({first, false});
+  }
+  return result;
+}
+
+TEST(Traversal, SweepGivesTheDepthFirstOrderWithAndWithoutCulling) {
+  const Scene scene = testing::random_soup(31, 400);
+  const BspTree tree = build_tree(scene, {});
+  for (unsigned k = 0; k < 8; ++k) {
+    const Camera camera = testing::random_camera(k, 64, 48);
+    const ViewFrustum frustum = make_view_frustum(camera);
+    for (const VisitOrder order : {VisitOrder::BackToFront, VisitOrder::FrontToBack}) {
+      TraversalStats stats;
+      EXPECT_EQ(fragment_order(tree, camera.eye, order, nullptr, stats), depth_first_order(tree, camera.eye, order, nullptr));
+      EXPECT_EQ(fragment_order(tree, camera.eye, order, &frustum, stats), depth_first_order(tree, camera.eye, order, &frustum));
+    }
+  }
+}
+
 TEST(Traversal, VisitsEveryFragmentOnceAndCountsPredicates) {
   const Scene scene = testing::shared_edges_scene();
   const BspTree tree = build_tree(scene, {});
