@@ -4,10 +4,11 @@ sightline_library(check
   SOURCES
     check/check_report.cpp
     check/check_views.cpp
+    check/color_comparison.cpp
     check/diff_image.cpp
     check/frame_comparison.cpp
     check/pixel_classifier.cpp
-  PUBLIC_DEPS sightline::raster nlohmann_json::nlohmann_json
+  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
   PRIVATE_DEPS sightline::bsp fmt::fmt)
 
 sightline_library(app_commands
@@ -16,6 +17,8 @@ sightline_library(app_commands
     bench/methods_bench.cpp
     bench/plot.cpp
     bench_command.cpp
+    bsp_cache.cpp
+    bsp_command.cpp
     check_command.cpp
     cli.cpp
     draw/drawing_json.cpp
@@ -23,13 +26,14 @@ sightline_library(app_commands
     draw_command.cpp
     info_command.cpp
     output_file.cpp
+    progress_bar.cpp
     render_command.cpp
     render_methods.cpp
     scene_input.cpp
     stress/stress_cases.cpp
     stress/stress_runner.cpp
     stress_command.cpp
-  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
+  PUBLIC_DEPS sightline::raster sightline::raycast sightline::bsp nlohmann_json::nlohmann_json
   PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb)
 
 add_executable(sightline main.cpp)

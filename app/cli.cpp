@@ -19,6 +19,7 @@ int run_cli(int argc, char** argv) {
   add_render_command(root, context);
   add_info_command(root, context);
   add_check_command(root, context);
+  add_bsp_command(root, context);
   add_stress_command(root, context);
   add_bench_command(root, context);
   add_draw_command(root, context);

@@ -15,6 +15,7 @@ struct CommandContext {
 void add_render_command(CLI::App& root, CommandContext& context);
 void add_info_command(CLI::App& root, CommandContext& context);
 void add_check_command(CLI::App& root, CommandContext& context);
+void add_bsp_command(CLI::App& root, CommandContext& context);
 void add_stress_command(CLI::App& root, CommandContext& context);
 void add_bench_command(CLI::App& root, CommandContext& context);
 void add_draw_command(CLI::App& root, CommandContext& context);

@@ -1,6 +1,6 @@
 // sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
 //                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
-//                  [--wireframe] [--raster fast|reference]
+//                  [--wireframe] [--raster fast|reference] [--bsp FILE.bsp]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -13,6 +13,7 @@
 #include <tbb/info.h>
 #include <vector>
 
+#include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
@@ -35,6 +36,7 @@ struct RenderArgs {
   std::optional<int> width, height;
   RenderSettings settings;
   bool wireframe = false;
+  std::string bsp_file;
 };
 
 double median(std::vector<double> values) {
@@ -56,13 +58,17 @@ void run_render(const RenderArgs& args) {
   // multi-megabyte frame costs more than rendering it (glibc would return them to the system).
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
+  // The BSP tree is loaded (or built) once, before the frames are timed.
+  RenderSettings settings = args.settings;
+  settings.bsp = std::make_shared<BspCache>(args.bsp_file);
+  if (args.method == "bsp") settings.bsp->tree_for(scene);
 
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
   std::vector<double> frame_ms;
   RenderOutcome outcome;
   for (int r = 0; r < args.repeat; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    outcome = render_with(args.method, scene, chosen.camera, args.settings);
+    outcome = render_with(args.method, scene, chosen.camera, settings);
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   // The overlay goes on the colour image after timing: it is a view of the frame, not rendering.
@@ -124,6 +130,9 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
                   "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
       ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
   cmd->add_flag("--wireframe", args->wireframe, "Overlay the visible triangle edges on the colour (depth and ids are unchanged)");
+  cmd->add_option("--bsp", args->bsp_file,
+                  "BSP tree file for --method bsp (default: the scene file with extension .bsp; built and written "
+                  "when missing or out of date)");
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <map>
 
+#include "app/bsp_cache.hpp"
+#include "bsp/render_painter.hpp"
 #include "mesh/error.hpp"
 #include "raster/depth_sort.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -109,6 +111,29 @@ RenderOutcome render_warnock(const Scene& scene, const Camera& camera, const Ren
   return outcome;
 }
 
+RenderOutcome render_bsp(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  const std::shared_ptr<BspCache> cache = settings.bsp ? settings.bsp : std::make_shared<BspCache>();
+  const bsp::BspTree& tree = cache->tree_for(scene);
+  bsp::PainterOptions options;
+  options.subpixel_bits = settings.subpixel_bits;
+  options.cull = settings.cull;
+  bsp::PainterStats s;
+  RenderOutcome outcome;
+  outcome.frame = bsp::render_painter(scene, tree, camera, options, &s, settings.record_layers ? &outcome.layers : nullptr);
+  outcome.composited = true;
+  const bsp::TraversalStats& t = s.traversal;
+  outcome.stats = {{"tree", cache->report()},
+                   {"bsp", bsp_stats_json(tree.stats, tree.parameters)},
+                   {"traversal", {{"nodes_visited", t.nodes_visited}, {"subtrees_culled", t.subtrees_culled},
+                                  {"fragments_visited", t.fragments_visited}, {"eye_on_plane", t.eye_on_plane},
+                                  {"predicates", {{"calls", t.predicates.calls}, {"exact", t.predicates.exact}}}}},
+                   {"triangles", primitive_stats_json(s.primitives)},
+                   {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}, {"blended", s.pixels_blended}}},
+                   {"stages_ms", {{"tree", cache->report().value("ms", 0.0)}, {"transform", s.transform_ms},
+                                  {"draw", s.draw_ms}, {"resolve", s.resolve_ms}}}};
+  return outcome;
+}
+
 }  // namespace
 
 void add_raster_option(CLI::App& command, RenderSettings& settings) {
@@ -123,7 +148,7 @@ void add_raster_option(CLI::App& command, RenderSettings& settings) {
 }
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names{"zbuffer", "raycast", "depthsort", "scanline", "warnock"};
+  static const std::vector<std::string> names{"zbuffer", "raycast", "bsp", "depthsort", "scanline", "warnock"};
   return names;
 }
 
@@ -131,6 +156,7 @@ RenderOutcome render_with(const std::string& method, const Scene& scene, const C
                           const RenderSettings& settings) {
   if (method == "zbuffer") return render_zbuffer(scene, camera, settings);
   if (method == "raycast") return render_raycast(scene, camera, settings);
+  if (method == "bsp") return render_bsp(scene, camera, settings);
   if (method == "depthsort") return render_depth_sort(scene, camera, settings);
   if (method == "scanline") return render_scanline(scene, camera, settings);
   if (method == "warnock") return render_warnock(scene, camera, settings);

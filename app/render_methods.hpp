@@ -1,6 +1,7 @@
 // The renderers the commands can choose by name, behind one call that also reports statistics.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -19,16 +20,22 @@ class App;
 
 namespace sightline::app {
 
+class BspCache;
+
 struct RenderSettings {
   int subpixel_bits = raster::kDefaultSubpixelBits;
   raster::CullMode cull = raster::CullMode::Auto;
   raster::RasterPath raster = raster::RasterPath::Fast;  // z-buffer: fast (tiled, SIMD) or the scalar reference
   raycast::RayCasterOptions raycast;
+  std::shared_ptr<BspCache> bsp;  // where "bsp" gets its tree (null: the default cache, per call)
+  bool record_layers = false;     // compositing methods also return what they drew at each pixel
 };
 
 struct RenderOutcome {
   Frame frame;
-  nlohmann::json stats;  // per-method counters and stage timings (ms)
+  nlohmann::json stats;     // per-method counters and stage timings (ms)
+  bool composited = false;  // colour blends translucent meshes (else they are drawn opaque)
+  std::vector<std::vector<std::uint32_t>> layers{};  // per pixel, drawing order (record_layers)
 };
 
 // Adds --raster reference|fast (the z-buffer path) to a command, bound to settings.raster.

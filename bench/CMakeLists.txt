@@ -28,3 +28,7 @@ sightline_bench(zbuffer_bench
   zbuffer_bench.cpp)
 target_link_libraries(zbuffer_bench PRIVATE sightline::raster sightline::raycast sightline::check TBB::tbb
   nlohmann_json::nlohmann_json PkgConfig::OSMESA)
+
+# bsp_bench: build (exact vs plain double), traversal and painter on generated and shared meshes.
+sightline_bench(bsp_bench bsp_bench.cpp)
+target_link_libraries(bsp_bench PRIVATE sightline::bsp sightline::check sightline::raycast sightline::mesh)

@@ -15,6 +15,7 @@ sightline_library(mesh
     read_ply.cpp
     read_stl.cpp
     scene_builder.cpp
+    scene_hash.cpp
     scene_limits.cpp
     scene_loader.cpp
     triangulate.cpp

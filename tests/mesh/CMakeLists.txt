@@ -10,6 +10,7 @@ sightline_test_executable(mesh
     read_off_test.cpp
     read_ply_test.cpp
     read_stl_test.cpp
+    scene_hash_test.cpp
     scene_loader_test.cpp
     shared_meshes_test.cpp
     triangulate_test.cpp

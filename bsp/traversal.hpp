@@ -1,0 +1,110 @@
+// Visiting a BSP tree's fragments in visibility order from any eye point, without recursion (no
+// depth limit) and in one sequential sweep over the nodes.
+//
+// At each node the eye's side of the splitting plane is decided exactly (filtered orient3d).
+// Back to front visits the far subtree, the node's coplanar fragments, then the near subtree;
+// front to back the reverse. An eye exactly on a plane is treated as in front of it: every ray
+// from a point of the plane stays in one open half-space (or in the plane), so neither side can
+// hide the other and either order is correct. Coplanar fragments come back to front in decreasing
+// list order (primitive id, then lineage), so the lowest id is drawn last and wins ties, as the
+// z-buffer's first-drawn rule does; front to back in increasing order. Subtrees whose bounds lie
+// wholly outside the view frustum are skipped.
+//
+// The order is the depth-first one, but it is computed in preorder: a node's fragments come after
+// everything its first-visited subtree holds, and every subtree knows how many fragments it
+// holds, so each node knows where in the order its own fragments go and where its children's
+// begin. The sweep reads the nodes front to back, as memory is laid out, where a depth-first walk
+// jumps around and waits on memory at every jump (4 to 5 times slower on large trees here).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "bsp/bsp_tree.hpp"
+#include "bsp/exact_geometry.hpp"
+#include "mesh/camera.hpp"
+
+namespace sightline::bsp {
+
+// The six planes of a camera's view volume (near, far, left, right, bottom, top), each as
+// (normal, offset) with dot(normal, p) + offset >= 0 inside.
+struct ViewFrustum {
+  std::array<glm::dvec4, 6> planes{};
+};
+
+// Precondition: validate_camera(camera) passed.
+ViewFrustum make_view_frustum(const Camera& camera);
+
+// Which of the planes in `mask` (bit i: plane i) the box [lo, hi] still straddles: the returned
+// mask drops the planes the box is wholly inside of, and is kOutside when the box lies wholly
+// outside one of them. Margins relative to the terms cover the rounding of the test (nothing the
+// rasterizer could draw is culled; a box merely near a plane is kept and tested again below).
+inline constexpr std::uint32_t kAllPlanes = 0x3Fu;
+inline constexpr std::uint32_t kOutside = 0xFFFFFFFFu;
+std::uint32_t classify_box(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi,
+                           std::uint32_t mask);
+
+// True when the box lies wholly outside the frustum.
+inline bool box_outside_frustum(const ViewFrustum& frustum, const std::array<float, 3>& lo, const std::array<float, 3>& hi) {
+  return classify_box(frustum, lo, hi, kAllPlanes) == kOutside;
+}
+
+struct TraversalStats {
+  std::uint64_t nodes_visited = 0;
+  std::uint64_t subtrees_culled = 0;   // skipped by the frustum test
+  std::uint64_t fragments_visited = 0;
+  std::uint64_t eye_on_plane = 0;      // nodes whose plane passes exactly through the eye
+  PredicateStats predicates;           // eye-versus-plane tests
+  TraversalStats& operator+=(const TraversalStats& o);
+};
+
+enum class VisitOrder { BackToFront, FrontToBack };
+
+// Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
+// float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1.
+inline int eye_side(const BspTree& tree, std::uint32_t n, const glm::dvec3& eye, double eye_l1, TraversalStats& stats) {
+  const TraversalNode& t = tree.traversal[n];
+  ++stats.predicates.calls;
+  const double value =
+      (static_cast<double>(t.normal[0]) * eye.x + static_cast<double>(t.normal[1]) * eye.y) + static_cast<double>(t.normal[2]) * eye.z;
+  const double distance = value - t.offset;
+  const double bound = static_cast<double>(t.slack) * eye_l1 + static_cast<double>(t.slack_offset);
+  if (distance > bound) return 1;
+  if (distance < -bound) return -1;  // NaN or an infinite bound fall through to the exact test
+  ++stats.predicates.exact;
+  const PlanePoints& p = tree.node_planes[n].points;
+  const int side = orient3d_exact(p[0], p[1], p[2], eye, &stats.predicates);
+  if (side == 0) ++stats.eye_on_plane;
+  return side >= 0 ? 1 : -1;
+}
+
+// Memory a traversal reuses from one view to the next.
+struct TraversalScratch {
+  std::vector<std::uint32_t> start;   // per node: where its subtree's fragments begin in the order
+  std::vector<std::uint8_t> planes;   // per node: the frustum planes its parent's box straddled
+  std::vector<std::uint32_t> order;   // fragment indices in order; kNone where culled
+};
+
+// Fills scratch.order with every fragment in the given order (kNone in the places of culled
+// subtrees; frustum may be null). Precondition: attach_scene_planes was called on the tree.
+void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+                   TraversalScratch& scratch, TraversalStats& stats);
+
+// Calls visit(fragment index) for every fragment of the tree in the given order (frustum may be
+// null: nothing is culled). Precondition: attach_scene_planes was called on the tree.
+template <class Visit>
+void visit_fragments(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+                     Visit&& visit, TraversalStats& stats) {
+  thread_local TraversalScratch scratch;
+  compute_order(tree, eye, order, frustum, scratch, stats);
+  for (const std::uint32_t f : scratch.order)
+    if (f != kNone) visit(f);
+}
+
+// The fragment indices in visit order, for callers that want a list (and for benchmarks).
+std::vector<std::uint32_t> fragment_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
+                                          const ViewFrustum* frustum, TraversalStats& stats);
+
+}  // namespace sightline::bsp
