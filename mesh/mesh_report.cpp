@@ -6,8 +6,11 @@
 #include "mesh/mesh_report.hpp"
 
 #include <algorithm>
-#include <utility>
+#include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "mesh/error.hpp"
@@ -90,6 +93,23 @@ MeshReport analyze_mesh(std::span<const glm::dvec3> positions, std::span<const T
   MeshReport report;
   report.triangles = triangles.size();
 
+  // The volume (about the origin, as usual for open meshes) is summed about the centre p of the
+  // mesh's box and moved back: det(a, b, c) = det(a-p, b-p, c-p) + p . ((b-a) x (c-a)). Summed
+  // directly, det(a, b, c) of vertices far from the origin cancels catastrophically (a unit box
+  // at 1e6 loses every digit), and a wrong sign would cull the faces that are in fact visible;
+  // for a closed, consistently oriented mesh the area vectors sum to zero and no correction is
+  // needed.
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const Triangle& t : triangles)
+    for (const std::uint32_t v : t)
+      if (v < positions.size()) {
+        lo = glm::min(lo, positions[v]);
+        hi = glm::max(hi, positions[v]);
+      }
+  const glm::dvec3 centre = triangles.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+  double magnitude = 0.0;       // sum of |det| / 6 about p: scales the rounding error of the sum
+  glm::dvec3 area_vectors(0.0);  // sum of (b-a) x (c-a)
+
   // Degenerate triangles, signed volume and referenced vertices.
   std::vector<bool> referenced(positions.size(), false);
   for (const Triangle& t : triangles) {
@@ -98,16 +118,29 @@ MeshReport analyze_mesh(std::span<const glm::dvec3> positions, std::span<const T
     const glm::dvec3& a = positions[t[0]];
     const glm::dvec3& b = positions[t[1]];
     const glm::dvec3& c = positions[t[2]];
-    if (has_repeated_index(t) || glm::cross(b - a, c - a) == glm::dvec3(0.0)) {
+    const glm::dvec3 area_vector = glm::cross(b - a, c - a);
+    if (has_repeated_index(t) || area_vector == glm::dvec3(0.0)) {
       ++report.degenerate_triangles;
       continue;
     }
-    report.signed_volume += glm::dot(a, glm::cross(b, c)) / 6.0;  // det(a, b, c) / 6
+    const double det = glm::dot(a - centre, glm::cross(b - centre, c - centre));
+    report.signed_volume += det / 6.0;
+    magnitude += std::abs(det) / 6.0;
+    area_vectors += area_vector;
   }
+  // A volume lost in the rounding of its terms has no trustworthy sign: report it as zero (the
+  // mesh is then not treated as a solid and nothing is culled). Each term is within ~4 ulp, the
+  // sum adds one rounding per term.
+  if (std::abs(report.signed_volume) <= 8.0 * static_cast<double>(triangles.size() + 1) *
+                                            std::numeric_limits<double>::epsilon() * magnitude)
+    report.signed_volume = 0.0;
   report.unreferenced_vertices = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), false));
 
   report.duplicate_triangles = count_duplicates(triangles);
   analyze_edges(triangles, report);
+  // Closed and consistently oriented: the area vectors sum to zero exactly, so only their
+  // rounding noise would be added.
+  if (!(report.closed && report.consistently_oriented)) report.signed_volume += glm::dot(centre, area_vectors) / 6.0;
   return report;
 }
 

@@ -39,6 +39,19 @@ TEST(MeshReport, InsideOutCubeHasNegativeVolume) {
   EXPECT_NEAR(r.signed_volume, -27.0, 1e-12);
 }
 
+// Summed about the origin, det(a, b, c) of a unit cube at 1e6 cancels to noise of either sign
+// (and back-face culling would then remove the visible faces).
+TEST(MeshReport, VolumeKeepsItsSignAndValueFarFromTheOrigin) {
+  for (const double offset : {1e3, 1e6, 1e8, -3e7}) {
+    std::vector<glm::dvec3> p = cube_positions(1.0);
+    for (glm::dvec3& v : p) v += glm::dvec3(offset, -offset, offset);
+    EXPECT_NEAR(analyze_mesh(p, cube_triangles()).signed_volume, 1.0, 1e-6) << "offset " << offset;
+    std::vector<Triangle> t = cube_triangles();
+    for (Triangle& tri : t) std::swap(tri[1], tri[2]);
+    EXPECT_NEAR(analyze_mesh(p, t).signed_volume, -1.0, 1e-6) << "offset " << offset;
+  }
+}
+
 TEST(MeshReport, FlippingOneTriangleMakesItsThreeEdgesInconsistent) {
   std::vector<Triangle> t = cube_triangles();
   std::swap(t[5][1], t[5][2]);
