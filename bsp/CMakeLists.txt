@@ -1,6 +1,7 @@
 # sightline::bsp — exact geometry (CGAL, private to the .cpp files) and the BSP tree.
 sightline_library(bsp
   SOURCES
+    audit_tree.cpp
     bsp_file.cpp
     bsp_tree.cpp
     build_baseline.cpp

@@ -1,8 +1,10 @@
 #include "app/stress/stress_runner.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "app/render_methods.hpp"
+#include "bsp/build_tree.hpp"
 #include "mesh/error.hpp"
 #include "mesh/scene_limits.hpp"
 #include "raycast/ray_caster.hpp"
@@ -11,7 +13,7 @@ namespace sightline::stress {
 namespace {
 
 CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& methods) {
-  CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false};
+  CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false, {}, false};
   // Refusal cases pass exactly when the engine refuses them up front.
   try {
     check_scene_precision(c.scene, c.scene.source.string());
@@ -38,7 +40,18 @@ CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& method
       }
     }
   }
-  out.passed = true;
+  // The painter's tree (built the same way, deterministic) rebuilt and checked exactly: every
+  // side it claims for every fragment.
+  if (std::find(methods.begin(), methods.end(), "bsp") != methods.end()) {
+    out.audited_bsp = true;
+    try {
+      out.bsp_audit = bsp::audit_tree(c.scene, bsp::build_tree(c.scene, {}));
+    } catch (const std::exception& e) {
+      out.bsp_audit.first_violation = e.what();
+      ++out.bsp_audit.unplaced;
+    }
+  }
+  out.passed = !out.audited_bsp || out.bsp_audit.exact();
   for (const MethodOutcome& m : out.methods) out.passed = out.passed && m.failure.empty() && m.stats.all().error == 0;
   return out;
 }
@@ -69,6 +82,13 @@ nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsi
       if (!m.failure.empty()) jm["failure"] = m.failure;
       jc["methods"][m.method] = jm;
     }
+    if (o.audited_bsp) {
+      const bsp::TreeAudit& a = o.bsp_audit;
+      jc["bsp_sides"] = {{"fragments", a.fragments}, {"exact_side_tests", a.side_tests}, {"wrong_side", a.wrong_side},
+                         {"off_plane", a.off_plane},  {"unconstructible", a.unconstructible}, {"unplaced", a.unplaced},
+                         {"exact", a.exact()}};
+      if (!a.first_violation.empty()) jc["bsp_sides"]["first_violation"] = a.first_violation;
+    }
     passed += o.passed ? 1 : 0;
     cases.push_back(jc);
   }
@@ -82,6 +102,12 @@ std::string stress_report_table(const std::vector<CaseOutcome>& outcomes) {
       out += fmt::format("| {} | {} | (all) | | | | | {}: {} |\n", o.family, o.severity, o.passed ? "pass, refused" : "FAIL",
                          o.refusal.empty() ? "not refused" : o.refusal);
       continue;
+    }
+    if (o.audited_bsp) {
+      const bsp::TreeAudit& a = o.bsp_audit;
+      out += fmt::format("| {} | {} | bsp sides | {} fragments | | | {} wrong | {} |\n", o.family, o.severity, a.fragments,
+                         a.wrong_side + a.off_plane + a.unconstructible + a.unplaced,
+                         a.exact() ? fmt::format("pass: {} exact tests", a.side_tests) : "FAIL: " + a.first_violation);
     }
     for (const MethodOutcome& m : o.methods) {
       const check::ClassCounts all = m.stats.all();

@@ -8,6 +8,7 @@
 
 #include "app/check/frame_comparison.hpp"
 #include "app/stress/stress_cases.hpp"
+#include "bsp/audit_tree.hpp"
 
 namespace sightline::stress {
 
@@ -23,6 +24,8 @@ struct CaseOutcome {
   bool expect_refusal = false;
   std::string refusal;  // the error the engine gave (refusal cases)
   std::vector<MethodOutcome> methods;
+  bool audited_bsp = false;  // the bsp method ran: its tree was audited with exact constructions
+  bsp::TreeAudit bsp_audit;
   bool passed = false;
 };
 

@@ -1,5 +1,6 @@
 sightline_test_executable(bsp
   SOURCES
+    audit_tree_test.cpp
     bsp_file_test.cpp
     build_tree_test.cpp
     exact_geometry_test.cpp

@@ -34,9 +34,14 @@ TEST(StressCases, BeyondTheSupportedOffsetTheSceneIsRefused) {
 }
 
 TEST(StressSuite, EveryFamilyPassesAtEverySeverityForEveryMethod) {
-  const auto outcomes = run_stress(make_stress_cases(7, 128), {"zbuffer", "depthsort", "scanline", "warnock"});
+  const auto outcomes = run_stress(make_stress_cases(7, 128), {"zbuffer", "bsp", "depthsort", "scanline", "warnock"});
   for (const CaseOutcome& o : outcomes) {
     EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
+    if (o.refusal.empty()) {
+      EXPECT_TRUE(o.audited_bsp) << o.family << " " << o.severity;
+      EXPECT_TRUE(o.bsp_audit.exact()) << o.family << " " << o.severity << ": " << o.bsp_audit.first_violation;
+      EXPECT_GT(o.bsp_audit.fragments, 0u) << o.family << " " << o.severity;
+    }
     for (const MethodOutcome& m : o.methods)
       EXPECT_EQ(m.stats.all().error, 0u) << o.family << " " << o.severity << " " << m.method << ": " << m.first_error << m.failure;
   }
