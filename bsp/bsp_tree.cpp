@@ -31,8 +31,7 @@ glm::dvec3 apex_point(const glm::dvec3& v0, const glm::dvec3& v1, const glm::dve
       if (orient3d(v0, v1, v2, apex) != 0) return apex;
     }
   }
-  SL_CHECK(!"apex_point: degenerate triangle");
-  return v0;
+  throw_internal_error(__FILE__, __LINE__, "apex_point: degenerate triangle");
 }
 
 PlanePoints triangle_plane(const Scene& scene, std::uint32_t t) {
