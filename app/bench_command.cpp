@@ -22,7 +22,8 @@ void run_methods(const MethodsArgs& args) {
   bench::MethodsBenchOptions options = args.options;
   std::stringstream in(args.methods);
   for (std::string m; std::getline(in, m, ',');) {
-    if (std::find(method_names().begin(), method_names().end(), m) == method_names().end())
+    const std::vector<std::string> known = bench::bench_method_names();
+    if (std::find(known.begin(), known.end(), m) == known.end())
       throw UsageError(fmt::format("--methods: unknown method '{}'", m));
     options.methods.push_back(m);
   }
@@ -39,7 +40,7 @@ void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
   auto args = std::make_shared<MethodsArgs>();
   CLI::App* methods = bench->add_subcommand("methods", "Every renderer on scenes of rising size: time, error pixels, growth");
   methods->add_option("--out", args->out, "Output folder")->capture_default_str();
-  methods->add_option("--methods", args->methods, "Comma-separated methods (default: all)");
+  methods->add_option("--methods", args->methods, "Comma-separated methods (default: all, and zbuffer-reference for the scalar z-buffer)");
   methods->add_option("--min-triangles", args->options.min_triangles, "Smallest scene")->capture_default_str();
   methods->add_option("--max-triangles", args->options.max_triangles, "Largest scene")->capture_default_str();
   methods->add_option("--width", args->options.width, "Image width")->check(CLI::Range(16, 8192))->capture_default_str();

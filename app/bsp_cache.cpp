@@ -34,6 +34,14 @@ const bsp::BspTree& BspCache::tree_for(const Scene& scene) {
   const auto start = std::chrono::steady_clock::now();
   const std::filesystem::path path = override_.empty() ? default_bsp_path(scene.source) : std::filesystem::path(override_);
   if (tree_ && tree_->scene_hash == scene_content_hash(scene)) return *tree_;  // the report stays as it was
+
+  // A scene made in memory (stress cases, benchmarks, tests) has no file to keep a cache beside:
+  // its tree is built and kept in memory only, silently.
+  if (override_.empty() && !std::filesystem::is_regular_file(scene.source)) {
+    tree_ = std::make_unique<bsp::BspTree>(bsp::build_tree(scene, {}));
+    report_ = {{"file", nullptr}, {"source", "built"}, {"ms", ms_since(start)}};
+    return *tree_;
+  }
   report_ = {{"file", path.string()}};
 
   // An up-to-date file: use it.

@@ -30,10 +30,11 @@ class BspCache {
 
   // The tree for this scene: kept from an earlier call, loaded from the cache file, or built and
   // written. A cache file that is missing, stale, corrupted or of another version is rebuilt (the
-  // reason goes to stderr); a cache that cannot be written is a warning, not an error.
+  // reason goes to stderr); a cache that cannot be written is a warning, not an error. A scene
+  // that is not read from a file (and no --bsp path) gets its tree built in memory, no file.
   const bsp::BspTree& tree_for(const Scene& scene);
 
-  // How the tree was obtained: {"file", "source": "file" | "built", "ms"}.
+  // How the tree was obtained: {"file" (null for in-memory scenes), "source": "file" | "built", "ms"}.
   const nlohmann::json& report() const { return report_; }
 
  private:

@@ -4,13 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
 
 #include "app/bench/generated_scenes.hpp"
 #include "app/bench/plot.hpp"
+#include "app/bsp_cache.hpp"
 #include "app/check/frame_comparison.hpp"
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
+#include "mesh/error.hpp"
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
@@ -30,11 +33,31 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// A bench method is a renderer name, or "zbuffer-reference" for the z-buffer's scalar path.
+app::RenderSettings settings_for(const std::string& bench_method, std::string& renderer) {
+  app::RenderSettings settings;
+  renderer = bench_method;
+  if (bench_method == kZBufferReference) {
+    renderer = "zbuffer";
+    settings.raster = raster::RasterPath::Reference;
+  }
+  return settings;
+}
+
 }  // namespace
+
+std::vector<std::string> bench_method_names() {
+  std::vector<std::string> names;
+  for (const std::string& m : app::method_names()) {
+    names.push_back(m);
+    if (m == "zbuffer") names.push_back(kZBufferReference);
+  }
+  return names;
+}
 
 std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
   std::vector<std::string> methods = options.methods;
-  if (methods.empty()) methods = app::method_names();
+  if (methods.empty()) methods = bench_method_names();
   const Camera camera = generated_scene_camera(options.width, options.height);
   std::vector<MethodPoint> points;
   for (const std::string family : {"sphere", "soup"}) {
@@ -44,7 +67,7 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
       const raycast::RayCaster caster(scene);
       const Frame reference = caster.render(camera);
       for (const std::string& method : methods) {
-        MethodPoint p{family, method, scene.triangles.size(), 0.0, 0, 0, 0, 0, {}};
+        MethodPoint p{family, method, scene.triangles.size(), 0.0, 0.0, 0, 0, 0, 0, {}, {}};
         // Predict from the last size with an exponent of 2 (the worst of the object-space methods).
         if (const auto it = last.find(method); it != last.end()) {
           const double predicted_s = it->second.second * 1e-3 * std::pow(double(p.triangles) / double(it->second.first), 2.0);
@@ -55,13 +78,30 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
             continue;
           }
         }
+        std::string renderer;
+        app::RenderSettings settings = settings_for(method, renderer);
         std::vector<double> runs;
         app::RenderOutcome outcome;
-        for (int r = 0; r < options.repeat; ++r) {
-          const auto start = Clock::now();
-          outcome = app::render_with(method, scene, camera, {});
-          runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-          if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
+        try {
+          if (renderer == "bsp") {
+            // The tree is precomputed for a static scene: built once here, its time reported apart.
+            settings.bsp = std::make_shared<app::BspCache>();
+            const auto start = Clock::now();
+            (void)settings.bsp->tree_for(scene);
+            p.precompute_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+          }
+          for (int r = 0; r < options.repeat; ++r) {
+            const auto start = Clock::now();
+            outcome = app::render_with(renderer, scene, camera, settings);
+            runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+            if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
+          }
+        } catch (const Error& e) {
+          // A documented limit (e.g. the BSP's fragment-explosion guard) ends this method's series.
+          p.skipped = e.detail();
+          points.push_back(p);
+          last[method] = {p.triangles, std::numeric_limits<double>::infinity()};
+          continue;
         }
         p.frame_ms = median(runs);
         const check::FrameComparison c = check::compare_frames(scene, camera, outcome.frame, reference,
@@ -70,6 +110,7 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
         p.edge = c.stats.all().edge;
         p.depth_tie = c.stats.all().depth_tie;
         p.error = c.stats.all().error;
+        if (!c.errors.empty()) p.first_error = c.errors.front().reason;
         last[method] = {p.triangles, p.frame_ms};
         points.push_back(p);
       }
@@ -80,20 +121,22 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
 
 std::string write_methods_report(const std::vector<MethodPoint>& points, const MethodsBenchOptions& options,
                                  const std::filesystem::path& dir) {
-  std::string csv = "family,method,triangles,frame_ms,covered_px,edge_px,depth_tie_px,error_px,skipped\n";
+  std::string csv = "family,method,triangles,frame_ms,precompute_ms,covered_px,edge_px,depth_tie_px,error_px,skipped\n";
   for (const MethodPoint& p : points)
-    csv += fmt::format("{},{},{},{:.4f},{},{},{},{},{}\n", p.family, p.method, p.triangles, p.frame_ms, p.covered, p.edge,
-                       p.depth_tie, p.error, p.skipped);
+    csv += fmt::format("{},{},{},{:.4f},{:.4f},{},{},{},{},{}\n", p.family, p.method, p.triangles, p.frame_ms, p.precompute_ms,
+                       p.covered, p.edge, p.depth_tie, p.error, p.skipped);
   app::write_text_file(dir / "methods.csv", csv);
 
   // Table and fitted exponents.
   std::string md = fmt::format("## Methods against triangle count ({}x{}, median of {} frames; error pixels against the "
-                               "Embree ray caster)\n\n| family | method | triangles | frame ms | error px | edge px | "
-                               "depth_tie px | note |\n|---|---|---:|---:|---:|---:|---:|---|\n",
+                               "Embree ray caster; bsp: tree built once beforehand, its time in the note)\n\n| family | method | triangles | "
+                               "frame ms | error px | edge px | depth_tie px | note |\n|---|---|---:|---:|---:|---:|---:|---|\n",
                                options.width, options.height, options.repeat);
   for (const MethodPoint& p : points)
-    md += p.skipped.empty() ? fmt::format("| {} | {} | {} | {:.2f} | {} | {} | {} | |\n", p.family, p.method, p.triangles,
-                                          p.frame_ms, p.error, p.edge, p.depth_tie)
+    md += p.skipped.empty() ? fmt::format("| {} | {} | {} | {:.2f} | {} | {} | {} | {} |\n", p.family, p.method, p.triangles,
+                                          p.frame_ms, p.error, p.edge, p.depth_tie,
+                                          p.precompute_ms > 0.0 ? fmt::format("tree built in {:.0f} ms", p.precompute_ms)
+                                                                : p.first_error)
                             : fmt::format("| {} | {} | {} | | | | | stopped: {} |\n", p.family, p.method, p.triangles, p.skipped);
   md += "\n| family | method | fitted exponent of time in triangles (t ~ n^k) |\n|---|---|---:|\n";
   PlotSpec plot{"frame time against triangle count", "triangles", "frame ms", true, true, {}};
@@ -106,7 +149,7 @@ std::string write_methods_report(const std::vector<MethodPoint>& points, const M
     s.y.push_back(std::max(p.frame_ms, 1e-3));
   }
   for (auto& [key, s] : series) {
-    md += fmt::format("| {} | {} | {:.2f} |\n", key.first, key.second, log_log_slope(s.x, s.y));
+    if (s.x.size() >= 2) md += fmt::format("| {} | {} | {:.2f} |\n", key.first, key.second, log_log_slope(s.x, s.y));
     plot.series.push_back(s);
   }
   if (plot_png(plot, dir / "methods_time.png"))

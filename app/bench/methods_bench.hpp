@@ -21,10 +21,18 @@ struct MethodsBenchOptions {
 struct MethodPoint {
   std::string family, method;
   std::size_t triangles = 0;
-  double frame_ms = 0.0;  // median over repeat
+  double frame_ms = 0.0;       // median over repeat
+  double precompute_ms = 0.0;  // bsp: building the tree, once per scene (not in frame_ms)
   std::uint64_t covered = 0, edge = 0, depth_tie = 0, error = 0;
   std::string skipped;    // why the method was not run at this size
+  std::string first_error;  // the check's explanation of the first error pixel, if any
 };
+
+// The z-buffer's scalar reference path, measured beside the fast one.
+inline constexpr const char* kZBufferReference = "zbuffer-reference";
+
+// Every renderer, plus kZBufferReference.
+std::vector<std::string> bench_method_names();
 
 std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options);
 

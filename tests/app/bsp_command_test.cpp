@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "app/bsp_cache.hpp"
 #include "app/cli.hpp"
+#include "mesh/scene_builder.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace sightline::app {
@@ -144,6 +146,20 @@ TEST_F(BspCommand, UsageErrors) {
   const CliResult missing = run({"bsp", "info", path("none.bsp")});
   EXPECT_EQ(missing.status, 1);
   EXPECT_TRUE(contains(missing.err, "none.bsp"));
+}
+
+// Stress cases and benchmarks make scenes in memory: their trees must not land as files in the
+// working directory under a made-up scene name.
+TEST_F(BspCommand, ASceneMadeInMemoryGetsItsTreeWithoutAFile) {
+  Scene scene;
+  scene.source = dir_ / "made_in_memory" / "boxes";
+  append_box(scene, {0, 0, 0}, {1, 1, 1}, "a", {1, 1, 1});
+  append_box(scene, {0.5, 0.5, 0.5}, {2, 2, 2}, "b", {1, 1, 1});
+  BspCache cache;
+  EXPECT_GT(cache.tree_for(scene).fragments.size(), 24u);
+  EXPECT_TRUE(cache.report().at("file").is_null());
+  EXPECT_EQ(cache.report().at("source"), "built");
+  EXPECT_FALSE(fs::exists(dir_ / "made_in_memory"));
 }
 
 }  // namespace
