@@ -27,6 +27,10 @@ struct Item {
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;  // projected bounding box (NDC)
   int eye_side = 0;                              // side of the plane the eye is on
   bool moved = false;                            // moved in front once already
+  // Its vertices were computed (split or near clipping): rounded, they lie a hair off the plane.
+  bool rounded = false;
+  glm::dvec3 normal{0.0};      // of the supporting plane, in double (a filter for same_plane)
+  double normal_error = 0.0;   // a bound on the rounding error of `normal`
 };
 
 class DepthSorter {
@@ -49,6 +53,10 @@ class DepthSorter {
   int proof_p_cannot_hide_q(const Item& p, const Item& q);
   bool behind_over_overlap(const Item& p, const Item& q);
   bool straddles(const Item& x, const Item& plane_of);
+  // Whether the two polygons lie in one plane (exact). A polygon lies exactly in its supporting
+  // plane, so it is on a coplanar polygon's plane whatever its rounded vertices say.
+  bool same_plane(const Item& a, const Item& b);
+  bool rounded_in_plane_of(const Item& x, const Item& plane_of) { return x.rounded && same_plane(x, plane_of); }
   // The side of plane_of's plane x was cut to, or 0 when x was not cut by it: a piece's crossing
   // vertices are rounded and may test a hair off the plane that cut it.
   int cut_side(const Item& x, const Item& plane_of) const {
@@ -95,20 +103,43 @@ Item DepthSorter::make_item(std::size_t polygon) {
     item.y1 = std::max(item.y1, c.y / c.w);
   }
   item.eye_side = side(item, view_.eye);
+  const ViewPolygon& source = polygons_[polygon];
+  item.rounded = !source.cuts.empty() ||
+                 !std::equal(source.vertices.begin(), source.vertices.end(), source.plane.begin(), source.plane.end());
+  const glm::dvec3 e1 = source.plane[1] - source.plane[0], e2 = source.plane[2] - source.plane[0];
+  item.normal = glm::cross(e1, e2);
+  // Each component of the cross product is off by a few ulps of |e1| |e2| (the edges themselves
+  // are rounded differences); 16 machine epsilons of it is a generous bound.
+  item.normal_error = 16.0 * std::numeric_limits<double>::epsilon() * glm::length(e1) * glm::length(e2);
   return item;
 }
 
 bool DepthSorter::wholly_behind(const Item& p, const Item& q) {
   if (const int known = cut_side(p, q)) return known != q.eye_side;
   for (const glm::dvec3& v : vertices(p))
-    if (side(q, v) == q.eye_side) return false;
+    if (side(q, v) == q.eye_side) return rounded_in_plane_of(p, q);
   return true;
 }
 
 bool DepthSorter::wholly_in_front(const Item& q, const Item& p) {
   if (const int known = cut_side(q, p)) return known != -p.eye_side;
   for (const glm::dvec3& v : vertices(q))
-    if (side(p, v) == -p.eye_side) return false;
+    if (side(p, v) == -p.eye_side) return rounded_in_plane_of(q, p);
+  return true;
+}
+
+bool DepthSorter::same_plane(const Item& a, const Item& b) {
+  const ViewPolygon& pa = polygons_[a.polygon];
+  const ViewPolygon& pb = polygons_[b.polygon];
+  if (pa.id == pb.id) return true;
+  // Exactly parallel planes have computed normals whose cross product is within the normals'
+  // rounding errors; anything clearly larger is not coplanar, and skips the exact test.
+  const glm::dvec3 c = glm::cross(a.normal, b.normal);
+  const double bound = 2.0 * (a.normal_error * (glm::length(b.normal) + b.normal_error) + b.normal_error * glm::length(a.normal));
+  if (glm::length(c) > bound + 4.0 * std::numeric_limits<double>::epsilon() * glm::length(a.normal) * glm::length(b.normal))
+    return false;
+  for (const glm::dvec3& v : pb.plane)
+    if (orient3d(pa.plane[0], pa.plane[1], pa.plane[2], v, &stats_.orient) != 0) return false;
   return true;
 }
 
@@ -207,7 +238,9 @@ bool DepthSorter::straddles(const Item& x, const Item& plane_of) {
     front = front || s > 0;
     back = back || s < 0;
   }
-  return front && back;
+  // A piece in plane_of's plane has no line to be cut along there: its rounded vertices straddle
+  // only by rounding, and the paint's cut test would be the sign of rounding noise.
+  return front && back && !rounded_in_plane_of(x, plane_of);
 }
 
 std::pair<std::size_t, std::size_t> DepthSorter::choose_split(std::size_t p, std::size_t q) {
@@ -226,6 +259,7 @@ std::vector<std::size_t> DepthSorter::split(const Item& x, std::array<glm::dvec3
   // Sides come from the exact predicate; the crossing point is interpolated in double from the
   // plane distances, once per edge, so both pieces share it bit for bit.
   const glm::dvec3 normal = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
+  SL_CHECK(plane_owner != polygons_[x.polygon].id);  // straddles() never offers a polygon its own plane
   const std::vector<glm::dvec3> v = vertices(x);  // copy: polygons_ grows below
   const std::size_t n = v.size();
   std::vector<int> sides(n);

@@ -1,10 +1,13 @@
 #include "raster/depth_sort.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <set>
 
+#include "app/bench/generated_scenes.hpp"
 #include "app/check/frame_comparison.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/random_scenes.hpp"
@@ -120,6 +123,67 @@ TEST(DepthSort, OrderNeverPaintsAPolygonBeforeOneItHides) {
               << "seed " << seed << ": polygon " << polygons[order[i]].id << " painted before " << polygons[order[j]].id;
         }
   }
+}
+
+// Dense soups of large triangles (the bench's generated scene): thousands of splits, and pending
+// cycles holding several pieces of one triangle. A piece's rounded vertices lie a hair off its own
+// plane; they used to "straddle" it, and the split by its own plane gave one piece every pixel of
+// its parent (the paint's cut test is identically zero there) while the sort reasoned on its part
+// of the geometry only: 7 error pixels on the first scene, 4 on the second.
+TEST(DepthSort, DenseSoupsAgreeWithTheRayCaster) {
+  for (const auto& [triangles, seed] : {std::pair{1500u, 3u}, std::pair{2000u, 5u}}) {
+    const Scene scene = bench::make_soup_scene(triangles, seed);
+    const Camera camera = bench::generated_scene_camera(320, 240);
+    DepthSortStats stats;
+    const Frame f = render_depth_sort(scene, camera, {}, &stats);
+    EXPECT_GT(stats.splits, triangles);
+    testing::expect_no_error_pixels(scene, camera, f, fmt::format("soup of {} (seed {})", triangles, seed));
+  }
+}
+
+// The sort reasons on each piece's geometry (test 2 on its bounding box); the paint covers the
+// pixels of the original triangle on the piece's side of every cut. So every pixel a piece
+// paints must lie in its screen bounding box, up to the vertex snapping (a pixel of margin).
+TEST(DepthSort, EveryPiecePaintsOnlyWithinItsOwnBoundingBox) {
+  const Scene scene = bench::make_soup_scene(1500, 3);
+  const Camera camera = bench::generated_scene_camera(320, 240);
+  const PreparedView prepared = prepare_view(scene, camera, kDefaultSubpixelBits, CullMode::Off);
+  ViewPolygonStats vs;
+  std::vector<ViewPolygon> polygons = make_view_polygons(scene, prepared, vs);
+  DepthSortStats stats;
+  const std::vector<std::size_t> order = depth_sort_order(polygons, prepared.view, stats);
+  ASSERT_GT(stats.splits, 1000u);
+  const ViewTransform& view = prepared.view;
+  // Pixel-centre coordinates of a world point (the inverse of ViewTransform::pixel_ray_direction).
+  const auto box_of = [&](const auto& points) {
+    std::array<double, 4> box{1e300, -1e300, 1e300, -1e300};
+    for (const glm::dvec3& v : points) {
+      const ClipPoint c = view.to_clip(v);
+      const double x = (c.x / c.w + 1.0) * 0.5 * view.width - 0.5, y = (1.0 - c.y / c.w) * 0.5 * view.height - 0.5;
+      box = {std::min(box[0], x), std::max(box[1], x), std::min(box[2], y), std::max(box[3], y)};
+    }
+    return box;
+  };
+  std::vector<float> inv_w(static_cast<std::size_t>(view.width * view.height), 0.0f);
+  std::vector<std::uint32_t> ids(inv_w.size(), kNoHit);
+  std::size_t outside = 0;
+  for (const std::size_t index : order) {
+    const ViewPolygon& piece = polygons[index];
+    PrimitiveStats ps;
+    paint_view_polygon(scene, piece, prepared, inv_w, ids, ps);
+    const std::array<double, 4> own = box_of(piece.vertices), triangle = box_of(piece.plane);
+    // The triangle's box (with the snapping margin) bounds what the paint can touch: scan and clear it.
+    const auto pixel = [](double v) { return static_cast<int>(std::floor(v)); };
+    for (int y = std::max(0, pixel(triangle[2]) - 1); y <= std::min(view.height - 1, pixel(triangle[3]) + 2); ++y)
+      for (int x = std::max(0, pixel(triangle[0]) - 1); x <= std::min(view.width - 1, pixel(triangle[1]) + 2); ++x) {
+        std::uint32_t& id = ids[static_cast<std::size_t>(y * view.width + x)];
+        if (id == kNoHit) continue;
+        id = kNoHit;
+        if (x < own[0] - 1.0 || x > own[1] + 1.0 || y < own[2] - 1.0 || y > own[3] + 1.0) ++outside;
+      }
+  }
+  EXPECT_EQ(outside, 0u);
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), kNoHit), static_cast<std::ptrdiff_t>(ids.size()));  // the scan saw every pixel
 }
 
 }  // namespace
