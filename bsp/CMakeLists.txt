@@ -6,6 +6,7 @@ sightline_library(bsp
     build_baseline.cpp
     build_finalize.cpp
     build_tree.cpp
+    exact_coverage.cpp
     exact_geometry.cpp
     render_painter.cpp
     traversal.cpp

@@ -2,6 +2,7 @@ sightline_test_executable(bsp
   SOURCES
     bsp_file_test.cpp
     build_tree_test.cpp
+    exact_coverage_test.cpp
     exact_geometry_test.cpp
     render_painter_test.cpp
     traversal_test.cpp

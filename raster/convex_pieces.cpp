@@ -1,0 +1,62 @@
+#include "raster/convex_pieces.hpp"
+
+#include "mesh/error.hpp"
+#include "raster/clip_polygon.hpp"
+#include "raster/pixel_filter.hpp"
+
+namespace sightline::raster {
+namespace {
+
+// The part of `in` on the left of the directed line a -> b (left = true) or on its right.
+ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool left) {
+  ConvexPiece out;
+  SL_CHECK(in.n < kMaxPieceVertices);  // room for one more vertex (a convex polygon gains at most one)
+  const glm::dvec2 d = b - a;
+  const double sign = left ? 1.0 : -1.0;
+  const auto distance = [&](const glm::dvec2& v) { return sign * (d.x * (v.y - a.y) - d.y * (v.x - a.x)); };
+  const auto lerp = [](const glm::dvec2& u, const glm::dvec2& w, double t) { return u + t * (w - u); };
+  out.n = static_cast<std::uint32_t>(clip_to_half_space(in.v.data(), in.n, out.v.data(), distance, lerp));
+  return out;
+}
+
+}  // namespace
+
+double ConvexPiece::area() const { return polygon_area(v.data(), n); }
+
+ConvexPiece square_piece(double x0, double y0, double side) {
+  ConvexPiece p;
+  p.v[0] = {x0, y0};
+  p.v[1] = {x0 + side, y0};
+  p.v[2] = {x0 + side, y0 + side};
+  p.v[3] = {x0, y0 + side};
+  p.n = 4;
+  return p;
+}
+
+ConvexPiece intersect_convex(const ConvexPiece& piece, const glm::dvec2* polygon, std::size_t m) {
+  ConvexPiece inside = piece;
+  for (std::size_t i = 0; i < m && inside.n >= 3; ++i) inside = clip_to_edge(inside, polygon[i], polygon[(i + 1) % m], true);
+  if (inside.n < 3) inside.n = 0;
+  return inside;
+}
+
+ConvexPiece subtract_convex(const ConvexPiece& piece, const glm::dvec2* polygon, std::size_t m, double min_area,
+                            std::vector<ConvexPiece>& out) {
+  // A piece the polygon misses stays whole (peeling would cut it up for nothing).
+  if (const ConvexPiece overlap = intersect_convex(piece, polygon, m); overlap.n == 0 || !(overlap.area() > min_area)) {
+    out.push_back(piece);
+    return {};
+  }
+  // Peel off the part outside each edge in turn; what is left inside every edge is the intersection.
+  ConvexPiece inside = piece;
+  for (std::size_t i = 0; i < m && inside.n >= 3; ++i) {
+    const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % m];
+    const ConvexPiece outside = clip_to_edge(inside, a, b, false);
+    if (outside.n >= 3 && outside.area() > min_area) out.push_back(outside);
+    inside = clip_to_edge(inside, a, b, true);
+  }
+  if (inside.n < 3) inside.n = 0;
+  return inside;
+}
+
+}  // namespace sightline::raster

@@ -1,0 +1,60 @@
+// Convex piece subtraction: the intersection and the parts of the difference tile the piece
+// (areas add up, and random points fall in exactly one of them).
+#include <gtest/gtest.h>
+#include <random>
+
+#include "raster/convex_pieces.hpp"
+#include "raster/pixel_filter.hpp"
+
+namespace sightline::raster {
+namespace {
+
+bool contains(const ConvexPiece& p, glm::dvec2 q) {
+  if (p.n < 3) return false;
+  for (std::uint32_t i = 0; i < p.n; ++i) {
+    const glm::dvec2 a = p.v[i], b = p.v[(i + 1) % p.n];
+    if ((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x) < 0.0) return false;
+  }
+  return true;
+}
+
+TEST(ConvexPieces, SquareMinusTriangleTilesTheSquare) {
+  const ConvexPiece square = square_piece(0.0, 0.0, 1.0);
+  const std::vector<glm::dvec2> tri{{0.2, 0.1}, {1.5, 0.4}, {0.3, 0.9}};
+  std::vector<ConvexPiece> rest;
+  const ConvexPiece inside = subtract_convex(square, tri.data(), tri.size(), 0.0, rest);
+  EXPECT_GE(rest.size(), 2u);
+  double total = inside.area();
+  for (const ConvexPiece& p : rest) total += p.area();
+  EXPECT_NEAR(total, 1.0, 1e-15);
+  EXPECT_NEAR(inside.area(), intersect_convex(square, tri.data(), tri.size()).area(), 1e-15);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 2000; ++k) {
+    const glm::dvec2 q{u(rng), u(rng)};
+    int hits = contains(inside, q);
+    for (const ConvexPiece& p : rest) hits += contains(p, q);
+    EXPECT_EQ(hits, 1) << q.x << "," << q.y;  // boundaries have measure zero; none sampled here
+  }
+}
+
+TEST(ConvexPieces, DisjointPolygonLeavesThePieceWhole) {
+  const ConvexPiece square = square_piece(0.0, 0.0, 1.0);
+  const std::vector<glm::dvec2> far{{2.0, 0.0}, {3.0, 0.0}, {2.0, 1.0}};
+  std::vector<ConvexPiece> rest;
+  EXPECT_EQ(subtract_convex(square, far.data(), far.size(), 0.0, rest).n, 0u);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest[0].n, 4u);
+  EXPECT_DOUBLE_EQ(rest[0].area(), 1.0);
+}
+
+TEST(ConvexPieces, CoveringPolygonLeavesNothing) {
+  const ConvexPiece square = square_piece(0.0, 0.0, 1.0);
+  const std::vector<glm::dvec2> big{{-5.0, -5.0}, {5.0, -5.0}, {0.0, 5.0}};
+  std::vector<ConvexPiece> rest;
+  EXPECT_DOUBLE_EQ(subtract_convex(square, big.data(), big.size(), 1e-15, rest).area(), 1.0);
+  EXPECT_TRUE(rest.empty());
+}
+
+}  // namespace
+}  // namespace sightline::raster
