@@ -13,6 +13,8 @@ sightline_library(check
 
 sightline_library(app_commands
   SOURCES
+    antialias.cpp
+    bench/aa_bench.cpp
     bench/generated_scenes.cpp
     bench/methods_bench.cpp
     bench/plot.cpp

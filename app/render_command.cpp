@@ -1,6 +1,8 @@
 // sightline render SCENE [--camera CAM] [--method M] [--out PNG] [--aov EXR] [--repeat N]
 //                  [--stats stats.json] [--threads N] [--width W --height H] [--subpixel-bits S] [--cull C]
 //                  [--wireframe] [--raster fast|reference] [--bsp FILE.bsp]
+//                  [--aa none|grid:N|jitter:N|random:N|halton:N|exact] [--filter box|tent|gaussian]
+//                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <tbb/info.h>
 #include <vector>
 
+#include "app/antialias.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
@@ -37,6 +40,9 @@ struct RenderArgs {
   RenderSettings settings;
   bool wireframe = false;
   std::string bsp_file;
+  std::string aa = "none", filter = "box";
+  std::optional<double> filter_radius;
+  std::uint64_t seed = 1;
 };
 
 double median(std::vector<double> values) {
@@ -66,10 +72,29 @@ void run_render(const RenderArgs& args) {
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
   std::vector<double> frame_ms;
   RenderOutcome outcome;
+  // Anti-aliasing: the colour comes from the AA method; depth and ids stay the method's
+  // pixel-centre ones (rendered once, untimed).
+  AaMethod aa = parse_aa_method(args.aa);
+  aa.sampling.seed = args.seed;
+  raster::PixelFilter filter = raster::default_filter(raster::parse_filter_kind(args.filter));
+  if (args.filter_radius) filter.radius = *args.filter_radius;
+  raster::validate_filter(filter);
+  const bool antialiased = aa.exact || aa.sampling.pattern != raster::SamplePattern::Center || filter.kind != raster::FilterKind::Box;
+  AaContext aa_context(scene, settings);
+  nlohmann::json aa_stats;
+  raster::LinearImage aa_image;
+  if (antialiased) outcome = render_with(args.method, scene, chosen.camera, settings);
   for (int r = 0; r < args.repeat; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    outcome = render_with(args.method, scene, chosen.camera, settings);
+    if (antialiased)
+      aa_image = render_antialiased(aa_context, chosen.camera, aa, filter, &aa_stats);
+    else
+      outcome = render_with(args.method, scene, chosen.camera, settings);
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  if (antialiased) {
+    raster::write_linear_colors(aa_image, outcome.frame);
+    outcome.stats["antialiasing"] = aa_stats;
   }
   // The overlay goes on the colour image after timing: it is a view of the frame, not rendering.
   raster::WireframeStats wireframe;
@@ -99,8 +124,11 @@ void run_render(const RenderArgs& args) {
                       {"meshes", scene.meshes.size()}};
     write_text_file(args.stats, stats.dump(2) + "\n");
   }
+  const std::string what = antialiased ? fmt::format("--aa {} --filter {} (radius {})", aa_method_name(aa),
+                                                      raster::filter_name(filter.kind), filter.radius)
+                                        : args.method;
   fmt::print("{}: {}x{} with {} from camera '{}': {:.3f} ms per frame (median of {}), {} pixels covered\n",
-             args.scene, frame.width, frame.height, args.method, chosen.name, median_ms, args.repeat, covered);
+             args.scene, frame.width, frame.height, what, chosen.name, median_ms, args.repeat, covered);
 }
 
 }  // namespace
@@ -133,6 +161,15 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--bsp", args->bsp_file,
                   "BSP tree file for --method bsp (default: the scene file with extension .bsp; built and written "
                   "when missing or out of date)");
+  cmd->add_option("--aa", args->aa,
+                  "Anti-aliasing: none, grid:N, jitter:N, random:N, halton:N (N samples per pixel; grid and jitter "
+                  "take squares), or exact (exact area sampling on the BSP tree)")
+      ->capture_default_str();
+  cmd->add_option("--filter", args->filter, "Reconstruction / pre-filter: box (the pixel), tent (cone, radius 1), "
+                                            "gaussian (radius 1.5, sigma = radius / 3)")
+      ->capture_default_str();
+  cmd->add_option("--filter-radius", args->filter_radius, "Support radius of the tent or Gaussian, in pixels");
+  cmd->add_option("--seed", args->seed, "Seed of the jitter, random and halton patterns")->capture_default_str();
   cmd->callback([args] { run_render(*args); });
 }
 

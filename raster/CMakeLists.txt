@@ -13,21 +13,25 @@ sightline_library(raster
     depth_sort.cpp
     exact_orient.cpp
     fast_setup.cpp
+    convex_pieces.cpp
     fixed_point.cpp
     frame.cpp
     image_io.cpp
     line_dda.cpp
     line_midpoint.cpp
     polygon_fill.cpp
+    pixel_filter.cpp
     primitive_setup.cpp
     raster_isa.cpp
     render_zbuffer.cpp
+    sample_pattern.cpp
     scanline_surfaces.cpp
     setup_kernels_avx2.cpp
     setup_kernels_avx512.cpp
     setup_kernels_scalar.cpp
     shading.cpp
     span_fill.cpp
+    supersample.cpp
     surface_list.cpp
     tile_kernels_avx2.cpp
     tile_kernels_avx512.cpp

@@ -4,5 +4,6 @@ sightline_library(raycast
     all_hits.cpp
     embree_device.cpp
     ray_caster.cpp
+    supersample_raycast.cpp
   PUBLIC_DEPS sightline::raster
   PRIVATE_DEPS embree fmt::fmt TBB::tbb)

@@ -1,6 +1,7 @@
 sightline_test_executable(raster
   SOURCES
     circle_midpoint_test.cpp
+    convex_pieces_test.cpp
     clip_homogeneous_test.cpp
     clip_line_test.cpp
     depth_sort_test.cpp
@@ -9,15 +10,17 @@ sightline_test_executable(raster
     image_io_test.cpp
     image_space_methods_test.cpp
     line_midpoint_test.cpp
+    pixel_filter_test.cpp
     polygon_fill_test.cpp
     row_span_test.cpp
     span_fill_test.cpp
+    supersample_test.cpp
     triangle_setup_test.cpp
     fast_setup_test.cpp
     wireframe_test.cpp
     zbuffer_fast_test.cpp
     zbuffer_reference_test.cpp
-  DEPS sightline::raster sightline::check sightline::raycast PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS sightline::raster sightline::check sightline::raycast sightline::bsp PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 
 # Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
 # slow to compile and the raster library itself never sees it.
