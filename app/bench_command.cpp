@@ -1,13 +1,19 @@
 // sightline bench methods [--out DIR] [...]: run time beside error for every renderer.
+// sightline bench aa SCENE [--camera CAM] [--out DIR] [...]: anti-aliasing time against error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <cstdlib>
 
+#include "app/bench/aa_bench.hpp"
 #include "app/bench/methods_bench.hpp"
 #include "app/commands.hpp"
 #include "app/render_methods.hpp"
 #include "mesh/error.hpp"
+#include "raster/pixel_filter.hpp"
+#include "raster/sample_pattern.hpp"
 
 namespace sightline::app {
 namespace {
@@ -31,6 +37,44 @@ void run_methods(const MethodsArgs& args) {
   fmt::print("{}", bench::write_methods_report(points, options, args.out));
 }
 
+struct AaArgs {
+  std::string out = "out/bench";
+  std::string filter = "box";
+  std::optional<double> filter_radius;
+  std::string samples = "1,4,16,64,256";
+  std::string patterns = "grid,jitter,random,halton";
+  bench::AaBenchOptions options;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+  return items;
+}
+
+void run_aa(const AaArgs& args) {
+  bench::AaBenchOptions options = args.options;
+  options.filter = raster::default_filter(raster::parse_filter_kind(args.filter));
+  if (args.filter_radius) options.filter.radius = *args.filter_radius;
+  raster::validate_filter(options.filter);
+  options.samples.clear();
+  for (const std::string& s : split_list(args.samples)) {
+    char* end = nullptr;
+    const long n = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || n < 1 || n > raster::kMaxSamplesPerPixel)
+      throw UsageError(fmt::format("--samples: '{}' is not a sample count in 1..{}", s, raster::kMaxSamplesPerPixel));
+    options.samples.push_back(static_cast<int>(n));
+  }
+  options.patterns = split_list(args.patterns);
+  for (const std::string& p : options.patterns)
+    if (p != "grid" && p != "jitter" && p != "random" && p != "halton")
+      throw UsageError(fmt::format("--patterns: unknown pattern '{}' (grid, jitter, random, halton)", p));
+  if ((args.options.width.has_value()) != (args.options.height.has_value())) throw UsageError("--width and --height go together");
+  const bench::AaBenchResult result = bench::run_aa_bench(options);
+  fmt::print("{}", bench::write_aa_report(result, options, args.out));
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
@@ -48,6 +92,21 @@ void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
   methods->add_option("--budget", args->options.budget_s, "Seconds a method may take at one size before it stops")
       ->capture_default_str();
   methods->callback([args] { run_methods(*args); });
+
+  auto aa = std::make_shared<AaArgs>();
+  CLI::App* aa_cmd = bench->add_subcommand("aa", "Anti-aliasing methods and sample counts: time against error to exact coverage");
+  aa_cmd->add_option("scene", aa->options.scene, "Scene JSON or mesh file")->required();
+  aa_cmd->add_option("--camera", aa->options.camera, "Camera JSON file or scene camera name (default: the scene's first)");
+  aa_cmd->add_option("--out", aa->out, "Output folder")->capture_default_str();
+  aa_cmd->add_option("--filter", aa->filter, "box, tent or gaussian")->capture_default_str();
+  aa_cmd->add_option("--filter-radius", aa->filter_radius, "Support radius of the tent or Gaussian, in pixels");
+  aa_cmd->add_option("--samples", aa->samples, "Comma-separated samples per pixel")->capture_default_str();
+  aa_cmd->add_option("--patterns", aa->patterns, "Comma-separated patterns")->capture_default_str();
+  aa_cmd->add_option("--width", aa->options.width, "Image width (overrides the camera)")->check(CLI::Range(1, 8192));
+  aa_cmd->add_option("--height", aa->options.height, "Image height (overrides the camera)")->check(CLI::Range(1, 8192));
+  aa_cmd->add_option("--repeat", aa->options.repeat, "Frames per measurement (median)")->check(CLI::Range(1, 1000))->capture_default_str();
+  aa_cmd->add_option("--seed", aa->options.seed, "Seed of the jitter, random and halton patterns")->capture_default_str();
+  aa_cmd->callback([aa] { run_aa(*aa); });
 }
 
 }  // namespace sightline::app
