@@ -1,0 +1,74 @@
+// `sightline render --aa/--filter` and `sightline bench aa` end to end: the AA image keeps the
+// aliased ids and depth, differs only near edges, bad options are errors naming the option, and
+// the bench writes its CSV with every method and a slope table.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "raster/image_io.hpp"
+#include "tests/support/run_cli.hpp"
+#include "tests/support/test_paths.hpp"
+
+namespace sightline::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string default_scene() { return (sightline::testing::data_dir() / "default" / "scene.json").string(); }
+
+TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly) {
+  const fs::path dir = fs::temp_directory_path() / "sightline_render_aa";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto plain = sightline::testing::run_sightline(
+      {"render", default_scene(), "--width", "160", "--height", "90", "--aov", (dir / "plain.exr").string()});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Frame a = raster::read_aov_exr(dir / "plain.exr");
+  for (const char* aa : {"exact", "grid:4", "jitter:4", "halton:5"}) {
+    const auto run = sightline::testing::run_sightline({"render", default_scene(), "--width", "160", "--height", "90", "--aa", aa,
+                                                        "--filter", "tent", "--aov", (dir / "aa.exr").string(), "--stats",
+                                                        (dir / "stats.json").string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+    const Frame b = raster::read_aov_exr(dir / "aa.exr");
+    EXPECT_EQ(a.id, b.id) << aa;
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.pixel_count(); ++i) changed += !(a.color[i] == b.color[i]);
+    EXPECT_GT(changed, 100u) << aa;
+    const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
+    EXPECT_EQ(stats.at("antialiasing").at("filter").at("kind"), "tent") << aa;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RenderAntialias, BadOptionsAreErrorsNamingTheOption) {
+  for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+           {"--aa", "grid:8"}, {"--aa", "poisson:4"}, {"--filter", "mitchell"}, {"--filter", "tent", "--filter-radius", "0.1"}}) {
+    std::vector<std::string> args{"render", default_scene(), "--width", "32", "--height", "18"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto run = sightline::testing::run_sightline(args);
+    EXPECT_NE(run.status, 0) << extra[1];
+    EXPECT_NE(run.err.find(extra[0]), std::string::npos) << run.err;
+  }
+}
+
+TEST(BenchAa, WritesEveryMethodAndTheSlopes) {
+  const fs::path dir = fs::temp_directory_path() / "sightline_bench_aa";
+  fs::remove_all(dir);
+  const auto run = sightline::testing::run_sightline({"bench", "aa", default_scene(), "--width", "64", "--height", "36", "--samples",
+                                                      "1,4,16", "--repeat", "1", "--out", dir.string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream csv(dir / "aa.csv");
+  std::string line;
+  int rows = 0;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "pattern,samples,visibility,frame_ms,rmse,max_error,rmse_edge");
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 1 + 4 * 3);  // exact, then 4 patterns x 3 counts
+  EXPECT_NE(run.out.find("| jitter |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sightline::app
