@@ -13,6 +13,9 @@ sightline_library(check
 
 sightline_library(app_commands
   SOURCES
+    aliasing/aliasing_scenes.cpp
+    aliasing/spectrum.cpp
+    aliasing_command.cpp
     antialias.cpp
     bench/aa_bench.cpp
     bench/generated_scenes.cpp
@@ -36,7 +39,7 @@ sightline_library(app_commands
     stress/stress_runner.cpp
     stress_command.cpp
   PUBLIC_DEPS sightline::raster sightline::raycast sightline::bsp nlohmann_json::nlohmann_json
-  PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb)
+  PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb PkgConfig::FFTW)
 
 add_executable(sightline main.cpp)
 target_link_libraries(sightline PRIVATE sightline::app_commands)

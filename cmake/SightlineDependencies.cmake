@@ -15,6 +15,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # GMP rationals: the exact fallback of raster/exact_orient.cpp (CGAL uses GMP too).
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
+# FFTW 3: the spectra of `sightline aliasing` (app/aliasing/spectrum.cpp only).
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 
 if(SIGHTLINE_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

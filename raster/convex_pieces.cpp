@@ -1,11 +1,16 @@
 #include "raster/convex_pieces.hpp"
 
+#include <cmath>
+
 #include "mesh/error.hpp"
 #include "raster/clip_polygon.hpp"
 #include "raster/pixel_filter.hpp"
 
 namespace sightline::raster {
 namespace {
+
+// Vertices closer than this (pixel units, per axis) are one: far below any area that matters.
+constexpr double kSameVertex = 1e-14;
 
 // The part of `in` on the left of the directed line a -> b (left = true) or on its right.
 ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool left) {
@@ -15,7 +20,16 @@ ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool
   const double sign = left ? 1.0 : -1.0;
   const auto distance = [&](const glm::dvec2& v) { return sign * (d.x * (v.y - a.y) - d.y * (v.x - a.x)); };
   const auto lerp = [](const glm::dvec2& u, const glm::dvec2& w, double t) { return u + t * (w - u); };
-  out.n = static_cast<std::uint32_t>(clip_to_half_space(in.v.data(), in.n, out.v.data(), distance, lerp));
+  const std::size_t n = clip_to_half_space(in.v.data(), in.n, out.v.data(), distance, lerp);
+  // A vertex on the line comes out twice (as itself and as the crossing at t = 1); drop repeats,
+  // or a fan of triangles around one vertex would add a copy of it per triangle.
+  std::uint32_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec2 d2 = out.v[i] - (kept ? out.v[kept - 1] : out.v[n - 1]);
+    if (std::abs(d2.x) <= kSameVertex && std::abs(d2.y) <= kSameVertex && (kept || n > 1)) continue;
+    out.v[kept++] = out.v[i];
+  }
+  out.n = kept;
   return out;
 }
 

@@ -91,6 +91,7 @@ struct RadialProfile {
     const double p = std::abs(cross(u, p1)), s1 = dot(p1, u), s2 = dot(p2, u);
     const double sign = k > 0.0 ? 1.0 : -1.0;
     const double area_term = 0.5 * k;  // int rho^2 / 2 dtheta = the triangle's signed area
+    if (!(p > 0.0)) return area_term;  // the line passes through the centre: only rounding made k nonzero
     if (kind == FilterKind::Tent) {
       // int rho^3 dtheta = p int sqrt(p^2 + s^2) ds (dtheta = p ds / rho^2), the sec^3 integral.
       const auto cube = [p](double s) { return 0.5 * p * (s * std::sqrt(p * p + s * s) + p * p * std::asinh(s / p)); };
@@ -206,6 +207,23 @@ double filter_integral(const PixelFilter& filter, glm::dvec2 centre, const glm::
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += g.edge(p[i] - centre, p[(i + 1) % n] - centre);
   return sum * normalisation(g);
+}
+
+double filter_transfer(const PixelFilter& filter, double fx, double fy) {
+  if (filter.kind == FilterKind::Box) {
+    const auto sinc = [](double u) { return u == 0.0 ? 1.0 : std::sin(std::numbers::pi * u) / (std::numbers::pi * u); };
+    return sinc(fx) * sinc(fy);
+  }
+  const RadialProfile g = profile_of(filter);
+  const double rho = std::sqrt(fx * fx + fy * fy);
+  const auto integrand = [&](double r) {
+    const double value = g.kind == FilterKind::Tent ? 1.0 - r / g.radius : std::exp(-r * r / (2.0 * g.sigma * g.sigma)) - g.tail;
+    return value * std::cyl_bessel_j(0.0, 2.0 * std::numbers::pi * rho * r) * r;
+  };
+  constexpr int kPanels = 16;
+  double sum = 0.0;
+  for (int i = 0; i < kPanels; ++i) sum += gauss16().integrate(integrand, g.radius * i / kPanels, g.radius * (i + 1) / kPanels);
+  return 2.0 * std::numbers::pi * sum * normalisation(g);
 }
 
 double polygon_area(const glm::dvec2* p, std::size_t n) {

@@ -51,6 +51,11 @@ double filter_value(const PixelFilter& filter, double dx, double dy);
 // counter-clockwise in a y-up frame; convex for the box, any simple polygon for the others).
 double filter_integral(const PixelFilter& filter, glm::dvec2 centre, const glm::dvec2* p, std::size_t n);
 
+// The filter's Fourier transform at frequency (fx, fy) in cycles per pixel (real: every filter is
+// even). Box: sinc(fx) sinc(fy); tent and Gaussian: the Hankel transform 2 pi int g(r) J0(2 pi rho r) r dr
+// by composite 16-point Gauss-Legendre quadrature (16 panels over [0, R]). 1 at frequency 0.
+double filter_transfer(const PixelFilter& filter, double fx, double fy);
+
 // Signed area of the polygon (shoelace).
 double polygon_area(const glm::dvec2* p, std::size_t n);
 

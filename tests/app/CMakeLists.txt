@@ -1,6 +1,7 @@
 sightline_test_executable(app
   SOURCES
     bsp_command_test.cpp
+    aliasing/spectrum_test.cpp
     antialias_test.cpp
     cli_test.cpp
     draw/drawing_test.cpp

@@ -1,6 +1,7 @@
 // Convex piece subtraction: the intersection and the parts of the difference tile the piece
 // (areas add up, and random points fall in exactly one of them).
 #include <gtest/gtest.h>
+#include <cmath>
 #include <random>
 
 #include "raster/convex_pieces.hpp"
@@ -54,6 +55,28 @@ TEST(ConvexPieces, CoveringPolygonLeavesNothing) {
   std::vector<ConvexPiece> rest;
   EXPECT_DOUBLE_EQ(subtract_convex(square, big.data(), big.size(), 1e-15, rest).area(), 1.0);
   EXPECT_TRUE(rest.empty());
+}
+
+TEST(ConvexPieces, FanOfManyTrianglesAroundOneVertexKeepsPiecesSmall) {
+  // 512 wedges meeting at the pixel centre (a zone plate's middle): vertices on the clip lines
+  // must not pile up, and the wedges' visible areas add up to the pixel.
+  std::vector<ConvexPiece> pieces{square_piece(0.0, 0.0, 1.0)}, next;
+  double visible = 0.0;
+  const int n = 512;
+  for (int i = 0; i < n; ++i) {
+    const double a0 = 2.0 * 3.141592653589793 * i / n, a1 = 2.0 * 3.141592653589793 * (i + 1) / n;
+    const std::vector<glm::dvec2> wedge{{0.5, 0.5}, {0.5 + 2 * std::cos(a0), 0.5 + 2 * std::sin(a0)}, {0.5 + 2 * std::cos(a1), 0.5 + 2 * std::sin(a1)}};
+    next.clear();
+    for (const ConvexPiece& p : pieces) {
+      const ConvexPiece v = subtract_convex(p, wedge.data(), wedge.size(), 1e-15, next);
+      visible += v.area();
+      EXPECT_LE(v.n, 8u);
+    }
+    pieces.swap(next);
+    for (const ConvexPiece& p : pieces) EXPECT_LE(p.n, 8u);
+  }
+  EXPECT_NEAR(visible, 1.0, 1e-12);
+  EXPECT_TRUE(pieces.empty());
 }
 
 }  // namespace

@@ -103,6 +103,23 @@ TEST(PixelFilter, RandomPolygonsMatchBruteForceIntegration) {
     }
 }
 
+TEST(PixelFilter, TransferIsOneAtZeroAndMatchesABruteForceFourierSum) {
+  for (const PixelFilter f : {default_filter(FilterKind::Box), default_filter(FilterKind::Tent), default_filter(FilterKind::Gaussian)}) {
+    EXPECT_NEAR(filter_transfer(f, 0.0, 0.0), 1.0, 1e-12) << filter_name(f.kind);
+    for (const glm::dvec2 freq : {glm::dvec2{0.3, 0.0}, glm::dvec2{0.25, 0.4}, glm::dvec2{0.9, -0.2}}) {
+      const int n = 1000;
+      const double h = 4.0 / n;
+      double sum = 0.0;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const double x = -2.0 + (i + 0.5) * h, y = -2.0 + (j + 0.5) * h;
+          sum += filter_value(f, x, y) * std::cos(2.0 * std::numbers::pi * (freq.x * x + freq.y * y)) * h * h;
+        }
+      EXPECT_NEAR(filter_transfer(f, freq.x, freq.y), sum, 2e-4) << filter_name(f.kind) << " " << freq.x << "," << freq.y;
+    }
+  }
+}
+
 TEST(PixelFilter, BadNamesAndRadiiAreErrors) {
   EXPECT_THROW(parse_filter_kind("mitchell"), Error);
   EXPECT_THROW(validate_filter({FilterKind::Box, 1.0}), Error);

@@ -1,0 +1,161 @@
+// sightline aliasing [--out DIR] [--size N] [--scale S] [--edge-frequency F]: the frequency-domain
+// view of aliasing. A zone plate and a rotated checkerboard in perspective are rendered with each
+// anti-aliasing method; each image is written beside its 2D Fourier magnitude spectrum, and the
+// energy each method lets alias back from above the Nyquist frequency is measured against a
+// reference rendered at S times the resolution (app/aliasing/spectrum.hpp explains the measure).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include <memory>
+
+#include "app/aliasing/aliasing_scenes.hpp"
+#include "app/aliasing/spectrum.hpp"
+#include "app/antialias.hpp"
+#include "app/commands.hpp"
+#include "app/output_file.hpp"
+#include "bsp/build_tree.hpp"
+#include "bsp/exact_coverage.hpp"
+#include "mesh/error.hpp"
+#include "raster/composite.hpp"
+#include "raster/image_io.hpp"
+#include "raster/render_zbuffer.hpp"
+
+namespace sightline::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AliasingArgs {
+  std::string out = "out/aliasing";
+  int size = 256;
+  int scale = 8;
+  double edge_frequency = 1.0;
+  int samples = 16;
+};
+
+struct AliasingMethod {
+  std::string aa;           // "none", "exact" or a sampling name
+  raster::FilterKind filter;
+};
+
+double luminance(const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+
+std::vector<double> luminance_of(const raster::LinearImage& image) {
+  std::vector<double> y(image.color.size());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = luminance(image.color[i]);
+  return y;
+}
+
+// The reference: the z-buffer at scale x the resolution (the same view), one sample per fine pixel.
+std::vector<double> reference_luminance(const Scene& scene, const Camera& camera, int scale) {
+  Camera fine = camera;
+  fine.width *= scale;
+  fine.height *= scale;
+  raster::ZBufferOptions options;
+  options.resolve_colors = false;
+  const Frame frame = raster::render_zbuffer(scene, fine, options);
+  const std::vector<glm::dvec3> shades = raster::primitive_shades(scene, camera);
+  const double background = luminance(glm::dvec3(raster::background_linear()));
+  std::vector<double> y(frame.pixel_count());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = frame.id[i] == kNoHit ? background : luminance(shades[frame.id[i]]);
+  return y;
+}
+
+// The image (sRGB) and its spectrum side by side.
+void write_side_by_side(const raster::LinearImage& image, const Spectrum& spectrum, const fs::path& png) {
+  const Frame right = spectrum_image(spectrum);
+  Frame both = make_frame(2 * image.width, image.height);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      both.color[both.index(x, y)] = raster::encode_srgb8(glm::vec3(image.color[static_cast<std::size_t>(y * image.width + x)]));
+      both.color[both.index(image.width + x, y)] = right.color[right.index(x, y)];
+    }
+  raster::write_color_image(both, png);
+}
+
+void run_aliasing(const AliasingArgs& args) {
+  if (args.size % 2 != 0) throw UsageError("--size must be even");
+  fs::create_directories(args.out);
+  const std::string n = std::to_string(args.samples);
+  const std::vector<AliasingMethod> methods{
+      {"none", raster::FilterKind::Box},          {"grid:" + n, raster::FilterKind::Box},
+      {"jitter:" + n, raster::FilterKind::Box},   {"random:" + n, raster::FilterKind::Box},
+      {"halton:" + n, raster::FilterKind::Box},   {"jitter:" + n, raster::FilterKind::Gaussian},
+      {"exact", raster::FilterKind::Box},         {"exact", raster::FilterKind::Tent},
+      {"exact", raster::FilterKind::Gaussian}};
+  std::string csv = "scene,method,filter,frame_ms,alias_rms,alias_to_signal_db\n";
+  std::string md = fmt::format("## Aliasing in the frequency domain ({}x{}, reference at {}x, zone plate at {} cycles/pixel "
+                               "at the image sides)\n\nAliased energy: ||M - B||^2 with B the alias-free image: the reference convolved with "
+                               "the method's filter and cropped to the output band (app/aliasing/spectrum.hpp); luminance, Hann-windowed.\n\n"
+                               "| scene | method | filter | frame ms | alias RMS | alias / signal (dB) |\n|---|---|---|---:|---:|---:|\n",
+                               args.size, args.size, args.scale, args.edge_frequency);
+  std::vector<AliasingScene> scenes;
+  scenes.push_back(zone_plate_scene(args.size, args.edge_frequency));
+  scenes.push_back(checkerboard_scene(args.size));
+  for (const AliasingScene& test : scenes) {
+    const int fine = args.size * args.scale;
+    const std::vector<double> reference = reference_luminance(test.scene, test.camera, args.scale);
+    // The alias-free image of each filter (point sampling: the reference itself).
+    std::map<std::string, Spectrum> signals;
+    signals["point"] = band_limited(windowed_spectrum(reference, fine), args.scale, args.size);
+    for (const raster::FilterKind kind : {raster::FilterKind::Box, raster::FilterKind::Tent, raster::FilterKind::Gaussian})
+      signals[raster::filter_name(kind)] = band_limited(
+          windowed_spectrum(apply_filter(reference, fine, args.scale, raster::default_filter(kind)), fine), args.scale, args.size);
+    const bsp::BspTree tree = bsp::build_tree(test.scene, {});
+    AaContext context(test.scene, {});
+    for (const AliasingMethod& m : methods) {
+      const raster::PixelFilter filter = raster::default_filter(m.filter);
+      const auto start = std::chrono::steady_clock::now();
+      raster::LinearImage image;
+      if (m.aa == "exact") {
+        bsp::CoverageImage exact = bsp::render_exact_coverage(test.scene, tree, test.camera, {filter, raster::CullMode::Auto});
+        image = {exact.width, exact.height, std::move(exact.color)};
+      } else {
+        image = render_antialiased(context, test.camera, parse_aa_method(m.aa), filter);
+      }
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      for (std::size_t i = 0; i < image.color.size(); ++i)
+        if (!std::isfinite(image.color[i].x + image.color[i].y + image.color[i].z))
+          throw Error(test.name, fmt::format("{} with the {} filter left pixel {} non-finite", m.aa, raster::filter_name(m.filter), i));
+      const Spectrum spectrum = windowed_spectrum(luminance_of(image), args.size);
+      // One sample at the pixel centre is a point sample: no filter (G = 1).
+      const std::string label = m.aa;
+      const std::string filter_label = m.aa == "none" ? "point" : raster::filter_name(m.filter);
+      const AliasEnergy e = aliased_energy(spectrum, signals.at(filter_label));
+      std::string file = fmt::format("{}_{}_{}.png", test.name, label, filter_label);
+      std::replace(file.begin(), file.end(), ':', '_');
+      write_side_by_side(image, spectrum, fs::path(args.out) / file);
+      csv += fmt::format("{},{},{},{:.3f},{:.6e},{:.3f}\n", test.name, label, filter_label, ms, e.alias_rms, e.alias_to_signal_db);
+      md += fmt::format("| {} | {} | {} | {:.1f} | {:.4e} | {:.2f} |\n", test.name, label, filter_label, ms, e.alias_rms,
+                        e.alias_to_signal_db);
+    }
+  }
+  md += "\nImages: <scene>_<method>_<filter>.png, the image on the left and its log-magnitude spectrum (frequency 0 in the "
+        "middle) on the right.\n";
+  write_text_file(fs::path(args.out) / "aliasing.csv", csv);
+  write_text_file(fs::path(args.out) / "aliasing.md", md);
+  fmt::print("{}", md);
+}
+
+}  // namespace
+
+void add_aliasing_command(CLI::App& root, CommandContext& /*context*/) {
+  auto args = std::make_shared<AliasingArgs>();
+  CLI::App* cmd = root.add_subcommand("aliasing", "Zone plate and checkerboard with every AA method: images, spectra, aliased energy");
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--size", args->size, "Image side in pixels (even)")->check(CLI::Range(16, 2048))->capture_default_str();
+  cmd->add_option("--scale", args->scale, "Resolution factor of the reference")->check(CLI::Range(2, 16))->capture_default_str();
+  cmd->add_option("--edge-frequency", args->edge_frequency, "Zone plate frequency at the image sides, cycles per pixel")
+      ->check(CLI::Range(0.05, 4.0))
+      ->capture_default_str();
+  cmd->add_option("--samples", args->samples, "Samples per pixel of the supersampling methods (a square)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  cmd->callback([args] { run_aliasing(*args); });
+}
+
+}  // namespace sightline::app
