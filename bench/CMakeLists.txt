@@ -32,3 +32,7 @@ target_link_libraries(zbuffer_bench PRIVATE sightline::raster sightline::raycast
 # bsp_bench: build (exact vs plain double), traversal and painter on generated and shared meshes.
 sightline_bench(bsp_bench bsp_bench.cpp)
 target_link_libraries(bsp_bench PRIVATE sightline::bsp sightline::check sightline::raycast sightline::mesh)
+
+# aa_bench: exact area sampling per filter and every supersampling pattern, error beside speed.
+sightline_bench(aa_bench aa_bench.cpp)
+target_link_libraries(aa_bench PRIVATE sightline::bsp sightline::raycast sightline::raster sightline::mesh)
