@@ -20,7 +20,7 @@ sightline_test_executable(raster
     wireframe_test.cpp
     zbuffer_fast_test.cpp
     zbuffer_reference_test.cpp
-  DEPS sightline::raster sightline::check sightline::raycast sightline::bsp PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS sightline::raster sightline::check sightline::raycast sightline::app_commands PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 
 # Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
 # slow to compile and the raster library itself never sees it.
