@@ -98,6 +98,7 @@ void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
   aa_cmd->add_option("scene", aa->options.scene, "Scene JSON or mesh file")->required();
   aa_cmd->add_option("--camera", aa->options.camera, "Camera JSON file or scene camera name (default: the scene's first)");
   aa_cmd->add_option("--out", aa->out, "Output folder")->capture_default_str();
+  aa_cmd->add_option("--bsp", aa->options.bsp_file, "BSP tree file for exact coverage (default: the scene file with extension .bsp)");
   aa_cmd->add_option("--filter", aa->filter, "box, tent or gaussian")->capture_default_str();
   aa_cmd->add_option("--filter-radius", aa->filter_radius, "Support radius of the tent or Gaussian, in pixels");
   aa_cmd->add_option("--samples", aa->samples, "Comma-separated samples per pixel")->capture_default_str();

@@ -54,7 +54,7 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   const app::ChosenCamera chosen = app::choose_camera(scene, options.camera, options.width, options.height);
   const Camera& camera = chosen.camera;
   app::RenderSettings settings;
-  settings.bsp = std::make_shared<app::BspCache>();
+  settings.bsp = std::make_shared<app::BspCache>(options.bsp_file);
   app::AaContext context(scene, settings);
   AaBenchResult result{{}, camera.width, camera.height, 0, scene.triangles.size(), chosen.name};
 

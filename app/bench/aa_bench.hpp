@@ -16,6 +16,7 @@ namespace sightline::bench {
 
 struct AaBenchOptions {
   std::string scene, camera;
+  std::string bsp_file;  // the BSP cache for exact coverage ("" = next to the scene)
   std::optional<int> width, height;
   raster::PixelFilter filter;
   std::vector<int> samples{1, 4, 16, 64, 256};  // per pixel; grid and jitter skip non-squares

@@ -29,7 +29,7 @@ TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly)
   for (const char* aa : {"exact", "grid:4", "jitter:4", "halton:5"}) {
     const auto run = sightline::testing::run_sightline({"render", default_scene(), "--width", "160", "--height", "90", "--aa", aa,
                                                         "--filter", "tent", "--aov", (dir / "aa.exr").string(), "--stats",
-                                                        (dir / "stats.json").string()});
+                                                        (dir / "stats.json").string(), "--bsp", (dir / "scene.bsp").string()});
     ASSERT_EQ(run.status, 0) << run.err;
     const Frame b = raster::read_aov_exr(dir / "aa.exr");
     EXPECT_EQ(a.id, b.id) << aa;
@@ -57,7 +57,8 @@ TEST(BenchAa, WritesEveryMethodAndTheSlopes) {
   const fs::path dir = fs::temp_directory_path() / "sightline_bench_aa";
   fs::remove_all(dir);
   const auto run = sightline::testing::run_sightline({"bench", "aa", default_scene(), "--width", "64", "--height", "36", "--samples",
-                                                      "1,4,16", "--repeat", "1", "--out", dir.string()});
+                                                      "1,4,16", "--repeat", "1", "--out", dir.string(),
+                                                      "--bsp", (dir / "scene.bsp").string()});
   ASSERT_EQ(run.status, 0) << run.err;
   std::ifstream csv(dir / "aa.csv");
   std::string line;
