@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/cli.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
+#include "tests/support/run_cli.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace sightline::app {
@@ -18,23 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using sightline::testing::data_dir;
 
-struct CliResult {
-  int status = 0;
-  std::string out, err;
-};
+using sightline::testing::CliResult;
 
-CliResult run(std::vector<std::string> args) {
-  args.insert(args.begin(), "sightline");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  CliResult r;
-  r.status = run_cli(static_cast<int>(argv.size()), argv.data());
-  r.out = ::testing::internal::GetCapturedStdout();
-  r.err = ::testing::internal::GetCapturedStderr();
-  return r;
-}
+CliResult run(std::vector<std::string> args) { return sightline::testing::run_sightline(std::move(args)); }
 
 class Cli : public ::testing::Test {
  protected:
