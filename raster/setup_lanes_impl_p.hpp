@@ -192,7 +192,9 @@ inline void point_lanes(SetupLanes& l, int i, const Constants& k) {
   F dw[3];
   for (int j = 0; j < 3; ++j) {
     e[j] = load<I>(&l.head[j][i]);
-    const I a = load<I>(&l.head[3 + j][i]), b = load<I>(&l.head[6 + j][i]);
+    // Lanes that are not eligible (other tiers) may hold edge steps whose products overflow
+    // int32: zero them, so every lane computes in range (their results are discarded anyway).
+    const I a = load<I>(&l.head[3 + j][i]) & eligible, b = load<I>(&l.head[6 + j][i]) & eligible;
     a_step[j] = a * step;  // |a| step <= reach < 2^31 in tier 32
     b_step[j] = b * step;
     bias[j] = 1 + ((a > 0) | ((a == 0) & (b > 0)));  // top or left edge: 0
