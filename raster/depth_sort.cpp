@@ -8,6 +8,7 @@
 #include <list>
 
 #include "mesh/error.hpp"
+#include "mesh/stopwatch.hpp"
 #include "raster/clip_polygon.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/shading.hpp"
@@ -15,11 +16,7 @@
 namespace sightline::raster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
+using Clock = StageClock;
 
 struct Item {
   std::size_t polygon = 0;

@@ -8,14 +8,12 @@
 #include "raster/shading.hpp"
 #include "raster/surface_list.hpp"
 
+#include "mesh/stopwatch.hpp"
+
 namespace sightline::raster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
+using Clock = StageClock;
 
 // A run end on the current row: the surface enters at x (enter) or leaves before x.
 struct Event {
