@@ -46,10 +46,12 @@ RenderOutcome render_zbuffer(const Scene& scene, const Camera& camera, const Ren
   options.subpixel_bits = settings.subpixel_bits;
   options.cull = settings.cull;
   options.path = settings.raster;
+  options.depth_format = settings.depth_format;
   raster::ZBufferStats s;
   RenderOutcome outcome{raster::render_zbuffer(scene, camera, options, &s), {}};
-  const bool fast = settings.raster == raster::RasterPath::Fast;
+  const bool fast = settings.raster == raster::RasterPath::Fast && settings.depth_format == raster::DepthFormat::InverseW;
   outcome.stats = {{"raster", fast ? "fast" : "reference"},
+                   {"depth_format", raster::depth_format_name(settings.depth_format)},
                    {"triangles", primitive_stats_json(s.primitives)},
                    {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}}},
                    {"stages_ms", {{"transform", s.transform_ms}, {"raster", s.raster_ms}, {"resolve", s.resolve_ms}}}};
@@ -145,6 +147,14 @@ void add_raster_option(CLI::App& command, RenderSettings& settings) {
                   "both give identical id and depth buffers")
       ->transform(CLI::CheckedTransformer(paths, CLI::ignore_case))
       ->default_str("fast");
+  std::map<std::string, raster::DepthFormat> formats;
+  for (const raster::DepthFormat f : raster::depth_formats()) formats[raster::depth_format_name(f)] = f;
+  command
+      .add_option("--depth-format", settings.depth_format,
+                  "Z-buffer depth storage: inverse-w (the engine's float32 1/w), or the experiments fixed16, fixed24, "
+                  "float32 (standard z) and float32-reversed (run by the reference path)")
+      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
+      ->default_str("inverse-w");
 }
 
 const std::vector<std::string>& method_names() {

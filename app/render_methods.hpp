@@ -26,6 +26,7 @@ struct RenderSettings {
   int subpixel_bits = raster::kDefaultSubpixelBits;
   raster::CullMode cull = raster::CullMode::Auto;
   raster::RasterPath raster = raster::RasterPath::Fast;  // z-buffer: fast (tiled, SIMD) or the scalar reference
+  raster::DepthFormat depth_format = raster::DepthFormat::InverseW;  // z-buffer depth storage
   raycast::RayCasterOptions raycast;
   std::shared_ptr<BspCache> bsp;  // where "bsp" gets its tree (null: the default cache, per call)
   bool record_layers = false;     // compositing methods also return what they drew at each pixel
@@ -38,7 +39,8 @@ struct RenderOutcome {
   std::vector<std::vector<std::uint32_t>> layers{};  // per pixel, drawing order (record_layers)
 };
 
-// Adds --raster reference|fast (the z-buffer path) to a command, bound to settings.raster.
+// Adds --raster reference|fast (the z-buffer path) and --depth-format to a command, bound to
+// settings.raster and settings.depth_format.
 void add_raster_option(CLI::App& command, RenderSettings& settings);
 
 // Names accepted by render_with, in a stable order.

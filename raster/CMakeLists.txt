@@ -10,6 +10,7 @@ sightline_library(raster
     clip_line_liang_barsky.cpp
     clip_polygon_2d.cpp
     composite.cpp
+    depth_format.cpp
     depth_sort.cpp
     exact_orient.cpp
     fast_setup.cpp

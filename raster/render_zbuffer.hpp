@@ -19,6 +19,7 @@
 #include "mesh/camera.hpp"
 #include "mesh/scene.hpp"
 #include "raster/backface.hpp"
+#include "raster/depth_format.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/frame.hpp"
 #include "raster/primitive_setup.hpp"
@@ -34,6 +35,9 @@ struct ZBufferOptions {
   RasterPath path = RasterPath::Fast;
   RasterIsa isa = RasterIsa::Auto;           // fast path only (raster/raster_isa.hpp)
   bool resolve_colors = true;                // false: id and depth only, frame.color left empty
+  // What the depth buffer stores (raster/depth_format.hpp). Formats other than the engine's
+  // float32 1/w are experiments, run by the reference path whichever path is asked for.
+  DepthFormat depth_format = DepthFormat::InverseW;
 };
 
 // What the fast path skipped and where its time went (all zero for the reference path).

@@ -98,6 +98,7 @@ bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& m
   out.vertex = v;
   out.area2 = area2;
   out.inv_w = inv_w;
+  out.plane_inv_w = plane_inv_w;
   return true;
 }
 

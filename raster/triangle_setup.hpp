@@ -34,6 +34,7 @@ struct TriangleSetup {
   std::array<std::int64_t, 3> bias{};
   std::array<float, 3> depth_weight{};
   std::array<double, 3> inv_w{};      // 1 / w of each (reordered) vertex
+  std::array<double, 3> plane_inv_w{};  // 1 / w of the unsnapped plane at each snapped vertex (q_i)
   int min_x = 0, max_x = -1, min_y = 0, max_y = -1;  // inclusive pixel bounds, clamped to the image
   bool mirrored = false;             // vertices 1 and 2 were swapped to make area2 positive
 
@@ -44,6 +45,13 @@ struct TriangleSetup {
   float inv_w_at(std::int64_t e0, std::int64_t e1, std::int64_t e2) const {
     return (depth_weight[0] * static_cast<float>(e0) + depth_weight[1] * static_cast<float>(e1)) +
            depth_weight[2] * static_cast<float>(e2);
+  }
+  // The same depth in double, without the float32 roundings: for the depth-format experiments
+  // (raster/depth_format.hpp), which must see what their storage loses, not what float32 1/w does.
+  double inv_w_at_exact(std::int64_t e0, std::int64_t e1, std::int64_t e2) const {
+    return (static_cast<double>(e0) * plane_inv_w[0] + static_cast<double>(e1) * plane_inv_w[1] +
+            static_cast<double>(e2) * plane_inv_w[2]) /
+           static_cast<double>(area2);
   }
   // Perspective-correct barycentric weights of the sample, in the caller's original vertex order
   // (undoing the swap made for a positive area): attribute = sum of weight_i * attribute_i.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "mesh/error.hpp"
+#include "raster/depth_format.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/shading.hpp"
@@ -14,6 +15,31 @@ using Clock = std::chrono::steady_clock;
 
 double elapsed_ms(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// Rasterizes every primitive in id order into keys (larger = nearer); key_at(t, e0, e1, e2) gives
+// a sample's key. The strict > keeps the first-drawn triangle on ties.
+template <class Key, class KeyAt>
+void draw_primitives(const Scene& scene, const PreparedView& prepared, Frame& frame, std::vector<Key>& keys,
+                     KeyAt&& key_at, ZBufferStats& s) {
+  SetupBatch batch;
+  const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
+  for (std::uint32_t id = 0; id < primitive_count; ++id) {
+    const std::size_t n = setup_primitive(scene, prepared, id, batch, s.primitives);
+    for (std::size_t k = 0; k < n; ++k) {
+      const TriangleSetup& t = batch[k];
+      for_each_covered_pixel(t, prepared.mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+        ++s.pixels_tested;
+        const std::size_t i = frame.index(x, y);
+        const Key z = key_at(t, e0, e1, e2);
+        if (z > keys[i]) {
+          keys[i] = z;
+          frame.id[i] = id;
+          ++s.pixels_written;
+        }
+      });
+    }
+  }
 }
 
 }  // namespace
@@ -36,33 +62,34 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
   s.transform_ms = elapsed_ms(start);
 
-  // Rasterize primitives in id order; the strict > keeps the first-drawn triangle on ties.
+  // Rasterize primitives in id order into the engine's float32 1/w buffer, or into keys of
+  // another depth format (raster/depth_format.hpp).
   start = Clock::now();
   Frame frame = make_frame(camera.width, camera.height);
-  std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
-  SetupBatch batch;
-  const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
-  for (std::uint32_t id = 0; id < primitive_count; ++id) {
-    const std::size_t n = setup_primitive(scene, prepared, id, batch, s.primitives);
-    for (std::size_t k = 0; k < n; ++k) {
-      const TriangleSetup& t = batch[k];
-      for_each_covered_pixel(t, prepared.mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-        ++s.pixels_tested;
-        const std::size_t i = frame.index(x, y);
-        const float z = t.inv_w_at(e0, e1, e2);
-        if (z > inv_w[i]) {
-          inv_w[i] = z;
-          frame.id[i] = id;
-          ++s.pixels_written;
-        }
-      });
-    }
+  if (options.depth_format == DepthFormat::InverseW) {
+    std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
+    draw_primitives(scene, prepared, frame, inv_w,
+                    [](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) { return t.inv_w_at(e0, e1, e2); },
+                    s);
+    s.raster_ms = elapsed_ms(start);
+    start = Clock::now();
+    inverse_depth_to_linear(inv_w, frame.depth);
+  } else {
+    const DepthEncoder encoder(options.depth_format, prepared.view.near, prepared.view.far);
+    std::vector<double> keys(frame.pixel_count(), kClearedKey);
+    draw_primitives(scene, prepared, frame, keys,
+                    [&](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+                      return encoder.encode(t.inv_w_at_exact(e0, e1, e2));
+                    },
+                    s);
+    s.raster_ms = elapsed_ms(start);
+    start = Clock::now();
+    frame.depth.resize(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      frame.depth[i] = keys[i] > kClearedKey ? static_cast<float>(encoder.decode(keys[i])) : kNoDepth;
   }
-  s.raster_ms = elapsed_ms(start);
 
-  // Resolve depth and colour.
-  start = Clock::now();
-  inverse_depth_to_linear(inv_w, frame.depth);
+  // Resolve colour.
   resolve_colors(scene, camera, frame);
   s.resolve_ms = elapsed_ms(start);
   return frame;

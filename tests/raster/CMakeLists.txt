@@ -4,6 +4,7 @@ sightline_test_executable(raster
     convex_pieces_test.cpp
     clip_homogeneous_test.cpp
     clip_line_test.cpp
+    depth_format_test.cpp
     depth_sort_test.cpp
     exact_orient_test.cpp
     frame_test.cpp
