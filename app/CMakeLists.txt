@@ -18,9 +18,14 @@ sightline_library(app_commands
     aliasing_command.cpp
     antialias.cpp
     bench/aa_bench.cpp
+    bench/bsp_knobs_bench.cpp
+    bench/depth_format_bench.cpp
     bench/generated_scenes.cpp
+    bench/machine_description.cpp
     bench/methods_bench.cpp
     bench/plot.cpp
+    bench/subpixel_bench.cpp
+    bench/umbrella_report.cpp
     bench_command.cpp
     bsp_cache.cpp
     bsp_command.cpp

@@ -1,3 +1,4 @@
+// sightline bench [--scene S] [--bsp-scene S] [--quick] [--out DIR]: one report on every knob.
 // sightline bench methods [--out DIR] [...]: run time beside error for every renderer.
 // sightline bench aa SCENE [--camera CAM] [--out DIR] [...]: anti-aliasing time against error.
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 
 #include "app/bench/aa_bench.hpp"
 #include "app/bench/methods_bench.hpp"
+#include "app/bench/umbrella_report.hpp"
 #include "app/commands.hpp"
 #include "app/render_methods.hpp"
 #include "mesh/error.hpp"
@@ -79,8 +81,19 @@ void run_aa(const AaArgs& args) {
 }  // namespace
 
 void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
-  CLI::App* bench = root.add_subcommand("bench", "Run-time-against-error reports (written under out/bench)");
-  bench->require_subcommand(1);
+  CLI::App* bench = root.add_subcommand(
+      "bench", "Run-time-against-error reports (written under out/bench); alone: out/bench/report.md on every knob");
+  bench->require_subcommand(0, 1);
+  auto umbrella = std::make_shared<bench::UmbrellaOptions>();
+  bench->add_option("--scene", umbrella->scene, "Scene of the anti-aliasing and sub-pixel sections")->capture_default_str();
+  bench->add_option("--bsp-scene", umbrella->bsp_scene, "Scene of the BSP sections (default: --scene)");
+  bench->add_option("--out", umbrella->out, "Output folder")->capture_default_str();
+  bench->add_option("--repeat", umbrella->repeat, "Runs per measurement (median)")->check(CLI::Range(1, 1000))->capture_default_str();
+  bench->add_flag("--quick", umbrella->quick, "Small images and few settings (a smoke run)");
+  bench->callback([bench, umbrella] {
+    if (!bench->get_subcommands().empty()) return;
+    fmt::print("wrote {}\n", bench::run_umbrella_bench(*umbrella).string());
+  });
   auto args = std::make_shared<MethodsArgs>();
   CLI::App* methods = bench->add_subcommand("methods", "Every renderer on scenes of rising size: time, error pixels, growth");
   methods->add_option("--out", args->out, "Output folder")->capture_default_str();

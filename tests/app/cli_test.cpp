@@ -133,6 +133,24 @@ TEST_F(Cli, CheckAcceptsEitherRasterPath) {
         << raster;
 }
 
+TEST_F(Cli, DepthFormatIsChosenByNameRunsOnTheReferenceAndUnknownNamesAreUsageErrors) {
+  const CliResult r = run({"render", kDefaultScene, "--width", "160", "--height", "90", "--depth-format", "fixed16", "--stats",
+                           path("s.json"), "--aov", path("f.exr")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+  EXPECT_EQ(stats.at("depth_format"), "fixed16");
+  EXPECT_EQ(stats.at("raster"), "reference");
+  EXPECT_GT(covered_pixels(raster::read_aov_exr(path("f.exr"))), 0u);
+  const CliResult bad = run({"render", kDefaultScene, "--depth-format", "fixed32"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--depth-format"), std::string::npos) << bad.err;
+  // The check takes it too. The default scene's surfaces are far apart for its clip planes: even
+  // 16 bits separate them (the bench's coplanar ladder is where the formats part ways).
+  const CliResult check = run({"check", kDefaultScene, "--camera", "main", "--width", "160", "--height", "90", "--methods",
+                               "zbuffer", "--depth-format", "fixed16"});
+  EXPECT_EQ(check.status, 0) << check.err << check.out;
+}
+
 TEST_F(Cli, SceneCameraCanBeChosenByName) {
   const CliResult r = run({"render", kDefaultScene, "--camera", "top", "--aov", path("top.exr")});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -1,0 +1,100 @@
+#include "app/bench/subpixel_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+
+#include "app/bench/plot.hpp"
+#include "app/check/check_views.hpp"
+#include "app/check/frame_comparison.hpp"
+#include "app/output_file.hpp"
+#include "mesh/scene_loader.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace sightline::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+SubpixelBenchResult run_subpixel_bench(const SubpixelBenchOptions& options) {
+  const Scene scene = load_scene(options.scene);
+  const std::vector<Camera> cameras = check::sphere_views(scene.bounds, options.views, options.width, options.height);
+  const raycast::RayCaster caster(scene);
+  std::vector<Frame> references;
+  for (const Camera& c : cameras) references.push_back(caster.render(c));
+
+  SubpixelBenchResult result{{}, scene.triangles.size()};
+  for (const int bits : options.bits) {
+    SubpixelPoint p;
+    p.bits = bits;
+    for (std::size_t v = 0; v < cameras.size(); ++v) {
+      raster::ZBufferOptions z;
+      z.subpixel_bits = bits;
+      raster::ZBufferStats stats;
+      Frame frame;
+      std::vector<double> runs;
+      for (int k = 0; k < options.repeat; ++k) {
+        const auto start = Clock::now();
+        frame = raster::render_zbuffer(scene, cameras[v], z, &stats);
+        runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+      }
+      p.frame_ms += median(runs);
+      for (int t = 0; t < 3; ++t) p.kernel_tier[t] += stats.binning.kernel_tier[t];
+      const check::FrameComparison c =
+          check::compare_frames(scene, cameras[v], frame, references[v], bits, caster.local_origin(), 0);
+      p.covered += c.stats.covered_reference;
+      p.edge += c.stats.all().edge;
+      p.depth_tie += c.stats.all().depth_tie;
+      p.error += c.stats.all().error;
+    }
+    result.points.push_back(p);
+  }
+  return result;
+}
+
+std::string write_subpixel_section(const SubpixelBenchResult& result, const SubpixelBenchOptions& options,
+                                   const std::filesystem::path& dir) {
+  std::string csv = "subpixel_bits,frame_ms,covered_px,edge_px,depth_tie_px,error_px,tier_int32,tier_double,tier_int64\n";
+  for (const SubpixelPoint& p : result.points)
+    csv += fmt::format("{},{:.4f},{},{},{},{},{},{},{}\n", p.bits, p.frame_ms, p.covered, p.edge, p.depth_tie, p.error,
+                       p.kernel_tier[0], p.kernel_tier[1], p.kernel_tier[2]);
+  app::write_text_file(dir / "subpixel.csv", csv);
+
+  std::string md = fmt::format(
+      "## Sub-pixel bits against disagreement with the ray caster\n\n"
+      "{} ({} triangles), {} sphere views at {}x{}, fast z-buffer, frame time summed over the views (median of {} "
+      "frames each). Disagreeing = pixels whose triangle differs from the ray caster's (`edge`: centre within the snap "
+      "bound of an edge; `error`: anything the bounds do not explain). Edge lanes: set-up triangles whose edge "
+      "functions fit int32 / need double / need int64 lanes.\n\n"
+      "| sub-pixel bits | frame ms | disagreeing px | % of covered | edge px | depth_tie px | error px | edge lanes int32/double/int64 |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---|\n",
+      options.scene, result.triangles, options.views, options.width, options.height, options.repeat);
+  PlotSeries disagree{"disagreeing pixels (% of covered)", {}, {}}, time{"frame ms", {}, {}};
+  for (const SubpixelPoint& p : result.points) {
+    const std::uint64_t total = p.edge + p.depth_tie + p.error;
+    const double percent = p.covered ? 100.0 * double(total) / double(p.covered) : 0.0;
+    md += fmt::format("| {} | {:.2f} | {} | {:.4f} | {} | {} | {} | {}/{}/{} |\n", p.bits, p.frame_ms, total, percent, p.edge,
+                      p.depth_tie, p.error, p.kernel_tier[0], p.kernel_tier[1], p.kernel_tier[2]);
+    disagree.x.push_back(p.bits), disagree.y.push_back(std::max(percent, 1e-6));
+    time.x.push_back(p.frame_ms), time.y.push_back(std::max(percent, 1e-6));
+  }
+  if (plot_png({"disagreement with the ray caster against sub-pixel bits", "sub-pixel bits", "% of covered pixels", false,
+                true, {disagree}},
+               dir / "subpixel_bits.png"))
+    md += "\n![disagreement against sub-pixel bits](subpixel_bits.png)\n";
+  if (plot_png({"disagreement against frame time (one point per sub-pixel precision)", "frame ms (all views)",
+                "% of covered pixels", false, true, {time}},
+               dir / "subpixel_time.png"))
+    md += "\n![disagreement against frame time](subpixel_time.png)\n";
+  return md;
+}
+
+}  // namespace sightline::bench
