@@ -35,8 +35,9 @@ std::string describe_machine() {
 #else
   const char* build = "debug assertions on";
 #endif
-  return fmt::format("{}; {} logical cores, TBB uses {} threads; {:.1f} GiB; {}; rasterizer kernels {}; {} {}; {}",
-                     read_field("/proc/cpuinfo", "model name", ':'), std::thread::hardware_concurrency(),
+  const std::string mhz = read_field("/proc/cpuinfo", "cpu MHz", ':');
+  return fmt::format("{} ({} MHz); {} logical cores, TBB uses {} threads; {:.1f} GiB; {}; rasterizer kernels {}; {} {}; {}",
+                     read_field("/proc/cpuinfo", "model name", ':'), mhz, std::thread::hardware_concurrency(),
                      tbb::info::default_concurrency(), gib, read_field("/etc/os-release", "PRETTY_NAME", '='),
                      raster::isa_name(raster::resolve_isa(raster::RasterIsa::Auto)),
 #if defined(__clang__)
