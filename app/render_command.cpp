@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/antialias.hpp"
+#include "app/bench/measure.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
@@ -45,11 +46,7 @@ struct RenderArgs {
   std::uint64_t seed = 1;
 };
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+using bench::median;
 
 void run_render(const RenderArgs& args) {
   if (args.width.has_value() != args.height.has_value())

@@ -1,12 +1,12 @@
 #include "app/bench/aa_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
 
 #include "app/antialias.hpp"
+#include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/output_file.hpp"
@@ -16,13 +16,6 @@
 
 namespace sightline::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 bool is_square(int n) {
   const int r = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
@@ -63,9 +56,7 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   bsp::CoverageImage exact;
   std::vector<double> runs;
   for (int r = 0; r < options.repeat; ++r) {
-    const auto start = Clock::now();
-    exact = bsp::render_exact_coverage(scene, tree, camera, {options.filter, settings.cull});
-    runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    runs.push_back(time_ms([&] { exact = bsp::render_exact_coverage(scene, tree, camera, {options.filter, settings.cull}); }));
   }
   result.edge_pixels = static_cast<std::size_t>(std::count(exact.edge.begin(), exact.edge.end(), 1));
   result.points.push_back({"exact", 0, "bsp", median(runs), 0.0, 0.0, 0.0});
@@ -79,9 +70,7 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
       raster::LinearImage image;
       runs.clear();
       for (int r = 0; r < options.repeat; ++r) {
-        const auto start = Clock::now();
-        image = app::render_antialiased(context, camera, method, options.filter);
-        runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        runs.push_back(time_ms([&] { image = app::render_antialiased(context, camera, method, options.filter); }));
       }
       p.frame_ms = median(runs);
       measure(image, exact, p);

@@ -1,9 +1,9 @@
 #include "app/bench/bsp_knobs_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <fmt/format.h>
 
+#include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/check/check_views.hpp"
 #include "app/check/frame_comparison.hpp"
@@ -20,20 +20,6 @@
 
 namespace sightline::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-template <class F>
-double time_ms(F&& f) {
-  const auto start = Clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 CandidatesPoint measure_candidates(const Scene& scene, std::uint32_t k, const std::vector<Camera>& views, int repeat) {
   bsp::BuildOptions options;

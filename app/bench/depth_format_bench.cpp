@@ -1,12 +1,12 @@
 #include "app/bench/depth_format_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
 #include <numbers>
 
+#include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/check/frame_comparison.hpp"
 #include "app/output_file.hpp"
@@ -18,16 +18,10 @@
 namespace sightline::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using V = glm::dvec3;
 
 constexpr double kLadderNear = 0.1, kLadderFar = 1000.0, kLadderFovDeg = 50.0;
 constexpr double kTiltsDeg[] = {0.0, 40.0, 70.0};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 void append_quad(Scene& scene, V centre, V u, V v, const std::string& name) {
   append_mesh(scene, {centre - u - v, centre + u - v, centre + u + v, centre - u + v}, {{0, 1, 2}, {0, 2, 3}}, name);
@@ -119,9 +113,7 @@ std::vector<DepthFormatPoint> run_depth_format_bench(const DepthFormatBenchOptio
         Frame frame;
         std::vector<double> runs;
         for (int k = 0; k < options.repeat; ++k) {
-          const auto start = Clock::now();
-          frame = raster::render_zbuffer(s.parts[part], s.camera, z);
-          runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+          runs.push_back(time_ms([&] { frame = raster::render_zbuffer(s.parts[part], s.camera, z); }));
         }
         const check::FrameComparison c = check::compare_frames(s.parts[part], s.camera, frame, references[part], z.subpixel_bits,
                                                                casters[part]->local_origin(), 0);

@@ -1,13 +1,13 @@
 #include "app/bench/methods_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 #include <map>
 
 #include "app/bench/generated_scenes.hpp"
+#include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/check/frame_comparison.hpp"
@@ -19,18 +19,11 @@
 namespace sightline::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 std::vector<std::size_t> sizes(const MethodsBenchOptions& o) {
   std::vector<std::size_t> out;
   for (std::size_t n = o.min_triangles; n <= o.max_triangles; n *= 4) out.push_back(n);
   if (out.empty() || out.back() != o.max_triangles) out.push_back(o.max_triangles);
   return out;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 // A bench method is a renderer name, or "zbuffer-reference" for the z-buffer's scalar path.
@@ -86,14 +79,10 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
           if (renderer == "bsp") {
             // The tree is precomputed for a static scene: built once here, its time reported apart.
             settings.bsp = std::make_shared<app::BspCache>();
-            const auto start = Clock::now();
-            (void)settings.bsp->tree_for(scene);
-            p.precompute_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            p.precompute_ms = time_ms([&] { (void)settings.bsp->tree_for(scene); });
           }
           for (int r = 0; r < options.repeat; ++r) {
-            const auto start = Clock::now();
-            outcome = app::render_with(renderer, scene, camera, settings);
-            runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+            runs.push_back(time_ms([&] { outcome = app::render_with(renderer, scene, camera, settings); }));
             if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
           }
         } catch (const Error& e) {

@@ -1,9 +1,9 @@
 #include "app/bench/subpixel_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <fmt/format.h>
 
+#include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/check/check_views.hpp"
 #include "app/check/frame_comparison.hpp"
@@ -13,16 +13,6 @@
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-}  // namespace
 
 SubpixelBenchResult run_subpixel_bench(const SubpixelBenchOptions& options) {
   const Scene scene = load_scene(options.scene);
@@ -42,9 +32,7 @@ SubpixelBenchResult run_subpixel_bench(const SubpixelBenchOptions& options) {
       Frame frame;
       std::vector<double> runs;
       for (int k = 0; k < options.repeat; ++k) {
-        const auto start = Clock::now();
-        frame = raster::render_zbuffer(scene, cameras[v], z, &stats);
-        runs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        runs.push_back(time_ms([&] { frame = raster::render_zbuffer(scene, cameras[v], z, &stats); }));
       }
       p.frame_ms += median(runs);
       for (int t = 0; t < 3; ++t) p.kernel_tier[t] += stats.binning.kernel_tier[t];
