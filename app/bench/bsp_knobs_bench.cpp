@@ -78,7 +78,11 @@ BspKnobsResult run_bsp_knobs_bench(const BspKnobsOptions& options) {
   const Scene scene = load_scene(options.scene);
   const std::vector<Camera> views = check::sphere_views(scene.bounds, options.views, 960, 540);
   BspKnobsResult result{{}, {}, scene.triangles.size()};
-  for (const std::uint32_t k : options.candidates) result.candidates.push_back(measure_candidates(scene, k, views, options.repeat));
+  for (const std::uint32_t k : options.candidates) {
+    result.candidates.push_back(measure_candidates(scene, k, views, options.repeat));
+    fmt::print(stderr, "  K = {}: {:.0f} ms build, {} fragments\n", k, result.candidates.back().build_ms,
+               result.candidates.back().fragments);
+  }
 
   const std::vector<Camera> paint_views = check::sphere_views(scene.bounds, 3, 480, 360);
   for (const bool exact : {true, false})

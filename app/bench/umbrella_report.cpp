@@ -11,6 +11,7 @@
 #include "app/bench/machine_description.hpp"
 #include "app/bench/subpixel_bench.hpp"
 #include "app/output_file.hpp"
+#include "mesh/scene_loader.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -46,9 +47,12 @@ std::string section(const char* name, F&& run) {
 
 std::filesystem::path run_umbrella_bench(const UmbrellaOptions& options) {
   const std::filesystem::path& dir = options.out;
-  std::filesystem::create_directories(dir);
   const std::string bsp_scene = options.bsp_scene.empty() ? options.scene : options.bsp_scene;
   const bool q = options.quick;
+  // Refuse a bad scene before minutes of the other sections are spent.
+  (void)load_scene(options.scene);
+  if (bsp_scene != options.scene) (void)load_scene(bsp_scene);
+  std::filesystem::create_directories(dir);
   std::string md = fmt::format(
       "# Sightline: run time against error, every knob\n\n"
       "Machine: {}.\n\nLoad average at the start: {}. Started {}. Mode: {}. Every row below was measured in this run; "

@@ -81,9 +81,20 @@ TEST(BenchUmbrella, QuickRunWritesOneReportWithEverySectionNamingTheMachine) {
   fs::remove_all(dir);
 }
 
-TEST(BenchUmbrella, SubcommandsStillRunAloneAndUnknownOnesAreUsageErrors) {
+TEST(BenchUmbrella, UnknownSubcommandsAreUsageErrors) {
   const auto run = sightline::testing::run_sightline({"bench", "nonsense"});
   EXPECT_EQ(run.status, 2) << run.err;
+}
+
+TEST(BenchUmbrella, ABadSceneIsRefusedNamingTheFileBeforeAnySectionRuns) {
+  const fs::path dir = fs::temp_directory_path() / "sightline_bench_umbrella_bad";
+  const std::string bad = (sightline::testing::data_dir() / "bad" / "nan_vertex.obj").string();
+  const auto run = sightline::testing::run_sightline({"bench", "--quick", "--scene", default_scene(), "--bsp-scene", bad, "--out", dir.string()});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.err.find("nan_vertex.obj"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("anti-aliasing"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "report.md"));
+  fs::remove_all(dir);
 }
 
 TEST(DepthFormatBench, LadderFindsWhereEachFormatStopsSeparatingThePairs) {
