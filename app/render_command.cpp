@@ -77,6 +77,9 @@ void run_render(const RenderArgs& args) {
   if (args.filter_radius) filter.radius = *args.filter_radius;
   raster::validate_filter(filter);
   const bool antialiased = aa.exact || aa.sampling.pattern != raster::SamplePattern::Center || filter.kind != raster::FilterKind::Box;
+  // A depth format is the z-buffer's storage: refused where it would be silently ignored.
+  if (settings.depth_format != raster::DepthFormat::InverseW && (args.method != "zbuffer" || antialiased))
+    throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
   AaContext aa_context(scene, settings);
   nlohmann::json aa_stats;
   raster::LinearImage aa_image;

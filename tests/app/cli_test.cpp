@@ -141,9 +141,14 @@ TEST_F(Cli, DepthFormatIsChosenByNameRunsOnTheReferenceAndUnknownNamesAreUsageEr
   EXPECT_EQ(stats.at("depth_format"), "fixed16");
   EXPECT_EQ(stats.at("raster"), "reference");
   EXPECT_GT(covered_pixels(raster::read_aov_exr(path("f.exr"))), 0u);
-  const CliResult bad = run({"render", kDefaultScene, "--depth-format", "fixed32"});
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("--depth-format"), std::string::npos) << bad.err;
+  for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+           {"--depth-format", "fixed32"}, {"--depth-format", "fixed24", "--method", "raycast"}, {"--depth-format", "fixed24", "--aa", "grid:4"}}) {
+    std::vector<std::string> args{"render", kDefaultScene, "--width", "32", "--height", "18"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult bad = run(args);
+    EXPECT_EQ(bad.status, 2) << extra.back();
+    EXPECT_NE(bad.err.find("--depth-format"), std::string::npos) << bad.err;
+  }
   // The check takes it too. The default scene's surfaces are far apart for its clip planes: even
   // 16 bits separate them (the bench's coplanar ladder is where the formats part ways).
   const CliResult check = run({"check", kDefaultScene, "--camera", "main", "--width", "160", "--height", "90", "--methods",
