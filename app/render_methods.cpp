@@ -136,25 +136,27 @@ RenderOutcome render_bsp(const Scene& scene, const Camera& camera, const RenderS
   return outcome;
 }
 
+// An option taking one of the names in `choices` (case-insensitive), stored as its value.
+template <class T>
+void add_choice_option(CLI::App& command, const std::string& flag, T& target, const std::map<std::string, T>& choices,
+                       const std::string& help, const std::string& default_name) {
+  command.add_option(flag, target, help)->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))->default_str(default_name);
+}
+
 }  // namespace
 
 void add_raster_option(CLI::App& command, RenderSettings& settings) {
-  const std::map<std::string, raster::RasterPath> paths{{"fast", raster::RasterPath::Fast},
-                                                        {"reference", raster::RasterPath::Reference}};
-  command
-      .add_option("--raster", settings.raster,
-                  "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
-                  "both give identical id and depth buffers")
-      ->transform(CLI::CheckedTransformer(paths, CLI::ignore_case))
-      ->default_str("fast");
+  add_choice_option(command, "--raster", settings.raster,
+                    {{"fast", raster::RasterPath::Fast}, {"reference", raster::RasterPath::Reference}},
+                    "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
+                    "both give identical id and depth buffers",
+                    "fast");
   std::map<std::string, raster::DepthFormat> formats;
   for (const raster::DepthFormat f : raster::depth_formats()) formats[raster::depth_format_name(f)] = f;
-  command
-      .add_option("--depth-format", settings.depth_format,
-                  "Z-buffer depth storage: inverse-w (the engine's float32 1/w), or the experiments fixed16, fixed24, "
-                  "float32 (standard z) and float32-reversed (run by the reference path)")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case))
-      ->default_str("inverse-w");
+  add_choice_option(command, "--depth-format", settings.depth_format, formats,
+                    "Z-buffer depth storage: inverse-w (the engine's float32 1/w), or the experiments fixed16, fixed24, "
+                    "float32 (standard z) and float32-reversed (run by the reference path)",
+                    "inverse-w");
 }
 
 const std::vector<std::string>& method_names() {
