@@ -14,7 +14,6 @@
 // real pipeline does in float32 before storing can only lose more.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
