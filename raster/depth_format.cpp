@@ -28,8 +28,9 @@ const char* depth_format_name(DepthFormat format) {
 DepthFormat parse_depth_format(const std::string& name) {
   for (const DepthFormat f : depth_formats())
     if (name == depth_format_name(f)) return f;
-  throw Error("--depth-format",
-              fmt::format("unknown format '{}' (inverse-w, fixed16, fixed24, float32, float32-reversed)", name));
+  std::vector<std::string> names;
+  for (const DepthFormat f : depth_formats()) names.emplace_back(depth_format_name(f));
+  throw Error("--depth-format", fmt::format("unknown format '{}' ({})", name, fmt::join(names, ", ")));
 }
 
 DepthEncoder::DepthEncoder(DepthFormat format, double near, double far) : format_(format), near_(near), far_(far) {

@@ -43,8 +43,6 @@ class DepthEncoder {
   // Linear view depth the stored key stands for (what a depth AOV would read back).
   double decode(double key) const;
 
-  DepthFormat format() const { return format_; }
-
  private:
   DepthFormat format_;
   double near_, far_;
