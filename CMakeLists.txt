@@ -1,4 +1,5 @@
-# Sightline: a C++20 visibility engine (z-buffer, BSP painter, Embree ray caster).
+# Sightline: a C++20 visibility engine (z-buffer, BSP painter, Embree ray caster), as one library
+# (sightline::sightline), the `sightline` command over it, and its tests and benchmarks.
 cmake_minimum_required(VERSION 3.25)
 project(sightline VERSION 0.1.0 LANGUAGES CXX)
 
@@ -10,20 +11,29 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every layer's objects go into one shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-option(SIGHTLINE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SIGHTLINE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Tests, benchmarks and fuzzers only when Sightline is the project being built, not a subproject.
+option(SIGHTLINE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(SIGHTLINE_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(SIGHTLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIGHTLINE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies sanitizers)" OFF)
 
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SightlineDependencies)
 include(SightlineWarnings)
 
+# The layers, bottom to top (README, "Layers"): each includes only the ones before it.
+add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(raster)
-add_subdirectory(raycast)
 add_subdirectory(bsp)
+add_subdirectory(raycast)
+add_subdirectory(check)
+include(SightlineLibrary)
+
 add_subdirectory(app)
 
 if(SIGHTLINE_BUILD_TESTS)

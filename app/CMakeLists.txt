@@ -1,18 +1,6 @@
-# The `sightline` command: a thin main over the libraries. The visibility check and the commands
-# are libraries so the tests can drive them in-process.
-sightline_library(check
-  SOURCES
-    check/check_report.cpp
-    check/check_views.cpp
-    check/color_comparison.cpp
-    check/diff_image.cpp
-    check/frame_comparison.cpp
-    check/pixel_classifier.cpp
-  PUBLIC_DEPS sightline::raster sightline::raycast nlohmann_json::nlohmann_json
-  PRIVATE_DEPS sightline::bsp fmt::fmt)
-
-sightline_library(app_commands
-  SOURCES
+# The `sightline` command: flags into option structs, the environment, printing. The commands are a
+# static library so the tests can drive them in-process.
+add_library(sightline_app_commands STATIC
     aliasing/aliasing_scenes.cpp
     aliasing/spectrum.cpp
     aliasing_command.cpp
@@ -30,6 +18,7 @@ sightline_library(app_commands
     bsp_cache.cpp
     bsp_command.cpp
     check_command.cpp
+    check_report.cpp
     cli.cpp
     draw/drawing_json.cpp
     draw/render_drawing.cpp
@@ -43,8 +32,12 @@ sightline_library(app_commands
     stress/stress_cases.cpp
     stress/stress_runner.cpp
     stress_command.cpp
-  PUBLIC_DEPS sightline::raster sightline::raycast sightline::bsp nlohmann_json::nlohmann_json
-  PRIVATE_DEPS sightline::check CLI11::CLI11 fmt::fmt TBB::tbb PkgConfig::FFTW)
+)
+add_library(sightline::app_commands ALIAS sightline_app_commands)
+target_link_libraries(sightline_app_commands
+  PUBLIC sightline_library sightline_build_settings nlohmann_json::nlohmann_json
+  PRIVATE CLI11::CLI11 fmt::fmt TBB::tbb PkgConfig::FFTW)
 
 add_executable(sightline main.cpp)
 target_link_libraries(sightline PRIVATE sightline::app_commands)
+set_target_properties(sightline PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -19,8 +19,10 @@
 #include "app/output_file.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
-#include "mesh/error.hpp"
-#include "raster/composite.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
+#include "core/clock.hpp"
+#include "core/composite.hpp"
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
 
@@ -39,12 +41,12 @@ struct AliasingArgs {
 
 struct AliasingMethod {
   std::string aa;           // "none", "exact" or a sampling name
-  raster::FilterKind filter;
+  FilterKind filter;
 };
 
 double luminance(const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
-std::vector<double> luminance_of(const raster::LinearImage& image) {
+std::vector<double> luminance_of(const LinearImage& image) {
   std::vector<double> y(image.color.size());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = luminance(image.color[i]);
   return y;
@@ -58,20 +60,20 @@ std::vector<double> reference_luminance(const Scene& scene, const Camera& camera
   raster::ZBufferOptions options;
   options.resolve_colors = false;
   const Frame frame = raster::render_zbuffer(scene, fine, options);
-  const std::vector<glm::dvec3> shades = raster::primitive_shades(scene, camera);
-  const double background = luminance(glm::dvec3(raster::background_linear()));
+  const std::vector<glm::dvec3> shades = primitive_shades(scene, camera);
+  const double background = luminance(glm::dvec3(background_linear()));
   std::vector<double> y(frame.pixel_count());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = frame.id[i] == kNoHit ? background : luminance(shades[frame.id[i]]);
   return y;
 }
 
 // The image (sRGB) and its spectrum side by side.
-void write_side_by_side(const raster::LinearImage& image, const Spectrum& spectrum, const fs::path& png) {
+void write_side_by_side(const LinearImage& image, const Spectrum& spectrum, const fs::path& png) {
   const Frame right = spectrum_image(spectrum);
   Frame both = make_frame(2 * image.width, image.height);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      both.color[both.index(x, y)] = raster::encode_srgb8(glm::vec3(image.color[static_cast<std::size_t>(y * image.width + x)]));
+      both.color[both.index(x, y)] = encode_srgb8(glm::vec3(image.color[static_cast<std::size_t>(y * image.width + x)]));
       both.color[both.index(image.width + x, y)] = right.color[right.index(x, y)];
     }
   raster::write_color_image(both, png);
@@ -82,11 +84,11 @@ void run_aliasing(const AliasingArgs& args) {
   fs::create_directories(args.out);
   const std::string n = std::to_string(args.samples);
   const std::vector<AliasingMethod> methods{
-      {"none", raster::FilterKind::Box},          {"grid:" + n, raster::FilterKind::Box},
-      {"jitter:" + n, raster::FilterKind::Box},   {"random:" + n, raster::FilterKind::Box},
-      {"halton:" + n, raster::FilterKind::Box},   {"jitter:" + n, raster::FilterKind::Gaussian},
-      {"exact", raster::FilterKind::Box},         {"exact", raster::FilterKind::Tent},
-      {"exact", raster::FilterKind::Gaussian}};
+      {"none", FilterKind::Box},          {"grid:" + n, FilterKind::Box},
+      {"jitter:" + n, FilterKind::Box},   {"random:" + n, FilterKind::Box},
+      {"halton:" + n, FilterKind::Box},   {"jitter:" + n, FilterKind::Gaussian},
+      {"exact", FilterKind::Box},         {"exact", FilterKind::Tent},
+      {"exact", FilterKind::Gaussian}};
   std::string csv = "scene,method,filter,frame_ms,alias_rms,alias_to_signal_db\n";
   std::string md = fmt::format("## Aliasing in the frequency domain ({}x{}, reference at {}x, zone plate at {} cycles/pixel "
                                "at the image sides)\n\nAliased energy: ||M - B||^2 with B the alias-free image: the reference convolved with "
@@ -102,29 +104,29 @@ void run_aliasing(const AliasingArgs& args) {
     // The alias-free image of each filter (point sampling: the reference itself).
     std::map<std::string, Spectrum> signals;
     signals["point"] = band_limited(windowed_spectrum(reference, fine), args.scale, args.size);
-    for (const raster::FilterKind kind : {raster::FilterKind::Box, raster::FilterKind::Tent, raster::FilterKind::Gaussian})
-      signals[raster::filter_name(kind)] = band_limited(
-          windowed_spectrum(apply_filter(reference, fine, args.scale, raster::default_filter(kind)), fine), args.scale, args.size);
+    for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian})
+      signals[filter_name(kind)] = band_limited(
+          windowed_spectrum(apply_filter(reference, fine, args.scale, default_filter(kind)), fine), args.scale, args.size);
     const bsp::BspTree tree = bsp::build_tree(test.scene, {});
     AaContext context(test.scene, {});
     for (const AliasingMethod& m : methods) {
-      const raster::PixelFilter filter = raster::default_filter(m.filter);
-      const auto start = std::chrono::steady_clock::now();
-      raster::LinearImage image;
+      const PixelFilter filter = default_filter(m.filter);
+      const auto start = StageClock::now();
+      LinearImage image;
       if (m.aa == "exact") {
         bsp::CoverageImage exact = bsp::render_exact_coverage(test.scene, tree, test.camera, {filter, raster::CullMode::Auto});
         image = {exact.width, exact.height, std::move(exact.color)};
       } else {
         image = render_antialiased(context, test.camera, parse_aa_method(m.aa), filter);
       }
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      const double ms = elapsed_ms(start);
       for (std::size_t i = 0; i < image.color.size(); ++i)
         if (!std::isfinite(image.color[i].x + image.color[i].y + image.color[i].z))
-          throw Error(test.name, fmt::format("{} with the {} filter left pixel {} non-finite", m.aa, raster::filter_name(m.filter), i));
+          throw Error(test.name, fmt::format("{} with the {} filter left pixel {} non-finite", m.aa, filter_name(m.filter), i));
       const Spectrum spectrum = windowed_spectrum(luminance_of(image), args.size);
       // One sample at the pixel centre is a point sample: no filter (G = 1).
       const std::string label = m.aa;
-      const std::string filter_label = m.aa == "none" ? "point" : raster::filter_name(m.filter);
+      const std::string filter_label = m.aa == "none" ? "point" : filter_name(m.filter);
       const AliasEnergy e = aliased_energy(spectrum, signals.at(filter_label));
       std::string file = fmt::format("{}_{}_{}.png", test.name, label, filter_label);
       std::replace(file.begin(), file.end(), ':', '_');

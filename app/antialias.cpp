@@ -2,25 +2,25 @@
 
 #include "app/bsp_cache.hpp"
 #include "bsp/exact_coverage.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raycast/supersample_raycast.hpp"
 
 namespace sightline::app {
 
 AaMethod parse_aa_method(const std::string& text) {
   if (text == "exact") return {true, {}};
-  return {false, raster::parse_sampling(text, "--aa")};
+  return {false, parse_sampling(text, "--aa")};
 }
 
-std::string aa_method_name(const AaMethod& method) { return method.exact ? "exact" : raster::sampling_name(method.sampling); }
+std::string aa_method_name(const AaMethod& method) { return method.exact ? "exact" : sampling_name(method.sampling); }
 
-raster::LinearImage render_antialiased(AaContext& context, const Camera& camera, const AaMethod& method,
-                                       const raster::PixelFilter& filter, nlohmann::json* stats) {
+LinearImage render_antialiased(AaContext& context, const Camera& camera, const AaMethod& method,
+                                       const PixelFilter& filter, nlohmann::json* stats) {
   const Scene& scene = *context.scene;
   nlohmann::json local;
   nlohmann::json& out = stats ? *stats : local;
   out["aa"] = aa_method_name(method);
-  out["filter"] = {{"kind", raster::filter_name(filter.kind)}, {"radius", filter.radius}};
+  out["filter"] = {{"kind", filter_name(filter.kind)}, {"radius", filter.radius}};
   if (method.exact) {
     if (!context.settings.bsp) context.settings.bsp = std::make_shared<BspCache>();
     const bsp::BspTree& tree = context.settings.bsp->tree_for(scene);
@@ -32,9 +32,9 @@ raster::LinearImage render_antialiased(AaContext& context, const Camera& camera,
                     {"ms", s.ms}};
     return {image.width, image.height, std::move(image.color)};
   }
-  raster::SupersampleStats s;
-  raster::LinearImage image;
-  if (raster::pattern_is_shared(method.sampling.pattern)) {
+  SupersampleStats s;
+  LinearImage image;
+  if (pattern_is_shared(method.sampling.pattern)) {
     raster::ZBufferOptions options;
     options.subpixel_bits = context.settings.subpixel_bits;
     options.cull = context.settings.cull;

@@ -9,17 +9,17 @@
 #include <string>
 
 #include "app/render_methods.hpp"
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/pixel_filter.hpp"
-#include "raster/sample_pattern.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include "core/pixel_filter.hpp"
+#include "core/sample_pattern.hpp"
 #include "raster/supersample.hpp"
 
 namespace sightline::app {
 
 struct AaMethod {
   bool exact = false;             // exact area sampling (bsp/exact_coverage.hpp)
-  raster::SamplingSpec sampling;  // else supersampling with this pattern
+  SamplingSpec sampling;  // else supersampling with this pattern
 };
 
 // "exact" or a sampling name (throws Error("--aa", ...) otherwise).
@@ -36,7 +36,7 @@ struct AaContext {
 };
 
 // Renders the linear anti-aliased image; stats receives the method's counters and timings.
-raster::LinearImage render_antialiased(AaContext& context, const Camera& camera, const AaMethod& method,
-                                       const raster::PixelFilter& filter, nlohmann::json* stats = nullptr);
+LinearImage render_antialiased(AaContext& context, const Camera& camera, const AaMethod& method,
+                                       const PixelFilter& filter, nlohmann::json* stats = nullptr);
 
 }  // namespace sightline::app

@@ -13,9 +13,10 @@
 #include "app/bench/umbrella_report.hpp"
 #include "app/commands.hpp"
 #include "app/render_methods.hpp"
-#include "mesh/error.hpp"
-#include "raster/pixel_filter.hpp"
-#include "raster/sample_pattern.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
+#include "core/pixel_filter.hpp"
+#include "core/sample_pattern.hpp"
 
 namespace sightline::app {
 namespace {
@@ -58,15 +59,15 @@ std::vector<std::string> split_list(const std::string& text) {
 
 void run_aa(const AaArgs& args) {
   bench::AaBenchOptions options = args.options;
-  options.filter = raster::default_filter(raster::parse_filter_kind(args.filter));
+  options.filter = default_filter(parse_filter_kind(args.filter));
   if (args.filter_radius) options.filter.radius = *args.filter_radius;
-  raster::validate_filter(options.filter);
+  validate_filter(options.filter);
   options.samples.clear();
   for (const std::string& s : split_list(args.samples)) {
     char* end = nullptr;
     const long n = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || n < 1 || n > raster::kMaxSamplesPerPixel)
-      throw UsageError(fmt::format("--samples: '{}' is not a sample count in 1..{}", s, raster::kMaxSamplesPerPixel));
+    if (s.empty() || *end != '\0' || n < 1 || n > kMaxSamplesPerPixel)
+      throw UsageError(fmt::format("--samples: '{}' is not a sample count in 1..{}", s, kMaxSamplesPerPixel));
     options.samples.push_back(static_cast<int>(n));
   }
   options.patterns = split_list(args.patterns);

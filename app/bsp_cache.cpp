@@ -1,19 +1,17 @@
 #include "app/bsp_cache.hpp"
+#include "core/clock.hpp"
 
 #include <chrono>
 #include <fmt/format.h>
 
 #include "app/progress_bar.hpp"
 #include "bsp/bsp_file.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_hash.hpp"
 
 namespace sightline::app {
 namespace {
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -39,7 +37,7 @@ const bsp::BspTree& BspCache::tree_for(const Scene& scene) {
   // its tree is built and kept in memory only, silently.
   if (override_.empty() && !std::filesystem::is_regular_file(scene.source)) {
     tree_ = std::make_unique<bsp::BspTree>(bsp::build_tree(scene, {}));
-    report_ = {{"file", nullptr}, {"source", "built"}, {"ms", ms_since(start)}};
+    report_ = {{"file", nullptr}, {"source", "built"}, {"ms", elapsed_ms(start)}};
     return *tree_;
   }
   report_ = {{"file", path.string()}};
@@ -50,7 +48,7 @@ const bsp::BspTree& BspCache::tree_for(const Scene& scene) {
     try {
       tree_ = std::make_unique<bsp::BspTree>(bsp::read_bsp_file(path, &scene));
       report_["source"] = "file";
-      report_["ms"] = ms_since(start);
+      report_["ms"] = elapsed_ms(start);
       return *tree_;
     } catch (const Error& e) {
       reason = e.detail();
@@ -69,7 +67,7 @@ const bsp::BspTree& BspCache::tree_for(const Scene& scene) {
     fmt::print(stderr, "sightline: warning: the BSP tree was not cached: {}\n", e.what());
   }
   report_["source"] = "built";
-  report_["ms"] = ms_since(start);
+  report_["ms"] = elapsed_ms(start);
   return *tree_;
 }
 

@@ -11,7 +11,7 @@
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/build_tree.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::app {
 

@@ -11,7 +11,7 @@
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
 #include "bsp/bsp_file.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_hash.hpp"
 #include "mesh/scene_loader.hpp"
 

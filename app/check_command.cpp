@@ -12,16 +12,18 @@
 #include <tbb/info.h>
 
 #include "app/bsp_cache.hpp"
-#include "app/check/check_report.hpp"
-#include "app/check/color_comparison.hpp"
-#include "app/check/check_views.hpp"
-#include "app/check/diff_image.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "core/clock.hpp"
+#include "app/check_report.hpp"
+#include "check/color_comparison.hpp"
+#include "check/check_views.hpp"
+#include "check/diff_image.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
 #include "app/scene_input.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/image_io.hpp"
 #include "bsp/render_painter.hpp"
@@ -59,9 +61,6 @@ std::vector<std::string> split_methods(const std::string& list) {
   return methods;
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 int run_check(const CheckArgs& args) {
   if (args.width.has_value() != args.height.has_value()) throw UsageError("--width and --height go together");
@@ -91,11 +90,11 @@ int run_check(const CheckArgs& args) {
     check::ViewResult view{name, camera, 0.0, {}};
     auto start = std::chrono::steady_clock::now();
     const Frame reference = caster.render(camera);
-    view.reference_ms = ms_since(start);
+    view.reference_ms = elapsed_ms(start);
     for (const std::string& method : methods) {
       start = std::chrono::steady_clock::now();
       const RenderOutcome outcome = render_with(method, scene, camera, settings);
-      const double frame_ms = ms_since(start);
+      const double frame_ms = elapsed_ms(start);
       check::FrameComparison comparison = check::compare_frames(scene, camera, outcome.frame, reference,
                                                                 args.settings.subpixel_bits, caster.local_origin());
       std::optional<check::ColorStats> color;
@@ -112,7 +111,7 @@ int run_check(const CheckArgs& args) {
     results.push_back(std::move(view));
   }
 
-  const raster::ViewTransform first_view = raster::make_view_transform(cameras.front().second);
+  const ViewTransform first_view = make_view_transform(cameras.front().second);
   const double snap_px = check::PixelClassifier(scene, first_view, args.settings.subpixel_bits, caster.local_origin()).snap_tolerance_px();
   if (!args.report.empty())
     write_text_file(args.report, check::check_report_json(args.scene, args.settings.subpixel_bits, snap_px, results).dump(2) + "\n");

@@ -6,7 +6,8 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
 
 namespace sightline::app {
 

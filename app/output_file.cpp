@@ -4,7 +4,7 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::app {
 

@@ -22,7 +22,8 @@
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
 #include "app/scene_input.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/image_io.hpp"
 #include "raster/wireframe.hpp"
@@ -73,16 +74,16 @@ void run_render(const RenderArgs& args) {
   // pixel-centre ones (rendered once, untimed).
   AaMethod aa = parse_aa_method(args.aa);
   aa.sampling.seed = args.seed;
-  raster::PixelFilter filter = raster::default_filter(raster::parse_filter_kind(args.filter));
+  PixelFilter filter = default_filter(parse_filter_kind(args.filter));
   if (args.filter_radius) filter.radius = *args.filter_radius;
-  raster::validate_filter(filter);
-  const bool antialiased = aa.exact || aa.sampling.pattern != raster::SamplePattern::Center || filter.kind != raster::FilterKind::Box;
+  validate_filter(filter);
+  const bool antialiased = aa.exact || aa.sampling.pattern != SamplePattern::Center || filter.kind != FilterKind::Box;
   // A depth format is the z-buffer's storage: refused where it would be silently ignored.
   if (settings.depth_format != raster::DepthFormat::InverseW && (args.method != "zbuffer" || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
   AaContext aa_context(scene, settings);
   nlohmann::json aa_stats;
-  raster::LinearImage aa_image;
+  LinearImage aa_image;
   if (antialiased) outcome = render_with(args.method, scene, chosen.camera, settings);
   for (int r = 0; r < args.repeat; ++r) {
     const auto start = std::chrono::steady_clock::now();
@@ -93,7 +94,7 @@ void run_render(const RenderArgs& args) {
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   if (antialiased) {
-    raster::write_linear_colors(aa_image, outcome.frame);
+    write_linear_colors(aa_image, outcome.frame);
     outcome.stats["antialiasing"] = aa_stats;
   }
   // The overlay goes on the colour image after timing: it is a view of the frame, not rendering.
@@ -125,7 +126,7 @@ void run_render(const RenderArgs& args) {
     write_text_file(args.stats, stats.dump(2) + "\n");
   }
   const std::string what = antialiased ? fmt::format("--aa {} --filter {} (radius {})", aa_method_name(aa),
-                                                      raster::filter_name(filter.kind), filter.radius)
+                                                      filter_name(filter.kind), filter.radius)
                                         : args.method;
   fmt::print("{}: {}x{} with {} from camera '{}': {:.3f} ms per frame (median of {}), {} pixels covered\n",
              args.scene, frame.width, frame.height, what, chosen.name, median_ms, args.repeat, covered);

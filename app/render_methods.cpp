@@ -6,7 +6,8 @@
 
 #include "app/bsp_cache.hpp"
 #include "bsp/render_painter.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
 #include "raster/depth_sort.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/scanline_surfaces.hpp"
@@ -88,7 +89,7 @@ RenderOutcome render_depth_sort(const Scene& scene, const Camera& camera, const 
                                                   {"5_projections_disjoint", s.passed_test[5]},
                                                   {"6_behind_over_overlap", s.passed_test[6]}}},
                                  {"reordered", s.reordered}, {"splits", s.splits},
-                                 {"orient3d_calls", s.orient.calls}, {"orient3d_exact", s.orient.exact_fallbacks}}},
+                                 {"orient3d_calls", s.orient.calls}, {"orient3d_exact", s.orient.exact}}},
                    {"stages_ms", {{"sort", s.sort_ms}, {"paint", s.paint_ms}, {"resolve", s.resolve_ms}}}};
   return outcome;
 }

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/backface.hpp"
 #include "raster/fixed_point.hpp"
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 #include "raster/render_zbuffer.hpp"
 #include "raycast/ray_caster.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "mesh/camera_fit.hpp"
 #include "mesh/camera_json.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::app {
 

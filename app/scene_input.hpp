@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline::app {
 

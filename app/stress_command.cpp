@@ -9,7 +9,8 @@
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
 #include "app/stress/stress_runner.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
+#include "app/usage_error.hpp"
 
 namespace sightline::app {
 namespace {

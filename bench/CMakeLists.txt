@@ -2,20 +2,19 @@
 # by side; see README "Benchmarks" for the commands and figures.
 function(sightline_bench name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE benchmark::benchmark sightline_warnings)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark sightline_library sightline_build_settings)
   target_compile_definitions(${name} PRIVATE SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIGHTLINE_TEST_SCALE=1)
 endfunction()
 
 sightline_bench(raycast_bench raycast_bench.cpp)
-target_link_libraries(raycast_bench PRIVATE sightline::raycast nlohmann_json::nlohmann_json)
+target_link_libraries(raycast_bench PRIVATE nlohmann_json::nlohmann_json)
 
 sightline_bench(check_bench check_bench.cpp)
-target_link_libraries(check_bench PRIVATE sightline::check sightline::raycast nlohmann_json::nlohmann_json)
+target_link_libraries(check_bench PRIVATE nlohmann_json::nlohmann_json)
 
 # The 2D raster algorithms (lines, circles, fills, clipping): one executable, raster2d_bench.
 sightline_bench(raster2d_bench raster2d_bench.cpp clip2d_bench.cpp)
-target_link_libraries(raster2d_bench PRIVATE sightline::raster)
+
 
 # zbuffer_bench: the z-buffer and its peers (bench/peers/) on the same scenes in one run, e.g.
 #   build/bench/zbuffer_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -26,13 +25,11 @@ sightline_bench(zbuffer_bench
   peers/embree_peer.cpp
   peers/llvmpipe_peer.cpp
   zbuffer_bench.cpp)
-target_link_libraries(zbuffer_bench PRIVATE sightline::raster sightline::raycast sightline::check TBB::tbb
+target_link_libraries(zbuffer_bench PRIVATE TBB::tbb
   nlohmann_json::nlohmann_json PkgConfig::OSMESA)
 
 # bsp_bench: build (exact vs plain double), traversal and painter on generated and shared meshes.
 sightline_bench(bsp_bench bsp_bench.cpp)
-target_link_libraries(bsp_bench PRIVATE sightline::bsp sightline::check sightline::raycast sightline::mesh)
 
 # aa_bench: exact area sampling per filter and every supersampling pattern, error beside speed.
 sightline_bench(aa_bench aa_bench.cpp)
-target_link_libraries(aa_bench PRIVATE sightline::bsp sightline::raycast sightline::raster sightline::mesh)

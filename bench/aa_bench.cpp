@@ -50,10 +50,10 @@ double rmse(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) 
 
 void BM_ExactCoverage(benchmark::State& state) {
   const AaFixture& f = fixture();
-  const raster::PixelFilter filter = raster::default_filter(static_cast<raster::FilterKind>(state.range(0)));
+  const PixelFilter filter = default_filter(static_cast<FilterKind>(state.range(0)));
   bsp::ExactCoverageStats stats;
   for (auto _ : state) benchmark::DoNotOptimize(bsp::render_exact_coverage(f.scene, f.tree, f.camera, {filter}, &stats));
-  state.SetLabel(raster::filter_name(filter.kind));
+  state.SetLabel(filter_name(filter.kind));
   state.counters["mpix_per_s"] = benchmark::Counter(double(f.camera.width) * f.camera.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["visible_parts"] = double(stats.visible_parts);
 }
@@ -62,14 +62,14 @@ BENCHMARK(BM_ExactCoverage)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecon
 void BM_Supersample(benchmark::State& state) {
   const AaFixture& f = fixture();
   static const char* kPatterns[] = {"grid", "jitter", "random", "halton"};
-  const raster::SamplingSpec spec =
-      raster::parse_sampling(std::string(kPatterns[state.range(0)]) + ":" + std::to_string(state.range(1)));
-  const raster::PixelFilter box = raster::default_filter(raster::FilterKind::Box);
-  raster::LinearImage image;
+  const SamplingSpec spec =
+      parse_sampling(std::string(kPatterns[state.range(0)]) + ":" + std::to_string(state.range(1)));
+  const PixelFilter box = default_filter(FilterKind::Box);
+  LinearImage image;
   for (auto _ : state)
-    image = raster::pattern_is_shared(spec.pattern) ? raster::render_supersampled_zbuffer(f.scene, f.camera, spec, box)
+    image = pattern_is_shared(spec.pattern) ? raster::render_supersampled_zbuffer(f.scene, f.camera, spec, box)
                                                     : raycast::render_supersampled_raycast(f.scene, *f.caster, f.camera, spec, box);
-  state.SetLabel(raster::sampling_name(spec) + (raster::pattern_is_shared(spec.pattern) ? " zbuffer" : " raycast"));
+  state.SetLabel(sampling_name(spec) + (pattern_is_shared(spec.pattern) ? " zbuffer" : " raycast"));
   state.counters["msamples_per_s"] = benchmark::Counter(double(f.camera.width) * f.camera.height * double(spec.samples) * 1e-6,
                                                         benchmark::Counter::kIsIterationInvariantRate);
   state.counters["rmse"] = rmse(image.color, f.exact_box);

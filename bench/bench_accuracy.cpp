@@ -6,7 +6,7 @@
 #include <mutex>
 #include <sys/resource.h>
 
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raycast/ray_caster.hpp"
 

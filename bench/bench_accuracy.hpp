@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "bench/bench_scenes.hpp"
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 
 namespace sightline::bench {
 

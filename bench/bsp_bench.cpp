@@ -13,8 +13,8 @@
 #include <memory>
 #include <mutex>
 
-#include "app/check/check_views.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/check_views.hpp"
+#include "check/frame_comparison.hpp"
 #include "bench/bsp_generated_scene.hpp"
 #include "bsp/build_baseline.hpp"
 #include "bsp/build_tree.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mesh/mesh_report.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bench {
 

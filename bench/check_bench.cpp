@@ -4,7 +4,7 @@
 // Run: build/bench/check_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "bench/support/bench_scenes.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raycast/ray_caster.hpp"

@@ -16,7 +16,7 @@
 #include "bench/bench_registry.hpp"
 #include "bench/peers/peers.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 #include "raster/zbuffer_renderer.hpp"
 
 namespace sightline::bench {
@@ -111,13 +111,13 @@ void BM_ColorResolve(benchmark::State& state, const std::string& key) {
   const bool parallel = state.range(0) != 0;
   for (auto _ : state) {
     if (parallel)
-      raster::resolve_colors_parallel(b->scene, b->camera, frame);
+      resolve_colors_parallel(b->scene, b->camera, frame);
     else
-      raster::resolve_colors(b->scene, b->camera, frame);
+      resolve_colors(b->scene, b->camera, frame);
     benchmark::DoNotOptimize(frame.color.data());
   }
   Frame serial = frame;
-  raster::resolve_colors(b->scene, b->camera, serial);
+  resolve_colors(b->scene, b->camera, serial);
   state.counters["color_mismatch_vs_serial"] = static_cast<double>(
       std::inner_product(frame.color.begin(), frame.color.end(), serial.color.begin(), std::size_t{0}, std::plus<>(),
                          [](const Rgba8& x, const Rgba8& y) { return x == y ? std::size_t{0} : std::size_t{1}; }));

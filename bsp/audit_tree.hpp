@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bsp/bsp_tree.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bsp {
 

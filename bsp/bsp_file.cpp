@@ -10,7 +10,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 #include "mesh/scene_hash.hpp"
 
 namespace sightline::bsp {

@@ -27,7 +27,7 @@
 #include <filesystem>
 
 #include "bsp/bsp_tree.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bsp {
 

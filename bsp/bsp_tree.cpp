@@ -5,7 +5,7 @@
 #include <limits>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 
 namespace sightline::bsp {
 

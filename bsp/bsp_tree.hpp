@@ -21,9 +21,9 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "bsp/exact_geometry.hpp"
-#include "mesh/bounds.hpp"
-#include "mesh/scene.hpp"
+#include "core/exact_predicates.hpp"
+#include <sightline/bounds.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline::bsp {
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "bsp/build_fragment_p.hpp"
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 #include "mesh/scene_hash.hpp"
 
 namespace sightline::bsp::detail {

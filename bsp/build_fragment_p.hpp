@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bsp/bsp_tree.hpp"
-#include "bsp/exact_geometry.hpp"
+#include "core/exact_predicates.hpp"
 
 namespace sightline::bsp::detail {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "bsp/bsp_tree.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bsp {
 

@@ -1,21 +1,22 @@
 #include "bsp/exact_coverage.hpp"
+#include "core/clock.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <tbb/parallel_for.h>
 
-#include "mesh/error.hpp"
-#include "raster/clip_polygon.hpp"
-#include "raster/composite.hpp"
+#include "core/invariant.hpp"
+#include "core/clip_half_space.hpp"
+#include "core/composite.hpp"
 #include "raster/convex_pieces.hpp"
-#include "raster/shading.hpp"
-#include "raster/view_transform.hpp"
+#include "core/shading.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::bsp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
 // Parts of a pixel smaller than this (in pixel^2) are rounding slivers along shared edges.
 constexpr double kMinArea = 1e-15;
@@ -34,15 +35,15 @@ struct ScreenFragments {
 };
 
 // Clips fragment corners (clip space) to near <= w <= far and projects them to pixel coordinates.
-std::size_t clip_and_project(std::vector<raster::ClipPoint>& a, std::vector<raster::ClipPoint>& b,
-                             const raster::ViewTransform& view, std::vector<glm::dvec2>& out) {
-  const auto lerp = [](const raster::ClipPoint& u, const raster::ClipPoint& v, double t) {
-    return raster::ClipPoint{u.x + t * (v.x - u.x), u.y + t * (v.y - u.y), u.w + t * (v.w - u.w)};
+std::size_t clip_and_project(std::vector<ClipPoint>& a, std::vector<ClipPoint>& b,
+                             const ViewTransform& view, std::vector<glm::dvec2>& out) {
+  const auto lerp = [](const ClipPoint& u, const ClipPoint& v, double t) {
+    return ClipPoint{u.x + t * (v.x - u.x), u.y + t * (v.y - u.y), u.w + t * (v.w - u.w)};
   };
   b.resize(a.size() + 1);
-  std::size_t n = raster::clip_to_half_space(a.data(), a.size(), b.data(), [&](const raster::ClipPoint& p) { return p.w - view.near; }, lerp);
+  std::size_t n = clip_to_half_space(a.data(), a.size(), b.data(), [&](const ClipPoint& p) { return p.w - view.near; }, lerp);
   a.resize(n + 1);
-  n = raster::clip_to_half_space(b.data(), n, a.data(), [&](const raster::ClipPoint& p) { return view.far - p.w; }, lerp);
+  n = clip_to_half_space(b.data(), n, a.data(), [&](const ClipPoint& p) { return view.far - p.w; }, lerp);
   out.clear();
   for (std::size_t i = 0; i < n; ++i)  // the z-buffer's mapping: pixel centres at i + 0.5
     out.push_back({(a[i].x / a[i].w + 1.0) * 0.5 * view.width, (1.0 - a[i].y / a[i].w) * 0.5 * view.height});
@@ -51,11 +52,11 @@ std::size_t clip_and_project(std::vector<raster::ClipPoint>& a, std::vector<rast
 
 ScreenFragments project_fragments(const Scene& scene, const BspTree& tree, const Camera& camera, raster::CullMode cull,
                                   ExactCoverageStats& s) {
-  const raster::ViewTransform view = raster::make_view_transform(camera);
+  const ViewTransform view = make_view_transform(camera);
   const std::vector<raster::CulledFaces> culling = raster::decide_culling(scene, camera, cull);
   const ViewFrustum frustum = make_view_frustum(camera);
   ScreenFragments out;
-  std::vector<raster::ClipPoint> a, b;
+  std::vector<ClipPoint> a, b;
   std::vector<glm::dvec2> screen;
   for (const std::uint32_t f : fragment_order(tree, camera.eye, VisitOrder::FrontToBack, &frustum, s.traversal)) {
     if (f == kNone) continue;
@@ -70,7 +71,7 @@ ScreenFragments project_fragments(const Scene& scene, const BspTree& tree, const
     a.clear();
     for (std::uint32_t k = 0; k < fragment.corner_count; ++k) a.push_back(view.to_clip(tree.corners[fragment.first_corner + k].point));
     const std::size_t n = clip_and_project(a, b, view, screen);
-    const double area = n >= 3 ? raster::polygon_area(screen.data(), n) : 0.0;
+    const double area = n >= 3 ? polygon_area(screen.data(), n) : 0.0;
     if (!(std::abs(area) > 0.0)) {
       ++s.fragments_clipped;
       continue;
@@ -87,7 +88,7 @@ ScreenFragments project_fragments(const Scene& scene, const BspTree& tree, const
     p.y0 = to_index(lo_y, view.height), p.y1 = to_index(hi_y, view.height);
     p.first = static_cast<std::uint32_t>(out.points.size());
     p.count = static_cast<std::uint32_t>(screen.size());
-    p.shade = glm::dvec3(raster::shade_primitive(scene, fragment.triangle, camera.eye));
+    p.shade = glm::dvec3(shade_primitive(scene, fragment.triangle, camera.eye));
     out.points.insert(out.points.end(), screen.begin(), screen.end());
     out.polygons.push_back(p);
   }
@@ -97,20 +98,20 @@ ScreenFragments project_fragments(const Scene& scene, const BspTree& tree, const
 // Where the filter of pixel p reaches: pixels q = p + (dx, dy) with |dx|, |dy| <= reach, and
 // the integral of p's filter over each of those squares.
 struct FilterFootprint {
-  raster::PixelFilter filter;
+  PixelFilter filter;
   int reach = 0;
   std::vector<double> square;  // (2 reach + 1)^2, row-major in (dy, dx)
 
-  explicit FilterFootprint(const raster::PixelFilter& f) : filter(f) {
-    reach = f.kind == raster::FilterKind::Box ? 0 : static_cast<int>(std::ceil(f.radius + 0.5)) - 1;
+  explicit FilterFootprint(const PixelFilter& f) : filter(f) {
+    reach = f.kind == FilterKind::Box ? 0 : static_cast<int>(std::ceil(f.radius + 0.5)) - 1;
     const raster::ConvexPiece unit = raster::square_piece(0.0, 0.0, 1.0);
     for (int dy = -reach; dy <= reach; ++dy)
       for (int dx = -reach; dx <= reach; ++dx) square.push_back(integral(unit, dx, dy));
   }
   // Integral of the filter of pixel q + (dx, dy) over a part of q (in q's local coordinates).
   double integral(const raster::ConvexPiece& part, int dx, int dy) const {
-    if (filter.kind == raster::FilterKind::Box) return part.area();
-    return raster::filter_integral(filter, {0.5 + dx, 0.5 + dy}, part.v.data(), part.n);
+    if (filter.kind == FilterKind::Box) return part.area();
+    return filter_integral(filter, {0.5 + dx, 0.5 + dy}, part.v.data(), part.n);
   }
   double square_weight(int dx, int dy) const { return square[static_cast<std::size_t>((dy + reach) * (2 * reach + 1) + dx + reach)]; }
 };
@@ -215,7 +216,7 @@ void BandPainter::run(const std::vector<std::uint32_t>& polygons, const glm::dve
 
 CoverageImage render_exact_coverage(const Scene& scene, const BspTree& tree, const Camera& camera,
                                     const ExactCoverageOptions& options, ExactCoverageStats* stats) {
-  raster::validate_filter(options.filter);
+  validate_filter(options.filter);
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());
   ExactCoverageStats local;
   ExactCoverageStats& s = stats ? *stats : local;
@@ -232,7 +233,7 @@ CoverageImage render_exact_coverage(const Scene& scene, const BspTree& tree, con
     for (int b = fragments.polygons[p].y0 / kBandRows; b <= fragments.polygons[p].y1 / kBandRows; ++b)
       band_polygons[static_cast<std::size_t>(b)].push_back(p);
   std::vector<Band> bands(static_cast<std::size_t>(band_count));
-  const glm::dvec3 background(raster::background_linear());
+  const glm::dvec3 background(background_linear());
   tbb::parallel_for(0, band_count, [&](int b) {
     Band& band = bands[static_cast<std::size_t>(b)];
     band.y0 = b * kBandRows, band.y1 = std::min(height, band.y0 + kBandRows);
@@ -265,7 +266,7 @@ CoverageImage render_exact_coverage(const Scene& scene, const BspTree& tree, con
           if (x - dx >= 0 && x - dx < width && y - dy >= 0 && y - dy < height) weight += footprint.square_weight(dx, dy);
       image.color[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] /= weight;
     }
-  s.ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  s.ms = elapsed_ms(start);
   return image;
 }
 

@@ -26,15 +26,15 @@
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/backface.hpp"
-#include "raster/pixel_filter.hpp"
+#include "core/pixel_filter.hpp"
 
 namespace sightline::bsp {
 
 struct ExactCoverageOptions {
-  raster::PixelFilter filter;  // box by default
+  PixelFilter filter;  // box by default
   raster::CullMode cull = raster::CullMode::Auto;
 };
 

@@ -1,4 +1,5 @@
 #include "bsp/render_painter.hpp"
+#include "core/clock.hpp"
 
 #include <boost/container/small_vector.hpp>
 #include <chrono>
@@ -6,20 +7,17 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.hpp"
-#include "raster/composite.hpp"
+#include "core/invariant.hpp"
+#include "core/composite.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 
 namespace sightline::bsp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
 
 // One chord of a lineage as a screen-space test: the pixel is on the fragment's side when
 // (a + b * px + c * py >= 0) == front, with (px, py) the pixel centre.
@@ -37,7 +35,7 @@ struct ChordTest {
 // eye is on (the chord has the front on its left seen from t's front). N . d is affine in the
 // pixel centre, and the coefficients depend on (chord, triangle, view) only, so every fragment of
 // t on either side of the cut computes bit-identical values.
-ChordTest chord_test(const Chord& chord, bool front, double sigma, const raster::ViewTransform& view) {
+ChordTest chord_test(const Chord& chord, bool front, double sigma, const ViewTransform& view) {
   const glm::dvec3 n = glm::cross(chord.point - view.eye, chord.direction) * -sigma;
   // d(px, py) = forward + right * u / scale_x + up * v / scale_y, u = 2 px / W - 1, v = 1 - 2 py / H.
   const double along = glm::dot(n, view.forward), across = glm::dot(n, view.right) / view.scale_x,
@@ -53,12 +51,12 @@ struct PixelBox {
   int min_x, max_x, min_y, max_y;
 };
 
-bool fragment_pixel_box(const BspTree& tree, const Fragment& f, const raster::ViewTransform& view, PixelBox& box) {
+bool fragment_pixel_box(const BspTree& tree, const Fragment& f, const ViewTransform& view, PixelBox& box) {
   double lo_x = HUGE_VAL, hi_x = -HUGE_VAL, lo_y = HUGE_VAL, hi_y = -HUGE_VAL;
   const double focal = 0.5 * std::max(view.width * view.scale_x, view.height * view.scale_y);
   for (std::uint32_t k = f.first_corner; k < f.first_corner + f.corner_count; ++k) {
     const FragmentCorner& c = tree.corners[k];
-    const raster::ClipPoint p = view.to_clip(c.point);
+    const ClipPoint p = view.to_clip(c.point);
     if (!(p.w > 0.5 * view.near)) return false;
     // A loose corner (nearly parallel planes) could sit noticeably off its centre on screen.
     if (static_cast<double>(c.radius) * 4.0 * focal > 0.25 * p.w) return false;
@@ -91,7 +89,7 @@ void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index,
   if (n == 0) return;
 
   // The lineage's chords as pixel tests.
-  const raster::ViewTransform& view = prepared.view;
+  const ViewTransform& view = prepared.view;
   const Triangle& tri = scene.triangles[f.triangle];
   const int facing = orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
   const double sigma = facing < 0 ? -1.0 : 1.0;
@@ -102,7 +100,7 @@ void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index,
   if (!tests.empty() && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
 
   const SceneMesh& mesh = scene.mesh_of(f.triangle);
-  const glm::vec3 shade = raster::shade_primitive(scene, f.triangle, view.eye);
+  const glm::vec3 shade = shade_primitive(scene, f.triangle, view.eye);
   const bool translucent = mesh.opacity < 1.0f;
   for (std::size_t k = 0; k < n; ++k) {
     raster::TriangleSetup t = batch[k];
@@ -118,7 +116,7 @@ void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index,
       const std::size_t i = canvas.frame.index(x, y);
       canvas.inv_w[i] = t.inv_w_at(e0, e1, e2);
       canvas.frame.id[i] = f.triangle;
-      canvas.color[i] = translucent ? raster::composite_over(canvas.color[i], shade, mesh.opacity) : shade;
+      canvas.color[i] = translucent ? composite_over(canvas.color[i], shade, mesh.opacity) : shade;
       if (canvas.layers) (*canvas.layers)[i].push_back(f.triangle);
       ++s.pixels_written;
       if (translucent) ++s.pixels_blended;
@@ -153,7 +151,7 @@ Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& came
   start = Clock::now();
   Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
                 std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
-                                       raster::background_linear()),
+                                       background_linear()),
                 make_frame(camera.width, camera.height), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
   visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
@@ -164,7 +162,7 @@ Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& came
   start = Clock::now();
   raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth);
   for (std::size_t i = 0; i < canvas.frame.pixel_count(); ++i)
-    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = raster::encode_srgb8(canvas.color[i]);
+    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = encode_srgb8(canvas.color[i]);
   s.resolve_ms = elapsed_ms(start);
   return std::move(canvas.frame);
 }

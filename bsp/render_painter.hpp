@@ -20,11 +20,11 @@
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/backface.hpp"
 #include "raster/fixed_point.hpp"
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
 
 namespace sightline::bsp {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.hpp"
-#include "raster/view_transform.hpp"
+#include "core/invariant.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::bsp {
 
@@ -18,7 +18,7 @@ TraversalStats& TraversalStats::operator+=(const TraversalStats& o) {
 }
 
 ViewFrustum make_view_frustum(const Camera& camera) {
-  const raster::ViewTransform v = raster::make_view_transform(camera);
+  const ViewTransform v = make_view_transform(camera);
   // A plane through the eye with normal n: dot(n, p - eye) >= 0.
   const auto through_eye = [&](const glm::dvec3& n) { return glm::dvec4(n, -glm::dot(n, v.eye)); };
   ViewFrustum f;

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "bsp/bsp_tree.hpp"
-#include "bsp/exact_geometry.hpp"
-#include "mesh/camera.hpp"
+#include "core/exact_predicates.hpp"
+#include <sightline/camera.hpp>
 
 namespace sightline::bsp {
 

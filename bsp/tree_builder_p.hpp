@@ -19,7 +19,8 @@
 
 #include "bsp/build_tree.hpp"
 #include "bsp/split_fragment_p.hpp"
-#include "mesh/error.hpp"
+#include "core/clock.hpp"
+#include "core/invariant.hpp"
 
 namespace sightline::bsp::detail {
 
@@ -61,7 +62,7 @@ class TreeBuilder {
   TreeBuilder(const Scene& scene, const BuildOptions& options) : scene_(scene), options_(options) {}
 
   BspTree build() {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = StageClock::now();
     const BuildParameters& p = options_.parameters;
     const std::string subject = scene_.source.string();
     if (p.candidates == 0) throw Error(subject, "BSP build: --candidates must be at least 1");
@@ -111,7 +112,7 @@ class TreeBuilder {
                               tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     BspTree tree = finalize_tree(scene_, pools_, stats);
     tree.parameters = p;
-    tree.stats.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    tree.stats.build_ms = elapsed_ms(start);
     return tree;
   }
 

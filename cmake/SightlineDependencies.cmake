@@ -13,7 +13,7 @@ find_package(embree 3 CONFIG REQUIRED)
 # Debian's OpenImageIO CMake target names a missing /usr/include/opencv4; pkg-config is clean.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# GMP rationals: the exact fallback of raster/exact_orient.cpp (CGAL uses GMP too).
+# GMP: the test oracles (exact rationals); CGAL uses it too.
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 # FFTW 3: the spectra of `sightline aliasing` (app/aliasing/spectrum.cpp only).
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)

@@ -1,32 +1,43 @@
-# Shared compile settings: one interface target every Sightline target links.
-add_library(sightline_warnings INTERFACE)
-target_compile_options(sightline_warnings INTERFACE
+# Compile settings of Sightline's own code: one interface target every Sightline target links
+# privately, so neither the warnings nor the sanitizer flags reach a program that uses the package.
+add_library(sightline_build_settings INTERFACE)
+target_compile_options(sightline_build_settings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # No fused multiply-add contraction: the fast and reference rasterizers must round identically.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # Calls between the engine's own functions stay direct inside the shared library.
+  -fno-semantic-interposition)
 # glm: radians everywhere, no experimental warnings.
-target_compile_definitions(sightline_warnings INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_compile_definitions(sightline_build_settings INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+# Internal headers are named from the source tree ("raster/zbuffer_renderer.hpp"), public ones as
+# <sightline/...> from include/.
+target_include_directories(sightline_build_settings INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 
 if(SIGHTLINE_FUZZ)
   # Coverage for libFuzzer in every library; the fuzz executables add -fsanitize=fuzzer (main).
-  target_compile_options(sightline_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                                                      -fno-sanitize-recover=undefined)
-  target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(sightline_build_settings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                            -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sightline_build_settings INTERFACE -fsanitize=address,undefined)
 elseif(SIGHTLINE_SANITIZE)
-  target_compile_definitions(sightline_warnings INTERFACE SIGHTLINE_SANITIZED=1)
+  target_compile_definitions(sightline_build_settings INTERFACE SIGHTLINE_SANITIZED=1)
   # -fno-sanitize=vptr: CGAL's arrangement DCEL (used by the 2D clipping oracle) downcasts its
   # in-place list nodes to derived face types; UBSan's vptr check reports that as a bad downcast
   # though the object is the derived type CGAL allocated. Every other UBSan check stays on.
-  target_compile_options(sightline_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
-                                                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(sightline_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(sightline_build_settings INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+                                                            -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sightline_build_settings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Helper: a static library per top-level folder, aliased as sightline::<name>.
-function(sightline_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(sightline_${name} STATIC ${ARG_SOURCES})
-  add_library(sightline::${name} ALIAS sightline_${name})
-  target_include_directories(sightline_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(sightline_${name} PUBLIC sightline_warnings ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+# Helper: the sources of one layer (a top-level folder) as an object library; the objects of every
+# layer make up the one shared library, sightline::sightline (see the top-level CMakeLists.txt).
+# DEPS are the third-party libraries the layer's sources compile against; they are linked into
+# the shared library privately.
+set_property(GLOBAL PROPERTY SIGHTLINE_LAYERS "")
+set_property(GLOBAL PROPERTY SIGHTLINE_LAYER_DEPS "")
+function(sightline_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(sightline_${name} OBJECT ${ARG_SOURCES})
+  target_link_libraries(sightline_${name} PRIVATE sightline_build_settings glm::glm ${ARG_DEPS})
+  set_property(GLOBAL APPEND PROPERTY SIGHTLINE_LAYERS sightline_${name})
+  set_property(GLOBAL APPEND PROPERTY SIGHTLINE_LAYER_DEPS ${ARG_DEPS})
 endfunction()

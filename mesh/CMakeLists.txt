@@ -1,8 +1,6 @@
 # sightline::mesh — scene input: mesh files (OpenMesh for PLY), scene and camera JSON, reports.
-sightline_library(mesh
+sightline_layer(mesh
   SOURCES
-    error.cpp
-    camera.cpp
     camera_fit.cpp
     camera_json.cpp
     json_read.cpp
@@ -19,5 +17,4 @@ sightline_library(mesh
     scene_limits.cpp
     scene_loader.cpp
     triangulate.cpp
-  PUBLIC_DEPS glm::glm
-  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore)
+  DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore)

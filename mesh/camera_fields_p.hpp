@@ -1,7 +1,7 @@
 // The camera JSON object, shared by camera files and a scene's "cameras".
 #pragma once
 
-#include "mesh/camera.hpp"
+#include <sightline/camera.hpp>
 #include "mesh/json_read_p.hpp"
 
 namespace sightline {

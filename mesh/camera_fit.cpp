@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 

@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "mesh/bounds.hpp"
-#include "mesh/camera.hpp"
+#include <sightline/bounds.hpp>
+#include <sightline/camera.hpp>
 
 namespace sightline {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "mesh/camera.hpp"
+#include <sightline/camera.hpp>
 
 namespace sightline {
 

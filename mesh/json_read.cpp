@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 namespace {

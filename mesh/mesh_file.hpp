@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline {
 

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 
 namespace sightline {
 namespace {

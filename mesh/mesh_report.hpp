@@ -4,7 +4,7 @@
 #include <glm/vec3.hpp>
 #include <span>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline {
 

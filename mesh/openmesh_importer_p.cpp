@@ -10,7 +10,7 @@
 #include <sstream>
 #include <streambuf>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 namespace {

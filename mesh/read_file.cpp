@@ -6,7 +6,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 

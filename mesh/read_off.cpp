@@ -12,7 +12,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/mesh_readers_p.hpp"
 #include "mesh/text_scan_p.hpp"
 

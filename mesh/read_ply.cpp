@@ -26,7 +26,7 @@
 #include <optional>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/mesh_readers_p.hpp"
 #include "mesh/openmesh_importer_p.hpp"
 #include "mesh/text_scan_p.hpp"

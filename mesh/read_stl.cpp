@@ -13,7 +13,7 @@
 #include <cstring>
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/mesh_readers_p.hpp"
 #include "mesh/text_scan_p.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline {
 

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <type_traits>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline {
 

@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 
@@ -21,24 +19,6 @@ void check_scene_precision(const Scene& scene, const std::string& subject) {
     throw Error(subject, fmt::format("the scene lies {:.3g} units from the origin but is only {:.3g} across; beyond {:.3g} "
                                      "times its size doubles cannot resolve it (move it towards the origin)",
                                      offset, extent, kMaxOffsetToExtent));
-}
-
-std::uint64_t memory_budget_bytes() {
-  if (const char* env = std::getenv("SIGHTLINE_MEMORY_LIMIT_MB"); env && *env) {
-    const double mb = std::atof(env);
-    if (mb > 0) return static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
-  }
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page_size <= 0) return std::uint64_t{16} << 30;
-  return static_cast<std::uint64_t>(0.8 * static_cast<double>(pages) * static_cast<double>(page_size));
-}
-
-void check_memory_estimate(std::uint64_t bytes, const std::string& what, const std::string& subject) {
-  const std::uint64_t budget = memory_budget_bytes();
-  if (bytes > budget)
-    throw Error(subject, fmt::format("needs about {} MiB for {}, more than the {} MiB budget (set SIGHTLINE_MEMORY_LIMIT_MB "
-                                     "to change it)",
-                                     bytes >> 20, what, budget >> 20));
 }
 
 }  // namespace sightline

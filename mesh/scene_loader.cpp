@@ -12,7 +12,7 @@
 #include <glm/matrix.hpp>
 
 #include "mesh/camera_fields_p.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/json_read_p.hpp"
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"

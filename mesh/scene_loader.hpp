@@ -11,7 +11,7 @@
 
 #include <filesystem>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline {
 

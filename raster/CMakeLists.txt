@@ -1,6 +1,6 @@
 # sightline::raster — frame, camera transform, homogeneous clipping, fixed-point z-buffer, image I/O,
 # and the classic 2D raster algorithms (lines, circles, fills, clipping) with the wireframe overlay.
-sightline_library(raster
+sightline_layer(raster
   SOURCES
     backface.cpp
     binning.cpp
@@ -9,28 +9,22 @@ sightline_library(raster
     clip_line_cohen_sutherland.cpp
     clip_line_liang_barsky.cpp
     clip_polygon_2d.cpp
-    composite.cpp
     depth_format.cpp
     depth_sort.cpp
-    exact_orient.cpp
     fast_setup.cpp
     convex_pieces.cpp
     fixed_point.cpp
-    frame.cpp
     image_io.cpp
     line_dda.cpp
     line_midpoint.cpp
     polygon_fill.cpp
-    pixel_filter.cpp
     primitive_setup.cpp
     raster_isa.cpp
     render_zbuffer.cpp
-    sample_pattern.cpp
     scanline_surfaces.cpp
     setup_kernels_avx2.cpp
     setup_kernels_avx512.cpp
     setup_kernels_scalar.cpp
-    shading.cpp
     span_fill.cpp
     supersample.cpp
     surface_list.cpp
@@ -39,16 +33,14 @@ sightline_library(raster
     tile_kernels_scalar.cpp
     triangle_setup.cpp
     view_polygons.cpp
-    view_transform.cpp
     warnock.cpp
     wireframe.cpp
     zbuffer_reference.cpp
     zbuffer_renderer.cpp
-  PUBLIC_DEPS sightline::mesh glm::glm
-  PRIVATE_DEPS fmt::fmt PkgConfig::OIIO PkgConfig::GMP TBB::tbb)
+  DEPS fmt::fmt PkgConfig::OIIO TBB::tbb)
 
 # Per-instruction-set kernels: their own flags, chosen at run time (raster/raster_isa.cpp). No FMA
-# flag anywhere, and -ffp-contract=off from sightline_warnings, so float operations round exactly
+# flag anywhere, and -ffp-contract=off from sightline_build_settings, so float operations round exactly
 # as in the scalar reference.
 set_source_files_properties(tile_kernels_avx2.cpp setup_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 set_source_files_properties(tile_kernels_avx512.cpp setup_kernels_avx512.cpp PROPERTIES

@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline::raster {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <limits>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::raster {
 namespace {

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 
 namespace sightline::raster {
 

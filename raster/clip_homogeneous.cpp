@@ -1,6 +1,6 @@
 #include "raster/clip_homogeneous.hpp"
 
-#include "raster/clip_polygon.hpp"
+#include "core/clip_half_space.hpp"
 
 namespace sightline::raster {
 

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 

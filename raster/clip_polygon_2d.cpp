@@ -3,8 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
-#include "raster/clip_polygon.hpp"
+#include <sightline/error.hpp>
+#include "core/clip_half_space.hpp"
 
 namespace sightline::raster {
 namespace {

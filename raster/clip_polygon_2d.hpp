@@ -1,6 +1,6 @@
 // Sutherland-Hodgman polygon clipping in 2D (Sutherland & Hodgman 1974): against an upright
 // rectangle or any convex window, one border at a time, through the half-space core shared with
-// the 3D homogeneous clipper (raster/clip_polygon.hpp).
+// the 3D homogeneous clipper (core/clip_half_space.hpp).
 //
 // Any subject polygon is accepted (concave or self-intersecting). The result is one polygon: where
 // the true intersection has several pieces, they come out joined by zero-width bridges along the

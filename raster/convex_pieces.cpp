@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "mesh/error.hpp"
-#include "raster/clip_polygon.hpp"
-#include "raster/pixel_filter.hpp"
+#include "core/invariant.hpp"
+#include "core/clip_half_space.hpp"
+#include "core/pixel_filter.hpp"
 
 namespace sightline::raster {
 namespace {

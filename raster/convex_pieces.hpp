@@ -1,5 +1,5 @@
 // Convex pieces of a pixel and their Boolean operations with a convex polygon, by Sutherland-Hodgman
-// clipping against the polygon's edges (raster/clip_polygon.hpp): the intersection is the piece
+// clipping against the polygon's edges (core/clip_half_space.hpp): the intersection is the piece
 // clipped to every edge, and the difference is split along the edges into convex parts (the part
 // outside edge 1, then the part inside edge 1 and outside edge 2, ...), which are disjoint and
 // tile piece minus polygon. This keeps what remains uncovered of a pixel as convex pieces while

@@ -7,11 +7,11 @@
 #include <limits>
 #include <list>
 
-#include "mesh/error.hpp"
-#include "mesh/stopwatch.hpp"
-#include "raster/clip_polygon.hpp"
+#include "core/invariant.hpp"
+#include "core/clock.hpp"
+#include "core/clip_half_space.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 
 namespace sightline::raster {
 namespace {

@@ -9,7 +9,7 @@
 // overlap or interpenetration), and P or Q is split by the other's plane. Plane sides and the
 // projection test (a separating plane through the eye and an edge) use exact orient3d.
 // A sixth test follows the five: over the overlap of the two projections (Sutherland-Hodgman,
-// raster/clip_polygon.hpp) each plane's 1/w is affine in screen position, so comparing them at the
+// core/clip_half_space.hpp) each plane's 1/w is affine in screen position, so comparing them at the
 // overlap's vertices decides whether P is behind Q wherever both are seen. It settles pairs the
 // infinite-plane tests cannot (a floor triangle behind a wall straddles the wall's plane), so
 // only true interpenetration and true cycles are split. Painting uses the z-buffer's rasterizer
@@ -18,10 +18,10 @@
 
 #include <cstdint>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/exact_orient.hpp"
-#include "raster/frame.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include "core/exact_predicates.hpp"
+#include <sightline/frame.hpp>
 #include "raster/surface_options.hpp"
 #include "raster/view_polygons.hpp"
 
@@ -35,7 +35,7 @@ struct DepthSortStats {
   std::uint64_t reordered = 0;        // Q moved in front of P
   std::uint64_t splits = 0;           // polygons split to break a cycle
   std::uint64_t painted = 0;          // polygons painted (after splits)
-  OrientStats orient;
+  PredicateStats orient;  // orient3d calls of the plane-side and overlap tests
   double sort_ms = 0.0, paint_ms = 0.0, resolve_ms = 0.0;
 };
 

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/binned_triangle_p.hpp"
 #include "raster/binning_p.hpp"
 #include "raster/primitive_setup.hpp"

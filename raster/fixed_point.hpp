@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "raster/clip_homogeneous.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 

@@ -10,7 +10,7 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::raster {
 namespace {

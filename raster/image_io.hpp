@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 
 namespace sightline::raster {
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/exact_int_p.hpp"
 
 namespace sightline::raster {

@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/backface.hpp"
 #include "raster/clip_homogeneous.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/triangle_setup.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 

@@ -16,12 +16,12 @@
 #include <cstdint>
 #include <string>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/backface.hpp"
 #include "raster/depth_format.hpp"
 #include "raster/fixed_point.hpp"
-#include "raster/frame.hpp"
+#include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
 #include "raster/raster_isa.hpp"
 

@@ -5,10 +5,10 @@
 
 #include "raster/render_zbuffer.hpp"
 #include "raster/row_span.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 #include "raster/surface_list.hpp"
 
-#include "mesh/stopwatch.hpp"
+#include "core/clock.hpp"
 
 namespace sightline::raster {
 namespace {

@@ -12,9 +12,9 @@
 
 #include <cstdint>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/frame.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
 #include "raster/surface_options.hpp"
 

@@ -5,7 +5,7 @@
 #include <climits>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>

@@ -1,21 +1,21 @@
 #include "raster/supersample.hpp"
+#include "core/clock.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "mesh/error.hpp"
-#include "raster/composite.hpp"
-#include "raster/shading.hpp"
-#include "raster/view_transform.hpp"
+#include "core/invariant.hpp"
+#include "core/composite.hpp"
+#include "core/shading.hpp"
+#include "core/view_transform.hpp"
 #include "raster/zbuffer_renderer.hpp"
 
 namespace sightline::raster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double elapsed_ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
+using Clock = StageClock;
 
 // The scene sheared so that the image moves by -shift pixels: what lay at pixel position
 // c + shift is drawn at c. x_c / w shifts by -2 shift.x / W, y_c / w by +2 shift.y / H; linear
@@ -29,27 +29,6 @@ void shear_vertices(const Scene& scene, const ViewTransform& view, glm::dvec2 sh
 }
 
 }  // namespace
-
-std::vector<glm::dvec3> primitive_shades(const Scene& scene, const Camera& camera) {
-  std::vector<glm::dvec3> shades(scene.triangles.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, shades.size(), 1 << 12), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i)
-      shades[i] = glm::dvec3(shade_primitive(scene, static_cast<std::uint32_t>(i), camera.eye));
-  });
-  return shades;
-}
-
-std::vector<SampleTap> sample_taps(const PixelFilter& filter, glm::dvec2 offset) {
-  // Pixel p takes the sample of pixel q = p + (dx, dy), which lies offset + (dx, dy) - 0.5 from its centre.
-  std::vector<SampleTap> taps;
-  const int reach = static_cast<int>(std::ceil(filter.radius + 0.5));
-  for (int dy = -reach; dy <= reach; ++dy)
-    for (int dx = -reach; dx <= reach; ++dx) {
-      const double w = filter_value(filter, offset.x + dx - 0.5, offset.y + dy - 0.5);
-      if (w != 0.0) taps.push_back({dx, dy, w});
-    }
-  return taps;
-}
 
 LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera, const SamplingSpec& spec,
                                         const PixelFilter& filter, const ZBufferOptions& options, SupersampleStats* stats) {
@@ -106,11 +85,6 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
   for (std::size_t i = 0; i < n; ++i) image.color[i] /= weight[i];
   s.filter_ms += elapsed_ms(start);
   return image;
-}
-
-void write_linear_colors(const LinearImage& image, Frame& frame) {
-  SL_CHECK(frame.color.size() == image.color.size());
-  for (std::size_t i = 0; i < image.color.size(); ++i) frame.color[i] = encode_srgb8(glm::vec3(image.color[i]));
 }
 
 }  // namespace sightline::raster

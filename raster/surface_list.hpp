@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 #include "raster/primitive_setup.hpp"
 
 namespace sightline::raster {

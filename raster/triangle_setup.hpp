@@ -23,7 +23,7 @@
 #include <cstdint>
 
 #include "raster/fixed_point.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 

@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "raster/clip_polygon.hpp"
+#include "core/clip_half_space.hpp"
 #include "raster/rasterize_triangle.hpp"
 
 namespace sightline::raster {

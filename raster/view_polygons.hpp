@@ -8,7 +8,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 #include "raster/primitive_setup.hpp"
 
 namespace sightline::raster {

@@ -3,11 +3,11 @@
 #include <optional>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 #include "raster/clip_homogeneous.hpp"
 #include "raster/clip_line.hpp"
 #include "raster/line_midpoint.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 namespace {
@@ -17,7 +17,7 @@ struct ClipSegment {
 };
 
 // The part of a -> b on the visible side of the near plane, interpolated from the inside end
-// towards the outside one like the polygon clipper (raster/clip_polygon.hpp).
+// towards the outside one like the polygon clipper (core/clip_half_space.hpp).
 std::optional<ClipSegment> clip_to_near(const ClipPoint& a, const ClipPoint& b, const ClipVolume& volume,
                                         WireframeStats& stats) {
   const double da = plane_distance(a, kClipNear, volume), db = plane_distance(b, kClipNear, volume);

@@ -10,9 +10,9 @@
 
 #include <cstdint>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/frame.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
 
 namespace sightline::raster {
 

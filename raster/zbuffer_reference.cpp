@@ -2,20 +2,18 @@
 #include <chrono>
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/depth_format.hpp"
+#include "core/clock.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 
 namespace sightline::raster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
 
 // Rasterizes every primitive in id order into keys (larger = nearer); key_at(t, e0, e1, e2) gives
 // a sample's key. The strict > keeps the first-drawn triangle on ties.

@@ -1,4 +1,5 @@
 #include "raster/zbuffer_renderer.hpp"
+#include "core/clock.hpp"
 
 #include <chrono>
 #include <fmt/format.h>
@@ -6,20 +7,17 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/binned_triangle_p.hpp"
 #include "raster/binning_p.hpp"
 #include "raster/fast_setup_p.hpp"
-#include "raster/shading.hpp"
+#include "core/shading.hpp"
 
 namespace sightline::raster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
 
 lanes::Functions setup_functions(RasterIsa isa) {
   switch (isa) {

@@ -27,9 +27,9 @@
 
 #include <memory>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/frame.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
 #include "raster/render_zbuffer.hpp"
 
 namespace sightline::raster {

@@ -1,9 +1,8 @@
 # sightline::raycast — the Embree 3 primary-ray caster (Embree stays private to this folder).
-sightline_library(raycast
+sightline_layer(raycast
   SOURCES
     all_hits.cpp
     embree_device.cpp
     ray_caster.cpp
     supersample_raycast.cpp
-  PUBLIC_DEPS sightline::raster
-  PRIVATE_DEPS embree fmt::fmt TBB::tbb)
+  DEPS embree fmt::fmt TBB::tbb)

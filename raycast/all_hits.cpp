@@ -1,4 +1,5 @@
 #include "raycast/all_hits.hpp"
+#include "core/clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,19 +8,16 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
-#include "mesh/error.hpp"
-#include "raster/composite.hpp"
-#include "raster/shading.hpp"
+#include "core/invariant.hpp"
+#include "core/composite.hpp"
+#include "core/shading.hpp"
 #include "raycast/embree_device_p.hpp"
 
 namespace sightline::raycast {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
 
 struct RawHit {
   unsigned geom_id, prim_id;
@@ -55,7 +53,7 @@ struct AllHitsCaster::Impl {
   double build_ms = 0.0;
 
   // Depth where the ray meets the triangle's plane, in double (as the primary caster refines it).
-  double depth_of(std::uint32_t id, const raster::ViewTransform& view, const glm::dvec3& direction, float embree_t) const {
+  double depth_of(std::uint32_t id, const ViewTransform& view, const glm::dvec3& direction, float embree_t) const {
     const Triangle& t = source->triangles[id];
     const glm::dvec3 a = source->vertices[t[0]], b = source->vertices[t[1]], c = source->vertices[t[2]];
     const glm::dvec3 n = glm::cross(b - a, c - a);
@@ -105,7 +103,7 @@ AllHitsCaster::AllHitsCaster(const Scene& scene) : impl_(std::make_unique<Impl>(
 
 AllHitsCaster::~AllHitsCaster() = default;
 
-std::vector<LayerHit> AllHitsCaster::hits(const raster::ViewTransform& view, int x, int y) const {
+std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int y) const {
   const Impl& m = *impl_;
   std::vector<RawHit> raw;
   GatherContext gather;
@@ -137,9 +135,9 @@ std::vector<LayerHit> AllHitsCaster::hits(const raster::ViewTransform& view, int
 
 Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats) const {
   const Impl& m = *impl_;
-  const raster::ViewTransform view = raster::make_view_transform(camera);
+  const ViewTransform view = make_view_transform(camera);
   Frame frame = make_frame(camera.width, camera.height);
-  const glm::vec3 background = raster::background_linear();
+  const glm::vec3 background = background_linear();
   struct Counts {
     std::uint64_t hits = 0, max_layers = 0;
   };
@@ -156,12 +154,12 @@ Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats) const {
         // Back to front: an opaque layer replaces what is behind it, a translucent one blends over.
         glm::vec3 color = background;
         for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
-          const glm::vec3 shade = raster::shade_primitive(*m.source, it->id, camera.eye);
+          const glm::vec3 shade = shade_primitive(*m.source, it->id, camera.eye);
           const float opacity = m.source->mesh_of(it->id).opacity;
-          color = opacity < 1.0f ? raster::composite_over(color, shade, opacity) : shade;
+          color = opacity < 1.0f ? composite_over(color, shade, opacity) : shade;
         }
         const std::size_t i = frame.index(x, y);
-        frame.color[i] = raster::encode_srgb8(color);
+        frame.color[i] = encode_srgb8(color);
         frame.id[i] = layers.front().id;
         frame.depth[i] = static_cast<float>(layers.front().depth);
       }

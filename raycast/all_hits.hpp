@@ -12,10 +12,10 @@
 #include <memory>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/frame.hpp"
-#include "raster/view_transform.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
+#include "core/view_transform.hpp"
 
 namespace sightline::raycast {
 
@@ -40,7 +40,7 @@ class AllHitsCaster {
   AllHitsCaster& operator=(const AllHitsCaster&) = delete;
 
   // Every hit with near <= depth <= far on the ray through pixel (x, y), nearest first.
-  std::vector<LayerHit> hits(const raster::ViewTransform& view, int x, int y) const;
+  std::vector<LayerHit> hits(const ViewTransform& view, int x, int y) const;
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::raycast {
 namespace {

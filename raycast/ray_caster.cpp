@@ -1,4 +1,5 @@
 #include "raycast/ray_caster.hpp"
+#include "core/clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,19 +11,16 @@
 #include <tbb/parallel_for.h>
 #include <vector>
 
-#include "mesh/error.hpp"
-#include "raster/shading.hpp"
-#include "raster/view_transform.hpp"
+#include "core/invariant.hpp"
+#include "core/shading.hpp"
+#include "core/view_transform.hpp"
 #include "raycast/embree_device_p.hpp"
 
 namespace sightline::raycast {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
-double elapsed_ms(Clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-}
 
 RTCBuildQuality embree_quality(BuildQuality q) {
   switch (q) {
@@ -74,7 +72,7 @@ struct RayCaster::Impl {
   }
 
   template <int N, class RayHitN, class IntersectN>
-  void trace_tile(const raster::ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
+  void trace_tile(const ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
 
@@ -125,7 +123,7 @@ double RayCaster::build_ms() const { return impl_->build_ms; }
 glm::dvec3 RayCaster::local_origin() const { return impl_->local_origin; }
 
 template <int N, class RayHitN, class IntersectN>
-void RayCaster::Impl::trace_tile(const raster::ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
+void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
                                  std::uint64_t& hits, IntersectN&& intersect_n) const {
   alignas(64) RayHitN packet;
   alignas(64) int valid[N];
@@ -164,7 +162,7 @@ void RayCaster::Impl::trace_tile(const raster::ViewTransform& view, int x0, int 
 
 Frame RayCaster::render(const Camera& camera, RayCastStats* stats) const {
   const Impl& m = *impl_;
-  const raster::ViewTransform view = raster::make_view_transform(camera);
+  const ViewTransform view = make_view_transform(camera);
   Frame frame = make_frame(camera.width, camera.height);
   const TileShape shape = tile_shape(m.options.packet_size);
   const int tiles_x = (camera.width + shape.width - 1) / shape.width;
@@ -215,7 +213,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats) const {
   const double trace_ms = elapsed_ms(start);
 
   const auto resolve_start = Clock::now();
-  raster::resolve_colors(*m.source, camera, frame);
+  resolve_colors(*m.source, camera, frame);
   if (stats) {
     stats->build_ms = m.build_ms;
     stats->trace_ms = trace_ms;

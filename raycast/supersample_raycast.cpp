@@ -1,42 +1,42 @@
 #include "raycast/supersample_raycast.hpp"
+#include "core/clock.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <tbb/parallel_for.h>
 
-#include "raster/composite.hpp"
-#include "raster/view_transform.hpp"
+#include "core/composite.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::raycast {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double elapsed_ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
+using Clock = StageClock;
 
 constexpr int kBandRows = 16;
 
 // The ray direction through image position (sx, sy), forward component 1 (t = linear depth).
-glm::dvec3 ray_direction(const raster::ViewTransform& view, double sx, double sy) {
+glm::dvec3 ray_direction(const ViewTransform& view, double sx, double sy) {
   const double u = 2.0 * sx / view.width - 1.0, v = 1.0 - 2.0 * sy / view.height;
   return view.forward + view.right * (u / view.scale_x) + view.up * (v / view.scale_y);
 }
 
 }  // namespace
 
-raster::LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
-                                                const raster::SamplingSpec& spec, const raster::PixelFilter& filter,
-                                                raster::SupersampleStats* stats) {
-  raster::validate_filter(filter);
-  raster::SupersampleStats local;
-  raster::SupersampleStats& s = stats ? *stats : local;
+LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
+                                                const SamplingSpec& spec, const PixelFilter& filter,
+                                                SupersampleStats* stats) {
+  validate_filter(filter);
+  SupersampleStats local;
+  SupersampleStats& s = stats ? *stats : local;
   s = {};
-  const raster::ViewTransform view = raster::make_view_transform(camera);
-  const std::vector<glm::dvec3> shades = raster::primitive_shades(scene, camera);
-  const glm::dvec3 background(raster::background_linear());
+  const ViewTransform view = make_view_transform(camera);
+  const std::vector<glm::dvec3> shades = primitive_shades(scene, camera);
+  const glm::dvec3 background(background_linear());
   const int width = camera.width, height = camera.height, n = spec.samples;
   // A sample of pixel q is at least |q - p| - 0.5 from p's centre in x and in y.
   const int reach = static_cast<int>(std::ceil(filter.radius + 0.5)) - 1;
-  raster::LinearImage image{width, height, std::vector<glm::dvec3>(static_cast<std::size_t>(width) * static_cast<std::size_t>(height))};
+  LinearImage image{width, height, std::vector<glm::dvec3>(static_cast<std::size_t>(width) * static_cast<std::size_t>(height))};
   std::vector<glm::dvec3> sample_color;
   std::vector<glm::dvec2> sample_position;  // offsets, kept so the gather need not hash again
   for (int y0 = 0; y0 < height; y0 += kBandRows) {
@@ -49,7 +49,7 @@ raster::LinearImage render_supersampled_raycast(const Scene& scene, const RayCas
     tbb::parallel_for(r0, r1, [&](int y) {
       for (int x = 0; x < width; ++x)
         for (int k = 0; k < n; ++k) {
-          const glm::dvec2 o = raster::sample_offset(spec, x, y, k);
+          const glm::dvec2 o = sample_offset(spec, x, y, k);
           const auto hit = caster.intersect(camera.eye, ray_direction(view, x + o.x, y + o.y), camera.near, camera.far);
           const std::size_t i = static_cast<std::size_t>(y - r0) * row_samples + static_cast<std::size_t>(x) * static_cast<std::size_t>(n) +
                                 static_cast<std::size_t>(k);
@@ -71,7 +71,7 @@ raster::LinearImage render_supersampled_raycast(const Scene& scene, const RayCas
               const std::size_t i = static_cast<std::size_t>(qy - r0) * row_samples +
                                     static_cast<std::size_t>(qx) * static_cast<std::size_t>(n) + static_cast<std::size_t>(k);
               const glm::dvec2 o = sample_position[i];
-              const double w = raster::filter_value(filter, qx + o.x - (x + 0.5), qy + o.y - (y + 0.5));
+              const double w = filter_value(filter, qx + o.x - (x + 0.5), qy + o.y - (y + 0.5));
               if (w == 0.0) continue;
               sum += w * sample_color[i];
               weight += w;

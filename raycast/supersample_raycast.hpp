@@ -8,19 +8,19 @@
 // pure function of the scene, camera, pattern and seed.
 #pragma once
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
-#include "raster/pixel_filter.hpp"
-#include "raster/sample_pattern.hpp"
-#include "raster/supersample.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include "core/pixel_filter.hpp"
+#include "core/sample_pattern.hpp"
+#include "core/reconstruction.hpp"
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::raycast {
 
 // Renders with any pattern and the filter. Throws Error for an invalid filter.
 // Precondition: validate_camera(camera) passed; the caster was built from this scene.
-raster::LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
-                                                const raster::SamplingSpec& spec, const raster::PixelFilter& filter,
-                                                raster::SupersampleStats* stats = nullptr);
+LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
+                                                const SamplingSpec& spec, const PixelFilter& filter,
+                                                SupersampleStats* stats = nullptr);
 
 }  // namespace sightline::raycast

@@ -7,8 +7,7 @@ set(SIGHTLINE_TEST_SCALE 1 CACHE STRING "Multiplier for randomized test case cou
 function(sightline_test_executable name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name}_tests ${ARG_SOURCES})
-  target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} sightline_warnings GTest::gtest GTest::gtest_main)
-  target_include_directories(${name}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} sightline_library sightline_build_settings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name}_tests PRIVATE
     SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SIGHTLINE_TEST_SCALE=${SIGHTLINE_TEST_SCALE})
@@ -21,8 +20,10 @@ function(sightline_test_executable name)
     DISCOVERY_TIMEOUT 120)
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(raster)
 add_subdirectory(raycast)
 add_subdirectory(bsp)
+add_subdirectory(check)
 add_subdirectory(app)

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline::app {
 

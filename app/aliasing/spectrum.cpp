@@ -6,7 +6,7 @@
 #include <mutex>
 #include <numbers>
 
-#include "mesh/error.hpp"
+#include "core/invariant.hpp"
 
 namespace sightline::app {
 namespace {
@@ -57,7 +57,7 @@ Spectrum windowed_spectrum(const std::vector<double>& image, int size) {
   return {size, dft(std::move(in), size, -1)};
 }
 
-std::vector<double> apply_filter(const std::vector<double>& image, int size, int scale, const raster::PixelFilter& filter) {
+std::vector<double> apply_filter(const std::vector<double>& image, int size, int scale, const PixelFilter& filter) {
   SL_CHECK(image.size() == static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
   std::vector<std::complex<double>> bins = dft(std::vector<std::complex<double>>(image.begin(), image.end()), size, -1);
   // Bin k of the fine grid is k / size cycles per fine pixel = k * scale / size per output pixel.
@@ -65,10 +65,10 @@ std::vector<double> apply_filter(const std::vector<double>& image, int size, int
   // step) since each value is a quadrature of Bessel functions.
   const double step = 1.0 / 2048.0, reach = std::sqrt(2.0) * scale / 2.0 + 2.0 * step;
   std::vector<double> table;
-  if (filter.kind != raster::FilterKind::Box)
-    for (double rho = 0.0; rho <= reach + step; rho += step) table.push_back(raster::filter_transfer(filter, rho, 0.0));
+  if (filter.kind != FilterKind::Box)
+    for (double rho = 0.0; rho <= reach + step; rho += step) table.push_back(filter_transfer(filter, rho, 0.0));
   const auto transfer = [&](double fx, double fy) {
-    if (filter.kind == raster::FilterKind::Box) return raster::filter_transfer(filter, fx, fy);
+    if (filter.kind == FilterKind::Box) return filter_transfer(filter, fx, fy);
     const double t = std::sqrt(fx * fx + fy * fy) / step;
     const std::size_t i = static_cast<std::size_t>(t);
     const double a = t - static_cast<double>(i);

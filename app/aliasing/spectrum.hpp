@@ -15,8 +15,8 @@
 #include <complex>
 #include <vector>
 
-#include "raster/frame.hpp"
-#include "raster/pixel_filter.hpp"
+#include <sightline/frame.hpp>
+#include "core/pixel_filter.hpp"
 
 namespace sightline::app {
 
@@ -31,7 +31,7 @@ Spectrum windowed_spectrum(const std::vector<double>& image, int size);
 
 // The reference (size x size, `scale` pixels per output pixel) convolved with the filter, as a
 // periodic convolution through its unwindowed spectrum (the window hides the wrap at the border).
-std::vector<double> apply_filter(const std::vector<double>& image, int size, int scale, const raster::PixelFilter& filter);
+std::vector<double> apply_filter(const std::vector<double>& image, int size, int scale, const PixelFilter& filter);
 
 // The band-limited signal at `size`: the reference spectrum (size * scale square) cropped to the
 // output band, scaled and phase-shifted to the output grid.

@@ -23,7 +23,7 @@ bool is_square(int n) {
 }
 
 // Errors per colour channel in linear RGB: over all pixels, the largest, and over edge pixels.
-void measure(const raster::LinearImage& image, const bsp::CoverageImage& exact, AaPoint& p) {
+void measure(const LinearImage& image, const bsp::CoverageImage& exact, AaPoint& p) {
   double sum = 0.0, edge_sum = 0.0;
   std::size_t edge = 0;
   for (std::size_t i = 0; i < exact.color.size(); ++i) {
@@ -66,8 +66,8 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
       if ((pattern == "grid" || pattern == "jitter") && !is_square(n)) continue;
       app::AaMethod method = app::parse_aa_method(fmt::format("{}:{}", pattern, n));
       method.sampling.seed = options.seed;
-      AaPoint p{pattern, n, raster::pattern_is_shared(method.sampling.pattern) ? "zbuffer" : "raycast", 0.0, 0.0, 0.0, 0.0};
-      raster::LinearImage image;
+      AaPoint p{pattern, n, pattern_is_shared(method.sampling.pattern) ? "zbuffer" : "raycast", 0.0, 0.0, 0.0, 0.0};
+      LinearImage image;
       runs.clear();
       for (int r = 0; r < options.repeat; ++r) {
         runs.push_back(time_ms([&] { image = app::render_antialiased(context, camera, method, options.filter); }));
@@ -90,7 +90,7 @@ std::string write_aa_report(const AaBenchResult& result, const AaBenchOptions& o
       "## Anti-aliasing: time against error ({}, {} triangles, camera {}, {}x{}, filter {} radius {}, {} edge pixels; "
       "median of {} frames; error in linear RGB against exact area sampling)\n\n"
       "| pattern | samples | visibility | frame ms | RMSE | max | RMSE edge px |\n|---|---:|---|---:|---:|---:|---:|\n",
-      options.scene, result.triangles, result.camera, result.width, result.height, raster::filter_name(options.filter.kind),
+      options.scene, result.triangles, result.camera, result.width, result.height, filter_name(options.filter.kind),
       options.filter.radius, result.edge_pixels, options.repeat);
   for (const AaPoint& p : result.points)
     md += fmt::format("| {} | {} | {} | {:.2f} | {:.3e} | {:.3e} | {:.3e} |\n", p.pattern, p.samples, p.visibility, p.frame_ms,

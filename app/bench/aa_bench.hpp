@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "raster/pixel_filter.hpp"
+#include "core/pixel_filter.hpp"
 
 namespace sightline::bench {
 
@@ -18,7 +18,7 @@ struct AaBenchOptions {
   std::string scene, camera;
   std::string bsp_file;  // the BSP cache for exact coverage ("" = next to the scene)
   std::optional<int> width, height;
-  raster::PixelFilter filter;
+  PixelFilter filter;
   std::vector<int> samples{1, 4, 16, 64, 256};  // per pixel; grid and jitter skip non-squares
   std::vector<std::string> patterns{"grid", "jitter", "random", "halton"};
   int repeat = 3;

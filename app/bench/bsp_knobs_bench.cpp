@@ -5,8 +5,8 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "app/check/check_views.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/check_views.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/output_file.hpp"
 #include "app/stress/stress_cases.hpp"
 #include "bsp/audit_tree.hpp"
@@ -14,7 +14,7 @@
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "bsp/traversal.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_loader.hpp"
 #include "raycast/ray_caster.hpp"
 

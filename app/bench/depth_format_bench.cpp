@@ -8,7 +8,7 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/output_file.hpp"
 #include "app/stress/stress_cases.hpp"
 #include "mesh/scene_builder.hpp"

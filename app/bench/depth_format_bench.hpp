@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/camera.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
 #include "raster/depth_format.hpp"
 
 namespace sightline::bench {

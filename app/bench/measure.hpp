@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "mesh/stopwatch.hpp"
+#include "core/clock.hpp"
 
 namespace sightline::bench {
 

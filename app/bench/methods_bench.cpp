@@ -10,10 +10,10 @@
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include "app/bsp_cache.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/output_file.hpp"
 #include "app/render_methods.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {

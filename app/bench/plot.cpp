@@ -6,7 +6,7 @@
 #include <fstream>
 #include <limits>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::bench {
 

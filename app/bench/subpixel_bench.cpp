@@ -5,8 +5,8 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "app/check/check_views.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/check_views.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/output_file.hpp"
 #include "mesh/scene_loader.hpp"
 #include "raster/render_zbuffer.hpp"

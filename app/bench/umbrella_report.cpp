@@ -1,4 +1,5 @@
 #include "app/bench/umbrella_report.hpp"
+#include "core/clock.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -16,7 +17,7 @@
 namespace sightline::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = StageClock;
 
 std::string load_average() {
   std::ifstream in("/proc/loadavg");

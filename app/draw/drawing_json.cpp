@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "app/draw/drawing.hpp"
-#include "mesh/camera.hpp"
-#include "mesh/error.hpp"
+#include <sightline/camera.hpp>
+#include <sightline/error.hpp>
 #include "mesh/json_read_p.hpp"
 #include "mesh/read_file_p.hpp"
 #include "raster/clip_polygon_2d.hpp"

@@ -8,7 +8,7 @@
 
 #include "mesh/camera_fit.hpp"
 #include "mesh/scene_builder.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 
 namespace sightline::stress {
 namespace {
@@ -121,7 +121,7 @@ StressCase pixel_centre_fan(int spokes, int size) {
                            "shared edges through pixel centres: every centre inside is covered exactly once (no hit/miss "
                            "errors); edge pixels only");
   const Camera camera = look(V(0, 0, 3), V(0, 0, 0), size, 0.5, 10);
-  const raster::ViewTransform view = raster::make_view_transform(camera);
+  const ViewTransform view = make_view_transform(camera);
   // A point on the plane z = 0 seen through the centre of pixel (x, y).
   const auto on_pixel = [&](int x, int y) {
     const V d = view.pixel_ray_direction(x, y);

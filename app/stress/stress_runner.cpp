@@ -5,7 +5,7 @@
 
 #include "app/render_methods.hpp"
 #include "bsp/build_tree.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_limits.hpp"
 #include "raycast/ray_caster.hpp"
 

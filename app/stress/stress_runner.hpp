@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "app/stress/stress_cases.hpp"
 #include "bsp/audit_tree.hpp"
 

@@ -21,7 +21,7 @@
 #include "bench/bench_accuracy.hpp"
 #include "bench/bench_registry.hpp"
 #include "bench/peers/peers.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::bench {
 namespace {
@@ -144,7 +144,7 @@ class Llvmpipe {
                  indices.data(), GL_STATIC_DRAW);
     index_count_ = static_cast<GLsizei>(indices.size());
 
-    // Same view as raster::ViewTransform; reversed-z perspective: clip z = near, clip w = -z_view,
+    // Same view as ViewTransform; reversed-z perspective: clip z = near, clip w = -z_view,
     // and y flipped so that framebuffer row 0 is the image's top row.
     const Camera& c = b.camera;
     near_ = c.near;

@@ -9,15 +9,8 @@ sightline_test_executable(app
     render_wireframe_test.cpp
   DEPS sightline::app_commands)
 
-sightline_test_executable(check
-  SOURCES
-    check/data_agreement_test.cpp
-    check/diff_image_test.cpp
-    check/frame_comparison_test.cpp
-  DEPS sightline::check sightline::raycast sightline::raster)
-
 sightline_test_executable(stress
   LABEL stress
   SOURCES
     stress/stress_runner_test.cpp
-  DEPS sightline::app_commands sightline::check)
+  DEPS sightline::app_commands)

@@ -4,7 +4,6 @@ sightline_test_executable(bsp
     bsp_file_test.cpp
     build_tree_test.cpp
     exact_coverage_test.cpp
-    exact_geometry_test.cpp
     render_painter_test.cpp
     traversal_test.cpp
-  DEPS sightline::bsp sightline::check sightline::raycast sightline::mesh CGAL::CGAL TBB::tbb)
+  DEPS CGAL::CGAL TBB::tbb)

@@ -7,7 +7,7 @@
 #include "bsp/bsp_file.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_hash.hpp"
 #include "tests/bsp/stress_scenes.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "bsp/build_baseline.hpp"
 #include "bsp/build_tree.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_loader.hpp"
 #include "tests/bsp/exact_oracle.hpp"
 #include "tests/bsp/stress_scenes.hpp"

@@ -7,10 +7,10 @@
 
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
-#include "raster/composite.hpp"
+#include "core/composite.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raster/shading.hpp"
-#include "raster/view_transform.hpp"
+#include "core/shading.hpp"
+#include "core/view_transform.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
@@ -31,7 +31,7 @@ Camera small_camera() {
 
 // The world point at linear depth w that projects to pixel coordinates (sx, sy).
 glm::dvec3 at_pixel(double sx, double sy, double w) {
-  const raster::ViewTransform view = raster::make_view_transform(small_camera());
+  const ViewTransform view = make_view_transform(small_camera());
   return {(2.0 * sx / view.width - 1.0) * w / view.scale_x, (1.0 - 2.0 * sy / view.height) * w / view.scale_y, -w};
 }
 
@@ -44,7 +44,7 @@ void append_screen_polygon(Scene& scene, const std::vector<glm::dvec2>& screen, 
   append_mesh(scene, vertices, triangles, name, color);
 }
 
-CoverageImage exact(const Scene& scene, const Camera& camera, raster::PixelFilter filter = {}) {
+CoverageImage exact(const Scene& scene, const Camera& camera, PixelFilter filter = {}) {
   BspTree tree = build_tree(scene, {});
   return render_exact_coverage(scene, tree, camera, {filter, raster::CullMode::Off});
 }
@@ -64,7 +64,7 @@ TEST(ExactCoverage, HalfPlaneThroughPixelsCoversTheAreaLeftOfItsEdge) {
   }
   // Colour: area x shade plus the uncovered area x background, in linear RGB.
   // Pixel (1, 1) lies in the fan's second triangle (the one along the slanted edge).
-  const glm::dvec3 shade(raster::shade_primitive(scene, 1, small_camera().eye)), bg(raster::background_linear());
+  const glm::dvec3 shade(shade_primitive(scene, 1, small_camera().eye)), bg(background_linear());
   const glm::dvec3 expected = 0.375 * shade + 0.625 * bg;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.color[1 * 4 + 1][c], expected[c], 1e-12);
   EXPECT_EQ(image.edge[1 * 4 + 1], 1);
@@ -89,8 +89,8 @@ TEST(ExactCoverage, FrontTriangleHidesHalfOfTheBackOne) {
   append_screen_polygon(scene, {{0.5, 0.5}, {3.5, 0.5}, {0.5, 3.5}}, 2.0, {0.0f, 1.0f, 0.0f}, "back");
   append_screen_polygon(scene, {{-1, -1}, {c, -1}, {c, 5}, {-1, 5}}, 1.0, {1.0f, 0.0f, 0.0f}, "front");
   const CoverageImage image = exact(scene, small_camera());
-  const glm::dvec3 back(raster::shade_primitive(scene, 0, small_camera().eye)), bg(raster::background_linear());
-  ASSERT_EQ(raster::shade_primitive(scene, 1, small_camera().eye).y, 0.0f);
+  const glm::dvec3 back(shade_primitive(scene, 0, small_camera().eye)), bg(background_linear());
+  ASSERT_EQ(shade_primitive(scene, 1, small_camera().eye).y, 0.0f);
   // The back triangle's visible area, from the green channel (the front one has none).
   double back_visible = 0.0;
   for (int i = 0; i < 16; ++i) back_visible += (image.color[static_cast<std::size_t>(i)].y - (1.0 - image.coverage[static_cast<std::size_t>(i)]) * bg.y) / back.y;
@@ -105,7 +105,7 @@ TEST(ExactCoverage, FrontTriangleHidesHalfOfTheBackOne) {
 
 // The oracle: the z-buffer at k x k samples per pixel (a k-times larger image, same field of view),
 // each sample's shade weighted by the filter at its offset from the pixel centre.
-std::vector<glm::dvec3> brute_force(const Scene& scene, const Camera& camera, const raster::PixelFilter& filter, int k,
+std::vector<glm::dvec3> brute_force(const Scene& scene, const Camera& camera, const PixelFilter& filter, int k,
                                     std::vector<double>* coverage) {
   Camera big = camera;
   big.width *= k;
@@ -113,7 +113,7 @@ std::vector<glm::dvec3> brute_force(const Scene& scene, const Camera& camera, co
   raster::ZBufferOptions options;
   options.cull = raster::CullMode::Off;
   const Frame frame = raster::render_zbuffer(scene, big, options);
-  const glm::dvec3 bg(raster::background_linear());
+  const glm::dvec3 bg(background_linear());
   const std::size_t n = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
   std::vector<glm::dvec3> color(n, glm::dvec3(0.0));
   std::vector<double> weight(n, 0.0);
@@ -122,16 +122,16 @@ std::vector<glm::dvec3> brute_force(const Scene& scene, const Camera& camera, co
   for (int sy = 0; sy < big.height; ++sy)
     for (int sx = 0; sx < big.width; ++sx) {
       const std::uint32_t id = frame.id[frame.index(sx, sy)];
-      const glm::dvec3 shade = id == kNoHit ? bg : glm::dvec3(raster::shade_primitive(scene, id, camera.eye));
+      const glm::dvec3 shade = id == kNoHit ? bg : glm::dvec3(shade_primitive(scene, id, camera.eye));
       const double px = (sx + 0.5) / k, py = (sy + 0.5) / k;  // in output pixels
       for (int y = static_cast<int>(py) - reach; y <= static_cast<int>(py) + reach; ++y)
         for (int x = static_cast<int>(px) - reach; x <= static_cast<int>(px) + reach; ++x) {
           if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) continue;
-          const double w = raster::filter_value(filter, px - (x + 0.5), py - (y + 0.5));
+          const double w = filter_value(filter, px - (x + 0.5), py - (y + 0.5));
           const std::size_t i = static_cast<std::size_t>(y * camera.width + x);
           color[i] += w * shade;
           weight[i] += w;
-          if (coverage && id != kNoHit && w > 0.0 && filter.kind == raster::FilterKind::Box) (*coverage)[i] += 1.0 / (k * k);
+          if (coverage && id != kNoHit && w > 0.0 && filter.kind == FilterKind::Box) (*coverage)[i] += 1.0 / (k * k);
         }
     }
   for (std::size_t i = 0; i < n; ++i) color[i] /= weight[i];
@@ -146,8 +146,8 @@ TEST(ExactCoverage, AgreesWithDenseSupersamplingOnRandomSoups) {
     const Scene scene = testing::random_soup(seed, 30);
     const Camera camera = testing::random_camera(seed, 40, 30);
     BspTree tree = build_tree(scene, {});
-    for (const raster::FilterKind kind : {raster::FilterKind::Box, raster::FilterKind::Tent, raster::FilterKind::Gaussian}) {
-      const raster::PixelFilter filter = raster::default_filter(kind);
+    for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian}) {
+      const PixelFilter filter = default_filter(kind);
       const CoverageImage image = render_exact_coverage(scene, tree, camera, {filter, raster::CullMode::Off});
       std::vector<double> coverage;
       const std::vector<glm::dvec3> oracle = brute_force(scene, camera, filter, 16, &coverage);
@@ -158,11 +158,11 @@ TEST(ExactCoverage, AgreesWithDenseSupersamplingOnRandomSoups) {
           sum += e * e;
           max = std::max(max, e);
         }
-        if (kind == raster::FilterKind::Box) coverage_max = std::max(coverage_max, std::abs(image.coverage[i] - coverage[i]));
+        if (kind == FilterKind::Box) coverage_max = std::max(coverage_max, std::abs(image.coverage[i] - coverage[i]));
       }
       const double rmse = std::sqrt(sum / (3.0 * static_cast<double>(oracle.size())));
-      EXPECT_LT(rmse, 1.5e-3) << "seed " << seed << " " << raster::filter_name(kind);
-      EXPECT_LT(max, 0.03) << "seed " << seed << " " << raster::filter_name(kind);
+      EXPECT_LT(rmse, 1.5e-3) << "seed " << seed << " " << filter_name(kind);
+      EXPECT_LT(max, 0.03) << "seed " << seed << " " << filter_name(kind);
       EXPECT_LT(coverage_max, 0.05) << "seed " << seed;
     }
   }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "bsp/bsp_tree.hpp"
-#include "mesh/scene.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::testing {
 
@@ -17,7 +17,7 @@ using EPlane = K::Plane_3;
 
 inline EPoint exact_point(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
-inline EPlane exact_plane(const bsp::PlanePoints& p) {
+inline EPlane exact_plane(const PlanePoints& p) {
   return {exact_point(p[0]), exact_point(p[1]), exact_point(p[2])};
 }
 

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/check/check_views.hpp"
-#include "app/check/color_comparison.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/check_views.hpp"
+#include "check/color_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "mesh/camera_fit.hpp"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::fuzz {
 

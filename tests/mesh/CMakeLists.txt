@@ -14,4 +14,4 @@ sightline_test_executable(mesh
     scene_loader_test.cpp
     shared_meshes_test.cpp
     triangulate_test.cpp
-  DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS fmt::fmt nlohmann_json::nlohmann_json)

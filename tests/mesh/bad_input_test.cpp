@@ -11,7 +11,7 @@
 
 #include "mesh/camera_fit.hpp"
 #include "mesh/camera_json.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_loader.hpp"
 #include "tests/support/test_paths.hpp"
 

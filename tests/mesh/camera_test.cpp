@@ -1,9 +1,9 @@
-#include "mesh/camera.hpp"
+#include <sightline/camera.hpp>
 
 #include <gtest/gtest.h>
 
 #include "mesh/camera_fit.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline {
 namespace {

@@ -13,7 +13,7 @@
 #include <vector>
 #include <unistd.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/mesh_file.hpp"
 
 namespace sightline::testing {

@@ -6,12 +6,9 @@ sightline_test_executable(raster
     clip_line_test.cpp
     depth_format_test.cpp
     depth_sort_test.cpp
-    exact_orient_test.cpp
-    frame_test.cpp
     image_io_test.cpp
     image_space_methods_test.cpp
     line_midpoint_test.cpp
-    pixel_filter_test.cpp
     polygon_fill_test.cpp
     row_span_test.cpp
     span_fill_test.cpp
@@ -21,11 +18,11 @@ sightline_test_executable(raster
     wireframe_test.cpp
     zbuffer_fast_test.cpp
     zbuffer_reference_test.cpp
-  DEPS sightline::raster sightline::check sightline::raycast sightline::app_commands PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS sightline::app_commands PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 
 # Sutherland-Hodgman against CGAL's exact Boolean operations: its own executable, since CGAL is
 # slow to compile and the raster library itself never sees it.
 sightline_test_executable(clip_polygon_2d
   SOURCES
     clip_polygon_2d_test.cpp
-  DEPS sightline::raster CGAL::CGAL fmt::fmt)
+  DEPS CGAL::CGAL fmt::fmt)

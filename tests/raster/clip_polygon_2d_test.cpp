@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "tests/support/test_paths.hpp"
 
 namespace sightline::raster {

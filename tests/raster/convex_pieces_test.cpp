@@ -5,7 +5,7 @@
 #include <random>
 
 #include "raster/convex_pieces.hpp"
-#include "raster/pixel_filter.hpp"
+#include "core/pixel_filter.hpp"
 
 namespace sightline::raster {
 namespace {

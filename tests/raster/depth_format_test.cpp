@@ -1,7 +1,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/depth_format.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/scene_builder.hpp"

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "app/bench/generated_scenes.hpp"
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"

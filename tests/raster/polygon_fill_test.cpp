@@ -7,7 +7,7 @@
 #include <set>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/rasterize_triangle.hpp"
 #include "raster/triangle_setup.hpp"
 #include "raster2d_test_util.hpp"

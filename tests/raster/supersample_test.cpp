@@ -7,7 +7,7 @@
 
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/render_zbuffer.hpp"
 #include "raster/supersample.hpp"
 #include "raycast/supersample_raycast.hpp"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <string>
 
-#include "app/check/frame_comparison.hpp"
+#include "check/frame_comparison.hpp"
 #include "raster/fixed_point.hpp"
 #include "raycast/ray_caster.hpp"
 

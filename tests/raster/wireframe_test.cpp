@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "raster/render_zbuffer.hpp"
-#include "raster/view_transform.hpp"
+#include "core/view_transform.hpp"
 #include "tests/support/scene_builder.hpp"
 
 namespace sightline::raster {

@@ -9,7 +9,7 @@
 #include <tbb/global_control.h>
 
 #include "mesh/camera_fit.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_loader.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/zbuffer_renderer.hpp"

@@ -3,7 +3,7 @@
 #include <glm/geometric.hpp>
 #include <random>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/primitive_setup.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"

@@ -5,11 +5,11 @@
 #include <random>
 #include <set>
 
-#include "bsp/exact_geometry.hpp"
+#include "core/exact_predicates.hpp"
 #include "mesh/camera_fit.hpp"
 #include "mesh/scene_loader.hpp"
-#include "raster/composite.hpp"
-#include "raster/shading.hpp"
+#include "core/composite.hpp"
+#include "core/shading.hpp"
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
 #include "tests/support/random_scenes.hpp"
@@ -35,17 +35,17 @@ TEST(AllHits, GathersExactlyTheTrianglesThePixelRayCrosses) {
   const Scene scene = large_soup();
   const AllHitsCaster caster(scene);
   const Camera camera = frame_bounds(scene.bounds, 32, 24);
-  const raster::ViewTransform view = raster::make_view_transform(camera);
+  const ViewTransform view = make_view_transform(camera);
   std::size_t compared = 0, layers = 0;
   for (int y = 0; y < camera.height; ++y)
     for (int x = 0; x < camera.width; ++x) {
       std::set<std::uint32_t> inside, touching;
       for (std::uint32_t t = 0; t < scene.triangles.size(); ++t) {
         const Triangle& tri = scene.triangles[t];
-        const bsp::RayCoverage c = bsp::pixel_ray_coverage(view, x, y, scene.vertices[tri[0]], scene.vertices[tri[1]],
+        const RayCoverage c = pixel_ray_coverage(view, x, y, scene.vertices[tri[0]], scene.vertices[tri[1]],
                                                            scene.vertices[tri[2]]);
-        if (c == bsp::RayCoverage::Inside) inside.insert(t);
-        if (c == bsp::RayCoverage::OnBoundary) touching.insert(t);
+        if (c == RayCoverage::Inside) inside.insert(t);
+        if (c == RayCoverage::OnBoundary) touching.insert(t);
       }
       std::set<std::uint32_t> found;
       double previous = 0.0;
@@ -58,7 +58,7 @@ TEST(AllHits, GathersExactlyTheTrianglesThePixelRayCrosses) {
       const auto near_edge = [&](std::uint32_t t) {
         const Triangle& tri = scene.triangles[t];
         for (int e = 0; e < 3; ++e)
-          if (bsp::pixel_centre_near_segment(view, x, y, scene.vertices[tri[e]], scene.vertices[tri[(e + 1) % 3]], 1e-3))
+          if (pixel_centre_near_segment(view, x, y, scene.vertices[tri[e]], scene.vertices[tri[(e + 1) % 3]], 1e-3))
             return true;
         return false;
       };
@@ -110,10 +110,10 @@ TEST(AllHits, TranslucentLayersBlendBackToFront) {
   const AllHitsCaster caster(scene);
   const Frame f = caster.render(camera);
   const std::size_t centre = f.index(8, 8);
-  glm::vec3 c = raster::shade_primitive(scene, 0, camera.eye);
-  c = raster::composite_over(c, raster::shade_primitive(scene, 2, camera.eye), 0.5f);
-  c = raster::composite_over(c, raster::shade_primitive(scene, 4, camera.eye), 0.25f);
-  EXPECT_EQ(f.color[centre], raster::encode_srgb8(c));
+  glm::vec3 c = shade_primitive(scene, 0, camera.eye);
+  c = composite_over(c, shade_primitive(scene, 2, camera.eye), 0.5f);
+  c = composite_over(c, shade_primitive(scene, 4, camera.eye), 0.25f);
+  EXPECT_EQ(f.color[centre], encode_srgb8(c));
   EXPECT_EQ(f.id[centre] / 2, 2u);  // the nearest quad
 }
 

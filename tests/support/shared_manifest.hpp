@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/camera.hpp"
+#include <sightline/camera.hpp>
 #include "tests/support/test_paths.hpp"
 
 namespace sightline::testing {

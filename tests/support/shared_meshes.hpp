@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mesh/camera_json.hpp"
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 
 namespace sightline::testing {
 

@@ -44,9 +44,9 @@ TEST(AliasSpectrum, BoxFilteredCosineMatchesTheFilterTransfer) {
   // below Nyquist, once G is applied.
   const int n = 64, scale = 4;
   const double f = 7.0 / n;
-  const raster::PixelFilter box = raster::default_filter(raster::FilterKind::Box);
+  const PixelFilter box = default_filter(FilterKind::Box);
   std::vector<double> averaged = cosine(n, 1, f, 0.0);
-  for (double& v : averaged) v *= raster::filter_transfer(box, f, 0.0);
+  for (double& v : averaged) v *= filter_transfer(box, f, 0.0);
   const std::vector<double> fine = cosine(n, scale, f, 0.0);
   const Spectrum filtered = band_limited(windowed_spectrum(apply_filter(fine, n * scale, scale, box), n * scale), scale, n);
   const Spectrum unfiltered = band_limited(windowed_spectrum(fine, n * scale), scale, n);
@@ -67,8 +67,8 @@ TEST(AliasingScenes, ExactCoverageOfTheZonePlateIsFiniteAndAtMostOne) {
   for (const int size : {32, 64}) {
     const AliasingScene zone = zone_plate_scene(size, 1.0);
     const bsp::BspTree tree = bsp::build_tree(zone.scene, {});
-    for (const raster::FilterKind kind : {raster::FilterKind::Box, raster::FilterKind::Gaussian}) {
-      const bsp::CoverageImage image = bsp::render_exact_coverage(zone.scene, tree, zone.camera, {raster::default_filter(kind)});
+    for (const FilterKind kind : {FilterKind::Box, FilterKind::Gaussian}) {
+      const bsp::CoverageImage image = bsp::render_exact_coverage(zone.scene, tree, zone.camera, {default_filter(kind)});
       for (std::size_t i = 0; i < image.color.size(); ++i) {
         ASSERT_TRUE(std::isfinite(image.color[i].x) && std::isfinite(image.coverage[i])) << "pixel " << i << " size " << size;
         ASSERT_LE(image.coverage[i], 1.0 + 1e-9) << "pixel " << i;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "raster/image_io.hpp"
 #include "raster/line_midpoint.hpp"
 #include "tests/support/run_cli.hpp"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <set>
 
-#include "mesh/error.hpp"
+#include <sightline/error.hpp>
 #include "mesh/scene_limits.hpp"
 
 namespace sightline::stress {

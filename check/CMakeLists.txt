@@ -1,0 +1,10 @@
+# check/ — the per-pixel visibility check: exact classification of a frame against the Embree
+# reference (edge, depth tie, error), the colour check for translucency, view sets, diff images.
+sightline_layer(check
+  SOURCES
+    check_views.cpp
+    color_comparison.cpp
+    diff_image.cpp
+    frame_comparison.cpp
+    pixel_classifier.cpp
+  DEPS fmt::fmt TBB::tbb)

@@ -1,0 +1,41 @@
+// Per-pixel colour error of a compositing renderer (the BSP painter) against the ray-cast
+// reference that blends every hit (raycast/all_hits.hpp), for scenes with translucent meshes.
+//
+// Errors are measured on the 8-bit sRGB output, per channel, in units of one level (1/255). A
+// pixel differing by more than one level is explained by an edge when its centre lies within the
+// edge tolerance (PixelClassifier::triangle_tolerance_px) of an edge of a triangle either renderer
+// drew there (any layer of the method's or of the reference's ray), and by a tie when two
+// consecutive layers of the reference are a depth tie (PixelClassifier); anything else is
+// "unexplained": a blending or ordering bug.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <sightline/camera.hpp>
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
+#include "raycast/all_hits.hpp"
+
+namespace sightline::check {
+
+struct ColorStats {
+  std::uint64_t pixels = 0;
+  std::array<double, 3> max_levels{};     // largest |method - reference| per channel (R, G, B)
+  std::array<double, 3> sum_sq_levels{};
+  std::uint64_t above_one_level = 0;      // pixels with some channel off by more than 1/255
+  std::uint64_t explained = 0;            // ... of which lie on an edge of a layer or at a depth tie
+  int unexplained_x = -1, unexplained_y = -1;  // the first unexplained pixel, row-major (-1: none)
+  std::uint64_t unexplained() const { return above_one_level - explained; }
+  double rms_levels(int channel) const;
+  ColorStats& operator+=(const ColorStats& o);
+};
+
+// Compares the colour of `method` with `reference` (the caster's composite of the same camera).
+// method_layers: what the method drew at each pixel (empty: only its top id is known).
+ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame& method,
+                          const std::vector<std::vector<std::uint32_t>>& method_layers, const Frame& reference,
+                          const raycast::AllHitsCaster& caster, int subpixel_bits, const glm::dvec3& local_origin);
+
+}  // namespace sightline::check

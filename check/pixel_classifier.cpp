@@ -1,0 +1,127 @@
+#include "check/pixel_classifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "core/exact_predicates.hpp"
+
+namespace sightline::check {
+namespace {
+
+constexpr double kDepthRelativeBound = 0x1p-20;
+constexpr double kFloatVertexBound = 0x1p-22;
+
+std::string describe(std::uint32_t id) { return id == kNoHit ? "miss" : fmt::format("triangle {}", id); }
+
+}  // namespace
+
+const char* class_name(PixelClass c) {
+  switch (c) {
+    case PixelClass::Agree: return "agree";
+    case PixelClass::Edge: return "edge";
+    case PixelClass::DepthTie: return "depth_tie";
+    case PixelClass::Error: return "error";
+  }
+  return "?";
+}
+
+PixelClassifier::PixelClassifier(const Scene& scene, const ViewTransform& view, int subpixel_bits,
+                                 const glm::dvec3& local_origin)
+    : scene_(scene), view_(view), local_origin_(local_origin) {
+  tolerance_.snap_px = std::sqrt(2.0) * std::ldexp(1.0, -(subpixel_bits + 1)) * (1.0 + 0x1p-10);
+  const double focal_px = 0.5 * view.height * view.scale_y;
+  tolerance_.ray_scale = focal_px * 0x1p-22;
+}
+
+double PixelClassifier::triangle_tolerance_px(std::uint32_t id) const {
+  const Triangle& t = scene_.triangles[id];
+  double worst = 0.0, min_depth = view_.far;
+  for (std::uint32_t v : t) {
+    const glm::dvec3& p = scene_.vertices[v];
+    const double depth = std::max(view_.depth_of(p), view_.near);
+    min_depth = std::min(min_depth, depth);
+    worst = std::max(worst, glm::length(p - local_origin_) / depth);
+  }
+  const double eye_term = glm::length(view_.eye - local_origin_) / min_depth;
+  return tolerance_.snap_px + tolerance_.ray_scale * (1.0 + worst + eye_term);
+}
+
+bool PixelClassifier::near_an_edge(int x, int y, std::uint32_t id) const {
+  const Triangle& t = scene_.triangles[id];
+  const double tolerance = triangle_tolerance_px(id);
+  for (int e = 0; e < 3; ++e)
+    if (pixel_centre_near_segment(view_, x, y, scene_.vertices[t[e]], scene_.vertices[t[(e + 1) % 3]], tolerance))
+      return true;
+  return false;
+}
+
+double PixelClassifier::depth_at(int x, int y, std::uint32_t id, double* gradient_px) const {
+  // Depth where the pixel-centre ray meets the triangle's plane (double; a bound, not a decision).
+  const Triangle& t = scene_.triangles[id];
+  const glm::dvec3 a = scene_.vertices[t[0]], b = scene_.vertices[t[1]], c = scene_.vertices[t[2]];
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const auto depth = [&](double dx, double dy) {
+    const glm::dvec3 d = view_.pixel_ray_direction(x, y) + dx * (view_.pixel_ray_direction(x + 1, y) - view_.pixel_ray_direction(x, y)) +
+                         dy * (view_.pixel_ray_direction(x, y + 1) - view_.pixel_ray_direction(x, y));
+    const double denominator = glm::dot(n, d);
+    return denominator == 0.0 ? std::numeric_limits<double>::infinity()
+                              : glm::dot(n, a - view_.eye) / denominator * glm::dot(d, view_.forward);
+  };
+  const double d0 = depth(0, 0);
+  if (gradient_px) {
+    const double gx = depth(1, 0) - d0, gy = depth(0, 1) - d0;
+    *gradient_px = std::isfinite(gx) && std::isfinite(gy) ? std::hypot(gx, gy) : std::numeric_limits<double>::infinity();
+  }
+  return d0;
+}
+
+bool PixelClassifier::on_clip_boundary(int x, int y, std::uint32_t id) const {
+  // The near/far planes cut triangles along lines that are edges of the clipped polygon.
+  double gradient = 0.0;
+  const double d = depth_at(x, y, id, &gradient);
+  if (!std::isfinite(d)) return false;
+  const double slack = gradient * tolerance_.snap_px + kDepthRelativeBound * d;
+  return std::abs(d - view_.near) <= slack || std::abs(d - view_.far) <= slack;
+}
+
+Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id) const {
+  // Edge: the centre is within tolerance of an edge (or clip boundary) of either triangle.
+  for (std::uint32_t id : {method_id, reference_id})
+    if (id != kNoHit && (near_an_edge(x, y, id) || on_clip_boundary(x, y, id))) return {PixelClass::Edge, ""};
+
+  // Away from every edge the exact coverage test is decisive.
+  const auto covers = [&](std::uint32_t id) {
+    const Triangle& t = scene_.triangles[id];
+    return pixel_ray_coverage(view_, x, y, scene_.vertices[t[0]], scene_.vertices[t[1]], scene_.vertices[t[2]]) !=
+           RayCoverage::Outside;
+  };
+  const bool method_covers = method_id != kNoHit && covers(method_id);
+  const bool reference_covers = reference_id != kNoHit && covers(reference_id);
+  if (method_id != kNoHit && !method_covers)
+    return {PixelClass::Error, fmt::format("method drew {} where it does not cover the pixel centre", describe(method_id))};
+  if (reference_id != kNoHit && !reference_covers)
+    return {PixelClass::Error,
+            fmt::format("reference hit {} where it does not cover the pixel centre", describe(reference_id))};
+  if (method_id == kNoHit || reference_id == kNoHit) {
+    const std::uint32_t hit = method_id == kNoHit ? reference_id : method_id;
+    return {PixelClass::Error, fmt::format("{} covers the pixel centre but the {} missed it", describe(hit),
+                                           method_id == kNoHit ? "method" : "reference")};
+  }
+
+  // Both cover: a tie when their depths agree to float32 precision.
+  double gradient_m = 0.0, gradient_r = 0.0;
+  const double dm = depth_at(x, y, method_id, &gradient_m), dr = depth_at(x, y, reference_id, &gradient_r);
+  double vertex_extent = 0.0;
+  for (std::uint32_t id : {method_id, reference_id})
+    for (std::uint32_t v : scene_.triangles[id]) vertex_extent = std::max(vertex_extent, glm::length(scene_.vertices[v] - local_origin_));
+  const double bound = kDepthRelativeBound * std::max(dm, dr) + (gradient_m + gradient_r) * tolerance_.snap_px +
+                       kFloatVertexBound * vertex_extent;
+  if (std::abs(dm - dr) <= bound) return {PixelClass::DepthTie, ""};
+  return {PixelClass::Error, fmt::format("both cover the centre; method chose {} at depth {:.9g}, reference {} at depth "
+                                         "{:.9g} (difference {:.3g} > tie bound {:.3g})",
+                                         describe(method_id), dm, describe(reference_id), dr, std::abs(dm - dr), bound)};
+}
+
+}  // namespace sightline::check

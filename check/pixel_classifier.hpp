@@ -1,0 +1,69 @@
+// Classifying a pixel where a renderer and the ray-cast reference chose different triangles.
+//
+// Classes (decided in this order):
+// - edge: the pixel centre lies within the edge tolerance of an edge of either triangle, decided
+//   exactly (bsp/exact_geometry.hpp) on the input vertices; or the hit lies on the near/far clip
+//   boundary of one of them. The tolerance is the documented snapping bound plus the ray
+//   caster's float32 representation bound (see EdgeTolerance).
+// - depth_tie: both triangles cover the centre (exact test) and their depths there differ by no
+//   more than the float32 bound of DepthTieBound (coplanar or intersecting surfaces).
+// - error: anything else; a bug in one of the two renderers.
+// A hit against a miss is classified the same way, with only one triangle to examine.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <sightline/scene.hpp>
+#include "core/view_transform.hpp"
+
+namespace sightline::check {
+
+enum class PixelClass : std::uint8_t { Agree, Edge, DepthTie, Error };
+
+const char* class_name(PixelClass c);
+
+// Edge tolerance in pixels for a triangle:
+//   snap = sqrt(2) * 2^-(S+1) * (1 + 2^-10): the farthest a snapped vertex (and so any point of a
+//          snapped edge) moves from its exact position, with a margin for the rounding of the
+//          projection itself;
+//   ray  = f * 2^-22 * (1 + max_v |v - o| / depth_v + |eye - o| / depth_min): the screen-space
+//          effect of handing the ray caster float32 vertices and rays relative to its local origin o
+//          (four half-ulps of float32), f = focal length in pixels.
+struct EdgeTolerance {
+  double snap_px = 0.0;
+  double ray_scale = 0.0;  // f * 2^-22
+};
+
+// Depth tie bound at a pixel: |d_a - d_b| <= 2^-20 * max(d_a, d_b)          (float32 1/w and t, a few ulps)
+//                                          + (|grad d_a| + |grad d_b|) * snap_px (snapping moves the planes)
+//                                          + 2^-22 * max_v |v - o|           (float32 vertices in the caster)
+struct Classification {
+  PixelClass cls = PixelClass::Agree;
+  std::string reason;  // for errors and in reports: what was found
+};
+
+class PixelClassifier {
+ public:
+  // subpixel_bits: the rasterizer's snapping precision. local_origin: the ray caster's.
+  PixelClassifier(const Scene& scene, const ViewTransform& view, int subpixel_bits, const glm::dvec3& local_origin);
+
+  // Classifies pixel (x, y) where the method chose `method_id` and the reference `reference_id`
+  // (either may be kNoHit; they differ).
+  Classification classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id) const;
+
+  double snap_tolerance_px() const { return tolerance_.snap_px; }
+  double triangle_tolerance_px(std::uint32_t id) const;
+
+ private:
+  bool near_an_edge(int x, int y, std::uint32_t id) const;
+  bool on_clip_boundary(int x, int y, std::uint32_t id) const;
+  double depth_at(int x, int y, std::uint32_t id, double* gradient_px) const;
+
+  const Scene& scene_;
+  ViewTransform view_;
+  glm::dvec3 local_origin_;
+  EdgeTolerance tolerance_;
+};
+
+}  // namespace sightline::check

@@ -1,0 +1,19 @@
+# core/ — the bottom layer: errors, cameras, frames, the view transform, memory budget, clock,
+# shading and compositing, sampling patterns and pixel filters, and the exact predicates (CGAL, in
+# core/exact_predicates.cpp only).
+sightline_layer(core
+  SOURCES
+    camera.cpp
+    composite.cpp
+    error.cpp
+    exact_predicates.cpp
+    frame.cpp
+    memory_budget.cpp
+    pixel_filter.cpp
+    reconstruction.cpp
+    sample_pattern.cpp
+    shading.cpp
+    view_transform.cpp
+  DEPS fmt::fmt TBB::tbb CGAL::CGAL)
+# Interval arithmetic changes the rounding mode: keep the compiler from moving arithmetic across it.
+set_source_files_properties(exact_predicates.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)

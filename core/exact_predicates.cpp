@@ -1,0 +1,375 @@
+// Exact and filtered predicates over doubles. Three CGAL number types serve three purposes:
+// Interval_nt encloses constructed points, Mpzf evaluates sign predicates exactly (ring
+// operations only), and Exact_rational (Gmpq) handles the few computations that divide.
+#include "core/exact_predicates.hpp"
+
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
+
+#include <algorithm>
+#include <array>
+#include <cfenv>
+
+#include "core/invariant.hpp"
+
+namespace sightline {
+namespace {
+
+using Q = CGAL::Exact_rational;
+using Interval = CGAL::Interval_nt<false>;  // requires a Protect_FPU_rounding<true> scope
+
+// A 3-vector over any of the number types; the predicates below are written once for all of them.
+template <class NT>
+struct Vec {
+  NT x, y, z;
+};
+
+template <class NT>
+Vec<NT> vec(const glm::dvec3& v) {
+  return {NT(v.x), NT(v.y), NT(v.z)};
+}
+template <class NT>
+Vec<NT> sub(const Vec<NT>& a, const Vec<NT>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class NT>
+Vec<NT> add(const Vec<NT>& a, const Vec<NT>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class NT>
+Vec<NT> scale(const Vec<NT>& a, const NT& s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+template <class NT>
+NT dot(const Vec<NT>& a, const Vec<NT>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class NT>
+Vec<NT> cross(const Vec<NT>& a, const Vec<NT>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// A plane as a point on it and its (unnormalised) normal, both in NT.
+template <class NT>
+struct PlaneNT {
+  Vec<NT> point, normal;
+};
+
+template <class NT>
+PlaneNT<NT> plane_nt(const PlanePoints& p) {
+  const Vec<NT> a = vec<NT>(p[0]);
+  return {a, cross(sub(vec<NT>(p[1]), a), sub(vec<NT>(p[2]), a))};
+}
+
+// The common point x of three planes, as x = o + X / W with o = p0's point (Cramer's rule on
+// n_i . (x - o) = n_i . (a_i - o); the first right-hand side is zero by the choice of o).
+template <class NT>
+struct Meet {
+  Vec<NT> origin, numerator;
+  NT denominator;
+};
+
+template <class NT>
+Meet<NT> meet(const PlaneNT<NT>& p0, const PlaneNT<NT>& p1, const PlaneNT<NT>& p2) {
+  const NT h1 = dot(p1.normal, sub(p1.point, p0.point));
+  const NT h2 = dot(p2.normal, sub(p2.point, p0.point));
+  const Vec<NT> numerator = add(scale(cross(p2.normal, p0.normal), h1), scale(cross(p0.normal, p1.normal), h2));
+  return {p0.point, numerator, dot(p0.normal, cross(p1.normal, p2.normal))};
+}
+
+int sign_of(const CGAL::Mpzf& v) { return static_cast<int>(CGAL::sign(v)); }
+int sign_of(const Q& v) { return static_cast<int>(CGAL::sign(v)); }
+
+// Interval arithmetic in x87 extended precision (64-bit significand): the stage between the
+// double filter and Mpzf. Every operation rounds upward (the caller holds an UpwardRounding);
+// lower bounds are computed as negated upper bounds of the negated operands. This file is built
+// with -frounding-math so the compiler keeps these operations where the rounding mode is set.
+struct Extended {
+  long double lo, hi;
+  Extended() : lo(0), hi(0) {}
+  Extended(double v) : lo(v), hi(v) {}  // NOLINT: exact, as every double is a long double
+  Extended(long double l, long double h) : lo(l), hi(h) {}
+  friend Extended operator+(const Extended& a, const Extended& b) { return {-((-a.lo) + (-b.lo)), a.hi + b.hi}; }
+  friend Extended operator-(const Extended& a, const Extended& b) { return {-((-a.lo) + b.hi), a.hi + (-b.lo)}; }
+  // By the signs of the bounds: two products unless both straddle zero. down(x y) = -up(-x y).
+  friend Extended operator*(const Extended& a, const Extended& b) {
+    const auto product = [](long double x_lo, long double y_lo, long double x_hi, long double y_hi) {
+      return Extended(-((-x_lo) * y_lo), x_hi * y_hi);
+    };
+    if (a.lo >= 0) {
+      if (b.lo >= 0) return product(a.lo, b.lo, a.hi, b.hi);
+      if (b.hi <= 0) return product(a.hi, b.lo, a.lo, b.hi);
+      return product(a.hi, b.lo, a.hi, b.hi);
+    }
+    if (a.hi <= 0) {
+      if (b.lo >= 0) return product(a.lo, b.hi, a.hi, b.lo);
+      if (b.hi <= 0) return product(a.hi, b.hi, a.lo, b.lo);
+      return product(a.lo, b.hi, a.lo, b.lo);
+    }
+    if (b.lo >= 0) return product(a.lo, b.hi, a.hi, b.hi);
+    if (b.hi <= 0) return product(a.hi, b.lo, a.lo, b.lo);
+    return {std::min(-((-a.lo) * b.hi), -((-a.hi) * b.lo)), std::max(a.lo * b.lo, a.hi * b.hi)};
+  }
+};
+
+int sign_of(const Extended& v) {
+  if (v.lo > 0) return 1;
+  if (v.hi < 0) return -1;
+  return kUndecided;  // also for NaN (overflow)
+}
+
+class UpwardRounding {
+ public:
+  UpwardRounding() : saved_(std::fegetround()) { std::fesetround(FE_UPWARD); }
+  ~UpwardRounding() { std::fesetround(saved_); }
+  UpwardRounding(const UpwardRounding&) = delete;
+  UpwardRounding& operator=(const UpwardRounding&) = delete;
+
+ private:
+  int saved_;
+};
+
+template <class NT>
+int orient3d_in(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const PlaneNT<NT> plane = plane_nt<NT>({a, b, c});
+  return sign_of(dot(plane.normal, sub(vec<NT>(d), plane.point)));
+}
+
+// Sign of query at the meeting point of p0, p1, p2 (see side_of_plane_intersection); 0 from the
+// determinant means the planes do not meet in one point.
+template <class NT>
+int plane_intersection_side_in(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                               const PlanePoints& query) {
+  const Meet<NT> m = meet(plane_nt<NT>(p0), plane_nt<NT>(p1), plane_nt<NT>(p2));
+  const int w = sign_of(m.denominator);
+  if (w == kUndecided) return kUndecided;
+  SL_CHECK(w != 0);
+  // query(x) * W = n_q . X + W * n_q . (o - a_q), and sign(query(x)) = sign of that * sign(W).
+  const PlaneNT<NT> q = plane_nt<NT>(query);
+  const int value = sign_of(NT(dot(q.normal, m.numerator) + m.denominator * dot(q.normal, sub(m.origin, q.point))));
+  return value == kUndecided ? kUndecided : value * w;
+}
+
+}  // namespace
+
+int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  const UpwardRounding rounding;
+  return orient3d_in<Extended>(a, b, c, d);
+}
+
+int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                   PredicateStats* stats) {
+  if (const int extended = orient3d_estimate(a, b, c, d); extended != kUndecided) return extended;
+  if (stats) ++stats->multiprecision;
+  return orient3d_in<CGAL::Mpzf>(a, b, c, d);
+}
+
+FilteredPlane make_filtered_plane(const PlanePoints& points) {
+  FilteredPlane s;
+  s.points = points;
+  const glm::dvec3 u = points[1] - points[0], v = points[2] - points[0];
+  const double px0 = u.y * v.z, px1 = u.z * v.y;
+  const double py0 = u.z * v.x, py1 = u.x * v.z;
+  const double pz0 = u.x * v.y, pz1 = u.y * v.x;
+  s.normal = {px0 - px1, py0 - py1, pz0 - pz1};
+  s.permanent = {std::abs(px0) + std::abs(px1), std::abs(py0) + std::abs(py1), std::abs(pz0) + std::abs(pz1)};
+  s.abs_normal_sum = std::abs(s.normal.x) + std::abs(s.normal.y) + std::abs(s.normal.z);
+  s.permanent_sum = s.permanent.x + s.permanent.y + s.permanent.z;
+  // The bound in filtered_side assumes no product of three differences under- or overflows.
+  const auto in_range = [](double x) { return x == 0.0 || (std::abs(x) >= 0x1p-300 && std::abs(x) <= 0x1p300); };
+  s.filter_usable = in_range(u.x) && in_range(u.y) && in_range(u.z) && in_range(v.x) && in_range(v.y) && in_range(v.z);
+  return s;
+}
+
+int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStats& stats) {
+  ++stats.calls;
+  const int filtered = filtered_side(plane, p, 0.0);
+  if (filtered != kUndecided) return filtered;
+  ++stats.exact;
+  return orient3d_exact(plane.points[0], plane.points[1], plane.points[2], p, &stats);
+}
+
+int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d, PredicateStats* stats) {
+  if (stats) ++stats->calls;
+  // A repeated point makes the determinant exactly zero: common (shared vertices), and no filter
+  // could decide it.
+  if (d == a || d == b || d == c || a == b || a == c || b == c) return 0;
+  // Shewchuk's a-priori bound for a 3x3 determinant of differences (Robust Adaptive
+  // Floating-Point Geometric Predicates, 1997: o3derrboundA = (7 + 56 eps) eps), rounded up to 8 eps.
+  constexpr double kErrorBound = 8.0 * 0x1p-53;
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  const double m0 = vy * wz, m1 = vz * wy, m2 = vz * wx, m3 = vx * wz, m4 = vx * wy, m5 = vy * wx;
+  const double det = ux * (m0 - m1) + uy * (m2 - m3) + uz * (m4 - m5);
+  const double permanent = std::abs(ux) * (std::abs(m0) + std::abs(m1)) + std::abs(uy) * (std::abs(m2) + std::abs(m3)) +
+                           std::abs(uz) * (std::abs(m4) + std::abs(m5));
+  const double bound = kErrorBound * permanent;
+  if (det > bound) return 1;  // also false for NaN: those go on to the exact stages below
+  if (det < -bound) return -1;
+  if (stats) ++stats->exact;
+  // The exact stages take every double as the rational it is; NaN or infinity is a caller's bug.
+  for (const glm::dvec3* p : {&a, &b, &c, &d})
+    SL_CHECK(std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->z));
+  return orient3d_exact(a, b, c, d, stats);
+}
+
+int orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
+  using M = CGAL::Mpzf;
+  return sign_of((M(bx) - M(ax)) * (M(cy) - M(ay)) - (M(by) - M(ay)) * (M(cx) - M(ax)));
+}
+
+bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  // Filter: a computed normal component above its error bound (under 5 eps * permanent, see
+  // filtered_side) proves the exact cross product nonzero.
+  const FilteredPlane plane = make_filtered_plane({a, b, c});
+  if (plane.filter_usable)
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(plane.normal[i]) > 6.0 * 0x1p-53 * plane.permanent[i]) return false;
+  // The exact cross product vanishes: its three components are 2D orientations of projections.
+  return orient2d(a.x, a.y, b.x, b.y, c.x, c.y) == 0 && orient2d(a.y, a.z, b.y, b.z, c.y, c.z) == 0 &&
+         orient2d(a.z, a.x, b.z, b.x, c.z, c.x) == 0;
+}
+
+int side_of_plane_intersection_estimate(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                                        const PlanePoints& query) {
+  const UpwardRounding rounding;
+  return plane_intersection_side_in<Extended>(p0, p1, p2, query);
+}
+
+int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2,
+                               const PlanePoints& query, PredicateStats* stats) {
+  if (const int extended = side_of_plane_intersection_estimate(p0, p1, p2, query); extended != kUndecided) return extended;
+  if (stats) ++stats->multiprecision;
+  return plane_intersection_side_in<CGAL::Mpzf>(p0, p1, p2, query);
+}
+
+VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2) {
+  VertexBox box;
+  {
+    // Interval arithmetic needs upward rounding for its whole scope.
+    CGAL::Protect_FPU_rounding<true> rounding;
+    const Meet<Interval> m = meet(plane_nt<Interval>(p0), plane_nt<Interval>(p1), plane_nt<Interval>(p2));
+    const Vec<Interval> x = add(m.origin, Vec<Interval>{m.numerator.x / m.denominator, m.numerator.y / m.denominator,
+                                                        m.numerator.z / m.denominator});
+    const std::array<Interval, 3> c{x.x, x.y, x.z};
+    double radius = 0.0, magnitude = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      // Rounding is upward here, so (sup - inf) is an upper bound of the width.
+      radius = std::max(radius, c[i].sup() - c[i].inf());
+      magnitude = std::max(magnitude, std::max(std::abs(c[i].inf()), std::abs(c[i].sup())));
+      box.center[i] = c[i].inf() + 0.5 * (c[i].sup() - c[i].inf());
+    }
+    box.radius = radius;  // >= max distance from the centre, which lies inside each interval
+    // An infinite interval (the determinant's interval contains zero) falls through as well.
+    if (std::isfinite(radius) && radius <= 0x1p-40 * magnitude) return box;
+  }
+  // Nearly parallel planes: compute the point exactly and enclose each coordinate tightly.
+  const Meet<Q> m = meet(plane_nt<Q>(p0), plane_nt<Q>(p1), plane_nt<Q>(p2));
+  SL_CHECK(sign_of(m.denominator) != 0);
+  const Vec<Q> x = add(m.origin, scale(m.numerator, Q(Q(1) / m.denominator)));
+  const std::array<Q, 3> c{x.x, x.y, x.z};
+  box.radius = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const std::pair<double, double> bounds = CGAL::to_interval(c[i]);
+    box.center[i] = bounds.first + 0.5 * (bounds.second - bounds.first);
+    box.radius = std::max(box.radius, std::nextafter(bounds.second - bounds.first, HUGE_VAL));
+  }
+  box.exact_fallback = true;
+  return box;
+}
+
+// ---- Pixel-ray predicates for the visibility check (exact rationals: they divide) ----
+
+namespace {
+
+using QVec = Vec<Q>;
+
+QVec q(const glm::dvec3& v) { return vec<Q>(v); }
+int sign(const Q& v) { return sign_of(v); }
+
+// The exact camera: eye, basis and the pixel-centre ray direction.
+struct ExactView {
+  QVec eye, right, up, forward;
+  Q scale_x, scale_y, half_width, half_height, near, far;
+
+  explicit ExactView(const ViewTransform& v)
+      : eye(q(v.eye)), right(q(v.right)), up(q(v.up)), forward(q(v.forward)), scale_x(v.scale_x),
+        scale_y(v.scale_y), half_width(Q(v.width) / 2), half_height(Q(v.height) / 2), near(v.near), far(v.far) {}
+
+  QVec ray_direction(int x, int y) const {
+    const Q ndc_x = (Q(2 * x + 1) / 2) / half_width - 1;
+    const Q ndc_y = 1 - (Q(2 * y + 1) / 2) / half_height;
+    return add(forward, add(scale(right, Q(ndc_x / scale_x)), scale(up, Q(ndc_y / scale_y))));
+  }
+  Q depth(const QVec& p) const { return dot(sub(p, eye), forward); }
+  // Screen position in pixels (x right, y down from the top-left corner). Precondition: depth > 0.
+  std::array<Q, 2> project(const QVec& p) const {
+    const QVec v = sub(p, eye);
+    const Q w = dot(v, forward);
+    return {(dot(v, right) * scale_x / w + 1) * half_width, (1 - dot(v, up) * scale_y / w) * half_height};
+  }
+};
+
+}  // namespace
+
+bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const glm::dvec3& a,
+                               const glm::dvec3& b, double tolerance_px) {
+  const ExactView v(view);
+  QVec p0 = q(a), p1 = q(b);
+  // Keep the part of ab with near <= depth <= far (parametric clip, exact).
+  const Q d0 = v.depth(p0), d1 = v.depth(p1);
+  Q t_lo = 0, t_hi = 1;
+  for (const auto& [plane, inside_is_above] : {std::pair{v.near, true}, std::pair{v.far, false}}) {
+    const Q s0 = inside_is_above ? d0 - plane : plane - d0;
+    const Q s1 = inside_is_above ? d1 - plane : plane - d1;
+    if (s0 < 0 && s1 < 0) return false;
+    if (s0 < 0) t_lo = CGAL::max(t_lo, Q(s0 / (s0 - s1)));
+    if (s1 < 0) t_hi = CGAL::min(t_hi, Q(s0 / (s0 - s1)));
+  }
+  if (t_lo > t_hi) return false;
+  const QVec direction = sub(p1, p0);
+  const QVec c0 = add(p0, scale(direction, t_lo)), c1 = add(p0, scale(direction, t_hi));
+  // Squared distance from the pixel centre to the projected segment.
+  const auto s0 = v.project(c0), s1 = v.project(c1);
+  const Q px = Q(2 * x + 1) / 2, py = Q(2 * y + 1) / 2;
+  const Q ex = s1[0] - s0[0], ey = s1[1] - s0[1];
+  const Q fx = px - s0[0], fy = py - s0[1];
+  const Q length2 = ex * ex + ey * ey;
+  Q distance2;
+  const Q along = fx * ex + fy * ey;
+  if (length2 == 0 || along <= 0) {
+    distance2 = fx * fx + fy * fy;
+  } else if (along >= length2) {
+    const Q gx = px - s1[0], gy = py - s1[1];
+    distance2 = gx * gx + gy * gy;
+  } else {
+    const Q cross_z = fx * ey - fy * ex;
+    distance2 = cross_z * cross_z / length2;
+  }
+  const Q tolerance = tolerance_px;
+  return distance2 <= tolerance * tolerance;
+}
+
+RayCoverage pixel_ray_coverage(const ViewTransform& view, int x, int y, const glm::dvec3& a,
+                               const glm::dvec3& b, const glm::dvec3& c) {
+  const ExactView v(view);
+  const QVec d = v.ray_direction(x, y);
+  const QVec qa = q(a), qb = q(b), qc = q(c);
+  const QVec ea = sub(qa, v.eye), eb = sub(qb, v.eye), ec = sub(qc, v.eye);
+  // Which side of each edge's plane through the eye the ray passes.
+  const int s0 = sign(dot(cross(ea, eb), d)), s1 = sign(dot(cross(eb, ec), d)), s2 = sign(dot(cross(ec, ea), d));
+  const bool all_nonnegative = s0 >= 0 && s1 >= 0 && s2 >= 0, all_nonpositive = s0 <= 0 && s1 <= 0 && s2 <= 0;
+  if (!all_nonnegative && !all_nonpositive) return RayCoverage::Outside;
+  const QVec normal = cross(sub(qb, qa), sub(qc, qa));
+  const Q denominator = dot(normal, d);
+  if (denominator == 0) return RayCoverage::Outside;  // degenerate triangle, or the ray lies in its plane
+  // Depth of the hit: t * (d . forward) with t = n . (a - eye) / n . d.
+  const Q depth = dot(normal, ea) / denominator * dot(d, v.forward);
+  if (depth < v.near || depth > v.far) return RayCoverage::Outside;
+  const bool touching = s0 == 0 || s1 == 0 || s2 == 0 || depth == v.near || depth == v.far;
+  return touching ? RayCoverage::OnBoundary : RayCoverage::Inside;
+}
+
+}  // namespace sightline

@@ -1,0 +1,44 @@
+// The one frame every renderer fills: colour, linear view depth and primitive id per pixel.
+//
+// Layout: row-major, row 0 is the top row, index = y * width + x.
+// - color: RGBA8, straight (not premultiplied) alpha; background where nothing was hit.
+// - depth: float32 linear view depth (distance along the camera's forward axis), +inf for no hit.
+// - id:    uint32 primitive id (global triangle index in scene order), kNoHit for no hit.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <sightline/scene.hpp>
+
+namespace sightline {
+
+struct Rgba8 {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend bool operator==(const Rgba8&, const Rgba8&) = default;
+};
+
+inline constexpr Rgba8 kBackground{24, 24, 32, 255};
+inline constexpr float kNoDepth = std::numeric_limits<float>::infinity();
+
+struct Frame {
+  int width = 0;
+  int height = 0;
+  std::vector<Rgba8> color;
+  std::vector<float> depth;
+  std::vector<std::uint32_t> id;
+
+  std::size_t pixel_count() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
+  bool hit(std::size_t i) const { return id[i] != kNoHit; }
+};
+
+// A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error("image", ...) when the
+// frame and the working buffers that go with it would exceed the memory budget (0: 80% of RAM).
+Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes = 0);
+
+// Number of pixels with a hit.
+std::size_t covered_pixels(const Frame& frame);
+
+}  // namespace sightline

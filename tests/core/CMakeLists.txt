@@ -1,0 +1,7 @@
+sightline_test_executable(core
+  SOURCES
+    exact_orient_test.cpp
+    exact_predicates_test.cpp
+    frame_test.cpp
+    pixel_filter_test.cpp
+  DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)
