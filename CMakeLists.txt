@@ -32,6 +32,7 @@ add_subdirectory(raster)
 add_subdirectory(bsp)
 add_subdirectory(raycast)
 add_subdirectory(check)
+add_subdirectory(engine)
 include(SightlineLibrary)
 
 add_subdirectory(app)

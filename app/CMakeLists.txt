@@ -27,8 +27,9 @@ add_library(sightline_app_commands STATIC
     output_file.cpp
     progress_bar.cpp
     render_command.cpp
-    render_methods.cpp
+    render_flags.cpp
     scene_input.cpp
+    stats_json.cpp
     stress/stress_cases.cpp
     stress/stress_runner.cpp
     stress_command.cpp

@@ -12,17 +12,18 @@
 #include <map>
 #include <memory>
 
+#include <sightline/renderer.hpp>
+
 #include "app/aliasing/aliasing_scenes.hpp"
 #include "app/aliasing/spectrum.hpp"
 #include "app/antialias.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
-#include "bsp/build_tree.hpp"
-#include "bsp/exact_coverage.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
 #include "core/clock.hpp"
 #include "core/composite.hpp"
+#include "core/reconstruction.hpp"
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
 
@@ -57,9 +58,9 @@ std::vector<double> reference_luminance(const Scene& scene, const Camera& camera
   Camera fine = camera;
   fine.width *= scale;
   fine.height *= scale;
-  raster::ZBufferOptions options;
-  options.resolve_colors = false;
-  const Frame frame = raster::render_zbuffer(scene, fine, options);
+  RenderOptions options;
+  options.color = false;
+  const Frame frame = Renderer(scene).render(fine, Method::ZBuffer, options).frame;
   const std::vector<glm::dvec3> shades = primitive_shades(scene, camera);
   const double background = luminance(glm::dvec3(background_linear()));
   std::vector<double> y(frame.pixel_count());
@@ -107,18 +108,13 @@ void run_aliasing(const AliasingArgs& args) {
     for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian})
       signals[filter_name(kind)] = band_limited(
           windowed_spectrum(apply_filter(reference, fine, args.scale, default_filter(kind)), fine), args.scale, args.size);
-    const bsp::BspTree tree = bsp::build_tree(test.scene, {});
-    AaContext context(test.scene, {});
+    const Renderer renderer(test.scene);
+    renderer.prepare(Method::Bsp);  // exact coverage's tree, built before the timed frames
     for (const AliasingMethod& m : methods) {
-      const PixelFilter filter = default_filter(m.filter);
+      AntiAliasing aa = parse_aa_method(m.aa);
+      aa.filter = default_filter(m.filter);
       const auto start = StageClock::now();
-      LinearImage image;
-      if (m.aa == "exact") {
-        bsp::CoverageImage exact = bsp::render_exact_coverage(test.scene, tree, test.camera, {filter, raster::CullMode::Auto});
-        image = {exact.width, exact.height, std::move(exact.color)};
-      } else {
-        image = render_antialiased(context, test.camera, parse_aa_method(m.aa), filter);
-      }
+      const LinearImage image = renderer.antialias(test.camera, aa).image;
       const double ms = elapsed_ms(start);
       for (std::size_t i = 0; i < image.color.size(); ++i)
         if (!std::isfinite(image.color[i].x + image.color[i].y + image.color[i].z))

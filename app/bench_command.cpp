@@ -12,7 +12,7 @@
 #include "app/bench/methods_bench.hpp"
 #include "app/bench/umbrella_report.hpp"
 #include "app/commands.hpp"
-#include "app/render_methods.hpp"
+#include "app/render_flags.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
 #include "core/pixel_filter.hpp"

@@ -1,16 +1,14 @@
-// Getting the BSP tree of a scene for rendering: from the precomputed file next to the scene when
-// it is up to date, else built (saying so on stderr, with a progress bar on a terminal) and written
-// there for next time. The cache file is the scene file with the extension .bsp
+// Getting the BSP tree of a scene for the command: from the precomputed file next to the scene
+// when it is up to date, else built (saying so on stderr, with a progress bar on a terminal) and
+// written there for next time. The cache file is the scene file with the extension .bsp
 // (scene.json -> scene.bsp, bunny.ply -> bunny.bsp), or the --bsp path.
 #pragma once
 
 #include <filesystem>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bsp/bsp_tree.hpp"
-#include "bsp/build_tree.hpp"
+#include <sightline/bsp.hpp>
 #include <sightline/scene.hpp>
 
 namespace sightline::app {
@@ -19,8 +17,8 @@ namespace sightline::app {
 std::filesystem::path default_bsp_path(const std::filesystem::path& scene_file);
 
 // Builds the tree with a progress bar on stderr when that is a terminal (and the build takes over
-// a second). Throws what build_tree throws.
-bsp::BspTree build_tree_with_progress(const Scene& scene, const bsp::BuildParameters& parameters);
+// a second). Throws what BspTree::build throws.
+BspTree build_tree_with_progress(const Scene& scene, const BspBuildOptions& options);
 
 // Holds one tree per run, so rendering several views loads or builds it once.
 class BspCache {
@@ -32,18 +30,18 @@ class BspCache {
   // written. A cache file that is missing, stale, corrupted or of another version is rebuilt (the
   // reason goes to stderr); a cache that cannot be written is a warning, not an error. A scene
   // that is not read from a file (and no --bsp path) gets its tree built in memory, no file.
-  const bsp::BspTree& tree_for(const Scene& scene);
+  BspTree tree_for(const Scene& scene);
 
   // How the tree was obtained: {"file" (null for in-memory scenes), "source": "file" | "built", "ms"}.
   const nlohmann::json& report() const { return report_; }
 
  private:
   std::string override_;
-  std::unique_ptr<bsp::BspTree> tree_;
+  BspTree tree_;
   nlohmann::json report_;
 };
 
 // The build statistics as JSON (for `bsp build --stats`, `render --stats` and `bsp info`).
-nlohmann::json bsp_stats_json(const bsp::BuildStats& stats, const bsp::BuildParameters& parameters);
+nlohmann::json bsp_stats_json(const BspBuildStats& stats, const BspBuildOptions& options);
 
 }  // namespace sightline::app

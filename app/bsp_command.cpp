@@ -10,17 +10,16 @@
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
-#include "bsp/bsp_file.hpp"
+#include <sightline/bsp.hpp>
 #include <sightline/error.hpp>
-#include "mesh/scene_hash.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::app {
 namespace {
 
 struct BuildArgs {
   std::string scene, out, stats;
-  bsp::BuildParameters parameters;
+  BspBuildOptions parameters;
   int threads = 0;
 };
 
@@ -28,7 +27,7 @@ struct InfoArgs {
   std::string file, scene;
 };
 
-std::string stats_text(const bsp::BuildStats& s, const bsp::BuildParameters& p) {
+std::string stats_text(const BspBuildStats& s, const BspBuildOptions& p) {
   const auto percent = [](std::uint64_t part, std::uint64_t whole) { return whole ? 100.0 * double(part) / double(whole) : 0.0; };
   return fmt::format(
       "  {} input triangles ({} degenerate, left out) -> {} fragments (ratio {:.3f}), {} splits\n"
@@ -45,29 +44,30 @@ void run_build(const BuildArgs& args) {
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   const Scene scene = load_scene(args.scene);
   const std::filesystem::path out = args.out.empty() ? default_bsp_path(scene.source) : std::filesystem::path(args.out);
-  const bsp::BspTree tree = build_tree_with_progress(scene, args.parameters);
-  bsp::write_bsp_file(tree, scene, out);
+  const BspTree tree = build_tree_with_progress(scene, args.parameters);
+  tree.save(out);
+  const BspInfo info = tree.info();
   if (!args.stats.empty()) {
-    nlohmann::json stats = bsp_stats_json(tree.stats, tree.parameters);
+    nlohmann::json stats = bsp_stats_json(info.stats, info.options);
     stats["scene"] = scene.source.string();
     stats["file"] = out.string();
     write_text_file(args.stats, stats.dump(2) + "\n");
   }
-  fmt::print("{}: wrote {}\n{}", args.scene, out.string(), stats_text(tree.stats, tree.parameters));
+  fmt::print("{}: wrote {}\n{}", args.scene, out.string(), stats_text(info.stats, info.options));
 }
 
 void run_info(const InfoArgs& args) {
-  const bsp::BspFileHeader h = bsp::read_bsp_header(args.file);
-  fmt::print("{}: Sightline BSP file, format version {}, {} bytes\n", args.file, h.version, h.file_bytes);
+  const BspInfo h = BspTree::read_info(args.file);
+  fmt::print("{}: Sightline BSP file, format version {}, {} bytes\n", args.file, h.format_version, h.bytes);
   fmt::print("  built from a scene with {} triangles, {} vertices (content hash {:016x})\n", h.scene_triangles,
              h.scene_vertices, h.scene_hash);
   fmt::print("  {} nodes, {} fragments, {} corners, {} lineage steps, {} chords\n", h.nodes, h.fragments, h.corners,
-             h.lineage, h.chords);
-  fmt::print("{}", stats_text(h.stats, h.parameters));
+             h.lineage_steps, h.chords);
+  fmt::print("{}", stats_text(h.stats, h.options));
   if (!args.scene.empty()) {
     // Loading against the scene is the staleness check (it throws "stale: ..." on a mismatch).
     const Scene scene = load_scene(args.scene);
-    bsp::read_bsp_file(args.file, &scene);
+    (void)BspTree::load(args.file, scene);
     fmt::print("  up to date for {}\n", args.scene);
   }
 }

@@ -1,11 +1,13 @@
 #include "app/check_report.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "mesh/camera_json.hpp"
 
-namespace sightline::check {
+namespace sightline::app {
 namespace {
 
 nlohmann::json counts_json(const ClassCounts& c) {
@@ -13,13 +15,13 @@ nlohmann::json counts_json(const ClassCounts& c) {
 }
 
 // Totals per method across views, in first-seen order.
-std::vector<std::pair<std::string, ComparisonStats>> totals(const std::vector<ViewResult>& views) {
+std::vector<std::pair<std::string, ComparisonStats>> totals(const std::vector<ViewCheck>& views) {
   std::vector<std::pair<std::string, ComparisonStats>> out;
-  for (const ViewResult& v : views)
-    for (const MethodResult& m : v.methods) {
-      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == m.method; });
+  for (const ViewCheck& v : views)
+    for (const MethodCheck& m : v.methods) {
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == method_name(m.method); });
       if (it == out.end()) {
-        out.emplace_back(m.method, ComparisonStats{});
+        out.emplace_back(std::string(method_name(m.method)), ComparisonStats{});
         it = out.end() - 1;
       }
       it->second += m.comparison.stats;
@@ -30,14 +32,14 @@ std::vector<std::pair<std::string, ComparisonStats>> totals(const std::vector<Vi
 double percent(std::uint64_t part, std::uint64_t whole) { return whole ? 100.0 * double(part) / double(whole) : 0.0; }
 
 // Colour totals per method, for the methods that have them.
-std::vector<std::pair<std::string, ColorStats>> color_totals(const std::vector<ViewResult>& views) {
+std::vector<std::pair<std::string, ColorStats>> color_totals(const std::vector<ViewCheck>& views) {
   std::vector<std::pair<std::string, ColorStats>> out;
-  for (const ViewResult& v : views)
-    for (const MethodResult& m : v.methods) {
+  for (const ViewCheck& v : views)
+    for (const MethodCheck& m : v.methods) {
       if (!m.color) continue;
-      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == m.method; });
+      auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == method_name(m.method); });
       if (it == out.end()) {
-        out.emplace_back(m.method, ColorStats{});
+        out.emplace_back(std::string(method_name(m.method)), ColorStats{});
         it = out.end() - 1;
       }
       it->second += *m.color;
@@ -78,7 +80,7 @@ nlohmann::json comparison_json(const ComparisonStats& s) {
 }
 
 nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, double snap_tolerance_px,
-                                 const std::vector<ViewResult>& views) {
+                                 const std::vector<ViewCheck>& views) {
   nlohmann::json report;
   report["scene"] = scene;
   report["reference"] = "raycast";
@@ -87,12 +89,12 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
                           {"edge_ray_px", "f * 2^-22 * (1 + max |v - o| / depth_v + |eye - o| / depth_min) per triangle"},
                           {"depth_tie", "2^-20 * depth + (|grad d_a| + |grad d_b|) * edge_snap_px + 2^-22 * max |v - o|"}};
   nlohmann::json view_list = nlohmann::json::array();
-  for (const ViewResult& v : views) {
+  for (const ViewCheck& v : views) {
     nlohmann::json jv;
     jv["name"] = v.name;
     jv["camera"] = nlohmann::json::parse(camera_to_json(v.camera));
     jv["reference_ms"] = v.reference_ms;
-    for (const MethodResult& m : v.methods) {
+    for (const MethodCheck& m : v.methods) {
       nlohmann::json jm = comparison_json(m.comparison.stats);
       jm["frame_ms"] = m.frame_ms;
       nlohmann::json errors = nlohmann::json::array();
@@ -106,7 +108,7 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
                           {"reason", e.reason}});
       jm["errors"] = errors;
       if (m.color) jm["color"] = color_json(*m.color);
-      jv["methods"][m.method] = jm;
+      jv["methods"][std::string(method_name(m.method))] = jm;
     }
     view_list.push_back(jv);
   }
@@ -116,7 +118,7 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
   return report;
 }
 
-std::string check_summary(const std::vector<ViewResult>& views) {
+std::string check_summary(const std::vector<ViewCheck>& views) {
   std::string out = fmt::format("{:<12} {:>6} {:>12} {:>9} {:>9} {:>7} {:>10} {:>11} {:>11}\n", "method", "views",
                                 "covered px", "edge", "depth_tie", "error", "edge+tie %", "depth max", "depth rms");
   for (const auto& [method, s] : totals(views)) {
@@ -134,13 +136,13 @@ std::string check_summary(const std::vector<ViewResult>& views) {
                        fmt::format("{:.0f}/{:.0f}/{:.0f}", c.max_levels[0], c.max_levels[1], c.max_levels[2]),
                        fmt::format("{:.3f}/{:.3f}/{:.3f}", c.rms_levels(0), c.rms_levels(1), c.rms_levels(2)),
                        c.above_one_level, c.explained, c.unexplained());
-  for (const ViewResult& v : views)
-    for (const MethodResult& m : v.methods)
+  for (const ViewCheck& v : views)
+    for (const MethodCheck& m : v.methods)
       for (std::size_t k = 0; k < std::min<std::size_t>(m.comparison.errors.size(), 5); ++k) {
         const ErrorPixel& e = m.comparison.errors[k];
-        out += fmt::format("error: view '{}', {}, pixel ({}, {}): {}\n", v.name, m.method, e.x, e.y, e.reason);
+        out += fmt::format("error: view '{}', {}, pixel ({}, {}): {}\n", v.name, method_name(m.method), e.x, e.y, e.reason);
       }
   return out;
 }
 
-}  // namespace sightline::check
+}  // namespace sightline::app

@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "app/render_flags.hpp"
 #include <sightline/error.hpp>
+#include <sightline/version.hpp>
 #include "app/usage_error.hpp"
 
 namespace sightline::app {
@@ -15,7 +17,7 @@ int run_cli(int argc, char** argv) {
   CLI::App root{"Sightline: what does a viewer see? Z-buffer, BSP painter and Embree ray caster, checked per pixel."};
   root.name("sightline");
   root.require_subcommand(1);
-  root.set_version_flag("--version", "sightline 0.1.0");
+  root.set_version_flag("--version", std::string("sightline ") + kVersion);
   CommandContext context;
   add_render_command(root, context);
   add_info_command(root, context);
@@ -40,7 +42,10 @@ int run_cli(int argc, char** argv) {
     std::fprintf(stderr, "sightline: usage error: %s\n", e.what());
     return 2;
   } catch (const Error& e) {
-    std::fprintf(stderr, "sightline: error: %s\n", e.what());
+    // The library names option fields; the command speaks in its own flags.
+    const std::string flag = flag_of_field(e.subject());
+    const std::string message = flag.empty() ? e.what() : flag + ": " + e.detail();
+    std::fprintf(stderr, "sightline: error: %s\n", message.c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "sightline: error: out of memory\n");

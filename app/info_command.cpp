@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/commands.hpp"
-#include "app/render_methods.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/method.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline::app {
 namespace {
@@ -45,7 +45,7 @@ void print_report(const Scene& scene) {
 void add_methods_command(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand("methods", "List the renderers, one per line (raycast is the check's reference)");
   cmd->callback([] {
-    for (const std::string& m : method_names()) fmt::print("{}\n", m);
+    for (const Method m : all_methods()) fmt::print("{}\n", method_name(m));
   });
 }
 

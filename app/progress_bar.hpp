@@ -1,35 +1,35 @@
-// A one-line progress bar on stderr for long jobs: drawn only when stderr is a terminal and the
-// job has been running for more than a second, redrawn ten times a second, cleared at the end.
+// A one-line progress bar on stderr for long jobs, drawn from the library's Progress callback
+// (sightline/progress.hpp): only when stderr is a terminal and the job has been running for more
+// than a second, cleared at the end.
 #pragma once
 
-#include <condition_variable>
 #include <cstdint>
-#include <functional>
-#include <mutex>
 #include <string>
-#include <thread>
-#include <utility>
+
+#include <sightline/progress.hpp>
+
+#include "core/clock.hpp"
 
 namespace sightline::app {
 
 class ProgressBar {
  public:
-  // poll() returns (done, total) and is called from the bar's own thread.
-  ProgressBar(std::string label, std::function<std::pair<std::uint64_t, std::uint64_t>()> poll);
-  ~ProgressBar();  // stops the thread and clears the line
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();  // clears the line
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
+  // The callback to hand to the library: draws the bar, never cancels. Empty when stderr is not
+  // a terminal, so the work then runs without reporting at all.
+  Progress callback();
+
  private:
-  void run();
+  void draw(std::uint64_t done, std::uint64_t total);
 
   std::string label_;
-  std::function<std::pair<std::uint64_t, std::uint64_t>()> poll_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool stop_ = false;
+  StageClock::time_point start_;
+  bool terminal_ = false;
   bool drawn_ = false;
-  std::thread thread_;
 };
 
 }  // namespace sightline::app

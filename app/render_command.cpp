@@ -4,8 +4,6 @@
 //                  [--aa none|grid:N|jitter:N|random:N|halton:N|exact] [--filter box|tent|gaussian]
 //                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <chrono>
 #include <fmt/format.h>
 #include <malloc.h>
 #include <memory>
@@ -15,16 +13,19 @@
 #include <tbb/info.h>
 #include <vector>
 
+#include <sightline/renderer.hpp>
+
 #include "app/antialias.hpp"
 #include "app/bench/measure.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
-#include "app/render_methods.hpp"
+#include "app/render_flags.hpp"
 #include "app/scene_input.hpp"
-#include <sightline/error.hpp>
+#include "app/stats_json.hpp"
 #include "app/usage_error.hpp"
-#include "mesh/scene_loader.hpp"
+#include "core/pixel_filter.hpp"
+#include "core/reconstruction.hpp"
 #include "raster/image_io.hpp"
 #include "raster/wireframe.hpp"
 
@@ -39,7 +40,7 @@ struct RenderArgs {
   int repeat = 1;
   int threads = 0;
   std::optional<int> width, height;
-  RenderSettings settings;
+  RenderOptions options;
   bool wireframe = false;
   std::string bsp_file;
   std::string aa = "none", filter = "box";
@@ -49,13 +50,31 @@ struct RenderArgs {
 
 using bench::median;
 
+// The anti-aliasing the flags ask for (none when they ask for nothing).
+AntiAliasing aa_of(const RenderArgs& args) {
+  AntiAliasing aa = parse_aa_method(args.aa);
+  aa.sampling.seed = args.seed;
+  aa.filter = default_filter(parse_filter_kind(args.filter, "--filter"));
+  if (args.filter_radius) aa.filter.radius = *args.filter_radius;
+  validate_filter(aa.filter);
+  return aa;
+}
+
 void run_render(const RenderArgs& args) {
-  if (args.width.has_value() != args.height.has_value())
-    throw UsageError("--width and --height go together");
+  if (args.width.has_value() != args.height.has_value()) throw UsageError("--width and --height go together");
+  const Method method = method_from_name(args.method, "--method");
   const int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  RenderOptions options = args.options;
+  apply_environment(options);
+  const AntiAliasing aa = aa_of(args);
+  const bool antialiased = is_antialiased(aa);
+  // A depth format is the z-buffer's storage: refused where it would be silently ignored.
+  if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
+    throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
 
-  const Scene scene = load_scene(args.scene);
+  Renderer renderer(load_scene(args.scene));
+  const Scene& scene = renderer.scene();
   const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
 
   // Keep freed frames in the heap for the next repeat: in a VM, first touching fresh pages of a
@@ -63,51 +82,43 @@ void run_render(const RenderArgs& args) {
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
   // The BSP tree is loaded (or built) once, before the frames are timed.
-  RenderSettings settings = args.settings;
-  settings.bsp = std::make_shared<BspCache>(args.bsp_file);
-  if (args.method == "bsp") settings.bsp->tree_for(scene);
+  BspCache cache(args.bsp_file);
+  if (method == Method::Bsp || aa.exact) renderer.set_bsp(cache.tree_for(scene));
 
-  // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded).
+  // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded). With
+  // anti-aliasing the colour comes from the AA method; depth and ids stay the method's pixel-centre
+  // ones (rendered once, untimed).
   std::vector<double> frame_ms;
-  RenderOutcome outcome;
-  // Anti-aliasing: the colour comes from the AA method; depth and ids stay the method's
-  // pixel-centre ones (rendered once, untimed).
-  AaMethod aa = parse_aa_method(args.aa);
-  aa.sampling.seed = args.seed;
-  PixelFilter filter = default_filter(parse_filter_kind(args.filter));
-  if (args.filter_radius) filter.radius = *args.filter_radius;
-  validate_filter(filter);
-  const bool antialiased = aa.exact || aa.sampling.pattern != SamplePattern::Center || filter.kind != FilterKind::Box;
-  // A depth format is the z-buffer's storage: refused where it would be silently ignored.
-  if (settings.depth_format != raster::DepthFormat::InverseW && (args.method != "zbuffer" || antialiased))
-    throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
-  AaContext aa_context(scene, settings);
-  nlohmann::json aa_stats;
-  LinearImage aa_image;
-  if (antialiased) outcome = render_with(args.method, scene, chosen.camera, settings);
+  RenderResult result;
+  AntialiasResult aa_result;
+  if (antialiased) result = renderer.render(chosen.camera, method, options);
   for (int r = 0; r < args.repeat; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    if (antialiased)
-      aa_image = render_antialiased(aa_context, chosen.camera, aa, filter, &aa_stats);
-    else
-      outcome = render_with(args.method, scene, chosen.camera, settings);
-    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    frame_ms.push_back(bench::time_ms([&] {
+      if (antialiased)
+        aa_result = renderer.antialias(chosen.camera, aa, options);
+      else
+        result = renderer.render(chosen.camera, method, options);
+    }));
   }
-  if (antialiased) {
-    write_linear_colors(aa_image, outcome.frame);
-    outcome.stats["antialiasing"] = aa_stats;
-  }
+  if (antialiased) write_linear_colors(aa_result.image, result.frame);
   // The overlay goes on the colour image after timing: it is a view of the frame, not rendering.
   raster::WireframeStats wireframe;
-  if (args.wireframe) wireframe = raster::draw_wireframe(scene, chosen.camera, outcome.frame);
-  const Frame& frame = outcome.frame;
+  if (args.wireframe) wireframe = raster::draw_wireframe(scene, chosen.camera, result.frame);
+  const Frame& frame = result.frame;
 
   if (!args.out.empty()) raster::write_color_image(frame, args.out);
   if (!args.aov.empty()) raster::write_aov_exr(frame, args.aov);
   const double median_ms = median(frame_ms);
   const std::size_t covered = covered_pixels(frame);
   if (!args.stats.empty()) {
-    nlohmann::json stats = outcome.stats;
+    nlohmann::json stats = render_stats_json(result.stats, options);
+    if (method == Method::Bsp) {
+      stats["tree"] = cache.report();
+      const BspInfo info = renderer.bsp().info();
+      stats["bsp"] = bsp_stats_json(info.stats, info.options);
+      stats["stages_ms"]["tree"] = cache.report().value("ms", 0.0);
+    }
+    if (antialiased) stats["antialiasing"] = antialias_stats_json(aa_result.stats, aa);
     stats["frame_ms"] = median_ms;
     stats["frame_ms_runs"] = frame_ms;
     stats["method"] = args.method;
@@ -126,7 +137,7 @@ void run_render(const RenderArgs& args) {
     write_text_file(args.stats, stats.dump(2) + "\n");
   }
   const std::string what = antialiased ? fmt::format("--aa {} --filter {} (radius {})", aa_method_name(aa),
-                                                      filter_name(filter.kind), filter.radius)
+                                                      filter_name(aa.filter.kind), aa.filter.radius)
                                         : args.method;
   fmt::print("{}: {}x{} with {} from camera '{}': {:.3f} ms per frame (median of {}), {} pixels covered\n",
              args.scene, frame.width, frame.height, what, chosen.name, median_ms, args.repeat, covered);
@@ -149,15 +160,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   cmd->add_option("--width", args->width, "Image width (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--height", args->height, "Image height (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
-  cmd->add_option("--subpixel-bits", args->settings.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
-      ->check(CLI::Range(1, raster::kMaxSubpixelBits))
-      ->capture_default_str();
-  add_raster_option(*cmd, args->settings);
-  const std::map<std::string, raster::CullMode> cull_modes{
-      {"auto", raster::CullMode::Auto}, {"on", raster::CullMode::On}, {"off", raster::CullMode::Off}};
-  cmd->add_option("--cull", args->settings.cull,
-                  "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
-      ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
+  add_render_flags(*cmd, args->options);
   cmd->add_flag("--wireframe", args->wireframe, "Overlay the visible triangle edges on the colour (depth and ids are unchanged)");
   cmd->add_option("--bsp", args->bsp_file,
                   "BSP tree file for --method bsp (default: the scene file with extension .bsp; built and written "

@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
-#include "app/render_methods.hpp"
+#include "app/render_flags.hpp"
 #include "app/stress/stress_runner.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
@@ -23,18 +23,7 @@ struct StressArgs {
 };
 
 int run_stress_command(const StressArgs& args) {
-  std::vector<std::string> methods;
-  if (args.methods.empty()) {
-    for (const std::string& m : method_names())
-      if (m != "raycast") methods.push_back(m);
-  } else {
-    std::stringstream in(args.methods);
-    for (std::string m; std::getline(in, m, ',');) {
-      if (std::find(method_names().begin(), method_names().end(), m) == method_names().end() || m == "raycast")
-        throw UsageError(fmt::format("--methods: '{}' is not a method to check", m));
-      methods.push_back(m);
-    }
-  }
+  const std::vector<Method> methods = methods_to_check(args.methods.empty() ? "all" : args.methods, "--methods");
   const auto outcomes = stress::run_stress(stress::make_stress_cases(args.seed, args.size), methods);
   const std::filesystem::path dir(args.out);
   write_text_file(dir / "report.json", stress::stress_report_json(outcomes, args.seed).dump(2) + "\n");

@@ -11,7 +11,7 @@
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raster/supersample.hpp"
 #include "raycast/supersample_raycast.hpp"
 
@@ -21,7 +21,7 @@ namespace {
 struct AaFixture {
   Scene scene;
   Camera camera;
-  bsp::BspTree tree;
+  bsp::Tree tree;
   std::unique_ptr<raycast::RayCaster> caster;
   std::vector<glm::dvec3> exact_box;
 };
@@ -51,7 +51,7 @@ double rmse(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) 
 void BM_ExactCoverage(benchmark::State& state) {
   const AaFixture& f = fixture();
   const PixelFilter filter = default_filter(static_cast<FilterKind>(state.range(0)));
-  bsp::ExactCoverageStats stats;
+  ExactCoverageStats stats;
   for (auto _ : state) benchmark::DoNotOptimize(bsp::render_exact_coverage(f.scene, f.tree, f.camera, {filter}, &stats));
   state.SetLabel(filter_name(filter.kind));
   state.counters["mpix_per_s"] = benchmark::Counter(double(f.camera.width) * f.camera.height * 1e-6, benchmark::Counter::kIsIterationInvariantRate);

@@ -70,7 +70,7 @@ const Frame& raycast_frame(const BenchScene& b) {
 std::uint64_t errors_vs_raycast(const BenchScene& b, const Frame& frame) {
   const Frame& cast = raycast_frame(b);
   const std::lock_guard lock(cache_mutex);
-  const check::FrameComparison c = check::compare_frames(b.scene, b.camera, frame, cast, raster::kDefaultSubpixelBits,
+  const FrameComparison c = check::compare_frames(b.scene, b.camera, frame, cast, kDefaultSubpixelBits,
                                                          caster_of(b).local_origin(), 0);
   return c.stats.all().error;
 }

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/support/scene_builder.hpp"
 #include "tests/support/shared_meshes.hpp"
 

@@ -20,7 +20,7 @@
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "bsp/traversal.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
@@ -55,9 +55,9 @@ const Scene* bench_scene(const std::string& name) {
 }
 
 // Trees by (scene, K, arithmetic), built once for the traversal and painter benchmarks.
-const bsp::BspTree* bench_tree(const std::string& name, std::uint32_t k = 5) {
+const bsp::Tree* bench_tree(const std::string& name, std::uint32_t k = 5) {
   static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<bsp::BspTree>> trees;
+  static std::map<std::string, std::unique_ptr<bsp::Tree>> trees;
   const Scene* scene = bench_scene(name);
   if (!scene) return nullptr;
   const std::lock_guard lock(mutex);
@@ -65,18 +65,18 @@ const bsp::BspTree* bench_tree(const std::string& name, std::uint32_t k = 5) {
   if (!slot) {
     bsp::BuildOptions options;
     options.parameters.candidates = k;
-    slot = std::make_unique<bsp::BspTree>(bsp::build_tree(*scene, options));
+    slot = std::make_unique<bsp::Tree>(bsp::build_tree(*scene, options));
   }
   return slot.get();
 }
 
 // Error pixels of the painter with this tree against the ray caster, over three sphere views.
-std::uint64_t painter_error_pixels(const Scene& scene, const bsp::BspTree& tree) {
+std::uint64_t painter_error_pixels(const Scene& scene, const bsp::Tree& tree) {
   const raycast::RayCaster caster(scene);
   std::uint64_t errors = 0;
   for (const Camera& camera : check::sphere_views(scene.bounds, 3, 480, 360)) {
     const Frame painter = bsp::render_painter(scene, tree, camera, {});
-    errors += check::compare_frames(scene, camera, painter, caster.render(camera), raster::kDefaultSubpixelBits,
+    errors += check::compare_frames(scene, camera, painter, caster.render(camera), kDefaultSubpixelBits,
                                     caster.local_origin())
                   .stats.all()
                   .error;
@@ -84,8 +84,8 @@ std::uint64_t painter_error_pixels(const Scene& scene, const bsp::BspTree& tree)
   return errors;
 }
 
-void report_tree(benchmark::State& state, const Scene& scene, const bsp::BspTree& tree) {
-  const bsp::BuildStats& s = tree.stats;
+void report_tree(benchmark::State& state, const Scene& scene, const bsp::Tree& tree) {
+  const BspBuildStats& s = tree.stats;
   state.counters["triangles"] = double(scene.triangles.size());
   state.counters["ktri_per_s"] = benchmark::Counter(double(scene.triangles.size()) * 1e-3, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["fragment_ratio"] = s.fragment_ratio();
@@ -104,8 +104,8 @@ void build_exact(benchmark::State& state, const std::string& name, std::uint32_t
   if (!scene) return state.SkipWithError("../shared/meshes not found");
   bsp::BuildOptions options;
   options.parameters.candidates = k;
-  std::unique_ptr<bsp::BspTree> tree;
-  for (auto _ : state) tree = std::make_unique<bsp::BspTree>(bsp::build_tree(*scene, options));
+  std::unique_ptr<bsp::Tree> tree;
+  for (auto _ : state) tree = std::make_unique<bsp::Tree>(bsp::build_tree(*scene, options));
   report_tree(state, *scene, *tree);
   if (name != "torus_field_1m" && k == 5) state.counters["painter_error_px"] = double(painter_error_pixels(*scene, *tree));
 }
@@ -114,8 +114,8 @@ void build_plain_double(benchmark::State& state, const std::string& name) {
   const Scene* scene = bench_scene(name);
   if (!scene) return state.SkipWithError("../shared/meshes not found");
   std::uint64_t lost = 0;
-  std::unique_ptr<bsp::BspTree> tree;
-  for (auto _ : state) tree = std::make_unique<bsp::BspTree>(bsp::build_tree_plain_double(*scene, {}, &lost));
+  std::unique_ptr<bsp::Tree> tree;
+  for (auto _ : state) tree = std::make_unique<bsp::Tree>(bsp::build_tree_plain_double(*scene, {}, &lost));
   report_tree(state, *scene, *tree);
   state.counters["lost_fragments"] = double(lost);
   if (name != "torus_field_1m") state.counters["painter_error_px"] = double(painter_error_pixels(*scene, *tree));
@@ -124,13 +124,13 @@ void build_plain_double(benchmark::State& state, const std::string& name) {
 // Back to front from sphere views around the scene (all of it in view), frustum culling on.
 void traverse(benchmark::State& state, const std::string& name, bool frustum) {
   const Scene* scene = bench_scene(name);
-  const bsp::BspTree* tree = bench_tree(name);
+  const bsp::Tree* tree = bench_tree(name);
   if (!scene || !tree) return state.SkipWithError("../shared/meshes not found");
   const std::vector<Camera> cameras = check::sphere_views(scene->bounds, 8, 1920, 1080);
   std::vector<bsp::ViewFrustum> frusta;
   for (const Camera& c : cameras) frusta.push_back(bsp::make_view_frustum(c));
   std::size_t view = 0;
-  bsp::TraversalStats stats;
+  TraversalStats stats;
   std::uint64_t checksum = 0;
   for (auto _ : state) {
     const std::size_t v = view++ % cameras.size();
@@ -148,17 +148,17 @@ void traverse(benchmark::State& state, const std::string& name, bool frustum) {
 
 void paint(benchmark::State& state, const std::string& name) {
   const Scene* scene = bench_scene(name);
-  const bsp::BspTree* tree = bench_tree(name);
+  const bsp::Tree* tree = bench_tree(name);
   if (!scene || !tree) return state.SkipWithError("../shared/meshes not found");
   const Camera camera = check::sphere_views(scene->bounds, 1, 1920, 1080)[0];
-  bsp::PainterStats stats;
+  PainterStats stats;
   Frame frame;
   for (auto _ : state) frame = bsp::render_painter(*scene, *tree, camera, {}, &stats);
   state.counters["draw_ms"] = stats.draw_ms;
   state.counters["fragments_drawn"] = double(stats.primitives.rasterized);
   state.counters["pixels_written"] = double(stats.pixels_written);
   const raycast::RayCaster caster(*scene);
-  state.counters["error_px"] = double(check::compare_frames(*scene, camera, frame, caster.render(camera), raster::kDefaultSubpixelBits,
+  state.counters["error_px"] = double(check::compare_frames(*scene, camera, frame, caster.render(camera), kDefaultSubpixelBits,
                                                             caster.local_origin())
                                           .stats.all()
                                           .error);

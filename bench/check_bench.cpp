@@ -32,8 +32,8 @@ void zbuffer_against_raycast(benchmark::State& state, const std::string& mesh, i
   // Accuracy, measured once outside the timed loop.
   const raycast::RayCaster caster(s->scene);
   const Frame reference = caster.render(s->camera);
-  const check::FrameComparison c = check::compare_frames(s->scene, s->camera, frame, reference, bits, caster.local_origin());
-  const check::ClassCounts all = c.stats.all();
+  const FrameComparison c = check::compare_frames(s->scene, s->camera, frame, reference, bits, caster.local_origin());
+  const ClassCounts all = c.stats.all();
   state.counters["covered_px"] = double(c.stats.covered_reference);
   state.counters["edge_px"] = double(all.edge);
   state.counters["depth_tie_px"] = double(all.depth_tie);

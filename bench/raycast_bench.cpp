@@ -26,11 +26,11 @@ void trace(benchmark::State& state, const std::string& mesh, Mode mode) {
     state.SkipWithError("../shared/meshes not found");
     return;
   }
-  raycast::RayCasterOptions options;
+  RayCastOptions options;
   options.packet_size = mode.packet;
   options.coherent = mode.coherent;
   const raycast::RayCaster caster(s->scene, options);
-  raycast::RayCastStats stats;
+  RayCastStats stats;
   for (auto _ : state) {
     Frame f = caster.render(s->camera, &stats);
     benchmark::DoNotOptimize(f.id.data());
@@ -43,13 +43,13 @@ void trace(benchmark::State& state, const std::string& mesh, Mode mode) {
   state.counters["hit_fraction"] = double(stats.hits) / rays;
 }
 
-void build(benchmark::State& state, const std::string& mesh, raycast::BuildQuality quality) {
+void build(benchmark::State& state, const std::string& mesh, BvhQuality quality) {
   const BenchScene* s = shared_bench_scene(mesh, 1920, 1080);
   if (!s) {
     state.SkipWithError("../shared/meshes not found");
     return;
   }
-  raycast::RayCasterOptions options;
+  RayCastOptions options;
   options.quality = quality;
   for (auto _ : state) {
     const raycast::RayCaster caster(s->scene, options);
@@ -65,8 +65,8 @@ const int kRegistered = [] {
       benchmark::RegisterBenchmark((std::string("RayCast/") + mesh + "/" + mode.name).c_str(), trace, mesh, mode)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
-    for (auto [name, q] : {std::pair{"low", raycast::BuildQuality::Low}, std::pair{"medium", raycast::BuildQuality::Medium},
-                           std::pair{"high", raycast::BuildQuality::High}})
+    for (auto [name, q] : {std::pair{"low", BvhQuality::Low}, std::pair{"medium", BvhQuality::Medium},
+                           std::pair{"high", BvhQuality::High}})
       benchmark::RegisterBenchmark((std::string("BvhBuild/") + mesh + "/" + name).c_str(), build, mesh, q)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();

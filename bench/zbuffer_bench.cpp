@@ -39,7 +39,7 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
   raster::ZBufferOptions options;
   options.resolve_colors = false;
   Frame frame;
-  raster::ZBufferStats s;
+  ZBufferStats s;
   renderer.render(b.scene, camera, options, frame, &s);  // warm the buffers
   double setup_ms = 0, raster_ms = 0;
   for (auto _ : state) {
@@ -62,7 +62,7 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
   state.counters["peak_rss_mb"] = peak_rss_mb();
   if (check_accuracy) {
     raster::ZBufferOptions reference;
-    reference.path = raster::RasterPath::Reference;
+    reference.path = RasterPath::Reference;
     state.counters["mismatch_vs_reference"] =
         static_cast<double>(id_depth_mismatches(frame, raster::render_zbuffer(b.scene, camera, reference)));
     state.counters["error_vs_embree"] = static_cast<double>(errors_vs_raycast(b, frame));
@@ -90,8 +90,8 @@ void BM_ZBufferReference(benchmark::State& state, const std::string& key) {
   const BenchScene* b = scene_or_skip(state, key);
   if (!b) return;
   raster::ZBufferOptions options;
-  options.path = raster::RasterPath::Reference;
-  raster::ZBufferStats s;
+  options.path = RasterPath::Reference;
+  ZBufferStats s;
   double id_depth_ms = 0;
   for (auto _ : state) {
     const Frame frame = raster::render_zbuffer(b->scene, b->camera, options, &s);

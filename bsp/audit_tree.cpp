@@ -17,7 +17,7 @@ EPoint exact_point(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 EPlane exact_plane(const PlanePoints& p) { return {exact_point(p[0]), exact_point(p[1]), exact_point(p[2])}; }
 
 // Vertex k of a fragment is where its triangle's plane meets the planes of its edges k-1 and k.
-std::optional<std::vector<EPoint>> exact_vertices(const Scene& scene, const BspTree& tree, const Fragment& f) {
+std::optional<std::vector<EPoint>> exact_vertices(const Scene& scene, const Tree& tree, const Fragment& f) {
   const Triangle& tri = scene.triangles[f.triangle];
   const glm::dvec3 apex = apex_point(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]]);
   const EPlane support = exact_plane(triangle_plane(scene, f.triangle));
@@ -46,7 +46,7 @@ void note(TreeAudit& audit, std::uint64_t& counter, const std::string& what) {
 
 }  // namespace
 
-TreeAudit audit_tree(const Scene& scene, const BspTree& tree) {
+TreeAudit audit_tree(const Scene& scene, const Tree& tree) {
   TreeAudit audit;
   if (tree.nodes.empty()) return audit;
   // Depth first with an explicit stack, each entry carrying the planes above it.

@@ -26,6 +26,6 @@ struct TreeAudit {
 };
 
 // Precondition: the tree was built from (or loaded against) this scene.
-TreeAudit audit_tree(const Scene& scene, const BspTree& tree);
+TreeAudit audit_tree(const Scene& scene, const Tree& tree);
 
 }  // namespace sightline::bsp

@@ -63,21 +63,21 @@ struct Decoder {
   }
 };
 
-void encode_header(Encoder& e, const BspTree& tree, const Scene& scene) {
+void encode_header(Encoder& e, const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices) {
   e.bytes.insert(e.bytes.end(), kMagic.begin(), kMagic.end());
   e.u32(kBspFormatVersion);
   e.u32(static_cast<std::uint32_t>(kHeaderBytes));
   e.u64(tree.scene_hash);
-  e.u64(scene.triangles.size());
-  e.u64(scene.vertices.size());
+  e.u64(scene_triangles);
+  e.u64(scene_vertices);
   for (const std::size_t n : {tree.nodes.size(), tree.fragments.size(), tree.corners.size(), tree.lineage.size(), tree.chords.size()})
     e.u64(n);
-  const BuildParameters& p = tree.parameters;
+  const BspBuildOptions& p = tree.parameters;
   e.u32(p.candidates);
   e.u32(tree.stats.threads);
   e.u64(p.seed);
   e.f64(p.max_fragment_ratio);
-  const BuildStats& s = tree.stats;
+  const BspBuildStats& s = tree.stats;
   for (const std::uint64_t v : {s.input_triangles, s.degenerate_triangles, s.splits, s.max_depth}) e.u64(v);
   e.f64(s.mean_depth);
   for (const std::uint64_t v : {s.predicates.calls, s.predicates.exact, s.constructions.calls, s.constructions.exact}) e.u64(v);
@@ -89,7 +89,7 @@ void encode_header(Encoder& e, const BspTree& tree, const Scene& scene) {
 
 class BlockWriter {
  public:
-  explicit BlockWriter(std::ofstream& out) : out_(out) {}
+  explicit BlockWriter(std::ostream& out) : out_(out) {}
   // Appends the encoder's bytes to the file and the checksum once they fill a block.
   void flush(Encoder& e, bool force = false) {
     if (!force && e.bytes.size() < (1u << 20)) return;
@@ -100,11 +100,11 @@ class BlockWriter {
   std::uint64_t digest() const { return hasher_.digest(); }
 
  private:
-  std::ofstream& out_;
+  std::ostream& out_;
   ContentHasher hasher_;
 };
 
-void write_body(const BspTree& tree, BlockWriter& w, Encoder& e) {
+void write_body(const Tree& tree, BlockWriter& w, Encoder& e) {
   for (const Node& n : tree.nodes) {
     e.u32(n.splitter);
     e.u32(n.child[0]);
@@ -143,20 +143,20 @@ void write_body(const BspTree& tree, BlockWriter& w, Encoder& e) {
 
 class BlockReader {
  public:
-  BlockReader(std::ifstream& in, const std::filesystem::path& path) : in_(in), path_(path) {}
+  BlockReader(std::istream& in, const std::string& subject) : in_(in), subject_(subject) {}
   // The next `size` bytes (valid until the next call), added to the checksum.
   const unsigned char* take(std::size_t size) {
     buffer_.resize(size);
     in_.read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(size));
-    if (in_.gcount() != static_cast<std::streamsize>(size)) throw Error(path_.string(), "truncated: the file ended early while reading");
+    if (in_.gcount() != static_cast<std::streamsize>(size)) throw Error(subject_, "truncated: the file ended early while reading");
     hasher_.add_bytes(buffer_.data(), size);
     return buffer_.data();
   }
   std::uint64_t digest() const { return hasher_.digest(); }
 
  private:
-  std::ifstream& in_;
-  const std::filesystem::path& path_;
+  std::istream& in_;
+  const std::string& subject_;
   std::vector<unsigned char> buffer_;
   ContentHasher hasher_;
 };
@@ -195,7 +195,7 @@ BspFileHeader decode_header(const unsigned char* bytes, const std::string& subje
   h.stats.threads = d.u32();
   h.parameters.seed = d.u64();
   h.parameters.max_fragment_ratio = d.f64();
-  BuildStats& s = h.stats;
+  BspBuildStats& s = h.stats;
   s.input_triangles = d.u64();
   s.degenerate_triangles = d.u64();
   s.splits = d.u64();
@@ -227,7 +227,7 @@ bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 
 // Every index in range, every count consistent, children numbered after their parent and each
 // referenced once (so the nodes form one tree), every value the renderer divides by sane.
-void validate_tree(const BspTree& tree, std::uint64_t triangles, const std::string& subject) {
+void validate_tree(const Tree& tree, std::uint64_t triangles, const std::string& subject) {
   std::vector<std::uint8_t> referenced(tree.nodes.size(), 0);
   std::uint64_t fragments = 0;
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
@@ -272,18 +272,14 @@ void validate_tree(const BspTree& tree, std::uint64_t triangles, const std::stri
   }
 }
 
-BspTree read_file(const std::filesystem::path& path, const Scene* scene, BspFileHeader* header_out) {
-  const std::string subject = path.string();
-  std::error_code ec;
-  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-  if (ec) throw Error(subject, "cannot read: " + ec.message());
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(subject, "cannot open for reading");
+}  // namespace
 
+Tree read_bsp(std::istream& in, std::uint64_t file_bytes, const std::string& subject, const Scene* scene,
+              BspFileHeader* header_out) {
   // Header: magic and version first, then the counts against the file length.
   if (file_bytes < kMagic.size() + 4)
     throw Error(subject, fmt::format("truncated: {} bytes, shorter than any BSP file header", file_bytes));
-  BlockReader reader(in, path);
+  BlockReader reader(in, subject);
   std::array<unsigned char, kHeaderBytes> header_bytes{};
   const std::size_t available = static_cast<std::size_t>(std::min<std::uint64_t>(file_bytes, kHeaderBytes));
   std::memcpy(header_bytes.data(), reader.take(available), available);
@@ -300,7 +296,7 @@ BspTree read_file(const std::filesystem::path& path, const Scene* scene, BspFile
   if (file_bytes > expected) corrupted(subject, fmt::format("{} bytes after the end the header promises", file_bytes - expected));
 
   // Body, then the checksum over everything before it.
-  BspTree tree;
+  Tree tree;
   tree.nodes.resize(h.nodes);
   read_records(reader, h.nodes, kNodeBytes, [&](Decoder& d, std::size_t i) {
     Node& n = tree.nodes[i];
@@ -372,9 +368,28 @@ BspTree read_file(const std::filesystem::path& path, const Scene* scene, BspFile
   return tree;
 }
 
-}  // namespace
+void write_bsp(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices, std::ostream& out) {
+  BlockWriter writer(out);
+  Encoder e;
+  encode_header(e, tree, scene_triangles, scene_vertices);
+  write_body(tree, writer, e);
+  writer.flush(e, true);
+  e.u64(writer.digest());
+  out.write(reinterpret_cast<const char*>(e.bytes.data()), static_cast<std::streamsize>(e.bytes.size()));
+}
 
-void write_bsp_file(const BspTree& tree, const Scene& scene, const std::filesystem::path& path) {
+std::uint64_t encoded_bytes(const Tree& tree) {
+  return kHeaderBytes + kNodeBytes * tree.nodes.size() + kFragmentBytes * tree.fragments.size() +
+         kCornerBytes * tree.corners.size() + kStepBytes * tree.lineage.size() + kChordBytes * tree.chords.size() +
+         kTrailerBytes;
+}
+
+void write_bsp_file(const Tree& tree, const Scene& scene, const std::filesystem::path& path) {
+  write_bsp_file(tree, scene.triangles.size(), scene.vertices.size(), path);
+}
+
+void write_bsp_file(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices,
+                    const std::filesystem::path& path) {
   // A temporary name in the same directory (so the rename is atomic), unique per process.
   std::error_code ec;
   if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path(), ec);
@@ -387,13 +402,7 @@ void write_bsp_file(const BspTree& tree, const Scene& scene, const std::filesyst
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path.string(), "cannot open for writing");
-    BlockWriter writer(out);
-    Encoder e;
-    encode_header(e, tree, scene);
-    write_body(tree, writer, e);
-    writer.flush(e, true);
-    e.u64(writer.digest());
-    out.write(reinterpret_cast<const char*>(e.bytes.data()), static_cast<std::streamsize>(e.bytes.size()));
+    write_bsp(tree, scene_triangles, scene_vertices, out);
     out.close();
     if (!out) {
       std::error_code ignored;
@@ -408,7 +417,22 @@ void write_bsp_file(const BspTree& tree, const Scene& scene, const std::filesyst
   }
 }
 
-BspTree read_bsp_file(const std::filesystem::path& path, const Scene* scene) { return read_file(path, scene, nullptr); }
+namespace {
+
+Tree read_file(const std::filesystem::path& path, const Scene* scene, BspFileHeader* header_out) {
+  const std::string subject = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(subject, "is a directory, not a BSP file");
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(subject, "cannot read: " + ec.message());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(subject, "cannot open for reading");
+  return read_bsp(in, file_bytes, subject, scene, header_out);
+}
+
+}  // namespace
+
+Tree read_bsp_file(const std::filesystem::path& path, const Scene* scene) { return read_file(path, scene, nullptr); }
 
 BspFileHeader read_bsp_header(const std::filesystem::path& path) {
   BspFileHeader header;

@@ -1,4 +1,4 @@
-// The precomputed BSP file (.bsp): a versioned little-endian dump of a BspTree, tied to the scene
+// The precomputed BSP file (.bsp): a versioned little-endian dump of a Tree, tied to the scene
 // it was built from by the scene's content hash (mesh/scene_hash.hpp).
 //
 // Layout, format version 1 (all integers little-endian, floats IEEE 754):
@@ -25,6 +25,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
+#include <string>
 
 #include "bsp/bsp_tree.hpp"
 #include <sightline/scene.hpp>
@@ -39,19 +41,30 @@ struct BspFileHeader {
   std::uint64_t scene_hash = 0;
   std::uint64_t scene_triangles = 0, scene_vertices = 0;
   std::uint64_t nodes = 0, fragments = 0, corners = 0, lineage = 0, chords = 0;
-  BuildParameters parameters;
-  BuildStats stats;
+  BspBuildOptions parameters;
+  BspBuildStats stats;
   std::uint64_t file_bytes = 0;
 };
 
 // Writes the tree atomically (a temporary file renamed into place). Throws Error(path, ...) when
 // the file cannot be written.
-void write_bsp_file(const BspTree& tree, const Scene& scene, const std::filesystem::path& path);
+void write_bsp_file(const Tree& tree, const Scene& scene, const std::filesystem::path& path);
+void write_bsp_file(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices,
+                    const std::filesystem::path& path);
+
+// Size in bytes of the tree's encoding (its file).
+std::uint64_t encoded_bytes(const Tree& tree);
+
+// The same encoding to and from any stream: `size` is the number of bytes the stream holds,
+// `subject` names it in errors. write_bsp records the scene's triangle and vertex counts.
+void write_bsp(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices, std::ostream& out);
+Tree read_bsp(std::istream& in, std::uint64_t size, const std::string& subject, const Scene* scene,
+              BspFileHeader* header = nullptr);
 
 // Reads and validates the whole file (see above). With a scene, also checks that the file was
 // built from it and attaches its planes; without one, triangle ids are checked against the
 // header's scene counts.
-BspTree read_bsp_file(const std::filesystem::path& path, const Scene* scene);
+Tree read_bsp_file(const std::filesystem::path& path, const Scene* scene);
 
 // Reads and validates the whole file, keeping only the header (for `sightline bsp info`).
 BspFileHeader read_bsp_header(const std::filesystem::path& path);

@@ -80,7 +80,7 @@ void fill_filter(const FilteredPlane& p, TraversalNode& out) {
 
 }  // namespace
 
-void attach_scene_planes(BspTree& tree, const Scene& scene) {
+void attach_scene_planes(Tree& tree, const Scene& scene) {
   tree.node_planes.resize(tree.nodes.size());
   tree.traversal.resize(tree.nodes.size());
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {

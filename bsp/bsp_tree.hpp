@@ -24,6 +24,8 @@
 #include "core/exact_predicates.hpp"
 #include <sightline/bounds.hpp>
 #include <sightline/scene.hpp>
+#include <sightline/options.hpp>
+#include <sightline/stats.hpp>
 
 namespace sightline::bsp {
 
@@ -90,32 +92,6 @@ struct Node {
   std::array<float, 3> lo{}, hi{};                     // bounds of the subtree's geometry, rounded outward
 };
 
-struct BuildParameters {
-  std::uint32_t candidates = 5;      // K: planes sampled per node
-  std::uint64_t seed = 1;
-  double max_fragment_ratio = 16.0;  // fragments / input triangles before the build gives up
-};
-
-struct BuildStats {
-  std::uint64_t input_triangles = 0;       // triangles of the scene
-  std::uint64_t degenerate_triangles = 0;  // exactly collinear: no plane, left out of the tree
-  std::uint64_t nodes = 0;
-  std::uint64_t fragments = 0;
-  std::uint64_t splits = 0;                // fragments cut in two
-  std::uint64_t max_depth = 0;             // nodes on the longest root-to-leaf path
-  double mean_depth = 0.0;                 // depth of a fragment's node, averaged over fragments
-  PredicateStats predicates;               // side-of-plane tests of the partition (calls, exact fallbacks)
-  std::uint64_t score_estimates = 0;       // filter-only tests ranking candidate planes (never stored)
-  PredicateStats constructions;            // split vertices enclosed (calls, exact fallbacks)
-  double build_ms = 0.0;
-  std::uint32_t threads = 1;
-
-  double fragment_ratio() const {
-    const std::uint64_t used = input_triangles - degenerate_triangles;
-    return used ? static_cast<double>(fragments) / static_cast<double>(used) : 0.0;
-  }
-};
-
 // What the traversal reads per node, packed in a 48-byte record in preorder (derived from the
 // tree and the scene by attach_scene_planes; the bounds, read only while a subtree straddles the
 // frustum, stay in Node). In preorder a subtree is the range [node, subtree_end) and the back
@@ -137,15 +113,15 @@ struct TraversalNode {
 };
 static_assert(sizeof(TraversalNode) == 48);
 
-struct BspTree {
+struct Tree {
   std::vector<Node> nodes;  // nodes[0] is the root; empty when the scene has no usable triangle
   std::vector<Fragment> fragments;
   std::vector<FragmentCorner> corners;
   std::vector<LineageStep> lineage;
   std::vector<Chord> chords;
   std::uint64_t scene_hash = 0;  // scene_content_hash of the scene it was built from
-  BuildParameters parameters;
-  BuildStats stats;
+  BspBuildOptions parameters;
+  BspBuildStats stats;
 
   // Derived from the scene, not stored in files (attach_scene_planes): the splitter of each node
   // (for exact eye tests) and the traversal's packed copy of the nodes.
@@ -167,6 +143,6 @@ PlanePoints triangle_plane(const Scene& scene, std::uint32_t t);
 
 // Fills tree.node_planes and tree.traversal from the scene. Precondition: the tree was built
 // from this scene.
-void attach_scene_planes(BspTree& tree, const Scene& scene);
+void attach_scene_planes(Tree& tree, const Scene& scene);
 
 }  // namespace sightline::bsp

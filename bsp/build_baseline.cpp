@@ -5,9 +5,9 @@
 
 namespace sightline::bsp {
 
-BspTree build_tree_plain_double(const Scene& scene, const BuildOptions& options, std::uint64_t* lost_fragments) {
+Tree build_tree_plain_double(const Scene& scene, const BuildOptions& options, std::uint64_t* lost_fragments) {
   detail::TreeBuilder<detail::DoubleKernel> builder(scene, options);
-  BspTree tree = builder.build();
+  Tree tree = builder.build();
   if (lost_fragments) *lost_fragments = builder.lost_fragments();
   return tree;
 }

@@ -11,6 +11,6 @@
 namespace sightline::bsp {
 
 // lost_fragments (optional): splits that came out inconsistent, whose fragment was kept unsplit.
-BspTree build_tree_plain_double(const Scene& scene, const BuildOptions& options, std::uint64_t* lost_fragments = nullptr);
+Tree build_tree_plain_double(const Scene& scene, const BuildOptions& options, std::uint64_t* lost_fragments = nullptr);
 
 }  // namespace sightline::bsp

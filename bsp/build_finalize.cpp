@@ -43,7 +43,7 @@ void sort_coplanar(const BuildPools& pools, std::vector<std::uint32_t>& list) {
 // Appends the fragment and the steps of its lineage not yet numbered (root first, so every
 // step's parent gets the smaller number).
 void append_fragment(const BuildPools& pools, const BuildFragment& f, std::vector<std::uint32_t>& step_map,
-                     std::vector<std::uint32_t>& chord_map, std::vector<std::uint32_t>& chain, BspTree& tree) {
+                     std::vector<std::uint32_t>& chord_map, std::vector<std::uint32_t>& chain, Tree& tree) {
   chain.clear();
   for (std::uint32_t s = f.lineage; s != kNone && step_map[s] == kNone; s = pools.steps[s].parent) chain.push_back(s);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
@@ -67,7 +67,7 @@ void append_fragment(const BuildPools& pools, const BuildFragment& f, std::vecto
 }
 
 // Bounds of every subtree, children before parents (preorder numbers grow downwards).
-void compute_bounds(BspTree& tree) {
+void compute_bounds(Tree& tree) {
   std::vector<Bounds> bounds(tree.nodes.size());
   for (std::size_t i = tree.nodes.size(); i-- > 0;) {
     const Node& node = tree.nodes[i];
@@ -92,8 +92,8 @@ void compute_bounds(BspTree& tree) {
 
 }  // namespace
 
-BspTree finalize_tree(const Scene& scene, BuildPools& pools, BuildStats stats) {
-  BspTree tree;
+Tree finalize_tree(const Scene& scene, BuildPools& pools, BspBuildStats stats) {
+  Tree tree;
   tree.scene_hash = scene_content_hash(scene);
   if (pools.root != kNone) {
     // Preorder numbering with an explicit stack (no recursion depth limit).

@@ -30,7 +30,7 @@ void prepare_triangles(const Scene& scene, BuildGeometry& geometry, std::vector<
 
 }  // namespace detail
 
-BspTree build_tree(const Scene& scene, const BuildOptions& options) {
+Tree build_tree(const Scene& scene, const BuildOptions& options) {
   detail::TreeBuilder<detail::ExactKernel> builder(scene, options);
   return builder.build();
 }

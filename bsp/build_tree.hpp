@@ -15,20 +15,22 @@
 
 namespace sightline::bsp {
 
-// Live counters a caller may poll (from another thread) to show progress.
+// Live counters a caller may poll (from another thread) to show progress, and a flag it may set
+// to stop the build (which then throws Cancelled).
 struct BuildProgress {
   std::atomic<std::uint64_t> placed{0};  // fragments settled in a node
   std::atomic<std::uint64_t> total{0};   // fragments so far (input triangles + splits)
+  std::atomic<bool> cancel{false};
 };
 
 struct BuildOptions {
-  BuildParameters parameters;
+  BspBuildOptions parameters;
   BuildProgress* progress = nullptr;
 };
 
-// Builds the tree on the threads of the current TBB arena. Throws Error(scene file, ...) when K is
-// 0, the scene has kMaxTriangles triangles or more, or the fragments exceed
+// Builds the tree on the threads of the current TBB arena. Throws Cancelled when
+// options.progress->cancel is set, and Error(scene file, ...) when K is 0, the scene has kMaxTriangles triangles or more, or the fragments exceed
 // max_fragment_ratio * usable triangles + 10000 (a fragment explosion).
-BspTree build_tree(const Scene& scene, const BuildOptions& options);
+Tree build_tree(const Scene& scene, const BuildOptions& options);
 
 }  // namespace sightline::bsp

@@ -50,7 +50,7 @@ std::size_t clip_and_project(std::vector<ClipPoint>& a, std::vector<ClipPoint>& 
   return n;
 }
 
-ScreenFragments project_fragments(const Scene& scene, const BspTree& tree, const Camera& camera, raster::CullMode cull,
+ScreenFragments project_fragments(const Scene& scene, const Tree& tree, const Camera& camera, CullMode cull,
                                   ExactCoverageStats& s) {
   const ViewTransform view = make_view_transform(camera);
   const std::vector<raster::CulledFaces> culling = raster::decide_culling(scene, camera, cull);
@@ -214,7 +214,7 @@ void BandPainter::run(const std::vector<std::uint32_t>& polygons, const glm::dve
 
 }  // namespace
 
-CoverageImage render_exact_coverage(const Scene& scene, const BspTree& tree, const Camera& camera,
+CoverageImage render_exact_coverage(const Scene& scene, const Tree& tree, const Camera& camera,
                                     const ExactCoverageOptions& options, ExactCoverageStats* stats) {
   validate_filter(options.filter);
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());

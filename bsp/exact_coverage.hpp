@@ -30,12 +30,13 @@
 #include <sightline/scene.hpp>
 #include "raster/backface.hpp"
 #include "core/pixel_filter.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::bsp {
 
 struct ExactCoverageOptions {
   PixelFilter filter;  // box by default
-  raster::CullMode cull = raster::CullMode::Auto;
+  CullMode cull = CullMode::Auto;
 };
 
 // A linear-colour image with the unweighted coverage of each pixel.
@@ -46,21 +47,10 @@ struct CoverageImage {
   std::vector<std::uint8_t> edge;  // 1 where no single fragment covers the whole pixel square
 };
 
-struct ExactCoverageStats {
-  TraversalStats traversal;
-  std::uint64_t fragments = 0;           // visited in order
-  std::uint64_t fragments_culled = 0;    // back-face culled
-  std::uint64_t fragments_clipped = 0;   // nothing left after near/far clipping, or zero area
-  std::uint64_t pixel_visits = 0;        // (fragment, pixel) pairs tested against the pieces
-  std::uint64_t visible_parts = 0;       // pieces found visible
-  std::uint64_t max_pieces = 0;          // most uncovered pieces any pixel held
-  double ms = 0.0;
-};
-
 // Renders the exact filtered image. Throws Error for an invalid filter.
 // Preconditions: validate_camera(camera) passed; the tree was built from this scene and
 // attach_scene_planes was called.
-CoverageImage render_exact_coverage(const Scene& scene, const BspTree& tree, const Camera& camera,
+CoverageImage render_exact_coverage(const Scene& scene, const Tree& tree, const Camera& camera,
                                     const ExactCoverageOptions& options = {}, ExactCoverageStats* stats = nullptr);
 
 }  // namespace sightline::bsp

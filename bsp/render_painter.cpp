@@ -51,7 +51,7 @@ struct PixelBox {
   int min_x, max_x, min_y, max_y;
 };
 
-bool fragment_pixel_box(const BspTree& tree, const Fragment& f, const ViewTransform& view, PixelBox& box) {
+bool fragment_pixel_box(const Tree& tree, const Fragment& f, const ViewTransform& view, PixelBox& box) {
   double lo_x = HUGE_VAL, hi_x = -HUGE_VAL, lo_y = HUGE_VAL, hi_y = -HUGE_VAL;
   const double focal = 0.5 * std::max(view.width * view.scale_x, view.height * view.scale_y);
   for (std::uint32_t k = f.first_corner; k < f.first_corner + f.corner_count; ++k) {
@@ -81,7 +81,7 @@ struct Canvas {
 };
 
 // Draws fragment f of the tree (already known visible-side and in order) into the canvas.
-void draw_fragment(const Scene& scene, const BspTree& tree, std::uint32_t index, const raster::PreparedView& prepared,
+void draw_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, const raster::PreparedView& prepared,
                    Canvas& canvas, PainterStats& s) {
   const Fragment& f = tree.fragments[index];
   raster::SetupBatch batch;
@@ -130,10 +130,10 @@ bool has_translucency(const Scene& scene) {
   return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const SceneMesh& m) { return m.opacity < 1.0f; });
 }
 
-Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
+Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
                      PainterStats* stats, PixelLayers* layers) {
-  if (options.subpixel_bits < 1 || options.subpixel_bits > raster::kMaxSubpixelBits)
-    throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", raster::kMaxSubpixelBits, options.subpixel_bits));
+  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
+    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());
   PainterStats local;
   PainterStats& s = stats ? *stats : local;
@@ -152,7 +152,7 @@ Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& came
   Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
                 std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
                                        background_linear()),
-                make_frame(camera.width, camera.height), layers};
+                make_frame(camera.width, camera.height, options.memory_budget_bytes), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
   visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
                   [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);

@@ -26,22 +26,15 @@
 #include "raster/fixed_point.hpp"
 #include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::bsp {
 
 struct PainterOptions {
-  int subpixel_bits = raster::kDefaultSubpixelBits;
-  raster::CullMode cull = raster::CullMode::Auto;
+  int subpixel_bits = kDefaultSubpixelBits;
+  CullMode cull = CullMode::Auto;
   bool frustum_culling = true;
-};
-
-struct PainterStats {
-  TraversalStats traversal;
-  raster::PrimitiveStats primitives;  // per drawn fragment: the set-up of its triangle
-  std::uint64_t pixels_tested = 0;    // covered by a fragment's triangle inside its bounds
-  std::uint64_t pixels_written = 0;   // ... and on the fragment's side of every chord
-  std::uint64_t pixels_blended = 0;   // written by a translucent fragment
-  double transform_ms = 0.0, draw_ms = 0.0, resolve_ms = 0.0;
+  std::uint64_t memory_budget_bytes = 0;  // 0: 80% of physical memory (core/memory_budget.hpp)
 };
 
 // Every primitive drawn at each pixel, in drawing order (for checks: what lies under the top).
@@ -51,7 +44,7 @@ using PixelLayers = std::vector<std::vector<std::uint32_t>>;
 // `layers` (optional) receives what was drawn at each pixel. Preconditions:
 // validate_camera(camera) passed; the tree was built from this scene and attach_scene_planes was
 // called.
-Frame render_painter(const Scene& scene, const BspTree& tree, const Camera& camera, const PainterOptions& options,
+Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
                      PainterStats* stats = nullptr, PixelLayers* layers = nullptr);
 
 // True when some mesh of the scene has opacity < 1.

@@ -8,15 +8,6 @@
 
 namespace sightline::bsp {
 
-TraversalStats& TraversalStats::operator+=(const TraversalStats& o) {
-  nodes_visited += o.nodes_visited;
-  subtrees_culled += o.subtrees_culled;
-  fragments_visited += o.fragments_visited;
-  eye_on_plane += o.eye_on_plane;
-  predicates += o.predicates;
-  return *this;
-}
-
 ViewFrustum make_view_frustum(const Camera& camera) {
   const ViewTransform v = make_view_transform(camera);
   // A plane through the eye with normal n: dot(n, p - eye) >= 0.
@@ -51,7 +42,7 @@ std::uint32_t classify_box(const ViewFrustum& frustum, const std::array<float, 3
   return mask;
 }
 
-void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
                    TraversalScratch& scratch, TraversalStats& stats) {
   const std::size_t n = tree.traversal.size();
   SL_CHECK(tree.nodes.size() == n);
@@ -103,7 +94,7 @@ void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
   stats.fragments_visited += fragments;
 }
 
-std::vector<std::uint32_t> fragment_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
+std::vector<std::uint32_t> fragment_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order,
                                           const ViewFrustum* frustum, TraversalStats& stats) {
   std::vector<std::uint32_t> result;
   result.reserve(tree.fragments.size());

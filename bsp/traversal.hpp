@@ -25,6 +25,7 @@
 #include "bsp/bsp_tree.hpp"
 #include "core/exact_predicates.hpp"
 #include <sightline/camera.hpp>
+#include <sightline/stats.hpp>
 
 namespace sightline::bsp {
 
@@ -51,20 +52,11 @@ inline bool box_outside_frustum(const ViewFrustum& frustum, const std::array<flo
   return classify_box(frustum, lo, hi, kAllPlanes) == kOutside;
 }
 
-struct TraversalStats {
-  std::uint64_t nodes_visited = 0;
-  std::uint64_t subtrees_culled = 0;   // skipped by the frustum test
-  std::uint64_t fragments_visited = 0;
-  std::uint64_t eye_on_plane = 0;      // nodes whose plane passes exactly through the eye
-  PredicateStats predicates;           // eye-versus-plane tests
-  TraversalStats& operator+=(const TraversalStats& o);
-};
-
 enum class VisitOrder { BackToFront, FrontToBack };
 
 // Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
 // float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1.
-inline int eye_side(const BspTree& tree, std::uint32_t n, const glm::dvec3& eye, double eye_l1, TraversalStats& stats) {
+inline int eye_side(const Tree& tree, std::uint32_t n, const glm::dvec3& eye, double eye_l1, TraversalStats& stats) {
   const TraversalNode& t = tree.traversal[n];
   ++stats.predicates.calls;
   const double value =
@@ -89,13 +81,13 @@ struct TraversalScratch {
 
 // Fills scratch.order with every fragment in the given order (kNone in the places of culled
 // subtrees; frustum may be null). Precondition: attach_scene_planes was called on the tree.
-void compute_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
                    TraversalScratch& scratch, TraversalStats& stats);
 
 // Calls visit(fragment index) for every fragment of the tree in the given order (frustum may be
 // null: nothing is culled). Precondition: attach_scene_planes was called on the tree.
 template <class Visit>
-void visit_fragments(const BspTree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void visit_fragments(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
                      Visit&& visit, TraversalStats& stats) {
   thread_local TraversalScratch scratch;
   compute_order(tree, eye, order, frustum, scratch, stats);
@@ -104,7 +96,7 @@ void visit_fragments(const BspTree& tree, const glm::dvec3& eye, VisitOrder orde
 }
 
 // The fragment indices in visit order, for callers that want a list (and for benchmarks).
-std::vector<std::uint32_t> fragment_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
+std::vector<std::uint32_t> fragment_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order,
                                           const ViewFrustum* frustum, TraversalStats& stats);
 
 }  // namespace sightline::bsp

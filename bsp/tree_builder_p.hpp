@@ -25,7 +25,7 @@
 namespace sightline::bsp::detail {
 
 // Nodes and lists are numbered canonically from the pools (build_finalize.cpp).
-BspTree finalize_tree(const Scene& scene, BuildPools& pools, BuildStats stats);
+Tree finalize_tree(const Scene& scene, BuildPools& pools, BspBuildStats stats);
 
 // Exactly collinear triangles get no plane and no fragment; the others get their apex point.
 void prepare_triangles(const Scene& scene, BuildGeometry& geometry, std::vector<std::uint8_t>& degenerate);
@@ -61,11 +61,11 @@ class TreeBuilder {
 
   TreeBuilder(const Scene& scene, const BuildOptions& options) : scene_(scene), options_(options) {}
 
-  BspTree build() {
+  Tree build() {
     const auto start = StageClock::now();
-    const BuildParameters& p = options_.parameters;
+    const BspBuildOptions& p = options_.parameters;
     const std::string subject = scene_.source.string();
-    if (p.candidates == 0) throw Error(subject, "BSP build: --candidates must be at least 1");
+    if (p.candidates == 0) throw Error(subject, "BSP build: BspBuildOptions::candidates must be at least 1");
     if (scene_.triangles.size() >= kMaxTriangles)
       throw Error(subject, fmt::format("BSP build: {} triangles; a BSP file holds at most {}", scene_.triangles.size(),
                                        kMaxTriangles - 1));
@@ -74,7 +74,7 @@ class TreeBuilder {
     geometry_.scene = &scene_;
     std::vector<std::uint8_t> degenerate;
     prepare_triangles(scene_, geometry_, degenerate);
-    BuildStats stats;
+    BspBuildStats stats;
     stats.input_triangles = scene_.triangles.size();
     WorkItem root;
     root.seed = NodeRandom{p.seed}.next();
@@ -103,6 +103,7 @@ class TreeBuilder {
       group_.run([this, item = std::make_shared<WorkItem>(std::move(root))] { process(std::move(*item)); });
       group_.wait();
     }
+    if (cancelled()) throw Cancelled(subject + ": BSP build");
     stats.splits = splits_;
     stats.predicates = totals_.predicates;
     stats.score_estimates = totals_.estimates;
@@ -110,7 +111,7 @@ class TreeBuilder {
     stats.threads = static_cast<std::uint32_t>(
         std::min<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
                               tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-    BspTree tree = finalize_tree(scene_, pools_, stats);
+    Tree tree = finalize_tree(scene_, pools_, stats);
     tree.parameters = p;
     tree.stats.build_ms = elapsed_ms(start);
     return tree;
@@ -119,6 +120,8 @@ class TreeBuilder {
   std::uint64_t lost_fragments() const { return totals_.lost_fragments; }
 
  private:
+  bool cancelled() const { return options_.progress && options_.progress->cancel.load(std::memory_order_relaxed); }
+
   struct WorkItem {
     std::vector<std::uint32_t> fragments;
     std::uint32_t parent = kNone;
@@ -133,7 +136,7 @@ class TreeBuilder {
     std::vector<WorkItem> stack;
     stack.push_back(std::move(first));
     std::vector<WorkItem> children;
-    while (!stack.empty()) {
+    while (!stack.empty() && !cancelled()) {
       WorkItem item = std::move(stack.back());
       stack.pop_back();
       children.clear();

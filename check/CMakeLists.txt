@@ -2,6 +2,7 @@
 # reference (edge, depth tie, error), the colour check for translucency, view sets, diff images.
 sightline_layer(check
   SOURCES
+    check_results.cpp
     check_views.cpp
     color_comparison.cpp
     diff_image.cpp

@@ -9,25 +9,6 @@
 
 namespace sightline::check {
 
-double ColorStats::rms_levels(int channel) const {
-  return pixels ? std::sqrt(sum_sq_levels[static_cast<std::size_t>(channel)] / static_cast<double>(pixels)) : 0.0;
-}
-
-ColorStats& ColorStats::operator+=(const ColorStats& o) {
-  pixels += o.pixels;
-  for (std::size_t c = 0; c < 3; ++c) {
-    max_levels[c] = std::max(max_levels[c], o.max_levels[c]);
-    sum_sq_levels[c] += o.sum_sq_levels[c];
-  }
-  above_one_level += o.above_one_level;
-  explained += o.explained;
-  if (unexplained_x < 0) {
-    unexplained_x = o.unexplained_x;
-    unexplained_y = o.unexplained_y;
-  }
-  return *this;
-}
-
 ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame& method,
                           const std::vector<std::vector<std::uint32_t>>& method_layers, const Frame& reference,
                           const raycast::AllHitsCaster& caster, int subpixel_bits, const glm::dvec3& local_origin) {

@@ -16,21 +16,10 @@
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include <sightline/frame.hpp>
+#include <sightline/checker.hpp>
 #include "raycast/all_hits.hpp"
 
 namespace sightline::check {
-
-struct ColorStats {
-  std::uint64_t pixels = 0;
-  std::array<double, 3> max_levels{};     // largest |method - reference| per channel (R, G, B)
-  std::array<double, 3> sum_sq_levels{};
-  std::uint64_t above_one_level = 0;      // pixels with some channel off by more than 1/255
-  std::uint64_t explained = 0;            // ... of which lie on an edge of a layer or at a depth tie
-  int unexplained_x = -1, unexplained_y = -1;  // the first unexplained pixel, row-major (-1: none)
-  std::uint64_t unexplained() const { return above_one_level - explained; }
-  double rms_levels(int channel) const;
-  ColorStats& operator+=(const ColorStats& o);
-};
 
 // Compares the colour of `method` with `reference` (the caster's composite of the same camera).
 // method_layers: what the method drew at each pixel (empty: only its top id is known).

@@ -6,18 +6,6 @@
 
 namespace sightline::check {
 
-ComparisonStats& ComparisonStats::operator+=(const ComparisonStats& o) {
-  pixels += o.pixels;
-  covered_reference += o.covered_reference;
-  agree += o.agree;
-  id_mismatch += o.id_mismatch;
-  hit_miss += o.hit_miss;
-  depth_rel_max = std::max(depth_rel_max, o.depth_rel_max);
-  depth_rel_sum_sq += o.depth_rel_sum_sq;
-  depth_samples += o.depth_samples;
-  return *this;
-}
-
 FrameComparison compare_frames(const Scene& scene, const Camera& camera, const Frame& method, const Frame& reference,
                                int subpixel_bits, const glm::dvec3& local_origin, std::size_t max_listed_errors) {
   SL_CHECK(method.width == reference.width && method.height == reference.height);

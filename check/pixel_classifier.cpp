@@ -17,16 +17,6 @@ std::string describe(std::uint32_t id) { return id == kNoHit ? "miss" : fmt::for
 
 }  // namespace
 
-const char* class_name(PixelClass c) {
-  switch (c) {
-    case PixelClass::Agree: return "agree";
-    case PixelClass::Edge: return "edge";
-    case PixelClass::DepthTie: return "depth_tie";
-    case PixelClass::Error: return "error";
-  }
-  return "?";
-}
-
 PixelClassifier::PixelClassifier(const Scene& scene, const ViewTransform& view, int subpixel_bits,
                                  const glm::dvec3& local_origin)
     : scene_(scene), view_(view), local_origin_(local_origin) {

@@ -14,14 +14,11 @@
 #include <cstdint>
 #include <string>
 
+#include <sightline/checker.hpp>
 #include <sightline/scene.hpp>
 #include "core/view_transform.hpp"
 
 namespace sightline::check {
-
-enum class PixelClass : std::uint8_t { Agree, Edge, DepthTie, Error };
-
-const char* class_name(PixelClass c);
 
 // Edge tolerance in pixels for a triangle:
 //   snap = sqrt(2) * 2^-(S+1) * (1 + 2^-10): the farthest a snapped vertex (and so any point of a

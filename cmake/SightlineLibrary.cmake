@@ -10,6 +10,7 @@ target_link_libraries(sightline_library PRIVATE ${layers} sightline_build_settin
 target_link_libraries(sightline_library PUBLIC glm::glm)
 target_include_directories(sightline_library PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sightline_library PUBLIC cxx_std_20)
 set_target_properties(sightline_library PROPERTIES

@@ -11,7 +11,9 @@ target_compile_options(sightline_build_settings INTERFACE
 target_compile_definitions(sightline_build_settings INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 # Internal headers are named from the source tree ("raster/zbuffer_renderer.hpp"), public ones as
 # <sightline/...> from include/.
-target_include_directories(sightline_build_settings INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+configure_file(${PROJECT_SOURCE_DIR}/include/sightline/version.hpp.in ${PROJECT_BINARY_DIR}/include/sightline/version.hpp @ONLY)
+target_include_directories(sightline_build_settings INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
+                                                              ${PROJECT_BINARY_DIR}/include)
 
 if(SIGHTLINE_FUZZ)
   # Coverage for libFuzzer in every library; the fuzz executables add -fsanitize=fuzzer (main).

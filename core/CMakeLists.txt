@@ -4,6 +4,7 @@
 sightline_layer(core
   SOURCES
     camera.cpp
+    camera_intrinsics.cpp
     composite.cpp
     error.cpp
     exact_predicates.cpp

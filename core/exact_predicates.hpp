@@ -21,6 +21,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/view_transform.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline {
 
@@ -46,20 +47,6 @@ int orient2d(double ax, double ay, double bx, double by, double cx, double cy);
 
 // True when a, b and c lie on one line (or coincide), decided exactly.
 bool collinear(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
-
-// How many predicates were evaluated and how many of them the floating-point filter could not
-// decide, so that they were evaluated exactly.
-struct PredicateStats {
-  std::uint64_t calls = 0;
-  std::uint64_t exact = 0;           // the double filter could not decide
-  std::uint64_t multiprecision = 0;  // ... nor the extended-precision intervals: Mpzf decided
-  PredicateStats& operator+=(const PredicateStats& o) {
-    calls += o.calls;
-    exact += o.exact;
-    multiprecision += o.multiprecision;
-    return *this;
-  }
-};
 
 // A plane through three double points, exactly, with what the filter needs precomputed.
 using PlanePoints = std::array<glm::dvec3, 3>;

@@ -20,26 +20,20 @@
 #include <cstddef>
 #include <glm/vec2.hpp>
 #include <string>
+#include <sightline/options.hpp>
 
 namespace sightline {
-
-enum class FilterKind { Box, Tent, Gaussian };
-
-struct PixelFilter {
-  FilterKind kind = FilterKind::Box;
-  double radius = 0.5;  // support radius in pixels (Box: the half-width, always 0.5)
-};
 
 inline constexpr double kGaussianTolerance = 1e-14;
 
 // The filter of a kind with its default radius (Box 0.5, Tent 1, Gaussian 1.5).
 PixelFilter default_filter(FilterKind kind);
 
-// "box" | "tent" | "gaussian" (throws Error("--filter", ...) otherwise).
-FilterKind parse_filter_kind(const std::string& name);
+// "box" | "tent" | "gaussian" (throws Error(subject, ...) otherwise).
+FilterKind parse_filter_kind(const std::string& name, const std::string& subject = "PixelFilter::kind");
 const char* filter_name(FilterKind kind);
 
-// Throws Error("--filter-radius", ...) unless the radius is finite and in [0.5, 8] (box: exactly 0.5).
+// Throws Error("PixelFilter::radius", ...) unless the radius is finite and in [0.5, 8] (box: exactly 0.5).
 void validate_filter(const PixelFilter& filter);
 
 // The normalised filter at offset (dx, dy) from the pixel centre. The box is half-open,

@@ -13,21 +13,9 @@
 #include <sightline/frame.hpp>
 #include <sightline/scene.hpp>
 #include "core/pixel_filter.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline {
-
-// A linear-RGB image (double), the currency of anti-aliasing and its error measures.
-struct LinearImage {
-  int width = 0, height = 0;
-  std::vector<glm::dvec3> color;
-};
-
-struct SupersampleStats {
-  int frames = 0;                 // z-buffer frames rendered (shared patterns)
-  std::uint64_t samples = 0;      // visibility samples taken
-  double visibility_ms = 0.0;     // rendering / ray casting
-  double filter_ms = 0.0;         // weighting and normalising
-};
 
 // Shade of every primitive as seen from the eye (linear RGB), and the background.
 std::vector<glm::dvec3> primitive_shades(const Scene& scene, const Camera& camera);

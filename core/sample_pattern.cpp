@@ -35,6 +35,15 @@ int square_side(int samples) { return static_cast<int>(std::lround(std::sqrt(sta
 
 }  // namespace
 
+void validate_sampling(const SamplingSpec& spec, const std::string& subject) {
+  const int n = spec.samples;
+  if (n < 1 || n > kMaxSamplesPerPixel)
+    throw Error(subject, fmt::format("samples must be in 1..{}, got {}", kMaxSamplesPerPixel, n));
+  if (spec.pattern == SamplePattern::Center && n != 1) throw Error(subject, fmt::format("the centre pattern takes 1 sample, got {}", n));
+  if ((spec.pattern == SamplePattern::Grid || spec.pattern == SamplePattern::Jitter) && square_side(n) * square_side(n) != n)
+    throw Error(subject, fmt::format("{} needs a square sample count (1, 4, 9, 16, ...), got {}", sampling_name(spec), n));
+}
+
 SamplingSpec parse_sampling(const std::string& text, const std::string& subject) {
   if (text == "none" || text == "center") return {};
   const std::size_t colon = text.find(':');

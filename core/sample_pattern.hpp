@@ -11,24 +11,18 @@
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <string>
+#include <sightline/options.hpp>
 
 namespace sightline {
-
-enum class SamplePattern { Center, Grid, Jitter, Random, Halton };
-
-struct SamplingSpec {
-  SamplePattern pattern = SamplePattern::Center;
-  int samples = 1;         // per pixel
-  std::uint64_t seed = 1;  // jitter, random, halton
-};
-
-inline constexpr int kMaxSamplesPerPixel = 4096;
 
 // "none" (= center) | "center" | "grid:N" | "jitter:N" | "random:N" | "halton:N". Throws
 // Error(subject, ...) for another name, N outside [1, kMaxSamplesPerPixel], or a grid/jitter N
 // that is not a perfect square.
-SamplingSpec parse_sampling(const std::string& text, const std::string& subject = "--aa");
+SamplingSpec parse_sampling(const std::string& text, const std::string& subject = "SamplingSpec");
 std::string sampling_name(const SamplingSpec& spec);
+
+// Throws Error(subject, ...) for a sample count out of range, or not a square for grid and jitter.
+void validate_sampling(const SamplingSpec& spec, const std::string& subject = "SamplingSpec");
 
 // True when every pixel uses the same offsets (center, grid, halton).
 bool pattern_is_shared(SamplePattern pattern);

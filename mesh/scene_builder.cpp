@@ -1,10 +1,14 @@
 #include "mesh/scene_builder.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <sightline/error.hpp>
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
+#include "mesh/scene_limits.hpp"
 
 namespace sightline {
 
@@ -52,6 +56,49 @@ std::uint32_t append_box(Scene& scene, glm::dvec3 lo, glm::dvec3 hi, const std::
     t.push_back({q[0], q[2], q[3]});
   }
   return append_mesh(scene, v, t, name, color);
+}
+
+void add_mesh(Scene& scene, const MeshArrays& mesh) {
+  const std::string& subject = mesh.name;
+  // Check everything before the scene changes.
+  const glm::dmat4& m = mesh.transform;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) throw Error(subject, "the transform has a non-finite entry");
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    throw Error(subject, "the transform's last row must be [0, 0, 0, 1] (only affine transforms are supported)");
+  const glm::dmat3 linear(m);
+  const double det = glm::determinant(linear);
+  const double size = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
+  if (!(std::abs(det) > 1e-12 * size)) throw Error(subject, fmt::format("the transform is singular (determinant {})", det));
+  for (int i = 0; i < 3; ++i)
+    if (!(mesh.color[i] >= 0.0f && mesh.color[i] <= 1.0f))
+      throw Error(subject, fmt::format("colour component {} is {}, outside [0, 1]", i, mesh.color[i]));
+  if (!(mesh.opacity >= 0.0f && mesh.opacity <= 1.0f))
+    throw Error(subject, fmt::format("opacity is {}, outside [0, 1]", mesh.opacity));
+  if (scene.vertices.size() + mesh.positions.size() >= kNoHit) throw Error(subject, "the scene would have 2^32 or more vertices");
+  std::vector<glm::dvec3> world(mesh.positions.size());
+  for (std::size_t v = 0; v < world.size(); ++v) {
+    const glm::dvec3& p = mesh.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(subject, fmt::format("vertex {} has a non-finite coordinate ({}, {}, {})", v, p.x, p.y, p.z));
+    world[v] = glm::dvec3(m * glm::dvec4(p, 1.0));
+    if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) || !std::isfinite(world[v].z))
+      throw Error(subject, fmt::format("vertex {} is not finite after the transform", v));
+  }
+  // append_mesh checks the indices and the triangle count before it appends anything.
+  const std::vector<Triangle> triangles(mesh.triangles.begin(), mesh.triangles.end());
+  append_mesh(scene, world, triangles, mesh.name, mesh.color, mesh.opacity);
+  scene.meshes.back().transform = mesh.transform;
+}
+
+Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name) {
+  Scene scene;
+  scene.source = name;
+  for (const MeshArrays& mesh : meshes) add_mesh(scene, mesh);
+  if (scene.triangles.empty()) throw Error(name, "the scene has no triangles");
+  check_scene_precision(scene, name);
+  return scene;
 }
 
 }  // namespace sightline

@@ -1,6 +1,6 @@
 // load_scene: a scene JSON (meshes with transforms, colours, opacities, and named cameras) or a
 // bare mesh file, flattened into one world-space triangle list with global primitive ids.
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "mesh/scene_limits.hpp"
 
 #include <algorithm>

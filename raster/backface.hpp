@@ -14,10 +14,9 @@
 
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
+#include <sightline/options.hpp>
 
 namespace sightline::raster {
-
-enum class CullMode { Auto, On, Off };
 
 // Which winding to skip: Back = faces whose counter-clockwise side points away from the eye.
 enum class CulledFaces : std::uint8_t { None, Back, Front };

@@ -16,10 +16,9 @@
 
 #include <string>
 #include <vector>
+#include <sightline/options.hpp>
 
 namespace sightline::raster {
-
-enum class DepthFormat { InverseW, Fixed16, Fixed24, Float32Standard, Float32Reversed };
 
 // Every format, the engine's first.
 const std::vector<DepthFormat>& depth_formats();
@@ -27,8 +26,8 @@ const std::vector<DepthFormat>& depth_formats();
 // "inverse-w", "fixed16", "fixed24", "float32", "float32-reversed".
 const char* depth_format_name(DepthFormat format);
 
-// Throws Error("--depth-format", ...) naming the accepted names.
-DepthFormat parse_depth_format(const std::string& name);
+// Throws Error(subject, ...) naming the accepted names.
+DepthFormat parse_depth_format(const std::string& name, const std::string& subject = "RenderOptions::depth_format");
 
 // Encodes and decodes one format for one camera's near and far planes. Encoded values are keys
 // where larger = nearer for every format (the smaller-is-nearer formats are stored negated), so

@@ -404,7 +404,7 @@ Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceO
 
   // Paint back to front: later polygons overwrite earlier ones, no depth test.
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   for (const std::size_t index : order) paint_view_polygon(scene, polygons[index], prepared, inv_w, frame.id, s.paint);
   s.painted = order.size();

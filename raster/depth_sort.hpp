@@ -24,20 +24,9 @@
 #include <sightline/frame.hpp>
 #include "raster/surface_options.hpp"
 #include "raster/view_polygons.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raster {
-
-struct DepthSortStats {
-  ViewPolygonStats polygons;
-  PrimitiveStats paint;
-  std::uint64_t pairs_examined = 0;
-  std::uint64_t passed_test[7] = {};  // index 1..6: which test first proved the pair in order
-  std::uint64_t reordered = 0;        // Q moved in front of P
-  std::uint64_t splits = 0;           // polygons split to break a cycle
-  std::uint64_t painted = 0;          // polygons painted (after splits)
-  PredicateStats orient;  // orient3d calls of the plane-side and overlap tests
-  double sort_ms = 0.0, paint_ms = 0.0, resolve_ms = 0.0;
-};
 
 // Renders by depth sort. Throws Error when splitting runs away (more than 16x the input polygons
 // plus 4096), which only a pathological scene can cause.

@@ -12,11 +12,10 @@
 
 #include "raster/clip_homogeneous.hpp"
 #include "core/view_transform.hpp"
+#include <sightline/options.hpp>
 
 namespace sightline::raster {
 
-inline constexpr int kDefaultSubpixelBits = 8;
-inline constexpr int kMaxSubpixelBits = 16;
 inline constexpr std::int64_t kMaxFixedCoordinate = std::int64_t{1} << 29;
 
 struct ScreenMapping {

@@ -2,17 +2,6 @@
 
 namespace sightline::raster {
 
-PrimitiveStats& PrimitiveStats::operator+=(const PrimitiveStats& o) {
-  triangles_in += o.triangles_in;
-  culled_backface += o.culled_backface;
-  rejected_outcode += o.rejected_outcode;
-  clipped += o.clipped;
-  clipped_away += o.clipped_away;
-  degenerate += o.degenerate;
-  rasterized += o.rasterized;
-  return *this;
-}
-
 PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull) {
   PreparedView p;
   p.view = make_view_transform(camera);

@@ -14,21 +14,9 @@
 #include "raster/fixed_point.hpp"
 #include "raster/triangle_setup.hpp"
 #include "core/view_transform.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raster {
-
-// Counts of what happened to primitives on their way to the rasterizer.
-struct PrimitiveStats {
-  std::uint64_t triangles_in = 0;
-  std::uint64_t culled_backface = 0;   // skipped by back-face culling
-  std::uint64_t rejected_outcode = 0;  // wholly outside one clip plane
-  std::uint64_t clipped = 0;           // crossed the near/far plane or left the guard band
-  std::uint64_t clipped_away = 0;      // clipping left nothing (outside the frustum)
-  std::uint64_t degenerate = 0;        // no sample for sure: zero snapped area or off screen
-  std::uint64_t rasterized = 0;        // reached the rasterizer with at least one triangle
-
-  PrimitiveStats& operator+=(const PrimitiveStats& o);
-};
 
 struct PreparedView {
   ViewTransform view;

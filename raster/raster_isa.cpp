@@ -1,17 +1,10 @@
 #include "raster/raster_isa.hpp"
 
-#include <cstdlib>
 #include <fmt/format.h>
 
 #include <sightline/error.hpp>
 
 namespace sightline::raster {
-namespace {
-
-constexpr const char* kIsaVariable = "SIGHTLINE_RASTER_ISA";
-
-}  // namespace
-
 const char* isa_name(RasterIsa isa) {
   switch (isa) {
     case RasterIsa::Auto: return "auto";
@@ -43,22 +36,13 @@ bool isa_supported(RasterIsa isa) {
 }
 
 RasterIsa resolve_isa(RasterIsa requested) {
-  std::string subject = "raster instruction set";
-  if (requested == RasterIsa::Auto) {
-    if (const char* env = std::getenv(kIsaVariable); env && *env) {
-      const auto parsed = parse_isa(env);
-      if (!parsed) throw Error(kIsaVariable, fmt::format("unknown instruction set '{}' (known: auto, scalar, avx2, avx512)", env));
-      requested = *parsed;
-      subject = kIsaVariable;
-    }
-  }
   if (requested == RasterIsa::Auto) {
     if (isa_supported(RasterIsa::Avx512)) return RasterIsa::Avx512;
     if (isa_supported(RasterIsa::Avx2)) return RasterIsa::Avx2;
     return RasterIsa::Scalar;
   }
   if (!isa_supported(requested))
-    throw Error(subject, fmt::format("this CPU cannot run the {} kernels", isa_name(requested)));
+    throw Error("RenderOptions::isa", fmt::format("this CPU cannot run the {} kernels", isa_name(requested)));
   return requested;
 }
 

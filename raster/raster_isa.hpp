@@ -7,12 +7,9 @@
 
 #include <optional>
 #include <string_view>
+#include <sightline/options.hpp>
 
 namespace sightline::raster {
-
-// Auto: the environment variable SIGHTLINE_RASTER_ISA (scalar|avx2|avx512) when set, else the
-// best the CPU has.
-enum class RasterIsa { Auto, Scalar, Avx2, Avx512 };
 
 // "auto", "scalar", "avx2", "avx512".
 const char* isa_name(RasterIsa isa);
@@ -21,8 +18,8 @@ std::optional<RasterIsa> parse_isa(std::string_view name);
 // True when this CPU can run the kernels of `isa` (Auto and Scalar: always).
 bool isa_supported(RasterIsa isa);
 
-// The concrete instruction set to use for `requested`. Throws Error when it (or the environment
-// variable) names one this CPU lacks, or the variable holds an unknown name.
+// The concrete instruction set to use for `requested` (Auto: the best this CPU runs). Throws
+// Error("RenderOptions::isa", ...) when it names one this CPU lacks.
 RasterIsa resolve_isa(RasterIsa requested);
 
 }  // namespace sightline::raster

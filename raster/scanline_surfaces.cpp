@@ -155,7 +155,7 @@ Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOpt
   s.setup_ms = elapsed_ms(start);
 
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   RowSweep sweep(surfaces, prepared.mapping, frame, inv_w, s);
   std::vector<std::uint32_t> active;

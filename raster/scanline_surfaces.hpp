@@ -17,18 +17,9 @@
 #include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
 #include "raster/surface_options.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raster {
-
-struct ScanlineStats {
-  PrimitiveStats primitives;
-  std::uint64_t runs = 0;               // (triangle, row) pairs with covered pixels
-  std::uint64_t segments = 0;           // spans between events with at least one triangle
-  std::uint64_t overlap_segments = 0;   // ... with more than one
-  std::uint64_t coherent_segments = 0;  // overlaps decided by their two ends
-  std::uint64_t pixel_compares = 0;     // pixels resolved one by one
-  double setup_ms = 0.0, scan_ms = 0.0, resolve_ms = 0.0;
-};
 
 Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOptions& options,
                       ScanlineStats* stats = nullptr);

@@ -34,7 +34,7 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
                                         const PixelFilter& filter, const ZBufferOptions& options, SupersampleStats* stats) {
   validate_filter(filter);
   if (!pattern_is_shared(spec.pattern))
-    throw Error("--aa", sampling_name(spec) + " draws its samples per pixel; the z-buffer path takes shared patterns only");
+    throw Error("AntiAliasing::sampling", sampling_name(spec) + " draws its samples per pixel; the z-buffer path takes shared patterns only");
   SupersampleStats local;
   SupersampleStats& s = stats ? *stats : local;
   s = {};

@@ -10,6 +10,7 @@
 
 #include <sightline/scene.hpp>
 #include "raster/primitive_setup.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raster {
 
@@ -26,14 +27,6 @@ struct ViewPolygon {
   std::array<glm::dvec3, 3> plane;  // the original triangle: its exact supporting plane
   std::vector<glm::dvec3> vertices;  // convex, counter-clockwise like the triangle, depth >= near
   std::vector<Cut> cuts;             // empty unless the polygon is a piece of a split triangle
-};
-
-struct ViewPolygonStats {
-  std::uint64_t triangles_in = 0;
-  std::uint64_t culled_backface = 0;
-  std::uint64_t rejected_outcode = 0;
-  std::uint64_t edge_on = 0;       // the eye lies in the triangle's plane: it covers no area
-  std::uint64_t clipped_near = 0;  // crossed the near plane
 };
 
 // Polygons of every primitive that survives culling and outcode rejection, in primitive-id order.

@@ -172,7 +172,7 @@ Frame render_warnock(const Scene& scene, const Camera& camera, const SurfaceOpti
   s.setup_ms = elapsed_ms(start);
 
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   Subdivision(surfaces, prepared.mapping, frame, inv_w, s).process({0, 0, camera.width - 1, camera.height - 1}, all, 0);
   s.subdivide_ms = elapsed_ms(start);

@@ -17,20 +17,9 @@
 #include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
 #include "raster/surface_options.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raster {
-
-struct WarnockStats {
-  PrimitiveStats primitives;
-  std::uint64_t areas = 0;            // areas examined
-  std::uint64_t empty = 0;            // decided: nothing there
-  std::uint64_t single = 0;           // decided: one triangle, rasterized in the area
-  std::uint64_t surrounder = 0;       // decided: a surrounding triangle in front of all others
-  std::uint64_t pixels = 0;           // subdivided down to one pixel
-  std::uint64_t classified = 0;       // triangle-area classifications
-  int max_level = 0;
-  double setup_ms = 0.0, subdivide_ms = 0.0, resolve_ms = 0.0;
-};
 
 Frame render_warnock(const Scene& scene, const Camera& camera, const SurfaceOptions& options,
                      WarnockStats* stats = nullptr);

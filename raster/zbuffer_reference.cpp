@@ -50,7 +50,7 @@ void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats) {
   if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error("--subpixel-bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
   s = {};
@@ -63,7 +63,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   // Rasterize primitives in id order into the engine's float32 1/w buffer, or into keys of
   // another depth format (raster/depth_format.hpp).
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   if (options.depth_format == DepthFormat::InverseW) {
     std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
     draw_primitives(scene, prepared, frame, inv_w,

@@ -133,10 +133,10 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int 
   return layers;
 }
 
-Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats) const {
+Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats, std::uint64_t memory_budget_bytes) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, memory_budget_bytes);
   const glm::vec3 background = background_linear();
   struct Counts {
     std::uint64_t hits = 0, max_layers = 0;

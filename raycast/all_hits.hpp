@@ -16,6 +16,7 @@
 #include <sightline/scene.hpp>
 #include <sightline/frame.hpp>
 #include "core/view_transform.hpp"
+#include <sightline/stats.hpp>
 
 namespace sightline::raycast {
 
@@ -44,7 +45,7 @@ class AllHitsCaster {
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.
-  Frame render(const Camera& camera, AllHitsStats* stats = nullptr) const;
+  Frame render(const Camera& camera, AllHitsStats* stats = nullptr, std::uint64_t memory_budget_bytes = 0) const;
 
   struct Impl;
 

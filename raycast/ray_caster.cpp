@@ -22,11 +22,11 @@ namespace {
 using Clock = StageClock;
 
 
-RTCBuildQuality embree_quality(BuildQuality q) {
+RTCBuildQuality embree_quality(BvhQuality q) {
   switch (q) {
-    case BuildQuality::Low: return RTC_BUILD_QUALITY_LOW;
-    case BuildQuality::Medium: return RTC_BUILD_QUALITY_MEDIUM;
-    case BuildQuality::High: return RTC_BUILD_QUALITY_HIGH;
+    case BvhQuality::Low: return RTC_BUILD_QUALITY_LOW;
+    case BvhQuality::Medium: return RTC_BUILD_QUALITY_MEDIUM;
+    case BvhQuality::High: return RTC_BUILD_QUALITY_HIGH;
   }
   return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -43,7 +43,7 @@ TileShape tile_shape(int packet_size) {
     case 8: return {4, 2};
     case 16: return {4, 4};
   }
-  throw Error("--packet", fmt::format("packet size must be 1, 4, 8 or 16, got {}", packet_size));
+  throw Error("RayCastOptions::packet_size", fmt::format("packet size must be 1, 4, 8 or 16, got {}", packet_size));
 }
 
 }  // namespace
@@ -54,7 +54,7 @@ struct RayCaster::Impl {
   SceneHandle scene;
   glm::dvec3 local_origin{0.0};
   std::vector<std::uint32_t> first_id_of_geometry;  // geomID -> first global primitive id
-  RayCasterOptions options;
+  RayCastOptions options;
   const Scene* source = nullptr;
   double build_ms = 0.0;
 
@@ -76,7 +76,7 @@ struct RayCaster::Impl {
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
 
-RayCaster::RayCaster(const Scene& scene, const RayCasterOptions& options) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
   m.source = &scene;
@@ -160,10 +160,10 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
   }
 }
 
-Frame RayCaster::render(const Camera& camera, RayCastStats* stats) const {
+Frame RayCaster::render(const Camera& camera, RayCastStats* stats, std::uint64_t memory_budget_bytes) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
-  Frame frame = make_frame(camera.width, camera.height);
+  Frame frame = make_frame(camera.width, camera.height, memory_budget_bytes);
   const TileShape shape = tile_shape(m.options.packet_size);
   const int tiles_x = (camera.width + shape.width - 1) / shape.width;
   const int tiles_y = (camera.height + shape.height - 1) / shape.height;
@@ -241,7 +241,7 @@ std::optional<RayHit> RayCaster::intersect(const glm::dvec3& origin, const glm::
   return RayHit{m.global_id(rh.hit.geomID, rh.hit.primID), rh.ray.tfar, rh.hit.u, rh.hit.v};
 }
 
-Frame render_raycast(const Scene& scene, const Camera& camera, const RayCasterOptions& options, RayCastStats* stats) {
+Frame render_raycast(const Scene& scene, const Camera& camera, const RayCastOptions& options, RayCastStats* stats) {
   const RayCaster caster(scene, options);
   return caster.render(camera, stats);
 }

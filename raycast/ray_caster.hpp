@@ -13,21 +13,10 @@
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include <sightline/frame.hpp>
+#include <sightline/options.hpp>
+#include <sightline/stats.hpp>
 
 namespace sightline::raycast {
-
-enum class BuildQuality { Low, Medium, High };
-
-struct RayCasterOptions {
-  BuildQuality quality = BuildQuality::High;
-  bool robust = true;    // RTC_SCENE_FLAG_ROBUST: watertight traversal and intersection
-  bool coherent = true;  // RTC_INTERSECT_CONTEXT_FLAG_COHERENT for primary-ray packets
-  int packet_size = 16;  // rays per Embree call: 1, 4, 8 or 16 (16 = 4x4 pixel tiles)
-  // Embree decides which triangle is hit; its float32 hit distance is off by up to ~2e-5 relative
-  // at grazing angles (float32 vertices and rays). With refine_depth the depth is recomputed in
-  // double from the hit triangle's plane and the exact pixel ray (~1e-16 before storing as float).
-  bool refine_depth = true;
-};
 
 struct RayHit {
   std::uint32_t id = kNoHit;  // global primitive id
@@ -35,26 +24,18 @@ struct RayHit {
   double u = 0.0, v = 0.0;    // Embree barycentrics of vertices 1 and 2
 };
 
-struct RayCastStats {
-  double build_ms = 0.0;  // BVH build (scene commit), paid once per RayCaster
-  double trace_ms = 0.0;  // primary rays of the last render
-  double resolve_ms = 0.0;
-  std::uint64_t rays = 0;
-  std::uint64_t hits = 0;
-};
-
 // Owns an Embree device and a committed scene; immutable after construction, so render() and
 // intersect() may be called from several threads. Embree errors become sightline::Error("embree", ...).
 class RayCaster {
  public:
-  RayCaster(const Scene& scene, const RayCasterOptions& options = {});
+  RayCaster(const Scene& scene, const RayCastOptions& options = {});
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
   // One ray per pixel centre, over 4x4 tiles on all threads (TBB). Deterministic: each pixel's
   // result depends on its own ray only. Precondition: validate_camera(camera) passed.
-  Frame render(const Camera& camera, RayCastStats* stats = nullptr) const;
+  Frame render(const Camera& camera, RayCastStats* stats = nullptr, std::uint64_t memory_budget_bytes = 0) const;
 
   // Nearest hit of one ray (world space) with t in [t_near, t_far].
   std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
@@ -71,7 +52,7 @@ class RayCaster {
 };
 
 // Builds a ray caster and renders one frame (build time included in stats->build_ms).
-Frame render_raycast(const Scene& scene, const Camera& camera, const RayCasterOptions& options = {},
+Frame render_raycast(const Scene& scene, const Camera& camera, const RayCastOptions& options = {},
                      RayCastStats* stats = nullptr);
 
 }  // namespace sightline::raycast

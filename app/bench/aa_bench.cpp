@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <map>
 
+#include <sightline/renderer.hpp>
+
 #include "app/antialias.hpp"
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
@@ -12,7 +14,8 @@
 #include "app/output_file.hpp"
 #include "app/scene_input.hpp"
 #include "bsp/exact_coverage.hpp"
-#include "mesh/scene_loader.hpp"
+#include "core/sample_pattern.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bench {
 namespace {
@@ -43,20 +46,20 @@ void measure(const LinearImage& image, const bsp::CoverageImage& exact, AaPoint&
 }  // namespace
 
 AaBenchResult run_aa_bench(const AaBenchOptions& options) {
-  const Scene scene = load_scene(options.scene);
+  Renderer renderer(load_scene(options.scene));
+  const Scene& scene = renderer.scene();
   const app::ChosenCamera chosen = app::choose_camera(scene, options.camera, options.width, options.height);
   const Camera& camera = chosen.camera;
-  app::RenderSettings settings;
-  settings.bsp = std::make_shared<app::BspCache>(options.bsp_file);
-  app::AaContext context(scene, settings);
+  app::BspCache cache(options.bsp_file);
+  renderer.set_bsp(cache.tree_for(scene));
   AaBenchResult result{{}, camera.width, camera.height, 0, scene.triangles.size(), chosen.name};
 
-  // The ground truth, timed like the others.
-  const bsp::BspTree& tree = settings.bsp->tree_for(scene);
+  // The ground truth, timed like the others (its edge mask is the exact coverage's own).
+  const BspTree tree = renderer.bsp();
   bsp::CoverageImage exact;
   std::vector<double> runs;
   for (int r = 0; r < options.repeat; ++r) {
-    runs.push_back(time_ms([&] { exact = bsp::render_exact_coverage(scene, tree, camera, {options.filter, settings.cull}); }));
+    runs.push_back(time_ms([&] { exact = bsp::render_exact_coverage(scene, tree.tree(), camera, {options.filter, CullMode::Auto}); }));
   }
   result.edge_pixels = static_cast<std::size_t>(std::count(exact.edge.begin(), exact.edge.end(), 1));
   result.points.push_back({"exact", 0, "bsp", median(runs), 0.0, 0.0, 0.0});
@@ -64,13 +67,14 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   for (const std::string& pattern : options.patterns)
     for (const int n : options.samples) {
       if ((pattern == "grid" || pattern == "jitter") && !is_square(n)) continue;
-      app::AaMethod method = app::parse_aa_method(fmt::format("{}:{}", pattern, n));
-      method.sampling.seed = options.seed;
-      AaPoint p{pattern, n, pattern_is_shared(method.sampling.pattern) ? "zbuffer" : "raycast", 0.0, 0.0, 0.0, 0.0};
+      AntiAliasing aa = app::parse_aa_method(fmt::format("{}:{}", pattern, n));
+      aa.sampling.seed = options.seed;
+      aa.filter = options.filter;
+      AaPoint p{pattern, n, pattern_is_shared(aa.sampling.pattern) ? "zbuffer" : "raycast", 0.0, 0.0, 0.0, 0.0};
       LinearImage image;
       runs.clear();
       for (int r = 0; r < options.repeat; ++r) {
-        runs.push_back(time_ms([&] { image = app::render_antialiased(context, camera, method, options.filter); }));
+        runs.push_back(time_ms([&] { image = renderer.antialias(camera, aa).image; }));
       }
       p.frame_ms = median(runs);
       measure(image, exact, p);

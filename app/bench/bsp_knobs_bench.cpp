@@ -5,9 +5,11 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "check/check_views.hpp"
-#include "check/frame_comparison.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
 #include "app/output_file.hpp"
+#include "check/check_views.hpp"
 #include "app/stress/stress_cases.hpp"
 #include "bsp/audit_tree.hpp"
 #include "bsp/build_baseline.hpp"
@@ -15,8 +17,7 @@
 #include "bsp/render_painter.hpp"
 #include "bsp/traversal.hpp"
 #include <sightline/error.hpp>
-#include "mesh/scene_loader.hpp"
-#include "raycast/ray_caster.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bench {
 namespace {
@@ -24,19 +25,19 @@ namespace {
 CandidatesPoint measure_candidates(const Scene& scene, std::uint32_t k, const std::vector<Camera>& views, int repeat) {
   bsp::BuildOptions options;
   options.parameters.candidates = k;
-  bsp::BspTree tree;
+  bsp::Tree tree;
   std::vector<double> builds;
   for (int r = 0; r < repeat; ++r) builds.push_back(time_ms([&] { tree = bsp::build_tree(scene, options); }));
   // Traversal: every view `repeat` times, the median per view.
   std::vector<double> walks;
   bsp::TraversalScratch scratch;
-  bsp::TraversalStats stats;
+  TraversalStats stats;
   for (int r = 0; r < repeat; ++r)
     for (const Camera& c : views) {
       const bsp::ViewFrustum frustum = bsp::make_view_frustum(c);
       walks.push_back(time_ms([&] { bsp::compute_order(tree, c.eye, bsp::VisitOrder::BackToFront, &frustum, scratch, stats); }));
     }
-  const bsp::BuildStats& s = tree.stats;
+  const BspBuildStats& s = tree.stats;
   return {k, median(builds), median(walks), s.fragments, s.splits, s.nodes, s.max_depth, s.fragment_ratio()};
 }
 
@@ -44,7 +45,7 @@ CandidatesPoint measure_candidates(const Scene& scene, std::uint32_t k, const st
 ArithmeticPoint measure_arithmetic(const std::string& name, const Scene& scene, const std::vector<Camera>& views,
                                    bool exact, int repeat) {
   ArithmeticPoint p{name, exact ? "exact" : "double", scene.triangles.size(), 0, 0.0, 0, 0, 0, 0, 0, 0, {}};
-  bsp::BspTree tree;
+  bsp::Tree tree;
   std::vector<double> builds;
   try {
     for (int r = 0; r < repeat; ++r)
@@ -61,13 +62,12 @@ ArithmeticPoint measure_arithmetic(const std::string& name, const Scene& scene, 
   p.off_plane = audit.off_plane;
   p.unconstructible = audit.unconstructible + audit.unplaced;
   p.first_violation = audit.first_violation;
-  const raycast::RayCaster caster(scene);
+  // The painter on this tree (exact or not) against the ray caster.
+  const Renderer renderer(scene);
+  const Checker checker(renderer);
   for (const Camera& camera : views) {
     const Frame painter = bsp::render_painter(scene, tree, camera, {});
-    p.painter_error_px +=
-        check::compare_frames(scene, camera, painter, caster.render(camera), raster::kDefaultSubpixelBits, caster.local_origin(), 0)
-            .stats.all()
-            .error;
+    p.painter_error_px += checker.compare(camera, painter, kDefaultSubpixelBits, nullptr, 0).stats.all().error;
   }
   return p;
 }

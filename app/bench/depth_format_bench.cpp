@@ -8,12 +8,13 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "check/frame_comparison.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
 #include "app/output_file.hpp"
 #include "app/stress/stress_cases.hpp"
 #include "mesh/scene_builder.hpp"
-#include "raster/render_zbuffer.hpp"
-#include "raycast/ray_caster.hpp"
+#include "raster/depth_format.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -97,26 +98,26 @@ Ladder make_coplanar_ladder(double gap, int width, int height) {
 std::vector<DepthFormatPoint> run_depth_format_bench(const DepthFormatBenchOptions& options) {
   std::vector<DepthFormatPoint> points;
   for (const SceneUnderTest& s : scenes_under_test(options)) {
-    std::vector<std::unique_ptr<raycast::RayCaster>> casters;  // the caster owns Embree state: not movable
+    std::vector<std::unique_ptr<Renderer>> renderers;  // one per part, each with its own ray-cast reference
     std::vector<Frame> references;
     for (const Scene& part : s.parts) {
-      casters.push_back(std::make_unique<raycast::RayCaster>(part));
-      references.push_back(casters.back()->render(s.camera));
+      renderers.push_back(std::make_unique<Renderer>(part));
+      references.push_back(Checker(*renderers.back()).reference(s.camera));
     }
-    for (const raster::DepthFormat format : raster::depth_formats()) {
-      raster::ZBufferOptions z;
-      z.path = raster::RasterPath::Reference;  // every format on the same path, so times compare
-      z.depth_format = format;
+    for (const DepthFormat format : raster::depth_formats()) {
+      RenderOptions render_options;
+      render_options.raster = RasterPath::Reference;  // every format on the same path, so times compare
+      render_options.depth_format = format;
       DepthFormatPoint p{s.name, format, 0.0, 0, 0, 0, 0, 0.0, {}};
       if (s.ladder) p.errors_by_row.assign(s.parts.size(), 0);
       for (std::size_t part = 0; part < s.parts.size(); ++part) {
-        Frame frame;
+        RenderResult frame;
         std::vector<double> runs;
         for (int k = 0; k < options.repeat; ++k) {
-          runs.push_back(time_ms([&] { frame = raster::render_zbuffer(s.parts[part], s.camera, z); }));
+          runs.push_back(time_ms([&] { frame = renderers[part]->render(s.camera, Method::ZBuffer, render_options); }));
         }
-        const check::FrameComparison c = check::compare_frames(s.parts[part], s.camera, frame, references[part], z.subpixel_bits,
-                                                               casters[part]->local_origin(), 0);
+        const FrameComparison c =
+            Checker(*renderers[part]).compare(s.camera, frame.frame, render_options.subpixel_bits, &references[part], 0);
         p.frame_ms += median(runs);
         p.covered += c.stats.covered_reference;
         p.error += c.stats.all().error;
@@ -164,7 +165,7 @@ std::string write_depth_format_section(const std::vector<DepthFormatPoint>& poin
 
   // Wrong pixels against the gap, one line per format (ladder scenes).
   PlotSpec plot{"wrong-visibility pixels on the coplanar ladder", "relative gap", "error pixels + 1", true, true, {}};
-  for (const raster::DepthFormat f : raster::depth_formats()) {
+  for (const DepthFormat f : raster::depth_formats()) {
     PlotSeries s{raster::depth_format_name(f), {}, {}};
     for (std::size_t g = 0; g < options.gaps.size(); ++g)
       for (const DepthFormatPoint& p : points)

@@ -43,7 +43,7 @@ Ladder make_coplanar_ladder(double gap, int width, int height);
 
 struct DepthFormatPoint {
   std::string scene;  // "ladder g=1e-4", "near_coplanar 1e-3", ...
-  raster::DepthFormat format = raster::DepthFormat::InverseW;
+  DepthFormat format = DepthFormat::InverseW;
   double frame_ms = 0.0;  // reference path, median over repeat
   std::uint64_t covered = 0, error = 0, depth_tie = 0, edge = 0;
   double depth_rel_max = 0.0;                 // stored depth read back against the caster's

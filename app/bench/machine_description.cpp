@@ -39,7 +39,7 @@ std::string describe_machine() {
   return fmt::format("{} ({} MHz); {} logical cores, TBB uses {} threads; {:.1f} GiB; {}; rasterizer kernels {}; {} {}; {}",
                      read_field("/proc/cpuinfo", "model name", ':'), mhz, std::thread::hardware_concurrency(),
                      tbb::info::default_concurrency(), gib, read_field("/etc/os-release", "PRETTY_NAME", '='),
-                     raster::isa_name(raster::resolve_isa(raster::RasterIsa::Auto)),
+                     raster::isa_name(raster::resolve_isa(RasterIsa::Auto)),
 #if defined(__clang__)
                      "clang", __clang_version__,
 #else

@@ -9,12 +9,12 @@
 #include "app/bench/generated_scenes.hpp"
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "app/bsp_cache.hpp"
-#include "check/frame_comparison.hpp"
-#include "app/output_file.hpp"
-#include "app/render_methods.hpp"
+#include <sightline/checker.hpp>
 #include <sightline/error.hpp>
-#include "raycast/ray_caster.hpp"
+#include <sightline/renderer.hpp>
+
+#include "app/output_file.hpp"
+#include "app/render_flags.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -27,23 +27,21 @@ std::vector<std::size_t> sizes(const MethodsBenchOptions& o) {
 }
 
 // A bench method is a renderer name, or "zbuffer-reference" for the z-buffer's scalar path.
-app::RenderSettings settings_for(const std::string& bench_method, std::string& renderer) {
-  app::RenderSettings settings;
-  renderer = bench_method;
+Method method_and_options(const std::string& bench_method, RenderOptions& options) {
   if (bench_method == kZBufferReference) {
-    renderer = "zbuffer";
-    settings.raster = raster::RasterPath::Reference;
+    options.raster = RasterPath::Reference;
+    return Method::ZBuffer;
   }
-  return settings;
+  return app::method_from_name(bench_method, "--methods");
 }
 
 }  // namespace
 
 std::vector<std::string> bench_method_names() {
   std::vector<std::string> names;
-  for (const std::string& m : app::method_names()) {
-    names.push_back(m);
-    if (m == "zbuffer") names.push_back(kZBufferReference);
+  for (const Method m : all_methods()) {
+    names.emplace_back(method_name(m));
+    if (m == Method::ZBuffer) names.push_back(kZBufferReference);
   }
   return names;
 }
@@ -56,9 +54,10 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
   for (const std::string family : {"sphere", "soup"}) {
     std::map<std::string, std::pair<std::size_t, double>> last;  // method -> (triangles, ms) of its last run
     for (const std::size_t n : sizes(options)) {
-      const Scene scene = family == std::string("sphere") ? make_sphere_scene(n) : make_soup_scene(n);
-      const raycast::RayCaster caster(scene);
-      const Frame reference = caster.render(camera);
+      Renderer renderer(family == std::string("sphere") ? make_sphere_scene(n) : make_soup_scene(n));
+      const Scene& scene = renderer.scene();
+      const Checker checker(renderer);
+      const Frame reference = checker.reference(camera);
       for (const std::string& method : methods) {
         MethodPoint p{family, method, scene.triangles.size(), 0.0, 0.0, 0, 0, 0, 0, {}, {}};
         // Predict from the last size with an exponent of 2 (the worst of the object-space methods).
@@ -71,18 +70,15 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
             continue;
           }
         }
-        std::string renderer;
-        app::RenderSettings settings = settings_for(method, renderer);
+        RenderOptions render_options;
+        const Method renderer_method = method_and_options(method, render_options);
         std::vector<double> runs;
-        app::RenderOutcome outcome;
+        RenderResult outcome;
         try {
-          if (renderer == "bsp") {
-            // The tree is precomputed for a static scene: built once here, its time reported apart.
-            settings.bsp = std::make_shared<app::BspCache>();
-            p.precompute_ms = time_ms([&] { (void)settings.bsp->tree_for(scene); });
-          }
+          // The tree is precomputed for a static scene: built once here, its time reported apart.
+          if (renderer_method == Method::Bsp) p.precompute_ms = time_ms([&] { renderer.prepare(Method::Bsp); });
           for (int r = 0; r < options.repeat; ++r) {
-            runs.push_back(time_ms([&] { outcome = app::render_with(renderer, scene, camera, settings); }));
+            runs.push_back(time_ms([&] { outcome = renderer.render(camera, renderer_method, render_options); }));
             if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
           }
         } catch (const Error& e) {
@@ -93,8 +89,7 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
           continue;
         }
         p.frame_ms = median(runs);
-        const check::FrameComparison c = check::compare_frames(scene, camera, outcome.frame, reference,
-                                                               raster::kDefaultSubpixelBits, caster.local_origin());
+        const FrameComparison c = checker.compare(camera, outcome.frame, render_options.subpixel_bits, &reference);
         p.covered = c.stats.covered_reference;
         p.edge = c.stats.all().edge;
         p.depth_tie = c.stats.all().depth_tie;

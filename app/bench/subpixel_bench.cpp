@@ -5,39 +5,37 @@
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
-#include "check/check_views.hpp"
-#include "check/frame_comparison.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
 #include "app/output_file.hpp"
-#include "mesh/scene_loader.hpp"
-#include "raster/render_zbuffer.hpp"
-#include "raycast/ray_caster.hpp"
+#include "check/check_views.hpp"
 
 namespace sightline::bench {
 
 SubpixelBenchResult run_subpixel_bench(const SubpixelBenchOptions& options) {
-  const Scene scene = load_scene(options.scene);
+  const Renderer renderer(load_scene(options.scene));
+  const Scene& scene = renderer.scene();
+  const Checker checker(renderer);
   const std::vector<Camera> cameras = check::sphere_views(scene.bounds, options.views, options.width, options.height);
-  const raycast::RayCaster caster(scene);
   std::vector<Frame> references;
-  for (const Camera& c : cameras) references.push_back(caster.render(c));
-
+  for (const Camera& c : cameras) references.push_back(checker.reference(c));
   SubpixelBenchResult result{{}, scene.triangles.size()};
   for (const int bits : options.bits) {
     SubpixelPoint p;
     p.bits = bits;
     for (std::size_t v = 0; v < cameras.size(); ++v) {
-      raster::ZBufferOptions z;
-      z.subpixel_bits = bits;
-      raster::ZBufferStats stats;
-      Frame frame;
+      RenderOptions render_options;
+      render_options.subpixel_bits = bits;
+      RenderResult frame;
       std::vector<double> runs;
       for (int k = 0; k < options.repeat; ++k) {
-        runs.push_back(time_ms([&] { frame = raster::render_zbuffer(scene, cameras[v], z, &stats); }));
+        runs.push_back(time_ms([&] { frame = renderer.render(cameras[v], Method::ZBuffer, render_options); }));
       }
       p.frame_ms += median(runs);
+      const ZBufferStats& stats = std::get<ZBufferStats>(frame.stats.detail);
       for (int t = 0; t < 3; ++t) p.kernel_tier[t] += stats.binning.kernel_tier[t];
-      const check::FrameComparison c =
-          check::compare_frames(scene, cameras[v], frame, references[v], bits, caster.local_origin(), 0);
+      const FrameComparison c = checker.compare(cameras[v], frame.frame, bits, &references[v], 0);
       p.covered += c.stats.covered_reference;
       p.edge += c.stats.all().edge;
       p.depth_tie += c.stats.all().depth_tie;

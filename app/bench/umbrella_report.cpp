@@ -12,7 +12,7 @@
 #include "app/bench/machine_description.hpp"
 #include "app/bench/subpixel_bench.hpp"
 #include "app/output_file.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 
 namespace sightline::bench {
 namespace {

@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-#include "app/render_methods.hpp"
-#include "bsp/build_tree.hpp"
+#include <sightline/checker.hpp>
 #include <sightline/error.hpp>
+#include <sightline/renderer.hpp>
+
+#include "bsp/build_tree.hpp"
 #include "mesh/scene_limits.hpp"
-#include "raycast/ray_caster.hpp"
 
 namespace sightline::stress {
 namespace {
 
-CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& methods) {
+CaseOutcome run_case(const StressCase& c, const std::vector<Method>& methods) {
   CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false, {}, false};
   // Refusal cases pass exactly when the engine refuses them up front.
   try {
@@ -24,17 +25,17 @@ CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& method
   }
   if (c.expect_refusal) return out;
 
-  const raycast::RayCaster caster(c.scene);
-  for (const std::string& method : methods) out.methods.push_back({method, {}, {}, {}});
+  const Renderer renderer(c.scene);
+  const Checker checker(renderer);
+  for (const Method method : methods) out.methods.push_back({std::string(method_name(method)), {}, {}, {}});
   for (const Camera& camera : c.cameras) {
-    const Frame reference = caster.render(camera);
-    for (MethodOutcome& m : out.methods) {
+    const Frame reference = checker.reference(camera);
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      MethodOutcome& m = out.methods[k];
       try {
-        const app::RenderOutcome rendered = app::render_with(m.method, c.scene, camera, {});
-        const check::FrameComparison cmp = check::compare_frames(c.scene, camera, rendered.frame, reference,
-                                                                 raster::kDefaultSubpixelBits, caster.local_origin());
-        m.stats += cmp.stats;
-        if (m.first_error.empty() && !cmp.errors.empty()) m.first_error = cmp.errors.front().reason;
+        const MethodCheck check = checker.check(camera, methods[k], {}, &reference);
+        m.stats += check.comparison.stats;
+        if (m.first_error.empty() && !check.comparison.errors.empty()) m.first_error = check.comparison.errors.front().reason;
       } catch (const std::exception& e) {
         m.failure = e.what();
       }
@@ -42,7 +43,7 @@ CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& method
   }
   // The painter's tree (built the same way, deterministic) rebuilt and checked exactly: every
   // side it claims for every fragment.
-  if (std::find(methods.begin(), methods.end(), "bsp") != methods.end()) {
+  if (std::find(methods.begin(), methods.end(), Method::Bsp) != methods.end()) {
     out.audited_bsp = true;
     try {
       out.bsp_audit = bsp::audit_tree(c.scene, bsp::build_tree(c.scene, {}));
@@ -58,7 +59,7 @@ CaseOutcome run_case(const StressCase& c, const std::vector<std::string>& method
 
 }  // namespace
 
-std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<std::string>& methods) {
+std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<Method>& methods) {
   std::vector<CaseOutcome> outcomes;
   for (const StressCase& c : cases) outcomes.push_back(run_case(c, methods));
   return outcomes;
@@ -72,7 +73,7 @@ nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsi
                       {"passed", o.passed},   {"expect_refusal", o.expect_refusal}};
     if (!o.refusal.empty()) jc["refusal"] = o.refusal;
     for (const MethodOutcome& m : o.methods) {
-      const check::ClassCounts all = m.stats.all();
+      const ClassCounts all = m.stats.all();
       nlohmann::json jm{{"covered_reference", m.stats.covered_reference},
                         {"edge", all.edge},
                         {"depth_tie", all.depth_tie},
@@ -110,7 +111,7 @@ std::string stress_report_table(const std::vector<CaseOutcome>& outcomes) {
                          a.exact() ? fmt::format("pass: {} exact tests", a.side_tests) : "FAIL: " + a.first_violation);
     }
     for (const MethodOutcome& m : o.methods) {
-      const check::ClassCounts all = m.stats.all();
+      const ClassCounts all = m.stats.all();
       const std::string result = !m.failure.empty() ? "FAIL: " + m.failure : (all.error ? "FAIL: " + m.first_error : "pass");
       out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", o.family, o.severity, m.method, m.stats.covered_reference,
                          all.edge, all.depth_tie, all.error, result);

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "check/frame_comparison.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/method.hpp>
+
 #include "app/stress/stress_cases.hpp"
 #include "bsp/audit_tree.hpp"
 
@@ -14,7 +16,7 @@ namespace sightline::stress {
 
 struct MethodOutcome {
   std::string method;
-  check::ComparisonStats stats;  // summed over the case's cameras
+  ComparisonStats stats;  // summed over the case's cameras
   std::string first_error;       // reason of the first error pixel, if any
   std::string failure;           // an exception the method threw, if any
 };
@@ -29,7 +31,7 @@ struct CaseOutcome {
   bool passed = false;
 };
 
-std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<std::string>& methods);
+std::vector<CaseOutcome> run_stress(const std::vector<StressCase>& cases, const std::vector<Method>& methods);
 
 nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsigned seed);
 std::string stress_report_table(const std::vector<CaseOutcome>& outcomes);

@@ -23,7 +23,7 @@ void BM_EmbreePackets(benchmark::State& state, const std::string& key) {
   }
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   const raycast::RayCaster caster(b->scene);  // BVH build is not timed
-  raycast::RayCastStats stats;
+  RayCastStats stats;
   Frame frame = caster.render(b->camera);
   for (auto _ : state) {
     frame = caster.render(b->camera, &stats);

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/support/shared_manifest.hpp"
 
 namespace sightline::bench {

@@ -9,6 +9,8 @@
 //   (x + 0.5, y + 0.5). Depth in a Frame is linear view depth in scene units.
 #pragma once
 
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 
@@ -40,5 +42,29 @@ inline constexpr int kMaxImageSide = 16384;
 // eye == target, up parallel to the view direction, fov outside (0, 180), near <= 0,
 // far <= near, or a width/height outside [1, kMaxImageSide].
 void validate_camera(const Camera& camera, const std::string& subject);
+
+// Pinhole intrinsics and extrinsics in the OpenCV / Open3D convention:
+// - K = [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] in pixels, where (u, v) = (0, 0) is the centre of the
+//   top-left pixel (Sightline's pixel (x, y) is centred at u = x, v = y);
+// - world_to_camera = [R | t; 0 0 0 1] maps world points to camera coordinates with +X right,
+//   +Y down and +Z forward (the camera looks down +Z).
+// glm matrices are column-major: K[2][0] is cx, world_to_camera[3] is (t, 1).
+struct CameraIntrinsics {
+  glm::dmat3 k{1.0};
+  glm::dmat4 world_to_camera{1.0};
+};
+
+// The camera of `intrinsics` with an image of width x height and clip planes near, far. Against
+// Camera's contract: eye = -R^T t, view direction R^T (0, 0, 1), up = -R^T (0, 1, 0) and
+// fov_y_deg = 2 atan(height / (2 fy)). Sightline's pinhole has square pixels and its principal
+// point at the image centre, so K must have fx = fy (to a relative 1e-9) and
+// (cx, cy) = ((width - 1) / 2, (height - 1) / 2) (to 1e-6 pixels), and R must be a rotation
+// (orthonormal to 1e-6, determinant +1). Throws Error("intrinsics", ...) naming what differs, and
+// what validate_camera throws.
+Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int width, int height, double near, double far);
+
+// The intrinsics and extrinsics of a camera (the inverse of camera_from_intrinsics).
+// Precondition: validate_camera(camera) passed.
+CameraIntrinsics intrinsics_of(const Camera& camera);
 
 }  // namespace sightline

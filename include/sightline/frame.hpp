@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <limits>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct Frame {
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
   bool hit(std::size_t i) const { return id[i] != kNoHit; }
+};
+
+// A linear-RGB image in double precision: anti-aliased colour (Renderer::antialias) and the exact
+// images it is measured against. Row-major, row 0 at the top.
+struct LinearImage {
+  int width = 0, height = 0;
+  std::vector<glm::dvec3> color;
 };
 
 // A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error("image", ...) when the

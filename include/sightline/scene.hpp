@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <span>
 #include <glm/vec3.hpp>
 #include <string>
 #include <utility>
@@ -70,5 +71,41 @@ struct Scene {
   std::size_t triangle_count() const { return triangles.size(); }
   const SceneMesh& mesh_of(std::uint32_t primitive_id) const { return meshes[triangle_mesh[primitive_id]]; }
 };
+
+// Loads a scene: a scene JSON file, or a bare mesh file (.obj .off .ply .stl: one mesh, identity
+// transform). Scene JSON (paths relative to the scene file):
+//   {"meshes": [{"file": "torus.obj", "name": "torus",
+//                "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]     (4x4, rows as written)
+//                          or {"translate": [x,y,z], "rotate_deg": [rx,ry,rz], "scale": s or [sx,sy,sz]},
+//                "color": [r,g,b] (0..1), "opacity": 1.0}, ...],
+//    "cameras": {"main": {camera JSON}, ...}}
+// The composed transform is T * Rz * Ry * Rx * S. Throws Error naming the scene file (or the
+// mesh file) and the problem: JSON syntax errors with line and column, wrong types with the JSON
+// path of the field, missing mesh files, every reader error (bad syntax, truncation, indices out of
+// range, non-finite coordinates), no triangles, coordinates beyond the supported range.
+Scene load_scene(const std::filesystem::path& path);
+
+// One mesh as a program holds it: positions and triangles (indices into `positions`), with its
+// object-to-world transform and look.
+struct MeshArrays {
+  std::string name = "mesh";
+  std::span<const glm::dvec3> positions;
+  std::span<const Triangle> triangles;
+  glm::dmat4 transform{1.0};                 // affine, non-singular
+  glm::vec3 color{0.8f, 0.8f, 0.8f};         // linear RGB in [0, 1]
+  float opacity = 1.0f;                      // in [0, 1]; 1 = opaque
+};
+
+// Appends a mesh to the scene, with global ids continuing the scene's (its first primitive id is
+// the scene's triangle count before the call) and the full mesh report. Throws Error(mesh name,
+// ...) for an index out of range, a non-finite position (before or after the transform), a
+// singular or projective transform, a colour or opacity outside [0, 1], or too many triangles; the
+// scene is unchanged then.
+void add_mesh(Scene& scene, const MeshArrays& mesh);
+
+// A scene made of meshes held in memory; `name` is its Scene::source, used in messages. Throws
+// what add_mesh throws, and Error(name, ...) when there is no triangle at all or the geometry lies
+// beyond the supported range (as load_scene does).
+Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name = "arrays");
 
 }  // namespace sightline

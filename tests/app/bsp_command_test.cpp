@@ -144,7 +144,7 @@ TEST_F(BspCommand, ASceneMadeInMemoryGetsItsTreeWithoutAFile) {
   append_box(scene, {0, 0, 0}, {1, 1, 1}, "a", {1, 1, 1});
   append_box(scene, {0.5, 0.5, 0.5}, {2, 2, 2}, "b", {1, 1, 1});
   BspCache cache;
-  EXPECT_GT(cache.tree_for(scene).fragments.size(), 24u);
+  EXPECT_GT(cache.tree_for(scene).info().fragments, 24u);
   EXPECT_TRUE(cache.report().at("file").is_null());
   EXPECT_EQ(cache.report().at("source"), "built");
   EXPECT_FALSE(fs::exists(dir_ / "made_in_memory"));

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/run_cli.hpp"

@@ -15,7 +15,7 @@ namespace {
 
 TEST(AuditTree, BuiltTreesOfTheStressSetAreExact) {
   for (const Scene& scene : testing::stress_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const TreeAudit audit = audit_tree(scene, tree);
     EXPECT_TRUE(audit.exact()) << scene.source << ": " << audit.first_violation;
     EXPECT_EQ(audit.fragments, tree.fragments.size()) << scene.source;
@@ -25,7 +25,7 @@ TEST(AuditTree, BuiltTreesOfTheStressSetAreExact) {
 
 TEST(AuditTree, SwappedChildrenAreOnTheWrongSide) {
   const Scene scene = testing::random_soup(11, 24);
-  BspTree tree = build_tree(scene, {});
+  Tree tree = build_tree(scene, {});
   // The first node with two children that hold fragments strictly off its plane.
   bool planted = false;
   for (Node& node : tree.nodes)
@@ -43,7 +43,7 @@ TEST(AuditTree, SwappedChildrenAreOnTheWrongSide) {
 
 TEST(AuditTree, AFragmentInNoNodeIsReported) {
   const Scene scene = testing::random_soup(11, 24);
-  BspTree tree = build_tree(scene, {});
+  Tree tree = build_tree(scene, {});
   ASSERT_FALSE(tree.nodes.empty());
   Node& node = tree.nodes.back();  // every node holds at least its splitter's fragment
   ASSERT_GT(node.fragment_count, 0u);

@@ -53,14 +53,14 @@ class BspFile : public ::testing::Test {
 
   fs::path dir_, path_;
   Scene scene_;
-  BspTree tree_;
+  Tree tree_;
   std::vector<char> bytes_;
 };
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 TEST_F(BspFile, RoundTripGivesTheSameTreeAndImage) {
-  const BspTree loaded = read_bsp_file(path_, &scene_);
+  const Tree loaded = read_bsp_file(path_, &scene_);
   ASSERT_EQ(loaded.nodes.size(), tree_.nodes.size());
   ASSERT_EQ(loaded.corners.size(), tree_.corners.size());
   for (std::size_t i = 0; i < tree_.nodes.size(); ++i) {
@@ -163,7 +163,7 @@ TEST_F(BspFile, FileOfAnotherSceneIsStale) {
 
 TEST_F(BspFile, ValidChecksumButBadIndicesIsCorrupted) {
   // A tree with an out-of-range child, written with a correct checksum: the structure check catches it.
-  BspTree bad = tree_;
+  Tree bad = tree_;
   bad.nodes[0].child[1] = 0;  // points back at the root
   write_bsp_file(bad, scene_, dir_ / "cycle.bsp");
   EXPECT_TRUE(starts_with(load_error(dir_ / "cycle.bsp", &scene_), "corrupted: node 0 has child 0"));

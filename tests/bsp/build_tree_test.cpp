@@ -8,7 +8,7 @@
 #include "bsp/build_baseline.hpp"
 #include "bsp/build_tree.hpp"
 #include <sightline/error.hpp>
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/bsp/exact_oracle.hpp"
 #include "tests/bsp/stress_scenes.hpp"
 #include "tests/support/test_paths.hpp"
@@ -36,7 +36,7 @@ struct Violations {
 
 // Depth-first over the tree with the path of planes above each node (explicit stack): every
 // vertex of a node's fragments in the node's plane and on the claimed side of every ancestor.
-void check_claimed_sides(const Scene& scene, const BspTree& tree, Violations& out) {
+void check_claimed_sides(const Scene& scene, const Tree& tree, Violations& out) {
   struct Item {
     std::uint32_t node;
     std::vector<Ancestor> path;
@@ -110,7 +110,7 @@ bool strictly_outside(const std::vector<EPoint>& a, const EPoint& v, const EPlan
 
 // Each input triangle's fragments: inside it, pairwise without overlap, areas adding up exactly;
 // degenerate triangles have none.
-void check_exact_cover(const Scene& scene, const BspTree& tree, Violations& out) {
+void check_exact_cover(const Scene& scene, const Tree& tree, Violations& out) {
   std::vector<std::vector<std::uint32_t>> of_triangle(scene.triangles.size());
   for (std::uint32_t f = 0; f < tree.fragments.size(); ++f) of_triangle[tree.fragments[f].triangle].push_back(f);
   for (std::uint32_t t = 0; t < scene.triangles.size(); ++t) {
@@ -155,7 +155,7 @@ TEST(BuildTree, StressSetFragmentsLieOnTheirClaimedSidesAndCoverEachTriangleExac
     for (const std::uint32_t k : {1u, 5u}) {
       BuildOptions options;
       options.parameters.candidates = k;
-      const BspTree tree = build_tree(scene, options);
+      const Tree tree = build_tree(scene, options);
       const std::string what = scene.source.string() + " K=" + std::to_string(k);
       ASSERT_FALSE(tree.nodes.empty()) << what;
       EXPECT_GT(tree.stats.splits, 0u) << what << ": the stress scene should force cuts";
@@ -171,7 +171,7 @@ TEST(BuildTree, StressSetFragmentsLieOnTheirClaimedSidesAndCoverEachTriangleExac
 TEST(BuildTree, PlainDoubleBaselineBreaksTheseClaimsOnTheStressSet) {
   std::size_t violations = 0;
   for (const Scene& scene : testing::stress_scenes()) {
-    const BspTree tree = build_tree_plain_double(scene, {});
+    const Tree tree = build_tree_plain_double(scene, {});
     Violations sides, cover;
     check_claimed_sides(scene, tree, sides);
     check_exact_cover(scene, tree, cover);
@@ -183,14 +183,14 @@ TEST(BuildTree, PlainDoubleBaselineBreaksTheseClaimsOnTheStressSet) {
 TEST(BuildTree, StressSetNeedsTheExactFallbackSometimes) {
   std::uint64_t exact = 0;
   for (const Scene& scene : testing::stress_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     EXPECT_LE(tree.stats.predicates.exact, tree.stats.predicates.calls);
     exact += tree.stats.predicates.exact;
   }
   EXPECT_GT(exact, 0u) << "near-coplanar and on-plane vertices defeat the floating-point filter";
 }
 
-bool same_tree(const BspTree& a, const BspTree& b) {
+bool same_tree(const Tree& a, const Tree& b) {
   const auto nodes_equal = [](const Node& x, const Node& y) {
     return x.splitter == y.splitter && x.child == y.child && x.first_fragment == y.first_fragment &&
            x.fragment_count == y.fragment_count && x.lo == y.lo && x.hi == y.hi;
@@ -216,7 +216,7 @@ bool same_tree(const BspTree& a, const BspTree& b) {
          a.stats.predicates.calls == b.stats.predicates.calls && a.stats.splits == b.stats.splits;
 }
 
-BspTree build_with_threads(const Scene& scene, const BuildOptions& options, std::size_t threads) {
+Tree build_with_threads(const Scene& scene, const BuildOptions& options, std::size_t threads) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   return build_tree(scene, options);
 }
@@ -226,8 +226,8 @@ TEST(BuildTree, SameTreeForASeedAtOneAndTwoThreads) {
   for (const Scene& scene : {load_scene(testing::data_dir() / "default" / "scene.json"), testing::random_soup(5, 500)}) {
     BuildOptions options;
     options.parameters.seed = 42;
-    const BspTree one = build_with_threads(scene, options, 1);
-    const BspTree two = build_with_threads(scene, options, 2);
+    const Tree one = build_with_threads(scene, options, 1);
+    const Tree two = build_with_threads(scene, options, 2);
     EXPECT_EQ(one.stats.threads, 1u);
     EXPECT_TRUE(same_tree(one, two)) << scene.source;
     options.parameters.seed = 43;
@@ -258,7 +258,7 @@ TEST(BuildTree, ZeroCandidatesIsAnError) {
 TEST(BuildTree, DegenerateTrianglesAreLeftOutAndCounted) {
   Scene scene = testing::scene_from_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 2, 2}, {3, 3, 3}, {4, 4, 4}},
                                               {{0, 1, 2}, {3, 4, 5}, {0, 0, 1}});
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   EXPECT_EQ(tree.stats.degenerate_triangles, 2u);
   EXPECT_EQ(tree.fragments.size(), 1u);
   EXPECT_EQ(tree.fragments[0].triangle, 0u);
@@ -266,7 +266,7 @@ TEST(BuildTree, DegenerateTrianglesAreLeftOutAndCounted) {
 
 TEST(BuildTree, CoplanarFragmentsAreOrderedByPrimitiveId) {
   for (const Scene& scene : testing::stress_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     for (const Node& node : tree.nodes)
       for (std::uint32_t f = node.first_fragment + 1; f < node.first_fragment + node.fragment_count; ++f)
         EXPECT_LE(tree.fragments[f - 1].triangle, tree.fragments[f].triangle) << scene.source;

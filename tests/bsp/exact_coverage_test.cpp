@@ -45,8 +45,8 @@ void append_screen_polygon(Scene& scene, const std::vector<glm::dvec2>& screen, 
 }
 
 CoverageImage exact(const Scene& scene, const Camera& camera, PixelFilter filter = {}) {
-  BspTree tree = build_tree(scene, {});
-  return render_exact_coverage(scene, tree, camera, {filter, raster::CullMode::Off});
+  Tree tree = build_tree(scene, {});
+  return render_exact_coverage(scene, tree, camera, {filter, CullMode::Off});
 }
 
 double at(const std::vector<double>& v, int x, int y) { return v[static_cast<std::size_t>(y * 4 + x)]; }
@@ -111,7 +111,7 @@ std::vector<glm::dvec3> brute_force(const Scene& scene, const Camera& camera, co
   big.width *= k;
   big.height *= k;
   raster::ZBufferOptions options;
-  options.cull = raster::CullMode::Off;
+  options.cull = CullMode::Off;
   const Frame frame = raster::render_zbuffer(scene, big, options);
   const glm::dvec3 bg(background_linear());
   const std::size_t n = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
@@ -145,10 +145,10 @@ TEST(ExactCoverage, AgreesWithDenseSupersamplingOnRandomSoups) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Scene scene = testing::random_soup(seed, 30);
     const Camera camera = testing::random_camera(seed, 40, 30);
-    BspTree tree = build_tree(scene, {});
+    Tree tree = build_tree(scene, {});
     for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian}) {
       const PixelFilter filter = default_filter(kind);
-      const CoverageImage image = render_exact_coverage(scene, tree, camera, {filter, raster::CullMode::Off});
+      const CoverageImage image = render_exact_coverage(scene, tree, camera, {filter, CullMode::Off});
       std::vector<double> coverage;
       const std::vector<glm::dvec3> oracle = brute_force(scene, camera, filter, 16, &coverage);
       double sum = 0.0, max = 0.0, coverage_max = 0.0;
@@ -178,7 +178,7 @@ TEST(ExactCoverage, CoverageOfClosedBoxesIsOneInsideAndResultIsThreadIndependent
   camera.width = 64;
   camera.height = 48;
   camera.near = 0.1;
-  BspTree tree = build_tree(scene, {});
+  Tree tree = build_tree(scene, {});
   ExactCoverageStats stats;
   const CoverageImage a = render_exact_coverage(scene, tree, camera, {}, &stats);
   EXPECT_GT(stats.fragments_culled, 0u);  // closed boxes: back faces culled as in the z-buffer

@@ -25,7 +25,7 @@ inline EPlane exact_plane(const PlanePoints& p) {
 inline EPlane triangle_plane(const Scene& scene, std::uint32_t t) { return exact_plane(bsp::triangle_plane(scene, t)); }
 
 // The exact vertices of fragment f: vertex k is where T's plane meets the planes of edges k-1, k.
-inline std::vector<EPoint> exact_vertices(const Scene& scene, const bsp::BspTree& tree, const bsp::Fragment& f) {
+inline std::vector<EPoint> exact_vertices(const Scene& scene, const bsp::Tree& tree, const bsp::Fragment& f) {
   const Triangle& tri = scene.triangles[f.triangle];
   const glm::dvec3 apex = bsp::apex_point(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]]);
   const EPlane support = triangle_plane(scene, f.triangle);

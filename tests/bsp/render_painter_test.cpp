@@ -13,7 +13,7 @@
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raster/render_zbuffer.hpp"
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
@@ -33,12 +33,12 @@ std::vector<fs::path> data_scenes() {
   return scenes;
 }
 
-void expect_no_errors(const Scene& scene, const BspTree& tree, const raycast::RayCaster& caster, const Camera& camera,
+void expect_no_errors(const Scene& scene, const Tree& tree, const raycast::RayCaster& caster, const Camera& camera,
                       const std::string& what) {
   const Frame reference = caster.render(camera);
   const Frame method = render_painter(scene, tree, camera, {});
-  const check::FrameComparison c =
-      check::compare_frames(scene, camera, method, reference, raster::kDefaultSubpixelBits, caster.local_origin());
+  const FrameComparison c =
+      check::compare_frames(scene, camera, method, reference, kDefaultSubpixelBits, caster.local_origin());
   EXPECT_EQ(c.stats.all().error, 0u) << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
   EXPECT_LT(c.stats.depth_rel_max, 1e-6) << what;
   EXPECT_GT(c.stats.covered_reference, 0u) << what;
@@ -49,7 +49,7 @@ TEST(RenderPainter, NoErrorPixelsOnEveryDataSceneAndCamera) {
   ASSERT_FALSE(scenes.empty());
   for (const fs::path& path : scenes) {
     const Scene scene = load_scene(path);
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const raycast::RayCaster caster(scene);
     for (const NamedCamera& named : scene.cameras)
       expect_no_errors(scene, tree, caster, resolve_camera(named.spec, scene.bounds, named.name),
@@ -64,7 +64,7 @@ TEST(RenderPainter, NoErrorPixelsOnRandomSoupsAndTheStressSet) {
   std::vector<Scene> scenes = testing::stress_scenes();
   for (const unsigned seed : {1u, 2u, 3u}) scenes.push_back(testing::random_soup(seed, 150));
   for (const Scene& scene : scenes) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const raycast::RayCaster caster(scene);
     for (unsigned k = 0; k < 3; ++k) {
       Camera camera = testing::random_camera(k + 1, 200, 150);
@@ -80,7 +80,7 @@ TEST(RenderPainter, NoErrorPixelsOnRandomSoupsAndTheStressSet) {
 
 TEST(RenderPainter, DepthEqualsTheZBufferBitForBitWhereBothDrawTheSameTriangle) {
   const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   for (const NamedCamera& named : scene.cameras) {
     const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
     const Frame painter = render_painter(scene, tree, camera, {});
@@ -100,7 +100,7 @@ TEST(RenderPainter, DepthEqualsTheZBufferBitForBitWhereBothDrawTheSameTriangle) 
 
 TEST(RenderPainter, FrustumCullingSkipsSubtreesAndChangesNoPixel) {
   const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   std::uint64_t culled = 0;
   for (const NamedCamera& named : scene.cameras) {
     const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
@@ -122,7 +122,7 @@ TEST(RenderPainter, FrustumCullingSkipsSubtreesAndChangesNoPixel) {
 TEST(RenderPainter, TranslucentMeshesBlendLikeTheAllHitsReference) {
   const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
   ASSERT_TRUE(has_translucency(scene));  // the veil
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   const raycast::RayCaster caster(scene);
   const raycast::AllHitsCaster all_hits(scene);
   std::uint64_t blended = 0;
@@ -131,8 +131,8 @@ TEST(RenderPainter, TranslucentMeshesBlendLikeTheAllHitsReference) {
     PainterStats stats;
     PixelLayers layers;
     const Frame painter = render_painter(scene, tree, camera, {}, &stats, &layers);
-    const check::ColorStats c = check::compare_colors(scene, camera, painter, layers, all_hits.render(camera), all_hits,
-                                                      raster::kDefaultSubpixelBits, caster.local_origin());
+    const ColorStats c = check::compare_colors(scene, camera, painter, layers, all_hits.render(camera), all_hits,
+                                                      kDefaultSubpixelBits, caster.local_origin());
     EXPECT_EQ(c.unexplained(), 0u) << named.name << ": pixel (" << c.unexplained_x << ", " << c.unexplained_y << ")";
     EXPECT_LT(c.above_one_level, painter.pixel_count() / 200) << named.name;
     blended += stats.pixels_blended;
@@ -150,7 +150,7 @@ TEST(RenderPainter, NoErrorPixelsOnSharedMeshes) {
     const auto entry = std::find_if(manifest.begin(), manifest.end(), [&](const nlohmann::json& e) { return e["id"] == id; });
     ASSERT_NE(entry, manifest.end()) << id;
     const Scene scene = load_scene(root / (*entry)["file"].get<std::string>());
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const raycast::RayCaster caster(scene);
     std::vector<Camera> cameras = check::sphere_views(scene.bounds, 3, 320, 240);
     for (const auto& [name, c] : (*entry)["cameras"].items()) {

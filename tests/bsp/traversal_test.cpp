@@ -90,7 +90,7 @@ bool cones_apart(const DirectionCone& a, const DirectionCone& b) {
 }
 
 // Every pair in back-to-front order: the earlier one never occludes the later one.
-void expect_painter_order(const Scene& scene, const BspTree& tree, const glm::dvec3& eye, const std::string& what) {
+void expect_painter_order(const Scene& scene, const Tree& tree, const glm::dvec3& eye, const std::string& what) {
   TraversalStats stats;
   const std::vector<std::uint32_t> order = fragment_order(tree, eye, VisitOrder::BackToFront, nullptr, stats);
   ASSERT_EQ(order.size(), tree.fragments.size()) << what;
@@ -124,7 +124,7 @@ TEST(Traversal, BackToFrontNeverDrawsAFragmentAfterOneItOccludes) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (const Scene& scene : small_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const glm::dvec3 centre = scene.bounds.center();
     const double size = scene.bounds.diagonal();
     for (int k = 0; k < 4 * testing::test_scale(); ++k) {
@@ -139,7 +139,7 @@ TEST(Traversal, BackToFrontNeverDrawsAFragmentAfterOneItOccludes) {
 // The oracle is not vacuous: drawing front to back instead is caught on every scene.
 TEST(Traversal, TheOcclusionOracleCatchesAReversedOrder) {
   for (const Scene& scene : small_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     const glm::dvec3 eye = scene.bounds.center() + scene.bounds.diagonal() * glm::dvec3(0.9, 0.7, 0.5);
     TraversalStats stats;
     const std::vector<std::uint32_t> order = fragment_order(tree, eye, VisitOrder::FrontToBack, nullptr, stats);
@@ -155,7 +155,7 @@ TEST(Traversal, TheOcclusionOracleCatchesAReversedOrder) {
 
 TEST(Traversal, EyeExactlyOnSplittingPlanesGivesAValidOrder) {
   for (const Scene& scene : small_scenes()) {
-    const BspTree tree = build_tree(scene, {});
+    const Tree tree = build_tree(scene, {});
     // A vertex of the root's splitter lies on its plane (and on those of its neighbours).
     const glm::dvec3 eye = scene.vertices[scene.triangles[tree.nodes[0].splitter][0]];
     TraversalStats stats;
@@ -167,7 +167,7 @@ TEST(Traversal, EyeExactlyOnSplittingPlanesGivesAValidOrder) {
 
 // The sweep gives exactly the depth-first order, culled subtrees included: checked against a plain
 // depth-first walk over the stored nodes with orient3d and the frustum test on every box.
-std::vector<std::uint32_t> depth_first_order(const BspTree& tree, const glm::dvec3& eye, VisitOrder order,
+std::vector<std::uint32_t> depth_first_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order,
                                              const ViewFrustum* frustum) {
   std::vector<std::uint32_t> result;
   std::vector<std::pair<std::uint32_t, bool>> stack{{0, false}};  // (node, emit)
@@ -196,7 +196,7 @@ std::vector<std::uint32_t> depth_first_order(const BspTree& tree, const glm::dve
 
 TEST(Traversal, SweepGivesTheDepthFirstOrderWithAndWithoutCulling) {
   const Scene scene = testing::random_soup(31, 400);
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   for (unsigned k = 0; k < 8; ++k) {
     const Camera camera = testing::random_camera(k, 64, 48);
     const ViewFrustum frustum = make_view_frustum(camera);
@@ -210,7 +210,7 @@ TEST(Traversal, SweepGivesTheDepthFirstOrderWithAndWithoutCulling) {
 
 TEST(Traversal, VisitsEveryFragmentOnceAndCountsPredicates) {
   const Scene scene = testing::shared_edges_scene();
-  const BspTree tree = build_tree(scene, {});
+  const Tree tree = build_tree(scene, {});
   TraversalStats stats;
   std::vector<std::uint32_t> order = fragment_order(tree, {5, 4, 3}, VisitOrder::BackToFront, nullptr, stats);
   std::sort(order.begin(), order.end());
@@ -233,7 +233,7 @@ TEST(Traversal, DeepTreeNeedsNoRecursion) {
     t.push_back({3 * i, 3 * i + 1, 3 * i + 2});
   }
   testing::append_mesh(scene, v, t);
-  BspTree tree;
+  Tree tree;
   for (std::uint32_t i = 0; i < kDepth; ++i) {
     Node node;
     node.splitter = i;

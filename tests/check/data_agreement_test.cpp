@@ -6,7 +6,7 @@
 #include "check/check_views.hpp"
 #include "check/frame_comparison.hpp"
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raster/depth_sort.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/scanline_surfaces.hpp"
@@ -35,7 +35,7 @@ void expect_no_errors(const Scene& scene, const raycast::RayCaster& caster, cons
       {"scanline", raster::render_scanline(scene, camera, {})},
       {"warnock", raster::render_warnock(scene, camera, {})}};
   for (const auto& [name, frame] : methods) {
-    const FrameComparison c = compare_frames(scene, camera, frame, reference, raster::kDefaultSubpixelBits, caster.local_origin());
+    const FrameComparison c = compare_frames(scene, camera, frame, reference, kDefaultSubpixelBits, caster.local_origin());
     EXPECT_EQ(c.stats.all().error, 0u) << name << ", " << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
     EXPECT_LT(c.stats.depth_rel_max, 1e-6) << name << ", " << what;
     EXPECT_GT(c.stats.covered_reference, 0u) << what;

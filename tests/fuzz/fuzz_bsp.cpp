@@ -12,7 +12,7 @@
 #include "bsp/bsp_file.hpp"
 #include "bsp/traversal.hpp"
 #include "mesh/scene_hash.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
@@ -30,8 +30,8 @@ const std::filesystem::path& input_path() {
   return path;
 }
 
-void traverse(const sightline::bsp::BspTree& tree) {
-  sightline::bsp::TraversalStats stats;
+void traverse(const sightline::bsp::Tree& tree) {
+  sightline::TraversalStats stats;
   std::size_t visited = 0;
   sightline::bsp::visit_fragments(tree, {3.0, 2.0, 5.0}, sightline::bsp::VisitOrder::BackToFront, nullptr,
                                   [&](std::uint32_t) { ++visited; }, stats);

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace {

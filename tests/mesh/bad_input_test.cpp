@@ -12,7 +12,7 @@
 #include "mesh/camera_fit.hpp"
 #include "mesh/camera_json.hpp"
 #include <sightline/error.hpp>
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/support/test_paths.hpp"
 
 namespace sightline {

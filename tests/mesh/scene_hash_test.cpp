@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "mesh/scene_hash.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/support/test_paths.hpp"
 
 namespace sightline {

@@ -1,6 +1,6 @@
 // load_scene: transforms (matrix rows as written, T * Rz * Ry * Rx * S), global ids in scene
 // order, defaults, relative paths, cameras in file order, and errors with JSON paths.
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>

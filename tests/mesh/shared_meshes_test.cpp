@@ -11,7 +11,7 @@
 
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "tests/support/test_paths.hpp"
 
 namespace sightline {

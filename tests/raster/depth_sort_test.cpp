@@ -90,7 +90,7 @@ TEST(DepthSort, AgreesWithTheRayCasterAndTheZBufferOnRandomScenes) {
     testing::expect_no_error_pixels(scene, camera, f, "seed " + std::to_string(seed));
     // Away from edge and tie pixels the id buffer is the z-buffer's.
     const Frame z = render_zbuffer_reference(scene, camera, {});
-    const check::FrameComparison c = check::compare_frames(scene, camera, f, z, kDefaultSubpixelBits, scene.bounds.center());
+    const FrameComparison c = check::compare_frames(scene, camera, f, z, kDefaultSubpixelBits, scene.bounds.center());
     EXPECT_EQ(c.stats.all().error, 0u) << "seed " << seed;
   }
 }

@@ -86,7 +86,7 @@ double rmse(const LinearImage& a, const std::vector<glm::dvec3>& b) {
 TEST(Supersample, EveryMethodConvergesToTheExactCoverage) {
   const Scene scene = testing::random_soup(11, 40);
   const Camera camera = testing::random_camera(11, 64, 48);
-  bsp::BspTree tree = bsp::build_tree(scene, {});
+  bsp::Tree tree = bsp::build_tree(scene, {});
   const raycast::RayCaster caster(scene);
   for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian}) {
     const PixelFilter filter = default_filter(kind);

@@ -15,7 +15,7 @@ inline void expect_no_error_pixels(const Scene& scene, const Camera& camera, con
                                    int subpixel_bits = kDefaultSubpixelBits) {
   const raycast::RayCaster caster(scene);
   const Frame reference = caster.render(camera);
-  const check::FrameComparison c = check::compare_frames(scene, camera, frame, reference, subpixel_bits, caster.local_origin());
+  const FrameComparison c = check::compare_frames(scene, camera, frame, reference, subpixel_bits, caster.local_origin());
   EXPECT_EQ(c.stats.all().error, 0u) << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
   EXPECT_GT(c.stats.covered_reference, 0u) << what;
 }

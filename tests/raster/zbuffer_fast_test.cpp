@@ -10,7 +10,7 @@
 
 #include "mesh/camera_fit.hpp"
 #include <sightline/error.hpp>
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "raster/render_zbuffer.hpp"
 #include "raster/zbuffer_renderer.hpp"
 #include "tests/support/random_scenes.hpp"

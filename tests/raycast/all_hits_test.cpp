@@ -7,7 +7,7 @@
 
 #include "core/exact_predicates.hpp"
 #include "mesh/camera_fit.hpp"
-#include "mesh/scene_loader.hpp"
+#include <sightline/scene.hpp>
 #include "core/composite.hpp"
 #include "core/shading.hpp"
 #include "raycast/all_hits.hpp"

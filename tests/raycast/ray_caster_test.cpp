@@ -78,7 +78,7 @@ TEST(RayCaster, DepthAndIdMatchTheZBufferOnAFrontoParallelQuad) {
 TEST(RayCaster, PacketSizesAndThreadCountsGiveIdenticalFrames) {
   const Scene scene = sightline::testing::random_soup(3, 400);
   const Camera camera = sightline::testing::random_camera(3, 101, 67);  // odd sizes: partial tiles
-  RayCasterOptions options;
+  RayCastOptions options;
   std::optional<Frame> first;
   for (int packet : {16, 8, 4, 1})
     for (int threads : {1, 2}) {
@@ -97,7 +97,7 @@ TEST(RayCaster, PacketSizesAndThreadCountsGiveIdenticalFrames) {
 
 TEST(RayCaster, RejectsAnUnsupportedPacketSize) {
   const Scene scene = sightline::testing::random_soup(1, 10);
-  RayCasterOptions options;
+  RayCastOptions options;
   options.packet_size = 3;
   EXPECT_THROW(RayCaster(scene, options), Error);
 }

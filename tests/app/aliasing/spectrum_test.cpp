@@ -66,7 +66,7 @@ TEST(AliasingScenes, ExactCoverageOfTheZonePlateIsFiniteAndAtMostOne) {
   // 512 ring triangles meet at the centre pixel; thousands of ring edges cross the outer pixels.
   for (const int size : {32, 64}) {
     const AliasingScene zone = zone_plate_scene(size, 1.0);
-    const bsp::BspTree tree = bsp::build_tree(zone.scene, {});
+    const bsp::Tree tree = bsp::build_tree(zone.scene, {});
     for (const FilterKind kind : {FilterKind::Box, FilterKind::Gaussian}) {
       const bsp::CoverageImage image = bsp::render_exact_coverage(zone.scene, tree, zone.camera, {default_filter(kind)});
       for (std::size_t i = 0; i < image.color.size(); ++i) {

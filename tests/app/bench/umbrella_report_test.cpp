@@ -106,9 +106,9 @@ TEST(DepthFormatBench, LadderFindsWhereEachFormatStopsSeparatingThePairs) {
     ASSERT_EQ(p.errors_by_row.size(), ladder_depths().size());
     EXPECT_GT(p.covered, 0u);
     switch (p.format) {
-      case raster::DepthFormat::InverseW:
-      case raster::DepthFormat::Float32Reversed: EXPECT_EQ(p.error, 0u) << raster::depth_format_name(p.format); break;
-      case raster::DepthFormat::Fixed16:
+      case DepthFormat::InverseW:
+      case DepthFormat::Float32Reversed: EXPECT_EQ(p.error, 0u) << raster::depth_format_name(p.format); break;
+      case DepthFormat::Fixed16:
         // One step spans 1.5e-4 w^2 / w = 1.5e-4 relative at w = 1: above the gap from the first row on.
         EXPECT_GT(p.errors_by_row[0], 0u);
         break;

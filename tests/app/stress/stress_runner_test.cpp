@@ -34,7 +34,7 @@ TEST(StressCases, BeyondTheSupportedOffsetTheSceneIsRefused) {
 }
 
 TEST(StressSuite, EveryFamilyPassesAtEverySeverityForEveryMethod) {
-  const auto outcomes = run_stress(make_stress_cases(7, 128), {"zbuffer", "bsp", "depthsort", "scanline", "warnock"});
+  const auto outcomes = run_stress(make_stress_cases(7, 128), {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock});
   for (const CaseOutcome& o : outcomes) {
     EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
     if (o.refusal.empty()) {

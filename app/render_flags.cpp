@@ -1,0 +1,107 @@
+#include "app/render_flags.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <map>
+#include <sstream>
+
+#include <sightline/error.hpp>
+
+#include "app/usage_error.hpp"
+#include "raster/depth_format.hpp"
+#include "raster/raster_isa.hpp"
+
+namespace sightline::app {
+namespace {
+
+// An option taking one of the names in `choices` (case-insensitive), stored as its value.
+template <class T>
+void add_choice_option(CLI::App& command, const std::string& flag, T& target, const std::map<std::string, T>& choices,
+                       const std::string& help, const std::string& default_name) {
+  command.add_option(flag, target, help)->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))->default_str(default_name);
+}
+
+}  // namespace
+
+void add_raster_flags(CLI::App& command, RenderOptions& options) {
+  add_choice_option(command, "--raster", options.raster, {{"fast", RasterPath::Fast}, {"reference", RasterPath::Reference}},
+                    "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
+                    "both give identical id and depth buffers",
+                    "fast");
+  std::map<std::string, DepthFormat> formats;
+  for (const DepthFormat f : raster::depth_formats()) formats[raster::depth_format_name(f)] = f;
+  add_choice_option(command, "--depth-format", options.depth_format, formats,
+                    "Z-buffer depth storage: inverse-w (the engine's float32 1/w), or the experiments fixed16, fixed24, "
+                    "float32 (standard z) and float32-reversed (run by the reference path)",
+                    "inverse-w");
+}
+
+void add_render_flags(CLI::App& command, RenderOptions& options) {
+  command.add_option("--subpixel-bits", options.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")
+      ->check(CLI::Range(1, kMaxSubpixelBits))
+      ->capture_default_str();
+  add_raster_flags(command, options);
+  const std::map<std::string, CullMode> cull_modes{{"auto", CullMode::Auto}, {"on", CullMode::On}, {"off", CullMode::Off}};
+  command
+      .add_option("--cull", options.cull, "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
+      ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (const Method m : all_methods()) names.emplace_back(method_name(m));
+  return names;
+}
+
+Method method_from_name(const std::string& name, const std::string& flag) {
+  if (const std::optional<Method> m = parse_method(name)) return *m;
+  throw UsageError(fmt::format("{}: unknown method '{}' (known: {})", flag, name, fmt::join(method_names(), ", ")));
+}
+
+std::vector<Method> methods_to_check(const std::string& list, const std::string& flag) {
+  std::vector<Method> methods;
+  if (list == "all") {
+    for (const Method m : all_methods())
+      if (m != Method::RayCast) methods.push_back(m);
+    return methods;
+  }
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    if (name.empty()) continue;
+    if (name == "raycast") throw UsageError(flag + ": raycast is the reference every method is checked against");
+    methods.push_back(method_from_name(name, flag));
+  }
+  if (methods.empty()) throw UsageError(flag + ": give at least one method");
+  return methods;
+}
+
+void apply_environment(RenderOptions& options) {
+  if (const char* env = std::getenv("SIGHTLINE_MEMORY_LIMIT_MB"); env && *env) {
+    char* end = nullptr;
+    const double mb = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !(mb > 0.0) || mb > 1e12)
+      throw Error("SIGHTLINE_MEMORY_LIMIT_MB", fmt::format("'{}' is not a positive number of MiB", env));
+    options.memory_budget_bytes = static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
+  }
+  if (const char* env = std::getenv("SIGHTLINE_RASTER_ISA"); env && *env) {
+    const std::optional<RasterIsa> isa = raster::parse_isa(env);
+    if (!isa) throw Error("SIGHTLINE_RASTER_ISA", fmt::format("unknown instruction set '{}' (known: auto, scalar, avx2, avx512)", env));
+    if (!raster::isa_supported(*isa))
+      throw Error("SIGHTLINE_RASTER_ISA", fmt::format("this CPU cannot run the {} kernels", env));
+    options.isa = *isa;
+  }
+}
+
+std::string flag_of_field(const std::string& field) {
+  static const std::map<std::string, std::string> flags{
+      {"RenderOptions::subpixel_bits", "--subpixel-bits"}, {"RenderOptions::depth_format", "--depth-format"},
+      {"RenderOptions::threads", "--threads"},             {"RenderOptions::memory_budget_bytes", "SIGHTLINE_MEMORY_LIMIT_MB"},
+      {"RenderOptions::isa", "SIGHTLINE_RASTER_ISA"},      {"PixelFilter::kind", "--filter"},
+      {"PixelFilter::radius", "--filter-radius"},          {"SamplingSpec", "--aa"},
+      {"AntiAliasing::sampling", "--aa"}};
+  const auto it = flags.find(field);
+  return it == flags.end() ? std::string{} : it->second;
+}
+
+}  // namespace sightline::app

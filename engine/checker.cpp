@@ -1,0 +1,100 @@
+// sightline::Checker: the one check pipeline (reference, render, classify, colour), used by the
+// command, `stress`, the benchmarks and the tests alike.
+#include <sightline/checker.hpp>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include <sightline/error.hpp>
+#include <sightline/renderer.hpp>
+
+#include "bsp/render_painter.hpp"
+#include "check/color_comparison.hpp"
+#include "check/frame_comparison.hpp"
+#include "core/clock.hpp"
+#include "engine/renderer_p.hpp"
+
+namespace sightline {
+
+Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
+
+Frame Checker::reference(const Camera& camera) const {
+  validate_camera(camera, "camera");
+  return renderer_->impl().ray_caster().render(camera);
+}
+
+FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
+                                 std::size_t max_listed_errors) const {
+  validate_camera(camera, "camera");
+  if (subpixel_bits < 1 || subpixel_bits > kMaxSubpixelBits)
+    throw Error("subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
+  if (frame.width != camera.width || frame.height != camera.height || frame.id.size() != frame.pixel_count() ||
+      frame.depth.size() != frame.pixel_count())
+    throw Error("frame", fmt::format("a {}x{} frame (with {} ids, {} depths) does not match the {}x{} camera", frame.width,
+                                     frame.height, frame.id.size(), frame.depth.size(), camera.width, camera.height));
+  const raycast::RayCaster& caster = renderer_->impl().ray_caster();
+  Frame own;
+  if (!reference) {
+    own = caster.render(camera);
+    reference = &own;
+  }
+  return check::compare_frames(renderer_->scene(), camera, frame, *reference, subpixel_bits, caster.local_origin(),
+                               max_listed_errors);
+}
+
+MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptions& options, const Frame* reference) const {
+  const Scene& scene = renderer_->scene();
+  const Renderer::Impl& impl = renderer_->impl();
+  Frame own;
+  if (!reference) {
+    own = this->reference(camera);
+    reference = &own;
+  }
+  const bool colors = options.compare_colors && bsp::has_translucency(scene);
+  RenderOptions render = options.render;
+  render.record_layers = render.record_layers || colors;
+  const auto start = StageClock::now();
+  RenderResult rendered = renderer_->render(camera, method, render);
+  MethodCheck result;
+  result.method = method;
+  result.frame_ms = elapsed_ms(start);
+  result.render_stats = rendered.stats;
+  result.comparison = compare(camera, rendered.frame, render.subpixel_bits, reference, options.max_listed_errors);
+  if (colors && rendered.composited) {
+    const raycast::AllHitsCaster& all_hits = impl.all_hits_caster();
+    result.color = check::compare_colors(scene, camera, rendered.frame, rendered.layers, all_hits.render(camera), all_hits,
+                                         render.subpixel_bits, impl.ray_caster().local_origin());
+  }
+  return result;
+}
+
+ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std::span<const Method> methods,
+                              const CheckOptions& options) const {
+  ViewCheck view;
+  view.name = name;
+  view.camera = camera;
+  const auto start = StageClock::now();
+  Frame reference = this->reference(camera);
+  view.reference_ms = elapsed_ms(start);
+  for (const Method method : methods) view.methods.push_back(check(camera, method, options, &reference));
+  if (options.keep_reference) view.reference = std::move(reference);
+  return view;
+}
+
+std::vector<ViewCheck> Checker::check_views(std::span<const std::pair<std::string, Camera>> views,
+                                            std::span<const Method> methods, const CheckOptions& options,
+                                            const Progress& progress) const {
+  std::vector<ViewCheck> results;
+  results.reserve(views.size());
+  for (const auto& [name, camera] : views) {
+    results.push_back(check_view(name, camera, methods, options));
+    if (progress && !progress(results.size(), views.size())) throw Cancelled("check");
+  }
+  return results;
+}
+
+double Checker::snap_tolerance_px(int subpixel_bits) {
+  return std::sqrt(2.0) * std::ldexp(1.0, -(subpixel_bits + 1)) * (1.0 + 0x1p-10);
+}
+
+}  // namespace sightline

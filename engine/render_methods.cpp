@@ -1,0 +1,147 @@
+// One frame of each method, and anti-aliased colour, from the options every method shares
+// (sightline/options.hpp) to each renderer's own.
+#include <fmt/format.h>
+
+#include <sightline/error.hpp>
+
+#include "bsp/bsp_tree.hpp"
+#include "bsp/exact_coverage.hpp"
+#include "bsp/render_painter.hpp"
+#include "core/clock.hpp"
+#include "core/pixel_filter.hpp"
+#include "core/sample_pattern.hpp"
+#include "engine/renderer_p.hpp"
+#include "raster/depth_sort.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raster/scanline_surfaces.hpp"
+#include "raster/supersample.hpp"
+#include "raster/warnock.hpp"
+#include "raycast/supersample_raycast.hpp"
+
+namespace sightline {
+namespace {
+
+raster::ZBufferOptions zbuffer_options(const RenderOptions& o) {
+  raster::ZBufferOptions z;
+  z.subpixel_bits = o.subpixel_bits;
+  z.cull = o.cull;
+  z.path = o.raster;
+  z.isa = o.isa;
+  z.resolve_colors = o.color;
+  z.depth_format = o.depth_format;
+  z.memory_budget_bytes = o.memory_budget_bytes;
+  return z;
+}
+
+raster::SurfaceOptions surface_options(const RenderOptions& o) { return {o.subpixel_bits, o.cull, o.memory_budget_bytes}; }
+
+ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, Frame& frame) {
+  const raster::ZBufferOptions z = zbuffer_options(o);
+  ZBufferStats s;
+  if (o.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
+    frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
+    if (!o.color) frame.color.clear();
+    return s;
+  }
+  // The fast path keeps its buffers between frames: one z-buffer per concurrent call, pooled.
+  std::unique_ptr<raster::ZBufferRenderer> renderer = impl.take_zbuffer();
+  try {
+    renderer->render(*impl.scene, camera, z, frame, &s);
+  } catch (...) {
+    impl.give_back(std::move(renderer));
+    throw;
+  }
+  impl.give_back(std::move(renderer));
+  return s;
+}
+
+PainterStats render_bsp(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, RenderResult& result) {
+  const BspTree tree = impl.bsp_tree({});
+  bsp::PainterOptions p;
+  p.subpixel_bits = o.subpixel_bits;
+  p.cull = o.cull;
+  p.memory_budget_bytes = o.memory_budget_bytes;
+  PainterStats s;
+  result.frame = bsp::render_painter(*impl.scene, tree.tree(), camera, p, &s, o.record_layers ? &result.layers : nullptr);
+  result.composited = true;
+  return s;
+}
+
+}  // namespace
+
+void validate_render_options(const RenderOptions& o) {
+  if (o.subpixel_bits < 1 || o.subpixel_bits > kMaxSubpixelBits)
+    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, o.subpixel_bits));
+  if (o.threads < 0) throw Error("RenderOptions::threads", fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
+}
+
+RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& o) {
+  const auto start = StageClock::now();
+  const Scene& scene = *impl.scene;
+  RenderResult r;
+  r.stats.method = method;
+  switch (method) {
+    case Method::ZBuffer: r.stats.detail = render_zbuffer(impl, camera, o, r.frame); break;
+    case Method::RayCast: {
+      const raycast::RayCaster& caster = impl.ray_caster();
+      RayCastStats s;
+      r.frame = caster.render(camera, &s, o.memory_budget_bytes);
+      s.build_ms = caster.build_ms();
+      r.stats.detail = s;
+      break;
+    }
+    case Method::Bsp: r.stats.detail = render_bsp(impl, camera, o, r); break;
+    case Method::DepthSort: {
+      DepthSortStats s;
+      r.frame = raster::render_depth_sort(scene, camera, surface_options(o), &s);
+      r.stats.detail = s;
+      break;
+    }
+    case Method::Scanline: {
+      ScanlineStats s;
+      r.frame = raster::render_scanline(scene, camera, surface_options(o), &s);
+      r.stats.detail = s;
+      break;
+    }
+    case Method::Warnock: {
+      WarnockStats s;
+      r.frame = raster::render_warnock(scene, camera, surface_options(o), &s);
+      r.stats.detail = s;
+      break;
+    }
+  }
+  // Every method honours `color`; only the z-buffer can skip the work itself so far.
+  if (!o.color) r.frame.color.clear();
+  r.stats.ms = elapsed_ms(start);
+  return r;
+}
+
+AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,
+                                   const RenderOptions& o) {
+  validate_filter(aa.filter);
+  if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
+  const auto start = StageClock::now();
+  const Scene& scene = *impl.scene;
+  AntialiasResult result;
+  if (aa.exact) {
+    const BspTree tree = impl.bsp_tree({});
+    ExactCoverageStats s;
+    bsp::CoverageImage image = bsp::render_exact_coverage(scene, tree.tree(), camera, {aa.filter, o.cull}, &s);
+    result.image = {image.width, image.height, std::move(image.color)};
+    result.stats.exact = s;
+  } else {
+    SupersampleStats s;
+    if (pattern_is_shared(aa.sampling.pattern)) {
+      result.image = raster::render_supersampled_zbuffer(scene, camera, aa.sampling, aa.filter, zbuffer_options(o), &s);
+      result.stats.visibility = Method::ZBuffer;
+    } else {
+      result.image = raycast::render_supersampled_raycast(scene, impl.ray_caster(), camera, aa.sampling, aa.filter, &s);
+      result.stats.visibility = Method::RayCast;
+    }
+    result.stats.supersample = s;
+  }
+  result.stats.ms = elapsed_ms(start);
+  return result;
+}
+
+}  // namespace sightline

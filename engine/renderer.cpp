@@ -1,0 +1,152 @@
+// sightline::Renderer: the scene and what it keeps between views (engine/renderer_p.hpp).
+#include <sightline/renderer.hpp>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include <sightline/error.hpp>
+
+#include "engine/renderer_p.hpp"
+
+namespace sightline {
+namespace {
+
+// The invariants every layer relies on, checked once for scenes that did not come from
+// load_scene or add_mesh (a program may fill a Scene's vectors itself).
+void validate_scene(const Scene& scene) {
+  const std::string subject = scene.source.string().empty() ? "scene" : scene.source.string();
+  if (scene.triangles.empty()) throw Error(subject, "the scene has no triangles");
+  if (scene.triangle_mesh.size() != scene.triangles.size())
+    throw Error(subject, fmt::format("{} triangles but {} triangle-to-mesh entries", scene.triangles.size(),
+                                     scene.triangle_mesh.size()));
+  if (scene.vertices.size() >= kNoHit || scene.triangles.size() >= kNoHit)
+    throw Error(subject, "more than 2^32 - 2 vertices or triangles");
+  for (std::size_t v = 0; v < scene.vertices.size(); ++v) {
+    const glm::dvec3& p = scene.vertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(subject, fmt::format("vertex {} has a non-finite coordinate", v));
+  }
+  for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+    for (const std::uint32_t v : scene.triangles[t])
+      if (v >= scene.vertices.size())
+        throw Error(subject, fmt::format("triangle {} uses vertex {} (the scene has {})", t, v, scene.vertices.size()));
+    if (scene.triangle_mesh[t] >= scene.meshes.size())
+      throw Error(subject, fmt::format("triangle {} belongs to mesh {} (the scene has {})", t, scene.triangle_mesh[t],
+                                       scene.meshes.size()));
+  }
+  for (const SceneMesh& m : scene.meshes) {
+    if (std::uint64_t{m.first_triangle} + m.triangle_count > scene.triangles.size() ||
+        std::uint64_t{m.first_vertex} + m.vertex_count > scene.vertices.size())
+      throw Error(subject, fmt::format("mesh '{}' names triangles or vertices beyond the scene's", m.name));
+    if (!(m.opacity >= 0.0f && m.opacity <= 1.0f))
+      throw Error(subject, fmt::format("mesh '{}' has opacity {}, outside [0, 1]", m.name, m.opacity));
+  }
+  if (scene.bounds.empty()) throw Error(subject, "the scene's bounds are empty (Scene::bounds must hold its vertices)");
+}
+
+}  // namespace
+
+// ---- What the renderer keeps ----
+
+const raycast::RayCaster& Renderer::Impl::ray_caster() const {
+  const std::lock_guard lock(caster_mutex);
+  if (!caster) caster = std::make_unique<raycast::RayCaster>(*scene, options.ray_cast);
+  return *caster;
+}
+
+const raycast::AllHitsCaster& Renderer::Impl::all_hits_caster() const {
+  const std::lock_guard lock(all_hits_mutex);
+  if (!all_hits) all_hits = std::make_unique<raycast::AllHitsCaster>(*scene);
+  return *all_hits;
+}
+
+BspTree Renderer::Impl::bsp_tree(const Progress& progress) const {
+  const std::lock_guard lock(bsp_mutex);
+  if (bsp.empty()) bsp = BspTree::build(*scene, options.bsp, progress);
+  return bsp;
+}
+
+std::unique_ptr<raster::ZBufferRenderer> Renderer::Impl::take_zbuffer() const {
+  const std::lock_guard lock(pool_mutex);
+  if (pool.empty()) return std::make_unique<raster::ZBufferRenderer>();
+  std::unique_ptr<raster::ZBufferRenderer> r = std::move(pool.back());
+  pool.pop_back();
+  return r;
+}
+
+void Renderer::Impl::give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const {
+  const std::lock_guard lock(pool_mutex);
+  pool.push_back(std::move(renderer));
+}
+
+// ---- Renderer ----
+
+Renderer::Renderer(Scene scene, const RendererOptions& options)
+    : Renderer(std::make_shared<const Scene>(std::move(scene)), options) {}
+
+Renderer::Renderer(std::shared_ptr<const Scene> scene, const RendererOptions& options) : impl_(std::make_unique<Impl>()) {
+  if (!scene) throw Error("scene", "no scene (a null pointer)");
+  validate_scene(*scene);
+  impl_->scene = std::move(scene);
+  impl_->options = options;
+}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const Scene& Renderer::scene() const { return *impl_->scene; }
+const std::shared_ptr<const Scene>& Renderer::shared_scene() const { return impl_->scene; }
+const RendererOptions& Renderer::options() const { return impl_->options; }
+
+void Renderer::set_bsp(BspTree tree) {
+  if (tree.empty()) throw Error("BspTree", "the tree is empty");
+  if (!tree.matches(*impl_->scene))
+    throw Error("BspTree", "the tree was built from another scene (its scene hash or counts differ)");
+  const std::lock_guard lock(impl_->bsp_mutex);
+  impl_->bsp = std::move(tree);
+}
+
+bool Renderer::has_bsp() const {
+  const std::lock_guard lock(impl_->bsp_mutex);
+  return !impl_->bsp.empty();
+}
+
+BspTree Renderer::bsp(const Progress& progress) const { return impl_->bsp_tree(progress); }
+
+void Renderer::prepare(Method method, const Progress& progress) const {
+  if (method == Method::RayCast) (void)impl_->ray_caster();
+  if (method == Method::Bsp) (void)impl_->bsp_tree(progress);
+}
+
+RenderResult Renderer::render(const Camera& camera, Method method, const RenderOptions& options) const {
+  validate_camera(camera, "camera");
+  validate_render_options(options);
+  return run_on_threads(options.threads, [&] { return render_method(*impl_, camera, method, options); });
+}
+
+AntialiasResult Renderer::antialias(const Camera& camera, const AntiAliasing& aa, const RenderOptions& options) const {
+  validate_camera(camera, "camera");
+  validate_render_options(options);
+  return run_on_threads(options.threads, [&] { return render_antialiased(*impl_, camera, aa, options); });
+}
+
+RayHit Renderer::intersect(const Ray& ray) const {
+  const glm::dvec3& o = ray.origin;
+  const glm::dvec3& d = ray.direction;
+  if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.z) || !std::isfinite(d.x) || !std::isfinite(d.y) ||
+      !std::isfinite(d.z))
+    throw Error("Ray", "origin and direction must be finite");
+  if (d == glm::dvec3(0.0)) throw Error("Ray", "the direction is zero");
+  if (!(ray.t_near >= 0.0) || !(ray.t_far >= ray.t_near)) throw Error("Ray", "needs 0 <= t_near <= t_far");
+  const std::optional<raycast::RayHit> hit = impl_->ray_caster().intersect(o, d, ray.t_near, ray.t_far);
+  return hit ? RayHit{hit->id, hit->t} : RayHit{};
+}
+
+std::vector<RayHit> Renderer::intersect(std::span<const Ray> rays) const {
+  std::vector<RayHit> hits(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = intersect(rays[i]);
+  return hits;
+}
+
+}  // namespace sightline

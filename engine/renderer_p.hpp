@@ -1,0 +1,62 @@
+// What a Renderer keeps between calls (sightline/renderer.hpp), shared with the Checker: the
+// scene, the ray casters and the BSP tree built on first use, and a pool of fast z-buffers whose
+// buffers are reused from frame to frame.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <sightline/renderer.hpp>
+
+#include "raster/zbuffer_renderer.hpp"
+#include "raycast/all_hits.hpp"
+#include "raycast/ray_caster.hpp"
+
+namespace sightline {
+
+struct Renderer::Impl {
+  std::shared_ptr<const Scene> scene;
+  RendererOptions options;
+
+  // The Embree BVH for primary rays, built on first use.
+  const raycast::RayCaster& ray_caster() const;
+  // The all-hits caster (the transparency reference of the check), built on first use.
+  const raycast::AllHitsCaster& all_hits_caster() const;
+  // The BSP tree set, or built with options.bsp on first use.
+  BspTree bsp_tree(const Progress& progress) const;
+
+  // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
+  std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;
+  void give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const;
+
+  mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex;
+  mutable std::unique_ptr<raycast::RayCaster> caster;
+  mutable std::unique_ptr<raycast::AllHitsCaster> all_hits;
+  mutable BspTree bsp;
+  mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
+};
+
+// The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
+RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& options);
+AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,
+                                   const RenderOptions& options);
+
+// Throws Error("RenderOptions::<field>", ...) for a field out of range.
+void validate_render_options(const RenderOptions& options);
+
+// Runs f on `threads` worker threads (0: all), so the library's thread count is an option and not
+// process state.
+template <class F>
+auto run_on_threads(int threads, F&& f);
+
+}  // namespace sightline
+
+#include <tbb/task_arena.h>
+
+template <class F>
+auto sightline::run_on_threads(int threads, F&& f) {
+  if (threads <= 0) return f();
+  tbb::task_arena arena(threads);
+  return arena.execute(std::forward<F>(f));
+}
