@@ -8,4 +8,5 @@ sightline_layer(engine
     render_methods.cpp
     renderer.cpp
     stats.cpp
+    visibility.cpp
   DEPS fmt::fmt TBB::tbb)

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <sightline/error.hpp>
 
@@ -145,7 +147,11 @@ RayHit Renderer::intersect(const Ray& ray) const {
 
 std::vector<RayHit> Renderer::intersect(std::span<const Ray> rays) const {
   std::vector<RayHit> hits(rays.size());
-  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = intersect(rays[i]);
+  (void)impl_->ray_caster();  // built here, once, not inside the parallel loop
+  // Each ray on its own: the result does not depend on how the range is split.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) hits[i] = intersect(rays[i]);
+  });
   return hits;
 }
 

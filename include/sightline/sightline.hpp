@@ -21,3 +21,4 @@
 #include <sightline/scene.hpp>
 #include <sightline/stats.hpp>
 #include <sightline/version.hpp>
+#include <sightline/visibility.hpp>
