@@ -1,15 +1,21 @@
-# sightline::mesh — scene input: mesh files (OpenMesh for PLY), scene and camera JSON, reports.
+# sightline::mesh — scene input: mesh files (OpenMesh for PLY), glTF (tinygltf), scene and camera
+# JSON, reports.
 sightline_library(mesh
   SOURCES
     error.cpp
     camera.cpp
     camera_fit.cpp
     camera_json.cpp
+    gltf_accessor_p.cpp
+    gltf_container_p.cpp
+    gltf_primitive_p.cpp
+    gltf_scene_p.cpp
     json_read.cpp
     mesh_file.cpp
     mesh_report.cpp
     openmesh_importer_p.cpp
     read_file.cpp
+    read_gltf.cpp
     read_obj.cpp
     read_off.cpp
     read_ply.cpp
@@ -18,6 +24,7 @@ sightline_library(mesh
     scene_hash.cpp
     scene_limits.cpp
     scene_loader.cpp
+    tinygltf_impl.cpp
     triangulate.cpp
   PUBLIC_DEPS glm::glm
-  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore)
+  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore sightline_tinygltf_headers)

@@ -9,6 +9,8 @@ sightline_test_executable(mesh
     read_obj_test.cpp
     read_off_test.cpp
     read_ply_test.cpp
+    read_gltf_bad_input_test.cpp
+    read_gltf_test.cpp
     read_stl_test.cpp
     scene_hash_test.cpp
     scene_loader_test.cpp

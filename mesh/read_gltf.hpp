@@ -1,0 +1,65 @@
+// Reading a glTF 2.0 scene (.gltf JSON with external or data-URI buffers, or .glb binary) into
+// meshes placed by their nodes, with colours, opacities, cameras and notes on what was left out.
+//
+// What is read: the default scene (or every scene when none is set; a node shared by several
+// scenes is drawn once), nodes depth-first in the order glTF lists them with world matrices
+// parent * T * R * S (or parent * matrix), and each mesh primitive of mode TRIANGLES,
+// TRIANGLE_STRIP (alternate winding, glTF 2.0 §3.7.2.1) or TRIANGLE_FAN. Indices of any unsigned
+// type or none; positions as float, or as integers (KHR_mesh_quantization), normalized or not;
+// byteStride; sparse accessors. Ignored, each with a note: other primitive modes, textures (the
+// colour is baseColorFactor), skins, morph targets, animations, orthographic cameras.
+#pragma once
+
+#include <filesystem>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mesh/mesh_file.hpp"
+#include "mesh/scene.hpp"
+
+namespace sightline {
+
+// One (node instance, primitive) of the scene, in traversal order.
+struct GltfMesh {
+  std::string name;                      // "<node name or node#i>/<mesh name or mesh#j>/primitive k"
+  std::shared_ptr<const MeshData> data;  // object space, triangles only; shared by instances alike in winding
+  glm::dmat4 world{1.0};                 // object to world: the node's world matrix
+  bool winding_flipped = false;          // world has a negative determinant, so data's triangles are
+                                         // reversed (a, c, b): counter-clockwise stays the front in world space
+  glm::vec3 color{1.0f};                 // linear RGB: the material's baseColorFactor (glTF's default: white)
+  float opacity = 1.0f;                  // baseColorFactor alpha when alphaMode is BLEND, else 1
+};
+
+struct GltfScene {
+  std::vector<GltfMesh> meshes;
+  // Perspective cameras placed by nodes, in traversal order: eye at the node's origin, looking
+  // down its -Z with its +Y up. Named by the camera's name, or "camera#i"; a camera placed by
+  // several nodes gets "@<node>" added from its second placement on. Size: 1024 wide and
+  // 1024 / aspectRatio high when aspectRatio is given; clip planes znear/zfar when zfar is given,
+  // otherwise (an infinite projection) both fitted to the scene.
+  std::vector<NamedCamera> cameras;
+  std::vector<std::string> notes;        // what was ignored or skipped, one line each, no duplicates
+};
+
+// Image width given to a glTF camera that states its aspectRatio.
+inline constexpr int kGltfCameraWidth = 1024;
+
+// True for the extensions .gltf and .glb (any case).
+bool is_gltf_path(const std::filesystem::path& path);
+
+// Reads a .gltf or .glb file (told apart by content: a .glb starts with "glTF"); buffer files are
+// looked up next to it. Throws Error(path, what) for: a missing or short buffer file, a truncated
+// or malformed .glb, JSON errors, accessors or buffer views out of range, indices beyond the vertex
+// count, non-finite positions or transforms, unsupported required extensions (named), invalid
+// node trees, and a scene without a single triangle.
+GltfScene read_gltf(const std::filesystem::path& path);
+
+// The same from bytes in memory; `subject` names them in errors and buffer URIs are resolved
+// against base_dir.
+GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir);
+
+}  // namespace sightline
