@@ -33,6 +33,10 @@ void print_report(const Scene& scene) {
                    ? "automatic when the eye is outside the mesh"
                    : "never automatic (not a closed, oriented solid)");
   }
+  if (!scene.notes.empty()) {  // what the input had that Sightline ignored or skipped (glTF)
+    fmt::print("\nnotes:\n");
+    for (const std::string& note : scene.notes) fmt::print("  {}\n", note);
+  }
   if (!scene.cameras.empty()) {
     fmt::print("\ncameras:");
     for (const NamedCamera& c : scene.cameras) fmt::print(" {}", c.name);

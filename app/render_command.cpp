@@ -136,7 +136,7 @@ void run_render(const RenderArgs& args) {
 void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = root.add_subcommand("render", "Render a scene from one camera");
-  cmd->add_option("scene", args->scene, "Scene JSON or mesh file (.obj .off .ply .stl)")->required();
+  cmd->add_option("scene", args->scene, "Scene JSON, mesh file (.obj .off .ply .stl) or glTF scene (.gltf .glb)")->required();
   cmd->add_option("--camera", args->camera,
                   "Camera JSON file, or the name of a camera in the scene (default: the scene's first camera, "
                   "else automatic framing)");

@@ -72,9 +72,12 @@ MeshData read_mesh_file(const std::filesystem::path& path) {
   const std::string subject = path.string();
   const std::string ext = lowercase_extension(path);
   // Check the extension first: an unknown format is an error even before the file is opened.
-  if (ext.empty()) throw Error(subject, "mesh file has no extension (expected .obj, .off, .ply or .stl)");
+  // Every caller also accepts a glTF scene (load_scene reads those itself), so the lists name it.
+  if (ext.empty()) throw Error(subject, "mesh file has no extension (expected .obj, .off, .ply, .stl, .gltf or .glb)");
+  if (ext == ".gltf" || ext == ".glb")
+    throw Error(subject, "a glTF file is a scene, not one mesh: load it with load_scene or read_gltf");
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
-    throw Error(subject, fmt::format("unknown mesh extension '{}' (expected .obj, .off, .ply or .stl)", ext));
+    throw Error(subject, fmt::format("unknown mesh extension '{}' (expected .obj, .off, .ply, .stl, .gltf or .glb)", ext));
 
   std::string bytes = read_file_bytes(path);
   MeshData mesh = ext == ".obj"   ? read_obj(bytes, subject)

@@ -2,6 +2,7 @@
 //
 // Formats (chosen by extension, case-insensitive): .obj, .off, .ply (ascii, binary little and big
 // endian), .stl (ascii and binary). Faces are polygons; fan_triangulate turns them into triangles.
+// glTF files hold scenes, not one mesh: mesh/read_gltf.hpp reads them.
 #pragma once
 
 #include <cstdint>

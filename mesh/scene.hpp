@@ -65,6 +65,7 @@ struct Scene {
   std::vector<std::uint32_t> triangle_mesh;      // mesh index of each triangle
   std::vector<SceneMesh> meshes;
   std::vector<NamedCamera> cameras;              // in file order; the first is the default
+  std::vector<std::string> notes;                // "<file>: <what was ignored or skipped>" (glTF input)
   Bounds bounds;                                 // of all referenced vertices
 
   std::size_t triangle_count() const { return triangles.size(); }

@@ -17,6 +17,7 @@
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
 #include "mesh/read_file_p.hpp"
+#include "mesh/read_gltf.hpp"
 
 namespace sightline {
 namespace {
@@ -28,6 +29,7 @@ struct MeshEntry {
   glm::dmat4 transform{1.0};
   glm::vec3 color{0.8f, 0.8f, 0.8f};
   float opacity = 1.0f;
+  bool color_given = false, opacity_given = false;  // a glTF file's materials apply otherwise
 };
 
 // "transform": [[4 numbers] x 4] (rows as written). Only affine matrices: a projective last row
@@ -96,8 +98,10 @@ MeshEntry parse_mesh_entry(const JsonField& field, const std::filesystem::path& 
     const glm::dvec3 c = color.vec3();
     for (std::size_t i = 0; i < 3; ++i) color.at(i).number_in(0.0, 1.0);
     entry.color = glm::vec3(c);
+    entry.color_given = true;
   }
   if (field.has("opacity")) entry.opacity = static_cast<float>(field["opacity"].number_in(0.0, 1.0));
+  entry.opacity_given = field.has("opacity");
   return entry;
 }
 
@@ -135,8 +139,7 @@ SceneFile parse_scene_json(const std::filesystem::path& path) {
 }
 
 // Appends one mesh, transformed to world space, with global vertex and triangle ids.
-void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject) {
-  const MeshData data = read_mesh_file(entry.file);
+void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data, const std::string& scene_subject) {
   const std::vector<Triangle> local = triangulate_faces(data);
   if (scene.triangles.size() + local.size() > kMaxTrianglesPerScene)
     throw Error(scene_subject, fmt::format("the scene has more than {} triangles", kMaxTrianglesPerScene));
@@ -187,6 +190,30 @@ void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_
   scene.meshes.push_back(std::move(mesh));
 }
 
+// A glTF entry: one mesh per (node instance, primitive), the entry's transform applied on top of
+// the node's (with no winding change, as for any entry), its colour and opacity when it sets them.
+void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, bool take_cameras) {
+  const GltfScene gltf = read_gltf(entry.file);
+  std::uint64_t bytes = 0;  // the instances' world-space copies, before any is made
+  for (const GltfMesh& m : gltf.meshes) bytes += m.data->positions.size() * 24 + m.data->face_count() * 16;
+  check_memory_estimate(bytes, "the placed glTF meshes", scene_subject);
+  for (const GltfMesh& m : gltf.meshes) {
+    MeshEntry part = entry;
+    part.name = take_cameras ? m.name : entry.name + "/" + m.name;
+    part.transform = entry.transform * m.world;
+    if (!entry.color_given) part.color = m.color;
+    if (!entry.opacity_given) part.opacity = m.opacity;
+    append_mesh_data(scene, part, *m.data, scene_subject);
+  }
+  for (const std::string& note : gltf.notes) scene.notes.push_back(entry.file.string() + ": " + note);
+  if (take_cameras) scene.cameras = gltf.cameras;
+}
+
+void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject) {
+  if (is_gltf_path(entry.file)) return append_gltf(scene, entry, scene_subject, false);
+  append_mesh_data(scene, entry, read_mesh_file(entry.file), scene_subject);
+}
+
 bool has_json_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -200,7 +227,12 @@ Scene load_scene(const std::filesystem::path& path) {
   Scene scene;
   scene.source = path;
   const std::string subject = path.string();
-  if (!has_json_extension(path)) {
+  if (is_gltf_path(path)) {
+    // A bare glTF file: its meshes, materials and cameras as they are.
+    MeshEntry entry;
+    entry.file = path;
+    append_gltf(scene, entry, subject, true);
+  } else if (!has_json_extension(path)) {
     // A bare mesh file: one mesh named after the file, identity transform, default look.
     MeshEntry entry;
     entry.name = path.stem().string();

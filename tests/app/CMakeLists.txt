@@ -6,6 +6,7 @@ sightline_test_executable(app
     bench/umbrella_report_test.cpp
     cli_test.cpp
     draw/drawing_test.cpp
+    gltf_cli_test.cpp
     render_wireframe_test.cpp
   DEPS sightline::app_commands)
 

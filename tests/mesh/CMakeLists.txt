@@ -13,6 +13,7 @@ sightline_test_executable(mesh
     read_gltf_test.cpp
     read_stl_test.cpp
     scene_hash_test.cpp
+    scene_loader_gltf_test.cpp
     scene_loader_test.cpp
     shared_meshes_test.cpp
     triangulate_test.cpp

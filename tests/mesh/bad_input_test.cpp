@@ -67,7 +67,7 @@ const std::map<std::string, std::string>& expected_problems() {
       {"stl_ascii_syntax_error.stl", "line 5: expected 'vertex' or 'endloop', got 'vertx'"},
       {"truncated_binary.ply", "truncated: face 7 of 12 ends past the end of the file (byte 399)"},
       {"truncated_binary.stl", "truncated: binary STL declares 12 facets (684 bytes) but the file has 334 bytes"},
-      {"unknown_extension.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)"},
+      {"unknown_extension.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply, .stl, .gltf or .glb)"},
       {"zero_triangles.obj", "mesh has no faces"},
   };
   return problems;

@@ -19,7 +19,7 @@ TEST(MeshFile, PicksTheReaderByExtensionIgnoringCase) {
 TEST(MeshFile, RejectsUnknownAndMissingExtensions) {
   TempDir dir;
   SL_EXPECT_ERROR(read_mesh_file(dir.write("a.xyz", "1 2 3\n")),
-                  "a.xyz: unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)");
+                  "a.xyz: unknown mesh extension '.xyz' (expected .obj, .off, .ply, .stl, .gltf or .glb)");
   SL_EXPECT_ERROR(read_mesh_file(dir.write("noext", "1 2 3\n")), "noext: mesh file has no extension");
 }
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "mesh/read_gltf.hpp"
-#include "tests/mesh/gltf_test_builder.hpp"
+#include "tests/support/gltf_builder.hpp"
 #include "tests/mesh/mesh_test_util.hpp"
 
 namespace sightline {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 
-#include "tests/mesh/gltf_test_builder.hpp"
+#include "tests/support/gltf_builder.hpp"
 #include "tests/mesh/mesh_test_util.hpp"
 
 namespace sightline {
