@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <new>
-#include <regex>
+#include <optional>
 
 #include "mesh/error.hpp"
 #include "mesh/gltf_container_p.hpp"
@@ -24,6 +24,7 @@ struct BufferFiles {
   std::string folder;              // tinygltf's base_dir: the glTF file's folder, "." when it has none
   std::string prefix;              // folder + "/": every path tinygltf builds from it starts so
   std::string looked_for;          // the last buffer path that was not a file
+  std::string read_error;          // why a buffer file could not be read (names the file)
   std::uint64_t bytes_read = 0;    // all buffer files together
 };
 
@@ -46,6 +47,7 @@ bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const s
     static_cast<BufferFiles*>(user)->bytes_read += bytes.size();
     return true;
   } catch (const Error& e) {
+    static_cast<BufferFiles*>(user)->read_error = e.what();
     if (err) *err += e.what();
     return false;
   }
@@ -56,34 +58,56 @@ bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, 
   return true;
 }
 
-// tinygltf's message, on one line, with data URIs (which it quotes whole) cut short.
-std::string one_line(std::string text) {
-  text = std::regex_replace(text, std::regex("data:[^ ]{24,}"), "data:...");
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
-  return text.size() > 400 ? text.substr(0, 400) + "..." : text;
+// The text after `marker` in `text` up to `stop` (or the end), or nullopt without the marker.
+std::optional<std::string> text_after(const std::string& text, std::string_view marker, std::string_view stop = "\n") {
+  const std::size_t at = text.find(marker);
+  if (at == std::string::npos) return std::nullopt;
+  const std::size_t begin = at + marker.size();
+  return text.substr(begin, text.find(stop, begin) - begin);
+}
+
+// A name from the file, cut to a readable length (a URI can be megabytes long).
+std::string shortened(std::string text) { return text.size() > 200 ? text.substr(0, 200) + "..." : text; }
+
+// tinygltf's message on one line, with the data URIs it quotes whole cut short. Plain string
+// scans, no std::regex: libstdc++'s matcher recurses per character and a long URI would
+// overflow the stack.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 5, "data:") == 0) {
+      const std::size_t end = std::min(text.find_first_of(" \n", i), text.size());
+      out += end - i > 32 ? "data:..." : text.substr(i, end - i);
+      i = end;
+    } else {
+      out += text[i] == '\n' ? ' ' : text[i];
+      ++i;
+    }
+  }
+  while (!out.empty() && std::isspace(static_cast<unsigned char>(out.back()))) out.pop_back();
+  return shortened(out);
 }
 
 // What went wrong, in Sightline's words for the failures a user can fix; tinygltf's otherwise.
 std::string describe_load_failure(const std::string& err, const BufferFiles& files) {
-  std::smatch m;
-  if (std::regex_search(err, m, std::regex("File not found : ([^\n]*)"))) {
-    if (m[1].str().empty()) return "a buffer has no uri (only the first buffer of a .glb may leave it out)";
-    return fmt::format("buffer file '{}' not found (looked for {})", m[1].str(),
-                       files.looked_for.empty() ? files.prefix + m[1].str() : files.looked_for);
+  if (!files.read_error.empty()) return files.read_error;  // read_file_bytes said why, naming the file
+  if (const auto name = text_after(err, "File not found : ")) {
+    if (name->empty()) return "a buffer has no uri (only the first buffer of a .glb may leave it out)";
+    return fmt::format("buffer file '{}' not found (looked for {})", shortened(*name),
+                       shortened(files.looked_for.empty() ? files.prefix + *name : files.looked_for));
   }
-  if (std::regex_search(err, m, std::regex("File size mismatch : (.*), requestedBytes ([0-9]+), but got ([0-9]+)")))
-    return fmt::format("buffer file '{}' has {} bytes but its buffer declares byteLength {}", m[1].str(), m[3].str(), m[2].str());
-  if (std::regex_search(err, m, std::regex("File read error : [^:]* : ([^\n]*)"))) return m[1].str();
-  if (std::regex_search(err, m, std::regex("File is empty : ([^\n]*)")))
-    return fmt::format("buffer file '{}' is empty", m[1].str());
+  if (const auto path = text_after(err, "File size mismatch : ", ", requestedBytes "))
+    return fmt::format("buffer file '{}' has {} bytes but its buffer declares byteLength {}", shortened(*path),
+                       text_after(err, ", but got ").value_or("?"), text_after(err, ", requestedBytes ", ",").value_or("?"));
+  if (const auto path = text_after(err, "File is empty : ")) return fmt::format("buffer file '{}' is empty", shortened(*path));
   if (err.find("Failed to decode 'uri'") != std::string::npos && err.find("in Buffer") != std::string::npos)
     return "a buffer's data URI is not base64 of exactly its byteLength bytes";
-  if (std::regex_search(err, m, std::regex("`byteLength' = ([0-9]+), binary size = ([0-9]+)")))
-    return fmt::format("a buffer declares byteLength {} but the .glb's BIN chunk has {} bytes", m[1].str(), m[2].str());
+  if (const auto declared = text_after(err, "`byteLength' = ", ","))
+    return fmt::format("a buffer declares byteLength {} but the .glb's BIN chunk has {} bytes", *declared,
+                       text_after(err, "binary size = ").value_or("?"));
   if (err.find("GLB with empty BIN chunk") != std::string::npos) return "a buffer has no uri but the .glb has no BIN chunk";
-  if (std::regex_search(err, m, std::regex("parse error at (line [0-9]+, column [0-9]+): (.*)")))
-    return fmt::format("{}: JSON {}", m[1].str(), one_line(m[2].str()));
+  if (const auto place = text_after(err, "parse error at ", ": "))
+    return fmt::format("{}: JSON {}", *place, one_line(text_after(err, *place + ": ").value_or("")));
   return "invalid glTF: " + one_line(err);
 }
 

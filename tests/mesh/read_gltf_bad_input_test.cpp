@@ -56,6 +56,20 @@ TEST(ReadGltfBadInput, MissingOrShortBufferFilesAreNamed) {
             std::string::npos);
 }
 
+TEST(ReadGltfBadInput, MegabyteUrisGiveShortMessages) {
+  TempDir dir;
+  GltfBuilder b = triangle_builder();
+  json text = json::parse(b.gltf());
+  text["buffers"][0]["uri"] = std::string(1 << 20, 'x') + ".bin";  // no such file, and no such name
+  const std::string missing = gltf_error(dir, text.dump());
+  EXPECT_NE(missing.find("buffer file 'xxxx"), std::string::npos) << missing.substr(0, 300);
+  EXPECT_LT(missing.size(), 1000u);
+  text["buffers"][0]["uri"] = "data:application/octet-stream;base64," + std::string(2 << 20, 'A');  // wrong length
+  const std::string bad_uri = gltf_error(dir, text.dump());
+  EXPECT_NE(bad_uri.find("a buffer's data URI is not base64 of exactly its byteLength bytes"), std::string::npos);
+  EXPECT_LT(bad_uri.size(), 1000u);
+}
+
 TEST(ReadGltfBadInput, BuffersShorterThanTheirByteLengthAreRefused) {
   TempDir dir;
   GltfBuilder b = triangle_builder();
