@@ -18,3 +18,11 @@ sightline_test_executable(mesh
     shared_meshes_test.cpp
     triangulate_test.cpp
   DEPS sightline::mesh fmt::fmt nlohmann_json::nlohmann_json)
+
+# gltfpack's output of shared meshes read back and drawn against the PLY originals: the z-buffer
+# is the oracle, so this one links raster (and mesh_tests stays a test of mesh alone).
+sightline_test_executable(gltfpack
+  LABEL agreement
+  SOURCES
+    gltfpack_roundtrip_test.cpp
+  DEPS sightline::mesh sightline::raster fmt::fmt nlohmann_json::nlohmann_json)
