@@ -90,14 +90,16 @@ ElementRange checked_range(const tinygltf::Model& model, int view_index, std::ui
                                             view_index, view.byteOffset, view.byteLength, view.buffer, buffer_bytes));
   const std::size_t stride = strided && view.byteStride != 0 ? view.byteStride : element_bytes;
   if (stride < element_bytes)
-    throw Error(source.subject, fmt::format("{}: bufferViews[{}] byteStride {} is smaller than one element ({} bytes)", what,
-                                            view_index, stride, element_bytes));
+    throw Error(source.subject, fmt::format("{}: bufferViews[{}] byteStride {} is smaller than one element ({} bytes)",
+                                            what, view_index, stride, element_bytes));
   const std::uint64_t length = view.byteLength;
   if (count > 0 && (byte_offset > length || element_bytes > length - byte_offset ||
                     count - 1 > (length - byte_offset - element_bytes) / stride))
-    throw Error(source.subject,
-                fmt::format("{}: {} elements of {} bytes, {} apart, from byte {} run past the end of bufferViews[{}] ({} bytes)",
-                            what, count, element_bytes, stride, byte_offset, view_index, length));
+    throw Error(
+        source.subject,
+        fmt::format(
+            "{}: {} elements of {} bytes, {} apart, from byte {} run past the end of bufferViews[{}] ({} bytes)", what,
+            count, element_bytes, stride, byte_offset, view_index, length));
   const unsigned char* base = model.buffers[static_cast<std::size_t>(view.buffer)].data.data();
   return {base + view.byteOffset + byte_offset, stride};
 }
@@ -108,29 +110,32 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& access
                   std::vector<T>& values, Convert convert, const GltfSource& source, const std::string& what) {
   const auto& sparse = accessor.sparse;
   if (sparse.count < 1 || static_cast<std::size_t>(sparse.count) > accessor.count)
-    throw Error(source.subject, fmt::format("{}: sparse count {} is outside 1..{}", what, sparse.count, accessor.count));
+    throw Error(source.subject,
+                fmt::format("{}: sparse count {} is outside 1..{}", what, sparse.count, accessor.count));
   const int index_type = sparse.indices.componentType;
   if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-    throw Error(source.subject, fmt::format("{}: sparse indices of type {} (expected unsigned byte, short or int)", what,
-                                            component_name(index_type)));
+    throw Error(source.subject, fmt::format("{}: sparse indices of type {} (expected unsigned byte, short or int)",
+                                            what, component_name(index_type)));
   if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
     throw Error(source.subject, fmt::format("{}: negative sparse byteOffset", what));
   const auto count = static_cast<std::size_t>(sparse.count);
   const std::size_t index_bytes = component_bytes(index_type);
-  const ElementRange indices = checked_range(model, sparse.indices.bufferView, static_cast<std::uint64_t>(sparse.indices.byteOffset),
-                                             count, index_bytes, false, source, what + ".sparse.indices");
-  const ElementRange replacements = checked_range(model, sparse.values.bufferView, static_cast<std::uint64_t>(sparse.values.byteOffset),
-                                                  count, element_bytes, false, source, what + ".sparse.values");
+  const ElementRange indices =
+      checked_range(model, sparse.indices.bufferView, static_cast<std::uint64_t>(sparse.indices.byteOffset), count,
+                    index_bytes, false, source, what + ".sparse.indices");
+  const ElementRange replacements =
+      checked_range(model, sparse.values.bufferView, static_cast<std::uint64_t>(sparse.values.byteOffset), count,
+                    element_bytes, false, source, what + ".sparse.values");
   std::uint32_t previous = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t index = read_unsigned(indices.base + k * index_bytes, index_bytes);
     if (index >= values.size())
-      throw Error(source.subject, fmt::format("{}: sparse index {} (entry {}) is beyond the accessor's {} elements", what, index,
-                                              k, values.size()));
+      throw Error(source.subject, fmt::format("{}: sparse index {} (entry {}) is beyond the accessor's {} elements",
+                                              what, index, k, values.size()));
     if (k > 0 && index <= previous)
-      throw Error(source.subject, fmt::format("{}: sparse indices must increase, but entry {} is {} after {}", what, k, index,
-                                              previous));
+      throw Error(source.subject, fmt::format("{}: sparse indices must increase, but entry {} is {} after {}", what, k,
+                                              index, previous));
     values[index] = convert(replacements.base + k * element_bytes);
     previous = index;
   }
@@ -147,12 +152,13 @@ std::vector<T> decode_accessor(const tinygltf::Model& model, const tinygltf::Acc
     // No bufferView: all zeros, then the sparse values. Nothing in the file bounds the count, so
     // allow at most one element per input byte; memory stays proportional to the input.
     if (accessor.count > source.input_bytes)
-      throw Error(source.subject, fmt::format("{}: {} elements without a bufferView, more than the {} bytes of input justify",
-                                              what, accessor.count, source.input_bytes));
+      throw Error(source.subject,
+                  fmt::format("{}: {} elements without a bufferView, more than the {} bytes of input justify", what,
+                              accessor.count, source.input_bytes));
     values.assign(accessor.count, T{});
   } else {
-    const ElementRange range = checked_range(model, accessor.bufferView, accessor.byteOffset, accessor.count, element_bytes,
-                                             true, source, what);
+    const ElementRange range = checked_range(model, accessor.bufferView, accessor.byteOffset, accessor.count,
+                                             element_bytes, true, source, what);
     values.resize(accessor.count);
     for (std::size_t i = 0; i < accessor.count; ++i) values[i] = convert(range.base + i * range.stride);
   }
@@ -195,7 +201,8 @@ std::vector<std::uint32_t> read_index_accessor(const tinygltf::Model& model, int
                                                const std::string& use) {
   const tinygltf::Accessor& accessor = checked_accessor(model, index, source, use);
   const std::string what = fmt::format("accessors[{}] ({})", index, use);
-  if (accessor.type != TINYGLTF_TYPE_SCALAR) throw Error(source.subject, fmt::format("{}: indices must be SCALAR", what));
+  if (accessor.type != TINYGLTF_TYPE_SCALAR)
+    throw Error(source.subject, fmt::format("{}: indices must be SCALAR", what));
   const int type = accessor.componentType;
   if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)

@@ -15,10 +15,11 @@ inline constexpr std::size_t kMaxGltfJsonNesting = 512;
 // True when the bytes start with the .glb magic "glTF".
 bool has_glb_magic(std::string_view bytes);
 
-// Checks the binary container (glTF 2.0 §4.4): a 12-byte header with magic "glTF", version 2 and a
-// length equal to the byte count, then a JSON chunk, then chunks (BIN first) that each fit in the
-// file. Returns the JSON chunk's text. Throws Error(subject, "truncated .glb: ...") when the bytes
-// end early and Error(subject, "malformed .glb: ...") for anything else wrong.
+// Checks the binary container (glTF 2.0, chapter 4, "GLB File Format"): a 12-byte header with
+// magic "glTF", version 2 and a length equal to the byte count, then a JSON chunk, then chunks
+// (BIN first) that each fit in the file. Returns the JSON chunk's text. Throws
+// Error(subject, "truncated .glb: ...") when the bytes end early and
+// Error(subject, "malformed .glb: ...") for anything else wrong.
 std::string_view check_glb_layout(std::string_view bytes, const std::string& subject);
 
 // Throws Error(subject, ...) when the JSON text nests deeper than kMaxGltfJsonNesting. Strings

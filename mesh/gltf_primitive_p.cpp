@@ -11,7 +11,8 @@ namespace sightline {
 namespace {
 
 const char* mode_name(int mode) {
-  static const char* const kNames[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+  static const char* const kNames[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
+                                       "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
   return kNames[mode];
 }
 
@@ -66,27 +67,31 @@ PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::
     indices = read_index_accessor(model, primitive.indices, source, use + ".indices");
     for (std::size_t k = 0; k < indices.size(); ++k)
       if (indices[k] >= mesh.positions.size())
-        throw Error(source.subject, fmt::format("{}.indices: index {} (entry {}) is beyond the {} vertices of its POSITION",
-                                                use, indices[k], k, mesh.positions.size()));
+        throw Error(source.subject,
+                    fmt::format("{}.indices: index {} (entry {}) is beyond the {} vertices of its POSITION", use,
+                                indices[k], k, mesh.positions.size()));
   }
   const std::size_t sequence = indexed ? indices.size() : mesh.positions.size();
   const std::size_t triangles = triangle_count(mode, sequence);
   if (triangles == 0) {
-    result.notes.push_back(fmt::format("{}: {} {} make no {} triangle, skipped", use, sequence, indexed ? "indices" : "vertices",
-                                       mode_name(mode)));
+    result.notes.push_back(fmt::format("{}: {} {} make no {} triangle, skipped", use, sequence,
+                                       indexed ? "indices" : "vertices", mode_name(mode)));
     return result;
   }
   if (mode == TINYGLTF_MODE_TRIANGLES && sequence % 3 != 0)
     result.notes.push_back(fmt::format("{}: TRIANGLES over {} {}: the last {} ignored", use, sequence,
                                        indexed ? "indices" : "vertices", sequence % 3));
   if (triangles > kMaxTrianglesPerScene)
-    throw Error(source.subject, fmt::format("{}: {} triangles, more than the {} accepted", use, triangles, kMaxTrianglesPerScene));
+    throw Error(source.subject,
+                fmt::format("{}: {} triangles, more than the {} accepted", use, triangles, kMaxTrianglesPerScene));
 
   // Triangles: one face of degree 3 each.
   if (indexed)
-    assemble_triangles(mode, triangles, [&](std::size_t k) { return indices[k]; }, mesh.face_indices);
+    assemble_triangles(
+        mode, triangles, [&](std::size_t k) { return indices[k]; }, mesh.face_indices);
   else
-    assemble_triangles(mode, triangles, [](std::size_t k) { return static_cast<std::uint32_t>(k); }, mesh.face_indices);
+    assemble_triangles(
+        mode, triangles, [](std::size_t k) { return static_cast<std::uint32_t>(k); }, mesh.face_indices);
   mesh.face_starts.resize(triangles + 1);
   for (std::size_t t = 0; t <= triangles; ++t) mesh.face_starts[t] = static_cast<std::uint32_t>(3 * t);
 

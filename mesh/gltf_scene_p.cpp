@@ -104,8 +104,9 @@ void SceneBuilder::check_extensions_and_version() {
     const bool compressed = std::any_of(unsupported.begin(), unsupported.end(), [](const std::string& e) {
       return e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression" || e == "KHR_meshopt_compression";
     });
-    fail(fmt::format("requires the extension{} {}, which Sightline does not support{}", unsupported.size() > 1 ? "s" : "",
-                     list, compressed ? " (compressed geometry: export the file without compression)" : ""));
+    fail(fmt::format("requires the extension{} {}, which Sightline does not support{}",
+                     unsupported.size() > 1 ? "s" : "", list,
+                     compressed ? " (compressed geometry: export the file without compression)" : ""));
   }
   for (const std::string& extension : model_.extensionsUsed)
     if (extension != "KHR_mesh_quantization" &&
@@ -122,19 +123,22 @@ std::vector<std::vector<int>> SceneBuilder::chosen_roots() {
     fail(fmt::format("scene: scene {} does not exist (the file has {})", chosen, model_.scenes.size()));
   if (chosen >= 0) {
     if (model_.scenes.size() > 1)
-      notes_.add(fmt::format("the default scene, scenes[{}], is drawn; the file has {} scenes", chosen, model_.scenes.size()));
+      notes_.add(
+          fmt::format("the default scene, scenes[{}], is drawn; the file has {} scenes", chosen, model_.scenes.size()));
     return {model_.scenes[static_cast<std::size_t>(chosen)].nodes};
   }
   std::vector<std::vector<int>> roots;
   if (!model_.scenes.empty()) {
-    if (model_.scenes.size() > 1) notes_.add(fmt::format("no default scene: all {} scenes are drawn", model_.scenes.size()));
+    if (model_.scenes.size() > 1)
+      notes_.add(fmt::format("no default scene: all {} scenes are drawn", model_.scenes.size()));
     for (const tinygltf::Scene& s : model_.scenes) roots.push_back(s.nodes);
     return roots;
   }
   std::vector<bool> is_child(model_.nodes.size(), false);
   for (std::size_t n = 0; n < model_.nodes.size(); ++n)
     for (const int child : model_.nodes[n].children)
-      if (child >= 0 && static_cast<std::size_t>(child) < model_.nodes.size()) is_child[static_cast<std::size_t>(child)] = true;
+      if (child >= 0 && static_cast<std::size_t>(child) < model_.nodes.size())
+        is_child[static_cast<std::size_t>(child)] = true;
   roots.emplace_back();
   for (std::size_t n = 0; n < model_.nodes.size(); ++n)
     if (!is_child[n]) roots.back().push_back(static_cast<int>(n));
@@ -166,7 +170,8 @@ glm::dmat4 SceneBuilder::local_matrix(int n) const {
   check_size(node.scale, 3, "scale");
   const glm::dmat4 identity(1.0);
   glm::dmat4 t(1.0), r(1.0), s(1.0);
-  if (!node.translation.empty()) t = glm::translate(identity, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (!node.translation.empty())
+    t = glm::translate(identity, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
   if (!node.rotation.empty()) {
     glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);  // glm: (w, x, y, z)
     const double norm2 = glm::dot(q, q);
@@ -189,12 +194,14 @@ void SceneBuilder::walk(const std::vector<int>& roots, int scene_index) {
     const Pending p = stack.back();
     stack.pop_back();
     // Reference checks: the node exists and this walk has not been here (glTF nodes form trees).
-    const std::string from = p.parent < 0 ? fmt::format("scenes[{}].nodes", scene_index) : fmt::format("nodes[{}].children", p.parent);
+    const std::string from =
+        p.parent < 0 ? fmt::format("scenes[{}].nodes", scene_index) : fmt::format("nodes[{}].children", p.parent);
     if (p.node < 0 || static_cast<std::size_t>(p.node) >= model_.nodes.size())
       fail(fmt::format("{}: node {} does not exist (the file has {})", from, p.node, model_.nodes.size()));
     int& reached_by = scene_of_node_[static_cast<std::size_t>(p.node)];
     if (reached_by == scene_index)
-      fail(fmt::format("{}: node {} is reached twice (glTF nodes form trees: one parent each, no cycles)", from, p.node));
+      fail(fmt::format("{}: node {} is reached twice (glTF nodes form trees: one parent each, no cycles)", from,
+                       p.node));
     if (reached_by >= 0) {
       notes_.add(fmt::format("nodes[{}] is in scenes[{}] and scenes[{}]: drawn once", p.node, reached_by, scene_index));
       continue;
@@ -216,7 +223,8 @@ const PrimitiveTriangles& SceneBuilder::primitive(int m, int k) {
   const auto key = std::make_pair(m, k);
   auto it = primitives_.find(key);
   if (it != primitives_.end()) return it->second;
-  const tinygltf::Primitive& source_primitive = model_.meshes[static_cast<std::size_t>(m)].primitives[static_cast<std::size_t>(k)];
+  const tinygltf::Primitive& source_primitive =
+      model_.meshes[static_cast<std::size_t>(m)].primitives[static_cast<std::size_t>(k)];
   PrimitiveTriangles decoded =
       read_primitive(model_, source_primitive, source_, fmt::format("meshes[{}].primitives[{}]", m, k), format_);
   if (!decoded.data && skipped_primitives_++ == 0) first_skip_ = decoded.notes.front();
@@ -227,7 +235,8 @@ const PrimitiveTriangles& SceneBuilder::primitive(int m, int k) {
                       (decoded.data->face_indices.size() + decoded.data->face_starts.size()) * sizeof(std::uint32_t);
     check_memory_estimate(decoded_bytes_, "the decoded glTF primitives", source_.subject);
   }
-  if (source_primitive.attributes.contains("COLOR_0")) notes_.add("vertex colours (COLOR_0) ignored: colours come from materials");
+  if (source_primitive.attributes.contains("COLOR_0"))
+    notes_.add("vertex colours (COLOR_0) ignored: colours come from materials");
   if (!source_primitive.targets.empty()) notes_.add("morph targets ignored: meshes are drawn in their base shape");
   return primitives_.emplace(key, std::move(decoded)).first->second;
 }
@@ -250,13 +259,15 @@ void SceneBuilder::apply_material(int m, int k, GltfMesh& out) {
   const std::vector<double>& factor = material.pbrMetallicRoughness.baseColorFactor;
   for (std::size_t c = 0; c < factor.size(); ++c)
     if (!(factor[c] >= 0.0 && factor[c] <= 1.0))
-      fail(fmt::format("materials[{}].pbrMetallicRoughness.baseColorFactor[{}]: {} is outside [0, 1]", index, c, factor[c]));
+      fail(fmt::format("materials[{}].pbrMetallicRoughness.baseColorFactor[{}]: {} is outside [0, 1]", index, c,
+                       factor[c]));
   if (factor.size() == 4) {
     out.color = glm::vec3(static_cast<float>(factor[0]), static_cast<float>(factor[1]), static_cast<float>(factor[2]));
     if (material.alphaMode == "BLEND") out.opacity = static_cast<float>(factor[3]);
   }
   if (material.alphaMode == "MASK")
-    notes_.add(fmt::format("materials[{}]: alphaMode MASK drawn opaque (its cut-outs come from textures, which are ignored)", index));
+    notes_.add(fmt::format(
+        "materials[{}]: alphaMode MASK drawn opaque (its cut-outs come from textures, which are ignored)", index));
   else if (material.alphaMode != "BLEND" && material.alphaMode != "OPAQUE" && !material.alphaMode.empty())
     notes_.add(fmt::format("materials[{}]: unknown alphaMode '{}' drawn opaque", index, material.alphaMode));
 }
@@ -266,13 +277,14 @@ void SceneBuilder::place_mesh(int n, const glm::dmat4& world) {
   if (static_cast<std::size_t>(m) >= model_.meshes.size())
     fail(fmt::format("nodes[{}].mesh: mesh {} does not exist (the file has {})", n, m, model_.meshes.size()));
   const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(m)];
-  // glTF 2.0 §3.7.4: a negative determinant mirrors, which turns counter-clockwise faces clockwise.
+  // glTF 2.0 (meshes): a negative determinant mirrors, which turns counter-clockwise faces clockwise.
   const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
   for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
     const int ki = static_cast<int>(k);
     if (!primitive(m, ki).data) continue;
     GltfMesh placed;
-    placed.name = fmt::format("{}/{}/primitive {}", node_label(n), mesh.name.empty() ? fmt::format("mesh#{}", m) : mesh.name, k);
+    placed.name =
+        fmt::format("{}/{}/primitive {}", node_label(n), mesh.name.empty() ? fmt::format("mesh#{}", m) : mesh.name, k);
     placed.data = mirrored ? reversed(m, ki) : primitive(m, ki).data;
     placed.world = world;
     placed.winding_flipped = mirrored;
@@ -295,7 +307,8 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
   // Name: the camera's, or camera#i; a second placement of one camera gets its node added.
   std::string name = camera.name.empty() ? fmt::format("camera#{}", c) : camera.name;
   const auto taken = [&](const std::string& candidate) {
-    return std::any_of(scene_.cameras.begin(), scene_.cameras.end(), [&](const NamedCamera& nc) { return nc.name == candidate; });
+    return std::any_of(scene_.cameras.begin(), scene_.cameras.end(),
+                       [&](const NamedCamera& nc) { return nc.name == candidate; });
   };
   const std::string base = name;
   if (taken(name)) name = base + "@" + node_label(n);
@@ -315,7 +328,8 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
   if (!(p.yfov > 0.0 && p.yfov < std::numbers::pi))
     fail(fmt::format("{}.perspective.yfov: {} is not in (0, pi)", where, p.yfov));
   spec.camera.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
-  if (!(p.znear > 0.0) || !std::isfinite(p.znear)) fail(fmt::format("{}.perspective.znear: {} is not > 0", where, p.znear));
+  if (!(p.znear > 0.0) || !std::isfinite(p.znear))
+    fail(fmt::format("{}.perspective.znear: {} is not > 0", where, p.znear));
   if (p.zfar > 0.0) {  // tinygltf leaves 0 when zfar is absent
     if (!(p.zfar > p.znear) || !std::isfinite(p.zfar))
       fail(fmt::format("{}.perspective.zfar: {} is not > znear ({})", where, p.zfar, p.znear));
@@ -323,7 +337,8 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
     spec.camera.far = p.zfar;
     spec.has_clip = true;
   } else {
-    notes_.add(fmt::format("camera '{}' has no zfar (an infinite projection): its near and far planes are fitted to the scene", name));
+    notes_.add(fmt::format(
+        "camera '{}' has no zfar (an infinite projection): its near and far planes are fitted to the scene", name));
   }
   if (p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)) {
     spec.camera.width = kGltfCameraWidth;

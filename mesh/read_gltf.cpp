@@ -21,11 +21,11 @@ namespace {
 
 // The file-system callbacks' state: where buffer files may be, and what happened to them.
 struct BufferFiles {
-  std::string folder;              // tinygltf's base_dir: the glTF file's folder, "." when it has none
-  std::string prefix;              // folder + "/": every path tinygltf builds from it starts so
-  std::string looked_for;          // the last buffer path that was not a file
-  std::string read_error;          // why a buffer file could not be read (names the file)
-  std::uint64_t bytes_read = 0;    // all buffer files together
+  std::string folder;            // tinygltf's base_dir: the glTF file's folder, "." when it has none
+  std::string prefix;            // folder + "/": every path tinygltf builds from it starts so
+  std::string looked_for;        // the last buffer path that was not a file
+  std::string read_error;        // why a buffer file could not be read (names the file)
+  std::uint64_t bytes_read = 0;  // all buffer files together
 };
 
 bool buffer_file_exists(const std::string& path, void* user) {
@@ -98,14 +98,17 @@ std::string describe_load_failure(const std::string& err, const BufferFiles& fil
   }
   if (const auto path = text_after(err, "File size mismatch : ", ", requestedBytes "))
     return fmt::format("buffer file '{}' has {} bytes but its buffer declares byteLength {}", shortened(*path),
-                       text_after(err, ", but got ").value_or("?"), text_after(err, ", requestedBytes ", ",").value_or("?"));
-  if (const auto path = text_after(err, "File is empty : ")) return fmt::format("buffer file '{}' is empty", shortened(*path));
+                       text_after(err, ", but got ").value_or("?"),
+                       text_after(err, ", requestedBytes ", ",").value_or("?"));
+  if (const auto path = text_after(err, "File is empty : "))
+    return fmt::format("buffer file '{}' is empty", shortened(*path));
   if (err.find("Failed to decode 'uri'") != std::string::npos && err.find("in Buffer") != std::string::npos)
     return "a buffer's data URI is not base64 of exactly its byteLength bytes";
   if (const auto declared = text_after(err, "`byteLength' = ", ","))
     return fmt::format("a buffer declares byteLength {} but the .glb's BIN chunk has {} bytes", *declared,
                        text_after(err, "binary size = ").value_or("?"));
-  if (err.find("GLB with empty BIN chunk") != std::string::npos) return "a buffer has no uri but the .glb has no BIN chunk";
+  if (err.find("GLB with empty BIN chunk") != std::string::npos)
+    return "a buffer has no uri but the .glb has no BIN chunk";
   if (const auto place = text_after(err, "parse error at ", ": "))
     return fmt::format("{}: JSON {}", *place, one_line(text_after(err, *place + ": ").value_or("")));
   return "invalid glTF: " + one_line(err);
@@ -123,8 +126,8 @@ tinygltf::Model load_model(std::string_view bytes, std::string_view json, bool b
   bool loaded = false;
   try {
     const auto size = static_cast<unsigned int>(binary ? bytes.size() : json.size());  // both checked to fit
-    loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                  size, files.folder)
+    loaded = binary ? loader.LoadBinaryFromMemory(
+                          &model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), size, files.folder)
                     : loader.LoadASCIIFromString(&model, &err, &warn, json.data(), size, files.folder);
   } catch (const std::bad_alloc&) {
     throw;
@@ -142,7 +145,8 @@ tinygltf::Model load_model(std::string_view bytes, std::string_view json, bool b
 
 bool is_gltf_path(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".gltf" || ext == ".glb";
 }
 

@@ -42,7 +42,7 @@ struct GltfScene {
   // 1024 / aspectRatio high when aspectRatio is given; clip planes znear/zfar when zfar is given,
   // otherwise (an infinite projection) both fitted to the scene.
   std::vector<NamedCamera> cameras;
-  std::vector<std::string> notes;        // what was ignored or skipped, one line each, no duplicates
+  std::vector<std::string> notes;  // what was ignored or skipped, one line each, no duplicates
 };
 
 // Image width given to a glTF camera that states its aspectRatio.

@@ -24,12 +24,15 @@ std::string two_cubes_glb() {
   for (int i = 0; i < 8; ++i) corners.push_back({(i & 4) ? 1 : 0, (i & 2) ? 1 : 0, (i & 1) ? 1 : 0});
   const int positions = b.add_positions(corners);
   const int indices = b.add_indices(std::vector<std::uint16_t>{0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
-                                                                2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3});
+                                                               2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3});
   const int mesh = b.add_mesh({GltfBuilder::primitive(positions, indices),
-                               GltfBuilder::primitive(positions, -1, sightline::testing::kModeLines)}, "cube");
-  b.doc["cameras"] = {{{"type", "perspective"}, {"name", "overview"},
+                               GltfBuilder::primitive(positions, -1, sightline::testing::kModeLines)},
+                              "cube");
+  b.doc["cameras"] = {{{"type", "perspective"},
+                       {"name", "overview"},
                        {"perspective", {{"yfov", 0.6}, {"znear", 1}, {"zfar", 20}, {"aspectRatio", 2.0}}}}};
-  b.set_scene({b.add_node({{"name", "left"}, {"mesh", mesh}}), b.add_node({{"name", "right"}, {"mesh", mesh}, {"translation", {1.5, 0, 0}}}),
+  b.set_scene({b.add_node({{"name", "left"}, {"mesh", mesh}}),
+               b.add_node({{"name", "right"}, {"mesh", mesh}, {"translation", {1.5, 0, 0}}}),
                b.add_node({{"camera", 0}, {"translation", {1.25, 0.5, 8}}})});
   return b.glb();
 }
@@ -39,9 +42,15 @@ TEST(GltfCli, InfoListsEachPlacedPrimitiveWithItsIdRangeAndTheNotes) {
   const auto path = dir.write("cubes.glb", two_cubes_glb());
   const auto r = run_sightline({"info", path.string()});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("mesh 'left/cube/primitive 0' (" + path.string() + ", glb)\n  ids 0..11: 8 vertices"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("mesh 'right/cube/primitive 0' (" + path.string() + ", glb)\n  ids 12..23: 8 vertices"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("notes:\n  " + path.string() + ": meshes[0].primitives[1]: mode LINES skipped"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mesh 'left/cube/primitive 0' (" + path.string() + ", glb)\n  ids 0..11: 8 vertices"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("mesh 'right/cube/primitive 0' (" + path.string() + ", glb)\n  ids 12..23: 8 vertices"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("notes:\n  " + path.string() + ": meshes[0].primitives[1]: mode LINES skipped"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("cameras: overview"), std::string::npos) << r.out;
 }
 

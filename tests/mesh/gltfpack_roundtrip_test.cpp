@@ -52,8 +52,8 @@ fs::path find_gltfpack() {
   return {};
 }
 
-#define SL_REQUIRE_GLTFPACK()                                                                 \
-  SL_REQUIRE_SHARED_MESHES();                                                                 \
+#define SL_REQUIRE_GLTFPACK() \
+  SL_REQUIRE_SHARED_MESHES(); \
   if (find_gltfpack().empty()) GTEST_SKIP() << "gltfpack not on PATH (Debian package gltfpack); skipped"
 
 // The scene's vertices and triangles as OBJ; %.9g round-trips every float32 exactly.
@@ -65,15 +65,16 @@ void write_obj(const Scene& scene, const fs::path& path) {
 
 fs::path pack(const fs::path& obj, const std::string& name, const std::string& flags) {
   const fs::path out = obj.parent_path() / name;
-  const std::string command = fmt::format("'{}' -i '{}' -o '{}' {} >'{}.log' 2>&1", find_gltfpack().string(), obj.string(),
-                                          out.string(), flags, out.string());
+  const std::string command = fmt::format("'{}' -i '{}' -o '{}' {} >'{}.log' 2>&1", find_gltfpack().string(),
+                                          obj.string(), out.string(), flags, out.string());
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   return out;
 }
 
 Camera manifest_camera(const PackCase& c, const Scene& scene) {
   for (const auto& view : testing::shared_mesh_views(testing::shared_meshes_dir()))
-    if (view.file == c.file && view.camera_name == c.camera) return resolve_camera(view.spec, scene.bounds, c.file, 640, 480);
+    if (view.file == c.file && view.camera_name == c.camera)
+      return resolve_camera(view.spec, scene.bounds, c.file, 640, 480);
   throw Error(c.file, std::string("no manifest camera ") + c.camera);
 }
 
@@ -118,7 +119,8 @@ bool near_an_edge(const Frame& frame, int x, int y) {
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = x + dx, ny = y + dy;
-      if (nx >= 0 && ny >= 0 && nx < frame.width && ny < frame.height && frame.id[frame.index(nx, ny)] != id) return true;
+      if (nx >= 0 && ny >= 0 && nx < frame.width && ny < frame.height && frame.id[frame.index(nx, ny)] != id)
+        return true;
     }
   return false;
 }
@@ -170,10 +172,11 @@ TEST_P(GltfpackRoundTrip, NoqKeepsEveryFloatAndEveryProperTriangleAndRendersTheS
   }
   EXPECT_EQ(different, 0u);
   EXPECT_GT(covered, a.pixel_count() / 10);
-  std::cout << fmt::format("[          ] {}: gltfpack -noq kept {} of {} triangles, {} at a new id; {} px covered, "
-                           "load {:.1f} ms (.glb) vs {:.1f} ms (.ply)\n",
-                           c.file, packed.triangle_count(), original.triangle_count(), moved, covered, median_load_ms(glb),
-                           median_load_ms(ply));
+  std::cout << fmt::format(
+      "[          ] {}: gltfpack -noq kept {} of {} triangles, {} at a new id; {} px covered, "
+      "load {:.1f} ms (.glb) vs {:.1f} ms (.ply)\n",
+      c.file, packed.triangle_count(), original.triangle_count(), moved, covered, median_load_ms(glb),
+      median_load_ms(ply));
 }
 
 // The positions of a packed file computed here from its bytes, by glTF's formulas: world =
@@ -194,7 +197,8 @@ Scene dequantize_independently(const fs::path& glb) {
     const json& v = doc["bufferViews"][a["bufferView"].get<int>()];
     const std::size_t size = a["componentType"] == 5125 ? 4 : 2;  // unsigned int or short
     const std::size_t stride = v.value("byteStride", size);
-    const char* p = bin + v.value("byteOffset", 0) + a.value("byteOffset", 0) + i * stride + size * static_cast<std::size_t>(component);
+    const char* p = bin + v.value("byteOffset", 0) + a.value("byteOffset", 0) + i * stride +
+                    size * static_cast<std::size_t>(component);
     std::uint32_t value = 0;
     std::memcpy(&value, p, size);
     return value;
@@ -254,7 +258,8 @@ TEST_P(GltfpackRoundTrip, QuantizedPositionsFollowTheGltfFormulasAndStayWithinHa
     const double step = world[0][0] / (std::string(flags) == "-vpn" ? 65535.0 : 1.0);
     double worst = 0.0;
     for (std::size_t v = 0; v < packed.vertices.size(); ++v)
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(packed.vertices[v][k] - exact.vertices[v][k]) / step);
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(packed.vertices[v][k] - exact.vertices[v][k]) / step);
     EXPECT_LE(worst, 0.51);
 
     // 3. Drawn against the original: a pixel may change surface only next to an edge of the
@@ -264,14 +269,16 @@ TEST_P(GltfpackRoundTrip, QuantizedPositionsFollowTheGltfFormulasAndStayWithinHa
       for (int x = 0; x < got.width; ++x) {
         const std::size_t i = got.index(x, y);
         const std::uint32_t mapped = got.hit(i) ? original_ids.at(corners_of(exact, got.id[i])) : kNoHit;
-        const bool same = mapped == reference.id[i] ||
-                          (mapped != kNoHit && reference.hit(i) && corners_of(original, mapped) == corners_of(original, reference.id[i]));
+        const bool same =
+            mapped == reference.id[i] || (mapped != kNoHit && reference.hit(i) &&
+                                          corners_of(original, mapped) == corners_of(original, reference.id[i]));
         if (same) continue;
         ++changed;
         changed_inside += !near_an_edge(reference, x, y);
       }
-    std::cout << fmt::format("[          ] {} {}: {:.3g} step max error, {} px changed surface, {} away from edges\n", c.file,
-                             flags, worst, changed, changed_inside);
+    std::cout << fmt::format("[          ] {} {}: {:.3g} step max error, {} px changed surface, {} away from edges, "
+                             "load {:.1f} ms\n",
+                             c.file, flags, worst, changed, changed_inside, median_load_ms(glb));
     EXPECT_EQ(changed_inside, 0u);
     EXPECT_LT(changed, reference.pixel_count() / 100);
   }
@@ -279,7 +286,8 @@ TEST_P(GltfpackRoundTrip, QuantizedPositionsFollowTheGltfFormulasAndStayWithinHa
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, GltfpackRoundTrip, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<PackCase>& param) {
-                           return std::string(param.param.file).find("bunny") != std::string::npos ? "bunny" : "q3_20kdm2";
+                           return std::string(param.param.file).find("bunny") != std::string::npos ? "bunny"
+                                                                                                   : "q3_20kdm2";
                          });
 
 }  // namespace

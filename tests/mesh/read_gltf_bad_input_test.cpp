@@ -33,26 +33,29 @@ std::string glb_error(const TempDir& dir, const std::string& bytes) {
   return testing::error_message([&] { read_gltf(dir.write("m.glb", bytes)); });
 }
 
-#define SL_EXPECT_FILE_AND_PROBLEM(message, file, problem)                                           \
-  do {                                                                                               \
-    const std::string sl_m_ = (message);                                                             \
-    EXPECT_EQ(sl_m_.rfind((dir.path() / (file)).string() + ": ", 0), 0u) << sl_m_;                   \
+#define SL_EXPECT_FILE_AND_PROBLEM(message, file, problem)                                                 \
+  do {                                                                                                     \
+    const std::string sl_m_ = (message);                                                                   \
+    EXPECT_EQ(sl_m_.rfind((dir.path() / (file)).string() + ": ", 0), 0u) << sl_m_;                         \
     EXPECT_NE(sl_m_.find(problem), std::string::npos) << "expected: " << (problem) << "\n got: " << sl_m_; \
   } while (false)
 
 TEST(ReadGltfBadInput, MissingOrShortBufferFilesAreNamed) {
   TempDir dir;
   GltfBuilder b = triangle_builder();
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf_external("gone.bin")), "m.gltf",
-                             "buffer file 'gone.bin' not found (looked for " + (dir.path() / "gone.bin").string() + ")");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf_external("gone.bin")), "m.gltf",
+      "buffer file 'gone.bin' not found (looked for " + (dir.path() / "gone.bin").string() + ")");
   dir.write("short.bin", b.bin.substr(0, 10));
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf_external("short.bin")), "m.gltf",
-                             "short.bin' has 10 bytes but its buffer declares byteLength " + std::to_string(b.bin.size()));
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf_external("short.bin")), "m.gltf",
+      "short.bin' has 10 bytes but its buffer declares byteLength " + std::to_string(b.bin.size()));
   // A buffer file is looked for next to the glTF file only, never in the working directory.
   std::filesystem::create_directories(dir.path() / "sub");
   dir.write("beside.bin", b.bin);
-  EXPECT_NE(testing::error_message([&] { read_gltf(dir.write("sub/m.gltf", b.gltf_external("beside.bin"))); })
-                .find("buffer file 'beside.bin' not found"),
+  EXPECT_NE(testing::error_message([&] {
+              read_gltf(dir.write("sub/m.gltf", b.gltf_external("beside.bin")));
+            }).find("buffer file 'beside.bin' not found"),
             std::string::npos);
 }
 
@@ -78,22 +81,26 @@ TEST(ReadGltfBadInput, BuffersShorterThanTheirByteLengthAreRefused) {
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, text.dump()), "m.gltf",
                              "a buffer's data URI is not base64 of exactly its byteLength bytes");
   b.doc["buffers"] = {{{"byteLength", b.bin.size() + 100}}};
-  SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, b.glb()), "m.glb",
-                             "a buffer declares byteLength " + std::to_string(b.bin.size() + 100) + " but the .glb's BIN chunk has");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      glb_error(dir, b.glb()), "m.glb",
+      "a buffer declares byteLength " + std::to_string(b.bin.size() + 100) + " but the .glb's BIN chunk has");
 }
 
 TEST(ReadGltfBadInput, AccessorsAndBufferViewsOutOfRangeAreRefusedBeforeReading) {
   TempDir dir;
   GltfBuilder b = triangle_builder();
   b.doc["accessors"][0]["count"] = 4;  // one vertex more than the view holds
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
-                             "accessors[0] (meshes[0].primitives[0].attributes.POSITION): 4 elements of 12 bytes, 12 apart, "
-                             "from byte 0 run past the end of bufferViews[0] (36 bytes)");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf()), "m.gltf",
+      "accessors[0] (meshes[0].primitives[0].attributes.POSITION): 4 elements of 12 bytes, 12 apart, "
+      "from byte 0 run past the end of bufferViews[0] (36 bytes)");
   b.doc["accessors"][0]["count"] = std::uint64_t{1} << 62;  // a lying count: no allocation, no overflow
   EXPECT_NE(gltf_error(dir, b.gltf()).find("run past the end of bufferViews[0]"), std::string::npos);
   b = triangle_builder();
   b.doc["bufferViews"][0]["byteLength"] = 1000;
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "bufferViews[0]: bytes 0 + 1000 run past the end of buffer 0 (" + std::to_string(b.bin.size()) + " bytes)");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf()), "m.gltf",
+      "bufferViews[0]: bytes 0 + 1000 run past the end of buffer 0 (" + std::to_string(b.bin.size()) + " bytes)");
   b = triangle_builder();
   b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 7;
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
@@ -103,19 +110,23 @@ TEST(ReadGltfBadInput, AccessorsAndBufferViewsOutOfRangeAreRefusedBeforeReading)
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "bufferView 5 does not exist (the file has 2)");
   b = triangle_builder();
   b.doc["bufferViews"][0]["byteStride"] = 8;
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "bufferViews[0] byteStride 8 is smaller than one element (12 bytes)");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
+                             "bufferViews[0] byteStride 8 is smaller than one element (12 bytes)");
   b = triangle_builder();
   b.doc["accessors"][0].erase("bufferView");
   b.doc["accessors"][0]["count"] = 1'000'000'000;  // zeros "without a bufferView": bounded by the input
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "1000000000 elements without a bufferView, more than the");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
+                             "1000000000 elements without a bufferView, more than the");
 }
 
 TEST(ReadGltfBadInput, IndicesBeyondTheVerticesAndNonFinitePositionsAreRefused) {
   TempDir dir;
   GltfBuilder b;
-  b.single_node_scene({GltfBuilder::primitive(b.add_positions(kTriangle), b.add_indices(std::vector<std::uint32_t>{0, 1, 9}))});
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
-                             "meshes[0].primitives[0].indices: index 9 (entry 2) is beyond the 3 vertices of its POSITION");
+  b.single_node_scene(
+      {GltfBuilder::primitive(b.add_positions(kTriangle), b.add_indices(std::vector<std::uint32_t>{0, 1, 9}))});
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf()), "m.gltf",
+      "meshes[0].primitives[0].indices: index 9 (entry 2) is beyond the 3 vertices of its POSITION");
   for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     GltfBuilder n;
     n.single_node_scene({GltfBuilder::primitive(n.add_positions({{0, 0, 0}, {1, bad, 0}, {0, 1, 0}}))});
@@ -129,9 +140,10 @@ TEST(ReadGltfBadInput, UnsupportedRequiredExtensionsAreNamedAllTogether) {
   TempDir dir;
   GltfBuilder b = triangle_builder();
   b.doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_draco_mesh_compression", "EXT_meshopt_compression"};
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
-                             "requires the extensions KHR_draco_mesh_compression, EXT_meshopt_compression, which Sightline "
-                             "does not support (compressed geometry: export the file without compression)");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf()), "m.gltf",
+      "requires the extensions KHR_draco_mesh_compression, EXT_meshopt_compression, which Sightline "
+      "does not support (compressed geometry: export the file without compression)");
   b.doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
                              "requires the extension EXT_mesh_gpu_instancing, which Sightline does not support");
@@ -141,16 +153,18 @@ TEST(ReadGltfBadInput, TruncatedAndMalformedGlbContainersAreRefused) {
   TempDir dir;
   const std::string glb = triangle_builder().glb();
   SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, glb.substr(0, glb.size() - 7)), "m.glb",
-                             "truncated .glb: the header declares " + std::to_string(glb.size()) + " bytes but the file has " +
-                                 std::to_string(glb.size() - 7));
-  SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, glb.substr(0, 9)), "m.glb", "truncated .glb: 9 bytes, shorter than the 12-byte header");
+                             "truncated .glb: the header declares " + std::to_string(glb.size()) +
+                                 " bytes but the file has " + std::to_string(glb.size() - 7));
+  SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, glb.substr(0, 9)), "m.glb",
+                             "truncated .glb: 9 bytes, shorter than the 12-byte header");
   std::string v1 = glb;
   v1[4] = 1;
   SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, v1), "m.glb", "malformed .glb: container version 1 (only glTF 2 is read)");
   std::string long_json = glb;
   long_json[12] = static_cast<char>(0xF0);  // the JSON chunk claims more bytes than follow
   long_json[13] = static_cast<char>(0xFF);
-  SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, long_json), "m.glb", "truncated .glb: chunk 0 declares 65520 bytes at byte 20");
+  SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, long_json), "m.glb",
+                             "truncated .glb: chunk 0 declares 65520 bytes at byte 20");
   std::string not_json = glb;
   not_json[16] = 'X';
   SL_EXPECT_FILE_AND_PROBLEM(glb_error(dir, not_json), "m.glb", "malformed .glb: the first chunk is not JSON");
@@ -169,7 +183,8 @@ TEST(ReadGltfBadInput, JsonThatIsNotGltfIsRefusedWithItsPlace) {
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, R"({"asset": {"version": "1.0"}})"), "m.gltf",
                              "asset.version is '1.0' (only glTF 2.x is read)");
   // Deep nesting would overflow tinygltf's recursive copy of "extras": refused before parsing.
-  std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  std::string deep =
+      R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, deep), "m.gltf", "JSON nests arrays and objects deeper than 512 levels");
 }
 
@@ -178,14 +193,17 @@ TEST(ReadGltfBadInput, NodeTreesMustBeTreesOfExistingNodesWithAffineFiniteTransf
   GltfBuilder b = triangle_builder();
   b.doc["nodes"][0]["children"] = {1};
   b.doc["nodes"][1] = {{"children", {0}}};
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
-                             "nodes[1].children: node 0 is reached twice (glTF nodes form trees: one parent each, no cycles)");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, b.gltf()), "m.gltf",
+      "nodes[1].children: node 0 is reached twice (glTF nodes form trees: one parent each, no cycles)");
   b = triangle_builder();
   b.doc["nodes"][0]["children"] = {4};
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "nodes[0].children: node 4 does not exist (the file has 1)");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
+                             "nodes[0].children: node 4 does not exist (the file has 1)");
   b = triangle_builder();
   b.doc["nodes"][0]["mesh"] = 3;
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "nodes[0].mesh: mesh 3 does not exist (the file has 1)");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
+                             "nodes[0].mesh: mesh 3 does not exist (the file has 1)");
   b = triangle_builder();
   b.doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0};
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "nodes[0].matrix has 15 numbers (expected 16)");
@@ -209,7 +227,8 @@ TEST(ReadGltfBadInput, SparseEntriesMustIncreaseAndStayInTheAccessor) {
     GltfBuilder b = triangle_builder();
     b.doc["accessors"][0]["sparse"] = {
         {"count", 2},
-        {"indices", {{"bufferView", b.add_view(testing::bytes_of(which))}, {"componentType", testing::kGlUnsignedByte}}},
+        {"indices",
+         {{"bufferView", b.add_view(testing::bytes_of(which))}, {"componentType", testing::kGlUnsignedByte}}},
         {"values", {{"bufferView", b.add_view(testing::bytes_of(std::vector<glm::vec3>{{1, 1, 1}, {2, 2, 2}}))}}}};
     SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", problem);
   }
@@ -219,15 +238,17 @@ TEST(ReadGltfBadInput, ASceneWithoutATriangleIsAnError) {
   TempDir dir;
   GltfBuilder lines;
   lines.single_node_scene({GltfBuilder::primitive(lines.add_positions(kTriangle), -1, testing::kModeLines)});
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, lines.gltf()), "m.gltf",
-                             "no triangles: the 1 primitive placed in the scene was skipped (meshes[0].primitives[0]: mode LINES "
-                             "skipped (only triangles are drawn))");
+  SL_EXPECT_FILE_AND_PROBLEM(
+      gltf_error(dir, lines.gltf()), "m.gltf",
+      "no triangles: the 1 primitive placed in the scene was skipped (meshes[0].primitives[0]: mode LINES "
+      "skipped (only triangles are drawn))");
   GltfBuilder empty;
   empty.set_scene({empty.add_node({{"name", "empty"}})});
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, empty.gltf()), "m.gltf", "no triangles: the scene places no mesh");
   GltfBuilder bad_mode = triangle_builder();
   bad_mode.doc["meshes"][0]["primitives"][0]["mode"] = 9;
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, bad_mode.gltf()), "m.gltf", "meshes[0].primitives[0]: mode 9 is not a glTF primitive mode");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, bad_mode.gltf()), "m.gltf",
+                             "meshes[0].primitives[0]: mode 9 is not a glTF primitive mode");
 }
 
 TEST(ReadGltfBadInput, MaterialAndCameraValuesOutsideTheirRangesAreRefused) {
@@ -235,7 +256,8 @@ TEST(ReadGltfBadInput, MaterialAndCameraValuesOutsideTheirRangesAreRefused) {
   GltfBuilder b = triangle_builder();
   b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 1.5, 0.5, 1}}}}}};
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
-  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "materials[0].pbrMetallicRoughness.baseColorFactor[1]: 1.5 is outside [0, 1]");
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf",
+                             "materials[0].pbrMetallicRoughness.baseColorFactor[1]: 1.5 is outside [0, 1]");
   b = triangle_builder();
   b.doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 4.0}, {"znear", 0.1}}}}};
   b.doc["nodes"][0]["camera"] = 0;

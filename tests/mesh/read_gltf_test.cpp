@@ -140,9 +140,10 @@ TEST(ReadGltf, SparseAccessorsReplaceTheListedElementsOfTheirBaseOrOfZeros) {
   GltfBuilder b;
   const std::vector<std::uint16_t> which = {1, 3};
   const std::vector<glm::vec3> values = {{5, 0, 0}, {0, 7, 0}};
-  const json sparse = {{"count", 2},
-                       {"indices", {{"bufferView", b.add_view(testing::bytes_of(which))}, {"componentType", testing::kGlUnsignedShort}}},
-                       {"values", {{"bufferView", b.add_view(testing::bytes_of(values))}}}};
+  const json sparse = {
+      {"count", 2},
+      {"indices", {{"bufferView", b.add_view(testing::bytes_of(which))}, {"componentType", testing::kGlUnsignedShort}}},
+      {"values", {{"bufferView", b.add_view(testing::bytes_of(values))}}}};
   const int on_base = b.add_positions(kQuad);
   b.doc["accessors"][on_base]["sparse"] = sparse;
   const int on_zeros = b.add_accessor(-1, testing::kGlFloat, 4, "VEC3");
@@ -167,20 +168,32 @@ TEST(ReadGltf, QuantizedPositionsAreDequantizedByTheGltfFormulas) {
   std::vector<json> primitives;
   const int indices = b.add_indices(std::vector<std::uint8_t>{0, 1, 2});
   for (bool normalized : {true, false}) {
-    primitives.push_back(GltfBuilder::primitive(b.add_accessor(b.add_view(testing::bytes_of(i8), 4), testing::kGlByte, 3, "VEC3", normalized), indices));
-    primitives.push_back(GltfBuilder::primitive(b.add_accessor(b.add_view(testing::bytes_of(u8), 4), testing::kGlUnsignedByte, 3, "VEC3", normalized), indices));
-    primitives.push_back(GltfBuilder::primitive(b.add_accessor(b.add_view(testing::bytes_of(i16), 8), testing::kGlShort, 3, "VEC3", normalized), indices));
-    primitives.push_back(GltfBuilder::primitive(b.add_accessor(b.add_view(testing::bytes_of(u16), 8), testing::kGlUnsignedShort, 3, "VEC3", normalized), indices));
+    primitives.push_back(GltfBuilder::primitive(
+        b.add_accessor(b.add_view(testing::bytes_of(i8), 4), testing::kGlByte, 3, "VEC3", normalized), indices));
+    primitives.push_back(GltfBuilder::primitive(
+        b.add_accessor(b.add_view(testing::bytes_of(u8), 4), testing::kGlUnsignedByte, 3, "VEC3", normalized),
+        indices));
+    primitives.push_back(GltfBuilder::primitive(
+        b.add_accessor(b.add_view(testing::bytes_of(i16), 8), testing::kGlShort, 3, "VEC3", normalized), indices));
+    primitives.push_back(GltfBuilder::primitive(
+        b.add_accessor(b.add_view(testing::bytes_of(u16), 8), testing::kGlUnsignedShort, 3, "VEC3", normalized),
+        indices));
   }
   b.single_node_scene(primitives);
   const GltfScene scene = read_text(dir, b);
   ASSERT_EQ(scene.meshes.size(), 8u);
   const auto& p = [&](int mesh) { return scene.meshes[static_cast<std::size_t>(mesh)].data->positions; };
   // Normalized: max(c / 127, -1), c / 255, max(c / 32767, -1), c / 65535 (glTF 2.0 §3.11).
-  EXPECT_EQ(p(0), (std::vector<glm::dvec3>{{-1.0, -1.0, 0.0}, {1.0, 1 / 127.0, 2 / 127.0}, {64 / 127.0, -1 / 127.0, 3 / 127.0}}));
-  EXPECT_EQ(p(1), (std::vector<glm::dvec3>{{0.0, 1.0, 0.2}, {1 / 255.0, 2 / 255.0, 3 / 255.0}, {128 / 255.0, 10 / 255.0, 20 / 255.0}}));
-  EXPECT_EQ(p(2), (std::vector<glm::dvec3>{{-1.0, -1.0, 0.0}, {1.0, 100 / 32767.0, -100 / 32767.0}, {1 / 32767.0, 2 / 32767.0, 3 / 32767.0}}));
-  EXPECT_EQ(p(3), (std::vector<glm::dvec3>{{0.0, 1.0, 0.2}, {1 / 65535.0, 2 / 65535.0, 3 / 65535.0}, {40000 / 65535.0, 5 / 65535.0, 6 / 65535.0}}));
+  EXPECT_EQ(p(0), (std::vector<glm::dvec3>{
+                      {-1.0, -1.0, 0.0}, {1.0, 1 / 127.0, 2 / 127.0}, {64 / 127.0, -1 / 127.0, 3 / 127.0}}));
+  EXPECT_EQ(p(1), (std::vector<glm::dvec3>{
+                      {0.0, 1.0, 0.2}, {1 / 255.0, 2 / 255.0, 3 / 255.0}, {128 / 255.0, 10 / 255.0, 20 / 255.0}}));
+  EXPECT_EQ(p(2),
+            (std::vector<glm::dvec3>{
+                {-1.0, -1.0, 0.0}, {1.0, 100 / 32767.0, -100 / 32767.0}, {1 / 32767.0, 2 / 32767.0, 3 / 32767.0}}));
+  EXPECT_EQ(p(3), (std::vector<glm::dvec3>{{0.0, 1.0, 0.2},
+                                           {1 / 65535.0, 2 / 65535.0, 3 / 65535.0},
+                                           {40000 / 65535.0, 5 / 65535.0, 6 / 65535.0}}));
   // Not normalized: the integers themselves (a node transform usually scales them).
   EXPECT_EQ(p(4), (std::vector<glm::dvec3>{{-128, -127, 0}, {127, 1, 2}, {64, -1, 3}}));
   EXPECT_EQ(p(5), (std::vector<glm::dvec3>{{0, 255, 51}, {1, 2, 3}, {128, 10, 20}}));
@@ -194,9 +207,14 @@ TEST(ReadGltf, NodeWorldMatricesAreParentTimesTranslationRotationScaleOrMatrix) 
   const int mesh = b.add_mesh({GltfBuilder::primitive(b.add_positions(kQuad), b.add_indices(kQuadIndices))});
   const double h = std::sqrt(0.5);
   // child: matrix = translate(1, 0, 0) (column-major); parent: T(1, 2, 3) R(90 deg about z) S(2).
-  const int child = b.add_node({{"name", "child"}, {"mesh", mesh}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1}}});
-  const int parent = b.add_node({{"name", "parent"}, {"mesh", mesh}, {"children", {child}}, {"translation", {1, 2, 3}},
-                                 {"rotation", {0, 0, h, h}}, {"scale", {2, 2, 2}}});
+  const int child =
+      b.add_node({{"name", "child"}, {"mesh", mesh}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1}}});
+  const int parent = b.add_node({{"name", "parent"},
+                                 {"mesh", mesh},
+                                 {"children", {child}},
+                                 {"translation", {1, 2, 3}},
+                                 {"rotation", {0, 0, h, h}},
+                                 {"scale", {2, 2, 2}}});
   const int sibling = b.add_node({{"mesh", mesh}, {"translation", {0, 0, -4}}});
   b.set_scene({parent, sibling});
   const GltfScene scene = read_text(dir, b);
@@ -217,7 +235,8 @@ TEST(ReadGltf, AMeshPlacedByTwoNodesIsTwoMeshesSharingOneDecodedCopy) {
   TempDir dir;
   GltfBuilder b;
   const int mesh = b.add_mesh({GltfBuilder::primitive(b.add_positions(kQuad), b.add_indices(kQuadIndices))}, "tile");
-  b.set_scene({b.add_node({{"name", "a"}, {"mesh", mesh}}), b.add_node({{"name", "b"}, {"mesh", mesh}, {"translation", {2, 0, 0}}})});
+  b.set_scene({b.add_node({{"name", "a"}, {"mesh", mesh}}),
+               b.add_node({{"name", "b"}, {"mesh", mesh}, {"translation", {2, 0, 0}}})});
   const GltfScene scene = read_text(dir, b);
   ASSERT_EQ(scene.meshes.size(), 2u);
   EXPECT_EQ(scene.meshes[0].name, "a/tile/primitive 0");
@@ -279,10 +298,12 @@ TEST(ReadGltf, PerspectiveCamerasBecomeNamedCamerasPlacedByTheirNodes) {
   TempDir dir;
   GltfBuilder b;
   b.single_node_scene({GltfBuilder::primitive(b.add_positions(kQuad), b.add_indices(kQuadIndices))});
-  b.doc["cameras"] = {{{"type", "perspective"}, {"name", "front"},
-                       {"perspective", {{"yfov", std::numbers::pi / 3}, {"znear", 0.5}, {"zfar", 50.0}, {"aspectRatio", 1.5}}}},
-                      {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}},
-                      {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}};
+  b.doc["cameras"] = {
+      {{"type", "perspective"},
+       {"name", "front"},
+       {"perspective", {{"yfov", std::numbers::pi / 3}, {"znear", 0.5}, {"zfar", 50.0}, {"aspectRatio", 1.5}}}},
+      {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}},
+      {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}};
   const double h = std::sqrt(0.5);
   // "front" at (1, 2, 3) turned 90 degrees about +y: it looks down -x, up stays +y.
   const int front = b.add_node({{"camera", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}});
@@ -324,7 +345,8 @@ TEST(ReadGltf, PointsAndLinesAreSkippedWithANoteAndTheTrianglesKept) {
   GltfBuilder b;
   const int positions = b.add_positions(kQuad), indices = b.add_indices(kQuadIndices);
   b.single_node_scene({GltfBuilder::primitive(positions, indices, testing::kModeLines),
-                       GltfBuilder::primitive(positions, indices), GltfBuilder::primitive(positions, -1, testing::kModePoints),
+                       GltfBuilder::primitive(positions, indices),
+                       GltfBuilder::primitive(positions, -1, testing::kModePoints),
                        GltfBuilder::primitive(b.add_positions({{0, 0, 0}, {1, 0, 0}}), -1, testing::kModeFan)});
   const GltfScene scene = read_text(dir, b);
   ASSERT_EQ(scene.meshes.size(), 1u);
@@ -358,12 +380,15 @@ TEST(ReadGltf, TheDefaultSceneIsDrawnAndWithoutOneEveryScene) {
 TEST(ReadGltf, TexturesAreNeverDecodedAndIgnoredFeaturesAreNoted) {
   TempDir dir;
   GltfBuilder b;
-  b.single_node_scene({GltfBuilder::primitive(b.add_positions(kQuad), b.add_indices(kQuadIndices), testing::kModeTriangles, 0)});
+  b.single_node_scene(
+      {GltfBuilder::primitive(b.add_positions(kQuad), b.add_indices(kQuadIndices), testing::kModeTriangles, 0)});
   // Images that would fail to decode (not PNG at all), one embedded, one a missing file.
   b.doc["images"] = {{{"uri", "data:image/png;base64," + testing::base64("not a png")}}, {{"uri", "missing.png"}}};
   b.doc["textures"] = {{{"source", 0}}, {{"source", 1}}};
-  b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {0.5, 0.5, 0.5, 1}}}}}};
-  b.doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+  b.doc["materials"] = {
+      {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {0.5, 0.5, 0.5, 1}}}}}};
+  b.doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] =
+      b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
   b.doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
   b.doc["extensionsRequired"] = {"KHR_texture_transform"};
   const GltfScene scene = read_text(dir, b);

@@ -19,11 +19,13 @@ GltfBuilder two_quads() {
   GltfBuilder b;
   const int positions = b.add_positions({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
   const int indices = b.add_indices(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3});
-  b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}, {"alphaMode", "BLEND"}}};
+  b.doc["materials"] = {
+      {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 0.5}}}}, {"alphaMode", "BLEND"}}};
   const int mesh = b.add_mesh({GltfBuilder::primitive(positions, indices, testing::kModeTriangles, 0),
                                GltfBuilder::primitive(positions, -1, testing::kModeLines)},
                               "quad");
-  b.doc["cameras"] = {{{"type", "perspective"}, {"name", "look"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 100}}}}};
+  b.doc["cameras"] = {
+      {{"type", "perspective"}, {"name", "look"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 100}}}}};
   b.set_scene({b.add_node({{"name", "plain"}, {"mesh", mesh}}),
                b.add_node({{"name", "mirror"}, {"mesh", mesh}, {"translation", {5, 0, 0}}, {"scale", {-1, 1, 1}}}),
                b.add_node({{"camera", 0}, {"translation", {2, 0.5, 10}}})});
@@ -84,7 +86,7 @@ TEST(SceneLoaderGltf, SceneEntryAddsEveryGltfMeshUnderItsTransformAndOverridesOn
   EXPECT_EQ(scene.vertices[scene.meshes[1].first_vertex + 1], glm::dvec3(4, 0, -3));
   EXPECT_EQ(scene.meshes[0].color, glm::vec3(0, 1, 0));  // the entry's colour
   EXPECT_EQ(scene.meshes[0].opacity, 0.5f);              // the material's alpha: the entry sets none
-  EXPECT_TRUE(scene.cameras.empty());                     // a scene file's cameras are its own
+  EXPECT_TRUE(scene.cameras.empty());                    // a scene file's cameras are its own
   EXPECT_EQ(scene.notes.size(), 1u);
 }
 

@@ -97,7 +97,9 @@ class GltfBuilder {
   }
 
   // .gltf text, the buffer as a data URI (none when the buffer is empty).
-  std::string gltf() const { return with_buffer(bin.empty() ? "" : "data:application/octet-stream;base64," + base64(bin)).dump(); }
+  std::string gltf() const {
+    return with_buffer(bin.empty() ? "" : "data:application/octet-stream;base64," + base64(bin)).dump();
+  }
   // .gltf text whose buffer is the external file `bin_name` (write `bin` there).
   std::string gltf_external(const std::string& bin_name) const { return with_buffer(bin_name).dump(); }
   // .glb bytes: header, JSON chunk padded with spaces, BIN chunk padded with zeros.
@@ -106,7 +108,8 @@ class GltfBuilder {
     while (json.size() % 4 != 0) json += ' ';
     std::string payload = bin;
     while (payload.size() % 4 != 0) payload += '\0';
-    const std::uint32_t length = static_cast<std::uint32_t>(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + payload.size()));
+    const std::uint32_t length =
+        static_cast<std::uint32_t>(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + payload.size()));
     std::string out = "glTF";
     append_u32(out, 2);
     append_u32(out, length);
