@@ -9,9 +9,20 @@ sightline_test_executable(mesh
     read_obj_test.cpp
     read_off_test.cpp
     read_ply_test.cpp
+    read_gltf_bad_input_test.cpp
+    read_gltf_test.cpp
     read_stl_test.cpp
     scene_hash_test.cpp
+    scene_loader_gltf_test.cpp
     scene_loader_test.cpp
     shared_meshes_test.cpp
     triangulate_test.cpp
+  DEPS fmt::fmt nlohmann_json::nlohmann_json)
+
+# gltfpack's output of shared meshes read back and drawn against the PLY originals: the z-buffer
+# is the oracle, so this one links raster (and mesh_tests stays a test of mesh alone).
+sightline_test_executable(gltfpack
+  LABEL agreement
+  SOURCES
+    gltfpack_roundtrip_test.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json)

@@ -40,6 +40,24 @@ const std::map<std::string, std::string>& expected_problems() {
       {"face_index_out_of_range.obj", "line 7: face 1 uses vertex 9 (mesh has 4)"},
       {"face_index_out_of_range.off", "line 9: face 1 uses vertex 4 (mesh has 4)"},
       {"face_index_out_of_range.ply", "line 16: face 1 uses vertex 7 (mesh has 4)"},
+      {"gltf_accessor_out_of_range.gltf",
+       "accessors[0] (meshes[0].primitives[0].attributes.POSITION): 4 elements of 12 bytes, 12 apart, "
+       "from byte 0 run past the end of bufferViews[0] (36 bytes)"},
+      {"gltf_container_version_1.glb", "malformed .glb: container version 1 (only glTF 2 is read)"},
+      {"gltf_draco_required.gltf",
+       "requires the extension KHR_draco_mesh_compression, which Sightline does not support (compressed "
+       "geometry: export the file without compression)"},
+      {"gltf_index_out_of_range.gltf",
+       "meshes[0].primitives[0].indices: index 7 (entry 2) is beyond the 3 vertices of its POSITION"},
+      {"gltf_lines_only.gltf",
+       "no triangles: the 1 primitive placed in the scene was skipped (meshes[0].primitives[0]: mode "
+       "LINES skipped (only triangles are drawn))"},
+      {"gltf_missing_buffer.gltf", "buffer file 'gltf_missing_buffer.bin' not found"},
+      {"gltf_nan_position.gltf", "meshes[0].primitives[0]: vertex 1 has a non-finite coordinate (nan)"},
+      {"gltf_node_cycle.gltf",
+       "nodes[1].children: node 0 is reached twice (glTF nodes form trees: one parent each, no cycles)"},
+      {"gltf_short_buffer.gltf", "a buffer's data URI is not base64 of exactly its byteLength bytes"},
+      {"gltf_truncated.glb", "truncated .glb: the header declares 552 bytes but the file has 542"},
       {"inf_vertex.ply", "line 12: vertex 2 has a non-finite coordinate (inf)"},
       {"nan_vertex.obj", "line 3: non-finite coordinate 'NaN'"},
       {"nan_vertex.off", "line 4: vertex 1 has a non-finite coordinate (nan)"},
@@ -67,7 +85,7 @@ const std::map<std::string, std::string>& expected_problems() {
       {"stl_ascii_syntax_error.stl", "line 5: expected 'vertex' or 'endloop', got 'vertx'"},
       {"truncated_binary.ply", "truncated: face 7 of 12 ends past the end of the file (byte 399)"},
       {"truncated_binary.stl", "truncated: binary STL declares 12 facets (684 bytes) but the file has 334 bytes"},
-      {"unknown_extension.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)"},
+      {"unknown_extension.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply, .stl, .gltf or .glb)"},
       {"zero_triangles.obj", "mesh has no faces"},
   };
   return problems;
