@@ -19,9 +19,11 @@ sightline_layer(mesh
     read_ply.cpp
     read_stl.cpp
     scene_builder.cpp
+    scene_bytes.cpp
     scene_hash.cpp
     scene_limits.cpp
     scene_loader.cpp
+    scene_validate.cpp
     tinygltf_impl.cpp
     triangulate.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore sightline_tinygltf_headers)

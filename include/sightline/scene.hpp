@@ -109,4 +109,17 @@ void add_mesh(Scene& scene, const MeshArrays& mesh);
 // beyond the supported range (as load_scene does).
 Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name = "arrays");
 
+// Throws Error(scene source, ...) unless the scene holds together: at least one triangle, finite
+// vertices, indices in range, a mesh for every triangle, mesh ranges inside the scene, opacities
+// in [0, 1], non-empty bounds. Scenes from load_scene and add_mesh always do; a program that fills
+// a Scene's vectors itself gets this check from the Renderer.
+void validate_scene(const Scene& scene);
+
+// The whole scene as bytes (versioned little-endian with a checksum), for other processes and
+// pickling; scene_from_bytes(scene_to_bytes(s)) equals s field for field. scene_from_bytes throws
+// Error(subject, ...) with "not a Sightline scene", "unsupported format version", "truncated" or
+// "corrupted" (a bad checksum, a count that cannot fit, or a scene that fails validate_scene).
+std::vector<std::uint8_t> scene_to_bytes(const Scene& scene);
+Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& subject = "scene bytes");
+
 }  // namespace sightline
