@@ -36,6 +36,7 @@ add_subdirectory(engine)
 include(SightlineLibrary)
 
 add_subdirectory(app)
+include(SightlinePackage)
 
 if(SIGHTLINE_BUILD_TESTS)
   enable_testing()
