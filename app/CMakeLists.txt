@@ -8,7 +8,6 @@ add_library(sightline_app_commands STATIC
     bench/aa_bench.cpp
     bench/bsp_knobs_bench.cpp
     bench/depth_format_bench.cpp
-    bench/generated_scenes.cpp
     bench/machine_description.cpp
     bench/methods_bench.cpp
     bench/plot.cpp

@@ -6,15 +6,16 @@
 #include <mutex>
 #include <sys/resource.h>
 
-#include "check/frame_comparison.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
 #include "raster/render_zbuffer.hpp"
-#include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
 namespace {
 
 struct Cached {
-  std::unique_ptr<raycast::RayCaster> caster;
+  std::unique_ptr<Renderer> renderer;  // the scene's ray-cast reference, for the checker
   Frame fast, cast;
   bool has_fast = false, has_cast = false;
 };
@@ -24,10 +25,10 @@ std::map<const BenchScene*, Cached> cache;
 
 Cached& entry(const BenchScene& b) { return cache[&b]; }
 
-raycast::RayCaster& caster_of(const BenchScene& b) {
+const Renderer& renderer_of(const BenchScene& b) {
   Cached& c = entry(b);
-  if (!c.caster) c.caster = std::make_unique<raycast::RayCaster>(b.scene);
-  return *c.caster;
+  if (!c.renderer) c.renderer = std::make_unique<Renderer>(b.scene);
+  return *c.renderer;
 }
 
 }  // namespace
@@ -61,7 +62,7 @@ const Frame& raycast_frame(const BenchScene& b) {
   const std::lock_guard lock(cache_mutex);
   Cached& c = entry(b);
   if (!c.has_cast) {
-    c.cast = caster_of(b).render(b.camera);
+    c.cast = Checker(renderer_of(b)).reference(b.camera);
     c.has_cast = true;
   }
   return c.cast;
@@ -70,9 +71,7 @@ const Frame& raycast_frame(const BenchScene& b) {
 std::uint64_t errors_vs_raycast(const BenchScene& b, const Frame& frame) {
   const Frame& cast = raycast_frame(b);
   const std::lock_guard lock(cache_mutex);
-  const FrameComparison c = check::compare_frames(b.scene, b.camera, frame, cast, kDefaultSubpixelBits,
-                                                         caster_of(b).local_origin(), 0);
-  return c.stats.all().error;
+  return Checker(renderer_of(b)).compare(b.camera, frame, kDefaultSubpixelBits, &cast, 0).stats.all().error;
 }
 
 double peak_rss_mb() {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <glm/geometric.hpp>
 #include <numbers>
 #include <random>
@@ -15,7 +17,10 @@
 #include "mesh/camera_fit.hpp"
 #include <sightline/scene.hpp>
 #include "tests/support/scene_builder.hpp"
+#include "mesh/generated_scenes.hpp"
+#include "tests/support/shared_manifest.hpp"
 #include "tests/support/shared_meshes.hpp"
+#include "tests/support/shared_paths.hpp"
 
 namespace sightline::bench {
 
@@ -39,35 +44,10 @@ inline Camera look_at(glm::dvec3 eye, glm::dvec3 target, int width, int height, 
   return c;
 }
 
-// A closed UV sphere of radius 1 with 2 * slices * (stacks - 1) triangles, one vertex per pole.
-inline Scene uv_sphere(int stacks, int slices) {
-  std::vector<glm::dvec3> v{{0, 1, 0}, {0, -1, 0}};  // poles
-  for (int i = 1; i < stacks; ++i) {
-    const double theta = std::numbers::pi * i / stacks;
-    for (int j = 0; j < slices; ++j) {
-      const double phi = 2.0 * std::numbers::pi * j / slices;
-      v.push_back({std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
-    }
-  }
-  std::vector<Triangle> t;
-  const auto at = [slices](int i, int j) { return static_cast<std::uint32_t>(2 + (i - 1) * slices + (j % slices)); };
-  for (int j = 0; j < slices; ++j) t.push_back({0, at(1, j + 1), at(1, j)});  // counter-clockwise from outside
-  for (int i = 1; i + 1 < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      t.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
-      t.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
-    }
-  for (int j = 0; j < slices; ++j) t.push_back({1, at(stacks - 1, j), at(stacks - 1, j + 1)});
-  Scene scene;
-  scene.source = "sphere";
-  testing::append_mesh(scene, v, t, "sphere");
-  return scene;
-}
-
 // A sphere of about `triangles` triangles filling most of a 1920 x 1080 view.
 inline BenchScene sphere_scene(std::size_t triangles, int width = 1920, int height = 1080) {
-  const int stacks = std::max(2, static_cast<int>(std::sqrt(static_cast<double>(triangles) / 4.0)));
-  BenchScene b{"", uv_sphere(stacks, 2 * stacks), {}};
+  const int stacks = std::max(3, static_cast<int>(std::sqrt(static_cast<double>(triangles) / 4.0)));
+  BenchScene b{"", make_uv_sphere(stacks, 2 * stacks), {}};
   b.name = "sphere_" + std::to_string(b.scene.triangles.size());
   b.camera = look_at({0.4, 0.9, 2.6}, {0, 0, 0}, width, height, 0.5, 10);
   return b;
@@ -195,16 +175,9 @@ inline BenchScene occluder_city(int blocks_per_side = 64) {
   return b;
 }
 
-// ../shared/meshes (or $SIGHTLINE_SHARED_MESHES); empty when absent.
-inline std::filesystem::path shared_meshes_dir() {
-  if (const char* env = std::getenv("SIGHTLINE_SHARED_MESHES"); env && *env) return env;
-  const auto dir = std::filesystem::path(SIGHTLINE_SOURCE_DIR).parent_path() / "shared" / "meshes";
-  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path{};
-}
-
 // A real mesh with its manifest camera at width x height; throws Error when absent.
 inline BenchScene shared_mesh(const std::string& file, const std::string& camera_name, int width = 1920, int height = 1080) {
-  const std::filesystem::path dir = shared_meshes_dir();
+  const std::filesystem::path dir = testing::shared_meshes_dir();
   if (dir.empty()) throw Error("../shared/meshes", "not found (set SIGHTLINE_SHARED_MESHES)");
   for (const testing::SharedMeshView& view : testing::shared_mesh_views(dir))
     if (view.file == file && view.camera_name == camera_name) {
@@ -213,6 +186,22 @@ inline BenchScene shared_mesh(const std::string& file, const std::string& camera
       return b;
     }
   throw Error(file, "no camera '" + camera_name + "' in the manifest");
+}
+
+// A shared mesh by manifest id with its preferred camera completed at width x height, loaded once
+// per process. nullptr when the shared meshes are absent.
+inline const BenchScene* shared_bench_scene(const std::string& id, int width, int height) {
+  static std::map<std::string, std::unique_ptr<BenchScene>> cache;
+  const std::string key = id + "@" + std::to_string(width) + "x" + std::to_string(height);
+  if (auto it = cache.find(key); it != cache.end()) return it->second.get();
+  static const std::vector<testing::SharedMesh> meshes = testing::shared_meshes();
+  const testing::SharedMesh* mesh = testing::find_shared_mesh(meshes, id);
+  if (!mesh) return nullptr;
+  auto s = std::make_unique<BenchScene>();
+  s->name = id;
+  s->scene = load_scene(mesh->file);
+  s->camera = resolve_camera(testing::preferred_camera(*mesh), s->scene.bounds, id, width, height);
+  return cache.emplace(key, std::move(s)).first->second.get();
 }
 
 }  // namespace sightline::bench

@@ -13,26 +13,22 @@
 #include <memory>
 #include <mutex>
 
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
 #include "check/check_views.hpp"
-#include "check/frame_comparison.hpp"
+#include "tests/support/shared_paths.hpp"
 #include "bench/bsp_generated_scene.hpp"
 #include "bsp/build_baseline.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "bsp/traversal.hpp"
 #include <sightline/scene.hpp>
-#include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path shared_meshes() {
-  if (const char* env = std::getenv("SIGHTLINE_SHARED_MESHES"); env && *env) return env;
-  const fs::path dir = fs::path(SIGHTLINE_SOURCE_DIR).parent_path() / "shared" / "meshes";
-  return fs::is_directory(dir) ? dir : fs::path{};
-}
 
 // Scenes by name, loaded once: "bunny", "igea" (shared meshes) or "torus_field_1m" (generated).
 const Scene* bench_scene(const std::string& name) {
@@ -44,7 +40,7 @@ const Scene* bench_scene(const std::string& name) {
     if (name == "torus_field_1m") {
       slot = std::make_unique<Scene>(torus_field());
     } else {
-      const fs::path root = shared_meshes();
+      const fs::path root = testing::shared_meshes_dir();
       const std::map<std::string, std::string> files{{"bunny", "objects/stanford_bunny.ply"}, {"igea", "objects/igea.ply"},
                                                      {"oa_sago2", "scenes/oa_sago2.ply"}};
       if (root.empty() || !files.count(name)) return nullptr;
@@ -72,15 +68,11 @@ const bsp::Tree* bench_tree(const std::string& name, std::uint32_t k = 5) {
 
 // Error pixels of the painter with this tree against the ray caster, over three sphere views.
 std::uint64_t painter_error_pixels(const Scene& scene, const bsp::Tree& tree) {
-  const raycast::RayCaster caster(scene);
+  const Renderer renderer(scene);
+  const Checker checker(renderer);
   std::uint64_t errors = 0;
-  for (const Camera& camera : check::sphere_views(scene.bounds, 3, 480, 360)) {
-    const Frame painter = bsp::render_painter(scene, tree, camera, {});
-    errors += check::compare_frames(scene, camera, painter, caster.render(camera), kDefaultSubpixelBits,
-                                    caster.local_origin())
-                  .stats.all()
-                  .error;
-  }
+  for (const Camera& camera : check::sphere_views(scene.bounds, 3, 480, 360))
+    errors += checker.compare(camera, bsp::render_painter(scene, tree, camera, {}), kDefaultSubpixelBits, nullptr, 0).stats.all().error;
   return errors;
 }
 
@@ -157,11 +149,8 @@ void paint(benchmark::State& state, const std::string& name) {
   state.counters["draw_ms"] = stats.draw_ms;
   state.counters["fragments_drawn"] = double(stats.primitives.rasterized);
   state.counters["pixels_written"] = double(stats.pixels_written);
-  const raycast::RayCaster caster(*scene);
-  state.counters["error_px"] = double(check::compare_frames(*scene, camera, frame, caster.render(camera), kDefaultSubpixelBits,
-                                                            caster.local_origin())
-                                          .stats.all()
-                                          .error);
+  const Renderer renderer(*scene);
+  state.counters["error_px"] = double(Checker(renderer).compare(camera, frame, kDefaultSubpixelBits, nullptr, 0).stats.all().error);
 }
 
 const int kRegistered = [] {

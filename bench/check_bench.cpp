@@ -4,10 +4,11 @@
 // Run: build/bench/check_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "check/frame_comparison.hpp"
-#include "bench/support/bench_scenes.hpp"
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
+#include "bench/bench_scenes.hpp"
 #include "raster/render_zbuffer.hpp"
-#include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -30,9 +31,8 @@ void zbuffer_against_raycast(benchmark::State& state, const std::string& mesh, i
     benchmark::DoNotOptimize(frame.id.data());
   }
   // Accuracy, measured once outside the timed loop.
-  const raycast::RayCaster caster(s->scene);
-  const Frame reference = caster.render(s->camera);
-  const FrameComparison c = check::compare_frames(s->scene, s->camera, frame, reference, bits, caster.local_origin());
+  const Renderer renderer(s->scene);
+  const FrameComparison c = Checker(renderer).compare(s->camera, frame, bits);
   const ClassCounts all = c.stats.all();
   state.counters["covered_px"] = double(c.stats.covered_reference);
   state.counters["edge_px"] = double(all.edge);

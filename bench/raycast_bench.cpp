@@ -3,7 +3,7 @@
 //   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "bench/support/bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "raycast/ray_caster.hpp"
 
 namespace sightline::bench {

@@ -40,7 +40,7 @@ BspTree BspTree::build(const Scene& scene, const BspBuildOptions& options, const
   bsp::BuildOptions build_options{options, &counters};
   BspTree out;
   out.tree_ = std::make_shared<const bsp::Tree>(engine::run_with_progress(
-      progress, counters.cancel, [&] { return bsp::build_tree(scene, build_options); },
+      progress, counters.cancel, scene.source.string() + ": BSP build", [&] { return bsp::build_tree(scene, build_options); },
       [&] { return std::pair{counters.placed.load(), counters.total.load()}; }));
   out.scene_triangles_ = scene.triangles.size();
   out.scene_vertices_ = scene.vertices.size();

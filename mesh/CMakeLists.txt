@@ -4,6 +4,7 @@ sightline_layer(mesh
   SOURCES
     camera_fit.cpp
     camera_json.cpp
+    generated_scenes.cpp
     gltf_accessor_p.cpp
     gltf_container_p.cpp
     gltf_primitive_p.cpp
@@ -25,5 +26,6 @@ sightline_layer(mesh
     scene_loader.cpp
     scene_validate.cpp
     tinygltf_impl.cpp
+    transform_check.cpp
     triangulate.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore sightline_tinygltf_headers)

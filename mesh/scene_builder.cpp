@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <fmt/format.h>
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
 
 #include <sightline/error.hpp>
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
 #include "mesh/scene_limits.hpp"
+#include "mesh/transform_check.hpp"
 
 namespace sightline {
 
@@ -62,15 +61,7 @@ void add_mesh(Scene& scene, const MeshArrays& mesh) {
   const std::string& subject = mesh.name;
   // Check everything before the scene changes.
   const glm::dmat4& m = mesh.transform;
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      if (!std::isfinite(m[c][r])) throw Error(subject, "the transform has a non-finite entry");
-  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-    throw Error(subject, "the transform's last row must be [0, 0, 0, 1] (only affine transforms are supported)");
-  const glm::dmat3 linear(m);
-  const double det = glm::determinant(linear);
-  const double size = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
-  if (!(std::abs(det) > 1e-12 * size)) throw Error(subject, fmt::format("the transform is singular (determinant {})", det));
+  if (const std::optional<std::string> problem = transform_problem(m)) throw Error(subject, *problem);
   for (int i = 0; i < 3; ++i)
     if (!(mesh.color[i] >= 0.0f && mesh.color[i] <= 1.0f))
       throw Error(subject, fmt::format("colour component {} is {}, outside [0, 1]", i, mesh.color[i]));

@@ -18,6 +18,7 @@
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
 #include "mesh/read_file_p.hpp"
+#include "mesh/transform_check.hpp"
 #include "mesh/read_gltf.hpp"
 
 namespace sightline {
@@ -78,12 +79,7 @@ glm::dmat4 parse_transform(const JsonField& field) {
   else
     field.fail(fmt::format("expected a 4x4 array of rows or an object with translate, rotate_deg and scale, got {}",
                            field.json().type_name()));
-  // Singular: the linear part's determinant is zero relative to the size of its columns.
-  const glm::dmat3 linear(m);
-  const double det = glm::determinant(linear);
-  const double scale = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
-  if (!std::isfinite(det) || !(std::abs(det) > 1e-12 * scale))
-    field.fail(fmt::format("the matrix is singular (determinant {})", det));
+  if (const std::optional<std::string> problem = transform_problem(m)) field.fail(*problem);
   return m;
 }
 

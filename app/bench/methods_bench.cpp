@@ -6,7 +6,7 @@
 #include <limits>
 #include <map>
 
-#include "app/bench/generated_scenes.hpp"
+#include "mesh/generated_scenes.hpp"
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
 #include <sightline/checker.hpp>

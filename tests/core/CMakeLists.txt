@@ -1,5 +1,6 @@
 sightline_test_executable(core
   SOURCES
+    camera_intrinsics_test.cpp
     exact_orient_test.cpp
     exact_predicates_test.cpp
     frame_test.cpp

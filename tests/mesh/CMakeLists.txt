@@ -12,6 +12,8 @@ sightline_test_executable(mesh
     read_gltf_bad_input_test.cpp
     read_gltf_test.cpp
     read_stl_test.cpp
+    scene_arrays_test.cpp
+    scene_bytes_test.cpp
     scene_hash_test.cpp
     scene_loader_gltf_test.cpp
     scene_loader_test.cpp

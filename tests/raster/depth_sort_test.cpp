@@ -7,7 +7,7 @@
 #include <numbers>
 #include <set>
 
-#include "app/bench/generated_scenes.hpp"
+#include "mesh/generated_scenes.hpp"
 #include "check/frame_comparison.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/random_scenes.hpp"
@@ -132,8 +132,8 @@ TEST(DepthSort, OrderNeverPaintsAPolygonBeforeOneItHides) {
 // of the geometry only: 7 error pixels on the first scene, 4 on the second.
 TEST(DepthSort, DenseSoupsAgreeWithTheRayCaster) {
   for (const auto& [triangles, seed] : {std::pair{1500u, 3u}, std::pair{2000u, 5u}}) {
-    const Scene scene = bench::make_soup_scene(triangles, seed);
-    const Camera camera = bench::generated_scene_camera(320, 240);
+    const Scene scene = make_soup_scene(triangles, seed);
+    const Camera camera = generated_scene_camera(320, 240);
     DepthSortStats stats;
     const Frame f = render_depth_sort(scene, camera, {}, &stats);
     EXPECT_GT(stats.splits, triangles);
@@ -145,8 +145,8 @@ TEST(DepthSort, DenseSoupsAgreeWithTheRayCaster) {
 // pixels of the original triangle on the piece's side of every cut. So every pixel a piece
 // paints must lie in its screen bounding box, up to the vertex snapping (a pixel of margin).
 TEST(DepthSort, EveryPiecePaintsOnlyWithinItsOwnBoundingBox) {
-  const Scene scene = bench::make_soup_scene(1500, 3);
-  const Camera camera = bench::generated_scene_camera(320, 240);
+  const Scene scene = make_soup_scene(1500, 3);
+  const Camera camera = generated_scene_camera(320, 240);
   const PreparedView prepared = prepare_view(scene, camera, kDefaultSubpixelBits, CullMode::Off);
   ViewPolygonStats vs;
   std::vector<ViewPolygon> polygons = make_view_polygons(scene, prepared, vs);

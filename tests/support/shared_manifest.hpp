@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <sightline/camera.hpp>
-#include "tests/support/test_paths.hpp"
+#include "tests/support/shared_paths.hpp"
 
 namespace sightline::testing {
 

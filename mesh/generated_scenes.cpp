@@ -1,18 +1,18 @@
-#include "app/bench/generated_scenes.hpp"
+#include "mesh/generated_scenes.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
 #include <random>
 
+#include <sightline/error.hpp>
+
 #include "mesh/scene_builder.hpp"
 
-namespace sightline::bench {
+namespace sightline {
 
-Scene make_sphere_scene(std::size_t triangles) {
-  // A UV sphere with n rings and 2n segments has 4 n (n - 1) triangles.
-  const int rings = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(triangles) / 4.0))) + 1);
-  const int segments = 2 * rings;
+Scene make_uv_sphere(int rings, int segments) {
+  if (rings < 3 || segments < 3) throw Error("uv sphere", fmt::format("needs at least 3 rings and 3 segments, got {} and {}", rings, segments));
   std::vector<glm::dvec3> v{{0, 1, 0}, {0, -1, 0}};
   for (int r = 1; r < rings; ++r) {
     const double theta = std::numbers::pi * r / rings;
@@ -35,6 +35,12 @@ Scene make_sphere_scene(std::size_t triangles) {
   scene.source = fmt::format("generated sphere ({} triangles)", t.size());
   append_mesh(scene, v, t, "sphere");
   return scene;
+}
+
+Scene make_sphere_scene(std::size_t triangles) {
+  // A UV sphere with n rings and 2n segments has 4 n (n - 1) triangles.
+  const int rings = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(triangles) / 4.0))) + 1);
+  return make_uv_sphere(rings, 2 * rings);
 }
 
 Scene make_soup_scene(std::size_t triangles, unsigned seed) {
@@ -69,4 +75,4 @@ Camera generated_scene_camera(int width, int height) {
   return c;
 }
 
-}  // namespace sightline::bench
+}  // namespace sightline

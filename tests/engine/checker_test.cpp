@@ -1,0 +1,95 @@
+// The Checker: every method passes on the default scene, a wrong frame is caught, colours of
+// translucent meshes are compared, progress and cancellation work.
+#include <sightline/checker.hpp>
+
+#include <gtest/gtest.h>
+
+#include <sightline/error.hpp>
+#include <sightline/renderer.hpp>
+
+#include "tests/engine/test_scenes.hpp"
+
+namespace sightline {
+namespace {
+
+using testing::default_camera;
+using testing::default_scene;
+
+std::vector<Method> checked_methods() {
+  std::vector<Method> m;
+  for (const Method method : all_methods())
+    if (method != Method::RayCast) m.push_back(method);
+  return m;
+}
+
+TEST(Checker, EveryMethodAgreesWithTheRayCasterOnTheDefaultScene) {
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  for (const char* name : {"main", "grazing", "inside_sphere"}) {
+    const ViewCheck view = checker.check_view(name, default_camera(name, 240, 135), checked_methods());
+    ASSERT_EQ(view.methods.size(), 5u);
+    EXPECT_EQ(view.error_pixels(), 0u) << name;
+    for (const MethodCheck& m : view.methods) {
+      EXPECT_GT(m.comparison.stats.covered_reference, 0u);
+      EXPECT_EQ(m.render_stats.method, m.method);
+      // The default scene has a translucent veil: the painter's colour is checked too.
+      EXPECT_EQ(m.color.has_value(), m.method == Method::Bsp) << method_name(m.method);
+      if (m.color) EXPECT_EQ(m.color->unexplained(), 0u);
+    }
+  }
+}
+
+TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  const Camera camera = default_camera("main");
+  Frame frame = renderer.render(camera, Method::ZBuffer).frame;
+  EXPECT_EQ(checker.compare(camera, frame).stats.all().error, 0u);
+  // Paint a block of the frame with one triangle that is not there: not an edge, not a tie.
+  std::size_t changed = 0;
+  for (int y = 30; y < 40; ++y)
+    for (int x = 70; x < 80; ++x) {
+      const std::size_t i = frame.index(x, y);
+      if (frame.id[i] == kNoHit || frame.id[i] == 0) continue;
+      frame.id[i] = 0;
+      ++changed;
+    }
+  ASSERT_GT(changed, 20u);
+  const FrameComparison c = checker.compare(camera, frame);
+  EXPECT_GE(c.stats.all().error, changed - 4);  // a few may touch an edge of triangle 0 by chance
+  ASSERT_FALSE(c.errors.empty());
+  EXPECT_EQ(c.errors.front().method_id, 0u);
+}
+
+TEST(Checker, FramesOfAnotherSizeAreRefused) {
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  const Frame small = renderer.render(default_camera("main", 32, 18), Method::ZBuffer).frame;
+  EXPECT_THROW((void)checker.compare(default_camera("main", 64, 36), small), Error);
+}
+
+TEST(Checker, ManyViewsReportProgressAndStopWhenItSaysSo) {
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  std::vector<std::pair<std::string, Camera>> views;
+  for (const char* name : {"main", "top", "grazing"}) views.emplace_back(name, default_camera(name, 64, 36));
+  std::vector<std::uint64_t> calls;
+  const std::vector<Method> methods{Method::ZBuffer};
+  const auto results = checker.check_views(views, methods, {}, [&](std::uint64_t done, std::uint64_t total) {
+    EXPECT_EQ(total, 3u);
+    calls.push_back(done);
+    return true;
+  });
+  EXPECT_EQ(results.size(), 3u);
+  EXPECT_EQ(calls, (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_THROW((void)checker.check_views(views, methods, {}, [](std::uint64_t done, std::uint64_t) { return done < 2; }),
+               Cancelled);
+}
+
+TEST(Checker, TheSnapToleranceHalvesWithEveryBit) {
+  EXPECT_NEAR(Checker::snap_tolerance_px(8) / Checker::snap_tolerance_px(9), 2.0, 1e-12);
+  EXPECT_GT(Checker::snap_tolerance_px(8), std::sqrt(2.0) / 512.0);
+}
+
+}  // namespace
+}  // namespace sightline

@@ -1,0 +1,192 @@
+// The Renderer against the layers it wraps (same frames bit for bit), across threads, and at its
+// boundary (bad cameras, options and scenes are errors naming what is wrong).
+#include <sightline/renderer.hpp>
+
+#include <cstring>
+#include <gtest/gtest.h>
+#include <thread>
+
+#include <sightline/error.hpp>
+
+#include "core/view_transform.hpp"
+#include "raster/render_zbuffer.hpp"
+#include "raycast/ray_caster.hpp"
+#include "tests/engine/test_scenes.hpp"
+#include "tests/support/scene_builder.hpp"
+
+namespace sightline {
+namespace {
+
+using testing::default_camera;
+using testing::default_scene;
+
+bool same_ids_and_depths(const Frame& a, const Frame& b) {
+  return a.width == b.width && a.height == b.height && a.id == b.id &&
+         std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0;
+}
+
+TEST(Renderer, ZBufferFramesEqualTheReferenceRasterizerBitForBit) {
+  const Renderer renderer(default_scene());
+  for (const char* name : {"main", "top", "grazing", "near_cut", "inside_sphere"}) {
+    const Camera camera = default_camera(name);
+    const RenderResult fast = renderer.render(camera, Method::ZBuffer);
+    raster::ZBufferOptions reference;
+    reference.path = RasterPath::Reference;
+    EXPECT_TRUE(same_ids_and_depths(fast.frame, raster::render_zbuffer_reference(default_scene(), camera, reference))) << name;
+    EXPECT_TRUE(std::get<ZBufferStats>(fast.stats.detail).fast_path);
+    EXPECT_EQ(fast.stats.method, Method::ZBuffer);
+  }
+}
+
+TEST(Renderer, RayCastFramesEqualTheCastersOwn) {
+  const Renderer renderer(default_scene());
+  const raycast::RayCaster caster(default_scene());
+  const Camera camera = default_camera("main");
+  EXPECT_TRUE(same_ids_and_depths(renderer.render(camera, Method::RayCast).frame, caster.render(camera)));
+}
+
+TEST(Renderer, EveryMethodFillsAFrameOfTheCamerasSize) {
+  const Renderer renderer(default_scene());
+  const Camera camera = default_camera("main", 64, 48);
+  for (const Method m : all_methods()) {
+    const RenderResult r = renderer.render(camera, m);
+    EXPECT_EQ(r.frame.width, 64);
+    EXPECT_EQ(r.frame.height, 48);
+    EXPECT_EQ(r.frame.id.size(), 64u * 48u);
+    EXPECT_GT(covered_pixels(r.frame), 0u) << method_name(m);
+    EXPECT_EQ(r.composited, m == Method::Bsp);
+  }
+}
+
+TEST(Renderer, ConcurrentCallsGiveTheSameFramesAsOneAfterAnother) {
+  const Renderer renderer(default_scene());
+  const std::vector<std::pair<Method, const char*>> jobs{
+      {Method::ZBuffer, "main"}, {Method::ZBuffer, "top"}, {Method::Bsp, "grazing"}, {Method::RayCast, "near_cut"},
+      {Method::ZBuffer, "inside_sphere"}, {Method::Scanline, "main"}};
+  std::vector<Frame> serial;
+  for (const auto& [m, name] : jobs) serial.push_back(renderer.render(default_camera(name), m).frame);
+  std::vector<Frame> parallel(jobs.size());
+  std::vector<std::thread> threads;
+  for (int round = 0; round < 3; ++round) {
+    threads.clear();
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      threads.emplace_back([&, i] { parallel[i] = renderer.render(default_camera(jobs[i].second), jobs[i].first).frame; });
+    for (std::thread& t : threads) t.join();
+    for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_TRUE(same_ids_and_depths(serial[i], parallel[i])) << i;
+  }
+}
+
+TEST(Renderer, TheThreadCountDoesNotChangeTheFrame) {
+  const Renderer renderer(default_scene());
+  const Camera camera = default_camera("main", 320, 180);
+  RenderOptions one;
+  one.threads = 1;
+  for (const Method m : {Method::ZBuffer, Method::Bsp, Method::RayCast})
+    EXPECT_TRUE(same_ids_and_depths(renderer.render(camera, m).frame, renderer.render(camera, m, one).frame)) << method_name(m);
+}
+
+TEST(Renderer, WithoutColourOnlyIdsAndDepthAreFilled) {
+  const Renderer renderer(default_scene());
+  RenderOptions ids_only;
+  ids_only.color = false;
+  const Camera camera = default_camera("main");
+  for (const Method m : all_methods()) {
+    const RenderResult r = renderer.render(camera, m, ids_only);
+    EXPECT_TRUE(r.frame.color.empty()) << method_name(m);
+    EXPECT_TRUE(same_ids_and_depths(r.frame, renderer.render(camera, m).frame)) << method_name(m);
+  }
+}
+
+TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
+  const Renderer renderer(default_scene());
+  Camera bad = default_camera("main");
+  bad.target = bad.eye;
+  try {
+    (void)renderer.render(bad, Method::ZBuffer);
+    FAIL() << "accepted eye == target";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "camera");
+  }
+  RenderOptions options;
+  options.subpixel_bits = 0;
+  try {
+    (void)renderer.render(default_camera("main"), Method::ZBuffer, options);
+    FAIL() << "accepted 0 sub-pixel bits";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "RenderOptions::subpixel_bits");
+  }
+  options = {};
+  options.threads = -1;
+  EXPECT_THROW((void)renderer.render(default_camera("main"), Method::ZBuffer, options), Error);
+}
+
+TEST(Renderer, AMemoryBudgetBelowTheFrameIsRefusedBeforeRendering) {
+  const Renderer renderer(default_scene());
+  RenderOptions options;
+  options.raster = RasterPath::Reference;
+  options.memory_budget_bytes = 1 << 20;  // 1 MiB: less than a 1024x768 frame needs
+  try {
+    (void)renderer.render(default_camera("main", 1024, 768), Method::ZBuffer, options);
+    FAIL() << "rendered past the budget";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("MiB budget"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Renderer, ScenesThatDoNotHoldTogetherAreRefused) {
+  Scene scene;
+  scene.source = "hand-made";
+  testing::append_box(scene, {0, 0, 0}, {1, 1, 1});
+  Scene bad_index = scene;
+  bad_index.triangles[3][1] = 1000;
+  EXPECT_THROW(Renderer{bad_index}, Error);
+  Scene nan_vertex = scene;
+  nan_vertex.vertices[2].y = std::nan("");
+  EXPECT_THROW(Renderer{nan_vertex}, Error);
+  Scene no_mesh = scene;
+  no_mesh.triangle_mesh.pop_back();
+  EXPECT_THROW(Renderer{no_mesh}, Error);
+  EXPECT_NO_THROW(Renderer{scene});
+}
+
+TEST(Renderer, ABspTreeOfAnotherSceneIsRefused) {
+  Scene other;
+  other.source = "other";
+  testing::append_box(other, {0, 0, 0}, {1, 1, 1});
+  Renderer renderer(default_scene());
+  EXPECT_THROW(renderer.set_bsp(BspTree::build(other)), Error);
+  EXPECT_THROW(renderer.set_bsp(BspTree{}), Error);
+  EXPECT_FALSE(renderer.has_bsp());
+}
+
+TEST(Renderer, TheTreeBuiltOnDemandDrawsWhatAGivenTreeDraws) {
+  const Renderer on_demand(default_scene());
+  Renderer given(default_scene());
+  given.set_bsp(BspTree::build(default_scene()));
+  EXPECT_TRUE(given.has_bsp());
+  const Camera camera = default_camera("grazing");
+  EXPECT_TRUE(same_ids_and_depths(on_demand.render(camera, Method::Bsp).frame, given.render(camera, Method::Bsp).frame));
+  EXPECT_TRUE(on_demand.has_bsp());
+}
+
+TEST(Renderer, RaysThroughPixelCentresHitWhatTheRayCastFrameShows) {
+  const Renderer renderer(default_scene());
+  const Camera camera = default_camera("main", 64, 36);
+  const Frame frame = renderer.render(camera, Method::RayCast).frame;
+  const raycast::RayCaster caster(default_scene());
+  std::vector<Ray> rays;
+  const ViewTransform view = make_view_transform(camera);
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) rays.push_back({camera.eye, view.pixel_ray_direction(x, y), camera.near, camera.far});
+  const std::vector<RayHit> hits = renderer.intersect(rays);
+  ASSERT_EQ(hits.size(), frame.pixel_count());
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) same += hits[i].id == frame.id[i];
+  // The frame's rays are made relative to the caster's local origin in float32, these in world
+  // space: the two can differ only on edges.
+  EXPECT_GE(same, frame.pixel_count() * 99 / 100);
+  EXPECT_THROW((void)renderer.intersect(Ray{camera.eye, glm::dvec3(0.0)}), Error);
+}
+
+}  // namespace
+}  // namespace sightline
