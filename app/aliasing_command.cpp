@@ -70,14 +70,15 @@ std::vector<double> reference_luminance(const Scene& scene, const Camera& camera
 
 // The image (sRGB) and its spectrum side by side.
 void write_side_by_side(const LinearImage& image, const Spectrum& spectrum, const fs::path& png) {
-  const Frame right = spectrum_image(spectrum);
-  Frame both = make_frame(2 * image.width, image.height);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      both.color[both.index(x, y)] = encode_srgb8(glm::vec3(image.color[static_cast<std::size_t>(y * image.width + x)]));
-      both.color[both.index(image.width + x, y)] = right.color[right.index(x, y)];
+  const std::vector<Rgba8> right = spectrum_image(spectrum);
+  const auto w = static_cast<std::size_t>(image.width);
+  std::vector<Rgba8> both(2 * w * static_cast<std::size_t>(image.height));
+  for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y)
+    for (std::size_t x = 0; x < w; ++x) {
+      both[y * 2 * w + x] = encode_srgb8(glm::vec3(image.color[y * w + x]));
+      both[y * 2 * w + w + x] = right[y * w + x];  // the spectrum is as wide as the image is high: square
     }
-  raster::write_color_image(both, png);
+  raster::write_rgba8_image(2 * image.width, image.height, both, png);
 }
 
 void run_aliasing(const AliasingArgs& args) {

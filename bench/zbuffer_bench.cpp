@@ -120,7 +120,7 @@ void BM_ColorResolve(benchmark::State& state, const std::string& key) {
   resolve_colors(b->scene, b->camera, serial);
   state.counters["color_mismatch_vs_serial"] = static_cast<double>(
       std::inner_product(frame.color.begin(), frame.color.end(), serial.color.begin(), std::size_t{0}, std::plus<>(),
-                         [](const Rgba8& x, const Rgba8& y) { return x == y ? std::size_t{0} : std::size_t{1}; }));
+                         [](const glm::vec3& x, const glm::vec3& y) { return x == y ? std::size_t{0} : std::size_t{1}; }));
   state.SetLabel(b->name + (parallel ? " parallel" : " serial"));
 }
 

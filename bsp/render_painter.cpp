@@ -162,7 +162,7 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   start = Clock::now();
   raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth);
   for (std::size_t i = 0; i < canvas.frame.pixel_count(); ++i)
-    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = encode_srgb8(canvas.color[i]);
+    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = canvas.color[i];
   s.resolve_ms = elapsed_ms(start);
   return std::move(canvas.frame);
 }

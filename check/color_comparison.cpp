@@ -1,5 +1,7 @@
 #include "check/color_comparison.hpp"
 
+#include "core/composite.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,7 +30,7 @@ ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame&
   for (int y = 0; y < method.height; ++y)
     for (int x = 0; x < method.width; ++x) {
       const std::size_t i = method.index(x, y);
-      const Rgba8 a = method.color[i], b = reference.color[i];
+      const Rgba8 a = encode_srgb8(method.color[i]), b = encode_srgb8(reference.color[i]);  // levels of the 8-bit output
       const std::array<int, 3> d{std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)};
       bool above = false;
       for (std::size_t c = 0; c < 3; ++c) {

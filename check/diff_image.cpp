@@ -1,5 +1,7 @@
 #include "check/diff_image.hpp"
 
+#include "core/composite.hpp"
+
 #include <algorithm>
 
 #include "raster/circle_midpoint.hpp"
@@ -92,7 +94,7 @@ std::vector<Rgba8> make_diff_image(const Frame& reference, const std::vector<Pix
       image[i] = class_color(classes[i]);
       continue;
     }
-    const Rgba8 c = reference.color[i];
+    const Rgba8 c = reference.color.empty() ? kBackgroundSrgb8 : encode_srgb8(reference.color[i]);
     const auto grey = static_cast<std::uint8_t>((c.r * 77 + c.g * 150 + c.b * 29) / 256 * 2 / 5 + 20);
     image[i] = {grey, grey, grey, 255};
   }

@@ -5,17 +5,12 @@
 #include "core/shading.hpp"
 
 namespace sightline {
-namespace {
+
+glm::vec3 background_linear() { return kBackground; }
 
 float srgb8_to_linear(std::uint8_t v) {
   const double c = v / 255.0;
   return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
-}  // namespace
-
-glm::vec3 background_linear() {
-  return {srgb8_to_linear(kBackground.r), srgb8_to_linear(kBackground.g), srgb8_to_linear(kBackground.b)};
 }
 
 Rgba8 encode_srgb8(const glm::vec3& linear) {

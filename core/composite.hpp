@@ -14,8 +14,11 @@ inline glm::vec3 composite_over(const glm::vec3& dst, const glm::vec3& src, floa
                    src.z * alpha + dst.z * (1.0f - alpha));
 }
 
-// kBackground in linear RGB (sRGB decoded).
+// kBackground (linear RGB).
 glm::vec3 background_linear();
+
+// 8-bit sRGB code -> linear [0, 1].
+float srgb8_to_linear(std::uint8_t v);
 
 // Linear RGB -> opaque 8-bit sRGB.
 Rgba8 encode_srgb8(const glm::vec3& linear);

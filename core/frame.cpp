@@ -10,7 +10,7 @@ namespace sightline {
 Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes) {
   // Colour, depth and id, plus about as much again in every renderer's working buffers.
   const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
-  MemoryBudget{memory_budget_bytes}.require(2 * pixels * (sizeof(Rgba8) + sizeof(float) + sizeof(std::uint32_t)),
+  MemoryBudget{memory_budget_bytes}.require(2 * pixels * (sizeof(glm::vec3) + sizeof(float) + sizeof(std::uint32_t)),
                                             fmt::format("a {}x{} frame", width, height), "image");
   Frame frame;
   frame.width = width;

@@ -33,7 +33,7 @@ std::vector<SampleTap> sample_taps(const PixelFilter& filter, glm::dvec2 offset)
 
 void write_linear_colors(const LinearImage& image, Frame& frame) {
   SL_CHECK(frame.color.size() == image.color.size());
-  for (std::size_t i = 0; i < image.color.size(); ++i) frame.color[i] = encode_srgb8(glm::vec3(image.color[i]));
+  for (std::size_t i = 0; i < image.color.size(); ++i) frame.color[i] = glm::vec3(image.color[i]);
 }
 
 }  // namespace sightline

@@ -29,7 +29,7 @@ struct SampleTap {
 // The taps of a sample at `offset` inside its pixel for the filter (w != 0 only).
 std::vector<SampleTap> sample_taps(const PixelFilter& filter, glm::dvec2 offset);
 
-// Linear -> sRGB8 colours into a frame's colour buffer (sizes must match).
+// The image's colours into a frame's colour buffer, as linear float (sizes must match).
 void write_linear_colors(const LinearImage& image, Frame& frame);
 
 }  // namespace sightline

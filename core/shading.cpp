@@ -13,10 +13,6 @@ namespace {
 constexpr float kAmbient = 0.18f;
 constexpr float kDiffuse = 0.82f;
 
-Rgba8 color_of(const Scene& scene, std::uint32_t id, const glm::dvec3& eye) {
-  const glm::vec3 c = shade_primitive(scene, id, eye);
-  return {linear_to_srgb8(c.x), linear_to_srgb8(c.y), linear_to_srgb8(c.z), 255};
-}
 
 }  // namespace
 
@@ -52,7 +48,7 @@ void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame) {
       frame.color[i] = kBackground;
       continue;
     }
-    frame.color[i] = color_of(scene, frame.id[i], camera.eye);
+    frame.color[i] = shade_primitive(scene, frame.id[i], camera.eye);
   }
 }
 
@@ -61,7 +57,7 @@ void resolve_colors_parallel(const Scene& scene, const Camera& camera, Frame& fr
   const auto rows = static_cast<std::size_t>(frame.height), width = static_cast<std::size_t>(frame.width);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 8), [&](const tbb::blocked_range<std::size_t>& range) {
     std::array<std::uint32_t, kCache> cached_id;
-    std::array<Rgba8, kCache> cached_color;
+    std::array<glm::vec3, kCache> cached_color;
     cached_id.fill(kNoHit);
     for (std::size_t i = range.begin() * width; i < range.end() * width; ++i) {
       const std::uint32_t id = frame.id[i];
@@ -72,7 +68,7 @@ void resolve_colors_parallel(const Scene& scene, const Camera& camera, Frame& fr
       const std::size_t slot = id % kCache;
       if (cached_id[slot] != id) {
         cached_id[slot] = id;
-        cached_color[slot] = color_of(scene, id, camera.eye);
+        cached_color[slot] = shade_primitive(scene, id, camera.eye);
       }
       frame.color[i] = cached_color[slot];
     }

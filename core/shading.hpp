@@ -18,7 +18,7 @@ glm::vec3 shade_primitive(const Scene& scene, std::uint32_t id, const glm::dvec3
 // Linear [0, 1] -> 8-bit sRGB.
 std::uint8_t linear_to_srgb8(float linear);
 
-// Fills frame.color from frame.id: shaded, opaque, sRGB; background where there is no hit.
+// Fills frame.color from frame.id: shaded, opaque, linear RGB; kBackground where there is no hit.
 void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame);
 
 // The same colours as resolve_colors, bit for bit, computed on all threads (TBB, rows split

@@ -4,6 +4,7 @@
 #include <OpenImageIO/half.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -11,6 +12,8 @@
 #include <unistd.h>
 
 #include <sightline/error.hpp>
+
+#include "core/composite.hpp"
 
 namespace sightline::raster {
 namespace {
@@ -77,8 +80,23 @@ void write_rgba8_image(int width, int height, const std::vector<Rgba8>& pixels, 
   write_image(path, spec, TypeDesc::UINT8, pixels.data());
 }
 
+bool holds_linear_light(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".exr" || ext == ".hdr";
+}
+
 void write_color_image(const Frame& frame, const fs::path& path) {
-  write_rgba8_image(frame.width, frame.height, frame.color, path);
+  if (frame.color.size() != frame.pixel_count()) throw Error(path.string(), "the frame has no colour (rendered without it)");
+  if (holds_linear_light(path)) {
+    // Linear light as it is: float RGB.
+    ImageSpec spec(frame.width, frame.height, 3, TypeDesc::FLOAT);
+    write_image(path, spec, TypeDesc::FLOAT, frame.color.data());
+    return;
+  }
+  std::vector<Rgba8> srgb(frame.pixel_count());
+  for (std::size_t i = 0; i < srgb.size(); ++i) srgb[i] = encode_srgb8(frame.color[i]);
+  write_rgba8_image(frame.width, frame.height, srgb, path);
 }
 
 void write_aov_exr(const Frame& frame, const fs::path& path, AovColorFormat color) {
@@ -87,11 +105,12 @@ void write_aov_exr(const Frame& frame, const fs::path& path, AovColorFormat colo
   const std::size_t color_bytes = color == AovColorFormat::Half ? 2 : 4;
   const std::size_t pixel_bytes = 3 * color_bytes + 4 + 4;
   std::vector<unsigned char> data(frame.pixel_count() * pixel_bytes);
+  const bool has_color = frame.color.size() == frame.pixel_count();
   for (std::size_t i = 0; i < frame.pixel_count(); ++i) {
     unsigned char* p = data.data() + i * pixel_bytes;
-    const std::uint8_t rgb[3] = {frame.color[i].r, frame.color[i].g, frame.color[i].b};
+    const glm::vec3 rgb = has_color ? frame.color[i] : kBackground;  // linear light, as OpenEXR expects
     for (int c = 0; c < 3; ++c) {
-      const float value = static_cast<float>(rgb[c]) / 255.0f;
+      const float value = rgb[c];
       if (color == AovColorFormat::Half) {
         const half h(value);
         std::memcpy(p + c * 2, &h, 2);
@@ -150,10 +169,7 @@ Frame read_aov_exr(const fs::path& path) {
       !in->read_image(0, 0, z, z + 1, TypeDesc::FLOAT, frame.depth.data()) ||
       !in->read_image(0, 0, id, id + 1, TypeDesc::UINT32, frame.id.data()))
     throw Error(path.string(), "cannot read the AOV channels: " + in->geterror());
-  for (std::size_t i = 0; i < frame.pixel_count(); ++i) {
-    const auto code = [&](int c) { return static_cast<std::uint8_t>(std::lround(std::clamp(rgb[i * 3 + c], 0.0f, 1.0f) * 255.0f)); };
-    frame.color[i] = {code(0), code(1), code(2), 255};
-  }
+  for (std::size_t i = 0; i < frame.pixel_count(); ++i) frame.color[i] = {rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]};
   return frame;
 }
 

@@ -1,11 +1,12 @@
 // Image output through OpenImageIO, and reading back for tests and tools.
 //
 // Formats:
-// - Colour image (--out): 8-bit RGBA written in the format named by the extension (PNG, EXR,
-//   TIFF, ...); the frame's colour buffer as is (sRGB).
-// - AOV (--aov frame.exr): OpenEXR with channels R, G, B (half, or float), Z (float32 linear view
-//   depth, +inf for no hit) and id (uint32 primitive id, 0xFFFFFFFF for no hit), scanline order,
-//   row 0 at the top.
+// - Colour image (--out): in the format named by the extension. 8-bit formats (PNG, TIFF, ...) get
+//   RGBA8 sRGB, converted from the frame's linear colour; .exr and .hdr get the linear colour as
+//   float RGB.
+// - AOV (--aov frame.exr): OpenEXR with channels R, G, B (half, or float: linear light), Z (float32
+//   linear view depth, +inf for no hit) and id (uint32 primitive id, 0xFFFFFFFF for no hit),
+//   scanline order, row 0 at the top.
 // Every write goes to a temporary file beside the target and is renamed into place only when
 // complete, so a failure never leaves a partial output file behind.
 #pragma once
@@ -28,7 +29,7 @@ void write_aov_exr(const Frame& frame, const std::filesystem::path& path, AovCol
 // Reads an image as 8-bit RGBA (converting as needed). Throws Error on failure.
 std::vector<Rgba8> read_rgba8_image(const std::filesystem::path& path, int& width, int& height);
 
-// Reads an AOV file written by write_aov_exr (colour is converted back to 8-bit sRGB codes).
+// Reads an AOV file written by write_aov_exr (colour as the linear values stored).
 // Throws Error when a channel is missing or mistyped.
 Frame read_aov_exr(const std::filesystem::path& path);
 

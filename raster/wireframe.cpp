@@ -42,7 +42,7 @@ glm::dvec2 to_pixel_point(const ClipPoint& p, int width, int height) {
 
 }  // namespace
 
-WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& frame, Rgba8 color) {
+WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& frame, glm::vec3 color) {
   SL_CHECK(frame.width == camera.width && frame.height == camera.height);
   WireframeStats stats;
   // Which triangles won a pixel.

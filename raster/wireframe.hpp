@@ -16,7 +16,8 @@
 
 namespace sightline::raster {
 
-inline constexpr Rgba8 kWireframeColor{12, 12, 16, 255};
+// The overlay colour, linear RGB (sRGB about (12, 12, 16)).
+inline const glm::vec3 kWireframeColor{0.003676507324047436f, 0.003676507324047436f, 0.005181516702338386f};
 
 struct WireframeStats {
   std::uint64_t triangles = 0;      // triangles that won at least one pixel
@@ -30,6 +31,6 @@ struct WireframeStats {
 
 // Draws the overlay into frame.color. Precondition: frame was rendered from scene and camera
 // (same size; ids are scene primitive ids or kNoHit).
-WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& frame, Rgba8 color = kWireframeColor);
+WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& frame, glm::vec3 color = kWireframeColor);
 
 }  // namespace sightline::raster

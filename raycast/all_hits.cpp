@@ -159,7 +159,7 @@ Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats, std::uint
           color = opacity < 1.0f ? composite_over(color, shade, opacity) : shade;
         }
         const std::size_t i = frame.index(x, y);
-        frame.color[i] = encode_srgb8(color);
+        frame.color[i] = color;
         frame.id[i] = layers.front().id;
         frame.depth[i] = static_cast<float>(layers.front().depth);
       }

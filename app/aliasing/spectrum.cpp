@@ -120,9 +120,9 @@ AliasEnergy aliased_energy(const Spectrum& method, const Spectrum& signal) {
   return {std::sqrt(alias / (pixels * pixels) / window_mean_square(n)), 10.0 * std::log10(alias / through)};
 }
 
-Frame spectrum_image(const Spectrum& spectrum) {
+std::vector<Rgba8> spectrum_image(const Spectrum& spectrum) {
   const int n = spectrum.size;
-  Frame frame = make_frame(n, n);
+  std::vector<Rgba8> image(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   double peak = 0.0;
   for (const auto& b : spectrum.bins) peak = std::max(peak, std::log1p(std::abs(b)));
   for (int y = 0; y < n; ++y)
@@ -130,9 +130,9 @@ Frame spectrum_image(const Spectrum& spectrum) {
       const int kx = (x + n / 2) % n, ky = (y + n / 2) % n;  // frequency 0 in the middle
       const double m = std::log1p(std::abs(spectrum.bins[static_cast<std::size_t>(ky) * static_cast<std::size_t>(n) + static_cast<std::size_t>(kx)]));
       const auto v = static_cast<std::uint8_t>(std::lround(255.0 * (peak > 0.0 ? m / peak : 0.0)));
-      frame.color[frame.index(x, y)] = {v, v, v, 255};
+      image[static_cast<std::size_t>(y) * static_cast<std::size_t>(n) + static_cast<std::size_t>(x)] = {v, v, v, 255};
     }
-  return frame;
+  return image;
 }
 
 }  // namespace sightline::app

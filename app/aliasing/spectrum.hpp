@@ -44,7 +44,8 @@ struct AliasEnergy {
 
 AliasEnergy aliased_energy(const Spectrum& method, const Spectrum& band_limited_signal);
 
-// The log magnitude spectrum as an 8-bit grey image, frequency 0 in the centre.
-Frame spectrum_image(const Spectrum& spectrum);
+// The log magnitude spectrum as an 8-bit grey image (n x n pixels, row-major), frequency 0 in the
+// centre.
+std::vector<Rgba8> spectrum_image(const Spectrum& spectrum);
 
 }  // namespace sightline::app

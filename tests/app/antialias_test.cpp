@@ -42,6 +42,34 @@ TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly)
   fs::remove_all(dir);
 }
 
+// The EXR holds linear light: unmixing an edge pixel's colour between the surface and the
+// background gives back the area the surface covers. A quad's edge projects to x = 20.3 pixels,
+// so column 20 is 70% covered, columns before it not at all, columns after it fully.
+TEST(RenderAntialias, AovColourIsLinearSoEdgeCoverageUnmixesExactly) {
+  const fs::path dir = fs::temp_directory_path() / "sightline_render_aa_linear";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const double edge_x = (20.3 / 32.0 - 1.0) * 5.0;  // world x on the plane z = 0 seen at pixel 20.3
+  std::ofstream(dir / "quad.obj") << "v " << edge_x << " -10 0\nv 10 -10 0\nv 10 10 0\nv " << edge_x << " 10 0\nf 1 2 3\nf 1 3 4\n";
+  std::ofstream(dir / "scene.json") << R"({"meshes": [{"file": "quad.obj", "color": [0.9, 0.6, 0.3]}],
+      "cameras": {"front": {"eye": [0, 0, 5], "target": [0, 0, 0], "fov_y_deg": 90, "width": 64, "height": 64,
+                            "near": 1, "far": 10}}})";
+  const auto run = sightline::testing::run_sightline({"render", (dir / "scene.json").string(), "--aa", "exact", "--filter",
+                                                      "box", "--aov", (dir / "f.exr").string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Frame f = raster::read_aov_exr(dir / "f.exr");
+  const glm::vec3 surface = f.color[f.index(40, 32)], background = f.color[f.index(5, 32)];
+  ASSERT_GT(surface.x - background.x, 0.1f);
+  for (int y = 8; y < 56; y += 8)
+    for (int x = 18; x <= 22; ++x) {
+      const glm::vec3 c = f.color[f.index(x, y)];
+      const double coverage = (double(c.x) - background.x) / (double(surface.x) - background.x);
+      const double expected = x < 20 ? 0.0 : x == 20 ? 0.7 : 1.0;
+      EXPECT_NEAR(coverage, expected, 2e-3) << "pixel (" << x << ", " << y << ")";  // half precision
+    }
+  fs::remove_all(dir);
+}
+
 TEST(RenderAntialias, BadOptionsAreErrorsNamingTheOption) {
   for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
            {"--aa", "grid:8"}, {"--aa", "poisson:4"}, {"--filter", "mitchell"}, {"--filter", "tent", "--filter-radius", "0.1"}}) {

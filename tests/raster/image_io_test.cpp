@@ -1,5 +1,7 @@
 #include "raster/image_io.hpp"
 
+#include "core/composite.hpp"
+
 #include <filesystem>
 #include <gtest/gtest.h>
 
@@ -25,8 +27,10 @@ class ImageIo : public ::testing::Test {
     for (std::size_t i = 0; i < f.pixel_count(); i += 2) {
       f.id[i] = static_cast<std::uint32_t>(i * 1000003u);
       f.depth[i] = 0.1f + static_cast<float>(i) * 1.25f;
-      f.color[i] = {static_cast<std::uint8_t>(i * 7), static_cast<std::uint8_t>(255 - i), 3, 255};
     }
+    // Linear light that half floats hold exactly (multiples of 1/64 in [0, 1]), in every pixel.
+    for (std::size_t i = 0; i < f.pixel_count(); ++i)
+      f.color[i] = {static_cast<float>(i) / 64.0f, 1.0f - static_cast<float>(i) / 64.0f, i % 2 ? 0.125f : 0.5f};
     f.id[1] = 0xFFFFFFFEu;  // the largest valid id survives the round trip
     f.depth[1] = 3.0e38f;
     return f;
@@ -43,7 +47,7 @@ TEST_F(ImageIo, AovRoundTripKeepsIdsAndDepthsBitExact) {
   EXPECT_EQ(back.height, f.height);
   EXPECT_EQ(back.id, f.id);
   EXPECT_EQ(back.depth, f.depth);  // includes +inf for no hit
-  EXPECT_EQ(back.color, f.color);  // 8-bit codes survive half precision
+  EXPECT_EQ(back.color, f.color);  // linear values, as stored (these are exact in half precision)
 }
 
 TEST_F(ImageIo, AovFloatColourRoundTrips) {
@@ -56,7 +60,9 @@ TEST_F(ImageIo, PngRoundTripIsExact) {
   const Frame f = sample_frame();
   write_color_image(f, dir_ / "frame.png");
   int w = 0, h = 0;
-  EXPECT_EQ(read_rgba8_image(dir_ / "frame.png", w, h), f.color);
+  std::vector<Rgba8> srgb;  // a PNG holds the frame's linear colour as 8-bit sRGB
+  for (const glm::vec3& c : f.color) srgb.push_back(encode_srgb8(c));
+  EXPECT_EQ(read_rgba8_image(dir_ / "frame.png", w, h), srgb);
   EXPECT_EQ(w, 7);
   EXPECT_EQ(h, 5);
 }

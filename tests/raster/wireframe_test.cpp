@@ -42,7 +42,7 @@ TEST(Wireframe, DrawsOnlyOnPixelsOfTheEdgesOwnTriangleNearItsEdges) {
   const Camera camera = front_camera();
   const Frame rendered = render_zbuffer_reference(scene, camera, {});
   Frame frame = rendered;
-  const WireframeStats stats = draw_wireframe(scene, camera, frame, {255, 0, 255, 255});
+  const WireframeStats stats = draw_wireframe(scene, camera, frame, glm::vec3(1.0f, 0.0f, 1.0f));
   EXPECT_EQ(stats.triangles, 3u);
   EXPECT_EQ(stats.edges, 9u);
   EXPECT_GT(stats.pixels, 0u);
@@ -69,7 +69,7 @@ TEST(Wireframe, DrawsOnlyOnPixelsOfTheEdgesOwnTriangleNearItsEdges) {
   const int cx = static_cast<int>((corner.x / corner.w + 1) * 0.5 * camera.width);
   const int cy = static_cast<int>((1 - corner.y / corner.w) * 0.5 * camera.height);
   bool diagonal_seen = false;
-  for (int d = -1; d <= 1; ++d) diagonal_seen |= frame.color[frame.index(cx + d, cy)] == Rgba8{255, 0, 255, 255};
+  for (int d = -1; d <= 1; ++d) diagonal_seen |= frame.color[frame.index(cx + d, cy)] == glm::vec3(1.0f, 0.0f, 1.0f);
   EXPECT_TRUE(diagonal_seen);
 }
 

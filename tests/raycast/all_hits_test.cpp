@@ -113,7 +113,7 @@ TEST(AllHits, TranslucentLayersBlendBackToFront) {
   glm::vec3 c = shade_primitive(scene, 0, camera.eye);
   c = composite_over(c, shade_primitive(scene, 2, camera.eye), 0.5f);
   c = composite_over(c, shade_primitive(scene, 4, camera.eye), 0.25f);
-  EXPECT_EQ(f.color[centre], encode_srgb8(c));
+  EXPECT_EQ(f.color[centre], c);  // the frame keeps the composite in linear light
   EXPECT_EQ(f.id[centre] / 2, 2u);  // the nearest quad
 }
 
