@@ -6,11 +6,12 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD_DIR=${SIGHTLINE_BUILD_DIR:-$ROOT/build}
 LOG_DIR=$BUILD_DIR/logs
 
-# Debian 12 packages the build, tests, benchmarks and reports need.
+# Debian 12 packages the build, tests, benchmarks and reports need (gnuplot-nox: the reports' plots).
 PACKAGES=(cmake ninja-build g++ pkg-config
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
-  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack)
+  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
+  gnuplot-nox)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else

@@ -34,7 +34,20 @@ BspTree BspCache::tree_for(const Scene& scene) {
   }
   report_ = {{"file", path.string()}};
 
-  // An up-to-date file: use it.
+  // A file the user named is an input: used when it is good, refused (never replaced) when not.
+  if (!override_.empty() && std::filesystem::exists(path)) {
+    try {
+      tree_ = BspTree::load(path, scene);
+    } catch (const Error& e) {
+      throw Error(path.string(), e.detail() + " (a file given with --bsp is read, never replaced; `sightline bsp build " +
+                                     scene.source.string() + " -o " + path.string() + "` rebuilds it)");
+    }
+    report_["source"] = "file";
+    report_["ms"] = elapsed_ms(start);
+    return tree_;
+  }
+
+  // The cache beside the scene: used when up to date.
   std::string reason = "there is none";
   if (std::filesystem::exists(path)) {
     try {

@@ -26,8 +26,10 @@ class BspCache {
   // path_override: the --bsp file ("" for the default next to the scene).
   explicit BspCache(std::string path_override = {}) : override_(std::move(path_override)) {}
 
-  // The tree for this scene: kept from an earlier call, loaded from the cache file, or built and
-  // written. A cache file that is missing, stale, corrupted or of another version is rebuilt (the
+  // The tree for this scene: kept from an earlier call, loaded from the file, or built and written.
+  // A file named with --bsp is an input: when it exists but is stale, corrupted, truncated or of
+  // another version, that is an Error naming it, and it is never overwritten (when it does not
+  // exist it is built and written). The implicit cache beside the scene is rebuilt instead (the
   // reason goes to stderr); a cache that cannot be written is a warning, not an error. A scene
   // that is not read from a file (and no --bsp path) gets its tree built in memory, no file.
   BspTree tree_for(const Scene& scene);

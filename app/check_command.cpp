@@ -4,6 +4,7 @@
 //                 all-hits composite.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <fmt/format.h>
 #include <memory>
 #include <optional>
@@ -36,6 +37,18 @@ struct CheckArgs {
   RenderOptions options;
   std::string bsp_file;
 };
+
+// The difference image of a view and method: always a file directly inside --diff-dir, named
+// from the view's name (a camera file's base name, a scene camera's name, sphereNN), with any
+// character that could leave the folder or upset a shell replaced.
+std::string diff_image_name(const std::string& view, Method method) {
+  std::string base = std::filesystem::path(view).stem().string();
+  if (base.empty()) base = "view";
+  for (char& c : base)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  if (base.front() == '.') base.front() = '_';
+  return fmt::format("{}_{}.png", base, method_name(method));
+}
 
 int run_check(const CheckArgs& args) {
   if (args.width.has_value() != args.height.has_value()) throw UsageError("--width and --height go together");
@@ -71,7 +84,7 @@ int run_check(const CheckArgs& args) {
     for (MethodCheck& m : view.methods) {
       if (!args.diff_dir.empty())
         raster::write_rgba8_image(camera.width, camera.height, check::make_diff_image(view.reference, m.comparison.classes),
-                                  std::filesystem::path(args.diff_dir) / fmt::format("{}_{}.png", name, method_name(m.method)));
+                                  std::filesystem::path(args.diff_dir) / diff_image_name(name, m.method));
       m.comparison.classes = {};  // the report keeps counts and the listed pixels, not the image
     }
     view.reference = {};

@@ -10,6 +10,7 @@
 #include <sightline/error.hpp>
 #include "mesh/mesh_readers_p.hpp"
 #include "mesh/read_file_p.hpp"
+#include "mesh/scene_limits.hpp"
 
 namespace sightline {
 namespace {
@@ -66,6 +67,8 @@ void check_mesh_data(const MeshData& mesh, const std::string& subject) {
   for (std::size_t v = 0; v < vertex_count; ++v)
     if (const char* bad = first_non_finite_name(mesh.positions[v]))
       throw Error(subject, fmt::format("vertex {} has a non-finite coordinate ({})", v, bad));
+    else
+      check_coordinate_range(mesh.positions[v], v, subject);
 }
 
 MeshData read_mesh_file(const std::filesystem::path& path) {

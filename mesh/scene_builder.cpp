@@ -76,6 +76,7 @@ void add_mesh(Scene& scene, const MeshArrays& mesh) {
     world[v] = glm::dvec3(m * glm::dvec4(p, 1.0));
     if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) || !std::isfinite(world[v].z))
       throw Error(subject, fmt::format("vertex {} is not finite after the transform", v));
+    check_coordinate_range(world[v], v, subject, " after the transform");
   }
   // append_mesh checks the indices and the triangle count before it appends anything.
   const std::vector<Triangle> triangles(mesh.triangles.begin(), mesh.triangles.end());

@@ -13,6 +13,14 @@ namespace sightline {
 // thousandth of a pixel for a scene filling a 4K image), and results would silently degrade.
 inline constexpr double kMaxOffsetToExtent = 0x1p30;  // ~1.07e9
 
+// The largest coordinate magnitude accepted anywhere (files, transforms, arrays): products of three
+// coordinates (volumes, cross products, the camera framing's squares) stay finite with room.
+inline constexpr double kMaxCoordinate = 1e100;
+
+// Throws Error(subject, "vertex <v> has the coordinate <c>, beyond the supported range ...") when
+// a coordinate of p exceeds kMaxCoordinate in magnitude (or is not finite).
+void check_coordinate_range(const glm::dvec3& p, std::size_t vertex, const std::string& subject, const char* where = "");
+
 // Throws Error(subject, ...) when the scene is too far from the origin for its size (see above),
 // or has no extent at all.
 void check_scene_precision(const Scene& scene, const std::string& subject);

@@ -163,6 +163,7 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
     const glm::dvec3 p(entry.transform * glm::dvec4(data.positions[v], 1.0));
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw Error(entry.file.string(), fmt::format("vertex {} is not finite after the mesh's transform", v));
+    check_coordinate_range(p, v, entry.file.string(), " after the mesh's transform");
     scene.vertices.push_back(p);
   }
   const std::span<const glm::dvec3> world(scene.vertices.data() + mesh.first_vertex, mesh.vertex_count);

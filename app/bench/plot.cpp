@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <limits>
+#include <mutex>
 
 #include <sightline/error.hpp>
 
@@ -29,7 +30,14 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 }
 
 bool plot_png(const PlotSpec& spec, const std::filesystem::path& png) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    // Said once per run, so a report with many plots does not repeat it.
+    static std::once_flag said;
+    std::call_once(said, [] {
+      fmt::print(stderr, "sightline: gnuplot not found: the reports' plots are not drawn (install gnuplot-nox)\n");
+    });
+    return false;
+  }
   const std::filesystem::path data = png.string() + ".dat", script = png.string() + ".gp";
   {
     std::ofstream out(data);

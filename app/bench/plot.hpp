@@ -18,8 +18,9 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
 };
 
-// Writes <png>'s data beside it (<png>.dat) and renders it with gnuplot. Returns false (and
-// writes nothing) when gnuplot is not installed; throws Error when gnuplot fails.
+// Writes <png>'s data beside it (<png>.dat) and renders it with gnuplot. Returns false (writes
+// nothing, and says so on stderr once per run) when gnuplot is not installed; throws Error when
+// gnuplot fails.
 bool plot_png(const PlotSpec& spec, const std::filesystem::path& png);
 
 // Least-squares slope of log(y) against log(x) (the growth exponent); NaN with fewer than 2 points.

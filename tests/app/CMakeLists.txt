@@ -3,6 +3,7 @@ sightline_test_executable(app
     bsp_command_test.cpp
     aliasing/spectrum_test.cpp
     antialias_test.cpp
+    bench/plot_test.cpp
     bench/umbrella_report_test.cpp
     cli_test.cpp
     draw/drawing_test.cpp

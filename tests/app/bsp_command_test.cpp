@@ -109,6 +109,38 @@ TEST_F(BspCommand, StaleOrCorruptCachesAreRebuiltAndSaidSo) {
   EXPECT_TRUE(contains(last_err_, "corrupted")) << last_err_;
 }
 
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A file named with --bsp is an input: damaged or of another scene, it is refused by name and
+// left exactly as it was (only the implicit cache beside the scene is ever rebuilt).
+TEST_F(BspCommand, ANamedBspFileThatIsBadIsRefusedAndNeverOverwritten) {
+  ASSERT_EQ(run({"bsp", "build", scene_, "-o", path("good.bsp")}).status, 0);
+  const std::string good = file_bytes(path("good.bsp"));
+  // Truncated, corrupted, and built from another scene (a lone box).
+  std::ofstream(path("truncated.bsp"), std::ios::binary) << good.substr(0, good.size() / 2);
+  std::string flipped = good;
+  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x40);
+  std::ofstream(path("corrupted.bsp"), std::ios::binary) << flipped;
+  std::ofstream(path("box.obj")) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 1 5 8 4\nf 2 3 7 6\n";
+  ASSERT_EQ(run({"bsp", "build", path("box.obj"), "-o", path("other.bsp")}).status, 0);
+  for (const auto& [file, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"truncated.bsp", "truncated"}, {"corrupted.bsp", "corrupted"}, {"other.bsp", "stale"}}) {
+    const std::string before = file_bytes(path(file.c_str()));
+    const CliResult r = run({"render", scene_, "--method", "bsp", "--bsp", path(file.c_str()), "--width", "80", "--height", "60"});
+    EXPECT_EQ(r.status, 1) << file;
+    EXPECT_TRUE(contains(r.err, "sightline: error: " + path(file.c_str()) + ": " + reason)) << r.err;
+    EXPECT_EQ(file_bytes(path(file.c_str())), before) << file << " was rewritten";
+  }
+  // The good one is used as it is.
+  const CliResult r = run({"render", scene_, "--method", "bsp", "--bsp", path("good.bsp"), "--width", "80", "--height", "60"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(file_bytes(path("good.bsp")), good);
+}
+
 TEST_F(BspCommand, ExplicitBspFileIsUsedAndWritten) {
   const CliResult r = run({"render", scene_, "--method", "bsp", "--bsp", path("mine.bsp"), "--width", "80", "--height", "60"});
   ASSERT_EQ(r.status, 0) << r.err;

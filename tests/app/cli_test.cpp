@@ -177,3 +177,34 @@ TEST_F(Cli, BareMeshFileIsFramedAutomatically) {
 
 }  // namespace
 }  // namespace sightline::app
+
+namespace sightline::app {
+namespace {
+
+// Difference images go inside --diff-dir, named from the camera's base name, however the camera
+// file was named (absolute, or relative with folders).
+TEST_F(Cli, DiffImagesAreNamedFromTheCameraAndWrittenInsideTheDiffDir) {
+  fs::create_directories(dir_ / "cams" / "deep");
+  std::ofstream(dir_ / "cams" / "deep" / "front.json")
+      << R"({"eye": [0, 2, 9], "target": [0, 0, 0], "width": 64, "height": 48})";
+  const fs::path camera = dir_ / "cams" / "deep" / "front.json";
+  CliResult r = run({"check", kDefaultScene, "--camera", camera.string(), "--methods", "zbuffer,bsp", "--diff-dir", path("diff"),
+                     "--bsp", path("tree.bsp")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "diff" / "front_zbuffer.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "diff" / "front_bsp.png"));
+  std::size_t beside_camera = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "cams" / "deep")) beside_camera += entry.path() != camera;
+  EXPECT_EQ(beside_camera, 0u) << "a diff image was written next to the camera file";
+  // A relative path with folders, from another working directory.
+  const fs::path old = fs::current_path();
+  fs::current_path(dir_);
+  r = run({"check", kDefaultScene, "--camera", "cams/deep/front.json", "--diff-dir", "diff2"});
+  fs::current_path(old);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "diff2" / "front_zbuffer.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "diff2" / "cams"));
+}
+
+}  // namespace
+}  // namespace sightline::app

@@ -38,6 +38,7 @@ const std::map<std::string, std::string>& expected_problems() {
       {"camera_zero_size.json", "image size 0x0 is outside 1..16384 per side"},
       {"empty_file.stl", "not an STL file: 0 bytes is too short for binary STL"},
       {"face_index_out_of_range.obj", "line 7: face 1 uses vertex 9 (mesh has 4)"},
+      {"vertex_beyond_range.obj", "vertex 2 has the coordinate 1e+308, beyond the supported range of +-1e+100"},
       {"face_index_out_of_range.off", "line 9: face 1 uses vertex 4 (mesh has 4)"},
       {"face_index_out_of_range.ply", "line 16: face 1 uses vertex 7 (mesh has 4)"},
       {"gltf_accessor_out_of_range.gltf",
