@@ -28,7 +28,7 @@ BspTree BspCache::tree_for(const Scene& scene) {
   // A scene made in memory (stress cases, benchmarks, tests) has no file to keep a cache beside:
   // its tree is built and kept in memory only, silently.
   if (override_.empty() && !std::filesystem::is_regular_file(scene.source)) {
-    tree_ = BspTree::build(scene);
+    tree_ = BspTree::build(scene, options_);
     report_ = {{"file", nullptr}, {"source", "built"}, {"ms", elapsed_ms(start)}};
     return tree_;
   }
@@ -63,7 +63,7 @@ BspTree BspCache::tree_for(const Scene& scene) {
   // Else build it, say so, and write it for next time.
   fmt::print(stderr, "sightline: building the BSP tree of {} ({} triangles): no usable cache at {} ({})\n",
              scene.source.string(), scene.triangles.size(), path.string(), reason);
-  tree_ = build_tree_with_progress(scene, {});
+  tree_ = build_tree_with_progress(scene, options_);
   const BspInfo info = tree_.info();
   try {
     tree_.save(path);

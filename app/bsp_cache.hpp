@@ -24,7 +24,9 @@ BspTree build_tree_with_progress(const Scene& scene, const BspBuildOptions& opti
 class BspCache {
  public:
   // path_override: the --bsp file ("" for the default next to the scene).
-  explicit BspCache(std::string path_override = {}) : override_(std::move(path_override)) {}
+  // options: how a tree is built when one must be (its memory budget included).
+  explicit BspCache(std::string path_override = {}, BspBuildOptions options = {})
+      : override_(std::move(path_override)), options_(options) {}
 
   // The tree for this scene: kept from an earlier call, loaded from the file, or built and written.
   // A file named with --bsp is an input: when it exists but is stale, corrupted, truncated or of
@@ -39,6 +41,7 @@ class BspCache {
 
  private:
   std::string override_;
+  BspBuildOptions options_;
   BspTree tree_;
   nlohmann::json report_;
 };

@@ -10,6 +10,7 @@
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
+#include "app/render_flags.hpp"
 #include <sightline/bsp.hpp>
 #include <sightline/error.hpp>
 #include <sightline/scene.hpp>
@@ -21,6 +22,7 @@ struct BuildArgs {
   std::string scene, out, stats;
   BspBuildOptions parameters;
   int threads = 0;
+  double memory_mib = 0.0;
 };
 
 struct InfoArgs {
@@ -42,9 +44,11 @@ std::string stats_text(const BspBuildStats& s, const BspBuildOptions& p) {
 void run_build(const BuildArgs& args) {
   const int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  const Scene scene = load_scene(args.scene);
+  BspBuildOptions parameters = args.parameters;
+  parameters.memory_budget_bytes = memory_budget_bytes(args.memory_mib);
+  const Scene scene = load_scene(args.scene, parameters.memory_budget_bytes);
   const std::filesystem::path out = args.out.empty() ? default_bsp_path(scene.source) : std::filesystem::path(args.out);
-  const BspTree tree = build_tree_with_progress(scene, args.parameters);
+  const BspTree tree = build_tree_with_progress(scene, parameters);
   tree.save(out);
   const BspInfo info = tree.info();
   if (!args.stats.empty()) {
@@ -93,6 +97,7 @@ void add_bsp_command(CLI::App& root, CommandContext& /*context*/) {
   b->add_option("--threads", build->threads, "Worker threads (default: all cores; the tree is the same)")
       ->check(CLI::Range(1, 4096));
   b->add_option("--stats", build->stats, "Write the build statistics as JSON");
+  add_memory_flag(*b, build->memory_mib);
   b->callback([build] { run_build(*build); });
 
   auto info = std::make_shared<InfoArgs>();

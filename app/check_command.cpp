@@ -36,6 +36,7 @@ struct CheckArgs {
   std::optional<int> width, height;
   RenderOptions options;
   std::string bsp_file;
+  double memory_mib = 0.0;
 };
 
 // The difference image of a view and method: always a file directly inside --diff-dir, named
@@ -58,10 +59,11 @@ int run_check(const CheckArgs& args) {
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   CheckOptions options;
   options.render = args.options;
+  options.render.memory_budget_bytes = memory_budget_bytes(args.memory_mib);
   apply_environment(options.render);
   options.keep_reference = !args.diff_dir.empty();
 
-  Renderer renderer(load_scene(args.scene));
+  Renderer renderer(load_scene(args.scene, options.render.memory_budget_bytes));
   const Scene& scene = renderer.scene();
   std::vector<std::pair<std::string, Camera>> cameras;
   if (args.views > 0) {
@@ -73,7 +75,9 @@ int run_check(const CheckArgs& args) {
   }
 
   // One BVH for all views (the checker's reference), and one tree for the BSP painter.
-  BspCache cache(args.bsp_file);
+  BspBuildOptions build;
+  build.memory_budget_bytes = options.render.memory_budget_bytes;
+  BspCache cache(args.bsp_file, build);
   if (std::find(methods.begin(), methods.end(), Method::Bsp) != methods.end()) renderer.set_bsp(cache.tree_for(scene));
   const Checker checker(renderer);
   ProgressBar bar("checking views");
@@ -120,6 +124,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
       ->capture_default_str();
   add_raster_flags(*cmd, args->options);
   cmd->add_option("--bsp", args->bsp_file, "BSP tree file for the bsp method (default: next to the scene)");
+  add_memory_flag(*cmd, args->memory_mib);
   cmd->callback([args, &context] { context.exit_status = run_check(*args); });
 }
 

@@ -46,6 +46,7 @@ struct RenderArgs {
   std::string aa = "none", filter = "box";
   std::optional<double> filter_radius;
   std::uint64_t seed = 1;
+  double memory_mib = 0.0;
 };
 
 using bench::median;
@@ -66,6 +67,7 @@ void run_render(const RenderArgs& args) {
   const int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   RenderOptions options = args.options;
+  options.memory_budget_bytes = memory_budget_bytes(args.memory_mib);
   apply_environment(options);
   const AntiAliasing aa = aa_of(args);
   const bool antialiased = is_antialiased(aa);
@@ -73,7 +75,7 @@ void run_render(const RenderArgs& args) {
   if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
 
-  Renderer renderer(load_scene(args.scene));
+  Renderer renderer(load_scene(args.scene, options.memory_budget_bytes));
   const Scene& scene = renderer.scene();
   const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
 
@@ -82,7 +84,9 @@ void run_render(const RenderArgs& args) {
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
   // The BSP tree is loaded (or built) once, before the frames are timed.
-  BspCache cache(args.bsp_file);
+  BspBuildOptions build;
+  build.memory_budget_bytes = options.memory_budget_bytes;
+  BspCache cache(args.bsp_file, build);
   if (method == Method::Bsp || aa.exact) renderer.set_bsp(cache.tree_for(scene));
 
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded). With
@@ -174,6 +178,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
       ->capture_default_str();
   cmd->add_option("--filter-radius", args->filter_radius, "Support radius of the tent or Gaussian, in pixels");
   cmd->add_option("--seed", args->seed, "Seed of the jitter, random and halton patterns")->capture_default_str();
+  add_memory_flag(*cmd, args->memory_mib);
   cmd->callback([args] { run_render(*args); });
 }
 

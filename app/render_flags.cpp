@@ -76,14 +76,25 @@ std::vector<Method> methods_to_check(const std::string& list, const std::string&
   return methods;
 }
 
-void apply_environment(RenderOptions& options) {
+void add_memory_flag(CLI::App& command, double& mib) {
+  command.add_option("--memory-limit", mib, "Memory budget in MiB (default: SIGHTLINE_MEMORY_LIMIT_MB, else 80% of RAM)")
+      ->check(CLI::Range(1.0, 1e9));
+}
+
+std::uint64_t memory_budget_bytes(double flag_mib) {
+  if (flag_mib > 0.0) return static_cast<std::uint64_t>(flag_mib * 1024.0 * 1024.0);
   if (const char* env = std::getenv("SIGHTLINE_MEMORY_LIMIT_MB"); env && *env) {
     char* end = nullptr;
     const double mb = std::strtod(env, &end);
     if (end == env || *end != '\0' || !(mb > 0.0) || mb > 1e12)
       throw Error("SIGHTLINE_MEMORY_LIMIT_MB", fmt::format("'{}' is not a positive number of MiB", env));
-    options.memory_budget_bytes = static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
+    return static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
   }
+  return 0;
+}
+
+void apply_environment(RenderOptions& options) {
+  if (options.memory_budget_bytes == 0) options.memory_budget_bytes = memory_budget_bytes(0.0);
   if (const char* env = std::getenv("SIGHTLINE_RASTER_ISA"); env && *env) {
     const std::optional<RasterIsa> isa = raster::parse_isa(env);
     if (!isa) throw Error("SIGHTLINE_RASTER_ISA", fmt::format("unknown instruction set '{}' (known: auto, scalar, avx2, avx512)", env));
@@ -96,7 +107,7 @@ void apply_environment(RenderOptions& options) {
 std::string flag_of_field(const std::string& field) {
   static const std::map<std::string, std::string> flags{
       {"RenderOptions::subpixel_bits", "--subpixel-bits"}, {"RenderOptions::depth_format", "--depth-format"},
-      {"RenderOptions::threads", "--threads"},             {"RenderOptions::memory_budget_bytes", "SIGHTLINE_MEMORY_LIMIT_MB"},
+      {"RenderOptions::threads", "--threads"},             {"RenderOptions::memory_budget_bytes", "--memory-limit"},
       {"RenderOptions::isa", "SIGHTLINE_RASTER_ISA"},      {"PixelFilter::kind", "--filter"},
       {"PixelFilter::radius", "--filter-radius"},          {"SamplingSpec", "--aa"},
       {"AntiAliasing::sampling", "--aa"}};

@@ -2,6 +2,7 @@
 // names, and the environment variables the command maps onto options.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,12 @@ std::vector<Method> methods_to_check(const std::string& list, const std::string&
 // The environment's settings applied to options: SIGHTLINE_MEMORY_LIMIT_MB (memory budget),
 // SIGHTLINE_RASTER_ISA (scalar|avx2|avx512|auto). Throws Error naming the variable for a bad value.
 void apply_environment(RenderOptions& options);
+
+// Adds --memory-limit MIB (the memory budget; overrides SIGHTLINE_MEMORY_LIMIT_MB) to a command.
+void add_memory_flag(CLI::App& command, double& mib);
+
+// The budget in bytes from --memory-limit (when > 0) or else the environment (0: the default).
+std::uint64_t memory_budget_bytes(double flag_mib);
 
 // The flag an option field is spelled as on the command line ("RenderOptions::subpixel_bits" ->
 // "--subpixel-bits"), or "" when the field has no flag.

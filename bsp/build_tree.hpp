@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "bsp/bsp_tree.hpp"
+#include "core/memory_budget.hpp"
 #include <sightline/scene.hpp>
 
 namespace sightline::bsp {
@@ -26,6 +27,7 @@ struct BuildProgress {
 struct BuildOptions {
   BspBuildOptions parameters;
   BuildProgress* progress = nullptr;
+  MemoryLedger* ledger = nullptr;  // counts the fragments as they are made (Error past its budget)
 };
 
 // Builds the tree on the threads of the current TBB arena. Throws Cancelled when

@@ -2,6 +2,7 @@
 #include "core/clock.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <chrono>
 #include <cmath>
 #include <tbb/parallel_for.h>
@@ -222,6 +223,16 @@ CoverageImage render_exact_coverage(const Scene& scene, const Tree& tree, const 
   ExactCoverageStats& s = stats ? *stats : local;
   s = {};
   const auto start = Clock::now();
+  {
+    MemoryLedger own(0);
+    MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+    // The image (colour, coverage, edge flags), each band's colour, state and first piece per
+    // pixel (pixels may hold more pieces: that part is not known before), and the projected fragments.
+    const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
+    const std::uint64_t per_pixel = 2 * sizeof(glm::dvec3) + sizeof(double) + 1 + 1 + 2 + sizeof(std::vector<raster::ConvexPiece>);
+    ledger.reserve(pixels * per_pixel + tree.fragments.size() * (sizeof(ScreenPolygon) + 4 * sizeof(glm::dvec2)),
+                   fmt::format("exact coverage of a {}x{} image", camera.width, camera.height), "image");
+  }
   const ScreenFragments fragments = project_fragments(scene, tree, camera, options.cull, s);
   const FilterFootprint footprint(options.filter);
   const int width = camera.width, height = camera.height;

@@ -26,6 +26,7 @@
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
+#include "core/memory_budget.hpp"
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include "raster/backface.hpp"
@@ -37,6 +38,7 @@ namespace sightline::bsp {
 struct ExactCoverageOptions {
   PixelFilter filter;  // box by default
   CullMode cull = CullMode::Auto;
+  MemoryLedger* ledger = nullptr;  // counts the image and the bands' working state (null: its own)
 };
 
 // A linear-colour image with the unweighted coverage of each pixel.

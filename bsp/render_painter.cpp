@@ -138,10 +138,17 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   PainterStats local;
   PainterStats& s = stats ? *stats : local;
   s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
+  // The painter's canvas (1/w and linear colour) and traversal order, beside the frame.
+  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 4,
+                 fmt::format("the painter's {}x{} canvas", camera.width, camera.height));
+  if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
 
   // Transform every vertex once; translucent meshes are never culled.
   auto start = Clock::now();
-  raster::PreparedView prepared = raster::prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  raster::PreparedView prepared = raster::prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m)
     if (scene.meshes[m].opacity < 1.0f) prepared.culling[m] = raster::CulledFaces::None;
   const ViewFrustum frustum = make_view_frustum(camera);
@@ -152,7 +159,7 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
                 std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
                                        background_linear()),
-                make_frame(camera.width, camera.height, options.memory_budget_bytes), layers};
+                make_frame(camera.width, camera.height, ledger), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
   visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
                   [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);

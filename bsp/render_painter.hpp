@@ -20,6 +20,7 @@
 
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
+#include "core/memory_budget.hpp"
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include "raster/backface.hpp"
@@ -34,7 +35,7 @@ struct PainterOptions {
   int subpixel_bits = kDefaultSubpixelBits;
   CullMode cull = CullMode::Auto;
   bool frustum_culling = true;
-  std::uint64_t memory_budget_bytes = 0;  // 0: 80% of physical memory (core/memory_budget.hpp)
+  MemoryLedger* ledger = nullptr;  // counts what the frame allocates (null: its own, default budget)
 };
 
 // Every primitive drawn at each pixel, in drawing order (for checks: what lies under the top).

@@ -58,6 +58,11 @@ class TreeBuilder {
   static constexpr std::int64_t kSplitWeight = 8;
   // Small scenes may split quadratically (100 random triangles: 5000 fragments) without harm.
   static constexpr std::uint64_t kFragmentSlack = 10000;
+  // What one fragment costs while building and in the tree (its build record with four corners,
+  // the tree's fragment and corners, a lineage step and a chord), and the ledger's block.
+  static constexpr std::uint64_t kBytesPerFragment =
+      sizeof(BuildFragment) + sizeof(Fragment) + 4 * sizeof(FragmentCorner) + sizeof(LineageStep) + sizeof(Chord);
+  static constexpr std::uint64_t kLedgerBlock = 4096;
 
   TreeBuilder(const Scene& scene, const BuildOptions& options) : scene_(scene), options_(options) {}
 
@@ -96,6 +101,9 @@ class TreeBuilder {
     fragment_limit_ = static_cast<std::uint64_t>(p.max_fragment_ratio * static_cast<double>(usable)) + kFragmentSlack;
     fragment_limit_ = std::min<std::uint64_t>(fragment_limit_, kNone - 1);
     fragment_count_ = usable;
+    if (options_.ledger)
+      options_.ledger->reserve((usable + kLedgerBlock) * kBytesPerFragment + scene_.triangles.size() * sizeof(glm::dvec3),
+                               fmt::format("the BSP build of {} triangles", usable), subject);
     if (options_.progress) options_.progress->total = usable;
 
     // Build: every task runs to completion without waiting, so nested spawning cannot pile up stacks.
@@ -309,8 +317,14 @@ class TreeBuilder {
     if (fragment_count_.fetch_add(1) + 1 > fragment_limit_)
       throw Error(scene_.source.string(),
                   fmt::format("BSP build: fragment explosion: more than {} fragments (ratio limit {} to the input "
-                              "triangles); try another --seed, more --candidates or a higher --max-fragment-ratio",
+                              "triangles); try another seed, more candidates or a higher max_fragment_ratio "
+                              "(BspBuildOptions)",
                               fragment_limit_, options_.parameters.max_fragment_ratio));
+    // Fragments are counted in the ledger a block at a time, as the count crosses each block.
+    if (options_.ledger && (fragment_count_.load() % kLedgerBlock) == 0)
+      options_.ledger->reserve(kLedgerBlock * kBytesPerFragment,
+                               fmt::format("the BSP build's fragments (past {})", fragment_count_.load()),
+                               scene_.source.string());
   }
 
   const Scene& scene_;

@@ -7,19 +7,21 @@
 
 namespace sightline {
 
-Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes) {
-  // Colour, depth and id, plus about as much again in every renderer's working buffers.
-  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
-  MemoryBudget{memory_budget_bytes}.require(2 * pixels * (sizeof(glm::vec3) + sizeof(float) + sizeof(std::uint32_t)),
-                                            fmt::format("a {}x{} frame", width, height), "image");
+Frame make_frame(int width, int height, MemoryLedger& ledger, bool color) {
+  ledger.reserve(frame_bytes(width, height, color), fmt::format("a {}x{} frame", width, height), "image");
   Frame frame;
   frame.width = width;
   frame.height = height;
   const std::size_t n = frame.pixel_count();
-  frame.color.assign(n, kBackground);
+  if (color) frame.color.assign(n, kBackground);
   frame.depth.assign(n, kNoDepth);
   frame.id.assign(n, kNoHit);
   return frame;
+}
+
+Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes) {
+  MemoryLedger ledger(memory_budget_bytes);
+  return make_frame(width, height, ledger);
 }
 
 std::size_t covered_pixels(const Frame& frame) {

@@ -8,6 +8,7 @@
 
 #include "bsp/bsp_file.hpp"
 #include "bsp/build_tree.hpp"
+#include "engine/bsp_tree_p.hpp"
 #include "engine/progress_runner_p.hpp"
 #include "mesh/scene_hash.hpp"
 
@@ -36,8 +37,14 @@ BspInfo info_of(const bsp::BspFileHeader& h) {
 BspTree::BspTree() = default;
 
 BspTree BspTree::build(const Scene& scene, const BspBuildOptions& options, const Progress& progress) {
+  MemoryLedger ledger(options.memory_budget_bytes);
+  return BspTreeAccess::build(scene, options, progress, ledger);
+}
+
+BspTree BspTreeAccess::build(const Scene& scene, const BspBuildOptions& options, const Progress& progress,
+                             MemoryLedger& ledger) {
   bsp::BuildProgress counters;
-  bsp::BuildOptions build_options{options, &counters};
+  bsp::BuildOptions build_options{options, &counters, &ledger};
   BspTree out;
   out.tree_ = std::make_shared<const bsp::Tree>(engine::run_with_progress(
       progress, counters.cancel, scene.source.string() + ": BSP build", [&] { return bsp::build_tree(scene, build_options); },

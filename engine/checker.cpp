@@ -12,15 +12,17 @@
 #include "check/color_comparison.hpp"
 #include "check/frame_comparison.hpp"
 #include "core/clock.hpp"
+#include "core/memory_budget.hpp"
 #include "engine/renderer_p.hpp"
 
 namespace sightline {
 
 Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 
-Frame Checker::reference(const Camera& camera) const {
+Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes) const {
   validate_camera(camera, "camera");
-  return renderer_->impl().ray_caster().render(camera);
+  MemoryLedger ledger(memory_budget_bytes);
+  return renderer_->impl().ray_caster(&ledger).render(camera, nullptr, &ledger);
 }
 
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
@@ -47,7 +49,7 @@ MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptio
   const Renderer::Impl& impl = renderer_->impl();
   Frame own;
   if (!reference) {
-    own = this->reference(camera);
+    own = this->reference(camera, options.render.memory_budget_bytes);
     reference = &own;
   }
   const bool colors = options.compare_colors && bsp::has_translucency(scene);
@@ -61,8 +63,9 @@ MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptio
   result.render_stats = rendered.stats;
   result.comparison = compare(camera, rendered.frame, render.subpixel_bits, reference, options.max_listed_errors);
   if (colors && rendered.composited) {
-    const raycast::AllHitsCaster& all_hits = impl.all_hits_caster();
-    result.color = check::compare_colors(scene, camera, rendered.frame, rendered.layers, all_hits.render(camera), all_hits,
+    MemoryLedger ledger(options.render.memory_budget_bytes);
+    const raycast::AllHitsCaster& all_hits = impl.all_hits_caster(&ledger);
+    result.color = check::compare_colors(scene, camera, rendered.frame, rendered.layers, all_hits.render(camera, nullptr, &ledger), all_hits,
                                          render.subpixel_bits, impl.ray_caster().local_origin());
   }
   return result;
@@ -74,7 +77,7 @@ ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std
   view.name = name;
   view.camera = camera;
   const auto start = StageClock::now();
-  Frame reference = this->reference(camera);
+  Frame reference = this->reference(camera, options.render.memory_budget_bytes);
   view.reference_ms = elapsed_ms(start);
   for (const Method method : methods) view.methods.push_back(check(camera, method, options, &reference));
   if (options.keep_reference) view.reference = std::move(reference);
@@ -86,7 +89,12 @@ std::vector<ViewCheck> Checker::check_views(std::span<const std::pair<std::strin
                                             const Progress& progress) const {
   std::vector<ViewCheck> results;
   results.reserve(views.size());
+  // What is kept of every view until the end: each method's class per pixel (and the reference).
+  MemoryLedger kept(options.render.memory_budget_bytes);
   for (const auto& [name, camera] : views) {
+    const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
+    kept.reserve(pixels * (methods.size() * sizeof(PixelClass) + (options.keep_reference ? frame_bytes(1, 1) : 0)),
+                 fmt::format("the results of view {} of {} (kept until the end)", results.size() + 1, views.size()));
     results.push_back(check_view(name, camera, methods, options));
     if (progress && !progress(results.size(), views.size())) throw Cancelled("check");
   }

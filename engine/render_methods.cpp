@@ -21,7 +21,7 @@
 namespace sightline {
 namespace {
 
-raster::ZBufferOptions zbuffer_options(const RenderOptions& o) {
+raster::ZBufferOptions zbuffer_options(const RenderOptions& o, MemoryLedger& ledger) {
   raster::ZBufferOptions z;
   z.subpixel_bits = o.subpixel_bits;
   z.cull = o.cull;
@@ -29,14 +29,15 @@ raster::ZBufferOptions zbuffer_options(const RenderOptions& o) {
   z.isa = o.isa;
   z.resolve_colors = o.color;
   z.depth_format = o.depth_format;
-  z.memory_budget_bytes = o.memory_budget_bytes;
+  z.ledger = &ledger;
   return z;
 }
 
-raster::SurfaceOptions surface_options(const RenderOptions& o) { return {o.subpixel_bits, o.cull, o.memory_budget_bytes}; }
+raster::SurfaceOptions surface_options(const RenderOptions& o, MemoryLedger& ledger) { return {o.subpixel_bits, o.cull, &ledger}; }
 
-ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, Frame& frame) {
-  const raster::ZBufferOptions z = zbuffer_options(o);
+ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, Frame& frame,
+                            MemoryLedger& ledger) {
+  const raster::ZBufferOptions z = zbuffer_options(o, ledger);
   ZBufferStats s;
   if (o.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
     frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
@@ -55,12 +56,13 @@ ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, co
   return s;
 }
 
-PainterStats render_bsp(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, RenderResult& result) {
-  const BspTree tree = impl.bsp_tree({});
+PainterStats render_bsp(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, RenderResult& result,
+                        MemoryLedger& ledger) {
+  const BspTree tree = impl.bsp_tree({}, &ledger);
   bsp::PainterOptions p;
   p.subpixel_bits = o.subpixel_bits;
   p.cull = o.cull;
-  p.memory_budget_bytes = o.memory_budget_bytes;
+  p.ledger = &ledger;
   PainterStats s;
   result.frame = bsp::render_painter(*impl.scene, tree.tree(), camera, p, &s, o.record_layers ? &result.layers : nullptr);
   result.composited = true;
@@ -78,34 +80,35 @@ void validate_render_options(const RenderOptions& o) {
 RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& o) {
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
+  MemoryLedger ledger(o.memory_budget_bytes);
   RenderResult r;
   r.stats.method = method;
   switch (method) {
-    case Method::ZBuffer: r.stats.detail = render_zbuffer(impl, camera, o, r.frame); break;
+    case Method::ZBuffer: r.stats.detail = render_zbuffer(impl, camera, o, r.frame, ledger); break;
     case Method::RayCast: {
-      const raycast::RayCaster& caster = impl.ray_caster();
+      const raycast::RayCaster& caster = impl.ray_caster(&ledger);
       RayCastStats s;
-      r.frame = caster.render(camera, &s, o.memory_budget_bytes);
+      r.frame = caster.render(camera, &s, &ledger);
       s.build_ms = caster.build_ms();
       r.stats.detail = s;
       break;
     }
-    case Method::Bsp: r.stats.detail = render_bsp(impl, camera, o, r); break;
+    case Method::Bsp: r.stats.detail = render_bsp(impl, camera, o, r, ledger); break;
     case Method::DepthSort: {
       DepthSortStats s;
-      r.frame = raster::render_depth_sort(scene, camera, surface_options(o), &s);
+      r.frame = raster::render_depth_sort(scene, camera, surface_options(o, ledger), &s);
       r.stats.detail = s;
       break;
     }
     case Method::Scanline: {
       ScanlineStats s;
-      r.frame = raster::render_scanline(scene, camera, surface_options(o), &s);
+      r.frame = raster::render_scanline(scene, camera, surface_options(o, ledger), &s);
       r.stats.detail = s;
       break;
     }
     case Method::Warnock: {
       WarnockStats s;
-      r.frame = raster::render_warnock(scene, camera, surface_options(o), &s);
+      r.frame = raster::render_warnock(scene, camera, surface_options(o, ledger), &s);
       r.stats.detail = s;
       break;
     }
@@ -113,6 +116,7 @@ RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Met
   // Every method honours `color`; only the z-buffer can skip the work itself so far.
   if (!o.color) r.frame.color.clear();
   r.stats.ms = elapsed_ms(start);
+  r.stats.memory_bytes = ledger.peak();
   return r;
 }
 
@@ -122,25 +126,28 @@ AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& cam
   if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
+  MemoryLedger ledger(o.memory_budget_bytes);
   AntialiasResult result;
   if (aa.exact) {
-    const BspTree tree = impl.bsp_tree({});
+    const BspTree tree = impl.bsp_tree({}, &ledger);
     ExactCoverageStats s;
-    bsp::CoverageImage image = bsp::render_exact_coverage(scene, tree.tree(), camera, {aa.filter, o.cull}, &s);
+    bsp::CoverageImage image = bsp::render_exact_coverage(scene, tree.tree(), camera, {aa.filter, o.cull, &ledger}, &s);
     result.image = {image.width, image.height, std::move(image.color)};
     result.stats.exact = s;
   } else {
     SupersampleStats s;
     if (pattern_is_shared(aa.sampling.pattern)) {
-      result.image = raster::render_supersampled_zbuffer(scene, camera, aa.sampling, aa.filter, zbuffer_options(o), &s);
+      result.image = raster::render_supersampled_zbuffer(scene, camera, aa.sampling, aa.filter, zbuffer_options(o, ledger), &s);
       result.stats.visibility = Method::ZBuffer;
     } else {
-      result.image = raycast::render_supersampled_raycast(scene, impl.ray_caster(), camera, aa.sampling, aa.filter, &s);
+      result.image =
+          raycast::render_supersampled_raycast(scene, impl.ray_caster(&ledger), camera, aa.sampling, aa.filter, &s, &ledger);
       result.stats.visibility = Method::RayCast;
     }
     result.stats.supersample = s;
   }
   result.stats.ms = elapsed_ms(start);
+  result.stats.memory_bytes = ledger.peak();
   return result;
 }
 

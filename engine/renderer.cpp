@@ -8,6 +8,7 @@
 
 #include <sightline/error.hpp>
 
+#include "engine/bsp_tree_p.hpp"
 #include "engine/renderer_p.hpp"
 
 namespace sightline {
@@ -15,21 +16,24 @@ namespace sightline {
 
 // ---- What the renderer keeps ----
 
-const raycast::RayCaster& Renderer::Impl::ray_caster() const {
+const raycast::RayCaster& Renderer::Impl::ray_caster(MemoryLedger* ledger) const {
   const std::lock_guard lock(caster_mutex);
-  if (!caster) caster = std::make_unique<raycast::RayCaster>(*scene, options.ray_cast);
+  if (!caster) caster = std::make_unique<raycast::RayCaster>(*scene, options.ray_cast, ledger);
   return *caster;
 }
 
-const raycast::AllHitsCaster& Renderer::Impl::all_hits_caster() const {
+const raycast::AllHitsCaster& Renderer::Impl::all_hits_caster(MemoryLedger* ledger) const {
   const std::lock_guard lock(all_hits_mutex);
-  if (!all_hits) all_hits = std::make_unique<raycast::AllHitsCaster>(*scene);
+  if (!all_hits) all_hits = std::make_unique<raycast::AllHitsCaster>(*scene, ledger);
   return *all_hits;
 }
 
-BspTree Renderer::Impl::bsp_tree(const Progress& progress) const {
+BspTree Renderer::Impl::bsp_tree(const Progress& progress, MemoryLedger* ledger) const {
   const std::lock_guard lock(bsp_mutex);
-  if (bsp.empty()) bsp = BspTree::build(*scene, options.bsp, progress);
+  if (bsp.empty()) {
+    MemoryLedger own(options.bsp.memory_budget_bytes);
+    bsp = BspTreeAccess::build(*scene, options.bsp, progress, ledger ? *ledger : own);
+  }
   return bsp;
 }
 

@@ -19,12 +19,12 @@ struct Renderer::Impl {
   std::shared_ptr<const Scene> scene;
   RendererOptions options;
 
-  // The Embree BVH for primary rays, built on first use.
-  const raycast::RayCaster& ray_caster() const;
+  // The Embree BVH for primary rays, built on first use (counted in `ledger` then, when given).
+  const raycast::RayCaster& ray_caster(MemoryLedger* ledger = nullptr) const;
   // The all-hits caster (the transparency reference of the check), built on first use.
-  const raycast::AllHitsCaster& all_hits_caster() const;
-  // The BSP tree set, or built with options.bsp on first use.
-  BspTree bsp_tree(const Progress& progress) const;
+  const raycast::AllHitsCaster& all_hits_caster(MemoryLedger* ledger = nullptr) const;
+  // The BSP tree set, or built with options.bsp on first use (counted in `ledger` then).
+  BspTree bsp_tree(const Progress& progress, MemoryLedger* ledger = nullptr) const;
 
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
   std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;

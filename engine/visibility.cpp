@@ -6,6 +6,9 @@
 #include <sightline/renderer.hpp>
 
 #include "core/invariant.hpp"
+#include "core/memory_budget.hpp"
+
+#include <fmt/format.h>
 
 namespace sightline {
 
@@ -31,10 +34,15 @@ FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> c
   RenderOptions ids_only = options;
   ids_only.color = false;
   FaceVisibility out;
+  MemoryLedger kept(options.memory_budget_bytes);
+  kept.reserve(renderer.scene().triangles.size() * sizeof(std::uint32_t), "the per-triangle view counts");
   out.views_seeing.assign(renderer.scene().triangles.size(), 0);
   for (const Camera& camera : cameras) {
     const RenderResult r = renderer.render(camera, method, ids_only);
     std::vector<std::uint32_t> seen = visible_triangles(r.frame);
+    if (per_view)
+      kept.reserve(seen.size() * sizeof(std::uint32_t) + sizeof(seen),
+                   fmt::format("the visible set of view {} of {} (kept until the end)", out.views + 1, cameras.size()));
     for (const std::uint32_t id : seen) ++out.views_seeing[id];
     if (per_view) out.per_view.push_back(std::move(seen));
     ++out.views;

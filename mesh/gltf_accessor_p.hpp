@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mesh/tinygltf_p.hpp"
+#include "core/memory_budget.hpp"
 
 namespace sightline {
 
@@ -16,6 +17,7 @@ namespace sightline {
 struct GltfSource {
   std::string subject;            // the file, as errors name it
   std::uint64_t input_bytes = 0;  // JSON plus every buffer: bounds accessors without a bufferView
+  MemoryLedger* ledger = nullptr;  // counts the decoded primitives (null: the default budget)
 };
 
 // The elements of accessors[accessor] as positions. POSITION is VEC3 of float, or with

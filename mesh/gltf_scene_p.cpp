@@ -83,7 +83,7 @@ class SceneBuilder {
   std::vector<int> scene_of_node_;  // the scene whose walk reached each node, -1 for none yet
   std::map<std::pair<int, int>, PrimitiveTriangles> primitives_;
   std::map<std::pair<int, int>, std::shared_ptr<const MeshData>> reversed_;
-  std::uint64_t decoded_bytes_ = 0;
+  MemoryLedger own_ledger_{0};
   std::size_t skipped_primitives_ = 0;
   std::string first_skip_;  // why the first skipped primitive was skipped
 };
@@ -232,9 +232,10 @@ const PrimitiveTriangles& SceneBuilder::primitive(int m, int k) {
   for (std::string& note : decoded.notes) notes_.add(std::move(note));
   if (decoded.data) {
     // Primitives sharing one large accessor are decoded once each: keep the total in the budget.
-    decoded_bytes_ += decoded.data->positions.size() * sizeof(glm::dvec3) +
-                      (decoded.data->face_indices.size() + decoded.data->face_starts.size()) * sizeof(std::uint32_t);
-    MemoryBudget{}.require(decoded_bytes_, "the decoded glTF primitives", source_.subject);
+    MemoryLedger& ledger = source_.ledger ? *source_.ledger : own_ledger_;
+    ledger.reserve(decoded.data->positions.size() * sizeof(glm::dvec3) +
+                       (decoded.data->face_indices.size() + decoded.data->face_starts.size()) * sizeof(std::uint32_t),
+                   fmt::format("the decoded glTF primitive meshes[{}].primitives[{}]", m, k), source_.subject);
   }
   if (source_primitive.attributes.contains("COLOR_0"))
     notes_.add("vertex colours (COLOR_0) ignored: colours come from materials");

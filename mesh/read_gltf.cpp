@@ -150,7 +150,8 @@ bool is_gltf_path(const std::filesystem::path& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir) {
+GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir,
+                          MemoryLedger* ledger) {
   // Checks tinygltf does not make, or makes without saying where: before it parses anything.
   if (bytes.empty()) throw Error(subject, "the file is empty");
   const bool binary = has_glb_magic(bytes);
@@ -165,15 +166,15 @@ GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, co
   std::vector<std::string> warnings;
   const tinygltf::Model model = load_model(bytes, json, binary, subject, files, warnings);
 
-  const GltfSource source{subject, bytes.size() + files.bytes_read};
+  const GltfSource source{subject, bytes.size() + files.bytes_read, ledger};
   GltfScene scene = build_gltf_scene(model, source, binary ? "glb" : "gltf");
   scene.notes.insert(scene.notes.end(), warnings.begin(), warnings.end());
   return scene;
 }
 
-GltfScene read_gltf(const std::filesystem::path& path) {
+GltfScene read_gltf(const std::filesystem::path& path, MemoryLedger* ledger) {
   const std::string bytes = read_file_bytes(path);
-  return read_gltf_bytes(bytes, path.string(), path.parent_path());
+  return read_gltf_bytes(bytes, path.string(), path.parent_path(), ledger);
 }
 
 }  // namespace sightline

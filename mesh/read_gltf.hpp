@@ -20,6 +20,7 @@
 
 #include "mesh/mesh_file.hpp"
 #include <sightline/scene.hpp>
+#include "core/memory_budget.hpp"
 
 namespace sightline {
 
@@ -56,10 +57,12 @@ bool is_gltf_path(const std::filesystem::path& path);
 // or malformed .glb, JSON errors, accessors or buffer views out of range, indices beyond the vertex
 // count, non-finite positions or transforms, unsupported required extensions (named), invalid
 // node trees, and a scene without a single triangle.
-GltfScene read_gltf(const std::filesystem::path& path);
+// With a ledger, the decoded primitives are counted there (Error past its budget).
+GltfScene read_gltf(const std::filesystem::path& path, MemoryLedger* ledger = nullptr);
 
 // The same from bytes in memory; `subject` names them in errors and buffer URIs are resolved
 // against base_dir.
-GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir);
+GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir,
+                          MemoryLedger* ledger = nullptr);
 
 }  // namespace sightline

@@ -190,11 +190,12 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
 
 // A glTF entry: one mesh per (node instance, primitive), the entry's transform applied on top of
 // the node's (with no winding change, as for any entry), its colour and opacity when it sets them.
-void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, bool take_cameras) {
-  const GltfScene gltf = read_gltf(entry.file);
+void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, bool take_cameras,
+                  MemoryLedger& ledger) {
+  const GltfScene gltf = read_gltf(entry.file, &ledger);
   std::uint64_t bytes = 0;  // the instances' world-space copies, before any is made
   for (const GltfMesh& m : gltf.meshes) bytes += m.data->positions.size() * 24 + m.data->face_count() * 16;
-  MemoryBudget{}.require(bytes, "the placed glTF meshes", scene_subject);
+  ledger.reserve(bytes, "the placed glTF meshes", scene_subject);
   for (const GltfMesh& m : gltf.meshes) {
     MeshEntry part = entry;
     part.name = take_cameras ? m.name : entry.name + "/" + m.name;
@@ -207,9 +208,15 @@ void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_
   if (take_cameras) scene.cameras = gltf.cameras;
 }
 
-void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject) {
-  if (is_gltf_path(entry.file)) return append_gltf(scene, entry, scene_subject, false);
-  append_mesh_data(scene, entry, read_mesh_file(entry.file), scene_subject);
+void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, MemoryLedger& ledger) {
+  if (is_gltf_path(entry.file)) return append_gltf(scene, entry, scene_subject, false, ledger);
+  const MeshData data = read_mesh_file(entry.file);
+  // The file's arrays as read, and the scene's world-space copy of them (triangles <= indices).
+  ledger.reserve(2 * data.positions.size() * sizeof(glm::dvec3) +
+                     data.face_indices.size() * (sizeof(std::uint32_t) + sizeof(Triangle) + sizeof(std::uint32_t)),
+                 fmt::format("the {} vertices and {} faces of the mesh", data.positions.size(), data.face_count()),
+                 entry.file.string());
+  append_mesh_data(scene, entry, data, scene_subject);
 }
 
 bool has_json_extension(const std::filesystem::path& path) {
@@ -221,7 +228,8 @@ bool has_json_extension(const std::filesystem::path& path) {
 
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes) {
+  MemoryLedger ledger(memory_budget_bytes);
   Scene scene;
   scene.source = path;
   const std::string subject = path.string();
@@ -229,17 +237,17 @@ Scene load_scene(const std::filesystem::path& path) {
     // A bare glTF file: its meshes, materials and cameras as they are.
     MeshEntry entry;
     entry.file = path;
-    append_gltf(scene, entry, subject, true);
+    append_gltf(scene, entry, subject, true, ledger);
   } else if (!has_json_extension(path)) {
     // A bare mesh file: one mesh named after the file, identity transform, default look.
     MeshEntry entry;
     entry.name = path.stem().string();
     entry.file = path;
-    append_mesh(scene, entry, subject);
+    append_mesh(scene, entry, subject, ledger);
   } else {
     const SceneFile file = parse_scene_json(path);
     scene.cameras = file.cameras;
-    for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject);
+    for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject, ledger);
   }
   if (scene.triangles.empty()) throw Error(subject, "the scene has no triangles");
   check_scene_precision(scene, subject);

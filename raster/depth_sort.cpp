@@ -396,15 +396,19 @@ Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceO
   DepthSortStats local;
   DepthSortStats& s = stats ? *stats : local;
   s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  Frame frame = make_frame(camera.width, camera.height, ledger);
+  ledger.reserve(frame.pixel_count() * sizeof(float), "depth sort's 1/w buffer");
   auto start = Clock::now();
-  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
+  ledger.reserve(scene.triangles.size() * sizeof(ViewPolygon), fmt::format("depth sort's {} polygons", scene.triangles.size()));
   std::vector<ViewPolygon> polygons = make_view_polygons(scene, prepared, s.polygons);
   const std::vector<std::size_t> order = depth_sort_order(polygons, prepared.view, s);
   s.sort_ms = elapsed_ms(start);
 
   // Paint back to front: later polygons overwrite earlier ones, no depth test.
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   for (const std::size_t index : order) paint_view_polygon(scene, polygons[index], prepared, inv_w, frame.id, s.paint);
   s.painted = order.size();

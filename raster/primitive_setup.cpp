@@ -1,8 +1,13 @@
 #include "raster/primitive_setup.hpp"
 
+#include <fmt/format.h>
+
 namespace sightline::raster {
 
-PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull) {
+PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull, MemoryLedger* ledger) {
+  if (ledger)
+    ledger->reserve(scene.vertices.size() * (sizeof(ClipPoint) + sizeof(std::uint8_t)) + scene.meshes.size(),
+                    fmt::format("the view's {} transformed vertices", scene.vertices.size()));
   PreparedView p;
   p.view = make_view_transform(camera);
   p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);

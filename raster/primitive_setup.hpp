@@ -9,6 +9,7 @@
 
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
+#include "core/memory_budget.hpp"
 #include "raster/backface.hpp"
 #include "raster/clip_homogeneous.hpp"
 #include "raster/fixed_point.hpp"
@@ -28,7 +29,9 @@ struct PreparedView {
 };
 
 // Precondition: validate_camera(camera) passed; 1 <= subpixel_bits <= kMaxSubpixelBits.
-PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull);
+// Counts its per-vertex arrays in `ledger` first, when given.
+PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                          MemoryLedger* ledger = nullptr);
 
 // Up to kMaxClippedVertices - 2 set-up triangles from one primitive.
 using SetupBatch = std::array<TriangleSetup, kMaxClippedVertices - 2>;

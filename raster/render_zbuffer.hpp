@@ -23,6 +23,7 @@
 #include "raster/fixed_point.hpp"
 #include <sightline/frame.hpp>
 #include "raster/primitive_setup.hpp"
+#include "core/memory_budget.hpp"
 #include "raster/raster_isa.hpp"
 #include <sightline/options.hpp>
 #include <sightline/stats.hpp>
@@ -38,7 +39,7 @@ struct ZBufferOptions {
   // What the depth buffer stores (raster/depth_format.hpp). Formats other than the engine's
   // float32 1/w are experiments, run by the reference path whichever path is asked for.
   DepthFormat depth_format = DepthFormat::InverseW;
-  std::uint64_t memory_budget_bytes = 0;     // 0: 80% of physical memory (core/memory_budget.hpp)
+  MemoryLedger* ledger = nullptr;            // counts what the frame allocates (null: its own, default budget)
 };
 
 // Renders scene from camera with options.path (the fast path by default) into a new frame.

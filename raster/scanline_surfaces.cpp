@@ -1,6 +1,7 @@
 #include "raster/scanline_surfaces.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <chrono>
 
 #include "raster/render_zbuffer.hpp"
@@ -146,8 +147,14 @@ Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOpt
   ScanlineStats local;
   ScanlineStats& s = stats ? *stats : local;
   s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  Frame frame = make_frame(camera.width, camera.height, ledger);
+  ledger.reserve(frame.pixel_count() * sizeof(float), "scanline's 1/w buffer");
   auto start = Clock::now();
-  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
+  ledger.reserve(scene.triangles.size() * (sizeof(Surface) + sizeof(std::uint32_t)),
+                 fmt::format("scanline's {} surfaces", scene.triangles.size()));
   const std::vector<Surface> surfaces = make_surface_list(scene, prepared, s.primitives);
   // Edge table: surfaces by first row, in id order within a row.
   std::vector<std::vector<std::uint32_t>> starting(static_cast<std::size_t>(camera.height));
@@ -155,7 +162,6 @@ Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOpt
   s.setup_ms = elapsed_ms(start);
 
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   RowSweep sweep(surfaces, prepared.mapping, frame, inv_w, s);
   std::vector<std::uint32_t> active;

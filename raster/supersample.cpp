@@ -1,8 +1,10 @@
 #include "raster/supersample.hpp"
 #include "core/clock.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -38,10 +40,18 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
   SupersampleStats local;
   SupersampleStats& s = stats ? *stats : local;
   s = {};
+  const std::size_t w = static_cast<std::size_t>(camera.width), n = w * static_cast<std::size_t>(camera.height);
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  // The filtered image and its weights, the shades, and a sheared copy of the vertices.
+  ledger.reserve(n * (sizeof(glm::dvec3) + sizeof(double)) + scene.triangles.size() * sizeof(glm::dvec3),
+                 fmt::format("the {}x{} supersampled image", camera.width, camera.height), "image");
+  if (spec.samples > 1)
+    ledger.reserve(scene.vertices.size() * sizeof(glm::dvec3) + scene.triangles.size() * (sizeof(Triangle) + 4),
+                   "the sheared copy of the scene", "image");
   const ViewTransform view = make_view_transform(camera);
   const std::vector<glm::dvec3> shades = primitive_shades(scene, camera);
   const glm::dvec3 background(background_linear());
-  const std::size_t w = static_cast<std::size_t>(camera.width), n = w * static_cast<std::size_t>(camera.height);
   LinearImage image{camera.width, camera.height, std::vector<glm::dvec3>(n, glm::dvec3(0.0))};
   std::vector<double> weight(n, 0.0);
   Scene sheared;
@@ -49,6 +59,10 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
   Frame frame;
   ZBufferOptions z = options;
   z.resolve_colors = false;
+  // One z-buffer serves every sample, reusing its frame: counted once, by its peak, in a ledger
+  // limited to what the budget has left.
+  MemoryLedger per_sample(ledger.limit() - std::min(ledger.limit(), ledger.used()) + 1);
+  z.ledger = &per_sample;
   for (int k = 0; k < spec.samples; ++k) {
     // Visibility of sample k in every pixel.
     auto start = Clock::now();
@@ -81,6 +95,7 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
     });
     s.filter_ms += elapsed_ms(start);
   }
+  ledger.reserve(per_sample.peak(), "the z-buffer frame of each sample", "image");  // fits: it was limited above
   const auto start = Clock::now();
   for (std::size_t i = 0; i < n; ++i) image.color[i] /= weight[i];
   s.filter_ms += elapsed_ms(start);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "core/memory_budget.hpp"
 #include "raster/backface.hpp"
 #include "raster/fixed_point.hpp"
 
@@ -12,7 +13,7 @@ namespace sightline::raster {
 struct SurfaceOptions {
   int subpixel_bits = kDefaultSubpixelBits;
   CullMode cull = CullMode::Auto;
-  std::uint64_t memory_budget_bytes = 0;  // 0: 80% of physical memory (core/memory_budget.hpp)
+  MemoryLedger* ledger = nullptr;  // counts what the frame allocates (null: its own, default budget)
 };
 
 }  // namespace sightline::raster

@@ -1,6 +1,7 @@
 #include "raster/warnock.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <array>
 #include <chrono>
 
@@ -164,15 +165,20 @@ Frame render_warnock(const Scene& scene, const Camera& camera, const SurfaceOpti
   WarnockStats local;
   WarnockStats& s = stats ? *stats : local;
   s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  Frame frame = make_frame(camera.width, camera.height, ledger);
+  ledger.reserve(frame.pixel_count() * sizeof(float), "Warnock's 1/w buffer");
   auto start = Clock::now();
-  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
+  ledger.reserve(scene.triangles.size() * (sizeof(Surface) + sizeof(std::uint32_t)),
+                 fmt::format("Warnock's {} surfaces", scene.triangles.size()));
   const std::vector<Surface> surfaces = make_surface_list(scene, prepared, s.primitives);
   std::vector<std::uint32_t> all(surfaces.size());
   for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
   s.setup_ms = elapsed_ms(start);
 
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
   Subdivision(surfaces, prepared.mapping, frame, inv_w, s).process({0, 0, camera.width - 1, camera.height - 1}, all, 0);
   s.subdivide_ms = elapsed_ms(start);

@@ -54,17 +54,21 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
   s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
 
   // Transform every vertex once.
   auto start = Clock::now();
-  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull);
+  const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
   s.transform_ms = elapsed_ms(start);
 
   // Rasterize primitives in id order into the engine's float32 1/w buffer, or into keys of
   // another depth format (raster/depth_format.hpp).
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height, options.memory_budget_bytes);
+  Frame frame = make_frame(camera.width, camera.height, ledger, options.resolve_colors);
+  const std::uint64_t pixels = frame.pixel_count();
   if (options.depth_format == DepthFormat::InverseW) {
+    ledger.reserve(pixels * sizeof(float), "the reference z-buffer's 1/w buffer");
     std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
     draw_primitives(scene, prepared, frame, inv_w,
                     [](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) { return t.inv_w_at(e0, e1, e2); },
@@ -74,6 +78,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
     inverse_depth_to_linear(inv_w, frame.depth);
   } else {
     const DepthEncoder encoder(options.depth_format, prepared.view.near, prepared.view.far);
+    ledger.reserve(pixels * sizeof(double), "the reference z-buffer's depth keys");
     std::vector<double> keys(frame.pixel_count(), kClearedKey);
     draw_primitives(scene, prepared, frame, keys,
                     [&](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
@@ -88,7 +93,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   }
 
   // Resolve colour.
-  resolve_colors(scene, camera, frame);
+  if (options.resolve_colors) resolve_colors(scene, camera, frame);
   s.resolve_ms = elapsed_ms(start);
   return frame;
 }

@@ -6,6 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <sightline/error.hpp>
 #include "raster/binned_triangle_p.hpp"
@@ -69,7 +70,7 @@ struct ZBufferRenderer::Impl {
   tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
 
   void set_up(const Scene& scene, const TileGrid& grid);
-  void bin(const TileGrid& grid);
+  void bin(const TileGrid& grid, MemoryLedger& ledger);
   void rasterize(const TileGrid& grid, binned::TileFunction tile, Frame& frame);
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
 };
@@ -92,7 +93,7 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
   });
 }
 
-void ZBufferRenderer::Impl::bin(const TileGrid& grid) {
+void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
   // Prefix sums, tile by tile and within a tile chunk by chunk, so that each bin lists its
   // triangles in id order: totals per tile, their prefix, then each chunk's write cursor.
   const auto tiles = static_cast<std::size_t>(grid.count());
@@ -117,6 +118,8 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid) {
       cursor += n;
     }
   });
+  // The bins' size is known exactly here, before they are allocated.
+  ledger.reserve(running * sizeof(binned::Triangle), fmt::format("the z-buffer's bins ({} triangle-tile pairs)", running));
   slots.resize(running);
   // A triangle within one tile is copied into its slot, one over several tiles is referenced.
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
@@ -220,17 +223,31 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   s.fast_path = true;
   s.binning.isa = isa_name(isa);
   Impl& m = *impl_;
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+
+  // The frame and the tiles' scratch first: the largest item for big images, refused before any work.
+  ledger.reserve(frame_bytes(camera.width, camera.height, options.resolve_colors) +
+                     static_cast<std::uint64_t>(tbb::this_task_arena::max_concurrency()) * sizeof(binned::TileScratch),
+                 fmt::format("a {}x{} frame", camera.width, camera.height), "image");
 
   // Transform every vertex once.
   auto start = Clock::now();
+  ledger.reserve(scene.vertices.size() * (sizeof(lanes::ScreenVertex) + 1),
+                 fmt::format("the z-buffer's {} transformed vertices", scene.vertices.size()));
   prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
   s.transform_ms = elapsed_ms(start);
 
   // Set up and bin.
   start = Clock::now();
   const TileGrid grid = make_tile_grid(camera.width, camera.height, options.subpixel_bits);
+  // One record per primitive (clipping may add a few), a tile count per chunk and tile.
+  const std::uint64_t chunk_count = (scene.triangles.size() + chunk_size_for(scene.triangles.size()) - 1) /
+                                    chunk_size_for(scene.triangles.size());
+  ledger.reserve(scene.triangles.size() * (sizeof(binned::Triangle) + 2) + chunk_count * grid.count() * sizeof(std::uint32_t),
+                 fmt::format("the z-buffer's set-up of {} triangles", scene.triangles.size()));
   m.set_up(scene, grid);
-  m.bin(grid);
+  m.bin(grid, ledger);
   s.setup_ms = elapsed_ms(start);
 
   // Rasterize tiles; each writes its own pixels of depth and id.

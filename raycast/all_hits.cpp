@@ -45,6 +45,7 @@ void record_and_reject(const RTCFilterFunctionNArguments* args) {
 
 struct AllHitsCaster::Impl {
   EmbreeErrors errors;
+  EmbreeMemory memory;  // outlives the device, whose monitor points at it
   DeviceHandle device;
   SceneHandle scene;
   glm::dvec3 local_origin{0.0};
@@ -63,41 +64,14 @@ struct AllHitsCaster::Impl {
   }
 };
 
-AllHitsCaster::AllHitsCaster(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+AllHitsCaster::AllHitsCaster(const Scene& scene, MemoryLedger* ledger) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.source = &scene;
-  create_device(m.device, m.errors);
+  create_device(m.device, m.errors, m.memory);
   const auto start = Clock::now();
-  m.scene.scene = rtcNewScene(m.device.device);
-  m.errors.check("rtcNewScene");
-  rtcSetSceneFlags(m.scene.scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(m.scene.scene, RTC_BUILD_QUALITY_HIGH);
   m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
-  // One geometry per mesh, float vertices relative to the local origin (as the primary caster).
-  for (const SceneMesh& mesh : scene.meshes) {
-    RTCGeometry geometry = rtcNewGeometry(m.device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), std::max<std::size_t>(mesh.vertex_count, 1)));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), mesh.triangle_count));
-    m.errors.check("allocating Embree geometry buffers");
-    for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
-      const glm::dvec3 p = scene.vertices[mesh.first_vertex + v] - m.local_origin;
-      vertices[3 * v + 0] = static_cast<float>(p.x);
-      vertices[3 * v + 1] = static_cast<float>(p.y);
-      vertices[3 * v + 2] = static_cast<float>(p.z);
-    }
-    for (std::uint32_t t = 0; t < mesh.triangle_count; ++t)
-      for (int k = 0; k < 3; ++k) indices[3 * t + k] = scene.triangles[mesh.first_triangle + t][k] - mesh.first_vertex;
-    rtcSetGeometryIntersectFilterFunction(geometry, &record_and_reject);
-    rtcCommitGeometry(geometry);
-    const unsigned geom_id = rtcAttachGeometry(m.scene.scene, geometry);
-    rtcReleaseGeometry(geometry);
-    SL_CHECK(geom_id == m.first_id_of_geometry.size());
-    m.first_id_of_geometry.push_back(mesh.first_triangle);
-  }
-  rtcCommitScene(m.scene.scene);
-  m.errors.check("building the Embree scene");
+  build_embree_scene(scene, m.local_origin, RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST, &record_and_reject, m.device,
+                     m.errors, m.memory, m.scene, m.first_id_of_geometry, ledger);
   m.build_ms = elapsed_ms(start);
 }
 
@@ -133,10 +107,11 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int 
   return layers;
 }
 
-Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats, std::uint64_t memory_budget_bytes) const {
+Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats, MemoryLedger* ledger) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
-  Frame frame = make_frame(camera.width, camera.height, memory_budget_bytes);
+  MemoryLedger own(0);
+  Frame frame = make_frame(camera.width, camera.height, ledger ? *ledger : own);
   const glm::vec3 background = background_linear();
   struct Counts {
     std::uint64_t hits = 0, max_layers = 0;

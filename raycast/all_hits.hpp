@@ -15,6 +15,7 @@
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include <sightline/frame.hpp>
+#include "core/memory_budget.hpp"
 #include "core/view_transform.hpp"
 #include <sightline/stats.hpp>
 
@@ -35,7 +36,8 @@ struct AllHitsStats {
 // construction. Embree errors become sightline::Error("embree", ...).
 class AllHitsCaster {
  public:
-  explicit AllHitsCaster(const Scene& scene);
+  // Builds its BVH; with a ledger, its memory is counted there.
+  explicit AllHitsCaster(const Scene& scene, MemoryLedger* ledger = nullptr);
   ~AllHitsCaster();
   AllHitsCaster(const AllHitsCaster&) = delete;
   AllHitsCaster& operator=(const AllHitsCaster&) = delete;
@@ -45,7 +47,7 @@ class AllHitsCaster {
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.
-  Frame render(const Camera& camera, AllHitsStats* stats = nullptr, std::uint64_t memory_budget_bytes = 0) const;
+  Frame render(const Camera& camera, AllHitsStats* stats = nullptr, MemoryLedger* ledger = nullptr) const;
 
   struct Impl;
 

@@ -1,10 +1,18 @@
-// RAII for Embree handles and the translation of Embree errors into sightline::Error.
+// RAII for Embree handles, the translation of Embree errors into sightline::Error, and the one
+// way a scene becomes an Embree scene (shared by the primary and the all-hits casters), with
+// Embree's memory counted in the work's MemoryLedger while it builds.
 #pragma once
 
+#include <atomic>
 #include <embree3/rtcore.h>
-
+#include <glm/vec3.hpp>
 #include <mutex>
 #include <string>
+#include <vector>
+
+#include <sightline/scene.hpp>
+
+#include "core/memory_budget.hpp"
 
 namespace sightline::raycast {
 
@@ -18,6 +26,14 @@ class EmbreeErrors {
  private:
   std::mutex mutex_;
   std::string first_;
+};
+
+// Embree's allocations, counted in a ledger while one is attached (during builds). Embree asks
+// before it allocates; a request past the budget is refused, which fails the build.
+struct EmbreeMemory {
+  std::atomic<MemoryLedger*> ledger{nullptr};
+  std::atomic<bool> refused{false};
+  static bool monitor(void* self, ssize_t bytes, bool post);
 };
 
 struct DeviceHandle {
@@ -34,7 +50,18 @@ struct SceneHandle {
   }
 };
 
-// A new device with the error callback installed. Throws Error when Embree cannot start.
-void create_device(DeviceHandle& handle, EmbreeErrors& errors);
+// A new device with the error callback and the memory monitor installed. Throws Error when
+// Embree cannot start.
+void create_device(DeviceHandle& handle, EmbreeErrors& errors, EmbreeMemory& memory);
+
+// The scene as an Embree scene: one triangle geometry per mesh (geomID = mesh index), float
+// vertices relative to local_origin, `filter` as every geometry's intersection filter when not
+// null. first_id_of_geometry receives each geometry's first primitive id. With a ledger, the
+// buffers are counted first and Embree's own allocations while it builds; throws
+// Error("memory budget", ...) when they would pass the budget, Error("embree", ...) for other
+// Embree failures.
+void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCBuildQuality quality, RTCSceneFlags flags,
+                        RTCFilterFunctionN filter, DeviceHandle& device, EmbreeErrors& errors, EmbreeMemory& memory,
+                        SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger);
 
 }  // namespace sightline::raycast

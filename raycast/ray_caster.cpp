@@ -50,6 +50,7 @@ TileShape tile_shape(int packet_size) {
 
 struct RayCaster::Impl {
   EmbreeErrors errors;
+  EmbreeMemory memory;  // outlives the device, whose monitor points at it
   DeviceHandle device;
   SceneHandle scene;
   glm::dvec3 local_origin{0.0};
@@ -76,43 +77,17 @@ struct RayCaster::Impl {
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
 
-RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLedger* ledger) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
   m.source = &scene;
   tile_shape(options.packet_size);  // validates
-  create_device(m.device, m.errors);
+  create_device(m.device, m.errors, m.memory);
   const auto start = Clock::now();
-  m.scene.scene = rtcNewScene(m.device.device);
-  m.errors.check("rtcNewScene");
-  rtcSetSceneFlags(m.scene.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-  rtcSetSceneBuildQuality(m.scene.scene, embree_quality(options.quality));
   m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
-
-  // One Embree geometry per mesh, geomID = mesh index, with its own vertices (float, local origin).
-  for (const SceneMesh& mesh : scene.meshes) {
-    RTCGeometry geometry = rtcNewGeometry(m.device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), std::max<std::size_t>(mesh.vertex_count, 1)));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), mesh.triangle_count));
-    m.errors.check("allocating Embree geometry buffers");
-    for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
-      const glm::dvec3 p = scene.vertices[mesh.first_vertex + v] - m.local_origin;
-      vertices[3 * v + 0] = static_cast<float>(p.x);
-      vertices[3 * v + 1] = static_cast<float>(p.y);
-      vertices[3 * v + 2] = static_cast<float>(p.z);
-    }
-    for (std::uint32_t t = 0; t < mesh.triangle_count; ++t)
-      for (int k = 0; k < 3; ++k) indices[3 * t + k] = scene.triangles[mesh.first_triangle + t][k] - mesh.first_vertex;
-    rtcCommitGeometry(geometry);
-    const unsigned geom_id = rtcAttachGeometry(m.scene.scene, geometry);
-    rtcReleaseGeometry(geometry);
-    SL_CHECK(geom_id == m.first_id_of_geometry.size());
-    m.first_id_of_geometry.push_back(mesh.first_triangle);
-  }
-  rtcCommitScene(m.scene.scene);
-  m.errors.check("building the Embree scene");
+  build_embree_scene(scene, m.local_origin, embree_quality(options.quality),
+                     options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE, nullptr, m.device, m.errors, m.memory,
+                     m.scene, m.first_id_of_geometry, ledger);
   m.build_ms = elapsed_ms(start);
 }
 
@@ -160,10 +135,11 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
   }
 }
 
-Frame RayCaster::render(const Camera& camera, RayCastStats* stats, std::uint64_t memory_budget_bytes) const {
+Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger* ledger) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
-  Frame frame = make_frame(camera.width, camera.height, memory_budget_bytes);
+  MemoryLedger own(0);
+  Frame frame = make_frame(camera.width, camera.height, ledger ? *ledger : own);
   const TileShape shape = tile_shape(m.options.packet_size);
   const int tiles_x = (camera.width + shape.width - 1) / shape.width;
   const int tiles_y = (camera.height + shape.height - 1) / shape.height;

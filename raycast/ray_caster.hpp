@@ -16,6 +16,8 @@
 #include <sightline/options.hpp>
 #include <sightline/stats.hpp>
 
+#include "core/memory_budget.hpp"
+
 namespace sightline::raycast {
 
 struct RayHit {
@@ -28,14 +30,16 @@ struct RayHit {
 // intersect() may be called from several threads. Embree errors become sightline::Error("embree", ...).
 class RayCaster {
  public:
-  RayCaster(const Scene& scene, const RayCastOptions& options = {});
+  // Builds the BVH; with a ledger, its memory is counted there (throws Error("memory budget", ...)
+  // past the budget).
+  RayCaster(const Scene& scene, const RayCastOptions& options = {}, MemoryLedger* ledger = nullptr);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
   // One ray per pixel centre, over 4x4 tiles on all threads (TBB). Deterministic: each pixel's
   // result depends on its own ray only. Precondition: validate_camera(camera) passed.
-  Frame render(const Camera& camera, RayCastStats* stats = nullptr, std::uint64_t memory_budget_bytes = 0) const;
+  Frame render(const Camera& camera, RayCastStats* stats = nullptr, MemoryLedger* ledger = nullptr) const;
 
   // Nearest hit of one ray (world space) with t in [t_near, t_far].
   std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,

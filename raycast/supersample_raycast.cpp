@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include "core/composite.hpp"
@@ -25,8 +26,19 @@ glm::dvec3 ray_direction(const ViewTransform& view, double sx, double sy) {
 
 LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
                                                 const SamplingSpec& spec, const PixelFilter& filter,
-                                                SupersampleStats* stats) {
+                                                SupersampleStats* stats, MemoryLedger* ledger) {
   validate_filter(filter);
+  {
+    MemoryLedger own(0);
+    MemoryLedger& l = ledger ? *ledger : own;
+    // The image, the shades, and the samples of one band of rows with the rows its filter reaches.
+    const int band_rows = std::min(camera.height, kBandRows + 2 * (static_cast<int>(std::ceil(filter.radius + 0.5)) - 1));
+    l.reserve(static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height) * sizeof(glm::dvec3) +
+                  scene.triangles.size() * sizeof(glm::dvec3) +
+                  static_cast<std::uint64_t>(band_rows) * static_cast<std::uint64_t>(camera.width) *
+                      static_cast<std::uint64_t>(spec.samples) * (sizeof(glm::dvec3) + sizeof(glm::dvec2)),
+              fmt::format("the {}x{} image of {} rays per pixel", camera.width, camera.height, spec.samples), "image");
+  }
   SupersampleStats local;
   SupersampleStats& s = stats ? *stats : local;
   s = {};

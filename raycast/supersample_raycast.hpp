@@ -21,6 +21,6 @@ namespace sightline::raycast {
 // Precondition: validate_camera(camera) passed; the caster was built from this scene.
 LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
                                                 const SamplingSpec& spec, const PixelFilter& filter,
-                                                SupersampleStats* stats = nullptr);
+                                                SupersampleStats* stats = nullptr, MemoryLedger* ledger = nullptr);
 
 }  // namespace sightline::raycast

@@ -72,6 +72,7 @@ class BspTree {
   const bsp::Tree& tree() const { return *tree_; }
 
  private:
+  friend struct BspTreeAccess;  // the engine's builds that count in a ledger of their own call
   std::shared_ptr<const bsp::Tree> tree_;
   std::uint64_t scene_triangles_ = 0, scene_vertices_ = 0;
 };

@@ -127,8 +127,10 @@ class Checker {
   // outlive the checker. Every const member function may run on several threads at once.
   explicit Checker(const Renderer& renderer);
 
-  // The reference frame: one Embree ray per pixel centre, depth refined in double.
-  Frame reference(const Camera& camera) const;
+  // The reference frame: one Embree ray per pixel centre, depth refined in double. Throws
+  // Error("image" or "memory budget", ...) when the frame (and the BVH, on first use) would pass
+  // the budget (0: 80% of physical memory).
+  Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0) const;
 
   // Classifies `frame` (rendered from `camera` with `subpixel_bits` of snapping) against
   // `reference`, or against the reference frame rendered now when it is null.

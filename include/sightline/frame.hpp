@@ -48,8 +48,8 @@ struct LinearImage {
   std::vector<glm::dvec3> color;
 };
 
-// A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error("image", ...) when the
-// frame and the working buffers that go with it would exceed the memory budget (0: 80% of RAM).
+// A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error("image", ...) when its
+// buffers alone would exceed the memory budget (0: 80% of RAM).
 Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes = 0);
 
 // Number of pixels with a hit.

@@ -88,6 +88,7 @@ struct BspBuildOptions {
   std::uint32_t candidates = 5;      // K >= 1
   std::uint64_t seed = 1;
   double max_fragment_ratio = 16.0;  // fragments / input triangles before the build gives up
+  std::uint64_t memory_budget_bytes = 0;  // what the build may allocate; 0: 80% of physical memory
 };
 
 }  // namespace sightline

@@ -83,8 +83,10 @@ struct Scene {
 // The composed transform is T * Rz * Ry * Rx * S. Throws Error naming the scene file (or the
 // mesh file) and the problem: JSON syntax errors with line and column, wrong types with the JSON
 // path of the field, missing mesh files, every reader error (bad syntax, truncation, indices out of
-// range, non-finite coordinates), no triangles, coordinates beyond the supported range.
-Scene load_scene(const std::filesystem::path& path);
+// range, non-finite coordinates), no triangles, coordinates beyond the supported range, and
+// Error(file, "needs about N MiB for ...") when the meshes would pass the memory budget (0: 80%
+// of physical memory).
+Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes = 0);
 
 // One mesh as a program holds it: positions and triangles (indices into `positions`), with its
 // object-to-world transform and look.

@@ -143,6 +143,9 @@ struct WarnockStats {
 struct RenderStats {
   Method method = Method::ZBuffer;
   double ms = 0.0;
+  // The most the call counted against the memory budget (frame, working buffers, and the BVH or
+  // BSP tree when this call built them): a budget of at least this much lets the same call run.
+  std::uint64_t memory_bytes = 0;
   std::variant<ZBufferStats, RayCastStats, PainterStats, DepthSortStats, ScanlineStats, WarnockStats> detail;
 };
 
@@ -188,6 +191,7 @@ struct SupersampleStats {
 
 struct AntiAliasStats {
   double ms = 0.0;
+  std::uint64_t memory_bytes = 0;  // as RenderStats::memory_bytes
   std::optional<ExactCoverageStats> exact;     // exact area sampling
   std::optional<SupersampleStats> supersample;  // supersampling
   std::optional<Method> visibility;            // what resolved the samples' visibility (ZBuffer or RayCast)

@@ -208,3 +208,31 @@ TEST_F(Cli, DiffImagesAreNamedFromTheCameraAndWrittenInsideTheDiffDir) {
 
 }  // namespace
 }  // namespace sightline::app
+
+namespace sightline::app {
+namespace {
+
+// The budget from --memory-limit (or SIGHTLINE_MEMORY_LIMIT_MB) holds on the default fast path and
+// leaves no output behind; raised, the same command runs.
+TEST_F(Cli, AMemoryLimitBelowTheFrameRefusesTheRenderAndWritesNothing) {
+  const CliResult r = run({"render", kDefaultScene, "--width", "4000", "--height", "4000", "--memory-limit", "100", "--out",
+                           path("f.png"), "--aov", path("f.exr")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("image: needs about 306 MiB for a 4000x4000 frame, more than the 100 MiB budget"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("f.png")));
+  EXPECT_FALSE(fs::exists(path("f.exr")));
+  ::setenv("SIGHTLINE_MEMORY_LIMIT_MB", "100", 1);
+  const CliResult env = run({"check", kDefaultScene, "--width", "4000", "--height", "4000", "--report", path("r.json")});
+  ::unsetenv("SIGHTLINE_MEMORY_LIMIT_MB");
+  EXPECT_EQ(env.status, 1);
+  EXPECT_NE(env.err.find("more than the 100 MiB budget"), std::string::npos) << env.err;
+  EXPECT_FALSE(fs::exists(path("r.json")));
+  const CliResult fits = run({"render", kDefaultScene, "--width", "400", "--height", "400", "--memory-limit", "100", "--out",
+                              path("f.png")});
+  EXPECT_EQ(fits.status, 0) << fits.err;
+  EXPECT_TRUE(fs::exists(path("f.png")));
+}
+
+}  // namespace
+}  // namespace sightline::app
