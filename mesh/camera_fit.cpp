@@ -5,7 +5,10 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include <sightline/error.hpp>
+#include <sightline/scene.hpp>
 
 namespace sightline {
 
@@ -50,6 +53,24 @@ Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::s
     fit_clip_planes(camera, bounds);
   }
   validate_camera(camera, subject);
+  return camera;
+}
+
+Camera scene_camera(const Scene& scene, const std::string& name, std::optional<int> width, std::optional<int> height) {
+  std::string names;
+  for (const NamedCamera& named : scene.cameras) {
+    if (named.name == name)
+      return resolve_camera(named.spec, scene.bounds, scene.source.string() + ": camera '" + name + "'", width, height);
+    names += (names.empty() ? "" : ", ") + named.name;
+  }
+  throw Error(scene.source.string(),
+              fmt::format("no camera '{}' ({})", name, names.empty() ? "the scene has no cameras" : "cameras: " + names));
+}
+
+Camera frame_scene(const Scene& scene, int width, int height, double fov_y_deg) {
+  if (scene.bounds.empty()) throw Error(scene.source.string(), "cannot frame an empty scene");
+  const Camera camera = frame_bounds(scene.bounds, width, height, fov_y_deg);
+  validate_camera(camera, scene.source.string() + ": automatic camera");
   return camera;
 }
 

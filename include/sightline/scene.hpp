@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <optional>
 #include <span>
 #include <glm/vec3.hpp>
 #include <string>
@@ -85,6 +86,20 @@ struct Scene {
 // path of the field, missing mesh files, every reader error (bad syntax, truncation, indices out of
 // range, non-finite coordinates), no triangles, coordinates beyond the supported range.
 Scene load_scene(const std::filesystem::path& path);
+
+// The scene's camera called `name`, completed as the command completes it: the spec's image size
+// (1024x768 when it has none) unless width/height are given, and clip planes fitted to the scene
+// bounds when the spec has none; then validated. Throws Error(source, "no camera '<name>' ...")
+// naming the scene's cameras when there is none of that name, and Error("<source>: camera
+// '<name>'", ...) when the completed camera is invalid.
+Camera scene_camera(const Scene& scene, const std::string& name, std::optional<int> width = std::nullopt,
+                    std::optional<int> height = std::nullopt);
+
+// A camera that sees the whole scene (the command's automatic camera): it looks at the centre of
+// the bounds from the +X +Y +Z octant, +Y up, from where the bounding sphere fits the field of
+// view, with clip planes fitted to the bounds. Throws Error(source, ...) for an empty scene and
+// what validate_camera throws (e.g. a size outside [1, kMaxImageSide]).
+Camera frame_scene(const Scene& scene, int width = 1024, int height = 768, double fov_y_deg = 45.0);
 
 // One mesh as a program holds it: positions and triangles (indices into `positions`), with its
 // object-to-world transform and look.

@@ -12,6 +12,7 @@ sightline_test_executable(mesh
     read_gltf_bad_input_test.cpp
     read_gltf_test.cpp
     read_stl_test.cpp
+    scene_camera_test.cpp
     scene_hash_test.cpp
     scene_loader_gltf_test.cpp
     scene_loader_test.cpp
