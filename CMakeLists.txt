@@ -19,6 +19,7 @@ option(SIGHTLINE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL
 option(SIGHTLINE_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(SIGHTLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIGHTLINE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies sanitizers)" OFF)
+option(SIGHTLINE_PYTHON "Build the Python module (python/) when pybind11, Python 3 and numpy are found" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -36,6 +37,7 @@ add_subdirectory(engine)
 include(SightlineLibrary)
 
 add_subdirectory(app)
+add_subdirectory(python)
 include(SightlinePackage)
 
 if(SIGHTLINE_BUILD_TESTS)

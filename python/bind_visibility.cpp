@@ -1,0 +1,104 @@
+// Renderer.visible_faces (per-face visibility over many views, sightline/visibility.hpp) and
+// Renderer.cast_rays (Renderer::intersect over arrays of rays, in Open3D's RaycastingScene shape).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include <sightline/renderer.hpp>
+#include <sightline/visibility.hpp>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "errors.hpp"
+#include "options.hpp"
+#include "progress.hpp"
+
+namespace sightline::python {
+namespace {
+
+// A uint32 [n] array that owns `values` (moved into a capsule, no copy).
+py::array owned_ids(std::vector<std::uint32_t>&& values) {
+  auto owned = std::make_unique<std::vector<std::uint32_t>>(std::move(values));
+  const std::vector<std::uint32_t>& v = *owned;
+  const py::capsule owner(owned.get(), [](void* p) { delete static_cast<std::vector<std::uint32_t>*>(p); });
+  owned.release();
+  return view_of(v.data(), {static_cast<py::ssize_t>(v.size())}, owner, true);
+}
+
+py::object visible_faces(const Renderer& renderer, py::handle cameras, const std::string& method, bool per_view,
+                         py::object progress, const py::kwargs& kwargs) {
+  const std::vector<Camera> list = py::isinstance<Camera>(cameras) ? std::vector<Camera>{cameras.cast<Camera>()}
+                                                                    : cameras_from(cameras, false);
+  const Method m = method_from(method);
+  const RenderOptions options = render_options_from(kwargs, "visible_faces");
+  ProgressBridge bridge(std::move(progress));
+  FaceVisibility result = bridge.run(
+      [&](const Progress& p) { return sightline::visible_faces(renderer, list, m, options, per_view, p); });
+  py::array counts = owned_ids(std::move(result.views_seeing));
+  if (!per_view) return counts;
+  py::list sets;
+  for (std::vector<std::uint32_t>& seen : result.per_view) sets.append(owned_ids(std::move(seen)));
+  return py::make_tuple(counts, sets);
+}
+
+py::dict cast_rays(const Renderer& renderer, py::handle rays_in) {
+  const py::array a = as_array(rays_in);
+  if (a.ndim() < 1 || a.shape(a.ndim() - 1) != 6)
+    raise_value_error("rays: expected an array of shape [..., 6] (origin xyz, direction xyz), got " +
+                      py::repr(a.attr("shape")).cast<std::string>());
+  if (a.dtype().kind() != 'f')
+    raise_value_error("rays: expected float32 or float64 values, got " + py::str(a.dtype()).cast<std::string>());
+  const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  const std::size_t n = static_cast<std::size_t>(values.size() / 6);
+  std::vector<Ray> rays(n);
+  const double* v = values.data();
+  for (std::size_t i = 0; i < n; ++i, v += 6) {
+    rays[i].origin = {v[0], v[1], v[2]};
+    rays[i].direction = {v[3], v[4], v[5]};
+  }
+  std::vector<RayHit> hits;
+  {
+    py::gil_scoped_release release;
+    hits = renderer.intersect(rays);
+  }
+  // Open3D's RaycastingScene.cast_rays: t_hit float32 (inf for a miss), ids uint32 (0xFFFFFFFF for a miss).
+  std::vector<py::ssize_t> shape(a.shape(), a.shape() + a.ndim() - 1);
+  py::array_t<float> t_hit(shape);
+  py::array_t<std::uint32_t> primitive_ids(shape), geometry_ids(shape);
+  float* t = t_hit.mutable_data();
+  std::uint32_t* prim = primitive_ids.mutable_data();
+  std::uint32_t* geom = geometry_ids.mutable_data();
+  const Scene& scene = renderer.scene();
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = static_cast<float>(hits[i].t);  // Embree's float32 distance, exactly
+    prim[i] = hits[i].id;
+    geom[i] = hits[i].id == kNoHit ? kNoHit : scene.triangle_mesh[hits[i].id];
+  }
+  py::dict out;
+  out["t_hit"] = t_hit;
+  out["primitive_ids"] = primitive_ids;
+  out["geometry_ids"] = geometry_ids;
+  return out;
+}
+
+}  // namespace
+
+void bind_visibility(py::module_& m) {
+  auto renderer = py::reinterpret_borrow<py::class_<Renderer>>(m.attr("Renderer"));
+  static const std::string doc = std::string(
+      "For every triangle, how many of `cameras` see it (win at least one pixel centre): uint32 [M]. With "
+      "per_view=True, (counts, [the sorted visible ids of each view, uint32]). Each view renders ids only, on all "
+      "threads; progress: callable(done_views, total) (False cancels: sightline.Cancelled). Render options: ") +
+      kRenderOptionsDoc;
+  renderer.def("visible_faces", &visible_faces, py::arg("cameras"), py::arg("method") = "zbuffer", py::kw_only(),
+               py::arg("per_view") = false, py::arg("progress") = py::none(), doc.c_str());
+  renderer.def("cast_rays", &cast_rays, py::arg("rays"),
+               "The nearest hit of each ray (Embree, watertight), as Open3D's RaycastingScene.cast_rays returns it: "
+               "rays [..., 6] (origin, direction; t in units of the direction's length, from 0 to inf) -> "
+               "{'t_hit': float32 [...] (inf: miss), 'primitive_ids': uint32 [...] (0xFFFFFFFF: miss), "
+               "'geometry_ids': uint32 [...] (the mesh index)}. ValueError for a bad shape, a non-finite or zero ray.");
+}
+
+}  // namespace sightline::python

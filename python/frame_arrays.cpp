@@ -1,0 +1,73 @@
+// Frames -> numpy views owned by capsules (python/frame_arrays.hpp).
+#include "frame_arrays.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "arrays.hpp"
+#include "errors.hpp"
+
+namespace sightline::python {
+namespace {
+
+template <class T>
+py::capsule owning_capsule(std::unique_ptr<T> owned, const char* name) {
+  // The destructor gets the capsule object back, and asks it for its pointer under its own name.
+  T* raw = owned.release();
+  try {
+    return py::capsule(raw, name, [](PyObject* capsule) {
+      delete static_cast<T*>(PyCapsule_GetPointer(capsule, PyCapsule_GetName(capsule)));
+    });
+  } catch (...) {
+    delete raw;
+    throw;
+  }
+}
+
+FrameArrays views(const float* depth, const std::uint32_t* id, const ColorPixel* color, std::vector<py::ssize_t> shape,
+                  const py::capsule& owner) {
+  FrameArrays out;
+  out.depth = view_of(depth, shape, owner, true);
+  out.id = view_of(id, shape, owner, true);
+  if (color) {
+    shape.push_back(kColorChannels);
+    out.color = view_of(reinterpret_cast<const ColorChannel*>(color), shape, owner, true);
+  } else {
+    out.color = py::none();
+  }
+  return out;
+}
+
+}  // namespace
+
+FrameArrays frame_arrays(Frame&& frame) {
+  auto owned = std::make_unique<Frame>(std::move(frame));
+  const Frame& f = *owned;
+  const bool has_color = f.color.size() == f.pixel_count() && f.pixel_count() > 0;
+  const py::capsule owner = owning_capsule(std::move(owned), "sightline.Frame");
+  return views(f.depth.data(), f.id.data(), has_color ? f.color.data() : nullptr, {f.height, f.width}, owner);
+}
+
+FrameBatchBuffers::FrameBatchBuffers(std::size_t views, int width, int height, bool color)
+    : views_(views), width_(width), height_(height), color_(color), buffers_(std::make_unique<Buffers>()) {
+  const std::size_t n = views * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  buffers_->depth.resize(n);
+  buffers_->id.resize(n);
+  if (color) buffers_->color.resize(n);
+}
+
+void FrameBatchBuffers::store(std::size_t index, const Frame& frame) {
+  const std::size_t n = frame.pixel_count();
+  std::copy_n(frame.depth.data(), n, buffers_->depth.data() + index * n);
+  std::copy_n(frame.id.data(), n, buffers_->id.data() + index * n);
+  if (color_ && frame.color.size() == n) std::copy_n(frame.color.data(), n, buffers_->color.data() + index * n);
+}
+
+FrameArrays FrameBatchBuffers::release() {
+  const Buffers& b = *buffers_;
+  const py::capsule owner = owning_capsule(std::move(buffers_), "sightline.FrameBatch");
+  return views(b.depth.data(), b.id.data(), color_ ? b.color.data() : nullptr,
+               {static_cast<py::ssize_t>(views_), height_, width_}, owner);
+}
+
+}  // namespace sightline::python
