@@ -25,6 +25,8 @@ if(numpy_missing)
   message(STATUS "Sightline Python module: off (numpy not importable by ${Python3_EXECUTABLE}; Debian: python3-numpy)")
   return()
 endif()
+# For tests/python, a sibling directory that does not see this one's find_package results.
+set(SIGHTLINE_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The Python the sightline module is built for")
 message(STATUS "Sightline Python module: on, for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
 
 set(SIGHTLINE_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/sightline)

@@ -27,10 +27,10 @@ void require_shape(const py::array& a, const char* name, std::initializer_list<p
   if (!ok) raise_value_error(std::string(name) + ": expected an array of shape " + wanted + ", got shape " + shape_text(a));
 }
 
-void require_float(const py::array& a, const char* name) {
+void require_real(const py::array& a, const char* name) {
   const char kind = a.dtype().kind();
-  if (kind != 'f' || (a.itemsize() != 4 && a.itemsize() != 8))
-    raise_value_error(std::string(name) + ": expected float32 or float64 values, got " + dtype_text(a));
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    raise_value_error(std::string(name) + ": expected real numbers (a float or integer dtype), got " + dtype_text(a));
 }
 
 }  // namespace
@@ -42,7 +42,7 @@ py::array as_array(py::handle obj) {
 std::vector<glm::dvec3> points_from(py::handle obj, const char* name) {
   const py::array a = as_array(obj);
   require_shape(a, name, {-1, 3}, "[N, 3]");
-  require_float(a, name);
+  require_real(a, name);
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   const auto v = values.unchecked<2>();
   std::vector<glm::dvec3> points(static_cast<std::size_t>(v.shape(0)));
@@ -83,9 +83,7 @@ std::vector<double> floats_from(py::handle obj, const char* name, std::size_t n)
   if (a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(n))
     raise_value_error(std::string(name) + ": expected " + std::to_string(n) + " values (shape [" + std::to_string(n) +
                       "]), got shape " + shape_text(a));
-  const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u')
-    raise_value_error(std::string(name) + ": expected numbers, got " + dtype_text(a));
+  require_real(a, name);
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   return {values.data(), values.data() + n};
 }
@@ -102,9 +100,7 @@ glm::mat<N, N, double> matrix_from(py::handle obj, const char* name) {
   const py::array a = as_array(obj);
   const std::string wanted = "[" + std::to_string(N) + ", " + std::to_string(N) + "]";
   require_shape(a, name, {N, N}, wanted.c_str());
-  const char kind = a.dtype().kind();
-  if (kind != 'f' && kind != 'i' && kind != 'u')
-    raise_value_error(std::string(name) + ": expected numbers, got " + dtype_text(a));
+  require_real(a, name);
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   const auto v = values.unchecked<2>();
   glm::mat<N, N, double> m(1.0);

@@ -23,18 +23,19 @@ namespace py = pybind11;
 // numpy.asarray(obj), so lists and tuples are accepted too.
 py::array as_array(py::handle obj);
 
-// A float32 or float64 array of shape [N, 3] (N may be 0). ValueError naming `name` otherwise.
+// A real array (float32, float64 or any float or integer dtype, read as float64) of shape [N, 3]
+// (N may be 0). ValueError naming `name` otherwise.
 std::vector<glm::dvec3> points_from(py::handle obj, const char* name);
 
 // An integer array of shape [M, 3] with entries in [0, 2^32 - 1] (whether they index an existing
 // vertex is the engine's check). ValueError naming `name` otherwise.
 std::vector<Triangle> triangles_from(py::handle obj, const char* name);
 
-// A float array of exactly `n` values (any shape with n elements is refused: it must be [n]).
+// A real array of exactly `n` values, of shape [n].
 std::vector<double> floats_from(py::handle obj, const char* name, std::size_t n);
 glm::dvec3 vec3_from(py::handle obj, const char* name);
 
-// A square float matrix of shape [n, n], as written (row-major) -> glm (column-major).
+// A real matrix of shape [n, n], as written (row-major) -> glm (column-major).
 glm::dmat3 mat3_from(py::handle obj, const char* name);
 glm::dmat4 mat4_from(py::handle obj, const char* name);
 

@@ -84,7 +84,7 @@ py::dict report_of(const MeshReport& r) {
 
 const char* const kMeshDoc = R"(One mesh given as arrays, checked when it is made.
 
-vertices: float32 or float64 array [N, 3] in object space; faces: integer array [M, 3] of vertex
+vertices: float32 or float64 (or integer) array [N, 3] in object space; faces: integer array [M, 3] of vertex
 indices (counter-clockwise = front); transform: 4x4 object-to-world matrix as written (row-major,
 affine; default identity); color: linear RGB in [0, 1] (default 0.8 grey); opacity in [0, 1]
 (1 = opaque). Shape and dtype errors are ValueError here; index range, NaN and colour errors are

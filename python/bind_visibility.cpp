@@ -48,8 +48,8 @@ py::dict cast_rays(const Renderer& renderer, py::handle rays_in) {
   if (a.ndim() < 1 || a.shape(a.ndim() - 1) != 6)
     raise_value_error("rays: expected an array of shape [..., 6] (origin xyz, direction xyz), got " +
                       py::repr(a.attr("shape")).cast<std::string>());
-  if (a.dtype().kind() != 'f')
-    raise_value_error("rays: expected float32 or float64 values, got " + py::str(a.dtype()).cast<std::string>());
+  if (const char kind = a.dtype().kind(); kind != 'f' && kind != 'i' && kind != 'u')
+    raise_value_error("rays: expected real numbers (a float or integer dtype), got " + py::str(a.dtype()).cast<std::string>());
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   const std::size_t n = static_cast<std::size_t>(values.size() / 6);
   std::vector<Ray> rays(n);
