@@ -1,11 +1,17 @@
 #include <sightline/visibility.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
 #include "core/invariant.hpp"
+#include "engine/progress_runner_p.hpp"
+#include "engine/renderer_p.hpp"
 
 namespace sightline {
 
@@ -28,18 +34,39 @@ void count_visible_triangles(const Frame& frame, std::span<std::uint32_t> counts
 
 FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method,
                              const RenderOptions& options, bool per_view, const Progress& progress) {
+  // Views render at once, one per worker (and each frame's own parallel loops nest inside): small
+  // frames use cores that one frame alone leaves idle. Counts are per-worker sums, so the result
+  // does not depend on the schedule.
   RenderOptions ids_only = options;
   ids_only.color = false;
+  ids_only.threads = 0;  // the arena below already has options.threads workers
+  const std::size_t triangles = renderer.scene().triangles.size();
   FaceVisibility out;
-  out.views_seeing.assign(renderer.scene().triangles.size(), 0);
-  for (const Camera& camera : cameras) {
-    const RenderResult r = renderer.render(camera, method, ids_only);
-    std::vector<std::uint32_t> seen = visible_triangles(r.frame);
-    for (const std::uint32_t id : seen) ++out.views_seeing[id];
-    if (per_view) out.per_view.push_back(std::move(seen));
-    ++out.views;
-    if (progress && !progress(out.views, cameras.size())) throw Cancelled("visible_faces");
-  }
+  out.views = cameras.size();
+  if (per_view) out.per_view.resize(cameras.size());
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> counts([&] { return std::vector<std::uint32_t>(triangles, 0); });
+  std::atomic<std::uint64_t> done{0};
+  std::atomic<bool> cancel{false};
+  const auto work = [&] {
+    run_on_threads(options.threads, [&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cameras.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i < r.end() && !cancel.load(std::memory_order_relaxed); ++i) {
+          std::vector<std::uint32_t> seen = visible_triangles(renderer.render(cameras[i], method, ids_only).frame);
+          std::vector<std::uint32_t>& mine = counts.local();
+          for (const std::uint32_t id : seen) ++mine[id];
+          if (per_view) out.per_view[i] = std::move(seen);
+          done.fetch_add(1, std::memory_order_relaxed);
+        }
+      });
+      return 0;
+    });
+    if (cancel.load()) throw Cancelled("visible_faces");
+    return 0;
+  };
+  engine::run_with_progress(progress, cancel, work, [&] { return std::pair{done.load(), std::uint64_t{cameras.size()}}; });
+  out.views_seeing.assign(triangles, 0);
+  for (const std::vector<std::uint32_t>& c : counts)
+    for (std::size_t t = 0; t < triangles; ++t) out.views_seeing[t] += c[t];
   return out;
 }
 

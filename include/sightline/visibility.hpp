@@ -30,8 +30,9 @@ struct FaceVisibility {
 };
 
 // Renders every camera with `method` (ids and depth only) and counts, per triangle, the views that
-// see it; per_view also keeps each view's visible set. Views are rendered one after another, each
-// on all threads; progress counts views (Cancelled when it returns false).
+// see it; per_view also keeps each view's visible set, in camera order. Views are rendered several
+// at once on options.threads workers (0: all cores); the result does not depend on it. Progress
+// counts views finished (Cancelled when it returns false). Throws what Renderer::render throws.
 FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method = Method::ZBuffer,
                              const RenderOptions& options = {}, bool per_view = false, const Progress& progress = {});
 

@@ -32,7 +32,7 @@ def test_file_calls_raise_os_error_and_the_same_problem_in_memory_is_a_value_err
 
 
 def test_a_callback_that_raises_stops_the_work_and_its_exception_propagates(default_scene, default_renderer):
-    cameras = [default_scene.cameras["main"]] * 5
+    cameras = [default_scene.cameras["main"]] * 200
     calls = []
 
     def broken(done, total):
@@ -41,17 +41,17 @@ def test_a_callback_that_raises_stops_the_work_and_its_exception_propagates(defa
 
     with pytest.raises(KeyError, match="from the callback"):
         default_renderer.visible_faces(cameras, progress=broken)
-    assert calls == [(1, 5)]
+    assert len(calls) == 1 and calls[0][0] < 200  # stopped early, not called again
     # The renderer is still usable afterwards.
     assert default_renderer.visible_faces(cameras[:1]).sum() > 0
 
 
 def test_only_false_cancels_other_answers_continue(default_scene, default_renderer):
-    cameras = [default_scene.cameras["main"]] * 3
+    cameras = [sightline.Camera.framing(default_scene, 320, 240)] * 100
     for answer in (None, True, 1, "yes", 0):
         seen = []
         default_renderer.visible_faces(cameras, progress=lambda d, t: seen.append(d) or answer)
-        assert seen == [1, 2, 3], answer
+        assert seen[-1] == 100, answer
 
 
 def test_ctrl_c_interrupts_long_work_without_a_callback():

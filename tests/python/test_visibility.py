@@ -45,10 +45,12 @@ def test_per_view_gives_each_views_sorted_visible_ids(default_scene, default_ren
 
 def test_progress_counts_views_and_false_cancels(default_scene, default_renderer):
     seen = []
-    default_renderer.visible_faces(orbit(default_scene, 4), progress=lambda d, t: seen.append((d, t)))
-    assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    cameras = orbit(default_scene, 400)
+    default_renderer.visible_faces(cameras, progress=lambda d, t: seen.append((d, t)))
+    assert seen[-1] == (400, 400)  # about ten times a second, and once at the end
+    assert all(t == 400 for _, t in seen) and [d for d, _ in seen] == sorted(d for d, _ in seen)
     with pytest.raises(sightline.Cancelled, match="^visible_faces: cancelled$"):
-        default_renderer.visible_faces(orbit(default_scene, 4), progress=lambda d, t: d < 2)
+        default_renderer.visible_faces(orbit(default_scene, 4000), progress=lambda d, t: False)
 
 
 def test_visible_faces_releases_the_gil(default_scene, default_renderer):

@@ -1,0 +1,3 @@
+sightline_test_executable(engine
+  SOURCES
+    visibility_test.cpp)
