@@ -38,6 +38,7 @@ pybind11_add_module(sightline_python MODULE NO_EXTRAS
   bind_check.cpp
   bind_renderer.cpp
   bind_scene.cpp
+  bind_timing.cpp
   bind_visibility.cpp
   errors.cpp
   frame_arrays.cpp

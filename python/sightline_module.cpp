@@ -31,4 +31,5 @@ PYBIND11_MODULE(_sightline, m) {
   bind_renderer(m);
   bind_check(m);
   bind_visibility(m);
+  bind_timing(m);
 }
