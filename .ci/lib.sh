@@ -10,7 +10,8 @@ LOG_DIR=$BUILD_DIR/logs
 PACKAGES=(cmake ninja-build g++ pkg-config
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
-  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack)
+  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
@@ -45,7 +46,9 @@ ccache_launcher() {  # prints the CMake flag that uses ccache, when it is instal
 
 configure_and_build() {
   if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
-    run_logged configure cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $(ccache_launcher)
+    # Debian's Python, the one the python3-* packages above install into (python/ and tests/python).
+    run_logged configure cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $(ccache_launcher) \
+      -DPython3_EXECUTABLE=/usr/bin/python3
   fi
   # Leave a core free for the rest of the machine only if there are many; builds use all of them.
   run_logged build cmake --build "$BUILD_DIR" --parallel "$(nproc)"
