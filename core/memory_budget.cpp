@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <sightline/error.hpp>
+#include <sightline/memory.hpp>
 
 namespace sightline {
 
@@ -23,6 +24,11 @@ void MemoryBudget::require(std::uint64_t needed, const std::string& what, const 
   if (needed > budget)
     throw Error(subject, fmt::format("needs about {} MiB for {}, more than the {} MiB budget", (needed + (1u << 20) - 1) >> 20,
                                      what, budget >> 20));
+}
+
+void require_memory(std::uint64_t bytes, const std::string& what, std::uint64_t memory_budget_bytes,
+                    const std::string& subject) {
+  MemoryBudget{memory_budget_bytes}.require(bytes, what, subject);
 }
 
 }  // namespace sightline

@@ -62,7 +62,7 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
   PyFrameBatch batch;
   batch.cameras = cameras_from(cameras, true);
   const Camera& first = batch.cameras.front();
-  FrameBatchBuffers buffers(batch.cameras.size(), first.width, first.height, options.color);
+  FrameBatchBuffers buffers(batch.cameras.size(), first.width, first.height, options.color, options.memory_budget_bytes);
   std::vector<RenderStats> stats(batch.cameras.size());
   batch.composited.resize(batch.cameras.size());
   {

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
+
+#include <sightline/memory.hpp>
 
 #include "arrays.hpp"
 #include "errors.hpp"
@@ -48,9 +51,15 @@ FrameArrays frame_arrays(Frame&& frame) {
   return views(f.depth.data(), f.id.data(), has_color ? f.color.data() : nullptr, {f.height, f.width}, owner);
 }
 
-FrameBatchBuffers::FrameBatchBuffers(std::size_t views, int width, int height, bool color)
+FrameBatchBuffers::FrameBatchBuffers(std::size_t views, int width, int height, bool color,
+                                     std::uint64_t memory_budget_bytes)
     : views_(views), width_(width), height_(height), color_(color), buffers_(std::make_unique<Buffers>()) {
   const std::size_t n = views * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  // Refused before allocating, as the engine refuses a frame: an error, not the OOM killer.
+  const std::uint64_t pixel_bytes = sizeof(float) + sizeof(std::uint32_t) + (color ? sizeof(ColorPixel) : 0);
+  require_memory(n * pixel_bytes,
+                 "a batch of " + std::to_string(views) + " frames of " + std::to_string(width) + "x" + std::to_string(height),
+                 memory_budget_bytes, "cameras");
   buffers_->depth.resize(n);
   buffers_->id.resize(n);
   if (color) buffers_->color.resize(n);

@@ -14,6 +14,7 @@
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
 #include <sightline/frame.hpp>
+#include <sightline/memory.hpp>
 #include <sightline/method.hpp>
 #include <sightline/options.hpp>
 #include <sightline/progress.hpp>

@@ -3,5 +3,6 @@ sightline_test_executable(core
     exact_orient_test.cpp
     exact_predicates_test.cpp
     frame_test.cpp
+    memory_test.cpp
     pixel_filter_test.cpp
   DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)
