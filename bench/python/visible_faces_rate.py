@@ -4,6 +4,8 @@ mesh (objects/nefertiti.ply, 99,938 triangles), cameras on a sphere around it.
     PYTHONPATH=build/python /usr/bin/python3 bench/python/visible_faces_rate.py [--views 1000] [--runs 3]
 
 Reports each run's rate and the median; also the per-frame cost from the engine's statistics.
+--one-at-a-time calls visible_faces once per view instead (each frame alone on all threads, as
+the engine rendered views before it rendered several at once), for comparison.
 """
 
 import argparse
@@ -25,6 +27,7 @@ def main():
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=480)
     parser.add_argument("--threads", type=int, default=0, help="RenderOptions.threads (0: all cores)")
+    parser.add_argument("--one-at-a-time", action="store_true", help="one visible_faces call per view")
     args = parser.parse_args()
     path = shared_mesh(args.mesh)
     if path is None:
@@ -41,7 +44,10 @@ def main():
     rates = []
     for run in range(args.runs):
         start = time.perf_counter()
-        counts = renderer.visible_faces(cameras, threads=args.threads)
+        if args.one_at_a_time:
+            counts = sum(renderer.visible_faces(c, threads=args.threads) for c in cameras)
+        else:
+            counts = renderer.visible_faces(cameras, threads=args.threads)
         seconds = time.perf_counter() - start
         rates.append(args.views / seconds)
         print(f"run {run + 1}: {seconds:.2f} s, {rates[-1]:.0f} views/s; "
