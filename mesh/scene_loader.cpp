@@ -18,6 +18,7 @@
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
 #include "mesh/read_file_p.hpp"
+#include "mesh/transform_check.hpp"
 #include "mesh/read_gltf.hpp"
 
 namespace sightline {
@@ -78,12 +79,7 @@ glm::dmat4 parse_transform(const JsonField& field) {
   else
     field.fail(fmt::format("expected a 4x4 array of rows or an object with translate, rotate_deg and scale, got {}",
                            field.json().type_name()));
-  // Singular: the linear part's determinant is zero relative to the size of its columns.
-  const glm::dmat3 linear(m);
-  const double det = glm::determinant(linear);
-  const double scale = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
-  if (!std::isfinite(det) || !(std::abs(det) > 1e-12 * scale))
-    field.fail(fmt::format("the matrix is singular (determinant {})", det));
+  if (const std::optional<std::string> problem = transform_problem(m)) field.fail(*problem);
   return m;
 }
 
@@ -167,6 +163,7 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
     const glm::dvec3 p(entry.transform * glm::dvec4(data.positions[v], 1.0));
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw Error(entry.file.string(), fmt::format("vertex {} is not finite after the mesh's transform", v));
+    check_coordinate_range(p, v, entry.file.string(), " after the mesh's transform");
     scene.vertices.push_back(p);
   }
   const std::span<const glm::dvec3> world(scene.vertices.data() + mesh.first_vertex, mesh.vertex_count);

@@ -122,7 +122,8 @@ void bind_frames(py::module_& m) {
           "uint32 [H, W]: primitive id (index into Scene.faces), 0xFFFFFFFF (NO_HIT) where nothing is hit.")
       .def_property_readonly(
           "color", [](const PyFrame& f) { return f.arrays.color; },
-          "uint8 [H, W, 4]: RGBA8 sRGB, flat Lambert shading with a head light; None when rendered with color=False.")
+          "float32 [H, W, 3]: linear RGB (light, not sRGB codes), flat Lambert shading with a head light; None "
+          "when rendered with color=False.")
       .def_readonly("camera", &PyFrame::camera, "The camera of the view.")
       .def_property_readonly(
           "width", [](const PyFrame& f) { return f.camera.width; }, "Image width in pixels.")
@@ -138,14 +139,14 @@ void bind_frames(py::module_& m) {
       });
 
   py::class_<PyFrameBatch>(m, "FrameBatch",
-                           "B views of one size: depth, id and color are [B, H, W] (color [B, H, W, 4]) arrays, one "
+                           "B views of one size: depth, id and color are [B, H, W] (color [B, H, W, 3]) arrays, one "
                            "allocation each, owned by a capsule; batch[i] is view i as a Frame (views of these arrays).")
       .def_property_readonly(
           "depth", [](const PyFrameBatch& b) { return b.arrays.depth; }, "float32 [B, H, W], inf where nothing is hit.")
       .def_property_readonly(
           "id", [](const PyFrameBatch& b) { return b.arrays.id; }, "uint32 [B, H, W], 0xFFFFFFFF where nothing is hit.")
       .def_property_readonly(
-          "color", [](const PyFrameBatch& b) { return b.arrays.color; }, "uint8 [B, H, W, 4] RGBA8 sRGB, or None.")
+          "color", [](const PyFrameBatch& b) { return b.arrays.color; }, "float32 [B, H, W, 3] linear RGB, or None.")
       .def_readonly("cameras", &PyFrameBatch::cameras, "The cameras, in order.")
       .def_readonly("stats", &PyFrameBatch::stats, "Per view, as Frame.stats.")
       .def("__len__", [](const PyFrameBatch& b) { return b.cameras.size(); }, "Number of views.")

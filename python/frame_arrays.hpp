@@ -2,9 +2,9 @@
 // it, and depth, id and color are views whose base is that capsule. A batch of views is one
 // allocation per buffer ([B, H, W]), each view's frame copied in once as it is rendered.
 //
-// The colour is the one place that knows the frame's colour format: today Frame::color is RGBA8
-// sRGB (uint8 [H, W, 4]); issue 14 makes it linear float RGB, and then only ColorChannel and
-// kColorChannels below (and the stub's dtype) change.
+// The colour is the one place that knows the frame's colour format: Frame::color is linear RGB in
+// float32 (issue 14), so `color` is float32 [H, W, 3]; another format changes only ColorChannel and
+// kColorChannels below (and the stub's dtype).
 #pragma once
 
 #include <cstdint>
@@ -19,8 +19,8 @@ namespace sightline::python {
 
 namespace py = pybind11;
 
-using ColorChannel = std::uint8_t;  // issue 14: float
-inline constexpr int kColorChannels = 4;  // issue 14: 3
+using ColorChannel = float;  // linear light
+inline constexpr int kColorChannels = 3;  // R, G, B
 using ColorPixel = decltype(Frame::color)::value_type;
 static_assert(sizeof(ColorPixel) == kColorChannels * sizeof(ColorChannel), "the colour view must match Frame::color");
 

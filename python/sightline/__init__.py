@@ -7,7 +7,7 @@ against each other pixel by pixel. Frames come back as numpy views of the engine
     scene = sightline.Scene.load("data/default/scene.json")
     renderer = sightline.Renderer(scene)
     frame = renderer.render(scene.cameras["main"])
-    frame.depth, frame.id, frame.color   # float32 [H, W], uint32 [H, W], uint8 [H, W, 4]
+    frame.depth, frame.id, frame.color   # float32 [H, W], uint32 [H, W], float32 [H, W, 3] linear RGB
 
 Errors: sightline.Cancelled when a progress callback returns False; OSError from calls that
 read or write a file (Scene.load, BspTree.load / save / read_info); ValueError for any other bad

@@ -48,8 +48,8 @@ def test_frames_equal_the_commands_exr_output_bit_for_bit(command, default_scene
     np.testing.assert_array_equal(frame.id, written["id"])
     # Depth compared as bit patterns: equal floats, equal infinities, nothing rounded.
     np.testing.assert_array_equal(frame.depth.view(np.uint32), written["Z"].view(np.uint32))
-    # The EXR's colour is half(code / 255) of the frame's 8-bit sRGB codes (raster/image_io.cpp).
-    halves = (frame.color[..., :3].astype(np.float32) / np.float32(255)).astype(np.float16)
+    # The EXR holds the frame's linear colour as half floats (rounded to nearest even, as numpy does).
+    halves = frame.color.astype(np.float16)
     for channel, name in enumerate("RGB"):
         np.testing.assert_array_equal(halves[..., channel].view(np.uint16), written[name].view(np.uint16))
     assert (frame.id != sightline.NO_HIT).sum() > 0.3 * frame.id.size
@@ -59,7 +59,7 @@ def test_arrays_are_views_of_the_engine_frame_owned_by_a_capsule(default_scene, 
     frame = default_renderer.render(default_scene.cameras["main"])
     assert frame.depth.dtype == np.float32 and frame.depth.shape == (540, 960)
     assert frame.id.dtype == np.uint32 and frame.id.shape == (540, 960)
-    assert frame.color.dtype == np.uint8 and frame.color.shape == (540, 960, 4)
+    assert frame.color.dtype == np.float32 and frame.color.shape == (540, 960, 3)
     owners = {id(base_chain_end(a)) for a in (frame.depth, frame.id, frame.color)}
     assert len(owners) == 1  # one capsule owns all three buffers
     assert capsule_name(base_chain_end(frame.depth)) == "sightline.Frame"
@@ -87,7 +87,7 @@ def test_a_batch_is_one_allocation_per_buffer_equal_to_single_frames(default_sce
     cameras.append(sightline.Camera.framing(default_scene, 640, 480))
     batch = default_renderer.render(cameras)
     assert len(batch) == 3
-    assert batch.depth.shape == batch.id.shape == (3, 480, 640) and batch.color.shape == (3, 480, 640, 4)
+    assert batch.depth.shape == batch.id.shape == (3, 480, 640) and batch.color.shape == (3, 480, 640, 3)
     assert capsule_name(base_chain_end(batch.depth)) == "sightline.FrameBatch"
     assert batch.depth.flags.c_contiguous and batch.depth.base is base_chain_end(batch.id)
     for i, camera in enumerate(cameras):
@@ -114,6 +114,6 @@ def test_a_batch_beyond_the_memory_budget_is_refused_before_rendering(default_sc
     camera = sightline.Camera.framing(default_scene, 1920, 1080)
     with pytest.raises(ValueError, match=r"^cameras: needs about \d+ MiB for a batch of 100000 frames of 1920x1080"):
         default_renderer.render([camera] * 100000, color=False)
-    # 4 views x 1920 x 1080 pixels x (4 bytes of depth + 4 of id) = 63.3 MiB.
+    # 4 views x 1920 x 1080 pixels x (4 bytes of depth + 4 of id) = 63.3 MiB (no colour: 12 more).
     with pytest.raises(ValueError, match="^cameras: needs about 64 MiB for a batch of 4 frames of 1920x1080, more than the 40 MiB budget$"):
         default_renderer.render([camera] * 4, color=False, memory_budget_bytes=40 << 20)
