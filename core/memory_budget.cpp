@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <sightline/error.hpp>
+#include <sightline/memory.hpp>
 
 namespace sightline {
 namespace {
@@ -64,6 +65,11 @@ bool MemoryLedger::try_add(std::int64_t bytes) {
 std::uint64_t frame_bytes(int width, int height, bool color) {
   const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
   return pixels * ((color ? sizeof(glm::vec3) : 0) + sizeof(float) + sizeof(std::uint32_t));
+}
+
+void require_memory(std::uint64_t bytes, const std::string& what, std::uint64_t memory_budget_bytes,
+                    const std::string& subject) {
+  MemoryLedger(memory_budget_bytes).reserve(bytes, what, subject);
 }
 
 }  // namespace sightline

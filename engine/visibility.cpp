@@ -1,12 +1,18 @@
 #include <sightline/visibility.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
 #include "core/invariant.hpp"
 #include "core/memory_budget.hpp"
+#include "engine/renderer_p.hpp"
 
 #include <fmt/format.h>
 
@@ -31,23 +37,53 @@ void count_visible_triangles(const Frame& frame, std::span<std::uint32_t> counts
 
 FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method,
                              const RenderOptions& options, bool per_view, const Progress& progress) {
+  // Views render at once, one per worker (each frame's own parallel loops nest inside): small
+  // frames use cores that one frame alone leaves idle. Counts are per-worker sums, so the result
+  // does not depend on the schedule.
   RenderOptions ids_only = options;
   ids_only.color = false;
+  ids_only.threads = 0;  // the arena below already has options.threads workers
+  const std::size_t triangles = renderer.scene().triangles.size();
   FaceVisibility out;
+  out.views = cameras.size();
+  if (per_view) out.per_view.resize(cameras.size());
+  // What the call keeps: the summed counts, one count array per worker, and with per_view every
+  // view's visible set until the end.
   MemoryLedger kept(options.memory_budget_bytes);
-  kept.reserve(renderer.scene().triangles.size() * sizeof(std::uint32_t), "the per-triangle view counts");
-  out.views_seeing.assign(renderer.scene().triangles.size(), 0);
-  for (const Camera& camera : cameras) {
-    const RenderResult r = renderer.render(camera, method, ids_only);
-    std::vector<std::uint32_t> seen = visible_triangles(r.frame);
-    if (per_view)
-      kept.reserve(seen.size() * sizeof(std::uint32_t) + sizeof(seen),
-                   fmt::format("the visible set of view {} of {} (kept until the end)", out.views + 1, cameras.size()));
-    for (const std::uint32_t id : seen) ++out.views_seeing[id];
-    if (per_view) out.per_view.push_back(std::move(seen));
-    ++out.views;
-    if (progress && !progress(out.views, cameras.size())) throw Cancelled("visible_faces");
-  }
+  const std::uint64_t count_bytes = triangles * sizeof(std::uint32_t);
+  kept.reserve(count_bytes, "the per-triangle view counts");
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> counts([&] {
+    kept.reserve(count_bytes, "a worker's per-triangle view counts");
+    return std::vector<std::uint32_t>(triangles, 0);
+  });
+  std::atomic<std::uint64_t> done{0};
+  std::atomic<bool> cancel{false};
+  const std::thread::id caller = std::this_thread::get_id();
+  const auto report = [&] {
+    if (progress && !progress(done.load(), cameras.size())) cancel.store(true);
+  };
+  run_on_threads(options.threads, [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cameras.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i < r.end() && !cancel.load(); ++i) {
+        std::vector<std::uint32_t> seen = visible_triangles(renderer.render(cameras[i], method, ids_only).frame);
+        std::vector<std::uint32_t>& mine = counts.local();
+        for (const std::uint32_t id : seen) ++mine[id];
+        if (per_view) {
+          kept.reserve(seen.size() * sizeof(std::uint32_t) + sizeof(seen),
+                       fmt::format("the visible set of view {} of {} (kept until the end)", i + 1, cameras.size()));
+          out.per_view[i] = std::move(seen);
+        }
+        done.fetch_add(1);
+        if (std::this_thread::get_id() == caller) report();  // progress runs on the calling thread only
+      }
+    });
+    return 0;
+  });
+  if (!cancel.load()) report();  // once more with every view done
+  if (cancel.load()) throw Cancelled("visible_faces");
+  out.views_seeing.assign(triangles, 0);
+  for (const std::vector<std::uint32_t>& c : counts)
+    for (std::size_t t = 0; t < triangles; ++t) out.views_seeing[t] += c[t];
   return out;
 }
 

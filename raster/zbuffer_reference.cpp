@@ -57,6 +57,9 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
 
+  // The frame first: it is most of the need, so a budget too small for it says so.
+  Frame frame = make_frame(camera.width, camera.height, ledger, options.resolve_colors);
+
   // Transform every vertex once.
   auto start = Clock::now();
   const PreparedView prepared = prepare_view(scene, camera, options.subpixel_bits, options.cull, &ledger);
@@ -65,7 +68,6 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   // Rasterize primitives in id order into the engine's float32 1/w buffer, or into keys of
   // another depth format (raster/depth_format.hpp).
   start = Clock::now();
-  Frame frame = make_frame(camera.width, camera.height, ledger, options.resolve_colors);
   const std::uint64_t pixels = frame.pixel_count();
   if (options.depth_format == DepthFormat::InverseW) {
     ledger.reserve(pixels * sizeof(float), "the reference z-buffer's 1/w buffer");

@@ -14,6 +14,7 @@ sightline_test_executable(mesh
     read_stl_test.cpp
     scene_arrays_test.cpp
     scene_bytes_test.cpp
+    scene_camera_test.cpp
     scene_hash_test.cpp
     scene_loader_gltf_test.cpp
     scene_loader_test.cpp
