@@ -33,6 +33,7 @@ add_subdirectory(bsp)
 add_subdirectory(raycast)
 add_subdirectory(check)
 add_subdirectory(engine)
+add_subdirectory(survey)
 include(SightlineLibrary)
 
 add_subdirectory(app)

@@ -1,0 +1,178 @@
+#include "survey/view_record.hpp"
+
+#include <charconv>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <sightline/error.hpp>
+
+#include "survey/id_codec.hpp"
+
+namespace sightline::survey {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json vec3_json(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
+glm::dvec3 vec3_from(const Json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+Json camera_json(const Camera& c) {
+  Json j;
+  j["eye"] = vec3_json(c.eye);
+  j["target"] = vec3_json(c.target);
+  j["up"] = vec3_json(c.up);
+  j["fov_y_deg"] = c.fov_y_deg;
+  j["width"] = c.width;
+  j["height"] = c.height;
+  j["near"] = c.near;
+  j["far"] = c.far;
+  return j;
+}
+
+Camera camera_from(const Json& j) {
+  Camera c;
+  c.eye = vec3_from(j.at("eye"));
+  c.target = vec3_from(j.at("target"));
+  c.up = vec3_from(j.at("up"));
+  c.fov_y_deg = j.at("fov_y_deg").get<double>();
+  c.width = j.at("width").get<int>();
+  c.height = j.at("height").get<int>();
+  c.near = j.at("near").get<double>();
+  c.far = j.at("far").get<double>();
+  return c;
+}
+
+ViewKind kind_from(const std::string& s, const std::string& subject) {
+  for (const ViewKind k : {ViewKind::Sphere, ViewKind::Camera, ViewKind::Sample, ViewKind::Test})
+    if (s == view_kind_name(k)) return k;
+  throw Error(subject, fmt::format("unknown view kind '{}'", s));
+}
+
+int face_from(const std::string& s, const std::string& subject) {
+  for (int f = 0; f < kCubeFaces; ++f)
+    if (s == cube_face_name(f)) return f;
+  throw Error(subject, fmt::format("unknown cube face '{}'", s));
+}
+
+Json method_json(const MethodResult& m, bool first) {
+  Json j;
+  j["method"] = std::string(method_name(m.method));
+  j["covered_pixels"] = m.covered_pixels;
+  j["visible_triangles"] = m.visible_triangles;
+  if (first) {
+    j["ids"] = base64_encode(encode_ids(m.ids));
+  } else {
+    j["only_here"] = m.only_here;
+    j["only_first"] = m.only_first;
+  }
+  if (m.check) {
+    j["check"] = {{"agree", m.check->agree}, {"edge", m.check->edge}, {"depth_tie", m.check->depth_tie},
+                  {"error", m.check->error}, {"depth_rel_max", m.check->depth_rel_max}};
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string record_to_line(const ViewRecord& r) {
+  Json j;
+  j["view"] = r.index;  // first: record_index reads it without parsing the line
+  j["kind"] = view_kind_name(r.kind);
+  j["name"] = r.name;
+  if (r.kind == ViewKind::Camera) j["line"] = r.line;
+  if (r.kind == ViewKind::Sample || r.kind == ViewKind::Test) {
+    j["cell"] = r.cell;
+    j["point"] = r.point;
+    j["face"] = cube_face_name(r.face);
+  }
+  if (r.failed()) {
+    j["error"] = r.error;
+  } else {
+    j["camera"] = camera_json(r.camera);
+    Json methods = Json::array();
+    for (std::size_t i = 0; i < r.methods.size(); ++i) methods.push_back(method_json(r.methods[i], i == 0));
+    j["methods"] = std::move(methods);
+  }
+  Json timing;
+  timing["ms"] = r.ms;
+  if (r.reference_ms > 0.0) timing["reference_ms"] = r.reference_ms;
+  for (const MethodResult& m : r.methods) timing[std::string(method_name(m.method)) + "_ms"] = m.ms;
+  j["timing"] = std::move(timing);
+  return j.dump();
+}
+
+ViewRecord record_from_line(std::string_view line, const std::string& subject, bool decode_ids) {
+  Json j;
+  try {
+    j = Json::parse(line);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(subject, std::string("not a JSON record: ") + e.what());
+  }
+  ViewRecord r;
+  try {
+    r.index = j.at("view").get<std::uint64_t>();
+    r.kind = kind_from(j.at("kind").get<std::string>(), subject);
+    r.name = j.at("name").get<std::string>();
+    if (r.kind == ViewKind::Camera) r.line = j.at("line").get<std::uint32_t>();
+    if (r.kind == ViewKind::Sample || r.kind == ViewKind::Test) {
+      r.cell = j.at("cell").get<std::uint64_t>();
+      r.point = j.at("point").get<std::uint32_t>();
+      r.face = face_from(j.at("face").get<std::string>(), subject);
+    }
+    if (j.contains("error")) {
+      r.error = j.at("error").get<std::string>();
+      if (r.error.empty()) throw Error(subject, "an empty error message");
+    } else {
+      r.camera = camera_from(j.at("camera"));
+      const Json& methods = j.at("methods");
+      if (!methods.is_array() || methods.empty()) throw Error(subject, "no methods");
+      for (std::size_t i = 0; i < methods.size(); ++i) {
+        const Json& mj = methods[i];
+        MethodResult m;
+        const auto method = parse_method(mj.at("method").get<std::string>());
+        if (!method) throw Error(subject, fmt::format("unknown method '{}'", mj.at("method").get<std::string>()));
+        m.method = *method;
+        m.covered_pixels = mj.at("covered_pixels").get<std::uint64_t>();
+        m.visible_triangles = mj.at("visible_triangles").get<std::uint64_t>();
+        if (i == 0) {
+          const std::string& text = mj.at("ids").get_ref<const std::string&>();
+          if (decode_ids) {
+            m.ids = survey::decode_ids(base64_decode(text, subject), subject);
+            if (m.ids.size() != m.visible_triangles)
+              throw Error(subject, fmt::format("{} ids for {} visible triangles", m.ids.size(), m.visible_triangles));
+          }
+        } else {
+          m.only_here = mj.at("only_here").get<std::uint64_t>();
+          m.only_first = mj.at("only_first").get<std::uint64_t>();
+        }
+        if (mj.contains("check")) {
+          const Json& c = mj.at("check");
+          m.check = CheckCounts{c.at("agree").get<std::uint64_t>(), c.at("edge").get<std::uint64_t>(),
+                                c.at("depth_tie").get<std::uint64_t>(), c.at("error").get<std::uint64_t>(),
+                                c.at("depth_rel_max").get<double>()};
+        }
+        r.methods.push_back(std::move(m));
+      }
+    }
+    const Json& timing = j.at("timing");
+    r.ms = timing.at("ms").get<double>();
+    r.reference_ms = timing.value("reference_ms", 0.0);
+    for (MethodResult& m : r.methods) m.ms = timing.value(std::string(method_name(m.method)) + "_ms", 0.0);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(subject, std::string("not a complete view record: ") + e.what());
+  }
+  return r;
+}
+
+std::optional<std::uint64_t> record_index(std::string_view line) {
+  constexpr std::string_view prefix = "{\"view\":";
+  if (!line.starts_with(prefix)) return std::nullopt;
+  const char* begin = line.data() + prefix.size();
+  const char* end = line.data() + line.size();
+  std::uint64_t index = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, index);
+  if (ec != std::errc{} || ptr == begin || ptr == end || (*ptr != ',' && *ptr != '}')) return std::nullopt;
+  return index;
+}
+
+}  // namespace sightline::survey
