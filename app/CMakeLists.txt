@@ -33,11 +33,24 @@ add_library(sightline_app_commands STATIC
     stress/stress_cases.cpp
     stress/stress_runner.cpp
     stress_command.cpp
+    survey_command.cpp
+    survey_mpi_launch.cpp
+    survey_report.cpp
+    survey_setup.cpp
 )
 add_library(sightline::app_commands ALIAS sightline_app_commands)
 target_link_libraries(sightline_app_commands
   PUBLIC sightline_library sightline_build_settings nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 fmt::fmt TBB::tbb PkgConfig::FFTW)
+
+# The survey's MPI transport: only this file uses MPI (its C API).
+if(SIGHTLINE_MPI)
+  target_sources(sightline_app_commands PRIVATE survey_mpi.cpp)
+  target_link_libraries(sightline_app_commands PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sightline_app_commands PRIVATE SIGHTLINE_HAVE_MPI=1)
+else()
+  target_compile_definitions(sightline_app_commands PRIVATE SIGHTLINE_HAVE_MPI=0)
+endif()
 
 add_executable(sightline main.cpp)
 target_link_libraries(sightline PRIVATE sightline::app_commands)

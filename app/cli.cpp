@@ -27,6 +27,7 @@ int run_cli(int argc, char** argv) {
   add_bench_command(root, context);
   add_draw_command(root, context);
   add_aliasing_command(root, context);
+  add_survey_command(root, context);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -20,5 +20,6 @@ void add_stress_command(CLI::App& root, CommandContext& context);
 void add_bench_command(CLI::App& root, CommandContext& context);
 void add_draw_command(CLI::App& root, CommandContext& context);
 void add_aliasing_command(CLI::App& root, CommandContext& context);
+void add_survey_command(CLI::App& root, CommandContext& context);
 
 }  // namespace sightline::app

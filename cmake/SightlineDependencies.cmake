@@ -29,6 +29,20 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 # FFTW 3: the spectra of `sightline aliasing` (app/aliasing/spectrum.cpp only).
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 
+# MPI (libopenmpi-dev), for `sightline survey` across processes (app/survey_mpi.cpp only; the
+# library never links it). On by default when found; without it the survey runs on local threads.
+# The C API from C++ (the project enables no C compiler): MPI_CXX_SKIP_MPICXX leaves out the
+# deprecated C++ bindings and their library.
+set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Use the MPI C API only")
+find_package(MPI COMPONENTS CXX QUIET)
+option(SIGHTLINE_MPI "Build the MPI transport of sightline survey" ${MPI_CXX_FOUND})
+if(SIGHTLINE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SIGHTLINE_MPI is on but no MPI was found (install libopenmpi-dev, or -DSIGHTLINE_MPI=OFF)")
+elseif(NOT SIGHTLINE_MPI)
+  message(STATUS "sightline survey without MPI (SIGHTLINE_MPI is off or no MPI was found): install libopenmpi-dev (and openmpi-bin) to run surveys "
+                 "across processes with mpirun")
+endif()
+
 if(SIGHTLINE_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
