@@ -39,6 +39,14 @@ OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan&
     write_file_atomically(plan_path, plan_to_json(plan, false).dump(2) + "\n");
   }
 
+  // Temporary files of a run killed while finalizing (the finished files are renamed into place,
+  // so these are never results): removed, so that the directory holds only what it documents.
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(".") && (name.find(".tmp") != std::string::npos || name.ends_with(".sorted")) && entry.is_regular_file())
+      fs::remove(entry.path(), error);
+  }
+
   const std::uint64_t views = view_count(plan);
   opened.journal = scan_journal(journal_path, views);
   opened.pending.reserve(views - opened.journal.records);

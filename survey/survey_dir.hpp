@@ -29,7 +29,8 @@ struct OpenedSurvey {
   bool resumed = false;                // the directory held this survey already
 };
 
-// Creates the directory (and survey.json) or checks the one there. Throws Error("<dir>/survey.json",
+// Creates the directory (and survey.json) or checks the one there, and removes the temporary files
+// a run killed while finalizing left (".<name>.tmp<pid>", ".views.jsonl.sorted"). Throws Error("<dir>/survey.json",
 // ...) when it holds another survey (naming the first difference), Error("<dir>", ...) when it
 // cannot be created, and what scan_journal throws.
 OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan& plan);

@@ -8,6 +8,7 @@ sightline_test_executable(app
     draw/drawing_test.cpp
     gltf_cli_test.cpp
     render_wireframe_test.cpp
+    survey_cli_test.cpp
   DEPS sightline::app_commands)
 
 sightline_test_executable(stress
@@ -15,3 +16,17 @@ sightline_test_executable(stress
   SOURCES
     stress/stress_runner_test.cpp
   DEPS sightline::app_commands)
+
+# The survey run as separate processes (killed midway, under mpirun): needs the sightline binary.
+sightline_test_executable(survey_process
+  SOURCES
+    survey_process_test.cpp
+  DEPS sightline::app_commands nlohmann_json::nlohmann_json)
+add_dependencies(survey_process_tests sightline)
+if(SIGHTLINE_MPI AND MPIEXEC_EXECUTABLE)
+  set(SIGHTLINE_TEST_MPIEXEC ${MPIEXEC_EXECUTABLE})
+else()
+  set(SIGHTLINE_TEST_MPIEXEC "")
+endif()
+target_compile_definitions(survey_process_tests PRIVATE SIGHTLINE_BINARY="$<TARGET_FILE:sightline>"
+                                                        SIGHTLINE_MPIEXEC="${SIGHTLINE_TEST_MPIEXEC}")
