@@ -44,7 +44,20 @@ using survey::ViewRecord;
 
 enum Tag : int { kTagRequest = 1, kTagChunk = 2, kTagRecords = 3, kTagDone = 4 };
 
-constexpr auto kIdleSleep = std::chrono::microseconds(200);
+// The polling loops' sleep when nothing arrived: doubling from 50 us to 2 ms, back to the start
+// on any message. Requests are made ahead of need, so the longer sleeps cost no worker any time,
+// and an idle loop wakes 500 times a second rather than thousands (on the cores the workers use).
+class Backoff {
+ public:
+  void idle() {
+    std::this_thread::sleep_for(sleep_);
+    sleep_ = std::min(2 * sleep_, std::chrono::microseconds(2000));
+  }
+  void busy() { sleep_ = std::chrono::microseconds(50); }
+
+ private:
+  std::chrono::microseconds sleep_{50};
+};
 
 void check_mpi(int rc, const char* what) {
   if (rc != MPI_SUCCESS) {
@@ -58,10 +71,11 @@ void check_mpi(int rc, const char* what) {
 // OpenMPI's blocking calls spin; on a machine whose cores run the workers that would take one of
 // them, so every wait here tests and sleeps instead.
 void wait_politely(MPI_Request& request) {
+  Backoff backoff;
   for (int done = 0;;) {
     check_mpi(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
     if (done) return;
-    std::this_thread::sleep_for(kIdleSleep);
+    backoff.idle();
   }
 }
 
@@ -144,6 +158,7 @@ survey::RunStats coordinate(const Renderer& renderer, const survey::ViewSet& vie
   auto last_report = StageClock::now();
   std::vector<char> buffer;
   int remote_done = 0;
+  Backoff backoff;
   while (remote_done < processes - 1 || !pool.finished()) {
     int arrived = 0;
     MPI_Status status;
@@ -154,9 +169,10 @@ survey::RunStats coordinate(const Renderer& renderer, const survey::ViewSet& vie
         const std::lock_guard lock(mutex);
         progress(done, run.views);
       }
-      std::this_thread::sleep_for(kIdleSleep);
+      backoff.idle();
       continue;
     }
+    backoff.busy();
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
     buffer.resize(static_cast<std::size_t>(count));
@@ -213,6 +229,7 @@ void work_for_rank0(const Renderer& renderer, const survey::ViewSet& views, int 
       });
 
   bool requested = false;
+  Backoff backoff;
   for (;;) {
     bool busy = false;
     std::string send;
@@ -263,7 +280,10 @@ void work_for_rank0(const Renderer& renderer, const survey::ViewSet& views, int 
       }
     }
     if (finished && send.empty()) break;
-    if (!busy) std::this_thread::sleep_for(kIdleSleep);
+    if (busy)
+      backoff.busy();
+    else
+      backoff.idle();
   }
   pool.join();
   const std::uint64_t none = 0;
@@ -342,8 +362,12 @@ int run_survey_mpi(const SurveyArgs& args) {
   int rank = 0, processes = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &processes);
+  // By default the ranks of one machine share its cores, and a rank never runs more threads than
+  // the cores it may run on (mpirun binds each of up to two ranks to a core of its own).
   const int local_ranks = ranks_on_this_node(rank);
-  const int threads = args.threads > 0 ? args.threads : std::max(1, tbb::info::default_concurrency() / local_ranks);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = args.threads > 0 ? args.threads
+                                       : std::max(1, std::min(tbb::info::default_concurrency(), cores / local_ranks));
 
   Setup setup;
   if (rank == 0) {
