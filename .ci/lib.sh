@@ -10,7 +10,8 @@ LOG_DIR=$BUILD_DIR/logs
 PACKAGES=(cmake ninja-build g++ pkg-config
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
-  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack)
+  libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
+  libopenmpi-dev openmpi-bin)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else

@@ -29,6 +29,7 @@
 #include <sightline/renderer.hpp>
 
 #include "app/progress_bar.hpp"
+#include "app/render_flags.hpp"
 #include "app/usage_error.hpp"
 #include "core/clock.hpp"
 #include "survey/journal.hpp"
@@ -327,6 +328,7 @@ Shared share_inputs(Setup& setup, int rank) {
     auto scene = std::make_shared<const Scene>(scene_from_bytes(scene_bytes, "scene from rank 0"));
     if (!bsp_bytes.empty()) shared.bsp = BspTree::from_bytes(bsp_bytes, *scene, "BSP tree from rank 0");
     shared.plan = survey::plan_from_json(nlohmann::ordered_json::parse(to_string(plan_bytes)), "plan from rank 0");
+    apply_environment(shared.plan.render);  // this machine's memory limit and kernels (not part of the plan)
     shared.scene = std::move(scene);
   }
   return shared;

@@ -18,7 +18,9 @@ sightline_test_executable(stress
   DEPS sightline::app_commands)
 
 # The survey run as separate processes (killed midway, under mpirun): needs the sightline binary.
+# Labelled `process`, not `unit`: the sanitizer pass (-L unit) does not run mpirun.
 sightline_test_executable(survey_process
+  LABEL process
   SOURCES
     survey_process_test.cpp
   DEPS sightline::app_commands nlohmann_json::nlohmann_json)
