@@ -52,10 +52,14 @@ std::vector<std::uint8_t> encode_ids(std::span<const std::uint32_t> ids) {
 
 std::vector<std::uint32_t> decode_ids(std::span<const std::uint8_t> bytes, const std::string& subject) {
   std::vector<std::uint32_t> ids;
+  ids.reserve(bytes.size());  // about one id a byte on surveyed scans; grows when runs are long
+  // One-byte varints are the common case (small gaps, short runs): read without the loop.
+  auto next = [&](std::size_t& at) { return bytes[at] < 0x80 ? std::uint64_t{bytes[at++]} : get_varint(bytes, at, subject); };
   std::uint64_t end = 0;
   for (std::size_t at = 0; at < bytes.size();) {
-    const std::uint64_t gap = get_varint(bytes, at, subject);
-    const std::uint64_t length = get_varint(bytes, at, subject) + 1;
+    const std::uint64_t gap = next(at);
+    if (at >= bytes.size()) throw Error(subject, "truncated id list (a run without its length)");
+    const std::uint64_t length = next(at) + 1;
     const std::uint64_t first = end + gap;
     // Both checks before the sum: a corrupted gap or length must not wrap around.
     if (gap >= kNoHit || length > kNoHit || first + length > kNoHit)

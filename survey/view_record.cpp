@@ -102,6 +102,21 @@ std::string record_to_line(const ViewRecord& r) {
 }
 
 ViewRecord record_from_line(std::string_view line, const std::string& subject, bool decode_ids) {
+  // The ids are most of a record's bytes (20 of 21 kB a view at 640x480 of a 100k-triangle mesh):
+  // they are cut out before the JSON parser sees the line, which then reads the rest only. A
+  // base64 string holds no quote or escape, so it ends at the next quote; the key cannot occur
+  // inside another string, where its quotes would be escaped.
+  constexpr std::string_view kIdsKey = "\"ids\":\"";
+  std::string_view ids_text;
+  std::string rest;
+  if (const std::size_t key = line.find(kIdsKey); key != std::string_view::npos) {
+    const std::size_t begin = key + kIdsKey.size(), end = line.find('"', begin);
+    if (end == std::string_view::npos) throw Error(subject, "not a JSON record: the ids string does not end");
+    ids_text = line.substr(begin, end - begin);
+    rest.reserve(line.size() - ids_text.size());
+    rest.append(line.substr(0, begin)).append(line.substr(end));
+    line = rest;
+  }
   Json j;
   try {
     j = Json::parse(line);
@@ -135,9 +150,10 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
         m.covered_pixels = mj.at("covered_pixels").get<std::uint64_t>();
         m.visible_triangles = mj.at("visible_triangles").get<std::uint64_t>();
         if (i == 0) {
-          const std::string& text = mj.at("ids").get_ref<const std::string&>();
+          if (!mj.at("ids").get_ref<const std::string&>().empty() || ids_text.empty() != (m.visible_triangles == 0))
+            throw Error(subject, "the first method's ids are not where a record keeps them");
           if (decode_ids) {
-            m.ids = survey::decode_ids(base64_decode(text, subject), subject);
+            m.ids = survey::decode_ids(base64_decode(ids_text, subject), subject);
             if (m.ids.size() != m.visible_triangles)
               throw Error(subject, fmt::format("{} ids for {} visible triangles", m.ids.size(), m.visible_triangles));
           }
