@@ -55,6 +55,18 @@ TEST(ViewRecord, LineRoundTripsExactly) {
   EXPECT_EQ(back.face, 3);
 }
 
+TEST(ViewRecord, IdsKeyInsideAnotherStringDoesNotFoolTheParser) {
+  ViewRecord r = sample_record();
+  r.name = R"(cell "ids":"AAAA" \")";  // quotes inside a string are escaped in the line
+  const std::string line = record_to_line(r);
+  const ViewRecord back = record_from_line(line, "t");
+  EXPECT_EQ(back.name, r.name);
+  EXPECT_EQ(back.methods[0].ids, r.methods[0].ids);
+  r.methods[0].ids.clear();
+  r.methods[0].visible_triangles = 0;
+  EXPECT_TRUE(record_from_line(record_to_line(r), "t").methods[0].ids.empty());
+}
+
 TEST(ViewRecord, TimingIsOneFieldApart) {
   ViewRecord a = sample_record(), b = sample_record();
   b.ms = 99;
