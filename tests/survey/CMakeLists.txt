@@ -4,6 +4,7 @@ sightline_test_executable(survey
     id_codec_test.cpp
     journal_test.cpp
     run_survey_test.cpp
+    run_view_test.cpp
     survey_files_test.cpp
     survey_plan_test.cpp
     view_record_test.cpp
