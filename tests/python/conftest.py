@@ -102,9 +102,11 @@ def runs_without_gil(call, min_seconds=0.3):
     return any(start + margin < t < end - margin for t in stamps)
 
 
-def lasting(make_call, min_seconds=0.4):
+def lasting(make_call, min_seconds=1.0):
     """make_call(n) for the first n in 1, 2, 4, ... whose call lasts min_seconds alone: a test of the
-    GIL needs a call long enough to tell, whatever the speed of the machine."""
+    GIL needs a call long enough to tell, whatever the speed of the machine. The target is three
+    times what runs_without_gil asks, so a calibration slowed by a busy machine still leaves the
+    measured call long enough."""
     n = 1
     while True:
         call = make_call(n)
