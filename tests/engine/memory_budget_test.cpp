@@ -77,6 +77,20 @@ TEST(MemoryBudget, AHugeFrameIsRefusedUpFrontOnTheFastPath) {
   }
 }
 
+TEST(MemoryBudget, ThePaintersPictureIsRefusedBeforeTheTreeIsBuilt) {
+  // A picture that cannot fit is said at once, not after seconds of building the tree.
+  const Renderer renderer(default_scene());
+  RenderOptions options;
+  options.memory_budget_bytes = std::uint64_t{100} << 20;
+  try {
+    (void)renderer.render(default_camera("main", 4096, 4096), Method::Bsp, options);
+    FAIL() << "painted a 4096x4096 picture within 100 MiB";
+  } catch (const Error& e) {
+    EXPECT_NE(e.detail().find("the painter's 4096x4096 frame and canvas"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(renderer.has_bsp());
+}
+
 TEST(MemoryBudget, AntiAliasingRefusesOneByteBelowItsNeed) {
   const Camera camera = default_camera("main", 64, 36);
   for (const char* pattern : {"exact", "grid:4", "jitter:4"}) {
