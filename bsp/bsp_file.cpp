@@ -7,10 +7,10 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
-#include <unistd.h>
 #include <vector>
 
 #include "core/invariant.hpp"
+#include "core/output_file.hpp"
 #include "mesh/scene_hash.hpp"
 
 namespace sightline::bsp {
@@ -390,31 +390,7 @@ void write_bsp_file(const Tree& tree, const Scene& scene, const std::filesystem:
 
 void write_bsp_file(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices,
                     const std::filesystem::path& path) {
-  // A temporary name in the same directory (so the rename is atomic), unique per process.
-  std::error_code ec;
-  if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path(), ec);
-  std::filesystem::path temporary = path;
-  std::string name = ".";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + string
-  name += path.filename().string();
-  name += ".tmp";
-  name += std::to_string(::getpid());
-  temporary.replace_filename(name);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path.string(), "cannot open for writing");
-    write_bsp(tree, scene_triangles, scene_vertices, out);
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw Error(path.string(), "write failed (disk full?)");
-    }
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(path.string(), "cannot write: " + ec.message());
-  }
+  write_file_atomically(path, [&](std::ostream& out) { write_bsp(tree, scene_triangles, scene_vertices, out); });
 }
 
 namespace {

@@ -10,6 +10,7 @@ sightline_layer(core
     exact_predicates.cpp
     frame.cpp
     memory_budget.cpp
+    output_file.cpp
     pixel_filter.cpp
     reconstruction.cpp
     sample_pattern.cpp

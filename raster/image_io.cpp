@@ -9,11 +9,11 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <system_error>
-#include <unistd.h>
 
 #include <sightline/error.hpp>
 
 #include "core/composite.hpp"
+#include "core/output_file.hpp"
 
 namespace sightline::raster {
 namespace {
@@ -21,37 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using OIIO::ImageSpec;
 using OIIO::TypeDesc;
-
-// A temporary file beside the target with the same extension (OIIO picks the format from it),
-// removed unless committed.
-class TemporaryOutput {
- public:
-  explicit TemporaryOutput(const fs::path& target) : target_(target) {
-    temp_ = target;
-    temp_.replace_filename(fmt::format(".{}.tmp{}{}", target.stem().string(), static_cast<long>(::getpid()),
-                                       target.extension().string()));
-  }
-  ~TemporaryOutput() {
-    if (!committed_) {
-      std::error_code ignored;
-      fs::remove(temp_, ignored);
-    }
-  }
-  TemporaryOutput(const TemporaryOutput&) = delete;
-  TemporaryOutput& operator=(const TemporaryOutput&) = delete;
-
-  const fs::path& path() const { return temp_; }
-  void commit() {
-    std::error_code error;
-    fs::rename(temp_, target_, error);
-    if (error) throw Error(target_.string(), "cannot move the finished file into place: " + error.message());
-    committed_ = true;
-  }
-
- private:
-  fs::path target_, temp_;
-  bool committed_ = false;
-};
 
 void ensure_parent_exists(const fs::path& path) {
   const fs::path parent = path.parent_path();

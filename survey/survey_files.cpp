@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 
 #include <sightline/error.hpp>
 
@@ -189,33 +188,5 @@ std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path) {
 FacesFile read_faces_file(const std::filesystem::path& path) { return faces_from_bytes(read_file_bytes(path), path.string()); }
 PvsFile read_pvs_file(const std::filesystem::path& path) { return pvs_from_bytes(read_file_bytes(path), path.string()); }
 
-void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
-  namespace fs = std::filesystem;
-  fs::path temp = path;
-  std::string temp_name = ".";  // GCC 12 warns (-Wrestrict, falsely) on "." + string
-  temp_name += path.filename().string();
-  temp_name += ".tmp";
-  temp_name += std::to_string(::getpid());
-  temp.replace_filename(temp_name);
-  std::error_code error;
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      fs::remove(temp, error);
-      throw Error(path.string(), "cannot write the file");
-    }
-  }
-  fs::rename(temp, path, error);
-  if (error) {
-    fs::remove(temp, error);
-    throw Error(path.string(), "cannot move the finished file into place: " + error.message());
-  }
-}
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  write_file_atomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-}
 
 }  // namespace sightline::survey

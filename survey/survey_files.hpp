@@ -40,6 +40,8 @@
 
 #include <sightline/bounds.hpp>
 
+#include "core/output_file.hpp"
+
 namespace sightline::survey {
 
 struct FacesFile {
@@ -67,9 +69,11 @@ PvsFile pvs_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
 FacesFile read_faces_file(const std::filesystem::path& path);
 PvsFile read_pvs_file(const std::filesystem::path& path);
 
-// Writes bytes atomically (a temporary file beside `path`, renamed into place). Throws Error(path, ...).
-void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+// Files written whole or not at all (core/output_file.hpp), from text or from bytes.
+using sightline::write_file_atomically;
+inline void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path);
 
 }  // namespace sightline::survey

@@ -5,5 +5,6 @@ sightline_test_executable(core
     exact_predicates_test.cpp
     frame_test.cpp
     memory_test.cpp
+    output_file_test.cpp
     pixel_filter_test.cpp
   DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)

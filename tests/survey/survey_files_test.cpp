@@ -86,9 +86,10 @@ TEST(SurveyFiles, AtomicWriteReplacesWholeFiles) {
   write_file_atomically(path, std::string("second"));
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
   EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "second");
+  // A missing directory is made (core/output_file.hpp); one that cannot be, below a file, is an error.
+  EXPECT_THROW(write_file_atomically(path / "x", std::string("y")), Error);
   std::filesystem::remove(path);
   EXPECT_THROW(read_file_bytes(path), Error);
-  EXPECT_THROW(write_file_atomically("/nonexistent-dir/x", std::string("y")), Error);
 }
 
 }  // namespace

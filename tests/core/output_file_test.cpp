@@ -1,0 +1,84 @@
+// Outputs appear whole or not at all: the bytes arrive under the real name, no temporary is left
+// behind, and a writer that fails leaves an existing file as it was.
+#include "core/output_file.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include <sightline/error.hpp>
+
+namespace sightline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("sightline_output_file_" + name + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t entries(const fs::path& dir) { return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
+
+TEST(OutputFile, WritesTheBytesIntoANewDirectoryAndLeavesNoTemporary) {
+  const fs::path dir = fresh_dir("new");
+  const std::string bytes("a\0b\nc", 5);
+  write_file_atomically(dir / "sub" / "out.bin", bytes);
+  EXPECT_EQ(contents(dir / "sub" / "out.bin"), bytes);
+  EXPECT_EQ(entries(dir / "sub"), 1u);
+  write_file_atomically(dir / "sub" / "out.bin", std::string_view("replaced"));
+  EXPECT_EQ(contents(dir / "sub" / "out.bin"), "replaced");
+  fs::remove_all(dir);
+}
+
+TEST(OutputFile, AWriterThatThrowsLeavesTheOldFileAndNoTemporary) {
+  const fs::path dir = fresh_dir("throw");
+  write_file_atomically(dir / "keep.txt", std::string_view("old"));
+  EXPECT_THROW(write_file_atomically(dir / "keep.txt",
+                                     [](std::ostream& out) {
+                                       out << "half of the new";
+                                       throw std::runtime_error("writer failed");
+                                     }),
+               std::runtime_error);
+  EXPECT_EQ(contents(dir / "keep.txt"), "old");
+  EXPECT_EQ(entries(dir), 1u);
+  fs::remove_all(dir);
+}
+
+TEST(OutputFile, AnImpossibleTargetIsAnErrorNamingIt) {
+  const fs::path dir = fresh_dir("impossible");
+  fs::create_directories(dir / "a_directory");
+  try {
+    write_file_atomically(dir / "a_directory", std::string_view("x"));  // a directory cannot be replaced by a file
+    FAIL() << "replaced a directory";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), (dir / "a_directory").string());
+  }
+  EXPECT_TRUE(fs::is_directory(dir / "a_directory"));
+  EXPECT_EQ(entries(dir), 1u);
+  fs::remove_all(dir);
+}
+
+TEST(OutputFile, TheTemporaryKeepsTheExtensionAndIsRemovedUnlessCommitted) {
+  const fs::path dir = fresh_dir("temp");
+  fs::create_directories(dir);
+  {
+    TemporaryOutput temp(dir / "frame.exr");
+    EXPECT_EQ(temp.path().extension(), ".exr");  // image writers choose the format from it
+    EXPECT_EQ(temp.path().parent_path(), dir);   // same directory: the rename is atomic
+    std::ofstream(temp.path()) << "x";
+  }
+  EXPECT_EQ(entries(dir), 0u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sightline
