@@ -245,6 +245,42 @@ int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, con
   return plane_intersection_side_in<CGAL::Mpzf>(p0, p1, p2, query);
 }
 
+namespace {
+
+// See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
+template <class NT>
+int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
+  // dir = forward K + right cx + up cy: the pixel-centre ray times W H scale_x scale_y (> 0), exact.
+  const NT sx(view.scale_x), sy(view.scale_y), w(static_cast<double>(view.width)), h(static_cast<double>(view.height));
+  const NT cx = NT(static_cast<double>(2 * x + 1 - view.width)) * sy * h;
+  const NT cy = NT(static_cast<double>(view.height - 2 * y - 1)) * sx * w;
+  const NT k = sx * sy * w * h;
+  const Vec<NT> dir = add(scale(vec<NT>(view.forward), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy)));
+  const Vec<NT> eye = vec<NT>(view.eye);
+  const PlaneNT<NT> pa = plane_nt<NT>(a), pb = plane_nt<NT>(b);
+  const int sa = sign_of(NT(dot(pa.normal, dir))), sb = sign_of(NT(dot(pb.normal, dir)));
+  if (sa == kUndecided || sb == kUndecided) return kUndecided;
+  if (sa == 0 || sb == 0) return 0;
+  // t_b - t_a = (N_b Dn_a - N_a Dn_b) / (Dn_a Dn_b).
+  const NT value = dot(pb.normal, sub(pb.point, eye)) * dot(pa.normal, dir) -
+                   dot(pa.normal, sub(pa.point, eye)) * dot(pb.normal, dir);
+  const int sv = sign_of(value);
+  return sv == kUndecided ? kUndecided : sv * sa * sb;
+}
+
+}  // namespace
+
+int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
+                                 PredicateStats* stats) {
+  if (stats) ++stats->calls;
+  {
+    const UpwardRounding rounding;
+    if (const int extended = nearer_plane_in<Extended>(view, x, y, a, b); extended != kUndecided) return extended;
+  }
+  if (stats) ++stats->multiprecision;
+  return nearer_plane_in<CGAL::Mpzf>(view, x, y, a, b);
+}
+
 VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, const PlanePoints& p2) {
   VertexBox box;
   {

@@ -121,6 +121,15 @@ VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p
 bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, double tolerance_px);
 
+// Which of two planes the ray through the centre of pixel (x, y) meets nearer the eye, exactly:
+// +1 when it meets plane a first (smaller ray parameter), -1 when plane b, 0 when both at the same
+// point (the planes coincide there) or when the ray is parallel to either plane. The ray
+// direction is scaled by the positive W * H * scale_x * scale_y so that it is a polynomial in the
+// inputs; the comparison is then sign((N_b Dn_a - N_a Dn_b) Dn_a Dn_b) with N = n . (p - eye),
+// Dn = n . dir: extended-precision intervals first, then Mpzf (counted in stats->multiprecision).
+int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
+                                 PredicateStats* stats = nullptr);
+
 enum class RayCoverage { Inside, OnBoundary, Outside };
 
 // How the ray through the centre of pixel (x, y) meets triangle abc, exactly: Inside when it

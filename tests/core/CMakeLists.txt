@@ -6,4 +6,5 @@ sightline_test_executable(core
     frame_test.cpp
     memory_test.cpp
     pixel_filter_test.cpp
+    pixel_ray_order_test.cpp
   DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)
