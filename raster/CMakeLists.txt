@@ -11,6 +11,7 @@ sightline_layer(raster
     clip_polygon_2d.cpp
     depth_format.cpp
     depth_sort.cpp
+    depth_tie.cpp
     fast_setup.cpp
     convex_pieces.cpp
     fixed_point.cpp

@@ -9,6 +9,10 @@
 #include <cstddef>
 #include <cstdint>
 
+namespace sightline::raster {
+class DepthTieResolver;  // raster/depth_tie.hpp
+}  // namespace sightline::raster
+
 namespace sightline::raster::binned {
 
 inline constexpr int kTileSize = 64;  // pixels per tile side: 64 x 64 x (4 B depth + 4 B id) = 32 KiB, L1-sized
@@ -60,6 +64,7 @@ struct TileCounters {
   std::uint64_t pixels_written = 0;
   std::uint64_t triangles_depth_rejected = 0;  // copied slots whose every block failed the coarse depth test
   std::uint64_t point_samples = 0;             // covered samples of point records depth-tested
+  std::uint64_t exact_depth_ties = 0;          // depth tests within float32's tie bound, decided exactly
 };
 
 // One tile's work: its bin, the triangles binned to it in drawing order as 64-byte slots. A
@@ -83,6 +88,7 @@ struct TileJob {
   int width = 1, height = 1, subpixel_bits = 8;  // the screen mapping (raster/fixed_point.hpp)
   float* depth = nullptr;                      // frame buffers, row-major, width * height
   std::uint32_t* id = nullptr;
+  const DepthTieResolver* ties = nullptr;      // exact decisions of depth ties (raster/depth_tie.hpp); required
 };
 // chunk_flags[c] holds two bytes per record of chunk c: [2 k] drawn, [2 k + 1] hidden, set to 1 by
 // any tile (several threads may store 1 concurrently; relaxed atomic stores).

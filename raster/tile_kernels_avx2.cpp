@@ -19,13 +19,24 @@ inline __m256i lanes_of(unsigned bits) {
   return _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), bit), bit);
 }
 
-// Depth test and store of one block row: `covered` lanes whose depth beats the buffer.
+// Depth test and store of one block row: `covered` lanes whose depth beats the buffer, by >
+// where float32 can tell and exactly (decide_ties) where the depths are within its tie bound.
 inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z, std::uint32_t* id, int row,
-                           BlockResult& r) {
+                           const TieContext& ties, BlockResult& r) {
   float* zp = z + 8 * row;
   auto* ip = reinterpret_cast<__m256i*>(id + 8 * row);
   const __m256 old = _mm256_load_ps(zp);
-  const __m256 w = _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(depth, old, _CMP_GT_OQ));
+  // within_depth_tie, lane by lane: |depth - old| <= max(depth, old) * 2^-20.
+  const __m256 gap = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(depth, old));
+  const __m256 tie_bound = _mm256_mul_ps(_mm256_max_ps(depth, old), _mm256_set1_ps(kDepthTieRelative));
+  const __m256 tie = _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(gap, tie_bound, _CMP_LE_OQ));
+  __m256 w = _mm256_andnot_ps(tie, _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(depth, old, _CMP_GT_OQ)));
+  if (const auto tie_lanes = static_cast<unsigned>(_mm256_movemask_ps(tie)); tie_lanes != 0) {
+    alignas(32) float lanes[8];
+    _mm256_store_ps(lanes, depth);
+    const std::uint32_t won = decide_ties(tie_lanes, lanes, z, id, 8 * row, static_cast<std::uint32_t>(_mm256_extract_epi32(ids, 0)), ties, r);
+    w = _mm256_or_ps(w, _mm256_castsi256_ps(lanes_of(won)));
+  }
   const auto written = static_cast<unsigned>(_mm256_movemask_ps(w));
   r.tested += static_cast<std::uint32_t>(__builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(covered)))));
   _mm256_store_ps(zp, _mm256_blendv_ps(old, depth, w));
@@ -63,7 +74,7 @@ struct Lanes32 {
   }
 
   static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
-                            std::uint32_t* id) {
+                            std::uint32_t* id, const TieContext& ties) {
     BlockResult r;
     // E at the block's first sample: an edge value of the block, so it fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
@@ -77,7 +88,7 @@ struct Lanes32 {
           _mm256_and_si256(_mm256_cmpgt_epi32(v0, p.below[0]), _mm256_cmpgt_epi32(v1, p.below[1])),
           _mm256_and_si256(_mm256_cmpgt_epi32(v2, p.below[2]), lanes_of(bits)));
       const __m256 depth = depth_of(p.dw, _mm256_cvtepi32_ps(v0), _mm256_cvtepi32_ps(v1), _mm256_cvtepi32_ps(v2));
-      depth_test_row(depth, covered, p.ids, z, id, row, r);
+      depth_test_row(depth, covered, p.ids, z, id, row, ties, r);
     }
     return r;
   }
@@ -108,7 +119,7 @@ struct Lanes53 {
   }
 
   static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
-                            std::uint32_t* id) {
+                            std::uint32_t* id, const TieContext& ties) {
     BlockResult r;
     for (int row = r0; row <= r1; ++row) {
       unsigned inside = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
@@ -121,7 +132,7 @@ struct Lanes53 {
                   static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(hi, p.bias[i], _CMP_GE_OQ))) << 4;
         f[i] = _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo));
       }
-      depth_test_row(depth_of(p.dw, f[0], f[1], f[2]), lanes_of(inside), p.ids, z, id, row, r);
+      depth_test_row(depth_of(p.dw, f[0], f[1], f[2]), lanes_of(inside), p.ids, z, id, row, ties, r);
     }
     return r;
   }

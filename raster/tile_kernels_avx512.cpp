@@ -24,6 +24,7 @@ struct Lanes32 {
     __m512 dw[3];
     __m512i bias[3];
     __m512i ids;
+    std::uint32_t id;
   };
 
   static Prepared prepare(const Edges& t, std::int64_t step) {
@@ -38,11 +39,12 @@ struct Lanes32 {
       p.bias[i] = _mm512_set1_epi32((t.bias >> i) & 1);
     }
     p.ids = _mm512_set1_epi32(static_cast<int>(t.id));
+    p.id = t.id;
     return p;
   }
 
   static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
-                            std::uint32_t* id) {
+                            std::uint32_t* id, const TieContext& ties) {
     BlockResult r;
     // E at the block's first sample: an edge value of the block, so it fits int32 in tier 32.
     const auto e0 = static_cast<std::int32_t>(e[0]), e1 = static_cast<std::int32_t>(e[1]),
@@ -59,7 +61,17 @@ struct Lanes32 {
                                                        _mm512_mul_ps(p.dw[1], _mm512_cvtepi32_ps(v1))),
                                          _mm512_mul_ps(p.dw[2], _mm512_cvtepi32_ps(v2)));
       float* zp = z + 16 * pair;
-      const __mmask16 w = _mm512_mask_cmp_ps_mask(m, depth, _mm512_load_ps(zp), _CMP_GT_OQ);
+      const __m512 old = _mm512_load_ps(zp);
+      // Lanes within float32's tie bound (within_depth_tie) are decided exactly, the rest by >.
+      const __mmask16 tie = _mm512_mask_cmp_ps_mask(
+          m, _mm512_abs_ps(_mm512_sub_ps(depth, old)),
+          _mm512_mul_ps(_mm512_max_ps(depth, old), _mm512_set1_ps(kDepthTieRelative)), _CMP_LE_OQ);
+      __mmask16 w = _mm512_mask_cmp_ps_mask(static_cast<__mmask16>(m & ~tie), depth, old, _CMP_GT_OQ);
+      if (tie != 0) {
+        alignas(64) float depth_lanes[16];
+        _mm512_store_ps(depth_lanes, depth);
+        w = static_cast<__mmask16>(w | decide_ties(tie, depth_lanes, z, id, 16 * pair, p.id, ties, r));
+      }
       _mm512_mask_store_ps(zp, w, depth);
       _mm512_mask_store_epi32(id + 16 * pair, w, p.ids);
       r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));
@@ -78,6 +90,7 @@ struct Lanes64 {
     __m256 dw[3];
     __m512i bias[3];
     __m256i ids;
+    std::uint32_t id;
   };
 
   static Prepared prepare(const Edges& t, std::int64_t step) {
@@ -90,11 +103,12 @@ struct Lanes64 {
       p.bias[i] = _mm512_set1_epi64((t.bias >> i) & 1);
     }
     p.ids = _mm256_set1_epi32(static_cast<int>(t.id));
+    p.id = t.id;
     return p;
   }
 
   static BlockResult raster(const Prepared& p, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1, float* z,
-                            std::uint32_t* id) {
+                            std::uint32_t* id, const TieContext& ties) {
     BlockResult r;
     for (int row = r0; row <= r1; ++row) {
       __mmask8 m = static_cast<__mmask8>(lanes >> (8 * row));
@@ -108,7 +122,16 @@ struct Lanes64 {
                                                        _mm256_mul_ps(p.dw[1], _mm512_cvtepi64_ps(v1))),
                                          _mm256_mul_ps(p.dw[2], _mm512_cvtepi64_ps(v2)));
       float* zp = z + 8 * row;
-      const __mmask8 w = _mm256_mask_cmp_ps_mask(m, depth, _mm256_load_ps(zp), _CMP_GT_OQ);
+      const __m256 old = _mm256_load_ps(zp);
+      const __mmask8 tie = _mm256_mask_cmp_ps_mask(
+          m, _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(depth, old)),
+          _mm256_mul_ps(_mm256_max_ps(depth, old), _mm256_set1_ps(kDepthTieRelative)), _CMP_LE_OQ);
+      __mmask8 w = _mm256_mask_cmp_ps_mask(static_cast<__mmask8>(m & ~tie), depth, old, _CMP_GT_OQ);
+      if (tie != 0) {
+        alignas(32) float depth_lanes[8];
+        _mm256_store_ps(depth_lanes, depth);
+        w = static_cast<__mmask8>(w | decide_ties(tie, depth_lanes, z, id, 8 * row, p.id, ties, r));
+      }
       _mm256_mask_store_ps(zp, w, depth);
       _mm256_mask_store_epi32(id + 8 * row, w, p.ids);
       r.tested += static_cast<std::uint32_t>(__builtin_popcount(m));

@@ -9,9 +9,10 @@
 // Kernel interface (K): for each tier T of K::Tier32, K::Tier53, K::Tier64 (binned::Tier: which
 // lanes hold the triangle's edge values exactly)
 //   T::Prepared T::prepare(t, step)   per-triangle constants, made once per (triangle, tile)
-//   T::raster(prepared, e, lanes, r0, r1, z, id) -> BlockResult: depth-test the pixels of one
-//       block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i at
-//       the block's first sample
+//   T::raster(prepared, e, lanes, r0, r1, z, id, ties) -> BlockResult: depth-test the pixels of
+//       one block whose bit is set in `lanes` (bit 8 * row + column), all in rows r0..r1; e[i] = E_i
+//       at the block's first sample; lanes within float32's tie bound go to decide_ties
+
 //   K::clear_block(z, id)
 //   K::block_min(z, valid)            min of z over the pixels set in `valid`
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
@@ -21,6 +22,7 @@
 
 #include "raster/binned_edges_p.hpp"
 #include "raster/binned_triangle_p.hpp"
+#include "raster/depth_tie.hpp"
 
 namespace sightline::raster::binned {
 namespace {
@@ -28,7 +30,30 @@ namespace {
 struct BlockResult {
   std::uint32_t tested = 0, written = 0;
   std::uint64_t written_mask = 0;
+  std::uint64_t exact_ties = 0;  // depth tests decided exactly (raster/depth_tie.hpp)
 };
+
+// Where a block lies in the frame, for the exact decision of depth ties.
+struct TieContext {
+  const DepthTieResolver* resolver = nullptr;
+  int x = 0, y = 0;  // frame pixel of the block's first sample
+};
+
+// The reference's depth test (depth_test_wins) for the lanes set in `tie`, one sample at a time:
+// lane l is block pixel first_p + l, depth[l] its candidate depth. Returns the lanes it wins.
+// Only lanes whose depth is within the tie bound of the stored one come here (rare), so the
+// vector kernels keep their plain > for the rest, which equals depth_test_wins there.
+inline std::uint32_t decide_ties(std::uint32_t tie, const float* depth, const float* z, const std::uint32_t* id,
+                                 int first_p, std::uint32_t candidate, const TieContext& c, BlockResult& r) {
+  std::uint32_t won = 0;
+  for (; tie != 0; tie &= tie - 1) {
+    const int l = __builtin_ctz(tie), p = first_p + l;
+    if (depth_test_wins(depth[l], z[p], candidate, id[p], c.x + p % kBlockSize, c.y + p / kBlockSize, *c.resolver,
+                        &r.exact_ties))
+      won |= 1u << l;
+  }
+  return won;
+}
 
 inline constexpr std::uint32_t kNoHitId = 0xFFFFFFFFu;  // sightline::kNoHit (mesh/scene.hpp)
 inline constexpr std::size_t kPrefetchAhead = 16;       // slots
@@ -77,7 +102,7 @@ struct ScalarTier {
   };
   static Prepared prepare(const Edges& t, std::int64_t step) { return {&t, step}; }
   static BlockResult raster(const Prepared& prepared, const std::int64_t e[3], std::uint64_t lanes, int r0, int r1,
-                            float* z, std::uint32_t* id) {
+                            float* z, std::uint32_t* id, const TieContext& ties) {
     const Edges& t = *prepared.t;
     const std::int64_t step = prepared.step;
     BlockResult result;
@@ -96,7 +121,7 @@ struct ScalarTier {
         const float depth = (t.dw[0] * static_cast<float>(e0) + t.dw[1] * static_cast<float>(e1)) +
                             t.dw[2] * static_cast<float>(e2);
         const int p = kBlockSize * row + column;
-        if (depth > z[p]) {  // strict: the triangle drawn first keeps ties
+        if (depth_test_wins(depth, z[p], t.id, id[p], ties.x + column, ties.y + row, *ties.resolver, &result.exact_ties)) {
           z[p] = depth;
           id[p] = t.id;
           ++result.written;
@@ -145,15 +170,18 @@ struct TileState {
 // Depth-tests one block of a triangle (the pixels set in `lanes`, in rows r0..r1) and keeps the
 // coarse depth up to date.
 template <class K, class T>
-inline void raster_block(const typename T::Prepared& prepared, const std::int64_t e_block[3], std::uint64_t lanes,
-                         int r0, int r1, int b, TileScratch& s, TileState& state) {
+inline void raster_block(const TileJob& job, const typename T::Prepared& prepared, const std::int64_t e_block[3],
+                         std::uint64_t lanes, int r0, int r1, int b, TileScratch& s, TileState& state) {
   if (!((state.ready >> b) & 1)) {
     K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
     state.ready |= std::uint64_t{1} << b;
   }
   ++state.n.blocks_rasterized;
-  const BlockResult r = T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+  const TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize};
+  const BlockResult r =
+      T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock, ties);
   state.n.pixels_tested += r.tested;
+  state.n.exact_depth_ties += r.exact_ties;
   state.n.pixels_written += r.written;
   if (r.written == 0) return;
   // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the block
@@ -184,7 +212,9 @@ void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScr
     ++state.n.point_samples;
     ++state.n.pixels_tested;
     float& z = s.z[b * kPixelsPerBlock + p];
-    if (!(depth > z)) continue;  // strict: the triangle drawn first keeps ties
+    if (!depth_test_wins(depth, z, record.id, s.id[b * kPixelsPerBlock + p], job.x0 + x, job.y0 + y, *job.ties,
+                         &state.n.exact_depth_ties))
+      continue;
     z = depth;
     s.id[b * kPixelsPerBlock + p] = record.id;
     ++state.n.pixels_written;
@@ -214,7 +244,7 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
     ++n.tile_edge_rejected;
     return;
   }
-  if (rect_bound <= static_cast<double>(state.tile_min)) {
+  if (rect_bound * kCoarseTieMargin <= static_cast<double>(state.tile_min)) {  // margin: ties are decided exactly
     ++n.tile_depth_rejected;
     fate.mark(kHidden);
     return;
@@ -236,13 +266,13 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
         ++n.blocks_edge_rejected;
         continue;
       }
-      if (bound <= static_cast<double>(s.block_min[b])) {
+      if (bound * kCoarseTieMargin <= static_cast<double>(s.block_min[b])) {
         ++n.blocks_depth_rejected;
         fate.mark(kHidden);
         continue;
       }
       fate.mark(kDrawn);
-      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+      raster_block<K, T>(job, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
 }
 
@@ -269,7 +299,7 @@ void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::in
     for (int bx = bx0; bx <= bx1; ++bx) {
       const int b = by * kBlocksPerTileSide + bx;
       ++state.n.blocks_visited;
-      if (t.z_bound <= s.block_min[b]) {  // both floats: the same test as in double
+      if (t.z_bound * kCoarseTieMargin <= s.block_min[b]) {  // floats; the rounded product still leaves > 2^-20
         ++state.n.blocks_depth_rejected;
         fate.mark(kHidden);
         continue;
@@ -279,7 +309,7 @@ void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::in
                                        e0[2] + across[2] * bx + down[2] * by};
       const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
       const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
-      raster_block<K, T>(prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+      raster_block<K, T>(job, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
 }
 

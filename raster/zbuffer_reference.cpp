@@ -4,6 +4,7 @@
 
 #include <sightline/error.hpp>
 #include "raster/depth_format.hpp"
+#include "raster/depth_tie.hpp"
 #include "core/clock.hpp"
 #include "raster/rasterize_triangle.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -16,10 +17,10 @@ using Clock = StageClock;
 
 
 // Rasterizes every primitive in id order into keys (larger = nearer); key_at(t, e0, e1, e2) gives
-// a sample's key. The strict > keeps the first-drawn triangle on ties.
-template <class Key, class KeyAt>
+// a sample's key and wins(z, stored, id, stored_id, x, y) decides the depth test.
+template <class Key, class KeyAt, class Wins>
 void draw_primitives(const Scene& scene, const PreparedView& prepared, Frame& frame, std::vector<Key>& keys,
-                     KeyAt&& key_at, ZBufferStats& s) {
+                     KeyAt&& key_at, Wins&& wins, ZBufferStats& s) {
   SetupBatch batch;
   const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
   for (std::uint32_t id = 0; id < primitive_count; ++id) {
@@ -30,7 +31,7 @@ void draw_primitives(const Scene& scene, const PreparedView& prepared, Frame& fr
         ++s.pixels_tested;
         const std::size_t i = frame.index(x, y);
         const Key z = key_at(t, e0, e1, e2);
-        if (z > keys[i]) {
+        if (wins(z, keys[i], id, frame.id[i], x, y)) {
           keys[i] = z;
           frame.id[i] = id;
           ++s.pixels_written;
@@ -72,8 +73,14 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   if (options.depth_format == DepthFormat::InverseW) {
     ledger.reserve(pixels * sizeof(float), "the reference z-buffer's 1/w buffer");
     std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
+    // Float32 decides unless two depths are within its error of each other; then the planes are
+    // compared exactly along the pixel-centre ray (raster/depth_tie.hpp).
+    const DepthTieResolver resolver(scene, prepared.view);
     draw_primitives(scene, prepared, frame, inv_w,
                     [](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) { return t.inv_w_at(e0, e1, e2); },
+                    [&](float z, float stored, std::uint32_t id, std::uint32_t stored_id, int x, int y) {
+                      return depth_test_wins(z, stored, id, stored_id, x, y, resolver, &s.exact_depth_ties);
+                    },
                     s);
     s.raster_ms = elapsed_ms(start);
     start = Clock::now();
@@ -86,6 +93,9 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
                     [&](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
                       return encoder.encode(t.inv_w_at_exact(e0, e1, e2));
                     },
+                    // The depth-format experiments keep the plain strict test: they measure what
+                    // their storage loses, and the first-drawn triangle keeps equal keys.
+                    [](double z, double stored, std::uint32_t, std::uint32_t, int, int) { return z > stored; },
                     s);
     s.raster_ms = elapsed_ms(start);
     start = Clock::now();

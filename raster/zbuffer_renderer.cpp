@@ -11,6 +11,7 @@
 #include <sightline/error.hpp>
 #include "raster/binned_triangle_p.hpp"
 #include "raster/binning_p.hpp"
+#include "raster/depth_tie.hpp"
 #include "raster/fast_setup_p.hpp"
 #include "core/shading.hpp"
 
@@ -55,6 +56,7 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
   sum.pixels_written += c.pixels_written;
   sum.triangles_depth_rejected += c.triangles_depth_rejected;
   sum.point_samples += c.point_samples;
+  sum.exact_depth_ties += c.exact_depth_ties;
 }
 
 }  // namespace
@@ -71,7 +73,7 @@ struct ZBufferRenderer::Impl {
 
   void set_up(const Scene& scene, const TileGrid& grid);
   void bin(const TileGrid& grid, MemoryLedger& ledger);
-  void rasterize(const TileGrid& grid, binned::TileFunction tile, Frame& frame);
+  void rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties, Frame& frame);
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
 };
 
@@ -149,7 +151,8 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
   }
 }
 
-void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction tile, Frame& frame) {
+void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties,
+                                      Frame& frame) {
   const auto tiles = static_cast<std::size_t>(grid.count());
   tile_counters.assign(tiles, {});
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const tbb::blocked_range<std::size_t>& range) {
@@ -171,6 +174,7 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
       job.subpixel_bits = grid.subpixel_bits;
       job.depth = frame.depth.data();
       job.id = frame.id.data();
+      job.ties = &ties;
       tile(job, *s, tile_counters[t]);
     }
   });
@@ -207,6 +211,7 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
                     tile_begin.size() * sizeof(std::uint32_t) + chunks.size() * grid.count() * sizeof(std::uint32_t);
   s.pixels_tested = sum.pixels_tested;
   s.pixels_written = sum.pixels_written;
+  s.exact_depth_ties = sum.exact_depth_ties;
 }
 
 ZBufferRenderer::ZBufferRenderer() : impl_(std::make_unique<Impl>()) {}
@@ -256,7 +261,9 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   frame.height = camera.height;
   frame.depth.resize(frame.pixel_count());
   frame.id.resize(frame.pixel_count());
-  m.rasterize(grid, tile_function(isa), frame);
+  // Depth ties within float32's bound are decided exactly, as in the reference (raster/depth_tie.hpp).
+  const DepthTieResolver ties(scene, m.front.prepared.view);
+  m.rasterize(grid, tile_function(isa), ties, frame);
   s.raster_ms = elapsed_ms(start);
 
   // Shade.

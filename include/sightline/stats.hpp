@@ -63,6 +63,7 @@ struct ZBufferStats {
   PrimitiveStats primitives;
   std::uint64_t pixels_tested = 0;   // covered samples that reached the depth test
   std::uint64_t pixels_written = 0;  // samples that passed it
+  std::uint64_t exact_depth_ties = 0;  // depth tests within float32's tie bound, decided exactly (raster/depth_tie.hpp)
   bool fast_path = false;            // the tiled path ran (else the reference)
   BinningStats binning;              // fast path only
   double transform_ms = 0.0;         // vertex transform, outcodes, culling decisions

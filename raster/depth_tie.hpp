@@ -1,0 +1,58 @@
+// The z-buffer depth test with exact tie-breaking: float32 1/w decides wherever it can, and where
+// two depths are within its error bound of each other the triangles' planes are compared exactly
+// along the pixel-centre ray (core/exact_predicates.hpp). Only surfaces exactly coincident at the
+// pixel centre are left to the id rule: the smaller id (the one drawn first) keeps the pixel.
+//
+// Why 2^-20: each float 1/w is within a few ulps (~2^-22, raster/triangle_setup.hpp) of the exact
+// 1/w of its plane at the sample, so depths further apart than 2^-20 * max order the planes as
+// exact arithmetic would; it is also the relative term of the check's depth_tie bound
+// (check/pixel_classifier.hpp). The reference and every tile kernel apply this one rule.
+#pragma once
+
+#include <cstdint>
+
+#include <sightline/scene.hpp>
+#include <sightline/frame.hpp>
+#include "core/view_transform.hpp"
+
+namespace sightline::raster {
+
+inline constexpr float kDepthTieRelative = 0x1p-20f;
+
+// True when 1/w values a and b (both > 0) are too close for float32 to order them. Exact in
+// float: a - b is exact when they are this close (Sterbenz), the scaling by 2^-20 is exact.
+inline bool within_depth_tie(float a, float b) {
+  const float d = a > b ? a - b : b - a;
+  return d <= (a > b ? a : b) * kDepthTieRelative;
+}
+
+// The factor a coarse depth bound must be raised by before it may reject: a triangle whose every
+// depth is below block_min / (1 + 2^-18) can neither beat nor tie any stored depth.
+inline constexpr float kCoarseTieMargin = 1.0f + 0x1p-18f;
+
+// Exact decisions for one frame: the scene's double vertices and the view's pixel-centre rays.
+class DepthTieResolver {
+ public:
+  DepthTieResolver(const Scene& scene, const ViewTransform& view) : scene_(&scene), view_(view) {}
+
+  // True when triangle `candidate` should replace `stored` at pixel (x, y): its plane is nearer
+  // along the pixel-centre ray, exactly; when both planes meet the ray at the same point, when
+  // candidate < stored. Deterministic: a function of its arguments only.
+  bool candidate_wins(std::uint32_t candidate, std::uint32_t stored, int x, int y) const;
+
+ private:
+  const Scene* scene_;
+  ViewTransform view_;
+};
+
+// The depth test: does sample depth z (1/w, larger is nearer) of triangle `candidate` replace
+// stored depth z_stored of triangle `stored` (kNoHit: nothing drawn, z_stored = 0)?
+// *exact_ties counts the tests decided exactly.
+inline bool depth_test_wins(float z, float z_stored, std::uint32_t candidate, std::uint32_t stored, int x, int y,
+                            const DepthTieResolver& resolver, std::uint64_t* exact_ties) {
+  if (stored == kNoHit || !within_depth_tie(z, z_stored)) return z > z_stored;
+  ++*exact_ties;
+  return resolver.candidate_wins(candidate, stored, x, y);
+}
+
+}  // namespace sightline::raster
