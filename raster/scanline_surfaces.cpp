@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <chrono>
 
+#include "raster/depth_tie.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/row_span.hpp"
 #include "core/shading.hpp"
@@ -25,9 +26,10 @@ struct Event {
 
 class RowSweep {
  public:
-  RowSweep(const std::vector<Surface>& surfaces, const ScreenMapping& mapping, Frame& frame, std::vector<float>& inv_w,
-           ScanlineStats& stats)
-      : surfaces_(surfaces), mapping_(mapping), frame_(frame), inv_w_(inv_w), stats_(stats), inside_(surfaces.size(), false) {}
+  RowSweep(const std::vector<Surface>& surfaces, const ScreenMapping& mapping, const DepthTieResolver& ties, Frame& frame,
+           std::vector<float>& inv_w, ScanlineStats& stats)
+      : surfaces_(surfaces), mapping_(mapping), frame_(frame), ties_(ties), inv_w_(inv_w), stats_(stats),
+        inside_(surfaces.size(), false) {}
 
   void scan(int y, const std::vector<std::uint32_t>& active);
 
@@ -43,6 +45,8 @@ class RowSweep {
   const std::vector<Surface>& surfaces_;
   const ScreenMapping& mapping_;
   Frame& frame_;
+  const DepthTieResolver& ties_;
+  std::uint64_t exact_ties_ = 0;
   std::vector<float>& inv_w_;
   ScanlineStats& stats_;
   std::vector<bool> inside_;          // in/out flag per surface
@@ -89,7 +93,8 @@ void RowSweep::resolve_overlap(int y, int x0, int x1) {
     fill(y, x0, x1, left);
     return;
   }
-  // Otherwise pixel by pixel, exactly as the z-buffer decides: largest 1/w, first drawn on ties.
+  // Otherwise pixel by pixel, exactly as the z-buffer decides: largest 1/w, and within float32's
+  // tie bound the exact order along the pixel-centre ray (raster/depth_tie.hpp).
   for (int x = x0; x <= x1; ++x) {
     ++stats_.pixel_compares;
     const std::int64_t px = sample_x(x, mapping_);
@@ -99,7 +104,7 @@ void RowSweep::resolve_overlap(int y, int x0, int x1) {
     for (const std::uint32_t s : open_) {
       const TriangleSetup& t = surfaces_[s].setup;
       const float z = t.inv_w_at(t.edge(0, px, py), t.edge(1, px, py), t.edge(2, px, py));
-      if (!any || z > best_z) {
+      if (!any || depth_test_wins(z, best_z, surfaces_[s].id, surfaces_[best].id, x, y, ties_, &exact_ties_)) {
         best = s;
         best_z = z;
         any = true;
@@ -163,7 +168,8 @@ Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOpt
 
   start = Clock::now();
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
-  RowSweep sweep(surfaces, prepared.mapping, frame, inv_w, s);
+  const DepthTieResolver ties(scene, prepared.view);
+  RowSweep sweep(surfaces, prepared.mapping, ties, frame, inv_w, s);
   std::vector<std::uint32_t> active;
   for (int y = 0; y < camera.height; ++y) {
     // Active list: add the surfaces starting here, drop those that ended.

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 
+#include "raster/depth_tie.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "core/shading.hpp"
 #include "raster/surface_list.hpp"
@@ -25,9 +26,9 @@ enum class Relation { Disjoint, Surrounding, Partial };
 
 class Subdivision {
  public:
-  Subdivision(const std::vector<Surface>& surfaces, const ScreenMapping& mapping, Frame& frame, std::vector<float>& inv_w,
-              WarnockStats& stats)
-      : surfaces_(surfaces), mapping_(mapping), frame_(frame), inv_w_(inv_w), stats_(stats) {}
+  Subdivision(const std::vector<Surface>& surfaces, const ScreenMapping& mapping, const DepthTieResolver& ties,
+              Frame& frame, std::vector<float>& inv_w, WarnockStats& stats)
+      : surfaces_(surfaces), mapping_(mapping), frame_(frame), ties_(ties), inv_w_(inv_w), stats_(stats) {}
 
   void process(const Area& area, const std::vector<std::uint32_t>& candidates, int level);
 
@@ -45,6 +46,8 @@ class Subdivision {
   const std::vector<Surface>& surfaces_;
   const ScreenMapping& mapping_;
   Frame& frame_;
+  const DepthTieResolver& ties_;
+  std::uint64_t exact_ties_ = 0;
   std::vector<float>& inv_w_;
   WarnockStats& stats_;
 };
@@ -76,7 +79,8 @@ void Subdivision::draw_in_area(std::uint32_t s, const Area& a) {
 }
 
 void Subdivision::resolve_pixel(const Area& a, const std::vector<std::uint32_t>& present) {
-  // The pixel centre decides: the largest 1/w among the triangles covering it, first on ties.
+  // The pixel centre decides: the largest 1/w among the triangles covering it, and within
+  // float32's tie bound the exact order along the pixel-centre ray (raster/depth_tie.hpp).
   ++stats_.pixels;
   const std::int64_t px = sample_x(a.x0, mapping_), py = sample_y(a.y0, mapping_);
   bool any = false;
@@ -87,7 +91,7 @@ void Subdivision::resolve_pixel(const Area& a, const std::vector<std::uint32_t>&
     const std::int64_t e0 = t.edge(0, px, py), e1 = t.edge(1, px, py), e2 = t.edge(2, px, py);
     if (!t.covers(e0, e1, e2)) continue;
     const float z = t.inv_w_at(e0, e1, e2);
-    if (!any || z > best_z) {
+    if (!any || depth_test_wins(z, best_z, surfaces_[s].id, surfaces_[best].id, a.x0, a.y0, ties_, &exact_ties_)) {
       any = true;
       best_z = z;
       best = s;
@@ -180,7 +184,8 @@ Frame render_warnock(const Scene& scene, const Camera& camera, const SurfaceOpti
 
   start = Clock::now();
   std::vector<float> inv_w(frame.pixel_count(), 0.0f);
-  Subdivision(surfaces, prepared.mapping, frame, inv_w, s).process({0, 0, camera.width - 1, camera.height - 1}, all, 0);
+  const DepthTieResolver ties(scene, prepared.view);
+  Subdivision(surfaces, prepared.mapping, ties, frame, inv_w, s).process({0, 0, camera.width - 1, camera.height - 1}, all, 0);
   s.subdivide_ms = elapsed_ms(start);
 
   start = Clock::now();
