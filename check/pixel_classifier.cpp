@@ -108,7 +108,21 @@ Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, 
     for (std::uint32_t v : scene_.triangles[id]) vertex_extent = std::max(vertex_extent, glm::length(scene_.vertices[v] - local_origin_));
   const double bound = kDepthRelativeBound * std::max(dm, dr) + (gradient_m + gradient_r) * tolerance_.snap_px +
                        kFloatVertexBound * vertex_extent;
-  if (std::abs(dm - dr) <= bound) return {PixelClass::DepthTie, ""};
+  if (std::abs(dm - dr) <= bound) {
+    // Within float32's reach of a tie: the exact order along the pixel-centre ray decides. The
+    // method showing the farther surface is an error; coincident surfaces stay a tie, and so does
+    // the method showing the exactly nearer one where the float32 ray caster could not tell.
+    const auto plane = [&](std::uint32_t id) {
+      const Triangle& t = scene_.triangles[id];
+      return PlanePoints{scene_.vertices[t[0]], scene_.vertices[t[1]], scene_.vertices[t[2]]};
+    };
+    if (nearer_plane_along_pixel_ray(view_, x, y, plane(method_id), plane(reference_id)) >= 0)
+      return {PixelClass::DepthTie, ""};
+    return {PixelClass::Error,
+            fmt::format("within the float32 tie bound ({:.3g}) but not coincident: the method chose {}, and {} is exactly "
+                        "nearer along the pixel-centre ray",
+                        bound, describe(method_id), describe(reference_id))};
+  }
   return {PixelClass::Error, fmt::format("both cover the centre; method chose {} at depth {:.9g}, reference {} at depth "
                                          "{:.9g} (difference {:.3g} > tie bound {:.3g})",
                                          describe(method_id), dm, describe(reference_id), dr, std::abs(dm - dr), bound)};

@@ -5,9 +5,13 @@
 //   exactly (bsp/exact_geometry.hpp) on the input vertices; or the hit lies on the near/far clip
 //   boundary of one of them. The tolerance is the documented snapping bound plus the ray
 //   caster's float32 representation bound (see EdgeTolerance).
-// - depth_tie: both triangles cover the centre (exact test) and their depths there differ by no
-//   more than the float32 bound of DepthTieBound (coplanar or intersecting surfaces).
-// - error: anything else; a bug in one of the two renderers.
+// - depth_tie: both triangles cover the centre (exact test), their depths there differ by no
+//   more than the float32 bound of DepthTieBound, and the method's plane is not exactly farther
+//   along the pixel-centre ray (nearer_plane_along_pixel_ray): coincident surfaces, the centre
+//   exactly on an intersection line, or the method exactly right where the float32 ray caster
+//   could not separate the two.
+// - error: anything else; a bug in one of the two renderers. Inside the tie bound that is the
+//   method showing the exactly farther surface.
 // A hit against a miss is classified the same way, with only one triangle to examine.
 #pragma once
 
