@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <memory>
 #include <numbers>
+#include <variant>
 
 #include "app/bench/measure.hpp"
 #include "app/bench/plot.hpp"
@@ -119,6 +120,7 @@ std::vector<DepthFormatPoint> run_depth_format_bench(const DepthFormatBenchOptio
         const FrameComparison c =
             Checker(*renderers[part]).compare(s.camera, frame.frame, render_options.subpixel_bits, &references[part], 0);
         p.frame_ms += median(runs);
+        if (const auto* z = std::get_if<ZBufferStats>(&frame.stats.detail)) p.exact_ties += z->exact_depth_ties;
         p.covered += c.stats.covered_reference;
         p.error += c.stats.all().error;
         p.depth_tie += c.stats.all().depth_tie;
@@ -148,9 +150,12 @@ std::string write_depth_format_section(const std::vector<DepthFormatPoint>& poin
       "ray caster stays precise), tilts 0/40/70 degrees; frame ms summed over the rows. "
       "Every format runs on the reference rasterizer (median of {} frames), so times compare formats only; "
       "`inverse-w` is the engine's buffer (float32 1/w). Depth is computed in double and rounded to the format "
-      "(fixed24 and float32 store nearly the same values: near z = 1 a float32 has 24 significant bits).\n\n"
-      "| scene | format | frame ms | error px | depth_tie px | edge px | covered px | depth rel. max | first depth with errors |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|\n",
+      "(fixed24 and float32 store nearly the same values: near z = 1 a float32 has 24 significant bits). "
+      "`inverse-w` decides depth tests within float32's tie bound (2^-20 relative) exactly along the pixel-centre ray "
+      "(raster/depth_tie.hpp); `exact ties` counts those tests in one frame (0 where float32 separates every pair, "
+      "so the frame time there is the plain test's); the other formats keep the plain strict test.\n\n"
+      "| scene | format | frame ms | error px | depth_tie px | edge px | covered px | depth rel. max | first depth with errors | exact ties |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
       options.width, options.height, kLadderNear, kLadderFar, fmt::join(ladder_depths(), ", "), options.repeat);
   for (const DepthFormatPoint& p : points) {
     std::string first = "-";
@@ -159,8 +164,9 @@ std::string write_depth_format_section(const std::vector<DepthFormatPoint>& poin
         first = fmt::format("{:g}", ladder_depths()[r]);
         break;
       }
-    md += fmt::format("| {} | {} | {:.2f} | {} | {} | {} | {} | {:.2e} | {} |\n", p.scene, raster::depth_format_name(p.format),
-                      p.frame_ms, p.error, p.depth_tie, p.edge, p.covered, p.depth_rel_max, first);
+    md += fmt::format("| {} | {} | {:.2f} | {} | {} | {} | {} | {:.2e} | {} | {} |\n", p.scene,
+                      raster::depth_format_name(p.format), p.frame_ms, p.error, p.depth_tie, p.edge, p.covered,
+                      p.depth_rel_max, first, p.exact_ties);
   }
 
   // Wrong pixels against the gap, one line per format (ladder scenes).

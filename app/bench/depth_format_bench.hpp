@@ -48,6 +48,7 @@ struct DepthFormatPoint {
   std::uint64_t covered = 0, error = 0, depth_tie = 0, edge = 0;
   double depth_rel_max = 0.0;                 // stored depth read back against the caster's
   std::vector<std::uint64_t> errors_by_row;   // ladder only: error pixels per row of ladder_depths()
+  std::uint64_t exact_ties = 0;               // inverse-w: depth tests decided exactly (raster/depth_tie.hpp), one frame
 };
 
 std::vector<DepthFormatPoint> run_depth_format_bench(const DepthFormatBenchOptions& options);
