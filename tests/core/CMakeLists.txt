@@ -7,4 +7,5 @@ sightline_test_executable(core
     memory_test.cpp
     output_file_test.cpp
     pixel_filter_test.cpp
+    pixel_ray_order_test.cpp
   DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)
