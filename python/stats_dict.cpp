@@ -72,6 +72,7 @@ struct DetailDict {
     d["primitives"] = dict_of(s.primitives);
     SL_FIELD(d, s, pixels_tested);
     SL_FIELD(d, s, pixels_written);
+    SL_FIELD(d, s, exact_depth_ties);
     SL_FIELD(d, s, fast_path);
     if (s.fast_path) d["binning"] = dict_of(s.binning);
     SL_FIELD(d, s, transform_ms);
