@@ -62,20 +62,23 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
   PyFrameBatch batch;
   batch.cameras = cameras_from(cameras, true);
   const Camera& first = batch.cameras.front();
-  FrameBatchBuffers buffers(batch.cameras.size(), first.width, first.height, options.color, options.memory_budget_bytes);
   std::vector<RenderStats> stats(batch.cameras.size());
   batch.composited.resize(batch.cameras.size());
+  std::optional<FrameBatchBuffers> buffers;
   {
-    // Views one after another, each on all the engine's threads; its frame is copied into the batch.
+    // The batch's buffers are made without the GIL too: faulting in hundreds of MB takes as long
+    // as several frames. Then views one after another, each on all the engine's threads, each
+    // frame copied into the batch.
     py::gil_scoped_release release;
+    buffers.emplace(batch.cameras.size(), first.width, first.height, options.color, options.memory_budget_bytes);
     for (std::size_t i = 0; i < batch.cameras.size(); ++i) {
       const RenderResult result = renderer.render(batch.cameras[i], method, options);
-      buffers.store(i, result.frame);
+      buffers->store(i, result.frame);
       stats[i] = result.stats;
       batch.composited[i] = result.composited;
     }
   }
-  batch.arrays = buffers.release();
+  batch.arrays = buffers->release();
   for (const RenderStats& s : stats) batch.stats.append(stats_dict(s));
   return py::cast(std::move(batch));
 }
