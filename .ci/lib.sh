@@ -8,7 +8,7 @@ LOG_DIR=$BUILD_DIR/logs
 
 # Debian 12 packages the build, tests, benchmarks and reports need (gnuplot-nox: the reports' plots).
 PACKAGES=(cmake ninja-build g++ pkg-config
-  libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libtbb-dev
+  libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libopenexr-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
   libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
   gnuplot-nox pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest

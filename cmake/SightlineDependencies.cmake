@@ -24,6 +24,9 @@ endif()
 # Debian's OpenImageIO CMake target names a missing /usr/include/opencv4; pkg-config is clean.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# OpenEXR (libopenexr-dev) for .exr files: it loads in milliseconds, where OpenImageIO's libraries
+# take half a second, so only the image I/O module links OpenImageIO (raster/image_io_module_p.hpp).
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # GMP: the test oracles (exact rationals); CGAL uses it too.
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmpxx gmp)
 # FFTW 3: the spectra of `sightline aliasing` (app/aliasing/spectrum.cpp only).

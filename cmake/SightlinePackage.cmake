@@ -11,6 +11,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/sightline DESTINATION ${CMAKE_IN
   FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/include/sightline/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sightline)
 install(TARGETS sightline RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The image I/O module, beside the library that opens it (raster/image_io_module_p.hpp).
+install(TARGETS sightline_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 set(SIGHTLINE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sightline)
 install(EXPORT sightlineTargets NAMESPACE sightline:: DESTINATION ${SIGHTLINE_CMAKE_DIR})

@@ -30,10 +30,14 @@ void TemporaryOutput::commit() {
   committed_ = true;
 }
 
-void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+void create_parent_directory(const fs::path& path) {
   std::error_code error;
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), error);
   if (error) throw Error(path.string(), "cannot create the output directory: " + error.message());
+}
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  create_parent_directory(path);
   TemporaryOutput temp(path);
   {
     std::ofstream out(temp.path(), std::ios::binary | std::ios::trunc);

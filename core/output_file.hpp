@@ -29,6 +29,9 @@ class TemporaryOutput {
   bool committed_ = false;
 };
 
+// Creates the directory `path` goes in, when it has one. Throws Error(path, why) when it cannot.
+void create_parent_directory(const std::filesystem::path& path);
+
 // Writes `bytes` to `path` (creating its directory) through a TemporaryOutput. Throws
 // Error(path, what went wrong).
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);

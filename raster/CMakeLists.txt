@@ -15,6 +15,7 @@ sightline_layer(raster
     fast_setup.cpp
     convex_pieces.cpp
     fixed_point.cpp
+    exr_io.cpp
     image_io.cpp
     line_dda.cpp
     line_midpoint.cpp
@@ -38,7 +39,16 @@ sightline_layer(raster
     wireframe.cpp
     zbuffer_reference.cpp
     zbuffer_renderer.cpp
-  DEPS fmt::fmt PkgConfig::OIIO TBB::tbb)
+  DEPS fmt::fmt TBB::tbb PkgConfig::OPENEXR ${CMAKE_DL_LIBS})
+
+# Only the image I/O module links OpenImageIO (its ~250 libraries are most of a second at start-up);
+# raster/image_io.cpp opens it on first use. Built and installed beside libsightline.so.
+add_library(sightline_image_io MODULE image_io_oiio.cpp)
+target_link_libraries(sightline_image_io PRIVATE sightline_library sightline_build_settings glm::glm fmt::fmt PkgConfig::OIIO)
+set_target_properties(sightline_image_io PROPERTIES
+  OUTPUT_NAME sightline_image_io
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  INSTALL_RPATH "")
 
 # Per-instruction-set kernels: their own flags, chosen at run time (raster/raster_isa.cpp). No FMA
 # flag anywhere, and -ffp-contract=off from sightline_build_settings, so float operations round exactly

@@ -3,6 +3,8 @@
 #include "core/composite.hpp"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <gtest/gtest.h>
 
 #include <sightline/error.hpp>
@@ -38,6 +40,28 @@ class ImageIo : public ::testing::Test {
 
   fs::path dir_;
 };
+
+// Whether OpenImageIO is mapped into this process (CTest runs each test in a process of its own).
+bool open_image_io_is_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  std::stringstream text;
+  text << maps.rdbuf();
+  return text.str().find("libOpenImageIO") != std::string::npos;
+}
+
+TEST_F(ImageIo, OpenImageIoIsLoadedOnlyWhenAnImageOtherThanExrIsWritten) {
+  if (::testing::UnitTest::GetInstance()->total_test_count() > 1 &&
+      ::testing::UnitTest::GetInstance()->test_to_run_count() > 1)
+    GTEST_SKIP() << "needs a process of its own (run through CTest, or with --gtest_filter on this test)";
+  EXPECT_FALSE(open_image_io_is_loaded()) << "the library should not need OpenImageIO until an image is read or written";
+  write_aov_exr(sample_frame(), dir_ / "f.exr");  // OpenEXR itself
+  EXPECT_EQ(read_aov_exr(dir_ / "f.exr").id, sample_frame().id);
+  EXPECT_FALSE(open_image_io_is_loaded()) << "EXR files go through OpenEXR, not OpenImageIO";
+  write_color_image(sample_frame(), dir_ / "f.png");
+  EXPECT_TRUE(open_image_io_is_loaded());
+  int width = 0, height = 0;
+  EXPECT_EQ(read_rgba8_image(dir_ / "f.png", width, height).size(), sample_frame().pixel_count());
+}
 
 TEST_F(ImageIo, AovRoundTripKeepsIdsAndDepthsBitExact) {
   const Frame f = sample_frame();

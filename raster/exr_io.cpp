@@ -1,0 +1,150 @@
+#include "raster/exr_io.hpp"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfThreading.h>
+#include <Imath/half.h>
+
+#include <algorithm>
+#include <exception>
+#include <fmt/format.h>
+#include <mutex>
+#include <thread>
+
+#include <sightline/error.hpp>
+
+#include "core/output_file.hpp"
+
+namespace sightline::raster::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ZIP compresses 16 scanlines per block, independently: OpenEXR's threads compress blocks in
+// parallel and the bytes do not depend on how many there are.
+void use_all_cores_once() {
+  static std::once_flag once;
+  std::call_once(once, [] { Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))); });
+}
+
+// A slice over one float (or uint) of every pixel of an interleaved row-major buffer.
+Imf::Slice slice(Imf::PixelType type, const void* first, std::size_t pixel_stride, int width) {
+  char* base = const_cast<char*>(static_cast<const char*>(first));
+  return Imf::Slice(type, base, pixel_stride, pixel_stride * static_cast<std::size_t>(width));
+}
+
+// Writes header + frame buffer to a temporary beside `path`, renamed into place when complete.
+void write_exr(const fs::path& path, const Imf::Header& header, const Imf::FrameBuffer& buffer, int height) {
+  create_parent_directory(path);
+  use_all_cores_once();
+  TemporaryOutput temp(path);
+  try {
+    Imf::OutputFile file(temp.path().c_str(), header);
+    file.setFrameBuffer(buffer);
+    file.writePixels(height);
+  } catch (const std::exception& e) {
+    throw Error(path.string(), fmt::format("cannot write the EXR file: {}", e.what()));
+  }
+  temp.commit();
+}
+
+Imf::Header header_for(const Frame& frame) {
+  if (frame.width <= 0 || frame.height <= 0) throw Error("image", "cannot write an empty frame");
+  Imf::Header header(frame.width, frame.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  return header;
+}
+
+}  // namespace
+
+void write_linear_exr(const Frame& frame, const fs::path& path) {
+  Imf::Header header = header_for(frame);
+  Imf::FrameBuffer buffer;
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+    buffer.insert(names[c], slice(Imf::FLOAT, &frame.color[0][c], sizeof(glm::vec3), frame.width));
+  }
+  write_exr(path, header, buffer, frame.height);
+}
+
+void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat color) {
+  if (path.extension() != ".exr") throw Error(path.string(), "the AOV output must be an .exr file");
+  Imf::Header header = header_for(frame);
+  Imf::FrameBuffer buffer;
+  // Colour as linear light (OpenEXR writes a channel from a buffer of its own type). A frame
+  // rendered without colour gets the background everywhere.
+  const bool has_color = frame.color.size() == frame.pixel_count();
+  const auto rgb = [&](std::size_t i) { return has_color ? frame.color[i] : kBackground; };
+  std::vector<Imath::half> halves;
+  std::vector<glm::vec3> background;
+  const void* first = frame.color.data();
+  std::size_t stride = sizeof(glm::vec3);
+  if (color == AovColorFormat::Half) {
+    halves.resize(3 * frame.pixel_count());
+    for (std::size_t i = 0; i < frame.pixel_count(); ++i)
+      for (int c = 0; c < 3; ++c) halves[3 * i + static_cast<std::size_t>(c)] = Imath::half(rgb(i)[c]);
+    first = halves.data();
+    stride = 3 * sizeof(Imath::half);
+  } else if (!has_color) {
+    background.assign(frame.pixel_count(), kBackground);
+    first = background.data();
+  }
+  const Imf::PixelType color_type = color == AovColorFormat::Half ? Imf::HALF : Imf::FLOAT;
+  const std::size_t channel_bytes = color == AovColorFormat::Half ? sizeof(Imath::half) : sizeof(float);
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    header.channels().insert(names[c], Imf::Channel(color_type));
+    buffer.insert(names[c], slice(color_type, static_cast<const char*>(first) + static_cast<std::size_t>(c) * channel_bytes, stride,
+                                  frame.width));
+  }
+  header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  buffer.insert("Z", slice(Imf::FLOAT, frame.depth.data(), sizeof(float), frame.width));
+  header.channels().insert("id", Imf::Channel(Imf::UINT));
+  buffer.insert("id", slice(Imf::UINT, frame.id.data(), sizeof(std::uint32_t), frame.width));
+  write_exr(path, header, buffer, frame.height);
+}
+
+Frame read_aov_exr_file(const fs::path& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    const long width = static_cast<long>(window.max.x) - window.min.x + 1, height = static_cast<long>(window.max.y) - window.min.y + 1;
+    if (width <= 0 || height <= 0 || width > 1 << 20 || height > 1 << 20 || width * height > (1L << 31))
+      throw Error(path.string(), fmt::format("AOV file has an unusable data window ({} x {})", width, height));
+    const auto channel = [&](const char* name) {
+      const Imf::Channel* c = header.channels().findChannel(name);
+      if (c == nullptr) throw Error(path.string(), fmt::format("AOV file has no '{}' channel", name));
+      return c;
+    };
+    for (const char* name : {"R", "G", "B", "Z"}) channel(name);
+    if (channel("id")->type != Imf::UINT) throw Error(path.string(), "AOV 'id' channel is not uint32");
+    Frame frame = make_frame(static_cast<int>(width), static_cast<int>(height));
+    // Slices are addressed by absolute pixel coordinates: shift the base by the window's origin.
+    const auto at = [&](const void* first, std::size_t stride) {
+      const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(window.min.x) + static_cast<std::ptrdiff_t>(window.min.y) * width;
+      return const_cast<char*>(static_cast<const char*>(first)) - origin * static_cast<std::ptrdiff_t>(stride);
+    };
+    Imf::FrameBuffer buffer;
+    const std::size_t color_stride = sizeof(glm::vec3);
+    const char* names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c)
+      buffer.insert(names[c], Imf::Slice(Imf::FLOAT, at(&frame.color[0][c], color_stride), color_stride,
+                                         color_stride * static_cast<std::size_t>(width)));
+    buffer.insert("Z", Imf::Slice(Imf::FLOAT, at(frame.depth.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
+    buffer.insert("id", Imf::Slice(Imf::UINT, at(frame.id.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
+    file.setFrameBuffer(buffer);
+    file.readPixels(window.min.y, window.max.y);
+    return frame;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(path.string(), fmt::format("cannot read the AOV file: {}", e.what()));
+  }
+}
+
+}  // namespace sightline::raster::detail
