@@ -15,11 +15,16 @@
 namespace sightline::app {
 namespace {
 
-// An option taking one of the names in `choices` (case-insensitive), stored as its value.
+// An option taking one of the names in `choices` (case-insensitive), stored as its value. Only
+// the names are accepted and shown in the help, never the enumerators' numbers.
 template <class T>
-void add_choice_option(CLI::App& command, const std::string& flag, T& target, const std::map<std::string, T>& choices,
-                       const std::string& help, const std::string& default_name) {
-  command.add_option(flag, target, help)->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))->default_str(default_name);
+CLI::Option* add_choice_option(CLI::App& command, const std::string& flag, T& target, const std::map<std::string, T>& choices,
+                               const std::string& help) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : choices) names.push_back(name);
+  return command
+      .add_option_function<std::string>(flag, [&target, choices](const std::string& name) { target = choices.at(name); }, help)
+      ->transform(CLI::IsMember(names, CLI::ignore_case));
 }
 
 }  // namespace
@@ -27,14 +32,14 @@ void add_choice_option(CLI::App& command, const std::string& flag, T& target, co
 void add_raster_flags(CLI::App& command, RenderOptions& options) {
   add_choice_option(command, "--raster", options.raster, {{"fast", RasterPath::Fast}, {"reference", RasterPath::Reference}},
                     "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
-                    "both give identical id and depth buffers",
-                    "fast");
+                    "both give identical id and depth buffers")
+      ->default_str("fast");
   std::map<std::string, DepthFormat> formats;
   for (const DepthFormat f : raster::depth_formats()) formats[raster::depth_format_name(f)] = f;
   add_choice_option(command, "--depth-format", options.depth_format, formats,
                     "Z-buffer depth storage: inverse-w (the engine's float32 1/w), or the experiments fixed16, fixed24, "
-                    "float32 (standard z) and float32-reversed (run by the reference path)",
-                    "inverse-w");
+                    "float32 (standard z) and float32-reversed (run by the reference path)")
+      ->default_str("inverse-w");
 }
 
 void add_render_flags(CLI::App& command, RenderOptions& options) {
@@ -43,9 +48,9 @@ void add_render_flags(CLI::App& command, RenderOptions& options) {
       ->capture_default_str();
   add_raster_flags(command, options);
   const std::map<std::string, CullMode> cull_modes{{"auto", CullMode::Auto}, {"on", CullMode::On}, {"off", CullMode::Off}};
-  command
-      .add_option("--cull", options.cull, "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
-      ->transform(CLI::CheckedTransformer(cull_modes, CLI::ignore_case));
+  add_choice_option(command, "--cull", options.cull, cull_modes,
+                    "Back-face culling: auto (closed, oriented meshes the eye is outside of), on, off")
+      ->default_str("auto");
 }
 
 std::vector<std::string> method_names() {
