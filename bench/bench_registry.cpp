@@ -27,6 +27,7 @@ const std::map<std::string, Factory>& factories() {
       {"bunny", [] { return shared_mesh("objects/stanford_bunny.ply", "overview"); }},
       {"igea", [] { return shared_mesh("objects/igea.ply", "overview"); }},
       {"armadillo", [] { return shared_mesh("objects/armadillo.ply", "overview"); }},
+      {"nefertiti", [] { return shared_mesh("objects/nefertiti.ply", "overview"); }},
       {"q3_20kdm2", [] { return shared_mesh("scenes/q3_20kdm2.ply", "inside_spawn"); }},
       {"oa_sago2", [] { return shared_mesh("scenes/oa_sago2.ply", "inside_spawn"); }},
       {"oa_ctf_inyard", [] { return shared_mesh("scenes/oa_ctf_inyard.ply", "inside_spawn"); }},

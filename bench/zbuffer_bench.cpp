@@ -162,7 +162,7 @@ void register_zbuffer_benchmarks() {
         ->Args({2, 3840, 2160})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
-  for (const char* key : {"bunny", "oa_sago2", "sphere_1.3M"})
+  for (const char* key : {"bunny", "nefertiti", "oa_sago2", "sphere_1.3M"})
     benchmark::RegisterBenchmark(("color_resolve/" + std::string(key)).c_str(), BM_ColorResolve, std::string(key))
         ->ArgName("parallel")
         ->Arg(0)

@@ -9,6 +9,7 @@ sightline_layer(core
     error.cpp
     exact_predicates.cpp
     frame.cpp
+    large_buffer.cpp
     memory_budget.cpp
     output_file.cpp
     pixel_filter.cpp

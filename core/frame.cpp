@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "core/large_buffer.hpp"
 #include "core/memory_budget.hpp"
 
 namespace sightline {
@@ -13,9 +14,9 @@ Frame make_frame(int width, int height, MemoryLedger& ledger, bool color) {
   frame.width = width;
   frame.height = height;
   const std::size_t n = frame.pixel_count();
-  if (color) frame.color.assign(n, kBackground);
-  frame.depth.assign(n, kNoDepth);
-  frame.id.assign(n, kNoHit);
+  if (color) resize_large(frame.color, n, kBackground);
+  resize_large(frame.depth, n, kNoDepth);
+  resize_large(frame.id, n, kNoHit);
   return frame;
 }
 

@@ -13,6 +13,7 @@
 #include "raster/binning_p.hpp"
 #include "raster/depth_tie.hpp"
 #include "raster/fast_setup_p.hpp"
+#include "core/large_buffer.hpp"
 #include "core/shading.hpp"
 
 namespace sightline::raster {
@@ -259,8 +260,8 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   start = Clock::now();
   frame.width = camera.width;
   frame.height = camera.height;
-  frame.depth.resize(frame.pixel_count());
-  frame.id.resize(frame.pixel_count());
+  resize_large(frame.depth, frame.pixel_count());
+  resize_large(frame.id, frame.pixel_count());
   // Depth ties within float32's bound are decided exactly, as in the reference (raster/depth_tie.hpp).
   const DepthTieResolver ties(scene, m.front.prepared.view);
   m.rasterize(grid, tile_function(isa), ties, frame);
@@ -269,7 +270,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   // Shade.
   start = Clock::now();
   if (options.resolve_colors) {
-    frame.color.resize(frame.pixel_count());
+    resize_large(frame.color, frame.pixel_count());
     resolve_colors_parallel(scene, camera, frame);
   } else {
     frame.color.clear();

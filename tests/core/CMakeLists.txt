@@ -4,6 +4,7 @@ sightline_test_executable(core
     exact_orient_test.cpp
     exact_predicates_test.cpp
     frame_test.cpp
+    large_buffer_test.cpp
     memory_test.cpp
     output_file_test.cpp
     pixel_filter_test.cpp
