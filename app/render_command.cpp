@@ -95,13 +95,13 @@ void run_render(const RenderArgs& args) {
   std::vector<double> frame_ms;
   RenderResult result;
   AntialiasResult aa_result;
-  if (antialiased) result = renderer.render(chosen.camera, method, options);
+  if (antialiased) renderer.render(chosen.camera, method, options, result);
   for (int r = 0; r < args.repeat; ++r) {
     frame_ms.push_back(bench::time_ms([&] {
       if (antialiased)
         aa_result = renderer.antialias(chosen.camera, aa, options);
       else
-        result = renderer.render(chosen.camera, method, options);
+        renderer.render(chosen.camera, method, options, result);  // into the last frame's buffers
     }));
   }
   if (antialiased) write_linear_colors(aa_result.image, result.frame);

@@ -83,11 +83,14 @@ void validate_render_options(const RenderOptions& o) {
   if (o.threads < 0) throw Error("RenderOptions::threads", fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
-RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& o) {
+void render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);
-  RenderResult r;
+  // Only the frame's buffers are kept from the last result (the z-buffer renders into them).
+  r.stats = {};
+  r.composited = false;
+  r.layers.clear();
   r.stats.method = method;
   switch (method) {
     case Method::ZBuffer: r.stats.detail = render_zbuffer(impl, camera, o, r.frame, ledger); break;
@@ -123,7 +126,6 @@ RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Met
   if (!o.color) r.frame.color.clear();
   r.stats.ms = elapsed_ms(start);
   r.stats.memory_bytes = ledger.peak();
-  return r;
 }
 
 AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,

@@ -91,9 +91,15 @@ void Renderer::prepare(Method method, const Progress& progress) const {
 }
 
 RenderResult Renderer::render(const Camera& camera, Method method, const RenderOptions& options) const {
+  RenderResult result;
+  render(camera, method, options, result);
+  return result;
+}
+
+void Renderer::render(const Camera& camera, Method method, const RenderOptions& options, RenderResult& result) const {
   validate_camera(camera, "camera");
   validate_render_options(options);
-  return run_on_threads(options.threads, [&] { return render_method(*impl_, camera, method, options); });
+  run_on_threads(options.threads, [&] { render_method(*impl_, camera, method, options, result); });
 }
 
 AntialiasResult Renderer::antialias(const Camera& camera, const AntiAliasing& aa, const RenderOptions& options) const {

@@ -38,7 +38,9 @@ struct Renderer::Impl {
 };
 
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
-RenderResult render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& options);
+// Renders into `result`, whose frame buffers are reused where the method allows (the z-buffer).
+void render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& options,
+                   RenderResult& result);
 AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& options);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <memory>
+#include <mutex>
 #include <thread>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -45,6 +47,32 @@ void count_visible_triangles(const Frame& frame, std::span<std::uint32_t> counts
   }
 }
 
+namespace {
+
+// Frames kept between views: a fresh 1080p frame (16 MB of depth and ids) takes longer to fault
+// in than to render here. A pool rather than a slot per thread: a worker waiting inside one view's
+// parallel loops may start another view.
+class FramePool {
+ public:
+  std::unique_ptr<RenderResult> take() {
+    const std::lock_guard lock(mutex_);
+    if (free_.empty()) return std::make_unique<RenderResult>();
+    std::unique_ptr<RenderResult> r = std::move(free_.back());
+    free_.pop_back();
+    return r;
+  }
+  void give_back(std::unique_ptr<RenderResult> r) {
+    const std::lock_guard lock(mutex_);
+    free_.push_back(std::move(r));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<RenderResult>> free_;
+};
+
+}  // namespace
+
 FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method,
                              const RenderOptions& options, bool per_view, const Progress& progress) {
   // Views render at once, one per worker (each frame's own parallel loops nest inside): small
@@ -72,10 +100,14 @@ FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> c
   const auto report = [&] {
     if (progress && !progress(done.load(), cameras.size())) cancel.store(true);
   };
+  FramePool frames;
   run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cameras.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i < r.end() && !cancel.load(); ++i) {
-        std::vector<std::uint32_t> seen = visible_triangles(renderer.render(cameras[i], method, ids_only).frame);
+        std::unique_ptr<RenderResult> rendered = frames.take();
+        renderer.render(cameras[i], method, ids_only, *rendered);
+        std::vector<std::uint32_t> seen = visible_triangles(rendered->frame);
+        frames.give_back(std::move(rendered));
         std::vector<std::uint32_t>& mine = counts.local();
         for (const std::uint32_t id : seen) ++mine[id];
         if (per_view) {

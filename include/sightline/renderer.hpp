@@ -90,6 +90,11 @@ class Renderer {
   // frame would exceed the memory budget, and what the BSP build throws for Method::Bsp without a
   // tree.
   RenderResult render(const Camera& camera, Method method, const RenderOptions& options = {}) const;
+  // The same frame into `result`, replacing all of it. The z-buffer reuses the frame's buffers, so
+  // a loop of frames into one result neither allocates nor first-touches fresh pages (on these
+  // virtual machines faulting in a fresh 1080p frame costs more than rendering it). Throws what
+  // the other overload throws; `result` is then left valid but unspecified (render into it again).
+  void render(const Camera& camera, Method method, const RenderOptions& options, RenderResult& result) const;
 
   // Anti-aliased colour of the view: exact area sampling (on the BSP tree) or supersampling (the
   // z-buffer for patterns shared by all pixels, the ray caster for per-pixel patterns).

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <gtest/gtest.h>
 #include <thread>
+#include <tuple>
+#include <vector>
 
 #include <sightline/error.hpp>
 
@@ -94,6 +96,33 @@ TEST(Renderer, WithoutColourOnlyIdsAndDepthAreFilled) {
     const RenderResult r = renderer.render(camera, m, ids_only);
     EXPECT_TRUE(r.frame.color.empty()) << method_name(m);
     EXPECT_TRUE(same_ids_and_depths(r.frame, renderer.render(camera, m).frame)) << method_name(m);
+  }
+}
+
+TEST(Renderer, AFrameRenderedIntoAnEarlierResultIsTheFreshFrame) {
+  // The result keeps the last frame's buffers: every pixel, colour and stat must still be the new
+  // frame's, whatever was there (another view, size, method, or colour left out).
+  const Renderer renderer(default_scene());
+  RenderOptions ids_only;
+  ids_only.color = false;
+  RenderOptions layers;
+  layers.record_layers = true;
+  const std::vector<std::tuple<Method, const char*, int, const RenderOptions*>> frames{
+      {Method::ZBuffer, "main", 96, nullptr},       {Method::ZBuffer, "top", 96, nullptr},
+      {Method::Bsp, "grazing", 96, &layers},        {Method::ZBuffer, "near_cut", 64, &ids_only},
+      {Method::ZBuffer, "inside_sphere", 64, nullptr}, {Method::RayCast, "main", 128, nullptr},
+      {Method::ZBuffer, "main", 128, nullptr}};
+  RenderResult reused;
+  for (const auto& [m, name, width, options] : frames) {
+    const Camera camera = default_camera(name, width, width * 3 / 4);
+    const RenderOptions o = options ? *options : RenderOptions{};
+    renderer.render(camera, m, o, reused);
+    const RenderResult fresh = renderer.render(camera, m, o);
+    EXPECT_TRUE(same_ids_and_depths(reused.frame, fresh.frame)) << name;
+    EXPECT_EQ(reused.frame.color, fresh.frame.color) << name;
+    EXPECT_EQ(reused.layers, fresh.layers) << name;
+    EXPECT_EQ(reused.composited, fresh.composited) << name;
+    EXPECT_EQ(reused.stats.method, m) << name;
   }
 }
 
