@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <map>
 #include <random>
 #include <sstream>
@@ -53,7 +54,8 @@ const std::map<std::array<int, 3>, std::vector<std::uint32_t>> kSeen{
 class Finalize : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "sightline_finalize_test";
+    // One directory per process: CTest runs this fixture's tests at once, each in its own process.
+    dir_ = fs::temp_directory_path() / ("sightline_finalize_test-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
