@@ -18,14 +18,22 @@ inline constexpr std::size_t kLargeBufferBytes = std::size_t{4} << 20;
 // are first touched. Advisory: does nothing where huge pages are off or unsupported.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
-// v.resize(n, value), with fresh storage of kLargeBufferBytes or more advised onto huge pages before the
-// new elements are first written. Elements kept from v's old storage keep their values.
+// Faults in the pages of [data, data + bytes) writable, on all the calling arena's threads at once,
+// without writing them: the kernel's zeroing of fresh pages is the cost of a first touch, and one
+// thread alone does it at a fraction of the machine's bandwidth. Advisory like the above (kernels
+// before 5.14 leave the faults to the first write).
+void prefault_pages(const void* data, std::size_t bytes);
+
+// v.resize(n, value), with fresh storage of kLargeBufferBytes or more advised onto huge pages and
+// faulted in on every thread before the new elements are first written. Elements kept from v's old
+// storage keep their values.
 template <class T>
 void resize_large(std::vector<T>& v, std::size_t n, const T& value = T()) {
   if (n > v.capacity() && n * sizeof(T) >= kLargeBufferBytes) {
     std::vector<T> fresh;
     fresh.reserve(n);
     advise_huge_pages(fresh.data(), n * sizeof(T));
+    prefault_pages(fresh.data(), n * sizeof(T));
     fresh.assign(v.begin(), v.end());
     v.swap(fresh);
   }

@@ -41,5 +41,13 @@ TEST(LargeBuffer, AdviceOnRangesThatHoldNoWholePageIsHarmless) {
   EXPECT_EQ(bytes[4321], 'x');
 }
 
+TEST(LargeBuffer, PrefaultingLeavesTheContentsAsTheyWere) {
+  // MADV_POPULATE_WRITE must fault pages in, never write them: pages already written keep their bytes.
+  std::vector<std::uint8_t> bytes(3 * kLargeBufferBytes + 777);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i * 131 + 7);
+  prefault_pages(bytes.data() + 5, bytes.size() - 5);
+  for (std::size_t i = 0; i < bytes.size(); ++i) ASSERT_EQ(bytes[i], static_cast<std::uint8_t>(i * 131 + 7)) << i;
+}
+
 }  // namespace
 }  // namespace sightline
