@@ -27,7 +27,7 @@ row() {  # row NAME CMD...
   local name=$1; shift
   hyperfine -N --style none --warmup 2 --runs "$RUNS" --export-json "$OUT/h.json" -- "$(printf '%q ' "$@")" >/dev/null 2>&1
   local ms
-  ms=$(/usr/bin/python3 -c 'import json,statistics,sys; r=json.load(open(sys.argv[1]))["results"][0]; print(f"{statistics.median(r[\"times\"])*1000:.1f}")' "$OUT/h.json")
+  ms=$(/usr/bin/python3 -c 'import json,statistics,sys; r=json.load(open(sys.argv[1]))["results"][0]; print(round(statistics.median(r["times"])*1000, 1))' "$OUT/h.json")
   echo "| $name | $ms ms | $(peak_mb "$@") MB |"
 }
 
@@ -43,3 +43,8 @@ row "render --aov f.exr (z-buffer)" "$BIN" "${RENDER[@]}" --aov "$OUT/f.exr"
 row "render --aov f.exr, OpenImageIO preloaded" env LD_PRELOAD="$OIIO" "$BIN" "${RENDER[@]}" --aov "$OUT/f.exr"
 row "render --out f.png (opens the OpenImageIO module)" "$BIN" "${RENDER[@]}" --out "$OUT/f.png"
 row "render --method raycast --aov f.exr (Embree peer)" "$BIN" "${RENDER[@]}" --method raycast --aov "$OUT/f.exr"
+PYDIR=${SIGHTLINE_PYTHON_DIR:-$ROOT/build/python}
+if [ -d "$PYDIR/sightline" ]; then
+  row "python3 -c pass (the interpreter alone)" /usr/bin/python3 -c pass
+  row "python3 -c 'import sightline'" env PYTHONPATH="$PYDIR" /usr/bin/python3 -c 'import sightline'
+fi
