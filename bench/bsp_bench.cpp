@@ -23,6 +23,7 @@
 #include "bsp/build_tree.hpp"
 #include "bsp/render_painter.hpp"
 #include "bsp/traversal.hpp"
+#include "mesh/generated_scenes.hpp"
 #include <sightline/scene.hpp>
 
 namespace sightline::bench {
@@ -30,7 +31,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Scenes by name, loaded once: "bunny", "igea" (shared meshes) or "torus_field_1m" (generated).
+// Scenes by name, loaded once: "bunny", "igea", "oa_sago2" (shared meshes), "torus_field_1m" or
+// "sphere_<n>k" (generated).
 const Scene* bench_scene(const std::string& name) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<Scene>> scenes;
@@ -39,6 +41,8 @@ const Scene* bench_scene(const std::string& name) {
   if (!slot) {
     if (name == "torus_field_1m") {
       slot = std::make_unique<Scene>(torus_field());
+    } else if (name.starts_with("sphere_")) {  // sphere_<n>k: a UV sphere of about n thousand triangles
+      slot = std::make_unique<Scene>(make_sphere_scene(std::stoul(name.substr(7)) * 1000));
     } else {
       const fs::path root = testing::shared_meshes_dir();
       const std::map<std::string, std::string> files{{"bunny", "objects/stanford_bunny.ply"}, {"igea", "objects/igea.ply"},
@@ -91,15 +95,16 @@ void report_tree(benchmark::State& state, const Scene& scene, const bsp::Tree& t
   state.counters["threads"] = double(s.threads);
 }
 
-void build_exact(benchmark::State& state, const std::string& name, std::uint32_t k) {
+void build_exact(benchmark::State& state, const std::string& name, std::uint32_t k, bool peel) {
   const Scene* scene = bench_scene(name);
   if (!scene) return state.SkipWithError("../shared/meshes not found");
   bsp::BuildOptions options;
   options.parameters.candidates = k;
+  options.peel_convex = peel;
   std::unique_ptr<bsp::Tree> tree;
   for (auto _ : state) tree = std::make_unique<bsp::Tree>(bsp::build_tree(*scene, options));
   report_tree(state, *scene, *tree);
-  if (name != "torus_field_1m" && k == 5) state.counters["painter_error_px"] = double(painter_error_pixels(*scene, *tree));
+  if (name != "torus_field_1m" && name != "sphere_64k" && k == 5) state.counters["painter_error_px"] = double(painter_error_pixels(*scene, *tree));
 }
 
 void build_plain_double(benchmark::State& state, const std::string& name) {
@@ -154,14 +159,21 @@ void paint(benchmark::State& state, const std::string& name) {
 }
 
 const int kRegistered = [] {
-  for (const char* name : {"bunny", "igea", "torus_field_1m"}) {
-    benchmark::RegisterBenchmark((std::string("BuildExact/") + name).c_str(), build_exact, name, 5u)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  benchmark::RegisterBenchmark("BuildExact/torus_field_1m", build_exact, "torus_field_1m", 5u, true)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  for (const char* name : {"bunny", "igea", "torus_field_1m"})
     benchmark::RegisterBenchmark((std::string("BuildPlainDouble/") + name).c_str(), build_plain_double, name)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-  }
+  // Convex sets with and without peeling (the plain auto-partition is quadratic there: the 64k
+  // sphere took 183 s; only the smaller ones are run without).
+  for (const char* name : {"sphere_4k", "sphere_16k", "sphere_64k", "bunny", "igea"})
+    benchmark::RegisterBenchmark((std::string("BuildExact/") + name).c_str(), build_exact, name, 5u, true)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  for (const char* name : {"sphere_4k", "sphere_16k", "bunny", "igea"})
+    benchmark::RegisterBenchmark((std::string("BuildExactNoPeel/") + name).c_str(), build_exact, name, 5u, false)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   for (const std::uint32_t k : {1u, 2u, 3u, 5u, 8u, 12u, 16u, 24u})
-    benchmark::RegisterBenchmark(("CandidateSweep/bunny/K" + std::to_string(k)).c_str(), build_exact, "bunny", k)
+    benchmark::RegisterBenchmark(("CandidateSweep/bunny/K" + std::to_string(k)).c_str(), build_exact, "bunny", k, true)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   for (const char* name : {"bunny", "igea", "torus_field_1m"}) {
     benchmark::RegisterBenchmark((std::string("TraverseBackToFront/") + name).c_str(), traverse, name, true)

@@ -8,6 +8,7 @@ sightline_layer(bsp
     build_finalize.cpp
     build_tree.cpp
     exact_coverage.cpp
+    hull_support.cpp
     render_painter.cpp
     traversal.cpp
   DEPS CGAL::CGAL fmt::fmt TBB::tbb)

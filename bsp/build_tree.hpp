@@ -4,7 +4,9 @@
 // planes of their triangles), scored on a sample of the fragments by 8 * splits + |front - back|.
 // Candidates and samples come from a random stream seeded per node from the seed and the node's
 // path, so the tree depends on the scene, K and the seed only — not on the thread count: large
-// subtrees are built in parallel (TBB) and the nodes numbered canonically afterwards.
+// subtrees are built in parallel (TBB) and the nodes numbered canonically afterwards. Where a
+// plane leaves (nearly) everything on one side, the set is tested for convexity and its hull
+// faces placed as a chain at once (see TreeBuilder::peel).
 #pragma once
 
 #include <atomic>
@@ -28,6 +30,10 @@ struct BuildOptions {
   BspBuildOptions parameters;
   BuildProgress* progress = nullptr;
   MemoryLedger* ledger = nullptr;  // counts the fragments as they are made (Error past its budget)
+  // Place the hull faces and small caps of convex stretches as chains at once (TreeBuilder::peel):
+  // the same kind of tree, without the n^2 of partitioning a convex set once per plane. Off only
+  // to measure the plain auto-partition beside it (bench/bsp_bench.cpp).
+  bool peel_convex = true;
 };
 
 // Builds the tree on the threads of the current TBB arena. Throws Cancelled when

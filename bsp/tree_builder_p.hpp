@@ -16,8 +16,10 @@
 #include <fmt/format.h>
 #include <memory>
 #include <mutex>
+#include <unordered_map>
 
 #include "bsp/build_tree.hpp"
+#include "bsp/hull_support.hpp"
 #include "bsp/split_fragment_p.hpp"
 #include "core/clock.hpp"
 #include "core/invariant.hpp"
@@ -49,6 +51,14 @@ inline std::uint64_t child_seed(std::uint64_t seed, int side) {
 
 enum class Side { Front, Back, Coplanar, Straddling };
 
+// Exact coordinates as a hash key (the peel's distinct points).
+struct PointKeyHash {
+  std::size_t operator()(const glm::dvec3& p) const {
+    const std::hash<double> h;
+    return h(p.x) ^ (h(p.y) * 0x9E3779B97F4A7C15ull) ^ (h(p.z) * 0xC2B2AE3D27D4EB4Full);
+  }
+};
+
 template <class Kernel>
 class TreeBuilder {
  public:
@@ -63,6 +73,10 @@ class TreeBuilder {
   static constexpr std::uint64_t kBytesPerFragment =
       sizeof(BuildFragment) + sizeof(Fragment) + 4 * sizeof(FragmentCorner) + sizeof(LineageStep) + sizeof(Chord);
   static constexpr std::uint64_t kLedgerBlock = 4096;
+  // A child holding all but 1/kLopsided of its parent's fragments, and at least kPeelMinimum, is
+  // the mark of a convex stretch: its hull-face triangles are placed as a chain at once (peel).
+  static constexpr std::size_t kLopsided = 32;
+  static constexpr std::size_t kPeelMinimum = 64;
 
   TreeBuilder(const Scene& scene, const BuildOptions& options) : scene_(scene), options_(options) {}
 
@@ -136,6 +150,9 @@ class TreeBuilder {
     int side = 0;
     std::uint64_t seed = 0;
     std::uint32_t depth = 1;
+    // Peel only sets smaller than this: half of the last set peeled on the way down, so the hulls
+    // along one path cost a geometric series.
+    std::size_t peel_below = std::numeric_limits<std::size_t>::max();
   };
 
   void process(WorkItem first) {
@@ -150,6 +167,7 @@ class TreeBuilder {
       children.clear();
       build_node(item, children, stats, splits);
       for (WorkItem& child : children) {
+        if (child.fragments.empty()) continue;  // wholly peeled into a chain
         if (child.fragments.size() >= kParallelGrain)
           group_.run([this, c = std::make_shared<WorkItem>(std::move(child))] { process(std::move(*c)); });
         else
@@ -282,14 +300,184 @@ class TreeBuilder {
     else
       pools_.nodes[item.parent].child[static_cast<std::size_t>(item.side)] = node_index;
     if (options_.progress) options_.progress->placed += pools_.nodes[node_index].coplanar.size();
+    const std::array<std::size_t, 2> sizes{child[0].fragments.size(), child[1].fragments.size()};
     for (int side = 0; side < 2; ++side) {
       if (child[side].fragments.empty()) continue;
       child[side].parent = node_index;
       child[side].side = side;
       child[side].seed = child_seed(item.seed, side);
       child[side].depth = item.depth + 1;
+      child[side].peel_below = item.peel_below;
+      const std::size_t size = sizes[side], other = sizes[1 - side];
+      if (Kernel::kExact && options_.peel_convex && size >= kPeelMinimum && size < item.peel_below && other * kLopsided <= size)
+        peel(child[side], children, stats);
       children.push_back(std::move(child[side]));
     }
+  }
+
+  // On a convex set every auto-partition plane leaves all the other fragments on one side, and
+  // building one node per plane, each partitioning the rest again, is quadratic. Peeling places
+  // such planes as a chain at once, each node with the rest of the set on one side, using the
+  // convex hull of the set's triangles (every fragment lies in its triangle):
+  // - a whole triangle whose plane supports the hull has the whole set on one side: one node per
+  //   hull face (its triangles coplanar), the rest on the hull side;
+  // - a whole triangle whose plane leaves only a small cap of the hull on its other side (the
+  //   rounded, slightly concave quads of a tessellated sphere) has there only the fragments of
+  //   triangles with a vertex in that cap: the cap's hull vertices (a walk on the hull) and the
+  //   set's few points inside the hull, tested one by one. When those fragments lie wholly on the
+  //   cap side, the node takes them as its cap-side child, built as usual, and the rest goes on.
+  // What is left (the dents of a nearly convex set, what lies inside) is built as usual below the
+  // chain. The planes are auto-partition planes still and every side is decided exactly, so the
+  // tree is the same kind of tree, found in about O(n log n) instead of O(n^2).
+  // Replaces `item` by what is left below the chain (possibly nothing); cap-side subtrees are
+  // appended to `children`.
+  static constexpr std::size_t kCapVertices = 8;      // hull vertices a cap may have
+  static constexpr std::size_t kCapFragments = 16;    // fragments a cap-side child may hold
+  static constexpr std::size_t kInsidePoints = 64;    // points inside the hull worth testing per plane
+  static constexpr int kCapPasses = 8;
+
+  void peel(WorkItem& item, std::vector<WorkItem>& children, KernelStats& stats) {
+    const std::size_t n = item.fragments.size();
+    item.peel_below = n / 2;
+    // The set's distinct points, and for each the fragments whose triangle has it as a corner.
+    std::unordered_map<glm::dvec3, std::uint32_t, PointKeyHash> point_of;
+    std::vector<glm::dvec3> points;
+    std::vector<std::uint32_t> incidence_start, incidence;
+    std::vector<std::array<std::uint32_t, 3>> corner_points(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Triangle& tri = scene_.triangles[pools_.fragments[item.fragments[i]].triangle];
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3& p = scene_.vertices[tri[k]];
+        const auto [it, fresh] = point_of.emplace(p, static_cast<std::uint32_t>(points.size()));
+        if (fresh) points.push_back(p);
+        corner_points[i][k] = it->second;
+      }
+    }
+    incidence_start.assign(points.size() + 1, 0);
+    for (const auto& c : corner_points)
+      for (const std::uint32_t q : c) ++incidence_start[q + 1];
+    for (std::size_t q = 0; q < points.size(); ++q) incidence_start[q + 1] += incidence_start[q];
+    incidence.resize(incidence_start.back());
+    {
+      std::vector<std::uint32_t> fill(incidence_start.begin(), incidence_start.end() - 1);
+      for (std::uint32_t i = 0; i < n; ++i)
+        for (const std::uint32_t q : corner_points[i]) incidence[fill[q]++] = i;
+    }
+    const ConvexHull hull(points);
+    if (!hull.three_dimensional()) return;
+    std::vector<glm::dvec3> inside;
+    for (const glm::dvec3& p : points)
+      if (!hull.is_vertex(p)) inside.push_back(p);
+    const bool caps = inside.size() <= kInsidePoints;
+
+    const auto corners_of = [&](std::size_t i) {
+      const Triangle& tri = scene_.triangles[pools_.fragments[item.fragments[i]].triangle];
+      return PointTriangle{scene_.vertices[tri[0]], scene_.vertices[tri[1]], scene_.vertices[tri[2]]};
+    };
+    // Whole fragments on a hull face, by face, in list order.
+    std::vector<HullSupport> support(n);
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> face_members;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pools_.fragments[item.fragments[i]].lineage != kNone) continue;
+      support[i] = hull.support(corners_of(i));
+      if (support[i].group != HullSupport::kNotOnHull) face_members[support[i].group].push_back(static_cast<std::uint32_t>(i));
+    }
+
+    std::vector<std::uint8_t> taken(n, 0);
+    std::uint32_t parent = item.parent;
+    int parent_side = item.side;
+    std::uint32_t chained = 0;
+    const auto add_node = [&](std::vector<std::uint32_t> members, int rest_side) {
+      BuildNode node;
+      node.splitter = pools_.fragments[item.fragments[members.front()]].triangle;
+      node.depth = item.depth++;
+      for (const std::uint32_t i : members) {
+        node.coplanar.push_back(item.fragments[i]);
+        taken[i] = 1;
+      }
+      if (options_.progress) options_.progress->placed += node.coplanar.size();
+      const auto index = static_cast<std::uint32_t>(pools_.nodes.push_back(std::move(node)) - pools_.nodes.begin());
+      if (parent == kNone)
+        pools_.root = index;
+      else
+        pools_.nodes[parent].child[static_cast<std::size_t>(parent_side)] = index;
+      parent = index;
+      parent_side = rest_side > 0 ? 1 : 0;
+      ++chained;
+      return index;
+    };
+    std::vector<glm::dvec3> cap;
+    std::vector<std::uint32_t> cap_members;
+    boost::container::small_vector<int, 16> sides;
+    // Hull faces first: once they are placed, a cap holds little besides its own triangles.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (taken[i] || support[i].group == HullSupport::kNotOnHull) continue;
+      std::vector<std::uint32_t> members;
+      for (const std::uint32_t m : face_members[support[i].group])
+        if (!taken[m]) members.push_back(m);
+      add_node(std::move(members), support[i].rest_side);
+    }
+    // Then caps, pass after pass while they place something (each taken triangle leaves the caps
+    // of its neighbours).
+    for (int pass = 0; caps && pass < kCapPasses; ++pass) {
+     const std::uint32_t before = chained;
+     for (std::size_t i = 0; i < n; ++i) {
+      if (taken[i] || pools_.fragments[item.fragments[i]].lineage != kNone) continue;
+      // A small cap on one side of the plane: its fragments must lie wholly on that side.
+      const PointTriangle t = corners_of(i);
+      int cap_side = +1;
+      if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) {
+        cap_side = -1;
+        if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) continue;
+      }
+      for (const glm::dvec3& p : inside)
+        if (orient3d(t[0], t[1], t[2], p, &stats.predicates) == cap_side) cap.push_back(p);
+      // In the order of the set's points, not the walk's (the hull's numbering is CGAL's affair),
+      // so that the tests made and counted do not depend on it.
+      std::sort(cap.begin(), cap.end(), [&](const glm::dvec3& a, const glm::dvec3& b) { return point_of.at(a) < point_of.at(b); });
+      cap_members.clear();
+      bool usable = true;
+      for (const glm::dvec3& p : cap) {
+        const std::uint32_t q = point_of.at(p);
+        for (std::uint32_t k = incidence_start[q]; k < incidence_start[q + 1] && usable; ++k) {
+          const std::uint32_t j = incidence[k];
+          if (j == i || taken[j] || std::find(cap_members.begin(), cap_members.end(), j) != cap_members.end()) continue;
+          cap_members.push_back(j);
+          usable = cap_members.size() <= kCapFragments;
+        }
+      }
+      std::sort(cap_members.begin(), cap_members.end());  // list order
+      const SplitterPlane s = geometry_.splitter(pools_.fragments[item.fragments[i]].triangle);
+      for (std::size_t k = 0; k < cap_members.size() && usable; ++k) {
+        const BuildFragment& f = pools_.fragments[item.fragments[cap_members[k]]];
+        sides.resize(f.corners.size());
+        const Side side = classify(s, f, sides.data(), stats);
+        usable = side == Side::Coplanar || side == (cap_side > 0 ? Side::Front : Side::Back);
+      }
+      if (!usable) continue;
+      const std::uint32_t node = add_node({static_cast<std::uint32_t>(i)}, -cap_side);
+      if (cap_members.empty()) continue;
+      WorkItem child;
+      for (const std::uint32_t j : cap_members) {
+        child.fragments.push_back(item.fragments[j]);
+        taken[j] = 1;
+      }
+      child.parent = node;
+      child.side = cap_side > 0 ? 1 : 0;
+      child.seed = child_seed(item.seed ^ chained, child.side);
+      child.depth = item.depth;
+      child.peel_below = 0;
+      children.push_back(std::move(child));
+     }
+     if (chained == before) break;
+    }
+    if (chained == 0) return;
+    std::vector<std::uint32_t> rest;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!taken[i]) rest.push_back(item.fragments[i]);
+    item.fragments = std::move(rest);
+    item.parent = parent;
+    item.side = parent_side;
   }
 
   void split(const SplitterPlane& s, std::uint32_t index, const boost::container::small_vector<int, 16>& sides,

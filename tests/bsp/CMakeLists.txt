@@ -4,6 +4,7 @@ sightline_test_executable(bsp
     bsp_file_test.cpp
     build_tree_test.cpp
     exact_coverage_test.cpp
+    hull_support_test.cpp
     render_painter_test.cpp
     traversal_test.cpp
   DEPS CGAL::CGAL TBB::tbb)

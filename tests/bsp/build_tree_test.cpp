@@ -168,6 +168,34 @@ TEST(BuildTree, StressSetFragmentsLieOnTheirClaimedSidesAndCoverEachTriangleExac
 }
 
 // The same checks catch the plain-double baseline: they are not vacuous.
+// Convex and nearly convex sets: the hull-face chain and what is built below it keep every claim.
+TEST(BuildTree, ConvexSetsKeepTheirClaimsExact) {
+  for (const Scene& scene : testing::convex_scenes()) {
+    const Tree tree = build_tree(scene, {});
+    Violations sides, cover;
+    check_claimed_sides(scene, tree, sides);
+    check_exact_cover(scene, tree, cover);
+    EXPECT_EQ(sides.count, 0u) << scene.source << ": " << sides.first;
+    EXPECT_EQ(cover.count, 0u) << scene.source << ": " << cover.first;
+    // Rounding leaves some quads of a tessellated sphere a hair concave, and a few of those need cuts.
+    if (scene.source.string().find("dented") == std::string::npos)
+      EXPECT_LE(tree.fragments.size(), scene.triangles.size() * 101 / 100) << scene.source << ": " << tree.stats.splits << " splits";
+  }
+}
+
+// Partitioning the rest again below every plane of a convex set costs about n^2 / 2 side tests
+// (2.4 million here; 0.9 million before caps were peeled too); placing its hull faces and caps at
+// once costs a few per triangle.
+TEST(BuildTree, AConvexSetIsNotPartitionedOncePerPlane) {
+  for (const bool inside_out : {false, true}) {
+    const Scene scene = testing::reshaped(make_uv_sphere(24, 48), "sphere", [](const glm::dvec3& p) { return p; }, inside_out);
+    const Tree tree = build_tree(scene, {});
+    const std::uint64_t n = scene.triangles.size();
+    EXPECT_LE(tree.stats.splits, n / 100);
+    EXPECT_LT(tree.stats.predicates.calls, 20 * n) << (inside_out ? "inside out" : "outside") << ": " << tree.stats.predicates.calls << " side tests for " << n << " triangles, " << tree.stats.splits << " splits";
+  }
+}
+
 TEST(BuildTree, PlainDoubleBaselineBreaksTheseClaimsOnTheStressSet) {
   std::size_t violations = 0;
   for (const Scene& scene : testing::stress_scenes()) {

@@ -78,6 +78,25 @@ TEST(RenderPainter, NoErrorPixelsOnRandomSoupsAndTheStressSet) {
   }
 }
 
+// Convex sets are placed as a chain of hull faces (tree_builder_p.hpp): seen from outside and,
+// for the room and the dented sphere, from inside.
+TEST(RenderPainter, NoErrorPixelsOnConvexAndNearlyConvexSets) {
+  for (const Scene& scene : testing::convex_scenes()) {
+    const Tree tree = build_tree(scene, {});
+    const raycast::RayCaster caster(scene);
+    int k = 0;
+    for (const Camera& camera : check::sphere_views(scene.bounds, 4, 200, 150))
+      expect_no_errors(scene, tree, caster, camera, scene.source.string() + " view " + std::to_string(k++));
+    Camera inside = check::sphere_views(scene.bounds, 1, 200, 150)[0];
+    inside.eye = scene.bounds.center() + glm::dvec3(0.1, 0.2, 0.15) * scene.bounds.diagonal() / 4.0;
+    inside.target = scene.bounds.center() + glm::dvec3(1.0, -0.2, 0.3);
+    fit_clip_planes(inside, scene.bounds);
+    const std::string name = scene.source.string();
+    if (name.find("inside-out") != std::string::npos || name.find("dented") != std::string::npos)
+      expect_no_errors(scene, tree, caster, inside, name + " from inside");
+  }
+}
+
 TEST(RenderPainter, DepthEqualsTheZBufferBitForBitWhereBothDrawTheSameTriangle) {
   const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
   const Tree tree = build_tree(scene, {});

@@ -2,11 +2,13 @@
 // vertices exactly on other triangles' planes, and all of it again far from the origin.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "mesh/generated_scenes.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
@@ -114,6 +116,41 @@ inline std::vector<Scene> stress_scenes() {
   const std::size_t n = scenes.size();
   for (std::size_t i = 0; i < n; ++i) scenes.push_back(translated(scenes[i], glm::dvec3(1e6, -1e6, 1e6)));
   return scenes;
+}
+
+// The one mesh of `in` with its vertices moved by `move` (and the winding reversed when asked).
+inline Scene reshaped(const Scene& in, const std::string& name, glm::dvec3 (*move)(const glm::dvec3&), bool reverse) {
+  std::vector<glm::dvec3> v;
+  for (const glm::dvec3& p : in.vertices) v.push_back(move(p));
+  std::vector<Triangle> t = in.triangles;
+  if (reverse)
+    for (Triangle& tri : t) std::swap(tri[1], tri[2]);
+  Scene out;
+  out.source = name;
+  append_mesh(out, v, t, name);
+  return out;
+}
+
+// Convex and nearly convex sets, where auto-partition planes stop dividing: a sphere seen from
+// outside, the same inside out (a room), one with flat caps (coplanar hull faces whose inner
+// vertices are not hull vertices), one with a dent and a smaller sphere inside, and the sphere
+// again far from the origin.
+inline std::vector<Scene> convex_scenes() {
+  const Scene sphere = make_uv_sphere(12, 24);
+  const auto same = [](const glm::dvec3& p) { return p; };
+  Scene dented = reshaped(sphere, "dented-sphere", [](const glm::dvec3& p) {
+    return p.x > 0.8 ? glm::dvec3(0.6 * p.x, p.y, p.z) : p;
+  }, false);
+  const Scene inner = make_uv_sphere(6, 12);
+  std::vector<Triangle> t = inner.triangles;
+  std::vector<glm::dvec3> v;
+  for (const glm::dvec3& p : inner.vertices) v.push_back(0.3 * p + glm::dvec3(-0.2, 0.1, 0.0));
+  append_mesh(dented, v, t, "inner");
+  return {reshaped(sphere, "sphere", same, false), reshaped(sphere, "inside-out-sphere", same, true),
+          reshaped(sphere, "capped-sphere", [](const glm::dvec3& p) {
+            return glm::dvec3(p.x, std::clamp(p.y, -0.75, 0.75), p.z);
+          }, false),
+          dented, translated(reshaped(sphere, "far-sphere", same, false), glm::dvec3(1e6, -1e6, 1e6))};
 }
 
 }  // namespace sightline::testing
