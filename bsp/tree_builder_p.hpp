@@ -336,9 +336,35 @@ class TreeBuilder {
   static constexpr std::size_t kInsidePoints = 64;    // points inside the hull worth testing per plane
   static constexpr int kCapPasses = 8;
 
+  // Whether a few planes of the set, drawn at random, each leave nearly all of a sample of it on
+  // one side: a few hundred exact tests that spare a bumpy surface (where one lopsided plane is
+  // chance) the hull.
+  // A plane of a rounded, tessellated sphere may cut the few triangles around one vertex (1% of a
+  // small one), a plane of a bumpy surface a good part of it.
+  static constexpr std::size_t kConvexProbes = 8, kConvexSample = 64, kProbeMinority = 8;
+  bool looks_convex(const WorkItem& item, KernelStats& stats) const {
+    const std::size_t n = item.fragments.size();
+    NodeRandom random{item.seed ^ 0x5851F42D4C957F2Dull};
+    boost::container::small_vector<int, 16> sides;
+    for (std::size_t probe = 0; probe < kConvexProbes; ++probe) {
+      const SplitterPlane s = geometry_.splitter(pools_.fragments[item.fragments[random.below(n)]].triangle);
+      std::size_t counts[4] = {0, 0, 0, 0};  // by Side
+      for (std::size_t k = 0; k < kConvexSample; ++k) {
+        const BuildFragment& f = pools_.fragments[item.fragments[random.below(n)]];
+        sides.resize(f.corners.size());
+        ++counts[static_cast<int>(classify(s, f, sides.data(), stats))];
+      }
+      const std::size_t minority = std::min(counts[static_cast<int>(Side::Front)], counts[static_cast<int>(Side::Back)]) +
+                                   counts[static_cast<int>(Side::Straddling)];
+      if (minority * kProbeMinority > kConvexSample) return false;
+    }
+    return true;
+  }
+
   void peel(WorkItem& item, std::vector<WorkItem>& children, KernelStats& stats) {
     const std::size_t n = item.fragments.size();
     item.peel_below = n / 2;
+    if (!looks_convex(item, stats)) return;
     // The set's distinct points, and for each the fragments whose triangle has it as a corner.
     std::unordered_map<glm::dvec3, std::uint32_t, PointKeyHash> point_of;
     std::vector<glm::dvec3> points;
