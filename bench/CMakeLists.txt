@@ -33,3 +33,7 @@ sightline_bench(bsp_bench bsp_bench.cpp)
 
 # aa_bench: exact area sampling per filter and every supersampling pattern, error beside speed.
 sightline_bench(aa_bench aa_bench.cpp)
+
+# resolve_bench: the colour resolve against the write floor, and frames with and without colour.
+sightline_bench(resolve_bench resolve_bench.cpp)
+target_link_libraries(resolve_bench PRIVATE TBB::tbb)

@@ -53,24 +53,31 @@ void resolve_colors(const Scene& scene, const Camera& camera, Frame& frame) {
 }
 
 void resolve_colors_parallel(const Scene& scene, const Camera& camera, Frame& frame) {
-  constexpr std::size_t kCache = 256;  // direct-mapped by id
+  constexpr std::size_t kCache = 4096;  // direct-mapped by id: a block of rows of a fine mesh shows thousands
   const auto rows = static_cast<std::size_t>(frame.height), width = static_cast<std::size_t>(frame.width);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 8), [&](const tbb::blocked_range<std::size_t>& range) {
     std::array<std::uint32_t, kCache> cached_id;
     std::array<glm::vec3, kCache> cached_color;
     cached_id.fill(kNoHit);
-    for (std::size_t i = range.begin() * width; i < range.end() * width; ++i) {
-      const std::uint32_t id = frame.id[i];
-      if (id == kNoHit) {
-        frame.color[i] = kBackground;
-        continue;
+    // By runs of one id (the background, a large triangle): one look-up, then a plain fill.
+    const std::uint32_t* ids = frame.id.data();
+    glm::vec3* out = frame.color.data();
+    const std::size_t end = range.end() * width;
+    for (std::size_t i = range.begin() * width; i < end;) {
+      const std::uint32_t id = ids[i];
+      std::size_t j = i + 1;
+      while (j < end && ids[j] == id) ++j;
+      glm::vec3 color = kBackground;
+      if (id != kNoHit) {
+        const std::size_t slot = id % kCache;
+        if (cached_id[slot] != id) {
+          cached_id[slot] = id;
+          cached_color[slot] = shade_primitive(scene, id, camera.eye);
+        }
+        color = cached_color[slot];
       }
-      const std::size_t slot = id % kCache;
-      if (cached_id[slot] != id) {
-        cached_id[slot] = id;
-        cached_color[slot] = shade_primitive(scene, id, camera.eye);
-      }
-      frame.color[i] = cached_color[slot];
+      std::fill(out + i, out + j, color);
+      i = j;
     }
   });
 }

@@ -9,4 +9,5 @@ sightline_test_executable(core
     output_file_test.cpp
     pixel_filter_test.cpp
     pixel_ray_order_test.cpp
+    shading_test.cpp
   DEPS PkgConfig::GMP CGAL::CGAL fmt::fmt)
