@@ -7,6 +7,8 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfThreading.h>
 #include <Imath/half.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <exception>
@@ -55,6 +57,9 @@ Imf::Header header_for(const Frame& frame) {
   if (frame.width <= 0 || frame.height <= 0) throw Error("image", "cannot write an empty frame");
   Imf::Header header(frame.width, frame.height);
   header.compression() = Imf::ZIP_COMPRESSION;
+  // zlib's fastest level: a one-shot 1080p render --aov of a 100k-triangle scan takes 211 ms
+  // instead of 232 ms at OpenEXR's default (4), for a file 12% larger (1.50 MB against 1.34).
+  header.zipCompressionLevel() = 1;
   return header;
 }
 
@@ -85,8 +90,12 @@ void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat
   std::size_t stride = sizeof(glm::vec3);
   if (color == AovColorFormat::Half) {
     halves.resize(3 * frame.pixel_count());
-    for (std::size_t i = 0; i < frame.pixel_count(); ++i)
-      for (int c = 0; c < 3; ++c) halves[3 * i + static_cast<std::size_t>(c)] = Imath::half(rgb(i)[c]);
+    // On every core: a third of a one-shot 1080p render's EXR write was this loop on one.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frame.pixel_count(), 1 << 15),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i)
+                          for (int c = 0; c < 3; ++c) halves[3 * i + static_cast<std::size_t>(c)] = Imath::half(rgb(i)[c]);
+                      });
     first = halves.data();
     stride = 3 * sizeof(Imath::half);
   } else if (!has_color) {
