@@ -5,6 +5,7 @@
 //                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <future>
 #include <malloc.h>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@
 #include "app/scene_input.hpp"
 #include "app/stats_json.hpp"
 #include "app/usage_error.hpp"
+#include "core/large_buffer.hpp"
 #include "core/pixel_filter.hpp"
 #include "core/reconstruction.hpp"
 #include "raster/image_io.hpp"
@@ -75,14 +77,32 @@ void run_render(const RenderArgs& args) {
   if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
 
-  Renderer renderer(load_scene(args.scene, options.memory_budget_bytes));
-  const Scene& scene = renderer.scene();
-  const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
-
-  // Keep freed frames in the heap for the next repeat: in a VM, first touching fresh pages of a
-  // multi-megabyte frame costs more than rendering it (glibc would return them to the system).
+  // Keep freed memory in the heap, from the mesh reader's buffers on: in a VM, first touching
+  // fresh pages of a multi-megabyte frame costs more than rendering it, and glibc would return
+  // freed pages to the system (a frame then reuses what loading touched, and the next repeat
+  // what the last frame freed).
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
+  // With the size known up front, the other core faults in the frame's buffers while this one
+  // reads the mesh: the first frame then writes into memory already touched (1080p nefertiti: a
+  // first frame of 30 ms against 5 ms steady becomes 11 ms). Only for frames far inside the memory
+  // budget: a larger one is refused by the renderer's ledger before anything is allocated.
+  RenderResult result;
+  std::future<void> warm;
+  const std::size_t pixels = args.width && args.height ? static_cast<std::size_t>(*args.width) * static_cast<std::size_t>(*args.height) : 0;
+  const std::uint64_t frame_bytes = pixels * (sizeof(float) + sizeof(std::uint32_t) + sizeof(glm::vec3));
+  constexpr std::uint64_t kWarmFrameBytes = std::uint64_t{256} << 20;
+  const std::uint64_t budget = options.memory_budget_bytes ? options.memory_budget_bytes : kWarmFrameBytes * 4;
+  if (pixels && !antialiased && frame_bytes <= kWarmFrameBytes && frame_bytes * 4 <= budget)
+    warm = std::async(std::launch::async, [&result, n = pixels, color = options.color] {
+      resize_large(result.frame.depth, n);
+      resize_large(result.frame.id, n);
+      if (color) resize_large(result.frame.color, n);
+    });
+  Renderer renderer(load_scene(args.scene, options.memory_budget_bytes));
+  if (warm.valid()) warm.get();
+  const Scene& scene = renderer.scene();
+  const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
   // The BSP tree is loaded (or built) once, before the frames are timed.
   BspBuildOptions build;
   build.memory_budget_bytes = options.memory_budget_bytes;
@@ -93,7 +113,6 @@ void run_render(const RenderArgs& args) {
   // anti-aliasing the colour comes from the AA method; depth and ids stay the method's pixel-centre
   // ones (rendered once, untimed).
   std::vector<double> frame_ms;
-  RenderResult result;
   AntialiasResult aa_result;
   if (antialiased) renderer.render(chosen.camera, method, options, result);
   for (int r = 0; r < args.repeat; ++r) {
