@@ -49,11 +49,10 @@ const BenchScene* scene_named(const std::string& id) {
 void resolve(benchmark::State& state, const std::string& id) {
   const BenchScene* b = scene_named(id);
   if (!b) return state.SkipWithError("../shared/meshes not found");
-  raster::ZBufferRenderer renderer;
-  Frame frame;
   raster::ZBufferOptions options;
   options.resolve_colors = false;
-  renderer.render(b->scene, b->camera, options, frame);
+  Frame frame;
+  raster::ZBufferRenderer().render(b->scene, b->camera, options, frame);
   frame.color.resize(frame.pixel_count());
   for (auto _ : state) {
     resolve_colors_parallel(b->scene, b->camera, frame);

@@ -47,19 +47,30 @@ void expect_matches_brute_force(const std::vector<glm::dvec3>& points, const std
     } else if (of_hull_vertices[i]) {
       EXPECT_EQ(truth, 0) << what << " triangle " << i << " supports the hull but was not found";
     }
-    for (std::size_t j = 0; j < i; ++j)
-      if (result[i].group != HullSupport::kNotOnHull && result[j].group != HullSupport::kNotOnHull)
+    for (std::size_t j = 0; j < i; ++j) {
+      if (result[i].group != HullSupport::kNotOnHull && result[j].group != HullSupport::kNotOnHull) {
         EXPECT_EQ(result[i].group == result[j].group, coplanar(triangles[i], triangles[j])) << what << " " << i << ", " << j;
+      }
+    }
   }
   EXPECT_GT(found, 0u) << what;
 }
 
-std::vector<Tri> all_triples(const std::vector<glm::dvec3>& p, std::size_t count) {
-  std::vector<Tri> out;
-  for (std::size_t i = 0; i < count; ++i)
-    for (std::size_t j = 0; j < count; ++j)
-      for (std::size_t k = 0; k < count; ++k)
-        if (i != j && j != k && i != k && i < j && i < k) out.push_back({p[i], p[j], p[k]});  // both windings
+// Every triangle of three distinct points, in both windings, and whether all three are among
+// the first `extreme` points (hull vertices by construction).
+struct Triples {
+  std::vector<Tri> triangles;
+  std::vector<bool> of_extreme_points;
+};
+Triples all_triples(const std::vector<glm::dvec3>& p, std::size_t extreme) {
+  Triples out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      for (std::size_t k = i + 1; k < p.size(); ++k)
+        if (j != k) {
+          out.triangles.push_back({p[i], p[j], p[k]});
+          out.of_extreme_points.push_back(j < extreme && k < extreme && i < extreme);
+        }
   return out;
 }
 
@@ -70,14 +81,8 @@ TEST(HullSupport, RandomPointsOnASphereWithPointsInsideMatchBruteForce) {
     std::vector<glm::dvec3> points;
     for (int i = 0; i < 10; ++i) points.push_back(glm::normalize(glm::dvec3(g(rng), g(rng), g(rng))));
     for (int i = 0; i < 4; ++i) points.push_back(0.3 * glm::dvec3(g(rng), g(rng), g(rng)) / 3.0);
-    std::vector<Tri> triangles = all_triples(points, points.size());
-    std::vector<bool> of_hull(triangles.size());
-    std::size_t t = 0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      for (std::size_t j = 0; j < points.size(); ++j)
-        for (std::size_t k = 0; k < points.size(); ++k)
-          if (i != j && j != k && i != k && i < j && i < k) of_hull[t++] = j < 10 && k < 10 && i < 10;
-    expect_matches_brute_force(points, triangles, of_hull, "seed " + std::to_string(seed));
+    const Triples t = all_triples(points, 10);
+    expect_matches_brute_force(points, t.triangles, t.of_extreme_points, "seed " + std::to_string(seed));
   }
 }
 
@@ -94,14 +99,8 @@ TEST(HullSupport, ACubeWithPointsOnItsFacesMatchesBruteForce) {
         points.push_back(offset + c);
       }
     points.push_back(offset + glm::dvec3(0.5));
-    std::vector<Tri> triangles = all_triples(points, points.size());
-    std::vector<bool> of_hull(triangles.size());
-    std::size_t t = 0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      for (std::size_t j = 0; j < points.size(); ++j)
-        for (std::size_t k = 0; k < points.size(); ++k)
-          if (i != j && j != k && i != k && i < j && i < k) of_hull[t++] = i < 8 && j < 8 && k < 8;
-    expect_matches_brute_force(points, triangles, of_hull, "cube at " + std::to_string(offset.x));
+    const Triples t = all_triples(points, 8);
+    expect_matches_brute_force(points, t.triangles, t.of_extreme_points, "cube at " + std::to_string(offset.x));
   }
 }
 
