@@ -35,7 +35,8 @@ void prefault_pages(const void* data, std::size_t bytes) {
   constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;
   const std::uintptr_t base = begin & ~(kChunk - 1);
   const std::uintptr_t chunks = (end - base + kChunk - 1) / kChunk;
-  tbb::parallel_for(tbb::blocked_range<std::uintptr_t>(0, chunks), [&](const tbb::blocked_range<std::uintptr_t>& r) {
+  // Captured by value: clang 14 (the fuzzers' compiler) cannot capture structured bindings.
+  tbb::parallel_for(tbb::blocked_range<std::uintptr_t>(0, chunks), [begin = begin, end = end, base](const tbb::blocked_range<std::uintptr_t>& r) {
     const std::uintptr_t from = std::max(begin, base + r.begin() * kChunk);
     const std::uintptr_t to = std::min(end, base + r.end() * kChunk);
     // A hint as well: where the kernel refuses, the first write faults the pages in instead.
