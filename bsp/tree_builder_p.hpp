@@ -315,32 +315,15 @@ class TreeBuilder {
     }
   }
 
-  // On a convex set every auto-partition plane leaves all the other fragments on one side, and
-  // building one node per plane, each partitioning the rest again, is quadratic. Peeling places
-  // such planes as a chain at once, each node with the rest of the set on one side, using the
-  // convex hull of the set's triangles (every fragment lies in its triangle):
-  // - a whole triangle whose plane supports the hull has the whole set on one side: one node per
-  //   hull face (its triangles coplanar), the rest on the hull side;
-  // - a whole triangle whose plane leaves only a small cap of the hull on its other side (the
-  //   rounded, slightly concave quads of a tessellated sphere) has there only the fragments of
-  //   triangles with a vertex in that cap: the cap's hull vertices (a walk on the hull) and the
-  //   set's few points inside the hull, tested one by one. When those fragments lie wholly on the
-  //   cap side, the node takes them as its cap-side child, built as usual, and the rest goes on.
-  // What is left (the dents of a nearly convex set, what lies inside) is built as usual below the
-  // chain. The planes are auto-partition planes still and every side is decided exactly, so the
-  // tree is the same kind of tree, found in about O(n log n) instead of O(n^2).
-  // Replaces `item` by what is left below the chain (possibly nothing); cap-side subtrees are
-  // appended to `children`.
   static constexpr std::size_t kCapVertices = 8;      // hull vertices a cap may have
   static constexpr std::size_t kCapFragments = 16;    // fragments a cap-side child may hold
   static constexpr std::size_t kInsidePoints = 64;    // points inside the hull worth testing per plane
-  static constexpr int kCapPasses = 8;
+  static constexpr int kCapPasses = 8;               // passes over the set while caps place something
 
   // Whether a few planes of the set, drawn at random, each leave nearly all of a sample of it on
   // one side: a few hundred exact tests that spare a bumpy surface (where one lopsided plane is
-  // chance) the hull.
-  // A plane of a rounded, tessellated sphere may cut the few triangles around one vertex (1% of a
-  // small one), a plane of a bumpy surface a good part of it.
+  // chance) the hull. A plane of a rounded, tessellated sphere may cut the few triangles around
+  // one vertex (1% of a small one), a plane of a bumpy surface a good part of it.
   static constexpr std::size_t kConvexProbes = 8, kConvexSample = 64, kProbeMinority = 8;
   bool looks_convex(const WorkItem& item, KernelStats& stats) const {
     const std::size_t n = item.fragments.size();
@@ -361,6 +344,22 @@ class TreeBuilder {
     return true;
   }
 
+  // On a convex set every auto-partition plane leaves all the other fragments on one side, and
+  // building one node per plane, each partitioning the rest again, is quadratic. Peeling places
+  // such planes as a chain at once, each node with the rest of the set on one side, using the
+  // convex hull of the set's triangles (every fragment lies in its triangle):
+  // - a whole triangle whose plane supports the hull has the whole set on one side: one node per
+  //   hull face (its triangles coplanar), the rest on the hull side;
+  // - a whole triangle whose plane leaves only a small cap of the hull on its other side (the
+  //   rounded, slightly concave quads of a tessellated sphere) has there only the fragments of
+  //   triangles with a vertex in that cap: the cap's hull vertices (a walk on the hull) and the
+  //   set's few points inside the hull, tested one by one. When those fragments lie wholly on the
+  //   cap side, the node takes them as its cap-side child, built as usual, and the rest goes on.
+  // What is left (the dents of a nearly convex set, what lies inside) is built as usual below the
+  // chain. The planes are auto-partition planes still and every side is decided exactly, so the
+  // tree is the same kind of tree, found in about O(n log n) instead of O(n^2).
+  // Replaces `item` by what is left below the chain (possibly nothing); cap-side subtrees are
+  // appended to `children`.
   void peel(WorkItem& item, std::vector<WorkItem>& children, KernelStats& stats) {
     const std::size_t n = item.fragments.size();
     item.peel_below = n / 2;
@@ -446,56 +445,56 @@ class TreeBuilder {
     // Then caps, pass after pass while they place something (each taken triangle leaves the caps
     // of its neighbours).
     for (int pass = 0; caps && pass < kCapPasses; ++pass) {
-     const std::uint32_t before = chained;
-     for (std::size_t i = 0; i < n; ++i) {
-      if (taken[i] || pools_.fragments[item.fragments[i]].lineage != kNone) continue;
-      // A small cap on one side of the plane: its fragments must lie wholly on that side.
-      const PointTriangle t = corners_of(i);
-      int cap_side = +1;
-      if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) {
-        cap_side = -1;
-        if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) continue;
-      }
-      for (const glm::dvec3& p : inside)
-        if (orient3d(t[0], t[1], t[2], p, &stats.predicates) == cap_side) cap.push_back(p);
-      // In the order of the set's points, not the walk's (the hull's numbering is CGAL's affair),
-      // so that the tests made and counted do not depend on it.
-      std::sort(cap.begin(), cap.end(), [&](const glm::dvec3& a, const glm::dvec3& b) { return point_of.at(a) < point_of.at(b); });
-      cap_members.clear();
-      bool usable = true;
-      for (const glm::dvec3& p : cap) {
-        const std::uint32_t q = point_of.at(p);
-        for (std::uint32_t k = incidence_start[q]; k < incidence_start[q + 1] && usable; ++k) {
-          const std::uint32_t j = incidence[k];
-          if (j == i || taken[j] || std::find(cap_members.begin(), cap_members.end(), j) != cap_members.end()) continue;
-          cap_members.push_back(j);
-          usable = cap_members.size() <= kCapFragments;
+      const std::uint32_t before = chained;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (taken[i] || pools_.fragments[item.fragments[i]].lineage != kNone) continue;
+        // A small cap on one side of the plane: its fragments must lie wholly on that side.
+        const PointTriangle t = corners_of(i);
+        int cap_side = +1;
+        if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) {
+          cap_side = -1;
+          if (!hull.vertices_beyond(t, cap_side, kCapVertices, cap)) continue;
         }
+        for (const glm::dvec3& p : inside)
+          if (orient3d(t[0], t[1], t[2], p, &stats.predicates) == cap_side) cap.push_back(p);
+        // In the order of the set's points, not the walk's (the hull's numbering is CGAL's affair),
+        // so that the tests made and counted do not depend on it.
+        std::sort(cap.begin(), cap.end(), [&](const glm::dvec3& a, const glm::dvec3& b) { return point_of.at(a) < point_of.at(b); });
+        cap_members.clear();
+        bool usable = true;
+        for (const glm::dvec3& p : cap) {
+          const std::uint32_t q = point_of.at(p);
+          for (std::uint32_t k = incidence_start[q]; k < incidence_start[q + 1] && usable; ++k) {
+            const std::uint32_t j = incidence[k];
+            if (j == i || taken[j] || std::find(cap_members.begin(), cap_members.end(), j) != cap_members.end()) continue;
+            cap_members.push_back(j);
+            usable = cap_members.size() <= kCapFragments;
+          }
+        }
+        std::sort(cap_members.begin(), cap_members.end());  // list order
+        const SplitterPlane s = geometry_.splitter(pools_.fragments[item.fragments[i]].triangle);
+        for (std::size_t k = 0; k < cap_members.size() && usable; ++k) {
+          const BuildFragment& f = pools_.fragments[item.fragments[cap_members[k]]];
+          sides.resize(f.corners.size());
+          const Side side = classify(s, f, sides.data(), stats);
+          usable = side == Side::Coplanar || side == (cap_side > 0 ? Side::Front : Side::Back);
+        }
+        if (!usable) continue;
+        const std::uint32_t node = add_node({static_cast<std::uint32_t>(i)}, -cap_side);
+        if (cap_members.empty()) continue;
+        WorkItem child;
+        for (const std::uint32_t j : cap_members) {
+          child.fragments.push_back(item.fragments[j]);
+          taken[j] = 1;
+        }
+        child.parent = node;
+        child.side = cap_side > 0 ? 1 : 0;
+        child.seed = child_seed(item.seed ^ chained, child.side);
+        child.depth = item.depth;
+        child.peel_below = 0;
+        children.push_back(std::move(child));
       }
-      std::sort(cap_members.begin(), cap_members.end());  // list order
-      const SplitterPlane s = geometry_.splitter(pools_.fragments[item.fragments[i]].triangle);
-      for (std::size_t k = 0; k < cap_members.size() && usable; ++k) {
-        const BuildFragment& f = pools_.fragments[item.fragments[cap_members[k]]];
-        sides.resize(f.corners.size());
-        const Side side = classify(s, f, sides.data(), stats);
-        usable = side == Side::Coplanar || side == (cap_side > 0 ? Side::Front : Side::Back);
-      }
-      if (!usable) continue;
-      const std::uint32_t node = add_node({static_cast<std::uint32_t>(i)}, -cap_side);
-      if (cap_members.empty()) continue;
-      WorkItem child;
-      for (const std::uint32_t j : cap_members) {
-        child.fragments.push_back(item.fragments[j]);
-        taken[j] = 1;
-      }
-      child.parent = node;
-      child.side = cap_side > 0 ? 1 : 0;
-      child.seed = child_seed(item.seed ^ chained, child.side);
-      child.depth = item.depth;
-      child.peel_below = 0;
-      children.push_back(std::move(child));
-     }
-     if (chained == before) break;
+      if (chained == before) break;
     }
     if (chained == 0) return;
     std::vector<std::uint32_t> rest;
