@@ -67,7 +67,10 @@ ViewRecord run_view(const Renderer& renderer, const SurveyPlan& plan, const View
       const auto t = StageClock::now();
       MethodResult m;
       m.method = plan.methods[i];
-      const RenderResult rendered = renderer.render(view.camera, m.method, options);
+      // Each worker thread renders into its own result, kept from view to view: its buffers are
+      // faulted in once, not once per view.
+      thread_local RenderResult rendered;
+      renderer.render(view.camera, m.method, options, rendered);
       std::vector<std::uint32_t> ids = visible_triangles(rendered.frame);
       m.covered_pixels = covered_pixels(rendered.frame);
       m.visible_triangles = ids.size();
