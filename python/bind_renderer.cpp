@@ -71,8 +71,9 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
     // frame copied into the batch.
     py::gil_scoped_release release;
     buffers.emplace(batch.cameras.size(), first.width, first.height, options.color, options.memory_budget_bytes);
+    RenderResult result;  // one for the batch: its buffers faulted in once, not once per view
     for (std::size_t i = 0; i < batch.cameras.size(); ++i) {
-      const RenderResult result = renderer.render(batch.cameras[i], method, options);
+      renderer.render(batch.cameras[i], method, options, result);
       buffers->store(i, result.frame);
       stats[i] = result.stats;
       batch.composited[i] = result.composited;
