@@ -18,10 +18,7 @@ using Mesh = CGAL::Surface_mesh<Point>;
 Point point(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
 struct PointHash {
-  std::size_t operator()(const Point& p) const {
-    const std::hash<double> h;
-    return h(p.x()) ^ (h(p.y()) * 0x9E3779B97F4A7C15ull) ^ (h(p.z()) * 0xC2B2AE3D27D4EB4Full);
-  }
+  std::size_t operator()(const Point& p) const { return PointKeyHash{}(glm::dvec3(p.x(), p.y(), p.z())); }
 };
 
 std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
@@ -167,14 +164,6 @@ bool ConvexHull::vertices_beyond(const PointTriangle& tri, int side, std::size_t
     }
   }
   return true;
-}
-
-std::vector<HullSupport> hull_supports(std::span<const glm::dvec3> points, std::span<const PointTriangle> triangles) {
-  const ConvexHull hull(points);
-  std::vector<HullSupport> result;
-  result.reserve(triangles.size());
-  for (const PointTriangle& t : triangles) result.push_back(hull.support(t));
-  return result;
 }
 
 }  // namespace sightline::bsp

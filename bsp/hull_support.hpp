@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -24,6 +25,14 @@ struct HullSupport {
 };
 
 using PointTriangle = std::array<glm::dvec3, 3>;  // corners in winding order
+
+// Exact coordinates as a hash key (the hull's vertices by point, the peel's distinct points).
+struct PointKeyHash {
+  std::size_t operator()(const glm::dvec3& p) const {
+    const std::hash<double> h;
+    return h(p.x) ^ (h(p.y) * 0x9E3779B97F4A7C15ull) ^ (h(p.z) * 0xC2B2AE3D27D4EB4Full);
+  }
+};
 
 class ConvexHull {
  public:
@@ -51,8 +60,5 @@ class ConvexHull {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// support() for each triangle (kept for callers with a batch; builds the hull once).
-std::vector<HullSupport> hull_supports(std::span<const glm::dvec3> points, std::span<const PointTriangle> triangles);
 
 }  // namespace sightline::bsp

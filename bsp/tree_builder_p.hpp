@@ -51,14 +51,6 @@ inline std::uint64_t child_seed(std::uint64_t seed, int side) {
 
 enum class Side { Front, Back, Coplanar, Straddling };
 
-// Exact coordinates as a hash key (the peel's distinct points).
-struct PointKeyHash {
-  std::size_t operator()(const glm::dvec3& p) const {
-    const std::hash<double> h;
-    return h(p.x) ^ (h(p.y) * 0x9E3779B97F4A7C15ull) ^ (h(p.z) * 0xC2B2AE3D27D4EB4Full);
-  }
-};
-
 template <class Kernel>
 class TreeBuilder {
  public:

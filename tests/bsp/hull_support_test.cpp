@@ -1,4 +1,4 @@
-// hull_supports against brute force: a triangle's plane supports the hull of a point set exactly
+// ConvexHull::support against brute force: a triangle's plane supports the hull of a point set exactly
 // when every point is on one side of it or on it (exact orient3d over all points), and two
 // triangles share a group exactly when they share a plane.
 #include <gtest/gtest.h>
@@ -29,10 +29,17 @@ bool coplanar(const Tri& a, const Tri& b) {
          orient3d(a[0], a[1], a[2], b[2]) == 0;
 }
 
+std::vector<HullSupport> supports(const std::vector<glm::dvec3>& points, const std::vector<Tri>& triangles) {
+  const ConvexHull hull(points);
+  std::vector<HullSupport> result;
+  for (const Tri& t : triangles) result.push_back(hull.support(t));
+  return result;
+}
+
 // Every claim is true; triangles made of hull vertices only are all found; groups are planes.
 void expect_matches_brute_force(const std::vector<glm::dvec3>& points, const std::vector<Tri>& triangles,
                                 const std::vector<bool>& of_hull_vertices, const std::string& what) {
-  const std::vector<HullSupport> result = hull_supports(points, triangles);
+  const std::vector<HullSupport> result = supports(points, triangles);
   ASSERT_EQ(result.size(), triangles.size());
   std::size_t found = 0;
   for (std::size_t i = 0; i < triangles.size(); ++i) {
@@ -107,8 +114,8 @@ TEST(HullSupport, ACubeWithPointsOnItsFacesMatchesBruteForce) {
 TEST(HullSupport, APlanarSetHasNoHullFace) {
   const std::vector<glm::dvec3> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.3, 0}};
   const std::vector<Tri> triangles{{points[0], points[1], points[2]}, {points[1], points[3], points[2]}};
-  for (const HullSupport& s : hull_supports(points, triangles)) EXPECT_EQ(s.group, HullSupport::kNotOnHull);
-  EXPECT_EQ(hull_supports({}, {}).size(), 0u);
+  for (const HullSupport& s : supports(points, triangles)) EXPECT_EQ(s.group, HullSupport::kNotOnHull);
+  EXPECT_FALSE(ConvexHull(std::vector<glm::dvec3>{}).three_dimensional());
 }
 
 }  // namespace
