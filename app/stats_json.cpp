@@ -15,6 +15,7 @@ nlohmann::json binning_stats_json(const BinningStats& b) {
           {"kernel_tier", {{"int32", b.kernel_tier[0]}, {"double", b.kernel_tier[1]}, {"int64", b.kernel_tier[2]}}},
           {"point_triangles", b.point_triangles},
           {"point_samples", b.point_samples},
+          {"no_sample_triangles", b.no_sample_triangles},
           {"bin_entries", b.bin_entries},
           {"binning_bytes", b.binning_bytes},
           {"tile_edge_rejected", b.tile_edge_rejected},
@@ -34,6 +35,11 @@ nlohmann::json zbuffer_json(const ZBufferStats& s, const RenderOptions& options)
                       {"stages_ms", {{"transform", s.transform_ms}, {"raster", s.raster_ms}, {"resolve", s.resolve_ms}}}};
   if (s.fast_path) {
     j["binning"] = binning_stats_json(s.binning);
+    j["clusters"] = {{"clusters", s.clusters.clusters},
+                     {"frustum_culled", s.clusters.frustum_culled},
+                     {"backface_culled", s.clusters.backface_culled},
+                     {"facing", s.clusters.facing},
+                     {"test_ms", s.clusters.test_ms}};
     j["stages_ms"]["setup"] = s.setup_ms;
   }
   return j;
@@ -99,7 +105,7 @@ struct DetailJson {
 
 nlohmann::json primitive_stats_json(const PrimitiveStats& p) {
   return {{"in", p.triangles_in},           {"culled_backface", p.culled_backface},
-          {"rejected_outcode", p.rejected_outcode}, {"clipped", p.clipped},
+          {"rejected_outcode", p.rejected_outcode}, {"culled_frustum", p.culled_frustum}, {"clipped", p.clipped},
           {"clipped_away", p.clipped_away}, {"degenerate", p.degenerate},
           {"rasterized", p.rasterized}};
 }

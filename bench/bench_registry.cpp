@@ -16,7 +16,9 @@ const std::map<std::string, Factory>& factories() {
       {"sphere_10k", [] { return sphere_scene(10'000); }},
       {"sphere_100k", [] { return sphere_scene(100'000); }},
       {"sphere_1M", [] { return sphere_scene(1'000'000); }},
+      {"sphere_4M", [] { return sphere_scene(4'000'000); }},
       {"sphere_10M", [] { return sphere_scene(10'000'000); }},
+      {"sphere_16M", [] { return sphere_scene(16'000'000); }},
       {"soup_100k", [] { return overlapping_soup(100'000); }},
       {"subpixel_grid_1M", [] { return subpixel_grid(707, 600); }},
       {"small_16px_1M", [] { return small_triangles(1'000'000, 16.0); }},
@@ -42,6 +44,11 @@ const std::vector<std::string>& comparison_scene_keys() {
   static const std::vector<std::string> keys{"sphere_1.3M", "soup_100k", "subpixel_grid_1M", "city_49k",
                                              "bunny",       "igea",      "armadillo",        "q3_20kdm2",
                                              "oa_sago2",    "oa_ctf_inyard", "oa_dm1"};
+  return keys;
+}
+
+const std::vector<std::string>& scaling_scene_keys() {
+  static const std::vector<std::string> keys{"sphere_10k", "sphere_100k", "sphere_1M", "sphere_4M", "sphere_16M"};
   return keys;
 }
 

@@ -12,6 +12,9 @@ namespace sightline::bench {
 // Keys of the scenes every renderer is compared on (generated, then real meshes).
 const std::vector<std::string>& comparison_scene_keys();
 
+// Keys of the spheres of growing triangle count (z-buffer with and without clusters, Embree).
+const std::vector<std::string>& scaling_scene_keys();
+
 // Keys of the fill-rate and small-triangle throughput scenes (z-buffer only).
 const std::vector<std::string>& throughput_scene_keys();
 

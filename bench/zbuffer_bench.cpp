@@ -9,12 +9,14 @@
 // the ray caster: must be 0), binning_bytes_per_tri (set-up records, bins and tile counts per
 // set-up triangle), frame_buffers_mb (the id + depth frame), peak_rss_mb (process).
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <numeric>
 #include <tbb/global_control.h>
 
 #include "bench/bench_accuracy.hpp"
 #include "bench/bench_registry.hpp"
 #include "bench/peers/peers.hpp"
+#include "raster/clusters.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "core/shading.hpp"
 #include "raster/zbuffer_renderer.hpp"
@@ -33,18 +35,21 @@ const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key)
 
 // The fast path's id + depth frame of `camera`, buffers reused from frame to frame, on
 // state.range(0) threads.
-void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera, bool check_accuracy) {
+void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera, bool check_accuracy,
+              const raster::ClusterSet* clusters = nullptr) {
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   raster::ZBufferRenderer renderer;
   raster::ZBufferOptions options;
   options.resolve_colors = false;
+  options.clusters = clusters;
   Frame frame;
   ZBufferStats s;
   renderer.render(b.scene, camera, options, frame, &s);  // warm the buffers
-  double setup_ms = 0, raster_ms = 0;
+  double transform_ms = 0, setup_ms = 0, raster_ms = 0;
   for (auto _ : state) {
     renderer.render(b.scene, camera, options, frame, &s);
     benchmark::DoNotOptimize(frame.id.data());
+    transform_ms += s.transform_ms;
     setup_ms += s.transform_ms + s.setup_ms;
     raster_ms += s.raster_ms;
   }
@@ -54,10 +59,14 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
   state.counters["mtri_per_s"] = benchmark::Counter(triangles * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["gpx_tested_per_s"] =
       benchmark::Counter(static_cast<double>(s.pixels_tested) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["setup_ms"] = setup_ms / iterations;
+  state.counters["transform_ms"] = transform_ms / iterations;  // vertices (and the cluster test)
+  state.counters["setup_ms"] = setup_ms / iterations;        // transform, set-up and binning
   state.counters["raster_ms"] = raster_ms / iterations;
   state.counters["binning_bytes_per_tri"] =
       static_cast<double>(s.binning.binning_bytes) / std::max(1.0, static_cast<double>(s.binning.setup_triangles));
+  state.counters["setup_triangles"] = static_cast<double>(s.binning.setup_triangles);
+  state.counters["point_triangles"] = static_cast<double>(s.binning.point_triangles);
+  state.counters["no_sample_triangles"] = static_cast<double>(s.binning.no_sample_triangles);
   state.counters["frame_buffers_mb"] = static_cast<double>(frame.pixel_count() * 8) / (1 << 20);
   state.counters["peak_rss_mb"] = peak_rss_mb();
   if (check_accuracy) {
@@ -67,11 +76,31 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
         static_cast<double>(id_depth_mismatches(frame, raster::render_zbuffer(b.scene, camera, reference)));
     state.counters["error_vs_embree"] = static_cast<double>(errors_vs_raycast(b, frame));
   }
+  if (clusters) {
+    state.counters["clusters"] = static_cast<double>(s.clusters.clusters);
+    state.counters["clusters_frustum_culled"] = static_cast<double>(s.clusters.frustum_culled);
+    state.counters["clusters_backface_culled"] = static_cast<double>(s.clusters.backface_culled);
+    state.counters["cluster_test_ms"] = s.clusters.test_ms;  // last frame
+  }
   state.SetLabel(b.name + " " + s.binning.isa + " " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
 }
 
 void BM_ZBufferFast(benchmark::State& state, const std::string& key) {
   if (const BenchScene* b = scene_or_skip(state, key)) run_fast(state, *b, b->camera, true);
+}
+
+// The same with the scene's clusters (raster/clusters.hpp), built once before the frames:
+// cluster_build_ms is that build (compare with the ray caster's bvh_build_ms).
+void BM_ZBufferClusters(benchmark::State& state, const std::string& key) {
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
+  const auto start = std::chrono::steady_clock::now();
+  const raster::ClusterSet clusters = raster::build_clusters(b->scene);
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  run_fast(state, *b, b->camera, true, &clusters);
+  state.counters["cluster_build_ms"] = build_ms;
+  state.counters["cluster_bytes_per_tri"] = static_cast<double>(clusters.bytes()) / std::max<double>(1.0, b->scene.triangles.size());
 }
 
 // Resolution scaling: the scene's camera at width x height (range 1, 2).
@@ -146,9 +175,22 @@ void register_zbuffer_benchmarks() {
         ->Arg(2)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
-  for (const char* key : {"sphere_10k", "sphere_100k", "sphere_1M", "sphere_10M"})
-    benchmark::RegisterBenchmark(("scaling_triangles/" + std::string(key)).c_str(), BM_ZBufferFast, std::string(key))
+  for (const std::string& key : scaling_scene_keys()) {
+    benchmark::RegisterBenchmark(("scaling_triangles/" + key).c_str(), BM_ZBufferFast, key)
         ->ArgName("threads")
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("scaling_clusters/" + key).c_str(), BM_ZBufferClusters, key)
+        ->ArgName("threads")
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+  for (const std::string& key : comparison_scene_keys())
+    benchmark::RegisterBenchmark(("zbuffer_clusters/" + key).c_str(), BM_ZBufferClusters, key)
+        ->ArgName("threads")
+        ->Arg(1)
         ->Arg(2)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();

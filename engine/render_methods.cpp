@@ -37,7 +37,7 @@ raster::SurfaceOptions surface_options(const RenderOptions& o, MemoryLedger& led
 
 ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, Frame& frame,
                             MemoryLedger& ledger) {
-  const raster::ZBufferOptions z = zbuffer_options(o, ledger);
+  raster::ZBufferOptions z = zbuffer_options(o, ledger);
   ZBufferStats s;
   if (o.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
     frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
@@ -46,6 +46,7 @@ ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, co
   }
   // The fast path keeps its buffers between frames: one z-buffer per concurrent call, pooled.
   std::unique_ptr<raster::ZBufferRenderer> renderer = impl.take_zbuffer();
+  z.clusters = &impl.clusters();
   try {
     renderer->render(*impl.scene, camera, z, frame, &s);
   } catch (...) {

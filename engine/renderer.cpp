@@ -37,6 +37,12 @@ BspTree Renderer::Impl::bsp_tree(const Progress& progress, MemoryLedger* ledger)
   return bsp;
 }
 
+const raster::ClusterSet& Renderer::Impl::clusters() const {
+  const std::lock_guard lock(clusters_mutex);
+  if (!cluster_set) cluster_set = std::make_unique<raster::ClusterSet>(raster::build_clusters(*scene));
+  return *cluster_set;
+}
+
 std::unique_ptr<raster::ZBufferRenderer> Renderer::Impl::take_zbuffer() const {
   const std::lock_guard lock(pool_mutex);
   if (pool.empty()) return std::make_unique<raster::ZBufferRenderer>();
@@ -88,6 +94,7 @@ BspTree Renderer::bsp(const Progress& progress) const { return impl_->bsp_tree(p
 void Renderer::prepare(Method method, const Progress& progress) const {
   if (method == Method::RayCast) (void)impl_->ray_caster();
   if (method == Method::Bsp) (void)impl_->bsp_tree(progress);
+  if (method == Method::ZBuffer) (void)impl_->clusters();
 }
 
 RenderResult Renderer::render(const Camera& camera, Method method, const RenderOptions& options) const {

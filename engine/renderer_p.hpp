@@ -9,6 +9,7 @@
 
 #include <sightline/renderer.hpp>
 
+#include "raster/clusters.hpp"
 #include "raster/zbuffer_renderer.hpp"
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
@@ -26,14 +27,18 @@ struct Renderer::Impl {
   // The BSP tree set, or built with options.bsp on first use (counted in `ledger` then).
   BspTree bsp_tree(const Progress& progress, MemoryLedger* ledger = nullptr) const;
 
+  // The scene's clusters for the fast z-buffer, built on first use.
+  const raster::ClusterSet& clusters() const;
+
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
   std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;
   void give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const;
 
-  mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex;
+  mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex, clusters_mutex;
   mutable std::unique_ptr<raycast::RayCaster> caster;
   mutable std::unique_ptr<raycast::AllHitsCaster> all_hits;
   mutable BspTree bsp;
+  mutable std::unique_ptr<raster::ClusterSet> cluster_set;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
 };
 

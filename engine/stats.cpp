@@ -6,6 +6,7 @@ PrimitiveStats& PrimitiveStats::operator+=(const PrimitiveStats& o) {
   triangles_in += o.triangles_in;
   culled_backface += o.culled_backface;
   rejected_outcode += o.rejected_outcode;
+  culled_frustum += o.culled_frustum;
   clipped += o.clipped;
   clipped_away += o.clipped_away;
   degenerate += o.degenerate;

@@ -26,6 +26,7 @@ py::dict dict_of(const PrimitiveStats& s) {
   SL_FIELD(d, s, triangles_in);
   SL_FIELD(d, s, culled_backface);
   SL_FIELD(d, s, rejected_outcode);
+  SL_FIELD(d, s, culled_frustum);
   SL_FIELD(d, s, clipped);
   SL_FIELD(d, s, clipped_away);
   SL_FIELD(d, s, degenerate);
@@ -43,6 +44,7 @@ py::dict dict_of(const BinningStats& s) {
                               py::arg("int64") = s.kernel_tier[2]);
   SL_FIELD(d, s, point_triangles);
   SL_FIELD(d, s, point_samples);
+  SL_FIELD(d, s, no_sample_triangles);
   SL_FIELD(d, s, tile_edge_rejected);
   SL_FIELD(d, s, tile_depth_rejected);
   SL_FIELD(d, s, blocks_visited);
@@ -74,7 +76,12 @@ struct DetailDict {
     SL_FIELD(d, s, pixels_written);
     SL_FIELD(d, s, exact_depth_ties);
     SL_FIELD(d, s, fast_path);
-    if (s.fast_path) d["binning"] = dict_of(s.binning);
+    if (s.fast_path) {
+      d["binning"] = dict_of(s.binning);
+      d["clusters"] = py::dict(py::arg("clusters") = s.clusters.clusters, py::arg("frustum_culled") = s.clusters.frustum_culled,
+                               py::arg("backface_culled") = s.clusters.backface_culled, py::arg("facing") = s.clusters.facing,
+                               py::arg("test_ms") = s.clusters.test_ms);
+    }
     SL_FIELD(d, s, transform_ms);
     SL_FIELD(d, s, setup_ms);
     SL_FIELD(d, s, raster_ms);

@@ -5,6 +5,7 @@ sightline_layer(raster
     backface.cpp
     binning.cpp
     circle_midpoint.cpp
+    clusters.cpp
     clip_homogeneous.cpp
     clip_line_cohen_sutherland.cpp
     clip_line_liang_barsky.cpp

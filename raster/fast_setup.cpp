@@ -51,6 +51,20 @@ void store_lane(const lanes::SetupLanes& l, int j, std::uint32_t id, binned::Tri
   r.max_y = static_cast<std::uint16_t>(l.max_y[j]);
 }
 
+// True when the box of the snapped vertices holds no pixel centre: the lanes would find empty
+// pixel bounds (setup_lanes_impl_p.hpp, edge_lanes: the same integer operations before clamping,
+// and clamping keeps empty bounds empty), so the triangle is degenerate without its set-up.
+// Most triangles of a dense mesh seen from afar are such slivers between sample centres.
+bool misses_every_sample(const lanes::ScreenVertex& a, const lanes::ScreenVertex& b, const lanes::ScreenVertex& c,
+                         const lanes::Constants& k) {
+  const int s = k.subpixel_bits;
+  const std::int32_t lo_x = std::min({a.fx, b.fx, c.fx}), hi_x = std::max({a.fx, b.fx, c.fx});
+  const std::int32_t lo_y = std::min({a.fy, b.fy, c.fy}), hi_y = std::max({a.fy, b.fy, c.fy});
+  const std::int32_t first_x = -((-(lo_x + k.offset_x)) >> s), last_x = (hi_x + k.offset_x) >> s;
+  const std::int32_t first_y = -((-(lo_y + k.offset_y)) >> s), last_y = (hi_y + k.offset_y) >> s;
+  return first_x > last_x || first_y > last_y;
+}
+
 }  // namespace
 
 void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
@@ -72,7 +86,8 @@ void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bi
   });
 }
 
-void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, SetupChunk& chunk) {
+void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, const std::uint64_t* drawn_bits,
+                 const std::uint64_t* facing_bits, SetupChunk& chunk) {
   const PreparedView& p = front.prepared;
   chunk.record_count = 0;
   // Room for one record per primitive; clipped primitives (up to 7 each) grow it.
@@ -81,6 +96,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   chunk.tile_edge_rejected = 0;
   chunk.tier_count[0] = chunk.tier_count[1] = chunk.tier_count[2] = 0;
   chunk.point_count = 0;
+  chunk.no_sample_count = 0;
   chunk.tile_count.assign(static_cast<std::size_t>(grid.count()), 0);
   if (!chunk.lanes) chunk.lanes = std::make_unique<lanes::SetupLanes>();
   lanes::SetupLanes& l = *chunk.lanes;
@@ -97,16 +113,27 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
   };
   std::uint8_t code_or[lanes::kLanes], code_and[lanes::kLanes];
   int lane_of[lanes::kLanes];  // lane of the setup for triangles that need one
+  constexpr int kNoSample = -2;
   SetupBatch clipped;
   for (std::uint32_t base = chunk.begin; base < chunk.end; base += lanes::kLanes) {
     const int n = static_cast<int>(std::min<std::uint32_t>(lanes::kLanes, chunk.end - base));
+    // Triangles of culled clusters are skipped here, uncounted (the cluster test counts them).
+    const std::uint64_t drawn = drawn_bits ? drawn_bits[base / 64] : ~std::uint64_t{0};
+    if (drawn == 0) continue;
+    const std::uint64_t facing = facing_bits ? facing_bits[base / 64] : 0;
     // Outcodes; back-face culling (world positions only where a mesh culls).
     bool any_culling = false;
     for (int j = 0; j < n; ++j) {
       const Triangle& t = scene.triangles[base + j];
+      if (!(drawn >> j & 1)) {
+        code_or[j] = code_and[j] = 1;  // not gathered into the lanes
+        l.cull[j] = l.culled[j] = 0;
+        continue;
+      }
       code_or[j] = static_cast<std::uint8_t>(front.outcode[t[0]] | front.outcode[t[1]] | front.outcode[t[2]]);
       code_and[j] = static_cast<std::uint8_t>(front.outcode[t[0]] & front.outcode[t[1]] & front.outcode[t[2]]);
-      const CulledFaces culling = p.culling[scene.triangle_mesh[base + j]];
+      // Triangles of a cluster facing the eye are not culled: no facing test needed.
+      const CulledFaces culling = (facing >> j & 1) ? CulledFaces::None : p.culling[scene.triangle_mesh[base + j]];
       l.cull[j] = static_cast<std::int32_t>(culling);
       l.culled[j] = 0;
       if (culling == CulledFaces::None) continue;
@@ -130,6 +157,10 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
       lane_of[j] = -1;
       if (l.culled[j] || code_or[j] != 0) continue;
       const Triangle& t = scene.triangles[base + j];
+      if (misses_every_sample(front.screen[t[0]], front.screen[t[1]], front.screen[t[2]], k)) {
+        lane_of[j] = kNoSample;
+        continue;
+      }
       for (int v = 0; v < 3; ++v) {
         const lanes::ScreenVertex& sv = front.screen[t[v]];
         l.fx[v][m] = sv.fx;
@@ -143,6 +174,7 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
     front.kernels.setup(l, m, k);
     // In id order, as setup_primitive: cull, reject, clip if needed, else the lane's setup.
     for (int j = 0; j < n; ++j) {
+      if (!(drawn >> j & 1)) continue;
       const std::uint32_t id = base + static_cast<std::uint32_t>(j);
       PrimitiveStats& s = chunk.primitives;
       ++s.triangles_in;
@@ -160,6 +192,9 @@ void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid
           r = make_record(clipped[c], id, grid);
           count_tiles(r);
         }
+      } else if (lane_of[j] == kNoSample) {
+        ++s.degenerate;
+        ++chunk.no_sample_count;
       } else if (!l.valid[lane_of[j]]) {
         ++s.degenerate;
       } else {

@@ -38,6 +38,7 @@ struct SetupChunk {
   std::uint64_t tile_edge_rejected = 0;
   std::uint64_t tier_count[3] = {0, 0, 0};  // records per binned::Tier
   std::uint64_t point_count = 0;            // point records among them
+  std::uint64_t no_sample_count = 0;        // triangles between sample centres, dropped before the lanes
   std::unique_ptr<lanes::SetupLanes> lanes;  // scratch
 };
 
@@ -46,7 +47,11 @@ void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bi
                        const lanes::Functions& kernels, FrontEnd& front);
 
 // Sets up primitives [chunk.begin, chunk.end) exactly as setup_primitive does, replaces the
-// chunk's records with theirs and counts the tiles each is binned to.
-void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, SetupChunk& chunk);
+// chunk's records with theirs and counts the tiles each is binned to. With drawn_bits (one bit per
+// primitive id, raster/clusters.hpp: cull_clusters), only the primitives whose bit is set are
+// set up and counted, and those set in facing_bits skip the facing test (they would not be
+// culled); chunk.begin is then a multiple of 64.
+void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, const std::uint64_t* drawn_bits,
+                 const std::uint64_t* facing_bits, SetupChunk& chunk);
 
 }  // namespace sightline::raster

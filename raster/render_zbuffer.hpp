@@ -30,6 +30,8 @@
 
 namespace sightline::raster {
 
+struct ClusterSet;  // raster/clusters.hpp
+
 struct ZBufferOptions {
   int subpixel_bits = kDefaultSubpixelBits;  // 1..16
   CullMode cull = CullMode::Auto;
@@ -40,6 +42,9 @@ struct ZBufferOptions {
   // float32 1/w are experiments, run by the reference path whichever path is asked for.
   DepthFormat depth_format = DepthFormat::InverseW;
   MemoryLedger* ledger = nullptr;            // counts what the frame allocates (null: its own, default budget)
+  // The scene's clusters (fast path only; null or built from another scene: every triangle is set
+  // up). Culled clusters are skipped whole; the frame is the same either way.
+  const ClusterSet* clusters = nullptr;
 };
 
 // Renders scene from camera with options.path (the fast path by default) into a new frame.

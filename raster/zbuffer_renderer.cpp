@@ -11,6 +11,7 @@
 #include <sightline/error.hpp>
 #include "raster/binned_triangle_p.hpp"
 #include "raster/binning_p.hpp"
+#include "raster/clusters.hpp"
 #include "raster/depth_tie.hpp"
 #include "raster/fast_setup_p.hpp"
 #include "core/large_buffer.hpp"
@@ -39,10 +40,10 @@ binned::TileFunction tile_function(RasterIsa isa) {
 }
 
 // Consecutive primitive ids per chunk: at least 4096, at most 256 chunks (bin entries name the
-// chunk in 8 bits and the record in 24).
+// chunk in 8 bits and the record in 24), a multiple of 64 (a word of the clusters' drawn bits).
 std::uint32_t chunk_size_for(std::size_t primitives) {
   const std::size_t by_count = (primitives + 255) / 256;
-  return static_cast<std::uint32_t>(std::max<std::size_t>(4096, by_count));
+  return static_cast<std::uint32_t>((std::max<std::size_t>(4096, by_count) + 63) / 64 * 64);
 }
 
 void add(binned::TileCounters& sum, const binned::TileCounters& c) {
@@ -70,15 +71,19 @@ struct ZBufferRenderer::Impl {
   std::vector<std::uint32_t> tile_begin;  // bins: slots[tile_begin[t], tile_begin[t + 1])
   std::vector<binned::Triangle> slots;
   std::vector<binned::TileCounters> tile_counters;
+  std::vector<std::uint64_t> drawn_bits;   // per primitive: its cluster passed (when clusters are used)
+  std::vector<std::uint64_t> facing_bits;  // ... and faces the eye: no per-triangle facing test
+  ClusterCulling culling;
   tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
 
-  void set_up(const Scene& scene, const TileGrid& grid);
+  void set_up(const Scene& scene, const TileGrid& grid, const std::uint64_t* drawn, const std::uint64_t* facing);
   void bin(const TileGrid& grid, MemoryLedger& ledger);
   void rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties, Frame& frame);
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
 };
 
-void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
+void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid, const std::uint64_t* drawn,
+                                   const std::uint64_t* facing) {
   const std::size_t primitives = scene.triangles.size();
   const std::uint32_t size = chunk_size_for(primitives);
   const std::size_t count = (primitives + size - 1) / size;
@@ -91,7 +96,7 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid) {
   }
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t c) {
     SetupChunk& chunk = chunks[c];
-    setup_chunk(scene, front, grid, chunk);
+    setup_chunk(scene, front, grid, drawn, facing, chunk);
     chunk.flags.assign(2 * chunk.record_count, 0);
   });
 }
@@ -204,10 +209,19 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
     records += chunk.record_count;
     for (int t = 0; t < 3; ++t) b.kernel_tier[t] += chunk.tier_count[t];
     b.point_triangles += chunk.point_count;
+    b.no_sample_triangles += chunk.no_sample_count;
     for (const std::uint32_t k : chunk.referenced)  // over several tiles: their record's fate
       if (chunk.flags[2 * k + 1] && !chunk.flags[2 * k]) ++b.triangles_depth_rejected;
   }
   b.setup_triangles = records;
+  // Triangles of culled clusters: turned away ones are back-face culled, a cluster at a time.
+  s.primitives.triangles_in += culling.triangles_frustum + culling.triangles_backface;
+  s.primitives.culled_frustum += culling.triangles_frustum;
+  s.primitives.culled_backface += culling.triangles_backface;
+  s.clusters.clusters = culling.clusters;
+  s.clusters.frustum_culled = culling.frustum_culled;
+  s.clusters.backface_culled = culling.backface_culled;
+  s.clusters.facing = culling.facing;
   b.binning_bytes = records * (sizeof(binned::Triangle) + 2) + slots.size() * sizeof(binned::Triangle) +
                     tile_begin.size() * sizeof(std::uint32_t) + chunks.size() * grid.count() * sizeof(std::uint32_t);
   s.pixels_tested = sum.pixels_tested;
@@ -242,6 +256,16 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   ledger.reserve(scene.vertices.size() * (sizeof(lanes::ScreenVertex) + 1),
                  fmt::format("the z-buffer's {} transformed vertices", scene.vertices.size()));
   prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
+  // Whole clusters that cannot write a pixel.
+  const bool use_clusters = options.clusters && options.clusters->triangle_count == scene.triangles.size() &&
+                            !options.clusters->clusters.empty();
+  m.culling = {};
+  if (use_clusters) {
+    const auto test_start = Clock::now();
+    ledger.reserve(options.clusters->clusters.size() + (scene.triangles.size() + 63) / 64 * 8, "the z-buffer's cluster test");
+    m.culling = cull_clusters(*options.clusters, m.front.prepared.view, m.front.prepared.culling, m.drawn_bits, m.facing_bits);
+    s.clusters.test_ms = elapsed_ms(test_start);
+  }
   s.transform_ms = elapsed_ms(start);
 
   // Set up and bin.
@@ -252,7 +276,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
                                     chunk_size_for(scene.triangles.size());
   ledger.reserve(scene.triangles.size() * (sizeof(binned::Triangle) + 2) + chunk_count * grid.count() * sizeof(std::uint32_t),
                  fmt::format("the z-buffer's set-up of {} triangles", scene.triangles.size()));
-  m.set_up(scene, grid);
+  m.set_up(scene, grid, use_clusters ? m.drawn_bits.data() : nullptr, use_clusters ? m.facing_bits.data() : nullptr);
   m.bin(grid, ledger);
   s.setup_ms = elapsed_ms(start);
 

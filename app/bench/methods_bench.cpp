@@ -35,6 +35,12 @@ Method method_and_options(const std::string& bench_method, RenderOptions& option
   return app::method_from_name(bench_method, "--methods");
 }
 
+const char* precomputed_what(const std::string& method) {
+  if (method == "bsp") return "tree";
+  if (method == "raycast") return "BVH";
+  return "clusters";
+}
+
 }  // namespace
 
 std::vector<std::string> bench_method_names() {
@@ -56,6 +62,9 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
     for (const std::size_t n : sizes(options)) {
       Renderer renderer(family == std::string("sphere") ? make_sphere_scene(n) : make_soup_scene(n));
       const Scene& scene = renderer.scene();
+      // Per-scene work, once, reported apart from the frames: the ray caster's BVH (the
+      // checker's reference uses it too) and the z-buffer's clusters.
+      const double bvh_ms = time_ms([&] { renderer.prepare(Method::RayCast); });
       const Checker checker(renderer);
       const Frame reference = checker.reference(camera);
       for (const std::string& method : methods) {
@@ -77,6 +86,9 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
         try {
           // The tree is precomputed for a static scene: built once here, its time reported apart.
           if (renderer_method == Method::Bsp) p.precompute_ms = time_ms([&] { renderer.prepare(Method::Bsp); });
+          if (renderer_method == Method::RayCast) p.precompute_ms = bvh_ms;
+          if (renderer_method == Method::ZBuffer && render_options.raster == RasterPath::Fast)
+            p.precompute_ms = time_ms([&] { renderer.prepare(Method::ZBuffer); });
           for (int r = 0; r < options.repeat; ++r) {
             runs.push_back(time_ms([&] { outcome = renderer.render(camera, renderer_method, render_options); }));
             if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
@@ -113,13 +125,13 @@ std::string write_methods_report(const std::vector<MethodPoint>& points, const M
 
   // Table and fitted exponents.
   std::string md = fmt::format("## Methods against triangle count ({}x{}, median of {} frames; error pixels against the "
-                               "Embree ray caster; bsp: tree built once beforehand, its time in the note)\n\n| family | method | triangles | "
+                               "Embree ray caster; per-scene work done once beforehand, its time in the note: bsp tree, raycast BVH, zbuffer clusters)\n\n| family | method | triangles | "
                                "frame ms | error px | edge px | depth_tie px | note |\n|---|---|---:|---:|---:|---:|---:|---|\n",
                                options.width, options.height, options.repeat);
   for (const MethodPoint& p : points)
     md += p.skipped.empty() ? fmt::format("| {} | {} | {} | {:.2f} | {} | {} | {} | {} |\n", p.family, p.method, p.triangles,
                                           p.frame_ms, p.error, p.edge, p.depth_tie,
-                                          p.precompute_ms > 0.0 ? fmt::format("tree built in {:.0f} ms", p.precompute_ms)
+                                          p.precompute_ms > 0.0 ? fmt::format("{} built in {:.0f} ms", precomputed_what(p.method), p.precompute_ms)
                                                                 : p.first_error)
                             : fmt::format("| {} | {} | {} | | | | | stopped: {} |\n", p.family, p.method, p.triangles, p.skipped);
   md += "\n| family | method | fitted exponent of time in triangles (t ~ n^k) |\n|---|---|---:|\n";

@@ -49,6 +49,13 @@ void register_embree_benchmarks() {
           ->ArgName("threads")
           ->Unit(benchmark::kMillisecond)
           ->UseManualTime();
+  // Beside the z-buffer's scaling_triangles and scaling_clusters rows.
+  for (const std::string& key : scaling_scene_keys())
+    benchmark::RegisterBenchmark(("scaling_embree/" + key).c_str(), BM_EmbreePackets, key)
+        ->Arg(2)
+        ->ArgName("threads")
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
 }
 
 }  // namespace sightline::bench

@@ -81,8 +81,8 @@ class Renderer {
   // build; a concurrent caller waits for it).
   BspTree bsp(const Progress& progress = {}) const;
 
-  // Builds what `method` needs before its first frame (BVH, BSP tree), so that frames can be
-  // timed alone.
+  // Builds what `method` needs before its first frame (BVH, BSP tree, the z-buffer's clusters),
+  // so that frames can be timed alone.
   void prepare(Method method, const Progress& progress = {}) const;
 
   // One frame of `method` from `camera`. Throws Error("camera", ...) for an invalid camera,

@@ -29,8 +29,9 @@ struct PredicateStats {
 // What happened to primitives on their way to the rasterizer.
 struct PrimitiveStats {
   std::uint64_t triangles_in = 0;
-  std::uint64_t culled_backface = 0;   // skipped by back-face culling
+  std::uint64_t culled_backface = 0;   // skipped by back-face culling (fast z-buffer: also whole clusters)
   std::uint64_t rejected_outcode = 0;  // wholly outside one clip plane
+  std::uint64_t culled_frustum = 0;    // fast z-buffer: in a cluster wholly outside the view, skipped before set-up
   std::uint64_t clipped = 0;           // crossed the near/far plane or left the guard band
   std::uint64_t clipped_away = 0;      // clipping left nothing (outside the frustum)
   std::uint64_t degenerate = 0;        // no sample for sure: zero snapped area or off screen
@@ -48,6 +49,7 @@ struct BinningStats {
   std::uint64_t kernel_tier[3] = {0, 0, 0};  // ... whose edge values fit int32, a double, only int64
   std::uint64_t point_triangles = 0;        // ... with at most 2 x 2 samples, rasterized during setup
   std::uint64_t point_samples = 0;          // their covered samples depth-tested in the tiles
+  std::uint64_t no_sample_triangles = 0;    // snapped box holds no pixel centre: dropped before set-up (degenerate)
   std::uint64_t tile_edge_rejected = 0;     // tiles of a triangle's bounding box it misses, skipped in binning
   std::uint64_t tile_depth_rejected = 0;    // (triangle, tile) pairs skipped by the tile's coarse depth
   std::uint64_t blocks_visited = 0;         // 8x8 blocks of (triangle, tile) pairs
@@ -59,6 +61,16 @@ struct BinningStats {
   std::string isa;                          // kernels used: "scalar", "avx2", "avx512"
 };
 
+// The fast z-buffer's clusters (raster/clusters.hpp): groups of nearby triangles of one mesh,
+// skipped whole when they cannot write a pixel. Zero when the frame was drawn without them.
+struct ClusterStats {
+  std::uint64_t clusters = 0;
+  std::uint64_t frustum_culled = 0;   // wholly outside the view
+  std::uint64_t backface_culled = 0;  // every triangle turned away, where culling is allowed
+  std::uint64_t facing = 0;           // drawn, every triangle turned towards the eye: no per-triangle facing test
+  double test_ms = 0.0;               // the tests and the drawn triangles' bits (counted in transform_ms too)
+};
+
 struct ZBufferStats {
   PrimitiveStats primitives;
   std::uint64_t pixels_tested = 0;   // covered samples that reached the depth test
@@ -66,6 +78,7 @@ struct ZBufferStats {
   std::uint64_t exact_depth_ties = 0;  // depth tests within float32's tie bound, decided exactly (raster/depth_tie.hpp)
   bool fast_path = false;            // the tiled path ran (else the reference)
   BinningStats binning;              // fast path only
+  ClusterStats clusters;             // fast path with clusters only
   double transform_ms = 0.0;         // vertex transform, outcodes, culling decisions
   double setup_ms = 0.0;             // fast path: clip, setup and binning (the reference counts it in raster_ms)
   double raster_ms = 0.0;            // rasterize and depth test (reference: also clip and setup); fast: id and depth written

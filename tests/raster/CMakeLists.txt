@@ -1,6 +1,7 @@
 sightline_test_executable(raster
   SOURCES
     circle_midpoint_test.cpp
+    clusters_test.cpp
     convex_pieces_test.cpp
     clip_homogeneous_test.cpp
     clip_line_test.cpp

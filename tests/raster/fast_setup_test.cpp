@@ -49,7 +49,7 @@ std::size_t expect_same_setup(const Scene& scene, const Camera& camera, int subp
     SetupChunk chunk;
     chunk.begin = 0;
     chunk.end = static_cast<std::uint32_t>(scene.triangles.size());
-    setup_chunk(scene, front, grid, chunk);
+    setup_chunk(scene, front, grid, nullptr, nullptr, chunk);
     const std::string where = fmt::format("{} (S={}, {})", what, subpixel_bits, isa_name(isa));
     EXPECT_EQ(chunk.primitives.rasterized, expected_stats.rasterized) << where;
     EXPECT_EQ(chunk.primitives.culled_backface, expected_stats.culled_backface) << where;

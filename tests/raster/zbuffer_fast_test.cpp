@@ -1,6 +1,6 @@
 // The fast z-buffer equals the scalar reference bit for bit (id and depth buffers, and the
 // primitive and pixel-write counters), with every instruction set this CPU has, at one and two
-// threads: on every scene and camera in data/, on random scenes with fixed seeds (triangles
+// threads, with and without the scene's clusters (raster/clusters.hpp): on every scene and camera in data/, on random scenes with fixed seeds (triangles
 // crossing the near plane, huge, slivers, sub-pixel, exact depth ties) and on the real meshes.
 #include <cstring>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "mesh/camera_fit.hpp"
 #include <sightline/error.hpp>
 #include <sightline/scene.hpp>
+#include "raster/clusters.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/zbuffer_renderer.hpp"
 #include "tests/support/random_scenes.hpp"
@@ -66,6 +67,7 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
   ZBufferStats reference_stats;
   const Frame reference = render_zbuffer(scene, camera, options, &reference_stats);
   options.path = RasterPath::Fast;
+  const ClusterSet clusters = build_clusters(scene);
   for (RasterIsa isa : available_isas())
     for (int threads : {1, 2}) {
       const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -78,6 +80,19 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       EXPECT_EQ(stats.pixels_written, reference_stats.pixels_written) << where;
       EXPECT_LE(stats.pixels_tested, reference_stats.pixels_tested) << where;
       expect_same_primitive_stats(stats.primitives, reference_stats.primitives, where);
+      // The same frame when whole clusters are skipped: they hold no triangle that reaches the
+      // rasterizer, and every triangle is still counted once.
+      options.clusters = &clusters;
+      ZBufferStats clustered_stats;
+      const Frame clustered = render_zbuffer(scene, camera, options, &clustered_stats);
+      options.clusters = nullptr;
+      EXPECT_EQ(first_difference(clustered, reference), "") << where << " with clusters";
+      EXPECT_TRUE(clustered.color == reference.color) << where << " with clusters";
+      EXPECT_EQ(clustered_stats.pixels_written, reference_stats.pixels_written) << where << " with clusters";
+      EXPECT_EQ(clustered_stats.primitives.triangles_in, reference_stats.primitives.triangles_in) << where;
+      EXPECT_EQ(clustered_stats.primitives.rasterized, reference_stats.primitives.rasterized) << where;
+      EXPECT_LE(clustered_stats.primitives.culled_backface, reference_stats.primitives.culled_backface) << where;
+      EXPECT_EQ(clustered_stats.clusters.clusters, clusters.clusters.size()) << where;
     }
   return covered_pixels(reference);
 }

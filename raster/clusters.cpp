@@ -1,0 +1,306 @@
+#include "raster/clusters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+namespace sightline::raster {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Rounding error of facing() and of a computed normal's direction, in units of eps times
+// |e1| |e2| / |e1 x e2| of the triangle (about 10 at most for either; 32 to spare).
+constexpr double kRoundingFactor = 32.0;
+// A triangle thinner than this (|e1| |e2| / |e1 x e2|) leaves its cluster without a cone.
+constexpr double kMaxSliverness = 1e6;
+
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+
+float round_up(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+std::uint32_t spread_bits(std::uint32_t v) {  // 10 bits to every third of 30
+  v &= 0x3ff;
+  v = (v | v << 16) & 0x030000ff;
+  v = (v | v << 8) & 0x0300f00f;
+  v = (v | v << 4) & 0x030c30c3;
+  v = (v | v << 2) & 0x09249249;
+  return v;
+}
+
+glm::dvec3 centroid(const Scene& scene, const Triangle& t) {
+  return (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
+}
+
+// Each mesh's triangles along the Morton curve of their centroids, as primitive ids.
+std::vector<std::uint32_t> curve_order(const Scene& scene) {
+  std::vector<std::uint32_t> order(scene.triangles.size());
+  std::vector<std::uint64_t> keys;
+  for (const SceneMesh& mesh : scene.meshes) {
+    const std::uint32_t first = mesh.first_triangle, n = mesh.triangle_count;
+    if (n == 0) continue;
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const glm::dvec3 c = centroid(scene, scene.triangles[first + i]);
+      lo = glm::min(lo, c);
+      hi = glm::max(hi, c);
+    }
+    const glm::dvec3 extent = hi - lo;
+    const double cell = std::max({extent.x, extent.y, extent.z}) / 1023.0;
+    const double per_cell = cell > 0.0 ? 1.0 / cell : 0.0;
+    keys.resize(n);
+    tbb::parallel_for(std::uint32_t{0}, n, [&](std::uint32_t i) {
+      const glm::dvec3 q = (centroid(scene, scene.triangles[first + i]) - lo) * per_cell;
+      const auto quantize = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1023.0)); };
+      const std::uint64_t code = spread_bits(quantize(q.x)) | spread_bits(quantize(q.y)) << 1 | spread_bits(quantize(q.z)) << 2;
+      keys[i] = code << 32 | i;  // unique keys: the order does not depend on the sort
+    });
+    tbb::parallel_sort(keys.begin(), keys.end());
+    for (std::uint32_t i = 0; i < n; ++i) order[first + i] = first + static_cast<std::uint32_t>(keys[i]);
+  }
+  return order;
+}
+
+// Box and cone of normals of the triangles `ids` (sorted in place).
+void describe(const Scene& scene, std::uint32_t* ids, std::uint32_t count, Cluster& c) {
+  std::sort(ids, ids + count);
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  glm::dvec3 sum(0.0);
+  double sliverness = 1.0;  // max |e1| |e2| / |e1 x e2|
+  bool has_cone = true;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const Triangle& t = scene.triangles[ids[k]];
+    const glm::dvec3 &p0 = scene.vertices[t[0]], &p1 = scene.vertices[t[1]], &p2 = scene.vertices[t[2]];
+    lo = glm::min(lo, glm::min(p0, glm::min(p1, p2)));
+    hi = glm::max(hi, glm::max(p0, glm::max(p1, p2)));
+    const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, n = glm::cross(e1, e2);
+    const double area2 = glm::length(n), spread = glm::length(e1) * glm::length(e2);
+    if (!(area2 > 0.0) || !(spread <= kMaxSliverness * area2)) {
+      has_cone = false;
+      continue;
+    }
+    sliverness = std::max(sliverness, spread / area2);
+    sum += n / area2;
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.box_min[i] = round_down(lo[i]);
+    c.box_max[i] = round_up(hi[i]);
+  }
+  c.cone_cos = -1.0f;
+  c.cone_sin = 1.0f;
+  c.facing_slack = 0.0f;
+  const double sum_length = glm::length(sum);
+  if (!has_cone || !(sum_length > 1e-3 * count)) {
+    c.axis[0] = c.axis[1] = c.axis[2] = 0.0f;
+    return;
+  }
+  for (int i = 0; i < 3; ++i) c.axis[i] = static_cast<float>(sum[i] / sum_length);
+  // The half angle against the stored axis exactly as the frame test normalizes it.
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(c.axis[0], c.axis[1], c.axis[2]));
+  double half_angle = 0.0;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const Triangle& t = scene.triangles[ids[k]];
+    const glm::dvec3 &p0 = scene.vertices[t[0]], &p1 = scene.vertices[t[1]], &p2 = scene.vertices[t[2]];
+    const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+    half_angle = std::max(half_angle, std::acos(std::clamp(glm::dot(axis, n / glm::length(n)), -1.0, 1.0)));
+  }
+  // The computed normals' directions may be off by about eps * sliverness radians.
+  half_angle += kRoundingFactor * kEps * sliverness + 1e-9;
+  if (half_angle >= 0.5 * std::acos(-1.0) - 1e-6) return;
+  c.cone_cos = round_down(std::cos(half_angle));
+  c.cone_sin = round_up(std::sin(half_angle));
+  c.facing_slack = round_up(kRoundingFactor * kEps * sliverness);
+}
+
+struct Sphere {
+  glm::dvec3 centre;
+  glm::dvec3 half;  // the box's half extents
+  double radius;    // of a sphere holding the box
+};
+
+Sphere sphere_of(const Cluster& c) {
+  const glm::dvec3 lo(c.box_min[0], c.box_min[1], c.box_min[2]), hi(c.box_max[0], c.box_max[1], c.box_max[2]);
+  const glm::dvec3 half = 0.5 * (hi - lo);
+  return {0.5 * (lo + hi), half, glm::length(half) * (1.0 + 1e-12)};
+}
+
+// The six planes of the view, as w . (p - eye) + b < 0 outside, computed once per frame.
+struct ViewPlanes {
+  glm::dvec3 eye;
+  glm::dvec3 w[6];
+  double b[6], w_length[6];
+};
+
+ViewPlanes view_planes(const ViewTransform& v) {
+  ViewPlanes p;
+  p.eye = v.eye;
+  // Two pixels beyond the image's edges: no snapped vertex there can reach a pixel centre.
+  const double mx = 1.0 + 4.0 / v.width, my = 1.0 + 4.0 / v.height;
+  p.w[0] = v.scale_x * v.right + mx * v.forward;
+  p.w[1] = -v.scale_x * v.right + mx * v.forward;
+  p.w[2] = v.scale_y * v.up + my * v.forward;
+  p.w[3] = -v.scale_y * v.up + my * v.forward;
+  p.w[4] = v.forward;   // nearer than the near plane
+  p.w[5] = -v.forward;  // beyond the far plane
+  for (int i = 0; i < 4; ++i) p.b[i] = 0.0;
+  p.b[4] = -v.near;
+  p.b[5] = v.far;
+  for (int i = 0; i < 6; ++i) p.w_length[i] = glm::length(p.w[i]);
+  return p;
+}
+
+// True when, for one plane, w . (p - eye) + b < 0 at every point p of the box, with room for
+// rounding.
+bool outside(const Sphere& s, const ViewPlanes& p) {
+  const glm::dvec3 offset = s.centre - p.eye;
+  const double reach = glm::length(offset) + s.radius;
+  for (int i = 0; i < 6; ++i) {
+    const glm::dvec3& w = p.w[i];
+    const double highest = glm::dot(w, offset) + std::abs(w.x) * s.half.x + std::abs(w.y) * s.half.y + std::abs(w.z) * s.half.z + p.b[i];
+    if (highest < -1e-9 * (p.w_length[i] * reach + std::abs(p.b[i]))) return true;
+  }
+  return false;
+}
+
+// Which way every triangle of the cluster faces the eye, for sure.
+struct ConeSides {
+  bool away = false;     // facing() < 0 for all: culled as back faces
+  bool towards = false;  // facing() > 0 for all: culled as front faces
+};
+
+ConeSides cone_sides(const Sphere& s, const Cluster& c, const glm::dvec3& eye) {
+  if (!(c.cone_cos > 0.0f)) return {};
+  // For p in the sphere (centre C, radius r) and unit normals n within angle theta of axis a,
+  // n . (p - eye) >= |d| cos(phi + theta) - r with d = C - eye and phi the angle between d and a
+  // (and the same with -a for -n). facing() is n . (eye - p0), unnormalized; its rounding needs
+  // the margin facing_slack |p0 - eye| (see describe).
+  const glm::dvec3 d = s.centre - eye;
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(c.axis[0], c.axis[1], c.axis[2]));
+  const double along = glm::dot(d, axis) * c.cone_cos, across = glm::length(glm::cross(d, axis)) * c.cone_sin + s.radius;
+  const double margin = (glm::length(d) + s.radius) * (static_cast<double>(c.facing_slack) + 1e-9);
+  return {along - across > margin, -along - across > margin};
+}
+
+bool turned_away(const ConeSides& sides, CulledFaces culled) {
+  return (culled == CulledFaces::Back && sides.away) || (culled == CulledFaces::Front && sides.towards);
+}
+
+bool turned_towards(const ConeSides& sides, CulledFaces culled) {
+  return (culled == CulledFaces::Back && sides.towards) || (culled == CulledFaces::Front && sides.away);
+}
+
+}  // namespace
+
+bool cluster_outside_view(const Cluster& c, const ViewTransform& v) { return outside(sphere_of(c), view_planes(v)); }
+
+bool cluster_turned_away(const Cluster& c, const glm::dvec3& eye, CulledFaces culled) {
+  return turned_away(cone_sides(sphere_of(c), c, eye), culled);
+}
+
+bool cluster_turned_towards(const Cluster& c, const glm::dvec3& eye, CulledFaces culled) {
+  return turned_towards(cone_sides(sphere_of(c), c, eye), culled);
+}
+
+ClusterSet build_clusters(const Scene& scene) {
+  ClusterSet set;
+  set.triangle_count = scene.triangles.size();
+  std::vector<std::uint32_t> order = curve_order(scene);
+  // Clusters mesh by mesh: consecutive kClusterSize stretches of each mesh's curve.
+  std::vector<std::uint32_t> first;  // into order
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const SceneMesh& mesh = scene.meshes[m];
+    for (std::uint32_t i = 0; i < mesh.triangle_count; i += kClusterSize) {
+      Cluster c{};
+      c.mesh = static_cast<std::uint32_t>(m);
+      c.triangle_count = std::min(kClusterSize, mesh.triangle_count - i);
+      first.push_back(mesh.first_triangle + i);
+      set.clusters.push_back(c);
+    }
+  }
+  const std::size_t count = set.clusters.size();
+  std::vector<std::uint32_t> words_of(count + 1, 0);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+    Cluster& c = set.clusters[k];
+    std::uint32_t* ids = order.data() + first[k];
+    describe(scene, ids, c.triangle_count, c);
+    std::uint32_t words = 1;  // ids are sorted
+    for (std::uint32_t i = 1; i < c.triangle_count; ++i) words += ids[i] / 64 != ids[i - 1] / 64;
+    words_of[k + 1] = words;
+  });
+  for (std::size_t k = 0; k < count; ++k) words_of[k + 1] += words_of[k];
+  set.words.resize(words_of[count]);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+    Cluster& c = set.clusters[k];
+    c.first_word = words_of[k];
+    c.word_count = words_of[k + 1] - words_of[k];
+    const std::uint32_t* ids = order.data() + first[k];
+    IdWord* out = set.words.data() + c.first_word;
+    *out = {0, ids[0] / 64};
+    for (std::uint32_t i = 0; i < c.triangle_count; ++i) {
+      if (ids[i] / 64 != out->word) *++out = {0, ids[i] / 64};
+      out->bits |= std::uint64_t{1} << (ids[i] % 64);
+    }
+  });
+  return set;
+}
+
+ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, const std::vector<CulledFaces>& culling,
+                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing) {
+  const std::size_t count = set.clusters.size();
+  drawn.assign((set.triangle_count + 63) / 64, 0);
+  facing.assign(drawn.size(), 0);
+  // 0: drawn, 1: outside the view, 2: turned away, 3: drawn, turned towards the eye.
+  std::vector<std::uint8_t> fate(count);
+  const ViewPlanes planes = view_planes(view);
+  // Sets the bits of the cluster's triangles (in one thread: words are shared between clusters,
+  // and atomic updates would cost more than the whole serial pass).
+  const auto mark = [&](const Cluster& c, std::vector<std::uint64_t>& bits_of) {
+    for (const IdWord* w = set.words.data() + c.first_word; w != set.words.data() + c.first_word + c.word_count; ++w)
+      bits_of[w->word] |= w->bits;
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const Cluster& c = set.clusters[k];
+      const Sphere s = sphere_of(c);
+      const CulledFaces culled = culling[c.mesh];
+      const ConeSides sides = culled == CulledFaces::None ? ConeSides{} : cone_sides(s, c, view.eye);
+      if (outside(s, planes)) {
+        fate[k] = 1;
+      } else if (turned_away(sides, culled)) {
+        fate[k] = 2;
+      } else {
+        fate[k] = turned_towards(sides, culled) ? 3 : 0;
+      }
+    }
+  });
+  for (std::size_t k = 0; k < count; ++k) {
+    if (fate[k] == 0 || fate[k] == 3) mark(set.clusters[k], drawn);
+    if (fate[k] == 3) mark(set.clusters[k], facing);
+  }
+  ClusterCulling out;
+  out.clusters = count;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint64_t n = set.clusters[k].triangle_count;
+    if (fate[k] == 1) {
+      ++out.frustum_culled;
+      out.triangles_frustum += n;
+    } else if (fate[k] == 2) {
+      ++out.backface_culled;
+      out.triangles_backface += n;
+    } else if (fate[k] == 3) {
+      ++out.facing;
+    }
+  }
+  return out;
+}
+
+}  // namespace sightline::raster

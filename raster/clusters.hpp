@@ -1,0 +1,80 @@
+// Clusters: spatially close triangles of one mesh, grouped once per scene, with a box and a cone
+// of normals, so that a frame skips whole groups before any of their triangles is set up.
+//
+// Built by sorting each mesh's triangles along a Morton curve of their centroids and cutting the
+// curve into groups of kClusterSize; a cluster lists its primitive ids as 64-bit words of the
+// per-frame drawn bits (bit i % 64 of word i / 64), so that marking a drawn cluster is a few ORs. The fast z-buffer still draws the
+// surviving triangles in primitive-id order, so skipping a cluster changes nothing but the work.
+//
+// Per frame a cluster is culled when one of these proves that none of its triangles could write
+// a pixel:
+// - frustum: its box lies wholly beyond one side of the view (with two pixels to spare), before
+//   the near plane or past the far plane;
+// - back faces: on a mesh whose faces may be culled (raster/backface.hpp), every triangle of the
+//   cluster is turned away from the eye, shown by the cone of normals and the box's bounding
+//   sphere with a margin larger than the rounding error of the per-triangle facing test.
+// A drawn cluster whose triangles all face the eye by the same margin is marked so that its
+// triangles skip the per-triangle facing test (none of them would be culled).
+// Both tests are conservative by construction, and the margins are relative to the scene's
+// scale; tests/raster/clusters_test.cpp checks them against the per-triangle decisions.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <sightline/scene.hpp>
+#include "core/view_transform.hpp"
+#include "raster/backface.hpp"
+
+namespace sightline::raster {
+
+inline constexpr std::uint32_t kClusterSize = 128;
+
+// Primitive ids 64 word + b for the set bits b of `bits`.
+struct IdWord {
+  std::uint64_t bits = 0;
+  std::uint32_t word = 0;
+};
+
+struct Cluster {
+  float box_min[3], box_max[3];  // holds every vertex of the cluster exactly (rounded outward)
+  float axis[3];                 // direction of the cone of normals (normalized in double when used)
+  float cone_cos = -1.0f;        // cos, sin of the cone's half angle, margins included (cone_cos <= 0:
+  float cone_sin = 1.0f;         //   no cone; the cluster is never culled as back faces)
+  float facing_slack = 0.0f;     // relative margin the facing test's rounding needs (see clusters.cpp)
+  std::uint32_t mesh = 0;
+  std::uint32_t first_word = 0, word_count = 0;  // into ClusterSet::words
+  std::uint32_t triangle_count = 0;
+};
+
+struct ClusterSet {
+  std::size_t triangle_count = 0;  // of the scene it was built from
+  std::vector<Cluster> clusters;   // mesh by mesh, along each mesh's curve
+  std::vector<IdWord> words;
+
+  std::size_t bytes() const { return clusters.size() * sizeof(Cluster) + words.size() * sizeof(IdWord); }
+};
+
+// Groups every triangle of the scene into clusters (threads; the result does not depend on them).
+ClusterSet build_clusters(const Scene& scene);
+
+// What one frame's cluster test skipped.
+struct ClusterCulling {
+  std::uint64_t clusters = 0, frustum_culled = 0, backface_culled = 0, facing = 0;
+  std::uint64_t triangles_frustum = 0, triangles_backface = 0;  // their triangles
+};
+
+// One bit per primitive id (bit i % 64 of word i / 64) in `drawn`: set for the triangles of every
+// cluster that passes the tests for `view`, with `culling` per mesh; in `facing`: set for those of
+// drawn clusters wholly turned towards the eye on meshes that cull. Both are resized and
+// overwritten. Precondition: `set` was built from a scene with these meshes and triangle count.
+ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, const std::vector<CulledFaces>& culling,
+                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing);
+
+// The tests alone, for one cluster (exposed for tests).
+bool cluster_outside_view(const Cluster& c, const ViewTransform& view);
+bool cluster_turned_away(const Cluster& c, const glm::dvec3& eye, CulledFaces culled);
+// True when no triangle of the cluster is culled under `culled` (each faces the eye for sure).
+bool cluster_turned_towards(const Cluster& c, const glm::dvec3& eye, CulledFaces culled);
+
+}  // namespace sightline::raster
