@@ -124,6 +124,12 @@ TEST_F(Cli, BothRasterPathsWriteTheSameAovAndTheFastOneReportsWhatItSkipped) {
   EXPECT_TRUE(stats.at("binning").contains("triangles_depth_rejected"));
   EXPECT_TRUE(stats.at("binning").contains("tiles_untouched"));
   EXPECT_TRUE(stats.at("triangles").contains("culled_backface"));
+  EXPECT_TRUE(stats.at("triangles").contains("culled_frustum"));
+  EXPECT_TRUE(stats.at("binning").contains("no_sample_triangles"));
+  // The Renderer draws with the scene's clusters: every triangle is in one of them.
+  EXPECT_GT(stats.at("clusters").at("clusters").get<int>(), 0);
+  EXPECT_LE(stats.at("clusters").at("frustum_culled").get<int>() + stats.at("clusters").at("backface_culled").get<int>(),
+            stats.at("clusters").at("clusters").get<int>());
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("reference.json"))).at("raster"), "reference");
 }
 

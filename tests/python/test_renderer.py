@@ -40,6 +40,9 @@ def test_stats_report_the_methods_counters(default_scene, default_renderer):
     assert stats["fast_path"] is False and "binning" not in stats
     fast = default_renderer.render(default_scene.cameras["main"]).stats
     assert fast["fast_path"] is True and fast["binning"]["isa"] in ("scalar", "avx2", "avx512")
+    assert fast["clusters"]["clusters"] > 0
+    assert fast["primitives"]["triangles_in"] == default_scene.triangle_count  # culled clusters' triangles too
+    assert fast["clusters"]["frustum_culled"] + fast["clusters"]["backface_culled"] <= fast["clusters"]["clusters"]
 
 
 def test_a_batch_needs_one_image_size_and_cameras_only(default_scene, default_renderer):
