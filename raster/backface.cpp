@@ -1,9 +1,12 @@
 #include "raster/backface.hpp"
+#include "raster/clip_homogeneous.hpp"
 
 #include <cmath>
 #include <limits>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 namespace sightline::raster {
 namespace {
@@ -27,16 +30,37 @@ double nearest_corner_depth(const Bounds& box, const Camera& camera) {
   return nearest;
 }
 
+// Per mesh: whether a vertex of one of its triangles (Scene::triangle_mesh) is nearer than the
+// near plane. One pass over the triangles, in parallel.
+std::vector<std::uint8_t> meshes_before_near(const Scene& scene, std::span<const std::uint8_t> outcodes) {
+  using Flags = std::vector<std::uint8_t>;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, scene.triangles.size(), 1 << 16), Flags(scene.meshes.size(), 0),
+      [&](const tbb::blocked_range<std::size_t>& r, Flags flags) {
+        for (std::size_t t = r.begin(); t < r.end(); ++t) {
+          const Triangle& tri = scene.triangles[t];
+          if ((outcodes[tri[0]] | outcodes[tri[1]] | outcodes[tri[2]]) & kClipNear) flags[scene.triangle_mesh[t]] = 1;
+        }
+        return flags;
+      },
+      [](Flags a, const Flags& b) {
+        for (std::size_t m = 0; m < a.size(); ++m) a[m] |= b[m];
+        return a;
+      });
+}
+
 }  // namespace
 
 double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye) {
   return glm::dot(glm::cross(p1 - p0, p2 - p0), eye - p0);
 }
 
-std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode) {
+std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode,
+                                        std::span<const std::uint8_t> outcodes) {
   std::vector<CulledFaces> decisions(scene.meshes.size(), CulledFaces::None);
   if (mode == CullMode::Off) return decisions;
   const double near_radius = near_rectangle_radius(camera);
+  std::vector<std::uint8_t> before_near;  // computed when a solid mesh's box does not decide
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const SceneMesh& mesh = scene.meshes[m];
     const CulledFaces oriented = mesh.report.signed_volume < 0.0 ? CulledFaces::Front : CulledFaces::Back;
@@ -49,7 +73,13 @@ std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera
     // it; both leave the eye outside. The margins keep the decision safe against rounding.
     const bool beyond_near = nearest_corner_depth(mesh.bounds, camera) > camera.near * (1.0 + 1e-9);
     const bool out_of_reach = mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
-    if (solid && (beyond_near || out_of_reach)) decisions[m] = oriented;
+    if (!solid) continue;
+    if (beyond_near || out_of_reach) {
+      decisions[m] = oriented;
+    } else if (!outcodes.empty()) {
+      if (before_near.empty()) before_near = meshes_before_near(scene, outcodes);
+      if (!before_near[m]) decisions[m] = oriented;
+    }
   }
   return decisions;
 }

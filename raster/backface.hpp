@@ -3,13 +3,17 @@
 // Culling is safe only when no visible point of a mesh can be on a face turned away from the
 // eye: the mesh is closed and consistently oriented, the eye is outside it and the near plane
 // does not cut into it — checked conservatively on its bounding box: the whole box lies beyond
-// the near plane, or it is farther from the eye than any point of the near-plane rectangle. Then every ray from the eye enters
+// the near plane, or it is farther from the eye than any point of the near-plane rectangle; or,
+// when the vertices' outcodes are at hand, no vertex of the mesh is nearer than the near plane
+// (the mesh then lies in the half-space beyond it, which the eye is not in). The last test
+// matters for cameras fitted to a mesh, whose near plane sits just short of its box. Then every ray from the eye enters
 // the solid before it leaves it, so the first hit is always on a face turned towards the eye. For
 // an inward-facing closed mesh (negative signed volume) the faces turned towards the eye are the
 // ones wound clockwise, so the culled side flips.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <sightline/camera.hpp>
@@ -21,9 +25,11 @@ namespace sightline::raster {
 // Which winding to skip: Back = faces whose counter-clockwise side points away from the eye.
 enum class CulledFaces : std::uint8_t { None, Back, Front };
 
-// Per-mesh decision. Auto: as described above. On: Back for every mesh whose signed volume is not
-// negative, Front for the others (the user asserts the eye is outside). Off: None.
-std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode);
+// Per-mesh decision. Auto: as described above; `outcodes` (per scene vertex, raster/
+// clip_homogeneous.hpp bits, or empty) adds the vertex test. On: Back for every mesh whose signed
+// volume is not negative, Front for the others (the user asserts the eye is outside). Off: None.
+std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode,
+                                        std::span<const std::uint8_t> outcodes = {});
 
 // Facing of world triangle (p0, p1, p2) from `eye`: > 0 when its counter-clockwise side faces the
 // eye, < 0 when it faces away, 0 edge-on.

@@ -41,16 +41,24 @@ glm::dvec3 centroid(const Scene& scene, const Triangle& t) {
   return (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
 }
 
-// Each mesh's triangles along the Morton curve of their centroids, as primitive ids.
-std::vector<std::uint32_t> curve_order(const Scene& scene) {
-  std::vector<std::uint32_t> order(scene.triangles.size());
+// The primitive ids grouped by mesh (Scene::triangle_mesh, which the set-up's culling reads, not
+// the meshes' triangle ranges), each group along the Morton curve of its centroids; begin[m] is
+// where mesh m's group starts (begin[meshes] = the triangle count).
+std::vector<std::uint32_t> curve_order(const Scene& scene, std::vector<std::uint32_t>& begin) {
+  const std::size_t triangles = scene.triangles.size(), meshes = scene.meshes.size();
+  begin.assign(meshes + 1, 0);
+  for (const std::uint32_t m : scene.triangle_mesh) ++begin[m + 1];
+  for (std::size_t m = 0; m < meshes; ++m) begin[m + 1] += begin[m];
+  std::vector<std::uint32_t> order(triangles), cursor(begin.begin(), begin.end() - 1);
+  for (std::uint32_t id = 0; id < triangles; ++id) order[cursor[scene.triangle_mesh[id]]++] = id;
   std::vector<std::uint64_t> keys;
-  for (const SceneMesh& mesh : scene.meshes) {
-    const std::uint32_t first = mesh.first_triangle, n = mesh.triangle_count;
+  for (std::size_t m = 0; m < meshes; ++m) {
+    std::uint32_t* ids = order.data() + begin[m];
+    const std::uint32_t n = begin[m + 1] - begin[m];
     if (n == 0) continue;
     glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (std::uint32_t i = 0; i < n; ++i) {
-      const glm::dvec3 c = centroid(scene, scene.triangles[first + i]);
+      const glm::dvec3 c = centroid(scene, scene.triangles[ids[i]]);
       lo = glm::min(lo, c);
       hi = glm::max(hi, c);
     }
@@ -59,13 +67,13 @@ std::vector<std::uint32_t> curve_order(const Scene& scene) {
     const double per_cell = cell > 0.0 ? 1.0 / cell : 0.0;
     keys.resize(n);
     tbb::parallel_for(std::uint32_t{0}, n, [&](std::uint32_t i) {
-      const glm::dvec3 q = (centroid(scene, scene.triangles[first + i]) - lo) * per_cell;
+      const glm::dvec3 q = (centroid(scene, scene.triangles[ids[i]]) - lo) * per_cell;
       const auto quantize = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1023.0)); };
       const std::uint64_t code = spread_bits(quantize(q.x)) | spread_bits(quantize(q.y)) << 1 | spread_bits(quantize(q.z)) << 2;
-      keys[i] = code << 32 | i;  // unique keys: the order does not depend on the sort
+      keys[i] = code << 32 | ids[i];  // unique keys: the order does not depend on the sort
     });
     tbb::parallel_sort(keys.begin(), keys.end());
-    for (std::uint32_t i = 0; i < n; ++i) order[first + i] = first + static_cast<std::uint32_t>(keys[i]);
+    for (std::uint32_t i = 0; i < n; ++i) ids[i] = static_cast<std::uint32_t>(keys[i]);
   }
   return order;
 }
@@ -213,16 +221,17 @@ bool cluster_turned_towards(const Cluster& c, const glm::dvec3& eye, CulledFaces
 ClusterSet build_clusters(const Scene& scene) {
   ClusterSet set;
   set.triangle_count = scene.triangles.size();
-  std::vector<std::uint32_t> order = curve_order(scene);
+  set.mesh_count = scene.meshes.size();
+  std::vector<std::uint32_t> begin;
+  std::vector<std::uint32_t> order = curve_order(scene, begin);
   // Clusters mesh by mesh: consecutive kClusterSize stretches of each mesh's curve.
   std::vector<std::uint32_t> first;  // into order
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-    const SceneMesh& mesh = scene.meshes[m];
-    for (std::uint32_t i = 0; i < mesh.triangle_count; i += kClusterSize) {
+    for (std::uint32_t i = begin[m]; i < begin[m + 1]; i += kClusterSize) {
       Cluster c{};
       c.mesh = static_cast<std::uint32_t>(m);
-      c.triangle_count = std::min(kClusterSize, mesh.triangle_count - i);
-      first.push_back(mesh.first_triangle + i);
+      c.triangle_count = std::min(kClusterSize, begin[m + 1] - i);
+      first.push_back(i);
       set.clusters.push_back(c);
     }
   }

@@ -48,7 +48,7 @@ struct Cluster {
 };
 
 struct ClusterSet {
-  std::size_t triangle_count = 0;  // of the scene it was built from
+  std::size_t triangle_count = 0, mesh_count = 0;  // of the scene it was built from
   std::vector<Cluster> clusters;   // mesh by mesh, along each mesh's curve
   std::vector<IdWord> words;
 

@@ -73,7 +73,6 @@ void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bi
   p.view = make_view_transform(camera);
   p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
   p.volume = make_clip_volume(p.view, p.mapping);
-  p.culling = decide_culling(scene, camera, cull);
   front.kernels = kernels;
   const std::size_t n = scene.vertices.size();
   front.screen.resize(n);
@@ -84,6 +83,7 @@ void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bi
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
     kernels.transform(xyz, r.begin(), r.end(), k, front.screen.data(), front.outcode.data());
   });
+  p.culling = decide_culling(scene, camera, cull, front.outcode);
 }
 
 void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, const std::uint64_t* drawn_bits,

@@ -18,7 +18,7 @@ PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel
     p.clip[i] = p.view.to_clip(scene.vertices[i]);
     p.outcodes[i] = static_cast<std::uint8_t>(outcode(p.clip[i], p.volume));
   }
-  p.culling = decide_culling(scene, camera, cull);
+  p.culling = decide_culling(scene, camera, cull, p.outcodes);
   return p;
 }
 

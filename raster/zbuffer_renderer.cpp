@@ -258,6 +258,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
   // Whole clusters that cannot write a pixel.
   const bool use_clusters = options.clusters && options.clusters->triangle_count == scene.triangles.size() &&
+                            options.clusters->mesh_count == scene.meshes.size() &&
                             !options.clusters->clusters.empty();
   m.culling = {};
   if (use_clusters) {

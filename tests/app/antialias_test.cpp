@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 std::string default_scene() { return (sightline::testing::data_dir() / "default" / "scene.json").string(); }
 
 TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_render_aa";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_render_aa");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto plain = sightline::testing::run_sightline(
@@ -46,7 +46,7 @@ TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly)
 // background gives back the area the surface covers. A quad's edge projects to x = 20.3 pixels,
 // so column 20 is 70% covered, columns before it not at all, columns after it fully.
 TEST(RenderAntialias, AovColourIsLinearSoEdgeCoverageUnmixesExactly) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_render_aa_linear";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_render_aa_linear");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const double edge_x = (20.3 / 32.0 - 1.0) * 5.0;  // world x on the plane z = 0 seen at pixel 20.3
@@ -82,7 +82,7 @@ TEST(RenderAntialias, BadOptionsAreErrorsNamingTheOption) {
 }
 
 TEST(BenchAa, WritesEveryMethodAndTheSlopes) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_bench_aa";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_bench_aa");
   fs::remove_all(dir);
   const auto run = sightline::testing::run_sightline({"bench", "aa", default_scene(), "--width", "64", "--height", "36", "--samples",
                                                       "1,4,16", "--repeat", "1", "--out", dir.string(),

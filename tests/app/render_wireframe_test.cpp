@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RenderWireframe, OverlaysCoveredPixelsOnlyAndReportsIt) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_render_wireframe";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_render_wireframe");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = (sightline::testing::data_dir() / "default" / "scene.json").string();

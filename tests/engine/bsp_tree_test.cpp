@@ -10,6 +10,7 @@
 
 #include "tests/engine/test_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace sightline {
 namespace {
@@ -31,7 +32,7 @@ TEST(BspTree, BytesRoundTripToTheSameBytesAndInfo) {
 }
 
 TEST(BspTree, AFileSavedIsTheBytesAndLoadsBack) {
-  const fs::path path = fs::temp_directory_path() / "sightline_bsp_tree_test.bsp";
+  const fs::path path = sightline::testing::process_temp_path("sightline_bsp_tree_test") += ".bsp";
   const BspTree tree = BspTree::build(default_scene());
   tree.save(path);
   EXPECT_EQ(fs::file_size(path), tree.to_bytes().size());

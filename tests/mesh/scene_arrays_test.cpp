@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <sightline/error.hpp>
+#include "tests/support/test_paths.hpp"
 
 namespace sightline {
 namespace {
@@ -16,7 +17,7 @@ const std::vector<Triangle> kTriangles{{0, 1, 2}, {0, 2, 3}};
 
 TEST(SceneArrays, ASceneFromArraysEqualsTheSceneLoadedFromTheSameFile) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "sightline_scene_arrays";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_scene_arrays");
   fs::create_directories(dir);
   {
     std::ofstream obj(dir / "square.obj");

@@ -1,5 +1,6 @@
 sightline_test_executable(raster
   SOURCES
+    backface_test.cpp
     circle_midpoint_test.cpp
     clusters_test.cpp
     convex_pieces_test.cpp

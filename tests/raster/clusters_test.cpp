@@ -46,7 +46,11 @@ TEST(Clusters, HoldEveryTriangleOnceWithItsOwnMeshInsideTheirBoxes) {
   Scene scene = make_uv_sphere(40, 80);
   sightline::testing::append_box(scene, {2, 2, 2}, {3, 3, 3});
   const Scene soup = sightline::testing::random_soup(3, 1000);
-  for (const Scene* s : {static_cast<const Scene*>(&scene), &soup}) {
+  // Clusters follow Scene::triangle_mesh (what the set-up's culling reads), not the meshes'
+  // triangle ranges, which a hand-built scene may leave inconsistent.
+  Scene unranged = scene;
+  for (SceneMesh& m : unranged.meshes) m.first_triangle = m.triangle_count = 0;
+  for (const Scene* s : {static_cast<const Scene*>(&scene), &soup, static_cast<const Scene*>(&unranged)}) {
     const ClusterSet set = build_clusters(*s);
     ASSERT_EQ(set.triangle_count, s->triangles.size());
     std::vector<int> seen(s->triangles.size(), 0);

@@ -2,8 +2,10 @@
 // for tests that need the shared meshes.
 #pragma once
 
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
+#include <unistd.h>
 
 #include "tests/support/shared_paths.hpp"
 
@@ -11,6 +13,12 @@ namespace sightline::testing {
 
 // Scales randomized case counts (SIGHTLINE_TEST_SCALE at configure time).
 inline int test_scale() { return SIGHTLINE_TEST_SCALE; }
+
+// A path in the temporary directory named for this process, so that two test runs on one machine
+// (or CTest's parallel processes) never share a file or folder.
+inline std::filesystem::path process_temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+}
 
 }  // namespace sightline::testing
 

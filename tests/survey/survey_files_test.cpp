@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sightline/error.hpp>
+#include "tests/support/test_paths.hpp"
 
 namespace sightline::survey {
 namespace {
@@ -81,7 +82,7 @@ TEST(PvsFile, IdsBeyondTheSceneAreCorruption) {
 }
 
 TEST(SurveyFiles, AtomicWriteReplacesWholeFiles) {
-  const auto path = std::filesystem::temp_directory_path() / "sightline_survey_atomic.bin";
+  const auto path = sightline::testing::process_temp_path("sightline_survey_atomic") += ".bin";
   write_file_atomically(path, std::string("first version"));
   write_file_atomically(path, std::string("second"));
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);

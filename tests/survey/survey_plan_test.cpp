@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sightline/error.hpp>
+#include "tests/support/test_paths.hpp"
 
 namespace sightline::survey {
 namespace {
@@ -118,7 +119,7 @@ TEST(SurveyPlan, BadJsonIsAnErrorNamingTheSubject) {
 }
 
 TEST(SurveyPlan, CameraFileLinesSkipBlanksAndKeepTheirNumbers) {
-  const auto path = std::filesystem::temp_directory_path() / "sightline_survey_plan_lines.jsonl";
+  const auto path = sightline::testing::process_temp_path("sightline_survey_plan_lines") += ".jsonl";
   std::ofstream(path) << "{\"eye\":[1,2,3],\"target\":[0,0,0]}\n\n   \r\n{\"eye\":[4,5,6],\"target\":[0,0,0]}\r\nlast";
   std::uint64_t hash = 0;
   const std::vector<CameraLine> lines = read_camera_lines(path, &hash);

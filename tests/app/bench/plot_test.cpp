@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include "tests/support/test_paths.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 PlotSpec two_points() { return {"t", "x", "y", false, false, {{"s", {1, 2}, {3, 4}}}}; }
 
 TEST(Plot, WithoutGnuplotNothingIsDrawnAndStderrSaysWhy) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_plot_missing";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_plot_missing");
   fs::create_directories(dir / "empty_path");
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", (dir / "empty_path").c_str(), 1);  // no gnuplot anywhere on it
@@ -29,7 +30,7 @@ TEST(Plot, WithoutGnuplotNothingIsDrawnAndStderrSaysWhy) {
 
 TEST(Plot, WithGnuplotThePngIsWritten) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path dir = fs::temp_directory_path() / "sightline_plot_present";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_plot_present");
   fs::create_directories(dir);
   EXPECT_TRUE(plot_png(two_points(), dir / "p.png"));
   EXPECT_GT(fs::file_size(dir / "p.png"), 100u);

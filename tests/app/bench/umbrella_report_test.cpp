@@ -41,7 +41,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
 }
 
 TEST(BenchUmbrella, QuickRunWritesOneReportWithEverySectionNamingTheMachine) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_bench_umbrella";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_bench_umbrella");
   fs::remove_all(dir);
   const auto run = sightline::testing::run_sightline(
       {"bench", "--quick", "--repeat", "1", "--scene", default_scene(), "--out", dir.string()});
@@ -87,7 +87,7 @@ TEST(BenchUmbrella, UnknownSubcommandsAreUsageErrors) {
 }
 
 TEST(BenchUmbrella, ABadSceneIsRefusedNamingTheFileBeforeAnySectionRuns) {
-  const fs::path dir = fs::temp_directory_path() / "sightline_bench_umbrella_bad";
+  const fs::path dir = sightline::testing::process_temp_path("sightline_bench_umbrella_bad");
   const std::string bad = (sightline::testing::data_dir() / "bad" / "nan_vertex.obj").string();
   const auto run = sightline::testing::run_sightline({"bench", "--quick", "--scene", default_scene(), "--bsp-scene", bad, "--out", dir.string()});
   EXPECT_EQ(run.status, 1);
