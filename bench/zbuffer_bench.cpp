@@ -45,11 +45,12 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
   Frame frame;
   ZBufferStats s;
   renderer.render(b.scene, camera, options, frame, &s);  // warm the buffers
-  double transform_ms = 0, setup_ms = 0, raster_ms = 0;
+  double transform_ms = 0, setup_ms = 0, raster_ms = 0, cluster_test_ms = 0;
   for (auto _ : state) {
     renderer.render(b.scene, camera, options, frame, &s);
     benchmark::DoNotOptimize(frame.id.data());
     transform_ms += s.transform_ms;
+    cluster_test_ms += s.clusters.test_ms;
     setup_ms += s.transform_ms + s.setup_ms;
     raster_ms += s.raster_ms;
   }
@@ -80,7 +81,7 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
     state.counters["clusters"] = static_cast<double>(s.clusters.clusters);
     state.counters["clusters_frustum_culled"] = static_cast<double>(s.clusters.frustum_culled);
     state.counters["clusters_backface_culled"] = static_cast<double>(s.clusters.backface_culled);
-    state.counters["cluster_test_ms"] = s.clusters.test_ms;  // last frame
+    state.counters["cluster_test_ms"] = cluster_test_ms / iterations;
   }
   state.SetLabel(b.name + " " + s.binning.isa + " " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
 }
