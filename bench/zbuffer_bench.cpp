@@ -9,13 +9,13 @@
 // the ray caster: must be 0), binning_bytes_per_tri (set-up records, bins and tile counts per
 // set-up triangle), frame_buffers_mb (the id + depth frame), peak_rss_mb (process).
 #include <benchmark/benchmark.h>
-#include <chrono>
 #include <numeric>
 #include <tbb/global_control.h>
 
 #include "bench/bench_accuracy.hpp"
 #include "bench/bench_registry.hpp"
 #include "bench/peers/peers.hpp"
+#include "core/clock.hpp"
 #include "raster/clusters.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "core/shading.hpp"
@@ -96,9 +96,9 @@ void BM_ZBufferClusters(benchmark::State& state, const std::string& key) {
   const BenchScene* b = scene_or_skip(state, key);
   if (!b) return;
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = StageClock::now();
   const raster::ClusterSet clusters = raster::build_clusters(b->scene);
-  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double build_ms = elapsed_ms(start);
   run_fast(state, *b, b->camera, true, &clusters);
   state.counters["cluster_build_ms"] = build_ms;
   state.counters["cluster_bytes_per_tri"] = static_cast<double>(clusters.bytes()) / std::max<double>(1.0, b->scene.triangles.size());

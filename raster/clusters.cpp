@@ -85,6 +85,7 @@ void describe(const Scene& scene, std::uint32_t* ids, std::uint32_t count, Clust
   glm::dvec3 sum(0.0);
   double sliverness = 1.0;  // max |e1| |e2| / |e1 x e2|
   bool has_cone = true;
+  glm::dvec3 unit_normal[kClusterSize];
   for (std::uint32_t k = 0; k < count; ++k) {
     const Triangle& t = scene.triangles[ids[k]];
     const glm::dvec3 &p0 = scene.vertices[t[0]], &p1 = scene.vertices[t[1]], &p2 = scene.vertices[t[2]];
@@ -97,7 +98,8 @@ void describe(const Scene& scene, std::uint32_t* ids, std::uint32_t count, Clust
       continue;
     }
     sliverness = std::max(sliverness, spread / area2);
-    sum += n / area2;
+    unit_normal[k] = n / area2;
+    sum += unit_normal[k];
   }
   for (int i = 0; i < 3; ++i) {
     c.box_min[i] = round_down(lo[i]);
@@ -115,12 +117,8 @@ void describe(const Scene& scene, std::uint32_t* ids, std::uint32_t count, Clust
   // The half angle against the stored axis exactly as the frame test normalizes it.
   const glm::dvec3 axis = glm::normalize(glm::dvec3(c.axis[0], c.axis[1], c.axis[2]));
   double half_angle = 0.0;
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const Triangle& t = scene.triangles[ids[k]];
-    const glm::dvec3 &p0 = scene.vertices[t[0]], &p1 = scene.vertices[t[1]], &p2 = scene.vertices[t[2]];
-    const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
-    half_angle = std::max(half_angle, std::acos(std::clamp(glm::dot(axis, n / glm::length(n)), -1.0, 1.0)));
-  }
+  for (std::uint32_t k = 0; k < count; ++k)
+    half_angle = std::max(half_angle, std::acos(std::clamp(glm::dot(axis, unit_normal[k]), -1.0, 1.0)));
   // The computed normals' directions may be off by about eps * sliverness radians.
   half_angle += kRoundingFactor * kEps * sliverness + 1e-9;
   if (half_angle >= 0.5 * std::acos(-1.0) - 1e-6) return;
