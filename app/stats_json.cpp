@@ -39,7 +39,12 @@ nlohmann::json zbuffer_json(const ZBufferStats& s, const RenderOptions& options)
                      {"frustum_culled", s.clusters.frustum_culled},
                      {"backface_culled", s.clusters.backface_culled},
                      {"facing", s.clusters.facing},
-                     {"test_ms", s.clusters.test_ms}};
+                     {"test_ms", s.clusters.test_ms},
+                     {"occluders", s.clusters.occluders},
+                     {"occlusion_culled", s.clusters.occlusion_culled},
+                     {"occluded_triangles", s.clusters.occluded_triangles},
+                     {"occlusion_ms", s.clusters.occlusion_ms},
+                     {"hidden_estimate", s.clusters.hidden_estimate}};
     j["stages_ms"]["setup"] = s.setup_ms;
   }
   return j;

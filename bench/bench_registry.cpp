@@ -26,6 +26,7 @@ const std::map<std::string, Factory>& factories() {
       {"large_back_to_front_200", [] { return large_triangles(200, true); }},
       {"large_front_to_back_200", [] { return large_triangles(200, false); }},
       {"city_49k", [] { return occluder_city(64); }},
+      {"city_4M", [] { return dense_city(64, 9); }},
       {"bunny", [] { return shared_mesh("objects/stanford_bunny.ply", "overview"); }},
       {"igea", [] { return shared_mesh("objects/igea.ply", "overview"); }},
       {"armadillo", [] { return shared_mesh("objects/armadillo.ply", "overview"); }},
@@ -41,7 +42,7 @@ const std::map<std::string, Factory>& factories() {
 }  // namespace
 
 const std::vector<std::string>& comparison_scene_keys() {
-  static const std::vector<std::string> keys{"sphere_1.3M", "soup_100k", "subpixel_grid_1M", "city_49k",
+  static const std::vector<std::string> keys{"sphere_1.3M", "soup_100k", "subpixel_grid_1M", "city_49k", "city_4M",
                                              "bunny",       "igea",      "armadillo",        "q3_20kdm2",
                                              "oa_sago2",    "oa_ctf_inyard", "oa_dm1"};
   return keys;

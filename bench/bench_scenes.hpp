@@ -175,6 +175,44 @@ inline BenchScene occluder_city(int blocks_per_side = 64) {
   return b;
 }
 
+// The same city with every building's faces cut into n x n quads (12 n^2 triangles a building):
+// n = 9 on 64 x 64 blocks is ~4M triangles, of which the street-level camera sees a few percent.
+inline BenchScene dense_city(int blocks_per_side, int n) {
+  BenchScene b = occluder_city(blocks_per_side);
+  Scene dense;
+  dense.source = "dense-city";
+  testing::append_mesh(dense, std::vector<glm::dvec3>(b.scene.vertices.begin(), b.scene.vertices.begin() + 4),
+                       {b.scene.triangles[0], b.scene.triangles[1]}, "ground");
+  for (std::size_t m = 1; m < b.scene.meshes.size(); ++m) {
+    const glm::dvec3 lo = b.scene.meshes[m].bounds.min, hi = b.scene.meshes[m].bounds.max;
+    std::vector<glm::dvec3> v;
+    std::vector<Triangle> t;
+    // Each face: an (n + 1)^2 grid from corner o along u and w, wound so that u x w points out.
+    const auto face = [&](glm::dvec3 o, glm::dvec3 u, glm::dvec3 w) {
+      const auto base = static_cast<std::uint32_t>(v.size());
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) v.push_back(o + u * (double(i) / n) + w * (double(j) / n));
+      const auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n + 1) + i); };
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          t.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+          t.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    };
+    const glm::dvec3 d = hi - lo, x{d.x, 0, 0}, y{0, d.y, 0}, z{0, 0, d.z};
+    face(lo, y, x);                 // -z
+    face(lo + z, x, y);             // +z
+    face(lo, z, y);                 // -x
+    face(lo + x, y, z);             // +x
+    face(lo, x, z);                 // -y
+    face(lo + y, z, x);             // +y
+    testing::append_mesh(dense, v, t, "building");
+  }
+  b.scene = std::move(dense);
+  b.name = "dense_city_" + std::to_string(b.scene.triangles.size());
+  return b;
+}
+
 // A real mesh with its manifest camera at width x height; throws Error when absent.
 inline BenchScene shared_mesh(const std::string& file, const std::string& camera_name, int width = 1920, int height = 1080) {
   const std::filesystem::path dir = testing::shared_meshes_dir();

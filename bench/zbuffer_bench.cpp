@@ -36,21 +36,23 @@ const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key)
 // The fast path's id + depth frame of `camera`, buffers reused from frame to frame, on
 // state.range(0) threads.
 void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera, bool check_accuracy,
-              const raster::ClusterSet* clusters = nullptr) {
+              const raster::ClusterSet* clusters = nullptr, raster::OcclusionMode occlusion = raster::OcclusionMode::Auto) {
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   raster::ZBufferRenderer renderer;
   raster::ZBufferOptions options;
   options.resolve_colors = false;
   options.clusters = clusters;
+  options.occlusion = occlusion;
   Frame frame;
   ZBufferStats s;
   renderer.render(b.scene, camera, options, frame, &s);  // warm the buffers
-  double transform_ms = 0, setup_ms = 0, raster_ms = 0, cluster_test_ms = 0;
+  double transform_ms = 0, setup_ms = 0, raster_ms = 0, cluster_test_ms = 0, occlusion_ms = 0;
   for (auto _ : state) {
     renderer.render(b.scene, camera, options, frame, &s);
     benchmark::DoNotOptimize(frame.id.data());
     transform_ms += s.transform_ms;
     cluster_test_ms += s.clusters.test_ms;
+    occlusion_ms += s.clusters.occlusion_ms;
     setup_ms += s.transform_ms + s.setup_ms;
     raster_ms += s.raster_ms;
   }
@@ -82,6 +84,11 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
     state.counters["clusters_frustum_culled"] = static_cast<double>(s.clusters.frustum_culled);
     state.counters["clusters_backface_culled"] = static_cast<double>(s.clusters.backface_culled);
     state.counters["cluster_test_ms"] = cluster_test_ms / iterations;
+    state.counters["occluders"] = static_cast<double>(s.clusters.occluders);
+    state.counters["clusters_occluded"] = static_cast<double>(s.clusters.occlusion_culled);
+    state.counters["occluded_triangles"] = static_cast<double>(s.clusters.occluded_triangles);
+    state.counters["hidden_estimate"] = s.clusters.hidden_estimate;
+    state.counters["occlusion_ms"] = occlusion_ms / iterations;  // the occluders' pass and the test
   }
   state.SetLabel(b.name + " " + s.binning.isa + " " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
 }
@@ -92,16 +99,25 @@ void BM_ZBufferFast(benchmark::State& state, const std::string& key) {
 
 // The same with the scene's clusters (raster/clusters.hpp), built once before the frames:
 // cluster_build_ms is that build (compare with the ray caster's bvh_build_ms).
-void BM_ZBufferClusters(benchmark::State& state, const std::string& key) {
+void run_clusters(benchmark::State& state, const std::string& key, raster::OcclusionMode occlusion) {
   const BenchScene* b = scene_or_skip(state, key);
   if (!b) return;
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   const auto start = StageClock::now();
   const raster::ClusterSet clusters = raster::build_clusters(b->scene);
   const double build_ms = elapsed_ms(start);
-  run_fast(state, *b, b->camera, true, &clusters);
+  run_fast(state, *b, b->camera, true, &clusters, occlusion);
   state.counters["cluster_build_ms"] = build_ms;
-  state.counters["cluster_bytes_per_tri"] = static_cast<double>(clusters.bytes()) / std::max<double>(1.0, b->scene.triangles.size());
+  state.counters["cluster_bytes_per_tri"] =
+      static_cast<double>(clusters.bytes()) / std::max(1.0, static_cast<double>(b->scene.triangles.size()));
+}
+
+void BM_ZBufferClusters(benchmark::State& state, const std::string& key) { run_clusters(state, key, raster::OcclusionMode::Auto); }
+
+// Clusters with the occlusion test (raster/occlusion.hpp) off (range 1 = 0) or always run (2),
+// to see what it saves or costs where Auto would or would not run it.
+void BM_ZBufferClustersOcclusion(benchmark::State& state, const std::string& key) {
+  run_clusters(state, key, state.range(1) == 0 ? raster::OcclusionMode::Off : raster::OcclusionMode::Always);
 }
 
 // Resolution scaling: the scene's camera at width x height (range 1, 2).
@@ -188,13 +204,20 @@ void register_zbuffer_benchmarks() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
-  for (const std::string& key : comparison_scene_keys())
+  for (const std::string& key : comparison_scene_keys()) {
     benchmark::RegisterBenchmark(("zbuffer_clusters/" + key).c_str(), BM_ZBufferClusters, key)
         ->ArgName("threads")
         ->Arg(1)
         ->Arg(2)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    benchmark::RegisterBenchmark(("zbuffer_clusters_occlusion/" + key).c_str(), BM_ZBufferClustersOcclusion, key)
+        ->ArgNames({"threads", "mode"})
+        ->Args({2, 0})
+        ->Args({2, 2})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
   for (const char* key : {"bunny", "sphere_1.3M"})
     benchmark::RegisterBenchmark(("scaling_resolution/" + std::string(key)).c_str(), BM_ZBufferResolution, std::string(key))
         ->ArgNames({"threads", "w", "h"})

@@ -80,7 +80,11 @@ struct DetailDict {
       d["binning"] = dict_of(s.binning);
       d["clusters"] = py::dict(py::arg("clusters") = s.clusters.clusters, py::arg("frustum_culled") = s.clusters.frustum_culled,
                                py::arg("backface_culled") = s.clusters.backface_culled, py::arg("facing") = s.clusters.facing,
-                               py::arg("test_ms") = s.clusters.test_ms);
+                               py::arg("test_ms") = s.clusters.test_ms, py::arg("occluders") = s.clusters.occluders,
+                               py::arg("occlusion_culled") = s.clusters.occlusion_culled,
+                               py::arg("occluded_triangles") = s.clusters.occluded_triangles,
+                               py::arg("occlusion_ms") = s.clusters.occlusion_ms,
+                               py::arg("hidden_estimate") = s.clusters.hidden_estimate);
     }
     SL_FIELD(d, s, transform_ms);
     SL_FIELD(d, s, setup_ms);

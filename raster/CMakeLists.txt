@@ -20,6 +20,7 @@ sightline_layer(raster
     image_io.cpp
     line_dda.cpp
     line_midpoint.cpp
+    occlusion.cpp
     polygon_fill.cpp
     primitive_setup.cpp
     raster_isa.cpp

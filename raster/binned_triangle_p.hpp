@@ -89,6 +89,11 @@ struct TileJob {
   float* depth = nullptr;                      // frame buffers, row-major, width * height
   std::uint32_t* id = nullptr;
   const DepthTieResolver* ties = nullptr;      // exact decisions of depth ties (raster/depth_tie.hpp); required
+  // Occluders' pass (raster/occlusion.hpp): when set, depth and id are not written; instead
+  // block_bound[(y / 8) * block_columns + x / 8] for each 8x8 block of the tile gets a lower bound
+  // of the 1/w its pixels hold (0 unless every pixel of the block inside the image was drawn).
+  float* block_bound = nullptr;
+  int block_columns = 0;
 };
 // chunk_flags[c] holds two bytes per record of chunk c: [2 k] drawn, [2 k + 1] hidden, set to 1 by
 // any tile (several threads may store 1 concurrently; relaxed atomic stores).

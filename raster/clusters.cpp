@@ -261,19 +261,13 @@ ClusterSet build_clusters(const Scene& scene) {
 }
 
 ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, const std::vector<CulledFaces>& culling,
-                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing) {
+                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing,
+                             std::vector<ClusterFate>* fates) {
   const std::size_t count = set.clusters.size();
-  drawn.assign((set.triangle_count + 63) / 64, 0);
-  facing.assign(drawn.size(), 0);
-  // 0: drawn, 1: outside the view, 2: turned away, 3: drawn, turned towards the eye.
-  std::vector<std::uint8_t> fate(count);
+  std::vector<ClusterFate> own;
+  std::vector<ClusterFate>& fate = fates ? *fates : own;
+  fate.resize(count);
   const ViewPlanes planes = view_planes(view);
-  // Sets the bits of the cluster's triangles (in one thread: words are shared between clusters,
-  // and atomic updates would cost more than the whole serial pass).
-  const auto mark = [&](const Cluster& c, std::vector<std::uint64_t>& bits_of) {
-    for (const IdWord* w = set.words.data() + c.first_word; w != set.words.data() + c.first_word + c.word_count; ++w)
-      bits_of[w->word] |= w->bits;
-  };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t k = range.begin(); k < range.end(); ++k) {
       const Cluster& c = set.clusters[k];
@@ -281,29 +275,27 @@ ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, c
       const CulledFaces culled = culling[c.mesh];
       const ConeSides sides = culled == CulledFaces::None ? ConeSides{} : cone_sides(s, c, view.eye);
       if (outside(s, planes)) {
-        fate[k] = 1;
+        fate[k] = ClusterFate::OutsideView;
       } else if (turned_away(sides, culled)) {
-        fate[k] = 2;
+        fate[k] = ClusterFate::TurnedAway;
       } else {
-        fate[k] = turned_towards(sides, culled) ? 3 : 0;
+        fate[k] = turned_towards(sides, culled) ? ClusterFate::Facing : ClusterFate::Drawn;
       }
     }
   });
-  for (std::size_t k = 0; k < count; ++k) {
-    if (fate[k] == 0 || fate[k] == 3) mark(set.clusters[k], drawn);
-    if (fate[k] == 3) mark(set.clusters[k], facing);
-  }
+  mark_clusters(set, [&](std::size_t k) { return is_drawn(fate[k]); }, drawn);
+  mark_clusters(set, [&](std::size_t k) { return fate[k] == ClusterFate::Facing; }, facing);
   ClusterCulling out;
   out.clusters = count;
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint64_t n = set.clusters[k].triangle_count;
-    if (fate[k] == 1) {
+    if (fate[k] == ClusterFate::OutsideView) {
       ++out.frustum_culled;
       out.triangles_frustum += n;
-    } else if (fate[k] == 2) {
+    } else if (fate[k] == ClusterFate::TurnedAway) {
       ++out.backface_culled;
       out.triangles_backface += n;
-    } else if (fate[k] == 3) {
+    } else if (fate[k] == ClusterFate::Facing) {
       ++out.facing;
     }
   }

@@ -58,6 +58,17 @@ struct ClusterSet {
 // Groups every triangle of the scene into clusters (threads; the result does not depend on them).
 ClusterSet build_clusters(const Scene& scene);
 
+// What the cluster test decided for one cluster in one frame.
+enum class ClusterFate : std::uint8_t {
+  Drawn = 0,
+  OutsideView = 1,  // culled: wholly outside the view volume
+  TurnedAway = 2,   // culled: every triangle a culled face
+  Facing = 3,       // drawn; no triangle would be culled as a face
+  Occluded = 4,     // culled: behind what nearer clusters drew (raster/occlusion.hpp)
+};
+
+inline bool is_drawn(ClusterFate f) { return f == ClusterFate::Drawn || f == ClusterFate::Facing; }
+
 // What one frame's cluster test skipped.
 struct ClusterCulling {
   std::uint64_t clusters = 0, frustum_culled = 0, backface_culled = 0, facing = 0;
@@ -67,9 +78,25 @@ struct ClusterCulling {
 // One bit per primitive id (bit i % 64 of word i / 64) in `drawn`: set for the triangles of every
 // cluster that passes the tests for `view`, with `culling` per mesh; in `facing`: set for those of
 // drawn clusters wholly turned towards the eye on meshes that cull. Both are resized and
-// overwritten. Precondition: `set` was built from a scene with these meshes and triangle count.
+// overwritten, and so is `fates` (one per cluster) when given. Precondition: `set` was built from
+// a scene with these meshes and triangle count.
 ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, const std::vector<CulledFaces>& culling,
-                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing);
+                             std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing,
+                             std::vector<ClusterFate>* fates = nullptr);
+
+// Overwrites `bits` (resized) with the triangles of the clusters for which keep(k) holds.
+template <class Keep>
+void mark_clusters(const ClusterSet& set, Keep keep, std::vector<std::uint64_t>& bits) {
+  bits.assign((set.triangle_count + 63) / 64, 0);
+  // One thread: words are shared between clusters, and atomic updates would cost more than
+  // the whole serial pass.
+  for (std::size_t k = 0; k < set.clusters.size(); ++k) {
+    if (!keep(k)) continue;
+    const Cluster& c = set.clusters[k];
+    for (const IdWord* w = set.words.data() + c.first_word; w != set.words.data() + c.first_word + c.word_count; ++w)
+      bits[w->word] |= w->bits;
+  }
+}
 
 // The tests alone, for one cluster (exposed for tests).
 bool cluster_outside_view(const Cluster& c, const ViewTransform& view);

@@ -32,6 +32,10 @@ namespace sightline::raster {
 
 struct ClusterSet;  // raster/clusters.hpp
 
+// Occlusion culling of clusters (raster/occlusion.hpp): never; when the drawn clusters overlap
+// enough for the occluders' pass to pay; always (tests).
+enum class OcclusionMode : std::uint8_t { Off, Auto, Always };
+
 struct ZBufferOptions {
   int subpixel_bits = kDefaultSubpixelBits;  // 1..16
   CullMode cull = CullMode::Auto;
@@ -45,6 +49,8 @@ struct ZBufferOptions {
   // The scene's clusters (fast path only; null or built from another scene: every triangle is set
   // up). Culled clusters are skipped whole; the frame is the same either way.
   const ClusterSet* clusters = nullptr;
+  // With clusters: drawn clusters hidden behind the nearest ones are skipped too (raster/occlusion.hpp).
+  OcclusionMode occlusion = OcclusionMode::Auto;
 };
 
 // Renders scene from camera with options.path (the fast path by default) into a new frame.

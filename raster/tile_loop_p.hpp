@@ -355,7 +355,17 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
     }
     if (!fate.record_flags && fate.seen == kHidden) ++state.n.triangles_depth_rejected;
   }
-  K::write_tile(job, s, state.ready);
+  if (job.block_bound) {
+    // block_min is 0 until a block is full, then a lower bound of its depths (tile_min's reasoning).
+    for (int by = 0; by * kBlockSize < th; ++by)
+      for (int bx = 0; bx * kBlockSize < tw; ++bx) {
+        const int b = by * kBlocksPerTileSide + bx;
+        job.block_bound[(job.y0 / kBlockSize + by) * job.block_columns + job.x0 / kBlockSize + bx] =
+            ((state.ready >> b) & 1) ? s.block_min[b] : 0.0f;
+      }
+  } else {
+    K::write_tile(job, s, state.ready);
+  }
   counters = state.n;
 }
 

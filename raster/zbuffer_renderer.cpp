@@ -14,6 +14,7 @@
 #include "raster/clusters.hpp"
 #include "raster/depth_tie.hpp"
 #include "raster/fast_setup_p.hpp"
+#include "raster/occlusion.hpp"
 #include "core/large_buffer.hpp"
 #include "core/shading.hpp"
 
@@ -73,14 +74,54 @@ struct ZBufferRenderer::Impl {
   std::vector<binned::TileCounters> tile_counters;
   std::vector<std::uint64_t> drawn_bits;   // per primitive: its cluster passed (when clusters are used)
   std::vector<std::uint64_t> facing_bits;  // ... and faces the eye: no per-triangle facing test
+  std::vector<ClusterFate> fates;          // per cluster
   ClusterCulling culling;
+  ClusterStats occlusion;                  // its occlusion fields
+  std::vector<std::uint64_t> occluder_bits;
+  std::vector<float> occluder_blocks;      // the occluders alone: per 8x8 block, a lower bound of 1/w
+  OccluderDepth occluder_depth;
   tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
 
   void set_up(const Scene& scene, const TileGrid& grid, const std::uint64_t* drawn, const std::uint64_t* facing);
   void bin(const TileGrid& grid, MemoryLedger& ledger);
-  void rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties, Frame& frame);
+  // Into frame's depth and id; or, with block_bound, only each 8x8 block's lower bound of 1/w.
+  void rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties, Frame& frame,
+                 std::vector<float>* block_bound = nullptr);
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
+  void cull_hidden_clusters(const Scene& scene, const ClusterSet& set, const TileGrid& grid, binned::TileFunction tile,
+                            const DepthTieResolver& ties, OcclusionMode mode, MemoryLedger& ledger);
 };
+
+// Draws the nearest drawn clusters alone, then marks the others hidden behind them Occluded and
+// leaves only the rest in drawn_bits (raster/occlusion.hpp).
+void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const ClusterSet& set, const TileGrid& grid,
+                                                 binned::TileFunction tile, const DepthTieResolver& ties,
+                                                 OcclusionMode mode, MemoryLedger& ledger) {
+  const auto start = Clock::now();
+  const OcclusionPlan plan = plan_occlusion(set, fates, front.prepared.view, mode);
+  occlusion.hidden_estimate = plan.hidden_share;
+  if (!plan.run) {
+    occlusion.occlusion_ms = elapsed_ms(start);
+    return;
+  }
+  std::vector<std::uint8_t> is_occluder(set.clusters.size(), 0);
+  for (const std::uint32_t k : plan.occluders) is_occluder[k] = 1;
+  mark_clusters(set, [&](std::size_t k) { return is_occluder[k] != 0; }, occluder_bits);
+  ledger.reserve(static_cast<std::uint64_t>(grid.width) * grid.height / 64 * (sizeof(float) + 2 * sizeof(double)) +
+                     plan.reach.size() * sizeof(ClusterReach),
+                 "the occlusion test's depth");
+  set_up(scene, grid, occluder_bits.data(), facing_bits.data());
+  // The final pass reuses these bins: count them in a ledger of their own, against what is left.
+  MemoryLedger pass_ledger(std::max<std::uint64_t>(1, ledger.limit() - std::min(ledger.limit(), ledger.used())));
+  bin(grid, pass_ledger);
+  Frame unused;
+  rasterize(grid, tile, ties, unused, &occluder_blocks);
+  occluder_depth_from_blocks(grid.width, grid.height, occluder_blocks, occluder_depth);
+  occlusion.occluders = plan.occluders.size();
+  occlusion.occlusion_culled = cull_occluded(set, plan, occluder_depth, fates, &occlusion.occluded_triangles);
+  mark_clusters(set, [&](std::size_t k) { return is_drawn(fates[k]); }, drawn_bits);
+  occlusion.occlusion_ms = elapsed_ms(start);
+}
 
 void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid, const std::uint64_t* drawn,
                                    const std::uint64_t* facing) {
@@ -158,7 +199,10 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
 }
 
 void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties,
-                                      Frame& frame) {
+                                      Frame& frame, std::vector<float>* block_bound) {
+  const int block_columns = (grid.width + binned::kBlockSize - 1) / binned::kBlockSize;
+  if (block_bound)
+    block_bound->assign(static_cast<std::size_t>(block_columns) * ((grid.height + binned::kBlockSize - 1) / binned::kBlockSize), 0.0f);
   const auto tiles = static_cast<std::size_t>(grid.count());
   tile_counters.assign(tiles, {});
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const tbb::blocked_range<std::size_t>& range) {
@@ -181,6 +225,10 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
       job.depth = frame.depth.data();
       job.id = frame.id.data();
       job.ties = &ties;
+      if (block_bound) {
+        job.block_bound = block_bound->data();
+        job.block_columns = block_columns;
+      }
       tile(job, *s, tile_counters[t]);
     }
   });
@@ -215,13 +263,18 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   }
   b.setup_triangles = records;
   // Triangles of culled clusters: turned away ones are back-face culled, a cluster at a time.
-  s.primitives.triangles_in += culling.triangles_frustum + culling.triangles_backface;
+  s.primitives.triangles_in += culling.triangles_frustum + culling.triangles_backface + occlusion.occluded_triangles;
   s.primitives.culled_frustum += culling.triangles_frustum;
   s.primitives.culled_backface += culling.triangles_backface;
   s.clusters.clusters = culling.clusters;
   s.clusters.frustum_culled = culling.frustum_culled;
   s.clusters.backface_culled = culling.backface_culled;
   s.clusters.facing = culling.facing;
+  s.clusters.occluders = occlusion.occluders;
+  s.clusters.occlusion_culled = occlusion.occlusion_culled;
+  s.clusters.occluded_triangles = occlusion.occluded_triangles;
+  s.clusters.occlusion_ms = occlusion.occlusion_ms;
+  s.clusters.hidden_estimate = occlusion.hidden_estimate;
   b.binning_bytes = records * (sizeof(binned::Triangle) + 2) + slots.size() * sizeof(binned::Triangle) +
                     tile_begin.size() * sizeof(std::uint32_t) + chunks.size() * grid.count() * sizeof(std::uint32_t);
   s.pixels_tested = sum.pixels_tested;
@@ -261,10 +314,12 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
                             options.clusters->mesh_count == scene.meshes.size() &&
                             !options.clusters->clusters.empty();
   m.culling = {};
+  m.occlusion = {};
   if (use_clusters) {
     const auto test_start = Clock::now();
     ledger.reserve(options.clusters->clusters.size() + (scene.triangles.size() + 63) / 64 * 8, "the z-buffer's cluster test");
-    m.culling = cull_clusters(*options.clusters, m.front.prepared.view, m.front.prepared.culling, m.drawn_bits, m.facing_bits);
+    m.culling = cull_clusters(*options.clusters, m.front.prepared.view, m.front.prepared.culling, m.drawn_bits, m.facing_bits,
+                              &m.fates);
     s.clusters.test_ms = elapsed_ms(test_start);
   }
   s.transform_ms = elapsed_ms(start);
@@ -277,6 +332,10 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
                                     chunk_size_for(scene.triangles.size());
   ledger.reserve(scene.triangles.size() * (sizeof(binned::Triangle) + 2) + chunk_count * grid.count() * sizeof(std::uint32_t),
                  fmt::format("the z-buffer's set-up of {} triangles", scene.triangles.size()));
+  // Depth ties within float32's bound are decided exactly, as in the reference (raster/depth_tie.hpp).
+  const DepthTieResolver ties(scene, m.front.prepared.view);
+  if (use_clusters && options.occlusion != OcclusionMode::Off)
+    m.cull_hidden_clusters(scene, *options.clusters, grid, tile_function(isa), ties, options.occlusion, ledger);
   m.set_up(scene, grid, use_clusters ? m.drawn_bits.data() : nullptr, use_clusters ? m.facing_bits.data() : nullptr);
   m.bin(grid, ledger);
   s.setup_ms = elapsed_ms(start);
@@ -287,8 +346,6 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   frame.height = camera.height;
   resize_large(frame.depth, frame.pixel_count());
   resize_large(frame.id, frame.pixel_count());
-  // Depth ties within float32's bound are decided exactly, as in the reference (raster/depth_tie.hpp).
-  const DepthTieResolver ties(scene, m.front.prepared.view);
   m.rasterize(grid, tile_function(isa), ties, frame);
   s.raster_ms = elapsed_ms(start);
 

@@ -68,6 +68,11 @@ struct ClusterStats {
   std::uint64_t frustum_culled = 0;   // wholly outside the view
   std::uint64_t backface_culled = 0;  // every triangle turned away, where culling is allowed
   std::uint64_t facing = 0;           // drawn, every triangle turned towards the eye: no per-triangle facing test
+  std::uint64_t occluders = 0;        // drawn first, alone, to find what is hidden (0: the test did not run)
+  std::uint64_t occlusion_culled = 0; // behind what the occluders drew
+  std::uint64_t occluded_triangles = 0;  // their triangles (counted in primitives.triangles_in)
+  double occlusion_ms = 0.0;          // the occluders' pass and the test (counted in setup_ms)
+  double hidden_estimate = 0.0;     // share of the drawn triangles the occluders might hide; the test runs from 1/8
   double test_ms = 0.0;               // the tests and the drawn triangles' bits (counted in transform_ms too)
 };
 

@@ -130,6 +130,10 @@ TEST_F(Cli, BothRasterPathsWriteTheSameAovAndTheFastOneReportsWhatItSkipped) {
   EXPECT_GT(stats.at("clusters").at("clusters").get<int>(), 0);
   EXPECT_LE(stats.at("clusters").at("frustum_culled").get<int>() + stats.at("clusters").at("backface_culled").get<int>(),
             stats.at("clusters").at("clusters").get<int>());
+  // The occlusion test's counters (the small default scene does not need it: no occluders).
+  EXPECT_EQ(stats.at("clusters").at("occluders").get<int>(), 0);
+  EXPECT_EQ(stats.at("clusters").at("occlusion_culled").get<int>(), 0);
+  EXPECT_GE(stats.at("clusters").at("hidden_estimate").get<double>(), 0.0);
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("reference.json"))).at("raster"), "reference");
 }
 

@@ -43,6 +43,8 @@ def test_stats_report_the_methods_counters(default_scene, default_renderer):
     assert fast["clusters"]["clusters"] > 0
     assert fast["primitives"]["triangles_in"] == default_scene.triangle_count  # culled clusters' triangles too
     assert fast["clusters"]["frustum_culled"] + fast["clusters"]["backface_culled"] <= fast["clusters"]["clusters"]
+    assert fast["clusters"]["occlusion_culled"] + fast["clusters"]["occluders"] <= fast["clusters"]["clusters"]
+    assert 0.0 <= fast["clusters"]["hidden_estimate"] <= 1.0
 
 
 def test_a_batch_needs_one_image_size_and_cameras_only(default_scene, default_renderer):

@@ -3,6 +3,7 @@ sightline_test_executable(raster
     backface_test.cpp
     circle_midpoint_test.cpp
     clusters_test.cpp
+    occlusion_test.cpp
     convex_pieces_test.cpp
     clip_homogeneous_test.cpp
     clip_line_test.cpp

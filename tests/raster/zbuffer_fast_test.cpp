@@ -83,9 +83,9 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       // The same frame when whole clusters are skipped: they hold no triangle that reaches the
       // rasterizer, and every triangle is still counted once.
       options.clusters = &clusters;
+      options.occlusion = OcclusionMode::Off;
       ZBufferStats clustered_stats;
       const Frame clustered = render_zbuffer(scene, camera, options, &clustered_stats);
-      options.clusters = nullptr;
       EXPECT_EQ(first_difference(clustered, reference), "") << where << " with clusters";
       EXPECT_TRUE(clustered.color == reference.color) << where << " with clusters";
       EXPECT_EQ(clustered_stats.pixels_written, reference_stats.pixels_written) << where << " with clusters";
@@ -93,6 +93,17 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       EXPECT_EQ(clustered_stats.primitives.rasterized, reference_stats.primitives.rasterized) << where;
       EXPECT_LE(clustered_stats.primitives.culled_backface, reference_stats.primitives.culled_backface) << where;
       EXPECT_EQ(clustered_stats.clusters.clusters, clusters.clusters.size()) << where;
+      // And when the clusters hidden behind the nearest ones are skipped as well (the test forced
+      // to run): the same frame; fewer pixel writes and triangles rasterized, each still counted.
+      options.occlusion = OcclusionMode::Always;
+      ZBufferStats occluded_stats;
+      const Frame occluded = render_zbuffer(scene, camera, options, &occluded_stats);
+      options.clusters = nullptr;
+      EXPECT_EQ(first_difference(occluded, reference), "") << where << " with occlusion culling";
+      EXPECT_TRUE(occluded.color == reference.color) << where << " with occlusion culling";
+      EXPECT_EQ(occluded_stats.primitives.triangles_in, reference_stats.primitives.triangles_in) << where;
+      EXPECT_LE(occluded_stats.primitives.rasterized, reference_stats.primitives.rasterized) << where;
+      EXPECT_LE(occluded_stats.clusters.occlusion_culled + occluded_stats.clusters.occluders, clusters.clusters.size()) << where;
     }
   return covered_pixels(reference);
 }
