@@ -91,9 +91,19 @@ struct TileJob {
   const DepthTieResolver* ties = nullptr;      // exact decisions of depth ties (raster/depth_tie.hpp); required
   // Occluders' pass (raster/occlusion.hpp): when set, depth and id are not written; instead
   // block_bound[(y / 8) * block_columns + x / 8] for each 8x8 block of the tile gets a lower bound
-  // of the 1/w its pixels hold (0 unless every pixel of the block inside the image was drawn).
+  // of the 1/w its pixels hold (0 unless every pixel of the block inside the image was drawn), and
+  // the tile's contents are kept in *kept.
   float* block_bound = nullptr;
   int block_columns = 0;
+  // Without block_bound: when set, the tile starts from these contents instead of empty.
+  struct TileContents* kept = nullptr;
+};
+
+// A tile's depth and ids between two passes over it (same layout as TileScratch).
+struct TileContents {
+  std::uint64_t ready;  // blocks drawn into (the others are empty)
+  float z[kBlocksPerTile * kPixelsPerBlock];
+  std::uint32_t id[kBlocksPerTile * kPixelsPerBlock];
 };
 // chunk_flags[c] holds two bytes per record of chunk c: [2 k] drawn, [2 k + 1] hidden, set to 1 by
 // any tile (several threads may store 1 concurrently; relaxed atomic stores).

@@ -97,25 +97,31 @@ ClusterReach cluster_reach(const Cluster& c, const ViewTransform& v) {
   const double slack = 1e-9 * (glm::length(0.5 * (lo + hi) - v.eye) + glm::length(hi - lo));
   r.nearest_w = nearest - slack;
   r.farthest_w = farthest + slack;
-  r.x0 = 0;
-  r.y0 = 0;
-  r.x1 = v.width - 1;
-  r.y1 = v.height - 1;
-  if (!(r.nearest_w > v.near) || !std::isfinite(r.nearest_w)) return r;  // may be clipped at the near plane
-  r.bounded = true;
+  r.bounded = r.nearest_w > v.near && std::isfinite(r.nearest_w);  // else it may be clipped at the near plane
   // A fragment's 1/w interpolates its triangle's vertices' 1/w (each <= 1 / nearest_w), clipped
   // vertices included (they lie on the triangle), with the kernels' rounding.
-  r.nearest_inv_w = (1.0 / r.nearest_w) * (1.0 + kDepthMargin) + 0x1p-120;
-  // Every corner lies beyond the near plane, so the box projects into the hull of the corners'
-  // projections. Pixel centre (px, py) is at NDC (2 (px + 0.5) / width - 1, 1 - 2 (py + 0.5) / height).
+  if (r.bounded) r.nearest_inv_w = (1.0 / r.nearest_w) * (1.0 + kDepthMargin) + 0x1p-120;
+  // Fragments lie beyond the near plane: the box's part there projects into the hull of its
+  // corners beyond it and of its edges' crossings of it (taken a hair nearer, for rounding).
+  const double plane = v.near * (1.0 - 1e-6);
   double px_lo = kInfinity, px_hi = -kInfinity, py_lo = kInfinity, py_hi = -kInfinity;
-  for (int i = 0; i < 8; ++i) {
-    const double px = (x[i] / w[i] + 1.0) * 0.5 * v.width - 0.5, py = (1.0 - y[i] / w[i]) * 0.5 * v.height - 0.5;
+  const auto add = [&](double x_clip, double y_clip, double w_clip) {
+    const double px = (x_clip / w_clip + 1.0) * 0.5 * v.width - 0.5, py = (1.0 - y_clip / w_clip) * 0.5 * v.height - 0.5;
     px_lo = std::min(px_lo, px);
     px_hi = std::max(px_hi, px);
     py_lo = std::min(py_lo, py);
     py_hi = std::max(py_hi, py);
+  };
+  for (int i = 0; i < 8; ++i) {
+    if (w[i] >= plane) add(x[i], y[i], w[i]);
+    for (const int bit : {1, 2, 4}) {
+      const int j = i | bit;
+      if (j == i || (w[i] >= plane) == (w[j] >= plane)) continue;
+      const double t = (plane - w[i]) / (w[j] - w[i]);
+      add(x[i] + t * (x[j] - x[i]), y[i] + t * (y[j] - y[i]), plane);
+    }
   }
+  if (!(px_lo <= px_hi) || !(py_lo <= py_hi)) return r;  // nothing beyond the near plane (or NaN): empty
   r.x0 = std::max(0, clamp_pixel(std::floor(px_lo - kPixelMargin), v.width));
   r.x1 = std::min(v.width - 1, clamp_pixel(std::ceil(px_hi + kPixelMargin), v.width));
   r.y0 = std::max(0, clamp_pixel(std::floor(py_lo - kPixelMargin), v.height));
@@ -183,11 +189,6 @@ OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFat
   OcclusionPlan plan;
   if (mode == OcclusionMode::Off) return plan;
   const std::size_t count = set.clusters.size();
-  plan.reach.resize(count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k < range.end(); ++k)
-      if (is_drawn(fates[k])) plan.reach[k] = cluster_reach(set.clusters[k], view);
-  });
   std::vector<std::uint32_t> drawn;
   std::uint64_t drawn_triangles = 0;
   for (std::size_t k = 0; k < count; ++k) {
@@ -195,11 +196,23 @@ OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFat
     drawn.push_back(static_cast<std::uint32_t>(k));
     drawn_triangles += set.clusters[k].triangle_count;
   }
-  if (drawn.size() < 2) return plan;
-  std::sort(drawn.begin(), drawn.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return plan.reach[a].nearest_w != plan.reach[b].nearest_w ? plan.reach[a].nearest_w < plan.reach[b].nearest_w : a < b;
+  const bool enough_triangles =
+      static_cast<double>(drawn_triangles) >= kAutoTrianglesPerPixel * view.width * view.height;
+  if (mode == OcclusionMode::Auto && !enough_triangles) return plan;
+  plan.reach.resize(count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, drawn.size(), 256), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) plan.reach[drawn[i]] = cluster_reach(set.clusters[drawn[i]], view);
   });
-  // Occluders nearest first: at least 1/32 of the drawn triangles, then until their screen boxes
+  if (drawn.size() < 2) return plan;
+  // Nearest first (ties by index), as (depth, index) pairs: only the nearest eighth of the
+  // clusters can be occluders, so only they are sorted.
+  std::vector<std::pair<double, std::uint32_t>> keyed(drawn.size());
+  for (std::size_t i = 0; i < drawn.size(); ++i) keyed[i] = {plan.reach[drawn[i]].nearest_w, drawn[i]};
+  const std::size_t candidates = std::min(drawn.size(), drawn.size() / 8 + 1);
+  std::nth_element(keyed.begin(), keyed.begin() + static_cast<std::ptrdiff_t>(candidates - 1), keyed.end());
+  std::sort(keyed.begin(), keyed.begin() + static_cast<std::ptrdiff_t>(candidates));
+  for (std::size_t i = 0; i < drawn.size(); ++i) drawn[i] = keyed[i].second;
+  // Occluders nearest first: at least 1/256 of the drawn triangles, then until their screen boxes
   // touch 90% of the cells the drawn clusters' boxes touch, at most 1/8.
   CellGrid cells(view);
   for (const std::uint32_t k : drawn) cells.mark(plan.reach[k], cells.drawn);
@@ -207,18 +220,18 @@ OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFat
   for (const std::uint8_t c : cells.drawn) union_cells += c;
   std::size_t covered = 0;
   std::uint64_t triangles = 0;
-  for (const std::uint32_t k : drawn) {
+  for (std::size_t i = 0; i < candidates; ++i) {
+    const std::uint32_t k = drawn[i];
     if (!plan.occluders.empty() &&
-        (triangles >= drawn_triangles / 8 || (triangles >= drawn_triangles / 32 && covered * 10 >= union_cells * 9)))
+        (triangles >= drawn_triangles / 8 || (triangles >= drawn_triangles / 256 && covered * 10 >= union_cells * 9)))
       break;
     plan.occluders.push_back(k);
     triangles += set.clusters[k].triangle_count;
     covered += cells.mark(plan.reach[k], cells.occluded);
   }
   plan.hidden_share = hidden_share(set, drawn, plan.occluders.size(), plan.reach, view, drawn_triangles);
-  const bool pays = plan.hidden_share >= kAutoHiddenShare &&
-                    static_cast<double>(drawn_triangles) >= kAutoTrianglesPerPixel * view.width * view.height;
-  plan.run = plan.occluders.size() < drawn.size() && (mode == OcclusionMode::Always || pays);
+  plan.run = plan.occluders.size() < drawn.size() &&
+             (mode == OcclusionMode::Always || (enough_triangles && plan.hidden_share >= kAutoHiddenShare));
   if (!plan.run) plan.occluders.clear();
   return plan;
 }

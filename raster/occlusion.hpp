@@ -11,7 +11,7 @@
 // once more, occluders and survivors together, in primitive-id order as always.
 //
 // Which clusters occlude: the drawn ones nearest to the eye (by the nearest corner of the box),
-// front to back: at least 1/32 of the drawn triangles, then until their screen boxes touch 90% of
+// front to back: at least 1/256 of the drawn triangles, then until their screen boxes touch 90% of
 // what the drawn clusters' boxes touch, at most 1/8. The occluders' pass keeps no frame, only a
 // lower bound of each 8x8 block's 1/w (binned_triangle_p.hpp: TileJob::block_bound). Under
 // OcclusionMode::Auto the test runs only when the occluders might hide at least kAutoHiddenShare
@@ -40,7 +40,8 @@ struct ClusterReach {
   double nearest_w = 0.0;    // <= the linear depth of every point of the box (may be <= 0)
   double farthest_w = 0.0;   // >= the linear depth of every point of the box
   double nearest_inv_w = 0;  // bounded: >= every float 1/w the kernels compute for its fragments
-  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel centres it may cover, clamped to the image (x0 > x1: none)
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixel centres it may cover, clamped to the image (x0 > x1: none);
+                                         // for a cluster reaching the near plane, its part beyond it
 
   bool empty() const { return x0 > x1 || y0 > y1; }
   std::uint64_t area() const { return empty() ? 0 : std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1); }

@@ -319,6 +319,22 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
   begin_tile(tw, th, s);
   TileState state;
+  if (job.kept && !job.block_bound) {
+    // Resume from an earlier pass: its depths and ids, and the coarse depth they allow.
+    const TileContents& kept = *job.kept;
+    state.ready = kept.ready;
+    for (int b = 0; b < kBlocksPerTile; ++b) {
+      if (!((state.ready >> b) & 1)) continue;
+      const int first = b * kPixelsPerBlock;
+      __builtin_memcpy(s.z + first, kept.z + first, kPixelsPerBlock * sizeof(float));
+      __builtin_memcpy(s.id + first, kept.id + first, kPixelsPerBlock * sizeof(std::uint32_t));
+      std::uint64_t written = 0;
+      for (int p = 0; p < kPixelsPerBlock; ++p) written |= std::uint64_t{kept.id[first + p] != kNoHitId} << p;
+      s.block_written[b] = written;
+      if ((written & s.block_valid[b]) == s.block_valid[b]) s.block_min[b] = K::block_min(s.z + first, s.block_valid[b]);
+    }
+    state.tile_min_stale = true;
+  }
   for (std::size_t k = 0; k < job.slot_count; ++k) {
     // The records of reference slots are scattered over the frame's set-up output: fetch ahead.
     if (k + kPrefetchAhead < job.slot_count) {
@@ -363,6 +379,15 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
         job.block_bound[(job.y0 / kBlockSize + by) * job.block_columns + job.x0 / kBlockSize + bx] =
             ((state.ready >> b) & 1) ? s.block_min[b] : 0.0f;
       }
+    if (job.kept) {
+      job.kept->ready = state.ready;
+      for (int b = 0; b < kBlocksPerTile; ++b) {
+        if (!((state.ready >> b) & 1)) continue;
+        const int first = b * kPixelsPerBlock;
+        __builtin_memcpy(job.kept->z + first, s.z + first, kPixelsPerBlock * sizeof(float));
+        __builtin_memcpy(job.kept->id + first, s.id + first, kPixelsPerBlock * sizeof(std::uint32_t));
+      }
+    }
   } else {
     K::write_tile(job, s, state.ready);
   }

@@ -79,21 +79,28 @@ struct ZBufferRenderer::Impl {
   ClusterStats occlusion;                  // its occlusion fields
   std::vector<std::uint64_t> occluder_bits;
   std::vector<float> occluder_blocks;      // the occluders alone: per 8x8 block, a lower bound of 1/w
+  std::vector<binned::TileContents> kept_tiles;  // ... and their tiles, where the frame's pass resumes
   OccluderDepth occluder_depth;
+  // What the occluders' pass counted (the frame's pass adds the rest).
+  PrimitiveStats occluder_primitives;
+  binned::TileCounters occluder_counters;
+  std::uint64_t occluder_records = 0, occluder_points = 0, occluder_no_sample = 0;
   tbb::enumerable_thread_specific<std::unique_ptr<binned::TileScratch>> scratch;
 
   void set_up(const Scene& scene, const TileGrid& grid, const std::uint64_t* drawn, const std::uint64_t* facing);
   void bin(const TileGrid& grid, MemoryLedger& ledger);
-  // Into frame's depth and id; or, with block_bound, only each 8x8 block's lower bound of 1/w.
+  // Into frame's depth and id; or, with block_bound, only each 8x8 block's lower bound of 1/w,
+  // keeping the tiles in *kept. Without block_bound, a given `kept` is where each tile starts.
   void rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties, Frame& frame,
-                 std::vector<float>* block_bound = nullptr);
+                 std::vector<float>* block_bound = nullptr, std::vector<binned::TileContents>* kept = nullptr);
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
   void cull_hidden_clusters(const Scene& scene, const ClusterSet& set, const TileGrid& grid, binned::TileFunction tile,
                             const DepthTieResolver& ties, OcclusionMode mode, MemoryLedger& ledger);
 };
 
-// Draws the nearest drawn clusters alone, then marks the others hidden behind them Occluded and
-// leaves only the rest in drawn_bits (raster/occlusion.hpp).
+// Draws the nearest drawn clusters alone, keeping their tiles, then marks the others hidden behind
+// them Occluded and leaves in drawn_bits only the rest, to be drawn over the kept tiles
+// (raster/occlusion.hpp: the order does not change a pixel).
 void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const ClusterSet& set, const TileGrid& grid,
                                                  binned::TileFunction tile, const DepthTieResolver& ties,
                                                  OcclusionMode mode, MemoryLedger& ledger) {
@@ -107,19 +114,28 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
   std::vector<std::uint8_t> is_occluder(set.clusters.size(), 0);
   for (const std::uint32_t k : plan.occluders) is_occluder[k] = 1;
   mark_clusters(set, [&](std::size_t k) { return is_occluder[k] != 0; }, occluder_bits);
-  ledger.reserve(static_cast<std::uint64_t>(grid.width) * grid.height / 64 * (sizeof(float) + 2 * sizeof(double)) +
+  ledger.reserve(static_cast<std::uint64_t>(grid.count()) * sizeof(binned::TileContents) +
+                     static_cast<std::uint64_t>(grid.width) * grid.height / 64 * (sizeof(float) + 2 * sizeof(double)) +
                      plan.reach.size() * sizeof(ClusterReach),
-                 "the occlusion test's depth");
+                 "the occlusion test's tiles");
   set_up(scene, grid, occluder_bits.data(), facing_bits.data());
-  // The final pass reuses these bins: count them in a ledger of their own, against what is left.
+  // The frame's pass reuses these bins: count them in a ledger of their own, against what is left.
   MemoryLedger pass_ledger(std::max<std::uint64_t>(1, ledger.limit() - std::min(ledger.limit(), ledger.used())));
   bin(grid, pass_ledger);
-  Frame unused;
-  rasterize(grid, tile, ties, unused, &occluder_blocks);
+  resize_large(kept_tiles, static_cast<std::size_t>(grid.count()));
+  Frame unused;  // the pass writes block bounds and kept tiles, no frame
+  rasterize(grid, tile, ties, unused, &occluder_blocks, &kept_tiles);
   occluder_depth_from_blocks(grid.width, grid.height, occluder_blocks, occluder_depth);
+  for (const SetupChunk& chunk : chunks) {
+    occluder_primitives += chunk.primitives;
+    occluder_records += chunk.record_count;
+    occluder_points += chunk.point_count;
+    occluder_no_sample += chunk.no_sample_count;
+  }
+  for (const binned::TileCounters& c : tile_counters) add(occluder_counters, c);
   occlusion.occluders = plan.occluders.size();
   occlusion.occlusion_culled = cull_occluded(set, plan, occluder_depth, fates, &occlusion.occluded_triangles);
-  mark_clusters(set, [&](std::size_t k) { return is_drawn(fates[k]); }, drawn_bits);
+  mark_clusters(set, [&](std::size_t k) { return is_drawn(fates[k]) && !is_occluder[k]; }, drawn_bits);
   occlusion.occlusion_ms = elapsed_ms(start);
 }
 
@@ -199,7 +215,8 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
 }
 
 void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction tile, const DepthTieResolver& ties,
-                                      Frame& frame, std::vector<float>* block_bound) {
+                                      Frame& frame, std::vector<float>* block_bound,
+                                      std::vector<binned::TileContents>* kept) {
   const int block_columns = (grid.width + binned::kBlockSize - 1) / binned::kBlockSize;
   if (block_bound)
     block_bound->assign(static_cast<std::size_t>(block_columns) * ((grid.height + binned::kBlockSize - 1) / binned::kBlockSize), 0.0f);
@@ -229,13 +246,14 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
         job.block_bound = block_bound->data();
         job.block_columns = block_columns;
       }
+      if (kept) job.kept = &(*kept)[t];
       tile(job, *s, tile_counters[t]);
     }
   });
 }
 
 void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s) const {
-  binned::TileCounters sum;
+  binned::TileCounters sum = occluder_counters;  // zero unless the occluders had a pass of their own
   for (const binned::TileCounters& c : tile_counters) add(sum, c);
   BinningStats& b = s.binning;
   b.tiles = static_cast<std::uint64_t>(grid.count());
@@ -250,7 +268,10 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   b.tile_edge_rejected = sum.tile_edge_rejected;
   b.triangles_depth_rejected = sum.triangles_depth_rejected;  // within one tile
   b.point_samples = sum.point_samples;
-  std::uint64_t records = 0;
+  std::uint64_t records = occluder_records;
+  s.primitives += occluder_primitives;
+  b.point_triangles += occluder_points;
+  b.no_sample_triangles += occluder_no_sample;
   for (const SetupChunk& chunk : chunks) {
     s.primitives += chunk.primitives;
     b.tile_edge_rejected += chunk.tile_edge_rejected;
@@ -315,6 +336,9 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
                             !options.clusters->clusters.empty();
   m.culling = {};
   m.occlusion = {};
+  m.occluder_primitives = {};
+  m.occluder_counters = {};
+  m.occluder_records = m.occluder_points = m.occluder_no_sample = 0;
   if (use_clusters) {
     const auto test_start = Clock::now();
     ledger.reserve(options.clusters->clusters.size() + (scene.triangles.size() + 63) / 64 * 8, "the z-buffer's cluster test");
@@ -346,7 +370,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   frame.height = camera.height;
   resize_large(frame.depth, frame.pixel_count());
   resize_large(frame.id, frame.pixel_count());
-  m.rasterize(grid, tile_function(isa), ties, frame);
+  m.rasterize(grid, tile_function(isa), ties, frame, nullptr, m.occlusion.occluders > 0 ? &m.kept_tiles : nullptr);
   s.raster_ms = elapsed_ms(start);
 
   // Shade.

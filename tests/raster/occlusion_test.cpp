@@ -127,27 +127,31 @@ TEST(Occlusion, SurfacesCoincidentWithOrJustBehindTheOccludersAreNeverCulled) {
   }
 }
 
-TEST(Occlusion, AClusterReachHoldsEveryVertexPixelAndBoundsItsInverseDepth) {
+TEST(Occlusion, AClusterReachHoldsEveryVertexPixelBeyondTheNearPlaneAndBoundsItsInverseDepth) {
   const Scene soup = sightline::testing::random_soup(11, 2000);
   const ClusterSet clusters = build_clusters(soup);
-  int bounded = 0;
+  int bounded = 0, straddling = 0;
   for (unsigned seed = 1; seed <= 12; ++seed) {
     const Camera camera = sightline::testing::random_camera(seed, 200 + 7 * static_cast<int>(seed), 150);
     const PreparedView prepared = prepare_view(soup, camera, 8, CullMode::Off);
     const ViewTransform& view = prepared.view;
     for (const Cluster& c : clusters.clusters) {
       const ClusterReach reach = cluster_reach(c, view);
-      if (!reach.bounded) continue;
-      ++bounded;
+      bounded += reach.bounded;
+      straddling += !reach.bounded;
       for (std::uint32_t w = c.first_word; w < c.first_word + c.word_count; ++w)
         for (int b = 0; b < 64; ++b) {
           if (!(clusters.words[w].bits >> b & 1)) continue;
           const Triangle& t = soup.triangles[64 * clusters.words[w].word + static_cast<std::uint32_t>(b)];
           for (int k = 0; k < 3; ++k) {
             const ClipPoint p = view.to_clip(soup.vertices[t[k]]);
-            ASSERT_GT(p.w, view.near);
-            EXPECT_LE(1.0 / p.w, reach.nearest_inv_w);
             EXPECT_GE(p.w, reach.nearest_w);
+            if (reach.bounded) {
+              ASSERT_GT(p.w, view.near);
+              EXPECT_LE(1.0 / p.w, reach.nearest_inv_w);
+            } else if (p.w <= view.near) {
+              continue;  // clipped away: only its part beyond the near plane can be drawn
+            }
             const double px = (p.x / p.w + 1.0) * 0.5 * view.width - 0.5, py = (1.0 - p.y / p.w) * 0.5 * view.height - 0.5;
             // Inside the image, the vertex's pixel is in the rectangle (outside, clamped to it).
             if (px >= 0 && px <= view.width - 1) {
@@ -163,16 +167,19 @@ TEST(Occlusion, AClusterReachHoldsEveryVertexPixelAndBoundsItsInverseDepth) {
     }
   }
   EXPECT_GT(bounded, 50);
+  EXPECT_GT(straddling, 10);  // boxes reaching the near plane: their part beyond it
 }
 
 TEST(Occlusion, AutoSkipsTheTestForALoneConvexObjectAndRunsItBehindAWall) {
+  // Enough triangles per pixel (57,600, half drawn, at 320x240), so the estimate decides.
   Scene sphere;
-  append_sphere(sphere, {0, 0, 0}, 1.5, 60);
+  append_sphere(sphere, {0, 0, 0}, 1.5, 120);
   const ClusterSet alone = build_clusters(sphere);
-  const Camera camera = front_camera(640, 480);
-  const Rendered lone = render_with(sphere, camera, &alone, OcclusionMode::Auto);
+  const Rendered lone = render_with(sphere, front_camera(320, 240), &alone, OcclusionMode::Auto);
   EXPECT_EQ(lone.stats.clusters.occluders, 0u) << lone.stats.clusters.hidden_estimate;
+  EXPECT_GT(lone.stats.clusters.hidden_estimate, 0.0);  // computed: the triangle gate let it through
   EXPECT_LT(lone.stats.clusters.hidden_estimate, kAutoHiddenShare);
+  const Camera camera = front_camera(640, 480);
 
   Scene walled;
   for (int k = 0; k < 6; ++k) append_sphere(walled, {0.3 * k - 0.8, 0, -1.0 - 0.5 * k}, 0.9, 40);
