@@ -55,6 +55,23 @@ double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, 
   return glm::dot(glm::cross(p1 - p0, p2 - p0), eye - p0);
 }
 
+namespace {
+
+bool is_solid(const SceneMesh& mesh) {
+  return mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0;
+}
+
+// Either the whole box lies beyond the near plane, or no point of the near rectangle reaches it;
+// both leave the eye outside. The margins keep the decision safe against rounding.
+bool box_leaves_eye_outside(const SceneMesh& mesh, const Camera& camera, double near_radius) {
+  const bool beyond_near = nearest_corner_depth(mesh.bounds, camera) > camera.near * (1.0 + 1e-9);
+  const bool out_of_reach =
+      mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
+  return beyond_near || out_of_reach;
+}
+
+}  // namespace
+
 std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode,
                                         std::span<const std::uint8_t> outcodes) {
   std::vector<CulledFaces> decisions(scene.meshes.size(), CulledFaces::None);
@@ -68,13 +85,8 @@ std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera
       decisions[m] = oriented;
       continue;
     }
-    const bool solid = mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0;
-    // Either the whole box lies beyond the near plane, or no point of the near rectangle reaches
-    // it; both leave the eye outside. The margins keep the decision safe against rounding.
-    const bool beyond_near = nearest_corner_depth(mesh.bounds, camera) > camera.near * (1.0 + 1e-9);
-    const bool out_of_reach = mesh.bounds.distance_to(camera.eye) > near_radius * (1.0 + 1e-6) + 1e-12 * mesh.bounds.diagonal();
-    if (!solid) continue;
-    if (beyond_near || out_of_reach) {
+    if (!is_solid(mesh)) continue;
+    if (box_leaves_eye_outside(mesh, camera, near_radius)) {
       decisions[m] = oriented;
     } else if (!outcodes.empty()) {
       if (before_near.empty()) before_near = meshes_before_near(scene, outcodes);
@@ -82,6 +94,14 @@ std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera
     }
   }
   return decisions;
+}
+
+bool culling_needs_outcodes(const Scene& scene, const Camera& camera, CullMode mode) {
+  if (mode != CullMode::Auto) return false;
+  const double near_radius = near_rectangle_radius(camera);
+  for (const SceneMesh& mesh : scene.meshes)
+    if (is_solid(mesh) && !box_leaves_eye_outside(mesh, camera, near_radius)) return true;
+  return false;
 }
 
 }  // namespace sightline::raster

@@ -31,6 +31,10 @@ enum class CulledFaces : std::uint8_t { None, Back, Front };
 std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera, CullMode mode,
                                         std::span<const std::uint8_t> outcodes = {});
 
+// True when decide_culling's answer may depend on `outcodes` (some solid mesh's box cannot tell);
+// otherwise it is the same with or without them.
+bool culling_needs_outcodes(const Scene& scene, const Camera& camera, CullMode mode);
+
 // Facing of world triangle (p0, p1, p2) from `eye`: > 0 when its counter-clockwise side faces the
 // eye, < 0 when it faces away, 0 edge-on.
 double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye);

@@ -234,7 +234,8 @@ ClusterSet build_clusters(const Scene& scene) {
     }
   }
   const std::size_t count = set.clusters.size();
-  std::vector<std::uint32_t> words_of(count + 1, 0);
+  std::vector<std::uint32_t> words_of(count + 1, 0), vertex_words_of(count + 1, 0);
+  std::vector<std::vector<std::uint32_t>> blocks_of(count);  // sorted vertex blocks
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
     Cluster& c = set.clusters[k];
     std::uint32_t* ids = order.data() + first[k];
@@ -242,6 +243,30 @@ ClusterSet build_clusters(const Scene& scene) {
     std::uint32_t words = 1;  // ids are sorted
     for (std::uint32_t i = 1; i < c.triangle_count; ++i) words += ids[i] / 64 != ids[i - 1] / 64;
     words_of[k + 1] = words;
+    std::vector<std::uint32_t>& blocks = blocks_of[k];
+    for (std::uint32_t i = 0; i < c.triangle_count; ++i)
+      for (const std::uint32_t v : scene.triangles[ids[i]]) blocks.push_back(v / kVertexBlock);
+    std::sort(blocks.begin(), blocks.end());
+    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+    std::uint32_t vertex_words = blocks.empty() ? 0 : 1;
+    for (std::size_t i = 1; i < blocks.size(); ++i) vertex_words += blocks[i] / 64 != blocks[i - 1] / 64;
+    vertex_words_of[k + 1] = vertex_words;
+  });
+  set.vertex_count = scene.vertices.size();
+  for (std::size_t k = 0; k < count; ++k) vertex_words_of[k + 1] += vertex_words_of[k];
+  set.vertex_words.resize(vertex_words_of[count]);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+    Cluster& c = set.clusters[k];
+    c.first_vertex_word = vertex_words_of[k];
+    c.vertex_word_count = vertex_words_of[k + 1] - vertex_words_of[k];
+    IdWord* out = set.vertex_words.data() + c.first_vertex_word;
+    const std::vector<std::uint32_t>& blocks = blocks_of[k];
+    if (blocks.empty()) return;
+    *out = {0, blocks[0] / 64};
+    for (const std::uint32_t b : blocks) {
+      if (b / 64 != out->word) *++out = {0, b / 64};
+      out->bits |= std::uint64_t{1} << (b % 64);
+    }
   });
   for (std::size_t k = 0; k < count; ++k) words_of[k + 1] += words_of[k];
   set.words.resize(words_of[count]);

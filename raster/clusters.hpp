@@ -29,6 +29,7 @@
 namespace sightline::raster {
 
 inline constexpr std::uint32_t kClusterSize = 128;
+inline constexpr std::uint32_t kVertexBlock = 64;
 
 // Primitive ids 64 word + b for the set bits b of `bits`.
 struct IdWord {
@@ -44,6 +45,7 @@ struct Cluster {
   float facing_slack = 0.0f;     // relative margin the facing test's rounding needs (see clusters.cpp)
   std::uint32_t mesh = 0;
   std::uint32_t first_word = 0, word_count = 0;  // into ClusterSet::words
+  std::uint32_t first_vertex_word = 0, vertex_word_count = 0;  // into ClusterSet::vertex_words
   std::uint32_t triangle_count = 0;
 };
 
@@ -51,8 +53,14 @@ struct ClusterSet {
   std::size_t triangle_count = 0, mesh_count = 0;  // of the scene it was built from
   std::vector<Cluster> clusters;   // mesh by mesh, along each mesh's curve
   std::vector<IdWord> words;
+  // Per cluster, the blocks of kVertexBlock consecutive vertices its triangles use, as bits of
+  // words (block b: bit b % 64 of word b / 64), so a frame transforms only drawn clusters' blocks.
+  std::size_t vertex_count = 0;
+  std::vector<IdWord> vertex_words;
 
-  std::size_t bytes() const { return clusters.size() * sizeof(Cluster) + words.size() * sizeof(IdWord); }
+  std::size_t bytes() const {
+    return clusters.size() * sizeof(Cluster) + (words.size() + vertex_words.size()) * sizeof(IdWord);
+  }
 };
 
 // Groups every triangle of the scene into clusters (threads; the result does not depend on them).
@@ -83,6 +91,19 @@ struct ClusterCulling {
 ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, const std::vector<CulledFaces>& culling,
                              std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing,
                              std::vector<ClusterFate>* fates = nullptr);
+
+// ORs into `blocks` (one bit per kVertexBlock vertices, sized for set.vertex_count) the vertex
+// blocks of the clusters for which keep(k) holds.
+template <class Keep>
+void mark_vertex_blocks(const ClusterSet& set, Keep keep, std::vector<std::uint64_t>& blocks) {
+  blocks.resize((set.vertex_count + 64 * kVertexBlock - 1) / (64 * kVertexBlock), 0);
+  for (std::size_t k = 0; k < set.clusters.size(); ++k) {
+    if (!keep(k)) continue;
+    const Cluster& c = set.clusters[k];
+    for (std::uint32_t w = c.first_vertex_word; w < c.first_vertex_word + c.vertex_word_count; ++w)
+      blocks[set.vertex_words[w].word] |= set.vertex_words[w].bits;
+  }
+}
 
 // Overwrites `bits` (resized) with the triangles of the clusters for which keep(k) holds.
 template <class Keep>

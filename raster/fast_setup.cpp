@@ -1,4 +1,5 @@
 #include "raster/fast_setup_p.hpp"
+#include "raster/clusters.hpp"
 
 #include <algorithm>
 #include <tbb/blocked_range.h>
@@ -67,23 +68,55 @@ bool misses_every_sample(const lanes::ScreenVertex& a, const lanes::ScreenVertex
 
 }  // namespace
 
-void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
-                       const lanes::Functions& kernels, FrontEnd& front) {
+void prepare_front_end_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                            const lanes::Functions& kernels, FrontEnd& front) {
   PreparedView& p = front.prepared;
   p.view = make_view_transform(camera);
   p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
   p.volume = make_clip_volume(p.view, p.mapping);
   front.kernels = kernels;
+  front.screen.resize(scene.vertices.size());
+  front.outcode.resize(scene.vertices.size());
+  p.culling = decide_culling(scene, camera, cull);
+}
+
+void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                       const lanes::Functions& kernels, FrontEnd& front) {
+  prepare_front_end_view(scene, camera, subpixel_bits, cull, kernels, front);
   const std::size_t n = scene.vertices.size();
-  front.screen.resize(n);
-  front.outcode.resize(n);
-  const lanes::ViewConstants k = view_constants(p);
+  const lanes::ViewConstants k = view_constants(front.prepared);
   const auto* xyz = reinterpret_cast<const double*>(scene.vertices.data());
   static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
     kernels.transform(xyz, r.begin(), r.end(), k, front.screen.data(), front.outcode.data());
   });
-  p.culling = decide_culling(scene, camera, cull, front.outcode);
+  front.prepared.culling = decide_culling(scene, camera, cull, front.outcode);
+}
+
+void transform_vertex_blocks(const Scene& scene, FrontEnd& front, const std::vector<std::uint64_t>& blocks,
+                             std::vector<std::uint64_t>& done) {
+  done.resize(blocks.size(), 0);
+  std::vector<std::uint32_t> todo;  // block indices, ascending
+  for (std::size_t w = 0; w < blocks.size(); ++w) {
+    std::uint64_t bits = blocks[w] & ~done[w];
+    done[w] |= bits;
+    for (; bits != 0; bits &= bits - 1)
+      todo.push_back(static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(__builtin_ctzll(bits))));
+  }
+  const std::size_t n = scene.vertices.size();
+  const lanes::ViewConstants k = view_constants(front.prepared);
+  const auto* xyz = reinterpret_cast<const double*>(scene.vertices.data());
+  // Runs of blocks start at multiples of kVertexBlock (of the lane width) and end there or at the
+  // last vertex, as the whole pass's ranges do, so every vertex gets the same bits.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 128), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end();) {
+      std::size_t j = i + 1;
+      while (j < r.end() && todo[j] == todo[j - 1] + 1) ++j;  // a run of consecutive blocks
+      const std::size_t begin = std::size_t{todo[i]} * kVertexBlock, end = std::min(n, std::size_t{todo[j - 1] + 1} * kVertexBlock);
+      if (begin < end) front.kernels.transform(xyz, begin, end, k, front.screen.data(), front.outcode.data());
+      i = j;
+    }
+  });
 }
 
 void setup_chunk(const Scene& scene, const FrontEnd& front, const TileGrid& grid, const std::uint64_t* drawn_bits,

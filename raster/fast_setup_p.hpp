@@ -46,6 +46,18 @@ struct SetupChunk {
 void prepare_front_end(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
                        const lanes::Functions& kernels, FrontEnd& front);
 
+// The view and the culling decisions alone (sized buffers, no vertex transformed), for a frame
+// that transforms only what it draws. The decisions are decide_culling's without outcodes:
+// callers check culling_needs_outcodes (raster/backface.hpp) first.
+void prepare_front_end_view(const Scene& scene, const Camera& camera, int subpixel_bits, CullMode cull,
+                            const lanes::Functions& kernels, FrontEnd& front);
+
+// Transforms the vertices of the blocks (kVertexBlock vertices each, raster/clusters.hpp) set in
+// `blocks` and not in `done`, with the same results as prepare_front_end's pass, and sets them
+// in `done` (resized; all clear for a new frame).
+void transform_vertex_blocks(const Scene& scene, FrontEnd& front, const std::vector<std::uint64_t>& blocks,
+                             std::vector<std::uint64_t>& done);
+
 // Sets up primitives [chunk.begin, chunk.end) exactly as setup_primitive does, replaces the
 // chunk's records with theirs and counts the tiles each is binned to. With drawn_bits (one bit per
 // primitive id, raster/clusters.hpp: cull_clusters), only the primitives whose bit is set are

@@ -77,6 +77,11 @@ struct ZBufferRenderer::Impl {
   std::vector<ClusterFate> fates;          // per cluster
   ClusterCulling culling;
   ClusterStats occlusion;                  // its occlusion fields
+  // With clusters, and when the culling decisions need no outcodes: only drawn clusters' vertex
+  // blocks are transformed (raster/clusters.hpp: vertex_words).
+  bool partial_vertices = false;
+  std::vector<std::uint64_t> vertex_blocks, vertex_done;
+  double vertex_ms = 0.0;
   std::vector<std::uint64_t> occluder_bits;
   std::vector<float> occluder_blocks;      // the occluders alone: per 8x8 block, a lower bound of 1/w
   std::vector<binned::TileContents> kept_tiles;  // ... and their tiles, where the frame's pass resumes
@@ -96,6 +101,16 @@ struct ZBufferRenderer::Impl {
   void collect_stats(const TileGrid& grid, ZBufferStats& s) const;
   void cull_hidden_clusters(const Scene& scene, const ClusterSet& set, const TileGrid& grid, binned::TileFunction tile,
                             const DepthTieResolver& ties, OcclusionMode mode, MemoryLedger& ledger);
+  // In the partial mode: transforms the vertex blocks of the clusters keep(k) selects, if not yet.
+  template <class Keep>
+  void transform_clusters(const Scene& scene, const ClusterSet& set, Keep keep) {
+    if (!partial_vertices) return;
+    const auto start = Clock::now();
+    vertex_blocks.assign(vertex_blocks.size(), 0);
+    mark_vertex_blocks(set, keep, vertex_blocks);
+    transform_vertex_blocks(scene, front, vertex_blocks, vertex_done);
+    vertex_ms += elapsed_ms(start);
+  }
 };
 
 // Draws the nearest drawn clusters alone, keeping their tiles, then marks the others hidden behind
@@ -114,6 +129,7 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
   std::vector<std::uint8_t> is_occluder(set.clusters.size(), 0);
   for (const std::uint32_t k : plan.occluders) is_occluder[k] = 1;
   mark_clusters(set, [&](std::size_t k) { return is_occluder[k] != 0; }, occluder_bits);
+  transform_clusters(scene, set, [&](std::size_t k) { return is_occluder[k] != 0; });
   ledger.reserve(static_cast<std::uint64_t>(grid.count()) * sizeof(binned::TileContents) +
                      static_cast<std::uint64_t>(grid.width) * grid.height / 64 * (sizeof(float) + 2 * sizeof(double)) +
                      plan.reach.size() * sizeof(ClusterReach),
@@ -329,11 +345,20 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   auto start = Clock::now();
   ledger.reserve(scene.vertices.size() * (sizeof(lanes::ScreenVertex) + 1),
                  fmt::format("the z-buffer's {} transformed vertices", scene.vertices.size()));
-  prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
   // Whole clusters that cannot write a pixel.
   const bool use_clusters = options.clusters && options.clusters->triangle_count == scene.triangles.size() &&
                             options.clusters->mesh_count == scene.meshes.size() &&
                             !options.clusters->clusters.empty();
+  m.partial_vertices = use_clusters && options.clusters->vertex_count == scene.vertices.size() &&
+                       !culling_needs_outcodes(scene, camera, options.cull);
+  m.vertex_ms = 0.0;
+  if (m.partial_vertices) {
+    prepare_front_end_view(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
+    m.vertex_done.assign((scene.vertices.size() + 64 * kVertexBlock - 1) / (64 * kVertexBlock), 0);
+    m.vertex_blocks.assign(m.vertex_done.size(), 0);
+  } else {
+    prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
+  }
   m.culling = {};
   m.occlusion = {};
   m.occluder_primitives = {};
@@ -360,9 +385,12 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   const DepthTieResolver ties(scene, m.front.prepared.view);
   if (use_clusters && options.occlusion != OcclusionMode::Off)
     m.cull_hidden_clusters(scene, *options.clusters, grid, tile_function(isa), ties, options.occlusion, ledger);
+  if (use_clusters) m.transform_clusters(scene, *options.clusters, [&](std::size_t k) { return is_drawn(m.fates[k]); });
   m.set_up(scene, grid, use_clusters ? m.drawn_bits.data() : nullptr, use_clusters ? m.facing_bits.data() : nullptr);
   m.bin(grid, ledger);
-  s.setup_ms = elapsed_ms(start);
+  // The vertices transformed here count as the vertex pass.
+  s.setup_ms = elapsed_ms(start) - m.vertex_ms;
+  s.transform_ms += m.vertex_ms;
 
   // Rasterize tiles; each writes its own pixels of depth and id.
   start = Clock::now();

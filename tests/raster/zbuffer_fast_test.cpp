@@ -82,10 +82,13 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       expect_same_primitive_stats(stats.primitives, reference_stats.primitives, where);
       // The same frame when whole clusters are skipped: they hold no triangle that reaches the
       // rasterizer, and every triangle is still counted once.
+      // Fresh renderers: render_zbuffer's per-thread one still holds this camera's vertices, which
+      // would hide a vertex the clustered frame forgot to transform.
       options.clusters = &clusters;
       options.occlusion = OcclusionMode::Off;
       ZBufferStats clustered_stats;
-      const Frame clustered = render_zbuffer(scene, camera, options, &clustered_stats);
+      Frame clustered;
+      ZBufferRenderer().render(scene, camera, options, clustered, &clustered_stats);
       EXPECT_EQ(first_difference(clustered, reference), "") << where << " with clusters";
       EXPECT_TRUE(clustered.color == reference.color) << where << " with clusters";
       EXPECT_EQ(clustered_stats.pixels_written, reference_stats.pixels_written) << where << " with clusters";
@@ -97,7 +100,8 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       // to run): the same frame; fewer pixel writes and triangles rasterized, each still counted.
       options.occlusion = OcclusionMode::Always;
       ZBufferStats occluded_stats;
-      const Frame occluded = render_zbuffer(scene, camera, options, &occluded_stats);
+      Frame occluded;
+      ZBufferRenderer().render(scene, camera, options, occluded, &occluded_stats);
       options.clusters = nullptr;
       EXPECT_EQ(first_difference(occluded, reference), "") << where << " with occlusion culling";
       EXPECT_TRUE(occluded.color == reference.color) << where << " with occlusion culling";
