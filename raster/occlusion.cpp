@@ -184,10 +184,12 @@ bool cluster_hidden(const ClusterReach& reach, const OccluderDepth& depth) {
   return true;
 }
 
-OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates, const ViewTransform& view,
-                             OcclusionMode mode) {
-  OcclusionPlan plan;
-  if (mode == OcclusionMode::Off) return plan;
+void plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates, const ViewTransform& view,
+                    OcclusionMode mode, OcclusionPlan& plan) {
+  plan.run = false;
+  plan.hidden_share = 0.0;
+  plan.occluders.clear();
+  if (mode == OcclusionMode::Off) return;
   const std::size_t count = set.clusters.size();
   std::vector<std::uint32_t> drawn;
   std::uint64_t drawn_triangles = 0;
@@ -198,12 +200,12 @@ OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFat
   }
   const bool enough_triangles =
       static_cast<double>(drawn_triangles) >= kAutoTrianglesPerPixel * view.width * view.height;
-  if (mode == OcclusionMode::Auto && !enough_triangles) return plan;
-  plan.reach.resize(count);
+  if (mode == OcclusionMode::Auto && !enough_triangles) return;
+  plan.reach.resize(count);  // entries are overwritten for the drawn clusters only
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, drawn.size(), 256), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) plan.reach[drawn[i]] = cluster_reach(set.clusters[drawn[i]], view);
   });
-  if (drawn.size() < 2) return plan;
+  if (drawn.size() < 2) return;
   // Nearest first (ties by index), as (depth, index) pairs: only the nearest eighth of the
   // clusters can be occluders, so only they are sorted.
   std::vector<std::pair<double, std::uint32_t>> keyed(drawn.size());
@@ -233,7 +235,6 @@ OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFat
   plan.run = plan.occluders.size() < drawn.size() &&
              (mode == OcclusionMode::Always || (enough_triangles && plan.hidden_share >= kAutoHiddenShare));
   if (!plan.run) plan.occluders.clear();
-  return plan;
 }
 
 std::uint64_t cull_occluded(const ClusterSet& set, const OcclusionPlan& plan, const OccluderDepth& depth,

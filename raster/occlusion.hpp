@@ -73,12 +73,13 @@ struct OcclusionPlan {
   bool run = false;                         // Auto: the drawn clusters overlap enough
   double hidden_share = 0.0;                 // of the drawn triangles the occluders might hide (estimate)
   std::vector<std::uint32_t> occluders;      // cluster indices, nearest first
-  std::vector<ClusterReach> reach;           // per cluster (drawn ones only filled in)
+  std::vector<ClusterReach> reach;           // per cluster (only the drawn ones' are this frame's)
 };
 
-// Reaches of the drawn clusters, and the occluders to draw first (none when the test should not run).
-OcclusionPlan plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates, const ViewTransform& view,
-                             OcclusionMode mode);
+// Reaches of the drawn clusters, and the occluders to draw first (none when the test should not
+// run), into `plan` (its buffers reused from frame to frame).
+void plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates, const ViewTransform& view,
+                    OcclusionMode mode, OcclusionPlan& plan);
 
 // Marks Occluded the drawn clusters, other than the occluders, hidden behind `depth`; returns
 // how many, and adds their triangles to *triangles.

@@ -86,6 +86,7 @@ struct ZBufferRenderer::Impl {
   std::vector<float> occluder_blocks;      // the occluders alone: per 8x8 block, a lower bound of 1/w
   std::vector<binned::TileContents> kept_tiles;  // ... and their tiles, where the frame's pass resumes
   OccluderDepth occluder_depth;
+  OcclusionPlan plan;
   // What the occluders' pass counted (the frame's pass adds the rest).
   PrimitiveStats occluder_primitives;
   binned::TileCounters occluder_counters;
@@ -120,7 +121,7 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
                                                  binned::TileFunction tile, const DepthTieResolver& ties,
                                                  OcclusionMode mode, MemoryLedger& ledger) {
   const auto start = Clock::now();
-  const OcclusionPlan plan = plan_occlusion(set, fates, front.prepared.view, mode);
+  plan_occlusion(set, fates, front.prepared.view, mode, plan);
   occlusion.hidden_estimate = plan.hidden_share;
   if (!plan.run) {
     occlusion.occlusion_ms = elapsed_ms(start);
