@@ -51,11 +51,13 @@ std::vector<std::uint32_t> curve_order(const Scene& scene, std::vector<std::uint
   for (std::size_t m = 0; m < meshes; ++m) begin[m + 1] += begin[m];
   std::vector<std::uint32_t> order(triangles), cursor(begin.begin(), begin.end() - 1);
   for (std::uint32_t id = 0; id < triangles; ++id) order[cursor[scene.triangle_mesh[id]]++] = id;
-  std::vector<std::uint64_t> keys;
-  for (std::size_t m = 0; m < meshes; ++m) {
+  // Orders one mesh's ids; large meshes use threads within, small ones are ordered one per task
+  // (a scene of thousands of small meshes would otherwise pay a parallel sort per mesh).
+  constexpr std::uint32_t kSmallMesh = 8192;
+  const auto order_mesh = [&](std::size_t m, std::vector<std::uint64_t>& keys) {
     std::uint32_t* ids = order.data() + begin[m];
     const std::uint32_t n = begin[m + 1] - begin[m];
-    if (n == 0) continue;
+    if (n == 0) return;
     glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (std::uint32_t i = 0; i < n; ++i) {
       const glm::dvec3 c = centroid(scene, scene.triangles[ids[i]]);
@@ -66,15 +68,29 @@ std::vector<std::uint32_t> curve_order(const Scene& scene, std::vector<std::uint
     const double cell = std::max({extent.x, extent.y, extent.z}) / 1023.0;
     const double per_cell = cell > 0.0 ? 1.0 / cell : 0.0;
     keys.resize(n);
-    tbb::parallel_for(std::uint32_t{0}, n, [&](std::uint32_t i) {
+    const auto key_of = [&](std::uint32_t i) {
       const glm::dvec3 q = (centroid(scene, scene.triangles[ids[i]]) - lo) * per_cell;
       const auto quantize = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1023.0)); };
       const std::uint64_t code = spread_bits(quantize(q.x)) | spread_bits(quantize(q.y)) << 1 | spread_bits(quantize(q.z)) << 2;
       keys[i] = code << 32 | ids[i];  // unique keys: the order does not depend on the sort
-    });
-    tbb::parallel_sort(keys.begin(), keys.end());
+    };
+    if (n < kSmallMesh) {
+      for (std::uint32_t i = 0; i < n; ++i) key_of(i);
+      std::sort(keys.begin(), keys.end());
+    } else {
+      tbb::parallel_for(std::uint32_t{0}, n, key_of);
+      tbb::parallel_sort(keys.begin(), keys.end());
+    }
     for (std::uint32_t i = 0; i < n; ++i) ids[i] = static_cast<std::uint32_t>(keys[i]);
-  }
+  };
+  std::vector<std::uint64_t> keys;
+  for (std::size_t m = 0; m < meshes; ++m)
+    if (begin[m + 1] - begin[m] >= kSmallMesh) order_mesh(m, keys);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, meshes, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::uint64_t> local;
+    for (std::size_t m = r.begin(); m < r.end(); ++m)
+      if (begin[m + 1] - begin[m] < kSmallMesh) order_mesh(m, local);
+  });
   return order;
 }
 
