@@ -94,6 +94,23 @@ std::vector<std::uint32_t> curve_order(const Scene& scene, std::vector<std::uint
   return order;
 }
 
+// How many 64-bit words the sorted indices v[0..n) touch (index i: bit i % 64 of word i / 64).
+std::uint32_t words_spanned(const std::uint32_t* v, std::size_t n) {
+  std::uint32_t words = n == 0 ? 0 : 1;
+  for (std::size_t i = 1; i < n; ++i) words += v[i] / 64 != v[i - 1] / 64;
+  return words;
+}
+
+// Writes the sorted indices v[0..n) as words_spanned(v, n) words from `out`.
+void write_words(const std::uint32_t* v, std::size_t n, IdWord* out) {
+  if (n == 0) return;
+  *out = {0, v[0] / 64};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (v[i] / 64 != out->word) *++out = {0, v[i] / 64};
+    out->bits |= std::uint64_t{1} << (v[i] % 64);
+  }
+}
+
 // Box and cone of normals of the triangles `ids` (sorted in place).
 void describe(const Scene& scene, std::uint32_t* ids, std::uint32_t count, Cluster& c) {
   std::sort(ids, ids + count);
@@ -256,47 +273,29 @@ ClusterSet build_clusters(const Scene& scene) {
     Cluster& c = set.clusters[k];
     std::uint32_t* ids = order.data() + first[k];
     describe(scene, ids, c.triangle_count, c);
-    std::uint32_t words = 1;  // ids are sorted
-    for (std::uint32_t i = 1; i < c.triangle_count; ++i) words += ids[i] / 64 != ids[i - 1] / 64;
-    words_of[k + 1] = words;
+    words_of[k + 1] = words_spanned(ids, c.triangle_count);  // ids are sorted
     std::vector<std::uint32_t>& blocks = blocks_of[k];
     for (std::uint32_t i = 0; i < c.triangle_count; ++i)
       for (const std::uint32_t v : scene.triangles[ids[i]]) blocks.push_back(v / kVertexBlock);
     std::sort(blocks.begin(), blocks.end());
     blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
-    std::uint32_t vertex_words = blocks.empty() ? 0 : 1;
-    for (std::size_t i = 1; i < blocks.size(); ++i) vertex_words += blocks[i] / 64 != blocks[i - 1] / 64;
-    vertex_words_of[k + 1] = vertex_words;
+    vertex_words_of[k + 1] = words_spanned(blocks.data(), blocks.size());
   });
   set.vertex_count = scene.vertices.size();
-  for (std::size_t k = 0; k < count; ++k) vertex_words_of[k + 1] += vertex_words_of[k];
-  set.vertex_words.resize(vertex_words_of[count]);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
-    Cluster& c = set.clusters[k];
-    c.first_vertex_word = vertex_words_of[k];
-    c.vertex_word_count = vertex_words_of[k + 1] - vertex_words_of[k];
-    IdWord* out = set.vertex_words.data() + c.first_vertex_word;
-    const std::vector<std::uint32_t>& blocks = blocks_of[k];
-    if (blocks.empty()) return;
-    *out = {0, blocks[0] / 64};
-    for (const std::uint32_t b : blocks) {
-      if (b / 64 != out->word) *++out = {0, b / 64};
-      out->bits |= std::uint64_t{1} << (b % 64);
-    }
-  });
-  for (std::size_t k = 0; k < count; ++k) words_of[k + 1] += words_of[k];
+  for (std::size_t k = 0; k < count; ++k) {
+    words_of[k + 1] += words_of[k];
+    vertex_words_of[k + 1] += vertex_words_of[k];
+  }
   set.words.resize(words_of[count]);
+  set.vertex_words.resize(vertex_words_of[count]);
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
     Cluster& c = set.clusters[k];
     c.first_word = words_of[k];
     c.word_count = words_of[k + 1] - words_of[k];
-    const std::uint32_t* ids = order.data() + first[k];
-    IdWord* out = set.words.data() + c.first_word;
-    *out = {0, ids[0] / 64};
-    for (std::uint32_t i = 0; i < c.triangle_count; ++i) {
-      if (ids[i] / 64 != out->word) *++out = {0, ids[i] / 64};
-      out->bits |= std::uint64_t{1} << (ids[i] % 64);
-    }
+    write_words(order.data() + first[k], c.triangle_count, set.words.data() + c.first_word);
+    c.first_vertex_word = vertex_words_of[k];
+    c.vertex_word_count = vertex_words_of[k + 1] - vertex_words_of[k];
+    write_words(blocks_of[k].data(), blocks_of[k].size(), set.vertex_words.data() + c.first_vertex_word);
   });
   return set;
 }
