@@ -16,9 +16,10 @@
 //    SIMD edge functions in int32, double or int64 lanes as the triangle's edge values require
 //    (binning.cpp: tier_of), then linear depth and ids into the frame.
 // With the scene's clusters (ZBufferOptions::clusters), whole clusters outside the view or turned
-// away are skipped before step 2 (raster/clusters.hpp), and under ZBufferOptions::occlusion those
-// hidden behind the nearest ones, found by a first pass of steps 2-4 over those alone
-// (raster/occlusion.hpp).
+// away are skipped before step 2 (raster/clusters.hpp), step 1 transforms only the drawn ones'
+// vertex blocks when the culling decisions allow, and under ZBufferOptions::occlusion the nearest
+// clusters go through steps 2-4 first, alone; those hidden behind them are skipped and the rest
+// are drawn into the tiles that pass kept (raster/occlusion.hpp).
 // Why the result equals the reference: every pixel sees the same triangles in the same order with
 // the same integer edge values and the same float operations; the strict depth test keeps ties
 // for the triangle drawn first; and a skipped block or triangle is one that could not have
