@@ -92,31 +92,34 @@ ClusterCulling cull_clusters(const ClusterSet& set, const ViewTransform& view, c
                              std::vector<std::uint64_t>& drawn, std::vector<std::uint64_t>& facing,
                              std::vector<ClusterFate>* fates = nullptr);
 
-// ORs into `blocks` (one bit per kVertexBlock vertices, sized for set.vertex_count) the vertex
-// blocks of the clusters for which keep(k) holds.
+// Overwrites `bits` (resized to `size` words) with the OR of the selected clusters' words, the
+// range (c.*first, c.*count) of `words`. One thread: words are shared between clusters, and
+// atomic updates would cost more than the whole serial pass.
 template <class Keep>
-void mark_vertex_blocks(const ClusterSet& set, Keep keep, std::vector<std::uint64_t>& blocks) {
-  blocks.resize((set.vertex_count + 64 * kVertexBlock - 1) / (64 * kVertexBlock), 0);
+void mark_cluster_words(const ClusterSet& set, Keep keep, const std::vector<IdWord>& words,
+                        std::uint32_t Cluster::*first, std::uint32_t Cluster::*count, std::size_t size,
+                        std::vector<std::uint64_t>& bits) {
+  bits.assign(size, 0);
   for (std::size_t k = 0; k < set.clusters.size(); ++k) {
     if (!keep(k)) continue;
     const Cluster& c = set.clusters[k];
-    for (std::uint32_t w = c.first_vertex_word; w < c.first_vertex_word + c.vertex_word_count; ++w)
-      blocks[set.vertex_words[w].word] |= set.vertex_words[w].bits;
+    for (std::uint32_t w = c.*first; w < c.*first + c.*count; ++w) bits[words[w].word] |= words[w].bits;
   }
 }
 
 // Overwrites `bits` (resized) with the triangles of the clusters for which keep(k) holds.
 template <class Keep>
 void mark_clusters(const ClusterSet& set, Keep keep, std::vector<std::uint64_t>& bits) {
-  bits.assign((set.triangle_count + 63) / 64, 0);
-  // One thread: words are shared between clusters, and atomic updates would cost more than
-  // the whole serial pass.
-  for (std::size_t k = 0; k < set.clusters.size(); ++k) {
-    if (!keep(k)) continue;
-    const Cluster& c = set.clusters[k];
-    for (const IdWord* w = set.words.data() + c.first_word; w != set.words.data() + c.first_word + c.word_count; ++w)
-      bits[w->word] |= w->bits;
-  }
+  mark_cluster_words(set, keep, set.words, &Cluster::first_word, &Cluster::word_count, (set.triangle_count + 63) / 64,
+                     bits);
+}
+
+// Overwrites `blocks` (one bit per kVertexBlock vertices, resized) with the vertex blocks of the
+// clusters for which keep(k) holds.
+template <class Keep>
+void mark_vertex_blocks(const ClusterSet& set, Keep keep, std::vector<std::uint64_t>& blocks) {
+  mark_cluster_words(set, keep, set.vertex_words, &Cluster::first_vertex_word, &Cluster::vertex_word_count,
+                     (set.vertex_count + 64 * kVertexBlock - 1) / (64 * kVertexBlock), blocks);
 }
 
 // The tests alone, for one cluster (exposed for tests).

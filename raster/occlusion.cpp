@@ -27,20 +27,26 @@ int clamp_pixel(double v, int size) { return static_cast<int>(std::clamp(v, -1.0
 struct CellGrid {
   static constexpr int kCell = 16;
   int columns, rows;
-  std::vector<std::uint8_t> drawn, occluded;
   explicit CellGrid(const ViewTransform& view)
-      : columns((view.width + kCell - 1) / kCell), rows((view.height + kCell - 1) / kCell),
-        drawn(static_cast<std::size_t>(columns) * rows, 0), occluded(drawn.size(), 0) {}
-  // Marks the cells r touches; returns how many were not marked before.
+      : columns((view.width + kCell - 1) / kCell), rows((view.height + kCell - 1) / kCell) {}
+  std::size_t size() const { return static_cast<std::size_t>(columns) * rows; }
+  // Calls f(cell index) for the cells r touches while f returns true; returns false if it stopped.
+  template <class F>
+  bool each_cell(const ClusterReach& r, F f) const {
+    if (r.empty()) return true;
+    for (int cy = r.y0 / kCell; cy <= r.y1 / kCell; ++cy)
+      for (int cx = r.x0 / kCell; cx <= r.x1 / kCell; ++cx)
+        if (!f(static_cast<std::size_t>(cy) * columns + cx)) return false;
+    return true;
+  }
+  // Marks the cells r touches in `cells`; returns how many were not marked before.
   std::size_t mark(const ClusterReach& r, std::vector<std::uint8_t>& cells) const {
     std::size_t fresh = 0;
-    if (r.empty()) return 0;
-    for (int cy = r.y0 / kCell; cy <= r.y1 / kCell; ++cy)
-      for (int cx = r.x0 / kCell; cx <= r.x1 / kCell; ++cx) {
-        std::uint8_t& c = cells[static_cast<std::size_t>(cy) * columns + cx];
-        fresh += c == 0;
-        c = 1;
-      }
+    each_cell(r, [&](std::size_t c) {
+      fresh += cells[c] == 0;
+      cells[c] = 1;
+      return true;
+    });
     return fresh;
   }
 };
@@ -50,28 +56,20 @@ struct CellGrid {
 // nearer than the cluster. An estimate (a box is not what it covers), near 0 for a lone convex
 // object: its nearest clusters hide nothing once back faces are culled.
 double hidden_share(const ClusterSet& set, const std::vector<std::uint32_t>& by_depth, std::size_t occluders,
-                    const std::vector<ClusterReach>& reach, const ViewTransform& view, std::uint64_t drawn_triangles) {
-  constexpr int kCell = 16;
-  const int columns = (view.width + kCell - 1) / kCell, rows = (view.height + kCell - 1) / kCell;
-  std::vector<double> behind(static_cast<std::size_t>(columns) * rows, kInfinity);  // +inf: no occluder
+                    const std::vector<ClusterReach>& reach, const CellGrid& grid, std::uint64_t drawn_triangles) {
+  std::vector<double> behind(grid.size(), kInfinity);  // per cell: the nearest occluder's farthest depth
   for (std::size_t i = 0; i < occluders; ++i) {
     const ClusterReach& r = reach[by_depth[i]];
-    if (r.empty()) continue;
-    for (int cy = r.y0 / kCell; cy <= r.y1 / kCell; ++cy)
-      for (int cx = r.x0 / kCell; cx <= r.x1 / kCell; ++cx) {
-        double& cell = behind[static_cast<std::size_t>(cy) * columns + cx];
-        cell = std::min(cell, r.farthest_w);
-      }
+    grid.each_cell(r, [&](std::size_t c) {
+      behind[c] = std::min(behind[c], r.farthest_w);
+      return true;
+    });
   }
   std::uint64_t hidden = 0;
   for (std::size_t i = occluders; i < by_depth.size(); ++i) {
     const ClusterReach& r = reach[by_depth[i]];
-    if (!r.bounded || r.empty()) continue;
-    bool inside = true;
-    for (int cy = r.y0 / kCell; cy <= r.y1 / kCell && inside; ++cy)
-      for (int cx = r.x0 / kCell; cx <= r.x1 / kCell && inside; ++cx)
-        inside = r.nearest_w > behind[static_cast<std::size_t>(cy) * columns + cx];
-    if (inside) hidden += set.clusters[by_depth[i]].triangle_count;
+    if (r.bounded && !r.empty() && grid.each_cell(r, [&](std::size_t c) { return r.nearest_w > behind[c]; }))
+      hidden += set.clusters[by_depth[i]].triangle_count;
   }
   return static_cast<double>(hidden) / static_cast<double>(std::max<std::uint64_t>(1, drawn_triangles));
 }
@@ -216,10 +214,10 @@ void plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates
   for (std::size_t i = 0; i < drawn.size(); ++i) drawn[i] = keyed[i].second;
   // Occluders nearest first: at least 1/256 of the drawn triangles, then until their screen boxes
   // touch 90% of the cells the drawn clusters' boxes touch, at most 1/8.
-  CellGrid cells(view);
-  for (const std::uint32_t k : drawn) cells.mark(plan.reach[k], cells.drawn);
+  const CellGrid grid(view);
+  std::vector<std::uint8_t> drawn_cells(grid.size(), 0), occluder_cells(grid.size(), 0);
   std::size_t union_cells = 0;
-  for (const std::uint8_t c : cells.drawn) union_cells += c;
+  for (const std::uint32_t k : drawn) union_cells += grid.mark(plan.reach[k], drawn_cells);
   std::size_t covered = 0;
   std::uint64_t triangles = 0;
   for (std::size_t i = 0; i < candidates; ++i) {
@@ -229,18 +227,22 @@ void plan_occlusion(const ClusterSet& set, const std::vector<ClusterFate>& fates
       break;
     plan.occluders.push_back(k);
     triangles += set.clusters[k].triangle_count;
-    covered += cells.mark(plan.reach[k], cells.occluded);
+    covered += grid.mark(plan.reach[k], occluder_cells);
   }
-  plan.hidden_share = hidden_share(set, drawn, plan.occluders.size(), plan.reach, view, drawn_triangles);
+  plan.hidden_share = hidden_share(set, drawn, plan.occluders.size(), plan.reach, grid, drawn_triangles);
   plan.run = plan.occluders.size() < drawn.size() &&
              (mode == OcclusionMode::Always || (enough_triangles && plan.hidden_share >= kAutoHiddenShare));
-  if (!plan.run) plan.occluders.clear();
+  if (!plan.run) {
+    plan.occluders.clear();
+    return;
+  }
+  plan.is_occluder.assign(count, 0);
+  for (const std::uint32_t k : plan.occluders) plan.is_occluder[k] = 1;
 }
 
 std::uint64_t cull_occluded(const ClusterSet& set, const OcclusionPlan& plan, const OccluderDepth& depth,
                             std::vector<ClusterFate>& fates, std::uint64_t* triangles) {
-  std::vector<std::uint8_t> occluder(set.clusters.size(), 0);
-  for (const std::uint32_t k : plan.occluders) occluder[k] = 1;
+  const std::vector<std::uint8_t>& occluder = plan.is_occluder;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, set.clusters.size(), 256),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t k = range.begin(); k < range.end(); ++k)

@@ -73,6 +73,7 @@ struct OcclusionPlan {
   bool run = false;                         // Auto: the drawn clusters overlap enough
   double hidden_share = 0.0;                 // of the drawn triangles the occluders might hide (estimate)
   std::vector<std::uint32_t> occluders;      // cluster indices, nearest first
+  std::vector<std::uint8_t> is_occluder;     // per cluster: 1 for those (when run)
   std::vector<ClusterReach> reach;           // per cluster (only the drawn ones' are this frame's)
 };
 

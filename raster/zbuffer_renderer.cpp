@@ -107,7 +107,6 @@ struct ZBufferRenderer::Impl {
   void transform_clusters(const Scene& scene, const ClusterSet& set, Keep keep) {
     if (!partial_vertices) return;
     const auto start = Clock::now();
-    vertex_blocks.assign(vertex_blocks.size(), 0);
     mark_vertex_blocks(set, keep, vertex_blocks);
     transform_vertex_blocks(scene, front, vertex_blocks, vertex_done);
     vertex_ms += elapsed_ms(start);
@@ -127,8 +126,7 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
     occlusion.occlusion_ms = elapsed_ms(start);
     return;
   }
-  std::vector<std::uint8_t> is_occluder(set.clusters.size(), 0);
-  for (const std::uint32_t k : plan.occluders) is_occluder[k] = 1;
+  const std::vector<std::uint8_t>& is_occluder = plan.is_occluder;
   mark_clusters(set, [&](std::size_t k) { return is_occluder[k] != 0; }, occluder_bits);
   transform_clusters(scene, set, [&](std::size_t k) { return is_occluder[k] != 0; });
   ledger.reserve(static_cast<std::uint64_t>(grid.count()) * sizeof(binned::TileContents) +
@@ -356,7 +354,6 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   if (m.partial_vertices) {
     prepare_front_end_view(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
     m.vertex_done.assign((scene.vertices.size() + 64 * kVertexBlock - 1) / (64 * kVertexBlock), 0);
-    m.vertex_blocks.assign(m.vertex_done.size(), 0);
   } else {
     prepare_front_end(scene, camera, options.subpixel_bits, options.cull, setup_functions(isa), m.front);
   }
