@@ -39,7 +39,7 @@ add_library(sightline_app_commands STATIC
 )
 add_library(sightline::app_commands ALIAS sightline_app_commands)
 target_link_libraries(sightline_app_commands
-  PUBLIC sightline_library sightline_build_settings nlohmann_json::nlohmann_json
+  PUBLIC sightline_internal sightline_build_settings nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 fmt::fmt TBB::tbb PkgConfig::FFTW)
 
 # The survey's MPI transport: only this file uses MPI (its C API).

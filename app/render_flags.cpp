@@ -30,7 +30,7 @@ CLI::Option* add_choice_option(CLI::App& command, const std::string& flag, T& ta
 }  // namespace
 
 void add_raster_flags(CLI::App& command, RenderOptions& options) {
-  add_choice_option(command, "--raster", options.raster, {{"fast", RasterPath::Fast}, {"reference", RasterPath::Reference}},
+  add_choice_option(command, "--raster", options.experimental.raster, {{"fast", RasterPath::Fast}, {"reference", RasterPath::Reference}},
                     "Z-buffer path: fast (tiled, SIMD, threads) or reference (the exact scalar loop); "
                     "both give identical id and depth buffers")
       ->default_str("fast");
@@ -92,7 +92,8 @@ std::uint64_t memory_budget_bytes(double flag_mib) {
     char* end = nullptr;
     const double mb = std::strtod(env, &end);
     if (end == env || *end != '\0' || !(mb > 0.0) || mb > 1e12)
-      throw Error("SIGHTLINE_MEMORY_LIMIT_MB", fmt::format("'{}' is not a positive number of MiB", env));
+      throw Error(ErrorKind::InvalidArgument, "SIGHTLINE_MEMORY_LIMIT_MB",
+                  fmt::format("'{}' is not a positive number of MiB", env));
     return static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
   }
   return 0;
@@ -102,10 +103,12 @@ void apply_environment(RenderOptions& options) {
   if (options.memory_budget_bytes == 0) options.memory_budget_bytes = memory_budget_bytes(0.0);
   if (const char* env = std::getenv("SIGHTLINE_RASTER_ISA"); env && *env) {
     const std::optional<RasterIsa> isa = raster::parse_isa(env);
-    if (!isa) throw Error("SIGHTLINE_RASTER_ISA", fmt::format("unknown instruction set '{}' (known: auto, scalar, avx2, avx512)", env));
+    if (!isa)
+      throw Error(ErrorKind::InvalidArgument, "SIGHTLINE_RASTER_ISA",
+                  fmt::format("unknown instruction set '{}' (known: auto, scalar, avx2, avx512)", env));
     if (!raster::isa_supported(*isa))
-      throw Error("SIGHTLINE_RASTER_ISA", fmt::format("this CPU cannot run the {} kernels", env));
-    options.isa = *isa;
+      throw Error(ErrorKind::InvalidArgument, "SIGHTLINE_RASTER_ISA", fmt::format("this CPU cannot run the {} kernels", env));
+    options.experimental.isa = *isa;
   }
 }
 

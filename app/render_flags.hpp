@@ -31,7 +31,8 @@ Method method_from_name(const std::string& name, const std::string& flag);
 std::vector<Method> methods_to_check(const std::string& list, const std::string& flag);
 
 // The environment's settings applied to options: SIGHTLINE_MEMORY_LIMIT_MB (memory budget),
-// SIGHTLINE_RASTER_ISA (scalar|avx2|avx512|auto). Throws Error naming the variable for a bad value.
+// SIGHTLINE_RASTER_ISA (scalar|avx2|avx512|auto). Throws Error(InvalidArgument, ...) naming the
+// variable for a bad value.
 void apply_environment(RenderOptions& options);
 
 // Adds --memory-limit MIB (the memory budget; overrides SIGHTLINE_MEMORY_LIMIT_MB) to a command.

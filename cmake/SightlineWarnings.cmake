@@ -40,6 +40,10 @@ function(sightline_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(sightline_${name} OBJECT ${ARG_SOURCES})
   target_link_libraries(sightline_${name} PRIVATE sightline_build_settings glm::glm ${ARG_DEPS})
+  # Hidden unless marked SL_API (include/sightline/export.hpp): the shared library exports the
+  # public API alone. The static sightline_internal made of the same objects serves the command,
+  # the tests and the benchmarks, which use the layers' internals.
+  set_target_properties(sightline_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   set_property(GLOBAL APPEND PROPERTY SIGHTLINE_LAYERS sightline_${name})
   set_property(GLOBAL APPEND PROPERTY SIGHTLINE_LAYER_DEPS ${ARG_DEPS})
 endfunction()

@@ -36,19 +36,19 @@ BspInfo info_of(const bsp::BspFileHeader& h) {
 
 BspTree::BspTree() = default;
 
-BspTree BspTree::build(const Scene& scene, const BspBuildOptions& options, const Progress& progress) {
-  MemoryLedger ledger(options.memory_budget_bytes);
-  return BspTreeAccess::build(scene, options, progress, ledger);
-}
-
-BspTree BspTreeAccess::build(const Scene& scene, const BspBuildOptions& options, const Progress& progress,
-                             MemoryLedger& ledger) {
+std::shared_ptr<const bsp::Tree> engine::build_bsp_tree(const Scene& scene, const BspBuildOptions& options,
+                                                        const Progress& progress, MemoryLedger& ledger) {
   bsp::BuildProgress counters;
   bsp::BuildOptions build_options{options, &counters, &ledger};
-  BspTree out;
-  out.tree_ = std::make_shared<const bsp::Tree>(engine::run_with_progress(
+  return std::make_shared<const bsp::Tree>(engine::run_with_progress(
       progress, counters.cancel, scene.source.string() + ": BSP build", [&] { return bsp::build_tree(scene, build_options); },
       [&] { return std::pair{counters.placed.load(), counters.total.load()}; }));
+}
+
+BspTree BspTree::build(const Scene& scene, const BspBuildOptions& options, const Progress& progress) {
+  MemoryLedger ledger(options.memory_budget_bytes);
+  BspTree out;
+  out.tree_ = engine::build_bsp_tree(scene, options, progress, ledger);
   out.scene_triangles_ = scene.triangles.size();
   out.scene_vertices_ = scene.vertices.size();
   return out;
@@ -74,12 +74,12 @@ BspTree BspTree::from_bytes(std::span<const std::uint8_t> bytes, const Scene& sc
 BspInfo BspTree::read_info(const std::filesystem::path& path) { return info_of(bsp::read_bsp_header(path)); }
 
 void BspTree::save(const std::filesystem::path& path) const {
-  if (empty()) throw Error(path.string(), "there is no tree to save (an empty BspTree)");
+  if (empty()) throw Error(ErrorKind::InvalidArgument, path.string(), "there is no tree to save (an empty BspTree)");
   bsp::write_bsp_file(*tree_, scene_triangles_, scene_vertices_, path);
 }
 
 std::vector<std::uint8_t> BspTree::to_bytes() const {
-  if (empty()) throw Error("BspTree", "there is no tree to encode (an empty BspTree)");
+  if (empty()) throw Error(ErrorKind::InvalidArgument, "BspTree", "there is no tree to encode (an empty BspTree)");
   std::ostringstream out(std::ios::binary);
   bsp::write_bsp(*tree_, scene_triangles_, scene_vertices_, out);
   const std::string bytes = std::move(out).str();

@@ -22,19 +22,21 @@ Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes) const {
   validate_camera(camera, "camera");
   MemoryLedger ledger(memory_budget_bytes);
-  return renderer_->impl().ray_caster(&ledger).render(camera, nullptr, &ledger);
+  return renderer_->state_->ray_caster(&ledger).render(camera, nullptr, &ledger);
 }
 
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
                                  std::size_t max_listed_errors) const {
   validate_camera(camera, "camera");
   if (subpixel_bits < 1 || subpixel_bits > kMaxSubpixelBits)
-    throw Error("subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
+    throw Error(ErrorKind::InvalidArgument, "subpixel_bits",
+                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
   if (frame.width != camera.width || frame.height != camera.height || frame.id.size() != frame.pixel_count() ||
       frame.depth.size() != frame.pixel_count())
-    throw Error("frame", fmt::format("a {}x{} frame (with {} ids, {} depths) does not match the {}x{} camera", frame.width,
-                                     frame.height, frame.id.size(), frame.depth.size(), camera.width, camera.height));
-  const raycast::RayCaster& caster = renderer_->impl().ray_caster();
+    throw Error(ErrorKind::InvalidArgument, "frame",
+                fmt::format("a {}x{} frame (with {} ids, {} depths) does not match the {}x{} camera", frame.width,
+                            frame.height, frame.id.size(), frame.depth.size(), camera.width, camera.height));
+  const raycast::RayCaster& caster = renderer_->state_->ray_caster();
   Frame own;
   if (!reference) {
     own = caster.render(camera);
@@ -46,7 +48,7 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
 
 MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptions& options, const Frame* reference) const {
   const Scene& scene = renderer_->scene();
-  const Renderer::Impl& impl = renderer_->impl();
+  const engine::RendererState& impl = *renderer_->state_;
   Frame own;
   if (!reference) {
     own = this->reference(camera, options.render.memory_budget_bytes);

@@ -18,15 +18,15 @@
 #include "raster/warnock.hpp"
 #include "raycast/supersample_raycast.hpp"
 
-namespace sightline {
+namespace sightline::engine {
 namespace {
 
 raster::ZBufferOptions zbuffer_options(const RenderOptions& o, MemoryLedger& ledger) {
   raster::ZBufferOptions z;
   z.subpixel_bits = o.subpixel_bits;
   z.cull = o.cull;
-  z.path = o.raster;
-  z.isa = o.isa;
+  z.path = o.experimental.raster;
+  z.isa = o.experimental.isa;
   z.resolve_colors = o.color;
   z.depth_format = o.depth_format;
   z.ledger = &ledger;
@@ -35,11 +35,11 @@ raster::ZBufferOptions zbuffer_options(const RenderOptions& o, MemoryLedger& led
 
 raster::SurfaceOptions surface_options(const RenderOptions& o, MemoryLedger& ledger) { return {o.subpixel_bits, o.cull, &ledger}; }
 
-ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, Frame& frame,
+ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, const RenderOptions& o, Frame& frame,
                             MemoryLedger& ledger) {
   raster::ZBufferOptions z = zbuffer_options(o, ledger);
   ZBufferStats s;
-  if (o.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
+  if (o.experimental.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
     frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
     if (!o.color) frame.color.clear();
     return s;
@@ -57,21 +57,21 @@ ZBufferStats render_zbuffer(const Renderer::Impl& impl, const Camera& camera, co
   return s;
 }
 
-PainterStats render_bsp(const Renderer::Impl& impl, const Camera& camera, const RenderOptions& o, RenderResult& result,
+PainterStats render_bsp(const RendererState& impl, const Camera& camera, const RenderOptions& o, RenderResult& result,
                         MemoryLedger& ledger) {
   // The frame and canvas are held back while the tree is (perhaps) built, so that a budget too
   // small for the picture is said before seconds of building, not after.
   const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
   const std::uint64_t picture = frame_bytes(camera.width, camera.height) + pixels * (sizeof(float) + sizeof(glm::vec3));
   ledger.reserve(picture, fmt::format("the painter's {}x{} frame and canvas", camera.width, camera.height));
-  const BspTree tree = impl.bsp_tree({}, &ledger);
+  const std::shared_ptr<const bsp::Tree> tree = impl.bsp_tree({}, &ledger);
   ledger.try_add(-static_cast<std::int64_t>(picture));  // render_painter counts them itself
   bsp::PainterOptions p;
   p.subpixel_bits = o.subpixel_bits;
   p.cull = o.cull;
   p.ledger = &ledger;
   PainterStats s;
-  result.frame = bsp::render_painter(*impl.scene, tree.tree(), camera, p, &s, o.record_layers ? &result.layers : nullptr);
+  result.frame = bsp::render_painter(*impl.scene, *tree, camera, p, &s, o.record_layers ? &result.layers : nullptr);
   result.composited = true;
   return s;
 }
@@ -80,11 +80,14 @@ PainterStats render_bsp(const Renderer::Impl& impl, const Camera& camera, const 
 
 void validate_render_options(const RenderOptions& o) {
   if (o.subpixel_bits < 1 || o.subpixel_bits > kMaxSubpixelBits)
-    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, o.subpixel_bits));
-  if (o.threads < 0) throw Error("RenderOptions::threads", fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
+                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, o.subpixel_bits));
+  if (o.threads < 0)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::threads",
+                fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
-void render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
+void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);
@@ -129,7 +132,7 @@ void render_method(const Renderer::Impl& impl, const Camera& camera, Method meth
   r.stats.memory_bytes = ledger.peak();
 }
 
-AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,
+AntialiasResult render_antialiased(const RendererState& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& o) {
   validate_filter(aa.filter);
   if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
@@ -138,9 +141,9 @@ AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& cam
   MemoryLedger ledger(o.memory_budget_bytes);
   AntialiasResult result;
   if (aa.exact) {
-    const BspTree tree = impl.bsp_tree({}, &ledger);
+    const std::shared_ptr<const bsp::Tree> tree = impl.bsp_tree({}, &ledger);
     ExactCoverageStats s;
-    bsp::CoverageImage image = bsp::render_exact_coverage(scene, tree.tree(), camera, {aa.filter, o.cull, &ledger}, &s);
+    bsp::CoverageImage image = bsp::render_exact_coverage(scene, *tree, camera, {aa.filter, o.cull, &ledger}, &s);
     result.image = {image.width, image.height, std::move(image.color)};
     result.stats.exact = s;
   } else {
@@ -160,4 +163,4 @@ AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& cam
   return result;
 }
 
-}  // namespace sightline
+}  // namespace sightline::engine

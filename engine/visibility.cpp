@@ -101,7 +101,7 @@ FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> c
     if (progress && !progress(done.load(), cameras.size())) cancel.store(true);
   };
   FramePool frames;
-  run_on_threads(options.threads, [&] {
+  engine::run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cameras.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i < r.end() && !cancel.load(); ++i) {
         std::unique_ptr<RenderResult> rendered = frames.take();

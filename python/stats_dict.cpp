@@ -118,9 +118,14 @@ struct DetailDict {
     d["polygons"] = polygons;
     d["paint"] = dict_of(s.paint);
     SL_FIELD(d, s, pairs_examined);
-    py::list passed;
-    for (int i = 1; i <= 6; ++i) passed.append(s.passed_test[i]);
-    d["passed_test"] = passed;  // [0] is test 1 (depth) ... [5] is test 6
+    py::dict proved_by;
+    SL_FIELD(proved_by, s.proved_by, depth);
+    SL_FIELD(proved_by, s.proved_by, bounds);
+    SL_FIELD(proved_by, s.proved_by, behind_plane);
+    SL_FIELD(proved_by, s.proved_by, in_front_of_plane);
+    SL_FIELD(proved_by, s.proved_by, projections_disjoint);
+    SL_FIELD(proved_by, s.proved_by, behind_over_overlap);
+    d["proved_by"] = proved_by;
     SL_FIELD(d, s, reordered);
     SL_FIELD(d, s, splits);
     SL_FIELD(d, s, painted);

@@ -45,8 +45,14 @@ sightline_layer(raster
 
 # Only the image I/O module links OpenImageIO (its ~250 libraries are most of a second at start-up);
 # raster/image_io.cpp opens it on first use. Built and installed beside libsightline.so.
-add_library(sightline_image_io MODULE image_io_oiio.cpp)
-target_link_libraries(sightline_image_io PRIVATE sightline_library sightline_build_settings glm::glm fmt::fmt PkgConfig::OIIO)
+# It compiles the few core sources it uses instead of linking libsightline.so, whose internals are
+# hidden: the command, statically linked, opens it too, and must not load a second engine.
+add_library(sightline_image_io MODULE image_io_oiio.cpp ../core/composite.cpp ../core/output_file.cpp ../core/error.cpp
+  ../core/shading.cpp)
+set_target_properties(sightline_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(sightline_image_io PRIVATE sightline_build_settings glm::glm fmt::fmt TBB::tbb PkgConfig::OIIO)
+# Every symbol it needs is linked in (else dlopen would fail at the first PNG, not the build).
+target_link_options(sightline_image_io PRIVATE -Wl,--no-undefined)
 set_target_properties(sightline_image_io PROPERTIES
   OUTPUT_NAME sightline_image_io
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

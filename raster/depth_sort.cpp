@@ -16,6 +16,18 @@
 namespace sightline::raster {
 namespace {
 
+// The counter of proof `test` (proof_p_cannot_hide_q's 1..6, in the order the tests are tried).
+std::uint64_t& proof_counter(DepthSortProofs& proofs, int test) {
+  switch (test) {
+    case 1: return proofs.depth;
+    case 2: return proofs.bounds;
+    case 3: return proofs.behind_plane;
+    case 4: return proofs.in_front_of_plane;
+    case 5: return proofs.projections_disjoint;
+    default: return proofs.behind_over_overlap;
+  }
+}
+
 using Clock = StageClock;
 
 struct Item {
@@ -329,8 +341,8 @@ std::vector<std::size_t> DepthSorter::run() {
   std::uint64_t passes = 0;
   while (!pending_.empty() || !sorted_.empty()) {
     if (++passes > pass_budget)
-      throw Error("depth sort", fmt::format("no progress after {} passes ({} painted, {} moves, {} splits)", passes,
-                                            order.size(), stats_.reordered, stats_.splits));
+      throw InternalError(fmt::format("depth sort: no progress after {} passes ({} painted, {} moves, {} splits)",
+                                      passes, order.size(), stats_.reordered, stats_.splits));
     const bool from_pending = !pending_.empty();
     const std::size_t p = from_pending ? pending_.back() : sorted_.front();
     // The polygons P may have to wait for: the rest of the pending stack, then the sorted list
@@ -344,7 +356,7 @@ std::vector<std::size_t> DepthSorter::run() {
     for (const std::size_t q : candidates) {
       ++stats_.pairs_examined;
       if (const int test = proof_p_cannot_hide_q(items_[p], items_[q])) {
-        ++stats_.passed_test[test];
+        ++proof_counter(stats_.proved_by, test);
         continue;
       }
       // P may hide Q. Q goes first if it cannot hide P, unless it was moved before (a cycle).
@@ -366,8 +378,9 @@ std::vector<std::size_t> DepthSorter::run() {
       const auto [victim, cutter] = choose_split(p, q);
       if (victim == SIZE_MAX) continue;  // touching only (coplanar or sharing an edge): any order is right
       if (stats_.splits >= split_budget)
-        throw Error("depth sort", fmt::format("more than {} splits for {} polygons; the scene is pathological for depth sort",
-                                              split_budget, initial.size()));
+        throw Error(ErrorKind::BudgetExceeded, "depth sort",
+                    fmt::format("more than {} splits for {} polygons; the scene is pathological for depth sort",
+                                split_budget, initial.size()));
       const std::vector<std::size_t> pieces =
           split(items_[victim], polygons_[items_[cutter].polygon].plane, polygons_[items_[cutter].polygon].id);
       remove_unpainted(victim);

@@ -28,8 +28,8 @@
 
 namespace sightline::raster {
 
-// Renders by depth sort. Throws Error when splitting runs away (more than 16x the input polygons
-// plus 4096), which only a pathological scene can cause.
+// Renders by depth sort. Throws Error(BudgetExceeded, "depth sort", ...) when splitting runs away
+// (more than 16x the input polygons plus 4096), which only a pathological scene can cause.
 Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceOptions& options,
                         DepthSortStats* stats = nullptr);
 

@@ -6,6 +6,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <fmt/format.h>
 #include <mutex>
@@ -32,12 +33,15 @@ fs::path own_directory() {
 }
 
 const ImageIoModule* open_module(std::string& failure) {
-  const fs::path beside = own_directory() / detail::kImageIoModuleFile;
-  // Beside the library first; else wherever the dynamic loader's search path has one.
+  // SIGHTLINE_IMAGE_IO_MODULE names the module to open instead (packagers, and the test of a
+  // missing module); else beside the library (or the statically linked program) first, then
+  // wherever the dynamic loader's search path has one (the program's RUNPATH: ../lib, the build tree).
+  const char* chosen = std::getenv("SIGHTLINE_IMAGE_IO_MODULE");
+  const fs::path beside = chosen != nullptr && *chosen != '\0' ? fs::path(chosen) : own_directory() / detail::kImageIoModuleFile;
   void* handle = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     failure = dlerror();
-    handle = dlopen(detail::kImageIoModuleFile, RTLD_NOW | RTLD_LOCAL);
+    if (chosen == nullptr || *chosen == '\0') handle = dlopen(detail::kImageIoModuleFile, RTLD_NOW | RTLD_LOCAL);
   }
   if (handle == nullptr) return nullptr;
   using Entry = const ImageIoModule* (*)();
@@ -63,7 +67,8 @@ const ImageIoModule& image_io(const fs::path& path) {
   if (module == nullptr) {
     std::string failure;
     module = open_module(failure);
-    if (module == nullptr) throw Error(path.string(), "image I/O is unavailable (OpenImageIO module): " + failure);
+    if (module == nullptr)
+      throw Error(ErrorKind::FileIo, path.string(), "image I/O is unavailable (OpenImageIO module): " + failure);
   }
   return *module;
 }
@@ -77,7 +82,8 @@ bool is_exr(const fs::path& path) {
 }  // namespace
 
 void write_color_image(const Frame& frame, const fs::path& path) {
-  if (frame.color.size() != frame.pixel_count()) throw Error(path.string(), "the frame has no colour (rendered without it)");
+  if (frame.color.size() != frame.pixel_count())
+    throw Error(ErrorKind::InvalidArgument, path.string(), "the frame has no colour (rendered without it)");
   if (is_exr(path))
     detail::write_linear_exr(frame, path);
   else

@@ -35,7 +35,8 @@ std::uint64_t parse_hex64(const Json& j, const std::string& subject, const char*
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || s.empty()) throw Error(subject, fmt::format("{}: '{}' is not a hexadecimal digest", field, s));
+  if (used != s.size() || s.empty())
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("{}: '{}' is not a hexadecimal digest", field, s));
   return v;
 }
 
@@ -65,10 +66,10 @@ std::uint64_t view_count(const SurveyPlan& plan) {
 
 std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std::uint64_t* content_hash) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "cannot open the camera file");
+  if (!in) throw Error(ErrorKind::FileIo, path.string(), "cannot open the camera file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw Error(path.string(), "cannot read the camera file");
+  if (in.bad()) throw Error(ErrorKind::FileIo, path.string(), "cannot read the camera file");
   const std::string text = buffer.str();
   if (content_hash) {
     ContentHasher hasher;
@@ -86,7 +87,7 @@ std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std
     if (line.find_first_not_of(" \t") != std::string::npos) lines.push_back({number, std::move(line)});
     at = end + 1;
   }
-  if (lines.empty()) throw Error(path.string(), "no camera lines (one camera JSON per line)");
+  if (lines.empty()) throw Error(ErrorKind::FileFormat, path.string(), "no camera lines (one camera JSON per line)");
   return lines;
 }
 
@@ -99,19 +100,21 @@ void bind_plan_to_scene(SurveyPlan& plan, const Scene& scene, std::uint64_t bsp_
 }
 
 void validate_plan(const SurveyPlan& plan) {
-  if (plan.methods.empty()) throw Error("survey", "methods: give at least one method");
+  if (plan.methods.empty()) throw Error(ErrorKind::InvalidArgument, "survey", "methods: give at least one method");
   if (plan.width < 1 || plan.height < 1 || plan.width > kMaxImageSide || plan.height > kMaxImageSide)
-    throw Error("survey", fmt::format("image size: {}x{} is outside 1..{}", plan.width, plan.height, kMaxImageSide));
+    throw Error(ErrorKind::InvalidArgument, "survey",
+                fmt::format("image size: {}x{} is outside 1..{}", plan.width, plan.height, kMaxImageSide));
   if (plan.source == ViewSource::Cells) {
-    if (cell_count(plan) == 0) throw Error("survey", "cells: every count must be at least 1");
-    if (plan.samples_per_cell == 0) throw Error("survey", "samples_per_cell: must be at least 1");
+    if (cell_count(plan) == 0) throw Error(ErrorKind::InvalidArgument, "survey", "cells: every count must be at least 1");
+    if (plan.samples_per_cell == 0) throw Error(ErrorKind::InvalidArgument, "survey", "samples_per_cell: must be at least 1");
     const Bounds& r = plan.region;
     if (r.empty() || !(r.min.x < r.max.x && r.min.y < r.max.y && r.min.z < r.max.z))
-      throw Error("survey", "region: needs xmin < xmax, ymin < ymax and zmin < zmax");
+      throw Error(ErrorKind::InvalidArgument, "survey", "region: needs xmin < xmax, ymin < ymax and zmin < zmax");
     if (plan.width != plan.height)
-      throw Error("survey", fmt::format("image size: cube faces are square, got {}x{}", plan.width, plan.height));
+      throw Error(ErrorKind::InvalidArgument, "survey",
+                  fmt::format("image size: cube faces are square, got {}x{}", plan.width, plan.height));
   }
-  if (view_count(plan) == 0) throw Error("survey", "no views to survey");
+  if (view_count(plan) == 0) throw Error(ErrorKind::InvalidArgument, "survey", "no views to survey");
 }
 
 Json plan_to_json(const SurveyPlan& plan, bool with_lines) {
@@ -147,7 +150,7 @@ Json plan_to_json(const SurveyPlan& plan, bool with_lines) {
   j["check"] = plan.check;
   j["subpixel_bits"] = plan.render.subpixel_bits;
   j["cull"] = cull_name(plan.render.cull);
-  j["raster"] = plan.render.raster == RasterPath::Fast ? "fast" : "reference";
+  j["raster"] = plan.render.experimental.raster == RasterPath::Fast ? "fast" : "reference";
   j["scene_hash"] = hex64(plan.scene_hash);
   j["triangles"] = plan.triangles;
   j["scene_bounds"] = bounds_json(plan.scene_bounds);
@@ -178,7 +181,7 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
       p.test_points = j.at("test_points").get<std::uint32_t>();
       p.seed = j.at("seed").get<std::uint64_t>();
     } else {
-      throw Error(subject, fmt::format("source: unknown view source '{}'", source));
+      throw Error(ErrorKind::FileFormat, subject, fmt::format("source: unknown view source '{}'", source));
     }
     p.width = j.at("width").get<int>();
     p.height = j.at("height").get<int>();
@@ -186,20 +189,20 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
     p.methods.clear();
     for (const Json& m : j.at("methods")) {
       const auto method = parse_method(m.get<std::string>());
-      if (!method) throw Error(subject, fmt::format("methods: unknown method '{}'", m.get<std::string>()));
+      if (!method) throw Error(ErrorKind::FileFormat, subject, fmt::format("methods: unknown method '{}'", m.get<std::string>()));
       p.methods.push_back(*method);
     }
     p.check = j.at("check").get<bool>();
     p.render.subpixel_bits = j.at("subpixel_bits").get<int>();
     const std::string cull = j.at("cull").get<std::string>();
     p.render.cull = cull == "on" ? CullMode::On : cull == "off" ? CullMode::Off : CullMode::Auto;
-    p.render.raster = j.at("raster").get<std::string>() == "reference" ? RasterPath::Reference : RasterPath::Fast;
+    p.render.experimental.raster = j.at("raster").get<std::string>() == "reference" ? RasterPath::Reference : RasterPath::Fast;
     p.scene_hash = parse_hex64(j.at("scene_hash"), subject, "scene_hash");
     p.triangles = j.at("triangles").get<std::uint64_t>();
     p.scene_bounds = bounds_from(j.at("scene_bounds"));
     p.bsp_hash = parse_hex64(j.at("bsp_hash"), subject, "bsp_hash");
   } catch (const nlohmann::json::exception& e) {
-    throw Error(subject, std::string("not a survey plan: ") + e.what());
+    throw Error(ErrorKind::FileFormat, subject, std::string("not a survey plan: ") + e.what());
   }
   return p;
 }

@@ -70,8 +70,8 @@ inline constexpr int kCubeFaces = 6;
 std::uint64_t view_count(const SurveyPlan& plan);
 std::uint64_t cell_count(const SurveyPlan& plan);
 
-// The non-blank lines of a camera file (JSON Lines). Throws Error(path, ...) when it cannot be read
-// or has no camera line.
+// The non-blank lines of a camera file (JSON Lines). Throws Error(FileIo, path, ...) when it cannot
+// be read, Error(FileFormat, path, ...) when it has no camera line.
 std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std::uint64_t* content_hash = nullptr);
 
 // Binds a plan to its scene: the geometry digest, triangle count and bounds, the region of the
@@ -79,12 +79,13 @@ std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std
 // identity when bsp is a method (bsp_digest(tree), else 0).
 void bind_plan_to_scene(SurveyPlan& plan, const Scene& scene, std::uint64_t bsp_digest);
 
-// Throws Error("survey", ...) naming the field when the plan cannot run: no views, a zero cell
-// count, an empty or inverted region, cube faces that are not square, no methods.
+// Throws Error(InvalidArgument, "survey", ...) naming the field when the plan cannot run: no
+// views, a zero cell count, an empty or inverted region, cube faces that are not square, no methods.
 void validate_plan(const SurveyPlan& plan);
 
 // The plan as JSON and back. with_lines false leaves the camera lines out (survey.json keeps the
-// file's name and digest); plan_from_json throws Error(subject, ...) for a missing or mistyped field.
+// file's name and digest); plan_from_json throws Error(FileFormat, subject, ...) for a missing or
+// mistyped field.
 nlohmann::ordered_json plan_to_json(const SurveyPlan& plan, bool with_lines);
 SurveyPlan plan_from_json(const nlohmann::ordered_json& json, const std::string& subject);
 

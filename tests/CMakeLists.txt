@@ -7,7 +7,7 @@ set(SIGHTLINE_TEST_SCALE 1 CACHE STRING "Multiplier for randomized test case cou
 function(sightline_test_executable name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name}_tests ${ARG_SOURCES})
-  target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} sightline_library sightline_build_settings GTest::gtest GTest::gtest_main
+  target_link_libraries(${name}_tests PRIVATE ${ARG_DEPS} sightline_internal sightline_build_settings GTest::gtest GTest::gtest_main
                         Threads::Threads)
   target_compile_definitions(${name}_tests PRIVATE
     SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -33,3 +33,4 @@ add_subdirectory(app)
 add_subdirectory(package)
 add_subdirectory(layering)
 add_subdirectory(python)
+add_subdirectory(docs)

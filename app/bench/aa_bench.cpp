@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <sstream>
 
 #include <sightline/renderer.hpp>
 
@@ -13,6 +14,7 @@
 #include "app/bsp_cache.hpp"
 #include "app/output_file.hpp"
 #include "app/scene_input.hpp"
+#include "bsp/bsp_file.hpp"
 #include "bsp/exact_coverage.hpp"
 #include "core/sample_pattern.hpp"
 #include <sightline/scene.hpp>
@@ -46,7 +48,7 @@ void measure(const LinearImage& image, const bsp::CoverageImage& exact, AaPoint&
 }  // namespace
 
 AaBenchResult run_aa_bench(const AaBenchOptions& options) {
-  Renderer renderer(load_scene(options.scene));
+  Renderer renderer(app::load_input_scene(options.scene));
   const Scene& scene = renderer.scene();
   const app::ChosenCamera chosen = app::choose_camera(scene, options.camera, options.width, options.height);
   const Camera& camera = chosen.camera;
@@ -55,11 +57,15 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   AaBenchResult result{{}, camera.width, camera.height, 0, scene.triangles.size(), chosen.name};
 
   // The ground truth, timed like the others (its edge mask is the exact coverage's own).
-  const BspTree tree = renderer.bsp();
+  // The exact coverage is the layer's own function (for its edge mask), so it takes the layer's
+  // tree: the public handle's bytes read back, once and untimed.
+  const std::vector<std::uint8_t> bytes = renderer.bsp().to_bytes();
+  std::istringstream in(std::string(bytes.begin(), bytes.end()), std::ios::binary);
+  const bsp::Tree tree = bsp::read_bsp(in, bytes.size(), "BSP bytes", &scene);
   bsp::CoverageImage exact;
   std::vector<double> runs;
   for (int r = 0; r < options.repeat; ++r) {
-    runs.push_back(time_ms([&] { exact = bsp::render_exact_coverage(scene, tree.tree(), camera, {options.filter, CullMode::Auto}); }));
+    runs.push_back(time_ms([&] { exact = bsp::render_exact_coverage(scene, tree, camera, {options.filter, CullMode::Auto}); }));
   }
   result.edge_pixels = static_cast<std::size_t>(std::count(exact.edge.begin(), exact.edge.end(), 1));
   result.points.push_back({"exact", 0, "bsp", median(runs), 0.0, 0.0, 0.0});

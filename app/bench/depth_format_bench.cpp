@@ -107,7 +107,7 @@ std::vector<DepthFormatPoint> run_depth_format_bench(const DepthFormatBenchOptio
     }
     for (const DepthFormat format : raster::depth_formats()) {
       RenderOptions render_options;
-      render_options.raster = RasterPath::Reference;  // every format on the same path, so times compare
+      render_options.experimental.raster = RasterPath::Reference;  // every format on the same path, so times compare
       render_options.depth_format = format;
       DepthFormatPoint p{s.name, format, 0.0, 0, 0, 0, 0, 0.0, {}};
       if (s.ladder) p.errors_by_row.assign(s.parts.size(), 0);

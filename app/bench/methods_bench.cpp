@@ -29,7 +29,7 @@ std::vector<std::size_t> sizes(const MethodsBenchOptions& o) {
 // A bench method is a renderer name, or "zbuffer-reference" for the z-buffer's scalar path.
 Method method_and_options(const std::string& bench_method, RenderOptions& options) {
   if (bench_method == kZBufferReference) {
-    options.raster = RasterPath::Reference;
+    options.experimental.raster = RasterPath::Reference;
     return Method::ZBuffer;
   }
   return app::method_from_name(bench_method, "--methods");
@@ -87,13 +87,14 @@ std::vector<MethodPoint> run_methods_bench(const MethodsBenchOptions& options) {
           // The tree is precomputed for a static scene: built once here, its time reported apart.
           if (renderer_method == Method::Bsp) p.precompute_ms = time_ms([&] { renderer.prepare(Method::Bsp); });
           if (renderer_method == Method::RayCast) p.precompute_ms = bvh_ms;
-          if (renderer_method == Method::ZBuffer && render_options.raster == RasterPath::Fast)
+          if (renderer_method == Method::ZBuffer && render_options.experimental.raster == RasterPath::Fast)
             p.precompute_ms = time_ms([&] { renderer.prepare(Method::ZBuffer); });
           for (int r = 0; r < options.repeat; ++r) {
             runs.push_back(time_ms([&] { outcome = renderer.render(camera, renderer_method, render_options); }));
             if (runs.back() > 1e3 * options.budget_s) break;  // one slow run is measurement enough
           }
         } catch (const Error& e) {
+          if (e.kind() == ErrorKind::Internal) throw;  // a bug is not a limit
           // A documented limit (e.g. the BSP's fragment-explosion guard) ends this method's series.
           p.skipped = e.detail();
           points.push_back(p);

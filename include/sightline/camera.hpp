@@ -14,6 +14,8 @@
 #include <glm/vec3.hpp>
 #include <string>
 
+#include <sightline/export.hpp>
+
 namespace sightline {
 
 struct Camera {
@@ -38,10 +40,10 @@ struct CameraSpec {
 // Largest accepted image side, in pixels.
 inline constexpr int kMaxImageSide = 16384;
 
-// Throws Error(subject, ...) when the camera cannot produce an image: non-finite values,
+// Throws Error(InvalidArgument, subject, ...) when the camera cannot produce an image: non-finite values,
 // eye == target, up parallel to the view direction, fov outside (0, 180), near <= 0,
 // far <= near, or a width/height outside [1, kMaxImageSide].
-void validate_camera(const Camera& camera, const std::string& subject);
+SL_API void validate_camera(const Camera& camera, const std::string& subject);
 
 // Pinhole intrinsics and extrinsics in the OpenCV / Open3D convention:
 // - K = [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] in pixels, where (u, v) = (0, 0) is the centre of the
@@ -59,12 +61,12 @@ struct CameraIntrinsics {
 // fov_y_deg = 2 atan(height / (2 fy)). Sightline's pinhole has square pixels and its principal
 // point at the image centre, so K must have fx = fy (to a relative 1e-9) and
 // (cx, cy) = ((width - 1) / 2, (height - 1) / 2) (to 1e-6 pixels), and R must be a rotation
-// (orthonormal to 1e-6, determinant +1). Throws Error("intrinsics", ...) naming what differs, and
+// (orthonormal to 1e-6, determinant +1). Throws Error(InvalidArgument, "intrinsics", ...) naming what differs, and
 // what validate_camera throws.
-Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int width, int height, double near, double far);
+SL_API Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int width, int height, double near, double far);
 
 // The intrinsics and extrinsics of a camera (the inverse of camera_from_intrinsics).
 // Precondition: validate_camera(camera) passed.
-CameraIntrinsics intrinsics_of(const Camera& camera);
+SL_API CameraIntrinsics intrinsics_of(const Camera& camera);
 
 }  // namespace sightline

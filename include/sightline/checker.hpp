@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <sightline/camera.hpp>
+#include <sightline/export.hpp>
 #include <sightline/frame.hpp>
 #include <sightline/method.hpp>
 #include <sightline/options.hpp>
@@ -35,7 +36,7 @@ class Renderer;
 enum class PixelClass : std::uint8_t { Agree, Edge, DepthTie, Error };
 
 // "agree", "edge", "depth_tie", "error".
-const char* pixel_class_name(PixelClass c);
+SL_API const char* pixel_class_name(PixelClass c);
 
 struct ErrorPixel {
   int x = 0, y = 0;
@@ -55,7 +56,7 @@ struct ClassCounts {
   }
 };
 
-struct ComparisonStats {
+struct SL_API ComparisonStats {
   std::uint64_t pixels = 0;
   std::uint64_t covered_reference = 0;  // pixels the reference hit
   std::uint64_t agree = 0;              // same id (hit or miss)
@@ -84,7 +85,7 @@ struct FrameComparison {
 // 8-bit sRGB level (1/255), per channel. A pixel off by more than one level is explained by an
 // edge of a triangle either drew there or by a depth tie between consecutive layers; anything else
 // is unexplained (a blending or ordering bug).
-struct ColorStats {
+struct SL_API ColorStats {
   std::uint64_t pixels = 0;
   std::array<double, 3> max_levels{};     // largest |method - reference| per channel (R, G, B)
   std::array<double, 3> sum_sq_levels{};
@@ -104,7 +105,7 @@ struct MethodCheck {
   RenderStats render_stats;
 };
 
-struct ViewCheck {
+struct SL_API ViewCheck {
   std::string name;
   Camera camera;
   double reference_ms = 0.0;
@@ -121,15 +122,15 @@ struct CheckOptions {
   bool keep_reference = false;         // ViewCheck::reference
 };
 
-class Checker {
+class SL_API Checker {
  public:
   // Uses the renderer's scene and ray caster (its BVH is built on first use). The renderer must
   // outlive the checker. Every const member function may run on several threads at once.
   explicit Checker(const Renderer& renderer);
 
   // The reference frame: one Embree ray per pixel centre, depth refined in double. Throws
-  // Error("image" or "memory budget", ...) when the frame (and the BVH, on first use) would pass
-  // the budget (0: 80% of physical memory).
+  // Error(BudgetExceeded, "image" or "memory budget", ...) when the frame (and the BVH, on first use)
+  // would pass the budget (0: the default budget, sightline/memory.hpp).
   Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0) const;
 
   // Classifies `frame` (rendered from `camera` with `subpixel_bits` of snapping) against

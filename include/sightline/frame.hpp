@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include <sightline/export.hpp>
 #include <sightline/scene.hpp>
 
 namespace sightline {
@@ -48,11 +49,11 @@ struct LinearImage {
   std::vector<glm::dvec3> color;
 };
 
-// A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error("image", ...) when its
-// buffers alone would exceed the memory budget (0: 80% of RAM).
-Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes = 0);
+// A cleared frame: background colour, +inf depth, kNoHit ids. Throws Error(BudgetExceeded, "image", ...)
+// when its buffers alone would exceed the memory budget (0: the default, sightline/memory.hpp).
+SL_API Frame make_frame(int width, int height, std::uint64_t memory_budget_bytes = 0);
 
 // Number of pixels with a hit.
-std::size_t covered_pixels(const Frame& frame);
+SL_API std::size_t covered_pixels(const Frame& frame);
 
 }  // namespace sightline

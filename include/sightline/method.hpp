@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include <sightline/export.hpp>
+
 namespace sightline {
 
 enum class Method {
@@ -17,12 +19,12 @@ enum class Method {
 };
 
 // Every method, in the order the command lists them: zbuffer raycast bsp depthsort scanline warnock.
-const std::vector<Method>& all_methods();
+SL_API const std::vector<Method>& all_methods();
 
 // "zbuffer", "raycast", "bsp", "depthsort", "scanline", "warnock".
-std::string_view method_name(Method method);
+SL_API std::string_view method_name(Method method);
 
 // The method of a name (exactly as method_name spells it), or nullopt.
-std::optional<Method> parse_method(std::string_view name);
+SL_API std::optional<Method> parse_method(std::string_view name);
 
 }  // namespace sightline

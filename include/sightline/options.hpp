@@ -5,18 +5,13 @@
 
 #include <cstdint>
 
+#include <sightline/experimental.hpp>
+
 namespace sightline {
 
 // Back-face culling. Auto: only for closed, consistently oriented meshes the eye is outside of
 // (then it cannot change the image); On: the user asserts that for every mesh; Off: never.
 enum class CullMode { Auto, On, Off };
-
-// The z-buffer's path: the tiled SIMD renderer, or the scalar reference loop. Both give the same
-// id and depth buffers bit for bit.
-enum class RasterPath { Fast, Reference };
-
-// Instruction set of the fast z-buffer's kernels. Auto: the best this CPU runs.
-enum class RasterIsa { Auto, Scalar, Avx2, Avx512 };
 
 // What the z-buffer's depth buffer stores. InverseW (the engine's) is float32 1/w with larger =
 // nearer; the others model other pipelines (fixed-point and float32 z/w, float32 reversed z) and
@@ -59,13 +54,12 @@ struct AntiAliasing {
 struct RenderOptions {
   int subpixel_bits = kDefaultSubpixelBits;         // 1..16: fixed-point snapping of the rasterizers
   CullMode cull = CullMode::Auto;
-  RasterPath raster = RasterPath::Fast;             // z-buffer
-  RasterIsa isa = RasterIsa::Auto;                  // fast z-buffer kernels
   DepthFormat depth_format = DepthFormat::InverseW;  // z-buffer
   bool color = true;                                // false: ids and depth only (Frame::color left empty)
   bool record_layers = false;                       // bsp: every primitive drawn at each pixel, in order
   int threads = 0;                                  // worker threads; 0: all cores
-  std::uint64_t memory_budget_bytes = 0;            // what the work may allocate; 0: 80% of physical memory
+  std::uint64_t memory_budget_bytes = 0;            // what the work may allocate; 0: the default budget (sightline/memory.hpp)
+  ExperimentalRenderOptions experimental;           // benchmark and test knobs: never change a frame
 };
 
 // The ray caster (Embree): how the BVH is built and how primary rays are traced.
@@ -88,7 +82,7 @@ struct BspBuildOptions {
   std::uint32_t candidates = 5;      // K >= 1
   std::uint64_t seed = 1;
   double max_fragment_ratio = 16.0;  // fragments / input triangles before the build gives up
-  std::uint64_t memory_budget_bytes = 0;  // what the build may allocate; 0: 80% of physical memory
+  std::uint64_t memory_budget_bytes = 0;  // what the build may allocate; 0: the default budget (sightline/memory.hpp)
 };
 
 }  // namespace sightline

@@ -5,7 +5,7 @@
 //   sightline::Checker checker(renderer);
 //   auto view = checker.check_view("main", camera, sightline::all_methods());
 //
-// Layers, conventions and formats: README.md. Every header states its own contract.
+// Layers, conventions and formats: docs/ (cpp-api.md first). Every header states its own contract.
 #pragma once
 
 #include <sightline/bounds.hpp>

@@ -8,6 +8,7 @@
 #include <string>
 #include <variant>
 
+#include <sightline/export.hpp>
 #include <sightline/method.hpp>
 
 namespace sightline {
@@ -27,7 +28,7 @@ struct PredicateStats {
 };
 
 // What happened to primitives on their way to the rasterizer.
-struct PrimitiveStats {
+struct SL_API PrimitiveStats {
   std::uint64_t triangles_in = 0;
   std::uint64_t culled_backface = 0;   // skipped by back-face culling (fast z-buffer: also whole clusters)
   std::uint64_t rejected_outcode = 0;  // wholly outside one clip plane
@@ -61,7 +62,7 @@ struct BinningStats {
   std::string isa;                          // kernels used: "scalar", "avx2", "avx512"
 };
 
-// The fast z-buffer's clusters (raster/clusters.hpp): groups of nearby triangles of one mesh,
+// The fast z-buffer's clusters: groups of nearby triangles of one mesh,
 // skipped whole when they cannot write a pixel. Zero when the frame was drawn without them.
 struct ClusterStats {
   std::uint64_t clusters = 0;
@@ -80,7 +81,7 @@ struct ZBufferStats {
   PrimitiveStats primitives;
   std::uint64_t pixels_tested = 0;   // covered samples that reached the depth test
   std::uint64_t pixels_written = 0;  // samples that passed it
-  std::uint64_t exact_depth_ties = 0;  // depth tests within float32's tie bound, decided exactly (raster/depth_tie.hpp)
+  std::uint64_t exact_depth_ties = 0;  // depth tests within float32's tie bound, decided exactly (docs/exactness.md)
   bool fast_path = false;            // the tiled path ran (else the reference)
   BinningStats binning;              // fast path only
   ClusterStats clusters;             // fast path with clusters only
@@ -98,7 +99,7 @@ struct RayCastStats {
   std::uint64_t hits = 0;
 };
 
-struct TraversalStats {
+struct SL_API TraversalStats {
   std::uint64_t nodes_visited = 0;
   std::uint64_t subtrees_culled = 0;   // skipped by the frustum test
   std::uint64_t fragments_visited = 0;
@@ -124,11 +125,22 @@ struct ViewPolygonStats {
   std::uint64_t clipped_near = 0;  // crossed the near plane
 };
 
+// Which test first proved that polygon P cannot hide Q, per pair of the depth sort examined
+// (Newell's tests, in the order they are tried, and one beyond them).
+struct DepthSortProofs {
+  std::uint64_t depth = 0;                 // Q is wholly nearer than P
+  std::uint64_t bounds = 0;                // their screen bounding boxes do not overlap
+  std::uint64_t behind_plane = 0;          // P is wholly behind Q's plane
+  std::uint64_t in_front_of_plane = 0;     // Q is wholly in front of P's plane
+  std::uint64_t projections_disjoint = 0;  // an edge of one projection separates them
+  std::uint64_t behind_over_overlap = 0;   // P is behind Q over the overlap of their projections
+};
+
 struct DepthSortStats {
   ViewPolygonStats polygons;
   PrimitiveStats paint;
   std::uint64_t pairs_examined = 0;
-  std::uint64_t passed_test[7] = {};  // index 1..6: which test first proved the pair in order
+  DepthSortProofs proved_by;          // pairs found in order, by the test that proved it
   std::uint64_t reordered = 0;        // Q moved in front of P
   std::uint64_t splits = 0;           // polygons split to break a cycle
   std::uint64_t painted = 0;          // polygons painted (after splits)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <sightline/camera.hpp>
+#include <sightline/export.hpp>
 #include <sightline/frame.hpp>
 #include <sightline/method.hpp>
 #include <sightline/options.hpp>
@@ -17,11 +18,11 @@ namespace sightline {
 class Renderer;
 
 // The ids a frame shows, sorted, each once (kNoHit left out).
-std::vector<std::uint32_t> visible_triangles(const Frame& frame);
+SL_API std::vector<std::uint32_t> visible_triangles(const Frame& frame);
 
 // Adds one to counts[id] for every id the frame shows (each id once per frame).
 // Precondition: counts has an entry per scene triangle.
-void count_visible_triangles(const Frame& frame, std::span<std::uint32_t> counts);
+SL_API void count_visible_triangles(const Frame& frame, std::span<std::uint32_t> counts);
 
 struct FaceVisibility {
   std::uint64_t views = 0;
@@ -34,7 +35,7 @@ struct FaceVisibility {
 // at once on options.threads workers (0: all cores); the result does not depend on it. Progress
 // counts views finished: called on the calling thread after each view it renders and once at the
 // end (Cancelled when it returns false). Throws what Renderer::render throws.
-FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method = Method::ZBuffer,
+SL_API FaceVisibility visible_faces(const Renderer& renderer, std::span<const Camera> cameras, Method method = Method::ZBuffer,
                              const RenderOptions& options = {}, bool per_view = false, const Progress& progress = {});
 
 }  // namespace sightline

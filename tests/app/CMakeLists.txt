@@ -34,12 +34,10 @@ endif()
 target_compile_definitions(survey_process_tests PRIVATE SIGHTLINE_BINARY="$<TARGET_FILE:sightline>"
                                                         SIGHTLINE_MPIEXEC="${SIGHTLINE_TEST_MPIEXEC}")
 
-# The command run with its library copied away from the image I/O module.
+# The command run without its image I/O module.
 sightline_test_executable(image_module_process
   LABEL process
   SOURCES
     image_module_process_test.cpp)
 add_dependencies(image_module_process_tests sightline)
-target_compile_definitions(image_module_process_tests PRIVATE SIGHTLINE_BINARY="$<TARGET_FILE:sightline>"
-                                                              SIGHTLINE_LIBRARY="$<TARGET_FILE:sightline_library>"
-                                                              SIGHTLINE_LIBRARY_SONAME="$<TARGET_SONAME_FILE_NAME:sightline_library>")
+target_compile_definitions(image_module_process_tests PRIVATE SIGHTLINE_BINARY="$<TARGET_FILE:sightline>")

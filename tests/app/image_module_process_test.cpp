@@ -1,6 +1,6 @@
-// The image I/O module (raster/image_io_module_p.hpp) seen from the command: a libsightline
-// without its module beside it still writes EXR files (OpenEXR is linked), and a PNG is refused
-// with an error naming the file, never a crash.
+// The image I/O module (raster/image_io_module_p.hpp) seen from the command: without its module
+// (SIGHTLINE_IMAGE_IO_MODULE naming one that is not there) the command still writes EXR files
+// (OpenEXR is linked), and a PNG is refused with an error naming the file, never a crash.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -20,11 +20,10 @@ struct CommandRun {
   std::string output;
 };
 
-// Runs the command with libsightline taken from `library_dir` (LD_LIBRARY_PATH comes before the
-// build tree's RUNPATH), stdout and stderr together.
-CommandRun run_with_library_from(const fs::path& library_dir, const std::string& arguments, const fs::path& log) {
-  const std::string command = "LD_LIBRARY_PATH='" + library_dir.string() + "' '" SIGHTLINE_BINARY "' " + arguments + " >'" +
-                              log.string() + "' 2>&1 </dev/null";
+// Runs the command with the image I/O module looked for at `module` only, stdout and stderr together.
+CommandRun run_with_module(const fs::path& module, const std::string& arguments, const fs::path& log) {
+  const std::string command = "SIGHTLINE_IMAGE_IO_MODULE='" + module.string() + "' '" SIGHTLINE_BINARY "' " + arguments +
+                              " >'" + log.string() + "' 2>&1 </dev/null";
   CommandRun run;
   const int status = std::system(command.c_str());
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -39,15 +38,14 @@ TEST(ImageModuleProcess, WithoutTheModuleExrStillWorksAndPngIsAClearError) {
   const fs::path dir = fs::temp_directory_path() / ("sightline_image_module_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // The library alone, under its soname, in a directory without libsightline_image_io.so.
-  fs::copy_file(SIGHTLINE_LIBRARY, dir / SIGHTLINE_LIBRARY_SONAME);
+  const fs::path module = dir / "libsightline_image_io.so";  // not there
   const std::string scene = "'" SIGHTLINE_SOURCE_DIR "/data/default/scene.json' --width 64 --height 48";
 
-  const CommandRun exr = run_with_library_from(dir, "render " + scene + " --aov '" + (dir / "f.exr").string() + "'", dir / "exr.log");
+  const CommandRun exr = run_with_module(module, "render " + scene + " --aov '" + (dir / "f.exr").string() + "'", dir / "exr.log");
   EXPECT_EQ(exr.exit_code, 0) << exr.output;
   EXPECT_TRUE(fs::exists(dir / "f.exr"));
 
-  const CommandRun png = run_with_library_from(dir, "render " + scene + " --out '" + (dir / "f.png").string() + "'", dir / "png.log");
+  const CommandRun png = run_with_module(module, "render " + scene + " --out '" + (dir / "f.png").string() + "'", dir / "png.log");
   EXPECT_EQ(png.exit_code, 1) << png.output;
   EXPECT_NE(png.output.find((dir / "f.png").string() + ": image I/O is unavailable"), std::string::npos) << png.output;
   EXPECT_NE(png.output.find("libsightline_image_io.so"), std::string::npos) << png.output;

@@ -7,7 +7,7 @@ endif()
 function(sightline_fuzzer name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS} sightline_library sightline_build_settings)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS} sightline_internal sightline_build_settings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 

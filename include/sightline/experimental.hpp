@@ -1,0 +1,18 @@
+// Knobs for benchmarks and tests, outside the stable API: they may change or go in any release.
+// None of them changes a frame: every choice gives the same ids and depths, bit for bit.
+#pragma once
+
+namespace sightline {
+
+// The z-buffer's path: the tiled SIMD renderer, or the scalar reference loop.
+enum class RasterPath { Fast, Reference };
+
+// Instruction set of the fast z-buffer's kernels. Auto: the best this CPU runs.
+enum class RasterIsa { Auto, Scalar, Avx2, Avx512 };
+
+struct ExperimentalRenderOptions {
+  RasterPath raster = RasterPath::Fast;  // z-buffer (other depth formats always run the reference path)
+  RasterIsa isa = RasterIsa::Auto;       // fast z-buffer kernels; a set this CPU lacks is an error
+};
+
+}  // namespace sightline
