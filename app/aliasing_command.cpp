@@ -119,7 +119,8 @@ void run_aliasing(const AliasingArgs& args) {
       const double ms = elapsed_ms(start);
       for (std::size_t i = 0; i < image.color.size(); ++i)
         if (!std::isfinite(image.color[i].x + image.color[i].y + image.color[i].z))
-          throw Error(test.name, fmt::format("{} with the {} filter left pixel {} non-finite", m.aa, filter_name(m.filter), i));
+          throw InternalError(
+              fmt::format("{}: {} with the {} filter left pixel {} non-finite", test.name, m.aa, filter_name(m.filter), i));
       const Spectrum spectrum = windowed_spectrum(luminance_of(image), args.size);
       // One sample at the pixel centre is a point sample: no filter (G = 1).
       const std::string label = m.aa;

@@ -8,7 +8,7 @@
 
 namespace sightline::app {
 
-// "exact" or a sampling name; throws Error("--aa", ...) otherwise. The filter is left as given.
+// "exact" or a sampling name; throws Error(InvalidArgument, "--aa", ...) otherwise. The filter is left as given.
 AntiAliasing parse_aa_method(const std::string& text);
 std::string aa_method_name(const AntiAliasing& aa);
 

@@ -39,8 +39,10 @@ BspTree BspCache::tree_for(const Scene& scene) {
     try {
       tree_ = BspTree::load(path, scene);
     } catch (const Error& e) {
-      throw Error(path.string(), e.detail() + " (a file given with --bsp is read, never replaced; `sightline bsp build " +
-                                     scene.source.string() + " -o " + path.string() + "` rebuilds it)");
+      if (e.kind() == ErrorKind::Internal) throw;
+      throw Error(e.kind(), path.string(),
+                  e.detail() + " (a file given with --bsp is read, never replaced; `sightline bsp build " +
+                      scene.source.string() + " -o " + path.string() + "` rebuilds it)");
     }
     report_["source"] = "file";
     report_["ms"] = elapsed_ms(start);
@@ -56,7 +58,8 @@ BspTree BspCache::tree_for(const Scene& scene) {
       report_["ms"] = elapsed_ms(start);
       return tree_;
     } catch (const Error& e) {
-      reason = e.detail();
+      if (e.kind() == ErrorKind::Internal) throw;  // a bug, not a bad cache
+      reason = e.detail();  // FileIo, FileFormat or FileStale: rebuilt
     }
   }
 
@@ -70,6 +73,7 @@ BspTree BspCache::tree_for(const Scene& scene) {
     fmt::print(stderr, "sightline: wrote {} ({} nodes, {} fragments, {:.0f} ms)\n", path.string(), info.nodes,
                info.fragments, info.stats.build_ms);
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
     fmt::print(stderr, "sightline: warning: the BSP tree was not cached: {}\n", e.what());
   }
   report_["source"] = "built";

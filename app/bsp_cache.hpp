@@ -30,10 +30,11 @@ class BspCache {
 
   // The tree for this scene: kept from an earlier call, loaded from the file, or built and written.
   // A file named with --bsp is an input: when it exists but is stale, corrupted, truncated or of
-  // another version, that is an Error naming it, and it is never overwritten (when it does not
-  // exist it is built and written). The implicit cache beside the scene is rebuilt instead (the
-  // reason goes to stderr); a cache that cannot be written is a warning, not an error. A scene
-  // that is not read from a file (and no --bsp path) gets its tree built in memory, no file.
+  // another version, that is an Error naming it (the load's kind: FileStale, FileFormat or FileIo),
+  // and it is never overwritten (when it does not exist it is built and written). The implicit
+  // cache beside the scene is rebuilt instead (the reason goes to stderr); a cache that cannot be
+  // written is a warning, not an error. A scene that is not read from a file (and no --bsp path)
+  // gets its tree built in memory, no file.
   BspTree tree_for(const Scene& scene);
 
   // How the tree was obtained: {"file" (null for in-memory scenes), "source": "file" | "built", "ms"}.

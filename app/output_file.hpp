@@ -6,7 +6,7 @@
 
 namespace sightline::app {
 
-// Throws Error(path, what) when the file cannot be written; never leaves a partial file.
+// Throws Error(FileIo, path, what) when the file cannot be written; never leaves a partial file.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace sightline::app

@@ -65,7 +65,8 @@ void check_mpi(int rc, const char* what) {
     char text[MPI_MAX_ERROR_STRING];
     int length = 0;
     MPI_Error_string(rc, text, &length);
-    throw Error("MPI", fmt::format("{} failed: {}", what, std::string(text, static_cast<std::size_t>(length))));
+    throw Error(ErrorKind::FileIo, "MPI",
+                fmt::format("{} failed: {}", what, std::string(text, static_cast<std::size_t>(length))));
   }
 }
 
@@ -344,7 +345,8 @@ struct MpiSession {
   MpiSession() {
     int provided = 0;
     check_mpi(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
-    if (provided < MPI_THREAD_FUNNELED) throw Error("MPI", "the library cannot run beside threads (MPI_THREAD_FUNNELED)");
+    if (provided < MPI_THREAD_FUNNELED)
+      throw Error(ErrorKind::InvalidArgument, "MPI", "the library cannot run beside threads (MPI_THREAD_FUNNELED)");
   }
   ~MpiSession() { MPI_Finalize(); }
 };

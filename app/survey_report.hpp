@@ -11,7 +11,8 @@
 namespace sightline::app {
 
 // Writes <dir>/report.md and its PNG plots (with gnuplot; without it the report says so and a
-// message goes to stderr). Throws Error(path, ...) when a file cannot be written.
+// message goes to stderr). Throws Error(FileIo, path, ...) when a file cannot be
+// written.
 void write_survey_report(const std::filesystem::path& dir, const PreparedSurvey& prepared, const survey::SurveyResult& result);
 
 }  // namespace sightline::app

@@ -46,7 +46,7 @@ survey::SurveyPlan plan_from_args(const SurveyArgs& args);
 // Reads the scene (and camera file), gets the BSP tree when bsp is a method (the --bsp file, which
 // must be up to date: a stale one is an error, not silently rebuilt; else the cache next to the
 // scene) and binds the plan. Throws Error naming the file for an unreadable scene, camera file or
-// BSP file.
+// BSP file (FileIo or FileFormat; FileStale for a stale --bsp file).
 PreparedSurvey prepare_survey(const SurveyArgs& args);
 
 // Writes report.md (and its plots) into the output directory, prints the summary, and returns the

@@ -148,7 +148,8 @@ class BlockReader {
   const unsigned char* take(std::size_t size) {
     buffer_.resize(size);
     in_.read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(size));
-    if (in_.gcount() != static_cast<std::streamsize>(size)) throw Error(subject_, "truncated: the file ended early while reading");
+    if (in_.gcount() != static_cast<std::streamsize>(size))
+      throw Error(ErrorKind::FileFormat, subject_, "truncated: the file ended early while reading");
     hasher_.add_bytes(buffer_.data(), size);
     return buffer_.data();
   }
@@ -174,15 +175,16 @@ void read_records(BlockReader& reader, std::uint64_t count, std::size_t record, 
 
 BspFileHeader decode_header(const unsigned char* bytes, const std::string& subject) {
   if (std::memcmp(bytes, kMagic.data(), kMagic.size()) != 0)
-    throw Error(subject, "not a Sightline BSP file (the magic bytes are missing)");
+    throw Error(ErrorKind::FileFormat, subject, "not a Sightline BSP file (the magic bytes are missing)");
   Decoder d{bytes + kMagic.size()};
   BspFileHeader h;
   h.version = d.u32();
   if (h.version != kBspFormatVersion)
-    throw Error(subject, fmt::format("unsupported format version {} (this sightline reads version {}); rebuild it with "
-                                     "'sightline bsp build'",
-                                     h.version, kBspFormatVersion));
-  if (d.u32() != kHeaderBytes) throw Error(subject, "corrupted: wrong header size");
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("unsupported format version {} (this sightline reads version {}); rebuild it with "
+                            "'sightline bsp build'",
+                            h.version, kBspFormatVersion));
+  if (d.u32() != kHeaderBytes) throw Error(ErrorKind::FileFormat, subject, "corrupted: wrong header size");
   h.scene_hash = d.u64();
   h.scene_triangles = d.u64();
   h.scene_vertices = d.u64();
@@ -214,13 +216,13 @@ BspFileHeader decode_header(const unsigned char* bytes, const std::string& subje
 // The size the header's counts imply; every count must fit a u32 index first.
 std::uint64_t expected_bytes(const BspFileHeader& h, const std::string& subject) {
   for (const std::uint64_t n : {h.nodes, h.fragments, h.corners, h.lineage, h.chords, h.scene_triangles})
-    if (n >= kNone) throw Error(subject, "corrupted: a count in the header is out of range");
+    if (n >= kNone) throw Error(ErrorKind::FileFormat, subject, "corrupted: a count in the header is out of range");
   return kHeaderBytes + h.nodes * kNodeBytes + h.fragments * kFragmentBytes + h.corners * kCornerBytes +
          h.lineage * kStepBytes + h.chords * kChordBytes + kTrailerBytes;
 }
 
 [[noreturn]] void corrupted(const std::string& subject, const std::string& what) {
-  throw Error(subject, "corrupted: " + what);
+  throw Error(ErrorKind::FileFormat, subject, "corrupted: " + what);
 }
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -278,7 +280,7 @@ Tree read_bsp(std::istream& in, std::uint64_t file_bytes, const std::string& sub
               BspFileHeader* header_out) {
   // Header: magic and version first, then the counts against the file length.
   if (file_bytes < kMagic.size() + 4)
-    throw Error(subject, fmt::format("truncated: {} bytes, shorter than any BSP file header", file_bytes));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("truncated: {} bytes, shorter than any BSP file header", file_bytes));
   BlockReader reader(in, subject);
   std::array<unsigned char, kHeaderBytes> header_bytes{};
   const std::size_t available = static_cast<std::size_t>(std::min<std::uint64_t>(file_bytes, kHeaderBytes));
@@ -287,12 +289,12 @@ Tree read_bsp(std::istream& in, std::uint64_t file_bytes, const std::string& sub
   Decoder version{header_bytes.data() + kMagic.size()};
   if (version.u32() != kBspFormatVersion) decode_header(header_bytes.data(), subject);  // throws the version error
   if (available < kHeaderBytes)
-    throw Error(subject, fmt::format("truncated: {} bytes, shorter than the {}-byte header", file_bytes, kHeaderBytes));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("truncated: {} bytes, shorter than the {}-byte header", file_bytes, kHeaderBytes));
   BspFileHeader h = decode_header(header_bytes.data(), subject);
   h.file_bytes = file_bytes;
   const std::uint64_t expected = expected_bytes(h, subject);
   if (file_bytes < expected)
-    throw Error(subject, fmt::format("truncated: the header promises {} bytes, the file has {}", expected, file_bytes));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("truncated: the header promises {} bytes, the file has {}", expected, file_bytes));
   if (file_bytes > expected) corrupted(subject, fmt::format("{} bytes after the end the header promises", file_bytes - expected));
 
   // Body, then the checksum over everything before it.
@@ -345,9 +347,10 @@ Tree read_bsp(std::istream& in, std::uint64_t file_bytes, const std::string& sub
   if (scene) {
     const std::uint64_t hash = scene_content_hash(*scene);
     if (h.scene_hash != hash || h.scene_triangles != scene->triangles.size() || h.scene_vertices != scene->vertices.size())
-      throw Error(subject, fmt::format("stale: built from a different scene (scene hash {:016x}, {} triangles; this scene "
-                                       "has {:016x}, {} triangles); rebuild it with 'sightline bsp build'",
-                                       h.scene_hash, h.scene_triangles, hash, scene->triangles.size()));
+      throw Error(ErrorKind::FileStale, subject,
+                  fmt::format("stale: built from a different scene (scene hash {:016x}, {} triangles; this scene "
+                              "has {:016x}, {} triangles); rebuild it with 'sightline bsp build'",
+                              h.scene_hash, h.scene_triangles, hash, scene->triangles.size()));
   }
   std::uint32_t first = 0;
   for (Node& n : tree.nodes) {
@@ -398,11 +401,11 @@ namespace {
 Tree read_file(const std::filesystem::path& path, const Scene* scene, BspFileHeader* header_out) {
   const std::string subject = path.string();
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(subject, "is a directory, not a BSP file");
+  if (std::filesystem::is_directory(path, ec)) throw Error(ErrorKind::FileIo, subject, "is a directory, not a BSP file");
   const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-  if (ec) throw Error(subject, "cannot read: " + ec.message());
+  if (ec) throw Error(ErrorKind::FileIo, subject, "cannot read: " + ec.message());
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(subject, "cannot open for reading");
+  if (!in) throw Error(ErrorKind::FileIo, subject, "cannot open for reading");
   return read_bsp(in, file_bytes, subject, scene, header_out);
 }
 

@@ -14,13 +14,14 @@
 // Fragments are stored as planes (their corners' plane references), so the exact geometry comes
 // back exactly; corner points and radii are the double approximations the renderer uses.
 //
-// Loading checks, in order, and throws Error(path, detail) with detail starting with:
+// Loading checks, in order, and throws Error(FileFormat, path, detail) with detail starting with:
 //   "not a Sightline BSP file"    the magic is missing
 //   "unsupported format version"  another version (the detail says which)
 //   "truncated"                   shorter than its header says (checked before any allocation)
 //   "corrupted"                   longer than its header says, a bad checksum, or any index,
 //                                 count or value out of range
-//   "stale"                       built from a different scene (hash or counts differ)
+//   "stale"                       built from a different scene (hash or counts differ): FileStale
+// A path that is a directory or cannot be opened or read is Error(FileIo, path, ...).
 #pragma once
 
 #include <cstdint>
@@ -46,8 +47,8 @@ struct BspFileHeader {
   std::uint64_t file_bytes = 0;
 };
 
-// Writes the tree atomically (a temporary file renamed into place). Throws Error(path, ...) when
-// the file cannot be written.
+// Writes the tree atomically (a temporary file renamed into place). Throws Error(FileIo, path, ...)
+// when the file cannot be written.
 void write_bsp_file(const Tree& tree, const Scene& scene, const std::filesystem::path& path);
 void write_bsp_file(const Tree& tree, std::uint64_t scene_triangles, std::uint64_t scene_vertices,
                     const std::filesystem::path& path);

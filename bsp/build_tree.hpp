@@ -29,7 +29,7 @@ struct BuildProgress {
 struct BuildOptions {
   BspBuildOptions parameters;
   BuildProgress* progress = nullptr;
-  MemoryLedger* ledger = nullptr;  // counts the fragments as they are made (Error past its budget)
+  MemoryLedger* ledger = nullptr;  // counts the fragments as they are made (BudgetExceeded past it)
   // Place the hull faces and small caps of convex stretches as chains at once (TreeBuilder::peel):
   // the same kind of tree, without the n^2 of partitioning a convex set once per plane. Off only
   // to measure the plain auto-partition beside it (bench/bsp_bench.cpp).
@@ -37,8 +37,10 @@ struct BuildOptions {
 };
 
 // Builds the tree on the threads of the current TBB arena. Throws Cancelled when
-// options.progress->cancel is set, and Error(scene file, ...) when K is 0, the scene has kMaxTriangles triangles or more, or the fragments exceed
-// max_fragment_ratio * usable triangles + 10000 (a fragment explosion).
+// options.progress->cancel is set, Error(InvalidArgument, scene file, ...) when K is 0 or the
+// scene has kMaxTriangles triangles or more, and Error(BudgetExceeded, scene file, ...) when the
+// fragments exceed max_fragment_ratio * usable triangles + 10000 (a fragment explosion) or the
+// ledger's budget.
 Tree build_tree(const Scene& scene, const BuildOptions& options);
 
 }  // namespace sightline::bsp

@@ -49,7 +49,7 @@ struct CoverageImage {
   std::vector<std::uint8_t> edge;  // 1 where no single fragment covers the whole pixel square
 };
 
-// Renders the exact filtered image. Throws Error for an invalid filter.
+// Renders the exact filtered image. Throws an InvalidArgument Error for an invalid filter.
 // Preconditions: validate_camera(camera) passed; the tree was built from this scene and
 // attach_scene_planes was called.
 CoverageImage render_exact_coverage(const Scene& scene, const Tree& tree, const Camera& camera,

@@ -41,7 +41,8 @@ struct PainterOptions {
 // Every primitive drawn at each pixel, in drawing order (for checks: what lies under the top).
 using PixelLayers = std::vector<std::vector<std::uint32_t>>;
 
-// Renders the scene from the camera with the tree. Throws Error for options out of range.
+// Renders the scene from the camera with the tree. Throws an InvalidArgument Error for options
+// out of range.
 // `layers` (optional) receives what was drawn at each pixel. Preconditions:
 // validate_camera(camera) passed; the tree was built from this scene and attach_scene_planes was
 // called.

@@ -76,10 +76,10 @@ class TreeBuilder {
     const auto start = StageClock::now();
     const BspBuildOptions& p = options_.parameters;
     const std::string subject = scene_.source.string();
-    if (p.candidates == 0) throw Error(subject, "BSP build: BspBuildOptions::candidates must be at least 1");
+    if (p.candidates == 0) throw Error(ErrorKind::InvalidArgument, subject, "BSP build: BspBuildOptions::candidates must be at least 1");
     if (scene_.triangles.size() >= kMaxTriangles)
-      throw Error(subject, fmt::format("BSP build: {} triangles; a BSP file holds at most {}", scene_.triangles.size(),
-                                       kMaxTriangles - 1));
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("BSP build: {} triangles; a BSP file holds at most {}", scene_.triangles.size(), kMaxTriangles - 1));
 
     // Triangles: apex points, degenerate ones left out; one fragment per usable triangle.
     geometry_.scene = &scene_;
@@ -520,7 +520,7 @@ class TreeBuilder {
     if (options_.progress) ++options_.progress->total;
     // The count only grows, so whether it ever passes the limit does not depend on scheduling.
     if (fragment_count_.fetch_add(1) + 1 > fragment_limit_)
-      throw Error(scene_.source.string(),
+      throw Error(ErrorKind::BudgetExceeded, scene_.source.string(),
                   fmt::format("BSP build: fragment explosion: more than {} fragments (ratio limit {} to the input "
                               "triangles); try another seed, more candidates or a higher max_fragment_ratio "
                               "(BspBuildOptions)",

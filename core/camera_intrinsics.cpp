@@ -29,31 +29,37 @@ Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int width, int
   const glm::dmat3& k = intrinsics.k;
   const glm::dmat4& e = intrinsics.world_to_camera;
   // Check K: a pinhole with square pixels, centred on the image.
-  if (!finite(k)) throw Error(kSubject, "K has a non-finite entry");
+  if (!finite(k)) throw Error(ErrorKind::InvalidArgument, kSubject, "K has a non-finite entry");
   if (k[1][0] != 0.0 || k[0][1] != 0.0 || k[0][2] != 0.0 || k[1][2] != 0.0 || k[2][2] != 1.0)
-    throw Error(kSubject, "K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew)");
+    throw Error(ErrorKind::InvalidArgument, kSubject, "K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew)");
   const double fx = k[0][0], fy = k[1][1], cx = k[2][0], cy = k[2][1];
-  if (!(fx > 0.0) || !(fy > 0.0)) throw Error(kSubject, fmt::format("fx and fy must be > 0, got {} and {}", fx, fy));
+  if (!(fx > 0.0) || !(fy > 0.0))
+    throw Error(ErrorKind::InvalidArgument, kSubject, fmt::format("fx and fy must be > 0, got {} and {}", fx, fy));
   if (std::abs(fx - fy) > 1e-9 * fy)
-    throw Error(kSubject, fmt::format("fx ({}) and fy ({}) differ: Sightline's pixels are square", fx, fy));
+    throw Error(ErrorKind::InvalidArgument, kSubject,
+                fmt::format("fx ({}) and fy ({}) differ: Sightline's pixels are square", fx, fy));
   const double centre_x = 0.5 * (width - 1), centre_y = 0.5 * (height - 1);
   if (std::abs(cx - centre_x) > 1e-6 || std::abs(cy - centre_y) > 1e-6)
-    throw Error(kSubject, fmt::format("the principal point ({}, {}) is not the image centre ({}, {}) of a {}x{} image; "
-                                      "off-centre principal points are not supported",
-                                      cx, cy, centre_x, centre_y, width, height));
+    throw Error(ErrorKind::InvalidArgument, kSubject,
+                fmt::format("the principal point ({}, {}) is not the image centre ({}, {}) of a {}x{} image; "
+                            "off-centre principal points are not supported",
+                            cx, cy, centre_x, centre_y, width, height));
   // Check [R | t]: affine, R a rotation.
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
-      if (!std::isfinite(e[c][r])) throw Error(kSubject, "world_to_camera has a non-finite entry");
+      if (!std::isfinite(e[c][r]))
+        throw Error(ErrorKind::InvalidArgument, kSubject, "world_to_camera has a non-finite entry");
   if (e[0][3] != 0.0 || e[1][3] != 0.0 || e[2][3] != 0.0 || e[3][3] != 1.0)
-    throw Error(kSubject, "world_to_camera's last row must be [0, 0, 0, 1]");
+    throw Error(ErrorKind::InvalidArgument, kSubject, "world_to_camera's last row must be [0, 0, 0, 1]");
   const glm::dmat3 r(e);
   const glm::dmat3 should_be_identity = glm::transpose(r) * r;
   for (int c = 0; c < 3; ++c)
     for (int j = 0; j < 3; ++j)
       if (std::abs(should_be_identity[c][j] - (c == j ? 1.0 : 0.0)) > 1e-6)
-        throw Error(kSubject, "world_to_camera's rotation part is not orthonormal");
-  if (glm::determinant(r) < 0.0) throw Error(kSubject, "world_to_camera's rotation part is a reflection (determinant -1)");
+        throw Error(ErrorKind::InvalidArgument, kSubject, "world_to_camera's rotation part is not orthonormal");
+  if (glm::determinant(r) < 0.0)
+    throw Error(ErrorKind::InvalidArgument, kSubject,
+                "world_to_camera's rotation part is a reflection (determinant -1)");
 
   // Camera rows of R are the camera axes in world space: x right, y down, z forward.
   const glm::dmat3 rt = glm::transpose(r);

@@ -26,14 +26,15 @@ TemporaryOutput::~TemporaryOutput() {
 void TemporaryOutput::commit() {
   std::error_code error;
   fs::rename(temp_, target_, error);
-  if (error) throw Error(target_.string(), "cannot move the finished file into place: " + error.message());
+  if (error)
+    throw Error(ErrorKind::FileIo, target_.string(), "cannot move the finished file into place: " + error.message());
   committed_ = true;
 }
 
 void create_parent_directory(const fs::path& path) {
   std::error_code error;
   if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), error);
-  if (error) throw Error(path.string(), "cannot create the output directory: " + error.message());
+  if (error) throw Error(ErrorKind::FileIo, path.string(), "cannot create the output directory: " + error.message());
 }
 
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
@@ -41,10 +42,10 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
   TemporaryOutput temp(path);
   {
     std::ofstream out(temp.path(), std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path.string(), "cannot open for writing");
+    if (!out) throw Error(ErrorKind::FileIo, path.string(), "cannot open for writing");
     write(out);
     out.close();
-    if (!out) throw Error(path.string(), "cannot write the file (disk full?)");
+    if (!out) throw Error(ErrorKind::FileIo, path.string(), "cannot write the file (disk full?)");
   }
   temp.commit();
 }

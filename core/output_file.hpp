@@ -21,7 +21,7 @@ class TemporaryOutput {
   TemporaryOutput& operator=(const TemporaryOutput&) = delete;
 
   const std::filesystem::path& path() const { return temp_; }
-  // Renames the temporary file to the target. Throws Error(target, ...) when it cannot.
+  // Renames the temporary file to the target. Throws Error(FileIo, target, ...) when it cannot.
   void commit();
 
  private:
@@ -29,11 +29,12 @@ class TemporaryOutput {
   bool committed_ = false;
 };
 
-// Creates the directory `path` goes in, when it has one. Throws Error(path, why) when it cannot.
+// Creates the directory `path` goes in, when it has one. Throws Error(FileIo, path, why) when
+// it cannot.
 void create_parent_directory(const std::filesystem::path& path);
 
 // Writes `bytes` to `path` (creating its directory) through a TemporaryOutput. Throws
-// Error(path, what went wrong).
+// Error(FileIo, path, what went wrong).
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 // The same for a writer that streams into the file.

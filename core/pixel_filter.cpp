@@ -170,7 +170,7 @@ FilterKind parse_filter_kind(const std::string& name, const std::string& subject
   if (name == "box") return FilterKind::Box;
   if (name == "tent") return FilterKind::Tent;
   if (name == "gaussian") return FilterKind::Gaussian;
-  throw Error(subject, fmt::format("unknown filter '{}' (box, tent, gaussian)", name));
+  throw Error(ErrorKind::InvalidArgument, subject, fmt::format("unknown filter '{}' (box, tent, gaussian)", name));
 }
 
 const char* filter_name(FilterKind kind) {
@@ -184,9 +184,11 @@ const char* filter_name(FilterKind kind) {
 
 void validate_filter(const PixelFilter& filter) {
   if (filter.kind == FilterKind::Box && filter.radius != 0.5)
-    throw Error("PixelFilter::radius", fmt::format("the box filter is the pixel square (radius 0.5), got {}", filter.radius));
+    throw Error(ErrorKind::InvalidArgument, "PixelFilter::radius",
+                fmt::format("the box filter is the pixel square (radius 0.5), got {}", filter.radius));
   if (!(filter.radius >= 0.5 && filter.radius <= 8.0))
-    throw Error("PixelFilter::radius", fmt::format("must be in [0.5, 8] pixels, got {}", filter.radius));
+    throw Error(ErrorKind::InvalidArgument, "PixelFilter::radius",
+                fmt::format("must be in [0.5, 8] pixels, got {}", filter.radius));
 }
 
 double filter_value(const PixelFilter& filter, double dx, double dy) {

@@ -29,11 +29,12 @@ inline constexpr double kGaussianTolerance = 1e-14;
 // The filter of a kind with its default radius (Box 0.5, Tent 1, Gaussian 1.5).
 PixelFilter default_filter(FilterKind kind);
 
-// "box" | "tent" | "gaussian" (throws Error(subject, ...) otherwise).
+// "box" | "tent" | "gaussian" (throws Error(InvalidArgument, subject, ...) otherwise).
 FilterKind parse_filter_kind(const std::string& name, const std::string& subject = "PixelFilter::kind");
 const char* filter_name(FilterKind kind);
 
-// Throws Error("PixelFilter::radius", ...) unless the radius is finite and in [0.5, 8] (box: exactly 0.5).
+// Throws Error(InvalidArgument, "PixelFilter::radius", ...) unless the radius is finite and in
+// [0.5, 8] (box: exactly 0.5).
 void validate_filter(const PixelFilter& filter);
 
 // The normalised filter at offset (dx, dy) from the pixel centre. The box is half-open,

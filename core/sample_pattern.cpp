@@ -38,10 +38,13 @@ int square_side(int samples) { return static_cast<int>(std::lround(std::sqrt(sta
 void validate_sampling(const SamplingSpec& spec, const std::string& subject) {
   const int n = spec.samples;
   if (n < 1 || n > kMaxSamplesPerPixel)
-    throw Error(subject, fmt::format("samples must be in 1..{}, got {}", kMaxSamplesPerPixel, n));
-  if (spec.pattern == SamplePattern::Center && n != 1) throw Error(subject, fmt::format("the centre pattern takes 1 sample, got {}", n));
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("samples must be in 1..{}, got {}", kMaxSamplesPerPixel, n));
+  if (spec.pattern == SamplePattern::Center && n != 1)
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("the centre pattern takes 1 sample, got {}", n));
   if ((spec.pattern == SamplePattern::Grid || spec.pattern == SamplePattern::Jitter) && square_side(n) * square_side(n) != n)
-    throw Error(subject, fmt::format("{} needs a square sample count (1, 4, 9, 16, ...), got {}", sampling_name(spec), n));
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("{} needs a square sample count (1, 4, 9, 16, ...), got {}", sampling_name(spec), n));
 }
 
 SamplingSpec parse_sampling(const std::string& text, const std::string& subject) {
@@ -53,8 +56,11 @@ SamplingSpec parse_sampling(const std::string& text, const std::string& subject)
   else if (name == "jitter") spec.pattern = SamplePattern::Jitter;
   else if (name == "random") spec.pattern = SamplePattern::Random;
   else if (name == "halton") spec.pattern = SamplePattern::Halton;
-  else throw Error(subject, fmt::format("unknown sampling '{}' (none, grid:N, jitter:N, random:N, halton:N, exact)", text));
-  if (colon == std::string::npos) throw Error(subject, fmt::format("'{}' needs a sample count, as in {}:16", text, name));
+  else
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("unknown sampling '{}' (none, grid:N, jitter:N, random:N, halton:N, exact)", text));
+  if (colon == std::string::npos)
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("'{}' needs a sample count, as in {}:16", text, name));
   const std::string count = text.substr(colon + 1);
   std::size_t used = 0;
   int n = 0;
@@ -64,9 +70,11 @@ SamplingSpec parse_sampling(const std::string& text, const std::string& subject)
     used = 0;
   }
   if (used != count.size() || count.empty() || n < 1 || n > kMaxSamplesPerPixel)
-    throw Error(subject, fmt::format("sample count '{}' must be an integer in 1..{}", count, kMaxSamplesPerPixel));
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("sample count '{}' must be an integer in 1..{}", count, kMaxSamplesPerPixel));
   if ((spec.pattern == SamplePattern::Grid || spec.pattern == SamplePattern::Jitter) && square_side(n) * square_side(n) != n)
-    throw Error(subject, fmt::format("{} needs a square sample count (1, 4, 9, 16, ...), got {}", name, n));
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("{} needs a square sample count (1, 4, 9, 16, ...), got {}", name, n));
   spec.samples = n;
   return spec;
 }

@@ -16,12 +16,13 @@
 namespace sightline {
 
 // "none" (= center) | "center" | "grid:N" | "jitter:N" | "random:N" | "halton:N". Throws
-// Error(subject, ...) for another name, N outside [1, kMaxSamplesPerPixel], or a grid/jitter N
-// that is not a perfect square.
+// Error(InvalidArgument, subject, ...) for another name, N outside [1, kMaxSamplesPerPixel], or a
+// grid/jitter N that is not a perfect square.
 SamplingSpec parse_sampling(const std::string& text, const std::string& subject = "SamplingSpec");
 std::string sampling_name(const SamplingSpec& spec);
 
-// Throws Error(subject, ...) for a sample count out of range, or not a square for grid and jitter.
+// Throws Error(InvalidArgument, subject, ...) for a sample count out of range, or not a square for
+// grid and jitter.
 void validate_sampling(const SamplingSpec& spec, const std::string& subject = "SamplingSpec");
 
 // True when every pixel uses the same offsets (center, grid, halton).

@@ -7,8 +7,9 @@
 namespace sightline {
 
 // Parses {"eye", "target", "up", "fov_y_deg", "width", "height", "near", "far"} (see
-// camera_json.hpp). Throws Error naming the field's JSON path for unknown keys, missing eye or
-// target, wrong types, non-integer sizes, and width without height or near without far.
+// camera_json.hpp). Throws Error(FileFormat, ...) naming the field's JSON path for unknown keys,
+// missing eye or target, wrong types, non-integer sizes, and width without height or near without
+// far.
 CameraSpec parse_camera_fields(const JsonField& field);
 
 }  // namespace sightline

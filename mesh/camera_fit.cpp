@@ -23,7 +23,7 @@ void fit_clip_planes(Camera& camera, const Bounds& bounds) {
 }
 
 Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_deg) {
-  if (bounds.empty()) throw Error("", "cannot frame an empty scene");
+  if (bounds.empty()) throw Error(ErrorKind::InvalidArgument, "", "cannot frame an empty scene");
   Camera camera;
   camera.width = width;
   camera.height = height;
@@ -49,10 +49,21 @@ Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::s
   if (width) camera.width = *width;
   if (height) camera.height = *height;
   if (!spec.has_clip) {
-    if (bounds.empty()) throw Error(subject, "camera has no near/far and the scene is empty");
+    if (bounds.empty())
+      throw Error(ErrorKind::InvalidArgument, subject, "camera has no near/far and the scene is empty");
     fit_clip_planes(camera, bounds);
   }
-  validate_camera(camera, subject);
+  // A size given to this call is the caller's to get right (InvalidArgument); any other fault is
+  // the spec's, which was read from a file (a camera file, a scene's cameras): FileFormat.
+  if ((width && (*width < 1 || *width > kMaxImageSide)) || (height && (*height < 1 || *height > kMaxImageSide)))
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("image size {}x{} is outside 1..{} per side", camera.width, camera.height, kMaxImageSide));
+  try {
+    validate_camera(camera, subject);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::InvalidArgument) throw;
+    throw Error(ErrorKind::FileFormat, e.subject(), e.detail());
+  }
   return camera;
 }
 
@@ -63,12 +74,14 @@ Camera scene_camera(const Scene& scene, const std::string& name, std::optional<i
       return resolve_camera(named.spec, scene.bounds, scene.source.string() + ": camera '" + name + "'", width, height);
     names += (names.empty() ? "" : ", ") + named.name;
   }
-  throw Error(scene.source.string(),
-              fmt::format("no camera '{}' ({})", name, names.empty() ? "the scene has no cameras" : "cameras: " + names));
+  throw Error(
+      ErrorKind::InvalidArgument, scene.source.string(),
+      fmt::format("no camera '{}' ({})", name, names.empty() ? "the scene has no cameras" : "cameras: " + names));
 }
 
 Camera frame_scene(const Scene& scene, int width, int height, double fov_y_deg) {
-  if (scene.bounds.empty()) throw Error(scene.source.string(), "cannot frame an empty scene");
+  if (scene.bounds.empty())
+    throw Error(ErrorKind::InvalidArgument, scene.source.string(), "cannot frame an empty scene");
   const Camera camera = frame_bounds(scene.bounds, width, height, fov_y_deg);
   validate_camera(camera, scene.source.string() + ": automatic camera");
   return camera;

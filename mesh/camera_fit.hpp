@@ -11,7 +11,8 @@ namespace sightline {
 
 // A camera that sees the whole box: looks at its centre from a fixed oblique direction
 // (+X, +Y, +Z octant), at a distance where the bounding sphere fits the vertical and horizontal
-// field of view, with clip planes fitted by fit_clip_planes. Throws Error for an empty box.
+// field of view, with clip planes fitted by fit_clip_planes. Throws an InvalidArgument Error for
+// an empty box.
 Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_deg = 45.0);
 
 // Sets near/far so that the whole box lies inside [near, far] when seen from camera.eye:
@@ -20,7 +21,9 @@ Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_de
 void fit_clip_planes(Camera& camera, const Bounds& bounds);
 
 // Completes a spec: size from the override or the spec or the default 1024x768, clip planes from
-// the spec or fitted to the bounds; then validates (throws Error naming subject).
+// the spec or fitted to the bounds; then validates. Throws Error(FileFormat, subject, ...) for a
+// fault of the spec (it was read from a file), InvalidArgument for a bad width/height override or
+// empty bounds when the spec has no clip planes.
 Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::string& subject,
                       std::optional<int> width = std::nullopt, std::optional<int> height = std::nullopt);
 

@@ -10,7 +10,8 @@
 
 namespace sightline {
 
-// Reads a camera file. Throws Error(path, what) for syntax errors, missing or mistyped fields.
+// Reads a camera file. Throws Error(FileIo, path, what) when it cannot be read, and
+// Error(FileFormat, path, what) for syntax errors, missing or mistyped fields.
 // Values are range-checked later by resolve_camera / validate_camera.
 CameraSpec load_camera_file(const std::filesystem::path& path);
 

@@ -12,7 +12,9 @@
 namespace sightline {
 
 Scene make_uv_sphere(int rings, int segments) {
-  if (rings < 3 || segments < 3) throw Error("uv sphere", fmt::format("needs at least 3 rings and 3 segments, got {} and {}", rings, segments));
+  if (rings < 3 || segments < 3)
+    throw Error(ErrorKind::InvalidArgument, "uv sphere",
+                fmt::format("needs at least 3 rings and 3 segments, got {} and {}", rings, segments));
   std::vector<glm::dvec3> v{{0, 1, 0}, {0, -1, 0}};
   for (int r = 1; r < rings; ++r) {
     const double theta = std::numbers::pi * r / rings;

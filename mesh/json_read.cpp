@@ -38,17 +38,18 @@ Json parse_json_text(const std::string& text, const std::string& subject) {
     const std::size_t at = what.find("column ");
     const std::size_t colon = at == std::string::npos ? std::string::npos : what.find(": ", at);
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw Error(subject, fmt::format("line {}, column {}: JSON {}", line, column, what));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("line {}, column {}: JSON {}", line, column, what));
   } catch (const Json::exception& e) {
     // E.g. "number overflow parsing '1e400'": no position is known; drop nlohmann's tag.
     std::string what = e.what();
     const std::size_t tag_end = what.find("] ");
-    throw Error(subject, "JSON " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+    throw Error(ErrorKind::FileFormat, subject,
+                "JSON " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
   }
 }
 
 void JsonField::fail(const std::string& what) const {
-  throw Error(*subject_, path_.empty() ? what : path_ + ": " + what);
+  throw Error(ErrorKind::FileFormat, *subject_, path_.empty() ? what : path_ + ": " + what);
 }
 
 void JsonField::wrong_type(const char* expected) const {

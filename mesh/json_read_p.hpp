@@ -14,7 +14,8 @@ namespace sightline {
 // Keys in file order: cameras are listed in the order they were written.
 using Json = nlohmann::ordered_json;
 
-// Parses JSON text. Throws Error(subject, "line L, column C: <what>") for a syntax error.
+// Parses JSON text. Throws Error(FileFormat, subject, "line L, column C: <what>") for a syntax
+// error.
 Json parse_json_text(const std::string& text, const std::string& subject);
 
 // A value inside a parsed document, with its path for error messages. Cheap to copy; refers to
@@ -27,7 +28,7 @@ class JsonField {
   const Json& json() const { return *value_; }
   const std::string& path() const { return path_; }
 
-  // Throws Error(subject, "<path>: <what>").
+  // Throws Error(FileFormat, subject, "<path>: <what>").
   [[noreturn]] void fail(const std::string& what) const;
 
   // Checks that this is an object whose keys are all in `allowed`.

@@ -28,10 +28,11 @@ struct MeshData {
   std::size_t face_count() const { return face_starts.empty() ? 0 : face_starts.size() - 1; }
 };
 
-// Reads a mesh file. Throws Error(path, what) for a missing or unreadable file, an unknown
-// extension, a syntax error (with line or byte offset), a truncated binary file, a face index out
-// of range ("face 17 uses vertex 9001 (mesh has 4000)"), a face with fewer than three vertices,
-// a non-finite coordinate, zero faces, or more than kMaxTrianglesPerScene triangles.
+// Reads a mesh file. Throws Error(FileIo, path, what) for a missing or unreadable file, and
+// Error(FileFormat, path, what) for an unknown extension, a syntax error (with line or byte
+// offset), a truncated binary file, a face index out of range ("face 17 uses vertex 9001 (mesh has
+// 4000)"), a face with fewer than three vertices, a non-finite coordinate, zero faces, or more
+// than kMaxTrianglesPerScene triangles.
 MeshData read_mesh_file(const std::filesystem::path& path);
 
 // Triangles of every face in order: face f of degree n gives n - 2 triangles. Convex faces are

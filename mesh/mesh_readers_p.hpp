@@ -24,8 +24,8 @@ MeshData read_stl(std::string_view bytes, const std::string& subject);
 // May rewrite the header bytes in place (see read_ply.cpp), hence the mutable buffer.
 MeshData read_ply(std::string& bytes, const std::string& subject);
 
-// Throws Error(subject, ...) for zero faces, a face with fewer than three vertices, a vertex index
-// out of range, a non-finite coordinate, or more than kMaxTrianglesPerScene triangles.
+// Throws Error(FileFormat, subject, ...) for zero faces, a face with fewer than three vertices, a
+// vertex index out of range, a non-finite coordinate, or more than kMaxTrianglesPerScene triangles.
 void check_mesh_data(const MeshData& mesh, const std::string& subject);
 
 // Checks a declared element count against the bytes that could hold it, before anything is

@@ -175,7 +175,7 @@ MeshData read_with_openmesh(std::string_view bytes, const std::string& extension
     const std::string messages = errors.text();
     std::string format = extension;
     for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    throw Error(subject,
+    throw Error(ErrorKind::FileFormat, subject,
                 "OpenMesh's " + format + " reader failed" + (messages.empty() ? std::string() : ": " + messages));
   }
   return mesh;

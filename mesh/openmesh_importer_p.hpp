@@ -14,9 +14,9 @@ namespace sightline {
 
 // Runs OpenMesh's reader for `extension` ("ply" or "off") on `bytes`, which must stay alive and
 // unchanged for the call. Returns positions and faces exactly as OpenMesh reported them (format
-// left empty); OpenMesh reads coordinates as float. Throws Error(subject, ...) with OpenMesh's own
-// messages when its reader fails. Serialised by a lock: OpenMesh's readers are singletons with
-// per-file state, and its error stream is global.
+// left empty); OpenMesh reads coordinates as float. Throws Error(FileFormat, subject, ...) with
+// OpenMesh's own messages when its reader fails. Serialised by a lock: OpenMesh's readers are
+// singletons with per-file state, and its error stream is global.
 MeshData read_with_openmesh(std::string_view bytes, const std::string& extension, const std::string& subject);
 
 }  // namespace sightline

@@ -14,19 +14,20 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   const std::string subject = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw Error(subject, "file not found");
-  if (std::filesystem::is_directory(status)) throw Error(subject, "is a directory, not a file");
+  if (!std::filesystem::exists(status)) throw Error(ErrorKind::FileIo, subject, "file not found");
+  if (std::filesystem::is_directory(status)) throw Error(ErrorKind::FileIo, subject, "is a directory, not a file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) throw Error(subject, "cannot read: " + ec.message());
+  if (ec) throw Error(ErrorKind::FileIo, subject, "cannot read: " + ec.message());
   if (size > kMaxInputFileBytes)
-    throw Error(subject, fmt::format("file is {} bytes, more than the {} accepted", size, kMaxInputFileBytes));
+    throw Error(ErrorKind::FileIo, subject,
+                fmt::format("file is {} bytes, more than the {} accepted", size, kMaxInputFileBytes));
 
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(subject, std::string("cannot open: ") + std::strerror(errno));
+  if (!in) throw Error(ErrorKind::FileIo, subject, std::string("cannot open: ") + std::strerror(errno));
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size))
-    throw Error(subject, "cannot read: the file changed size while being read");
+    throw Error(ErrorKind::FileIo, subject, "cannot read: the file changed size while being read");
   return bytes;
 }
 

@@ -23,7 +23,7 @@ struct ObjParser {
   std::size_t triangles = 0;
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw Error(subject, fmt::format("line {}: {}", scan.line(), what));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("line {}: {}", scan.line(), what));
   }
 
   // `v x y z [w]`, possibly followed by r g b colours: 3 to 7 numbers, the first three kept.
@@ -91,8 +91,9 @@ struct ObjParser {
     for (std::size_t f = 0; f < mesh.face_count(); ++f)
       for (std::uint32_t k = mesh.face_starts[f]; k < mesh.face_starts[f + 1]; ++k)
         if (mesh.face_indices[k] >= count)
-          throw Error(subject, fmt::format("line {}: face {} uses vertex {} (mesh has {})", face_lines[f], f,
-                                           std::size_t{mesh.face_indices[k]} + 1, count));
+          throw Error(ErrorKind::FileFormat, subject,
+                      fmt::format("line {}: face {} uses vertex {} (mesh has {})", face_lines[f], f,
+                                  std::size_t{mesh.face_indices[k]} + 1, count));
   }
 };
 

@@ -43,13 +43,14 @@ class OffParser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw Error(subject_, fmt::format("line {}: {}", scan_.line(), what));
+    throw Error(ErrorKind::FileFormat, subject_, fmt::format("line {}: {}", scan_.line(), what));
   }
 
   // The first token on the next non-blank line; "truncated" when the file ends before it.
   std::string_view first_token_of_record(const char* what, std::size_t index, std::size_t count) {
     if (scan_.at_end())
-      throw Error(subject_, fmt::format("truncated: the file ends before {} {} of {}", what, index, count));
+      throw Error(ErrorKind::FileFormat, subject_,
+                  fmt::format("truncated: the file ends before {} {} of {}", what, index, count));
     return scan_.next_on_line();
   }
 

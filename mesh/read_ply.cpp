@@ -110,7 +110,7 @@ struct PlyHeader {
 };
 
 [[noreturn]] void header_error(const std::string& subject, const TextScanner& scan, const std::string& what) {
-  throw Error(subject, fmt::format("header line {}: {}", scan.line(), what));
+  throw Error(ErrorKind::FileFormat, subject, fmt::format("header line {}: {}", scan.line(), what));
 }
 
 // "property <type> <name>" or "property list <count type> <entry type> <name>" (args after "property").
@@ -142,17 +142,19 @@ PlyHeader parse_header(std::string_view bytes, const std::string& subject) {
   auto fail = [&](const std::string& what) { header_error(subject, scan, what); };
   PlyHeader header;
   if (scan.next_on_line() != "ply" || !scan.next_on_line().empty())
-    throw Error(subject, "not a PLY file: the first line is not 'ply'");
+    throw Error(ErrorKind::FileFormat, subject, "not a PLY file: the first line is not 'ply'");
   // Without this check a missing end_header shows up as the first body token being a bad keyword.
   if (bytes.substr(0, kMaxHeaderBytes).find("\nend_header") == std::string_view::npos)
-    throw Error(subject, bytes.size() > kMaxHeaderBytes ? "PLY header has no end_header line in its first 1 MiB"
-                                                        : "PLY header has no end_header line");
+    throw Error(ErrorKind::FileFormat, subject,
+                bytes.size() > kMaxHeaderBytes ? "PLY header has no end_header line in its first 1 MiB"
+                                               : "PLY header has no end_header line");
   scan.skip_line();
   bool have_format = false;
   for (;;) {
     if (scan.at_end())
-      throw Error(subject, bytes.size() > kMaxHeaderBytes ? "PLY header has no end_header line in its first 1 MiB"
-                                                          : "PLY header has no end_header line");
+      throw Error(ErrorKind::FileFormat, subject,
+                  bytes.size() > kMaxHeaderBytes ? "PLY header has no end_header line in its first 1 MiB"
+                                                 : "PLY header has no end_header line");
     const std::string_view keyword = scan.next_on_line();
     if (keyword == "end_header") {
       if (!scan.next_on_line().empty()) fail("unexpected text after end_header");
@@ -195,7 +197,7 @@ PlyHeader parse_header(std::string_view bytes, const std::string& subject) {
     }
     scan.skip_line();
   }
-  if (!have_format) throw Error(subject, "PLY header has no format line");
+  if (!have_format) throw Error(ErrorKind::FileFormat, subject, "PLY header has no format line");
   header.lines = scan.line();
   scan.skip_line();
   header.body_offset = scan.offset();
@@ -218,11 +220,12 @@ std::optional<std::size_t> find_property(const PlyElement& element, std::string_
 // integer vertex indices, no other lists up to the face element, vertices before faces.
 void check_header(PlyHeader& header, const std::string& subject) {
   const auto vertex = find_element(header, "vertex");
-  if (!vertex) throw Error(subject, "PLY header has no 'vertex' element");
+  if (!vertex) throw Error(ErrorKind::FileFormat, subject, "PLY header has no 'vertex' element");
   const auto face = find_element(header, "face");
-  if (!face) throw Error(subject, "mesh has no faces: the PLY header has no 'face' element");
-  if (header.elements[*face].count == 0) throw Error(subject, "mesh has no faces");
-  if (*face < *vertex) throw Error(subject, "the 'face' element comes before the 'vertex' element (not supported)");
+  if (!face) throw Error(ErrorKind::FileFormat, subject, "mesh has no faces: the PLY header has no 'face' element");
+  if (header.elements[*face].count == 0) throw Error(ErrorKind::FileFormat, subject, "mesh has no faces");
+  if (*face < *vertex)
+    throw Error(ErrorKind::FileFormat, subject, "the 'face' element comes before the 'vertex' element (not supported)");
   header.vertex_element = *vertex;
   header.face_element = *face;
 
@@ -230,44 +233,49 @@ void check_header(PlyHeader& header, const std::string& subject) {
   for (int axis = 0; axis < 3; ++axis) {
     const char* name = axis == 0 ? "x" : axis == 1 ? "y" : "z";
     const auto p = find_property(v, name);
-    if (!p) throw Error(subject, fmt::format("vertex element has no '{}' property", name));
+    if (!p) throw Error(ErrorKind::FileFormat, subject, fmt::format("vertex element has no '{}' property", name));
     if (v.properties[*p].is_list || !is_float(v.properties[*p].type))
-      throw Error(subject, fmt::format("vertex property '{}' must be float or double", name));
+      throw Error(ErrorKind::FileFormat, subject, fmt::format("vertex property '{}' must be float or double", name));
     header.xyz[static_cast<std::size_t>(axis)] = *p;
   }
 
   const PlyElement& f = header.elements[*face];
   auto indices = find_property(f, "vertex_indices");
   if (!indices) indices = find_property(f, "vertex_index");
-  if (!indices || !f.properties[*indices].is_list) throw Error(subject, "face element has no 'vertex_indices' list");
+  if (!indices || !f.properties[*indices].is_list)
+    throw Error(ErrorKind::FileFormat, subject, "face element has no 'vertex_indices' list");
   if (is_float(f.properties[*indices].type))
-    throw Error(subject,
+    throw Error(ErrorKind::FileFormat, subject,
                 fmt::format("face vertex indices are {}, not an integer type", type_name(f.properties[*indices].type)));
   header.index_property = *indices;
   if (*indices != 0)
-    throw Error(subject, fmt::format("face property '{}' comes before the vertex index list (not supported: OpenMesh's "
-                                     "PLY reader then misreads every face)",
-                                     f.properties[0].name));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("face property '{}' comes before the vertex index list (not supported: OpenMesh's "
+                            "PLY reader then misreads every face)",
+                            f.properties[0].name));
 
   // Up to the face element OpenMesh reads every record, and it can skip scalars only.
   for (std::size_t e = 0; e <= *face; ++e) {
     const PlyElement& element = header.elements[e];
     for (std::size_t p = 0; p < element.properties.size(); ++p)
       if (element.properties[p].is_list && !(e == *face && p == *indices))
-        throw Error(subject, fmt::format("list property '{}' of element '{}' is not supported (OpenMesh's PLY "
-                                         "reader cannot skip lists)",
-                                         element.properties[p].name, element.name));
+        throw Error(ErrorKind::FileFormat, subject,
+                    fmt::format("list property '{}' of element '{}' is not supported (OpenMesh's PLY "
+                                "reader cannot skip lists)",
+                                element.properties[p].name, element.name));
     // OpenMesh loops over every record, even of an element without properties.
     if (element.properties.empty() && element.count > 0)
-      throw Error(subject,
+      throw Error(ErrorKind::FileFormat, subject,
                   fmt::format("element '{}' declares {} records but no properties", element.name, element.count));
     // OpenMesh counts records in unsigned int.
     if (element.count >= kMaxVerticesPerMesh)
-      throw Error(subject, fmt::format("element '{}' declares {} records, more than the {} accepted", element.name,
-                                       element.count, kMaxVerticesPerMesh - 1));
+      throw Error(ErrorKind::FileFormat, subject,
+                  fmt::format("element '{}' declares {} records, more than the {} accepted", element.name,
+                              element.count, kMaxVerticesPerMesh - 1));
   }
   if (f.count > kMaxTrianglesPerScene)
-    throw Error(subject, fmt::format("declares {} faces, more than the {} accepted", f.count, kMaxTrianglesPerScene));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("declares {} faces, more than the {} accepted", f.count, kMaxTrianglesPerScene));
 }
 
 // The header OpenMesh is given (see the top of this file). Its property names are ours, its
@@ -356,12 +364,13 @@ const char* non_finite_name(double v) { return std::isnan(v) ? "nan" : (v > 0 ? 
 
 void check_coordinate(double value, std::uint64_t vertex, const std::string& subject, const std::string& where) {
   if (!std::isfinite(value))
-    throw Error(subject,
+    throw Error(ErrorKind::FileFormat, subject,
                 fmt::format("{}vertex {} has a non-finite coordinate ({})", where, vertex, non_finite_name(value)));
   if (std::abs(value) > FLT_MAX)
-    throw Error(subject, fmt::format("{}vertex {} coordinate {} is outside the float range (OpenMesh reads PLY "
-                                     "coordinates as float)",
-                                     where, vertex, value));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("{}vertex {} coordinate {} is outside the float range (OpenMesh reads PLY "
+                            "coordinates as float)",
+                            where, vertex, value));
 }
 
 std::string record_noun(const PlyHeader& header, std::size_t element) {
@@ -377,22 +386,26 @@ struct BodyScan {
 
 void check_face_degree(std::int64_t degree, std::uint64_t face, const std::string& subject, const std::string& where) {
   if (degree < 3)
-    throw Error(subject, fmt::format("{}face {} has {} vertices (at least 3 needed)", where, face, degree));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("{}face {} has {} vertices (at least 3 needed)", where, face, degree));
   if (static_cast<std::uint64_t>(degree) > kMaxFaceDegree)
-    throw Error(subject, fmt::format("{}face {} has a vertex count of {} (at most {}): the data is corrupt", where,
-                                     face, degree, kMaxFaceDegree));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("{}face {} has a vertex count of {} (at most {}): the data is corrupt", where, face, degree,
+                            kMaxFaceDegree));
 }
 
 void check_vertex_index(std::int64_t index, std::uint64_t face, std::uint64_t vertices, const std::string& subject,
                         const std::string& where) {
   if (index < 0 || static_cast<std::uint64_t>(index) >= vertices)
-    throw Error(subject, fmt::format("{}face {} uses vertex {} (mesh has {})", where, face, index, vertices));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("{}face {} uses vertex {} (mesh has {})", where, face, index, vertices));
 }
 
 [[noreturn]] void throw_truncated(const PlyHeader& header, std::size_t element, std::uint64_t record,
                                   std::size_t file_size, const std::string& subject) {
-  throw Error(subject, fmt::format("truncated: {} {} of {} ends past the end of the file (byte {})",
-                                   record_noun(header, element), record, header.elements[element].count, file_size));
+  throw Error(ErrorKind::FileFormat, subject,
+              fmt::format("truncated: {} {} of {} ends past the end of the file (byte {})",
+                          record_noun(header, element), record, header.elements[element].count, file_size));
 }
 
 // Walks the binary body up to the end of the face element: every record must lie inside the
@@ -460,7 +473,7 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
       auto next = [&] {
         const std::string_view token = scan.next();
         if (token.empty())
-          throw Error(subject,
+          throw Error(ErrorKind::FileFormat, subject,
                       fmt::format("truncated: the file ends in {} {} of {}", record_noun(header, e), r, element.count));
         return token;
       };
@@ -470,14 +483,14 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
           std::int64_t degree = 0;
           const std::string_view count_token = next();
           if (!parse_int64(count_token, degree))
-            throw Error(subject,
+            throw Error(ErrorKind::FileFormat, subject,
                         where() + fmt::format("face {}: expected a vertex count, got {}", r, quote_token(count_token)));
           check_face_degree(degree, r, subject, where());
           for (std::int64_t k = 0; k < degree; ++k) {
             const std::string_view token = next();
             std::int64_t index = 0;
             if (!parse_int64(token, index))
-              throw Error(subject,
+              throw Error(ErrorKind::FileFormat, subject,
                           where() + fmt::format("face {}: expected a vertex index, got {}", r, quote_token(token)));
             check_vertex_index(index, r, vertices, subject, where());
           }
@@ -488,9 +501,10 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
         double value = 0;
         std::int64_t integer = 0;
         if (is_float(property.type) ? !parse_double(token, value) : !parse_int64(token, integer))
-          throw Error(subject, where() + fmt::format("{} {} property '{}': expected {} number, got {}",
-                                                     record_noun(header, e), r, property.name,
-                                                     is_float(property.type) ? "a" : "an integer", quote_token(token)));
+          throw Error(
+              ErrorKind::FileFormat, subject,
+              where() + fmt::format("{} {} property '{}': expected {} number, got {}", record_noun(header, e), r,
+                                    property.name, is_float(property.type) ? "a" : "an integer", quote_token(token)));
         if (e == header.vertex_element && (p == header.xyz[0] || p == header.xyz[1] || p == header.xyz[2]))
           check_coordinate(value, r, subject, where());
       }
@@ -530,10 +544,11 @@ MeshData read_ply(std::string& bytes, const std::string& subject) {
   const std::uint64_t vertices = header.elements[header.vertex_element].count;
   const std::uint64_t faces = header.elements[header.face_element].count;
   if (mesh.positions.size() != vertices || mesh.face_count() != faces || mesh.face_indices.size() != scan.corners)
-    throw Error(subject, fmt::format("OpenMesh's PLY reader returned {} vertices and {} faces ({} indices), the file "
-                                     "has {} vertices and {} faces ({} indices)",
-                                     mesh.positions.size(), mesh.face_count(), mesh.face_indices.size(), vertices,
-                                     faces, scan.corners));
+    throw Error(
+        ErrorKind::FileFormat, subject,
+        fmt::format("OpenMesh's PLY reader returned {} vertices and {} faces ({} indices), the file "
+                    "has {} vertices and {} faces ({} indices)",
+                    mesh.positions.size(), mesh.face_count(), mesh.face_indices.size(), vertices, faces, scan.corners));
   return mesh;
 }
 

@@ -108,7 +108,7 @@ MeshData read_binary(std::string_view bytes, std::uint32_t facets, const std::st
       const glm::dvec3 p(load_f32_le(corner), load_f32_le(corner + 4), load_f32_le(corner + 8));
       for (int i = 0; i < 3; ++i)
         if (!std::isfinite(p[i]))
-          throw Error(subject,
+          throw Error(ErrorKind::FileFormat, subject,
                       fmt::format("facet {} vertex {} has a non-finite coordinate ({})", f, c, non_finite_name(p[i])));
       mesh.face_indices.push_back(welder.index_of(p));
     }
@@ -161,7 +161,7 @@ class AsciiParser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw Error(subject_, fmt::format("line {}: {}", scan_.line(), what));
+    throw Error(ErrorKind::FileFormat, subject_, fmt::format("line {}: {}", scan_.line(), what));
   }
   [[noreturn]] void unexpected(std::string_view token, const char* expected) const {
     fail(token.empty() ? fmt::format("unexpected end of file, expected {}", expected)
@@ -216,22 +216,24 @@ MeshData read_stl(std::string_view bytes, const std::string& subject) {
     const std::uint64_t expected = kBinaryHeaderBytes + std::uint64_t{facets} * kBinaryFacetBytes;
     if (bytes.size() == expected) {
       if (facets > kMaxTrianglesPerScene)
-        throw Error(subject,
+        throw Error(ErrorKind::FileFormat, subject,
                     fmt::format("binary STL has {} facets, more than the {} accepted", facets, kMaxTrianglesPerScene));
       return read_binary(bytes, facets, subject);
     }
     if (!looks_like_ascii(bytes)) {
       if (bytes.size() < expected)
-        throw Error(subject,
+        throw Error(ErrorKind::FileFormat, subject,
                     fmt::format("truncated: binary STL declares {} facets ({} bytes) but the file has {} bytes", facets,
                                 expected, bytes.size()));
-      throw Error(subject, fmt::format("binary STL declares {} facets ({} bytes) but the file has {} bytes", facets,
-                                       expected, bytes.size()));
+      throw Error(ErrorKind::FileFormat, subject,
+                  fmt::format("binary STL declares {} facets ({} bytes) but the file has {} bytes", facets, expected,
+                              bytes.size()));
     }
   } else if (!looks_like_ascii(bytes)) {
-    throw Error(subject, fmt::format("not an STL file: {} bytes is too short for binary STL and it does not "
-                                     "start with 'solid'",
-                                     bytes.size()));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("not an STL file: {} bytes is too short for binary STL and it does not "
+                            "start with 'solid'",
+                            bytes.size()));
   }
   return AsciiParser(bytes, subject).parse();
 }

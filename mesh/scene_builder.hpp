@@ -11,7 +11,8 @@
 namespace sightline {
 
 // Appends a mesh given in world space (indices local to `vertices`); returns its first primitive
-// id. Throws Error when the scene would exceed kMaxTrianglesPerScene or an index is out of range.
+// id. Throws Error(InvalidArgument, name, ...) when the scene would exceed kMaxTrianglesPerScene
+// or an index is out of range.
 std::uint32_t append_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices, const std::vector<Triangle>& triangles,
                           const std::string& name = "mesh", glm::vec3 color = {0.8f, 0.8f, 0.8f}, float opacity = 1.0f);
 

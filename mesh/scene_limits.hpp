@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include <sightline/error.hpp>
 #include <sightline/scene.hpp>
 
 namespace sightline {
@@ -17,12 +18,15 @@ inline constexpr double kMaxOffsetToExtent = 0x1p30;  // ~1.07e9
 // coordinates (volumes, cross products, the camera framing's squares) stay finite with room.
 inline constexpr double kMaxCoordinate = 1e100;
 
-// Throws Error(subject, "vertex <v> has the coordinate <c>, beyond the supported range ...") when
-// a coordinate of p exceeds kMaxCoordinate in magnitude (or is not finite).
-void check_coordinate_range(const glm::dvec3& p, std::size_t vertex, const std::string& subject, const char* where = "");
+// Throws Error(kind, subject, "vertex <v> has the coordinate <c>, beyond the supported range ...")
+// when a coordinate of p exceeds kMaxCoordinate in magnitude (or is not finite). `kind` is
+// FileFormat for coordinates read from a file, InvalidArgument for arrays given to a call.
+void check_coordinate_range(const glm::dvec3& p, std::size_t vertex, const std::string& subject, ErrorKind kind,
+                            const char* where = "");
 
-// Throws Error(subject, ...) when the scene is too far from the origin for its size (see above),
-// or has no extent at all.
-void check_scene_precision(const Scene& scene, const std::string& subject);
+// Throws Error(kind, subject, ...) when the scene is too far from the origin for its size (see
+// above), or has no extent at all; kind as for check_coordinate_range (a scene built in memory
+// by default).
+void check_scene_precision(const Scene& scene, const std::string& subject, ErrorKind kind = ErrorKind::InvalidArgument);
 
 }  // namespace sightline

@@ -60,9 +60,10 @@ std::vector<glm::dvec2> clip_polygon_to_rect(std::span<const glm::dvec2> polygon
 std::vector<glm::dvec2> clip_polygon_to_convex(std::span<const glm::dvec2> polygon,
                                                std::span<const glm::dvec2> window) {
   const std::size_t m = window.size();
-  if (m < 3) throw Error("window", fmt::format("a convex window needs at least 3 vertices, got {}", m));
+  if (m < 3)
+    throw Error(ErrorKind::InvalidArgument, "window", fmt::format("a convex window needs at least 3 vertices, got {}", m));
   const double area2 = twice_signed_area(window);
-  if (!(std::abs(area2) > 0.0)) throw Error("window", "the window has no area");
+  if (!(std::abs(area2) > 0.0)) throw Error(ErrorKind::InvalidArgument, "window", "the window has no area");
   const double orientation = area2 > 0.0 ? 1.0 : -1.0;
   // Convex (and simple): every vertex is on the inner side of every edge (windows are small).
   // The relative slack accepts windows that are convex up to rounding, such as points on a circle.
@@ -72,7 +73,8 @@ std::vector<glm::dvec2> clip_polygon_to_convex(std::span<const glm::dvec2> polyg
       const glm::dvec2 to_vertex = window[j] - a;
       const double slack = 1e-12 * (std::abs(edge.x) + std::abs(edge.y)) * (std::abs(to_vertex.x) + std::abs(to_vertex.y));
       if (orientation * cross(edge, to_vertex) < -slack)
-        throw Error("window", fmt::format("the window is not convex (vertex {} is outside edge {})", j, i));
+        throw Error(ErrorKind::InvalidArgument, "window",
+                    fmt::format("the window is not convex (vertex {} is outside edge {})", j, i));
     }
   }
   return clip_borders(polygon, m, [&](const glm::dvec2* in, std::size_t n, glm::dvec2* out, std::size_t k) {

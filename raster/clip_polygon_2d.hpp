@@ -21,7 +21,8 @@ namespace sightline::raster {
 std::vector<glm::dvec2> clip_polygon_to_rect(std::span<const glm::dvec2> polygon, const ClipRect& window);
 
 // Clips to a convex window given by its vertices in either orientation. Throws
-// Error("window", ...) when the window has fewer than 3 vertices, is not convex, or has no area.
+// Error(InvalidArgument, "window", ...) when the window has fewer than 3 vertices, is not convex,
+// or has no area.
 std::vector<glm::dvec2> clip_polygon_to_convex(std::span<const glm::dvec2> polygon,
                                                std::span<const glm::dvec2> window);
 

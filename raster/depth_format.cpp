@@ -30,7 +30,7 @@ DepthFormat parse_depth_format(const std::string& name, const std::string& subje
     if (name == depth_format_name(f)) return f;
   std::vector<std::string> names;
   for (const DepthFormat f : depth_formats()) names.emplace_back(depth_format_name(f));
-  throw Error(subject, fmt::format("unknown format '{}' ({})", name, fmt::join(names, ", ")));
+  throw Error(ErrorKind::InvalidArgument, subject, fmt::format("unknown format '{}' ({})", name, fmt::join(names, ", ")));
 }
 
 DepthEncoder::DepthEncoder(DepthFormat format, double near, double far) : format_(format), near_(near), far_(far) {

@@ -26,7 +26,7 @@ const std::vector<DepthFormat>& depth_formats();
 // "inverse-w", "fixed16", "fixed24", "float32", "float32-reversed".
 const char* depth_format_name(DepthFormat format);
 
-// Throws Error(subject, ...) naming the accepted names.
+// Throws Error(InvalidArgument, subject, ...) naming the accepted names.
 DepthFormat parse_depth_format(const std::string& name, const std::string& subject = "RenderOptions::depth_format");
 
 // Encodes and decodes one format for one camera's near and far planes. Encoded values are keys

@@ -1,5 +1,6 @@
 #include "raster/exr_io.hpp"
 
+#include <OpenEXR/IexBaseExc.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -48,13 +49,13 @@ void write_exr(const fs::path& path, const Imf::Header& header, const Imf::Frame
     file.setFrameBuffer(buffer);
     file.writePixels(height);
   } catch (const std::exception& e) {
-    throw Error(path.string(), fmt::format("cannot write the EXR file: {}", e.what()));
+    throw Error(ErrorKind::FileIo, path.string(), fmt::format("cannot write the EXR file: {}", e.what()));
   }
   temp.commit();
 }
 
 Imf::Header header_for(const Frame& frame) {
-  if (frame.width <= 0 || frame.height <= 0) throw Error("image", "cannot write an empty frame");
+  if (frame.width <= 0 || frame.height <= 0) throw Error(ErrorKind::InvalidArgument, "image", "cannot write an empty frame");
   Imf::Header header(frame.width, frame.height);
   header.compression() = Imf::ZIP_COMPRESSION;
   // zlib's fastest level: a one-shot 1080p render --aov of a 100k-triangle scan takes 211 ms
@@ -77,7 +78,8 @@ void write_linear_exr(const Frame& frame, const fs::path& path) {
 }
 
 void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat color) {
-  if (path.extension() != ".exr") throw Error(path.string(), "the AOV output must be an .exr file");
+  if (path.extension() != ".exr")
+    throw Error(ErrorKind::FileFormat, path.string(), "the AOV output must be an .exr file");
   Imf::Header header = header_for(frame);
   Imf::FrameBuffer buffer;
   // Colour as linear light (OpenEXR writes a channel from a buffer of its own type). A frame
@@ -124,14 +126,16 @@ Frame read_aov_exr_file(const fs::path& path) {
     const Imath::Box2i window = header.dataWindow();
     const long width = static_cast<long>(window.max.x) - window.min.x + 1, height = static_cast<long>(window.max.y) - window.min.y + 1;
     if (width <= 0 || height <= 0 || width > 1 << 20 || height > 1 << 20 || width * height > (1L << 31))
-      throw Error(path.string(), fmt::format("AOV file has an unusable data window ({} x {})", width, height));
+      throw Error(ErrorKind::FileFormat, path.string(),
+                  fmt::format("AOV file has an unusable data window ({} x {})", width, height));
     const auto channel = [&](const char* name) {
       const Imf::Channel* c = header.channels().findChannel(name);
-      if (c == nullptr) throw Error(path.string(), fmt::format("AOV file has no '{}' channel", name));
+      if (c == nullptr) throw Error(ErrorKind::FileFormat, path.string(), fmt::format("AOV file has no '{}' channel", name));
       return c;
     };
     for (const char* name : {"R", "G", "B", "Z"}) channel(name);
-    if (channel("id")->type != Imf::UINT) throw Error(path.string(), "AOV 'id' channel is not uint32");
+    if (channel("id")->type != Imf::UINT)
+      throw Error(ErrorKind::FileFormat, path.string(), "AOV 'id' channel is not uint32");
     Frame frame = make_frame(static_cast<int>(width), static_cast<int>(height));
     // Slices are addressed by absolute pixel coordinates: shift the base by the window's origin.
     const auto at = [&](const void* first, std::size_t stride) {
@@ -151,8 +155,10 @@ Frame read_aov_exr_file(const fs::path& path) {
     return frame;
   } catch (const Error&) {
     throw;
-  } catch (const std::exception& e) {
-    throw Error(path.string(), fmt::format("cannot read the AOV file: {}", e.what()));
+  } catch (const Iex::ErrnoExc& e) {  // missing, a directory, unreadable: what errno said
+    throw Error(ErrorKind::FileIo, path.string(), fmt::format("cannot read the AOV file: {}", e.what()));
+  } catch (const std::exception& e) {  // not an EXR file, truncated, corrupted
+    throw Error(ErrorKind::FileFormat, path.string(), fmt::format("cannot read the AOV file: {}", e.what()));
   }
 }
 

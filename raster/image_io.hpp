@@ -21,16 +21,19 @@ namespace sightline::raster {
 
 enum class AovColorFormat { Half, Float };
 
-// Throws Error(path, what) when the format is unknown or the file cannot be written.
+// Throws Error(FileFormat, path, what) when the format is unknown, Error(FileIo, path, what) when
+// the file cannot be written, Error(InvalidArgument, ...) for a frame without colour or an empty one.
 void write_color_image(const Frame& frame, const std::filesystem::path& path);
 void write_rgba8_image(int width, int height, const std::vector<Rgba8>& pixels, const std::filesystem::path& path);
 void write_aov_exr(const Frame& frame, const std::filesystem::path& path, AovColorFormat color = AovColorFormat::Half);
 
-// Reads an image as 8-bit RGBA (converting as needed). Throws Error on failure.
+// Reads an image as 8-bit RGBA (converting as needed). Throws FileIo / FileFormat errors naming the
+// path when it cannot be read / decoded.
 std::vector<Rgba8> read_rgba8_image(const std::filesystem::path& path, int& width, int& height);
 
 // Reads an AOV file written by write_aov_exr (colour as the linear values stored).
-// Throws Error when a channel is missing or mistyped.
+// Throws Error(FileIo, path, ...) when it cannot be read, Error(FileFormat, path, ...) when it is
+// not an EXR file or a channel is missing or mistyped.
 Frame read_aov_exr(const std::filesystem::path& path);
 
 }  // namespace sightline::raster

@@ -19,7 +19,7 @@ inline constexpr int kImageIoModuleVersion = 1;
 inline constexpr const char* kImageIoModuleFile = "libsightline_image_io.so";
 inline constexpr const char* kImageIoModuleEntry = "sightline_image_io_module";
 
-// Each function throws Error(path, what), as the public ones in raster/image_io.hpp do. EXR files
+// Each function throws Error(kind, path, what), as the public ones in raster/image_io.hpp do. EXR files
 // do not come here (raster/exr_io.hpp).
 struct ImageIoModule {
   int version = kImageIoModuleVersion;

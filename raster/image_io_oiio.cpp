@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
+#include <fstream>
 #include <system_error>
 
 #include <sightline/error.hpp>
@@ -29,11 +30,12 @@ void write_image(const fs::path& path, const ImageSpec& spec, TypeDesc format, c
   create_parent_directory(path);
   TemporaryOutput temp(path);
   auto out = OIIO::ImageOutput::create(temp.path().string());
-  if (!out) throw Error(path.string(), "no image writer for this extension: " + OIIO::geterror());
-  if (!out->open(temp.path().string(), spec)) throw Error(path.string(), "cannot open for writing: " + out->geterror());
+  if (!out) throw Error(ErrorKind::FileFormat, path.string(), "no image writer for this extension: " + OIIO::geterror());
+  if (!out->open(temp.path().string(), spec))
+    throw Error(ErrorKind::FileIo, path.string(), "cannot open for writing: " + out->geterror());
   const bool written = out->write_image(format, data);
   const bool closed = out->close();
-  if (!written || !closed) throw Error(path.string(), "cannot write the image: " + out->geterror());
+  if (!written || !closed) throw Error(ErrorKind::FileIo, path.string(), "cannot write the image: " + out->geterror());
   temp.commit();
 }
 
@@ -49,7 +51,8 @@ bool holds_linear_light(const fs::path& path) {
 }
 
 void write_color_image(const Frame& frame, const fs::path& path) {
-  if (frame.color.size() != frame.pixel_count()) throw Error(path.string(), "the frame has no colour (rendered without it)");
+  if (frame.color.size() != frame.pixel_count())
+    throw Error(ErrorKind::InvalidArgument, path.string(), "the frame has no colour (rendered without it)");
   if (holds_linear_light(path)) {
     // Linear light as it is: float RGB.
     ImageSpec spec(frame.width, frame.height, 3, TypeDesc::FLOAT);
@@ -61,15 +64,29 @@ void write_color_image(const Frame& frame, const fs::path& path) {
   write_rgba8_image(frame.width, frame.height, srgb, path);
 }
 
+// Throws FileIo when `path` is missing, a directory or cannot be opened, so that what OpenImageIO
+// then refuses is the content (it reports both with one null result).
+void check_readable(const fs::path& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  std::string why;
+  if (status.type() == fs::file_type::not_found) why = "no such file";
+  else if (error) why = error.message();
+  else if (fs::is_directory(status)) why = "it is a directory";
+  else if (!std::ifstream(path, std::ios::binary)) why = "it cannot be opened";
+  if (!why.empty()) throw Error(ErrorKind::FileIo, path.string(), "cannot read the image: " + why);
+}
+
 std::vector<Rgba8> read_rgba8_image(const fs::path& path, int& width, int& height) {
+  check_readable(path);
   auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw Error(path.string(), "cannot read the image: " + OIIO::geterror());
+  if (!in) throw Error(ErrorKind::FileFormat, path.string(), "cannot read the image: " + OIIO::geterror());
   const ImageSpec& spec = in->spec();
   width = spec.width;
   height = spec.height;
   std::vector<unsigned char> raw(static_cast<std::size_t>(width) * height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::UINT8, raw.data()))
-    throw Error(path.string(), "cannot read the pixels: " + in->geterror());
+    throw Error(ErrorKind::FileFormat, path.string(), "cannot read the pixels: " + in->geterror());
   std::vector<Rgba8> pixels(static_cast<std::size_t>(width) * height);
   const int n = spec.nchannels;
   for (std::size_t i = 0; i < pixels.size(); ++i) {

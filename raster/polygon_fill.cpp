@@ -107,8 +107,9 @@ PolygonFillStats for_each_polygon_span(std::span<const glm::dvec2> points, FillR
   for (std::size_t i = 0; i < points.size(); ++i)
     for (const double c : {points[i].x, points[i].y})
       if (!(std::abs(c) <= kMaxPolygonCoordinate))
-        throw Error("polygon", fmt::format("vertex {} has coordinate {} (must be finite and within +-{})", i, c,
-                                           kMaxPolygonCoordinate));
+        throw Error(ErrorKind::InvalidArgument, "polygon",
+                    fmt::format("vertex {} has coordinate {} (must be finite and within +-{})", i, c,
+                                kMaxPolygonCoordinate));
   if (points.size() < 3 || width <= 0 || height <= 0) return stats;
 
   // Edge table: every edge that reaches a row, by first row.

@@ -58,7 +58,8 @@ class SpanSink {
 
 // Visits the inside spans of the polygon on a width x height canvas: rows top to bottom, spans
 // left to right, each inside pixel in exactly one span. Fewer than 3 points cover nothing.
-// Throws Error("polygon", ...) when a coordinate is not finite or exceeds kMaxPolygonCoordinate.
+// Throws Error(InvalidArgument, "polygon", ...) when a coordinate is not finite or exceeds
+// kMaxPolygonCoordinate.
 PolygonFillStats for_each_polygon_span(std::span<const glm::dvec2> points, FillRule rule, int width, int height,
                                        SpanSink span);
 

@@ -42,7 +42,8 @@ RasterIsa resolve_isa(RasterIsa requested) {
     return RasterIsa::Scalar;
   }
   if (!isa_supported(requested))
-    throw Error("RenderOptions::isa", fmt::format("this CPU cannot run the {} kernels", isa_name(requested)));
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::isa",
+                fmt::format("this CPU cannot run the {} kernels", isa_name(requested)));
   return requested;
 }
 

@@ -19,7 +19,7 @@ std::optional<RasterIsa> parse_isa(std::string_view name);
 bool isa_supported(RasterIsa isa);
 
 // The concrete instruction set to use for `requested` (Auto: the best this CPU runs). Throws
-// Error("RenderOptions::isa", ...) when it names one this CPU lacks.
+// Error(InvalidArgument, "RenderOptions::isa", ...) when it names one this CPU lacks.
 RasterIsa resolve_isa(RasterIsa requested);
 
 }  // namespace sightline::raster

@@ -54,13 +54,14 @@ struct ZBufferOptions {
 };
 
 // Renders scene from camera with options.path (the fast path by default) into a new frame.
-// Both paths give bit-identical id and depth buffers. Throws Error for options out of range, or
-// when options.isa names an instruction set this CPU lacks.
+// Both paths give bit-identical id and depth buffers. Throws InvalidArgument errors for options
+// out of range, or when options.isa names an instruction set this CPU lacks.
 // Precondition: validate_camera(camera) passed.
 Frame render_zbuffer(const Scene& scene, const Camera& camera, const ZBufferOptions& options = {},
                      ZBufferStats* stats = nullptr);
 
-// Renders scene from camera into a new frame. Throws Error for options out of range.
+// Renders scene from camera into a new frame. Throws Error(InvalidArgument, ...) for options out
+// of range.
 // Precondition: validate_camera(camera) passed.
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats = nullptr);

@@ -27,8 +27,9 @@
 
 namespace sightline::raster {
 
-// Renders with a shared pattern (pattern_is_shared(spec.pattern)) and the filter. Throws Error
-// for an invalid filter or z-buffer options, and when the pattern is not shared.
+// Renders with a shared pattern (pattern_is_shared(spec.pattern)) and the filter. Throws
+// InvalidArgument errors for an invalid filter or z-buffer options, and when the pattern is not
+// shared (BudgetExceeded when the memory budget refuses).
 // Precondition: validate_camera(camera) passed.
 LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera, const SamplingSpec& spec,
                                         const PixelFilter& filter, const ZBufferOptions& options = {},

@@ -51,7 +51,8 @@ void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats) {
   if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
+                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
   s = {};

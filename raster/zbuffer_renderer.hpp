@@ -48,7 +48,8 @@ class ZBufferRenderer {
 
   // Renders into `frame` (resized to the camera; its buffers reused when they fit). Uses TBB for
   // threads; the result does not depend on the number of threads. options.path is ignored.
-  // Throws Error for options out of range or an instruction set this CPU lacks.
+  // Throws InvalidArgument errors for options out of range or an instruction set this CPU lacks,
+  // BudgetExceeded when the memory budget refuses.
   // Precondition: validate_camera(camera) passed. Not to be called concurrently on one renderer.
   void render(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
               ZBufferStats* stats = nullptr);

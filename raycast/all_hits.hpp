@@ -33,7 +33,8 @@ struct AllHitsStats {
 };
 
 // Owns its own Embree device and scene (the filter needs a scene of its own); immutable after
-// construction. Embree errors become sightline::Error("embree", ...).
+// construction. Embree errors become sightline::Error(Internal, "embree", ...), or BudgetExceeded
+// when Embree runs out of memory.
 class AllHitsCaster {
  public:
   // Builds its BVH; with a ledger, its memory is counted there.

@@ -17,7 +17,7 @@
 
 namespace sightline::raycast {
 
-// Renders with any pattern and the filter. Throws Error for an invalid filter.
+// Renders with any pattern and the filter. Throws an InvalidArgument Error for an invalid filter.
 // Precondition: validate_camera(camera) passed; the caster was built from this scene.
 LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& caster, const Camera& camera,
                                                 const SamplingSpec& spec, const PixelFilter& filter,

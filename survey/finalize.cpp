@@ -34,14 +34,16 @@ std::vector<LineSpan> locate_records(std::string_view text, std::uint64_t views,
     if (end == std::string_view::npos) break;  // a torn last line is not a record
     ++line;
     const auto index = record_index(text.substr(at, end - at));
-    if (!index || *index >= views) throw Error(fmt::format("{}:{}", path, line), "not a record of this survey");
-    if (where[*index].length != 0) throw Error(fmt::format("{}:{}", path, line), fmt::format("view {} is recorded twice", *index));
+    if (!index || *index >= views) throw Error(ErrorKind::FileFormat, fmt::format("{}:{}", path, line), "not a record of this survey");
+    if (where[*index].length != 0)
+      throw Error(ErrorKind::FileFormat, fmt::format("{}:{}", path, line), fmt::format("view {} is recorded twice", *index));
     where[*index] = {at, end - at + 1, line};
     at = end + 1;
   }
   for (std::uint64_t i = 0; i < views; ++i)
     if (where[i].length == 0)
-      throw Error(path, fmt::format("view {} is not recorded yet: run the same survey command again to finish it", i));
+      throw Error(ErrorKind::FileFormat, path,
+                  fmt::format("view {} is not recorded yet: run the same survey command again to finish it", i));
   return where;
 }
 
@@ -194,11 +196,11 @@ void add_totals(SurveySummary& s, const ViewRecord& r, const SurveyPlan& plan, c
     if (s.failures.size() < 10) s.failures.push_back(r.error);
     return;
   }
-  if (r.methods.size() != plan.methods.size()) throw Error(subject, "the record's methods are not the survey's");
+  if (r.methods.size() != plan.methods.size()) throw Error(ErrorKind::FileFormat, subject, "the record's methods are not the survey's");
   for (std::size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];
     MethodTotals& t = s.methods[i];
-    if (m.method != plan.methods[i]) throw Error(subject, "the record's methods are not the survey's");
+    if (m.method != plan.methods[i]) throw Error(ErrorKind::FileFormat, subject, "the record's methods are not the survey's");
     ++t.views;
     t.covered_pixels += m.covered_pixels;
     t.visible_triangles += m.visible_triangles;
@@ -271,11 +273,12 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
       s.max_record_bytes = std::max<std::uint64_t>(s.max_record_bytes, line.size());
       const std::string subject = fmt::format("{}:{}", journal_path.string(), where[i].line);
       const ViewRecord r = record_from_line(line.substr(0, line.size() - 1), subject, true);
-      if (r.index != i) throw Error(subject, "the record's index moved");
+      if (r.index != i) throw Error(ErrorKind::FileFormat, subject, "the record's index moved");
       add_totals(s, r, plan, subject);
       if (!r.failed()) {
         for (const std::uint32_t id : r.methods.front().ids) {
-          if (id >= triangles) throw Error(subject, fmt::format("triangle id {} is beyond the scene's {}", id, triangles));
+          if (id >= triangles)
+            throw Error(ErrorKind::FileFormat, subject, fmt::format("triangle id {} is beyond the scene's {}", id, triangles));
           if (r.kind != ViewKind::Test) ++s.face_counts[id];
         }
         if (r.kind == ViewKind::Test) {
@@ -289,7 +292,7 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
       if (cells && (i + 1) % (points * kCubeFaces) == 0) finish_cell(i / (points * kCubeFaces));
     }
     sorted.close();
-    if (!sorted) throw Error(sorted_path.string(), "cannot write the sorted journal");
+    if (!sorted) throw Error(ErrorKind::FileIo, sorted_path.string(), "cannot write the sorted journal");
   }
   for (const std::uint32_t c : s.face_counts) s.faces_seen += c > 0;
 
@@ -308,7 +311,7 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
   }
   std::error_code error;
   fs::rename(sorted_path, journal_path, error);
-  if (error) throw Error(journal_path.string(), "cannot move the sorted journal into place: " + error.message());
+  if (error) throw Error(ErrorKind::FileIo, journal_path.string(), "cannot move the sorted journal into place: " + error.message());
   return s;
 }
 

@@ -63,8 +63,9 @@ struct SurveySummary {
 };
 
 // Sorts views.jsonl of `dir` by view index (atomically) and writes faces, faces.csv and, for cells,
-// pvs and pvs.csv. Precondition: every view of `views` is recorded. Throws Error naming the
-// journal line for a record that does not decode, and Error(path, ...) for a file it cannot write.
+// pvs and pvs.csv. Precondition: every view of `views` is recorded. Throws Error(FileFormat, ...)
+// naming the journal line for a record that does not decode (or the journal, for a view not
+// recorded), and Error(FileIo, path, ...) for a file it cannot write.
 SurveySummary finalize_survey(const std::filesystem::path& dir, const ViewSet& views, const Scene& scene);
 
 }  // namespace sightline::survey

@@ -19,12 +19,12 @@ void put_varint(std::uint64_t v, std::vector<std::uint8_t>& out) {
 std::uint64_t get_varint(std::span<const std::uint8_t> bytes, std::size_t& at, const std::string& subject) {
   std::uint64_t v = 0;
   for (int shift = 0; shift < 64; shift += 7) {
-    if (at >= bytes.size()) throw Error(subject, "truncated id list (a varint runs past the end)");
+    if (at >= bytes.size()) throw Error(ErrorKind::FileFormat, subject, "truncated id list (a varint runs past the end)");
     const std::uint8_t b = bytes[at++];
     v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
     if (!(b & 0x80)) return v;
   }
-  throw Error(subject, "corrupted id list (a varint longer than 64 bits)");
+  throw Error(ErrorKind::FileFormat, subject, "corrupted id list (a varint longer than 64 bits)");
 }
 
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -58,12 +58,12 @@ std::vector<std::uint32_t> decode_ids(std::span<const std::uint8_t> bytes, const
   std::uint64_t end = 0;
   for (std::size_t at = 0; at < bytes.size();) {
     const std::uint64_t gap = next(at);
-    if (at >= bytes.size()) throw Error(subject, "truncated id list (a run without its length)");
+    if (at >= bytes.size()) throw Error(ErrorKind::FileFormat, subject, "truncated id list (a run without its length)");
     const std::uint64_t length = next(at) + 1;
     const std::uint64_t first = end + gap;
     // Both checks before the sum: a corrupted gap or length must not wrap around.
     if (gap >= kNoHit || length > kNoHit || first + length > kNoHit)
-      throw Error(subject, "corrupted id list (an id beyond the largest triangle id)");
+      throw Error(ErrorKind::FileFormat, subject, "corrupted id list (an id beyond the largest triangle id)");
     for (std::uint64_t id = first; id < first + length; ++id) ids.push_back(static_cast<std::uint32_t>(id));
     end = first + length;
   }
@@ -95,7 +95,7 @@ std::vector<std::uint8_t> base64_decode(std::string_view text, const std::string
     for (int i = 0; i < 64; ++i) v[static_cast<unsigned char>(kAlphabet[i])] = i;
     return v;
   }();
-  if (text.size() % 4 != 0) throw Error(subject, "base64 text whose length is not a multiple of 4");
+  if (text.size() % 4 != 0) throw Error(ErrorKind::FileFormat, subject, "base64 text whose length is not a multiple of 4");
   std::vector<std::uint8_t> out;
   out.reserve(text.size() / 4 * 3);
   for (std::size_t i = 0; i < text.size(); i += 4) {
@@ -104,7 +104,7 @@ std::vector<std::uint8_t> base64_decode(std::string_view text, const std::string
     std::uint32_t v = 0;
     for (int k = 0; k < 4; ++k) {
       const int d = k >= 4 - pad ? 0 : value[static_cast<unsigned char>(text[i + k])];
-      if (d < 0) throw Error(subject, "a character outside the base64 alphabet");
+      if (d < 0) throw Error(ErrorKind::FileFormat, subject, "a character outside the base64 alphabet");
       v = (v << 6) | static_cast<std::uint32_t>(d);
     }
     out.push_back(static_cast<std::uint8_t>(v >> 16));

@@ -21,13 +21,13 @@ namespace sightline::survey {
 std::vector<std::uint8_t> encode_ids(std::span<const std::uint32_t> ids);
 void append_encoded_ids(std::span<const std::uint32_t> ids, std::vector<std::uint8_t>& out);
 
-// The ids of encode_ids' bytes. Throws Error(subject, ...) for a truncated or overlong varint, or
-// ids beyond 2^32 - 2 (kNoHit is never an id).
+// The ids of encode_ids' bytes. Throws Error(FileFormat, subject, ...) for a truncated or overlong
+// varint, or ids beyond 2^32 - 2 (kNoHit is never an id).
 std::vector<std::uint32_t> decode_ids(std::span<const std::uint8_t> bytes, const std::string& subject);
 
 std::string base64_encode(std::span<const std::uint8_t> bytes);
-// Throws Error(subject, ...) for characters outside the alphabet or a length that is not a
-// multiple of 4.
+// Throws Error(FileFormat, subject, ...) for characters outside the alphabet or a length that is
+// not a multiple of 4.
 std::vector<std::uint8_t> base64_decode(std::string_view text, const std::string& subject);
 
 }  // namespace sightline::survey

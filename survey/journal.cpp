@@ -16,18 +16,18 @@ namespace sightline::survey {
 
 MappedFile::MappedFile(const std::filesystem::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  if (fd < 0) throw Error(ErrorKind::FileIo, path.string(), std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0) {
     ::close(fd);
-    throw Error(path.string(), std::string("cannot read: ") + std::strerror(errno));
+    throw Error(ErrorKind::FileIo, path.string(), std::string("cannot read: ") + std::strerror(errno));
   }
   size_ = static_cast<std::size_t>(st.st_size);
   if (size_ > 0) {
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
     if (p == MAP_FAILED) {
       ::close(fd);
-      throw Error(path.string(), std::string("cannot map: ") + std::strerror(errno));
+      throw Error(ErrorKind::FileIo, path.string(), std::string("cannot map: ") + std::strerror(errno));
     }
     data_ = static_cast<const char*>(p);
     ::madvise(p, size_, MADV_SEQUENTIAL);
@@ -57,8 +57,8 @@ JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_c
     // The whole record is parsed (ids left encoded) so that damage shows up now, not at the end.
     const ViewRecord r = record_from_line(text.substr(at, end - at), subject, false);
     if (r.index >= view_count)
-      throw Error(subject, fmt::format("view {} is beyond this survey's {} views", r.index, view_count));
-    if (scan.done[r.index]) throw Error(subject, fmt::format("view {} is recorded twice", r.index));
+      throw Error(ErrorKind::FileFormat, subject, fmt::format("view {} is beyond this survey's {} views", r.index, view_count));
+    if (scan.done[r.index]) throw Error(ErrorKind::FileFormat, subject, fmt::format("view {} is recorded twice", r.index));
     scan.done[r.index] = true;
     ++scan.records;
     if (r.failed()) ++scan.failed;
@@ -70,12 +70,12 @@ JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_c
 
 JournalWriter::JournalWriter(const std::filesystem::path& path, std::uint64_t valid_bytes) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw Error(path.string(), std::string("cannot open for writing: ") + std::strerror(errno));
+  if (fd_ < 0) throw Error(ErrorKind::FileIo, path.string(), std::string("cannot open for writing: ") + std::strerror(errno));
   // Cut a torn last line off, then append after the last complete record.
   if (::ftruncate(fd_, static_cast<off_t>(valid_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
     const std::string why = std::strerror(errno);
     ::close(fd_);
-    throw Error(path.string(), "cannot cut the torn last line: " + why);
+    throw Error(ErrorKind::FileIo, path.string(), "cannot cut the torn last line: " + why);
   }
 }
 
@@ -88,7 +88,7 @@ void JournalWriter::append(std::string_view lines) {
     const ssize_t n = ::write(fd_, lines.data(), lines.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw Error(path_.string(), std::string("cannot append a record: ") + std::strerror(errno));
+      throw Error(ErrorKind::FileIo, path_.string(), std::string("cannot append a record: ") + std::strerror(errno));
     }
     lines.remove_prefix(static_cast<std::size_t>(n));
     bytes_ += static_cast<std::uint64_t>(n);

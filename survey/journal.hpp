@@ -21,8 +21,9 @@ struct JournalScan {
 };
 
 // Reads the journal (a missing file is an empty journal). Every complete line must be a view
-// record of an index below view_count, each index once; throws Error("<path>:<line>", ...) naming
-// the first line that is not (a damaged journal is never silently dropped).
+// record of an index below view_count, each index once; throws Error(FileFormat, "<path>:<line>",
+// ...) naming the first line that is not (a damaged journal is never silently dropped), and
+// FileIo errors when the file cannot be read.
 JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_count);
 
 // Appends records to the journal. Each append is one write(2) of whole lines, so a record is in the
@@ -30,7 +31,7 @@ JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_c
 class JournalWriter {
  public:
   // Opens `path` for appending after cutting it to `valid_bytes` (JournalScan::valid_bytes).
-  // Throws Error(path, ...).
+  // Throws Error(FileIo, path, ...).
   JournalWriter(const std::filesystem::path& path, std::uint64_t valid_bytes);
   ~JournalWriter();
   JournalWriter(const JournalWriter&) = delete;
@@ -50,7 +51,7 @@ class JournalWriter {
 // larger than one wants to copy.
 class MappedFile {
  public:
-  explicit MappedFile(const std::filesystem::path& path);  // throws Error(path, ...)
+  explicit MappedFile(const std::filesystem::path& path);  // throws Error(FileIo, path, ...)
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;

@@ -90,6 +90,7 @@ ViewRecord run_view(const Renderer& renderer, const SurveyPlan& plan, const View
   } catch (const Cancelled&) {
     throw;
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;  // a bug propagates; only the view's own errors become records
     r.methods.clear();
     r.error = e.what();
   }

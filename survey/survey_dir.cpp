@@ -13,7 +13,8 @@ OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan&
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(dir, error);
-  if (error || !fs::is_directory(dir)) throw Error(dir.string(), "cannot create the output directory: " + error.message());
+  if (error || !fs::is_directory(dir))
+    throw Error(ErrorKind::FileIo, dir.string(), "cannot create the output directory: " + error.message());
 
   OpenedSurvey opened;
   const fs::path plan_path = dir / kPlanFile, journal_path = dir / kJournalFile;
@@ -23,19 +24,21 @@ OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan&
     try {
       json = nlohmann::ordered_json::parse(std::ifstream(plan_path));
     } catch (const nlohmann::json::exception& e) {
-      throw Error(plan_subject, std::string("not a survey plan: ") + e.what());
+      throw Error(ErrorKind::FileFormat, plan_subject, std::string("not a survey plan: ") + e.what());
     }
     const std::string difference = plan_difference(plan_from_json(json, plan_subject), plan);
     if (!difference.empty())
-      throw Error(plan_subject, fmt::format("the directory holds a survey made with another command ({}); give another "
-                                            "--out or delete {} to start over",
-                                            difference, dir.string()));
+      throw Error(ErrorKind::FileStale, plan_subject,
+                  fmt::format("the directory holds a survey made with another command ({}); give another "
+                              "--out or delete {} to start over",
+                              difference, dir.string()));
     opened.resumed = true;
   } else {
     if (fs::exists(journal_path))
-      throw Error(journal_path.string(), fmt::format("a journal without its {}: not a survey directory; give another "
-                                                     "--out or delete {}",
-                                                     kPlanFile, dir.string()));
+      throw Error(ErrorKind::FileStale, journal_path.string(),
+                  fmt::format("a journal without its {}: not a survey directory; give another "
+                              "--out or delete {}",
+                              kPlanFile, dir.string()));
     write_file_atomically(plan_path, plan_to_json(plan, false).dump(2) + "\n");
   }
 

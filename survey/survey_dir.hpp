@@ -30,8 +30,9 @@ struct OpenedSurvey {
 };
 
 // Creates the directory (and survey.json) or checks the one there, and removes the temporary files
-// a run killed while finalizing left (".<name>.tmp<pid>", ".views.jsonl.sorted"). Throws Error("<dir>/survey.json",
-// ...) when it holds another survey (naming the first difference), Error("<dir>", ...) when it
+// a run killed while finalizing left (".<name>.tmp<pid>", ".views.jsonl.sorted"). Throws
+// Error(FileStale, "<dir>/survey.json", ...) when it holds another survey (naming the first
+// difference; FileFormat when survey.json does not parse), Error(FileIo, "<dir>", ...) when it
 // cannot be created, and what scan_journal throws.
 OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan& plan);
 

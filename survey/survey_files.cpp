@@ -46,7 +46,7 @@ struct Reader {
   const std::string& subject;
   std::size_t at = 0;
   void need(std::size_t n) const {
-    if (bytes.size() - at < n) throw Error(subject, fmt::format("truncated: {} bytes needed at offset {}", n, at));
+    if (bytes.size() - at < n) throw Error(ErrorKind::FileFormat, subject, fmt::format("truncated: {} bytes needed at offset {}", n, at));
   }
   std::uint32_t u32() {
     need(4);
@@ -73,15 +73,16 @@ struct Reader {
 // Magic, version and checksum first: nothing else is read from bytes that are not such a file.
 Reader open_checked(std::span<const std::uint8_t> bytes, const std::string& subject, const char (&magic)[8],
                     const char* kind) {
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), magic, 8) != 0) throw Error(subject, fmt::format("not a Sightline {} file", kind));
-  if (bytes.size() < 20) throw Error(subject, "truncated: shorter than the header");
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), magic, 8) != 0)
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("not a Sightline {} file", kind));
+  if (bytes.size() < 20) throw Error(ErrorKind::FileFormat, subject, "truncated: shorter than the header");
   Reader version{bytes, subject, 8};
   if (const std::uint32_t v = version.u32(); v != kVersion)
-    throw Error(subject, fmt::format("unsupported format version {} (this build reads {})", v, kVersion));
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("unsupported format version {} (this build reads {})", v, kVersion));
   ContentHasher h;
   h.add_bytes(bytes.data(), bytes.size() - 8);
   Reader trailer{bytes, subject, bytes.size() - 8};
-  if (trailer.u64() != h.digest()) throw Error(subject, "corrupted: the checksum does not match");
+  if (trailer.u64() != h.digest()) throw Error(ErrorKind::FileFormat, subject, "corrupted: the checksum does not match");
   return Reader{bytes.first(bytes.size() - 8), subject, 12};
 }
 
@@ -106,7 +107,7 @@ FacesFile faces_from_bytes(std::span<const std::uint8_t> bytes, const std::strin
   Reader r = open_checked(bytes, subject, kFacesMagic, "faces");
   FacesFile f;
   const std::uint32_t name_length = r.u32();
-  if (name_length > 64) throw Error(subject, fmt::format("corrupted: a method name of {} bytes", name_length));
+  if (name_length > 64) throw Error(ErrorKind::FileFormat, subject, fmt::format("corrupted: a method name of {} bytes", name_length));
   r.need(name_length);
   f.method.assign(reinterpret_cast<const char*>(bytes.data() + r.at), name_length);
   r.at += name_length;
@@ -114,11 +115,12 @@ FacesFile faces_from_bytes(std::span<const std::uint8_t> bytes, const std::strin
   f.views = r.u64();
   f.scene_hash = r.u64();
   if (triangles != (r.bytes.size() - r.at) / 4 || (r.bytes.size() - r.at) % 4 != 0)
-    throw Error(subject, fmt::format("corrupted: {} triangles do not fit the {} bytes of counts", triangles, r.bytes.size() - r.at));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("corrupted: {} triangles do not fit the {} bytes of counts", triangles, r.bytes.size() - r.at));
   f.counts.resize(triangles);
   for (std::uint32_t& c : f.counts) {
     c = r.u32();
-    if (c > f.views) throw Error(subject, fmt::format("corrupted: a triangle seen by {} of {} views", c, f.views));
+    if (c > f.views) throw Error(ErrorKind::FileFormat, subject, fmt::format("corrupted: a triangle seen by {} of {} views", c, f.views));
   }
   return f;
 }
@@ -159,29 +161,31 @@ PvsFile pvs_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
   p.seed = r.u64();
   p.scene_hash = r.u64();
   const std::uint64_t cells = std::uint64_t{p.cells[0]} * p.cells[1] * p.cells[2];
-  if (cells == 0 || cells > (r.bytes.size() - r.at) / 8) throw Error(subject, fmt::format("corrupted: {} cells", cells));
+  if (cells == 0 || cells > (r.bytes.size() - r.at) / 8)
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("corrupted: {} cells", cells));
   std::vector<std::uint64_t> offsets(cells + 1);
   for (std::uint64_t& o : offsets) o = r.u64();
   const std::span<const std::uint8_t> entries = r.bytes.subspan(r.at);
   if (offsets.front() != 0 || offsets.back() != entries.size())
-    throw Error(subject, "corrupted: the cell offsets do not cover the entries");
+    throw Error(ErrorKind::FileFormat, subject, "corrupted: the cell offsets do not cover the entries");
   p.sets.resize(cells);
   for (std::uint64_t c = 0; c < cells; ++c) {
-    if (offsets[c + 1] < offsets[c] + 4) throw Error(subject, fmt::format("corrupted: cell {} has no count", c));
+    if (offsets[c + 1] < offsets[c] + 4) throw Error(ErrorKind::FileFormat, subject, fmt::format("corrupted: cell {} has no count", c));
     Reader entry{entries.subspan(offsets[c], offsets[c + 1] - offsets[c]), subject};
     const std::uint32_t count = entry.u32();
     p.sets[c] = decode_ids(entry.bytes.subspan(4), subject);
     if (p.sets[c].size() != count || (!p.sets[c].empty() && p.sets[c].back() >= p.triangles))
-      throw Error(subject, fmt::format("corrupted: cell {} lists {} ids for a count of {}", c, p.sets[c].size(), count));
+      throw Error(ErrorKind::FileFormat, subject,
+                  fmt::format("corrupted: cell {} lists {} ids for a count of {}", c, p.sets[c].size(), count));
   }
   return p;
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), "cannot open the file");
+  if (!in) throw Error(ErrorKind::FileIo, path.string(), "cannot open the file");
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(path.string(), "cannot read the file");
+  if (in.bad()) throw Error(ErrorKind::FileIo, path.string(), "cannot read the file");
   return bytes;
 }
 

@@ -1,7 +1,7 @@
 // The survey's binary outputs, little-endian, each ending with a checksum (ContentHasher,
 // mesh/scene_hash.hpp, over every byte before it). Readers validate everything and throw
-// Error(path, ...) with "not a Sightline faces file" / "not a Sightline pvs file", "unsupported
-// format version", "truncated" or "corrupted".
+// Error(FileFormat, path, ...) with "not a Sightline faces file" / "not a Sightline pvs file",
+// "unsupported format version", "truncated" or "corrupted" (read_file_bytes: FileIo).
 //
 // faces (per-face visibility):
 //   offset  size

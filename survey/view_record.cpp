@@ -45,13 +45,13 @@ Camera camera_from(const Json& j) {
 ViewKind kind_from(const std::string& s, const std::string& subject) {
   for (const ViewKind k : {ViewKind::Sphere, ViewKind::Camera, ViewKind::Sample, ViewKind::Test})
     if (s == view_kind_name(k)) return k;
-  throw Error(subject, fmt::format("unknown view kind '{}'", s));
+  throw Error(ErrorKind::FileFormat, subject, fmt::format("unknown view kind '{}'", s));
 }
 
 int face_from(const std::string& s, const std::string& subject) {
   for (int f = 0; f < kCubeFaces; ++f)
     if (s == cube_face_name(f)) return f;
-  throw Error(subject, fmt::format("unknown cube face '{}'", s));
+  throw Error(ErrorKind::FileFormat, subject, fmt::format("unknown cube face '{}'", s));
 }
 
 Json method_json(const MethodResult& m, bool first) {
@@ -111,7 +111,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
   std::string rest;
   if (const std::size_t key = line.find(kIdsKey); key != std::string_view::npos) {
     const std::size_t begin = key + kIdsKey.size(), end = line.find('"', begin);
-    if (end == std::string_view::npos) throw Error(subject, "not a JSON record: the ids string does not end");
+    if (end == std::string_view::npos) throw Error(ErrorKind::FileFormat, subject, "not a JSON record: the ids string does not end");
     ids_text = line.substr(begin, end - begin);
     rest.reserve(line.size() - ids_text.size());
     rest.append(line.substr(0, begin)).append(line.substr(end));
@@ -121,7 +121,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
   try {
     j = Json::parse(line);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(subject, std::string("not a JSON record: ") + e.what());
+    throw Error(ErrorKind::FileFormat, subject, std::string("not a JSON record: ") + e.what());
   }
   ViewRecord r;
   try {
@@ -136,26 +136,26 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
     }
     if (j.contains("error")) {
       r.error = j.at("error").get<std::string>();
-      if (r.error.empty()) throw Error(subject, "an empty error message");
+      if (r.error.empty()) throw Error(ErrorKind::FileFormat, subject, "an empty error message");
     } else {
       r.camera = camera_from(j.at("camera"));
       const Json& methods = j.at("methods");
-      if (!methods.is_array() || methods.empty()) throw Error(subject, "no methods");
+      if (!methods.is_array() || methods.empty()) throw Error(ErrorKind::FileFormat, subject, "no methods");
       for (std::size_t i = 0; i < methods.size(); ++i) {
         const Json& mj = methods[i];
         MethodResult m;
         const auto method = parse_method(mj.at("method").get<std::string>());
-        if (!method) throw Error(subject, fmt::format("unknown method '{}'", mj.at("method").get<std::string>()));
+        if (!method) throw Error(ErrorKind::FileFormat, subject, fmt::format("unknown method '{}'", mj.at("method").get<std::string>()));
         m.method = *method;
         m.covered_pixels = mj.at("covered_pixels").get<std::uint64_t>();
         m.visible_triangles = mj.at("visible_triangles").get<std::uint64_t>();
         if (i == 0) {
           if (!mj.at("ids").get_ref<const std::string&>().empty() || ids_text.empty() != (m.visible_triangles == 0))
-            throw Error(subject, "the first method's ids are not where a record keeps them");
+            throw Error(ErrorKind::FileFormat, subject, "the first method's ids are not where a record keeps them");
           if (decode_ids) {
             m.ids = survey::decode_ids(base64_decode(ids_text, subject), subject);
             if (m.ids.size() != m.visible_triangles)
-              throw Error(subject, fmt::format("{} ids for {} visible triangles", m.ids.size(), m.visible_triangles));
+              throw Error(ErrorKind::FileFormat, subject, fmt::format("{} ids for {} visible triangles", m.ids.size(), m.visible_triangles));
           }
         } else {
           m.only_here = mj.at("only_here").get<std::uint64_t>();
@@ -175,7 +175,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
     r.reference_ms = timing.value("reference_ms", 0.0);
     for (MethodResult& m : r.methods) m.ms = timing.value(std::string(method_name(m.method)) + "_ms", 0.0);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(subject, std::string("not a complete view record: ") + e.what());
+    throw Error(ErrorKind::FileFormat, subject, std::string("not a complete view record: ") + e.what());
   }
   return r;
 }

@@ -66,7 +66,8 @@ struct ViewRecord {
 std::string record_to_line(const ViewRecord& record);
 
 // A line back into a record. decode_ids false leaves MethodResult::ids empty (cheaper when only
-// the counts are needed). Throws Error(subject, ...) for a line that is not a complete record.
+// the counts are needed). Throws Error(FileFormat, subject, ...) for a line that is not a
+// complete record.
 ViewRecord record_from_line(std::string_view line, const std::string& subject, bool decode_ids = true);
 
 // The index of a line written by record_to_line, read from its first field without parsing the

@@ -108,6 +108,7 @@ ViewSpec ViewSet::view(std::uint64_t i) const {
         }
         v.camera = resolve_camera(spec, plan_.scene_bounds, v.name, w, h);
       } catch (const Error& e) {
+        if (e.kind() == ErrorKind::Internal) throw;  // a bug, not a bad camera line
         v.error = e.what();  // "cameras.jsonl:7: ..." names the line
       }
       break;

@@ -94,10 +94,10 @@ struct Drawing {
 
 // Parses drawing JSON; `subject` (the file name) starts every error:
 // "<subject>: shapes[3].radius: expected a non-negative integer, got -2", or the line and column
-// of a syntax error. Throws sightline::Error.
+// of a syntax error. Throws Error(FileFormat, subject, ...).
 Drawing parse_drawing(const std::string& text, const std::string& subject);
 
-// Reads and parses a drawing file. Throws Error(path, ...).
+// Reads and parses a drawing file. Throws FileIo / FileFormat errors naming the path.
 Drawing load_drawing(const std::filesystem::path& path);
 
 struct DrawStats {

@@ -112,6 +112,7 @@ Shape read_clip_polygon(const JsonField& shape) {
   try {
     raster::clip_polygon_to_convex({}, s.convex_window);  // validates the window
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
     window.fail(e.detail());
   }
   return s;

@@ -19,6 +19,7 @@ CaseOutcome run_case(const StressCase& c, const std::vector<Method>& methods) {
   try {
     check_scene_precision(c.scene, c.scene.source.string());
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;  // a bug is not a refusal
     out.refusal = e.what();
     out.passed = c.expect_refusal;
     return out;

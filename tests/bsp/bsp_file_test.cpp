@@ -39,12 +39,14 @@ class BspFile : public ::testing::Test {
     std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return p;
   }
-  // The detail of the Error loading `p` throws (fails the test when nothing is thrown).
+  // The detail of the Error loading `p` throws (fails the test when nothing is thrown); its kind is
+  // FileStale for a stale file, else FileFormat.
   std::string load_error(const fs::path& p, const Scene* scene) const {
     try {
       read_bsp_file(p, scene);
     } catch (const Error& e) {
       EXPECT_EQ(e.subject(), p.string());
+      EXPECT_EQ(e.kind(), e.detail().starts_with("stale") ? ErrorKind::FileStale : ErrorKind::FileFormat) << e.what();
       return e.detail();
     }
     ADD_FAILURE() << p << " loaded";

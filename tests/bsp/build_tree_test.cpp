@@ -274,6 +274,7 @@ TEST(BuildTree, FragmentExplosionEndsWithAClearError) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("fragment explosion"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("random-soup-3"), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded);
   }
 }
 

@@ -89,6 +89,7 @@ void expect_refused(const CameraIntrinsics& in, const std::string& problem) {
     FAIL() << "accepted: " << problem;
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "intrinsics");
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
     EXPECT_NE(e.detail().find(problem), std::string::npos) << e.what();
   }
 }

@@ -61,6 +61,7 @@ TEST(OutputFile, AnImpossibleTargetIsAnErrorNamingIt) {
     FAIL() << "replaced a directory";
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), (dir / "a_directory").string());
+    EXPECT_EQ(e.kind(), ErrorKind::FileIo);
   }
   EXPECT_TRUE(fs::is_directory(dir / "a_directory"));
   EXPECT_EQ(entries(dir), 1u);

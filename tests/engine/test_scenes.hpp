@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sightline/camera.hpp>
+#include <sightline/error.hpp>
 #include <sightline/scene.hpp>
 
 #include "mesh/camera_fit.hpp"
@@ -19,7 +20,7 @@ inline Camera default_camera(const std::string& name, int width = 160, int heigh
   const Scene& scene = default_scene();
   for (const NamedCamera& c : scene.cameras)
     if (c.name == name) return resolve_camera(c.spec, scene.bounds, name, width, height);
-  throw Error(name, "no such camera in the default scene");
+  throw Error(ErrorKind::InvalidArgument, name, "no such camera in the default scene");
 }
 
 }  // namespace sightline::testing

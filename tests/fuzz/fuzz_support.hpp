@@ -1,5 +1,6 @@
 // Shared by the libFuzzer targets: an input either parses or throws sightline::Error; anything
-// else (a crash, a sanitizer report, another exception, a hang, unbounded memory) is a finding.
+// else (a crash, a sanitizer report, an Internal-kind Error, another exception, a hang, unbounded
+// memory) is a finding.
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,8 @@ template <class Parse>
 int expect_result_or_error(Parse&& parse) {
   try {
     parse();
-  } catch (const Error&) {
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;  // a broken invariant: a finding, not a refusal
     // A clear, expected refusal of bad input.
   }
   return 0;

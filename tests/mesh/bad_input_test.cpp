@@ -92,6 +92,13 @@ const std::map<std::string, std::string>& expected_problems() {
   return problems;
 }
 
+// The kind of each fixture's error: FileIo when a file it names is missing, else FileFormat (a
+// camera file's out-of-range values included: they are the file's fault).
+ErrorKind expected_kind(const std::string& name) {
+  return name == "scene_missing_mesh.json" || name == "gltf_missing_buffer.gltf" ? ErrorKind::FileIo
+                                                                                 : ErrorKind::FileFormat;
+}
+
 std::vector<std::filesystem::path> fixtures() {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(bad_dir()))
@@ -100,8 +107,9 @@ std::vector<std::filesystem::path> fixtures() {
   return files;
 }
 
-// Loads a fixture the way the CLI does; returns the Error's message, or "" if nothing was thrown.
-std::string load_like_the_cli(const std::filesystem::path& path) {
+// Loads a fixture the way the CLI does; returns the Error's message, or "" if nothing was thrown,
+// and its kind in *kind when given.
+std::string load_like_the_cli(const std::filesystem::path& path, ErrorKind* kind = nullptr) {
   try {
     if (path.filename().string().starts_with("camera_")) {
       Bounds bounds;
@@ -112,6 +120,7 @@ std::string load_like_the_cli(const std::filesystem::path& path) {
       load_scene(path);
     }
   } catch (const Error& e) {
+    if (kind) *kind = e.kind();
     return e.what();
   }
   return {};
@@ -154,9 +163,11 @@ class BadInputFixture : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadInputFixture, ReportsItsProblem) {
   const std::filesystem::path path = bad_dir() / GetParam();
-  const std::string message = load_like_the_cli(path);
+  ErrorKind kind = ErrorKind::Internal;
+  const std::string message = load_like_the_cli(path, &kind);
   const std::string& problem = expected_problems().at(GetParam());
   EXPECT_NE(message.find(problem), std::string::npos) << "expected: " << problem << "\n     got: " << message;
+  EXPECT_EQ(kind, expected_kind(GetParam())) << error_kind_name(kind) << ": " << message;
 }
 
 std::vector<std::string> fixture_names() {
@@ -175,12 +186,11 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(BadInput, BadInputFixture, ::testing::ValuesIn(fixture_names()), test_name);
 
 TEST(BadInput, MissingFileIsReportedForScenesMeshesAndCameras) {
-  const std::filesystem::path missing = bad_dir() / "no_such_file.ply";
-  EXPECT_EQ(load_like_the_cli(missing), missing.string() + ": file not found");
-  EXPECT_EQ(load_like_the_cli(bad_dir() / "no_such_scene.json"),
-            (bad_dir() / "no_such_scene.json").string() + ": file not found");
-  EXPECT_EQ(load_like_the_cli(bad_dir() / "camera_none.json"),
-            (bad_dir() / "camera_none.json").string() + ": file not found");
+  for (const char* name : {"no_such_file.ply", "no_such_scene.json", "camera_none.json"}) {
+    ErrorKind kind = ErrorKind::Internal;
+    EXPECT_EQ(load_like_the_cli(bad_dir() / name, &kind), (bad_dir() / name).string() + ": file not found");
+    EXPECT_EQ(kind, ErrorKind::FileIo) << name << ": " << error_kind_name(kind);
+  }
 }
 
 }  // namespace

@@ -63,49 +63,51 @@ TEST(CameraJson, RoundTripsThroughCameraToJson) {
 }
 
 TEST(CameraJson, RejectsHalfPairs) {
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":64})", "cam.json"),
-                  "cam.json: width given without height");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"far":9})", "cam.json"),
-                  "cam.json: far given without near");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":64})", "cam.json"),
+                       ErrorKind::FileFormat, "cam.json: width given without height");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"far":9})", "cam.json"),
+                       ErrorKind::FileFormat, "cam.json: far given without near");
 }
 
 TEST(CameraJson, RejectsWrongTypesNamingTheField) {
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0],"target":[0,0,0]})", "c.json"),
-                  "c.json: eye: expected 3 numbers, got 2");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,"0",5],"target":[0,0,0]})", "c.json"),
-                  "c.json: eye[1]: expected a number, got string");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":{}})", "c.json"),
-                  "target: expected an array of 3 numbers, got object");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov_y_deg":"wide"})", "c.json"),
-                  "fov_y_deg: expected a number, got string");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":640.5,"height":480})", "c.json"),
-                  "width: expected an integer, got 640.5");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":true,"height":480})", "c.json"),
-                  "width: expected an integer, got boolean");
-  SL_EXPECT_ERROR(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":1e12,"height":480})", "c.json"),
-                  "width: 1000000000000.0 is out of the integer range");
-  SL_EXPECT_ERROR(parse_camera_json(R"([1,2])", "c.json"),
-                  "c.json: expected a JSON object at the top level, got array");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0],"target":[0,0,0]})", "c.json"), ErrorKind::FileFormat,
+                       "c.json: eye: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,"0",5],"target":[0,0,0]})", "c.json"), ErrorKind::FileFormat,
+                       "c.json: eye[1]: expected a number, got string");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":{}})", "c.json"), ErrorKind::FileFormat,
+                       "target: expected an array of 3 numbers, got object");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov_y_deg":"wide"})", "c.json"),
+                       ErrorKind::FileFormat, "fov_y_deg: expected a number, got string");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":640.5,"height":480})", "c.json"),
+                       ErrorKind::FileFormat, "width: expected an integer, got 640.5");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":true,"height":480})", "c.json"),
+                       ErrorKind::FileFormat, "width: expected an integer, got boolean");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"width":1e12,"height":480})", "c.json"),
+                       ErrorKind::FileFormat, "width: 1000000000000.0 is out of the integer range");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"([1,2])", "c.json"), ErrorKind::FileFormat,
+                       "c.json: expected a JSON object at the top level, got array");
 }
 
 TEST(CameraJson, RejectsMissingAndUnknownKeys) {
-  SL_EXPECT_ERROR(parse_camera_json(R"({"target":[0,0,0]})", "c.json"), "c.json: missing required key 'eye'");
-  SL_EXPECT_ERROR(
-      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"),
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"target":[0,0,0]})", "c.json"), ErrorKind::FileFormat,
+                       "c.json: missing required key 'eye'");
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"), ErrorKind::FileFormat,
       "c.json: unknown top-level key 'fov' (expected eye, target, up, fov_y_deg, width, height, near or far)");
 }
 
 TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {
-  SL_EXPECT_ERROR(parse_camera_json("{\n  \"eye\": [0, 0, 5],\n  \"target\": [0, 0 0]\n}", "c.json"),
-                  "c.json: line 3, column 19: JSON syntax error");
+  SL_EXPECT_ERROR_KIND(parse_camera_json("{\n  \"eye\": [0, 0, 5],\n  \"target\": [0, 0 0]\n}", "c.json"),
+                       ErrorKind::FileFormat, "c.json: line 3, column 19: JSON syntax error");
 }
 
 TEST(CameraJson, LoadCameraFileNamesTheFile) {
   TempDir dir;
   const auto path = dir.write("view.json", R"({"eye":[0,0,5],"target":[0,0,0],"near":0.1,"far":10})");
   EXPECT_EQ(load_camera_file(path).camera.far, 10.0);
-  SL_EXPECT_ERROR(load_camera_file(dir.path() / "nope.json"), "nope.json: file not found");
-  SL_EXPECT_ERROR(load_camera_file(dir.write("bad.json", "{")), "bad.json: line 1, column 2: JSON syntax error");
+  SL_EXPECT_ERROR_KIND(load_camera_file(dir.path() / "nope.json"), ErrorKind::FileIo, "nope.json: file not found");
+  SL_EXPECT_ERROR_KIND(load_camera_file(dir.write("bad.json", "{")), ErrorKind::FileFormat,
+                       "bad.json: line 1, column 2: JSON syntax error");
 }
 
 }  // namespace

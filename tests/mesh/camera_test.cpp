@@ -26,6 +26,7 @@ void expect_rejected(const Camera& camera, const std::string& fragment) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "cam.json");
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
   }
 }
 

@@ -89,12 +89,16 @@ MeshData read_bytes(const std::string& name, std::string bytes) {
   return mesh;
 }
 
-// Reads `bytes` as `name`; returns false when an exception other than sightline::Error escapes.
+// Reads `bytes` as `name`; returns false when anything but a FileFormat sightline::Error escapes
+// (an InternalError is an Error too, and a bug).
 bool fails_cleanly(const std::string& name, const std::string& bytes, std::string& what) {
   try {
     const MeshData mesh = read_bytes(name, bytes);
     triangulate_faces(mesh);
-  } catch (const Error&) {
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::FileFormat) return true;
+    what = std::string(error_kind_name(e.kind())) + " error: " + e.what();
+    return false;
   } catch (const std::exception& e) {
     what = e.what();
     return false;

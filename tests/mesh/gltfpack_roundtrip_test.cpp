@@ -75,7 +75,7 @@ Camera manifest_camera(const PackCase& c, const Scene& scene) {
   for (const auto& view : testing::shared_mesh_views(testing::shared_meshes_dir()))
     if (view.file == c.file && view.camera_name == c.camera)
       return resolve_camera(view.spec, scene.bounds, c.file, 640, 480);
-  throw Error(c.file, std::string("no manifest camera ") + c.camera);
+  throw Error(ErrorKind::InvalidArgument, c.file, std::string("no manifest camera ") + c.camera);
 }
 
 raster::ZBufferOptions ids_and_depth() {

@@ -18,17 +18,19 @@ TEST(MeshFile, PicksTheReaderByExtensionIgnoringCase) {
 
 TEST(MeshFile, RejectsUnknownAndMissingExtensions) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.xyz", "1 2 3\n")),
-                  "a.xyz: unknown mesh extension '.xyz' (expected .obj, .off, .ply, .stl, .gltf or .glb)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("noext", "1 2 3\n")), "noext: mesh file has no extension");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.xyz", "1 2 3\n")), ErrorKind::FileFormat,
+                       "a.xyz: unknown mesh extension '.xyz' (expected .obj, .off, .ply, .stl, .gltf or .glb)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("noext", "1 2 3\n")), ErrorKind::FileFormat,
+                       "noext: mesh file has no extension");
 }
 
 TEST(MeshFile, RejectsMissingFilesAndDirectories) {
   TempDir dir;
   const auto missing = dir.path() / "gone.ply";
-  SL_EXPECT_ERROR(read_mesh_file(missing), missing.string() + ": file not found");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(missing), ErrorKind::FileIo, missing.string() + ": file not found");
   std::filesystem::create_directory(dir.path() / "folder.obj");
-  SL_EXPECT_ERROR(read_mesh_file(dir.path() / "folder.obj"), "folder.obj: is a directory, not a file");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.path() / "folder.obj"), ErrorKind::FileIo,
+                       "folder.obj: is a directory, not a file");
 }
 
 TEST(MeshFile, ErrorSubjectIsThePathAsGiven) {
@@ -40,6 +42,7 @@ TEST(MeshFile, ErrorSubjectIsThePathAsGiven) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), path.string());
     EXPECT_EQ(e.detail(), "mesh has no faces");
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
   }
 }
 

@@ -86,12 +86,14 @@ inline Faces faces_of(const MeshData& mesh) {
   return faces;
 }
 
-// The message of the Error that `f` throws ("" with a test failure when it throws none).
+// The message of the Error that `f` throws ("" with a test failure when it throws none); its kind
+// goes to *kind when given.
 template <typename F>
-std::string error_message(F&& f) {
+std::string error_message(F&& f, ErrorKind* kind = nullptr) {
   try {
     f();
   } catch (const Error& e) {
+    if (kind) *kind = e.kind();
     return e.what();
   }
   ADD_FAILURE() << "expected a sightline::Error";
@@ -105,4 +107,16 @@ std::string error_message(F&& f) {
   do {                                                                                               \
     const std::string sl_message_ = ::sightline::testing::error_message([&] { (void)(statement); }); \
     EXPECT_NE(sl_message_.find(fragment), std::string::npos) << "message: " << sl_message_;          \
+  } while (false)
+
+// As SL_EXPECT_ERROR, and the Error's kind must be `expected_kind` (e.g. ErrorKind::FileFormat).
+#define SL_EXPECT_ERROR_KIND(statement, expected_kind, fragment)                                                \
+  do {                                                                                                          \
+    ::sightline::ErrorKind sl_kind_ = ::sightline::ErrorKind::Internal;                                         \
+    const std::string sl_message_ = ::sightline::testing::error_message([&] { (void)(statement); }, &sl_kind_); \
+    EXPECT_NE(sl_message_.find(fragment), std::string::npos) << "message: " << sl_message_;                     \
+    if (!sl_message_.empty()) {                                                                                 \
+      EXPECT_EQ(sl_kind_, expected_kind) << "kind: " << ::sightline::error_kind_name(sl_kind_)                  \
+                                         << ", message: " << sl_message_;                                       \
+    }                                                                                                           \
   } while (false)

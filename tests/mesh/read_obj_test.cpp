@@ -66,43 +66,52 @@ TEST(ObjReader, AcceptsFacesBeforeTheVerticesTheyUse) {
 
 TEST(ObjReader, RejectsFaceWithTwoVerticesNamingTheLine) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf 1 2\n"), "line 3: face 0 has 2 vertices (at least 3 needed)");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf 1 2\n"), ErrorKind::FileFormat,
+                       "line 3: face 0 has 2 vertices (at least 3 needed)");
 }
 
 TEST(ObjReader, RejectsOutOfRangeIndexAsWritten) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"),
-                  "line 5: face 1 uses vertex 9 (mesh has 3)");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"), ErrorKind::FileFormat,
+                       "line 5: face 1 uses vertex 9 (mesh has 3)");
 }
 
 TEST(ObjReader, RejectsIndexZero) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), "line 4: vertex index 0 is invalid");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), ErrorKind::FileFormat,
+                       "line 4: vertex index 0 is invalid");
 }
 
 TEST(ObjReader, RejectsRelativeIndexBeforeTheFirstVertex) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"), "relative vertex index -3 points before");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n"), ErrorKind::FileFormat,
+                       "relative vertex index -3 points before");
 }
 
 TEST(ObjReader, RejectsGarbageTokens) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 zero 0\n"), "line 1: expected a number, got 'zero'");
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n"), "line 4: bad face vertex '3x'");
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/a\n"), "bad face vertex '3/a'");
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0\n"), "line 1: vertex has 2 numbers");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 zero 0\n"), ErrorKind::FileFormat,
+                       "line 1: expected a number, got 'zero'");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n"), ErrorKind::FileFormat,
+                       "line 4: bad face vertex '3x'");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/a\n"), ErrorKind::FileFormat,
+                       "bad face vertex '3/a'");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0\n"), ErrorKind::FileFormat, "line 1: vertex has 2 numbers");
 }
 
 TEST(ObjReader, RejectsNonFiniteCoordinate) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv nan 0 0\n"), "line 2: non-finite coordinate 'nan'");
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 1e999 0\n"), "line 1: non-finite coordinate '1e999'");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv nan 0 0\n"), ErrorKind::FileFormat,
+                       "line 2: non-finite coordinate 'nan'");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 1e999 0\n"), ErrorKind::FileFormat,
+                       "line 1: non-finite coordinate '1e999'");
 }
 
 TEST(ObjReader, RejectsFileWithoutFaces) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), "mesh has no faces");
-  SL_EXPECT_ERROR(read_obj_text(dir, ""), "mesh has no faces");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), ErrorKind::FileFormat,
+                       "mesh has no faces");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, ""), ErrorKind::FileFormat, "mesh has no faces");
 }
 
 }  // namespace

@@ -65,43 +65,45 @@ TEST(OffReader, OpenMeshMisreadsOffFaceColours) {
 
 TEST(OffReader, RejectsBadRecordsNamingTheLine) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")),
-                  "line 4: vertex 1 has a non-finite coordinate (nan)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")),
-                  "line 6: face 0 uses vertex 3 (mesh has 3)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n")),
-                  "line 6: face 0 has 2 vertices (at least 3 needed)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")),
-                  "line 4: vertex 1 has 2 coordinates (expected x y z)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("e.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n")),
-                  "line 6: face 0 lists 2 of its 3 vertices");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 red\n")),
-                  "line 6: face 0: expected colour numbers after the indices, got 'red'");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("g.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")),
-                  "line 4: vertex 1: expected a number, got 'x'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")),
+                       ErrorKind::FileFormat, "line 4: vertex 1 has a non-finite coordinate (nan)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")),
+                       ErrorKind::FileFormat, "line 6: face 0 uses vertex 3 (mesh has 3)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n")),
+                       ErrorKind::FileFormat, "line 6: face 0 has 2 vertices (at least 3 needed)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")),
+                       ErrorKind::FileFormat, "line 4: vertex 1 has 2 coordinates (expected x y z)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("e.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n")),
+                       ErrorKind::FileFormat, "line 6: face 0 lists 2 of its 3 vertices");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 red\n")),
+                       ErrorKind::FileFormat, "line 6: face 0: expected colour numbers after the indices, got 'red'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("g.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")),
+                       ErrorKind::FileFormat, "line 4: vertex 1: expected a number, got 'x'");
 }
 
 TEST(OffReader, RejectsTruncatedFile) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
-                  "truncated: the file ends before face 1 of 2");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+                       ErrorKind::FileFormat, "truncated: the file ends before face 1 of 2");
 }
 
 TEST(OffReader, RejectsHugeDeclaredCountsBeforeAllocating) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.off", "OFF\n1000000000 1 0\n0 0 0\n")),
-                  "declares 1000000000 vertices but only 6 bytes of data follow");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.off", "OFF\n1000000000 1 0\n0 0 0\n")), ErrorKind::FileFormat,
+                       "declares 1000000000 vertices but only 6 bytes of data follow");
 }
 
 TEST(OffReader, RejectsOtherHeaders) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.off", "PLY\n3 1 0\n")), "not an OFF file");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.off", "4OFF\n3 1 0\n")),
-                  "(vertices of dimension other than 3) is not supported");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("c.off", "OFF BINARY\n")), "binary OFF is not supported");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.off", "OFF\nthree 1 0\n")),
-                  "line 2: expected the number of vertices, got 'three'");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("e.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")), "mesh has no faces");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.off", "PLY\n3 1 0\n")), ErrorKind::FileFormat, "not an OFF file");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.off", "4OFF\n3 1 0\n")), ErrorKind::FileFormat,
+                       "(vertices of dimension other than 3) is not supported");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.off", "OFF BINARY\n")), ErrorKind::FileFormat,
+                       "binary OFF is not supported");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.off", "OFF\nthree 1 0\n")), ErrorKind::FileFormat,
+                       "line 2: expected the number of vertices, got 'three'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("e.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")), ErrorKind::FileFormat,
+                       "mesh has no faces");
 }
 
 }  // namespace

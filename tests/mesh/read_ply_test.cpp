@@ -135,10 +135,11 @@ TEST(PlyReader, RejectsTruncatedBinaryNamingTheFace) {
   TempDir dir;
   std::string bytes = binary_ply(false);
   bytes.resize(bytes.size() - 3);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)),
-                  fmt::format("truncated: face 3 of 4 ends past the end of the file (byte {})", bytes.size()));
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.ply", bytes)), ErrorKind::FileFormat,
+                       fmt::format("truncated: face 3 of 4 ends past the end of the file (byte {})", bytes.size()));
   bytes.resize(bytes.size() - 70);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)), "truncated: vertex 3 of 5 ends past the end of the file");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.ply", bytes)), ErrorKind::FileFormat,
+                       "truncated: vertex 3 of 5 ends past the end of the file");
 }
 
 TEST(PlyReader, RejectsGarbageListCountBeforeOpenMeshLoopsOnIt) {
@@ -147,104 +148,120 @@ TEST(PlyReader, RejectsGarbageListCountBeforeOpenMeshLoopsOnIt) {
   const std::size_t first_face = bytes.find("end_header\n") + 11 + kPositions.size() * 12;
   const std::uint32_t garbage = 0xFFFFFFFFu;
   std::memcpy(bytes.data() + first_face, &garbage, 4);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)),
-                  "face 0 has a vertex count of 4294967295 (at most 65536): the data is corrupt");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.ply", bytes)), ErrorKind::FileFormat,
+                       "face 0 has a vertex count of 4294967295 (at most 65536): the data is corrupt");
 }
 
 TEST(PlyReader, RejectsHugeDeclaredCountInATinyFile) {
   TempDir dir;
   std::string bytes = binary_ply(false);
   bytes.replace(bytes.find("vertex 5"), 8, "vertex 1000000000");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", bytes)),
-                  "truncated: vertex 9 of 1000000000 ends past the end of the file (byte 294)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.ply", bytes)), ErrorKind::FileFormat,
+                       "truncated: vertex 9 of 1000000000 ends past the end of the file (byte 294)");
   std::string text = ascii_ply();
   text.replace(text.find("face 4"), 6, "face 199999999");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.ply", text)), "truncated: the file ends in face 4 of 199999999");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.ply", text)), ErrorKind::FileFormat,
+                       "truncated: the file ends in face 4 of 199999999");
 }
 
 TEST(PlyReader, RejectsIndexOutOfRange) {
   TempDir dir;
   std::string text = ascii_ply();
   text.replace(text.rfind("2 1 4"), 5, "2 1 9");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)), "line 19: face 3 uses vertex 9 (mesh has 5)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", text)), ErrorKind::FileFormat,
+                       "line 19: face 3 uses vertex 9 (mesh has 5)");
   std::string bytes = binary_ply(true);
   bytes[bytes.size() - 1] = 5;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", bytes)), "face 3 uses vertex 5 (mesh has 5)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", bytes)), ErrorKind::FileFormat,
+                       "face 3 uses vertex 5 (mesh has 5)");
   bytes[bytes.size() - 4] = static_cast<char>(0xFF);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", bytes)), "face 3 uses vertex -16777211 (mesh has 5)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", bytes)), ErrorKind::FileFormat,
+                       "face 3 uses vertex -16777211 (mesh has 5)");
 }
 
 TEST(PlyReader, RejectsNonFiniteCoordinates) {
   TempDir dir;
   std::string text = ascii_ply();
   text.replace(text.find("\n1 1 0\n"), 7, "\n1 inf 0\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)), "line 13: vertex 2 has a non-finite coordinate (inf)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", text)), ErrorKind::FileFormat,
+                       "line 13: vertex 2 has a non-finite coordinate (inf)");
   text.replace(text.find("1 inf 0"), 7, "1 1e39 0");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)), "vertex 2 coordinate 1e+39 is outside the float range");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", text)), ErrorKind::FileFormat,
+                       "vertex 2 coordinate 1e+39 is outside the float range");
   std::string bytes = binary_ply(false);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(bytes.data() + bytes.find("end_header\n") + 11 + 12 + 8, &nan, 4);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", bytes)), "vertex 1 has a non-finite coordinate (nan)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", bytes)), ErrorKind::FileFormat,
+                       "vertex 1 has a non-finite coordinate (nan)");
 }
 
 TEST(PlyReader, RejectsWhatOpenMeshWouldMisread) {
   TempDir dir;
   std::string face_first = ascii_ply();
   face_first.replace(face_first.find("property list"), 0, "property uchar flags\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", face_first)),
-                  "face property 'flags' comes before the vertex index list");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", ascii_ply("property list uchar float texcoord\n"))),
-                  "list property 'texcoord' of element 'face' is not supported");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("f.ply", face_first)), ErrorKind::FileFormat,
+                       "face property 'flags' comes before the vertex index list");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", ascii_ply("property list uchar float texcoord\n"))),
+                       ErrorKind::FileFormat, "list property 'texcoord' of element 'face' is not supported");
   std::string text = ascii_ply();
   text.replace(text.find("property float y"), 16, "property int64 y");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", text)), "header line 6: unsupported property type 'int64'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", text)), ErrorKind::FileFormat,
+                       "header line 6: unsupported property type 'int64'");
   text = ascii_ply();
   text.replace(text.find("property float y"), 16, "property uchar y");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("c.ply", text)), "vertex property 'y' must be float or double");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.ply", text)), ErrorKind::FileFormat,
+                       "vertex property 'y' must be float or double");
   text = ascii_ply();
   text.replace(text.find("uchar int vertex_indices"), 24, "float int vertex_indices");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.ply", text)), "list count type 'float' is not an integer type");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.ply", text)), ErrorKind::FileFormat,
+                       "list count type 'float' is not an integer type");
 }
 
 TEST(PlyReader, RejectsBrokenHeaders) {
   TempDir dir;
   std::string text = ascii_ply();
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text.substr(0, text.find("end_header")))), "no end_header line");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", "plyx\n" + text.substr(4))), "not a PLY file");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", text.substr(0, text.find("end_header")))),
+                       ErrorKind::FileFormat, "no end_header line");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", "plyx\n" + text.substr(4))), ErrorKind::FileFormat,
+                       "not a PLY file");
   text = ascii_ply();
   text.replace(text.find("comment"), 7, "remark");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("c.ply", text)), "header line 3: unknown header keyword 'remark'");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("d.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n")),
-                  "mesh has no faces: the PLY header has no 'face' element");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.ply", text)), ErrorKind::FileFormat,
+                       "header line 3: unknown header keyword 'remark'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n")),
+                       ErrorKind::FileFormat, "mesh has no faces: the PLY header has no 'face' element");
   text = ascii_ply();
   text.replace(text.find("element vertex"), 0, "element nothing 2000000000\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("f.ply", text)),
-                  "element 'nothing' declares 2000000000 records but no properties");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("e.ply",
-                                           "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
-                                           "vertex_indices\nelement vertex 3\nproperty float x\nproperty "
-                                           "float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n")),
-                  "the 'face' element comes before the 'vertex' element");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("f.ply", text)), ErrorKind::FileFormat,
+                       "element 'nothing' declares 2000000000 records but no properties");
+  SL_EXPECT_ERROR_KIND(
+      read_mesh_file(dir.write("e.ply",
+                               "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int "
+                               "vertex_indices\nelement vertex 3\nproperty float x\nproperty "
+                               "float y\nproperty float z\nend_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n")),
+      ErrorKind::FileFormat, "the 'face' element comes before the 'vertex' element");
 }
 
 TEST(PlyReader, RejectsAsciiRecordsWithWrongTokens) {
   TempDir dir;
   std::string text = ascii_ply();
   text.replace(text.find("\n0 1 0\n"), 7, "\n0 one 0\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("a.ply", text)),
-                  "line 14: vertex 3 property 'y': expected a number, got 'one'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("a.ply", text)), ErrorKind::FileFormat,
+                       "line 14: vertex 3 property 'y': expected a number, got 'one'");
   text = ascii_ply();
   text.replace(text.find("\n3 0 1 1\n"), 9, "\n2 0 1\n");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("b.ply", text)), "line 17: face 1 has 2 vertices (at least 3 needed)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", text)), ErrorKind::FileFormat,
+                       "line 17: face 1 has 2 vertices (at least 3 needed)");
 }
 
 // When OpenMesh itself fails, its own messages (captured from its error stream, not printed)
 // explain why; here on a list count type it does not know, given to it directly.
 TEST(PlyReader, OpenMeshFailuresCarryOpenMeshsMessages) {
   const std::string bytes = binary_ply<std::uint32_t, std::int32_t>(false, "uint", "int");
-  SL_EXPECT_ERROR(read_with_openmesh(bytes, "ply", "m.ply"),
-                  "m.ply: OpenMesh's PLY reader failed: Unsupported Index type for property list: uint; [PLYReader] : "
-                  "Unable to parse header");
+  SL_EXPECT_ERROR_KIND(
+      read_with_openmesh(bytes, "ply", "m.ply"), ErrorKind::FileFormat,
+      "m.ply: OpenMesh's PLY reader failed: Unsupported Index type for property list: uint; [PLYReader] : "
+      "Unable to parse header");
 }
 
 }  // namespace

@@ -100,47 +100,49 @@ TEST(StlReader, RejectsTruncatedBinary) {
   TempDir dir;
   std::string bytes = binary_stl(kFacets);
   bytes.resize(bytes.size() - 20);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", bytes)),
-                  "truncated: binary STL declares 4 facets (284 bytes) but the file has 264 bytes");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", bytes)), ErrorKind::FileFormat,
+                       "truncated: binary STL declares 4 facets (284 bytes) but the file has 264 bytes");
 }
 
 TEST(StlReader, RejectsTruncatedBinaryWhoseHeaderStartsWithSolid) {
   TempDir dir;
   std::string bytes = binary_stl(kFacets, "solid but binary");
   bytes.resize(bytes.size() - 50);
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", bytes)), "truncated: binary STL declares 4 facets (284 bytes)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", bytes)), ErrorKind::FileFormat,
+                       "truncated: binary STL declares 4 facets (284 bytes)");
 }
 
 TEST(StlReader, RejectsNonFiniteBinaryCoordinate) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  SL_EXPECT_ERROR(
+  SL_EXPECT_ERROR_KIND(
       read_mesh_file(dir.write("m.stl", binary_stl({kFacets[0], {glm::vec3(0), glm::vec3(nan), glm::vec3(1)}}))),
-      "facet 1 vertex 1 has a non-finite coordinate (nan)");
+      ErrorKind::FileFormat, "facet 1 vertex 1 has a non-finite coordinate (nan)");
 }
 
 TEST(StlReader, RejectsAsciiSyntaxErrorsNamingTheLine) {
   TempDir dir;
-  SL_EXPECT_ERROR(
+  SL_EXPECT_ERROR_KIND(
       read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertx 1 0 0\n")),
-      "line 5: expected 'vertex' or 'endloop', got 'vertx'");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")),
-                  "line 5: unexpected end of file, expected 'vertex' or 'endloop'");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write(
-                      "m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n")),
-                  "line 6: facet 0 has 2 vertices (at least 3 needed)");
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\n")),
-                  "line 4: facet 0 vertex 0 has a non-finite coordinate (nan)");
+      ErrorKind::FileFormat, "line 5: expected 'vertex' or 'endloop', got 'vertx'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n")),
+                       ErrorKind::FileFormat, "line 5: unexpected end of file, expected 'vertex' or 'endloop'");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write(
+                           "m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n")),
+                       ErrorKind::FileFormat, "line 6: facet 0 has 2 vertices (at least 3 needed)");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\n")),
+                       ErrorKind::FileFormat, "line 4: facet 0 vertex 0 has a non-finite coordinate (nan)");
 }
 
 TEST(StlReader, RejectsShortFileThatIsNotAscii) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "hello")), "not an STL file");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "hello")), ErrorKind::FileFormat, "not an STL file");
 }
 
 TEST(StlReader, RejectsEmptyAsciiSolid) {
   TempDir dir;
-  SL_EXPECT_ERROR(read_mesh_file(dir.write("m.stl", "solid x\nendsolid x\n")), "mesh has no faces");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "solid x\nendsolid x\n")), ErrorKind::FileFormat,
+                       "mesh has no faces");
 }
 
 }  // namespace

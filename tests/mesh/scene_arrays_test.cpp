@@ -68,6 +68,7 @@ void expect_refused(const MeshArrays& mesh, const std::string& problem) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), mesh.name) << e.what();
     EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
   }
   EXPECT_EQ(scene.triangles, before.triangles);
   EXPECT_EQ(scene.vertices, before.vertices);

@@ -53,6 +53,7 @@ TEST(SceneBytes, DamagedBytesAreRefusedWithTheReason) {
     } catch (const Error& e) {
       EXPECT_EQ(e.subject(), "pickle");
       EXPECT_NE(e.detail().find(reason), std::string::npos) << e.what();
+      EXPECT_EQ(e.kind(), ErrorKind::FileFormat) << e.what();
     }
   };
   refused_with({}, "not a Sightline scene");

@@ -159,14 +159,14 @@ TEST(Clusters, ASphereFromOutsideLosesMostOfItsBackToItsConesAndAllWhenBehindThe
   ClusterCulling c = cull_clusters(set, view.view, view.culling, drawn, facing);
   EXPECT_EQ(c.clusters, set.clusters.size());
   // From 4 radii away 5/8 of the sphere's area faces away; clusters on the rim are kept.
-  EXPECT_GT(c.backface_culled, 0.45 * c.clusters);
-  EXPECT_LT(c.backface_culled, 0.625 * c.clusters);
+  EXPECT_GT(static_cast<double>(c.backface_culled), 0.45 * static_cast<double>(c.clusters));
+  EXPECT_LT(static_cast<double>(c.backface_culled), 0.625 * static_cast<double>(c.clusters));
   EXPECT_EQ(c.frustum_culled, 0u);
   std::uint64_t bits = 0;
   for (const std::uint64_t w : drawn) bits += static_cast<std::uint64_t>(__builtin_popcountll(w));
   EXPECT_EQ(bits, sphere.triangles.size() - c.triangles_backface);
   // Many drawn clusters face the eye for sure (all but a wide rim), and only drawn ones.
-  EXPECT_GT(c.facing, 0.4 * (c.clusters - c.backface_culled));
+  EXPECT_GT(static_cast<double>(c.facing), 0.4 * static_cast<double>(c.clusters - c.backface_culled));
   for (std::size_t w = 0; w < drawn.size(); ++w) EXPECT_EQ(facing[w] & ~drawn[w], 0u) << w;
 
   camera.target = {0.3, 0.4, 8.0};  // looking away

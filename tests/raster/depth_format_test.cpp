@@ -27,6 +27,7 @@ TEST(DepthFormat, NamesRoundTripAndUnknownNamesAreRefused) {
     FAIL() << "accepted fixed32";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("fixed24"), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
 }
 

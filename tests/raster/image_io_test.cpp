@@ -107,6 +107,7 @@ TEST_F(ImageIo, ReadingAMissingFileNamesIt) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("missing.exr"), std::string::npos);
+    EXPECT_EQ(e.kind(), ErrorKind::FileIo);
   }
 }
 

@@ -179,8 +179,6 @@ TEST(Occlusion, AutoSkipsTheTestForALoneConvexObjectAndRunsItBehindAWall) {
   EXPECT_EQ(lone.stats.clusters.occluders, 0u) << lone.stats.clusters.hidden_estimate;
   EXPECT_GT(lone.stats.clusters.hidden_estimate, 0.0);  // computed: the triangle gate let it through
   EXPECT_LT(lone.stats.clusters.hidden_estimate, kAutoHiddenShare);
-  const Camera camera = front_camera(640, 480);
-
   Scene walled;
   for (int k = 0; k < 6; ++k) append_sphere(walled, {0.3 * k - 0.8, 0, -1.0 - 0.5 * k}, 0.9, 40);
   append_wall(walled, 32, 3.0, 0.5);

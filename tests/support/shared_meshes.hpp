@@ -20,14 +20,14 @@ struct SharedMeshView {
   std::size_t triangles = 0;
 };
 
-// Every (mesh, suggested camera) pair of dir/manifest.json, in manifest order. Throws Error when
-// the manifest is missing or malformed.
+// Every (mesh, suggested camera) pair of dir/manifest.json, in manifest order. Throws Error(FileIo,
+// ...) when the manifest is missing, Error(FileFormat, ...) when it is malformed.
 inline std::vector<SharedMeshView> shared_mesh_views(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "manifest.json";
   std::ifstream in(path);
-  if (!in) throw Error(path.string(), "cannot open");
+  if (!in) throw Error(ErrorKind::FileIo, path.string(), "cannot open");
   const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
-  if (!manifest.is_array()) throw Error(path.string(), "expected a JSON array of meshes");
+  if (!manifest.is_array()) throw Error(ErrorKind::FileFormat, path.string(), "expected a JSON array of meshes");
   std::vector<SharedMeshView> views;
   for (const nlohmann::json& mesh : manifest) {
     const std::string file = mesh.value("file", "");

@@ -159,6 +159,7 @@ TEST_F(Finalize, AMissingViewIsAnErrorNotAShortResult) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("is not recorded yet"), std::string::npos) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
   }
 }
 

@@ -76,6 +76,7 @@ TEST_F(Journal, DamageInsideIsAnErrorNamingTheLine) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), path_.string() + ":2");
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
   }
   write(line_of(0) + line_of(0));
   EXPECT_THROW(scan_journal(path_, 3), Error);  // recorded twice

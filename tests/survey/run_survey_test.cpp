@@ -161,6 +161,7 @@ TEST_F(RunSurvey, AnotherPlanInTheSameDirectoryIsRefused) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), (dir("s") / kPlanFile).string());
     EXPECT_NE(e.detail().find("methods"), std::string::npos) << e.detail();
+    EXPECT_EQ(e.kind(), ErrorKind::FileStale);
   }
   EXPECT_EQ(read_text(dir("s") / kJournalFile), before);  // nothing lost, nothing mixed in
 }

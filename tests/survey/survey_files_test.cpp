@@ -28,6 +28,7 @@ std::string message_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat) << e.what();
     return e.detail();
   }
   return "";

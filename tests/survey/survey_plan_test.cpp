@@ -97,6 +97,7 @@ TEST(SurveyPlan, ValidationNamesTheField) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("region"), std::string::npos);
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
   p = cells_plan();
   p.methods.clear();
@@ -112,6 +113,7 @@ TEST(SurveyPlan, BadJsonIsAnErrorNamingTheSubject) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "dir/survey.json");
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
   }
   j = plan_to_json(cells_plan(), false);
   j["methods"] = {"zbuffer", "magic"};
