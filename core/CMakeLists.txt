@@ -5,6 +5,7 @@ sightline_layer(core
   SOURCES
     camera.cpp
     camera_intrinsics.cpp
+    cgroup_memory.cpp
     composite.cpp
     error.cpp
     exact_predicates.cpp
@@ -16,6 +17,7 @@ sightline_layer(core
     reconstruction.cpp
     sample_pattern.cpp
     shading.cpp
+    version.cpp
     view_transform.cpp
   DEPS fmt::fmt TBB::tbb CGAL::CGAL)
 # Interval arithmetic changes the rounding mode: keep the compiler from moving arithmetic across it.

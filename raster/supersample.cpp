@@ -36,7 +36,8 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
                                         const PixelFilter& filter, const ZBufferOptions& options, SupersampleStats* stats) {
   validate_filter(filter);
   if (!pattern_is_shared(spec.pattern))
-    throw Error("AntiAliasing::sampling", sampling_name(spec) + " draws its samples per pixel; the z-buffer path takes shared patterns only");
+    throw Error(ErrorKind::InvalidArgument, "AntiAliasing::sampling",
+                sampling_name(spec) + " draws its samples per pixel; the z-buffer path takes shared patterns only");
   SupersampleStats local;
   SupersampleStats& s = stats ? *stats : local;
   s = {};
@@ -61,7 +62,7 @@ LinearImage render_supersampled_zbuffer(const Scene& scene, const Camera& camera
   z.resolve_colors = false;
   // One z-buffer serves every sample, reusing its frame: counted once, by its peak, in a ledger
   // limited to what the budget has left.
-  MemoryLedger per_sample(ledger.limit() - std::min(ledger.limit(), ledger.used()) + 1);
+  MemoryLedger per_sample(ledger.available() + 1);
   z.ledger = &per_sample;
   for (int k = 0; k < spec.samples; ++k) {
     // Visibility of sample k in every pixel.

@@ -135,7 +135,7 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
                  "the occlusion test's tiles");
   set_up(scene, grid, occluder_bits.data(), facing_bits.data());
   // The frame's pass reuses these bins: count them in a ledger of their own, against what is left.
-  MemoryLedger pass_ledger(std::max<std::uint64_t>(1, ledger.limit() - std::min(ledger.limit(), ledger.used())));
+  MemoryLedger pass_ledger(std::max<std::uint64_t>(1, ledger.available()));
   bin(grid, pass_ledger);
   resize_large(kept_tiles, static_cast<std::size_t>(grid.count()));
   Frame unused;  // the pass writes block bounds and kept tiles, no frame
@@ -160,7 +160,8 @@ void ZBufferRenderer::Impl::set_up(const Scene& scene, const TileGrid& grid, con
   const std::uint32_t size = chunk_size_for(primitives);
   const std::size_t count = (primitives + size - 1) / size;
   if (count > 256 || std::size_t{size} * (kMaxClippedVertices - 2) >= (std::size_t{1} << binned::kChunkShift))
-    throw Error("z-buffer", fmt::format("{} triangles are more than the fast path's bins can name", primitives));
+    throw Error(ErrorKind::InvalidArgument, "z-buffer",
+                fmt::format("{} triangles are more than the fast path's bins can name", primitives));
   chunks.resize(count);
   for (std::size_t c = 0; c < count; ++c) {
     chunks[c].begin = static_cast<std::uint32_t>(c * size);
@@ -187,7 +188,8 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
   tile_begin[0] = 0;
   for (std::size_t t = 0; t < tiles; ++t) {
     running += tile_begin[t + 1];
-    if (running >= (std::uint64_t{1} << 32)) throw Error("z-buffer", "more than 2^32 (triangle, tile) pairs in one frame");
+    if (running >= (std::uint64_t{1} << 32))
+      throw Error(ErrorKind::InvalidArgument, "z-buffer", "more than 2^32 (triangle, tile) pairs in one frame");
     tile_begin[t + 1] = static_cast<std::uint32_t>(running);
   }
   tbb::parallel_for(std::size_t{0}, tiles, [&](std::size_t t) {
@@ -324,7 +326,8 @@ ZBufferRenderer::~ZBufferRenderer() = default;
 void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
                              ZBufferStats* stats) {
   if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error("RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
+                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
   const RasterIsa isa = resolve_isa(options.isa);
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;

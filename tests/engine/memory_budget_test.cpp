@@ -31,6 +31,7 @@ void expect_refused(const std::function<void()>& call, const std::string& what) 
     call();
     ADD_FAILURE() << what << ": ran past its budget";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_NE(std::string(e.what()).find("MiB budget"), std::string::npos) << what << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find("needs"), std::string::npos) << what << ": " << e.what();
   }
@@ -53,7 +54,7 @@ TEST(MemoryBudget, EveryMethodRefusesOneByteBelowItsNeedAndRunsAtIt) {
   const Camera camera = default_camera("main", 96, 54);
   for (const Method m : all_methods()) expect_budget_holds(m, {}, camera);
   RenderOptions reference;
-  reference.raster = RasterPath::Reference;
+  reference.experimental.raster = RasterPath::Reference;
   expect_budget_holds(Method::ZBuffer, reference, camera);
   RenderOptions no_colour;
   no_colour.color = false;
@@ -72,6 +73,7 @@ TEST(MemoryBudget, AHugeFrameIsRefusedUpFrontOnTheFastPath) {
     (void)renderer.render(default_camera("main", 16384, 16384), Method::ZBuffer, options);
     FAIL() << "rendered a 16384x16384 frame within 1000 MiB";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_EQ(e.subject(), "image");
     EXPECT_NE(e.detail().find("for a 16384x16384 frame, more than the 1000 MiB budget"), std::string::npos) << e.what();
   }
@@ -86,6 +88,7 @@ TEST(MemoryBudget, ThePaintersPictureIsRefusedBeforeTheTreeIsBuilt) {
     (void)renderer.render(default_camera("main", 4096, 4096), Method::Bsp, options);
     FAIL() << "painted a 4096x4096 picture within 100 MiB";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_NE(e.detail().find("the painter's 4096x4096 frame and canvas"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(renderer.has_bsp());
@@ -115,6 +118,7 @@ TEST(MemoryBudget, TheBspBuildCountsItsFragments) {
     (void)BspTree::build(default_scene(), options);
     FAIL() << "built the tree within 64 KiB";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_NE(e.detail().find("the BSP build"), std::string::npos) << e.what();
   }
   options.memory_budget_bytes = 256 << 20;
@@ -126,6 +130,7 @@ void expect_kept_refused(const std::function<void()>& call, const std::string& w
     call();
     ADD_FAILURE() << what << ": kept more than its budget";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_NE(e.detail().find("kept until the end"), std::string::npos) << what << ": " << e.what();
   }
 }
@@ -156,6 +161,7 @@ TEST(MemoryBudget, LoadingAScenePastTheBudgetNamesTheMeshFile) {
     (void)load_scene(testing::data_dir() / "default" / "scene.json", 4096);
     FAIL() << "loaded the default scene within 4 KiB";
   } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
     EXPECT_NE(std::string(e.what()).find("MiB budget"), std::string::npos) << e.what();
     EXPECT_NE(e.subject().find("data/default/"), std::string::npos) << e.what();
   }
