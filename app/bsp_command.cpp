@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "app/scene_input.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
@@ -46,7 +47,7 @@ void run_build(const BuildArgs& args) {
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   BspBuildOptions parameters = args.parameters;
   parameters.memory_budget_bytes = memory_budget_bytes(args.memory_mib);
-  const Scene scene = load_scene(args.scene, parameters.memory_budget_bytes);
+  const Scene scene = load_input_scene(args.scene, parameters.memory_budget_bytes);
   const std::filesystem::path out = args.out.empty() ? default_bsp_path(scene.source) : std::filesystem::path(args.out);
   const BspTree tree = build_tree_with_progress(scene, parameters);
   tree.save(out);
@@ -70,7 +71,7 @@ void run_info(const InfoArgs& args) {
   fmt::print("{}", stats_text(h.stats, h.options));
   if (!args.scene.empty()) {
     // Loading against the scene is the staleness check (it throws "stale: ..." on a mismatch).
-    const Scene scene = load_scene(args.scene);
+    const Scene scene = load_input_scene(args.scene);
     (void)BspTree::load(args.file, scene);
     fmt::print("  up to date for {}\n", args.scene);
   }

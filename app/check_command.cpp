@@ -63,7 +63,7 @@ int run_check(const CheckArgs& args) {
   apply_environment(options.render);
   options.keep_reference = !args.diff_dir.empty();
 
-  Renderer renderer(load_scene(args.scene, options.render.memory_budget_bytes));
+  Renderer renderer(load_input_scene(args.scene, options.render.memory_budget_bytes));
   const Scene& scene = renderer.scene();
   std::vector<std::pair<std::string, Camera>> cameras;
   if (args.views > 0) {

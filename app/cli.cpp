@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/render_flags.hpp"
+#include "app/scene_input.hpp"
 #include <sightline/error.hpp>
 #include <sightline/version.hpp>
 #include "app/usage_error.hpp"
@@ -28,6 +29,9 @@ int run_cli(int argc, char** argv) {
   add_draw_command(root, context);
   add_aliasing_command(root, context);
   add_survey_command(root, context);
+  for (CLI::App* command : {root.get_subcommand("render"), root.get_subcommand("check"), root.get_subcommand("info"),
+                            root.get_subcommand("survey"), root.get_subcommand("bsp")->get_subcommand("build")})
+    add_scene_load_flags(*command);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -43,6 +47,10 @@ int run_cli(int argc, char** argv) {
     std::fprintf(stderr, "sightline: usage error: %s\n", e.what());
     return 2;
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) {  // InternalError, SL_CHECK, an unexpected Embree error
+      std::fprintf(stderr, "sightline: internal error (a bug in Sightline): %s\n", e.what());
+      return 1;
+    }
     // The library names option fields; the command speaks in its own flags.
     const std::string flag = flag_of_field(e.subject());
     const std::string message = flag.empty() ? e.what() : flag + ": " + e.detail();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <memory>
 
+#include "app/scene_input.hpp"
 #include "app/commands.hpp"
 #include <sightline/method.hpp>
 #include <sightline/scene.hpp>
@@ -19,9 +20,9 @@ void print_report(const Scene& scene) {
   for (const SceneMesh& m : scene.meshes) {
     const MeshReport& r = m.report;
     fmt::print("\nmesh '{}' ({}, {})\n", m.name, m.file.string(), r.format);
-    fmt::print("  ids {}..{}: {} vertices, {} faces (max degree {}), {} triangles\n", m.first_triangle,
-               m.triangle_count ? m.first_triangle + m.triangle_count - 1 : m.first_triangle, r.vertices, r.faces,
-               r.max_face_degree, r.triangles);
+    fmt::print("  ids {}..{}: {} vertices, {} polygons (max degree {}), {} triangles\n", m.first_triangle,
+               m.triangle_count ? m.first_triangle + m.triangle_count - 1 : m.first_triangle, r.vertices, r.polygons,
+               r.max_polygon_degree, r.triangles);
     fmt::print("  {}, {}; signed volume {:.6g}\n", r.closed ? "closed" : "open",
                r.consistently_oriented ? "consistently oriented" : "NOT consistently oriented", r.signed_volume);
     fmt::print("  defects: {} degenerate triangles, {} duplicate triangles, {} boundary edges, {} non-manifold edges, "
@@ -58,7 +59,7 @@ void add_info_command(CLI::App& root, CommandContext& /*context*/) {
   auto scene_path = std::make_shared<std::string>();
   CLI::App* cmd = root.add_subcommand("info", "Print the mesh report of a scene");
   cmd->add_option("scene", *scene_path, "Scene JSON or mesh file")->required();
-  cmd->callback([scene_path] { print_report(load_scene(*scene_path)); });
+  cmd->callback([scene_path] { print_report(load_input_scene(*scene_path)); });
 }
 
 }  // namespace sightline::app

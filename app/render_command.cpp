@@ -99,7 +99,7 @@ void run_render(const RenderArgs& args) {
       resize_large(result.frame.id, n);
       if (color) resize_large(result.frame.color, n);
     });
-  Renderer renderer(load_scene(args.scene, options.memory_budget_bytes));
+  Renderer renderer(load_input_scene(args.scene, options.memory_budget_bytes));
   if (warm.valid()) warm.get();
   const Scene& scene = renderer.scene();
   const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);

@@ -1,5 +1,6 @@
 #include "app/scene_input.hpp"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "mesh/camera_fit.hpp"
@@ -7,6 +8,21 @@
 #include <sightline/error.hpp>
 
 namespace sightline::app {
+namespace {
+
+bool allow_outside_uris = false;
+
+}  // namespace
+
+Scene load_input_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes) {
+  return load_scene(path, SceneLoadOptions{.memory_budget_bytes = memory_budget_bytes,
+                                           .allow_outside_uris = allow_outside_uris});
+}
+
+void add_scene_load_flags(CLI::App& command) {
+  command.add_flag("--allow-outside-uris", allow_outside_uris,
+                   "Read glTF buffer files outside the glTF's folder (refused by default)");
+}
 
 ChosenCamera choose_camera(const Scene& scene, const std::string& camera_arg, std::optional<int> width,
                            std::optional<int> height) {
@@ -17,7 +33,7 @@ ChosenCamera choose_camera(const Scene& scene, const std::string& camera_arg, st
                                width, height),
                 named.name};
     if (!std::filesystem::exists(camera_arg))
-      throw Error(camera_arg, "no such camera file, and the scene has no camera of that name");
+      throw Error(ErrorKind::FileIo, camera_arg, "no such camera file, and the scene has no camera of that name");
     const CameraSpec spec = load_camera_file(camera_arg);
     return {resolve_camera(spec, scene.bounds, camera_arg, width, height), camera_arg};
   }

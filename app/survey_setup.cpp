@@ -1,3 +1,4 @@
+#include "app/scene_input.hpp"
 #include "app/survey_setup.hpp"
 
 #include <algorithm>
@@ -109,7 +110,7 @@ survey::SurveyPlan plan_from_args(const SurveyArgs& args) {
 PreparedSurvey prepare_survey(const SurveyArgs& args) {
   PreparedSurvey p;
   p.plan = plan_from_args(args);
-  auto scene = std::make_shared<Scene>(load_scene(args.scene));
+  auto scene = std::make_shared<Scene>(load_input_scene(args.scene));
   if (p.plan.source == survey::ViewSource::Cameras)
     p.plan.camera_lines = survey::read_camera_lines(args.cameras, &p.plan.cameras_hash);
   if (std::find(p.plan.methods.begin(), p.plan.methods.end(), Method::Bsp) != p.plan.methods.end()) {

@@ -77,26 +77,30 @@ struct ElementRange {
 ElementRange checked_range(const tinygltf::Model& model, int view_index, std::uint64_t byte_offset, std::uint64_t count,
                            std::size_t element_bytes, bool strided, const GltfSource& source, const std::string& what) {
   if (view_index < 0 || static_cast<std::size_t>(view_index) >= model.bufferViews.size())
-    throw Error(source.subject, fmt::format("{}: bufferView {} does not exist (the file has {})", what, view_index,
-                                            model.bufferViews.size()));
+    throw Error(
+        ErrorKind::FileFormat, source.subject,
+        fmt::format("{}: bufferView {} does not exist (the file has {})", what, view_index, model.bufferViews.size()));
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(view_index)];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
-    throw Error(source.subject, fmt::format("bufferViews[{}]: buffer {} does not exist (the file has {})", view_index,
-                                            view.buffer, model.buffers.size()));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("bufferViews[{}]: buffer {} does not exist (the file has {})", view_index, view.buffer,
+                            model.buffers.size()));
   const std::uint64_t buffer_bytes = model.buffers[static_cast<std::size_t>(view.buffer)].data.size();
   // Subtractions, not sums: offsets from the file may be near 2^64.
   if (view.byteOffset > buffer_bytes || view.byteLength > buffer_bytes - view.byteOffset)
-    throw Error(source.subject, fmt::format("bufferViews[{}]: bytes {} + {} run past the end of buffer {} ({} bytes)",
-                                            view_index, view.byteOffset, view.byteLength, view.buffer, buffer_bytes));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("bufferViews[{}]: bytes {} + {} run past the end of buffer {} ({} bytes)", view_index,
+                            view.byteOffset, view.byteLength, view.buffer, buffer_bytes));
   const std::size_t stride = strided && view.byteStride != 0 ? view.byteStride : element_bytes;
   if (stride < element_bytes)
-    throw Error(source.subject, fmt::format("{}: bufferViews[{}] byteStride {} is smaller than one element ({} bytes)",
-                                            what, view_index, stride, element_bytes));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("{}: bufferViews[{}] byteStride {} is smaller than one element ({} bytes)", what,
+                            view_index, stride, element_bytes));
   const std::uint64_t length = view.byteLength;
   if (count > 0 && (byte_offset > length || element_bytes > length - byte_offset ||
                     count - 1 > (length - byte_offset - element_bytes) / stride))
     throw Error(
-        source.subject,
+        ErrorKind::FileFormat, source.subject,
         fmt::format(
             "{}: {} elements of {} bytes, {} apart, from byte {} run past the end of bufferViews[{}] ({} bytes)", what,
             count, element_bytes, stride, byte_offset, view_index, length));
@@ -110,15 +114,16 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& access
                   std::vector<T>& values, Convert convert, const GltfSource& source, const std::string& what) {
   const auto& sparse = accessor.sparse;
   if (sparse.count < 1 || static_cast<std::size_t>(sparse.count) > accessor.count)
-    throw Error(source.subject,
+    throw Error(ErrorKind::FileFormat, source.subject,
                 fmt::format("{}: sparse count {} is outside 1..{}", what, sparse.count, accessor.count));
   const int index_type = sparse.indices.componentType;
   if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-    throw Error(source.subject, fmt::format("{}: sparse indices of type {} (expected unsigned byte, short or int)",
-                                            what, component_name(index_type)));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("{}: sparse indices of type {} (expected unsigned byte, short or int)", what,
+                            component_name(index_type)));
   if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
-    throw Error(source.subject, fmt::format("{}: negative sparse byteOffset", what));
+    throw Error(ErrorKind::FileFormat, source.subject, fmt::format("{}: negative sparse byteOffset", what));
   const auto count = static_cast<std::size_t>(sparse.count);
   const std::size_t index_bytes = component_bytes(index_type);
   const ElementRange indices =
@@ -131,11 +136,13 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& access
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t index = read_unsigned(indices.base + k * index_bytes, index_bytes);
     if (index >= values.size())
-      throw Error(source.subject, fmt::format("{}: sparse index {} (entry {}) is beyond the accessor's {} elements",
-                                              what, index, k, values.size()));
+      throw Error(ErrorKind::FileFormat, source.subject,
+                  fmt::format("{}: sparse index {} (entry {}) is beyond the accessor's {} elements", what, index, k,
+                              values.size()));
     if (k > 0 && index <= previous)
-      throw Error(source.subject, fmt::format("{}: sparse indices must increase, but entry {} is {} after {}", what, k,
-                                              index, previous));
+      throw Error(
+          ErrorKind::FileFormat, source.subject,
+          fmt::format("{}: sparse indices must increase, but entry {} is {} after {}", what, k, index, previous));
     values[index] = convert(replacements.base + k * element_bytes);
     previous = index;
   }
@@ -152,7 +159,7 @@ std::vector<T> decode_accessor(const tinygltf::Model& model, const tinygltf::Acc
     // No bufferView: all zeros, then the sparse values. Nothing in the file bounds the count, so
     // allow at most one element per input byte; memory stays proportional to the input.
     if (accessor.count > source.input_bytes)
-      throw Error(source.subject,
+      throw Error(ErrorKind::FileFormat, source.subject,
                   fmt::format("{}: {} elements without a bufferView, more than the {} bytes of input justify", what,
                               accessor.count, source.input_bytes));
     values.assign(accessor.count, T{});
@@ -169,7 +176,7 @@ std::vector<T> decode_accessor(const tinygltf::Model& model, const tinygltf::Acc
 const tinygltf::Accessor& checked_accessor(const tinygltf::Model& model, int index, const GltfSource& source,
                                            const std::string& use) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
-    throw Error(source.subject,
+    throw Error(ErrorKind::FileFormat, source.subject,
                 fmt::format("{}: accessor {} does not exist (the file has {})", use, index, model.accessors.size()));
   return model.accessors[static_cast<std::size_t>(index)];
 }
@@ -180,14 +187,16 @@ std::vector<glm::dvec3> read_position_accessor(const tinygltf::Model& model, int
                                                const std::string& use) {
   const tinygltf::Accessor& accessor = checked_accessor(model, index, source, use);
   const std::string what = fmt::format("accessors[{}] ({})", index, use);
-  if (accessor.type != TINYGLTF_TYPE_VEC3) throw Error(source.subject, fmt::format("{}: positions must be VEC3", what));
+  if (accessor.type != TINYGLTF_TYPE_VEC3)
+    throw Error(ErrorKind::FileFormat, source.subject, fmt::format("{}: positions must be VEC3", what));
   const int type = accessor.componentType;
   if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && type != TINYGLTF_COMPONENT_TYPE_BYTE &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_SHORT &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
-    throw Error(source.subject, fmt::format("{}: positions of type {} (expected float, or byte or short with "
-                                            "KHR_mesh_quantization)",
-                                            what, component_name(type)));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("{}: positions of type {} (expected float, or byte or short with "
+                            "KHR_mesh_quantization)",
+                            what, component_name(type)));
   const std::size_t bytes = component_bytes(type);
   const bool normalized = accessor.normalized && type != TINYGLTF_COMPONENT_TYPE_FLOAT;
   const auto convert = [type, bytes, normalized](const unsigned char* p) {
@@ -202,12 +211,13 @@ std::vector<std::uint32_t> read_index_accessor(const tinygltf::Model& model, int
   const tinygltf::Accessor& accessor = checked_accessor(model, index, source, use);
   const std::string what = fmt::format("accessors[{}] ({})", index, use);
   if (accessor.type != TINYGLTF_TYPE_SCALAR)
-    throw Error(source.subject, fmt::format("{}: indices must be SCALAR", what));
+    throw Error(ErrorKind::FileFormat, source.subject, fmt::format("{}: indices must be SCALAR", what));
   const int type = accessor.componentType;
   if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-    throw Error(source.subject, fmt::format("{}: indices of type {} (expected unsigned byte, short or int)", what,
-                                            component_name(type)));
+    throw Error(
+        ErrorKind::FileFormat, source.subject,
+        fmt::format("{}: indices of type {} (expected unsigned byte, short or int)", what, component_name(type)));
   const std::size_t bytes = component_bytes(type);
   const auto convert = [bytes](const unsigned char* p) { return read_unsigned(p, bytes); };
   return decode_accessor<std::uint32_t>(model, accessor, 1, convert, source, what);

@@ -24,7 +24,7 @@ struct GltfSource {
 // KHR_mesh_quantization of (unsigned) byte or short; normalized integers are mapped by the glTF
 // formulas c / 255, max(c / 127, -1), c / 65535, max(c / 32767, -1) (in double), others taken as
 // they are. `use` names where the accessor is used ("meshes[2].primitives[0].attributes.POSITION").
-// Throws Error(source.subject, ...) for a missing accessor or buffer view, a wrong type, bytes out
+// Throws Error(FileFormat, source.subject, ...) for a missing accessor or buffer view, a wrong type, bytes out
 // of range, or bad sparse entries.
 std::vector<glm::dvec3> read_position_accessor(const tinygltf::Model& model, int accessor, const GltfSource& source,
                                                const std::string& use);

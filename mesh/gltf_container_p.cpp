@@ -25,17 +25,20 @@ bool has_glb_magic(std::string_view bytes) { return bytes.size() >= 4 && bytes.s
 
 std::string_view check_glb_layout(std::string_view bytes, const std::string& subject) {
   // Header: magic, version, total length.
-  if (!has_glb_magic(bytes)) throw Error(subject, "malformed .glb: the file does not start with the magic 'glTF'");
+  if (!has_glb_magic(bytes))
+    throw Error(ErrorKind::FileFormat, subject, "malformed .glb: the file does not start with the magic 'glTF'");
   if (bytes.size() < kHeaderBytes)
-    throw Error(subject, fmt::format("truncated .glb: {} bytes, shorter than the 12-byte header", bytes.size()));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("truncated .glb: {} bytes, shorter than the 12-byte header", bytes.size()));
   const std::uint32_t version = read_u32_le(bytes, 4), length = read_u32_le(bytes, 8);
   if (version != 2)
-    throw Error(subject, fmt::format("malformed .glb: container version {} (only glTF 2 is read)", version));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("malformed .glb: container version {} (only glTF 2 is read)", version));
   if (length > bytes.size())
-    throw Error(subject,
+    throw Error(ErrorKind::FileFormat, subject,
                 fmt::format("truncated .glb: the header declares {} bytes but the file has {}", length, bytes.size()));
   if (length < bytes.size())
-    throw Error(subject,
+    throw Error(ErrorKind::FileFormat, subject,
                 fmt::format("malformed .glb: the header declares {} bytes but the file has {} (data after the end)",
                             length, bytes.size()));
 
@@ -44,26 +47,29 @@ std::string_view check_glb_layout(std::string_view bytes, const std::string& sub
   std::size_t offset = kHeaderBytes;
   for (int chunk = 0; offset < bytes.size() || chunk == 0; ++chunk) {
     if (bytes.size() - offset < kChunkHeaderBytes)
-      throw Error(subject, fmt::format("truncated .glb: chunk {} header at byte {} needs 8 bytes, {} remain", chunk,
-                                       offset, bytes.size() - offset));
+      throw Error(ErrorKind::FileFormat, subject,
+                  fmt::format("truncated .glb: chunk {} header at byte {} needs 8 bytes, {} remain", chunk, offset,
+                              bytes.size() - offset));
     const std::uint64_t chunk_length = read_u32_le(bytes, offset), type = read_u32_le(bytes, offset + 4);
     const std::size_t data_offset = offset + kChunkHeaderBytes;
     if (chunk_length > bytes.size() - data_offset)
-      throw Error(subject, fmt::format("truncated .glb: chunk {} declares {} bytes at byte {} but only {} remain",
-                                       chunk, chunk_length, data_offset, bytes.size() - data_offset));
+      throw Error(ErrorKind::FileFormat, subject,
+                  fmt::format("truncated .glb: chunk {} declares {} bytes at byte {} but only {} remain", chunk,
+                              chunk_length, data_offset, bytes.size() - data_offset));
     if (chunk == 0) {
       if (type != kChunkJson)
-        throw Error(subject, fmt::format("malformed .glb: the first chunk is not JSON (type 0x{:08x})", type));
-      if (chunk_length == 0) throw Error(subject, "malformed .glb: the JSON chunk is empty");
+        throw Error(ErrorKind::FileFormat, subject,
+                    fmt::format("malformed .glb: the first chunk is not JSON (type 0x{:08x})", type));
+      if (chunk_length == 0) throw Error(ErrorKind::FileFormat, subject, "malformed .glb: the JSON chunk is empty");
       json = bytes.substr(data_offset, chunk_length);
     } else if (chunk > 1 && type == kChunkBin) {
-      throw Error(subject,
+      throw Error(ErrorKind::FileFormat, subject,
                   fmt::format("malformed .glb: chunk {} is a second BIN chunk (only chunk 1 may be BIN)", chunk));
     }
     // The spec pads every chunk to 4 bytes; tinygltf insists on it for BIN only, and so do we
     // (some exporters leave the JSON chunk unpadded, which costs nothing to accept).
     if (type == kChunkBin && chunk_length % 4 != 0)
-      throw Error(subject,
+      throw Error(ErrorKind::FileFormat, subject,
                   fmt::format("malformed .glb: the BIN chunk's length {} is not a multiple of 4", chunk_length));
     offset = data_offset + static_cast<std::size_t>(chunk_length);
   }
@@ -84,8 +90,9 @@ void check_json_nesting(std::string_view text, const std::string& subject) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxGltfJsonNesting)
-        throw Error(subject, fmt::format("JSON nests arrays and objects deeper than {} levels (at byte {})",
-                                         kMaxGltfJsonNesting, i));
+        throw Error(
+            ErrorKind::FileFormat, subject,
+            fmt::format("JSON nests arrays and objects deeper than {} levels (at byte {})", kMaxGltfJsonNesting, i));
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }

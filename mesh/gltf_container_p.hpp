@@ -18,11 +18,11 @@ bool has_glb_magic(std::string_view bytes);
 // Checks the binary container (glTF 2.0, chapter 4, "GLB File Format"): a 12-byte header with
 // magic "glTF", version 2 and a length equal to the byte count, then a JSON chunk, then chunks
 // (BIN first) that each fit in the file. Returns the JSON chunk's text. Throws
-// Error(subject, "truncated .glb: ...") when the bytes end early and
-// Error(subject, "malformed .glb: ...") for anything else wrong.
+// Error(FileFormat, subject, "truncated .glb: ...") when the bytes end early and
+// Error(FileFormat, subject, "malformed .glb: ...") for anything else wrong.
 std::string_view check_glb_layout(std::string_view bytes, const std::string& subject);
 
-// Throws Error(subject, ...) when the JSON text nests deeper than kMaxGltfJsonNesting. Strings
+// Throws Error(FileFormat, subject, ...) when the JSON text nests deeper than kMaxGltfJsonNesting. Strings
 // (with their escapes) are skipped; no other syntax is checked here.
 void check_json_nesting(std::string_view text, const std::string& subject);
 

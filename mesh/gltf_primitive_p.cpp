@@ -46,7 +46,8 @@ PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::
   // Mode: triangles only.
   const int mode = primitive.mode;
   if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
-    throw Error(source.subject, fmt::format("{}: mode {} is not a glTF primitive mode (0 to 6)", use, mode));
+    throw Error(ErrorKind::FileFormat, source.subject,
+                fmt::format("{}: mode {} is not a glTF primitive mode (0 to 6)", use, mode));
   if (mode < TINYGLTF_MODE_TRIANGLES) {
     result.notes.push_back(fmt::format("{}: mode {} skipped (only triangles are drawn)", use, mode_name(mode)));
     return result;
@@ -67,7 +68,7 @@ PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::
     indices = read_index_accessor(model, primitive.indices, source, use + ".indices");
     for (std::size_t k = 0; k < indices.size(); ++k)
       if (indices[k] >= mesh.positions.size())
-        throw Error(source.subject,
+        throw Error(ErrorKind::FileFormat, source.subject,
                     fmt::format("{}.indices: index {} (entry {}) is beyond the {} vertices of its POSITION", use,
                                 indices[k], k, mesh.positions.size()));
   }
@@ -82,7 +83,7 @@ PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::
     result.notes.push_back(fmt::format("{}: TRIANGLES over {} {}: the last {} ignored", use, sequence,
                                        indexed ? "indices" : "vertices", sequence % 3));
   if (triangles > kMaxTrianglesPerScene)
-    throw Error(source.subject,
+    throw Error(ErrorKind::FileFormat, source.subject,
                 fmt::format("{}: {} triangles, more than the {} accepted", use, triangles, kMaxTrianglesPerScene));
 
   // Triangles: one face of degree 3 each.
@@ -99,7 +100,7 @@ PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::
   try {
     check_mesh_data(mesh, source.subject);
   } catch (const Error& e) {
-    throw Error(source.subject, use + ": " + e.detail());
+    throw Error(e.kind(), source.subject, use + ": " + e.detail());
   }
   result.data = std::make_shared<const MeshData>(std::move(mesh));
   return result;

@@ -20,9 +20,9 @@ struct PrimitiveTriangles {
 // (v[i], v[i+1+i%2], v[i+2-i%2]), TRIANGLE_FAN (v[i+1], v[i+2], v[0]), over the index accessor or,
 // without one, over the vertices in order. Points and lines, a primitive without POSITION and
 // one with fewer than three vertices are skipped with a note. `use` is the primitive's JSON path
-// ("meshes[2].primitives[0]"); `format` becomes MeshData::format. Throws Error(source.subject, ...)
-// for an invalid mode, an index beyond the vertex count, non-finite positions, and every error
-// of the accessor decoders.
+// ("meshes[2].primitives[0]"); `format` becomes MeshData::format. Throws
+// Error(FileFormat, source.subject, ...) for an invalid mode, an index beyond the vertex count,
+// non-finite positions, and every error of the accessor decoders.
 PrimitiveTriangles read_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                                   const GltfSource& source, const std::string& use, const std::string& format);
 

@@ -58,7 +58,7 @@ class SceneBuilder {
   GltfScene build();
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { throw Error(source_.subject, what); }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(ErrorKind::FileFormat, source_.subject, what); }
   void check_extensions_and_version();
   std::vector<std::vector<int>> chosen_roots();
   void walk(const std::vector<int>& roots, int scene_index);
@@ -347,7 +347,12 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
     spec.camera.height = static_cast<int>(std::clamp(std::round(kGltfCameraWidth / p.aspectRatio), 1.0, 1e9));
     spec.has_size = true;
   }
-  validate_camera(spec.camera, source_.subject + ": " + where);
+  try {
+    validate_camera(spec.camera, source_.subject + ": " + where);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::InvalidArgument) throw;
+    throw Error(ErrorKind::FileFormat, e.subject(), e.detail());  // a camera read from the file
+  }
   scene_.cameras.push_back({name, spec});
 }
 

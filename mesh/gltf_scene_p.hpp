@@ -10,11 +10,12 @@
 
 namespace sightline {
 
-// Throws Error(source.subject, ...) for unsupported required extensions (all named), a glTF
-// version other than 2.x, references to missing scenes, nodes, meshes, materials or cameras,
-// a node reached twice in one scene (a cycle, or two parents), malformed or non-finite node
-// transforms, invalid material colours and cameras, every error of read_primitive, and a scene
-// in which not one triangle is left to draw. `format` is "gltf" or "glb".
+// Throws Error(FileFormat, source.subject, ...) for unsupported required extensions (all named),
+// a glTF version other than 2.x, references to missing scenes, nodes, meshes, materials or
+// cameras, a node reached twice in one scene (a cycle, or two parents), malformed or non-finite
+// node transforms, invalid material colours and cameras, every error of read_primitive, and a
+// scene in which not one triangle is left to draw; BudgetExceeded past the ledger's budget.
+// `format` is "gltf" or "glb".
 GltfScene build_gltf_scene(const tinygltf::Model& model, const GltfSource& source, const std::string& format);
 
 }  // namespace sightline

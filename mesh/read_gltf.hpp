@@ -49,20 +49,33 @@ struct GltfScene {
 // Image width given to a glTF camera that states its aspectRatio.
 inline constexpr int kGltfCameraWidth = 1024;
 
+// How read_gltf treats the files a glTF names.
+struct GltfReadOptions {
+  // A buffer's file (the only external files read: images are never opened) must resolve, with
+  // symlinks followed, to a path inside the glTF file's folder or a subfolder of it. A URI that
+  // leaves it ("../x.bin", "/abs/x.bin", a symlink pointing out) is refused with
+  // Error(FileFormat, path, "buffer i's uri '...' leaves the glTF's folder ...") unless this is
+  // true. data: URIs and a .glb's BIN chunk are not files and are never refused.
+  bool allow_outside_uris = false;
+};
+
 // True for the extensions .gltf and .glb (any case).
 bool is_gltf_path(const std::filesystem::path& path);
 
 // Reads a .gltf or .glb file (told apart by content: a .glb starts with "glTF"); buffer files are
-// looked up next to it. Throws Error(path, what) for: a missing or short buffer file, a truncated
-// or malformed .glb, JSON errors, accessors or buffer views out of range, indices beyond the vertex
-// count, non-finite positions or transforms, unsupported required extensions (named), invalid
-// node trees, and a scene without a single triangle.
-// With a ledger, the decoded primitives are counted there (Error past its budget).
-GltfScene read_gltf(const std::filesystem::path& path, MemoryLedger* ledger = nullptr);
+// looked up in its folder (see GltfReadOptions). Throws Error(FileIo, path, ...) when the file or
+// a buffer file is missing or unreadable, and Error(FileFormat, path, ...) for: a short buffer
+// file, a buffer URI leaving the folder, a truncated or malformed .glb, JSON errors, accessors or
+// buffer views out of range, indices beyond the vertex count, non-finite positions or
+// transforms, unsupported required extensions (named), invalid node trees or cameras, and a
+// scene without a single triangle.
+// With a ledger, the decoded primitives are counted there (BudgetExceeded past its budget).
+GltfScene read_gltf(const std::filesystem::path& path, MemoryLedger* ledger = nullptr,
+                    const GltfReadOptions& options = {});
 
 // The same from bytes in memory; `subject` names them in errors and buffer URIs are resolved
-// against base_dir.
+// against base_dir (the folder they must stay in).
 GltfScene read_gltf_bytes(std::string_view bytes, const std::string& subject, const std::filesystem::path& base_dir,
-                          MemoryLedger* ledger = nullptr);
+                          MemoryLedger* ledger = nullptr, const GltfReadOptions& options = {});
 
 }  // namespace sightline

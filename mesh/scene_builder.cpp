@@ -14,11 +14,13 @@ namespace sightline {
 std::uint32_t append_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices, const std::vector<Triangle>& triangles,
                           const std::string& name, glm::vec3 color, float opacity) {
   if (scene.triangles.size() + triangles.size() > kMaxTrianglesPerScene)
-    throw Error(name, fmt::format("more than {} triangles in the scene", kMaxTrianglesPerScene));
+    throw Error(ErrorKind::InvalidArgument, name,
+                fmt::format("more than {} triangles in the scene", kMaxTrianglesPerScene));
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (std::uint32_t v : triangles[t])
       if (v >= vertices.size())
-        throw Error(name, fmt::format("triangle {} uses vertex {} (mesh has {})", t, v, vertices.size()));
+        throw Error(ErrorKind::InvalidArgument, name,
+                    fmt::format("triangle {} uses vertex {} (mesh has {})", t, v, vertices.size()));
   SceneMesh mesh;
   mesh.name = name;
   mesh.color = color;
@@ -30,8 +32,8 @@ std::uint32_t append_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices,
   mesh.report = analyze_mesh(vertices, triangles);
   mesh.report.format = "generated";
   mesh.report.vertices = vertices.size();
-  mesh.report.faces = mesh.report.triangles = triangles.size();
-  mesh.report.max_face_degree = triangles.empty() ? 0 : 3;
+  mesh.report.polygons = mesh.report.triangles = triangles.size();
+  mesh.report.max_polygon_degree = triangles.empty() ? 0 : 3;
   for (const Triangle& t : triangles)
     for (std::uint32_t v : t) mesh.bounds.extend(vertices[v]);
   const auto mesh_index = static_cast<std::uint32_t>(scene.meshes.size());
@@ -61,22 +63,26 @@ void add_mesh(Scene& scene, const MeshArrays& mesh) {
   const std::string& subject = mesh.name;
   // Check everything before the scene changes.
   const glm::dmat4& m = mesh.transform;
-  if (const std::optional<std::string> problem = transform_problem(m)) throw Error(subject, *problem);
+  if (const std::optional<std::string> problem = transform_problem(m))
+    throw Error(ErrorKind::InvalidArgument, subject, *problem);
   for (int i = 0; i < 3; ++i)
     if (!(mesh.color[i] >= 0.0f && mesh.color[i] <= 1.0f))
-      throw Error(subject, fmt::format("colour component {} is {}, outside [0, 1]", i, mesh.color[i]));
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("colour component {} is {}, outside [0, 1]", i, mesh.color[i]));
   if (!(mesh.opacity >= 0.0f && mesh.opacity <= 1.0f))
-    throw Error(subject, fmt::format("opacity is {}, outside [0, 1]", mesh.opacity));
-  if (scene.vertices.size() + mesh.positions.size() >= kNoHit) throw Error(subject, "the scene would have 2^32 or more vertices");
-  std::vector<glm::dvec3> world(mesh.positions.size());
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("opacity is {}, outside [0, 1]", mesh.opacity));
+  if (scene.vertices.size() + mesh.vertices.size() >= kNoHit)
+    throw Error(ErrorKind::InvalidArgument, subject, "the scene would have 2^32 or more vertices");
+  std::vector<glm::dvec3> world(mesh.vertices.size());
   for (std::size_t v = 0; v < world.size(); ++v) {
-    const glm::dvec3& p = mesh.positions[v];
+    const glm::dvec3& p = mesh.vertices[v];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error(subject, fmt::format("vertex {} has a non-finite coordinate ({}, {}, {})", v, p.x, p.y, p.z));
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("vertex {} has a non-finite coordinate ({}, {}, {})", v, p.x, p.y, p.z));
     world[v] = glm::dvec3(m * glm::dvec4(p, 1.0));
     if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) || !std::isfinite(world[v].z))
-      throw Error(subject, fmt::format("vertex {} is not finite after the transform", v));
-    check_coordinate_range(world[v], v, subject, " after the transform");
+      throw Error(ErrorKind::InvalidArgument, subject, fmt::format("vertex {} is not finite after the transform", v));
+    check_coordinate_range(world[v], v, subject, ErrorKind::InvalidArgument, " after the transform");
   }
   // append_mesh checks the indices and the triangle count before it appends anything.
   const std::vector<Triangle> triangles(mesh.triangles.begin(), mesh.triangles.end());
@@ -88,8 +94,8 @@ Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& n
   Scene scene;
   scene.source = name;
   for (const MeshArrays& mesh : meshes) add_mesh(scene, mesh);
-  if (scene.triangles.empty()) throw Error(name, "the scene has no triangles");
-  check_scene_precision(scene, name);
+  if (scene.triangles.empty()) throw Error(ErrorKind::InvalidArgument, name, "the scene has no triangles");
+  check_scene_precision(scene, name, ErrorKind::InvalidArgument);
   return scene;
 }
 

@@ -46,7 +46,8 @@ class Reader {
  public:
   Reader(std::span<const std::uint8_t> bytes, const std::string& subject) : bytes_(bytes), subject_(subject) {}
   const std::uint8_t* take(std::size_t n) {
-    if (n > bytes_.size() - at_) throw Error(subject_, fmt::format("truncated: needs {} more bytes at offset {}", n, at_));
+    if (n > bytes_.size() - at_)
+      throw Error(ErrorKind::FileFormat, subject_, fmt::format("truncated: needs {} more bytes at offset {}", n, at_));
     const std::uint8_t* p = bytes_.data() + at_;
     at_ += n;
     return p;
@@ -74,7 +75,8 @@ class Reader {
   std::uint64_t count(std::uint64_t min_bytes, const char* what) {
     const std::uint64_t n = u64();
     if (min_bytes > 0 && n > (bytes_.size() - at_) / min_bytes)
-      throw Error(subject_, fmt::format("corrupted: {} {} cannot fit in the {} bytes left", n, what, bytes_.size() - at_));
+      throw Error(ErrorKind::FileFormat, subject_,
+                  fmt::format("corrupted: {} {} cannot fit in the {} bytes left", n, what, bytes_.size() - at_));
     return n;
   }
   std::string str() {
@@ -121,7 +123,7 @@ CameraSpec read_camera(Reader& r) {
 
 void write_report(Writer& w, const MeshReport& m) {
   w.str(m.format);
-  for (const std::size_t v : {m.vertices, m.faces, m.triangles, m.max_face_degree, m.degenerate_triangles,
+  for (const std::size_t v : {m.vertices, m.polygons, m.triangles, m.max_polygon_degree, m.degenerate_triangles,
                               m.duplicate_triangles, m.boundary_edges, m.nonmanifold_edges, m.inconsistent_edges,
                               m.unreferenced_vertices})
     w.u64(v);
@@ -132,7 +134,7 @@ void write_report(Writer& w, const MeshReport& m) {
 MeshReport read_report(Reader& r) {
   MeshReport m;
   m.format = r.str();
-  for (std::size_t* v : {&m.vertices, &m.faces, &m.triangles, &m.max_face_degree, &m.degenerate_triangles,
+  for (std::size_t* v : {&m.vertices, &m.polygons, &m.triangles, &m.max_polygon_degree, &m.degenerate_triangles,
                          &m.duplicate_triangles, &m.boundary_edges, &m.nonmanifold_edges, &m.inconsistent_edges,
                          &m.unreferenced_vertices})
     *v = static_cast<std::size_t>(r.u64());
@@ -182,15 +184,17 @@ std::vector<std::uint8_t> scene_to_bytes(const Scene& scene) {
 Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& subject) {
   // Magic, version and checksum first: nothing else is read from bytes that are not a scene.
   if (bytes.size() < sizeof kMagic + 4 + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    throw Error(subject, "not a Sightline scene (the magic bytes are missing)");
+    throw Error(ErrorKind::FileFormat, subject, "not a Sightline scene (the magic bytes are missing)");
   Reader r(bytes, subject);
   r.take(sizeof kMagic);
   if (const std::uint32_t version = r.u32(); version != kVersion)
-    throw Error(subject, fmt::format("unsupported format version {} (this Sightline reads {})", version, kVersion));
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("unsupported format version {} (this Sightline reads {})", version, kVersion));
   ContentHasher hasher;
   hasher.add_bytes(bytes.data(), bytes.size() - 8);
   Reader trailer(bytes.subspan(bytes.size() - 8), subject);
-  if (trailer.u64() != hasher.digest()) throw Error(subject, "corrupted: the checksum does not match");
+  if (trailer.u64() != hasher.digest())
+    throw Error(ErrorKind::FileFormat, subject, "corrupted: the checksum does not match");
   Reader body(bytes.first(bytes.size() - 8), subject);
   body.take(sizeof kMagic + 4);
 
@@ -221,7 +225,8 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
   scene.bounds = read_bounds(body);
   scene.notes.resize(body.count(8, "notes"));
   for (std::string& note : scene.notes) note = body.str();
-  if (body.left() != 0) throw Error(subject, fmt::format("corrupted: {} bytes after the last field", body.left()));
+  if (body.left() != 0)
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("corrupted: {} bytes after the last field", body.left()));
 
   // The structure, as every layer relies on it.
   try {
@@ -230,10 +235,12 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
       const Camera& cam = c.spec.camera;
       if (!std::isfinite(cam.eye.x + cam.eye.y + cam.eye.z + cam.target.x + cam.target.y + cam.target.z + cam.up.x +
                          cam.up.y + cam.up.z + cam.fov_y_deg + cam.near + cam.far))
-        throw Error(c.name, "camera with a non-finite value");
+        throw Error(ErrorKind::FileFormat, c.name, "camera with a non-finite value");
     }
   } catch (const Error& e) {
-    throw Error(subject, "corrupted: " + std::string(e.what()));
+    // The bytes' content is at fault, whatever kind validate_scene gives an in-memory scene.
+    if (e.kind() == ErrorKind::Internal) throw;
+    throw Error(ErrorKind::FileFormat, subject, "corrupted: " + std::string(e.what()));
   }
   return scene;
 }

@@ -120,10 +120,11 @@ SceneFile parse_scene_json(const std::filesystem::path& path) {
   const std::filesystem::path dir = path.parent_path();
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     scene.meshes.push_back(parse_mesh_entry(meshes.at(i), dir));
+    // A missing mesh file is an I/O error, as reading it would report.
     if (!std::filesystem::exists(scene.meshes.back().file))
-      meshes.at(i)["file"].fail(fmt::format("mesh file '{}' not found (looked for {})",
-                                            json["meshes"][i]["file"].get<std::string>(),
-                                            scene.meshes.back().file.string()));
+      throw Error(ErrorKind::FileIo, subject,
+                  fmt::format("{}: mesh file '{}' not found (looked for {})", meshes.at(i)["file"].path(),
+                              json["meshes"][i]["file"].get<std::string>(), scene.meshes.back().file.string()));
   }
   if (root.has("cameras")) {
     const JsonField cameras = root["cameras"];
@@ -139,9 +140,10 @@ SceneFile parse_scene_json(const std::filesystem::path& path) {
 void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data, const std::string& scene_subject) {
   const std::vector<Triangle> local = triangulate_faces(data);
   if (scene.triangles.size() + local.size() > kMaxTrianglesPerScene)
-    throw Error(scene_subject, fmt::format("the scene has more than {} triangles", kMaxTrianglesPerScene));
+    throw Error(ErrorKind::FileFormat, scene_subject,
+                fmt::format("the scene has more than {} triangles", kMaxTrianglesPerScene));
   if (scene.vertices.size() + data.positions.size() >= kNoHit)
-    throw Error(scene_subject, "the scene has more than 2^32 - 1 vertices");
+    throw Error(ErrorKind::FileFormat, scene_subject, "the scene has more than 2^32 - 1 vertices");
 
   SceneMesh mesh;
   mesh.name = entry.name;
@@ -162,8 +164,9 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
   for (std::size_t v = 0; v < data.positions.size(); ++v) {
     const glm::dvec3 p(entry.transform * glm::dvec4(data.positions[v], 1.0));
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw Error(entry.file.string(), fmt::format("vertex {} is not finite after the mesh's transform", v));
-    check_coordinate_range(p, v, entry.file.string(), " after the mesh's transform");
+      throw Error(ErrorKind::FileFormat, entry.file.string(),
+                  fmt::format("vertex {} is not finite after the mesh's transform", v));
+    check_coordinate_range(p, v, entry.file.string(), ErrorKind::FileFormat, " after the mesh's transform");
     scene.vertices.push_back(p);
   }
   const std::span<const glm::dvec3> world(scene.vertices.data() + mesh.first_vertex, mesh.vertex_count);
@@ -180,10 +183,10 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
   mesh.report = analyze_mesh(world, local);
   mesh.report.format = data.format;
   mesh.report.vertices = data.positions.size();
-  mesh.report.faces = data.face_count();
+  mesh.report.polygons = data.face_count();
   for (std::size_t f = 0; f < data.face_count(); ++f)
-    mesh.report.max_face_degree =
-        std::max<std::size_t>(mesh.report.max_face_degree, data.face_starts[f + 1] - data.face_starts[f]);
+    mesh.report.max_polygon_degree =
+        std::max<std::size_t>(mesh.report.max_polygon_degree, data.face_starts[f + 1] - data.face_starts[f]);
   scene.bounds.extend(mesh.bounds);
   scene.meshes.push_back(std::move(mesh));
 }
@@ -191,8 +194,8 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
 // A glTF entry: one mesh per (node instance, primitive), the entry's transform applied on top of
 // the node's (with no winding change, as for any entry), its colour and opacity when it sets them.
 void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, bool take_cameras,
-                  MemoryLedger& ledger) {
-  const GltfScene gltf = read_gltf(entry.file, &ledger);
+                 MemoryLedger& ledger, const GltfReadOptions& gltf_options) {
+  const GltfScene gltf = read_gltf(entry.file, &ledger, gltf_options);
   std::uint64_t bytes = 0;  // the instances' world-space copies, before any is made
   for (const GltfMesh& m : gltf.meshes) bytes += m.data->positions.size() * 24 + m.data->face_count() * 16;
   ledger.reserve(bytes, "the placed glTF meshes", scene_subject);
@@ -208,8 +211,9 @@ void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_
   if (take_cameras) scene.cameras = gltf.cameras;
 }
 
-void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, MemoryLedger& ledger) {
-  if (is_gltf_path(entry.file)) return append_gltf(scene, entry, scene_subject, false, ledger);
+void append_mesh(Scene& scene, const MeshEntry& entry, const std::string& scene_subject, MemoryLedger& ledger,
+                 const GltfReadOptions& gltf_options) {
+  if (is_gltf_path(entry.file)) return append_gltf(scene, entry, scene_subject, false, ledger, gltf_options);
   const MeshData data = read_mesh_file(entry.file);
   // The file's arrays as read, and the scene's world-space copy of them (triangles <= indices).
   ledger.reserve(2 * data.positions.size() * sizeof(glm::dvec3) +
@@ -229,7 +233,12 @@ bool has_json_extension(const std::filesystem::path& path) {
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes) {
-  MemoryLedger ledger(memory_budget_bytes);
+  return load_scene(path, SceneLoadOptions{.memory_budget_bytes = memory_budget_bytes});
+}
+
+Scene load_scene(const std::filesystem::path& path, const SceneLoadOptions& options) {
+  MemoryLedger ledger(options.memory_budget_bytes);
+  const GltfReadOptions gltf_options{.allow_outside_uris = options.allow_outside_uris};
   Scene scene;
   scene.source = path;
   const std::string subject = path.string();
@@ -237,20 +246,20 @@ Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_
     // A bare glTF file: its meshes, materials and cameras as they are.
     MeshEntry entry;
     entry.file = path;
-    append_gltf(scene, entry, subject, true, ledger);
+    append_gltf(scene, entry, subject, true, ledger, gltf_options);
   } else if (!has_json_extension(path)) {
     // A bare mesh file: one mesh named after the file, identity transform, default look.
     MeshEntry entry;
     entry.name = path.stem().string();
     entry.file = path;
-    append_mesh(scene, entry, subject, ledger);
+    append_mesh(scene, entry, subject, ledger, gltf_options);
   } else {
     const SceneFile file = parse_scene_json(path);
     scene.cameras = file.cameras;
-    for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject, ledger);
+    for (const MeshEntry& entry : file.meshes) append_mesh(scene, entry, subject, ledger, gltf_options);
   }
-  if (scene.triangles.empty()) throw Error(subject, "the scene has no triangles");
-  check_scene_precision(scene, subject);
+  if (scene.triangles.empty()) throw Error(ErrorKind::FileFormat, subject, "the scene has no triangles");
+  check_scene_precision(scene, subject, ErrorKind::FileFormat);
   return scene;
 }
 

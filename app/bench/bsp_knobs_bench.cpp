@@ -1,3 +1,4 @@
+#include "app/scene_input.hpp"
 #include "app/bench/bsp_knobs_bench.hpp"
 
 #include <algorithm>
@@ -51,6 +52,7 @@ ArithmeticPoint measure_arithmetic(const std::string& name, const Scene& scene, 
     for (int r = 0; r < repeat; ++r)
       builds.push_back(time_ms([&] { tree = exact ? bsp::build_tree(scene, {}) : bsp::build_tree_plain_double(scene, {}, &p.lost); }));
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
     p.first_violation = "build refused: " + e.detail();
     return p;
   }
@@ -75,7 +77,7 @@ ArithmeticPoint measure_arithmetic(const std::string& name, const Scene& scene, 
 }  // namespace
 
 BspKnobsResult run_bsp_knobs_bench(const BspKnobsOptions& options) {
-  const Scene scene = load_scene(options.scene);
+  const Scene scene = app::load_input_scene(options.scene);
   const std::vector<Camera> views = check::sphere_views(scene.bounds, options.views, 960, 540);
   BspKnobsResult result{{}, {}, scene.triangles.size()};
   for (const std::uint32_t k : options.candidates) {

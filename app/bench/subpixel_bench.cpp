@@ -1,3 +1,4 @@
+#include "app/scene_input.hpp"
 #include "app/bench/subpixel_bench.hpp"
 
 #include <algorithm>
@@ -14,7 +15,7 @@
 namespace sightline::bench {
 
 SubpixelBenchResult run_subpixel_bench(const SubpixelBenchOptions& options) {
-  const Renderer renderer(load_scene(options.scene));
+  const Renderer renderer(app::load_input_scene(options.scene));
   const Scene& scene = renderer.scene();
   const Checker checker(renderer);
   const std::vector<Camera> cameras = check::sphere_views(scene.bounds, options.views, options.width, options.height);

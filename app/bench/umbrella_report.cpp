@@ -1,3 +1,4 @@
+#include "app/scene_input.hpp"
 #include "app/bench/umbrella_report.hpp"
 #include "core/clock.hpp"
 
@@ -51,8 +52,8 @@ std::filesystem::path run_umbrella_bench(const UmbrellaOptions& options) {
   const std::string bsp_scene = options.bsp_scene.empty() ? options.scene : options.bsp_scene;
   const bool q = options.quick;
   // Refuse a bad scene before minutes of the other sections are spent.
-  (void)load_scene(options.scene);
-  if (bsp_scene != options.scene) (void)load_scene(bsp_scene);
+  (void)app::load_input_scene(options.scene);
+  if (bsp_scene != options.scene) (void)app::load_input_scene(bsp_scene);
   std::filesystem::create_directories(dir);
   std::string md = fmt::format(
       "# Sightline: run time against error, every knob\n\n"

@@ -18,6 +18,7 @@
 
 #include <sightline/bounds.hpp>
 #include <sightline/camera.hpp>
+#include <sightline/export.hpp>
 
 namespace sightline {
 
@@ -29,9 +30,9 @@ using Triangle = std::array<std::uint32_t, 3>;  // indices into Scene::vertices
 struct MeshReport {
   std::string format;                       // "obj", "off", "ply-ascii", "ply-binary-le", "stl-binary", ...
   std::size_t vertices = 0;                 // as stored (STL: after merging exactly equal positions)
-  std::size_t faces = 0;                    // polygons in the file
-  std::size_t triangles = 0;                // after fanning: sum of (degree - 2)
-  std::size_t max_face_degree = 0;
+  std::size_t polygons = 0;                 // polygons in the file (faces of any degree)
+  std::size_t triangles = 0;                // after fanning: sum of (degree - 2) over the polygons
+  std::size_t max_polygon_degree = 0;
   std::size_t degenerate_triangles = 0;     // repeated vertex index, or exactly zero area
   std::size_t duplicate_triangles = 0;      // same vertex-index set as an earlier triangle
   std::size_t boundary_edges = 0;           // edges with one incident triangle
@@ -55,6 +56,8 @@ struct SceneMesh {
   MeshReport report;
 };
 
+// A camera as the scene file wrote it: `spec.camera` holds defaults (1024x768, near 0.01, far 100)
+// where the file left size or clip planes out. Scene::camera gives it completed.
 struct NamedCamera {
   std::string name;
   CameraSpec spec;
@@ -71,6 +74,10 @@ struct Scene {
   Bounds bounds;                                 // of all referenced vertices
 
   std::size_t triangle_count() const { return triangles.size(); }
+  // The camera called `name`, complete and validated, as scene_camera gives it (below); an empty
+  // name is the scene's first camera, or frame_scene's automatic one when the scene has none.
+  Camera camera(const std::string& name = "", std::optional<int> width = std::nullopt,
+                std::optional<int> height = std::nullopt) const;
   const SceneMesh& mesh_of(std::uint32_t primitive_id) const { return meshes[triangle_mesh[primitive_id]]; }
 };
 
@@ -85,29 +92,47 @@ struct Scene {
 // mesh file) and the problem: JSON syntax errors with line and column, wrong types with the JSON
 // path of the field, missing mesh files, every reader error (bad syntax, truncation, indices out of
 // range, non-finite coordinates), no triangles, coordinates beyond the supported range, and
-// Error(file, "needs about N MiB for ...") when the meshes would pass the memory budget (0: 80%
-// of physical memory).
-Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes = 0);
+// Error(file, "needs about N MiB for ...") when the meshes would pass the memory budget (0: the
+// default budget). The kinds: FileIo for a file that cannot be read, BudgetExceeded for the budget,
+// FileFormat for everything wrong inside a file.
+SL_API Scene load_scene(const std::filesystem::path& path, std::uint64_t memory_budget_bytes = 0);
+
+struct SceneLoadOptions {
+  std::uint64_t memory_budget_bytes = 0;  // what the meshes may take; 0: the default budget
+  // A glTF's buffer files are read only from its own folder (or below it): a URI that leaves it
+  // ("../../etc/x.bin", an absolute path, a symlink out) is refused with Error(FileFormat, ...)
+  // unless this is set. Scene JSON mesh paths are the scene author's and are not confined.
+  bool allow_outside_uris = false;
+};
+// The same, with every option.
+SL_API Scene load_scene(const std::filesystem::path& path, const SceneLoadOptions& options);
 
 // The scene's camera called `name`, completed as the command completes it: the spec's image size
 // (1024x768 when it has none) unless width/height are given, and clip planes fitted to the scene
-// bounds when the spec has none; then validated. Throws Error(source, "no camera '<name>' ...")
-// naming the scene's cameras when there is none of that name, and Error("<source>: camera
-// '<name>'", ...) when the completed camera is invalid.
-Camera scene_camera(const Scene& scene, const std::string& name, std::optional<int> width = std::nullopt,
+// bounds when the spec has none; then validated. Throws Error(InvalidArgument, source, "no camera '<name>' ...")
+// naming the scene's cameras when there is none of that name, and Error(FileFormat, "<source>:
+// camera '<name>'", ...) when the completed camera is invalid (InvalidArgument when only the given
+// width or height is).
+SL_API Camera scene_camera(const Scene& scene, const std::string& name, std::optional<int> width = std::nullopt,
                     std::optional<int> height = std::nullopt);
 
 // A camera that sees the whole scene (the command's automatic camera): it looks at the centre of
 // the bounds from the +X +Y +Z octant, +Y up, from where the bounding sphere fits the field of
-// view, with clip planes fitted to the bounds. Throws Error(source, ...) for an empty scene and
+// view, with clip planes fitted to the bounds. Throws Error(InvalidArgument, source, ...) for an empty scene and
 // what validate_camera throws (e.g. a size outside [1, kMaxImageSide]).
-Camera frame_scene(const Scene& scene, int width = 1024, int height = 768, double fov_y_deg = 45.0);
+SL_API Camera frame_scene(const Scene& scene, int width = 1024, int height = 768, double fov_y_deg = 45.0);
 
-// One mesh as a program holds it: positions and triangles (indices into `positions`), with its
+inline Camera Scene::camera(const std::string& name, std::optional<int> width, std::optional<int> height) const {
+  if (!name.empty()) return scene_camera(*this, name, width, height);
+  if (!cameras.empty()) return scene_camera(*this, cameras.front().name, width, height);
+  return frame_scene(*this, width.value_or(1024), height.value_or(768));
+}
+
+// One mesh as a program holds it: vertices and triangles (indices into `vertices`), with its
 // object-to-world transform and look.
 struct MeshArrays {
   std::string name = "mesh";
-  std::span<const glm::dvec3> positions;
+  std::span<const glm::dvec3> vertices;
   std::span<const Triangle> triangles;
   glm::dmat4 transform{1.0};                 // affine, non-singular
   glm::vec3 color{0.8f, 0.8f, 0.8f};         // linear RGB in [0, 1]
@@ -115,28 +140,28 @@ struct MeshArrays {
 };
 
 // Appends a mesh to the scene, with global ids continuing the scene's (its first primitive id is
-// the scene's triangle count before the call) and the full mesh report. Throws Error(mesh name,
+// the scene's triangle count before the call) and the full mesh report. Throws Error(InvalidArgument, mesh name,
 // ...) for an index out of range, a non-finite position (before or after the transform), a
 // singular or projective transform, a colour or opacity outside [0, 1], or too many triangles; the
 // scene is unchanged then.
-void add_mesh(Scene& scene, const MeshArrays& mesh);
+SL_API void add_mesh(Scene& scene, const MeshArrays& mesh);
 
 // A scene made of meshes held in memory; `name` is its Scene::source, used in messages. Throws
-// what add_mesh throws, and Error(name, ...) when there is no triangle at all or the geometry lies
+// what add_mesh throws, and Error(InvalidArgument, name, ...) when there is no triangle at all or the geometry lies
 // beyond the supported range (as load_scene does).
-Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name = "arrays");
+SL_API Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name = "arrays");
 
-// Throws Error(scene source, ...) unless the scene holds together: at least one triangle, finite
+// Throws Error(InvalidArgument, scene source, ...) unless the scene holds together: at least one triangle, finite
 // vertices, indices in range, a mesh for every triangle, mesh ranges inside the scene, opacities
 // in [0, 1], non-empty bounds. Scenes from load_scene and add_mesh always do; a program that fills
 // a Scene's vectors itself gets this check from the Renderer.
-void validate_scene(const Scene& scene);
+SL_API void validate_scene(const Scene& scene);
 
 // The whole scene as bytes (versioned little-endian with a checksum), for other processes and
 // pickling; scene_from_bytes(scene_to_bytes(s)) equals s field for field. scene_from_bytes throws
-// Error(subject, ...) with "not a Sightline scene", "unsupported format version", "truncated" or
+// Error(FileFormat, subject, ...) with "not a Sightline scene", "unsupported format version", "truncated" or
 // "corrupted" (a bad checksum, a count that cannot fit, or a scene that fails validate_scene).
-std::vector<std::uint8_t> scene_to_bytes(const Scene& scene);
-Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& subject = "scene bytes");
+SL_API std::vector<std::uint8_t> scene_to_bytes(const Scene& scene);
+SL_API Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& subject = "scene bytes");
 
 }  // namespace sightline

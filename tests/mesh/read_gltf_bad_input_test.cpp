@@ -1,6 +1,7 @@
 // read_gltf on bad input: every message names the file and the problem, and nothing crashes,
 // hangs or allocates what a lying header asks for. Static fixtures of the same kind are in
 // data/bad/gltf_* (bad_input_test.cpp).
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -25,12 +26,26 @@ GltfBuilder triangle_builder() {
   return b;
 }
 
-// The message read_gltf gives for .gltf text (written to m.gltf), prefixed by the file's path.
-std::string gltf_error(const TempDir& dir, const std::string& text) {
-  return testing::error_message([&] { read_gltf(dir.write("m.gltf", text)); });
+// The message of the Error `f` throws, which must be of `kind` ("" with a test failure when none).
+template <typename F>
+std::string error_of_kind(ErrorKind kind, F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), kind) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a sightline::Error";
+  return {};
+}
+
+// The message read_gltf gives for .gltf text (written to m.gltf), prefixed by the file's path;
+// the error must be of `kind` (a problem in the file's content unless told otherwise).
+std::string gltf_error(const TempDir& dir, const std::string& text, ErrorKind kind = ErrorKind::FileFormat) {
+  return error_of_kind(kind, [&] { read_gltf(dir.write("m.gltf", text)); });
 }
 std::string glb_error(const TempDir& dir, const std::string& bytes) {
-  return testing::error_message([&] { read_gltf(dir.write("m.glb", bytes)); });
+  return error_of_kind(ErrorKind::FileFormat, [&] { read_gltf(dir.write("m.glb", bytes)); });
 }
 
 #define SL_EXPECT_FILE_AND_PROBLEM(message, file, problem)                                                 \
@@ -44,7 +59,7 @@ TEST(ReadGltfBadInput, MissingOrShortBufferFilesAreNamed) {
   TempDir dir;
   GltfBuilder b = triangle_builder();
   SL_EXPECT_FILE_AND_PROBLEM(
-      gltf_error(dir, b.gltf_external("gone.bin")), "m.gltf",
+      gltf_error(dir, b.gltf_external("gone.bin"), ErrorKind::FileIo), "m.gltf",
       "buffer file 'gone.bin' not found (looked for " + (dir.path() / "gone.bin").string() + ")");
   dir.write("short.bin", b.bin.substr(0, 10));
   SL_EXPECT_FILE_AND_PROBLEM(
@@ -53,7 +68,7 @@ TEST(ReadGltfBadInput, MissingOrShortBufferFilesAreNamed) {
   // A buffer file is looked for next to the glTF file only, never in the working directory.
   std::filesystem::create_directories(dir.path() / "sub");
   dir.write("beside.bin", b.bin);
-  EXPECT_NE(testing::error_message([&] {
+  EXPECT_NE(error_of_kind(ErrorKind::FileIo, [&] {
               read_gltf(dir.write("sub/m.gltf", b.gltf_external("beside.bin")));
             }).find("buffer file 'beside.bin' not found"),
             std::string::npos);
@@ -64,13 +79,48 @@ TEST(ReadGltfBadInput, MegabyteUrisGiveShortMessages) {
   GltfBuilder b = triangle_builder();
   json text = json::parse(b.gltf());
   text["buffers"][0]["uri"] = std::string(1 << 20, 'x') + ".bin";  // no such file, and no such name
-  const std::string missing = gltf_error(dir, text.dump());
+  const std::string missing = gltf_error(dir, text.dump(), ErrorKind::FileIo);  // too long a name to open
   EXPECT_NE(missing.find("buffer file 'xxxx"), std::string::npos) << missing.substr(0, 300);
   EXPECT_LT(missing.size(), 1000u);
   text["buffers"][0]["uri"] = "data:application/octet-stream;base64," + std::string(2 << 20, 'A');  // wrong length
   const std::string bad_uri = gltf_error(dir, text.dump());
   EXPECT_NE(bad_uri.find("a buffer's data URI is not base64 of exactly its byteLength bytes"), std::string::npos);
   EXPECT_LT(bad_uri.size(), 1000u);
+}
+
+// A glTF in dir/scene naming buffer files elsewhere: dir/outside.bin exists, beside the folder.
+TEST(ReadGltfBadInput, BufferUrisLeavingTheGltfsFolderAreRefusedNamingBufferAndUri) {
+  TempDir dir;
+  GltfBuilder b = triangle_builder();
+  dir.write("outside.bin", b.bin);
+  dir.write("inner/x.bin", b.bin);
+  const std::filesystem::path folder = std::filesystem::weakly_canonical(dir.path() / "scene");
+  const auto refusal = [&](const std::string& text) {
+    const std::filesystem::path gltf = dir.write("scene/m.gltf", text);
+    const std::string message = error_of_kind(ErrorKind::FileFormat, [&] { read_gltf(gltf); });
+    EXPECT_EQ(message.rfind(gltf.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("GltfReadOptions::allow_outside_uris"), std::string::npos) << message;
+    return message;
+  };
+  const std::string leaves = "' leaves the glTF's folder " + folder.string() + " (it resolves to ";
+  EXPECT_NE(refusal(b.gltf_external("../outside.bin")).find("buffer 0's uri '../outside.bin" + leaves),
+            std::string::npos);
+  const std::string absolute = (dir.path() / "outside.bin").string();
+  EXPECT_NE(refusal(b.gltf_external(absolute)).find("buffer 0's uri '" + absolute + leaves), std::string::npos);
+  // Refused whether or not the file exists (nothing outside is even looked at), percent-encoded
+  // or not, and by path components: dir/inner is not inside dir/in although its name starts so.
+  EXPECT_NE(refusal(b.gltf_external("../nothing.bin")).find("'../nothing.bin' leaves"), std::string::npos);
+  EXPECT_NE(refusal(b.gltf_external("%2E%2E/outside.bin")).find("'../outside.bin' leaves"), std::string::npos);
+  const std::filesystem::path in = dir.write("in/m.gltf", b.gltf_external("../inner/x.bin"));
+  EXPECT_NE(error_of_kind(ErrorKind::FileFormat, [&] { read_gltf(in); }).find("'../inner/x.bin' leaves"),
+            std::string::npos);
+  // A symlink in the folder that points out is followed before the check.
+  std::filesystem::create_symlink(dir.path() / "outside.bin", dir.path() / "scene" / "link.bin");
+  EXPECT_NE(refusal(b.gltf_external("link.bin")).find("buffer 0's uri 'link.bin" + leaves), std::string::npos);
+  // The index is the buffer's: here buffer 0 is a data URI and buffer 1 leaves.
+  json two = json::parse(b.gltf());
+  two["buffers"].push_back({{"uri", "../outside.bin"}, {"byteLength", b.bin.size()}});
+  EXPECT_NE(refusal(two.dump()).find("buffer 1's uri '../outside.bin' leaves"), std::string::npos);
 }
 
 TEST(ReadGltfBadInput, BuffersShorterThanTheirByteLengthAreRefused) {

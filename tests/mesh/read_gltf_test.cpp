@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -81,6 +82,26 @@ TEST(ReadGltf, GlbAndExternalBinGiveTheSameMeshAsTheDataUri) {
   EXPECT_EQ(external.meshes[0].data->format, "gltf");
   // The content decides, not the name: .glb bytes in a .gltf file are read as binary.
   EXPECT_EQ(read_gltf(dir.write("binary.gltf", b.glb())).meshes[0].data->format, "glb");
+}
+
+// Buffer files must lie in the glTF's folder (read_gltf_bad_input_test.cpp has the refusals);
+// a subfolder is inside, and GltfReadOptions::allow_outside_uris lets a file elsewhere be read.
+TEST(ReadGltf, BufferFilesInSubfoldersAreReadAndOutsideOnesOnlyWhenAllowed) {
+  TempDir dir;
+  const GltfBuilder b = quad_builder();
+  dir.write("scene/sub/buf.bin", b.bin);
+  dir.write("outside.bin", b.bin);
+  const auto quad_read = [](const GltfScene& s) {
+    return s.meshes.size() == 1 && s.meshes[0].data->positions == as_double(kQuad);
+  };
+  EXPECT_TRUE(quad_read(read_gltf(dir.write("scene/m.gltf", b.gltf_external("sub/buf.bin")))));
+  EXPECT_TRUE(quad_read(read_gltf(dir.write("scene/m.gltf", b.gltf_external("sub/../sub/buf.bin")))));
+  const GltfReadOptions allow{.allow_outside_uris = true};
+  for (const std::string& uri : {std::string("../outside.bin"), (dir.path() / "outside.bin").string()}) {
+    const std::filesystem::path gltf = dir.write("scene/m.gltf", b.gltf_external(uri));
+    EXPECT_THROW(read_gltf(gltf), Error) << uri;
+    EXPECT_TRUE(quad_read(read_gltf(gltf, nullptr, allow))) << uri;
+  }
 }
 
 TEST(ReadGltf, EveryIndexTypeAndNoIndicesGiveTheSameTriangles) {

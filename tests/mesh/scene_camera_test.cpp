@@ -18,7 +18,7 @@ Scene box_scene() {
   const std::vector<glm::dvec3> positions = {{-1, -2, -3}, {4, -2, -3}, {4, 5, -3}, {-1, 5, 6}};
   const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3}};
   MeshArrays mesh;
-  mesh.positions = positions;
+  mesh.vertices = positions;
   mesh.triangles = triangles;
   const std::array<MeshArrays, 1> meshes = {mesh};
   return scene_from_meshes(meshes, "box");
@@ -89,6 +89,7 @@ TEST(SceneCamera, UnknownNameIsAnErrorListingTheScenesCameras) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "box");
     EXPECT_EQ(e.detail(), "no camera 'side' (cameras: main, top)");
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
 }
 
@@ -102,6 +103,27 @@ TEST(SceneCamera, InvalidCompletedCameraNamesSceneAndCamera) {
     FAIL() << "no error for eye == target";
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "box: camera 'broken'");
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat);  // a scene's cameras are read from its file
+  }
+}
+
+TEST(SceneCamera, ABadSizeOverrideIsTheCallersFaultAndABadSpecStaysTheFiles) {
+  Scene scene = box_scene();
+  scene.cameras.push_back({"main", spec_looking_at_box(true, true)});
+  CameraSpec wide = spec_looking_at_box(true, true);
+  wide.camera.fov_y_deg = 180;
+  scene.cameras.push_back({"wide", wide});
+  try {
+    (void)scene_camera(scene, "main", 0, 48);
+    FAIL() << "no error for a zero width";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument) << e.what();
+  }
+  try {
+    (void)scene_camera(scene, "wide", 64, 48);
+    FAIL() << "no error for fov_y_deg 180";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat) << e.what();
   }
 }
 
@@ -131,6 +153,7 @@ TEST(FrameScene, EmptySceneIsAnErrorNamingTheScene) {
     FAIL() << "no error for an empty scene";
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "nothing.json");
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
 }
 

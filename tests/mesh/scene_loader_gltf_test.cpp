@@ -50,9 +50,9 @@ TEST(SceneLoaderGltf, BareGlbIsAWholeSceneWithMaterialsCamerasAndNotes) {
     EXPECT_EQ(m.opacity, 0.5f);
     EXPECT_EQ(m.report.format, "glb");
     EXPECT_EQ(m.report.vertices, 4u);
-    EXPECT_EQ(m.report.faces, 2u);
+    EXPECT_EQ(m.report.polygons, 2u);
     EXPECT_EQ(m.report.triangles, 2u);
-    EXPECT_EQ(m.report.max_face_degree, 3u);
+    EXPECT_EQ(m.report.max_polygon_degree, 3u);
     EXPECT_EQ(m.report.boundary_edges, 4u);
     EXPECT_TRUE(m.report.consistently_oriented);
   }
@@ -98,6 +98,22 @@ TEST(SceneLoaderGltf, ErrorsInAReferencedGltfNameThatFile) {
   SL_EXPECT_ERROR(load_scene(dir.write("scene.json", R"({"meshes": [{"file": "bad.gltf"}]})")),
                   gltf.string() + ": requires the extension KHR_draco_mesh_compression");
   SL_EXPECT_ERROR(load_scene(gltf), gltf.string() + ": requires the extension KHR_draco_mesh_compression");
+  try {
+    (void)load_scene(gltf);
+    ADD_FAILURE() << "expected a sightline::Error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::FileFormat) << e.what();
+  }
+}
+
+TEST(SceneLoaderGltf, AGltfWhoseBufferFileLeavesItsFolderIsRefusedByDefault) {
+  TempDir dir;
+  const GltfBuilder b = two_quads();
+  dir.write("outside.bin", b.bin);
+  const auto gltf = dir.write("scene/m.gltf", b.gltf_external("../outside.bin"));
+  SL_EXPECT_ERROR(load_scene(dir.write("scene.json", R"({"meshes": [{"file": "scene/m.gltf"}]})")),
+                  gltf.string() + ": buffer 0's uri '../outside.bin' leaves the glTF's folder");
+  SL_EXPECT_ERROR(load_scene(gltf), gltf.string() + ": buffer 0's uri '../outside.bin' leaves the glTF's folder");
 }
 
 }  // namespace

@@ -38,9 +38,9 @@ TEST(SceneLoader, BareMeshFileIsAOneMeshScene) {
   EXPECT_EQ(m.transform, glm::dmat4(1.0));
   EXPECT_EQ(m.report.format, "off");
   EXPECT_EQ(m.report.vertices, 4u);
-  EXPECT_EQ(m.report.faces, 1u);
+  EXPECT_EQ(m.report.polygons, 1u);
   EXPECT_EQ(m.report.triangles, 2u);
-  EXPECT_EQ(m.report.max_face_degree, 4u);
+  EXPECT_EQ(m.report.max_polygon_degree, 4u);
   EXPECT_EQ(m.report.boundary_edges, 4u);
   EXPECT_FALSE(m.report.closed);
   EXPECT_EQ(scene.triangles, (std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}}));
@@ -157,78 +157,86 @@ TEST(SceneLoader, KeepsCamerasInFileOrder) {
 TEST(SceneLoader, ReportsJsonSyntaxErrorsWithLineAndColumn) {
   TempDir dir;
   const auto path = dir.write("scene.json", "{\n  \"meshes\": [\n    {\"file\": \"tri.obj\",}\n  ]\n}\n");
-  SL_EXPECT_ERROR(load_scene(path), path.string() + ": line 3, column 24: JSON syntax error");
+  SL_EXPECT_ERROR_KIND(load_scene(path), ErrorKind::FileFormat,
+                       path.string() + ": line 3, column 24: JSON syntax error");
 }
 
 TEST(SceneLoader, ReportsWrongTypesWithTheirJsonPath) {
   TempDir dir;
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj"}, {"file": "tri.obj", "opacity": "half"})"),
-                  "scene.json: meshes[1].opacity: expected a number, got string");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": 7})"), "meshes[0].file: expected a string, got number");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 0]})"),
-                  "meshes[0].color: expected 3 numbers, got 2");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "color": [1, 1.5, 0]})"),
-                  "meshes[0].color[1]: 1.5 is outside [0, 1]");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "opacity": 2})"), "meshes[0].opacity: 2 is outside [0, 1]");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": "identity"})"),
-                  "meshes[0].transform: expected a 4x4 array of rows or an object");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]})"),
-                  "meshes[0].transform: expected 4 rows of 4 numbers, got 3 rows");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,"x",1]]})"),
-                  "meshes[0].transform[3][2]: expected a number, got string");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": "big"}})"),
-                  "meshes[0].transform.scale: expected an array of 3 numbers, got string");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj"}, {"file": "tri.obj", "opacity": "half"})"),
+                       ErrorKind::FileFormat, "scene.json: meshes[1].opacity: expected a number, got string");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": 7})"), ErrorKind::FileFormat,
+                       "meshes[0].file: expected a string, got number");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "color": [1, 0]})"), ErrorKind::FileFormat,
+                       "meshes[0].color: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "color": [1, 1.5, 0]})"), ErrorKind::FileFormat,
+                       "meshes[0].color[1]: 1.5 is outside [0, 1]");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "opacity": 2})"), ErrorKind::FileFormat,
+                       "meshes[0].opacity: 2 is outside [0, 1]");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": "identity"})"), ErrorKind::FileFormat,
+                       "meshes[0].transform: expected a 4x4 array of rows or an object");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]})"),
+                       ErrorKind::FileFormat, "meshes[0].transform: expected 4 rows of 4 numbers, got 3 rows");
+  SL_EXPECT_ERROR_KIND(
+      load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,"x",1]]})"),
+      ErrorKind::FileFormat, "meshes[0].transform[3][2]: expected a number, got string");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": "big"}})"), ErrorKind::FileFormat,
+                       "meshes[0].transform.scale: expected an array of 3 numbers, got string");
   dir.write("tri.obj", kTriangleObj);
-  SL_EXPECT_ERROR(
+  SL_EXPECT_ERROR_KIND(
       load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "cameras": {"top": {"eye": [0, 0]}}})")),
-      "s.json: cameras.top.eye: expected 3 numbers, got 2");
-  SL_EXPECT_ERROR(load_scene(dir.write("s.json", R"({"meshes": {"file": "tri.obj"}})")),
-                  "s.json: meshes: expected an array, got object");
+      ErrorKind::FileFormat, "s.json: cameras.top.eye: expected 3 numbers, got 2");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("s.json", R"({"meshes": {"file": "tri.obj"}})")), ErrorKind::FileFormat,
+                       "s.json: meshes: expected an array, got object");
 }
 
 TEST(SceneLoader, RejectsUnknownKeysAtEveryLevel) {
   TempDir dir;
   dir.write("tri.obj", kTriangleObj);
-  SL_EXPECT_ERROR(load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "camera": {}})")),
-                  "s.json: unknown top-level key 'camera' (expected meshes or cameras)");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "colour": [1, 1, 1]})"),
-                  "meshes[0]: unknown key 'colour' (expected file, name, transform, color or opacity)");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": {"rotate": [0, 0, 90]}})"),
-                  "meshes[0].transform: unknown key 'rotate' (expected translate, rotate_deg or scale)");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "camera": {}})")),
+                       ErrorKind::FileFormat, "s.json: unknown top-level key 'camera' (expected meshes or cameras)");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "colour": [1, 1, 1]})"), ErrorKind::FileFormat,
+                       "meshes[0]: unknown key 'colour' (expected file, name, transform, color or opacity)");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": {"rotate": [0, 0, 90]}})"),
+                       ErrorKind::FileFormat,
+                       "meshes[0].transform: unknown key 'rotate' (expected translate, rotate_deg or scale)");
 }
 
 TEST(SceneLoader, RejectsSingularNonAffineAndNonFiniteTransforms) {
   TempDir dir;
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": [1, 0, 1]}})"),
-                  "meshes[0].transform: the matrix is singular (determinant 0)");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[1,1,0,0],[0,0,0,1]]})"),
-                  "the matrix is singular");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]})"),
-                  "meshes[0].transform: the last row must be [0, 0, 0, 1]");
-  SL_EXPECT_ERROR(load_one(dir, R"({"file": "tri.obj", "transform": {"translate": [1e400, 0, 0]}})"),
-                  "scene.json: JSON number overflow parsing '1e400'");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": [1, 0, 1]}})"),
+                       ErrorKind::FileFormat, "meshes[0].transform: the matrix is singular (determinant 0)");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[1,1,0,0],[0,0,0,1]]})"),
+                       ErrorKind::FileFormat, "the matrix is singular");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]})"),
+                       ErrorKind::FileFormat, "meshes[0].transform: the last row must be [0, 0, 0, 1]");
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": {"translate": [1e400, 0, 0]}})"),
+                       ErrorKind::FileFormat, "scene.json: JSON number overflow parsing '1e400'");
 }
 
 TEST(SceneLoader, RejectsEmptyAndMissingMeshLists) {
   TempDir dir;
-  SL_EXPECT_ERROR(load_scene(dir.write("a.json", R"({"meshes": []})")), "a.json: meshes: the scene lists no meshes");
-  SL_EXPECT_ERROR(load_scene(dir.write("b.json", R"({"cameras": {}})")), "b.json: missing required key 'meshes'");
-  SL_EXPECT_ERROR(load_scene(dir.write("c.json", R"({"meshes": [{}]})")),
-                  "c.json: meshes[0]: missing required key 'file'");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("a.json", R"({"meshes": []})")), ErrorKind::FileFormat,
+                       "a.json: meshes: the scene lists no meshes");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("b.json", R"({"cameras": {}})")), ErrorKind::FileFormat,
+                       "b.json: missing required key 'meshes'");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("c.json", R"({"meshes": [{}]})")), ErrorKind::FileFormat,
+                       "c.json: meshes[0]: missing required key 'file'");
 }
 
 TEST(SceneLoader, MissingMeshNamesBothSceneAndMesh) {
   TempDir dir;
   const auto path = dir.write("scene.json", R"({"meshes": [{"file": "gone.ply"}]})");
-  SL_EXPECT_ERROR(load_scene(path), path.string() + ": meshes[0].file: mesh file 'gone.ply' not found (looked for " +
-                                        (dir.path() / "gone.ply").string() + ")");
+  SL_EXPECT_ERROR_KIND(load_scene(path), ErrorKind::FileIo,
+                       path.string() + ": meshes[0].file: mesh file 'gone.ply' not found (looked for " +
+                           (dir.path() / "gone.ply").string() + ")");
 }
 
 TEST(SceneLoader, MeshErrorsNameTheMeshFile) {
   TempDir dir;
   const auto mesh = dir.write("broken.obj", "v 0 0 0\nf 1 1\n");
-  SL_EXPECT_ERROR(load_scene(dir.write("scene.json", R"({"meshes": [{"file": "broken.obj"}]})")),
-                  mesh.string() + ": line 2: face 0 has 2 vertices");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("scene.json", R"({"meshes": [{"file": "broken.obj"}]})")),
+                       ErrorKind::FileFormat, mesh.string() + ": line 2: face 0 has 2 vertices");
 }
 
 }  // namespace

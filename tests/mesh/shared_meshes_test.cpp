@@ -44,9 +44,9 @@ TEST(MeshSharedCorpus, EveryPlyReportMatchesTheManifest) {
     const MeshReport& r = scene.meshes.at(0).report;
     EXPECT_EQ(r.format, "ply-binary-le");
     EXPECT_EQ(r.vertices, stats.at("vertices").get<std::size_t>());
-    EXPECT_EQ(r.faces, stats.at("faces").get<std::size_t>());
+    EXPECT_EQ(r.polygons, stats.at("faces").get<std::size_t>());
     EXPECT_EQ(r.triangles, stats.at("triangles").get<std::size_t>());
-    EXPECT_EQ(r.max_face_degree, stats.at("max_face_degree").get<std::size_t>());
+    EXPECT_EQ(r.max_polygon_degree, stats.at("max_face_degree").get<std::size_t>());
     EXPECT_EQ(r.unreferenced_vertices, stats.at("unreferenced_vertices").get<std::size_t>());
     const double volume = stats.at("signed_volume").get<double>();
     EXPECT_NEAR(r.signed_volume, volume,
