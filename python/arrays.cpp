@@ -24,13 +24,13 @@ void require_shape(const py::array& a, const char* name, std::initializer_list<p
     const py::ssize_t extent = shape.begin()[i];
     ok = extent < 0 || a.shape(i) == extent;  // -1: any extent
   }
-  if (!ok) raise_value_error(std::string(name) + ": expected an array of shape " + wanted + ", got shape " + shape_text(a));
+  if (!ok) raise_invalid_argument(name, std::string("expected an array of shape ") + wanted + ", got shape " + shape_text(a));
 }
 
 void require_real(const py::array& a, const char* name) {
   const char kind = a.dtype().kind();
   if (kind != 'f' && kind != 'i' && kind != 'u')
-    raise_value_error(std::string(name) + ": expected real numbers (a float or integer dtype), got " + dtype_text(a));
+    raise_invalid_argument(name, "expected real numbers (a float or integer dtype), got " + dtype_text(a));
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ std::vector<Triangle> triangles_from(py::handle obj, const char* name) {
   require_shape(a, name, {-1, 3}, "[M, 3]");
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u')
-    raise_value_error(std::string(name) + ": expected integer vertex indices, got " + dtype_text(a));
+    raise_invalid_argument(name, "expected integer vertex indices, got " + dtype_text(a));
   // Every integer dtype fits int64 except uint64, which is read as such.
   std::vector<Triangle> triangles(static_cast<std::size_t>(a.shape(0)));
   const auto store = [&](auto values) {
@@ -66,8 +66,8 @@ std::vector<Triangle> triangles_from(py::handle obj, const char* name) {
         bool bad = static_cast<std::uint64_t>(index) > std::numeric_limits<std::uint32_t>::max();
         if constexpr (std::is_signed_v<decltype(index)>) bad = bad || index < 0;
         if (bad)
-          raise_value_error(std::string(name) + ": index " + std::to_string(index) + " at [" + std::to_string(i) + ", " +
-                            std::to_string(j) + "] is not a vertex index (negative or beyond 2^32 - 1)");
+          raise_invalid_argument(name, "index " + std::to_string(index) + " at [" + std::to_string(i) + ", " +
+                                           std::to_string(j) + "] is not a vertex index (negative or beyond 2^32 - 1)");
         triangles[i][j] = static_cast<std::uint32_t>(index);
       }
   };
@@ -81,8 +81,8 @@ std::vector<Triangle> triangles_from(py::handle obj, const char* name) {
 std::vector<double> floats_from(py::handle obj, const char* name, std::size_t n) {
   const py::array a = as_array(obj);
   if (a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(n))
-    raise_value_error(std::string(name) + ": expected " + std::to_string(n) + " values (shape [" + std::to_string(n) +
-                      "]), got shape " + shape_text(a));
+    raise_invalid_argument(name, "expected " + std::to_string(n) + " values (shape [" + std::to_string(n) + "]), got shape " +
+                                     shape_text(a));
   require_real(a, name);
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   return {values.data(), values.data() + n};

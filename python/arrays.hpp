@@ -24,11 +24,11 @@ namespace py = pybind11;
 py::array as_array(py::handle obj);
 
 // A real array (float32, float64 or any float or integer dtype, read as float64) of shape [N, 3]
-// (N may be 0). ValueError naming `name` otherwise.
+// (N may be 0). Error(InvalidArgument, name, ...) otherwise.
 std::vector<glm::dvec3> points_from(py::handle obj, const char* name);
 
 // An integer array of shape [M, 3] with entries in [0, 2^32 - 1] (whether they index an existing
-// vertex is the engine's check). ValueError naming `name` otherwise.
+// vertex is the engine's check). Error(InvalidArgument, name, ...) otherwise.
 std::vector<Triangle> triangles_from(py::handle obj, const char* name);
 
 // A real array of exactly `n` values, of shape [n].

@@ -43,32 +43,30 @@ void bind_bsp(py::module_& m) {
       .def_static(
           "load",
           [](const std::filesystem::path& path, const std::shared_ptr<Scene>& scene) {
-            return with_file_errors([&] {
-              py::gil_scoped_release release;
-              return BspHandle{BspTree::load(path, *scene), scene};
-            });
+            py::gil_scoped_release release;
+            return BspHandle{BspTree::load(path, *scene), scene};
           },
           py::arg("path"), py::arg("scene"),
-          "Reads a .bsp file (BspTree.save, `sightline bsp build`) for this scene. Raises OSError ('not a Sightline "
-          "BSP file', 'unsupported format version', 'truncated', 'corrupted', 'stale', or the file cannot be read).")
+          "Reads a .bsp file (BspTree.save, `sightline bsp build`) for this scene. Raises FileIoError when the file "
+          "cannot be read, FileFormatError ('not a Sightline BSP file', 'unsupported format version', 'truncated', "
+          "'corrupted') and FileStaleError ('stale': built for another scene); all are OSError.")
       .def_static(
           "read_info",
           [](const std::filesystem::path& path) {
-            return bsp_info_dict(with_file_errors([&] { return BspTree::read_info(path); }));
+            return bsp_info_dict(BspTree::read_info(path));
           },
-          py::arg("path"), "A .bsp file's header and counts (a dict), validated, without a scene. OSError as load.")
+          py::arg("path"), "A .bsp file's header and counts (a dict), validated, without a scene. Raises as load.")
       .def_static("from_bytes", &tree_from, py::arg("data"), py::arg("scene"), py::arg("subject") = "BSP bytes",
-                  "The tree written by to_bytes, for this scene. Raises ValueError as load raises OSError.")
+                  "The tree written by to_bytes, for this scene. Raises FileFormatError or FileStaleError (also "
+                  "ValueError) as load does, naming `subject`.")
       .def(
           "save",
           [](const BspHandle& t, const std::filesystem::path& path) {
-            with_file_errors([&] {
-              py::gil_scoped_release release;
-              t.tree.save(path);
-              return 0;
-            });
+            py::gil_scoped_release release;
+            t.tree.save(path);
           },
-          py::arg("path"), "Writes the tree atomically (a temporary file renamed into place). Raises OSError.")
+          py::arg("path"),
+          "Writes the tree atomically (a temporary file renamed into place). Raises FileIoError (an OSError).")
       .def(
           "to_bytes", [](const BspHandle& t) { return bytes_of(t.tree.to_bytes()); },
           "The tree as bytes (the .bsp format).")
@@ -85,7 +83,7 @@ void bind_bsp(py::module_& m) {
       .def(py::pickle(
           [](const BspHandle& t) { return py::make_tuple(t.scene, bytes_of(t.tree.to_bytes())); },
           [](const py::tuple& s) {
-            if (s.size() != 2) raise_value_error("BspTree: bad pickle state");
+            if (s.size() != 2) raise_invalid_argument("BspTree", "bad pickle state");
             return tree_from(s[1].cast<py::bytes>(), s[0].cast<std::shared_ptr<Scene>>(), "pickled BSP tree");
           }));
 
@@ -93,8 +91,9 @@ void bind_bsp(py::module_& m) {
         py::arg("max_fragment_ratio") = 16.0, py::arg("progress") = py::none(),
         "Builds the scene's BSP tree on all cores (the tree depends on scene, candidates and seed only). progress: "
         "None or a callable(done, total) reporting fragments (the total grows as fragments split); returning False "
-        "cancels with sightline.Cancelled. Raises ValueError for candidates 0 or a fragment explosion (more than "
-        "max_fragment_ratio times the triangles).");
+        "cancels with sightline.Cancelled, Ctrl-C with KeyboardInterrupt. Raises InvalidArgumentError (a ValueError) "
+        "for candidates 0, BudgetExceededError (a MemoryError) for a fragment explosion (more than max_fragment_ratio "
+        "times the triangles) or a tree beyond the memory budget.");
 }
 
 }  // namespace sightline::python

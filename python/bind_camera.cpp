@@ -55,8 +55,9 @@ const char* const kCameraDoc = R"(A pinhole camera looking from `eye` towards `t
 Right-handed world, glm::lookAt's view space (looks down -Z, +Y up), OpenGL-style perspective with
 vertical field of view `fov_y_deg` and aspect width/height. Pixel (x, y): x right, y down, row 0
 at the top, sampled at its centre. Depth is linear view depth; near/far clip in view depth.
-Raises ValueError when it cannot make an image (eye == target, up parallel to the view, fov
-outside (0, 180), near <= 0, far <= near, a side outside [1, 16384], non-finite values).)";
+Raises InvalidArgumentError (a ValueError) when it cannot make an image (eye == target, up
+parallel to the view, fov outside (0, 180), near <= 0, far <= near, a side outside [1, 16384],
+non-finite values).)";
 
 }  // namespace
 
@@ -72,11 +73,12 @@ std::vector<Camera> cameras_from(py::handle cameras, bool same_size) {
     out.push_back(c.cast<Camera>());
     const Camera& first = out.front();
     if (same_size && (out.back().width != first.width || out.back().height != first.height))
-      raise_value_error("cameras[" + std::to_string(out.size() - 1) + "]: " + std::to_string(out.back().width) + "x" +
-                        std::to_string(out.back().height) + ", but cameras[0] is " + std::to_string(first.width) + "x" +
-                        std::to_string(first.height) + " (the views of one call share an image size)");
+      raise_invalid_argument("cameras[" + std::to_string(out.size() - 1) + "]",
+                             std::to_string(out.back().width) + "x" + std::to_string(out.back().height) +
+                                 ", but cameras[0] is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                                 " (the views of one call share an image size)");
   }
-  if (out.empty()) raise_value_error("cameras: empty list");
+  if (out.empty()) raise_invalid_argument("cameras", "empty list");
   return out;
 }
 
@@ -90,7 +92,7 @@ void bind_camera(py::module_& m) {
                   "The camera of OpenCV / Open3D intrinsics and extrinsics. K: 3x3 [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] "
                   "in pixels, (0, 0) the centre of the top-left pixel; extrinsic: 4x4 world-to-camera [R | t] (camera +X "
                   "right, +Y down, +Z forward). Both numpy row-major, as written. Sightline's pinhole needs fx == fy and "
-                  "(cx, cy) == ((width - 1) / 2, (height - 1) / 2); ValueError names what differs.")
+                  "(cx, cy) == ((width - 1) / 2, (height - 1) / 2); InvalidArgumentError (a ValueError) names what differs.")
       .def_static(
           "framing",
           [](const Scene& scene, int width, int height, double fov_y_deg) { return frame_scene(scene, width, height, fov_y_deg); },
@@ -125,7 +127,7 @@ void bind_camera(py::module_& m) {
                     ", far=" + py::repr(py::float_(c.far)).cast<std::string>() + ")";
            })
       .def(py::pickle(&state_of, [](const py::tuple& s) {
-        if (s.size() != 8) throw py::value_error("Camera: bad pickle state");
+        if (s.size() != 8) raise_invalid_argument("Camera", "bad pickle state");
         return make_camera(s[0], s[1], s[2], s[3].cast<double>(), s[4].cast<int>(), s[5].cast<int>(), s[6].cast<double>(),
                            s[7].cast<double>());
       }));

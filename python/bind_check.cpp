@@ -14,6 +14,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "errors.hpp"
 #include "options.hpp"
 #include "progress.hpp"
 #include "stats_dict.hpp"
@@ -50,7 +51,7 @@ py::object check(const Renderer& renderer, py::handle cameras, py::handle method
   std::vector<std::string> given;
   if (!names.is_none()) given = names.cast<std::vector<std::string>>();
   if (!given.empty() && given.size() != list.size())
-    throw py::value_error("names: " + std::to_string(given.size()) + " names for " + std::to_string(list.size()) + " cameras");
+    raise_invalid_argument("names", std::to_string(given.size()) + " names for " + std::to_string(list.size()) + " cameras");
   for (std::size_t i = 0; i < list.size(); ++i)
     views.emplace_back(given.empty() ? "view" + std::to_string(i) : given[i], list[i]);
   CheckOptions options;
@@ -186,7 +187,7 @@ void bind_check(py::module_& m) {
       "-> list of ViewReport) against the Embree reference, pixel by pixel. names: one per camera (default "
       "'view<i>'); max_listed_errors: ErrorPixels kept per method and view; compare_colors: compositing methods "
       "also against the all-hits colour reference; progress: callable(done_views, total) (False cancels: "
-      "sightline.Cancelled). Render options: ") + kRenderOptionsDoc;
+      "sightline.Cancelled; Ctrl-C stops between views: KeyboardInterrupt). Render options: ") + kRenderOptionsDoc;
   renderer.def("check", &check, py::arg("cameras"), py::arg("methods") = std::vector<std::string>{"zbuffer"},
                py::kw_only(), py::arg("names") = py::none(), py::arg("max_listed_errors") = 32,
                py::arg("compare_colors") = true, py::arg("progress") = py::none(), doc.c_str());

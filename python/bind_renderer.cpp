@@ -65,11 +65,11 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
   std::vector<RenderStats> stats(batch.cameras.size());
   batch.composited.resize(batch.cameras.size());
   std::optional<FrameBatchBuffers> buffers;
-  {
-    // The batch's buffers are made without the GIL too: faulting in hundreds of MB takes as long
-    // as several frames. Then views one after another, each on all the engine's threads, each
-    // frame copied into the batch.
-    py::gil_scoped_release release;
+  // The batch's buffers are made without the GIL too: faulting in hundreds of MB takes as long as
+  // several frames. Then views one after another, each on all the engine's threads, each frame
+  // copied into the batch; between views the bridge looks for Ctrl-C (KeyboardInterrupt).
+  ProgressBridge bridge{py::none()};
+  bridge.run([&](const Progress& keep_going) {
     buffers.emplace(batch.cameras.size(), first.width, first.height, options.color, options.memory_budget_bytes);
     RenderResult result;  // one for the batch: its buffers faulted in once, not once per view
     for (std::size_t i = 0; i < batch.cameras.size(); ++i) {
@@ -77,8 +77,10 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
       buffers->store(i, result.frame);
       stats[i] = result.stats;
       batch.composited[i] = result.composited;
+      if (!keep_going(i + 1, batch.cameras.size())) throw Cancelled("render");
     }
-  }
+    return 0;
+  });
   batch.arrays = buffers->release();
   for (const RenderStats& s : stats) batch.stats.append(stats_dict(s));
   return py::cast(std::move(batch));
@@ -108,7 +110,7 @@ py::tuple state_of(const Renderer& r) {
 }
 
 std::unique_ptr<Renderer> from_state(const py::tuple& s) {
-  if (s.size() != 6) raise_value_error("Renderer: bad pickle state");
+  if (s.size() != 6) raise_invalid_argument("Renderer", "bad pickle state");
   const std::optional<BspHandle> bsp = s[1].is_none() ? std::nullopt : std::optional(s[1].cast<BspHandle>());
   return make_renderer(s[0].cast<std::shared_ptr<Scene>>(), bsp, s[2].cast<std::uint32_t>(), s[3].cast<std::uint64_t>(),
                        s[4].cast<double>(), s[5].cast<std::string>());
@@ -123,7 +125,7 @@ void bind_frames(py::module_& m) {
           "float32 [H, W]: linear view depth, inf where nothing is hit.")
       .def_property_readonly(
           "id", [](const PyFrame& f) { return f.arrays.id; },
-          "uint32 [H, W]: primitive id (index into Scene.faces), 0xFFFFFFFF (NO_HIT) where nothing is hit.")
+          "uint32 [H, W]: primitive id (index into Scene.triangles), 0xFFFFFFFF (NO_HIT) where nothing is hit.")
       .def_property_readonly(
           "color", [](const PyFrame& f) { return f.arrays.color; },
           "float32 [H, W, 3]: linear RGB (light, not sRGB codes), flat Lambert shading with a head light; None "
@@ -176,7 +178,8 @@ void bind_renderer(py::module_& m) {
       std::string("Renders `cameras` (a Camera -> Frame, a list -> FrameBatch of [B, H, W] arrays; one image size) with "
                   "`method` (") +
       "zbuffer, raycast, bsp, depthsort, scanline, warnock). Options: " + kRenderOptionsDoc +
-      " Raises ValueError for a bad camera or option, or a frame beyond the memory budget.";
+      " Raises InvalidArgumentError (a ValueError) for a bad camera or option, BudgetExceededError (a MemoryError) "
+      "for a frame or batch beyond the memory budget; Ctrl-C stops a batch between views (KeyboardInterrupt).";
   py::class_<Renderer>(m, "Renderer", kRendererDoc)
       .def(py::init(&make_renderer), py::arg("scene"), py::arg("bsp") = py::none(), py::kw_only(),
            py::arg("bsp_candidates") = 5u, py::arg("bsp_seed") = 1u, py::arg("bsp_max_fragment_ratio") = 16.0,

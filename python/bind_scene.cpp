@@ -20,7 +20,7 @@ namespace {
 // sightline.Mesh: one mesh's arrays, checked and converted once, when it is made.
 struct MeshInput {
   std::string name;
-  std::vector<glm::dvec3> positions;
+  std::vector<glm::dvec3> vertices;
   std::vector<Triangle> triangles;
   glm::dmat4 transform{1.0};
   glm::vec3 color{0.8f, 0.8f, 0.8f};
@@ -29,7 +29,7 @@ struct MeshInput {
   MeshArrays arrays() const {
     MeshArrays m;
     m.name = name;
-    m.positions = positions;
+    m.vertices = vertices;
     m.triangles = triangles;
     m.transform = transform;
     m.color = color;
@@ -38,16 +38,33 @@ struct MeshInput {
   }
 };
 
-MeshInput mesh_input(py::handle vertices, py::handle faces, py::handle transform, py::handle color, float opacity,
-                     std::string name) {
+// The triangles argument, also taken under its old name `faces` (deprecated: a DeprecationWarning).
+py::handle triangles_argument(py::handle triangles, py::handle faces) {
+  if (faces.is_none()) {
+    if (triangles.is_none()) raise_invalid_argument("triangles", "missing: an integer array [M, 3] of vertex indices");
+    return triangles;
+  }
+  if (!triangles.is_none()) raise_invalid_argument("triangles", "given twice (as triangles and as its old name faces)");
+  if (PyErr_WarnEx(PyExc_DeprecationWarning, "the 'faces' argument is now 'triangles'; 'faces' goes in the next release", 2) != 0)
+    throw py::error_already_set();
+  return faces;
+}
+
+MeshInput mesh_input(py::handle vertices, py::handle triangles, py::handle transform, py::handle color, float opacity,
+                     std::string name, py::handle faces) {
   MeshInput m;
   m.name = std::move(name);
-  m.positions = points_from(vertices, "vertices");
-  m.triangles = triangles_from(faces, "faces");
+  m.vertices = points_from(vertices, "vertices");
+  m.triangles = triangles_from(triangles_argument(triangles, faces), "triangles");
   if (!transform.is_none()) m.transform = mat4_from(transform, "transform");
   if (!color.is_none()) m.color = glm::vec3(vec3_from(color, "color"));
   m.opacity = opacity;
   return m;
+}
+
+py::array triangles_view(py::object self) {
+  const Scene& s = self.cast<const Scene&>();
+  return view_of(s.triangles.front().data(), {static_cast<py::ssize_t>(s.triangles.size()), 3}, self, false);
 }
 
 std::shared_ptr<Scene> scene_of(const std::vector<MeshInput>& inputs, const std::string& name) {
@@ -67,9 +84,11 @@ py::dict report_of(const MeshReport& r) {
   py::dict d;
   d["format"] = r.format;
   d["vertices"] = r.vertices;
-  d["faces"] = r.faces;
+  d["polygons"] = r.polygons;
+  d["faces"] = r.polygons;  // the old name of polygons, kept for one release
   d["triangles"] = r.triangles;
-  d["max_face_degree"] = r.max_face_degree;
+  d["max_polygon_degree"] = r.max_polygon_degree;
+  d["max_face_degree"] = r.max_polygon_degree;  // the old name, kept for one release
   d["degenerate_triangles"] = r.degenerate_triangles;
   d["duplicate_triangles"] = r.duplicate_triangles;
   d["boundary_edges"] = r.boundary_edges;
@@ -84,23 +103,24 @@ py::dict report_of(const MeshReport& r) {
 
 const char* const kMeshDoc = R"(One mesh given as arrays, checked when it is made.
 
-vertices: float32 or float64 (or integer) array [N, 3] in object space; faces: integer array [M, 3] of vertex
-indices (counter-clockwise = front); transform: 4x4 object-to-world matrix as written (row-major,
+vertices: float32 or float64 (or integer) array [N, 3] in object space; triangles: integer array [M, 3] of
+vertex indices (counter-clockwise = front); transform: 4x4 object-to-world matrix as written (row-major,
 affine; default identity); color: linear RGB in [0, 1] (default 0.8 grey); opacity in [0, 1]
-(1 = opaque). Shape and dtype errors are ValueError here; index range, NaN and colour errors are
-the engine's, when the scene is made (Scene.from_meshes).)";
+(1 = opaque). Shape and dtype errors are raised here; index range, NaN and colour errors when the
+scene is made (Scene.from_meshes); all are InvalidArgumentError, a ValueError.)";
 
 void bind_mesh_input(py::module_& m) {
   py::class_<MeshInput>(m, "Mesh", kMeshDoc)
-      .def(py::init(&mesh_input), py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("transform") = py::none(),
-           py::arg("color") = py::none(), py::arg("opacity") = 1.0f, py::arg("name") = "mesh")
+      .def(py::init(&mesh_input), py::arg("vertices"), py::arg("triangles") = py::none(), py::kw_only(),
+           py::arg("transform") = py::none(), py::arg("color") = py::none(), py::arg("opacity") = 1.0f,
+           py::arg("name") = "mesh", py::arg("faces") = py::none())
       .def_readonly("name", &MeshInput::name, "The mesh's name, used in error messages.")
       .def_property_readonly(
-          "vertex_count", [](const MeshInput& mi) { return mi.positions.size(); }, "Number of vertices.")
+          "vertex_count", [](const MeshInput& mi) { return mi.vertices.size(); }, "Number of vertices.")
       .def_property_readonly(
           "triangle_count", [](const MeshInput& mi) { return mi.triangles.size(); }, "Number of triangles.")
       .def("__repr__", [](const MeshInput& mi) {
-        return "<sightline.Mesh '" + mi.name + "': " + std::to_string(mi.positions.size()) + " vertices, " +
+        return "<sightline.Mesh '" + mi.name + "': " + std::to_string(mi.vertices.size()) + " vertices, " +
                std::to_string(mi.triangles.size()) + " triangles>";
       });
 }
@@ -134,35 +154,39 @@ void bind_mesh_info(py::module_& m) {
 
 const char* const kSceneDoc = R"(A static scene: every triangle in world space, in scene order.
 
-Primitive id = index into `faces`: meshes in scene order, triangles in file order, polygons fanned
+Primitive id = index into `triangles`: meshes in scene order, triangles in file order, polygons fanned
 in order. Immutable: every Renderer made from it shares it. Pickled as its bytes (to_bytes).)";
 
 void bind_scene_class(py::module_& m) {
   py::class_<Scene, std::shared_ptr<Scene>>(m, "Scene", kSceneDoc)
       .def_static(
           "load",
-          [](const std::filesystem::path& path) {
-            return with_file_errors([&] {
-              py::gil_scoped_release release;
-              return std::make_shared<Scene>(load_scene(path));
-            });
+          [](const std::filesystem::path& path, bool allow_outside_uris) {
+            py::gil_scoped_release release;
+            return std::make_shared<Scene>(load_scene(path, SceneLoadOptions{.allow_outside_uris = allow_outside_uris}));
           },
-          py::arg("path"),
-          "Loads a scene JSON, a mesh file (.obj .off .ply .stl) or a glTF scene (.gltf .glb). Raises OSError "
-          "(with the engine's message, which names the file at fault) for any problem with the file.")
+          py::arg("path"), py::kw_only(), py::arg("allow_outside_uris") = false,
+          "Loads a scene JSON, a mesh file (.obj .off .ply .stl) or a glTF scene (.gltf .glb). Raises FileIoError when "
+          "a file cannot be read and FileFormatError (also a ValueError) when its content is wrong, both OSError, the "
+          "engine's message naming the file at fault (subject). A glTF's buffer files are read only from its own "
+          "folder unless allow_outside_uris=True.")
       .def_static(
           "from_arrays",
-          [](py::handle vertices, py::handle faces, py::handle transform, py::handle color, float opacity,
-             std::string name) { return scene_of({mesh_input(vertices, faces, transform, color, opacity, std::move(name))}, "arrays"); },
-          py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("transform") = py::none(),
-          py::arg("color") = py::none(), py::arg("opacity") = 1.0f, py::arg("name") = "mesh",
-          "A one-mesh scene from arrays (see Mesh for the arguments). Raises ValueError for wrong shapes or dtypes, "
-          "an index out of range, a NaN or infinite coordinate, no triangles, a bad transform, colour or opacity.")
+          [](py::handle vertices, py::handle triangles, py::handle transform, py::handle color, float opacity,
+             std::string name, py::handle faces) {
+            return scene_of({mesh_input(vertices, triangles, transform, color, opacity, std::move(name), faces)}, "arrays");
+          },
+          py::arg("vertices"), py::arg("triangles") = py::none(), py::kw_only(), py::arg("transform") = py::none(),
+          py::arg("color") = py::none(), py::arg("opacity") = 1.0f, py::arg("name") = "mesh", py::arg("faces") = py::none(),
+          "A one-mesh scene from arrays (see Mesh for the arguments). Raises InvalidArgumentError (a ValueError) for "
+          "wrong shapes or dtypes, an index out of range, a NaN or infinite coordinate, no triangles, a bad transform, "
+          "colour or opacity.")
       .def_static("from_meshes", &scene_of, py::arg("meshes"), py::arg("name") = "arrays",
                   "A scene of several meshes (a list of Mesh), ids continuing from mesh to mesh; `name` is the scene's "
-                  "source in messages. Raises ValueError as from_arrays does.")
+                  "source in messages. Raises as from_arrays does.")
       .def_static("from_bytes", &scene_from, py::arg("data"), py::arg("subject") = "scene bytes",
-                  "The scene written by to_bytes. Raises ValueError ('not a Sightline scene', 'truncated', 'corrupted', ...).")
+                  "The scene written by to_bytes. Raises FileFormatError (also a ValueError: 'not a Sightline scene', "
+                  "'truncated', 'corrupted', ...) naming `subject`.")
       .def(
           "to_bytes", [](const Scene& s) { return bytes_of(scene_to_bytes(s)); },
           "The whole scene as bytes (versioned, checksummed), for other processes.")
@@ -175,13 +199,16 @@ void bind_scene_class(py::module_& m) {
             return view_of(&s.vertices.front().x, {static_cast<py::ssize_t>(s.vertices.size()), 3}, self, false);
           },
           "World-space vertices, float64 [N, 3] (a read-only view of the scene).")
+      .def_property_readonly("triangles", &triangles_view,
+                             "Triangles as vertex indices, uint32 [M, 3]; row i is primitive id i (a read-only view).")
       .def_property_readonly(
           "faces",
           [](py::object self) {
-            const Scene& s = self.cast<const Scene&>();
-            return view_of(s.triangles.front().data(), {static_cast<py::ssize_t>(s.triangles.size()), 3}, self, false);
+            if (PyErr_WarnEx(PyExc_DeprecationWarning, "Scene.faces is now Scene.triangles; faces goes in the next release", 1) != 0)
+              throw py::error_already_set();
+            return triangles_view(self);
           },
-          "Triangles as vertex indices, uint32 [M, 3]; row i is primitive id i (a read-only view).")
+          "Deprecated: the old name of triangles.")
       .def_property_readonly(
           "triangle_mesh",
           [](py::object self) {
@@ -213,7 +240,7 @@ void bind_scene_class(py::module_& m) {
            })
       .def(py::pickle([](const Scene& s) { return py::make_tuple(bytes_of(scene_to_bytes(s))); },
                       [](const py::tuple& state) {
-                        if (state.size() != 1) raise_value_error("Scene: bad pickle state");
+                        if (state.size() != 1) raise_invalid_argument("Scene", "bad pickle state");
                         return scene_from(state[0].cast<py::bytes>(), "pickled scene");
                       }));
 }

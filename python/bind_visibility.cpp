@@ -1,5 +1,5 @@
 // Renderer.visible_faces (per-face visibility over many views, sightline/visibility.hpp) and
-// Renderer.cast_rays (Renderer::intersect over arrays of rays, in Open3D's RaycastingScene shape).
+// Renderer.cast_rays (Renderer::cast_rays over arrays of rays, in Open3D's RaycastingScene shape).
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,10 +46,10 @@ py::object visible_faces(const Renderer& renderer, py::handle cameras, const std
 py::dict cast_rays(const Renderer& renderer, py::handle rays_in) {
   const py::array a = as_array(rays_in);
   if (a.ndim() < 1 || a.shape(a.ndim() - 1) != 6)
-    raise_value_error("rays: expected an array of shape [..., 6] (origin xyz, direction xyz), got " +
-                      py::repr(a.attr("shape")).cast<std::string>());
+    raise_invalid_argument("rays", "expected an array of shape [..., 6] (origin xyz, direction xyz), got " +
+                                       py::repr(a.attr("shape")).cast<std::string>());
   if (const char kind = a.dtype().kind(); kind != 'f' && kind != 'i' && kind != 'u')
-    raise_value_error("rays: expected real numbers (a float or integer dtype), got " + py::str(a.dtype()).cast<std::string>());
+    raise_invalid_argument("rays", "expected real numbers (a float or integer dtype), got " + py::str(a.dtype()).cast<std::string>());
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   const std::size_t n = static_cast<std::size_t>(values.size() / 6);
   std::vector<Ray> rays(n);
@@ -58,11 +58,8 @@ py::dict cast_rays(const Renderer& renderer, py::handle rays_in) {
     rays[i].origin = {v[0], v[1], v[2]};
     rays[i].direction = {v[3], v[4], v[5]};
   }
-  std::vector<RayHit> hits;
-  {
-    py::gil_scoped_release release;
-    hits = renderer.intersect(rays);
-  }
+  ProgressBridge bridge{py::none()};  // Ctrl-C stops a long batch of rays (KeyboardInterrupt)
+  const std::vector<RayHit> hits = bridge.run([&](const Progress& p) { return renderer.cast_rays(rays, p); });
   // Open3D's RaycastingScene.cast_rays: t_hit float32 (inf for a miss), ids uint32 (0xFFFFFFFF for a miss).
   std::vector<py::ssize_t> shape(a.shape(), a.shape() + a.ndim() - 1);
   py::array_t<float> t_hit(shape);
@@ -90,7 +87,8 @@ void bind_visibility(py::module_& m) {
   static const std::string doc = std::string(
       "For every triangle, how many of `cameras` see it (win at least one pixel centre): uint32 [M]. With "
       "per_view=True, (counts, [the sorted visible ids of each view, uint32]). Each view renders ids only, on all "
-      "threads; progress: callable(done_views, total) (False cancels: sightline.Cancelled). Render options: ") +
+      "threads; progress: callable(done_views, total) (False cancels: sightline.Cancelled; Ctrl-C: KeyboardInterrupt). "
+      "Render options: ") +
       kRenderOptionsDoc;
   renderer.def("visible_faces", &visible_faces, py::arg("cameras"), py::arg("method") = "zbuffer", py::kw_only(),
                py::arg("per_view") = false, py::arg("progress") = py::none(), doc.c_str());
@@ -98,7 +96,8 @@ void bind_visibility(py::module_& m) {
                "The nearest hit of each ray (Embree, watertight), as Open3D's RaycastingScene.cast_rays returns it: "
                "rays [..., 6] (origin, direction; t in units of the direction's length, from 0 to inf) -> "
                "{'t_hit': float32 [...] (inf: miss), 'primitive_ids': uint32 [...] (0xFFFFFFFF: miss), "
-               "'geometry_ids': uint32 [...] (the mesh index)}. ValueError for a bad shape, a non-finite or zero ray.");
+               "'geometry_ids': uint32 [...] (the mesh index)}. InvalidArgumentError (a ValueError) for a bad shape, a "
+               "non-finite or zero ray.");
 }
 
 }  // namespace sightline::python

@@ -23,10 +23,10 @@ struct BspHandle {
 };
 
 // A list (or any sequence) of Camera, at least one; with same_size, all of one image size (a
-// batch's arrays are [B, H, W]). ValueError naming the first camera that differs.
+// batch's arrays are [B, H, W]). Error(InvalidArgument) naming the first camera that differs.
 std::vector<Camera> cameras_from(py::handle cameras, bool same_size);
 
-void bind_errors(py::module_& m);      // errors.cpp: sightline.Cancelled and the translation
+void bind_errors(py::module_& m);      // errors.cpp: sightline.Error, its kinds' classes, ErrorKind
 void bind_scene(py::module_& m);       // bind_scene.cpp: Scene, Mesh, MeshInfo
 void bind_camera(py::module_& m);      // bind_camera.cpp: Camera
 void bind_bsp(py::module_& m);         // bind_bsp.cpp: BspTree, build_bsp

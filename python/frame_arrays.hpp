@@ -37,7 +37,8 @@ FrameArrays frame_arrays(Frame&& frame);
 // Frames of one size written one by one into [B, H, W] buffers (capsule "sightline.FrameBatch").
 class FrameBatchBuffers {
  public:
-  // Throws Error("cameras", ...) when the batch would exceed the memory budget (0: 80% of RAM).
+  // Throws Error(BudgetExceeded, "cameras", ...) when the batch would exceed the memory budget
+  // (0: 80% of RAM).
   FrameBatchBuffers(std::size_t views, int width, int height, bool color, std::uint64_t memory_budget_bytes);
   // Copies view `index`'s buffers in. Thread-safe for distinct indices; no GIL needed.
   void store(std::size_t index, const Frame& frame);

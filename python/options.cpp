@@ -16,7 +16,7 @@ Enum enum_from(const std::array<std::pair<const char*, Enum>, N>& names, const s
     if (value == name) return e;
     known += (known.empty() ? "" : ", ") + std::string(name);
   }
-  raise_value_error(std::string(field) + ": unknown value '" + value + "' (known: " + known + ")");
+  raise_invalid_argument(field, "unknown value '" + value + "' (known: " + known + ")");
 }
 
 const std::array<std::pair<const char*, CullMode>, 3> kCull{{{"auto", CullMode::Auto}, {"on", CullMode::On}, {"off", CullMode::Off}}};
@@ -39,8 +39,8 @@ T value_of(py::handle value, const char* key, const char* type) {
   try {
     return value.cast<T>();
   } catch (const py::cast_error&) {
-    raise_value_error(std::string(key) + ": expected " + type + ", got " +
-                      py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+    raise_invalid_argument(key, std::string("expected ") + type + ", got " +
+                                    py::str(py::type::of(value).attr("__name__")).cast<std::string>());
   }
 }
 
@@ -52,13 +52,13 @@ const char* const kRenderOptionsDoc =
     "raster ('fast'|'reference'): the z-buffer's path (identical ids and depth); "
     "isa ('auto'|'scalar'|'avx2'|'avx512'): the fast z-buffer's kernels; "
     "depth_format ('inverse-w'|'fixed16'|'fixed24'|'float32'|'float32-reversed'); "
-    "threads (int, 0 = all cores); memory_budget_bytes (int, 0 = 80% of RAM).";
+    "threads (int, 0 = all cores); memory_budget_bytes (int, 0 = the default budget shared by every call: 80% of the memory the process may use, cgroup limits included).";
 
 Method method_from(const std::string& name) {
   if (const std::optional<Method> m = parse_method(name)) return *m;
   std::string known;
   for (const Method m : all_methods()) known += (known.empty() ? "" : ", ") + std::string(method_name(m));
-  raise_value_error("method: unknown method '" + name + "' (known: " + known + ")");
+  raise_invalid_argument("method", "unknown method '" + name + "' (known: " + known + ")");
 }
 
 std::vector<Method> methods_from(py::handle names) {
@@ -69,7 +69,7 @@ std::vector<Method> methods_from(py::handle names) {
   }
   std::vector<Method> methods;
   for (const py::handle name : names) methods.push_back(method_from(value_of<std::string>(name, "methods", "str")));
-  if (methods.empty()) raise_value_error("methods: empty list");
+  if (methods.empty()) raise_invalid_argument("methods", "empty list");
   return methods;
 }
 
@@ -80,8 +80,8 @@ RenderOptions render_options_from(const py::kwargs& kwargs, const char* function
     if (key == "color") o.color = value_of<bool>(value, "color", "bool");
     else if (key == "subpixel_bits") o.subpixel_bits = value_of<int>(value, "subpixel_bits", "int");
     else if (key == "cull") o.cull = enum_from(kCull, value_of<std::string>(value, "cull", "str"), "cull");
-    else if (key == "raster") o.raster = enum_from(kRaster, value_of<std::string>(value, "raster", "str"), "raster");
-    else if (key == "isa") o.isa = enum_from(kIsa, value_of<std::string>(value, "isa", "str"), "isa");
+    else if (key == "raster") o.experimental.raster = enum_from(kRaster, value_of<std::string>(value, "raster", "str"), "raster");
+    else if (key == "isa") o.experimental.isa = enum_from(kIsa, value_of<std::string>(value, "isa", "str"), "isa");
     else if (key == "depth_format")
       o.depth_format = enum_from(kDepthFormat, value_of<std::string>(value, "depth_format", "str"), "depth_format");
     else if (key == "threads") o.threads = value_of<int>(value, "threads", "int");

@@ -9,22 +9,40 @@ against each other pixel by pixel. Frames come back as numpy views of the engine
     frame = renderer.render(scene.cameras["main"])
     frame.depth, frame.id, frame.color   # float32 [H, W], uint32 [H, W], float32 [H, W, 3] linear RGB
 
-Errors: sightline.Cancelled when a progress callback returns False; OSError from calls that
-read or write a file (Scene.load, BspTree.load / save / read_info); ValueError for any other bad
-input. Every message is the engine's.
+Errors: every error is a sightline.Error with `kind` (a sightline.ErrorKind), `subject` (the file
+or option at fault) and `detail`, str() being the engine's message "<subject>: <detail>". Each kind
+has its class, which also derives from the built-in such a problem raises:
+
+    InvalidArgumentError(Error, ValueError)           a bad option, camera, array or value
+    FileIoError(Error, OSError)                       a file that cannot be found, read or written
+    FileFormatError(Error, OSError, ValueError)       malformed, truncated or unsupported content
+    FileStaleError(FileFormatError)                   a BSP file made for another scene: rebuild it
+    BudgetExceededError(Error, MemoryError)           more memory than the budget allows
+    Cancelled(Error)                                  a progress callback returned False
+    InternalError(Error, RuntimeError)                a bug in Sightline
+
+Ctrl-C stops long work (batches of views, BSP builds) with KeyboardInterrupt.
 """
 
 from ._sightline import (  # noqa: F401
     NO_HIT,
     BspTree,
+    BudgetExceededError,
     Camera,
     Cancelled,
     ClassCounts,
     ColorStats,
     Comparison,
+    Error,
+    ErrorKind,
     ErrorPixel,
+    FileFormatError,
+    FileIoError,
+    FileStaleError,
     Frame,
     FrameBatch,
+    InternalError,
+    InvalidArgumentError,
     Mesh,
     MeshInfo,
     MethodReport,
@@ -39,14 +57,22 @@ from ._sightline import (  # noqa: F401
 __all__ = [
     "NO_HIT",
     "BspTree",
+    "BudgetExceededError",
     "Camera",
     "Cancelled",
     "ClassCounts",
     "ColorStats",
     "Comparison",
+    "Error",
+    "ErrorKind",
     "ErrorPixel",
+    "FileFormatError",
+    "FileIoError",
+    "FileStaleError",
     "Frame",
     "FrameBatch",
+    "InternalError",
+    "InvalidArgumentError",
     "Mesh",
     "MeshInfo",
     "MethodReport",

@@ -2,7 +2,7 @@
 # the module's real attributes and signatures).
 import os
 from collections.abc import Callable, Sequence
-from typing import Any, Literal, overload
+from typing import Any, ClassVar, Literal, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -25,18 +25,46 @@ def build_bsp(
     progress: _Progress | None = None,
 ) -> BspTree: ...
 
-class Cancelled(Exception): ...
+class ErrorKind:
+    InvalidArgument: ClassVar[ErrorKind]
+    FileIo: ClassVar[ErrorKind]
+    FileFormat: ClassVar[ErrorKind]
+    FileStale: ClassVar[ErrorKind]
+    BudgetExceeded: ClassVar[ErrorKind]
+    Cancelled: ClassVar[ErrorKind]
+    Internal: ClassVar[ErrorKind]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class Error(Exception):
+    kind: ErrorKind
+    subject: str
+    detail: str
+
+class InvalidArgumentError(Error, ValueError): ...
+class FileIoError(Error, OSError): ...
+class FileFormatError(Error, OSError, ValueError): ...
+class FileStaleError(FileFormatError): ...
+class BudgetExceededError(Error, MemoryError): ...
+class Cancelled(Error): ...
+class InternalError(Error, RuntimeError): ...
 
 class Mesh:
     def __init__(
         self,
         vertices: _ArrayLike,
-        faces: _ArrayLike,
+        triangles: _ArrayLike | None = None,
         *,
         transform: _ArrayLike | None = None,
         color: _ArrayLike | None = None,
         opacity: float = 1.0,
         name: str = "mesh",
+        faces: _ArrayLike | None = None,
     ) -> None: ...
     @property
     def name(self) -> str: ...
@@ -71,16 +99,17 @@ class MeshInfo:
 
 class Scene:
     @staticmethod
-    def load(path: _PathLike) -> Scene: ...
+    def load(path: _PathLike, *, allow_outside_uris: bool = False) -> Scene: ...
     @staticmethod
     def from_arrays(
         vertices: _ArrayLike,
-        faces: _ArrayLike,
+        triangles: _ArrayLike | None = None,
         *,
         transform: _ArrayLike | None = None,
         color: _ArrayLike | None = None,
         opacity: float = 1.0,
         name: str = "mesh",
+        faces: _ArrayLike | None = None,
     ) -> Scene: ...
     @staticmethod
     def from_meshes(meshes: Sequence[Mesh], name: str = "arrays") -> Scene: ...
@@ -91,6 +120,8 @@ class Scene:
     def source(self) -> str: ...
     @property
     def vertices(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def triangles(self) -> npt.NDArray[np.uint32]: ...
     @property
     def faces(self) -> npt.NDArray[np.uint32]: ...
     @property

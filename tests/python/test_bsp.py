@@ -102,14 +102,14 @@ def test_bad_options_are_value_errors(small_scene):
         sightline.build_bsp(small_scene, candidates=0)
 
 
-def test_a_fragment_explosion_is_a_value_error_saying_so():
+def test_a_fragment_explosion_is_a_budget_error_saying_so():
     # Random large triangles through one box: every plane splits many others. (The engine allows
     # 10000 fragments above max_fragment_ratio times the input.)
     rng = np.random.default_rng(3)
     vertices = rng.random((900, 3)) * 10
     faces = np.arange(900).reshape(300, 3)
     scene = sightline.Scene.from_arrays(vertices, faces)
-    with pytest.raises(ValueError, match="^arrays: BSP build: fragment explosion"):
+    with pytest.raises(sightline.BudgetExceededError, match="^arrays: BSP build: fragment explosion"):
         sightline.build_bsp(scene, max_fragment_ratio=1.0)
 
 

@@ -59,3 +59,16 @@ def test_the_example_writes_the_histogram_as_csv_and_png(tmp_path, default_scene
     width, height = png_size(out)
     assert (width, height) == ((900, 500) if plotter == "gnuplot" else (800, 400))
     assert f"{default_scene.triangle_count} triangles, 12 views at 96x64" in run.stdout
+
+
+ERROR_KINDS = SOURCE_DIR / "examples" / "python" / "error_kinds.py"
+
+
+def test_the_error_kinds_example_handles_each_error_by_its_class():
+    run = subprocess.run([sys.executable, ERROR_KINDS], capture_output=True, text=True, timeout=120,
+                         env=dict(os.environ))
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "stale BSP   handled by kind (FileStale)" in run.stdout
+    assert "budget      handled by kind (BudgetExceeded)" in run.stdout
+    assert "bad camera  handled by kind (InvalidArgument)" in run.stdout
+    assert run.stdout.rstrip().endswith(": 0 wrong kinds")

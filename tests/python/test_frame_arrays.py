@@ -112,8 +112,8 @@ def test_without_color_the_color_is_none(default_scene, default_renderer):
 
 def test_a_batch_beyond_the_memory_budget_is_refused_before_rendering(default_scene, default_renderer):
     camera = sightline.Camera.framing(default_scene, 1920, 1080)
-    with pytest.raises(ValueError, match=r"^cameras: needs about \d+ MiB for a batch of 100000 frames of 1920x1080"):
+    with pytest.raises(sightline.BudgetExceededError, match=r"^cameras: needs about \d+ MiB for a batch of 100000 frames of 1920x1080"):
         default_renderer.render([camera] * 100000, color=False)
     # 4 views x 1920 x 1080 pixels x (4 bytes of depth + 4 of id) = 63.3 MiB (no colour: 12 more).
-    with pytest.raises(ValueError, match="^cameras: needs about 64 MiB for a batch of 4 frames of 1920x1080, more than the 40 MiB budget$"):
+    with pytest.raises(sightline.BudgetExceededError, match="^cameras: needs about 64 MiB for a batch of 4 frames of 1920x1080, more than the 40 MiB budget$"):
         default_renderer.render([camera] * 4, color=False, memory_budget_bytes=40 << 20)

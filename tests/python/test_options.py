@@ -26,7 +26,7 @@ def main(default_scene):
         ({"threads": -1}, ValueError, "^RenderOptions::threads: must be >= 0"),
         ({"memory_budget_bytes": -1}, ValueError, "^memory_budget_bytes: expected int >= 0, got int$"),
         # (The fast z-buffer path does not check the budget yet: the reference path does.)
-        ({"memory_budget_bytes": 1000, "raster": "reference"}, ValueError, "^image: needs about 10 MiB for a 960x540 frame"),
+        ({"memory_budget_bytes": 1000, "raster": "reference"}, sightline.BudgetExceededError, "^image: needs about 10 MiB for a 960x540 frame"),
     ],
 )
 def test_bad_options_are_refused_naming_them(default_renderer, main, options, error, message):

@@ -21,7 +21,7 @@ def test_load_reads_every_mesh_of_the_default_scene_in_order(default_scene):
     for mesh in default_scene.meshes:
         assert mesh.first_triangle == first
         first += mesh.triangle_count
-    assert first == default_scene.triangle_count == default_scene.faces.shape[0]
+    assert first == default_scene.triangle_count == default_scene.triangles.shape[0]
     assert default_scene.meshes[5].opacity == 0.5
     assert default_scene.meshes[0].report["format"] == "off"
 
@@ -42,8 +42,8 @@ def test_from_arrays_accepts_float_and_integer_vertices_and_any_integer_faces():
     ]
     for scene in scenes:
         np.testing.assert_array_equal(scene.vertices, TRIANGLE)
-        assert scene.faces.dtype == np.uint32
-        np.testing.assert_array_equal(scene.faces, [[0, 1, 2]])
+        assert scene.triangles.dtype == np.uint32
+        np.testing.assert_array_equal(scene.triangles, [[0, 1, 2]])
     # Lists are accepted too (through numpy.asarray).
     listed = sightline.Scene.from_arrays(TRIANGLE.tolist(), [[0, 1, 2]])
     assert listed.to_bytes() == scenes[-1].to_bytes()
@@ -70,7 +70,7 @@ def test_several_meshes_get_transforms_colours_opacity_and_continuing_ids():
     moved = scene.vertices[right.first_vertex : right.first_vertex + right.vertex_count]
     np.testing.assert_allclose(moved, vertices.astype(np.float32) + [10.0, 20.0, 30.0])
     # Faces index the scene's vertex array: the second mesh's indices are offset.
-    np.testing.assert_array_equal(scene.faces[right.first_triangle :], faces + vertices.shape[0])
+    np.testing.assert_array_equal(scene.triangles[right.first_triangle :], faces + vertices.shape[0])
     np.testing.assert_array_equal(scene.triangle_mesh, [0] * faces.shape[0] + [1] * faces.shape[0])
 
 
@@ -112,13 +112,13 @@ def test_corrupted_bytes_are_a_value_error_with_the_engines_message(default_scen
     [
         (np.zeros((3, 2)), [[0, 1, 2]], r"^vertices: expected an array of shape \[N, 3\], got shape \(3, 2\)$"),
         (np.zeros(9), [[0, 1, 2]], r"^vertices: expected an array of shape \[N, 3\], got shape \(9,\)$"),
-        (TRIANGLE, [0, 1, 2], r"^faces: expected an array of shape \[M, 3\], got shape \(3,\)$"),
+        (TRIANGLE, [0, 1, 2], r"^triangles: expected an array of shape \[M, 3\], got shape \(3,\)$"),
         (TRIANGLE.astype(np.complex128), [[0, 1, 2]], r"^vertices: expected real numbers \(a float or integer dtype\), got complex128$"),
         (TRIANGLE.astype(bool), [[0, 1, 2]], r"^vertices: expected real numbers \(a float or integer dtype\), got bool$"),
         (np.array([["a", "b", "c"]] * 3), [[0, 1, 2]], r"^vertices: expected real numbers \(a float or integer dtype\), got <U1$"),
-        (TRIANGLE, [[0.0, 1.0, 2.0]], r"^faces: expected integer vertex indices, got float64$"),
-        (TRIANGLE, [[0, -1, 2]], r"^faces: index -1 at \[0, 1\] is not a vertex index"),
-        (TRIANGLE, [[0, 1, 2**32]], r"^faces: index 4294967296 at \[0, 2\] is not a vertex index"),
+        (TRIANGLE, [[0.0, 1.0, 2.0]], r"^triangles: expected integer vertex indices, got float64$"),
+        (TRIANGLE, [[0, -1, 2]], r"^triangles: index -1 at \[0, 1\] is not a vertex index"),
+        (TRIANGLE, [[0, 1, 2**32]], r"^triangles: index 4294967296 at \[0, 2\] is not a vertex index"),
         (TRIANGLE, [[0, 1, 3]], r"^mesh: triangle 0 uses vertex 3 \(mesh has 3\)$"),
         (np.where(np.eye(3, dtype=bool), np.nan, TRIANGLE), [[0, 1, 2]], r"^mesh: vertex 0 has a non-finite coordinate"),
         (np.full((3, 3), np.inf), [[0, 1, 2]], r"^mesh: vertex 0 has a non-finite coordinate"),
@@ -162,6 +162,25 @@ BAD_FILES = sorted(
 def test_every_bad_input_file_is_an_os_error_naming_the_file(path):
     with pytest.raises(OSError) as raised:
         sightline.Scene.load(str(path))
-    assert not isinstance(raised.value, ValueError)
+    # A file that cannot be read, or whose content is wrong (the latter also a ValueError).
+    assert isinstance(raised.value, (sightline.FileIoError, sightline.FileFormatError)), type(raised.value)
+    assert raised.value.kind in (sightline.ErrorKind.FileIo, sightline.ErrorKind.FileFormat)
     # The engine's message names the scene file or the mesh file it refers to.
     assert str(raised.value).startswith(str(path.parent)), str(raised.value)
+
+
+def test_the_old_name_faces_still_works_with_a_deprecation_warning():
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype=np.float64)
+    triangles = np.array([[0, 1, 2]], dtype=np.uint32)
+    with pytest.warns(DeprecationWarning, match="triangles"):
+        old = sightline.Scene.from_arrays(vertices, faces=triangles)
+    with pytest.warns(DeprecationWarning, match="Scene.triangles"):
+        np.testing.assert_array_equal(old.faces, old.triangles)
+    with pytest.warns(DeprecationWarning):
+        assert sightline.Mesh(vertices, faces=triangles).triangle_count == 1
+    with pytest.raises(sightline.InvalidArgumentError, match="given twice"):
+        sightline.Scene.from_arrays(vertices, triangles, faces=triangles)
+    with pytest.raises(sightline.InvalidArgumentError, match="triangles: missing"):
+        sightline.Scene.from_arrays(vertices)
+    report = old.meshes[0].report
+    assert report["polygons"] == report["faces"] == 1

@@ -139,11 +139,16 @@ def test_each_class_has_the_stubs_members_of_the_same_kind(name):
     for item in node.body:
         if isinstance(item, ast.FunctionDef):
             members.setdefault(item.name, []).append(item)
+    # Class-level annotations: an enum's values, an exception's attributes.
+    attributes = {item.target.id for item in node.body if isinstance(item, ast.AnnAssign)}
     if issubclass(cls, Exception):
         assert not members
+        assert [ast.unparse(base) for base in node.bases] == [base.__name__ for base in cls.__bases__]
         return
     runtime = {n for n in vars(cls) if public(n)}
-    assert {n for n in members if public(n)} == runtime
+    assert {n for n in members if public(n)} | attributes == runtime
+    if hasattr(cls, "__members__"):  # a pybind11 enum: the annotations are exactly its values
+        assert attributes == set(cls.__members__)
     has_constructor = (cls.__init__.__doc__ or "").startswith("__init__(")
     assert ("__init__" in members) == has_constructor
     for member, overloads in members.items():

@@ -104,8 +104,8 @@ def test_cast_rays_agrees_with_the_ray_caster_frame(default_scene, default_rende
     [
         (np.zeros((4, 5)), r"^rays: expected an array of shape \[\.\.\., 6\]"),
         (np.zeros((4, 6), np.complex64), r"^rays: expected real numbers \(a float or integer dtype\), got complex64$"),
-        (np.array([[0, 0, 1, 0, 0, 0.0]]), "^Ray: the direction is zero$"),
-        (np.array([[0, 0, np.nan, 0, 0, -1.0]]), "^Ray: origin and direction must be finite$"),
+        (np.array([[0, 0, 1, 0, 0, 0.0]]), r"^rays\[0\]: the direction is zero$"),
+        (np.array([[0, 0, np.nan, 0, 0, -1.0]]), r"^rays\[0\]: origin and direction must be finite$"),
     ],
 )
 def test_bad_rays_are_value_errors(small_scene, rays, message):
