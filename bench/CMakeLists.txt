@@ -2,7 +2,7 @@
 # by side; see README "Benchmarks" for the commands and figures.
 function(sightline_bench name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE benchmark::benchmark sightline_library sightline_build_settings)
+  target_link_libraries(${name} PRIVATE benchmark::benchmark sightline_internal sightline_build_settings)
   target_compile_definitions(${name} PRIVATE SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIGHTLINE_TEST_SCALE=1)
 endfunction()
 
@@ -37,3 +37,6 @@ sightline_bench(aa_bench aa_bench.cpp)
 # resolve_bench: the colour resolve against the write floor, and frames with and without colour.
 sightline_bench(resolve_bench resolve_bench.cpp)
 target_link_libraries(resolve_bench PRIVATE TBB::tbb)
+
+# batch_bench: Renderer::render over a batch of cameras against a loop of single renders.
+sightline_bench(batch_bench batch_bench.cpp)

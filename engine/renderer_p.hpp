@@ -14,18 +14,23 @@
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
 
-namespace sightline {
+namespace sightline::bsp {
+struct Tree;
+}
 
-struct Renderer::Impl {
+namespace sightline::engine {
+
+struct RendererState {
   std::shared_ptr<const Scene> scene;
   RendererOptions options;
 
-  // The Embree BVH for primary rays, built on first use (counted in `ledger` then, when given).
-  const raycast::RayCaster& ray_caster(MemoryLedger* ledger = nullptr) const;
+  // The Embree BVH for primary rays, built on first use (counted in `ledger` then, when given;
+  // reporting to `monitor` and stopped by its cancel flag, when given).
+  const raycast::RayCaster& ray_caster(MemoryLedger* ledger = nullptr, raycast::BuildMonitor* monitor = nullptr) const;
   // The all-hits caster (the transparency reference of the check), built on first use.
   const raycast::AllHitsCaster& all_hits_caster(MemoryLedger* ledger = nullptr) const;
   // The BSP tree set, or built with options.bsp on first use (counted in `ledger` then).
-  BspTree bsp_tree(const Progress& progress, MemoryLedger* ledger = nullptr) const;
+  std::shared_ptr<const bsp::Tree> bsp_tree(const Progress& progress, MemoryLedger* ledger = nullptr) const;
 
   // The scene's clusters for the fast z-buffer, built on first use.
   const raster::ClusterSet& clusters() const;
@@ -37,19 +42,19 @@ struct Renderer::Impl {
   mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex, clusters_mutex;
   mutable std::unique_ptr<raycast::RayCaster> caster;
   mutable std::unique_ptr<raycast::AllHitsCaster> all_hits;
-  mutable BspTree bsp;
+  mutable std::shared_ptr<const bsp::Tree> bsp;
   mutable std::unique_ptr<raster::ClusterSet> cluster_set;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
 };
 
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
 // Renders into `result`, whose frame buffers are reused where the method allows (the z-buffer).
-void render_method(const Renderer::Impl& impl, const Camera& camera, Method method, const RenderOptions& options,
+void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& options,
                    RenderResult& result);
-AntialiasResult render_antialiased(const Renderer::Impl& impl, const Camera& camera, const AntiAliasing& aa,
+AntialiasResult render_antialiased(const RendererState& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& options);
 
-// Throws Error("RenderOptions::<field>", ...) for a field out of range.
+// Throws Error(InvalidArgument, "RenderOptions::<field>", ...) for a field out of range.
 void validate_render_options(const RenderOptions& options);
 
 // Runs f on `threads` worker threads (0: all), so the library's thread count is an option and not
@@ -57,12 +62,12 @@ void validate_render_options(const RenderOptions& options);
 template <class F>
 auto run_on_threads(int threads, F&& f);
 
-}  // namespace sightline
+}  // namespace sightline::engine
 
 #include <tbb/task_arena.h>
 
 template <class F>
-auto sightline::run_on_threads(int threads, F&& f) {
+auto sightline::engine::run_on_threads(int threads, F&& f) {
   if (threads <= 0) return f();
   tbb::task_arena arena(threads);
   return arena.execute(std::forward<F>(f));

@@ -5,6 +5,7 @@
 #include <sightline/error.hpp>
 
 #include "core/invariant.hpp"
+#include "raycast/ray_caster.hpp"
 
 namespace sightline::raycast {
 namespace {
@@ -22,12 +23,21 @@ const char* error_name(RTCError code) {
   return "unrecognised error";
 }
 
+// Embree running out of memory is the budget's kind of error; any other Embree error is Internal
+// (Sightline called it wrongly, or Embree cannot run on this machine).
+ErrorKind error_kind(RTCError code) {
+  return code == RTC_ERROR_OUT_OF_MEMORY ? ErrorKind::BudgetExceeded : ErrorKind::Internal;
+}
+
 }  // namespace
 
 void EmbreeErrors::callback(void* self, RTCError code, const char* message) {
   auto* errors = static_cast<EmbreeErrors*>(self);
   std::lock_guard lock(errors->mutex_);
-  if (errors->first_.empty()) errors->first_ = fmt::format("{}: {}", error_name(code), message ? message : "");
+  if (errors->first_.empty()) {
+    errors->first_ = fmt::format("{}: {}", error_name(code), message ? message : "");
+    errors->first_code_ = code;
+  }
 }
 
 void EmbreeErrors::check(const char* during) {
@@ -35,7 +45,7 @@ void EmbreeErrors::check(const char* during) {
   if (first_.empty()) return;
   const std::string message = fmt::format("{} failed: {}", during, first_);
   first_.clear();
-  throw Error("embree", message);
+  throw Error(error_kind(first_code_), "embree", message);
 }
 
 bool EmbreeMemory::monitor(void* self, ssize_t bytes, bool post) {
@@ -54,15 +64,25 @@ bool EmbreeMemory::monitor(void* self, ssize_t bytes, bool post) {
 
 void create_device(DeviceHandle& handle, EmbreeErrors& errors, EmbreeMemory& memory) {
   handle.device = rtcNewDevice(nullptr);
-  if (!handle.device)
-    throw Error("embree", fmt::format("cannot create a device: {}", error_name(rtcGetDeviceError(nullptr))));
+  if (!handle.device) {
+    const RTCError code = rtcGetDeviceError(nullptr);
+    throw Error(error_kind(code), "embree", fmt::format("cannot create a device: {}", error_name(code)));
+  }
   rtcSetDeviceErrorFunction(handle.device, &EmbreeErrors::callback, &errors);
   rtcSetDeviceMemoryMonitorFunction(handle.device, &EmbreeMemory::monitor, &memory);
 }
 
+// Embree's progress callback: the share done, and false to cancel the build.
+bool report_build_progress(void* monitor, double fraction) {
+  auto* m = static_cast<BuildMonitor*>(monitor);
+  m->fraction.store(fraction, std::memory_order_relaxed);
+  return m->cancel == nullptr || !m->cancel->load(std::memory_order_relaxed);
+}
+
 void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCBuildQuality quality, RTCSceneFlags flags,
                         RTCFilterFunctionN filter, DeviceHandle& device, EmbreeErrors& errors, EmbreeMemory& memory,
-                        SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger) {
+                        SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger,
+                        BuildMonitor* monitor) {
   // Count Embree's allocations only while building: afterwards the ledger may be gone.
   struct Attached {
     EmbreeMemory& memory;
@@ -72,15 +92,17 @@ void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCB
   memory.refused = false;
   const auto check = [&](const char* during) {
     if (memory.refused)
-      throw Error("memory budget", fmt::format("needs more than the {} MiB budget for the Embree BVH of {} triangles "
-                                               "({} MiB counted when Embree asked for more)",
-                                               ledger->limit() >> 20, scene.triangles.size(), ledger->used() >> 20));
+      throw Error(ErrorKind::BudgetExceeded, "memory budget",
+                  fmt::format("needs more than the {} MiB budget for the Embree BVH of {} triangles "
+                              "({} MiB counted when Embree asked for more)",
+                              ledger->limit() >> 20, scene.triangles.size(), ledger->used() >> 20));
     errors.check(during);
   };
   out.scene = rtcNewScene(device.device);
   check("rtcNewScene");
   rtcSetSceneFlags(out.scene, flags);
   rtcSetSceneBuildQuality(out.scene, quality);
+  if (monitor) rtcSetSceneProgressMonitorFunction(out.scene, &report_build_progress, monitor);
   for (const SceneMesh& mesh : scene.meshes) {
     RTCGeometry geometry = rtcNewGeometry(device.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -105,6 +127,8 @@ void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCB
     first_id_of_geometry.push_back(mesh.first_triangle);
   }
   rtcCommitScene(out.scene);
+  // A cancelled build is Embree's RTC_ERROR_CANCELLED: the caller asked for it, not an error.
+  if (monitor && monitor->cancel && monitor->cancel->load()) throw Cancelled("BVH build");
   check("building the Embree scene");
 }
 

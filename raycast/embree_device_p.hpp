@@ -17,7 +17,8 @@
 namespace sightline::raycast {
 
 // Collects errors reported through Embree's callback (which must not throw across C frames);
-// check() throws the first one as Error("embree", ...).
+// check() throws the first one as Error(Internal, "embree", ...) (BudgetExceeded when Embree ran
+// out of memory).
 class EmbreeErrors {
  public:
   static void callback(void* self, RTCError code, const char* message);
@@ -26,6 +27,7 @@ class EmbreeErrors {
  private:
   std::mutex mutex_;
   std::string first_;
+  RTCError first_code_ = RTC_ERROR_NONE;
 };
 
 // Embree's allocations, counted in a ledger while one is attached (during builds). Embree asks
@@ -50,18 +52,22 @@ struct SceneHandle {
   }
 };
 
-// A new device with the error callback and the memory monitor installed. Throws Error when
-// Embree cannot start.
+// A new device with the error callback and the memory monitor installed. Throws Error(Internal,
+// "embree", ...) when Embree cannot start (BudgetExceeded when it is out of memory).
 void create_device(DeviceHandle& handle, EmbreeErrors& errors, EmbreeMemory& memory);
+
+struct BuildMonitor;  // raycast/ray_caster.hpp
 
 // The scene as an Embree scene: one triangle geometry per mesh (geomID = mesh index), float
 // vertices relative to local_origin, `filter` as every geometry's intersection filter when not
 // null. first_id_of_geometry receives each geometry's first primitive id. With a ledger, the
 // buffers are counted first and Embree's own allocations while it builds; throws
-// Error("memory budget", ...) when they would pass the budget, Error("embree", ...) for other
-// Embree failures.
+// Error(BudgetExceeded, "memory budget", ...) when they would pass the budget, and what
+// EmbreeErrors::check throws for other Embree failures. With a monitor, Embree's progress is
+// stored in it and its cancel flag stops the build (Cancelled("BVH build")).
 void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCBuildQuality quality, RTCSceneFlags flags,
                         RTCFilterFunctionN filter, DeviceHandle& device, EmbreeErrors& errors, EmbreeMemory& memory,
-                        SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger);
+                        SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger,
+                        BuildMonitor* monitor = nullptr);
 
 }  // namespace sightline::raycast

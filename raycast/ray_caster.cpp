@@ -43,7 +43,8 @@ TileShape tile_shape(int packet_size) {
     case 8: return {4, 2};
     case 16: return {4, 4};
   }
-  throw Error("RayCastOptions::packet_size", fmt::format("packet size must be 1, 4, 8 or 16, got {}", packet_size));
+  throw Error(ErrorKind::InvalidArgument, "RayCastOptions::packet_size",
+              fmt::format("packet size must be 1, 4, 8 or 16, got {}", packet_size));
 }
 
 }  // namespace
@@ -77,7 +78,8 @@ struct RayCaster::Impl {
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
 
-RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLedger* ledger) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLedger* ledger, BuildMonitor* monitor)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
   m.source = &scene;
@@ -87,7 +89,7 @@ RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLe
   m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
   build_embree_scene(scene, m.local_origin, embree_quality(options.quality),
                      options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE, nullptr, m.device, m.errors, m.memory,
-                     m.scene, m.first_id_of_geometry, ledger);
+                     m.scene, m.first_id_of_geometry, ledger, monitor);
   m.build_ms = elapsed_ms(start);
 }
 

@@ -6,6 +6,7 @@
 // "local origin"), so a scene far from the world origin keeps its float precision.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,13 +27,23 @@ struct RayHit {
   double u = 0.0, v = 0.0;    // Embree barycentrics of vertices 1 and 2
 };
 
+// A BVH build's progress, for a caller that reports it: Embree's share done so far, and a flag
+// that cancels the build (the constructor then throws Cancelled).
+struct BuildMonitor {
+  std::atomic<double> fraction{0.0};
+  const std::atomic<bool>* cancel = nullptr;
+};
+
 // Owns an Embree device and a committed scene; immutable after construction, so render() and
-// intersect() may be called from several threads. Embree errors become sightline::Error("embree", ...).
+// intersect() may be called from several threads. Embree errors become sightline::Error(Internal,
+// "embree", ...), or BudgetExceeded when Embree runs out of memory.
 class RayCaster {
  public:
-  // Builds the BVH; with a ledger, its memory is counted there (throws Error("memory budget", ...)
-  // past the budget).
-  RayCaster(const Scene& scene, const RayCastOptions& options = {}, MemoryLedger* ledger = nullptr);
+  // Builds the BVH; with a ledger, its memory is counted there (throws Error(BudgetExceeded,
+  // "memory budget", ...) past the budget). Throws Error(InvalidArgument, ...) for a bad packet size,
+  // and Cancelled when the monitor's cancel flag is set during the build.
+  RayCaster(const Scene& scene, const RayCastOptions& options = {}, MemoryLedger* ledger = nullptr,
+            BuildMonitor* monitor = nullptr);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;

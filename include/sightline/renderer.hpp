@@ -19,6 +19,7 @@
 
 #include <sightline/bsp.hpp>
 #include <sightline/camera.hpp>
+#include <sightline/export.hpp>
 #include <sightline/frame.hpp>
 #include <sightline/method.hpp>
 #include <sightline/options.hpp>
@@ -27,6 +28,10 @@
 #include <sightline/stats.hpp>
 
 namespace sightline {
+
+namespace engine {
+struct RendererState;  // what a Renderer keeps between calls (private to the library)
+}
 
 struct RendererOptions {
   RayCastOptions ray_cast;  // the ray caster's BVH and rays (Method::RayCast, the check's reference)
@@ -58,10 +63,10 @@ struct RayHit {
   double t = std::numeric_limits<double>::infinity();
 };
 
-class Renderer {
+class SL_API Renderer {
  public:
   // Takes the scene (checked: indices in range, finite vertices, consistent mesh ranges; throws
-  // Error(scene source, ...) otherwise). Nothing expensive happens here: the BVH and the BSP tree
+  // Error(InvalidArgument, scene source, ...) otherwise). Nothing expensive happens here: the BVH and the BSP tree
   // are built on first use (or by prepare).
   explicit Renderer(Scene scene, const RendererOptions& options = {});
   explicit Renderer(std::shared_ptr<const Scene> scene, const RendererOptions& options = {});
@@ -73,7 +78,7 @@ class Renderer {
   const std::shared_ptr<const Scene>& shared_scene() const;
   const RendererOptions& options() const;
 
-  // The tree of Method::Bsp and exact anti-aliasing. Throws Error("BspTree", ...) when it was not
+  // The tree of Method::Bsp and exact anti-aliasing. Throws Error(InvalidArgument, "BspTree", ...) when it was not
   // built from this scene (or is empty).
   void set_bsp(BspTree tree);
   bool has_bsp() const;
@@ -82,11 +87,13 @@ class Renderer {
   BspTree bsp(const Progress& progress = {}) const;
 
   // Builds what `method` needs before its first frame (BVH, BSP tree, the z-buffer's clusters),
-  // so that frames can be timed alone.
+  // so that frames can be timed alone. `progress` reports the BVH build (in thousandths) and the
+  // BSP build (fragments placed); returning false stops either (throws Cancelled).
   void prepare(Method method, const Progress& progress = {}) const;
 
-  // One frame of `method` from `camera`. Throws Error("camera", ...) for an invalid camera,
-  // Error("RenderOptions::<field>", ...) for options out of range, Error("image", ...) when the
+  // One frame of `method` from `camera`. Throws Error(InvalidArgument, "camera", ...) for an invalid
+  // camera, Error(InvalidArgument, "RenderOptions::<field>", ...) for options out of range,
+  // Error(BudgetExceeded, "image", ...) when the
   // frame would exceed the memory budget, and what the BSP build throws for Method::Bsp without a
   // tree.
   RenderResult render(const Camera& camera, Method method, const RenderOptions& options = {}) const;
@@ -96,20 +103,37 @@ class Renderer {
   // the other overload throws; `result` is then left valid but unspecified (render into it again).
   void render(const Camera& camera, Method method, const RenderOptions& options, RenderResult& result) const;
 
+  // Frames of `method` from every camera, the views rendered in parallel: each frame is the one
+  // render(cameras[i], method, options) gives, bit for bit, at any thread count (options.threads
+  // bounds the whole batch). `progress` is called on this thread with the views done of
+  // cameras.size(); returning false stops the batch soon after (throws Cancelled). Throws
+  // Error(InvalidArgument, "cameras[i]", ...) for the first invalid camera before any frame is
+  // rendered, Error(BudgetExceeded, "cameras", ...) when the batch's frames together would exceed
+  // the memory budget, and what render throws.
+  std::vector<RenderResult> render(std::span<const Camera> cameras, Method method, const RenderOptions& options = {},
+                                   const Progress& progress = {}) const;
+  // The same into `results`, resized to cameras.size(); the frames' buffers already there are
+  // reused (a loop of batches into one vector allocates once).
+  void render(std::span<const Camera> cameras, Method method, const RenderOptions& options,
+              std::vector<RenderResult>& results, const Progress& progress = {}) const;
+
   // Anti-aliased colour of the view: exact area sampling (on the BSP tree) or supersampling (the
   // z-buffer for patterns shared by all pixels, the ray caster for per-pixel patterns).
   AntialiasResult antialias(const Camera& camera, const AntiAliasing& aa, const RenderOptions& options = {}) const;
 
   // The nearest hit of each ray (Embree, watertight; t in scene units along `direction`).
-  RayHit intersect(const Ray& ray) const;
-  std::vector<RayHit> intersect(std::span<const Ray> rays) const;
-
-  struct Impl;
-  // The engine's own layers reach the shared state through this (engine/renderer_p.hpp).
-  const Impl& impl() const { return *impl_; }
+  // Throws Error(InvalidArgument, "Ray", ...) for a non-finite or zero direction, a non-finite
+  // origin or t_near > t_far (cast_rays: "rays[i]", the first such ray, before any is cast).
+  RayHit cast_ray(const Ray& ray) const;
+  // The rays in parallel; `progress` (on this thread) counts rays cast, and returning false stops
+  // soon after (throws Cancelled).
+  std::vector<RayHit> cast_rays(std::span<const Ray> rays, const Progress& progress = {}) const;
+  [[deprecated("use cast_ray")]] RayHit intersect(const Ray& ray) const { return cast_ray(ray); }
+  [[deprecated("use cast_rays")]] std::vector<RayHit> intersect(std::span<const Ray> rays) const { return cast_rays(rays); }
 
  private:
-  std::unique_ptr<Impl> impl_;
+  friend class Checker;  // the check's reference is this renderer's ray caster
+  std::unique_ptr<engine::RendererState> state_;
 };
 
 }  // namespace sightline

@@ -3,7 +3,9 @@
 #include <sightline/renderer.hpp>
 
 #include <cstring>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <span>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -126,6 +128,139 @@ TEST(Renderer, AFrameRenderedIntoAnEarlierResultIsTheFreshFrame) {
   }
 }
 
+TEST(Renderer, ABatchGivesEachViewTheFrameOfASingleRender) {
+  const Renderer renderer(default_scene());
+  std::vector<Camera> cameras;
+  for (const char* name : {"main", "top", "grazing", "near_cut", "inside_sphere", "main"}) cameras.push_back(default_camera(name));
+  cameras[5].width = 64;  // views of different sizes in one batch
+  for (const Method method : {Method::ZBuffer, Method::RayCast, Method::Bsp})
+    for (const int threads : {1, 2}) {
+      RenderOptions options;
+      options.threads = threads;
+      const std::vector<RenderResult> batch = renderer.render(cameras, method, options);
+      ASSERT_EQ(batch.size(), cameras.size());
+      for (std::size_t i = 0; i < cameras.size(); ++i) {
+        const RenderResult single = renderer.render(cameras[i], method, options);
+        EXPECT_TRUE(same_ids_and_depths(batch[i].frame, single.frame)) << method_name(method) << " view " << i;
+        EXPECT_EQ(batch[i].frame.color.size(), single.frame.color.size());
+        EXPECT_EQ(batch[i].stats.method, method);
+      }
+    }
+}
+
+TEST(Renderer, ABatchIntoEarlierResultsReusesThemAndResizes) {
+  const Renderer renderer(default_scene());
+  std::vector<Camera> cameras{default_camera("main"), default_camera("top")};
+  std::vector<RenderResult> results(5);  // more than needed: resized
+  renderer.render(cameras, Method::ZBuffer, {}, results);
+  ASSERT_EQ(results.size(), 2u);
+  std::swap(cameras[0], cameras[1]);
+  renderer.render(cameras, Method::ZBuffer, {}, results);
+  EXPECT_TRUE(same_ids_and_depths(results[0].frame, renderer.render(cameras[0], Method::ZBuffer).frame));
+  EXPECT_TRUE(same_ids_and_depths(results[1].frame, renderer.render(cameras[1], Method::ZBuffer).frame));
+}
+
+TEST(Renderer, ABatchNamesItsFirstBadCameraBeforeRenderingAny) {
+  const Renderer renderer(default_scene());
+  std::vector<Camera> cameras(4, default_camera("main"));
+  cameras[2].width = 0;
+  cameras[3].near = -1.0;
+  try {
+    (void)renderer.render(cameras, Method::ZBuffer);
+    FAIL() << "a batch with a zero-width camera rendered";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+    EXPECT_EQ(e.subject(), "cameras[2]") << e.what();
+  }
+}
+
+TEST(Renderer, ABatchBeyondTheBudgetIsRefusedAsAWhole) {
+  const Renderer renderer(default_scene());
+  const std::vector<Camera> cameras(64, default_camera("main", 1024, 1024));
+  RenderOptions options;
+  options.memory_budget_bytes = 256ull << 20;  // one frame fits, 64 do not
+  try {
+    (void)renderer.render(cameras, Method::ZBuffer, options);
+    FAIL() << "64 1024x1024 frames fit in 256 MiB";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded);
+    EXPECT_EQ(e.subject(), "cameras") << e.what();
+  }
+  EXPECT_NO_THROW((void)renderer.render(std::span(cameras).first(1), Method::ZBuffer, options));
+}
+
+TEST(Renderer, ABatchStopsWhenItsProgressSaysSo) {
+  const Renderer renderer(default_scene());
+  const std::vector<Camera> cameras(400, default_camera("main", 320, 180));
+  std::uint64_t reports = 0, last_done = 0, total = 0;
+  try {
+    (void)renderer.render(cameras, Method::ZBuffer, {}, [&](std::uint64_t done, std::uint64_t all) {
+      ++reports;
+      last_done = done;
+      total = all;
+      return false;  // stop at the first report
+    });
+    FAIL() << "the batch ran to its end";
+  } catch (const Cancelled& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Cancelled);
+  }
+  EXPECT_EQ(reports, 1u);
+  EXPECT_EQ(total, cameras.size());
+  EXPECT_LT(last_done, cameras.size());
+}
+
+TEST(Renderer, CastRaysNamesTheFirstBadRayAndStopsOnRequest) {
+  const Renderer renderer(default_scene());
+  const Camera camera = default_camera("main");
+  std::vector<Ray> rays(2'000'000, Ray{camera.eye, glm::normalize(camera.target - camera.eye)});
+  rays[1234].direction = glm::dvec3(0.0);
+  try {
+    (void)renderer.cast_rays(rays);
+    FAIL() << "a zero direction was cast";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+    EXPECT_EQ(e.subject(), "rays[1234]");
+  }
+  rays[1234] = rays[0];
+  EXPECT_THROW((void)renderer.cast_rays(rays, [](std::uint64_t, std::uint64_t) { return false; }), Cancelled);
+}
+
+TEST(Renderer, PrepareReportsTheBvhBuildAndStopsItOnRequest) {
+  {
+    const Renderer renderer(default_scene());
+    EXPECT_THROW(renderer.prepare(Method::RayCast, [](std::uint64_t, std::uint64_t) { return false; }), Cancelled);
+    // Not left half built: the next use builds it whole.
+    EXPECT_TRUE(same_ids_and_depths(renderer.render(default_camera("main"), Method::RayCast).frame,
+                                    raycast::RayCaster(default_scene()).render(default_camera("main"))));
+  }
+  const Renderer renderer(default_scene());
+  std::uint64_t last_done = 0, last_total = 0, reports = 0;
+  renderer.prepare(Method::RayCast, [&](std::uint64_t done, std::uint64_t total) {
+    ++reports;
+    last_done = done;
+    last_total = total;
+    return true;
+  });
+  EXPECT_GE(reports, 1u);  // at least the report at the end
+  EXPECT_EQ(last_total, 1000u);
+  EXPECT_LE(last_done, 1000u);
+}
+
+TEST(Renderer, SceneCamerasComeComplete) {
+  const Scene& scene = default_scene();
+  const Camera main = scene.camera("main", 160, 90);
+  EXPECT_EQ(main.width, 160);
+  EXPECT_NE(main.far, 100.0);  // fitted to the scene, not the spec's placeholder
+  const Camera first = scene.camera();
+  EXPECT_EQ(first.eye, scene.camera(scene.cameras.front().name).eye);
+  try {
+    (void)scene.camera("no such camera");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+  }
+}
+
 TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
   const Renderer renderer(default_scene());
   Camera bad = default_camera("main");
@@ -135,6 +270,7 @@ TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
     FAIL() << "accepted eye == target";
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "camera");
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
   RenderOptions options;
   options.subpixel_bits = 0;
@@ -143,6 +279,7 @@ TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
     FAIL() << "accepted 0 sub-pixel bits";
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "RenderOptions::subpixel_bits");
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
   options = {};
   options.threads = -1;
@@ -152,7 +289,7 @@ TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
 TEST(Renderer, AMemoryBudgetBelowTheFrameIsRefusedBeforeRendering) {
   const Renderer renderer(default_scene());
   RenderOptions options;
-  options.raster = RasterPath::Reference;
+  options.experimental.raster = RasterPath::Reference;
   options.memory_budget_bytes = 1 << 20;  // 1 MiB: less than a 1024x768 frame needs
   try {
     (void)renderer.render(default_camera("main", 1024, 768), Method::ZBuffer, options);
@@ -207,14 +344,14 @@ TEST(Renderer, RaysThroughPixelCentresHitWhatTheRayCastFrameShows) {
   const ViewTransform view = make_view_transform(camera);
   for (int y = 0; y < camera.height; ++y)
     for (int x = 0; x < camera.width; ++x) rays.push_back({camera.eye, view.pixel_ray_direction(x, y), camera.near, camera.far});
-  const std::vector<RayHit> hits = renderer.intersect(rays);
+  const std::vector<RayHit> hits = renderer.cast_rays(rays);
   ASSERT_EQ(hits.size(), frame.pixel_count());
   std::size_t same = 0;
   for (std::size_t i = 0; i < hits.size(); ++i) same += hits[i].id == frame.id[i];
   // The frame's rays are made relative to the caster's local origin in float32, these in world
   // space: the two can differ only on edges.
   EXPECT_GE(same, frame.pixel_count() * 99 / 100);
-  EXPECT_THROW((void)renderer.intersect(Ray{camera.eye, glm::dvec3(0.0)}), Error);
+  EXPECT_THROW((void)renderer.cast_ray(Ray{camera.eye, glm::dvec3(0.0)}), Error);
 }
 
 }  // namespace
