@@ -18,10 +18,18 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
 };
 
-// Writes <png>'s data beside it (<png>.dat) and renders it with gnuplot. Returns false (writes
-// nothing, and says so on stderr once per run) when gnuplot is not installed; throws Error when
-// gnuplot fails.
+// A plot is its PNG with its data beside it as CSV (plot_csv_path: series, x, y). The CSV is always
+// written; the PNG is drawn by gnuplot, whose script, data and log go to a temporary folder (or
+// to SIGHTLINE_PLOT_SCRIPTS when that names a folder, and are kept there). Returns false (and says
+// so on stderr once per run) when gnuplot is not installed; throws Error(FileIo, png, ...) when
+// gnuplot fails, with the end of its log.
 bool plot_png(const PlotSpec& spec, const std::filesystem::path& png);
+
+// <dir>/<stem>_plot.csv for <dir>/<stem>.png (apart from the reports' own CSV tables).
+std::filesystem::path plot_csv_path(const std::filesystem::path& png);
+
+// `text` as one CSV field (quoted when it holds a comma, a quote or a newline).
+std::string csv_field(const std::string& text);
 
 // Least-squares slope of log(y) against log(x) (the growth exponent); NaN with fewer than 2 points.
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y);

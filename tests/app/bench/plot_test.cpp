@@ -1,7 +1,12 @@
-// Plots: drawn when gnuplot is there, and a message on stderr (not a silent omission) when not.
+// Plots: drawn when gnuplot is there, and a message on stderr (not a silent omission) when not;
+// either way the data as CSV beside it, and nothing else (gnuplot's files go elsewhere).
 #include "app/bench/plot.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <vector>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include "tests/support/test_paths.hpp"
@@ -25,6 +30,7 @@ TEST(Plot, WithoutGnuplotNothingIsDrawnAndStderrSaysWhy) {
   EXPECT_FALSE(drawn);
   EXPECT_FALSE(fs::exists(dir / "p.png"));
   EXPECT_NE(err.find("gnuplot not found"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(plot_csv_path(dir / "p.png")));
   fs::remove_all(dir);
 }
 
@@ -34,7 +40,21 @@ TEST(Plot, WithGnuplotThePngIsWritten) {
   fs::create_directories(dir);
   EXPECT_TRUE(plot_png(two_points(), dir / "p.png"));
   EXPECT_GT(fs::file_size(dir / "p.png"), 100u);
+  // The PNG and its data, nothing of gnuplot's.
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"p.png", "p_plot.csv"}));
+  std::ifstream csv(plot_csv_path(dir / "p.png"));
+  const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "series,x,y\ns,1,3\ns,2,4\n");
   fs::remove_all(dir);
+}
+
+TEST(Plot, CsvFieldsWithCommasOrQuotesAreQuoted) {
+  EXPECT_EQ(csv_field("plain"), "plain");
+  EXPECT_EQ(csv_field("a, b"), "\"a, b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
 }
 
 }  // namespace
