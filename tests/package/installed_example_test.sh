@@ -14,5 +14,9 @@ out=$("$work/example/two_methods")
 echo "$out"
 grep -q '^zbuffer .* 0 error pixels$' <<<"$out"
 grep -q '^bsp .* 0 error pixels$' <<<"$out"
+# Errors by kind (a stale BSP file, a budget refusal, a bad camera), handled as a program would.
+kinds=$("$work/example/error_kinds")
+echo "$kinds"
+grep -q ' 0 wrong kinds$' <<<"$kinds"
 # The installed command runs from its prefix too.
 "$work/prefix/bin/sightline" --version | grep -q '^sightline [0-9]'
