@@ -24,8 +24,9 @@ sightline_bench(zbuffer_bench
   bench_registry.cpp
   peers/embree_peer.cpp
   peers/llvmpipe_peer.cpp
+  peers/plain_embree_peer.cpp
   zbuffer_bench.cpp)
-target_link_libraries(zbuffer_bench PRIVATE TBB::tbb
+target_link_libraries(zbuffer_bench PRIVATE TBB::tbb embree
   nlohmann_json::nlohmann_json PkgConfig::OSMESA)
 
 # bsp_bench: build (exact vs plain double), traversal and painter on generated and shared meshes.

@@ -66,7 +66,7 @@ const BenchScene& bench_scene(const std::string& key) {
   auto it = cache.find(key);
   if (it == cache.end()) {
     const auto f = factories().find(key);
-    if (f == factories().end()) throw Error(key, "no such benchmark scene");
+    if (f == factories().end()) throw Error(ErrorKind::InvalidArgument, key, "no such benchmark scene");
     it = cache.emplace(key, std::make_unique<BenchScene>(f->second())).first;
   }
   return *it->second;

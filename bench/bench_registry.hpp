@@ -18,8 +18,9 @@ const std::vector<std::string>& scaling_scene_keys();
 // Keys of the fill-rate and small-triangle throughput scenes (z-buffer only).
 const std::vector<std::string>& throughput_scene_keys();
 
-// The scene of `key` (see bench_registry.cpp for the list); throws Error for a real mesh when
-// ../shared/meshes is absent. Built on first use, then cached.
+// The scene of `key` (see bench_registry.cpp for the list); throws Error(InvalidArgument, ...) for
+// an unknown key, Error(FileIo, ...) for a real mesh when ../shared/meshes is absent. Built on
+// first use, then cached.
 const BenchScene& bench_scene(const std::string& key);
 
 }  // namespace sightline::bench

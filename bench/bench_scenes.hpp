@@ -213,17 +213,18 @@ inline BenchScene dense_city(int blocks_per_side, int n) {
   return b;
 }
 
-// A real mesh with its manifest camera at width x height; throws Error when absent.
+// A real mesh with its manifest camera at width x height; throws Error(FileIo, ...) when the meshes
+// are absent, Error(InvalidArgument, ...) when the manifest has no such camera.
 inline BenchScene shared_mesh(const std::string& file, const std::string& camera_name, int width = 1920, int height = 1080) {
   const std::filesystem::path dir = testing::shared_meshes_dir();
-  if (dir.empty()) throw Error("../shared/meshes", "not found (set SIGHTLINE_SHARED_MESHES)");
+  if (dir.empty()) throw Error(ErrorKind::FileIo, "../shared/meshes", "not found (set SIGHTLINE_SHARED_MESHES)");
   for (const testing::SharedMeshView& view : testing::shared_mesh_views(dir))
     if (view.file == file && view.camera_name == camera_name) {
       BenchScene b{std::filesystem::path(file).stem().string() + "/" + camera_name, load_scene(dir / file), {}};
       b.camera = resolve_camera(view.spec, b.scene.bounds, file, width, height);
       return b;
     }
-  throw Error(file, "no camera '" + camera_name + "' in the manifest");
+  throw Error(ErrorKind::InvalidArgument, file, "no camera '" + camera_name + "' in the manifest");
 }
 
 // A shared mesh by manifest id with its preferred camera completed at width x height, loaded once

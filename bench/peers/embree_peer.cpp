@@ -18,6 +18,7 @@ void BM_EmbreePackets(benchmark::State& state, const std::string& key) {
   try {
     b = &bench_scene(key);
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
     state.SkipWithError(e.what());
     return;
   }

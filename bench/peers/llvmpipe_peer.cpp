@@ -35,7 +35,7 @@ GLuint compile(GLenum type, const char* source) {
   if (!ok) {
     char log[1024] = {};
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw Error("llvmpipe", std::string("shader: ") + log);
+    throw Error(ErrorKind::Internal, "llvmpipe", std::string("shader: ") + log);
   }
   return shader;
 }
@@ -47,10 +47,10 @@ class Llvmpipe {
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!context_) throw Error("llvmpipe", "OSMesaCreateContextAttribs failed (no GL 4.5 core)");
+    if (!context_) throw Error(ErrorKind::InvalidArgument, "llvmpipe", "OSMesaCreateContextAttribs failed (no GL 4.5 core)");
     window_.resize(static_cast<std::size_t>(width_) * height_);
     if (!OSMesaMakeCurrent(context_, window_.data(), GL_UNSIGNED_BYTE, width_, height_))
-      throw Error("llvmpipe", "OSMesaMakeCurrent failed");
+      throw Error(ErrorKind::InvalidArgument, "llvmpipe", "OSMesaMakeCurrent failed");
     renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     make_framebuffer();
     make_program();
@@ -98,11 +98,11 @@ class Llvmpipe {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("llvmpipe", "framebuffer with R32UI + DEPTH32F is incomplete");
+      throw Error(ErrorKind::InvalidArgument, "llvmpipe", "framebuffer with R32UI + DEPTH32F is incomplete");
     glViewport(0, 0, width_, height_);
     // GL 4.5: not exported by libOSMesa, so fetched by name.
     const auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
-    if (!clip_control) throw Error("llvmpipe", "no glClipControl");
+    if (!clip_control) throw Error(ErrorKind::InvalidArgument, "llvmpipe", "no glClipControl");
     clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
@@ -190,6 +190,7 @@ void BM_Llvmpipe(benchmark::State& state, const std::string& key) {
     state.counters["peak_rss_mb"] = peak_rss_mb();
     state.SetLabel(b.name + " " + gl.renderer());
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
     state.SkipWithError(e.what());
   }
 }
