@@ -64,12 +64,15 @@ bool same_frame(const Frame& a, const Frame& b) {
   return a.id == b.id && std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0;
 }
 
-// mode 0: a loop of single renders into one result; mode 1: the batch into results kept across
-// iterations (both reuse their buffers, as a program rendering many batches would).
+// mode 0: a loop of single renders into one result (each frame overwrites the last: the least
+// memory traffic, but only the last frame is kept); mode 2: the same loop into one result per
+// view, kept (the frames a batch gives); mode 1: the batch into results kept across iterations.
+// All reuse their buffers, as a program rendering many batches would.
 void views(benchmark::State& state, const std::string& id, int width, int height) {
   const BatchScene* b = batch_scene(id, width, height);
   if (!b) return state.SkipWithError("../shared/meshes not found");
-  const bool batch = state.range(0) == 1;
+  const int mode = static_cast<int>(state.range(0));
+  const bool batch = mode == 1;
   RenderOptions options;
   options.color = false;  // ids and depth: what a visibility survey reads
   std::vector<RenderResult> results;
@@ -84,6 +87,9 @@ void views(benchmark::State& state, const std::string& id, int width, int height
     if (batch) {
       b->renderer->render(b->cameras, Method::ZBuffer, options, results);
       benchmark::DoNotOptimize(results.data());
+    } else if (mode == 2) {
+      for (std::size_t i = 0; i < b->cameras.size(); ++i) b->renderer->render(b->cameras[i], Method::ZBuffer, options, results[i]);
+      benchmark::DoNotOptimize(results.data());
     } else {
       for (const Camera& camera : b->cameras) {
         b->renderer->render(camera, Method::ZBuffer, options, one);
@@ -93,7 +99,7 @@ void views(benchmark::State& state, const std::string& id, int width, int height
   }
   state.counters["views_per_s"] = benchmark::Counter(double(kViews) * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["mismatched_views"] = mismatched;
-  state.SetLabel(batch ? "batch" : "loop of single renders");
+  state.SetLabel(batch ? "batch" : mode == 2 ? "loop, a result per view" : "loop, one result");
 }
 
 const bool registered = [] {
@@ -101,8 +107,9 @@ const bool registered = [] {
     for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1920, 1080}})
       benchmark::RegisterBenchmark(fmt::format("batch_views/{}/{}x{}", id, w, h).c_str(),
                                    [id = std::string(id), w = w, h = h](benchmark::State& s) { views(s, id, w, h); })
-          ->ArgName("batch")
+          ->ArgName("mode")
           ->Arg(0)
+          ->Arg(2)
           ->Arg(1)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
