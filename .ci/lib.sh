@@ -7,7 +7,7 @@ BUILD_DIR=${SIGHTLINE_BUILD_DIR:-$ROOT/build}
 LOG_DIR=$BUILD_DIR/logs
 
 # Debian 12 packages the build, tests, benchmarks and reports need (gnuplot-nox: the reports' plots).
-PACKAGES=(cmake ninja-build g++ pkg-config
+PACKAGES=(cmake ninja-build g++ pkg-config ccache
   libcgal-dev libembree-dev libopenmesh-dev libglm-dev libopenimageio-dev libopenexr-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
   libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
@@ -44,6 +44,8 @@ run_logged() {  # run_logged NAME CMD...: quiet unless it fails
 ccache_launcher() {  # prints the CMake flag that uses ccache, when it is installed
   if command -v ccache >/dev/null; then echo "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"; fi
 }
+# Paths under the checkout are hashed relative to it, so a fresh clone elsewhere reuses the cache.
+export CCACHE_BASEDIR=$ROOT CCACHE_NOHASHDIR=1
 
 configure_and_build() {
   if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
