@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fmt/format.h>
 
@@ -11,10 +12,15 @@
 #include <sightline/error.hpp>
 #include <sightline/version.hpp>
 #include "app/usage_error.hpp"
+#include "raster/image_io.hpp"
 
 namespace sightline::app {
 
 int run_cli(int argc, char** argv) {
+  // The environment is the command's to read: packagers (and the test of a missing module) name
+  // the OpenImageIO module to open.
+  if (const char* module = std::getenv("SIGHTLINE_IMAGE_IO_MODULE"); module != nullptr && *module != '\0')
+    raster::set_image_io_module(module);
   CLI::App root{"Sightline: what does a viewer see? Z-buffer, BSP painter and Embree ray caster, checked per pixel."};
   root.name("sightline");
   root.require_subcommand(1);

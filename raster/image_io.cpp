@@ -6,10 +6,11 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cctype>
+#include <cstddef>
 #include <fmt/format.h>
 #include <mutex>
+#include <vector>
 
 #include <sightline/error.hpp>
 
@@ -32,16 +33,52 @@ fs::path own_directory() {
   return error ? fs::path() : self.parent_path();
 }
 
+// The module set_image_io_module chose (empty: look for it). Guarded by module_mutex().
+fs::path& chosen_module() {
+  static fs::path chosen;
+  return chosen;
+}
+
+std::mutex& module_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// The directories the dynamic loader searches for the program (LD_LIBRARY_PATH, its RUNPATH with
+// $ORIGIN expanded: ../lib once installed, the build tree, then the system's), asked of the loader
+// itself. A plain dlopen of a bare name would search the same list, but it takes the list of its
+// caller, and sanitizers' dlopen interceptor makes that their runtime, which has none.
+std::vector<fs::path> loader_search_path() {
+  void* program = dlopen(nullptr, RTLD_NOW);
+  if (program == nullptr) return {};
+  Dl_serinfo size{};
+  if (dlinfo(program, RTLD_DI_SERINFOSIZE, &size) != 0 || size.dls_size < sizeof(Dl_serinfo)) return {};
+  std::vector<std::max_align_t> storage(size.dls_size / sizeof(std::max_align_t) + 1);
+  auto* info = reinterpret_cast<Dl_serinfo*>(storage.data());
+  info->dls_size = size.dls_size;
+  info->dls_cnt = size.dls_cnt;
+  if (dlinfo(program, RTLD_DI_SERINFO, info) != 0) return {};
+  std::vector<fs::path> directories;
+  for (unsigned i = 0; i < info->dls_cnt; ++i) directories.emplace_back(info->dls_serpath[i].dls_name);
+  return directories;
+}
+
 const ImageIoModule* open_module(std::string& failure) {
-  // SIGHTLINE_IMAGE_IO_MODULE names the module to open instead (packagers, and the test of a
-  // missing module); else beside the library (or the statically linked program) first, then
-  // wherever the dynamic loader's search path has one (the program's RUNPATH: ../lib, the build tree).
-  const char* chosen = std::getenv("SIGHTLINE_IMAGE_IO_MODULE");
-  const fs::path beside = chosen != nullptr && *chosen != '\0' ? fs::path(chosen) : own_directory() / detail::kImageIoModuleFile;
+  // The chosen module alone; else beside the library (or the statically linked program) first,
+  // then in the loader's search path of the program.
+  const fs::path& chosen = chosen_module();
+  const fs::path beside = chosen.empty() ? own_directory() / detail::kImageIoModuleFile : chosen;
   void* handle = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    failure = dlerror();
-    if (chosen == nullptr || *chosen == '\0') handle = dlopen(detail::kImageIoModuleFile, RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) failure = dlerror();
+  if (handle == nullptr && chosen.empty()) {
+    for (const fs::path& directory : loader_search_path()) {
+      const fs::path candidate = directory / detail::kImageIoModuleFile;
+      std::error_code missing;
+      if (!fs::exists(candidate, missing)) continue;
+      handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) failure = dlerror();  // there, but it does not load: say why
+      if (handle != nullptr) break;
+    }
   }
   if (handle == nullptr) return nullptr;
   using Entry = const ImageIoModule* (*)();
@@ -61,9 +98,8 @@ const ImageIoModule* open_module(std::string& failure) {
 
 // The module, opened once; Error naming `path` when it cannot be (the next call tries again).
 const ImageIoModule& image_io(const fs::path& path) {
-  static std::mutex mutex;
   static const ImageIoModule* module = nullptr;
-  const std::lock_guard lock(mutex);
+  const std::lock_guard lock(module_mutex());
   if (module == nullptr) {
     std::string failure;
     module = open_module(failure);
@@ -81,6 +117,11 @@ bool is_exr(const fs::path& path) {
 
 }  // namespace
 
+void set_image_io_module(const std::filesystem::path& module) {
+  const std::lock_guard lock(module_mutex());
+  chosen_module() = module;
+}
+
 void write_color_image(const Frame& frame, const fs::path& path) {
   if (frame.color.size() != frame.pixel_count())
     throw Error(ErrorKind::InvalidArgument, path.string(), "the frame has no colour (rendered without it)");
@@ -94,14 +135,14 @@ void write_rgba8_image(int width, int height, const std::vector<Rgba8>& pixels, 
   image_io(path).write_rgba8_image(width, height, pixels, path);
 }
 
-void write_aov_exr(const Frame& frame, const fs::path& path, AovColorFormat color) {
-  detail::write_aov_exr_file(frame, path, color);
+void write_aov_exr(const Frame& frame, const fs::path& path, AovColorFormat color, AovChannels channels) {
+  detail::write_aov_exr_file(frame, path, color, channels);
 }
 
 std::vector<Rgba8> read_rgba8_image(const fs::path& path, int& width, int& height) {
   return image_io(path).read_rgba8_image(path, width, height);
 }
 
-Frame read_aov_exr(const fs::path& path) { return detail::read_aov_exr_file(path); }
+Frame read_aov_exr(const fs::path& path, AovChannels* present) { return detail::read_aov_exr_file(path, present); }
 
 }  // namespace sightline::raster
