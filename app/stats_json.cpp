@@ -31,7 +31,8 @@ nlohmann::json zbuffer_json(const ZBufferStats& s, const RenderOptions& options)
   nlohmann::json j = {{"raster", s.fast_path ? "fast" : "reference"},
                       {"depth_format", raster::depth_format_name(options.depth_format)},
                       {"triangles", primitive_stats_json(s.primitives)},
-                      {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}, {"exact_depth_ties", s.exact_depth_ties}}},
+                      {"pixels", {{"tested", s.pixels_tested}, {"written", s.pixels_written}, {"exact_depth_ties", s.exact_depth_ties},
+                                 {"exact_tie_multiprecision", s.exact_tie_multiprecision}}},
                       {"stages_ms", {{"transform", s.transform_ms}, {"raster", s.raster_ms}, {"resolve", s.resolve_ms}}}};
   if (s.fast_path) {
     j["binning"] = binning_stats_json(s.binning);

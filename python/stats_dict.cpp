@@ -75,6 +75,7 @@ struct DetailDict {
     SL_FIELD(d, s, pixels_tested);
     SL_FIELD(d, s, pixels_written);
     SL_FIELD(d, s, exact_depth_ties);
+    SL_FIELD(d, s, exact_tie_multiprecision);
     SL_FIELD(d, s, fast_path);
     if (s.fast_path) {
       d["binning"] = dict_of(s.binning);

@@ -9,6 +9,7 @@
 // (check/pixel_classifier.hpp). The reference and every tile kernel apply this one rule.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 
 #include <sightline/scene.hpp>
@@ -31,18 +32,35 @@ inline bool within_depth_tie(float a, float b) {
 inline constexpr float kCoarseTieMargin = 1.0f + 0x1p-18f;
 
 // Exact decisions for one frame: the scene's double vertices and the view's pixel-centre rays.
+// Safe to share between threads (each keeps its own memo of coplanar pairs, see candidate_wins).
 class DepthTieResolver {
  public:
-  DepthTieResolver(const Scene& scene, const ViewTransform& view) : scene_(&scene), view_(view) {}
+  DepthTieResolver(const Scene& scene, const ViewTransform& view);
+  DepthTieResolver(const DepthTieResolver&) = delete;
+  DepthTieResolver& operator=(const DepthTieResolver&) = delete;
 
   // True when triangle `candidate` should replace `stored` at pixel (x, y): its plane is nearer
   // along the pixel-centre ray, exactly; when both planes meet the ray at the same point, when
   // candidate < stored. Deterministic: a function of its arguments only.
+  //
+  // Two triangles in exactly one plane tie at every pixel they share and always go to the id rule
+  // (the ray test's determinant is exactly zero, which only multiprecision can show); so a pair is
+  // first tested for coplanarity, exactly and once per thread and frame (three orientations, the
+  // answer memoised), and only pairs in different planes pay the ray test.
   bool candidate_wins(std::uint32_t candidate, std::uint32_t stored, int x, int y) const;
+
+  // True when both triangles are non-degenerate and every vertex of one lies exactly in the
+  // other's plane (memoised per thread for this resolver).
+  bool coplanar(std::uint32_t a, std::uint32_t b) const;
+
+  // Ray tests that needed multiprecision (Mpzf) so far: the cost coplanar pairs no longer pay.
+  std::uint64_t multiprecision_evaluations() const { return multiprecision_.load(std::memory_order_relaxed); }
 
  private:
   const Scene* scene_;
   ViewTransform view_;
+  std::uint64_t serial_;  // tags this resolver's entries in the per-thread memo
+  mutable std::atomic<std::uint64_t> multiprecision_{0};
 };
 
 // The depth test: does sample depth z (1/w, larger is nearer) of triangle `candidate` replace

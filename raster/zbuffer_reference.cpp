@@ -83,6 +83,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
                       return depth_test_wins(z, stored, id, stored_id, x, y, resolver, &s.exact_depth_ties);
                     },
                     s);
+    s.exact_tie_multiprecision = resolver.multiprecision_evaluations();
     s.raster_ms = elapsed_ms(start);
     start = Clock::now();
     inverse_depth_to_linear(inv_w, frame.depth);

@@ -412,6 +412,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   }
   s.resolve_ms = elapsed_ms(start);
   m.collect_stats(grid, s);
+  s.exact_tie_multiprecision = ties.multiprecision_evaluations();
 }
 
 }  // namespace sightline::raster

@@ -82,6 +82,7 @@ struct ZBufferStats {
   std::uint64_t pixels_tested = 0;   // covered samples that reached the depth test
   std::uint64_t pixels_written = 0;  // samples that passed it
   std::uint64_t exact_depth_ties = 0;  // depth tests within float32's tie bound, decided exactly (docs/exactness.md)
+  std::uint64_t exact_tie_multiprecision = 0;  // ... of them, ray tests that needed multiprecision (coplanar pairs never do)
   bool fast_path = false;            // the tiled path ran (else the reference)
   BinningStats binning;              // fast path only
   ClusterStats clusters;             // fast path with clusters only

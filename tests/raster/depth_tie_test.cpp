@@ -3,7 +3,9 @@
 // (every instruction set, one and two threads, bit-identical to the reference) show the front
 // layer in every pixel whose centre it covers away from its edges; exactly coincident duplicates
 // stay ties, won by the smaller id.
+#include <cmath>
 #include <cstring>
+#include <random>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "core/exact_predicates.hpp"
 #include "core/view_transform.hpp"
 #include "raster/depth_tie.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -158,8 +161,12 @@ TEST(DepthTie, StressStacksShowTheFrontLayerAtEveryGapInBothOrders) {
       for (std::size_t c = 0; c < cameras.size(); ++c)
         ties += expect_front_layer_everywhere(s, cameras[c], fmt::format("gap {:g}{} camera {}", gap, reversed ? " reversed" : "", c));
       // Below float32's resolution the exact decision is what keeps the front layer in front.
-      if (gap <= 1e-9) EXPECT_GT(ties, 1000u) << gap;
-      if (gap >= 1e-3) EXPECT_EQ(ties, 0u) << gap;
+      if (gap <= 1e-9) {
+        EXPECT_GT(ties, 1000u) << gap;
+      }
+      if (gap >= 1e-3) {
+        EXPECT_EQ(ties, 0u) << gap;
+      }
     }
 }
 
@@ -198,11 +205,88 @@ TEST(DepthTie, ExactlyCoincidentDuplicatesStayTiesWonByTheSmallerId) {
   }
   EXPECT_GT(first_quad, 1000u);
   EXPECT_GT(stats.exact_depth_ties, 1000u);
+  EXPECT_EQ(stats.exact_tie_multiprecision, 0u);  // every tie is a coplanar pair: no ray test at all
   options.path = RasterPath::Fast;
   for (RasterIsa isa : available_isas()) {
     options.isa = isa;
     EXPECT_TRUE(same_bits(render_zbuffer(scene, camera, options), reference)) << isa_name(isa);
   }
+}
+
+// Triangles with vertices o + s u + t v for small integers s, t: every coordinate is exact in
+// double, so they lie exactly in one (tilted) plane.
+std::vector<V> points_in_plane(std::mt19937& random, int count) {
+  const V o(0.25, -0.5, 2.0), u(1.0, 0.5, -0.25), v(-0.125, 1.0, 0.75);
+  std::uniform_int_distribution<int> st(-64, 64);
+  std::vector<V> points;
+  for (int i = 0; i < count; ++i) points.push_back(o + double(st(random)) * u + double(st(random)) * v);
+  return points;
+}
+
+TEST(DepthTie, CoplanarPairsAreTheExactlyCoplanarOnes) {
+  std::mt19937 random(5);
+  const std::vector<V> plane = points_in_plane(random, 300);
+  std::vector<V> vertices = plane;
+  std::vector<Triangle> triangles;
+  for (std::uint32_t i = 0; i + 2 < 300; i += 3) triangles.push_back({i, i + 1, i + 2});
+  // The same triangles with one vertex moved off the plane by one ulp of its z.
+  const std::uint32_t moved_first = static_cast<std::uint32_t>(triangles.size());
+  for (std::uint32_t i = 0; i + 2 < 300; i += 3) {
+    V off = plane[i];
+    off.z = std::nextafter(off.z, 1e9);
+    vertices.push_back(off);
+    const std::uint32_t n = static_cast<std::uint32_t>(vertices.size()) - 1;
+    triangles.push_back({n, i + 1, i + 2});
+  }
+  Scene scene;
+  sightline::testing::append_mesh(scene, vertices, triangles);
+  const ViewTransform view = make_view_transform(look(V(0.3, 0.2, 9.0), V(0, 0, 2.0)));
+  const DepthTieResolver resolver(scene, view);
+  int coplanar = 0;
+  for (std::uint32_t a = 0; a < moved_first; ++a)
+    for (std::uint32_t b = a + 1; b < moved_first; ++b) {
+      const glm::dvec3 n = glm::cross(vertices[triangles[a][1]] - vertices[triangles[a][0]],
+                                      vertices[triangles[a][2]] - vertices[triangles[a][0]]);
+      const glm::dvec3 m = glm::cross(vertices[triangles[b][1]] - vertices[triangles[b][0]],
+                                      vertices[triangles[b][2]] - vertices[triangles[b][0]]);
+      const bool degenerate = n == glm::dvec3(0.0) || m == glm::dvec3(0.0);
+      EXPECT_EQ(resolver.coplanar(a, b), !degenerate) << a << " " << b;
+      EXPECT_EQ(resolver.coplanar(b, a), resolver.coplanar(a, b));
+      coplanar += resolver.coplanar(a, b);
+    }
+  EXPECT_GT(coplanar, 4000);
+  // One ulp off the plane is another plane; the memo (asked twice) never mixes pairs up.
+  for (int round = 0; round < 2; ++round)
+    for (std::uint32_t a = 0; a < moved_first; ++a) EXPECT_FALSE(resolver.coplanar(a, moved_first + a)) << a;
+}
+
+TEST(DepthTie, TheCoplanarShortcutDecidesAsTheRayTestDoes) {
+  // Random pairs among coplanar, nearly coplanar and crossing triangles, at random pixels: the
+  // resolver's answer is the exact ray test's, whatever the shortcut skipped.
+  std::mt19937 random(9);
+  std::vector<V> vertices = points_in_plane(random, 90);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
+  for (int i = 0; i < 60; ++i) vertices.push_back(V(coordinate(random), coordinate(random), 2.0 + 0.01 * coordinate(random)));
+  std::vector<Triangle> triangles;
+  for (std::uint32_t i = 0; i + 2 < vertices.size(); i += 3) triangles.push_back({i, i + 1, i + 2});
+  Scene scene;
+  sightline::testing::append_mesh(scene, vertices, triangles);
+  const ViewTransform view = make_view_transform(look(V(0.3, 0.2, 9.0), V(0, 0, 2.0)));
+  const DepthTieResolver resolver(scene, view);
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(triangles.size()) - 1);
+  std::uniform_int_distribution<int> px(0, 159), py(0, 89);
+  const auto plane = [&](std::uint32_t id) {
+    return PlanePoints{vertices[triangles[id][0]], vertices[triangles[id][1]], vertices[triangles[id][2]]};
+  };
+  int shortcut = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const std::uint32_t a = pick(random), b = pick(random);
+    const int x = px(random), y = py(random);
+    const int order = nearer_plane_along_pixel_ray(view, x, y, plane(a), plane(b));
+    EXPECT_EQ(resolver.candidate_wins(a, b, x, y), order > 0 || (order == 0 && a < b)) << a << " " << b;
+    shortcut += resolver.coplanar(a, b);
+  }
+  EXPECT_GT(shortcut, 500);
 }
 
 }  // namespace
