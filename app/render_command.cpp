@@ -4,6 +4,7 @@
 //                  [--aa none|grid:N|jitter:N|random:N|halton:N|exact] [--filter box|tent|gaussian]
 //                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fmt/format.h>
 #include <future>
 #include <malloc.h>
@@ -39,6 +40,7 @@ struct RenderArgs {
   std::string camera;
   std::string method = "zbuffer";
   std::string out, aov, stats;
+  std::string aov_channels = "R,G,B,Z,id";
   int repeat = 1;
   int threads = 0;
   std::optional<int> width, height;
@@ -52,6 +54,29 @@ struct RenderArgs {
 };
 
 using bench::median;
+
+// --aov-channels: a comma-separated list of R, G, B (together), Z and id.
+raster::AovChannels parse_aov_channels(const std::string& list) {
+  raster::AovChannels c{false, false, false};
+  int rgb = 0;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, end - start);
+    if (name == "R" || name == "G" || name == "B")
+      ++rgb;
+    else if (name == "Z")
+      c.depth = true;
+    else if (name == "id")
+      c.id = true;
+    else
+      throw UsageError("--aov-channels: unknown channel '" + name + "' (the channels are R, G, B, Z and id)");
+    start = end + 1;
+  }
+  if (rgb != 0 && rgb != 3) throw UsageError("--aov-channels: R, G and B go together");
+  c.color = rgb == 3;
+  return c;
+}
 
 // The anti-aliasing the flags ask for (none when they ask for nothing).
 AntiAliasing aa_of(const RenderArgs& args) {
@@ -73,6 +98,10 @@ void run_render(const RenderArgs& args) {
   apply_environment(options);
   const AntiAliasing aa = aa_of(args);
   const bool antialiased = is_antialiased(aa);
+  const raster::AovChannels aov_channels = parse_aov_channels(args.aov_channels);
+  // Colour is shaded only when an output shows it: --out, the AOV's R,G,B, the wireframe overlay
+  // (ids and depth alone, or --stats alone, skip the resolve).
+  if (args.out.empty() && (args.aov.empty() || !aov_channels.color) && !args.wireframe) options.color = false;
   // A depth format is the z-buffer's storage: refused where it would be silently ignored.
   if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
@@ -130,7 +159,7 @@ void run_render(const RenderArgs& args) {
   const Frame& frame = result.frame;
 
   if (!args.out.empty()) raster::write_color_image(frame, args.out);
-  if (!args.aov.empty()) raster::write_aov_exr(frame, args.aov);
+  if (!args.aov.empty()) raster::write_aov_exr(frame, args.aov, raster::AovColorFormat::Half, aov_channels);
   const double median_ms = median(frame_ms);
   const std::size_t covered = covered_pixels(frame);
   if (!args.stats.empty()) {
@@ -149,6 +178,7 @@ void run_render(const RenderArgs& args) {
     stats["width"] = frame.width;
     stats["height"] = frame.height;
     stats["threads"] = threads;
+    stats["color"] = options.color;  // shaded: only when an output shows it
     stats["repeat"] = args.repeat;
     stats["pixels"]["covered"] = covered;
     if (args.wireframe)
@@ -178,6 +208,10 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--method", args->method, "Renderer")->check(CLI::IsMember(method_names()))->capture_default_str();
   cmd->add_option("--out", args->out, "Colour image (PNG, or any extension OpenImageIO writes)");
   cmd->add_option("--aov", args->aov, "OpenEXR with R,G,B (half), Z (float32 linear depth) and id (uint32)");
+  cmd->add_option("--aov-channels", args->aov_channels,
+                  "The AOV's channels, comma-separated: R,G,B (together), Z, id; without R,G,B (and no --out) no colour "
+                  "is shaded")
+      ->capture_default_str();
   cmd->add_option("--repeat", args->repeat, "Render N times; frame_ms is the median")->check(CLI::Range(1, 100000));
   cmd->add_option("--stats", args->stats, "Write timings and counters as JSON");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));

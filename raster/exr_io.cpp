@@ -19,6 +19,7 @@
 
 #include <sightline/error.hpp>
 
+#include "core/memory_budget.hpp"
 #include "core/output_file.hpp"
 
 namespace sightline::raster::detail {
@@ -77,9 +78,11 @@ void write_linear_exr(const Frame& frame, const fs::path& path) {
   write_exr(path, header, buffer, frame.height);
 }
 
-void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat color) {
+void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat color, AovChannels channels) {
   if (path.extension() != ".exr")
     throw Error(ErrorKind::FileFormat, path.string(), "the AOV output must be an .exr file");
+  if (!channels.color && !channels.depth && !channels.id)
+    throw Error(ErrorKind::InvalidArgument, path.string(), "an AOV file needs at least one of R,G,B, Z and id");
   Imf::Header header = header_for(frame);
   Imf::FrameBuffer buffer;
   // Colour as linear light (OpenEXR writes a channel from a buffer of its own type). A frame
@@ -90,7 +93,7 @@ void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat
   std::vector<glm::vec3> background;
   const void* first = frame.color.data();
   std::size_t stride = sizeof(glm::vec3);
-  if (color == AovColorFormat::Half) {
+  if (channels.color && color == AovColorFormat::Half) {
     halves.resize(3 * frame.pixel_count());
     // On every core: a third of a one-shot 1080p render's EXR write was this loop on one.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frame.pixel_count(), 1 << 15),
@@ -100,26 +103,30 @@ void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat
                       });
     first = halves.data();
     stride = 3 * sizeof(Imath::half);
-  } else if (!has_color) {
+  } else if (channels.color && !has_color) {
     background.assign(frame.pixel_count(), kBackground);
     first = background.data();
   }
   const Imf::PixelType color_type = color == AovColorFormat::Half ? Imf::HALF : Imf::FLOAT;
   const std::size_t channel_bytes = color == AovColorFormat::Half ? sizeof(Imath::half) : sizeof(float);
   const char* names[3] = {"R", "G", "B"};
-  for (int c = 0; c < 3; ++c) {
+  for (int c = 0; c < 3 && channels.color; ++c) {
     header.channels().insert(names[c], Imf::Channel(color_type));
     buffer.insert(names[c], slice(color_type, static_cast<const char*>(first) + static_cast<std::size_t>(c) * channel_bytes, stride,
                                   frame.width));
   }
-  header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
-  buffer.insert("Z", slice(Imf::FLOAT, frame.depth.data(), sizeof(float), frame.width));
-  header.channels().insert("id", Imf::Channel(Imf::UINT));
-  buffer.insert("id", slice(Imf::UINT, frame.id.data(), sizeof(std::uint32_t), frame.width));
+  if (channels.depth) {
+    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    buffer.insert("Z", slice(Imf::FLOAT, frame.depth.data(), sizeof(float), frame.width));
+  }
+  if (channels.id) {
+    header.channels().insert("id", Imf::Channel(Imf::UINT));
+    buffer.insert("id", slice(Imf::UINT, frame.id.data(), sizeof(std::uint32_t), frame.width));
+  }
   write_exr(path, header, buffer, frame.height);
 }
 
-Frame read_aov_exr_file(const fs::path& path) {
+Frame read_aov_exr_file(const fs::path& path, AovChannels* present) {
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
@@ -128,15 +135,18 @@ Frame read_aov_exr_file(const fs::path& path) {
     if (width <= 0 || height <= 0 || width > 1 << 20 || height > 1 << 20 || width * height > (1L << 31))
       throw Error(ErrorKind::FileFormat, path.string(),
                   fmt::format("AOV file has an unusable data window ({} x {})", width, height));
-    const auto channel = [&](const char* name) {
-      const Imf::Channel* c = header.channels().findChannel(name);
-      if (c == nullptr) throw Error(ErrorKind::FileFormat, path.string(), fmt::format("AOV file has no '{}' channel", name));
-      return c;
-    };
-    for (const char* name : {"R", "G", "B", "Z"}) channel(name);
-    if (channel("id")->type != Imf::UINT)
+    const auto has = [&](const char* name) { return header.channels().findChannel(name) != nullptr; };
+    const int color_channels = int(has("R")) + int(has("G")) + int(has("B"));
+    if (color_channels != 0 && color_channels != 3)
+      throw Error(ErrorKind::FileFormat, path.string(), "AOV file has only some of the R, G, B channels");
+    const AovChannels found{color_channels == 3, has("Z"), has("id")};
+    if (!found.color && !found.depth && !found.id)
+      throw Error(ErrorKind::FileFormat, path.string(), "AOV file has none of the channels R, G, B, Z and id");
+    if (found.id && header.channels().findChannel("id")->type != Imf::UINT)
       throw Error(ErrorKind::FileFormat, path.string(), "AOV 'id' channel is not uint32");
-    Frame frame = make_frame(static_cast<int>(width), static_cast<int>(height));
+    if (present) *present = found;
+    MemoryLedger ledger;
+    Frame frame = make_frame(static_cast<int>(width), static_cast<int>(height), ledger, found.color);
     // Slices are addressed by absolute pixel coordinates: shift the base by the window's origin.
     const auto at = [&](const void* first, std::size_t stride) {
       const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(window.min.x) + static_cast<std::ptrdiff_t>(window.min.y) * width;
@@ -145,11 +155,11 @@ Frame read_aov_exr_file(const fs::path& path) {
     Imf::FrameBuffer buffer;
     const std::size_t color_stride = sizeof(glm::vec3);
     const char* names[3] = {"R", "G", "B"};
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < 3 && found.color; ++c)
       buffer.insert(names[c], Imf::Slice(Imf::FLOAT, at(&frame.color[0][c], color_stride), color_stride,
                                          color_stride * static_cast<std::size_t>(width)));
-    buffer.insert("Z", Imf::Slice(Imf::FLOAT, at(frame.depth.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
-    buffer.insert("id", Imf::Slice(Imf::UINT, at(frame.id.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
+    if (found.depth) buffer.insert("Z", Imf::Slice(Imf::FLOAT, at(frame.depth.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
+    if (found.id) buffer.insert("id", Imf::Slice(Imf::UINT, at(frame.id.data(), 4), 4, 4 * static_cast<std::size_t>(width)));
     file.setFrameBuffer(buffer);
     file.readPixels(window.min.y, window.max.y);
     return frame;

@@ -48,12 +48,39 @@ TEST_F(Cli, RenderWritesImageAovAndStats) {
   EXPECT_EQ(stats.at("frame_ms_runs").size(), 3u);
   EXPECT_GT(stats.at("triangles").at("in").get<int>(), 0);
   EXPECT_GT(stats.at("pixels").at("covered").get<int>(), 0);
+  EXPECT_TRUE(stats.at("color").get<bool>());  // the PNG and the AOV's R,G,B show it
   // The AOV holds exactly what the renderer produced.
   const Scene scene = load_scene(kDefaultScene);
   const Frame aov = raster::read_aov_exr(path("f.exr"));
   EXPECT_EQ(aov.width, 960);
   EXPECT_EQ(aov.height, 540);
   EXPECT_EQ(stats.at("pixels").at("covered").get<std::size_t>(), covered_pixels(aov));
+}
+
+TEST_F(Cli, AnAovOfZAndIdAloneHoldsTheSameFrameAndNoColourIsShaded) {
+  const CliResult all = run({"render", kDefaultScene, "--width", "160", "--height", "90", "--aov", path("all.exr")});
+  ASSERT_EQ(all.status, 0) << all.err;
+  const CliResult ids = run({"render", kDefaultScene, "--width", "160", "--height", "90", "--aov", path("ids.exr"),
+                             "--aov-channels", "Z,id", "--stats", path("s.json")});
+  ASSERT_EQ(ids.status, 0) << ids.err;
+  raster::AovChannels present;
+  const Frame z_id = raster::read_aov_exr(path("ids.exr"), &present);
+  EXPECT_FALSE(present.color);
+  EXPECT_TRUE(present.depth && present.id);
+  EXPECT_TRUE(z_id.color.empty());
+  const Frame full = raster::read_aov_exr(path("all.exr"));
+  EXPECT_EQ(z_id.id, full.id);
+  EXPECT_EQ(z_id.depth, full.depth);
+  // Nothing shown needed colour: the resolve did not run.
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+  EXPECT_FALSE(stats.at("color").get<bool>()) << stats.dump();
+  const CliResult depth_only = run({"render", kDefaultScene, "--width", "16", "--height", "9", "--aov", path("z.exr"),
+                                    "--aov-channels", "Z"});
+  ASSERT_EQ(depth_only.status, 0) << depth_only.err;
+  raster::read_aov_exr(path("z.exr"), &present);
+  EXPECT_TRUE(present.depth && !present.id && !present.color);
+  EXPECT_EQ(run({"render", kDefaultScene, "--aov", path("x.exr"), "--aov-channels", "R,Z"}).status, 2);
+  EXPECT_EQ(run({"render", kDefaultScene, "--aov", path("x.exr"), "--aov-channels", "depth"}).status, 2);
 }
 
 TEST_F(Cli, InfoPrintsTheMeshReport) {
