@@ -72,4 +72,14 @@ const BenchScene& bench_scene(const std::string& key) {
   return *it->second;
 }
 
+const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key) {
+  try {
+    return &bench_scene(key);
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::Internal) throw;
+    state.SkipWithError(e.what());
+    return nullptr;
+  }
+}
+
 }  // namespace sightline::bench

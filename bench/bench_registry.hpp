@@ -2,6 +2,7 @@
 // the peers (bench/peers/), so every renderer sees exactly the same triangles and camera.
 #pragma once
 
+#include <benchmark/benchmark.h>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,9 @@ const std::vector<std::string>& throughput_scene_keys();
 // an unknown key, Error(FileIo, ...) for a real mesh when ../shared/meshes is absent. Built on
 // first use, then cached.
 const BenchScene& bench_scene(const std::string& key);
+
+// bench_scene(key), or nullptr with the benchmark skipped naming why (a missing ../shared mesh);
+// an Internal error is rethrown, never skipped.
+const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key);
 
 }  // namespace sightline::bench

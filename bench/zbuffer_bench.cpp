@@ -24,16 +24,6 @@
 namespace sightline::bench {
 namespace {
 
-const BenchScene* scene_or_skip(benchmark::State& state, const std::string& key) {
-  try {
-    return &bench_scene(key);
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::Internal) throw;
-    state.SkipWithError(e.what());
-    return nullptr;
-  }
-}
-
 // The fast path's id + depth frame of `camera`, buffers reused from frame to frame, on
 // state.range(0) threads.
 void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera, bool check_accuracy,
@@ -245,6 +235,7 @@ int main(int argc, char** argv) {
   sightline::bench::register_zbuffer_benchmarks();
   sightline::bench::register_embree_benchmarks();
   sightline::bench::register_llvmpipe_benchmarks();
+  sightline::bench::register_plain_embree_benchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

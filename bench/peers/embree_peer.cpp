@@ -14,14 +14,8 @@ namespace sightline::bench {
 namespace {
 
 void BM_EmbreePackets(benchmark::State& state, const std::string& key) {
-  const BenchScene* b = nullptr;
-  try {
-    b = &bench_scene(key);
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::Internal) throw;
-    state.SkipWithError(e.what());
-    return;
-  }
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   const raycast::RayCaster caster(b->scene);  // BVH build is not timed
   RayCastStats stats;

@@ -12,4 +12,8 @@ void register_embree_benchmarks();
 // 32-bit primitive-id colour buffer, both read back every frame.
 void register_llvmpipe_benchmarks();
 
+// embree_plain/<scene>/threads:N: a plain Embree program as a user writes it (its own device,
+// float vertices, rtcIntersect16 over 4x4 packets, coherent, ids and float depth only).
+void register_plain_embree_benchmarks();
+
 }  // namespace sightline::bench

@@ -28,6 +28,7 @@
 
 #include "bench/bench_accuracy.hpp"
 #include "bench/bench_registry.hpp"
+#include "bench/peers/peers.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -163,14 +164,8 @@ void trace(const EmbreeScene& es, const PixelRays& cam, int width, int height, s
 }
 
 void BM_EmbreePlain(benchmark::State& state, const std::string& key) {
-  const BenchScene* b = nullptr;
-  try {
-    b = &bench_scene(key);
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::Internal) throw;
-    state.SkipWithError(e.what());
-    return;
-  }
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   EmbreeScene es;
   if (const std::string error = build(b->scene, es); !error.empty()) {
@@ -202,6 +197,8 @@ void BM_EmbreePlain(benchmark::State& state, const std::string& key) {
   state.SetLabel(b->name);
 }
 
+}  // namespace
+
 // embree_plain/<scene>/threads:N on the scenes and thread counts of embree_packets.
 void register_plain_embree_benchmarks() {
   for (const std::string& key : comparison_scene_keys())
@@ -213,8 +210,4 @@ void register_plain_embree_benchmarks() {
           ->UseRealTime();
 }
 
-// Registered when the program starts (as BENCHMARK() does), so zbuffer_bench's main needs no hook.
-[[maybe_unused]] const bool registered = (register_plain_embree_benchmarks(), true);
-
-}  // namespace
 }  // namespace sightline::bench

@@ -178,8 +178,9 @@ TEST(BuildTree, ConvexSetsKeepTheirClaimsExact) {
     EXPECT_EQ(sides.count, 0u) << scene.source << ": " << sides.first;
     EXPECT_EQ(cover.count, 0u) << scene.source << ": " << cover.first;
     // Rounding leaves some quads of a tessellated sphere a hair concave, and a few of those need cuts.
-    if (scene.source.string().find("dented") == std::string::npos)
+    if (scene.source.string().find("dented") == std::string::npos) {
       EXPECT_LE(tree.fragments.size(), scene.triangles.size() * 101 / 100) << scene.source << ": " << tree.stats.splits << " splits";
+    }
   }
 }
 

@@ -34,7 +34,9 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterOnTheDefaultScene) {
       EXPECT_EQ(m.render_stats.method, m.method);
       // The default scene has a translucent veil: the painter's colour is checked too.
       EXPECT_EQ(m.color.has_value(), m.method == Method::Bsp) << method_name(m.method);
-      if (m.color) EXPECT_EQ(m.color->unexplained(), 0u);
+      if (m.color) {
+        EXPECT_EQ(m.color->unexplained(), 0u);
+      }
     }
   }
 }

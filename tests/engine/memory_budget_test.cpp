@@ -5,6 +5,7 @@
 #include <sightline/renderer.hpp>
 
 #include <functional>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sightline/checker.hpp>
@@ -140,7 +141,7 @@ TEST(MemoryBudget, ManyViewsCountWhatTheyKeep) {
   const Checker checker(renderer);
   // Each 640x480 view renders within 10 MiB; sixteen views' per-pixel classes (3 methods) do not.
   std::vector<std::pair<std::string, Camera>> views;
-  for (int k = 0; k < 16; ++k) views.emplace_back("v" + std::to_string(k), default_camera("main", 640, 480));
+  for (int k = 0; k < 16; ++k) views.emplace_back(fmt::format("v{}", k), default_camera("main", 640, 480));
   CheckOptions options;
   options.render.memory_budget_bytes = 10 << 20;
   const std::vector<Method> methods{Method::ZBuffer, Method::Scanline, Method::Warnock};
