@@ -52,7 +52,10 @@ add_library(sightline_image_io MODULE image_io_oiio.cpp ../core/composite.cpp ..
 set_target_properties(sightline_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(sightline_image_io PRIVATE sightline_build_settings glm::glm fmt::fmt TBB::tbb PkgConfig::OIIO)
 # Every symbol it needs is linked in (else dlopen would fail at the first PNG, not the build).
-target_link_options(sightline_image_io PRIVATE -Wl,--no-undefined)
+# Not under the sanitizers: clang leaves their runtime out of shared objects (the program has it).
+if(NOT SIGHTLINE_SANITIZE AND NOT SIGHTLINE_FUZZ)
+  target_link_options(sightline_image_io PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(sightline_image_io PROPERTIES
   OUTPUT_NAME sightline_image_io
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
