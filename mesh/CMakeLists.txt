@@ -2,6 +2,14 @@
 # JSON, reports.
 sightline_layer(mesh
   SOURCES
+    camera_files/calibrated_camera.cpp
+    camera_files/colmap_binary.cpp
+    camera_files/colmap_camera_models.cpp
+    camera_files/colmap_model.cpp
+    camera_files/colmap_text.cpp
+    camera_files/nerfstudio_transforms.cpp
+    camera_files/open3d_camera.cpp
+    camera_files/read_camera_file.cpp
     camera_fit.cpp
     camera_json.cpp
     generated_scenes.cpp

@@ -11,6 +11,7 @@
 #include <sightline/bounds.hpp>
 #include <sightline/bsp.hpp>
 #include <sightline/camera.hpp>
+#include <sightline/camera_files.hpp>
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
 #include <sightline/frame.hpp>

@@ -1,0 +1,42 @@
+// Camera files that reconstruction and capture pipelines write, read as Sightline cameras.
+//
+// Formats (detected from the path and the content, never from a flag):
+// - COLMAP sparse model: a folder holding cameras.bin + images.bin or cameras.txt + images.txt (the
+//   binary pair first, as COLMAP reads them), or the path of one of those four files (its sibling is
+//   read). Models SIMPLE_PINHOLE and PINHOLE, and SIMPLE_RADIAL, RADIAL, OPENCV and FULL_OPENCV
+//   when all their distortion coefficients are zero. One camera per image, named by the image's
+//   name; K in COLMAP's convention, PixelCenters::Half.
+// - nerfstudio / instant-ngp transforms.json: fl_x, fl_y, cx, cy, w, h at the top level or per frame
+//   (a frame's value wins), camera_angle_x / camera_angle_y (radians, instant-ngp) where fl_x / fl_y
+//   are absent, camera_model PINHOLE / OPENCV / ..., transform_matrix (camera to world, OpenGL
+//   axes), and applied_transform undone (see mesh/camera_files/nerfstudio_transforms.cpp). One camera
+//   per frame, named by its file_path; PixelCenters::Half.
+// - Open3D PinholeCameraParameters JSON (one camera, named by the file's stem) and
+//   PinholeCameraTrajectory JSON (cameras named "0", "1", ... in order); PixelCenters::Integer.
+// - Sightline's own camera JSON (it has "eye"): one camera named by the file's stem, as
+//   load_scene reads a scene's cameras (size and clip planes only when the file gives them).
+// Fisheye models (COLMAP OPENCV_FISHEYE and the other *FISHEYE models, nerfstudio OPENCV_FISHEYE)
+// are refused even with zero coefficients: they map angle to radius (r = f theta), not a pinhole.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <sightline/export.hpp>
+#include <sightline/scene.hpp>
+
+namespace sightline {
+
+// Every camera `path` holds, in file order. Each calibrated camera (COLMAP, transforms.json,
+// Open3D) has has_size = true, has_clip = false (clip planes come from the scene: scene_camera)
+// and a `pinhole` K; its near/far are placeholders (0.01, 100). Throws Error(FileIo, path, ...)
+// when a file cannot be found or read, and Error(FileFormat, "<file>" or "<file>: image '<name>'"
+// (or frame / camera), ...) for anything malformed: unknown or unsupported camera models, lens
+// distortion ("camera model OPENCV with k1 = 0.1: lens distortion is not supported yet"),
+// truncated or oversized binary records (naming the record and byte offset), missing keys, images
+// that name a missing camera, duplicate names, non-positive or non-finite focal lengths, poses
+// whose rotation is not a rotation, and what validate_camera refuses (such as an image side
+// outside [1, kMaxImageSide]).
+SL_API std::vector<NamedCamera> read_camera_file(const std::filesystem::path& path);
+
+}  // namespace sightline

@@ -1,0 +1,165 @@
+// nerfstudio / instant-ngp transforms.json: one pinhole camera per frame.
+//
+// What the projects' sources say:
+// - transform_matrix is camera to world in OpenGL axes (nerfstudio process_data/colmap_utils.py,
+//   colmap_to_json: "Convert from COLMAP's camera coordinate system (OpenCV) to ours (OpenGL)",
+//   c2w[0:3, 1:3] *= -1).
+// - applied_transform: the same colmap_to_json, unless keep_original_world_coordinate, also
+//   permutes and negates the world's rows (c2w = c2w[[0, 2, 1, 3], :]; c2w[2, :] *= -1) and
+//   writes that 3x4 matrix A as "applied_transform". nerfstudio_dataparser.py: "applied_transform
+//   contains the transformation to saved coordinates from original data coordinates". So saved =
+//   A original, and the original world's pose is inverse(A) * transform_matrix, which is what is
+//   returned: the cameras sit in the world of the model the file was made from (COLMAP's).
+//   "applied_scale" other than 1 is refused: nerfstudio multiplies its own scale by it without
+//   stating which coordinates it was applied to.
+// - Intrinsics: fl_x, fl_y, cx, cy, w, h at the top level unless a frame has its own
+//   (nerfstudio_dataparser.py, "fx_fixed = 'fl_x' in meta"); instant-ngp's camera_angle_x /
+//   camera_angle_y (radians) give f = 0.5 w / tan(angle / 2), one axis standing in for the other
+//   when only one is given, and a missing cx, cy is the image centre (src/nerf_loader.cu,
+//   read_focal_length and principal_point = 0.5).
+// - Pixel centres: nerfstudio's Cameras.get_image_coords(pixel_offset=0.5) puts the top-left
+//   pixel's centre at (0.5, 0.5), and colmap_to_json copies COLMAP's cx, cy unchanged:
+//   PixelCenters::Half.
+// - camera_model OPENCV_FISHEYE is nerfstudio's CameraType.FISHEYE (theta = |xy|, equidistant):
+//   not a pinhole even with k1..k4 = 0, so refused.
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/matrix.hpp>
+#include <numbers>
+#include <optional>
+#include <set>
+
+#include <sightline/error.hpp>
+
+#include "mesh/camera_files/camera_files_p.hpp"
+
+namespace sightline::camera_files {
+namespace {
+
+// camera_model values (nerfstudio cameras.py, CAMERA_MODEL_TO_TYPE) whose projection is a pinhole
+// once the distortion coefficients are zero.
+bool is_perspective_model(const std::string& model) {
+  return model == "PINHOLE" || model == "SIMPLE_PINHOLE" || model == "OPENCV" || model == "SIMPLE_RADIAL" ||
+         model == "RADIAL";
+}
+
+// A matrix written as rows: 4 rows of 4 numbers, or 3 rows (the last one [0, 0, 0, 1] implied)
+// when `allow_3x4`. The bottom row must be [0, 0, 0, 1].
+glm::dmat4 matrix_of_rows(const JsonField& field, bool allow_3x4) {
+  field.expect_array();
+  if (field.size() != 4 && !(allow_3x4 && field.size() == 3))
+    field.fail(fmt::format("expected {}4 rows of 4 numbers, got {} rows", allow_3x4 ? "3 or " : "", field.size()));
+  glm::dmat4 m(1.0);  // column-major: m[column][row]
+  for (int r = 0; r < static_cast<int>(field.size()); ++r) {
+    const JsonField row = field.at(static_cast<std::size_t>(r));
+    row.expect_array();
+    if (row.size() != 4) row.fail(fmt::format("expected 4 numbers, got {}", row.size()));
+    for (int c = 0; c < 4; ++c) m[c][r] = row.at(static_cast<std::size_t>(c)).number();
+  }
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    field.fail(fmt::format("the last row must be [0, 0, 0, 1], got [{}, {}, {}, {}]", m[0][3], m[1][3], m[2][3],
+                           m[3][3]));
+  return m;
+}
+
+// inverse(applied_transform), or the identity when there is none.
+glm::dmat4 original_from_saved(const JsonField& root) {
+  if (root.has("applied_scale") && root["applied_scale"].number() != 1.0)
+    root["applied_scale"].fail("an applied_scale other than 1 is not supported yet");
+  if (!root.has("applied_transform")) return glm::dmat4(1.0);
+  const JsonField field = root["applied_transform"];
+  const glm::dmat4 applied = matrix_of_rows(field, true);
+  const double det = glm::determinant(glm::dmat3(applied));
+  if (!(std::abs(det) > 1e-12)) field.fail(fmt::format("the matrix is singular (determinant {})", det));
+  return glm::inverse(applied);
+}
+
+// One frame's fields: its own value of a key, else the top level's.
+class FrameFields {
+ public:
+  FrameFields(const JsonField& frame, const JsonField& root) : frame_(frame), root_(root) {}
+
+  std::optional<JsonField> find(std::string_view key) const {
+    if (frame_.has(key)) return frame_[key];
+    if (root_.has(key)) return root_[key];
+    return std::nullopt;
+  }
+  const JsonField& frame() const { return frame_; }
+
+ private:
+  JsonField frame_, root_;
+};
+
+// A focal length from fl_<axis>, or from camera_angle_<axis> (radians) across `side` pixels.
+std::optional<double> focal_length(const FrameFields& fields, const char* axis, int side) {
+  if (const auto fl = fields.find(fmt::format("fl_{}", axis))) return fl->number();
+  if (const auto angle = fields.find(fmt::format("camera_angle_{}", axis))) {
+    const double a = angle->number();
+    if (!(a > 0.0 && a < std::numbers::pi)) angle->fail(fmt::format("{} is outside (0, pi) radians", a));
+    return 0.5 * side / std::tan(0.5 * a);
+  }
+  return std::nullopt;
+}
+
+// The pinhole of one frame; refuses non-pinhole models and lens distortion.
+Pinhole frame_pinhole(const FrameFields& fields, int width, int height) {
+  std::optional<std::string> model;
+  if (const auto m = fields.find("camera_model")) {
+    model = m->string();
+    if (!is_perspective_model(*model))
+      m->fail(fmt::format("camera model {} is {}: not supported yet", *model,
+                          *model == "OPENCV_FISHEYE" ? "a fisheye (theta = |xy|), not a pinhole, even with k1..k4 = 0"
+                                                     : "not a pinhole model"));
+  }
+  for (const char* key : {"k1", "k2", "k3", "k4", "p1", "p2"}) {
+    const auto value = fields.find(key);
+    if (value && value->number() != 0.0)
+      value->fail(fmt::format("{}{} = {}: lens distortion is not supported yet",
+                              model ? fmt::format("camera model {} with ", *model) : std::string(), key,
+                              value->number()));
+  }
+  const std::optional<double> fx = focal_length(fields, "x", width), fy = focal_length(fields, "y", height);
+  if (!fx && !fy) fields.frame().fail("no focal length: expected fl_x and fl_y, or camera_angle_x");
+  Pinhole k;
+  k.fx = fx.value_or(fy.value_or(0.0));
+  k.fy = fy.value_or(k.fx);
+  const auto cx = fields.find("cx"), cy = fields.find("cy");
+  k.cx = cx ? cx->number() : 0.5 * width;
+  k.cy = cy ? cy->number() : 0.5 * height;
+  k.pixel_centers = PixelCenters::Half;
+  return k;
+}
+
+}  // namespace
+
+bool is_nerfstudio_transforms(const Json& json) { return json.is_object() && json.contains("frames"); }
+
+std::vector<NamedCamera> read_nerfstudio_transforms(const Json& json, const std::string& subject) {
+  const JsonField root(json, "", subject);
+  const glm::dmat4 original = original_from_saved(root);
+  const JsonField frames = root.required("frames");
+  frames.expect_array();
+
+  std::vector<NamedCamera> cameras;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const JsonField unnamed = frames.at(i);
+    if (!unnamed.json().is_object()) unnamed.fail("expected an object");
+    const std::string name = unnamed.required("file_path").string();
+    // Errors from here on name the frame as well as its JSON path.
+    const std::string frame_subject = item_subject(subject, "frame", name);
+    const FrameFields fields(JsonField(unnamed.json(), unnamed.path(), frame_subject),
+                             JsonField(json, "", frame_subject));
+    if (!names.insert(name).second) fields.frame().fail("a second frame with this file_path");
+
+    const auto w = fields.find("w"), h = fields.find("h");
+    if (!w || !h) fields.frame().fail("no image size: expected w and h (the images themselves are not read)");
+    const int width = w->integer(), height = h->integer();
+    const Pinhole k = frame_pinhole(fields, width, height);
+    const glm::dmat4 saved = matrix_of_rows(fields.frame().required("transform_matrix"), true);
+    cameras.push_back(posed_camera(frame_subject, name, original * saved, k, width, height));
+  }
+  return cameras;
+}
+
+}  // namespace sightline::camera_files
