@@ -1,6 +1,12 @@
 sightline_test_executable(mesh
   SOURCES
     bad_input_test.cpp
+    camera_files/camera_files_agreement_test.cpp
+    camera_files/colmap_model_test.cpp
+    camera_files/colmap_program_test.cpp
+    camera_files/nerfstudio_transforms_test.cpp
+    camera_files/open3d_camera_test.cpp
+    camera_files/read_camera_file_test.cpp
     camera_json_test.cpp
     camera_test.cpp
     corrupt_input_test.cpp
