@@ -13,8 +13,9 @@
 //   per frame, named by its file_path; PixelCenters::Half.
 // - Open3D PinholeCameraParameters JSON (one camera, named by the file's stem) and
 //   PinholeCameraTrajectory JSON (cameras named "0", "1", ... in order); PixelCenters::Integer.
-// - Sightline's own camera JSON (it has "eye"): one camera named by the file's stem, as
-//   load_scene reads a scene's cameras (size and clip planes only when the file gives them).
+// - Sightline's own camera JSON (it has "eye", "world_to_camera" or "camera_to_world"): one camera
+//   named by the file's stem, as load_scene reads a scene's cameras (size and clip planes only
+//   when the file gives them).
 // Fisheye models (COLMAP OPENCV_FISHEYE and the other *FISHEYE models, nerfstudio OPENCV_FISHEYE)
 // are refused even with zero coefficients: they map angle to radius (r = f theta), not a pinhole.
 #pragma once

@@ -28,10 +28,13 @@ std::vector<NamedCamera> read_json_camera_file(const fs::path& path) {
   const std::string stem = path.stem().string();
   if (camera_files::is_open3d_camera(json)) return camera_files::read_open3d_camera(json, subject, stem);
   if (camera_files::is_nerfstudio_transforms(json)) return camera_files::read_nerfstudio_transforms(json, subject);
-  if (json.contains("eye")) return {NamedCamera{stem, parse_camera_json(text, subject)}};
+  // Sightline's camera JSON states its pose as eye / target or as one matrix (camera_json.hpp).
+  if (json.contains("eye") || json.contains("world_to_camera") || json.contains("camera_to_world"))
+    return {NamedCamera{stem, parse_camera_json(text, subject)}};
   throw Error(ErrorKind::FileFormat, subject,
               "not a camera file this reader knows: expected \"frames\" (transforms.json), \"class_name\" "
-              "PinholeCameraParameters or PinholeCameraTrajectory (Open3D), or \"eye\" (Sightline camera JSON)");
+              "PinholeCameraParameters or PinholeCameraTrajectory (Open3D), or \"eye\", \"world_to_camera\" or "
+              "\"camera_to_world\" (Sightline camera JSON)");
 }
 
 }  // namespace
