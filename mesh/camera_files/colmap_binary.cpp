@@ -5,8 +5,9 @@
 //   images.bin:  uint64 count, then per image uint32 id, double qw qx qy qz tx ty tz, uint32 camera
 //                id, the name up to a NUL byte, uint64 point count, then per point double x, y and
 //                uint64 point3D id.
-// Every count is checked against the bytes left before anything is sized by it, so a corrupt
-// header costs an error, never a huge allocation.
+// Every count is checked against the bytes left before it is trusted, and nothing is sized by a
+// count: vectors grow with the records actually read, so a corrupt header costs an error, never a
+// huge allocation.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -105,7 +106,6 @@ std::vector<ColmapCamera> parse_colmap_cameras_binary(std::string_view bytes, co
   BinaryReader in(bytes, subject, "camera");
   const std::uint64_t count = in.count(kMinCameraRecord);
   std::vector<ColmapCamera> cameras;
-  cameras.reserve(static_cast<std::size_t>(count));  // bounded by the file size above
   std::set<std::uint32_t> ids;
   for (std::uint64_t i = 0; i < count; ++i) {
     in.start_record(i);
@@ -130,7 +130,6 @@ std::vector<ColmapImage> parse_colmap_images_binary(std::string_view bytes, cons
   BinaryReader in(bytes, subject, "image");
   const std::uint64_t count = in.count(kMinImageRecord);
   std::vector<ColmapImage> images;
-  images.reserve(static_cast<std::size_t>(count));  // bounded by the file size above
   std::set<std::uint32_t> ids;
   for (std::uint64_t i = 0; i < count; ++i) {
     in.start_record(i);

@@ -31,7 +31,7 @@ class Lines {
   explicit Lines(std::string_view text) : text_(text) {}
 
   std::optional<std::string_view> next() {
-    if (pos_ > text_.size() || (pos_ == text_.size() && number_ > 0)) return std::nullopt;
+    if (pos_ >= text_.size()) return std::nullopt;  // a final newline ends the last line, it starts none
     const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
     const std::string_view line = text_.substr(pos_, end - pos_);
     pos_ = end + 1;
