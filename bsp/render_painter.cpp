@@ -37,10 +37,12 @@ struct ChordTest {
 // t on either side of the cut computes bit-identical values.
 ChordTest chord_test(const Chord& chord, bool front, double sigma, const ViewTransform& view) {
   const glm::dvec3 n = glm::cross(chord.point - view.eye, chord.direction) * -sigma;
-  // d(px, py) = forward + right * u / scale_x + up * v / scale_y, u = 2 px / W - 1, v = 1 - 2 py / H.
+  // d(px, py) = forward + right * (u - shift_x) / scale_x + up * (v - shift_y) / scale_y,
+  // u = 2 px / W - 1, v = 1 - 2 py / H.
   const double along = glm::dot(n, view.forward), across = glm::dot(n, view.right) / view.scale_x,
                upward = glm::dot(n, view.up) / view.scale_y;
-  return {along - across + upward, 2.0 * across / view.width, -2.0 * upward / view.height, front};
+  return {along - across * (1.0 + view.shift_x) + upward * (1.0 - view.shift_y), 2.0 * across / view.width,
+          -2.0 * upward / view.height, front};
 }
 
 // The pixel rectangle a fragment can cover: its corners projected, one pixel of margin (far more

@@ -16,10 +16,10 @@ ViewFrustum make_view_frustum(const Camera& camera) {
   f.planes[0] = glm::dvec4(v.forward, -glm::dot(v.forward, v.eye) - v.near);  // depth >= near
   f.planes[1] = glm::dvec4(-v.forward, glm::dot(v.forward, v.eye) + v.far);   // depth <= far
   // |x_clip| <= w and |y_clip| <= w: the screen edges.
-  f.planes[2] = through_eye(v.forward + v.right * v.scale_x);
-  f.planes[3] = through_eye(v.forward - v.right * v.scale_x);
-  f.planes[4] = through_eye(v.forward + v.up * v.scale_y);
-  f.planes[5] = through_eye(v.forward - v.up * v.scale_y);
+  f.planes[2] = through_eye(v.forward + v.clip_x_axis());
+  f.planes[3] = through_eye(v.forward - v.clip_x_axis());
+  f.planes[4] = through_eye(v.forward + v.clip_y_axis());
+  f.planes[5] = through_eye(v.forward - v.clip_y_axis());
   return f;
 }
 

@@ -13,6 +13,14 @@ bool is_finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite
 
 }  // namespace
 
+const char* pixel_centers_name(PixelCenters centers) { return centers == PixelCenters::Half ? "half" : "integer"; }
+
+std::optional<PixelCenters> pixel_centers_from_name(const std::string& name) {
+  if (name == "integer") return PixelCenters::Integer;
+  if (name == "half") return PixelCenters::Half;
+  return std::nullopt;
+}
+
 void validate_camera(const Camera& camera, const std::string& subject) {
   // Check every value once here, so renderers can trust the camera.
   if (!is_finite(camera.eye) || !is_finite(camera.target) || !is_finite(camera.up))
@@ -26,9 +34,21 @@ void validate_camera(const Camera& camera, const std::string& subject) {
   const double sin_angle = glm::length(glm::cross(view / view_length, camera.up / up_length));
   if (sin_angle < 1e-9)
     throw Error(ErrorKind::InvalidArgument, subject, "camera up vector is parallel to the view direction");
-  if (!std::isfinite(camera.fov_y_deg) || camera.fov_y_deg <= 0.0 || camera.fov_y_deg >= 180.0)
+  if (camera.pinhole) {
+    const Pinhole& k = *camera.pinhole;
+    if (!std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("K has a non-finite entry (fx {}, fy {}, cx {}, cy {})", k.fx, k.fy, k.cx, k.cy));
+    // Below 1e-6 of the image side the field of view exceeds 179.9999 degrees and the pixel rays'
+    // sideways components (side / f) stop being numbers a renderer can use.
+    if (!(k.fx > 1e-6 * camera.width) || !(k.fy > 1e-6 * camera.height))
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("fx and fy must be positive and above 1e-6 of the image's width and height, got {} and {}",
+                              k.fx, k.fy));
+  } else if (!std::isfinite(camera.fov_y_deg) || camera.fov_y_deg <= 0.0 || camera.fov_y_deg >= 180.0) {
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("fov_y_deg must be in (0, 180), got {}", camera.fov_y_deg));
+  }
   if (!std::isfinite(camera.near) || camera.near <= 0.0)
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("near must be > 0, got {}", camera.near));
   if (!std::isfinite(camera.far) || camera.far <= camera.near)

@@ -251,9 +251,12 @@ namespace {
 template <class NT>
 int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
   // dir = forward K + right cx + up cy: the pixel-centre ray times W H scale_x scale_y (> 0), exact.
+  // (ndc_x - shift_x) W = 2 x + 1 - W (1 + shift_x), (ndc_y - shift_y) H = H - 2 y - 1 - H shift_y.
   const NT sx(view.scale_x), sy(view.scale_y), w(static_cast<double>(view.width)), h(static_cast<double>(view.height));
-  const NT cx = NT(static_cast<double>(2 * x + 1 - view.width)) * sy * h;
-  const NT cy = NT(static_cast<double>(view.height - 2 * y - 1)) * sx * w;
+  const NT cx = view.shift_x == 0.0 ? NT(static_cast<double>(2 * x + 1 - view.width)) * sy * h
+                                    : (NT(static_cast<double>(2 * x + 1)) - w * (NT(1.0) + NT(view.shift_x))) * sy * h;
+  const NT cy = view.shift_y == 0.0 ? NT(static_cast<double>(view.height - 2 * y - 1)) * sx * w
+                                    : (NT(static_cast<double>(view.height - 2 * y - 1)) - h * NT(view.shift_y)) * sx * w;
   const NT k = sx * sy * w * h;
   const Vec<NT> dir = add(scale(vec<NT>(view.forward), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy)));
   const Vec<NT> eye = vec<NT>(view.eye);
@@ -328,23 +331,25 @@ int sign(const Q& v) { return sign_of(v); }
 // The exact camera: eye, basis and the pixel-centre ray direction.
 struct ExactView {
   QVec eye, right, up, forward;
-  Q scale_x, scale_y, half_width, half_height, near, far;
+  Q scale_x, scale_y, shift_x, shift_y, half_width, half_height, near, far;
 
   explicit ExactView(const ViewTransform& v)
       : eye(q(v.eye)), right(q(v.right)), up(q(v.up)), forward(q(v.forward)), scale_x(v.scale_x),
-        scale_y(v.scale_y), half_width(Q(v.width) / 2), half_height(Q(v.height) / 2), near(v.near), far(v.far) {}
+        scale_y(v.scale_y), shift_x(v.shift_x), shift_y(v.shift_y), half_width(Q(v.width) / 2),
+        half_height(Q(v.height) / 2), near(v.near), far(v.far) {}
 
   QVec ray_direction(int x, int y) const {
     const Q ndc_x = (Q(2 * x + 1) / 2) / half_width - 1;
     const Q ndc_y = 1 - (Q(2 * y + 1) / 2) / half_height;
-    return add(forward, add(scale(right, Q(ndc_x / scale_x)), scale(up, Q(ndc_y / scale_y))));
+    return add(forward, add(scale(right, Q((ndc_x - shift_x) / scale_x)), scale(up, Q((ndc_y - shift_y) / scale_y))));
   }
   Q depth(const QVec& p) const { return dot(sub(p, eye), forward); }
   // Screen position in pixels (x right, y down from the top-left corner). Precondition: depth > 0.
   std::array<Q, 2> project(const QVec& p) const {
     const QVec v = sub(p, eye);
     const Q w = dot(v, forward);
-    return {(dot(v, right) * scale_x / w + 1) * half_width, (1 - dot(v, up) * scale_y / w) * half_height};
+    return {(dot(v, right) * scale_x / w + shift_x + 1) * half_width,
+            (1 - dot(v, up) * scale_y / w - shift_y) * half_height};
   }
 };
 

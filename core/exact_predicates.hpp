@@ -5,7 +5,8 @@
 //
 // Every input double is taken as the exact rational it represents: vertices, and the camera's
 // eye, basis vectors and projection scales as ViewTransform holds them. The ray through pixel
-// (x, y) is eye + t * d with d = forward + right * ndc_x / scale_x + up * ndc_y / scale_y, exactly.
+// (x, y) is eye + t * d with d = forward + right * (ndc_x - shift_x) / scale_x +
+// up * (ndc_y - shift_y) / scale_y, exactly.
 //
 // Side-of-plane tests are filtered: a floating-point evaluation with a proven error bound decides
 // almost every case (in the style of Shewchuk's orient3d "A" bound, 1997); what it cannot separate

@@ -13,10 +13,18 @@ ViewTransform make_view_transform(const Camera& camera) {
   t.forward = glm::normalize(camera.target - camera.eye);
   t.right = glm::normalize(glm::cross(t.forward, camera.up));
   t.up = glm::cross(t.right, t.forward);
-  const double tan_half_fov = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
-  const double aspect = static_cast<double>(camera.width) / static_cast<double>(camera.height);
-  t.scale_y = 1.0 / tan_half_fov;
-  t.scale_x = 1.0 / (tan_half_fov * aspect);
+  const double width = camera.width, height = camera.height;
+  if (camera.pinhole) {
+    const Pinhole k = pinhole_of(camera, PixelCenters::Half);
+    t.scale_x = 2.0 * k.fx / width;
+    t.scale_y = 2.0 * k.fy / height;
+    t.shift_x = 2.0 * k.cx / width - 1.0;
+    t.shift_y = 1.0 - 2.0 * k.cy / height;
+  } else {
+    const double tan_half_fov = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
+    t.scale_y = 1.0 / tan_half_fov;
+    t.scale_x = 1.0 / (tan_half_fov * (width / height));
+  }
   t.near = camera.near;
   t.far = camera.far;
   t.width = camera.width;
@@ -28,14 +36,20 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
   // Inverse of the screen mapping in raster/fixed_point.hpp: pixel centre -> NDC -> view.
   const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
   const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
-  return forward + right * (ndc_x / scale_x) + up * (ndc_y / scale_y);
+  return ndc_ray_direction(ndc_x, ndc_y);
 }
 
 glm::dmat4 view_matrix(const Camera& camera) { return glm::lookAt(camera.eye, camera.target, camera.up); }
 
 glm::dmat4 projection_matrix(const Camera& camera) {
-  const double aspect = static_cast<double>(camera.width) / static_cast<double>(camera.height);
-  return glm::perspective(camera.fov_y_deg * std::numbers::pi / 180.0, aspect, camera.near, camera.far);
+  // glm::perspective's, with the principal point's shift in the third column (glFrustum's).
+  const ViewTransform t = make_view_transform(camera);
+  glm::dmat4 m = glm::perspective(2.0 * std::atan(1.0 / t.scale_y), t.scale_y / t.scale_x, camera.near, camera.far);
+  m[0][0] = t.scale_x;
+  m[1][1] = t.scale_y;
+  m[2][0] = -t.shift_x;
+  m[2][1] = -t.shift_y;
+  return m;
 }
 
 }  // namespace sightline

@@ -1,8 +1,8 @@
 // World -> view -> clip -> screen for one Camera, in double precision.
 //
 // The view basis is glm::lookAt's (forward f = normalize(target - eye), right s = normalize(f x up),
-// true up u = s x f); the projection is OpenGL's right-handed perspective, except that clip-space z
-// is not used: Sightline clips and interpolates on w (= linear view depth) directly, which keeps
+// true up u = s x f); the projection is OpenGL's right-handed perspective with an off-centre
+// window (glFrustum's, for a calibrated K's principal point), except that clip-space z is not used: Sightline clips and interpolates on w (= linear view depth) directly, which keeps
 // full precision at every depth (see raster/render_zbuffer.hpp).
 #pragma once
 
@@ -13,7 +13,8 @@
 
 namespace sightline {
 
-// Homogeneous clip-space point without z: x_c = x_v * scale_x, y_c = y_v * scale_y, w = -z_v.
+// Homogeneous clip-space point without z: x_c = x_v * scale_x + shift_x * w,
+// y_c = y_v * scale_y + shift_y * w, w = -z_v. The image is -w <= x_c, y_c <= w.
 struct ClipPoint {
   double x = 0.0, y = 0.0, w = 0.0;
 };
@@ -23,15 +24,28 @@ struct ViewTransform {
   glm::dvec3 right{1.0, 0.0, 0.0};   // view +X in world space
   glm::dvec3 up{0.0, 1.0, 0.0};      // view +Y in world space
   glm::dvec3 forward{0.0, 0.0, -1.0};  // view -Z in world space
-  double scale_x = 1.0;              // 1 / (tan(fov_y / 2) * aspect)
-  double scale_y = 1.0;              // 1 / tan(fov_y / 2)
+  double scale_x = 1.0;              // 1 / (tan(fov_y / 2) * aspect), or 2 fx / width
+  double scale_y = 1.0;              // 1 / tan(fov_y / 2), or 2 fy / height
+  // The principal point's offset from the image centre in NDC (0 for a look-at camera): with cx
+  // and cy in the Half convention, 2 cx / width - 1 and 1 - 2 cy / height.
+  double shift_x = 0.0, shift_y = 0.0;
   double near = 0.01, far = 100.0;
   int width = 1, height = 1;
 
   ClipPoint to_clip(const glm::dvec3& world) const {
     const glm::dvec3 d = world - eye;
-    return {glm::dot(d, right) * scale_x, glm::dot(d, up) * scale_y, glm::dot(d, forward)};
+    const double w = glm::dot(d, forward);
+    return {glm::dot(d, right) * scale_x + shift_x * w, glm::dot(d, up) * scale_y + shift_y * w, w};
   }
+  // The world-space direction of the view ray through NDC position (ndc_x, ndc_y) (x right, y up,
+  // the image is [-1, 1]^2), scaled so its forward component is 1.
+  glm::dvec3 ndc_ray_direction(double ndc_x, double ndc_y) const {
+    return forward + right * ((ndc_x - shift_x) / scale_x) + up * ((ndc_y - shift_y) / scale_y);
+  }
+  // The world vectors a, b with x_c = dot(a, p - eye) and y_c = dot(b, p - eye): the frustum's side
+  // planes are dot(forward +- a, p - eye) >= 0 and dot(forward +- b, p - eye) >= 0.
+  glm::dvec3 clip_x_axis() const { return right * scale_x + forward * shift_x; }
+  glm::dvec3 clip_y_axis() const { return up * scale_y + forward * shift_y; }
   // Linear view depth of a world point.
   double depth_of(const glm::dvec3& world) const { return glm::dot(world - eye, forward); }
   // World-space direction through the centre of pixel (x, y), scaled so its forward component is

@@ -1,5 +1,6 @@
 #include "raster/backface.hpp"
 #include "raster/clip_homogeneous.hpp"
+#include "core/view_transform.hpp"
 
 #include <cmath>
 #include <limits>
@@ -14,9 +15,11 @@ namespace {
 // Distance from the eye to the farthest point of the near-plane rectangle: any point of the near
 // plane inside the frustum is at most this far from the eye.
 double near_rectangle_radius(const Camera& camera) {
-  const double tan_y = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
-  const double tan_x = tan_y * static_cast<double>(camera.width) / static_cast<double>(camera.height);
-  return camera.near * std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y);
+  // The rectangle's corners are at NDC (+-1, +-1); an off-centre principal point moves the farthest.
+  const ViewTransform view = make_view_transform(camera);
+  const double tan_x = (1.0 + std::abs(view.shift_x)) / view.scale_x;
+  const double tan_y = (1.0 + std::abs(view.shift_y)) / view.scale_y;
+  return camera.near * std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y) * (1.0 + 1e-12);
 }
 
 // Smallest view depth of the box's eight corners (the box is beyond the near plane when this is).

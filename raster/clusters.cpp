@@ -184,10 +184,10 @@ ViewPlanes view_planes(const ViewTransform& v) {
   p.eye = v.eye;
   // Two pixels beyond the image's edges: no snapped vertex there can reach a pixel centre.
   const double mx = 1.0 + 4.0 / v.width, my = 1.0 + 4.0 / v.height;
-  p.w[0] = v.scale_x * v.right + mx * v.forward;
-  p.w[1] = -v.scale_x * v.right + mx * v.forward;
-  p.w[2] = v.scale_y * v.up + my * v.forward;
-  p.w[3] = -v.scale_y * v.up + my * v.forward;
+  p.w[0] = v.clip_x_axis() + mx * v.forward;
+  p.w[1] = -v.clip_x_axis() + mx * v.forward;
+  p.w[2] = v.clip_y_axis() + my * v.forward;
+  p.w[3] = -v.clip_y_axis() + my * v.forward;
   p.w[4] = v.forward;   // nearer than the near plane
   p.w[5] = -v.forward;  // beyond the far plane
   for (int i = 0; i < 4; ++i) p.b[i] = 0.0;

@@ -230,7 +230,7 @@ bool DepthSorter::behind_over_overlap(const Item& p, const Item& q) {
   const auto inv_w = [&](const Item& item, const Point& ndc) {
     const auto& pl = polygons_[item.polygon].plane;
     const glm::dvec3 n = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
-    const glm::dvec3 d = view_.forward + view_.right * (ndc[0] / view_.scale_x) + view_.up * (ndc[1] / view_.scale_y);
+    const glm::dvec3 d = view_.ndc_ray_direction(ndc[0], ndc[1]);
     return glm::dot(n, d) / glm::dot(n, pl[0] - view_.eye);
   };
   // Touching (equal 1/w, to rounding) counts as behind: either order paints the same there.

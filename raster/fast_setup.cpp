@@ -18,6 +18,8 @@ lanes::ViewConstants view_constants(const PreparedView& p) {
   }
   k.scale_x = p.view.scale_x;
   k.scale_y = p.view.scale_y;
+  k.shift_x = p.view.shift_x;
+  k.shift_y = p.view.shift_y;
   k.near = p.volume.near;
   k.far = p.volume.far;
   k.guard_x = p.volume.guard_x;

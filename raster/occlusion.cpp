@@ -85,8 +85,8 @@ ClusterReach cluster_reach(const Cluster& c, const ViewTransform& v) {
     const glm::dvec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
     const glm::dvec3 d = corner - v.eye;
     w[i] = glm::dot(d, v.forward);
-    x[i] = glm::dot(d, v.right) * v.scale_x;
-    y[i] = glm::dot(d, v.up) * v.scale_y;
+    x[i] = glm::dot(d, v.right) * v.scale_x + v.shift_x * w[i];
+    y[i] = glm::dot(d, v.up) * v.scale_y + v.shift_y * w[i];
     nearest = std::min(nearest, w[i]);
     farthest = std::max(farthest, w[i]);
   }

@@ -242,9 +242,9 @@ inline void transform_lanes(D dx, D dy, D dz, const ViewConstants& k, D& ux, D& 
   dx = dx - k.eye[0];
   dy = dy - k.eye[1];
   dz = dz - k.eye[2];
-  const D x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x;
-  const D y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y;
   const D w = dx * k.forward[0] + dy * k.forward[1] + dz * k.forward[2];
+  const D x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x + k.shift_x * w;
+  const D y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y + k.shift_y * w;
   const auto bit = [](auto outside, int b) { return outside ? L{} + b : L{}; };
   code = bit(w - k.near < 0.0, 1) | bit(k.far - w < 0.0, 2) | bit(k.guard_x * w + x < 0.0, 4) |
          bit(k.guard_x * w - x < 0.0, 8) | bit(k.guard_y * w + y < 0.0, 16) | bit(k.guard_y * w - y < 0.0, 32);

@@ -54,7 +54,7 @@ using SetupFunction = void (*)(SetupLanes& lanes, int count, const Constants& k)
 // unsnapped and snapped (snap_to_fixed) screen positions and 1 / w; zeros elsewhere.
 struct ViewConstants {
   double eye[3], right[3], up[3], forward[3];
-  double scale_x = 1.0, scale_y = 1.0;
+  double scale_x = 1.0, scale_y = 1.0, shift_x = 0.0, shift_y = 0.0;
   double near = 0.01, far = 100.0, guard_x = 1.0, guard_y = 1.0;
   double fixed_per_ndc_x = 1.0, fixed_per_ndc_y = 1.0;
 };

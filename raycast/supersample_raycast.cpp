@@ -19,7 +19,7 @@ constexpr int kBandRows = 16;
 // The ray direction through image position (sx, sy), forward component 1 (t = linear depth).
 glm::dvec3 ray_direction(const ViewTransform& view, double sx, double sy) {
   const double u = 2.0 * sx / view.width - 1.0, v = 1.0 - 2.0 * sy / view.height;
-  return view.forward + view.right * (u / view.scale_x) + view.up * (v / view.scale_y);
+  return view.ndc_ray_direction(u, v);
 }
 
 }  // namespace
