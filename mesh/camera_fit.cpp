@@ -46,8 +46,20 @@ Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_de
 Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::string& subject,
                       std::optional<int> width, std::optional<int> height) {
   Camera camera = spec.camera;
+  const int given_width = camera.width, given_height = camera.height;
   if (width) camera.width = *width;
   if (height) camera.height = *height;
+  if (camera.pinhole && (camera.width != given_width || camera.height != given_height) && camera.width >= 1 &&
+      camera.height >= 1) {
+    // A calibrated K at another resolution: the same image, with pixels of another size. Scaled
+    // in the Half convention, where (0, 0) is the image's corner at every resolution.
+    const double sx = double(camera.width) / given_width, sy = double(camera.height) / given_height;
+    Pinhole k = pinhole_of(spec.camera, PixelCenters::Half);
+    k.fx *= sx, k.cx *= sx, k.fy *= sy, k.cy *= sy;
+    const PixelCenters stated = camera.pinhole->pixel_centers;
+    camera.pinhole = k;
+    camera.pinhole = pinhole_of(camera, stated);
+  }
   if (!spec.has_clip) {
     if (bounds.empty())
       throw Error(ErrorKind::InvalidArgument, subject, "camera has no near/far and the scene is empty");

@@ -1,5 +1,5 @@
 // Scenes as bytes: an explicit little-endian encoding, field by field, with a checksum, for
-// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 1:
+// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 2:
 //   magic "SLSCENE\x1a", u32 version, then the fields of Scene in declaration order (strings as u64
 //   length + bytes, vectors as u64 count + elements), then u64 checksum (ContentHasher) of every
 //   byte before it.
@@ -17,7 +17,7 @@ namespace sightline {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'S', 'C', 'E', 'N', 'E', 0x1a};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: cameras carry an optional calibrated K
 
 class Writer {
  public:
@@ -108,6 +108,11 @@ void write_camera(Writer& w, const CameraSpec& spec) {
   w.u32(static_cast<std::uint32_t>(c.width)), w.u32(static_cast<std::uint32_t>(c.height));
   w.f64(c.near), w.f64(c.far);
   w.u8(spec.has_size), w.u8(spec.has_clip);
+  w.u8(c.pinhole.has_value());
+  if (const auto& k = c.pinhole) {
+    w.f64(k->fx), w.f64(k->fy), w.f64(k->cx), w.f64(k->cy);
+    w.u8(static_cast<std::uint8_t>(k->pixel_centers));
+  }
 }
 
 CameraSpec read_camera(Reader& r) {
@@ -118,6 +123,12 @@ CameraSpec read_camera(Reader& r) {
   c.width = static_cast<int>(r.u32()), c.height = static_cast<int>(r.u32());
   c.near = r.f64(), c.far = r.f64();
   spec.has_size = r.u8() != 0, spec.has_clip = r.u8() != 0;
+  if (r.u8() != 0) {
+    Pinhole k;
+    k.fx = r.f64(), k.fy = r.f64(), k.cx = r.f64(), k.cy = r.f64();
+    k.pixel_centers = r.u8() != 0 ? PixelCenters::Half : PixelCenters::Integer;
+    c.pinhole = k;
+  }
   return spec;
 }
 
@@ -234,7 +245,8 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
     for (const NamedCamera& c : scene.cameras) {
       const Camera& cam = c.spec.camera;
       if (!std::isfinite(cam.eye.x + cam.eye.y + cam.eye.z + cam.target.x + cam.target.y + cam.target.z + cam.up.x +
-                         cam.up.y + cam.up.z + cam.fov_y_deg + cam.near + cam.far))
+                         cam.up.y + cam.up.z + cam.fov_y_deg + cam.near + cam.far) ||
+          (cam.pinhole && !std::isfinite(cam.pinhole->fx + cam.pinhole->fy + cam.pinhole->cx + cam.pinhole->cy)))
         throw Error(ErrorKind::FileFormat, c.name, "camera with a non-finite value");
     }
   } catch (const Error& e) {

@@ -26,6 +26,13 @@ Json camera_json(const Camera& c) {
   j["height"] = c.height;
   j["near"] = c.near;
   j["far"] = c.far;
+  if (const auto& k = c.pinhole) {
+    j["fx"] = k->fx;
+    j["fy"] = k->fy;
+    j["cx"] = k->cx;
+    j["cy"] = k->cy;
+    j["pixel_centers"] = pixel_centers_name(k->pixel_centers);
+  }
   return j;
 }
 
@@ -39,6 +46,15 @@ Camera camera_from(const Json& j) {
   c.height = j.at("height").get<int>();
   c.near = j.at("near").get<double>();
   c.far = j.at("far").get<double>();
+  if (j.contains("fx")) {
+    Pinhole k;
+    k.fx = j.at("fx").get<double>();
+    k.fy = j.at("fy").get<double>();
+    k.cx = j.at("cx").get<double>();
+    k.cy = j.at("cy").get<double>();
+    k.pixel_centers = j.at("pixel_centers").get<std::string>() == "half" ? PixelCenters::Half : PixelCenters::Integer;
+    c.pinhole = k;
+  }
   return c;
 }
 
