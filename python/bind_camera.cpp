@@ -1,6 +1,9 @@
 // sightline.Camera: the one camera every method takes (conventions: sightline/camera.hpp), from
 // look-at parameters, from OpenCV-style intrinsics and extrinsics, or framing a scene.
+#include <cmath>
 #include <string>
+
+#include <glm/matrix.hpp>
 
 #include <pybind11/stl.h>
 
@@ -29,11 +32,68 @@ Camera make_camera(py::handle eye, py::handle target, py::handle up, double fov_
   return c;
 }
 
-Camera from_intrinsics(py::handle k, py::handle extrinsic, int width, int height, double near, double far) {
+PixelCenters centers_from(const std::string& name) {
+  const auto centers = pixel_centers_from_name(name);
+  if (!centers) raise_invalid_argument("pixel_centers", "expected \"integer\" or \"half\", got \"" + name + "\"");
+  return *centers;
+}
+
+// A required argument that follows optional ones in the signature (world_to_camera may be given
+// by its older name instead).
+template <class T>
+T required(const py::object& value, const char* name) {
+  if (value.is_none()) raise_invalid_argument(name, "missing (required)");
+  return value.cast<T>();
+}
+
+Camera from_intrinsics(py::handle k, py::object world_to_camera, py::object width_arg, py::object height_arg,
+                       py::object near_arg, py::object far_arg, const std::string& pixel_centers, py::object extrinsic) {
+  const int width = required<int>(width_arg, "width"), height = required<int>(height_arg, "height");
+  const double near = required<double>(near_arg, "near"), far = required<double>(far_arg, "far");
+  if (world_to_camera.is_none() == extrinsic.is_none())
+    raise_invalid_argument("world_to_camera", world_to_camera.is_none()
+                                                  ? "missing: give world_to_camera (or its older name, extrinsic)"
+                                                  : "given twice, as world_to_camera and as extrinsic");
+  const bool old_name = world_to_camera.is_none();
   CameraIntrinsics intrinsics;
   intrinsics.k = mat3_from(k, "K");
-  intrinsics.world_to_camera = mat4_from(extrinsic, "extrinsic");
+  intrinsics.world_to_camera = old_name ? mat4_from(extrinsic, "extrinsic") : mat4_from(world_to_camera, "world_to_camera");
+  intrinsics.pixel_centers = centers_from(pixel_centers);
   return camera_from_intrinsics(intrinsics, width, height, near, far);
+}
+
+Camera from_pose(py::handle camera_to_world, py::handle k, int width, int height, double near, double far,
+                 const std::string& pixel_centers) {
+  const glm::dmat3 kk = mat3_from(k, "K");
+  if (kk[1][0] != 0.0) raise_invalid_argument("K", "has a skew (K[0][1] != 0); only skew-free pinholes are supported");
+  if (kk[0][1] != 0.0 || kk[0][2] != 0.0 || kk[1][2] != 0.0 || kk[2][2] != 1.0)
+    raise_invalid_argument("K", "must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]");
+  const Pinhole pinhole{kk[0][0], kk[1][1], kk[2][0], kk[2][1], centers_from(pixel_centers)};
+  return camera_from_pose(mat4_from(camera_to_world, "camera_to_world"), pinhole, width, height, near, far);
+}
+
+// The OpenGL camera-to-world pose (x right, y up, looking down -z) of a camera.
+glm::dmat4 camera_to_world_of(const Camera& c) {
+  const glm::dmat4 e = intrinsics_of(c).world_to_camera;
+  const glm::dmat3 rt = glm::transpose(glm::dmat3(e));
+  glm::dmat4 m(1.0);
+  m[0] = glm::dvec4(rt[0], 0.0);
+  m[1] = glm::dvec4(-rt[1], 0.0);
+  m[2] = glm::dvec4(-rt[2], 0.0);
+  m[3] = glm::dvec4(c.eye, 1.0);
+  return m;
+}
+
+py::array_t<double> project(const Camera& c, py::handle points) {
+  const std::vector<glm::dvec3> p = points_from(points, "points");
+  const std::vector<glm::dvec2> uv = project_points(c, p);
+  py::array_t<double> out({static_cast<py::ssize_t>(uv.size()), py::ssize_t{2}});
+  auto view = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    view(i, 0) = uv[i].x;
+    view(i, 1) = uv[i].y;
+  }
+  return out;
 }
 
 std::string vec_text(const glm::dvec3& v) {
@@ -41,23 +101,46 @@ std::string vec_text(const glm::dvec3& v) {
          ", " + py::repr(py::float_(v.z)).cast<std::string>() + ")";
 }
 
-bool same(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y_deg == b.fov_y_deg && a.width == b.width &&
-         a.height == b.height && a.near == b.near && a.far == b.far;
-}
-
 py::tuple state_of(const Camera& c) {
-  return py::make_tuple(to_numpy(c.eye), to_numpy(c.target), to_numpy(c.up), c.fov_y_deg, c.width, c.height, c.near, c.far);
+  py::object k = py::none();
+  if (c.pinhole)
+    k = py::make_tuple(c.pinhole->fx, c.pinhole->fy, c.pinhole->cx, c.pinhole->cy, pixel_centers_name(c.pinhole->pixel_centers));
+  return py::make_tuple(to_numpy(c.eye), to_numpy(c.target), to_numpy(c.up), c.fov_y_deg, c.width, c.height, c.near, c.far,
+                        k);
 }
 
-const char* const kCameraDoc = R"(A pinhole camera looking from `eye` towards `target`.
+Camera camera_of_state(const py::tuple& s) {
+  if (s.size() != 9) raise_invalid_argument("Camera", "bad pickle state");
+  Camera c;
+  c.eye = vec3_from(s[0], "eye");
+  c.target = vec3_from(s[1], "target");
+  c.up = vec3_from(s[2], "up");
+  c.fov_y_deg = s[3].cast<double>();
+  c.width = s[4].cast<int>();
+  c.height = s[5].cast<int>();
+  c.near = s[6].cast<double>();
+  c.far = s[7].cast<double>();
+  if (!s[8].is_none()) {
+    const auto k = s[8].cast<py::tuple>();
+    c.pinhole = Pinhole{k[0].cast<double>(), k[1].cast<double>(), k[2].cast<double>(), k[3].cast<double>(),
+                        centers_from(k[4].cast<std::string>())};
+  }
+  validate_camera(c, "camera");
+  return c;
+}
 
-Right-handed world, glm::lookAt's view space (looks down -Z, +Y up), OpenGL-style perspective with
-vertical field of view `fov_y_deg` and aspect width/height. Pixel (x, y): x right, y down, row 0
-at the top, sampled at its centre. Depth is linear view depth; near/far clip in view depth.
-Raises InvalidArgumentError (a ValueError) when it cannot make an image (eye == target, up
-parallel to the view, fov outside (0, 180), near <= 0, far <= near, a side outside [1, 16384],
-non-finite values).)";
+std::string number_text(double v) { return py::repr(py::float_(v)).cast<std::string>(); }
+
+const char* const kCameraDoc = R"(A pinhole camera: a look-at camera, or a calibrated K with a pose.
+
+Camera(eye, target, ...) looks from `eye` towards `target` with vertical field of view `fov_y_deg`,
+square pixels and the principal point at the image centre. Camera.from_intrinsics and
+Camera.from_pose take a calibrated K (any fx, fy, cx, cy) in either pixel-centre convention:
+"integer" (OpenCV: the top-left pixel's centre is (0, 0)) or "half" (COLMAP, nerfstudio, OpenGL:
+it is (0.5, 0.5)). Pixel (x, y): x right, y down, row 0 at the top, sampled at its centre. Depth is
+linear view depth; near/far clip in view depth. Raises InvalidArgumentError (a ValueError) when it
+cannot make an image (eye == target, up parallel to the view, fov outside (0, 180), fx or fy not
+positive, near <= 0, far <= near, a side outside [1, 16384], non-finite values).)";
 
 }  // namespace
 
@@ -87,12 +170,21 @@ void bind_camera(py::module_& m) {
       .def(py::init(&make_camera), py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0.0, 1.0, 0.0),
            py::arg("fov_y_deg") = 45.0, py::arg("width") = 1024, py::arg("height") = 768, py::arg("near") = 0.01,
            py::arg("far") = 100.0)
-      .def_static("from_intrinsics", &from_intrinsics, py::arg("K"), py::arg("extrinsic"), py::arg("width"),
-                  py::arg("height"), py::arg("near"), py::arg("far"),
-                  "The camera of OpenCV / Open3D intrinsics and extrinsics. K: 3x3 [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] "
-                  "in pixels, (0, 0) the centre of the top-left pixel; extrinsic: 4x4 world-to-camera [R | t] (camera +X "
-                  "right, +Y down, +Z forward). Both numpy row-major, as written. Sightline's pinhole needs fx == fy and "
-                  "(cx, cy) == ((width - 1) / 2, (height - 1) / 2); InvalidArgumentError (a ValueError) names what differs.")
+      .def_static("from_intrinsics", &from_intrinsics, py::arg("K"), py::arg("world_to_camera") = py::none(),
+                  py::arg("width") = py::none(), py::arg("height") = py::none(), py::arg("near") = py::none(),
+                  py::arg("far") = py::none(),
+                  py::arg("pixel_centers") = "integer", py::arg("extrinsic") = py::none(),
+                  "The camera of OpenCV intrinsics and extrinsics. K: 3x3 [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] in "
+                  "pixels (any fx, fy > 0 and principal point; no skew), stated in `pixel_centers`: \"integer\" "
+                  "(OpenCV: (0, 0) is the top-left pixel's centre) or \"half\" (COLMAP: it is (0.5, 0.5)); "
+                  "world_to_camera: 4x4 [R | t] (camera +X right, +Y down, +Z forward), R a rotation. Both numpy "
+                  "row-major, as written. `extrinsic` is world_to_camera's older name. InvalidArgumentError (a "
+                  "ValueError) names what is wrong.")
+      .def_static("from_pose", &from_pose, py::arg("camera_to_world"), py::arg("K"), py::arg("width"), py::arg("height"),
+                  py::arg("near"), py::arg("far"), py::arg("pixel_centers") = "half",
+                  "The camera at an OpenGL camera-to-world pose (x right, y up, looking down -z: nerfstudio, Blender, "
+                  "pyrender), a rigid 4x4 numpy matrix as written, with intrinsics K as in from_intrinsics. Those "
+                  "tools state K with pixel centres at (x + 0.5, y + 0.5), hence the default \"half\".")
       .def_static(
           "framing",
           [](const Scene& scene, int width, int height, double fov_y_deg) { return frame_scene(scene, width, height, fov_y_deg); },
@@ -105,32 +197,58 @@ void bind_camera(py::module_& m) {
             const CameraIntrinsics i = intrinsics_of(c);
             return py::make_tuple(to_numpy(i.k), to_numpy(i.world_to_camera));
           },
-          "(K, extrinsic): the inverse of from_intrinsics, as numpy row-major 3x3 and 4x4 float64 arrays.")
+          "(K, world_to_camera): the inverse of from_intrinsics, as numpy row-major 3x3 and 4x4 float64 arrays, K in "
+          "the camera's pixel_centers convention.")
+      .def_property_readonly(
+          "K", [](const Camera& c) { return to_numpy(intrinsics_of(c).k); },
+          "3x3 float64 K in the camera's pixel_centers convention (a look-at camera's too).")
+      .def_property_readonly(
+          "world_to_camera", [](const Camera& c) { return to_numpy(intrinsics_of(c).world_to_camera); },
+          "4x4 float64 world-to-camera [R | t] in OpenCV axes (x right, y down, z forward).")
+      .def_property_readonly(
+          "camera_to_world", [](const Camera& c) { return to_numpy(camera_to_world_of(c)); },
+          "4x4 float64 camera-to-world pose in OpenGL axes (x right, y up, looking down -z).")
+      .def_property_readonly(
+          "pixel_centers",
+          [](const Camera& c) { return std::string(pixel_centers_name(c.pinhole ? c.pinhole->pixel_centers : PixelCenters::Integer)); },
+          "\"integer\" or \"half\": the convention K is stated in (\"integer\" for look-at cameras).")
+      .def_property_readonly(
+          "calibrated", [](const Camera& c) { return c.pinhole.has_value(); },
+          "True when the camera holds a calibrated K (from_intrinsics, from_pose, camera files), False for look-at.")
+      .def("project", &project, py::arg("points"),
+           "(u, v) pixel positions of world points [N, 3], float64 [N, 2], in the camera's pixel_centers convention: "
+           "what cv2.projectPoints gives with this camera's K and world_to_camera.")
       .def_property_readonly(
           "eye", [](const Camera& c) { return to_numpy(c.eye); }, "Eye position, float64 [3] (a new array).")
       .def_property_readonly(
           "target", [](const Camera& c) { return to_numpy(c.target); }, "Point looked at, float64 [3].")
       .def_property_readonly(
           "up", [](const Camera& c) { return to_numpy(c.up); }, "Up direction, float64 [3].")
-      .def_readonly("fov_y_deg", &Camera::fov_y_deg, "Vertical field of view in degrees.")
+      .def_property_readonly(
+          "fov_y_deg",
+          [](const Camera& c) {
+            return c.pinhole ? 2.0 * std::atan(0.5 * c.height / c.pinhole->fy) * 180.0 / 3.14159265358979323846 : c.fov_y_deg;
+          },
+          "Vertical field of view in degrees (of the whole image height, for a calibrated K).")
       .def_readonly("width", &Camera::width, "Image width in pixels.")
       .def_readonly("height", &Camera::height, "Image height in pixels.")
       .def_readonly("near", &Camera::near, "Near clip plane (view depth).")
       .def_readonly("far", &Camera::far, "Far clip plane (view depth).")
-      .def("__eq__", [](const Camera& a, const Camera& b) { return same(a, b); }, py::is_operator())
+      .def("__eq__", [](const Camera& a, const Camera& b) { return a == b; }, py::is_operator())
       .def("__repr__",
            [](const Camera& c) {
+             const std::string projection =
+                 c.pinhole ? ", fx=" + number_text(c.pinhole->fx) + ", fy=" + number_text(c.pinhole->fy) +
+                                 ", cx=" + number_text(c.pinhole->cx) + ", cy=" + number_text(c.pinhole->cy) +
+                                 ", pixel_centers='" + pixel_centers_name(c.pinhole->pixel_centers) + "'"
+                           : ", fov_y_deg=" + number_text(c.fov_y_deg);
              return "sightline.Camera(eye=" + vec_text(c.eye) + ", target=" + vec_text(c.target) + ", up=" + vec_text(c.up) +
-                    ", fov_y_deg=" + py::repr(py::float_(c.fov_y_deg)).cast<std::string>() + ", width=" +
+                    projection + ", width=" +
                     std::to_string(c.width) + ", height=" + std::to_string(c.height) +
                     ", near=" + py::repr(py::float_(c.near)).cast<std::string>() +
                     ", far=" + py::repr(py::float_(c.far)).cast<std::string>() + ")";
            })
-      .def(py::pickle(&state_of, [](const py::tuple& s) {
-        if (s.size() != 8) raise_invalid_argument("Camera", "bad pickle state");
-        return make_camera(s[0], s[1], s[2], s[3].cast<double>(), s[4].cast<int>(), s[5].cast<int>(), s[6].cast<double>(),
-                           s[7].cast<double>());
-      }));
+      .def(py::pickle(&state_of, &camera_of_state));
   // An __eq__ without __hash__ leaves cameras unhashable, as mutable-looking values should be.
 }
 

@@ -153,11 +153,39 @@ class Camera:
     ) -> None: ...
     @staticmethod
     def from_intrinsics(
-        K: _ArrayLike, extrinsic: _ArrayLike, width: int, height: int, near: float, far: float
+        K: _ArrayLike,
+        world_to_camera: _ArrayLike | None = None,
+        width: int | None = None,
+        height: int | None = None,
+        near: float | None = None,
+        far: float | None = None,
+        pixel_centers: str = "integer",
+        extrinsic: _ArrayLike | None = None,
+    ) -> Camera: ...
+    @staticmethod
+    def from_pose(
+        camera_to_world: _ArrayLike,
+        K: _ArrayLike,
+        width: int,
+        height: int,
+        near: float,
+        far: float,
+        pixel_centers: str = "half",
     ) -> Camera: ...
     @staticmethod
     def framing(scene: Scene, width: int = 1024, height: int = 768, fov_y_deg: float = 45.0) -> Camera: ...
     def intrinsics(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def project(self, points: _ArrayLike) -> npt.NDArray[np.float64]: ...
+    @property
+    def K(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def world_to_camera(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def camera_to_world(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def pixel_centers(self) -> str: ...
+    @property
+    def calibrated(self) -> bool: ...
     @property
     def eye(self) -> npt.NDArray[np.float64]: ...
     @property

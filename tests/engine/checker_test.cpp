@@ -8,6 +8,7 @@
 #include <sightline/renderer.hpp>
 
 #include "tests/engine/test_scenes.hpp"
+#include "tests/support/calibrated_camera.hpp"
 
 namespace sightline {
 namespace {
@@ -39,6 +40,26 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterOnTheDefaultScene) {
       }
     }
   }
+}
+
+TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughCalibratedCameras) {
+  // fx != fy, the principal point off centre, both pixel-centre conventions.
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  int variant = 0;
+  for (const char* name : {"main", "grazing", "inside_sphere"})
+    for (int k = 0; k < 2; ++k, ++variant) {
+      const Camera camera = testing::calibrated_variant(default_camera(name, 240, 135), variant);
+      ASSERT_TRUE(camera.pinhole.has_value());
+      const ViewCheck view = checker.check_view(name, camera, checked_methods());
+      EXPECT_EQ(view.error_pixels(), 0u) << name << " variant " << variant;
+      for (const MethodCheck& m : view.methods) {
+        EXPECT_GT(m.comparison.stats.covered_reference, 0u);
+        if (m.color) {
+          EXPECT_EQ(m.color->unexplained(), 0u) << name << " variant " << variant;
+        }
+      }
+    }
 }
 
 TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {

@@ -2,6 +2,7 @@
 // JSON path, and writing a camera back out.
 #include "mesh/camera_json.hpp"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "tests/mesh/mesh_test_util.hpp"
@@ -93,7 +94,58 @@ TEST(CameraJson, RejectsMissingAndUnknownKeys) {
                        "c.json: missing required key 'eye'");
   SL_EXPECT_ERROR_KIND(
       parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"), ErrorKind::FileFormat,
-      "c.json: unknown top-level key 'fov' (expected eye, target, up, fov_y_deg, width, height, near or far)");
+      "c.json: unknown top-level key 'fov' (expected eye, target, up, world_to_camera, camera_to_world, fov_y_deg, fx, "
+      "fy, cx, cy, pixel_centers, width, height, near or far)");
+}
+
+TEST(CameraJson, ParsesACalibratedKWithItsConventionAndDefaultCentre) {
+  const CameraSpec half = parse_camera_json(
+      R"({"eye":[0,0,5],"target":[0,0,0],"fx":500,"fy":510,"cx":330.25,"cy":200,"pixel_centers":"half","width":640,"height":480})",
+      "c.json");
+  ASSERT_TRUE(half.camera.pinhole.has_value());
+  EXPECT_EQ(*half.camera.pinhole, (Pinhole{500, 510, 330.25, 200, PixelCenters::Half}));
+  // Without cx and cy the principal point is the image centre, in the convention stated.
+  const CameraSpec centred =
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fx":500,"fy":500,"width":640,"height":480})", "c.json");
+  EXPECT_EQ(*centred.camera.pinhole, (Pinhole{500, 500, 319.5, 239.5, PixelCenters::Integer}));
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fx":500,"fy":500})", "c.json"),
+                       ErrorKind::FileFormat, "c.json: fx and fy are in pixels of an image: give width and height with them");
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fx":5,"fy":5,"width":6,"height":4,"pixel_centers":"centre"})", "c.json"),
+      ErrorKind::FileFormat, "c.json: pixel_centers: expected \"integer\" or \"half\", got \"centre\"");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"cx":3})", "c.json"), ErrorKind::FileFormat,
+                       "c.json: cx: given without fx and fy");
+}
+
+TEST(CameraJson, ParsesAPoseMatrixInEitherAxes) {
+  // The OpenCV identity looks down +Z with y down; the OpenGL identity looks down -Z with y up.
+  const CameraSpec cv = parse_camera_json(
+      R"({"world_to_camera":[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"fx":5,"fy":5,"width":8,"height":8})", "c.json");
+  EXPECT_EQ(cv.camera.eye, glm::dvec3(0.0));
+  EXPECT_EQ(glm::normalize(cv.camera.target - cv.camera.eye), glm::dvec3(0, 0, 1));
+  EXPECT_EQ(cv.camera.up, glm::dvec3(0, -1, 0));
+  const CameraSpec gl = parse_camera_json(R"({"camera_to_world":[[1,0,0,2],[0,1,0,3],[0,0,1,4],[0,0,0,1]]})", "c.json");
+  EXPECT_EQ(gl.camera.eye, glm::dvec3(2, 3, 4));
+  EXPECT_NEAR(glm::length(glm::normalize(gl.camera.target - gl.camera.eye) - glm::dvec3(0, 0, -1)), 0.0, 1e-15);
+  EXPECT_EQ(gl.camera.up, glm::dvec3(0, 1, 0));
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"camera_to_world":[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "c.json"),
+                       ErrorKind::FileFormat, "c.json: camera_to_world: camera_to_world's rotation part is not orthonormal");
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,1],"target":[0,0,0],"camera_to_world":[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "c.json"),
+      ErrorKind::FileFormat, "c.json: give one pose: eye and target, world_to_camera, or camera_to_world");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"world_to_camera":[[1,0,0],[0,1,0],[0,0,1]]})", "c.json"),
+                       ErrorKind::FileFormat, "c.json: world_to_camera: expected 4 rows of 4 numbers");
+}
+
+TEST(CameraJson, ACalibratedCameraRoundTripsThroughCameraToJson) {
+  Camera c;
+  c.eye = {0.1, -2.5e-7, 3.0 / 7.0};
+  c.target = {1, 2, 3};
+  c.width = 33;
+  c.height = 21;
+  c.pinhole = Pinhole{40.25, 41.0 / 3.0, 17.125, -2.0, PixelCenters::Half};
+  const CameraSpec back = parse_camera_json(camera_to_json(c), "round trip");
+  EXPECT_EQ(back.camera, c);
 }
 
 TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {

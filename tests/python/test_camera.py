@@ -98,16 +98,52 @@ def test_intrinsics_are_the_inverse_of_from_intrinsics():
     assert back.fov_y_deg == pytest.approx(50.0)
 
 
-def test_intrinsics_sightline_cannot_represent_are_value_errors_saying_why():
+def test_intrinsics_that_are_not_a_pinhole_are_value_errors_saying_why():
     k = np.array([[100.0, 0, 31.5], [0, 100.0, 23.5], [0, 0, 1]])
-    with pytest.raises(ValueError, match="^intrinsics: fx .* differ"):
-        sightline.Camera.from_intrinsics(k * [[1, 1, 1], [1, 1.1, 1], [1, 1, 1]], np.eye(4), 64, 48, 0.1, 10)
-    with pytest.raises(ValueError, match="^intrinsics: the principal point"):
-        sightline.Camera.from_intrinsics(k + [[0, 0, 2], [0, 0, 0], [0, 0, 0]], np.eye(4), 64, 48, 0.1, 10)
+    with pytest.raises(ValueError, match="^intrinsics: K has a skew of 2"):
+        sightline.Camera.from_intrinsics(k + [[0, 2, 0], [0, 0, 0], [0, 0, 0]], np.eye(4), 64, 48, 0.1, 10)
+    with pytest.raises(ValueError, match="^intrinsics: fx and fy must be > 0"):
+        sightline.Camera.from_intrinsics(k * [[1, 1, 1], [1, -1, 1], [1, 1, 1]], np.eye(4), 64, 48, 0.1, 10)
     with pytest.raises(ValueError, match="^intrinsics: .*reflection"):
         sightline.Camera.from_intrinsics(k, np.diag([1.0, 1, -1, 1]), 64, 48, 0.1, 10)
     with pytest.raises(ValueError, match=r"^K: expected an array of shape \[3, 3\], got shape \(2, 2\)$"):
         sightline.Camera.from_intrinsics(np.eye(2), np.eye(4), 64, 48, 0.1, 10)
+    with pytest.raises(ValueError, match='^pixel_centers: expected "integer" or "half", got "middle"'):
+        sightline.Camera.from_intrinsics(k, np.eye(4), 64, 48, 0.1, 10, pixel_centers="middle")
+    with pytest.raises(ValueError, match="^world_to_camera: given twice"):
+        sightline.Camera.from_intrinsics(k, np.eye(4), 64, 48, 0.1, 10, extrinsic=np.eye(4))
+
+
+def test_a_calibrated_k_round_trips_in_its_own_convention():
+    k = np.array([[869.1168824543141, 0, 330.0], [0, 870.8551162192227, 228.25], [0, 0, 1]])
+    pose = np.eye(4)
+    pose[:3, :3] = rotation(12.0, -30.0)
+    pose[:3, 3] = [0.5, -1.0, 4.0]
+    for centers in ("integer", "half"):
+        camera = sightline.Camera.from_intrinsics(k, pose, 640, 480, 0.1, 100.0, pixel_centers=centers)
+        assert camera.calibrated and camera.pixel_centers == centers
+        np.testing.assert_array_equal(camera.K, k)
+        np.testing.assert_allclose(camera.world_to_camera, pose, atol=1e-12)
+        assert pickle.loads(pickle.dumps(camera)) == camera
+    # The keyword `extrinsic` is the older name of world_to_camera.
+    assert sightline.Camera.from_intrinsics(k, extrinsic=pose, width=640, height=480, near=0.1, far=100.0) == (
+        sightline.Camera.from_intrinsics(k, pose, 640, 480, 0.1, 100.0)
+    )
+
+
+def test_from_pose_takes_the_opengl_axes_and_camera_to_world_gives_them_back():
+    k = np.array([[500.0, 0, 320.0], [0, 505.0, 240.0], [0, 0, 1]])
+    c2w = np.eye(4)
+    c2w[:3, :3] = rotation(-25.0, 40.0)
+    c2w[:3, 3] = [1.0, 2.0, 3.0]
+    camera = sightline.Camera.from_pose(c2w, k, 640, 480, 0.1, 100.0)
+    assert camera.pixel_centers == "half"
+    np.testing.assert_allclose(camera.camera_to_world, c2w, atol=1e-12)
+    # OpenGL looks down -z: the forward direction is minus the pose's third column.
+    forward = (camera.target - camera.eye) / np.linalg.norm(camera.target - camera.eye)
+    np.testing.assert_allclose(forward, -c2w[:3, 2], atol=1e-12)
+    flip = np.diag([1.0, -1.0, -1.0])
+    np.testing.assert_allclose(camera.world_to_camera[:3, :3], flip @ c2w[:3, :3].T, atol=1e-12)
 
 
 def test_framing_sees_every_vertex_of_the_scene(default_scene):

@@ -5,6 +5,7 @@
 
 #include <sightline/error.hpp>
 #include "mesh/scene_limits.hpp"
+#include "tests/support/calibrated_camera.hpp"
 
 namespace sightline::stress {
 namespace {
@@ -42,6 +43,20 @@ TEST(StressSuite, EveryFamilyPassesAtEverySeverityForEveryMethod) {
       EXPECT_TRUE(o.bsp_audit.exact()) << o.family << " " << o.severity << ": " << o.bsp_audit.first_violation;
       EXPECT_GT(o.bsp_audit.fragments, 0u) << o.family << " " << o.severity;
     }
+    for (const MethodOutcome& m : o.methods)
+      EXPECT_EQ(m.stats.all().error, 0u) << o.family << " " << o.severity << " " << m.method << ": " << m.first_error << m.failure;
+  }
+}
+
+TEST(StressSuite, EveryFamilyPassesThroughCalibratedCameras) {
+  // The same families seen through cameras with fx != fy and an off-centre principal point.
+  auto cases = make_stress_cases(11, 96);
+  int variant = 0;
+  for (StressCase& c : cases)
+    for (Camera& camera : c.cameras) camera = testing::calibrated_variant(camera, variant++);
+  const auto outcomes = run_stress(std::move(cases), {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock});
+  for (const CaseOutcome& o : outcomes) {
+    EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
     for (const MethodOutcome& m : o.methods)
       EXPECT_EQ(m.stats.all().error, 0u) << o.family << " " << o.severity << " " << m.method << ": " << m.first_error << m.failure;
   }
