@@ -12,7 +12,8 @@ PACKAGES=(cmake ninja-build g++ pkg-config ccache
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
   libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
   gnuplot-nox pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
-  libopenmpi-dev openmpi-bin)
+  libopenmpi-dev openmpi-bin
+  python3-opencv colmap)  # test oracles only: OpenCV's projection, COLMAP's model_converter
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else

@@ -30,7 +30,7 @@ namespace sightline::app {
 namespace {
 
 struct CheckArgs {
-  std::string scene, camera, methods = "zbuffer", report, diff_dir;
+  std::string scene, camera, camera_name, methods = "zbuffer", report, diff_dir;
   int views = 0;
   int threads = 0;
   std::optional<int> width, height;
@@ -54,6 +54,7 @@ std::string diff_image_name(const std::string& view, Method method) {
 int run_check(const CheckArgs& args) {
   if (args.width.has_value() != args.height.has_value()) throw UsageError("--width and --height go together");
   if (args.views > 0 && !args.camera.empty()) throw UsageError("--camera and --views exclude each other");
+  if (!args.camera_name.empty() && args.camera.empty()) throw UsageError("--camera-name needs --camera FILE");
   const std::vector<Method> methods = methods_to_check(args.methods, "--methods");
   const int threads = args.threads > 0 ? args.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -70,8 +71,8 @@ int run_check(const CheckArgs& args) {
     const auto views = check::sphere_views(scene.bounds, args.views, args.width.value_or(640), args.height.value_or(480));
     for (std::size_t i = 0; i < views.size(); ++i) cameras.emplace_back(fmt::format("sphere{:02}", i), views[i]);
   } else {
-    const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
-    cameras.emplace_back(chosen.name, chosen.camera);
+    for (const ChosenCamera& chosen : choose_cameras(scene, args.camera, args.camera_name, args.width, args.height))
+      cameras.emplace_back(chosen.name, chosen.camera);
   }
 
   // One BVH for all views (the checker's reference), and one tree for the BSP painter.
@@ -111,7 +112,10 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = root.add_subcommand("check", "Compare renderers with the Embree ray caster per pixel (exit 1 on error pixels)");
   cmd->add_option("scene", args->scene, "Scene JSON or mesh file")->required();
-  cmd->add_option("--camera", args->camera, "Camera JSON file or scene camera name (default: first scene camera or auto)");
+  cmd->add_option("--camera", args->camera,
+                  "Camera file (Sightline camera JSON, a COLMAP model, transforms.json, Open3D JSON: every camera it holds "
+                  "is a view) or scene camera name (default: first scene camera or auto)");
+  cmd->add_option("--camera-name", args->camera_name, "Check only this camera of the --camera file");
   cmd->add_option("--views", args->views, "Check N deterministic views on a sphere around the scene")->check(CLI::Range(1, 10000));
   cmd->add_option("--methods", args->methods, "Comma-separated methods to check, or 'all'")->capture_default_str();
   cmd->add_option("--report", args->report, "Write the JSON report here");

@@ -37,7 +37,7 @@ namespace {
 
 struct RenderArgs {
   std::string scene;
-  std::string camera;
+  std::string camera, camera_name;
   std::string method = "zbuffer";
   std::string out, aov, stats;
   std::string aov_channels = "R,G,B,Z,id";
@@ -131,7 +131,7 @@ void run_render(const RenderArgs& args) {
   Renderer renderer(load_input_scene(args.scene, options.memory_budget_bytes));
   if (warm.valid()) warm.get();
   const Scene& scene = renderer.scene();
-  const ChosenCamera chosen = choose_camera(scene, args.camera, args.width, args.height);
+  const ChosenCamera chosen = choose_camera(scene, args.camera, args.camera_name, args.width, args.height);
   // The BSP tree is loaded (or built) once, before the frames are timed.
   BspBuildOptions build;
   build.memory_budget_bytes = options.memory_budget_bytes;
@@ -203,8 +203,11 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
   CLI::App* cmd = root.add_subcommand("render", "Render a scene from one camera");
   cmd->add_option("scene", args->scene, "Scene JSON, mesh file (.obj .off .ply .stl) or glTF scene (.gltf .glb)")->required();
   cmd->add_option("--camera", args->camera,
-                  "Camera JSON file, or the name of a camera in the scene (default: the scene's first camera, "
-                  "else automatic framing)");
+                  "Camera file (Sightline camera JSON, a COLMAP model folder or file, transforms.json, Open3D JSON) or "
+                  "the name of a camera in the scene (default: the scene's first camera, else automatic framing)");
+  cmd->add_option("--camera-name", args->camera_name,
+                  "Which camera of a --camera file holding several (a COLMAP image name, a transforms.json file_path, "
+                  "an Open3D trajectory index)");
   cmd->add_option("--method", args->method, "Renderer")->check(CLI::IsMember(method_names()))->capture_default_str();
   cmd->add_option("--out", args->out, "Colour image (PNG, or any extension OpenImageIO writes)");
   cmd->add_option("--aov", args->aov, "OpenEXR with R,G,B (half), Z (float32 linear depth) and id (uint32)");

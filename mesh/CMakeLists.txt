@@ -10,6 +10,7 @@ sightline_layer(mesh
     camera_files/nerfstudio_transforms.cpp
     camera_files/open3d_camera.cpp
     camera_files/read_camera_file.cpp
+    camera_files/read_cameras.cpp
     camera_fit.cpp
     camera_json.cpp
     generated_scenes.cpp

@@ -6,8 +6,10 @@
 #include <glm/matrix.hpp>
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <sightline/camera.hpp>
+#include <sightline/camera_files.hpp>
 #include <sightline/scene.hpp>
 
 #include "arrays.hpp"
@@ -165,7 +167,29 @@ std::vector<Camera> cameras_from(py::handle cameras, bool same_size) {
   return out;
 }
 
+py::dict read_cameras_py(const std::filesystem::path& path, py::object scene, py::object near, py::object far) {
+  if (!scene.is_none() && (!near.is_none() || !far.is_none()))
+    raise_invalid_argument("read_cameras", "give the scene (clip planes fitted to it) or near and far, not both");
+  if (scene.is_none() && (near.is_none() || far.is_none()))
+    raise_invalid_argument("read_cameras", "camera files hold no clip planes: give scene= (fitted to it) or near= and far=");
+  const std::vector<FileCamera> cameras = [&] {
+    py::gil_scoped_release release;
+    return scene.is_none() ? read_cameras(path, near.cast<double>(), far.cast<double>())
+                           : read_cameras(path, scene.cast<const Scene&>());
+  }();
+  py::dict out;
+  for (const FileCamera& c : cameras) out[py::str(c.name)] = c.camera;
+  return out;
+}
+
 void bind_camera(py::module_& m) {
+  m.def("read_cameras", &read_cameras_py, py::arg("path"), py::arg("scene") = py::none(), py::arg("near") = py::none(),
+        py::arg("far") = py::none(),
+        "Every camera of a camera file, {name: Camera} in file order: a COLMAP sparse model (its folder, or "
+        "cameras/images .txt or .bin), a nerfstudio / instant-ngp transforms.json, an Open3D "
+        "PinholeCameraParameters or PinholeCameraTrajectory JSON, or a Sightline camera JSON. Named by image name, "
+        "frame file_path, trajectory index or file stem. These files hold no clip planes: pass `scene` to fit them to "
+        "it, or `near` and `far`. Raises FileIoError, FileFormatError (naming the file and the image or frame).");
   py::class_<Camera>(m, "Camera", kCameraDoc)
       .def(py::init(&make_camera), py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0.0, 1.0, 0.0),
            py::arg("fov_y_deg") = 45.0, py::arg("width") = 1024, py::arg("height") = 768, py::arg("near") = 0.01,

@@ -50,7 +50,7 @@ void measure(const LinearImage& image, const bsp::CoverageImage& exact, AaPoint&
 AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   Renderer renderer(app::load_input_scene(options.scene));
   const Scene& scene = renderer.scene();
-  const app::ChosenCamera chosen = app::choose_camera(scene, options.camera, options.width, options.height);
+  const app::ChosenCamera chosen = app::choose_camera(scene, options.camera, "", options.width, options.height);
   const Camera& camera = chosen.camera;
   app::BspCache cache(options.bsp_file);
   renderer.set_bsp(cache.tree_for(scene));

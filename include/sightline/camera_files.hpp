@@ -40,4 +40,18 @@ namespace sightline {
 // outside [1, kMaxImageSide]).
 SL_API std::vector<NamedCamera> read_camera_file(const std::filesystem::path& path);
 
+// A camera of a camera file, complete: ready to render.
+struct FileCamera {
+  std::string name;
+  Camera camera;
+};
+
+// Every camera of `path`, completed for `scene`: clip planes fitted to the scene's bounds where the
+// file has none (as the command does), size as the file states it (1024x768 where it does not).
+// Throws what read_camera_file throws, and Error(FileFormat, "<file>: camera '<name>'", ...) for a
+// camera validate_camera refuses.
+SL_API std::vector<FileCamera> read_cameras(const std::filesystem::path& path, const Scene& scene);
+// The same with the clip planes near and far for every camera (those the file states are kept).
+SL_API std::vector<FileCamera> read_cameras(const std::filesystem::path& path, double near, double far);
+
 }  // namespace sightline

@@ -52,6 +52,7 @@ from ._sightline import (  # noqa: F401
     __version__,
     build_bsp,
     methods,
+    read_cameras,
 )
 
 __all__ = [
@@ -81,6 +82,7 @@ __all__ = [
     "ViewReport",
     "build_bsp",
     "methods",
+    "read_cameras",
 ]
 
 # The classes live in the extension module; name them after the package, so that reprs, help()

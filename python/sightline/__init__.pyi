@@ -139,6 +139,10 @@ class Scene:
     @property
     def notes(self) -> list[str]: ...
 
+def read_cameras(
+    path: _PathLike, scene: Scene | None = None, near: float | None = None, far: float | None = None
+) -> dict[str, Camera]: ...
+
 class Camera:
     def __init__(
         self,

@@ -5,6 +5,7 @@ sightline_test_executable(app
     antialias_test.cpp
     bench/plot_test.cpp
     bench/umbrella_report_test.cpp
+    camera_files_cli_test.cpp
     cli_test.cpp
     draw/drawing_test.cpp
     gltf_cli_test.cpp

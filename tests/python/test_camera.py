@@ -1,6 +1,7 @@
 """sightline.Camera (python/bind_camera.cpp): look-at cameras, OpenCV intrinsics and extrinsics
 (checked against a projection computed here in numpy), framing, validation, pickling."""
 
+import pathlib
 import pickle
 
 import numpy as np
@@ -153,3 +154,28 @@ def test_framing_sees_every_vertex_of_the_scene(default_scene):
     u, v = (p @ k.T)[:, :2].T / p[:, 2]
     assert np.all((u >= -0.5) & (u <= 320 - 0.5) & (v >= -0.5) & (v <= 180 - 0.5))
     assert np.all((p[:, 2] >= camera.near) & (p[:, 2] <= camera.far))
+
+
+CAMERA_FIXTURES = pathlib.Path(__file__).resolve().parents[1] / "mesh" / "fixtures" / "cameras"
+
+
+def test_read_cameras_names_every_camera_and_fits_clip_planes_to_the_scene(default_scene):
+    cameras = sightline.read_cameras(CAMERA_FIXTURES / "colmap", scene=default_scene)
+    assert list(cameras) == ["front.jpg", "side.jpg", "top.png"]
+    front = cameras["front.jpg"]
+    assert front.calibrated and front.pixel_centers == "half" and (front.width, front.height) == (640, 480)
+    np.testing.assert_array_equal(front.K, [[520.5, 0, 320.5], [0, 515.25, 240.75], [0, 0, 1]])
+    assert 0 < front.near < front.far
+    frames = sightline.Renderer(default_scene).render(front, "zbuffer")
+    assert (frames.id != sightline.NO_HIT).sum() > 0
+    fixed = sightline.read_cameras(CAMERA_FIXTURES / "colmap", near=0.5, far=20.0)
+    assert (fixed["side.jpg"].near, fixed["side.jpg"].far) == (0.5, 20.0)
+
+
+def test_read_cameras_errors_name_the_file_and_what_is_missing():
+    with pytest.raises(ValueError, match="give scene= .* or near= and far="):
+        sightline.read_cameras(CAMERA_FIXTURES / "colmap")
+    with pytest.raises(sightline.FileFormatError, match=r"images\.txt: image 'a\.jpg'.*lens distortion"):
+        sightline.read_cameras(CAMERA_FIXTURES / "bad" / "colmap_distorted", near=0.1, far=10.0)
+    with pytest.raises(sightline.FileIoError):
+        sightline.read_cameras(CAMERA_FIXTURES / "no_such_model", near=0.1, far=10.0)
