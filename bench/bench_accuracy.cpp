@@ -68,10 +68,18 @@ const Frame& raycast_frame(const BenchScene& b) {
   return c.cast;
 }
 
-std::uint64_t errors_vs_raycast(const BenchScene& b, const Frame& frame) {
-  const Frame& cast = raycast_frame(b);
+std::uint64_t errors_vs_raycast(const BenchScene& b, const Frame& frame) { return errors_vs_raycast(b, b.camera, frame); }
+
+std::uint64_t errors_vs_raycast(const BenchScene& b, const Camera& camera, const Frame& frame) {
+  if (camera == b.camera) {
+    const Frame& cast = raycast_frame(b);
+    const std::lock_guard lock(cache_mutex);
+    return Checker(renderer_of(b)).compare(camera, frame, kDefaultSubpixelBits, &cast, 0).stats.all().error;
+  }
   const std::lock_guard lock(cache_mutex);
-  return Checker(renderer_of(b)).compare(b.camera, frame, kDefaultSubpixelBits, &cast, 0).stats.all().error;
+  const Checker checker(renderer_of(b));
+  const Frame cast = checker.reference(camera);
+  return checker.compare(camera, frame, kDefaultSubpixelBits, &cast, 0).stats.all().error;
 }
 
 double peak_rss_mb() {

@@ -26,6 +26,8 @@ const Frame& raycast_frame(const BenchScene& b);
 // Pixels of `frame` the exact classifier calls errors against the ray caster (not edge or depth
 // tie pixels, which a correct rasterizer may decide either way).
 std::uint64_t errors_vs_raycast(const BenchScene& b, const Frame& frame);
+// The same for a frame of another camera than the scene's own (its ray cast is not cached).
+std::uint64_t errors_vs_raycast(const BenchScene& b, const Camera& camera, const Frame& frame);
 
 // Process peak resident memory in MiB.
 double peak_rss_mb();

@@ -68,7 +68,7 @@ void run_fast(benchmark::State& state, const BenchScene& b, const Camera& camera
     reference.path = RasterPath::Reference;
     state.counters["mismatch_vs_reference"] =
         static_cast<double>(id_depth_mismatches(frame, raster::render_zbuffer(b.scene, camera, reference)));
-    state.counters["error_vs_embree"] = static_cast<double>(errors_vs_raycast(b, frame));
+    state.counters["error_vs_embree"] = static_cast<double>(errors_vs_raycast(b, camera, frame));
   }
   if (clusters) {
     state.counters["clusters"] = static_cast<double>(s.clusters.clusters);
@@ -161,6 +161,25 @@ void BM_ColorResolve(benchmark::State& state, const std::string& key) {
   state.SetLabel(b->name + (parallel ? " parallel" : " serial"));
 }
 
+// The scene's view as a look-at camera (model 0), as the same view through a calibrated K and
+// world-to-camera (1: the cost of the calibrated path alone), and through a K with fx != fy and
+// the principal point 5% off centre (2).
+void BM_CameraModel(benchmark::State& state, const std::string& key) {
+  const BenchScene* b = scene_or_skip(state, key);
+  if (!b) return;
+  const Camera& look_at = b->camera;
+  CameraIntrinsics in = intrinsics_of(look_at, PixelCenters::Half);
+  if (state.range(1) == 2) {
+    in.k[0][0] *= 1.03;
+    in.k[1][1] *= 0.98;
+    in.k[2][0] += 0.05 * look_at.width;
+    in.k[2][1] -= 0.05 * look_at.height;
+  }
+  const Camera camera =
+      state.range(1) == 0 ? look_at : camera_from_intrinsics(in, look_at.width, look_at.height, look_at.near, look_at.far);
+  run_fast(state, *b, camera, true);
+}
+
 template <class F>
 void add(const std::string& name, F&& f, const std::string& key) {
   benchmark::RegisterBenchmark(name.c_str(), f, key)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -209,6 +228,14 @@ void register_zbuffer_benchmarks() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+  for (const char* key : {"bunny", "nefertiti", "q3_20kdm2", "sphere_1.3M"})
+    benchmark::RegisterBenchmark(("camera_model/" + std::string(key)).c_str(), BM_CameraModel, std::string(key))
+        ->ArgNames({"threads", "model"})
+        ->Args({2, 0})
+        ->Args({2, 1})
+        ->Args({2, 2})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   for (const char* key : {"bunny", "sphere_1.3M"})
     benchmark::RegisterBenchmark(("scaling_resolution/" + std::string(key)).c_str(), BM_ZBufferResolution, std::string(key))
         ->ArgNames({"threads", "w", "h"})
