@@ -10,6 +10,7 @@ sightline_layer(core
     error.cpp
     exact_predicates.cpp
     frame.cpp
+    lens_distortion.cpp
     large_buffer.cpp
     memory_budget.cpp
     output_file.cpp

@@ -6,6 +6,8 @@
 
 #include <sightline/error.hpp>
 
+#include "core/lens_distortion.hpp"
+
 namespace sightline {
 namespace {
 
@@ -45,6 +47,8 @@ void validate_camera(const Camera& camera, const std::string& subject) {
       throw Error(ErrorKind::InvalidArgument, subject,
                   fmt::format("fx and fy must be positive and above 1e-6 of the image's width and height, got {} and {}",
                               k.fx, k.fy));
+  } else if (camera.distortion) {
+    throw Error(ErrorKind::InvalidArgument, subject, "a lens distortion needs a calibrated K (fx, fy, cx, cy)");
   } else if (!std::isfinite(camera.fov_y_deg) || camera.fov_y_deg <= 0.0 || camera.fov_y_deg >= 180.0) {
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("fov_y_deg must be in (0, 180), got {}", camera.fov_y_deg));
@@ -57,6 +61,7 @@ void validate_camera(const Camera& camera, const std::string& subject) {
   if (camera.width < 1 || camera.width > kMaxImageSide || camera.height < 1 || camera.height > kMaxImageSide)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("image size {}x{} is outside 1..{} per side", camera.width, camera.height, kMaxImageSide));
+  if (camera.distortion) validate_distortion(camera, subject);
 }
 
 }  // namespace sightline

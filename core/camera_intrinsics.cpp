@@ -10,6 +10,7 @@
 #include <sightline/camera.hpp>
 #include <sightline/error.hpp>
 
+#include "core/lens_distortion.hpp"
 #include "core/view_transform.hpp"
 
 namespace sightline {
@@ -152,7 +153,9 @@ std::vector<glm::dvec2> project_points(const Camera& camera, std::span<const glm
     const glm::dvec3 c = r * p + t;
     // As cv2.projectPoints: divided by Z whatever its sign, and not divided at Z = 0.
     const double inv_z = c.z != 0.0 ? 1.0 / c.z : 1.0;
-    out.emplace_back(fx * (c.x * inv_z) + cx, fy * (c.y * inv_z) + cy);
+    glm::dvec2 n(c.x * inv_z, c.y * inv_z);
+    if (camera.distortion) n = distort_normalized(*camera.distortion, n);
+    out.emplace_back(fx * n.x + cx, fy * n.y + cy);
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "core/view_transform.hpp"
+#include "core/lens_distortion.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -25,6 +26,7 @@ ViewTransform make_view_transform(const Camera& camera) {
     t.scale_y = 1.0 / tan_half_fov;
     t.scale_x = 1.0 / (tan_half_fov * (width / height));
   }
+  t.distortion = camera.distortion;
   t.near = camera.near;
   t.far = camera.far;
   t.width = camera.width;
@@ -36,6 +38,12 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
   // Inverse of the screen mapping in raster/fixed_point.hpp: pixel centre -> NDC -> view.
   const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
   const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
+  if (distortion) {
+    // (ndc - shift) / scale is (X / Z, -Y / Z) of the distorted image point: OpenCV's y is down.
+    const glm::dvec2 distorted((ndc_x - shift_x) / scale_x, -(ndc_y - shift_y) / scale_y);
+    const glm::dvec2 p = undistort_normalized(*distortion, distorted).value_or(glm::dvec2(0.0));
+    return forward + right * p.x - up * p.y;
+  }
   return ndc_ray_direction(ndc_x, ndc_y);
 }
 

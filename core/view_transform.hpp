@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 
 #include <sightline/camera.hpp>
 
@@ -31,6 +32,9 @@ struct ViewTransform {
   double shift_x = 0.0, shift_y = 0.0;
   double near = 0.01, far = 100.0;
   int width = 1, height = 1;
+  // A distorted camera's lens: pixel_ray_direction undistorts each pixel's centre. Every other
+  // projection here is the pinhole's, which only the ray caster's callers may rely on with it.
+  std::optional<Distortion> distortion;
 
   ClipPoint to_clip(const glm::dvec3& world) const {
     const glm::dvec3 d = world - eye;
@@ -49,7 +53,8 @@ struct ViewTransform {
   // Linear view depth of a world point.
   double depth_of(const glm::dvec3& world) const { return glm::dot(world - eye, forward); }
   // World-space direction through the centre of pixel (x, y), scaled so its forward component is
-  // 1: a ray eye + t * dir reaches linear depth t.
+  // 1: a ray eye + t * dir reaches linear depth t. For a distorted camera, the undistorted ray of
+  // the centre (the forward direction where the inverse fails, which validate_camera excludes).
   glm::dvec3 pixel_ray_direction(int x, int y) const;
 };
 

@@ -28,6 +28,7 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
                                  std::size_t max_listed_errors) const {
   validate_camera(camera, "camera");
+  engine::refuse_distortion(camera, "the check");
   if (subpixel_bits < 1 || subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "subpixel_bits",
                 fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
@@ -75,6 +76,8 @@ MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptio
 
 ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std::span<const Method> methods,
                               const CheckOptions& options) const {
+  validate_camera(camera, name);
+  engine::refuse_distortion(camera, "the check");
   ViewCheck view;
   view.name = name;
   view.camera = camera;

@@ -87,7 +87,16 @@ void validate_render_options(const RenderOptions& o) {
                 fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
+void refuse_distortion(const Camera& camera, const std::string& what) {
+  if (!camera.distortion) return;
+  throw Error(ErrorKind::InvalidArgument, "camera",
+              fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
+                          "raycast) samples each pixel's undistorted ray so far",
+                          what, distortion_model_name(camera.distortion->model)));
+}
+
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
+  if (method != Method::RayCast) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);
@@ -134,6 +143,7 @@ void render_method(const RendererState& impl, const Camera& camera, Method metho
 
 AntialiasResult render_antialiased(const RendererState& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& o) {
+  refuse_distortion(camera, "anti-aliasing");
   validate_filter(aa.filter);
   if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
   const auto start = StageClock::now();

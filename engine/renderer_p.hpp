@@ -47,6 +47,10 @@ struct RendererState {
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
 };
 
+// Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)
+// when the camera has a lens distortion, which only the ray caster renders.
+void refuse_distortion(const Camera& camera, const std::string& what);
+
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
 // Renders into `result`, whose frame buffers are reused where the method allows (the z-buffer).
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& options,

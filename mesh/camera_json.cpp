@@ -68,11 +68,32 @@ void parse_pinhole(const JsonField& field, const CameraSpec& spec, Camera& c) {
   c.pinhole = k;
 }
 
+Distortion parse_distortion(const JsonField& field) {
+  field.expect_object({"model", "k1", "k2", "k3", "k4", "k5", "k6", "p1", "p2"});
+  Distortion d;
+  const JsonField model = field.required("model");
+  const std::string name = model.string();
+  if (name == "opencv") {
+    d.model = Distortion::Model::OpenCv;
+  } else if (name == "fisheye") {
+    d.model = Distortion::Model::Fisheye;
+    for (const char* key : {"k5", "k6", "p1", "p2"})
+      if (field.has(key)) field[key].fail("not a coefficient of the fisheye model (k1..k4)");
+  } else {
+    model.fail("expected \"opencv\" or \"fisheye\", got \"" + name + "\"");
+  }
+  double* coefficients[] = {&d.k1, &d.k2, &d.k3, &d.k4, &d.k5, &d.k6, &d.p1, &d.p2};
+  const char* names[] = {"k1", "k2", "k3", "k4", "k5", "k6", "p1", "p2"};
+  for (int i = 0; i < 8; ++i)
+    if (field.has(names[i])) *coefficients[i] = field[names[i]].number();
+  return d;
+}
+
 }  // namespace
 
 CameraSpec parse_camera_fields(const JsonField& field) {
   field.expect_object({"eye", "target", "up", "world_to_camera", "camera_to_world", "fov_y_deg", "fx", "fy", "cx", "cy",
-                       "pixel_centers", "width", "height", "near", "far"});
+                       "pixel_centers", "distortion", "width", "height", "near", "far"});
   CameraSpec spec;
   Camera& c = spec.camera;
   // The pose: eye and target (and up), or one matrix.
@@ -109,6 +130,10 @@ CameraSpec parse_camera_fields(const JsonField& field) {
     spec.has_clip = true;
   }
   parse_pinhole(field, spec, c);
+  if (field.has("distortion")) {
+    if (!c.pinhole) field["distortion"].fail("a lens distortion needs fx and fy");
+    c.distortion = parse_distortion(field["distortion"]);
+  }
   return spec;
 }
 
@@ -129,6 +154,14 @@ std::string camera_to_json(const Camera& camera) {
   if (const auto& k = camera.pinhole)
     projection = fmt::format("  \"fx\": {},\n  \"fy\": {},\n  \"cx\": {},\n  \"cy\": {},\n  \"pixel_centers\": \"{}\",\n",
                              number(k->fx), number(k->fy), number(k->cx), number(k->cy), pixel_centers_name(k->pixel_centers));
+  if (const auto& d = camera.distortion) {
+    std::string coefficients = fmt::format("\"model\": \"{}\"", distortion_model_name(d->model));
+    const double values[] = {d->k1, d->k2, d->k3, d->k4, d->k5, d->k6, d->p1, d->p2};
+    const char* names[] = {"k1", "k2", "k3", "k4", "k5", "k6", "p1", "p2"};
+    const int count = d->model == Distortion::Model::Fisheye ? 4 : 8;
+    for (int i = 0; i < count; ++i) coefficients += fmt::format(", \"{}\": {}", names[i], number(values[i]));
+    projection += "  \"distortion\": {" + coefficients + "},\n";
+  }
   return fmt::format(
       "{{\n  \"eye\": {},\n  \"target\": {},\n  \"up\": {},\n{}  \"width\": {},\n"
       "  \"height\": {},\n  \"near\": {},\n  \"far\": {}\n}}\n",

@@ -113,6 +113,11 @@ void write_camera(Writer& w, const CameraSpec& spec) {
     w.f64(k->fx), w.f64(k->fy), w.f64(k->cx), w.f64(k->cy);
     w.u8(static_cast<std::uint8_t>(k->pixel_centers));
   }
+  w.u8(c.distortion.has_value());
+  if (const auto& d = c.distortion) {
+    w.u8(static_cast<std::uint8_t>(d->model));
+    for (const double v : {d->k1, d->k2, d->k3, d->k4, d->k5, d->k6, d->p1, d->p2}) w.f64(v);
+  }
 }
 
 CameraSpec read_camera(Reader& r) {
@@ -128,6 +133,12 @@ CameraSpec read_camera(Reader& r) {
     k.fx = r.f64(), k.fy = r.f64(), k.cx = r.f64(), k.cy = r.f64();
     k.pixel_centers = r.u8() != 0 ? PixelCenters::Half : PixelCenters::Integer;
     c.pinhole = k;
+  }
+  if (r.u8() != 0) {
+    Distortion d;
+    d.model = r.u8() != 0 ? Distortion::Model::Fisheye : Distortion::Model::OpenCv;
+    for (double* v : {&d.k1, &d.k2, &d.k3, &d.k4, &d.k5, &d.k6, &d.p1, &d.p2}) *v = r.f64();
+    c.distortion = d;
   }
   return spec;
 }

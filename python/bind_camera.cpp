@@ -40,6 +40,52 @@ PixelCenters centers_from(const std::string& name) {
   return *centers;
 }
 
+constexpr const char* kCoefficients[] = {"k1", "k2", "k3", "k4", "k5", "k6", "p1", "p2"};
+
+double* coefficient(Distortion& d, int i) {
+  double* all[] = {&d.k1, &d.k2, &d.k3, &d.k4, &d.k5, &d.k6, &d.p1, &d.p2};
+  return all[i];
+}
+
+// {"model": "opencv" | "fisheye", "k1": ..., ...}: absent coefficients are 0.
+std::optional<Distortion> distortion_from(const py::object& value) {
+  if (value.is_none()) return std::nullopt;
+  if (!py::isinstance<py::dict>(value)) raise_invalid_argument("distortion", "expected a dict such as {\"model\": \"opencv\", \"k1\": ...}");
+  const py::dict dict = value.cast<py::dict>();
+  Distortion d;
+  if (!dict.contains("model")) raise_invalid_argument("distortion", "missing \"model\" (\"opencv\" or \"fisheye\")");
+  const std::string model = py::str(dict["model"]).cast<std::string>();
+  if (model == "fisheye") d.model = Distortion::Model::Fisheye;
+  else if (model != "opencv") raise_invalid_argument("distortion", "model: expected \"opencv\" or \"fisheye\", got \"" + model + "\"");
+  for (const auto& [key, v] : dict) {
+    const std::string name = py::str(key).cast<std::string>();
+    if (name == "model") continue;
+    int i = 0;
+    while (i < 8 && name != kCoefficients[i]) ++i;
+    if (i == 8 || (d.model == Distortion::Model::Fisheye && i >= 4))
+      raise_invalid_argument("distortion", "unknown coefficient \"" + name + "\" for the " + model + " model");
+    *coefficient(d, i) = v.cast<double>();
+  }
+  return d;
+}
+
+py::object distortion_dict(const Camera& c) {
+  if (!c.distortion) return py::none();
+  Distortion d = *c.distortion;
+  py::dict out;
+  out["model"] = distortion_model_name(d.model);
+  const int count = d.model == Distortion::Model::Fisheye ? 4 : 8;
+  for (int i = 0; i < count; ++i) out[kCoefficients[i]] = *coefficient(d, i);
+  return std::move(out);
+}
+
+// The camera with `distortion` added, validated again.
+Camera with_distortion(Camera camera, const py::object& distortion) {
+  camera.distortion = distortion_from(distortion);
+  if (camera.distortion) validate_camera(camera, "distortion");
+  return camera;
+}
+
 // A required argument that follows optional ones in the signature (world_to_camera may be given
 // by its older name instead).
 template <class T>
@@ -49,7 +95,8 @@ T required(const py::object& value, const char* name) {
 }
 
 Camera from_intrinsics(py::handle k, py::object world_to_camera, py::object width_arg, py::object height_arg,
-                       py::object near_arg, py::object far_arg, const std::string& pixel_centers, py::object extrinsic) {
+                       py::object near_arg, py::object far_arg, const std::string& pixel_centers, py::object distortion,
+                       py::object extrinsic) {
   const int width = required<int>(width_arg, "width"), height = required<int>(height_arg, "height");
   const double near = required<double>(near_arg, "near"), far = required<double>(far_arg, "far");
   if (world_to_camera.is_none() == extrinsic.is_none())
@@ -61,17 +108,18 @@ Camera from_intrinsics(py::handle k, py::object world_to_camera, py::object widt
   intrinsics.k = mat3_from(k, "K");
   intrinsics.world_to_camera = old_name ? mat4_from(extrinsic, "extrinsic") : mat4_from(world_to_camera, "world_to_camera");
   intrinsics.pixel_centers = centers_from(pixel_centers);
-  return camera_from_intrinsics(intrinsics, width, height, near, far);
+  return with_distortion(camera_from_intrinsics(intrinsics, width, height, near, far), distortion);
 }
 
 Camera from_pose(py::handle camera_to_world, py::handle k, int width, int height, double near, double far,
-                 const std::string& pixel_centers) {
+                 const std::string& pixel_centers, py::object distortion) {
   const glm::dmat3 kk = mat3_from(k, "K");
   if (kk[1][0] != 0.0) raise_invalid_argument("K", "has a skew (K[0][1] != 0); only skew-free pinholes are supported");
   if (kk[0][1] != 0.0 || kk[0][2] != 0.0 || kk[1][2] != 0.0 || kk[2][2] != 1.0)
     raise_invalid_argument("K", "must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]");
   const Pinhole pinhole{kk[0][0], kk[1][1], kk[2][0], kk[2][1], centers_from(pixel_centers)};
-  return camera_from_pose(mat4_from(camera_to_world, "camera_to_world"), pinhole, width, height, near, far);
+  return with_distortion(camera_from_pose(mat4_from(camera_to_world, "camera_to_world"), pinhole, width, height, near, far),
+                         distortion);
 }
 
 // The OpenGL camera-to-world pose (x right, y up, looking down -z) of a camera.
@@ -108,11 +156,11 @@ py::tuple state_of(const Camera& c) {
   if (c.pinhole)
     k = py::make_tuple(c.pinhole->fx, c.pinhole->fy, c.pinhole->cx, c.pinhole->cy, pixel_centers_name(c.pinhole->pixel_centers));
   return py::make_tuple(to_numpy(c.eye), to_numpy(c.target), to_numpy(c.up), c.fov_y_deg, c.width, c.height, c.near, c.far,
-                        k);
+                        k, distortion_dict(c));
 }
 
 Camera camera_of_state(const py::tuple& s) {
-  if (s.size() != 9) raise_invalid_argument("Camera", "bad pickle state");
+  if (s.size() != 10) raise_invalid_argument("Camera", "bad pickle state");
   Camera c;
   c.eye = vec3_from(s[0], "eye");
   c.target = vec3_from(s[1], "target");
@@ -127,6 +175,7 @@ Camera camera_of_state(const py::tuple& s) {
     c.pinhole = Pinhole{k[0].cast<double>(), k[1].cast<double>(), k[2].cast<double>(), k[3].cast<double>(),
                         centers_from(k[4].cast<std::string>())};
   }
+  c.distortion = distortion_from(s[9]);
   validate_camera(c, "camera");
   return c;
 }
@@ -197,15 +246,17 @@ void bind_camera(py::module_& m) {
       .def_static("from_intrinsics", &from_intrinsics, py::arg("K"), py::arg("world_to_camera") = py::none(),
                   py::arg("width") = py::none(), py::arg("height") = py::none(), py::arg("near") = py::none(),
                   py::arg("far") = py::none(),
-                  py::arg("pixel_centers") = "integer", py::arg("extrinsic") = py::none(),
+                  py::arg("pixel_centers") = "integer", py::arg("distortion") = py::none(), py::arg("extrinsic") = py::none(),
                   "The camera of OpenCV intrinsics and extrinsics. K: 3x3 [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] in "
                   "pixels (any fx, fy > 0 and principal point; no skew), stated in `pixel_centers`: \"integer\" "
                   "(OpenCV: (0, 0) is the top-left pixel's centre) or \"half\" (COLMAP: it is (0.5, 0.5)); "
                   "world_to_camera: 4x4 [R | t] (camera +X right, +Y down, +Z forward), R a rotation. Both numpy "
-                  "row-major, as written. `extrinsic` is world_to_camera's older name. InvalidArgumentError (a "
-                  "ValueError) names what is wrong.")
+                  "row-major, as written. distortion: None, or OpenCV's models and names, {\"model\": \"opencv\", "
+                  "\"k1\", \"k2\", \"p1\", \"p2\", \"k3\", \"k4\", \"k5\", \"k6\"} or {\"model\": \"fisheye\", \"k1\"..\"k4\"} "
+                  "(absent coefficients 0; only method \"raycast\" renders it). `extrinsic` is world_to_camera's older name. "
+                  "InvalidArgumentError (a ValueError) names what is wrong, a folding distortion too.")
       .def_static("from_pose", &from_pose, py::arg("camera_to_world"), py::arg("K"), py::arg("width"), py::arg("height"),
-                  py::arg("near"), py::arg("far"), py::arg("pixel_centers") = "half",
+                  py::arg("near"), py::arg("far"), py::arg("pixel_centers") = "half", py::arg("distortion") = py::none(),
                   "The camera at an OpenGL camera-to-world pose (x right, y up, looking down -z: nerfstudio, Blender, "
                   "pyrender), a rigid 4x4 numpy matrix as written, with intrinsics K as in from_intrinsics. Those "
                   "tools state K with pixel centres at (x + 0.5, y + 0.5), hence the default \"half\".")
@@ -236,12 +287,15 @@ void bind_camera(py::module_& m) {
           "pixel_centers",
           [](const Camera& c) { return std::string(pixel_centers_name(c.pinhole ? c.pinhole->pixel_centers : PixelCenters::Integer)); },
           "\"integer\" or \"half\": the convention K is stated in (\"integer\" for look-at cameras).")
+      .def_property_readonly("distortion", &distortion_dict,
+                             "The lens distortion as a dict ({\"model\": \"opencv\" or \"fisheye\", coefficients}), or None.")
       .def_property_readonly(
           "calibrated", [](const Camera& c) { return c.pinhole.has_value(); },
           "True when the camera holds a calibrated K (from_intrinsics, from_pose, camera files), False for look-at.")
       .def("project", &project, py::arg("points"),
            "(u, v) pixel positions of world points [N, 3], float64 [N, 2], in the camera's pixel_centers convention: "
-           "what cv2.projectPoints gives with this camera's K and world_to_camera.")
+           "what cv2.projectPoints (cv2.fisheye.projectPoints) gives with this camera's K, world_to_camera and "
+           "distortion.")
       .def_property_readonly(
           "eye", [](const Camera& c) { return to_numpy(c.eye); }, "Eye position, float64 [3] (a new array).")
       .def_property_readonly(
@@ -270,7 +324,8 @@ void bind_camera(py::module_& m) {
                     projection + ", width=" +
                     std::to_string(c.width) + ", height=" + std::to_string(c.height) +
                     ", near=" + py::repr(py::float_(c.near)).cast<std::string>() +
-                    ", far=" + py::repr(py::float_(c.far)).cast<std::string>() + ")";
+                    ", far=" + py::repr(py::float_(c.far)).cast<std::string>() +
+                    (c.distortion ? ", distortion=" + py::repr(distortion_dict(c)).cast<std::string>() : "") + ")";
            })
       .def(py::pickle(&state_of, &camera_of_state));
   // An __eq__ without __hash__ leaves cameras unhashable, as mutable-looking values should be.

@@ -33,6 +33,9 @@ Json camera_json(const Camera& c) {
     j["cy"] = k->cy;
     j["pixel_centers"] = pixel_centers_name(k->pixel_centers);
   }
+  if (const auto& d = c.distortion)
+    j["distortion"] = {{"model", distortion_model_name(d->model)}, {"k1", d->k1}, {"k2", d->k2}, {"k3", d->k3}, {"k4", d->k4},
+                       {"k5", d->k5}, {"k6", d->k6}, {"p1", d->p1}, {"p2", d->p2}};
   return j;
 }
 
@@ -54,6 +57,15 @@ Camera camera_from(const Json& j) {
     k.cy = j.at("cy").get<double>();
     k.pixel_centers = j.at("pixel_centers").get<std::string>() == "half" ? PixelCenters::Half : PixelCenters::Integer;
     c.pinhole = k;
+  }
+  if (j.contains("distortion")) {
+    const Json& d = j.at("distortion");
+    Distortion lens;
+    lens.model = d.at("model").get<std::string>() == "fisheye" ? Distortion::Model::Fisheye : Distortion::Model::OpenCv;
+    lens.k1 = d.at("k1").get<double>(), lens.k2 = d.at("k2").get<double>(), lens.k3 = d.at("k3").get<double>();
+    lens.k4 = d.at("k4").get<double>(), lens.k5 = d.at("k5").get<double>(), lens.k6 = d.at("k6").get<double>();
+    lens.p1 = d.at("p1").get<double>(), lens.p2 = d.at("p2").get<double>();
+    c.distortion = lens;
   }
   return c;
 }

@@ -48,6 +48,25 @@ struct Pinhole {
   bool operator==(const Pinhole&) const = default;
 };
 
+// Lens distortion of a calibrated camera, with OpenCV's models and coefficient names. In
+// normalized camera coordinates (x, y) = (X / Z, Y / Z), r^2 = x^2 + y^2:
+// - OpenCV (cv2.projectPoints; COLMAP's SIMPLE_RADIAL, RADIAL, OPENCV, FULL_OPENCV):
+//     radial = (1 + k1 r^2 + k2 r^4 + k3 r^6) / (1 + k4 r^2 + k5 r^4 + k6 r^6),
+//     x_d = x radial + 2 p1 x y + p2 (r^2 + 2 x^2),  y_d = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y;
+// - Fisheye (cv2.fisheye, Kannala-Brandt; COLMAP's OPENCV_FISHEYE): a = atan(r),
+//     a_d = a (1 + k1 a^2 + k2 a^4 + k3 a^6 + k4 a^8),  (x_d, y_d) = (a_d / r) (x, y);
+// then u = fx x_d + cx, v = fy y_d + cy. A pixel's sample is the exact undistorted ray of its
+// centre. Only the ray caster renders distorted cameras; the other methods refuse them.
+struct Distortion {
+  enum class Model : unsigned char { OpenCv, Fisheye };
+  Model model = Model::OpenCv;
+  double k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0, k5 = 0.0, k6 = 0.0, p1 = 0.0, p2 = 0.0;  // fisheye: k1..k4
+  bool operator==(const Distortion&) const = default;
+};
+
+// "opencv" or "fisheye".
+SL_API const char* distortion_model_name(Distortion::Model model);
+
 struct Camera {
   glm::dvec3 eye{0.0, 0.0, 1.0};
   glm::dvec3 target{0.0, 0.0, 0.0};
@@ -60,6 +79,8 @@ struct Camera {
   // A calibrated K, in place of fov_y_deg's centred square-pixel one. The pose stays eye, target
   // and up (camera_from_intrinsics and camera_from_pose make them from a rotation).
   std::optional<Pinhole> pinhole;
+  // Lens distortion of the calibrated K (needs `pinhole`).
+  std::optional<Distortion> distortion;
   bool operator==(const Camera&) const = default;
 };
 
@@ -77,7 +98,10 @@ inline constexpr int kMaxImageSide = 16384;
 // Throws Error(InvalidArgument, subject, ...) when the camera cannot produce an image: non-finite values,
 // eye == target, up parallel to the view direction, fov outside (0, 180) (without a pinhole),
 // fx or fy not above 1e-6 of the image's width or height (a field of view beyond 179.9999
-// degrees), near <= 0, far <= near, or a width/height outside [1, kMaxImageSide].
+// degrees), near <= 0, far <= near, or a width/height outside [1, kMaxImageSide]; and for a
+// distortion: non-finite coefficients, a distortion without a pinhole, one that folds the image
+// (its radial function not increasing out to the image's corners) or cannot be inverted at a
+// border pixel, and a fisheye whose image reaches 90 degrees off axis.
 SL_API void validate_camera(const Camera& camera, const std::string& subject);
 
 // Pinhole intrinsics and extrinsics in the OpenCV convention:
@@ -115,7 +139,8 @@ SL_API CameraIntrinsics intrinsics_of(const Camera& camera);
 SL_API Pinhole pinhole_of(const Camera& camera, PixelCenters centers);
 
 // Projects world points to (u, v) pixel positions in the camera's own convention, as
-// cv2.projectPoints does with intrinsics_of(camera): points behind the camera are projected through
+// cv2.projectPoints (cv2.fisheye.projectPoints for a fisheye) does with intrinsics_of(camera) and
+// the camera's distortion: points behind the camera are projected through
 // the eye the same way, and a point in the eye's plane is not divided by its zero Z (OpenCV's rule). Precondition:
 // validate_camera(camera) passed.
 SL_API std::vector<glm::dvec2> project_points(const Camera& camera, std::span<const glm::dvec3> points);

@@ -164,6 +164,7 @@ class Camera:
         near: float | None = None,
         far: float | None = None,
         pixel_centers: str = "integer",
+        distortion: dict[str, Any] | None = None,
         extrinsic: _ArrayLike | None = None,
     ) -> Camera: ...
     @staticmethod
@@ -175,6 +176,7 @@ class Camera:
         near: float,
         far: float,
         pixel_centers: str = "half",
+        distortion: dict[str, Any] | None = None,
     ) -> Camera: ...
     @staticmethod
     def framing(scene: Scene, width: int = 1024, height: int = 768, fov_y_deg: float = 45.0) -> Camera: ...
@@ -188,6 +190,8 @@ class Camera:
     def camera_to_world(self) -> npt.NDArray[np.float64]: ...
     @property
     def pixel_centers(self) -> str: ...
+    @property
+    def distortion(self) -> dict[str, Any] | None: ...
     @property
     def calibrated(self) -> bool: ...
     @property

@@ -1,6 +1,7 @@
 sightline_test_executable(core
   SOURCES
     camera_intrinsics_test.cpp
+    lens_distortion_test.cpp
     cgroup_memory_test.cpp
     exact_orient_test.cpp
     exact_predicates_test.cpp

@@ -95,7 +95,7 @@ TEST(CameraJson, RejectsMissingAndUnknownKeys) {
   SL_EXPECT_ERROR_KIND(
       parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"), ErrorKind::FileFormat,
       "c.json: unknown top-level key 'fov' (expected eye, target, up, world_to_camera, camera_to_world, fov_y_deg, fx, "
-      "fy, cx, cy, pixel_centers, width, height, near or far)");
+      "fy, cx, cy, pixel_centers, distortion, width, height, near or far)");
 }
 
 TEST(CameraJson, ParsesACalibratedKWithItsConventionAndDefaultCentre) {
@@ -137,6 +137,28 @@ TEST(CameraJson, ParsesAPoseMatrixInEitherAxes) {
                        ErrorKind::FileFormat, "c.json: world_to_camera: expected 4 rows of 4 numbers");
 }
 
+TEST(CameraJson, ParsesALensDistortionWithOpenCvsNames) {
+  const CameraSpec spec = parse_camera_json(
+      R"({"eye":[0,0,5],"target":[0,0,0],"fx":500,"fy":500,"width":640,"height":480,
+          "distortion":{"model":"opencv","k1":-0.1,"k2":0.01,"p1":0.001,"p2":-0.002,"k3":0.003}})",
+      "c.json");
+  ASSERT_TRUE(spec.camera.distortion.has_value());
+  EXPECT_EQ(spec.camera.distortion->k1, -0.1);
+  EXPECT_EQ(spec.camera.distortion->p2, -0.002);
+  EXPECT_EQ(spec.camera.distortion->k4, 0.0);
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"distortion":{"model":"opencv","k1":0.1}})", "c.json"),
+      ErrorKind::FileFormat, "c.json: distortion: a lens distortion needs fx and fy");
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fx":5,"fy":5,"width":8,"height":8,"distortion":{"model":"fisheye","p1":0.1}})",
+                        "c.json"),
+      ErrorKind::FileFormat, "c.json: distortion.p1: not a coefficient of the fisheye model (k1..k4)");
+  SL_EXPECT_ERROR_KIND(
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fx":5,"fy":5,"width":8,"height":8,"distortion":{"model":"brown"}})",
+                        "c.json"),
+      ErrorKind::FileFormat, "c.json: distortion.model: expected \"opencv\" or \"fisheye\", got \"brown\"");
+}
+
 TEST(CameraJson, ACalibratedCameraRoundTripsThroughCameraToJson) {
   Camera c;
   c.eye = {0.1, -2.5e-7, 3.0 / 7.0};
@@ -146,6 +168,10 @@ TEST(CameraJson, ACalibratedCameraRoundTripsThroughCameraToJson) {
   c.pinhole = Pinhole{40.25, 41.0 / 3.0, 17.125, -2.0, PixelCenters::Half};
   const CameraSpec back = parse_camera_json(camera_to_json(c), "round trip");
   EXPECT_EQ(back.camera, c);
+  c.distortion = Distortion{Distortion::Model::OpenCv, -0.1, 0.02, 1.0 / 3.0, 0.0, 0.001, -0.002, 0.003, 0.004};
+  EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
+  c.distortion = Distortion{Distortion::Model::Fisheye, 0.01, -0.002, 0.0003, 1e-5};
+  EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
 }
 
 TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {

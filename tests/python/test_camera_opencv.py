@@ -82,3 +82,109 @@ def test_project_is_cv2_project_points_in_both_conventions(default_scene):
         rvec, _ = cv2.Rodrigues(r)
         expected, _ = cv2.projectPoints(points, rvec, camera.world_to_camera[:3, 3], camera.K, None)
         np.testing.assert_allclose(camera.project(points), expected.reshape(-1, 2), atol=1e-6, rtol=0)
+
+
+# Tight termination: OpenCV's defaults stop up to half a pixel short at strong distortion.
+TIGHT = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 200, 1e-14)
+
+
+def random_distortion(rng, model):
+    if model == "fisheye":
+        return {"model": "fisheye", "k1": rng.uniform(-0.05, 0.05), "k2": rng.uniform(-0.01, 0.01),
+                "k3": rng.uniform(-0.002, 0.002), "k4": 0.0}
+    return {"model": "opencv", "k1": rng.uniform(-0.25, 0.1), "k2": rng.uniform(-0.02, 0.05),
+            "p1": rng.uniform(-0.002, 0.002), "p2": rng.uniform(-0.002, 0.002), "k3": rng.uniform(-0.005, 0.005)}
+
+
+def opencv_coefficients(d):
+    if d["model"] == "fisheye":
+        return np.array([d["k1"], d["k2"], d["k3"], d["k4"]])
+    return np.array([d["k1"], d["k2"], d["p1"], d["p2"], d["k3"], d["k4"], d["k5"], d["k6"]])
+
+
+def undistorted_pixels(camera, uv):
+    """OpenCV's undistortion of pixel positions, back into pixels of the same K (no distortion)."""
+    d, points = camera.distortion, uv.reshape(-1, 1, 2)
+    if d["model"] == "fisheye":
+        out = cv2.fisheye.undistortPoints(points, camera.K, opencv_coefficients(d), P=camera.K, criteria=TIGHT)
+    else:
+        out = cv2.undistortPointsIter(points, camera.K, opencv_coefficients(d), None, camera.K, TIGHT)
+    return out.reshape(-1, 2)
+
+
+def distorted_camera(scene, rng, model, centers):
+    pinhole = random_calibrated_camera(scene, rng, centers)
+    return sightline.Camera.from_intrinsics(pinhole.K, pinhole.world_to_camera, WIDTH, HEIGHT, pinhole.near, pinhole.far,
+                                            pixel_centers=centers, distortion=random_distortion(rng, model))
+
+
+def check_distorted_frame(scene, camera, frame):
+    ys, xs = np.nonzero(frame.id != np.iinfo(np.uint32).max)
+    assert len(xs) > 100, "the view should see the scene"
+    uv = undistorted_pixels(camera, pixel_centres(camera, xs, ys))
+    k_inv = np.linalg.inv(camera.K)
+    rays_camera = np.concatenate([uv, np.ones((len(xs), 1))], axis=1) @ k_inv.T
+    r, t = camera.world_to_camera[:3, :3], camera.world_to_camera[:3, 3]
+    eye = -r.T @ t
+    rays = rays_camera @ r
+    tri = scene.triangles[frame.id[ys, xs]]
+    a, b, c = (scene.vertices[tri[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    depth = np.einsum("ij,ij->i", n, a - eye) / np.einsum("ij,ij->i", n, rays)
+    np.testing.assert_allclose(frame.depth[ys, xs], depth, rtol=2e-5)
+    # Inside the triangle on the undistorted image plane, where its edges are straight.
+    undistorted = sightline.Camera.from_intrinsics(camera.K, camera.world_to_camera, WIDTH, HEIGHT, camera.near, camera.far,
+                                                   pixel_centers=camera.pixel_centers)
+    corners = [undistorted.project(v) for v in (a, b, c)]
+    inside = np.ones(len(xs), dtype=bool)
+    for i in range(3):
+        p, q, o = corners[i], corners[(i + 1) % 3], corners[(i + 2) % 3]
+        edge = q - p
+        side = lambda s: edge[:, 0] * (s[:, 1] - p[:, 1]) - edge[:, 1] * (s[:, 0] - p[:, 0])  # noqa: E731
+        distance = np.sign(side(o)) * side(uv) / np.maximum(np.linalg.norm(edge, axis=1), 1e-300)
+        inside &= distance >= -0.02
+    assert inside.all(), f"{(~inside).sum()} of {len(xs)} pixels lie outside their triangle"
+
+
+@pytest.mark.parametrize("mesh", ["objects/stanford_bunny.ply", "data"])
+@pytest.mark.parametrize("model", ["opencv", "fisheye"])
+def test_the_ray_caster_samples_each_pixels_undistorted_ray(mesh, model, default_scene):
+    scene = default_scene if mesh == "data" else sightline.Scene.load(shared_mesh(mesh))
+    renderer = sightline.Renderer(scene)
+    rng = np.random.default_rng(len(mesh) + len(model))
+    for view in range(3):
+        camera = distorted_camera(scene, rng, model, "half" if view % 2 else "integer")
+        check_distorted_frame(scene, camera, renderer.render(camera, "raycast"))
+
+
+@pytest.mark.parametrize("model", ["opencv", "fisheye"])
+def test_project_with_distortion_is_cv2s(model, default_scene):
+    rng = np.random.default_rng(11)
+    points = default_scene.vertices
+    for centers in ("integer", "half"):
+        camera = distorted_camera(default_scene, rng, model, centers)
+        rvec, _ = cv2.Rodrigues(camera.world_to_camera[:3, :3])
+        tvec = camera.world_to_camera[:3, 3]
+        coefficients = opencv_coefficients(camera.distortion)
+        if model == "fisheye":
+            expected, _ = cv2.fisheye.projectPoints(points.reshape(-1, 1, 3), rvec, tvec, camera.K, coefficients)
+        else:
+            expected, _ = cv2.projectPoints(points, rvec, tvec, camera.K, coefficients)
+        np.testing.assert_allclose(camera.project(points), expected.reshape(-1, 2), atol=1e-6, rtol=0)
+
+
+def test_methods_that_cannot_sample_per_pixel_rays_refuse_a_distorted_camera(default_scene):
+    camera = distorted_camera(default_scene, np.random.default_rng(2), "opencv", "integer")
+    renderer = sightline.Renderer(default_scene)
+    for method in ("zbuffer", "bsp", "depthsort", "scanline", "warnock"):
+        with pytest.raises(ValueError, match=f"method {method} cannot take a camera with lens distortion"):
+            renderer.render(camera, method)
+
+
+def test_a_folding_distortion_is_refused():
+    k = np.array([[300.0, 0, 319.5], [0, 300.0, 239.5], [0, 0, 1]])
+    with pytest.raises(ValueError, match="folds the image"):
+        sightline.Camera.from_intrinsics(k, np.eye(4), 640, 480, 0.1, 10.0, distortion={"model": "opencv", "k1": -1.0})
+    with pytest.raises(ValueError, match="90 degrees off axis"):
+        sightline.Camera.from_intrinsics(k * [[0.2, 1, 1], [1, 0.2, 1], [1, 1, 1]], np.eye(4), 640, 480, 0.1, 10.0,
+                                         distortion={"model": "fisheye", "k1": 0.0})
