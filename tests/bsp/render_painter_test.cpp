@@ -17,6 +17,7 @@
 #include "raster/render_zbuffer.hpp"
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
+#include "tests/support/calibrated_camera.hpp"
 #include "tests/bsp/stress_scenes.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -182,8 +183,11 @@ TEST(RenderPainter, NoErrorPixelsOnSharedMeshes) {
       spec.camera.fov_y_deg = c["fov_y_deg"];
       cameras.push_back(resolve_camera(spec, scene.bounds, name, 320, 240));
     }
-    for (std::size_t k = 0; k < cameras.size(); ++k)
+    for (std::size_t k = 0; k < cameras.size(); ++k) {
       expect_no_errors(scene, tree, caster, cameras[k], std::string(id) + " camera " + std::to_string(k));
+      expect_no_errors(scene, tree, caster, testing::calibrated_variant(cameras[k], static_cast<int>(k)),
+                       std::string(id) + " calibrated camera " + std::to_string(k));
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include "raster/zbuffer_renderer.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
+#include "tests/support/calibrated_camera.hpp"
 #include "tests/support/shared_meshes.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -222,6 +223,9 @@ TEST(ZBufferFast, EqualsTheReferenceOnEveryRealMeshAndSuggestedCamera) {
     const Camera camera = resolve_camera(view.spec, scene.bounds, view.file, 480, 360);
     const std::string what = view.file + " " + view.camera_name;
     EXPECT_GT(expect_fast_equals_reference(scene, camera, 8, CullMode::Auto, what), 0u) << what;
+    // The same view through a calibrated K: fx != fy, the principal point off centre.
+    const Camera calibrated = sightline::testing::calibrated_variant(camera, views);
+    expect_fast_equals_reference(scene, calibrated, 8, CullMode::Auto, what + " calibrated");
     ++views;
   }
   EXPECT_GE(views, 60);
