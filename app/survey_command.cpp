@@ -1,4 +1,4 @@
-// sightline survey SCENE --out DIR (--views N | --cameras FILE.jsonl | --cells NX,NY,NZ [--region ...]
+// sightline survey SCENE --out DIR (--views N | --cameras FILE | --cells NX,NY,NZ [--region ...]
 //                  --samples-per-cell K [--test-points T] [--seed S]) [--methods zbuffer,...] [--check]
 //                  [--bsp FILE] [--width W --height H] [--threads N]: what many views see, per face and
 //                  per cell, resumable; under mpirun across processes (app/survey_mpi.hpp).
@@ -51,7 +51,9 @@ void add_survey_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("scene", args->scene, "Scene JSON or mesh file")->required();
   cmd->add_option("--out", args->out, "Output directory (views.jsonl, faces, faces.csv, pvs, pvs.csv, report.md)")->required();
   cmd->add_option("--views", args->views, "N views on a sphere around the scene (as check --views)");
-  cmd->add_option("--cameras", args->cameras, "One camera JSON per line (blank lines skipped)");
+  cmd->add_option("--cameras", args->cameras,
+                  "One camera JSON per line (a .jsonl file; blank lines skipped), or a camera file: a COLMAP model, "
+                  "transforms.json, Open3D JSON (every camera it holds is a view)");
   cmd->add_option("--cells", args->cells, "NX,NY,NZ cells over the region, each with sample points seen as cubes of 6 views");
   cmd->add_option("--region", args->region, "xmin,ymin,zmin,xmax,ymax,zmax of the cells (default: the scene's bounds)");
   cmd->add_option("--samples-per-cell", args->samples_per_cell, "K sample points per cell")->check(CLI::Range(1, 1000000));

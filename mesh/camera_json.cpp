@@ -169,4 +169,11 @@ std::string camera_to_json(const Camera& camera) {
       number(camera.near), number(camera.far));
 }
 
+std::string camera_spec_to_json(const CameraSpec& spec) {
+  Json j = parse_json_text(camera_to_json(spec.camera), "camera");
+  if (!spec.has_size && !spec.camera.pinhole) j.erase("width"), j.erase("height");
+  if (!spec.has_clip) j.erase("near"), j.erase("far");
+  return j.dump();
+}
+
 }  // namespace sightline

@@ -21,4 +21,8 @@ CameraSpec parse_camera_json(const std::string& text, const std::string& subject
 // Writes a camera as JSON text (all fields), e.g. for --views cameras in reports.
 std::string camera_to_json(const Camera& camera);
 
+// Writes a spec as JSON text that parse_camera_json reads back to the same spec: the size and
+// clip planes only when the spec has them.
+std::string camera_spec_to_json(const CameraSpec& spec);
+
 }  // namespace sightline

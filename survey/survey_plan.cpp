@@ -6,7 +6,9 @@
 
 #include <sightline/error.hpp>
 
+#include "mesh/camera_json.hpp"
 #include "mesh/scene_hash.hpp"
+#include <sightline/camera_files.hpp>
 
 namespace sightline::survey {
 namespace {
@@ -64,7 +66,32 @@ std::uint64_t view_count(const SurveyPlan& plan) {
   return 0;
 }
 
+namespace {
+
+// A camera model rather than JSON Lines: a folder, COLMAP's files, or a JSON document.
+bool is_camera_model(const std::filesystem::path& path) {
+  const std::string name = path.filename().string();
+  return std::filesystem::is_directory(path) || name == "cameras.txt" || name == "images.txt" || name == "cameras.bin" ||
+         name == "images.bin" || path.extension() == ".json";
+}
+
+std::vector<CameraLine> model_camera_lines(const std::filesystem::path& path, std::uint64_t* content_hash) {
+  std::vector<CameraLine> lines;
+  ContentHasher hasher;
+  std::uint32_t number = 0;
+  for (const NamedCamera& camera : read_camera_file(path)) {
+    lines.push_back({++number, camera_spec_to_json(camera.spec), camera.name});
+    hasher.add_bytes(camera.name.data(), camera.name.size() + 1);
+    hasher.add_bytes(lines.back().text.data(), lines.back().text.size() + 1);
+  }
+  if (content_hash) *content_hash = hasher.digest();
+  return lines;
+}
+
+}  // namespace
+
 std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std::uint64_t* content_hash) {
+  if (is_camera_model(path)) return model_camera_lines(path, content_hash);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::FileIo, path.string(), "cannot open the camera file");
   std::stringstream buffer;
@@ -128,7 +155,8 @@ Json plan_to_json(const SurveyPlan& plan, bool with_lines) {
       j["camera_lines"] = plan.camera_lines.size();
       if (with_lines) {
         Json lines = Json::array();
-        for (const CameraLine& l : plan.camera_lines) lines.push_back(Json::array({l.line, l.text}));
+        for (const CameraLine& l : plan.camera_lines)
+          lines.push_back(l.name.empty() ? Json::array({l.line, l.text}) : Json::array({l.line, l.text, l.name}));
         j["lines"] = std::move(lines);
       }
       break;
@@ -170,7 +198,9 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
       p.cameras_file = j.at("cameras_file").get<std::string>();
       p.cameras_hash = parse_hex64(j.at("cameras_hash"), subject, "cameras_hash");
       if (j.contains("lines"))
-        for (const Json& l : j.at("lines")) p.camera_lines.push_back({l.at(0).get<std::uint32_t>(), l.at(1).get<std::string>()});
+        for (const Json& l : j.at("lines"))
+          p.camera_lines.push_back({l.at(0).get<std::uint32_t>(), l.at(1).get<std::string>(),
+                                    l.size() > 2 ? l.at(2).get<std::string>() : std::string()});
       else
         p.camera_lines.resize(j.at("camera_lines").get<std::size_t>());  // counted, not kept
     } else if (source == "cells") {

@@ -20,10 +20,12 @@ namespace sightline::survey {
 
 enum class ViewSource { Sphere, Cameras, Cells };
 
-// One non-blank line of a camera file, with its 1-based line number.
+// One non-blank line of a camera file, with its 1-based line number; or one camera of a camera
+// model (COLMAP, transforms.json, Open3D: read_camera_file), numbered in file order and named.
 struct CameraLine {
   std::uint32_t line = 0;
   std::string text;
+  std::string name;  // the camera's name in a camera model; empty for a line of a .jsonl file
 };
 
 struct SurveyPlan {
@@ -70,8 +72,10 @@ inline constexpr int kCubeFaces = 6;
 std::uint64_t view_count(const SurveyPlan& plan);
 std::uint64_t cell_count(const SurveyPlan& plan);
 
-// The non-blank lines of a camera file (JSON Lines). Throws Error(FileIo, path, ...) when it cannot
-// be read, Error(FileFormat, path, ...) when it has no camera line.
+// The non-blank lines of a camera file (JSON Lines, `.jsonl`), or the cameras of any other camera
+// file read_camera_file reads (a COLMAP model folder or file, transforms.json, Open3D JSON), as
+// camera JSON lines named by image or frame. Throws Error(FileIo, path, ...) when it cannot be
+// read, Error(FileFormat, path, ...) when it has no camera line, and what read_camera_file throws.
 std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std::uint64_t* content_hash = nullptr);
 
 // Binds a plan to its scene: the geometry digest, triangle count and bounds, the region of the

@@ -98,7 +98,8 @@ ViewSpec ViewSet::view(std::uint64_t i) const {
       const CameraLine& line = plan_.camera_lines[i];
       v.kind = ViewKind::Camera;
       v.line = line.line;
-      v.name = fmt::format("{}:{}", plan_.cameras_file, line.line);
+      v.name = line.name.empty() ? fmt::format("{}:{}", plan_.cameras_file, line.line)
+                                 : fmt::format("{}: camera '{}'", plan_.cameras_file, line.name);
       try {
         const CameraSpec spec = parse_camera_json(line.text, v.name);
         std::optional<int> w, h;

@@ -135,6 +135,24 @@ TEST_F(SurveyCli, BadCameraLinesBecomeErrorRecordsAndTheRestGoesOn) {
   EXPECT_NE(again.out.find("5 recorded before, 0 run now"), std::string::npos) << again.out;
 }
 
+TEST_F(SurveyCli, ACameraModelSurveysEveryCameraItHoldsByName) {
+  const std::string model = (sightline::testing::source_dir() / "tests/mesh/fixtures/cameras/colmap").string();
+  const CliResult r = run({"survey", kScene, "--out", path("m"), "--cameras", model, "--width", "64", "--height", "48"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto recs = records("m");
+  ASSERT_EQ(recs.size(), 3u);
+  EXPECT_EQ(recs[0].at("name"), model + ": camera 'front.jpg'");
+  EXPECT_EQ(recs[2].at("name"), model + ": camera 'top.png'");
+  for (const auto& rec : recs) {
+    EXPECT_EQ(rec.at("camera").at("pixel_centers"), "half") << rec.dump();
+    EXPECT_EQ(rec.at("camera").at("width"), 64);
+  }
+  // Resumed: the same cameras, nothing to redo.
+  const CliResult again = run({"survey", kScene, "--out", path("m"), "--cameras", model, "--width", "64", "--height", "48"});
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("3 recorded before, 0 run now"), std::string::npos) << again.out;
+}
+
 TEST_F(SurveyCli, ChangedCommandIsRefusedAndNothingIsMixed) {
   ASSERT_EQ(run({"survey", kScene, "--out", path("s"), "--views", "5", "--width", "32", "--height", "24"}).status, 0);
   const auto before = sightline::testing::canonical_survey_files(dir_ / "s");
