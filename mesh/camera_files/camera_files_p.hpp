@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,23 @@ namespace sightline::camera_files {
 inline constexpr double kPlaceholderNear = 0.01;
 inline constexpr double kPlaceholderFar = 100.0;
 
-// The camera `name` from intrinsics, an image of width x height, checked by camera_from_intrinsics
-// (and so validate_camera). Its Error(InvalidArgument, ...) comes back as Error(FileFormat,
-// subject, detail), subject naming the file and the image ("cams.json: frame 'a.png'").
+// A lens distortion as a file states it, with the words that name it in errors
+// ("camera model OPENCV (camera 1), k1 = -2, k2 = 0, p1 = 0, p2 = 0").
+struct FileLens {
+  Distortion distortion;
+  std::string source;
+};
+
+// The camera `name` from intrinsics, an image of width x height and the lens (none: a pinhole),
+// checked by camera_from_intrinsics and then, with the distortion set, by validate_camera. Their
+// Error(InvalidArgument, ...) comes back as Error(FileFormat, subject, detail), subject naming the
+// file and the image ("cams.json: frame 'a.png'"); a refused distortion's detail starts with
+// "<lens.source>: lens distortion refused: ".
 NamedCamera calibrated_camera(const std::string& subject, std::string name, const CameraIntrinsics& intrinsics,
-                              int width, int height);
+                              int width, int height, const std::optional<FileLens>& lens = std::nullopt);
 // The same through camera_from_pose: `camera_to_world` in OpenGL axes.
 NamedCamera posed_camera(const std::string& subject, std::string name, const glm::dmat4& camera_to_world,
-                         const Pinhole& k, int width, int height);
+                         const Pinhole& k, int width, int height, const std::optional<FileLens>& lens = std::nullopt);
 
 // "<file>: image 'a.jpg'" and the like, for errors about one camera of a file.
 std::string item_subject(const std::string& file, const char* what, const std::string& name);

@@ -1,5 +1,5 @@
 // A COLMAP sparse model as Sightline cameras: finds the cameras/images pair, reads it (text or
-// binary) and makes one camera per image from its camera's K and its cam_from_world pose.
+// binary) and makes one camera per image from its camera's K, lens distortion and cam_from_world pose.
 #include <climits>
 #include <cmath>
 #include <fmt/format.h>
@@ -74,7 +74,8 @@ glm::dmat4 world_to_camera_of(const ColmapImage& image, const std::string& subje
 }
 
 NamedCamera camera_of_image(const ColmapImage& image, const ColmapCamera& camera, const std::string& subject) {
-  const Pinhole k = colmap_pinhole(camera, subject);
+  const ColmapIntrinsics lens_and_k = colmap_intrinsics(camera, subject);
+  const Pinhole& k = lens_and_k.k;
   if (camera.width > INT_MAX || camera.height > INT_MAX)
     throw Error(ErrorKind::FileFormat, subject,
                 fmt::format("camera {}: the image size {}x{} is beyond the largest accepted side {}", camera.id,
@@ -88,7 +89,7 @@ NamedCamera camera_of_image(const ColmapImage& image, const ColmapCamera& camera
   intrinsics.world_to_camera = world_to_camera_of(image, subject);
   intrinsics.pixel_centers = k.pixel_centers;
   return calibrated_camera(subject, image.name, intrinsics, static_cast<int>(camera.width),
-                           static_cast<int>(camera.height));
+                           static_cast<int>(camera.height), lens_and_k.lens);
 }
 
 }  // namespace

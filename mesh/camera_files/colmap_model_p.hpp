@@ -10,19 +10,28 @@
 #include <vector>
 
 #include <sightline/camera.hpp>
+#include "mesh/camera_files/camera_files_p.hpp"
 
 namespace sightline::camera_files {
 
-// One COLMAP camera model: its id (cameras.bin), name (cameras.txt) and parameter count.
+// How a COLMAP model's parameters after the principal point become a Distortion.
+enum class ColmapLens : unsigned char {
+  OpenCv,          // OpenCV's model: each parameter is the Distortion coefficient `extra_fields` names
+  Fisheye,         // OpenCV's fisheye (Kannala-Brandt), likewise; a fisheye even with zero coefficients
+  PinholeAtZero,   // FOV: a pinhole when its parameter is zero, refused otherwise
+  Unsupported,     // no Distortion model matches it: refused
+};
+
+// One COLMAP camera model: its id (cameras.bin), name (cameras.txt) and parameter count, with the
+// parameters f, cx, cy (one_focal) or fx, fy, cx, cy first.
 struct ColmapModelInfo {
   int id;
   const char* name;
   std::size_t param_count;
-  // A pinhole once its extra parameters are zero, with the parameters f, cx, cy (one_focal) or
-  // fx, fy, cx, cy first. Fisheye models are not: they map angle to radius even when undistorted.
-  bool pinhole;
   bool one_focal;
-  std::array<const char*, 8> extra_names;  // the distortion parameters after the principal point
+  ColmapLens lens;
+  std::array<const char*, 8> extra_names;            // COLMAP's names of the parameters after the principal point
+  std::array<double Distortion::*, 8> extra_fields;  // the coefficient each one is (OpenCv, Fisheye)
 };
 
 // The model with this id or name; nullptr when COLMAP has none this reader knows.
@@ -44,10 +53,17 @@ struct ColmapImage {
   std::string name;
 };
 
-// The camera's K in COLMAP's convention (PixelCenters::Half). Throws Error(FileFormat, subject,
-// "camera model <NAME> (camera <id>) ...") for a model that is not a pinhole and for a non-zero
-// distortion parameter.
-Pinhole colmap_pinhole(const ColmapCamera& camera, const std::string& subject);
+// A COLMAP camera as Sightline's intrinsics: K in COLMAP's convention (PixelCenters::Half) and the
+// lens distortion (nullopt for a pinhole: an OpenCV-type model whose coefficients are all zero).
+struct ColmapIntrinsics {
+  Pinhole k;
+  std::optional<FileLens> lens;  // named "camera model OPENCV (camera 1), k1 = -2, k2 = 0, p1 = 0, p2 = 0"
+};
+
+// Throws Error(FileFormat, subject, "camera model <NAME> (camera <id>) ...: not supported") for a
+// model no Distortion matches (FOV with omega != 0 and the fisheyes other than OPENCV_FISHEYE).
+// Whether the distortion folds the image is validate_camera's to say (calibrated_camera).
+ColmapIntrinsics colmap_intrinsics(const ColmapCamera& camera, const std::string& subject);
 
 // Parse one file's bytes; `subject` (the file's path) names it in errors. Throw Error(FileFormat,
 // subject, ...) naming the line (text) or the record and byte offset (binary).

@@ -1,4 +1,4 @@
-// nerfstudio / instant-ngp transforms.json: one pinhole camera per frame.
+// nerfstudio / instant-ngp transforms.json: one calibrated camera per frame, with its lens distortion.
 //
 // What the projects' sources say:
 // - transform_matrix is camera to world in OpenGL axes (nerfstudio process_data/colmap_utils.py,
@@ -20,8 +20,22 @@
 // - Pixel centres: nerfstudio's Cameras.get_image_coords(pixel_offset=0.5) puts the top-left
 //   pixel's centre at (0.5, 0.5), and colmap_to_json copies COLMAP's cx, cy unchanged:
 //   PixelCenters::Half.
-// - camera_model OPENCV_FISHEYE is nerfstudio's CameraType.FISHEYE (theta = |xy|, equidistant):
-//   not a pinhole even with k1..k4 = 0, so refused.
+// - Lens distortion: nerfstudio_dataparser.py reads "distortion_params" or the keys k1, k2, k3, k4,
+//   p1, p2 (a missing one 0) into [k1, k2, k3, k4, p1, p2], and cameras.py undistorts every
+//   non-equirectangular camera with camera_utils.radial_and_tangential_undistort, whose model
+//   (_compute_residual_and_jacobian) is x_d = x d + 2 p1 x y + p2 (r^2 + 2 x^2), y_d = y d + 2 p2 x y
+//   + p1 (r^2 + 2 y^2) with d = 1 + k1 r^2 + k2 r^4 + k3 r^6 + k4 r^8. So k1, k2, k3, p1 and p2 are
+//   OpenCV's, but k4 is a polynomial r^8 term, not OpenCV's k4 (the rational factor's denominator,
+//   1 + k4 r^2 + ...): a non-zero k4 is refused for the perspective models. (colmap_to_json,
+//   process_data/colmap_utils.py, writes SIMPLE_RADIAL, RADIAL and OPENCV as camera_model OPENCV
+//   with k1, k2, p1, p2, and refuses FULL_OPENCV.)
+// - camera_model OPENCV_FISHEYE is CameraType.FISHEYE: the same undistortion, then theta = |(x, y)|
+//   (cameras.py, "theta = torch.sqrt(torch.sum(coord_stack**2, dim=-1))"). With p1 = p2 = 0 that is
+//   theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8), OpenCV's fisheye with
+//   the same k1..k4 (colmap_to_json copies COLMAP's OPENCV_FISHEYE k1..k4 unchanged); a non-zero p1
+//   or p2 has no fisheye counterpart and is refused. It is a fisheye even with k1..k4 = 0.
+// - Where both a frame and the top level state a distortion, the frame's set is taken whole, as for
+//   the intrinsics (nerfstudio takes the top level's; ns-process-data writes only one of the two).
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
@@ -36,8 +50,8 @@
 namespace sightline::camera_files {
 namespace {
 
-// camera_model values (nerfstudio cameras.py, CAMERA_MODEL_TO_TYPE) whose projection is a pinhole
-// once the distortion coefficients are zero.
+// camera_model values (nerfstudio cameras.py, CAMERA_MODEL_TO_TYPE) of CameraType.PERSPECTIVE: a
+// pinhole with OpenCV's distortion, all of them.
 bool is_perspective_model(const std::string& model) {
   return model == "PINHOLE" || model == "SIMPLE_PINHOLE" || model == "OPENCV" || model == "SIMPLE_RADIAL" ||
          model == "RADIAL";
@@ -85,6 +99,7 @@ class FrameFields {
     return std::nullopt;
   }
   const JsonField& frame() const { return frame_; }
+  const JsonField& root() const { return root_; }
 
  private:
   JsonField frame_, root_;
@@ -101,23 +116,21 @@ std::optional<double> focal_length(const FrameFields& fields, const char* axis, 
   return std::nullopt;
 }
 
-// The pinhole of one frame; refuses non-pinhole models and lens distortion.
+// The frame's camera_model (nerfstudio's default, PERSPECTIVE, when absent); refuses the models
+// that are neither a pinhole nor OpenCV's fisheye.
+std::optional<std::string> frame_model(const FrameFields& fields) {
+  const auto m = fields.find("camera_model");
+  if (!m) return std::nullopt;
+  const std::string model = m->string();
+  if (!is_perspective_model(model) && model != "OPENCV_FISHEYE")
+    m->fail(fmt::format("camera model {} is not supported: the models read are PINHOLE, SIMPLE_PINHOLE, SIMPLE_RADIAL, "
+                        "RADIAL, OPENCV and OPENCV_FISHEYE",
+                        model));
+  return model;
+}
+
+// The K of one frame.
 Pinhole frame_pinhole(const FrameFields& fields, int width, int height) {
-  std::optional<std::string> model;
-  if (const auto m = fields.find("camera_model")) {
-    model = m->string();
-    if (!is_perspective_model(*model))
-      m->fail(fmt::format("camera model {} is {}: not supported yet", *model,
-                          *model == "OPENCV_FISHEYE" ? "a fisheye (theta = |xy|), not a pinhole, even with k1..k4 = 0"
-                                                     : "not a pinhole model"));
-  }
-  for (const char* key : {"k1", "k2", "k3", "k4", "p1", "p2"}) {
-    const auto value = fields.find(key);
-    if (value && value->number() != 0.0)
-      value->fail(fmt::format("{}{} = {}: lens distortion is not supported yet",
-                              model ? fmt::format("camera model {} with ", *model) : std::string(), key,
-                              value->number()));
-  }
   const std::optional<double> fx = focal_length(fields, "x", width), fy = focal_length(fields, "y", height);
   if (!fx && !fy) fields.frame().fail("no focal length: expected fl_x and fl_y, or camera_angle_x");
   Pinhole k;
@@ -128,6 +141,62 @@ Pinhole frame_pinhole(const FrameFields& fields, int width, int height) {
   k.cy = cy ? cy->number() : 0.5 * height;
   k.pixel_centers = PixelCenters::Half;
   return k;
+}
+
+// The lens distortion of one frame, nullopt for a perspective camera without one. nerfstudio's
+// [k1, k2, k3, k4, p1, p2] become OpenCV's k1, k2, k3, p1, p2 (perspective; k4 must be 0) or the
+// fisheye's k1..k4 (OPENCV_FISHEYE; p1, p2 must be 0): see the file's head.
+std::optional<FileLens> frame_lens(const FrameFields& fields, const std::optional<std::string>& model) {
+  static constexpr const char* kKeys[] = {"k1", "k2", "k3", "k4", "p1", "p2"};  // distortion_params' order
+  // Find the object stating the distortion: the frame if it states any, else the top level.
+  const auto states = [](const JsonField& object) {
+    if (object.has("distortion_params")) return true;
+    for (const char* key : kKeys)
+      if (object.has(key)) return true;
+    return false;
+  };
+  const JsonField& from = states(fields.frame()) ? fields.frame() : fields.root();
+  // Read the six coefficients, each with its field for errors.
+  double c[6] = {};
+  std::optional<JsonField> where[6];
+  if (from.has("distortion_params")) {
+    const JsonField list = from["distortion_params"];
+    list.expect_array();
+    if (list.size() != 6) list.fail(fmt::format("expected 6 numbers [k1, k2, k3, k4, p1, p2], got {}", list.size()));
+    for (std::size_t i = 0; i < 6; ++i) c[i] = (where[i] = list.at(i))->number();
+  } else {
+    for (std::size_t i = 0; i < 6; ++i)
+      if (from.has(kKeys[i])) c[i] = (where[i] = from[kKeys[i]])->number();
+  }
+
+  // Refuse what OpenCV's models have no counterpart for, naming the key.
+  const bool fisheye = model == "OPENCV_FISHEYE";
+  const std::string label = model ? "camera model " + *model : std::string("no camera_model (a perspective camera)");
+  if (!fisheye && c[3] != 0.0)
+    where[3]->fail(fmt::format("{} with k4 = {}: nerfstudio's k4 is the r^8 term of its radial polynomial, which "
+                               "OpenCV's model (k4 divides: 1 + k4 r^2 + ...) has no counterpart for: not supported",
+                               label, c[3]));
+  for (const std::size_t i : {std::size_t{4}, std::size_t{5}})
+    if (fisheye && c[i] != 0.0)
+      where[i]->fail(fmt::format("{} with {} = {}: OpenCV's fisheye model has no tangential terms: not supported", label,
+                                 kKeys[i], c[i]));
+  if (!fisheye && c[0] == 0.0 && c[1] == 0.0 && c[2] == 0.0 && c[4] == 0.0 && c[5] == 0.0) return std::nullopt;
+
+  FileLens lens;
+  Distortion& d = lens.distortion;
+  d.model = fisheye ? Distortion::Model::Fisheye : Distortion::Model::OpenCv;
+  d.k1 = c[0];
+  d.k2 = c[1];
+  d.k3 = c[2];
+  if (fisheye) {
+    d.k4 = c[3];
+    lens.source = fmt::format("{}, k1 = {}, k2 = {}, k3 = {}, k4 = {}", label, c[0], c[1], c[2], c[3]);
+  } else {
+    d.p1 = c[4];
+    d.p2 = c[5];
+    lens.source = fmt::format("{}, k1 = {}, k2 = {}, k3 = {}, p1 = {}, p2 = {}", label, c[0], c[1], c[2], c[4], c[5]);
+  }
+  return lens;
 }
 
 }  // namespace
@@ -155,9 +224,11 @@ std::vector<NamedCamera> read_nerfstudio_transforms(const Json& json, const std:
     const auto w = fields.find("w"), h = fields.find("h");
     if (!w || !h) fields.frame().fail("no image size: expected w and h (the images themselves are not read)");
     const int width = w->integer(), height = h->integer();
+    const std::optional<std::string> model = frame_model(fields);
     const Pinhole k = frame_pinhole(fields, width, height);
+    const std::optional<FileLens> lens = frame_lens(fields, model);
     const glm::dmat4 saved = matrix_of_rows(fields.frame().required("transform_matrix"), true);
-    cameras.push_back(posed_camera(frame_subject, name, original * saved, k, width, height));
+    cameras.push_back(posed_camera(frame_subject, name, original * saved, k, width, height, lens));
   }
   return cameras;
 }

@@ -110,10 +110,27 @@ inline glm::dmat4 nerfstudio_transform_matrix(const ColmapTestImage& im) {
   return nerfstudio_applied_transform() * c2w;
 }
 
-// f, cx, cy of a fixture camera whatever its model.
+// f, cx, cy of a fixture camera whatever its model (SIMPLE_PINHOLE, SIMPLE_RADIAL and RADIAL have one f).
 inline std::array<double, 4> fx_fy_cx_cy(const ColmapTestCamera& c) {
-  if (c.model_id == 0) return {c.params[0], c.params[0], c.params[1], c.params[2]};
+  if (c.model_id == 0 || c.model_id == 2 || c.model_id == 3) return {c.params[0], c.params[0], c.params[1], c.params[2]};
   return {c.params[0], c.params[1], c.params[2], c.params[3]};
+}
+
+// The camera_model and distortion keys colmap_to_json (nerfstudio process_data/colmap_utils.py,
+// parse_colmap_camera_params) writes for a COLMAP camera: SIMPLE_RADIAL (k), RADIAL (k1, k2) and
+// OPENCV (k1, k2, p1, p2) as OPENCV's k1, k2, p1, p2; OPENCV_FISHEYE as its k1..k4.
+inline const char* nerfstudio_camera_model(const ColmapTestCamera& c) {
+  return c.model_id == 5 ? "OPENCV_FISHEYE" : "OPENCV";
+}
+inline nlohmann::json nerfstudio_distortion(const ColmapTestCamera& c) {
+  const std::vector<double>& p = c.params;
+  switch (c.model_id) {
+    case 2: return {{"k1", p[3]}, {"k2", 0.0}, {"p1", 0.0}, {"p2", 0.0}};
+    case 3: return {{"k1", p[3]}, {"k2", p[4]}, {"p1", 0.0}, {"p2", 0.0}};
+    case 4: return {{"k1", p[4]}, {"k2", p[5]}, {"p1", p[6]}, {"p2", p[7]}};
+    case 5: return {{"k1", p[4]}, {"k2", p[5]}, {"k3", p[6]}, {"k4", p[7]}};
+    default: return {{"k1", 0.0}, {"k2", 0.0}, {"p1", 0.0}, {"p2", 0.0}};
+  }
 }
 
 inline const ColmapTestCamera& camera_of(const std::vector<ColmapTestCamera>& cameras, const ColmapTestImage& im) {
@@ -122,20 +139,22 @@ inline const ColmapTestCamera& camera_of(const std::vector<ColmapTestCamera>& ca
   throw std::logic_error("no such camera");
 }
 
-// transforms.json for the model, as ns-process-data writes it: per-frame intrinsics.
+// transforms.json for the model, as ns-process-data writes it: per-frame intrinsics and distortion,
+// and one camera_model for the file (the first image's camera's: the cameras must share it).
 inline std::string nerfstudio_transforms_json(const std::vector<ColmapTestCamera>& cameras,
                                               const std::vector<ColmapTestImage>& images) {
   nlohmann::json j;
-  j["camera_model"] = "OPENCV";
+  j["camera_model"] = nerfstudio_camera_model(camera_of(cameras, images.at(0)));
   for (const auto& im : images) {
     const auto [fx, fy, cx, cy] = fx_fy_cx_cy(camera_of(cameras, im));
     const ColmapTestCamera& c = camera_of(cameras, im);
-    j["frames"].push_back({{"file_path", "./images/" + im.name},
-                           {"transform_matrix", rows_of(nerfstudio_transform_matrix(im))},
-                           {"colmap_im_id", im.id},
-                           {"fl_x", fx}, {"fl_y", fy}, {"cx", cx}, {"cy", cy},
-                           {"w", c.width}, {"h", c.height},
-                           {"k1", 0.0}, {"k2", 0.0}, {"p1", 0.0}, {"p2", 0.0}});
+    nlohmann::json frame = {{"file_path", "./images/" + im.name},
+                            {"transform_matrix", rows_of(nerfstudio_transform_matrix(im))},
+                            {"colmap_im_id", im.id},
+                            {"fl_x", fx}, {"fl_y", fy}, {"cx", cx}, {"cy", cy},
+                            {"w", c.width}, {"h", c.height}};
+    frame.update(nerfstudio_distortion(c));
+    j["frames"].push_back(frame);
   }
   j["applied_transform"] = rows_of(nerfstudio_applied_transform(), 3);
   return j.dump(2);

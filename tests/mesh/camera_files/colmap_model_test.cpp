@@ -1,10 +1,12 @@
 // COLMAP sparse models: the text fixture read by hand-checked values, text and binary giving the
-// same cameras, projection in COLMAP's convention worked by hand, the accepted zero-distortion
-// models, and every malformed input refused with an error naming the file and the image.
+// same cameras, projection in COLMAP's convention worked by hand, each lens model's parameters in
+// their Distortion fields, zero-distortion models as pinholes, and every malformed input (a folding
+// distortion, an unsupported model) refused with an error naming the file and the image.
 #include <sightline/camera_files.hpp>
 
 #include <gtest/gtest.h>
 #include <limits>
+#include <sstream>
 
 #include <sightline/error.hpp>
 #include "tests/mesh/camera_files/camera_files_test_util.hpp"
@@ -119,6 +121,7 @@ TEST(ColmapModel, ZeroDistortionModelsGiveThePinholeCamera) {
   const std::string images = "1 1 0 0 0 0 0 5 1 a.jpg\n\n";
   const Camera pinhole =
       read_camera_file(write_text_model(dir, "1 PINHOLE 640 480 500 500 320 240\n", images, "pinhole"))[0].spec.camera;
+  EXPECT_FALSE(pinhole.distortion.has_value());
   for (const char* line : {"1 SIMPLE_PINHOLE 640 480 500 320 240", "1 SIMPLE_RADIAL 640 480 500 320 240 0",
                            "1 RADIAL 640 480 500 320 240 0 0", "1 OPENCV 640 480 500 500 320 240 0 0 0 0",
                            "1 FULL_OPENCV 640 480 500 500 320 240 0 0 0 0 0 0 0 0", "1 FOV 640 480 500 500 320 240 0"}) {
@@ -135,22 +138,130 @@ TEST(ColmapModel, KeepsTheWholeImageNameAsColmapWroteIt) {
   EXPECT_EQ(cameras[0].name, "my photo 01.jpg");
 }
 
-// The message names the file and, when the fault is one image's, the image.
-TEST(ColmapModel, RefusesLensDistortionNamingTheImageAndTheCoefficient) {
-  TempDir dir;
-  const auto model = write_text_model(dir, "1 OPENCV 640 480 500 500 320 240 0 0 0.25 0\n",
-                                      "1 1 0 0 0 0 0 5 1 a.jpg\n\n");
-  SL_EXPECT_ERROR_KIND(read_camera_file(model), ErrorKind::FileFormat,
-                       (model / "images.txt").string() +
-                           ": image 'a.jpg': camera model OPENCV (camera 1) with p1 = 0.25: lens distortion is not "
-                           "supported yet");
+// Each model's parameters after the principal point, in the order models.h lists them, land in the
+// Distortion field of the same name; text and binary give the same camera.
+TEST(ColmapModel, LensParametersLandInTheirDistortionFieldsInTextAndBinary) {
+  using M = Distortion::Model;
+  struct Case {
+    const char* model;
+    ColmapTestCamera camera;
+    Pinhole k;
+    Distortion distortion;
+  };
+  const Case cases[] = {
+      {"SIMPLE_RADIAL", {1, 2, 640, 480, {500, 320, 240, 0.05}}, {500, 500, 320, 240}, {.model = M::OpenCv, .k1 = 0.05}},
+      {"RADIAL",
+       {1, 3, 640, 480, {500, 320, 240, 0.05, -0.01}},
+       {500, 500, 320, 240},
+       {.model = M::OpenCv, .k1 = 0.05, .k2 = -0.01}},
+      {"OPENCV",
+       {1, 4, 640, 480, {500, 510, 320, 240, 0.05, -0.01, 0.001, -0.002}},
+       {500, 510, 320, 240},
+       {.model = M::OpenCv, .k1 = 0.05, .k2 = -0.01, .p1 = 0.001, .p2 = -0.002}},
+      {"FULL_OPENCV",
+       {1, 6, 640, 480, {500, 510, 320, 240, 0.05, -0.01, 0.001, -0.002, 0.003, 0.02, -0.004, 0.0005}},
+       {500, 510, 320, 240},
+       {.model = M::OpenCv, .k1 = 0.05, .k2 = -0.01, .k3 = 0.003, .k4 = 0.02, .k5 = -0.004, .k6 = 0.0005, .p1 = 0.001,
+        .p2 = -0.002}},
+      {"OPENCV_FISHEYE",
+       {1, 5, 640, 480, {500, 510, 320, 240, 0.05, -0.01, 0.002, -0.001}},
+       {500, 510, 320, 240},
+       {.model = M::Fisheye, .k1 = 0.05, .k2 = -0.01, .k3 = 0.002, .k4 = -0.001}},
+  };
+  const ColmapTestImage image{1, {1, 0, 0, 0}, {0, 0, 5}, 1, "a.jpg"};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.model);
+    std::ostringstream line;
+    line.precision(17);
+    line << "1 " << c.model << " 640 480";
+    for (const double p : c.camera.params) line << ' ' << p;
+    TempDir dir;
+    const Camera text =
+        read_camera_file(write_text_model(dir, line.str() + "\n", "1 1 0 0 0 0 0 5 1 a.jpg\n\n"))[0].spec.camera;
+    const Camera binary = read_camera_file(write_binary_model(dir, {c.camera}, {image}))[0].spec.camera;
+    Pinhole k = c.k;
+    k.pixel_centers = PixelCenters::Half;
+    EXPECT_EQ(*text.pinhole, k);
+    ASSERT_TRUE(text.distortion.has_value());
+    EXPECT_TRUE(*text.distortion == c.distortion);
+    EXPECT_TRUE(text == binary);
+  }
 }
 
-TEST(ColmapModel, RefusesFisheyeModelsEvenWithZeroCoefficients) {
+// Points through the fixture's distorted cameras, by the formulas of sightline/camera.hpp.
+TEST(ColmapModel, DistortedProjectionMatchesTheHandComputation) {
+  const std::vector<NamedCamera> cameras = read_camera_file(camera_fixture("colmap_lens"));
+  ASSERT_EQ(cameras.size(), 2u);
+  // a.jpg: R = I, t = (0, 0, 5); world (0.6, 0.3, -3) is camera (0.6, 0.3, 2): x = 0.3, y = 0.15,
+  // r^2 = 0.1125, radial = 1 + 0.1 r^2 - 0.02 r^4 = 1.010996875,
+  // x_d = 0.3 radial + 2 (0.001) x y - 0.002 (r^2 + 2 x^2) = 0.3028040625,
+  // y_d = 0.15 radial + 0.001 (r^2 + 2 y^2) + 2 (-0.002) x y = 0.15162703125:
+  // u = 500 x_d + 320 = 471.40203125, v = 510 y_d + 240 = 317.3297859375.
+  const std::vector<glm::dvec3> a_points{{0.6, 0.3, -3.0}};
+  const auto a = project_points(cameras[0].spec.camera, a_points);
+  EXPECT_NEAR(a[0].x, 471.40203125, 1e-9);
+  EXPECT_NEAR(a[0].y, 317.3297859375, 1e-9);
+  // fish.jpg: R = [[0, 0, 1], [1, 0, 0], [0, 1, 0]], t = (0.25, -0.5, 6); world (0, -4, 0.5) is
+  // camera (0.75, -0.5, 2): r = |(0.375, -0.25)| = 0.450693909433, a = atan(r) = 0.423430831922,
+  // a_d = a (1 + 0.05 a^2 - 0.01 a^4 + 0.002 a^6 - 0.001 a^8) = 0.427095081715:
+  // u = 400 (a_d / r) 0.375 + 320.5, v = 400 (a_d / r) (-0.25) + 240.5.
+  const std::vector<glm::dvec3> fish_points{{0.0, -4.0, 0.5}};
+  const auto fish = project_points(cameras[1].spec.camera, fish_points);
+  EXPECT_NEAR(fish[0].x, 462.645835380476, 1e-9);
+  EXPECT_NEAR(fish[0].y, 145.736109746350, 1e-9);
+}
+
+TEST(ColmapModel, FisheyeWithZeroCoefficientsIsStillAFisheye) {
   TempDir dir;
-  const auto model = write_text_model(dir, "4 OPENCV_FISHEYE 640 480 500 500 320 240 0 0 0 0\n",
-                                      "1 1 0 0 0 0 0 5 4 fish.jpg\n\n");
-  SL_EXPECT_ERROR_KIND(read_camera_file(model), ErrorKind::FileFormat, "image 'fish.jpg': camera model OPENCV_FISHEYE");
+  const auto cameras = read_camera_file(
+      write_text_model(dir, "4 OPENCV_FISHEYE 640 480 500 500 320 240 0 0 0 0\n", "1 1 0 0 0 0 0 5 4 fish.jpg\n\n"));
+  const Camera& c = cameras[0].spec.camera;
+  EXPECT_EQ(*c.pinhole, (Pinhole{500, 500, 320, 240, PixelCenters::Half}));
+  ASSERT_TRUE(c.distortion.has_value());
+  EXPECT_TRUE(*c.distortion == Distortion{.model = Distortion::Model::Fisheye});
+}
+
+// The message names the file and, when the fault is one image's, the image.
+TEST(ColmapModel, RefusesAFoldingDistortionNamingTheFileAndTheImage) {
+  const auto model = camera_fixture("bad/colmap_distorted");
+  SL_EXPECT_ERROR_KIND(read_camera_file(model), ErrorKind::FileFormat,
+                       (model / "images.txt").string() +
+                           ": image 'a.jpg': camera model OPENCV (camera 1), k1 = -2, k2 = 0, p1 = 0, p2 = 0: lens "
+                           "distortion refused: the distortion folds the image");
+  TempDir dir;
+  const auto bin = write_binary_model(dir, {{1, 4, 640, 480, {300, 300, 320, 240, -2, 0, 0, 0}}},
+                                      {{1, {1, 0, 0, 0}, {0, 0, 5}, 1, "a.jpg"}});
+  SL_EXPECT_ERROR_KIND(read_camera_file(bin), ErrorKind::FileFormat,
+                       (bin / "images.bin").string() +
+                           ": image 'a.jpg': camera model OPENCV (camera 1), k1 = -2, k2 = 0, p1 = 0, p2 = 0: lens "
+                           "distortion refused: the distortion folds the image");
+}
+
+TEST(ColmapModel, RefusesAFisheyeReaching90DegreesOffAxis) {
+  const auto model = camera_fixture("bad/colmap_fisheye_wide");
+  SL_EXPECT_ERROR_KIND(read_camera_file(model), ErrorKind::FileFormat,
+                       (model / "images.txt").string() +
+                           ": image 'fish.jpg': camera model OPENCV_FISHEYE (camera 1), k1 = 0, k2 = 0, k3 = 0, k4 = 0: "
+                           "lens distortion refused: the fisheye image reaches 90 degrees off axis");
+}
+
+TEST(ColmapModel, RefusesModelsNoDistortionMatchesNamingThem) {
+  const std::string zeros8 = " 0 0 0 0 0 0 0 0", zeros12 = zeros8 + " 0 0 0 0";
+  const std::pair<std::string, std::string> cases[] = {
+      {"FOV 640 480 500 500 320 240 0.1", "camera model FOV (camera 1) with omega = 0.1 is not supported"},
+      {"SIMPLE_RADIAL_FISHEYE 640 480 500 320 240 0", "camera model SIMPLE_RADIAL_FISHEYE (camera 1) is not supported"},
+      {"RADIAL_FISHEYE 640 480 500 320 240 0 0", "camera model RADIAL_FISHEYE (camera 1) is not supported"},
+      {"THIN_PRISM_FISHEYE 640 480 500 500 320 240" + zeros8,
+       "camera model THIN_PRISM_FISHEYE (camera 1) is not supported"},
+      {"RAD_TAN_THIN_PRISM_FISHEYE 640 480 500 500 320 240" + zeros12,
+       "camera model RAD_TAN_THIN_PRISM_FISHEYE (camera 1) is not supported"},
+  };
+  for (const auto& [line, fragment] : cases) {
+    TempDir dir;
+    const auto model = write_text_model(dir, "1 " + line + "\n", "1 1 0 0 0 0 0 5 1 a.jpg\n\n");
+    SL_EXPECT_ERROR_KIND(read_camera_file(model), ErrorKind::FileFormat,
+                         (model / "images.txt").string() + ": image 'a.jpg': " + fragment);
+  }
 }
 
 TEST(ColmapModel, RefusesUnknownModelNamesAndIds) {

@@ -57,10 +57,11 @@ TEST(ReadCameraFile, AFileWithoutCamerasIsRefused) {
 // Each bad fixture with what its message must say beyond the file's name.
 TEST(ReadCameraFile, EveryBadFixtureIsAFileFormatErrorNamingTheFile) {
   const std::map<std::string, std::string> fragments = {
-      {"colmap_distorted", "image 'a.jpg': camera model OPENCV (camera 1) with k1 = 0.1: lens distortion is not "
-                           "supported yet"},
+      {"colmap_distorted", "image 'a.jpg': camera model OPENCV (camera 1), k1 = -2, k2 = 0, p1 = 0, p2 = 0: lens "
+                           "distortion refused: the distortion folds the image"},
       {"colmap_duplicate_name", "image 'a.jpg': the name is used by images 1 and 2"},
-      {"colmap_fisheye", "image 'fish.jpg': camera model OPENCV_FISHEYE (camera 1) is a fisheye"},
+      {"colmap_fisheye_wide", "image 'fish.jpg': camera model OPENCV_FISHEYE (camera 1), k1 = 0, k2 = 0, k3 = 0, "
+                              "k4 = 0: lens distortion refused: the fisheye image reaches 90 degrees off axis"},
       {"colmap_missing_camera", "image 'b.jpg': image 2 uses camera 7"},
       {"colmap_nan_focal", "cameras.txt: line 1: camera 1 parameter 1 must be a finite number, got 'nan'"},
       {"colmap_no_points_lines", "images.txt: line 2: image 'a.jpg': expected its POINTS2D line"},
@@ -69,8 +70,10 @@ TEST(ReadCameraFile, EveryBadFixtureIsAFileFormatErrorNamingTheFile) {
       {"not_a_camera.json", "not a camera file this reader knows"},
       {"open3d_reflection.json", "open3d_reflection.json: camera '1': "},
       {"open3d_short_matrix.json", "intrinsic_matrix: expected 9 numbers, got 8"},
-      {"transforms_distorted.json", "frame 'images/0001.png': k1: camera model OPENCV with k1 = 0.1"},
-      {"transforms_fisheye.json", "frame 'images/0001.png': camera_model: camera model OPENCV_FISHEYE is a fisheye"},
+      {"transforms_distorted.json", "frame 'images/0001.png': camera model OPENCV, k1 = -2, k2 = 0, k3 = 0, p1 = 0, "
+                                    "p2 = 0: lens distortion refused: the distortion folds the image"},
+      {"transforms_fisheye_wide.json", "frame 'images/0001.png': camera model OPENCV_FISHEYE, k1 = 0, k2 = 0, k3 = 0, "
+                                       "k4 = 0: lens distortion refused: the fisheye image reaches 90 degrees"},
       {"transforms_negative_focal.json", "frame 'images/0002.png': "},
       {"transforms_no_matrix.json", "frame 'images/0002.png': frames[1]: missing required key 'transform_matrix'"},
       {"transforms_scaled_pose.json", "frame 'images/0001.png': "},
