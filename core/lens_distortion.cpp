@@ -35,7 +35,9 @@ std::optional<glm::dvec2> undistort_opencv(const Distortion& d, glm::dvec2 targe
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double x = p.x, y = p.y, r2 = x * x + y * y;
     const Radial radial = opencv_radial(d, r2);
-    const glm::dvec2 residual = distort_normalized(d, p) - target;
+    // distort_normalized(d, p) - target, with the radial factor already at hand.
+    const glm::dvec2 residual(x * radial.value + 2.0 * d.p1 * x * y + d.p2 * (r2 + 2.0 * x * x) - target.x,
+                              y * radial.value + d.p1 * (r2 + 2.0 * y * y) + 2.0 * d.p2 * x * y - target.y);
     if (std::abs(residual.x) + std::abs(residual.y) <= tolerance) return p;
     // The Jacobian of distort_normalized at p.
     const double dxx = radial.value + 2.0 * x * x * radial.derivative + 2.0 * d.p1 * y + 6.0 * d.p2 * x;

@@ -104,11 +104,14 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
                                  std::uint64_t& hits, IntersectN&& intersect_n) const {
   alignas(64) RayHitN packet;
   alignas(64) int valid[N];
+  // Kept for the depth refinement: a distorted camera's direction costs a Newton solve.
+  glm::dvec3 directions[N];
   const glm::dvec3 origin = view.eye - local_origin;
   for (int k = 0; k < N; ++k) {
     const int x = x0 + k % shape.width, y = y0 + k / shape.width;
     valid[k] = (x < frame.width && y < frame.height) ? -1 : 0;
-    const glm::dvec3 d = view.pixel_ray_direction(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
+    const glm::dvec3 d = directions[k] =
+        view.pixel_ray_direction(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
     packet.ray.org_x[k] = static_cast<float>(origin.x);
     packet.ray.org_y[k] = static_cast<float>(origin.y);
     packet.ray.org_z[k] = static_cast<float>(origin.z);
@@ -131,7 +134,7 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
     const std::size_t i = frame.index(x, y);
     frame.id[i] = global_id(packet.hit.geomID[k], packet.hit.primID[k]);
     // The direction's forward component is 1, so the ray parameter is the linear depth.
-    frame.depth[i] = options.refine_depth ? refined_depth(frame.id[i], view.eye, view.pixel_ray_direction(x, y), packet.ray.tfar[k])
+    frame.depth[i] = options.refine_depth ? refined_depth(frame.id[i], view.eye, directions[k], packet.ray.tfar[k])
                                           : packet.ray.tfar[k];
     ++hits;
   }
