@@ -17,6 +17,7 @@ add_library(sightline_app_commands STATIC
     bsp_cache.cpp
     bsp_command.cpp
     check_command.cpp
+    check_frames.cpp
     check_report.cpp
     cli.cpp
     draw/drawing_json.cpp

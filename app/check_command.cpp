@@ -1,7 +1,8 @@
 // sightline check SCENE [--camera CAM | --views N] [--methods zbuffer,...] [--report report.json]
 //                 [--diff-dir DIR] [--raster fast|reference] [--bsp FILE.bsp]: every method against the
 //                 Embree ray caster, per pixel; methods that blend translucent meshes also against the
-//                 all-hits composite.
+//                 all-hits composite. With --frame FILE (or --frames DIR), frames made elsewhere
+//                 instead of the methods (app/check_frames.hpp).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
@@ -15,6 +16,7 @@
 #include <sightline/renderer.hpp>
 
 #include "app/bsp_cache.hpp"
+#include "app/check_frames.hpp"
 #include "app/check_report.hpp"
 #include "app/commands.hpp"
 #include "app/output_file.hpp"
@@ -37,6 +39,7 @@ struct CheckArgs {
   RenderOptions options;
   std::string bsp_file;
   double memory_mib = 0.0;
+  FrameCheckArgs frames;
 };
 
 // The difference image of a view and method: always a file directly inside --diff-dir, named
@@ -66,6 +69,11 @@ int run_check(const CheckArgs& args) {
 
   Renderer renderer(load_input_scene(args.scene, options.render.memory_budget_bytes));
   const Scene& scene = renderer.scene();
+  if (args.frames.given()) {
+    if (args.views > 0) throw UsageError("--frame and --frames check the cameras of --camera, not --views");
+    return run_frame_checks(renderer, choose_cameras(scene, args.camera, args.camera_name, args.width, args.height), args.frames,
+                            {args.scene, args.report, args.diff_dir, options.render.subpixel_bits});
+  }
   std::vector<std::pair<std::string, Camera>> cameras;
   if (args.views > 0) {
     const auto views = check::sphere_views(scene.bounds, args.views, args.width.value_or(640), args.height.value_or(480));
@@ -110,7 +118,8 @@ int run_check(const CheckArgs& args) {
 
 void add_check_command(CLI::App& root, CommandContext& context) {
   auto args = std::make_shared<CheckArgs>();
-  CLI::App* cmd = root.add_subcommand("check", "Compare renderers with the Embree ray caster per pixel (exit 1 on error pixels)");
+  CLI::App* cmd = root.add_subcommand(
+      "check", "Compare renderers, or frames made elsewhere (--frame), with the Embree ray caster per pixel (exit 1 on error pixels)");
   cmd->add_option("scene", args->scene, "Scene JSON or mesh file")->required();
   cmd->add_option("--camera", args->camera,
                   "Camera file (Sightline camera JSON, a COLMAP model, transforms.json, Open3D JSON: every camera it holds "
@@ -129,6 +138,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   add_raster_flags(*cmd, args->options);
   cmd->add_option("--bsp", args->bsp_file, "BSP tree file for the bsp method (default: next to the scene)");
   add_memory_flag(*cmd, args->memory_mib);
+  add_frame_check_flags(*cmd, args->frames);
   cmd->callback([args, &context] { context.exit_status = run_check(*args); });
 }
 

@@ -6,6 +6,8 @@ sightline_layer(check
     check_views.cpp
     color_comparison.cpp
     diff_image.cpp
+    external_frame_check.cpp
     frame_comparison.cpp
     pixel_classifier.cpp
+    stored_depth.cpp
   DEPS fmt::fmt TBB::tbb)

@@ -12,8 +12,26 @@ const char* pixel_class_name(PixelClass c) {
     case PixelClass::Edge: return "edge";
     case PixelClass::DepthTie: return "depth_tie";
     case PixelClass::Error: return "error";
+    case PixelClass::Depth: return "depth";
+    case PixelClass::Coverage: return "coverage";
   }
   return "?";
+}
+
+const char* depth_kind_name(DepthKind kind) {
+  switch (kind) {
+    case DepthKind::Z: return "z";
+    case DepthKind::Distance: return "distance";
+    case DepthKind::Window: return "window";
+    case DepthKind::Reversed: return "reversed";
+  }
+  return "?";
+}
+
+std::optional<DepthKind> depth_kind_from_name(const std::string& name) {
+  for (DepthKind kind : {DepthKind::Z, DepthKind::Distance, DepthKind::Window, DepthKind::Reversed})
+    if (name == depth_kind_name(kind)) return kind;
+  return std::nullopt;
 }
 
 ComparisonStats& ComparisonStats::operator+=(const ComparisonStats& o) {

@@ -16,15 +16,19 @@ Rgba8 class_color(PixelClass c) {
     case PixelClass::Edge: return kEdgeColor;
     case PixelClass::DepthTie: return kDepthTieColor;
     case PixelClass::Error: return kErrorColor;
+    case PixelClass::Depth: return kDepthColor;
+    case PixelClass::Coverage: return kCoverageColor;
     case PixelClass::Agree: break;
   }
   return {};
 }
 
-// Severity for choosing a region's colour: error > depth_tie > edge.
+// Severity for choosing a region's colour: error > coverage > depth > depth_tie > edge.
 int severity(PixelClass c) {
   switch (c) {
-    case PixelClass::Error: return 3;
+    case PixelClass::Error: return 5;
+    case PixelClass::Coverage: return 4;
+    case PixelClass::Depth: return 3;
     case PixelClass::DepthTie: return 2;
     case PixelClass::Edge: return 1;
     case PixelClass::Agree: break;

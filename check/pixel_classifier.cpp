@@ -35,7 +35,19 @@ double PixelClassifier::triangle_tolerance_px(std::uint32_t id) const {
     worst = std::max(worst, glm::length(p - local_origin_) / depth);
   }
   const double eye_term = glm::length(view_.eye - local_origin_) / min_depth;
-  return tolerance_.snap_px + tolerance_.ray_scale * (1.0 + worst + eye_term);
+  double tolerance = tolerance_.snap_px + tolerance_.ray_scale * (1.0 + worst + eye_term);
+  if (external_) {
+    double world = 0.0;
+    for (std::uint32_t v : t) world = std::max(world, glm::length(scene_.vertices[v]));
+    tolerance += tolerance_.ray_scale * (1.0 + (world + glm::length(view_.eye)) / min_depth);
+  }
+  return tolerance;
+}
+
+void PixelClassifier::use_external_renderer(double snap_px) {
+  tolerance_.snap_px = snap_px;
+  external_ = true;
+  renderer_ = "frame";
 }
 
 bool PixelClassifier::near_an_edge(int x, int y, std::uint32_t id) const {
@@ -47,8 +59,7 @@ bool PixelClassifier::near_an_edge(int x, int y, std::uint32_t id) const {
   return false;
 }
 
-double PixelClassifier::depth_at(int x, int y, std::uint32_t id, double* gradient_px) const {
-  // Depth where the pixel-centre ray meets the triangle's plane (double; a bound, not a decision).
+double PixelClassifier::plane_depth(int x, int y, std::uint32_t id, double* gradient_px) const {
   const Triangle& t = scene_.triangles[id];
   const glm::dvec3 a = scene_.vertices[t[0]], b = scene_.vertices[t[1]], c = scene_.vertices[t[2]];
   const glm::dvec3 n = glm::cross(b - a, c - a);
@@ -70,7 +81,7 @@ double PixelClassifier::depth_at(int x, int y, std::uint32_t id, double* gradien
 bool PixelClassifier::on_clip_boundary(int x, int y, std::uint32_t id) const {
   // The near/far planes cut triangles along lines that are edges of the clipped polygon.
   double gradient = 0.0;
-  const double d = depth_at(x, y, id, &gradient);
+  const double d = plane_depth(x, y, id, &gradient);
   if (!std::isfinite(d)) return false;
   const double slack = gradient * tolerance_.snap_px + kDepthRelativeBound * d;
   return std::abs(d - view_.near) <= slack || std::abs(d - view_.far) <= slack;
@@ -90,19 +101,19 @@ Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, 
   const bool method_covers = method_id != kNoHit && covers(method_id);
   const bool reference_covers = reference_id != kNoHit && covers(reference_id);
   if (method_id != kNoHit && !method_covers)
-    return {PixelClass::Error, fmt::format("method drew {} where it does not cover the pixel centre", describe(method_id))};
+    return {PixelClass::Error, fmt::format("the {} shows {} where it does not cover the pixel centre", renderer_, describe(method_id))};
   if (reference_id != kNoHit && !reference_covers)
     return {PixelClass::Error,
             fmt::format("reference hit {} where it does not cover the pixel centre", describe(reference_id))};
   if (method_id == kNoHit || reference_id == kNoHit) {
     const std::uint32_t hit = method_id == kNoHit ? reference_id : method_id;
     return {PixelClass::Error, fmt::format("{} covers the pixel centre but the {} missed it", describe(hit),
-                                           method_id == kNoHit ? "method" : "reference")};
+                                           method_id == kNoHit ? renderer_ : "reference")};
   }
 
   // Both cover: a tie when their depths agree to float32 precision.
   double gradient_m = 0.0, gradient_r = 0.0;
-  const double dm = depth_at(x, y, method_id, &gradient_m), dr = depth_at(x, y, reference_id, &gradient_r);
+  const double dm = plane_depth(x, y, method_id, &gradient_m), dr = plane_depth(x, y, reference_id, &gradient_r);
   double vertex_extent = 0.0;
   for (std::uint32_t id : {method_id, reference_id})
     for (std::uint32_t v : scene_.triangles[id]) vertex_extent = std::max(vertex_extent, glm::length(scene_.vertices[v] - local_origin_));
@@ -119,13 +130,13 @@ Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, 
     if (nearer_plane_along_pixel_ray(view_, x, y, plane(method_id), plane(reference_id)) >= 0)
       return {PixelClass::DepthTie, ""};
     return {PixelClass::Error,
-            fmt::format("within the float32 tie bound ({:.3g}) but not coincident: the method chose {}, and {} is exactly "
+            fmt::format("within the float32 tie bound ({:.3g}) but not coincident: the {} chose {}, and {} is exactly "
                         "nearer along the pixel-centre ray",
-                        bound, describe(method_id), describe(reference_id))};
+                        bound, renderer_, describe(method_id), describe(reference_id))};
   }
-  return {PixelClass::Error, fmt::format("both cover the centre; method chose {} at depth {:.9g}, reference {} at depth "
+  return {PixelClass::Error, fmt::format("both cover the centre; the {} chose {} at depth {:.9g}, reference {} at depth "
                                          "{:.9g} (difference {:.3g} > tie bound {:.3g})",
-                                         describe(method_id), dm, describe(reference_id), dr, std::abs(dm - dr), bound)};
+                                         renderer_, describe(method_id), dm, describe(reference_id), dr, std::abs(dm - dr), bound)};
 }
 
 }  // namespace sightline::check

@@ -53,18 +53,28 @@ class PixelClassifier {
   // (either may be kNoHit; they differ).
   Classification classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id) const;
 
+  // For frames made by another renderer: `snap_px` in place of the rasterizer's snapping term, and
+  // the float32 error of a renderer transforming world-space vertices (relative to the world
+  // origin) added to the ray caster's.
+  void use_external_renderer(double snap_px);
+
   double snap_tolerance_px() const { return tolerance_.snap_px; }
   double triangle_tolerance_px(std::uint32_t id) const;
+  bool near_an_edge(int x, int y, std::uint32_t id) const;
+
+  // Depth where the pixel-centre ray meets the triangle's plane (double: a bound, not a decision),
+  // and its change per pixel (gradient_px); +inf when the ray is parallel to the plane.
+  double plane_depth(int x, int y, std::uint32_t id, double* gradient_px) const;
 
  private:
-  bool near_an_edge(int x, int y, std::uint32_t id) const;
   bool on_clip_boundary(int x, int y, std::uint32_t id) const;
-  double depth_at(int x, int y, std::uint32_t id, double* gradient_px) const;
 
   const Scene& scene_;
   ViewTransform view_;
   glm::dvec3 local_origin_;
   EdgeTolerance tolerance_;
+  bool external_ = false;
+  const char* renderer_ = "method";  // who drew the frame, in reasons
 };
 
 }  // namespace sightline::check

@@ -10,6 +10,7 @@
 
 #include "bsp/render_painter.hpp"
 #include "check/color_comparison.hpp"
+#include "check/external_frame_check.hpp"
 #include "check/frame_comparison.hpp"
 #include "core/clock.hpp"
 #include "core/memory_budget.hpp"
@@ -45,6 +46,25 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
   }
   return check::compare_frames(renderer_->scene(), camera, frame, *reference, subpixel_bits, caster.local_origin(),
                                max_listed_errors);
+}
+
+FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame, const FrameConvention& convention,
+                                const std::string& subject, std::size_t max_listed, Frame* reference_out) const {
+  validate_camera(camera, "camera");
+  engine::refuse_distortion(camera, "the check");
+  if (convention.subpixel_bits < 1 || convention.subpixel_bits > kMaxSubpixelBits)
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("subpixel bits must be in 1..{}, got {}", kMaxSubpixelBits, convention.subpixel_bits));
+  if (!(convention.edge_tolerance_px >= 0.0) || !std::isfinite(convention.edge_tolerance_px))
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("the edge tolerance must be a distance in pixels >= 0, got {}", convention.edge_tolerance_px));
+  const engine::RendererState& impl = *renderer_->state_;
+  Frame reference = this->reference(camera);
+  const check::ExternalFrameInputs inputs{renderer_->scene(), camera, reference, impl.ray_caster().local_origin(),
+                                          [&impl]() -> const raycast::AllHitsCaster& { return impl.all_hits_caster(); }};
+  FrameCheck result = check::check_external_frame(inputs, frame, convention, subject, max_listed);
+  if (reference_out) *reference_out = std::move(reference);
+  return result;
 }
 
 MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptions& options, const Frame* reference) const {

@@ -36,6 +36,7 @@ pybind11_add_module(sightline_python MODULE NO_EXTRAS
   bind_bsp.cpp
   bind_camera.cpp
   bind_check.cpp
+  bind_check_frame.cpp
   bind_renderer.cpp
   bind_scene.cpp
   bind_timing.cpp

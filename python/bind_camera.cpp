@@ -76,7 +76,7 @@ py::object distortion_dict(const Camera& c) {
   out["model"] = distortion_model_name(d.model);
   const int count = d.model == Distortion::Model::Fisheye ? 4 : 8;
   for (int i = 0; i < count; ++i) out[kCoefficients[i]] = *coefficient(d, i);
-  return std::move(out);
+  return out;
 }
 
 // The camera with `distortion` added, validated again.

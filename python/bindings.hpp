@@ -32,6 +32,7 @@ void bind_camera(py::module_& m);      // bind_camera.cpp: Camera
 void bind_bsp(py::module_& m);         // bind_bsp.cpp: BspTree, build_bsp
 void bind_renderer(py::module_& m);    // bind_renderer.cpp: Renderer, Frame, FrameBatch
 void bind_check(py::module_& m);       // bind_check.cpp: Renderer.check and its reports
+void bind_check_frame(py::module_& m);  // bind_check_frame.cpp: Renderer.check_frame, FrameReport, PixelClass
 void bind_visibility(py::module_& m);  // bind_visibility.cpp: Renderer.visible_faces, Renderer.cast_rays
 void bind_timing(py::module_& m);      // bind_timing.cpp: _time_render, for bench/python
 

@@ -30,6 +30,7 @@ PYBIND11_MODULE(_sightline, m) {
   bind_bsp(m);
   bind_renderer(m);
   bind_check(m);
+  bind_check_frame(m);
   bind_visibility(m);
   bind_timing(m);
 }

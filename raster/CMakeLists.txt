@@ -17,6 +17,7 @@ sightline_layer(raster
     convex_pieces.cpp
     fixed_point.cpp
     exr_io.cpp
+    frame_file.cpp
     image_io.cpp
     line_dda.cpp
     line_midpoint.cpp

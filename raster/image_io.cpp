@@ -143,6 +143,10 @@ std::vector<Rgba8> read_rgba8_image(const fs::path& path, int& width, int& heigh
   return image_io(path).read_rgba8_image(path, width, height);
 }
 
+std::vector<double> read_depth_image(const fs::path& path, int& width, int& height, bool& integer) {
+  return image_io(path).read_depth_image(path, width, height, integer);
+}
+
 Frame read_aov_exr(const fs::path& path, AovChannels* present) { return detail::read_aov_exr_file(path, present); }
 
 }  // namespace sightline::raster

@@ -44,6 +44,11 @@ void set_image_io_module(const std::filesystem::path& module);
 // path when it cannot be read / decoded.
 std::vector<Rgba8> read_rgba8_image(const std::filesystem::path& path, int& width, int& height);
 
+// Reads a one-channel depth map (16-bit PNG or TIFF, float TIFF, ...) as its stored values: the
+// integers of an integer image (`integer` set), the floats of a float one. Throws FileIo / FileFormat
+// errors naming the path (8-bit images and images with colour channels are FileFormat errors).
+std::vector<double> read_depth_image(const std::filesystem::path& path, int& width, int& height, bool& integer);
+
 // Reads an AOV file written by write_aov_exr (colour as the linear values stored). Channels left
 // out read as nothing there: no colour (Frame::color empty), +inf depth, kNoHit ids; `present`,
 // when given, says which were in the file. Throws Error(FileIo, path, ...) when it cannot be read,

@@ -15,7 +15,7 @@
 namespace sightline::raster::detail {
 
 // Bumped whenever the table changes, so a stale module beside a newer library is refused.
-inline constexpr int kImageIoModuleVersion = 1;
+inline constexpr int kImageIoModuleVersion = 2;
 inline constexpr const char* kImageIoModuleFile = "libsightline_image_io.so";
 inline constexpr const char* kImageIoModuleEntry = "sightline_image_io_module";
 
@@ -26,6 +26,7 @@ struct ImageIoModule {
   void (*write_color_image)(const Frame& frame, const std::filesystem::path& path);
   void (*write_rgba8_image)(int width, int height, const std::vector<Rgba8>& pixels, const std::filesystem::path& path);
   std::vector<Rgba8> (*read_rgba8_image)(const std::filesystem::path& path, int& width, int& height);
+  std::vector<double> (*read_depth_image)(const std::filesystem::path& path, int& width, int& height, bool& integer);
 };
 
 }  // namespace sightline::raster::detail

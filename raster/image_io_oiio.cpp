@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
@@ -100,12 +101,48 @@ std::vector<Rgba8> read_rgba8_image(const fs::path& path, int& width, int& heigh
 }
 
 }  // namespace
+// One channel of depth, as stored: 16-bit images as their integer values (integer = true), float
+// images as they are. Refuses 8-bit images and images with more than one channel.
+std::vector<double> read_depth_image(const fs::path& path, int& width, int& height, bool& integer) {
+  check_readable(path);
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw Error(ErrorKind::FileFormat, path.string(), "cannot read the image: " + OIIO::geterror());
+  const ImageSpec& spec = in->spec();
+  if (spec.nchannels != 1)
+    throw Error(ErrorKind::FileFormat, path.string(),
+                fmt::format("a depth map has one channel, this image has {}", spec.nchannels));
+  const TypeDesc format = spec.format;
+  width = spec.width;
+  height = spec.height;
+  const std::size_t count = static_cast<std::size_t>(width) * height;
+  std::vector<double> depth(count);
+  integer = format == TypeDesc::UINT16 || format == TypeDesc::UINT32;
+  bool read = false;
+  if (format == TypeDesc::UINT16) {
+    std::vector<std::uint16_t> raw(count);  // read as stored: OpenImageIO would normalize a conversion
+    read = in->read_image(0, 0, 0, 1, TypeDesc::UINT16, raw.data());
+    std::copy(raw.begin(), raw.end(), depth.begin());
+  } else if (format == TypeDesc::UINT32) {
+    std::vector<std::uint32_t> raw(count);
+    read = in->read_image(0, 0, 0, 1, TypeDesc::UINT32, raw.data());
+    std::copy(raw.begin(), raw.end(), depth.begin());
+  } else if (format == TypeDesc::FLOAT || format == TypeDesc::DOUBLE || format == TypeDesc::HALF) {
+    read = in->read_image(0, 0, 0, 1, TypeDesc::DOUBLE, depth.data());
+  } else {
+    throw Error(ErrorKind::FileFormat, path.string(),
+                fmt::format("a depth map is 16-bit, 32-bit unsigned or float; this image is {}", format.c_str()));
+  }
+  if (!read) throw Error(ErrorKind::FileFormat, path.string(), "cannot read the pixels: " + in->geterror());
+  return depth;
+}
+
 }  // namespace sightline::raster::oiio
 
 extern "C" __attribute__((visibility("default"))) const sightline::raster::detail::ImageIoModule* sightline_image_io_module() {
   namespace io = sightline::raster::oiio;
   using sightline::raster::detail::ImageIoModule;
   static const ImageIoModule module{sightline::raster::detail::kImageIoModuleVersion, &io::write_color_image,
-                                    &io::write_rgba8_image, &io::read_rgba8_image};
+                                    &io::write_rgba8_image, &io::read_rgba8_image,
+                                    &io::read_depth_image};
   return &module;
 }

@@ -1,5 +1,5 @@
-// The Checker: every method judged pixel by pixel against the Embree ray caster, with exact
-// arithmetic deciding what a disagreement is.
+// The Checker: every method, and any frame made elsewhere (check_frame), judged pixel by pixel
+// against the Embree ray caster, with exact arithmetic deciding what a disagreement is.
 //
 // Classes of a pixel where a method and the reference chose different triangles (decided in this
 // order, on the input vertices, with exact predicates):
@@ -24,6 +24,7 @@
 #include <sightline/camera.hpp>
 #include <sightline/export.hpp>
 #include <sightline/frame.hpp>
+#include <sightline/frame_check.hpp>
 #include <sightline/method.hpp>
 #include <sightline/options.hpp>
 #include <sightline/progress.hpp>
@@ -32,11 +33,6 @@
 namespace sightline {
 
 class Renderer;
-
-enum class PixelClass : std::uint8_t { Agree, Edge, DepthTie, Error };
-
-// "agree", "edge", "depth_tie", "error".
-SL_API const char* pixel_class_name(PixelClass c);
 
 struct ErrorPixel {
   int x = 0, y = 0;
@@ -150,6 +146,17 @@ class SL_API Checker {
   // Many views, in order; progress counts views. Throws Cancelled when progress returns false.
   std::vector<ViewCheck> check_views(std::span<const std::pair<std::string, Camera>> views, std::span<const Method> methods,
                                      const CheckOptions& options = {}, const Progress& progress = {}) const;
+
+  // Classifies a frame made by another renderer (sightline/frame_check.hpp) from `camera` against
+  // the reference rendered now: every pixel gets a class, the first max_listed wrong ones are
+  // listed. Throws Error(InvalidArgument, subject, ...) naming the problem: a frame of another size
+  // than the camera's, neither depth nor ids, a NaN or negative depth, an id beyond the scene's
+  // triangles, window or reversed depth without near and far; and for the camera what
+  // validate_camera throws (distorted cameras are refused, as for the other checks). `reference`,
+  // when given, receives the reference frame (for difference images).
+  FrameCheck check_frame(const Camera& camera, const ExternalFrame& frame, const FrameConvention& convention,
+                         const std::string& subject = "frame", std::size_t max_listed = 32,
+                         Frame* reference = nullptr) const;
 
   // The edge tolerance's snapping term in pixels for `subpixel_bits` (the classes above).
   static double snap_tolerance_px(int subpixel_bits);

@@ -319,6 +319,55 @@ class ColorStats:
     @property
     def first_unexplained(self) -> tuple[int, int] | None: ...
 
+class PixelClass:
+    agree: ClassVar[PixelClass]
+    edge: ClassVar[PixelClass]
+    depth_tie: ClassVar[PixelClass]
+    error: ClassVar[PixelClass]
+    depth: ClassVar[PixelClass]
+    coverage: ClassVar[PixelClass]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class FramePixel:
+    @property
+    def x(self) -> int: ...
+    @property
+    def y(self) -> int: ...
+    @property
+    def cls(self) -> str: ...
+    @property
+    def frame_id(self) -> int | None: ...
+    @property
+    def reference_id(self) -> int | None: ...
+    @property
+    def frame_depth(self) -> float | None: ...
+    @property
+    def reference_depth(self) -> float | None: ...
+    @property
+    def depth_tolerance(self) -> float: ...
+    @property
+    def edge_distance_px(self) -> float | None: ...
+    @property
+    def reason(self) -> str: ...
+
+class FrameReport:
+    @property
+    def counts(self) -> dict[str, int]: ...
+    @property
+    def classes(self) -> npt.NDArray[np.uint8]: ...
+    @property
+    def listed(self) -> list[FramePixel]: ...
+    @property
+    def wrong_pixels(self) -> int: ...
+    @property
+    def diagnosis(self) -> str: ...
+
 class MethodReport:
     @property
     def method(self) -> str: ...
@@ -394,6 +443,24 @@ class Renderer:
         progress: _Progress | None = None,
         **options: Any,
     ) -> list[ViewReport]: ...
+    def check_frame(
+        self,
+        camera: Camera,
+        depth: _ArrayLike | None = None,
+        id: _ArrayLike | None = None,
+        depth_kind: Literal["z", "distance", "window", "reversed"] = "z",
+        *,
+        depth_scale: float = 1.0,
+        near: float | None = None,
+        far: float | None = None,
+        depth_bits: int = 0,
+        no_hit_depth: float | None = None,
+        id_offset: int = 0,
+        no_hit_id: int = 0xFFFFFFFF,
+        subpixel_bits: int = 8,
+        edge_px: float = 0.0,
+        max_listed: int = 32,
+    ) -> FrameReport: ...
     @overload
     def visible_faces(
         self,

@@ -1,0 +1,290 @@
+#include "check/external_frame_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <tbb/parallel_for.h>
+
+#include <sightline/error.hpp>
+
+#include "check/pixel_classifier.hpp"
+#include "check/stored_depth.hpp"
+#include "core/view_transform.hpp"
+
+namespace sightline::check {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string describe(std::uint32_t id) { return id == kNoHit ? "background" : fmt::format("triangle {}", id); }
+
+struct Verdict {
+  PixelClass cls = PixelClass::Agree;
+  std::uint32_t frame_id = kNoHit;  // the frame's surface (for a depth-only frame, the candidate chosen)
+  double frame_depth = kInf, tolerance = 0.0;
+  std::string reason;
+};
+
+class PixelJudge {
+ public:
+  PixelJudge(const ExternalFrameInputs& in, const ExternalFrame& frame, const FrameConvention& convention,
+             const std::string& subject, const raycast::AllHitsCaster* all_hits)
+      : in_(in),
+        all_hits_(all_hits),
+        frame_(frame),
+        convention_(convention),
+        view_(make_view_transform(in.camera)),
+        classifier_(in.scene, view_, convention.subpixel_bits, in.local_origin),
+        depth_(convention, view_, subject) {
+    classifier_.use_external_renderer(convention.edge_tolerance_px > 0.0 ? convention.edge_tolerance_px
+                                                                          : Checker::snap_tolerance_px(convention.subpixel_bits));
+  }
+
+  const ViewTransform& view() const { return view_; }
+  const StoredDepth& depth() const { return depth_; }
+
+  std::uint32_t scene_id(std::uint32_t stored) const {
+    return stored == convention_.no_hit_id ? kNoHit : stored - convention_.id_offset;
+  }
+
+  Verdict judge(int x, int y) const {
+    const std::size_t i = in_.reference.index(x, y);
+    const std::uint32_t r = in_.reference.id[i];
+    const bool has_ids = !frame_.id.empty(), has_depth = !frame_.depth.empty();
+    const DepthReading reading = has_depth ? depth_.read(frame_.depth[i], x, y) : DepthReading{};
+    Verdict v;
+    v.frame_depth = reading.hit ? reading.depth : kInf;
+    v.tolerance = reading.tolerance;
+    if (has_ids) {
+      v.frame_id = scene_id(frame_.id[i]);
+      if (v.frame_id != r) classify(x, y, r, v);
+      if (has_depth && v.cls != PixelClass::Error && v.cls != PixelClass::Coverage) check_depth(x, y, reading, v);
+      return v;
+    }
+    if (!reading.hit) {
+      if (r != kNoHit) classify(x, y, r, v);
+      return v;
+    }
+    choose_candidate(x, y, r, reading, v);
+    return v;
+  }
+
+ private:
+  // The classes of a pixel whose surface differs from the reference's; a hit against background,
+  // away from edges, is coverage.
+  void classify(int x, int y, std::uint32_t r, Verdict& v) const {
+    Classification c = classifier_.classify(x, y, v.frame_id, r);
+    if (c.cls == PixelClass::Error && (v.frame_id == kNoHit || r == kNoHit)) c.cls = PixelClass::Coverage;
+    v.cls = c.cls;
+    v.reason = std::move(c.reason);
+  }
+
+  // How far the frame's depth is outside the precision of triangle `id`'s plane depth at the centre
+  // (<= 0: within it); the plane moves by its gradient times the snapping tolerance.
+  double depth_excess(int x, int y, std::uint32_t id, const DepthReading& reading, double* plane) const {
+    double gradient = 0.0;
+    *plane = classifier_.plane_depth(x, y, id, &gradient);
+    if (!std::isfinite(*plane)) return kInf;
+    const double slack = reading.tolerance + (std::isfinite(gradient) ? gradient : 0.0) * classifier_.snap_tolerance_px();
+    return std::abs(reading.depth - *plane) - slack;
+  }
+
+  void check_depth(int x, int y, const DepthReading& reading, Verdict& v) const {
+    if (v.frame_id == kNoHit) {
+      if (reading.hit) {
+        v.cls = PixelClass::Depth;
+        v.reason = fmt::format("the id says background but the depth is {:.9g}", reading.depth);
+      }
+      return;
+    }
+    if (!reading.hit) {
+      v.cls = PixelClass::Depth;
+      v.reason = fmt::format("the id is {} but the depth says no hit", describe(v.frame_id));
+      return;
+    }
+    double plane = 0.0;
+    const double excess = depth_excess(x, y, v.frame_id, reading, &plane);
+    if (excess > 0.0) {
+      v.cls = PixelClass::Depth;
+      v.reason = fmt::format("{} is at depth {:.9g} on the pixel-centre ray, the frame says {:.9g} (off by {:.3g}, precision {:.3g})",
+                             describe(v.frame_id), plane, reading.depth, std::abs(reading.depth - plane), std::abs(reading.depth - plane) - excess);
+    }
+  }
+
+  // A depth-only frame: the surface is the candidate whose plane depth is nearest the frame's.
+  void choose_candidate(int x, int y, std::uint32_t r, const DepthReading& reading, Verdict& v) const {
+    double plane = 0.0;
+    if (r != kNoHit && depth_excess(x, y, r, reading, &plane) <= 0.0) {
+      v.frame_id = r;
+      return;
+    }
+    std::vector<std::uint32_t> candidates;
+    if (r != kNoHit) candidates.push_back(r);
+    for (const raycast::LayerHit& hit : all_hits_->hits(view_, x, y)) candidates.push_back(hit.id);
+    const Frame& ref = in_.reference;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= ref.width || ny >= ref.height) continue;
+        const std::uint32_t id = ref.id[ref.index(nx, ny)];
+        if (id != kNoHit) candidates.push_back(id);
+      }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    double best = kInf, best_excess = kInf;
+    for (std::uint32_t id : candidates) {
+      const double excess = depth_excess(x, y, id, reading, &plane);
+      if (excess < best_excess) {
+        best_excess = excess;
+        best = plane;
+        v.frame_id = id;
+      }
+    }
+    if (best_excess > 0.0) {
+      // No surface is at that depth: at a pixel the reference hits, its surface with the depth off;
+      // elsewhere a hit on background.
+      v.cls = r != kNoHit ? PixelClass::Depth : PixelClass::Coverage;
+      v.reason = v.frame_id == kNoHit
+                     ? fmt::format("a hit at depth {:.9g} where no triangle is near the pixel centre", reading.depth)
+                     : fmt::format("no surface is at depth {:.9g}: the nearest in depth is {} at {:.9g} (off by {:.3g})",
+                                   reading.depth, describe(v.frame_id), best, std::abs(reading.depth - best));
+      if (r != kNoHit) {
+        (void)depth_excess(x, y, r, reading, &plane);
+        v.reason += fmt::format("; the reference's {} is at {:.9g}", describe(r), plane);
+        v.frame_id = r;
+      }
+      return;
+    }
+    if (v.frame_id != r) classify(x, y, r, v);
+  }
+
+  const ExternalFrameInputs& in_;
+  const raycast::AllHitsCaster* all_hits_;  // depth-only frames
+  const ExternalFrame& frame_;
+  const FrameConvention& convention_;
+  ViewTransform view_;
+  PixelClassifier classifier_;
+  StoredDepth depth_;
+};
+
+void validate(const ExternalFrameInputs& in, const ExternalFrame& frame, const FrameConvention& convention,
+              const std::string& subject) {
+  const Camera& camera = in.camera;
+  if (frame.width != camera.width || frame.height != camera.height)
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("the frame is {}x{}, the camera {}x{}", frame.width, frame.height, camera.width, camera.height));
+  const std::size_t pixels = static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height);
+  if (frame.depth.empty() && frame.id.empty()) throw Error(ErrorKind::InvalidArgument, subject, "the frame has neither depth nor ids");
+  if (!frame.depth.empty() && frame.depth.size() != pixels)
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("{} depth values for {} pixels", frame.depth.size(), pixels));
+  if (!frame.id.empty() && frame.id.size() != pixels)
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("{} ids for {} pixels", frame.id.size(), pixels));
+  const std::uint64_t triangles = in.scene.triangles.size();
+  for (std::size_t i = 0; i < frame.id.size(); ++i) {
+    const std::uint32_t id = frame.id[i];
+    if (id == convention.no_hit_id) continue;
+    if (id < convention.id_offset || id - convention.id_offset >= triangles)
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("pixel ({}, {}) holds id {}: the scene's triangles are ids {}..{} (id offset {})",
+                              i % frame.width, i / frame.width, id, convention.id_offset,
+                              convention.id_offset + triangles - 1, convention.id_offset));
+  }
+}
+
+// How many pixels disagree with the reference in the crudest sense (another id, or hit against
+// background, or a depth 1% off), with the frame as given or flipped upside down.
+std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& frame, const Frame& reference, bool flipped) {
+  std::uint64_t mismatches = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const int fy = flipped ? frame.height - 1 - y : y;
+      const std::size_t at = static_cast<std::size_t>(fy) * frame.width + x, i = reference.index(x, y);
+      const std::uint32_t r = reference.id[i];
+      if (!frame.id.empty()) {
+        mismatches += judge.scene_id(frame.id[at]) != r;
+        continue;
+      }
+      const DepthReading d = judge.depth().read(frame.depth[at], x, fy);
+      if (d.hit != (r != kNoHit)) ++mismatches;
+      else if (d.hit && std::abs(d.depth - reference.depth[i]) > 0.01 * reference.depth[i]) ++mismatches;
+    }
+  return mismatches;
+}
+
+}  // namespace
+
+double edge_distance_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
+  if (id == kNoHit) return kInf;
+  glm::dvec2 p[3];
+  for (int k = 0; k < 3; ++k) {
+    const ClipPoint c = view.to_clip(scene.vertices[scene.triangles[id][k]]);
+    if (!(c.w >= view.near)) return kInf;
+    p[k] = {(c.x / c.w + 1.0) * 0.5 * view.width, (1.0 - c.y / c.w) * 0.5 * view.height};
+  }
+  const glm::dvec2 centre{x + 0.5, y + 0.5};
+  double best = kInf;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec2 a = p[k], ab = p[(k + 1) % 3] - a;
+    const double length2 = glm::dot(ab, ab);
+    const double t = length2 > 0.0 ? std::clamp(glm::dot(centre - a, ab) / length2, 0.0, 1.0) : 0.0;
+    best = std::min(best, glm::length(centre - (a + t * ab)));
+  }
+  return best;
+}
+
+FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFrame& frame, const FrameConvention& convention,
+                                const std::string& subject, std::size_t max_listed) {
+  validate(in, frame, convention, subject);
+  // Built before the rows run: a lazy build inside them could deadlock (a worker waiting in the
+  // build's own parallel tasks on the lock its row holds).
+  const raycast::AllHitsCaster* all_hits = frame.id.empty() ? &in.all_hits() : nullptr;
+  const PixelJudge judge(in, frame, convention, subject, all_hits);
+  // Unreadable depth is refused before any work, at the first such pixel in row order.
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width && !frame.depth.empty(); ++x) judge.depth().read(frame.depth[in.reference.index(x, y)], x, y);
+
+  FrameCheck result;
+  result.width = frame.width;
+  result.height = frame.height;
+  result.classes.assign(in.reference.pixel_count(), PixelClass::Agree);
+  struct Row {
+    std::array<std::uint64_t, kPixelClassCount> counts{};
+    std::vector<FramePixel> listed;
+  };
+  std::vector<Row> rows(static_cast<std::size_t>(frame.height));
+  tbb::parallel_for(0, frame.height, [&](int y) {
+    Row& row = rows[static_cast<std::size_t>(y)];
+    for (int x = 0; x < frame.width; ++x) {
+      const std::size_t i = in.reference.index(x, y);
+      Verdict v = judge.judge(x, y);
+      result.classes[i] = v.cls;
+      ++row.counts[static_cast<std::size_t>(v.cls)];
+      const bool wrong = v.cls == PixelClass::Depth || v.cls == PixelClass::Coverage || v.cls == PixelClass::Error;
+      if (!wrong || row.listed.size() >= max_listed) continue;
+      const std::uint32_t r = in.reference.id[i];
+      const double edge = std::min(edge_distance_px(in.scene, judge.view(), x, y, v.frame_id),
+                                   edge_distance_px(in.scene, judge.view(), x, y, r));
+      row.listed.push_back({x, y, v.cls, v.frame_id, r, v.frame_depth, double(in.reference.depth[i]), v.tolerance, edge,
+                            std::move(v.reason)});
+    }
+  });
+  for (Row& row : rows) {
+    for (std::size_t c = 0; c < kPixelClassCount; ++c) result.counts[c] += row.counts[c];
+    for (FramePixel& p : row.listed)
+      if (result.listed.size() < max_listed) result.listed.push_back(std::move(p));
+  }
+
+  if (result.wrong_pixels() * 100 >= result.classes.size() && frame.height > 1) {
+    const std::uint64_t as_given = crude_mismatches(judge, frame, in.reference, false);
+    const std::uint64_t flipped = crude_mismatches(judge, frame, in.reference, true);
+    if (flipped * 4 < as_given)
+      result.diagnosis = fmt::format(
+          "the frame looks flipped vertically: {} pixels disagree with the reference as given, {} with its rows reversed "
+          "(row 0 is the top row here; glReadPixels returns the bottom row first)",
+          as_given, flipped);
+  }
+  return result;
+}
+
+}  // namespace sightline::check

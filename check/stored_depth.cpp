@@ -1,0 +1,74 @@
+#include "check/stored_depth.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <sightline/error.hpp>
+
+namespace sightline::check {
+namespace {
+
+constexpr double kRendererRelative = 0x1p-20;  // the float32 arithmetic that made a depth
+
+}  // namespace
+
+StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform& view, const std::string& subject)
+    : convention_(convention), view_(view), subject_(subject) {
+  const FrameConvention& c = convention_;
+  if (!(c.depth_scale > 0.0) || !std::isfinite(c.depth_scale))
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("depth scale must be positive, got {}", c.depth_scale));
+  if (c.depth_bits != 0 && (c.depth_bits < 8 || c.depth_bits > 32))
+    throw Error(ErrorKind::InvalidArgument, subject, fmt::format("depth bits must be 0 (float) or 8..32, got {}", c.depth_bits));
+  if (c.depth_kind == DepthKind::Window || c.depth_kind == DepthKind::Reversed) {
+    const char* kind = depth_kind_name(c.depth_kind);
+    if (!c.near || !c.far)
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("{} depth needs the near and far planes it was made with", kind));
+    if (!(*c.near > 0.0) || !(*c.far > *c.near) || !std::isfinite(*c.far))
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("{} depth needs 0 < near < far (finite), got near {} and far {}", kind, *c.near, *c.far));
+  }
+}
+
+DepthReading StoredDepth::read(double stored, int x, int y) const {
+  const FrameConvention& c = convention_;
+  if (std::isnan(stored))
+    throw Error(ErrorKind::InvalidArgument, subject_, fmt::format("pixel ({}, {}) has a NaN depth", x, y));
+  if (c.no_hit_depth && stored == *c.no_hit_depth) return {};
+  const double quantum = c.depth_bits > 0 ? std::ldexp(1.0, -c.depth_bits) : 0.0;
+  switch (c.depth_kind) {
+    case DepthKind::Z:
+    case DepthKind::Distance: {
+      if (stored < 0.0)
+        throw Error(ErrorKind::InvalidArgument, subject_, fmt::format("pixel ({}, {}) has a negative depth {}", x, y, stored));
+      if (stored == 0.0 || std::isinf(stored)) return {};
+      // Integer images: one stored unit (rounded or truncated); float32: a half ulp and change.
+      const double unit = c.depth_bits > 0 ? c.depth_scale : 0x1p-22 * stored * c.depth_scale;
+      double depth = stored * c.depth_scale, tolerance = unit;
+      if (c.depth_kind == DepthKind::Distance) {
+        const double length = glm::length(view_.pixel_ray_direction(x, y));  // forward component 1
+        depth /= length;
+        tolerance /= length;
+      }
+      return {true, depth, tolerance + kRendererRelative * depth};
+    }
+    case DepthKind::Window:
+    case DepthKind::Reversed: {
+      const bool reversed = c.depth_kind == DepthKind::Reversed;
+      if (stored < 0.0 || stored > 1.0)
+        throw Error(ErrorKind::InvalidArgument, subject_,
+                    fmt::format("pixel ({}, {}) has {} depth {}, outside [0, 1]", x, y, depth_kind_name(c.depth_kind), stored));
+      if (reversed ? stored == 0.0 : stored == 1.0) return {};
+      const double n = *c.near, f = *c.far;
+      const double depth = reversed ? n * f / (n + stored * (f - n)) : n * f / (f - stored * (f - n));
+      const double window_error = reversed ? quantum + 0x1p-21 * stored
+                                           : (quantum > 0.0 ? quantum : 0x1p-23 * std::max(stored, 0x1p-10)) + 0x1p-22;
+      const double slope = depth * depth * (f - n) / (n * f);
+      return {true, depth, slope * window_error + kRendererRelative * depth};
+    }
+  }
+  return {};
+}
+
+}  // namespace sightline::check

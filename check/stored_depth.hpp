@@ -1,0 +1,42 @@
+// A frame's stored depth values (sightline/frame_check.hpp's DepthKinds) as linear view depth, each
+// with its precision: the half-width of the depths the stored value can stand for.
+//
+// Precision, with q the format's quantum in stored units (one unit for integer images and fixed-point
+// window depth, 0 for float32) and 2^-20 z the float32 arithmetic of the renderer that wrote it:
+//   z, distance: (q scale + 2^-22 z) + 2^-20 z    (distance divided by the pixel ray's length)
+//   window:      z^2 (f - n) / (n f) (2^-bits or 2^-23 max(w, 2^-10), + 2^-22) + 2^-20 z
+//   reversed:    z^2 (f - n) / (n f) (2^-bits + 2^-21 w_r) + 2^-20 z
+// (window = f (z - n) / (z (f - n)), so dz/dw = z^2 (f - n) / (n f); reversed = 1 - window.)
+#pragma once
+
+#include <string>
+
+#include <sightline/frame_check.hpp>
+
+#include "core/view_transform.hpp"
+
+namespace sightline::check {
+
+struct DepthReading {
+  bool hit = false;
+  double depth = 0.0;      // linear view depth
+  double tolerance = 0.0;  // its precision
+};
+
+class StoredDepth {
+ public:
+  // Throws Error(InvalidArgument, subject, ...) for window or reversed depth without a valid near
+  // and far, a non-positive or non-finite depth_scale, or depth_bits outside {0, 8..32}.
+  StoredDepth(const FrameConvention& convention, const ViewTransform& view, const std::string& subject);
+
+  // The stored value at pixel (x, y). Throws Error(InvalidArgument, subject, ...) naming the pixel for
+  // a NaN, a negative value, or a window value beyond [0, 1].
+  DepthReading read(double stored, int x, int y) const;
+
+ private:
+  FrameConvention convention_;
+  const ViewTransform& view_;
+  std::string subject_;
+};
+
+}  // namespace sightline::check

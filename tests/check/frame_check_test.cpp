@@ -1,0 +1,212 @@
+// Checker::check_frame: frames made "elsewhere" (here: the z-buffer's, rewritten in each depth kind
+// and then corrupted in known ways) are classified to the pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include <sightline/checker.hpp>
+#include <sightline/error.hpp>
+#include <sightline/renderer.hpp>
+
+#include "tests/support/test_paths.hpp"
+
+namespace sightline {
+namespace {
+
+struct Fixture {
+  Renderer renderer{load_scene(testing::data_dir() / "default" / "scene.json")};
+  Camera camera = renderer.scene().camera("", 200, 150);
+  Frame frame = renderer.render(camera, Method::ZBuffer).frame;
+  Checker checker{renderer};
+
+  ExternalFrame external(bool depth, bool ids) const {
+    ExternalFrame f;
+    f.width = frame.width;
+    f.height = frame.height;
+    if (depth) f.depth.assign(frame.depth.begin(), frame.depth.end());
+    if (ids) f.id = frame.id;
+    return f;
+  }
+  // A block of `side` pixels inside the frame's coverage, away from its border.
+  std::pair<int, int> covered_block(int side) const {
+    for (int y = frame.height / 3; y + side < frame.height; ++y)
+      for (int x = frame.width / 3; x + side < frame.width; ++x) {
+        bool all = true;
+        for (int dy = 0; dy < side && all; ++dy)
+          for (int dx = 0; dx < side && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
+        if (all) return {x, y};
+      }
+    return {-1, -1};
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+std::uint64_t total(const FrameCheck& c) {
+  std::uint64_t n = 0;
+  for (std::uint64_t k : c.counts) n += k;
+  return n;
+}
+
+TEST(FrameCheck, TheZBuffersOwnFrameHasNoWrongPixelsWithDepthIdsOrBoth) {
+  Fixture& f = fixture();
+  for (const auto& [depth, ids] : {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}}) {
+    const FrameCheck c = f.checker.check_frame(f.camera, f.external(depth, ids), {});
+    EXPECT_EQ(c.wrong_pixels(), 0u) << "depth " << depth << " ids " << ids;
+    EXPECT_GT(c.count(PixelClass::Agree), f.frame.pixel_count() * 9 / 10);
+    EXPECT_EQ(total(c), f.frame.pixel_count());
+    EXPECT_EQ(c.classes.size(), f.frame.pixel_count());
+    EXPECT_TRUE(c.diagnosis.empty());
+  }
+}
+
+TEST(FrameCheck, EveryDepthKindOfTheSameFrameAgrees) {
+  Fixture& f = fixture();
+  const double n = 0.05, fa = 200.0;
+  const FrameConvention window{.depth_kind = DepthKind::Window, .near = n, .far = fa};
+  const FrameConvention window24{.depth_kind = DepthKind::Window, .near = n, .far = fa, .depth_bits = 24};
+  const FrameConvention reversed{.depth_kind = DepthKind::Reversed, .near = n, .far = fa};
+  const FrameConvention distance{.depth_kind = DepthKind::Distance};
+  const FrameConvention millimetres{.depth_scale = 1e-3, .depth_bits = 16};
+  const CameraIntrinsics k = intrinsics_of(f.camera, PixelCenters::Integer);
+  ExternalFrame w = f.external(true, false), w24 = w, r = w, t = w, mm = w;
+  for (std::size_t i = 0; i < w.depth.size(); ++i) {
+    const double z = w.depth[i];
+    const bool hit = std::isfinite(z);
+    const double u = static_cast<double>(i % w.width), v = static_cast<double>(i / w.width);
+    const double a = (u - k.k[2][0]) / k.k[0][0], b = (v - k.k[2][1]) / k.k[1][1];
+    const double window_value = fa * (z - n) / (z * (fa - n));
+    w.depth[i] = hit ? double(float(window_value)) : 1.0;
+    w24.depth[i] = hit ? std::round(window_value * 16777215.0) / 16777215.0 : 1.0;
+    r.depth[i] = hit ? double(float(n * (fa - z) / (z * (fa - n)))) : 0.0;
+    t.depth[i] = hit ? double(float(z * std::sqrt(1.0 + a * a + b * b))) : INFINITY;
+    mm.depth[i] = hit ? std::round(z * 1000.0) : 0.0;
+  }
+  EXPECT_EQ(f.checker.check_frame(f.camera, w, window).wrong_pixels(), 0u);
+  EXPECT_EQ(f.checker.check_frame(f.camera, w24, window24).wrong_pixels(), 0u);
+  EXPECT_EQ(f.checker.check_frame(f.camera, r, reversed).wrong_pixels(), 0u);
+  EXPECT_EQ(f.checker.check_frame(f.camera, t, distance).wrong_pixels(), 0u);
+  EXPECT_EQ(f.checker.check_frame(f.camera, mm, millimetres).wrong_pixels(), 0u);
+  // Read in the wrong kind they are wrong nearly everywhere the frame hits.
+  EXPECT_GT(f.checker.check_frame(f.camera, w, {}).wrong_pixels(), covered_pixels(f.frame) * 9 / 10);
+  EXPECT_GT(f.checker.check_frame(f.camera, t, {}).count(PixelClass::Depth), covered_pixels(f.frame) / 4);
+}
+
+TEST(FrameCheck, IdsSwappedToATriangleFarAwayAreEachAnError) {
+  Fixture& f = fixture();
+  const auto [bx, by] = f.covered_block(6);
+  ASSERT_GE(bx, 0);
+  // A visible triangle whose every pixel is far from the block: none of its edges is near.
+  std::uint32_t other = kNoHit;
+  for (int y = 0; y < f.frame.height && other == kNoHit; ++y)
+    for (int x = 0; x < f.frame.width && other == kNoHit; ++x)
+      if (f.frame.hit(f.frame.index(x, y)) && std::abs(x - bx) + std::abs(y - by) > 60) other = f.frame.id[f.frame.index(x, y)];
+  ASSERT_NE(other, kNoHit);
+  ExternalFrame e = f.external(false, true);
+  for (int y = by; y < by + 6; ++y)
+    for (int x = bx; x < bx + 6; ++x) e.id[f.frame.index(x, y)] = other;
+  const FrameCheck c = f.checker.check_frame(f.camera, e, {});
+  EXPECT_EQ(c.count(PixelClass::Error), 36u);
+  EXPECT_EQ(c.wrong_pixels(), 36u);
+  for (int y = by; y < by + 6; ++y)
+    for (int x = bx; x < bx + 6; ++x) EXPECT_EQ(c.classes[f.frame.index(x, y)], PixelClass::Error);
+  ASSERT_FALSE(c.listed.empty());
+  EXPECT_EQ(c.listed[0].frame_id, other);
+  EXPECT_EQ(c.listed[0].x, bx);
+  EXPECT_EQ(c.listed[0].y, by);
+  for (const FramePixel& p : c.listed)  // not edges: beyond 8-bit snapping from every edge of both
+    EXPECT_GT(p.edge_distance_px, Checker::snap_tolerance_px(8)) << p.x << ", " << p.y;
+}
+
+TEST(FrameCheck, ADepthOffsetOfOnePercentIsDepthAtEveryPixelOfTheRegionWithOrWithoutIds) {
+  Fixture& f = fixture();
+  const auto [bx, by] = f.covered_block(10);
+  ASSERT_GE(bx, 0);
+  for (const bool ids : {true, false}) {
+    ExternalFrame e = f.external(true, ids);
+    for (int y = by; y < by + 10; ++y)
+      for (int x = bx; x < bx + 10; ++x) e.depth[f.frame.index(x, y)] *= 1.01;
+    const FrameCheck c = f.checker.check_frame(f.camera, e, {});
+    EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << ids;
+    EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << ids;
+    ASSERT_FALSE(c.listed.empty());
+    EXPECT_EQ(c.listed[0].cls, PixelClass::Depth);
+    EXPECT_NEAR(c.listed[0].frame_depth, 1.01 * c.listed[0].reference_depth, 1e-4 * c.listed[0].reference_depth);
+  }
+}
+
+TEST(FrameCheck, BackgroundWhereTheSceneIsAndHitsOnBackgroundAreCoverage) {
+  Fixture& f = fixture();
+  const auto [bx, by] = f.covered_block(5);
+  ASSERT_GE(bx, 0);
+  ExternalFrame e = f.external(true, true);
+  for (int y = by; y < by + 5; ++y)
+    for (int x = bx; x < bx + 5; ++x) {
+      e.id[f.frame.index(x, y)] = 0xFFFFFFFFu;
+      e.depth[f.frame.index(x, y)] = INFINITY;
+    }
+  const FrameCheck c = f.checker.check_frame(f.camera, e, {});
+  EXPECT_GE(c.count(PixelClass::Coverage), 20u);  // the block's border pixels may lie on edges
+  EXPECT_EQ(c.wrong_pixels(), c.count(PixelClass::Coverage));
+  EXPECT_LE(c.wrong_pixels() + c.count(PixelClass::Edge), 25u + f.checker.check_frame(f.camera, f.external(true, true), {}).count(PixelClass::Edge));
+}
+
+TEST(FrameCheck, AFrameFlippedUpsideDownIsDiagnosedAsSuch) {
+  Fixture& f = fixture();
+  for (const bool ids : {true, false}) {
+    const ExternalFrame e = f.external(true, ids);
+    ExternalFrame flipped = e;
+    for (int y = 0; y < e.height; ++y)
+      for (int x = 0; x < e.width; ++x) {
+        const std::size_t from = f.frame.index(x, e.height - 1 - y), to = f.frame.index(x, y);
+        flipped.depth[to] = e.depth[from];
+        if (ids) flipped.id[to] = e.id[from];
+      }
+    const FrameCheck c = f.checker.check_frame(f.camera, flipped, {});
+    EXPECT_GT(c.wrong_pixels(), 100u);
+    EXPECT_NE(c.diagnosis.find("flipped vertically"), std::string::npos) << c.diagnosis;
+  }
+}
+
+TEST(FrameCheck, IdOffsetAndNoHitIdFollowTheRenderersConvention) {
+  Fixture& f = fixture();
+  ExternalFrame e = f.external(false, true);
+  for (std::uint32_t& id : e.id) id = id == kNoHit ? 0u : id + 1u;  // nvdiffrast: 0 is background
+  EXPECT_EQ(f.checker.check_frame(f.camera, e, {.id_offset = 1, .no_hit_id = 0}).wrong_pixels(), 0u);
+  EXPECT_THROW(f.checker.check_frame(f.camera, e, {}), Error);  // ids beyond the scene as given
+}
+
+void expect_invalid(const std::function<void()>& call, const std::string& needle) {
+  try {
+    call();
+    ADD_FAILURE() << "no error; expected one mentioning " << needle;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+    EXPECT_EQ(e.subject(), "their.exr");
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(FrameCheck, BadFramesAreRefusedNamingTheFrameAndTheProblem) {
+  Fixture& f = fixture();
+  const auto check = [&](const ExternalFrame& e, const FrameConvention& c = {}) { f.checker.check_frame(f.camera, e, c, "their.exr"); };
+  ExternalFrame small = f.external(true, true);
+  small.width = 100;
+  expect_invalid([&] { check(small); }, "the frame is 100x150, the camera 200x150");
+  expect_invalid([&] { check(f.external(false, false)); }, "neither depth nor ids");
+  ExternalFrame nan = f.external(true, false);
+  nan.depth[f.frame.index(7, 9)] = std::nan("");
+  expect_invalid([&] { check(nan); }, "pixel (7, 9) has a NaN depth");
+  ExternalFrame beyond = f.external(false, true);
+  beyond.id[f.frame.index(3, 2)] = static_cast<std::uint32_t>(f.renderer.scene().triangles.size());
+  expect_invalid([&] { check(beyond); }, "pixel (3, 2) holds id");
+  expect_invalid([&] { check(f.external(true, false), {.depth_kind = DepthKind::Window}); }, "near and far");
+  expect_invalid([&] { check(f.external(true, false), {.subpixel_bits = 0}); }, "subpixel bits");
+}
+
+}  // namespace
+}  // namespace sightline

@@ -1,0 +1,125 @@
+#include "check/stored_depth.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+
+#include <sightline/error.hpp>
+
+namespace sightline::check {
+namespace {
+
+ViewTransform view_of(int w, int h) {
+  Camera c;
+  c.eye = {0, 0, 0};
+  c.target = {0, 0, -1};
+  c.fov_y_deg = 60;
+  c.width = w;
+  c.height = h;
+  c.near = 0.5;
+  c.far = 50;
+  return make_view_transform(c);
+}
+
+FrameConvention window(DepthKind kind, double n, double f, int bits = 0) {
+  FrameConvention c;
+  c.depth_kind = kind;
+  c.near = n;
+  c.far = f;
+  c.depth_bits = bits;
+  return c;
+}
+
+TEST(StoredDepth, EveryKindReadsBackTheDepthItWasWrittenFromWithinItsPrecision) {
+  const ViewTransform view = view_of(64, 48);
+  const double n = 0.1, f = 100.0;
+  for (const double z : {0.1, 0.37, 1.0, 7.5, 42.0, 99.0}) {
+    // Stored as a renderer would: float32 window and reversed values, 24-bit fixed point.
+    const double w = f * (z - n) / (z * (f - n));
+    const struct {
+      FrameConvention convention;
+      double stored;
+    } cases[] = {
+        {window(DepthKind::Window, n, f), double(float(w))},
+        {window(DepthKind::Window, n, f, 24), std::round(w * 16777215.0) / 16777215.0},
+        {window(DepthKind::Reversed, n, f), double(float(1.0 - w))},
+    };
+    for (const auto& c : cases) {
+      const DepthReading r = StoredDepth(c.convention, view, "frame").read(c.stored, 10, 7);
+      ASSERT_TRUE(r.hit);
+      EXPECT_LE(std::abs(r.depth - z), r.tolerance) << depth_kind_name(c.convention.depth_kind) << " z=" << z;
+      // The precision is the format's, not a blanket margin: well under 1% of the depth ...
+      EXPECT_LT(r.tolerance, 0.01 * z + 1e-3 * z * z) << depth_kind_name(c.convention.depth_kind) << " z=" << z;
+    }
+  }
+  // ... and an error of ten quanta is outside it.
+  const FrameConvention w24 = window(DepthKind::Window, n, f, 24);
+  const double z = 10.0, w = f * (z - n) / (z * (f - n));
+  const DepthReading off = StoredDepth(w24, view, "frame").read(w + 10.0 * std::ldexp(1.0, -24) + 0x1p-19, 0, 0);
+  EXPECT_GT(std::abs(off.depth - z), off.tolerance);
+}
+
+TEST(StoredDepth, DistanceIsAlongThePixelRayAndZAlongTheAxis) {
+  const ViewTransform view = view_of(64, 48);
+  FrameConvention distance;
+  distance.depth_kind = DepthKind::Distance;
+  const double z = 3.0;
+  const double t = z * glm::length(view.pixel_ray_direction(0, 0));  // a corner pixel: the ray is oblique
+  const DepthReading r = StoredDepth(distance, view, "frame").read(t, 0, 0);
+  EXPECT_NEAR(r.depth, z, 1e-12);
+  EXPECT_GT(t, z * 1.1);
+  const DepthReading as_z = StoredDepth(FrameConvention{}, view, "frame").read(t, 0, 0);
+  EXPECT_NEAR(as_z.depth, t, 1e-12);
+}
+
+TEST(StoredDepth, IntegerDepthHasOneStoredUnitOfPrecision) {
+  const ViewTransform view = view_of(8, 8);
+  FrameConvention mm;
+  mm.depth_scale = 0.001;
+  mm.depth_bits = 16;
+  const DepthReading r = StoredDepth(mm, view, "frame").read(1234.0, 1, 1);
+  EXPECT_DOUBLE_EQ(r.depth, 1.234);
+  EXPECT_GE(r.tolerance, 0.001);
+  EXPECT_LT(r.tolerance, 0.0011);
+}
+
+TEST(StoredDepth, NoHitValuesAreMisses) {
+  const ViewTransform view = view_of(8, 8);
+  EXPECT_FALSE(StoredDepth(FrameConvention{}, view, "f").read(0.0, 0, 0).hit);
+  EXPECT_FALSE(StoredDepth(FrameConvention{}, view, "f").read(std::numeric_limits<double>::infinity(), 0, 0).hit);
+  EXPECT_FALSE(StoredDepth(window(DepthKind::Window, 0.1, 10), view, "f").read(1.0, 0, 0).hit);
+  EXPECT_TRUE(StoredDepth(window(DepthKind::Window, 0.1, 10), view, "f").read(0.0, 0, 0).hit);  // at the near plane
+  EXPECT_FALSE(StoredDepth(window(DepthKind::Reversed, 0.1, 10), view, "f").read(0.0, 0, 0).hit);
+  FrameConvention far_value;
+  far_value.no_hit_depth = 65535.0;
+  EXPECT_FALSE(StoredDepth(far_value, view, "f").read(65535.0, 0, 0).hit);
+  EXPECT_TRUE(StoredDepth(far_value, view, "f").read(65534.0, 0, 0).hit);
+}
+
+void expect_invalid(const std::function<void()>& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one mentioning " << needle;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_EQ(e.subject(), "depth.exr");
+  }
+}
+
+TEST(StoredDepth, BadValuesAndConventionsAreRefusedNamingTheFrameAndPixel) {
+  const ViewTransform view = view_of(8, 8);
+  expect_invalid([&] { StoredDepth(FrameConvention{}, view, "depth.exr").read(std::nan(""), 3, 4); }, "pixel (3, 4) has a NaN");
+  expect_invalid([&] { StoredDepth(FrameConvention{}, view, "depth.exr").read(-1.0, 3, 4); }, "negative depth");
+  expect_invalid([&] { StoredDepth(window(DepthKind::Window, 0.1, 10), view, "depth.exr").read(1.5, 2, 1); }, "outside [0, 1]");
+  FrameConvention no_planes;
+  no_planes.depth_kind = DepthKind::Window;
+  expect_invalid([&] { StoredDepth(no_planes, view, "depth.exr"); }, "needs the near and far");
+  expect_invalid([&] { StoredDepth(window(DepthKind::Reversed, 1.0, 0.5), view, "depth.exr"); }, "0 < near < far");
+  FrameConvention zero_scale;
+  zero_scale.depth_scale = 0.0;
+  expect_invalid([&] { StoredDepth(zero_scale, view, "depth.exr"); }, "depth scale");
+}
+
+}  // namespace
+}  // namespace sightline::check
