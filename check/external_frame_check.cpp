@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 #include <tbb/parallel_for.h>
 
 #include <sightline/error.hpp>
@@ -121,7 +122,15 @@ class PixelJudge {
     }
     std::vector<std::uint32_t> candidates;
     if (r != kNoHit) candidates.push_back(r);
-    for (const raycast::LayerHit& hit : all_hits_->hits(view_, x, y)) candidates.push_back(hit.id);
+    // Every triangle on the pixel-centre ray and on eight rays around it, on a circle wider than
+    // the edge tolerance (so a triangle whose edge passes within the tolerance of the centre
+    // covers one of them, unless only a corner of it pokes in).
+    const double radius = 2.0 * classifier_.snap_tolerance_px() + 1e-3;
+    for (int k = -1; k < 8; ++k) {
+      const double a = k * std::numbers::pi / 4.0, dx = k < 0 ? 0.0 : radius * std::cos(a), dy = k < 0 ? 0.0 : radius * std::sin(a);
+      const double ndc_x = 2.0 * (x + 0.5 + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5 + dy) / view_.height;
+      for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y))) candidates.push_back(hit.id);
+    }
     const Frame& ref = in_.reference;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {

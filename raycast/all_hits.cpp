@@ -78,13 +78,16 @@ AllHitsCaster::AllHitsCaster(const Scene& scene, MemoryLedger* ledger) : impl_(s
 AllHitsCaster::~AllHitsCaster() = default;
 
 std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int y) const {
+  return hits(view, view.pixel_ray_direction(x, y));
+}
+
+std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::dvec3& d) const {
   const Impl& m = *impl_;
   std::vector<RawHit> raw;
   GatherContext gather;
   rtcInitIntersectContext(&gather.context);
   gather.hits = &raw;
   const glm::dvec3 o = view.eye - m.local_origin;
-  const glm::dvec3 d = view.pixel_ray_direction(x, y);
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(view.near),
             static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,

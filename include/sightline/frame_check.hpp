@@ -14,8 +14,9 @@
 // - depth: the right surface, its depth off by more than the precision;
 // - coverage: a hit where the exact answer is background, or the reverse, away from edges;
 // - error: another surface, away from edges and ties.
-// For a depth-only frame the surface is the candidate (a triangle on the pixel-centre ray, or one
-// the reference shows in the 3x3 neighbourhood) whose plane depth is nearest the frame's.
+// For a depth-only frame the surface is the candidate whose plane depth is nearest the frame's: a
+// triangle on the pixel-centre ray or on rays just around it (twice the edge tolerance away), or
+// one the reference shows in the 3x3 neighbourhood.
 #pragma once
 
 #include <array>

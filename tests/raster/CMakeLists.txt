@@ -10,6 +10,7 @@ sightline_test_executable(raster
     depth_format_test.cpp
     depth_sort_test.cpp
     depth_tie_test.cpp
+    frame_file_test.cpp
     image_io_test.cpp
     image_space_methods_test.cpp
     line_midpoint_test.cpp

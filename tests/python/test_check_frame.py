@@ -1,0 +1,166 @@
+"""Renderer.check_frame and `sightline check --frame`: frames made "elsewhere" (the engine's own,
+rewritten as other renderers store them: window and reversed depth, ray distance, millimetre PNGs
+written by OpenCV, .npy files) agree, and corrupted ones are counted to the pixel."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import sightline
+from conftest import DEFAULT_SCENE, SOURCE_DIR, shared_mesh
+
+NO_HIT = np.iinfo(np.uint32).max
+
+
+def scene_camera(scene, width, height):
+    """The scene's first camera at another image size, as `--width` and `--height` make it."""
+    c = next(iter(scene.cameras.values()))
+    return sightline.Camera(c.eye, c.target, c.up, c.fov_y_deg, width, height, c.near, c.far)
+
+
+@pytest.fixture(scope="module")
+def view(default_renderer):
+    camera = scene_camera(default_renderer.scene, 240, 180)
+    frame = default_renderer.render(camera, "zbuffer")
+    return camera, np.array(frame.depth), np.array(frame.id)
+
+
+def window_depth(z, near, far):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(np.isfinite(z), far * (z - near) / (z * (far - near)), 1.0)
+
+
+def ray_distance(camera, z):
+    k = camera.K
+    half = 0.5 if camera.pixel_centers == "half" else 0.0
+    v, u = np.mgrid[0:camera.height, 0:camera.width].astype(np.float64)
+    a, b = (u + half - k[0, 2]) / k[0, 0], (v + half - k[1, 2]) / k[1, 1]
+    return z * np.sqrt(1 + a * a + b * b)
+
+
+def test_the_engines_own_frame_agrees_in_every_form(default_renderer, view):
+    camera, z, ids = view
+    for report in (default_renderer.check_frame(camera, depth=z, id=ids),
+                   default_renderer.check_frame(camera, depth=z),
+                   default_renderer.check_frame(camera, id=ids),
+                   default_renderer.check_frame(camera, depth=window_depth(z, 0.01, 500).astype(np.float32),
+                                                depth_kind="window", near=0.01, far=500),
+                   default_renderer.check_frame(camera, depth=ray_distance(camera, z).astype(np.float32),
+                                                depth_kind="distance")):
+        assert report.wrong_pixels == 0, report.listed[:3]
+        assert sum(report.counts.values()) == camera.width * camera.height
+        assert report.classes.shape == (camera.height, camera.width) and report.classes.dtype == np.uint8
+        assert report.counts["agree"] == int(np.count_nonzero(report.classes == sightline.PixelClass.agree.value))
+
+
+def test_corruptions_are_counted_to_the_pixel(default_renderer, view):
+    camera, z, ids = view
+    ys, xs = np.nonzero(ids != NO_HIT)
+    y0, x0 = int(np.median(ys)), int(np.median(xs))
+    # A depth offset of 1% on a region: every covered pixel of it is `depth`, nothing else is wrong.
+    bad = z.copy()
+    region = (slice(y0 - 4, y0 + 4), slice(x0 - 4, x0 + 4))
+    bad[region] *= 1.01
+    report = default_renderer.check_frame(camera, depth=bad, id=ids)
+    covered = int(np.count_nonzero(ids[region] != NO_HIT))
+    assert covered > 0
+    assert report.counts["depth"] == covered and report.wrong_pixels == covered
+    assert set(np.unique(report.classes[region])) <= {sightline.PixelClass.depth.value, sightline.PixelClass.agree.value}
+    assert report.listed[0].cls == "depth" and report.listed[0].frame_id == report.listed[0].reference_id
+    # Upside down: named as such.
+    flipped = default_renderer.check_frame(camera, depth=z[::-1], id=ids[::-1])
+    assert flipped.wrong_pixels > 0 and "flipped vertically" in flipped.diagnosis
+
+
+def test_bad_frames_are_refused_naming_the_problem(default_renderer, view):
+    camera, z, ids = view
+    with pytest.raises(sightline.InvalidArgumentError, match="shape"):
+        default_renderer.check_frame(camera, depth=z[:10])
+    with pytest.raises(sightline.InvalidArgumentError, match="NaN depth"):
+        nan = z.copy()
+        nan[5, 6] = np.nan
+        default_renderer.check_frame(camera, depth=nan)
+    with pytest.raises(sightline.InvalidArgumentError, match="holds id"):
+        beyond = ids.copy()
+        beyond[3, 3] = 10_000_000
+        default_renderer.check_frame(camera, id=beyond)
+    with pytest.raises(sightline.InvalidArgumentError, match="neither depth nor ids"):
+        default_renderer.check_frame(camera)
+    with pytest.raises(sightline.InvalidArgumentError, match="depth_kind"):
+        default_renderer.check_frame(camera, depth=z, depth_kind="linear")
+    with pytest.raises(sightline.InvalidArgumentError, match="near and far"):
+        default_renderer.check_frame(camera, depth=z, depth_kind="reversed")
+
+
+@pytest.mark.parametrize("centers", ["integer", "half"])
+def test_calibrated_views_of_a_scan_agree(centers):
+    scene = sightline.Scene.load(shared_mesh("objects/stanford_bunny.ply"))
+    renderer = sightline.Renderer(scene)
+    framed = sightline.Camera.framing(scene, 320, 240)
+    k = framed.K.copy()
+    k[0, 0] *= 1.07
+    k[0, 2] += 19.0 + (0.5 if centers == "half" else 0.0)
+    k[1, 2] -= 11.0 + (0.5 if centers == "half" else 0.0)
+    camera = sightline.Camera.from_intrinsics(k, framed.world_to_camera, 320, 240, framed.near, framed.far,
+                                              pixel_centers=centers)
+    for method in ("zbuffer", "raycast"):
+        frame = renderer.render(camera, method)
+        z, ids = np.array(frame.depth), np.array(frame.id)
+        assert renderer.check_frame(camera, depth=z, id=ids).wrong_pixels == 0
+        assert renderer.check_frame(camera, depth=ray_distance(camera, z), depth_kind="distance").wrong_pixels == 0
+
+
+def run(command, *args):
+    return subprocess.run([str(command), *map(str, args)], capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+
+
+def test_the_command_checks_exr_npy_and_millimetre_png_frames(command, tmp_path):
+    cv2 = pytest.importorskip("cv2", reason="python3-opencv writes the 16-bit PNG")
+    scene, size = DEFAULT_SCENE, ("--width", 200, "--height", 150)
+    assert run(command, "render", scene, "--aov", tmp_path / "f.exr", *size).returncode == 0
+    good = run(command, "check", scene, "--frame", tmp_path / "f.exr", *size)
+    assert good.returncode == 0, good.stdout + good.stderr
+    assert "depth 0, coverage 0, error 0" in good.stdout
+
+    renderer = sightline.Renderer(sightline.Scene.load(scene))
+    camera = scene_camera(renderer.scene, 200, 150)
+    z = np.array(renderer.render(camera, "zbuffer").depth)
+    millimetres = np.where(np.isfinite(z), np.round(z * 1000), 0).astype(np.uint16)
+    assert cv2.imwrite(str(tmp_path / "mm.png"), millimetres)
+    png = run(command, "check", scene, "--frame", tmp_path / "mm.png", "--depth-scale", 0.001, *size)
+    assert png.returncode == 0, png.stdout + png.stderr
+    unscaled = run(command, "check", scene, "--frame", tmp_path / "mm.png", *size)
+    assert unscaled.returncode == 1 and "mm.png" in unscaled.stderr and "--depth-scale" in unscaled.stderr
+
+    window = window_depth(z, 0.05, 100).astype(np.float32)
+    np.save(tmp_path / "window.npy", window)
+    assert run(command, "check", scene, "--frame", tmp_path / "window.npy", "--depth-kind", "window", "--near", 0.05,
+               "--far", 100, *size).returncode == 0
+    window[40:50, 60:70] = np.where(window[40:50, 60:70] < 1, window[40:50, 60:70] * 0.999, 1.0)
+    np.save(tmp_path / "broken.npy", window)
+    broken = run(command, "check", scene, "--frame", tmp_path / "broken.npy", "--depth-kind", "window", "--near", 0.05,
+                 "--far", 100, "--report", tmp_path / "r.json", "--diff-dir", tmp_path, *size)
+    assert broken.returncode == 1
+    report = json.loads((tmp_path / "r.json").read_text())
+    counts = report["frames"][0]["counts"]
+    moved = int(np.count_nonzero(np.isfinite(z[40:50, 60:70])))
+    assert counts["depth"] == moved > 0 and counts["error"] == counts["coverage"] == 0
+    assert report["frames"][0]["listed"][0]["class"] == "depth"
+    assert (tmp_path / "broken_diff.png").is_file()
+
+
+def test_the_command_checks_one_frame_per_camera_of_a_colmap_model(command, tmp_path):
+    model = SOURCE_DIR / "tests" / "mesh" / "fixtures" / "cameras" / "colmap"
+    scene = sightline.Scene.load(DEFAULT_SCENE)
+    renderer = sightline.Renderer(scene)
+    cameras = sightline.read_cameras(model, scene)
+    for name, camera in cameras.items():
+        np.save(tmp_path / (name.rsplit(".", 1)[0] + ".npy"), np.array(renderer.render(camera, "zbuffer").depth))
+    good = run(command, "check", DEFAULT_SCENE, "--camera", model, "--frames", tmp_path)
+    assert good.returncode == 0, good.stdout + good.stderr
+    assert good.stdout.count("error 0") == len(cameras) == 3
+    (tmp_path / "side.npy").unlink()
+    missing = run(command, "check", DEFAULT_SCENE, "--camera", model, "--frames", tmp_path)
+    assert missing.returncode == 1 and "no frame for camera 'side.jpg'" in missing.stderr
