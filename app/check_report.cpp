@@ -94,6 +94,10 @@ nlohmann::json check_report_json(const std::string& scene, int subpixel_bits, do
     jv["name"] = v.name;
     jv["camera"] = nlohmann::json::parse(camera_to_json(v.camera));
     jv["reference_ms"] = v.reference_ms;
+    const ReferenceStats& r = v.reference_stats;
+    jv["reference"] = {{"near_edge", r.near_edge}, {"near_tie", r.near_tie}, {"decided", r.decided},
+                       {"corrected", r.corrected}, {"candidates", r.candidates}, {"trace_ms", r.trace_ms},
+                       {"certify_ms", r.certify_ms}};
     for (const MethodCheck& m : v.methods) {
       nlohmann::json jm = comparison_json(m.comparison.stats);
       jm["frame_ms"] = m.frame_ms;

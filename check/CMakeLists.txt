@@ -3,6 +3,7 @@
 sightline_layer(check
   SOURCES
     check_results.cpp
+    certified_reference.cpp
     check_views.cpp
     color_comparison.cpp
     diff_image.cpp

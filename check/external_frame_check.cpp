@@ -129,7 +129,7 @@ class PixelJudge {
     for (int k = -1; k < 8; ++k) {
       const double a = k * std::numbers::pi / 4.0, dx = k < 0 ? 0.0 : radius * std::cos(a), dy = k < 0 ? 0.0 : radius * std::sin(a);
       const double ndc_x = 2.0 * (x + 0.5 + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5 + dy) / view_.height;
-      for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y))) candidates.push_back(hit.id);
+      for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y), view_.near, view_.far)) candidates.push_back(hit.id);
     }
     const Frame& ref = in_.reference;
     for (int dy = -1; dy <= 1; ++dy)

@@ -9,6 +9,7 @@
 #include <sightline/renderer.hpp>
 
 #include "bsp/render_painter.hpp"
+#include "check/certified_reference.hpp"
 #include "check/color_comparison.hpp"
 #include "check/external_frame_check.hpp"
 #include "check/frame_comparison.hpp"
@@ -20,10 +21,20 @@ namespace sightline {
 
 Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 
-Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes) const {
+Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes, ReferenceStats* stats) const {
   validate_camera(camera, "camera");
+  engine::refuse_distortion(camera, "the check");
   MemoryLedger ledger(memory_budget_bytes);
-  return renderer_->state_->ray_caster(&ledger).render(camera, nullptr, &ledger);
+  const engine::RendererState& impl = *renderer_->state_;
+  const raycast::RayCaster& caster = impl.ray_caster(&ledger);
+  const auto start = StageClock::now();
+  Frame frame = caster.render(camera, nullptr, &ledger);
+  const double trace_ms = elapsed_ms(start);
+  ReferenceStats certified = check::certify_reference(renderer_->scene(), camera, impl.all_hits_caster(&ledger),
+                                                      caster.local_origin(), frame);
+  certified.trace_ms = trace_ms;
+  if (stats) *stats = certified;
+  return frame;
 }
 
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
@@ -41,7 +52,7 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
   const raycast::RayCaster& caster = renderer_->state_->ray_caster();
   Frame own;
   if (!reference) {
-    own = caster.render(camera);
+    own = this->reference(camera);
     reference = &own;
   }
   return check::compare_frames(renderer_->scene(), camera, frame, *reference, subpixel_bits, caster.local_origin(),
@@ -59,10 +70,12 @@ FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("the edge tolerance must be a distance in pixels >= 0, got {}", convention.edge_tolerance_px));
   const engine::RendererState& impl = *renderer_->state_;
-  Frame reference = this->reference(camera);
+  ReferenceStats reference_stats;
+  Frame reference = this->reference(camera, 0, &reference_stats);
   const check::ExternalFrameInputs inputs{renderer_->scene(), camera, reference, impl.ray_caster().local_origin(),
                                           [&impl]() -> const raycast::AllHitsCaster& { return impl.all_hits_caster(); }};
   FrameCheck result = check::check_external_frame(inputs, frame, convention, subject, max_listed);
+  result.reference = reference_stats;
   if (reference_out) *reference_out = std::move(reference);
   return result;
 }
@@ -102,7 +115,7 @@ ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std
   view.name = name;
   view.camera = camera;
   const auto start = StageClock::now();
-  Frame reference = this->reference(camera, options.render.memory_budget_bytes);
+  Frame reference = this->reference(camera, options.render.memory_budget_bytes, &view.reference_stats);
   view.reference_ms = elapsed_ms(start);
   for (const Method method : methods) view.methods.push_back(check(camera, method, options, &reference));
   if (options.keep_reference) view.reference = std::move(reference);

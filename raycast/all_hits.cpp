@@ -78,10 +78,10 @@ AllHitsCaster::AllHitsCaster(const Scene& scene, MemoryLedger* ledger) : impl_(s
 AllHitsCaster::~AllHitsCaster() = default;
 
 std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int y) const {
-  return hits(view, view.pixel_ray_direction(x, y));
+  return hits(view, view.pixel_ray_direction(x, y), view.near, view.far);
 }
 
-std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::dvec3& d) const {
+std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::dvec3& d, double t_near, double t_far) const {
   const Impl& m = *impl_;
   std::vector<RawHit> raw;
   GatherContext gather;
@@ -89,9 +89,9 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
   gather.hits = &raw;
   const glm::dvec3 o = view.eye - m.local_origin;
   RTCRayHit rh{};
-  rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(view.near),
+  rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,
-            static_cast<float>(view.far), 0xFFFFFFFFu, 0, 0};
+            static_cast<float>(t_far), 0xFFFFFFFFu, 0, 0};
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(m.scene.scene, &gather.context, &rh);

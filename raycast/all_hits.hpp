@@ -45,8 +45,9 @@ class AllHitsCaster {
 
   // Every hit with near <= depth <= far on the ray through pixel (x, y), nearest first.
   std::vector<LayerHit> hits(const ViewTransform& view, int x, int y) const;
-  // The same along the ray eye + t * direction (direction's forward component 1: depth is t).
-  std::vector<LayerHit> hits(const ViewTransform& view, const glm::dvec3& direction) const;
+  // Every hit with t_near <= t <= t_far (float32) on the ray eye + t * direction (its forward
+  // component 1: t is the depth), nearest first.
+  std::vector<LayerHit> hits(const ViewTransform& view, const glm::dvec3& direction, double t_near, double t_far) const;
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.

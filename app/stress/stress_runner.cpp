@@ -14,7 +14,7 @@ namespace sightline::stress {
 namespace {
 
 CaseOutcome run_case(const StressCase& c, const std::vector<Method>& methods) {
-  CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false, {}, false};
+  CaseOutcome out{c.family, c.severity, c.expectation, c.expect_refusal, {}, {}, false, {}, 0, 0, false};
   // Refusal cases pass exactly when the engine refuses them up front.
   try {
     check_scene_precision(c.scene, c.scene.source.string());
@@ -30,7 +30,10 @@ CaseOutcome run_case(const StressCase& c, const std::vector<Method>& methods) {
   const Checker checker(renderer);
   for (const Method method : methods) out.methods.push_back({std::string(method_name(method)), {}, {}, {}});
   for (const Camera& camera : c.cameras) {
-    const Frame reference = checker.reference(camera);
+    ReferenceStats reference_stats;
+    const Frame reference = checker.reference(camera, 0, &reference_stats);
+    out.reference_decided += reference_stats.decided;
+    out.reference_corrected += reference_stats.corrected;
     for (std::size_t k = 0; k < methods.size(); ++k) {
       MethodOutcome& m = out.methods[k];
       try {
@@ -73,6 +76,7 @@ nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsi
     nlohmann::json jc{{"family", o.family},   {"severity", o.severity}, {"expectation", o.expectation},
                       {"passed", o.passed},   {"expect_refusal", o.expect_refusal}};
     if (!o.refusal.empty()) jc["refusal"] = o.refusal;
+    if (!o.expect_refusal) jc["reference"] = {{"decided", o.reference_decided}, {"corrected", o.reference_corrected}};
     for (const MethodOutcome& m : o.methods) {
       const ClassCounts all = m.stats.all();
       nlohmann::json jm{{"covered_reference", m.stats.covered_reference},
@@ -98,13 +102,16 @@ nlohmann::json stress_report_json(const std::vector<CaseOutcome>& outcomes, unsi
 }
 
 std::string stress_report_table(const std::vector<CaseOutcome>& outcomes) {
-  std::string out = "| family | severity | method | covered px | edge | depth_tie | error | result |\n|---|---|---|---:|---:|---:|---:|---|\n";
+  std::string out =
+      "| family | severity | method | covered px | edge | depth_tie | error | result |\n|---|---|---|---:|---:|---:|---:|---|\n";
   for (const CaseOutcome& o : outcomes) {
     if (o.methods.empty()) {
       out += fmt::format("| {} | {} | (all) | | | | | {}: {} |\n", o.family, o.severity, o.passed ? "pass, refused" : "FAIL",
                          o.refusal.empty() ? "not refused" : o.refusal);
       continue;
     }
+    out += fmt::format("| {} | {} | reference | | | | | {} pixels decided exactly, {} corrected from Embree's |\n", o.family,
+                       o.severity, o.reference_decided, o.reference_corrected);
     if (o.audited_bsp) {
       const bsp::TreeAudit& a = o.bsp_audit;
       out += fmt::format("| {} | {} | bsp sides | {} fragments | | | {} wrong | {} |\n", o.family, o.severity, a.fragments,

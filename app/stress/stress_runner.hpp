@@ -28,6 +28,8 @@ struct CaseOutcome {
   std::vector<MethodOutcome> methods;
   bool audited_bsp = false;  // the bsp method ran: its tree was audited with exact constructions
   bsp::TreeAudit bsp_audit;
+  std::uint64_t reference_decided = 0;    // reference pixels decided exactly, over the case's cameras
+  std::uint64_t reference_corrected = 0;  // ... where Embree's float32 answer alone was wrong
   bool passed = false;
 };
 

@@ -105,6 +105,7 @@ struct SL_API ViewCheck {
   std::string name;
   Camera camera;
   double reference_ms = 0.0;
+  ReferenceStats reference_stats;
   std::vector<MethodCheck> methods;
   Frame reference;  // kept when CheckOptions::keep_reference (e.g. for difference images)
 
@@ -124,10 +125,12 @@ class SL_API Checker {
   // outlive the checker. Every const member function may run on several threads at once.
   explicit Checker(const Renderer& renderer);
 
-  // The reference frame: one Embree ray per pixel centre, depth refined in double. Throws
-  // Error(BudgetExceeded, "image" or "memory budget", ...) when the frame (and the BVH, on first use)
-  // would pass the budget (0: the default budget, sightline/memory.hpp).
-  Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0) const;
+  // The reference frame: one Embree ray per pixel centre, depth refined in double, then certified:
+  // wherever float32 could be wrong, decided exactly (check/certified_reference.hpp), so every
+  // pixel holds the exact answer at its centre; `stats` says where. Throws Error(BudgetExceeded,
+  // "image" or "memory budget", ...) when the frame (and the BVHs, on first use) would pass the budget
+  // (0: the default budget, sightline/memory.hpp).
+  Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0, ReferenceStats* stats = nullptr) const;
 
   // Classifies `frame` (rendered from `camera` with `subpixel_bits` of snapping) against
   // `reference`, or against the reference frame rendered now when it is null.

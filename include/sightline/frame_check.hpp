@@ -28,6 +28,7 @@
 
 #include <sightline/export.hpp>
 #include <sightline/scene.hpp>
+#include <sightline/stats.hpp>
 
 namespace sightline {
 
@@ -106,6 +107,7 @@ struct SL_API FrameCheck {
   // A likely cause of many wrong pixels, when one explains them: the frame flipped vertically
   // (row 0 at the bottom, as glReadPixels returns it). Empty otherwise.
   std::string diagnosis;
+  ReferenceStats reference;  // the certified reference's work: where float32 alone was wrong
 
   std::uint64_t count(PixelClass c) const { return counts[static_cast<std::size_t>(c)]; }
   // Pixels classed depth, coverage or error.

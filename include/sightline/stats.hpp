@@ -100,6 +100,18 @@ struct RayCastStats {
   std::uint64_t hits = 0;
 };
 
+// The check's certified reference (Checker::reference): Embree's float32 frame made exact at every
+// pixel centre where float32 could be wrong.
+struct ReferenceStats {
+  double trace_ms = 0.0;       // Embree's frame
+  double certify_ms = 0.0;     // finding the uncertain pixels and deciding them exactly
+  std::uint64_t near_edge = 0;   // pixels whose centre is within float32 reach of some triangle's edge
+  std::uint64_t near_tie = 0;    // hits with another surface (or a clip plane) within float32 reach in depth
+  std::uint64_t decided = 0;     // uncertain pixels (either kind), each decided exactly
+  std::uint64_t corrected = 0;   // ... where Embree alone was wrong (another triangle, or hit against miss)
+  std::uint64_t candidates = 0;  // triangles examined over the decided pixels
+};
+
 struct SL_API TraversalStats {
   std::uint64_t nodes_visited = 0;
   std::uint64_t subtrees_culled = 0;   // skipped by the frustum test

@@ -1,5 +1,6 @@
 sightline_test_executable(check
   SOURCES
+    certified_reference_test.cpp
     data_agreement_test.cpp
     diff_image_test.cpp
     frame_check_test.cpp

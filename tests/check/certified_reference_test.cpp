@@ -1,0 +1,157 @@
+// The certified reference against brute force: every triangle tested exactly at every pixel centre
+// (pixel_ray_coverage, nearer_plane_along_pixel_ray; coincident planes to the smaller id) gives
+// the same id at every pixel, on scenes made to fool float32: random soups with slivers and
+// interpenetration, duplicated triangles, and stacks of layers 1e-7 .. 1e-12 apart.
+#include "check/certified_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sightline/checker.hpp>
+#include <sightline/renderer.hpp>
+
+#include "core/exact_predicates.hpp"
+#include "tests/support/random_scenes.hpp"
+#include "tests/support/scene_builder.hpp"
+
+namespace sightline::check {
+namespace {
+
+// The pixels a triangle may cover: its projection's bounding box and a pixel more when every
+// vertex is in front of the eye (a sound filter: the exact test decides), else the whole image.
+struct PixelBox {
+  int x0, y0, x1, y1;
+};
+PixelBox pixel_box(const ViewTransform& view, const PlanePoints& plane) {
+  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+  for (const glm::dvec3& p : plane) {
+    const ClipPoint c = view.to_clip(p);
+    if (!(c.w > 1e-9)) return {0, 0, view.width - 1, view.height - 1};
+    const double x = (c.x / c.w + 1.0) * 0.5 * view.width, y = (1.0 - c.y / c.w) * 0.5 * view.height;
+    lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+  }
+  const auto clamp = [](double v, int n) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(n))); };
+  return {clamp(lo_x - 1.5, view.width), clamp(lo_y - 1.5, view.height), clamp(hi_x + 1.5, view.width), clamp(hi_y + 1.5, view.height)};
+}
+
+// The exact answer at every pixel centre, by testing every triangle.
+std::vector<std::uint32_t> brute_force_ids(const Scene& scene, const Camera& camera) {
+  const ViewTransform view = make_view_transform(camera);
+  std::vector<PixelBox> boxes;
+  for (const Triangle& t : scene.triangles)
+    boxes.push_back(pixel_box(view, {scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]}));
+  std::vector<std::uint32_t> ids(static_cast<std::size_t>(camera.width) * camera.height, kNoHit);
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      std::uint32_t best = kNoHit;
+      PlanePoints best_plane{};
+      for (std::uint32_t id = 0; id < scene.triangles.size(); ++id) {
+        const PixelBox& b = boxes[id];
+        if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) continue;
+        const Triangle& t = scene.triangles[id];
+        const PlanePoints plane{scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]};
+        if (pixel_ray_coverage(view, x, y, plane[0], plane[1], plane[2]) == RayCoverage::Outside) continue;
+        if (best == kNoHit || nearer_plane_along_pixel_ray(view, x, y, plane, best_plane) > 0) {
+          best = id;
+          best_plane = plane;
+        }
+      }
+      ids[static_cast<std::size_t>(y) * camera.width + x] = best;
+    }
+  return ids;
+}
+
+void expect_exact_everywhere(const Scene& scene, const Camera& camera, const std::string& what,
+                             ReferenceStats* stats_out = nullptr) {
+  const Renderer renderer(scene);
+  ReferenceStats stats;
+  const Frame reference = Checker(renderer).reference(camera, 0, &stats);
+  const std::vector<std::uint32_t> exact = brute_force_ids(scene, camera);
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    if (reference.id[i] != exact[i] && wrong++ < 5)
+      ADD_FAILURE() << what << ": pixel (" << i % camera.width << ", " << i / camera.width << ") reference "
+                    << reference.id[i] << ", exact " << exact[i];
+  EXPECT_EQ(wrong, 0u) << what;
+  EXPECT_LE(stats.corrected, stats.decided);
+  EXPECT_EQ(stats.decided, stats.near_edge + stats.near_tie);
+  if (stats_out) *stats_out = stats;
+  std::printf("%s: %llu decided, %llu corrected, %.2f ms\n", what.c_str(), (unsigned long long)stats.decided,
+              (unsigned long long)stats.corrected, stats.certify_ms);
+}
+
+TEST(CertifiedReference, RandomSoupsMatchBruteForceAtEveryPixel) {
+  for (unsigned seed = 1; seed <= 6; ++seed)
+    expect_exact_everywhere(testing::random_soup(seed, 200), testing::random_camera(seed, 72, 54),
+                            "soup " + std::to_string(seed));
+}
+
+TEST(CertifiedReference, AGridWhoseDiagonalsPassThroughPixelCentresMatchesBruteForce) {
+  // One grid cell per pixel, seen straight from above: each cell's diagonal runs through its
+  // pixel's centre, to within the double rounding of the camera, so float32 cannot decide it.
+  for (const double jitter : {0.0, 1e-3}) {
+    Camera camera;
+    camera.eye = {0, 0, 4};
+    camera.target = {0, 0, 0};
+    camera.fov_y_deg = 2.0 * std::atan(0.25) * 180.0 / 3.141592653589793;
+    camera.width = camera.height = 32;
+    camera.near = 1;
+    camera.far = 10;
+    ReferenceStats stats;
+    const Scene grid = testing::triangle_grid(5, 32, jitter);
+    expect_exact_everywhere(grid, camera, "grid, jitter " + std::to_string(jitter), &stats);
+    if (jitter == 0.0) EXPECT_GT(stats.near_edge, 32u * 32u / 2) << "most centres lie on a diagonal";
+  }
+}
+
+TEST(CertifiedReference, DuplicatedTrianglesGoToTheSmallerIdAtEveryPixel) {
+  for (unsigned seed = 1; seed <= 3; ++seed)
+    expect_exact_everywhere(testing::with_duplicates(testing::random_soup(seed + 10, 60)), testing::random_camera(seed, 40, 30),
+                            "duplicated soup " + std::to_string(seed));
+}
+
+// Four layers `gap` apart (relative to their depth), tilted, the front one drawn last so that ids
+// alone never pick it; seen straight through from the origin.
+Scene layer_stack(double gap) {
+  Scene scene;
+  scene.source = "stack";
+  const double depth = 5.0;
+  for (int k = 3; k >= 0; --k) {
+    const double z = -depth * (1.0 + k * gap);
+    const double tilt = 0.4;  // depth changes across the layer: z + tilt * x
+    testing::append_mesh(scene, {{-9, -9, z - 9 * tilt}, {9, -9, z + 9 * tilt}, {9, 9, z + 9 * tilt}, {-9, 9, z - 9 * tilt}},
+                         {{0, 1, 2}, {0, 2, 3}}, "layer" + std::to_string(k));
+  }
+  return scene;
+}
+
+TEST(CertifiedReference, LayerStacksShowTheFrontLayerInEveryPixelDownToGapsOf1e12) {
+  Camera camera;
+  camera.eye = {0, 0, 0};
+  camera.target = {0.05, 0.02, -1};
+  camera.fov_y_deg = 50;
+  camera.width = 64;
+  camera.height = 48;
+  camera.near = 0.5;
+  camera.far = 50;
+  for (const double gap : {1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12}) {
+    const Scene scene = layer_stack(gap);
+    const Renderer renderer(scene);
+    ReferenceStats stats;
+    const Frame reference = Checker(renderer).reference(camera, 0, &stats);
+    std::size_t front = 0;
+    for (std::uint32_t id : reference.id) front += id == 6 || id == 7;  // the last mesh's two triangles
+    EXPECT_EQ(front, reference.pixel_count()) << "gap " << gap;
+    EXPECT_EQ(stats.decided, reference.pixel_count()) << "gap " << gap;  // every pixel is within float32 reach of a tie
+    RecordProperty("corrected_at_gap_" + std::to_string(static_cast<int>(-std::log10(gap))), static_cast<int>(stats.corrected));
+  }
+  // Far apart, nothing is uncertain but the edge between the two triangles of each layer.
+  const Scene apart = layer_stack(1e-2);
+  ReferenceStats stats;
+  const Renderer apart_renderer(apart);
+  const Frame reference = Checker(apart_renderer).reference(camera, 0, &stats);
+  EXPECT_EQ(stats.near_tie, 0u);
+  EXPECT_LT(stats.decided, reference.pixel_count() / 10);
+}
+
+}  // namespace
+}  // namespace sightline::check
