@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <numbers>
 #include <tbb/parallel_for.h>
@@ -81,13 +82,46 @@ class PixelJudge {
     v.reason = std::move(c.reason);
   }
 
+  // What a renderer's own float32 arithmetic adds to the depth it writes for triangle `id`:
+  // - its vertex transform of world coordinates: 2^-23 (max_v |v| + |eye|) in clip z, grown by
+  //   the depth kind's transform_gain;
+  // - its plane set-up, an interpolation whose barycentric weights carry a relative error of about
+  //   2^-23 L^2 / 2A (L the longest projected edge, 2A twice the projected area, both in pixels):
+  //   large for slivers, times the triangle's depth range.
+  double renderer_float_slack(std::uint32_t id, double depth) const {
+    const Triangle& t = in_.scene.triangles[id];
+    const double eye = glm::length(view_.eye);
+    double extent = 0.0, lo = kInf, hi = 0.0;
+    glm::dvec2 p[3];
+    bool projectable = true;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3& v = in_.scene.vertices[t[k]];
+      extent = std::max(extent, glm::length(v) + eye);
+      const ClipPoint c = view_.to_clip(v);
+      lo = std::min(lo, c.w);
+      hi = std::max(hi, c.w);
+      projectable = projectable && c.w > 0.5 * view_.near;
+      if (projectable) p[k] = {(c.x / c.w + 1.0) * 0.5 * view_.width, (1.0 - c.y / c.w) * 0.5 * view_.height};
+    }
+    double slack = depth_.transform_gain(depth) * 0x1p-23 * extent;
+    if (projectable) {
+      const glm::dvec2 e0 = p[1] - p[0], e1 = p[2] - p[0], e2 = p[2] - p[1];
+      const double twice_area = std::abs(e0.x * e1.y - e0.y * e1.x);
+      const double longest2 = std::max({glm::dot(e0, e0), glm::dot(e1, e1), glm::dot(e2, e2)});
+      if (twice_area > 0.0) slack += 0x1p-23 * (longest2 / twice_area) * (hi - lo);
+    }
+    return slack;
+  }
+
   // How far the frame's depth is outside the precision of triangle `id`'s plane depth at the centre
-  // (<= 0: within it); the plane moves by its gradient times the snapping tolerance.
+  // (<= 0: within it): the stored depth's precision, the plane moved by its gradient times the
+  // snapping tolerance, and the renderer's float32 arithmetic.
   double depth_excess(int x, int y, std::uint32_t id, const DepthReading& reading, double* plane) const {
     double gradient = 0.0;
     *plane = classifier_.plane_depth(x, y, id, &gradient);
     if (!std::isfinite(*plane)) return kInf;
-    const double slack = reading.tolerance + (std::isfinite(gradient) ? gradient : 0.0) * classifier_.snap_tolerance_px();
+    const double slack = reading.tolerance + (std::isfinite(gradient) ? gradient : 0.0) * classifier_.snap_tolerance_px() +
+                         renderer_float_slack(id, *plane);
     return std::abs(reading.depth - *plane) - slack;
   }
 

@@ -31,6 +31,12 @@ StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform&
   }
 }
 
+double StoredDepth::transform_gain(double depth) const {
+  if (convention_.depth_kind != DepthKind::Window) return 1.0;
+  const double n = *convention_.near, f = *convention_.far;
+  return std::max(1.0, depth * (f - n) / (n * f));
+}
+
 DepthReading StoredDepth::read(double stored, int x, int y) const {
   const FrameConvention& c = convention_;
   if (std::isnan(stored))

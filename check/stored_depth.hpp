@@ -33,6 +33,11 @@ class StoredDepth {
   // a NaN, a negative value, or a window value beyond [0, 1].
   DepthReading read(double stored, int x, int y) const;
 
+  // How much an error in a renderer's clip-space z (relative to w) grows on its way to this kind's
+  // depth at linear depth `depth`: z (f - n) / (n f) for window depth, whose stored value is
+  // f (z - n) / (z (f - n)); 1 for the others.
+  double transform_gain(double depth) const;
+
  private:
   FrameConvention convention_;
   const ViewTransform& view_;

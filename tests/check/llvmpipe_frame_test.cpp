@@ -1,13 +1,24 @@
+// Checker::check_frame on frames from a renderer nobody here wrote: Mesa's llvmpipe, driven through
+// OSMesa as an OpenGL program drives it (tests/support/osmesa_frame.hpp). Correct GL frames have no
+// wrong pixel with either depth buffer (24-bit fixed point, float32), with ids and depth, ids alone
+// or depth alone; a GL frame corrupted in a known way is classified to the pixel.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
-#include <glm/gtc/matrix_transform.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
 #include <sightline/checker.hpp>
 #include <sightline/renderer.hpp>
+
 #include "check/check_views.hpp"
-#include "check/pixel_classifier.hpp"
-#include "core/view_transform.hpp"
-#include "check/stored_depth.hpp"
 #include "mesh/camera_fit.hpp"
 #include "tests/support/osmesa_frame.hpp"
 #include "tests/support/shared_meshes.hpp"
@@ -15,237 +26,324 @@
 
 namespace sightline {
 namespace {
+
 using testing::GlDepthBuffer;
+using testing::GlReadBack;
 
-void report(const FrameCheck& c, const std::string& name) {
-  std::printf("%s: agree %llu edge %llu tie %llu err %llu depth %llu cov %llu %s\n", name.c_str(),
-              (unsigned long long)c.count(PixelClass::Agree), (unsigned long long)c.count(PixelClass::Edge),
-              (unsigned long long)c.count(PixelClass::DepthTie), (unsigned long long)c.count(PixelClass::Error),
-              (unsigned long long)c.count(PixelClass::Depth), (unsigned long long)c.count(PixelClass::Coverage), c.diagnosis.c_str());
-  int k = 0;
-  for (const FramePixel& p : c.listed) {
-    if (k++ > 5) break;
-    std::printf("   (%d,%d) %s frame %u ref %u fd %.9g rd %.9g tol %.3g edge %.3g: %s\n", p.x, p.y, pixel_class_name(p.cls), p.frame_id,
-                p.reference_id, p.frame_depth, p.reference_depth, p.depth_tolerance, p.edge_distance_px, p.reason.c_str());
-  }
+constexpr GlDepthBuffer kDepthBuffers[] = {GlDepthBuffer::Fixed24, GlDepthBuffer::Float32};
+
+struct Channels {
+  bool depth, ids;
+  const char* name;
+};
+constexpr Channels kChannels[] = {{true, true, "ids+depth"}, {false, true, "ids"}, {true, false, "depth"}};
+
+// A scene, its checker and the GL program drawing it.
+struct GlScene {
+  explicit GlScene(const std::filesystem::path& path) : renderer(load_scene(path)), checker(renderer), gl(renderer.scene()) {}
+  const Scene& scene() const { return renderer.scene(); }
+
+  Renderer renderer;
+  Checker checker;
+  testing::OsmesaFrameRenderer gl;
+};
+
+std::filesystem::path default_scene() { return testing::data_dir() / "default" / "scene.json"; }
+
+std::uint64_t covered_pixels(const ExternalFrame& f) {
+  return static_cast<std::uint64_t>(std::count_if(f.id.begin(), f.id.end(), [](std::uint32_t id) { return id != kNoHit; }));
 }
 
-glm::mat4 float_matrix(const Camera& c) {
-  const glm::mat4 view = glm::lookAt(glm::vec3(c.eye), glm::vec3(c.target), glm::vec3(c.up));
-  const glm::mat4 proj = glm::perspective(glm::radians(float(c.fov_y_deg)), float(c.width) / float(c.height), float(c.near), float(c.far));
-  return proj * view;
+// The listed wrong pixels, for a failure message.
+std::string describe_listed(const FrameCheck& c) {
+  std::string text;
+  for (const FramePixel& p : c.listed)
+    text += "\n  (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") " + pixel_class_name(p.cls) + ", frame id " +
+            std::to_string(p.frame_id) + ", reference id " + std::to_string(p.reference_id) + ", edge distance " +
+            std::to_string(p.edge_distance_px) + " px: " + p.reason;
+  return text;
 }
 
-void run(const Checker& checker, testing::OsmesaFrameRenderer& gl, const Camera& camera, const std::string& name) {
-  std::size_t covered = 0;
-  {
-    const ExternalFrame f = gl.render(camera, {});
-    for (auto id : f.id) covered += id != kNoHit;
-    const ExternalFrame g = gl.render(camera, {.depth_buffer = GlDepthBuffer::Float32});
-    double maxdiff = 0;
-    for (std::size_t i = 0; i < f.depth.size(); ++i) maxdiff = std::max(maxdiff, std::abs(f.depth[i] - g.depth[i]));
-    std::printf("%s: covered %zu of %zu; max |d24 - d32f| %.3g\n", name.c_str(), covered, f.id.size(), maxdiff);
-  }
-  for (GlDepthBuffer depth : {GlDepthBuffer::Fixed24, GlDepthBuffer::Float32}) {
-    const FrameConvention conv = testing::gl_frame_convention(camera, depth);
-    for (auto [d, i] : {std::pair{true, true}, std::pair{false, true}, std::pair{true, false}}) {
-      const ExternalFrame f = gl.render(camera, {.depth_buffer = depth, .depth = d, .ids = i});
-      report(checker.check_frame(camera, f, conv), name + " " + testing::gl_depth_buffer_name(depth) + (d ? " d" : "") + (i ? " i" : ""));
+// Draws `view` with both depth buffers and checks ids with depth, ids alone and depth alone: no
+// pixel may be wrong. `matrix` replaces gl_clip_from_world(camera) when given. Each check's edge
+// and depth-tie counts are printed and recorded as test properties.
+void expect_no_wrong_pixels(GlScene& s, const std::string& view, const Camera& camera,
+                            const std::optional<glm::mat4>& matrix = std::nullopt) {
+  for (const GlDepthBuffer buffer : kDepthBuffers)
+    for (const Channels& channels : kChannels) {
+      const GlReadBack read{.depth_buffer = buffer, .depth = channels.depth, .ids = channels.ids};
+      const auto start = std::chrono::steady_clock::now();
+      const ExternalFrame frame = matrix ? s.gl.render(*matrix, camera.width, camera.height, read) : s.gl.render(camera, read);
+      const auto drawn = std::chrono::steady_clock::now();
+      const FrameCheck c = s.checker.check_frame(camera, frame, testing::gl_frame_convention(camera, buffer), view);
+      const auto checked = std::chrono::steady_clock::now();
+      const std::string label = view + " " + testing::gl_depth_buffer_name(buffer) + " " + channels.name;
+      EXPECT_EQ(c.wrong_pixels(), 0u) << label << describe_listed(c);
+      EXPECT_TRUE(c.diagnosis.empty()) << label << ": " << c.diagnosis;
+      if (channels.ids) {  // the view sees the scene: the check is not comparing two empty frames
+        EXPECT_GT(covered_pixels(frame), frame.id.size() / 20) << label;
+      }
+      const auto ms = [](auto from, auto to) { return std::chrono::duration<double, std::milli>(to - from).count(); };
+      std::printf("[llvmpipe] %s: edge %llu, depth_tie %llu, agree %llu of %zu (drawn in %.0f ms, checked in %.0f ms)\n",
+                  label.c_str(), static_cast<unsigned long long>(c.count(PixelClass::Edge)),
+                  static_cast<unsigned long long>(c.count(PixelClass::DepthTie)),
+                  static_cast<unsigned long long>(c.count(PixelClass::Agree)), c.classes.size(), ms(start, drawn), ms(drawn, checked));
+      ::testing::Test::RecordProperty(label + " edge", std::to_string(c.count(PixelClass::Edge)));
     }
-    const ExternalFrame ff = gl.render(float_matrix(camera), camera.width, camera.height, {.depth_buffer = depth});
-    report(checker.check_frame(camera, ff, conv), name + " FLOATMVP " + testing::gl_depth_buffer_name(depth));
-    FrameConvention wrong = conv;
-    *wrong.far *= 1.01;
-    report(checker.check_frame(camera, gl.render(camera, {.depth_buffer = depth, .ids = false}), wrong), name + " FAR+1% " + testing::gl_depth_buffer_name(depth));
+}
+
+// The camera a shared mesh's manifest suggests under `name`, at width x height.
+std::optional<Camera> manifest_camera(const Scene& scene, const std::string& file, const std::string& name, int width, int height) {
+  for (const testing::SharedMeshView& view : testing::shared_mesh_views(testing::shared_meshes_dir()))
+    if (view.file == file && view.camera_name == name) return resolve_camera(view.spec, scene.bounds, file, width, height);
+  return std::nullopt;
+}
+
+// Correct frames -----------------------------------------------------------------------------
+
+TEST(LlvmpipeFrame, DefaultSceneFromItsOwnCameraHasNoWrongPixels) {
+  GlScene s(default_scene());
+  std::printf("[llvmpipe] %s\n", s.gl.renderer_name().c_str());
+  expect_no_wrong_pixels(s, "default main", s.scene().camera("", 320, 240));
+}
+
+// top looks straight down, grazing skims the terrain, near_cut's near plane cuts through the
+// geometry, inside_sphere sees the sphere's inside (back faces: nothing is culled).
+TEST(LlvmpipeFrame, DefaultSceneFromItsOtherCamerasHasNoWrongPixels) {
+  GlScene s(default_scene());
+  for (const char* name : {"top", "grazing", "near_cut", "inside_sphere"})
+    expect_no_wrong_pixels(s, std::string("default ") + name, s.scene().camera(name, 320, 240));
+}
+
+TEST(LlvmpipeFrame, DefaultSceneFromFourViewsAroundItHasNoWrongPixels) {
+  GlScene s(default_scene());
+  const std::vector<Camera> views = check::sphere_views(s.scene().bounds, 4, 320, 240);
+  for (std::size_t i = 0; i < views.size(); ++i) expect_no_wrong_pixels(s, "default sphere " + std::to_string(i), views[i]);
+}
+
+// Most programs compute their matrices in float with glm; the frames still have no wrong pixel.
+TEST(LlvmpipeFrame, DefaultSceneWithGlmFloatMatricesHasNoWrongPixels) {
+  GlScene s(default_scene());
+  for (const char* name : {"main", "grazing", "near_cut"}) {
+    const Camera camera = s.scene().camera(name, 320, 240);
+    expect_no_wrong_pixels(s, std::string("default float ") + name, camera, testing::glm_float_clip_from_world(camera));
   }
+}
+
+TEST(LlvmpipeFrame, StanfordBunnyHasNoWrongPixels) {
+  SL_REQUIRE_SHARED_MESHES();
+  GlScene s(testing::shared_meshes_dir() / "objects" / "stanford_bunny.ply");
+  expect_no_wrong_pixels(s, "bunny framed", frame_scene(s.scene(), 640, 480));
+  expect_no_wrong_pixels(s, "bunny from +x", check::sphere_views(s.scene().bounds, 1, 640, 480)[0]);
+}
+
+// A Quake-3-engine level in Quake units (coordinates up to 1672, not re-centred): seen from outside
+// its shell, and from its first spawn point (T-junctions, coplanar faces: many depth ties; at
+// 320x240, since every pixel is covered there and the check of each costs more).
+TEST(LlvmpipeFrame, OpenArenaLevelHasNoWrongPixelsFromOutsideAndFromItsSpawnPoint) {
+  SL_REQUIRE_SHARED_MESHES();
+  GlScene s(testing::shared_meshes_dir() / "scenes" / "oa_dm1.ply");
+  expect_no_wrong_pixels(s, "oa_dm1 framed", frame_scene(s.scene(), 640, 480));
+  const std::optional<Camera> spawn = manifest_camera(s.scene(), "scenes/oa_dm1.ply", "inside_spawn", 320, 240);
+  ASSERT_TRUE(spawn) << "manifest.json has no inside_spawn camera for scenes/oa_dm1.ply";
+  expect_no_wrong_pixels(s, "oa_dm1 inside_spawn", *spawn);
+}
+
+// Corrupted frames ---------------------------------------------------------------------------
+
+// The top-left corner of a side x side block of covered pixels, from the frame's middle third on;
+// (-1, -1) when there is none.
+std::pair<int, int> covered_block(const ExternalFrame& f, int side) {
+  for (int y = f.height / 3; y + side < f.height; ++y)
+    for (int x = f.width / 3; x + side < f.width; ++x) {
+      bool all = true;
+      for (int dy = 0; dy < side && all; ++dy)
+        for (int dx = 0; dx < side && all; ++dx) all = f.id[std::size_t(y + dy) * f.width + (x + dx)] != kNoHit;
+      if (all) return {x, y};
+    }
+  return {-1, -1};
+}
+
+// Triangle `id`'s corners in pixels (the camera's Integer convention: pixel (x, y)'s centre is at
+// (x, y)); nullopt when one is not in front of the near plane.
+std::optional<std::array<glm::dvec2, 3>> projected_corners(const Scene& scene, const Camera& camera, std::uint32_t id) {
+  const glm::dvec3 corners[3] = {scene.vertices[scene.triangles[id][0]], scene.vertices[scene.triangles[id][1]],
+                                 scene.vertices[scene.triangles[id][2]]};
+  const glm::dmat4 world_to_camera = intrinsics_of(camera).world_to_camera;
+  for (const glm::dvec3& p : corners)
+    if (!((world_to_camera * glm::dvec4(p, 1.0)).z > camera.near)) return std::nullopt;
+  const std::vector<glm::dvec2> uv = project_points(camera, corners);
+  return std::array<glm::dvec2, 3>{uv[0], uv[1], uv[2]};
+}
+
+// A triangle the frame shows whose whole projection lies more than `gap` pixels from the block.
+std::uint32_t far_visible_triangle(const Scene& scene, const Camera& camera, const ExternalFrame& f, int bx, int by, int side,
+                                   double gap) {
+  for (const std::uint32_t id : f.id) {
+    if (id == kNoHit) continue;
+    const auto corners = projected_corners(scene, camera, id);
+    if (!corners) continue;
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const glm::dvec2& c : *corners) {
+      lo_x = std::min(lo_x, c.x), hi_x = std::max(hi_x, c.x);
+      lo_y = std::min(lo_y, c.y), hi_y = std::max(hi_y, c.y);
+    }
+    if (lo_x > bx + side + gap || hi_x < bx - gap || lo_y > by + side + gap || hi_y < by - gap) return id;
+  }
+  return kNoHit;
+}
+
+// Distance in pixels from pixel (x, y)'s centre to the nearest edge of triangle `id`.
+double edge_distance_px(const Scene& scene, const Camera& camera, int x, int y, std::uint32_t id) {
+  const auto corners = projected_corners(scene, camera, id);
+  if (!corners) return 1e300;
+  const glm::dvec2 centre{x, y};
+  double best = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec2 a = (*corners)[k], ab = (*corners)[(k + 1) % 3] - a;
+    const double t = std::clamp(glm::dot(centre - a, ab) / std::max(glm::dot(ab, ab), 1e-300), 0.0, 1.0);
+    best = std::min(best, glm::length(centre - (a + t * ab)));
+  }
+  return best;
+}
+
+TEST(LlvmpipeFrame, IdsSwappedInABlockAreErrorsAwayFromEdgesAndNothingOutsideTheBlockIsWrong) {
+  GlScene s(default_scene());
+  const Camera camera = s.scene().camera("", 320, 240);
+  const FrameConvention convention = testing::gl_frame_convention(camera, GlDepthBuffer::Fixed24);
+  const ExternalFrame gl_frame = s.gl.render(camera, {});
+  constexpr int kSide = 8;
+  const auto [bx, by] = covered_block(gl_frame, kSide);
+  ASSERT_GE(bx, 0);
+  const std::uint32_t other = far_visible_triangle(s.scene(), camera, gl_frame, bx, by, kSide, 40.0);
+  ASSERT_NE(other, kNoHit);
+  const auto in_block = [&](int x, int y) { return x >= bx && x < bx + kSide && y >= by && y < by + kSide; };
+  const auto swapped = [&](bool with_depth) {
+    ExternalFrame e = gl_frame;
+    if (!with_depth) e.depth.clear();
+    for (int y = by; y < by + kSide; ++y)
+      for (int x = bx; x < bx + kSide; ++x) e.id[std::size_t(y) * e.width + x] = other;
+    return e;
+  };
+
+  // Ids alone: each block pixel is an error, or lies within the edge tolerance of the reference's
+  // triangle there (the swapped-in triangle's edges are all far away).
+  Frame reference;
+  const FrameCheck ids = s.checker.check_frame(camera, swapped(false), convention, "swapped ids", 64, &reference);
+  const double edge_tolerance = Checker::snap_tolerance_px(8) + 1e-3;  // + the float32 terms, well below 1e-3 px here
+  std::uint64_t errors = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const std::size_t i = std::size_t(y) * camera.width + x;
+      const PixelClass cls = ids.classes[i];
+      if (!in_block(x, y)) {
+        EXPECT_TRUE(cls == PixelClass::Agree || cls == PixelClass::Edge) << pixel_class_name(cls) << " at " << x << ", " << y;
+        continue;
+      }
+      if (cls == PixelClass::Error) {
+        ++errors;
+        continue;
+      }
+      EXPECT_EQ(cls, PixelClass::Edge) << x << ", " << y;
+      EXPECT_LE(edge_distance_px(s.scene(), camera, x, y, reference.id[i]), edge_tolerance) << x << ", " << y;
+    }
+  EXPECT_GE(errors, std::uint64_t(kSide * kSide * 3 / 4));
+  EXPECT_EQ(ids.count(PixelClass::Error), errors);
+  EXPECT_EQ(ids.wrong_pixels(), errors);
+  ASSERT_FALSE(ids.listed.empty());
+  EXPECT_EQ(ids.listed[0].frame_id, other);
+  for (const FramePixel& p : ids.listed) {
+    EXPECT_TRUE(in_block(p.x, p.y)) << p.x << ", " << p.y;
+    EXPECT_GT(p.edge_distance_px, Checker::snap_tolerance_px(8)) << p.x << ", " << p.y;
+  }
+
+  // With the depth, which is not the swapped-in triangle's, every block pixel is wrong, and still
+  // nothing else.
+  const FrameCheck both = s.checker.check_frame(camera, swapped(true), convention, "swapped ids with depth");
+  EXPECT_EQ(both.count(PixelClass::Error), errors);
+  EXPECT_EQ(both.wrong_pixels(), std::uint64_t(kSide * kSide));
+  std::printf("[llvmpipe] swapped block %dx%d at (%d, %d) to triangle %u: %llu errors, %llu edge pixels\n", kSide, kSide, bx, by,
+              other, static_cast<unsigned long long>(errors), static_cast<unsigned long long>(kSide * kSide - errors));
+}
+
+// Small, since nearly every pixel of such a frame is wrong and each costs the exact tests.
+TEST(LlvmpipeFrame, AFrameReadBackWithoutTheRowFlipIsDiagnosedAsFlippedVertically) {
+  GlScene s(default_scene());
+  const Camera camera = s.scene().camera("", 80, 60);
+  for (const GlReadBack& read : {GlReadBack{.depth_buffer = GlDepthBuffer::Fixed24, .flip_rows = false},
+                                 GlReadBack{.depth_buffer = GlDepthBuffer::Fixed24, .depth = false, .flip_rows = false},
+                                 GlReadBack{.depth_buffer = GlDepthBuffer::Float32, .ids = false, .flip_rows = false}}) {
+    const FrameCheck c = s.checker.check_frame(camera, s.gl.render(camera, read), testing::gl_frame_convention(camera, read.depth_buffer));
+    const std::string label = std::string(testing::gl_depth_buffer_name(read.depth_buffer)) + (read.depth ? " depth" : "") +
+                              (read.ids ? " ids" : "");
+    EXPECT_GT(c.wrong_pixels(), c.classes.size() / 20) << label;
+    EXPECT_NE(c.diagnosis.find("flipped vertically"), std::string::npos) << label << ": " << c.diagnosis;
+  }
+}
+
+// The classic mistake: glFrustum from a K whose pixel centres are integers (OpenCV's), so the
+// image moves by half a pixel. The ids are wrong along every edge.
+TEST(LlvmpipeFrame, AHalfPixelShiftOfTheProjectionIsCaught) {
+  GlScene s(default_scene());
+  const Camera camera = s.scene().camera("", 160, 120);
   Camera shifted = camera;
   Pinhole k = pinhole_of(camera, PixelCenters::Half);
-  k.pixel_centers = PixelCenters::Integer;  // the classic half-pixel mistake
+  k.pixel_centers = PixelCenters::Integer;
   shifted.pinhole = k;
-  report(checker.check_frame(camera, gl.render(shifted, {.depth = false}), testing::gl_frame_convention(camera, GlDepthBuffer::Fixed24)), name + " HALFPIXEL ids");
-  report(checker.check_frame(camera, gl.render(shifted, {.ids = false}), testing::gl_frame_convention(camera, GlDepthBuffer::Fixed24)), name + " HALFPIXEL depth");
+  const ExternalFrame frame = s.gl.render(shifted, {.depth = false});
+  const FrameCheck c = s.checker.check_frame(camera, frame, testing::gl_frame_convention(camera, GlDepthBuffer::Fixed24));
+  EXPECT_GT(c.wrong_pixels(), covered_pixels(frame) / 20);
+  EXPECT_GT(c.count(PixelClass::Error), 0u);
+  EXPECT_GT(c.count(PixelClass::Coverage), 0u);
 }
 
-TEST(Explore, Default) {
-  Renderer renderer{load_scene(testing::data_dir() / "default" / "scene.json")};
-  const Scene& scene = renderer.scene();
-  Checker checker{renderer};
-  testing::OsmesaFrameRenderer gl(scene);
-  std::printf("%s\n", gl.renderer_name().c_str());
-  run(checker, gl, scene.camera("", 320, 240), "default");
-  for (const char* n : {"top", "grazing", "near_cut", "inside_sphere"}) run(checker, gl, scene.camera(n, 320, 240), n);
-  int k = 0;
-  for (const Camera& c : check::sphere_views(scene.bounds, 4, 320, 240)) run(checker, gl, c, "sphere" + std::to_string(k++));
+TEST(LlvmpipeFrame, WindowDepthReadWithAFarPlaneOnePercentOffIsDepthAlmostEverywhere) {
+  GlScene s(default_scene());
+  const Camera camera = s.scene().camera("", 320, 240);
+  for (const GlDepthBuffer buffer : kDepthBuffers) {
+    const ExternalFrame frame = s.gl.render(camera, {.depth_buffer = buffer});
+    FrameConvention convention = testing::gl_frame_convention(camera, buffer);
+    *convention.far *= 1.01;
+    const FrameCheck c = s.checker.check_frame(camera, frame, convention);
+    EXPECT_GT(c.count(PixelClass::Depth), covered_pixels(frame) * 9 / 10) << testing::gl_depth_buffer_name(buffer);
+  }
 }
 
-TEST(Explore, Shared) {
+// Where a GL renderer's float32 arithmetic shows ----------------------------------------------
+
+// A sliver of oa_dm1 (triangles 3715 and 3725 by vertex 2381: 0.03 px wide, 70 px long, depth
+// gradient 4-8 units per pixel) seen edge-on. llvmpipe's depth at a pixel 0.001-0.014 px from its
+// long edge is off from the exact plane by 1.07 (3715) and 1.10 (3725) times gradient x the 8-bit
+// snapping bound, beyond the check's depth slack (frame precision + gradient x snap). Snapping alone
+// does not explain it (the plane through the vertices rounded to 1/256 px is within 0.002 of the
+// exact one); llvmpipe's float32 plane set-up of a sliver (twice its area, 2.2 px^2, is a difference
+// of products near 2200) does: the check's slack has a term for it (2^-23 L^2 / 2A times the
+// triangle's depth range).
+TEST(LlvmpipeFrame, AnEdgeOnSliverOfTheOpenArenaLevelIsWithinTheDepthPrecision) {
   SL_REQUIRE_SHARED_MESHES();
-  const auto views = testing::shared_mesh_views(testing::shared_meshes_dir());
-  for (const char* file : {"objects/stanford_bunny.ply", "scenes/oa_dm1.ply"}) {
-    Renderer renderer{load_scene(testing::shared_meshes_dir() / file)};
-    const Scene& scene = renderer.scene();
-    Checker checker{renderer};
-    testing::OsmesaFrameRenderer gl(scene);
-    run(checker, gl, frame_scene(scene, 640, 480), file);
-    for (const auto& v : views)
-      if (v.file == file) run(checker, gl, resolve_camera(v.spec, scene.bounds, "x", 640, 480), std::string(file) + " " + v.camera_name);
-    int k = 0;
-    for (const Camera& c : check::sphere_views(scene.bounds, 2, 640, 480)) run(checker, gl, c, std::string(file) + std::to_string(k++));
-  }
+  GlScene s(testing::shared_meshes_dir() / "scenes" / "oa_dm1.ply");
+  // Pixel (332, 260), triangle 3715: depth 2683.6201 for the plane's 2683.60456 (off 0.0155, slack 0.0147).
+  expect_no_wrong_pixels(s, "oa_dm1 sphere 3 of 4", check::sphere_views(s.scene().bounds, 4, 640, 480)[3]);
+  // Pixel (251, 255), triangle 3725, glm float matrices: 2474.55098 for 2474.52445 (off 0.0265, slack 0.0243).
+  const Camera camera = check::sphere_views(s.scene().bounds, 2, 640, 480)[1];
+  expect_no_wrong_pixels(s, "oa_dm1 float sphere 1 of 2", camera, testing::glm_float_clip_from_world(camera));
 }
-TEST(Explore, Diag) {
+
+// q3_20kdm2 from its spawn point (eye 1335 units from the origin, near 0.39, far 2723) with glm
+// float matrices and the 24-bit buffer: 1290 pixels of the floor (triangles 5772-5774, rows
+// 471-478) are off by 0.0045 at depth 69 (window 0.99447), beyond the 24-bit window precision of
+// 0.0037 plus gradient x snap. The float32 transform of world coordinates near 1000 (the glm
+// matrix's z-row translation, then the shader's products) errs by about 1000 x 2^-24 in clip z,
+// which at w = 69 is some 4e-7 of window depth, more than the 2^-24 + 2^-22 the check allows (the
+// matrix rounded once from double passes here). The check's slack has a term for a float32
+// transform of world coordinates (2^-23 (|v| + |eye|) in clip z, grown by window depth's z (f - n) / (n f)).
+TEST(LlvmpipeFrame, GlmFloatMatricesAtTheQuakeLevelsSpawnPointAreWithinThe24BitDepthPrecision) {
   SL_REQUIRE_SHARED_MESHES();
-  Renderer renderer{load_scene(testing::shared_meshes_dir() / "scenes/oa_dm1.ply")};
-  const Scene& scene = renderer.scene();
-  Checker checker{renderer};
-  testing::OsmesaFrameRenderer gl(scene);
-  const Camera camera = check::sphere_views(scene.bounds, 2, 640, 480)[1];
-  std::printf("camera eye %.9g %.9g %.9g target %.9g %.9g %.9g near %.9g far %.9g fov %.9g\n", camera.eye.x, camera.eye.y, camera.eye.z,
-              camera.target.x, camera.target.y, camera.target.z, camera.near, camera.far, camera.fov_y_deg);
-  const int px = 251, py = 255;
-  const std::uint32_t id = 3725;
-  const ViewTransform view = make_view_transform(camera);
-  for (auto v : scene.triangles[id]) {
-    const glm::dvec3 p = scene.vertices[v];
-    const ClipPoint c = view.to_clip(p);
-    std::printf("  v%u (%.9g, %.9g, %.9g) screen (%.6f, %.6f) depth %.9g\n", v, p.x, p.y, p.z, (c.x / c.w + 1) * 0.5 * view.width,
-                (1 - c.y / c.w) * 0.5 * view.height, c.w);
-  }
-  check::PixelClassifier cl(scene, view, 8, scene.bounds.center());
-  cl.use_external_renderer(Checker::snap_tolerance_px(8));
-  double g = 0;
-  const double d = cl.plane_depth(px, py, id, &g);
-  std::printf("plane depth %.9g gradient %.6g /px, snap %.6g px, triangle tolerance %.6g px\n", d, g, cl.snap_tolerance_px(), cl.triangle_tolerance_px(id));
-  for (int m = 0; m < 2; ++m) {
-    const glm::mat4 mvp = m == 0 ? glm::mat4(testing::gl_clip_from_world(camera)) : float_matrix(camera);
-    for (GlDepthBuffer db : {GlDepthBuffer::Fixed24, GlDepthBuffer::Float32}) {
-      const FrameConvention conv = testing::gl_frame_convention(camera, db);
-      const ExternalFrame f = gl.render(mvp, camera.width, camera.height, {.depth_buffer = db});
-      const std::size_t i = std::size_t(py) * camera.width + px;
-      const double w = f.depth[i];
-      const double n = camera.near, fa = camera.far;
-      std::printf("%s %s: id %u window %.10g -> depth %.9g\n", m ? "float" : "double", testing::gl_depth_buffer_name(db), f.id[i], w,
-                  n * fa / (fa - w * (fa - n)));
-      report(checker.check_frame(camera, f, conv), "  ids+depth");
-      ExternalFrame dep = f; dep.id.clear();
-      report(checker.check_frame(camera, dep, conv), "  depth only");
-    }
-  }
-  // matrix differences
-  const glm::dmat4 a = testing::gl_clip_from_world(camera);
-  const glm::mat4 b = float_matrix(camera);
-  for (int c = 0; c < 4; ++c) std::printf("  col %d: %.9g %.9g %.9g %.9g | %.9g %.9g %.9g %.9g\n", c, a[c][0], a[c][1], a[c][2], a[c][3], b[c][0], b[c][1], b[c][2], b[c][3]);
+  GlScene s(testing::shared_meshes_dir() / "scenes" / "q3_20kdm2.ply");
+  const std::optional<Camera> spawn = manifest_camera(s.scene(), "scenes/q3_20kdm2.ply", "inside_spawn", 640, 480);
+  ASSERT_TRUE(spawn);
+  expect_no_wrong_pixels(s, "q3_20kdm2 float inside_spawn", *spawn, testing::glm_float_clip_from_world(*spawn));
 }
-// Largest (|frame - plane| - precision) / (gradient * snap) over pixels whose id is the reference's
-double depth_margin(const Scene& scene, const Camera& camera, const ExternalFrame& f, const FrameConvention& conv, int* wx, int* wy, double* wg) {
-  const ViewTransform view = make_view_transform(camera);
-  check::PixelClassifier cl(scene, view, 8, scene.bounds.center());
-  cl.use_external_renderer(Checker::snap_tolerance_px(8));
-  check::StoredDepth sd(conv, view, "x");
-  double worst = -1e9;
-  for (int y = 0; y < f.height; ++y)
-    for (int x = 0; x < f.width; ++x) {
-      const std::size_t i = std::size_t(y) * f.width + x;
-      if (f.id[i] == kNoHit) continue;
-      const auto r = sd.read(f.depth[i], x, y);
-      double g = 0;
-      const double plane = cl.plane_depth(x, y, f.id[i], &g);
-      if (!std::isfinite(plane) || !(g > 0)) continue;
-      const double m = (std::abs(r.depth - plane) - r.tolerance) / (g * cl.snap_tolerance_px());
-      if (m > worst) { worst = m; *wx = x; *wy = y; *wg = g; }
-    }
-  return worst;
-}
-void margins(const Scene& scene, testing::OsmesaFrameRenderer& gl, const Camera& camera, const std::string& name) {
-  for (int m = 0; m < 2; ++m)
-    for (GlDepthBuffer db : {GlDepthBuffer::Fixed24, GlDepthBuffer::Float32}) {
-      const glm::mat4 mvp = m == 0 ? glm::mat4(testing::gl_clip_from_world(camera)) : float_matrix(camera);
-      const ExternalFrame f = gl.render(mvp, camera.width, camera.height, {.depth_buffer = db});
-      int x = -1, y = -1; double g = 0;
-      const double w = depth_margin(scene, camera, f, testing::gl_frame_convention(camera, db), &x, &y, &g);
-      std::printf("MARGIN %s %s %s: %.3f at (%d, %d) id %u gradient %.3g\n", name.c_str(), m ? "float" : "double", testing::gl_depth_buffer_name(db), w, x, y,
-                  f.id[std::size_t(y) * f.width + x], g);
-    }
-}
-TEST(Explore, Margins) {
-  {
-    Renderer renderer{load_scene(testing::data_dir() / "default" / "scene.json")};
-    const Scene& scene = renderer.scene();
-    testing::OsmesaFrameRenderer gl(scene);
-    margins(scene, gl, scene.camera("", 320, 240), "default");
-    for (const char* n : {"top", "grazing", "near_cut", "inside_sphere"}) margins(scene, gl, scene.camera(n, 320, 240), n);
-    int k = 0;
-    for (const Camera& c : check::sphere_views(scene.bounds, 4, 320, 240)) margins(scene, gl, c, "sphere" + std::to_string(k++));
-  }
-  const auto views = testing::shared_mesh_views(testing::shared_meshes_dir());
-  for (const char* file : {"objects/stanford_bunny.ply", "scenes/oa_dm1.ply", "scenes/oa_dm4.ply", "scenes/q3_20kdm2.ply", "cad/occt_video_part.ply"}) {
-    Renderer renderer{load_scene(testing::shared_meshes_dir() / file)};
-    const Scene& scene = renderer.scene();
-    testing::OsmesaFrameRenderer gl(scene);
-    margins(scene, gl, frame_scene(scene, 640, 480), file);
-    for (const auto& v : views)
-      if (v.file == file) margins(scene, gl, resolve_camera(v.spec, scene.bounds, "x", 640, 480), std::string(file) + " " + v.camera_name);
-    int k = 0;
-    for (const Camera& c : check::sphere_views(scene.bounds, 4, 640, 480)) margins(scene, gl, c, std::string(file) + std::to_string(k++));
-  }
-}
-void diag_pixel(const Scene& scene, Checker& checker, testing::OsmesaFrameRenderer& gl, const Camera& camera, bool float_mvp, GlDepthBuffer db) {
-  const glm::mat4 mvp = float_mvp ? float_matrix(camera) : glm::mat4(testing::gl_clip_from_world(camera));
-  const ExternalFrame f = gl.render(mvp, camera.width, camera.height, {.depth_buffer = db});
-  const FrameConvention conv = testing::gl_frame_convention(camera, db);
-  std::printf("camera eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g) up (%g %g %g) fov %.9g near %.9g far %.9g %dx%d\n", camera.eye.x, camera.eye.y, camera.eye.z,
-              camera.target.x, camera.target.y, camera.target.z, camera.up.x, camera.up.y, camera.up.z, camera.fov_y_deg, camera.near, camera.far, camera.width, camera.height);
-  const FrameCheck c = checker.check_frame(camera, f, conv);
-  report(c, std::string(float_mvp ? "float " : "double ") + testing::gl_depth_buffer_name(db));
-  ExternalFrame d = f; d.id.clear();
-  report(checker.check_frame(camera, d, conv), "  depth only");
-  const ViewTransform view = make_view_transform(camera);
-  check::PixelClassifier cl(scene, view, 8, scene.bounds.center());
-  cl.use_external_renderer(Checker::snap_tolerance_px(8));
-  check::StoredDepth sd(conv, view, "x");
-  for (const FramePixel& p : c.listed) {
-    if (p.cls != PixelClass::Depth) continue;
-    const std::size_t i = std::size_t(p.y) * f.width + p.x;
-    const std::uint32_t id = f.id[i];
-    glm::dvec2 s[3];
-    for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 v = scene.vertices[scene.triangles[id][k]];
-      const ClipPoint cp = view.to_clip(v);
-      s[k] = {(cp.x / cp.w + 1) * 0.5 * view.width, (1 - cp.y / cp.w) * 0.5 * view.height};
-      std::printf("   v%u (%.9g, %.9g, %.9g) -> screen (%.5f, %.5f) depth %.9g\n", scene.triangles[id][k], v.x, v.y, v.z, s[k].x, s[k].y, cp.w);
-    }
-    const double area2 = std::abs((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
-    double longest = 0;
-    for (int k = 0; k < 3; ++k) longest = std::max(longest, glm::length(s[(k + 1) % 3] - s[k]));
-    double g = 0;
-    const double plane = cl.plane_depth(p.x, p.y, id, &g);
-    const auto r = sd.read(f.depth[i], p.x, p.y);
-    std::printf("   pixel (%d, %d): stored %.10g -> %.9g (precision %.3g); plane %.9g, gradient %.4g/px; screen area %.4g px^2, width %.4g px; "
-                "off by %.4g = precision + %.3f x gradient x snap (%.5f px); triangle tolerance %.5f px\n",
-                p.x, p.y, f.depth[i], r.depth, r.tolerance, plane, g, 0.5 * area2, area2 / longest, std::abs(r.depth - plane),
-                (std::abs(r.depth - plane) - r.tolerance) / (g * cl.snap_tolerance_px()), cl.snap_tolerance_px(), cl.triangle_tolerance_px(id));
-  }
-}
-TEST(Explore, Diag2) {
-  SL_REQUIRE_SHARED_MESHES();
-  const auto views = testing::shared_mesh_views(testing::shared_meshes_dir());
-  {
-    Renderer renderer{load_scene(testing::shared_meshes_dir() / "scenes/oa_dm1.ply")};
-    Checker checker{renderer};
-    testing::OsmesaFrameRenderer gl(renderer.scene());
-    const Camera camera = check::sphere_views(renderer.scene().bounds, 4, 640, 480)[3];
-    for (bool fm : {false, true}) diag_pixel(renderer.scene(), checker, gl, camera, fm, GlDepthBuffer::Fixed24);
-  }
-  {
-    Renderer renderer{load_scene(testing::shared_meshes_dir() / "scenes/q3_20kdm2.ply")};
-    Checker checker{renderer};
-    testing::OsmesaFrameRenderer gl(renderer.scene());
-    for (const auto& v : views)
-      if (v.file == "scenes/q3_20kdm2.ply" && v.camera_name == "inside_spawn") {
-        const Camera camera = resolve_camera(v.spec, renderer.scene().bounds, "x", 640, 480);
-        for (bool fm : {false, true}) for (GlDepthBuffer db : {GlDepthBuffer::Fixed24, GlDepthBuffer::Float32}) diag_pixel(renderer.scene(), checker, gl, camera, fm, db);
-      }
-  }
-}
+
 }  // namespace
 }  // namespace sightline

@@ -9,7 +9,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
+#include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -129,19 +129,35 @@ glm::dmat4 gl_clip_from_world(const Camera& camera) {
   return projection * view;
 }
 
+glm::mat4 glm_float_clip_from_world(const Camera& camera) {
+  const glm::mat4 view = glm::lookAt(glm::vec3(camera.eye), glm::vec3(camera.target), glm::vec3(camera.up));
+  const glm::mat4 projection = glm::perspective(glm::radians(float(camera.fov_y_deg)), float(camera.width) / float(camera.height),
+                                                float(camera.near), float(camera.far));
+  return projection * view;
+}
+
 OsmesaFrameRenderer::OsmesaFrameRenderer(const Scene& scene) {
   // Create the context; frames are drawn into framebuffer objects, so the window is one pixel.
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                             OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  const OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (!context) throw std::runtime_error("osmesa: OSMesaCreateContextAttribs failed (no OpenGL 3.3 core)");
-  context_ = context;
-  if (!OSMesaMakeCurrent(context, window_, GL_UNSIGNED_BYTE, 1, 1)) {
-    OSMesaDestroyContext(context);
-    throw std::runtime_error("osmesa: OSMesaMakeCurrent failed");
+  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!context_) throw std::runtime_error("osmesa: OSMesaCreateContextAttribs failed (no OpenGL 3.3 core)");
+  try {
+    make_current();
+    renderer_name_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    set_up(scene);
+  } catch (...) {
+    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    throw;
   }
-  renderer_name_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+}
 
+void OsmesaFrameRenderer::make_current() {
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), window_, GL_UNSIGNED_BYTE, 1, 1))
+    throw std::runtime_error("osmesa: OSMesaMakeCurrent failed");
+}
+
+void OsmesaFrameRenderer::set_up(const Scene& scene) {
   // Program: positions through one float matrix, gl_PrimitiveID out.
   const GLuint vertex_shader = compile(GL_VERTEX_SHADER, kVertexShader);
   const GLuint fragment_shader = compile(GL_FRAGMENT_SHADER, kFragmentShader);
@@ -184,6 +200,7 @@ OsmesaFrameRenderer::OsmesaFrameRenderer(const Scene& scene) {
 }
 
 OsmesaFrameRenderer::~OsmesaFrameRenderer() {
+  OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), window_, GL_UNSIGNED_BYTE, 1, 1);
   glDeleteBuffers(2, buffers_);
   glDeleteVertexArrays(1, &vertex_array_);
   glDeleteProgram(program_);
@@ -195,6 +212,7 @@ ExternalFrame OsmesaFrameRenderer::render(const Camera& camera, const GlReadBack
 }
 
 ExternalFrame OsmesaFrameRenderer::render(const glm::mat4& clip_from_world, int width, int height, const GlReadBack& read) {
+  make_current();
   const Framebuffer framebuffer(width, height, read.depth_buffer);
   glViewport(0, 0, width, height);
   glUniformMatrix4fv(mvp_location_, 1, GL_FALSE, &clip_from_world[0][0]);

@@ -42,11 +42,15 @@ struct GlReadBack {
   bool flip_rows = true;  // false: glReadPixels' order, bottom row first (testing the check's diagnosis)
 };
 
+// The same matrix as most programs compute it: glm::perspective * glm::lookAt in float from the
+// look-at camera's eye, target, up, fov_y_deg, near and far (the camera must not have a pinhole).
+glm::mat4 glm_float_clip_from_world(const Camera& camera);
+
 class OsmesaFrameRenderer {
  public:
-  // Makes an OSMesa context (OpenGL 3.3 core) current on this thread and uploads the scene's
-  // vertices as float32 and its triangles as one index buffer. Throws std::runtime_error when
-  // OSMesa cannot make the context or a shader does not compile.
+  // Makes an OSMesa context (OpenGL 3.3 core) and uploads the scene's vertices as float32 and its
+  // triangles as one index buffer. Each call makes the context current on the calling thread.
+  // Throws std::runtime_error when OSMesa cannot make the context or the program does not build.
   explicit OsmesaFrameRenderer(const Scene& scene);
   ~OsmesaFrameRenderer();
   OsmesaFrameRenderer(const OsmesaFrameRenderer&) = delete;
@@ -63,6 +67,9 @@ class OsmesaFrameRenderer {
   const std::string& renderer_name() const { return renderer_name_; }
 
  private:
+  void make_current();
+  void set_up(const Scene& scene);
+
   void* context_ = nullptr;  // OSMesaContext
   unsigned program_ = 0, vertex_array_ = 0, buffers_[2] = {0, 0};
   int mvp_location_ = -1;
