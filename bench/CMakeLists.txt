@@ -12,6 +12,10 @@ target_link_libraries(raycast_bench PRIVATE nlohmann_json::nlohmann_json)
 sightline_bench(check_bench check_bench.cpp)
 target_link_libraries(check_bench PRIVATE nlohmann_json::nlohmann_json)
 
+# frame_check_bench: Checker::check_frame of a 1920x1080 frame, reference included, beside the ray
+# caster's frame.
+sightline_bench(frame_check_bench frame_check_bench.cpp)
+
 # The 2D raster algorithms (lines, circles, fills, clipping): one executable, raster2d_bench.
 sightline_bench(raster2d_bench raster2d_bench.cpp clip2d_bench.cpp)
 

@@ -31,37 +31,50 @@ struct ScreenPoint {
 };
 
 // The triangle clipped to near <= w <= far in clip space (w is affine in the world point, so
-// clipping interpolates clip points directly), projected to pixel coordinates; empty when it is
-// outside the depth range.
-std::vector<ScreenPoint> clipped_projection(const ViewTransform& view, const std::array<ClipPoint, 3>& clip) {
-  std::vector<ClipPoint> polygon(clip.begin(), clip.end()), next;
+// clipping interpolates clip points directly), projected to pixel coordinates: up to five points,
+// none when it is outside the depth range.
+struct ScreenPolygon {
+  std::array<ScreenPoint, 5> points;
+  int size = 0;
+};
+
+ScreenPolygon clipped_projection(const ViewTransform& view, const std::array<ClipPoint, 3>& clip) {
+  std::array<ClipPoint, 5> polygon{clip[0], clip[1], clip[2]}, next;
+  int size = 3;
   for (const int side : {0, 1}) {
     const auto distance = [&](const ClipPoint& p) { return side == 0 ? p.w - view.near : view.far - p.w; };
-    next.clear();
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
+    bool all_inside = true;
+    for (int i = 0; i < size; ++i) all_inside = all_inside && distance(polygon[i]) >= 0.0;
+    if (all_inside) continue;
+    int count = 0;
+    for (int i = 0; i < size; ++i) {
       const ClipPoint& a = polygon[i];
-      const ClipPoint& b = polygon[(i + 1) % polygon.size()];
+      const ClipPoint& b = polygon[(i + 1) % size];
       const double da = distance(a), db = distance(b);
-      if (da >= 0.0) next.push_back(a);
+      if (da >= 0.0) next[count++] = a;
       if ((da >= 0.0) != (db >= 0.0)) {
         const double t = da / (da - db);
-        next.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w)});
+        next[count++] = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w)};
       }
     }
-    polygon.swap(next);
-    if (polygon.empty()) return {};
+    polygon = next;
+    size = count;
+    if (size == 0) return {};
   }
-  std::vector<ScreenPoint> out;
-  out.reserve(polygon.size());
-  for (const ClipPoint& p : polygon)
-    out.push_back({(p.x / p.w + 1.0) * 0.5 * view.width, (1.0 - p.y / p.w) * 0.5 * view.height, p.w});
+  ScreenPolygon out;
+  out.size = size;
+  for (int i = 0; i < size; ++i) {
+    const ClipPoint& p = polygon[i];
+    out.points[i] = {(p.x / p.w + 1.0) * 0.5 * view.width, (1.0 - p.y / p.w) * 0.5 * view.height, p.w};
+  }
   return out;
 }
 
-double distance_to_segment(double px, double py, const ScreenPoint& a, const ScreenPoint& b) {
+double squared_distance_to_segment(double px, double py, const ScreenPoint& a, const ScreenPoint& b) {
   const double ex = b.x - a.x, ey = b.y - a.y, length2 = ex * ex + ey * ey;
   const double t = length2 > 0.0 ? std::clamp(((px - a.x) * ex + (py - a.y) * ey) / length2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - (a.x + t * ex), py - (a.y + t * ey));
+  const double dx = px - (a.x + t * ex), dy = py - (a.y + t * ey);
+  return dx * dx + dy * dy;
 }
 
 // Every pixel centre within `radius` of segment ab, along its major axis (a few centres per step).
@@ -72,19 +85,22 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double radius, in
   const double a_minor = x_major ? a.y : a.x, b_minor = x_major ? b.y : b.x;
   const int major_size = x_major ? width : height, minor_size = x_major ? height : width;
   const double lo = std::min(a_major, b_major), hi = std::max(a_major, b_major);
-  const int first = std::max(0, static_cast<int>(std::floor(lo - radius - 0.5)));
-  const int last = std::min(major_size - 1, static_cast<int>(std::ceil(hi + radius - 0.5)));
+  // Centres i + 0.5 within [lo - radius, hi + radius] along the major axis; across it, those within
+  // reach of the line there (radius sec(angle)), plus radius for the end caps, where the minor
+  // position is the end point's rather than the extended line's.
+  const int first = std::max(0, static_cast<int>(std::ceil(lo - radius - 0.5)));
+  const int last = std::min(major_size - 1, static_cast<int>(std::floor(hi + radius - 0.5)));
   const double slope = hi > lo ? (b_minor - a_minor) / (b_major - a_major) : 0.0;  // |slope| <= 1
-  const double reach = radius * std::sqrt(1.0 + slope * slope) + 1e-9;
+  const double reach = radius * (std::sqrt(1.0 + slope * slope) + 1.0) + 1e-9;
   for (int i = first; i <= last; ++i) {
     const double centre = i + 0.5;
     const double along = std::clamp(centre, lo, hi);
     const double minor = hi > lo ? a_minor + (along - a_major) * slope : a_minor;
-    const int j0 = std::max(0, static_cast<int>(std::floor(minor - reach - 0.5)));
-    const int j1 = std::min(minor_size - 1, static_cast<int>(std::ceil(minor + reach - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil(minor - reach - 0.5)));
+    const int j1 = std::min(minor_size - 1, static_cast<int>(std::floor(minor + reach - 0.5)));
     for (int j = j0; j <= j1; ++j) {
       const int x = x_major ? i : j, y = x_major ? j : i;
-      if (distance_to_segment(x + 0.5, y + 0.5, a, b) <= radius) mark(x, y);
+      if (squared_distance_to_segment(x + 0.5, y + 0.5, a, b) <= radius * radius) mark(x, y);
     }
   }
 }
@@ -94,11 +110,37 @@ PlanePoints plane_of(const Scene& scene, std::uint32_t id) {
   return {scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]};
 }
 
-bool coplanar(const PlanePoints& p, const PlanePoints& q) {
-  for (const glm::dvec3& v : q)
-    if (orient3d(p[0], p[1], p[2], v) != 0) return false;
-  return true;
-}
+// Whether triangles a and b lie in exactly one plane, decided once per pair and row (`memo`); a
+// vertex they share is on both planes and is not tested (an exactly zero orientation is the
+// expensive kind).
+class CoplanarMemo {
+ public:
+  explicit CoplanarMemo(const Scene& scene) : scene_(scene) {}
+  bool operator()(std::uint32_t a, std::uint32_t b) {
+    const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+    for (const auto& [k, v] : memo_)
+      if (k == key) return v;
+    const Triangle& ta = scene_.triangles[a];
+    const Triangle& tb = scene_.triangles[b];
+    bool same = true;
+    for (std::uint32_t v : tb) {
+      if (v == ta[0] || v == ta[1] || v == ta[2]) continue;
+      const glm::dvec3& p = scene_.vertices[v];
+      if (scene_.vertices[ta[0]] == p || scene_.vertices[ta[1]] == p || scene_.vertices[ta[2]] == p) continue;
+      if (orient3d(scene_.vertices[ta[0]], scene_.vertices[ta[1]], scene_.vertices[ta[2]], p) != 0) {
+        same = false;
+        break;
+      }
+    }
+    if (memo_.size() >= 64) memo_.erase(memo_.begin());
+    memo_.emplace_back(key, same);
+    return same;
+  }
+
+ private:
+  const Scene& scene_;
+  std::vector<std::pair<std::uint64_t, bool>> memo_;  // the row's recent pairs
+};
 
 double plane_depth(const Scene& scene, const ViewTransform& view, std::uint32_t id, const glm::dvec3& direction) {
   const PlanePoints p = plane_of(scene, id);
@@ -118,25 +160,46 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   const double eye_offset = glm::length(view.eye - local_origin);
 
   // 1. Edges: (pixel, triangle) wherever a centre is within the triangle's float32 reach of an edge.
+  std::vector<ClipPoint> clip_of(scene.vertices.size());
+  std::vector<double> extent_of(scene.vertices.size());  // |v - o|
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.vertices.size(), 8192), [&](const auto& range) {
+    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      clip_of[v] = view.to_clip(scene.vertices[v]);
+      extent_of[v] = glm::length(scene.vertices[v] - local_origin);
+    }
+  });
+  double largest_extent = 0.0;
+  for (const double e : extent_of) largest_extent = std::max(largest_extent, e);
+  const bool cull_beside = focal_px * kFloatRelative * (1.0 + (largest_extent + eye_offset) / view.near) < 0.25;
   tbb::enumerable_thread_specific<std::vector<EdgePair>> local_pairs;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.triangles.size(), 4096), [&](const auto& range) {
     std::vector<EdgePair>& pairs = local_pairs.local();
     for (std::size_t id = range.begin(); id != range.end(); ++id) {
       const Triangle& t = scene.triangles[id];
-      std::array<ClipPoint, 3> clip;
-      double extent = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        clip[k] = view.to_clip(scene.vertices[t[k]]);
-        extent = std::max(extent, glm::length(scene.vertices[t[k]] - local_origin));
+      const std::array<ClipPoint, 3> clip{clip_of[t[0]], clip_of[t[1]], clip_of[t[2]]};
+      // Wholly beside the view (all three vertices past one side plane of the frustum): its
+      // projection is off the image, more than half a pixel from every centre (when the reach is less).
+      const auto beyond = [&](auto&& outside) { return outside(clip[0]) && outside(clip[1]) && outside(clip[2]); };
+      const double margin = 1e-6;  // in clip units relative to w: far more than any float32 reach
+      if (cull_beside && (beyond([&](const ClipPoint& c) { return c.x > c.w * (1 + margin) + margin; }) ||
+          beyond([&](const ClipPoint& c) { return c.x < -c.w * (1 + margin) - margin; }) ||
+          beyond([&](const ClipPoint& c) { return c.y > c.w * (1 + margin) + margin; }) ||
+          beyond([&](const ClipPoint& c) { return c.y < -c.w * (1 + margin) - margin; })))
+        continue;
+      const double extent = std::max({extent_of[t[0]], extent_of[t[1]], extent_of[t[2]]});
+      const ScreenPolygon polygon = clipped_projection(view, clip);
+      if (polygon.size == 0) continue;
+      double nearest = view.far, lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+      for (int k = 0; k < polygon.size; ++k) {
+        const ScreenPoint& p = polygon.points[k];
+        nearest = std::min(nearest, p.w);
+        lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
       }
-      const std::vector<ScreenPoint> polygon = clipped_projection(view, clip);
-      if (polygon.empty()) continue;
-      double nearest = view.far;
-      for (const ScreenPoint& p : polygon) nearest = std::min(nearest, p.w);
       nearest = std::max(nearest, view.near);
       const double radius = focal_px * kFloatRelative * (1.0 + (extent + eye_offset) / nearest) + 1e-7;
-      for (std::size_t k = 0; k < polygon.size(); ++k)
-        sweep_segment(polygon[k], polygon[(k + 1) % polygon.size()], radius, width, height, [&](int x, int y) {
+      if (hi_x < -radius || lo_x > width + radius || hi_y < -radius || lo_y > height + radius) continue;  // off the image
+      for (int k = 0; k < polygon.size; ++k)
+        sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], radius, width, height, [&](int x, int y) {
           pairs.push_back({static_cast<std::uint32_t>(frame.index(x, y)), static_cast<std::uint32_t>(id)});
         });
     }
@@ -146,74 +209,101 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
-  // 2. Ties: another surface (or a clip plane) within float32 reach of the hit in depth.
+  // 2. Ties, a 4x4 tile of rays at a time: another surface within float32 reach of the hit in depth
+  //    (or a clip plane that close). 3. Every uncertain pixel decided exactly among its candidates.
   std::vector<std::uint8_t> uncertain(frame.pixel_count(), 0);
   for (const EdgePair& p : pairs) uncertain[p.pixel] = 1;
   const double radius_term = kFloatRelative * (glm::length(scene.bounds.max - scene.bounds.min) * 0.5 + eye_offset);
-  tbb::parallel_for(0, height, [&](int y) {
-    for (int x = 0; x < width; ++x) {
-      const std::size_t i = frame.index(x, y);
-      const std::uint32_t hit = frame.id[i];
-      if (hit == kNoHit || uncertain[i]) continue;
-      const double t = frame.depth[i], reach = kTieRelative * t + radius_term;
-      if (t - view.near <= reach || view.far - t <= reach) {
-        uncertain[i] = 2;
-        continue;
-      }
-      for (const raycast::LayerHit& other : all_hits.hits(view, view.pixel_ray_direction(x, y), t - reach, t + reach))
-        if (other.id != hit) {
-          uncertain[i] = 2;
-          break;
-        }
-    }
-  });
-
-  // 3. Every uncertain pixel decided exactly among its candidates.
-  struct RowResult {
+  const auto reach_at = [&](double depth) { return kTieRelative * depth + radius_term; };
+  struct BandResult {
     std::uint64_t decided = 0, corrected = 0, candidates = 0;
   };
-  tbb::enumerable_thread_specific<RowResult> results;
-  tbb::parallel_for(0, height, [&](int y) {
-    RowResult& r = results.local();
+  tbb::enumerable_thread_specific<BandResult> results;
+  const int bands = (height + 3) / 4;
+  tbb::parallel_for(0, bands, [&](int band) {
+    BandResult& r = results.local();
+    CoplanarMemo coplanar(scene);
     std::vector<std::uint32_t> candidates;
-    auto pair_at = std::lower_bound(pairs.begin(), pairs.end(), EdgePair{static_cast<std::uint32_t>(frame.index(0, y)), 0});
-    for (int x = 0; x < width; ++x) {
+    std::vector<std::uint32_t> window_ids[16];
+    glm::dvec3 directions[16];
+    double t_near[16], t_far[16];
+    bool valid[16];
+    // The exact winner at pixel (x, y) among `candidates` (their coverage decided exactly when
+    // `exact_coverage`; else float32's is exact there), written into the frame.
+    const auto decide = [&](int x, int y, const glm::dvec3& direction, bool exact_coverage) {
       const std::size_t i = frame.index(x, y);
-      if (!uncertain[i]) continue;
-      candidates.clear();
-      while (pair_at != pairs.end() && pair_at->pixel < i) ++pair_at;
-      for (auto p = pair_at; p != pairs.end() && p->pixel == i; ++p) candidates.push_back(p->triangle);
-      if (frame.id[i] != kNoHit) candidates.push_back(frame.id[i]);
-      const glm::dvec3 direction = view.pixel_ray_direction(x, y);
-      for (const raycast::LayerHit& h : all_hits.hits(view, direction, view.near, view.far)) candidates.push_back(h.id);
+      const std::uint32_t embree = frame.id[i];
+      if (embree != kNoHit) candidates.push_back(embree);
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       std::uint32_t best = kNoHit;
       PlanePoints best_plane{};
       for (const std::uint32_t c : candidates) {
         const PlanePoints plane = plane_of(scene, c);
-        if (pixel_ray_coverage(view, x, y, plane[0], plane[1], plane[2]) == RayCoverage::Outside) continue;
+        if (exact_coverage && pixel_ray_coverage(view, x, y, plane[0], plane[1], plane[2]) == RayCoverage::Outside) continue;
         // Candidates come in id order, so a coincident plane keeps the smaller id.
-        if (best == kNoHit || (!coplanar(best_plane, plane) && nearer_plane_along_pixel_ray(view, x, y, plane, best_plane) > 0)) {
+        if (best == kNoHit || (!coplanar(best, c) && nearer_plane_along_pixel_ray(view, x, y, plane, best_plane) > 0)) {
           best = c;
           best_plane = plane;
         }
       }
       ++r.decided;
       r.candidates += candidates.size();
-      if (best != frame.id[i]) ++r.corrected;
+      if (best != embree) ++r.corrected;
       frame.id[i] = best;
       frame.depth[i] = best == kNoHit ? kNoDepth : static_cast<float>(plane_depth(scene, view, best, direction));
+    };
+    for (int x0 = 0; x0 < width; x0 += 4) {
+      for (int k = 0; k < 16; ++k) {
+        const int x = x0 + k % 4, y = band * 4 + k / 4;
+        valid[k] = false;
+        if (x >= width || y >= height) continue;
+        const std::size_t i = frame.index(x, y);
+        directions[k] = view.pixel_ray_direction(x, y);
+        if (frame.id[i] == kNoHit || uncertain[i]) continue;
+        const double t = frame.depth[i], reach = reach_at(t);
+        if (t - view.near <= reach || view.far - t <= reach) {
+          uncertain[i] = 3;  // at a clip plane: decided below with exact coverage
+          continue;
+        }
+        valid[k] = true;
+        t_near[k] = t - reach;
+        t_far[k] = t + reach;
+      }
+      if (std::find(std::begin(valid), std::end(valid), true) != std::end(valid))
+        all_hits.ids_in_windows16(view, directions, t_near, t_far, valid, window_ids);
+      for (int k = 0; k < 16; ++k) {
+        const int x = x0 + k % 4, y = band * 4 + k / 4;
+        if (x >= width || y >= height) continue;
+        const std::size_t i = frame.index(x, y);
+        candidates.clear();
+        if (valid[k]) {
+          // Near a tie only: no edge is within float32 reach, so float32 coverage is exact, and the
+          // triangles within reach of the hit in depth are all the candidates.
+          const std::uint32_t hit = frame.id[i];
+          if (std::none_of(window_ids[k].begin(), window_ids[k].end(), [&](std::uint32_t id) { return id != hit; })) continue;
+          uncertain[i] = 2;
+          candidates = window_ids[k];
+          decide(x, y, directions[k], false);
+        } else if (uncertain[i] == 1 || uncertain[i] == 3) {
+          // Near an edge or a clip plane: every triangle whose edge is near, and every triangle on
+          // the ray (behind a hit whose own coverage is in doubt, too), their coverage decided exactly.
+          auto p = std::lower_bound(pairs.begin(), pairs.end(), EdgePair{static_cast<std::uint32_t>(i), 0});
+          for (; p != pairs.end() && p->pixel == i; ++p) candidates.push_back(p->triangle);
+          for (const raycast::LayerHit& h : all_hits.hits(view, directions[k], view.near, view.far)) candidates.push_back(h.id);
+          decide(x, y, directions[k], true);
+        }
+      }
     }
   });
-  for (const RowResult& r : results) {
+  for (const BandResult& r : results) {
     stats.decided += r.decided;
     stats.corrected += r.corrected;
     stats.candidates += r.candidates;
   }
   for (const std::uint8_t u : uncertain) {
     stats.near_edge += u == 1;
-    stats.near_tie += u == 2;
+    stats.near_tie += u >= 2;
   }
   if (stats.corrected > 0 && !frame.color.empty()) resolve_colors_parallel(scene, camera, frame);
   stats.certify_ms = elapsed_ms(start);

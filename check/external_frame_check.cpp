@@ -117,6 +117,16 @@ class PixelJudge {
   // (<= 0: within it): the stored depth's precision, the plane moved by its gradient times the
   // snapping tolerance, and the renderer's float32 arithmetic.
   double depth_excess(int x, int y, std::uint32_t id, const DepthReading& reading, double* plane) const {
+    // The reference's own surface: its float32 depth is the plane's to 2^-24, so a frame depth that
+    // close to it is within the precision without the plane's gradient.
+    const std::size_t i = in_.reference.index(x, y);
+    if (id == in_.reference.id[i]) {
+      const double reference = in_.reference.depth[i];
+      if (std::abs(reading.depth - reference) + 0x1p-23 * reference <= reading.tolerance) {
+        *plane = reference;
+        return -1.0;  // within (the exact excess is not needed)
+      }
+    }
     double gradient = 0.0;
     *plane = classifier_.plane_depth(x, y, id, &gradient);
     if (!std::isfinite(*plane)) return kInf;

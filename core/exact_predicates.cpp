@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <array>
+#include <glm/geometric.hpp>
+#include <utility>
 #include <cfenv>
 
 #include "core/invariant.hpp"
@@ -247,18 +249,57 @@ int side_of_plane_intersection(const PlanePoints& p0, const PlanePoints& p1, con
 
 namespace {
 
-// See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
+// The pixel-centre ray of pixel (x, y) times W H scale_x scale_y (> 0), division-free and so exact
+// in Mpzf: dir = forward K + right cx + up cy, with (ndc_x - shift_x) W = 2 x + 1 - W (1 + shift_x)
+// and (ndc_y - shift_y) H = H - 2 y - 1 - H shift_y.
 template <class NT>
-int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
-  // dir = forward K + right cx + up cy: the pixel-centre ray times W H scale_x scale_y (> 0), exact.
-  // (ndc_x - shift_x) W = 2 x + 1 - W (1 + shift_x), (ndc_y - shift_y) H = H - 2 y - 1 - H shift_y.
+Vec<NT> scaled_pixel_ray(const ViewTransform& view, int x, int y) {
   const NT sx(view.scale_x), sy(view.scale_y), w(static_cast<double>(view.width)), h(static_cast<double>(view.height));
   const NT cx = view.shift_x == 0.0 ? NT(static_cast<double>(2 * x + 1 - view.width)) * sy * h
                                     : (NT(static_cast<double>(2 * x + 1)) - w * (NT(1.0) + NT(view.shift_x))) * sy * h;
   const NT cy = view.shift_y == 0.0 ? NT(static_cast<double>(view.height - 2 * y - 1)) * sx * w
                                     : (NT(static_cast<double>(view.height - 2 * y - 1)) - h * NT(view.shift_y)) * sx * w;
   const NT k = sx * sy * w * h;
-  const Vec<NT> dir = add(scale(vec<NT>(view.forward), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy)));
+  return add(scale(vec<NT>(view.forward), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy)));
+}
+
+// See pixel_ray_coverage: the same decision without division (so exact in Mpzf), kUndecided when
+// NT cannot tell a sign. Returns 0 Inside, 1 OnBoundary, 2 Outside.
+template <class NT>
+int pixel_ray_coverage_in(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
+                          const glm::dvec3& c) {
+  constexpr int kInside = 0, kOnBoundary = 1, kOutside = 2;
+  const Vec<NT> dir = scaled_pixel_ray<NT>(view, x, y);
+  const Vec<NT> eye = vec<NT>(view.eye), qa = vec<NT>(a), qb = vec<NT>(b), qc = vec<NT>(c);
+  const Vec<NT> ea = sub(qa, eye), eb = sub(qb, eye), ec = sub(qc, eye);
+  // Which side of each edge's plane through the eye the ray passes.
+  const int s0 = sign_of(NT(dot(cross(ea, eb), dir))), s1 = sign_of(NT(dot(cross(eb, ec), dir))),
+            s2 = sign_of(NT(dot(cross(ec, ea), dir)));
+  const auto strictly = [](int s, int want) { return s != kUndecided && s == want; };
+  // Some edge strictly on each side: outside, whatever the others are.
+  if ((strictly(s0, 1) || strictly(s1, 1) || strictly(s2, 1)) && (strictly(s0, -1) || strictly(s1, -1) || strictly(s2, -1)))
+    return kOutside;
+  if (s0 == kUndecided || s1 == kUndecided || s2 == kUndecided) return kUndecided;
+  const Vec<NT> normal = cross(sub(qb, qa), sub(qc, qa));
+  const NT denominator = dot(normal, dir);
+  const int sd = sign_of(denominator);
+  if (sd == kUndecided) return kUndecided;
+  if (sd == 0) return kOutside;  // degenerate triangle, or the ray lies in its plane
+  // depth = (dir . forward) (n . ea) / (n . dir); compared with near and far times (n . dir).
+  const NT scaled_depth = dot(dir, vec<NT>(view.forward)) * dot(normal, ea);
+  const int below_near = sign_of(NT(scaled_depth - NT(view.near) * denominator));
+  const int above_far = sign_of(NT(scaled_depth - NT(view.far) * denominator));
+  if (below_near == kUndecided || above_far == kUndecided) return kUndecided;
+  const int near_side = below_near * sd, far_side = above_far * sd;  // signs of depth - near, depth - far
+  if (near_side < 0 || far_side > 0) return kOutside;
+  const bool touching = s0 == 0 || s1 == 0 || s2 == 0 || near_side == 0 || far_side == 0;
+  return touching ? kOnBoundary : kInside;
+}
+
+// See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
+template <class NT>
+int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
+  const Vec<NT> dir = scaled_pixel_ray<NT>(view, x, y);
   const Vec<NT> eye = vec<NT>(view.eye);
   const PlaneNT<NT> pa = plane_nt<NT>(a), pb = plane_nt<NT>(b);
   const int sa = sign_of(NT(dot(pa.normal, dir))), sb = sign_of(NT(dot(pb.normal, dir)));
@@ -355,8 +396,52 @@ struct ExactView {
 
 }  // namespace
 
+namespace {
+
+// pixel_centre_near_segment in double: 1 or 0 when the distance is clear of the tolerance by far
+// more than its rounding error (a generous bound: 1e-9 of the screen coordinates' size, plus 8 ulps
+// of the world coordinates' size seen at the nearest depth), else kUndecided.
+int near_segment_in_double(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
+                           double tolerance_px) {
+  const ClipPoint ca = view.to_clip(a), cb = view.to_clip(b);
+  const double reach = 1e-9 * (std::abs(ca.w) + std::abs(cb.w) + view.far);
+  for (const double w : {ca.w, cb.w})
+    if (std::abs(w - view.near) <= reach || std::abs(w - view.far) <= reach || !std::isfinite(w)) return kUndecided;
+  double t_lo = 0.0, t_hi = 1.0;
+  for (const auto& [plane, inside_is_above] : {std::pair{view.near, true}, std::pair{view.far, false}}) {
+    const double s0 = inside_is_above ? ca.w - plane : plane - ca.w, s1 = inside_is_above ? cb.w - plane : plane - cb.w;
+    if (s0 < 0 && s1 < 0) return 0;
+    if (s0 < 0) t_lo = std::max(t_lo, s0 / (s0 - s1));
+    if (s1 < 0) t_hi = std::min(t_hi, s0 / (s0 - s1));
+  }
+  if (t_lo > t_hi) return kUndecided;  // an empty part decided by rounding: let the exact test say
+  const auto screen = [&](double t, double& sx, double& sy, double& w) {
+    const double cx = ca.x + t * (cb.x - ca.x), cy = ca.y + t * (cb.y - ca.y);
+    w = ca.w + t * (cb.w - ca.w);
+    sx = (cx / w + 1.0) * 0.5 * view.width;
+    sy = (1.0 - cy / w) * 0.5 * view.height;
+  };
+  double x0, y0, w0, x1, y1, w1;
+  screen(t_lo, x0, y0, w0);
+  screen(t_hi, x1, y1, w1);
+  const double px = x + 0.5, py = y + 0.5, ex = x1 - x0, ey = y1 - y0, length2 = ex * ex + ey * ey;
+  const double t = length2 > 0.0 ? std::clamp(((px - x0) * ex + (py - y0) * ey) / length2, 0.0, 1.0) : 0.0;
+  const double distance = std::hypot(px - (x0 + t * ex), py - (y0 + t * ey));
+  const double world = glm::length(a) + glm::length(b) + glm::length(view.eye);
+  const double focal = view.width * std::abs(view.scale_x) + view.height * std::abs(view.scale_y);
+  const double error = 1e-9 * (1.0 + std::abs(x0) + std::abs(y0) + std::abs(x1) + std::abs(y1)) +
+                       8.0 * 0x1p-52 * focal * world / std::min(w0, w1);
+  if (!std::isfinite(distance) || !std::isfinite(error)) return kUndecided;
+  if (distance + error < tolerance_px) return 1;
+  if (distance - error > tolerance_px) return 0;
+  return kUndecided;
+}
+
+}  // namespace
+
 bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, double tolerance_px) {
+  if (const int filtered = near_segment_in_double(view, x, y, a, b, tolerance_px); filtered != kUndecided) return filtered == 1;
   const ExactView v(view);
   QVec p0 = q(a), p1 = q(b);
   // Keep the part of ab with near <= depth <= far (parametric clip, exact).
@@ -395,22 +480,13 @@ bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const gl
 
 RayCoverage pixel_ray_coverage(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, const glm::dvec3& c) {
-  const ExactView v(view);
-  const QVec d = v.ray_direction(x, y);
-  const QVec qa = q(a), qb = q(b), qc = q(c);
-  const QVec ea = sub(qa, v.eye), eb = sub(qb, v.eye), ec = sub(qc, v.eye);
-  // Which side of each edge's plane through the eye the ray passes.
-  const int s0 = sign(dot(cross(ea, eb), d)), s1 = sign(dot(cross(eb, ec), d)), s2 = sign(dot(cross(ec, ea), d));
-  const bool all_nonnegative = s0 >= 0 && s1 >= 0 && s2 >= 0, all_nonpositive = s0 <= 0 && s1 <= 0 && s2 <= 0;
-  if (!all_nonnegative && !all_nonpositive) return RayCoverage::Outside;
-  const QVec normal = cross(sub(qb, qa), sub(qc, qa));
-  const Q denominator = dot(normal, d);
-  if (denominator == 0) return RayCoverage::Outside;  // degenerate triangle, or the ray lies in its plane
-  // Depth of the hit: t * (d . forward) with t = n . (a - eye) / n . d.
-  const Q depth = dot(normal, ea) / denominator * dot(d, v.forward);
-  if (depth < v.near || depth > v.far) return RayCoverage::Outside;
-  const bool touching = s0 == 0 || s1 == 0 || s2 == 0 || depth == v.near || depth == v.far;
-  return touching ? RayCoverage::OnBoundary : RayCoverage::Inside;
+  static constexpr RayCoverage kCodes[] = {RayCoverage::Inside, RayCoverage::OnBoundary, RayCoverage::Outside};
+  {
+    const UpwardRounding rounding;
+    if (const int extended = pixel_ray_coverage_in<Extended>(view, x, y, a, b, c); extended != kUndecided)
+      return kCodes[extended];
+  }
+  return kCodes[pixel_ray_coverage_in<CGAL::Mpzf>(view, x, y, a, b, c)];
 }
 
 }  // namespace sightline

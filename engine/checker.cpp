@@ -21,14 +21,14 @@ namespace sightline {
 
 Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 
-Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes, ReferenceStats* stats) const {
+Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes, ReferenceStats* stats, bool color) const {
   validate_camera(camera, "camera");
   engine::refuse_distortion(camera, "the check");
   MemoryLedger ledger(memory_budget_bytes);
   const engine::RendererState& impl = *renderer_->state_;
   const raycast::RayCaster& caster = impl.ray_caster(&ledger);
   const auto start = StageClock::now();
-  Frame frame = caster.render(camera, nullptr, &ledger);
+  Frame frame = caster.render(camera, nullptr, &ledger, color);
   const double trace_ms = elapsed_ms(start);
   ReferenceStats certified = check::certify_reference(renderer_->scene(), camera, impl.all_hits_caster(&ledger),
                                                       caster.local_origin(), frame);
@@ -52,7 +52,7 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
   const raycast::RayCaster& caster = renderer_->state_->ray_caster();
   Frame own;
   if (!reference) {
-    own = this->reference(camera);
+    own = this->reference(camera, 0, nullptr, false);
     reference = &own;
   }
   return check::compare_frames(renderer_->scene(), camera, frame, *reference, subpixel_bits, caster.local_origin(),
@@ -71,7 +71,7 @@ FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame
                 fmt::format("the edge tolerance must be a distance in pixels >= 0, got {}", convention.edge_tolerance_px));
   const engine::RendererState& impl = *renderer_->state_;
   ReferenceStats reference_stats;
-  Frame reference = this->reference(camera, 0, &reference_stats);
+  Frame reference = this->reference(camera, 0, &reference_stats, reference_out != nullptr);
   const check::ExternalFrameInputs inputs{renderer_->scene(), camera, reference, impl.ray_caster().local_origin(),
                                           [&impl]() -> const raycast::AllHitsCaster& { return impl.all_hits_caster(); }};
   FrameCheck result = check::check_external_frame(inputs, frame, convention, subject, max_listed);
@@ -115,7 +115,7 @@ ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std
   view.name = name;
   view.camera = camera;
   const auto start = StageClock::now();
-  Frame reference = this->reference(camera, options.render.memory_budget_bytes, &view.reference_stats);
+  Frame reference = this->reference(camera, options.render.memory_budget_bytes, &view.reference_stats, options.keep_reference);
   view.reference_ms = elapsed_ms(start);
   for (const Method method : methods) view.methods.push_back(check(camera, method, options, &reference));
   if (options.keep_reference) view.reference = std::move(reference);

@@ -22,6 +22,7 @@ using Clock = StageClock;
 struct RawHit {
   unsigned geom_id, prim_id;
   float t;
+  unsigned ray;  // the ray's id: its lane in a packet
 };
 
 // The intersection context handed to Embree, extended with where the filter records hits
@@ -36,7 +37,7 @@ void record_and_reject(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] == 0) continue;
     gather->hits->push_back({RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i),
-                             RTCRayN_tfar(args->ray, args->N, i)});
+                             RTCRayN_tfar(args->ray, args->N, i), RTCRayN_id(args->ray, args->N, i)});
     args->valid[i] = 0;  // reject: traversal continues past this hit
   }
 }
@@ -108,6 +109,44 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
                layers.end());
   std::stable_sort(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.depth < b.depth; });
   return layers;
+}
+
+void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
+                                     const double (&t_far)[16], const bool (&valid)[16],
+                                     std::vector<std::uint32_t> (&ids)[16]) const {
+  const Impl& m = *impl_;
+  std::vector<RawHit> raw;
+  GatherContext gather;
+  rtcInitIntersectContext(&gather.context);
+  gather.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  gather.hits = &raw;
+  const glm::dvec3 o = view.eye - m.local_origin;
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int mask[16];
+  for (int k = 0; k < 16; ++k) {
+    mask[k] = valid[k] ? -1 : 0;
+    ids[k].clear();
+    packet.ray.org_x[k] = static_cast<float>(o.x);
+    packet.ray.org_y[k] = static_cast<float>(o.y);
+    packet.ray.org_z[k] = static_cast<float>(o.z);
+    packet.ray.dir_x[k] = static_cast<float>(directions[k].x);
+    packet.ray.dir_y[k] = static_cast<float>(directions[k].y);
+    packet.ray.dir_z[k] = static_cast<float>(directions[k].z);
+    packet.ray.tnear[k] = static_cast<float>(t_near[k]);
+    packet.ray.tfar[k] = static_cast<float>(t_far[k]);
+    packet.ray.time[k] = 0.0f;
+    packet.ray.mask[k] = 0xFFFFFFFFu;
+    packet.ray.id[k] = static_cast<unsigned>(k);
+    packet.ray.flags[k] = 0;
+    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(mask, m.scene.scene, &gather.context, &packet);
+  for (const RawHit& h : raw) {
+    std::vector<std::uint32_t>& list = ids[h.ray];
+    const std::uint32_t id = m.first_id_of_geometry[h.geom_id] + h.prim_id;
+    if (std::find(list.begin(), list.end(), id) == list.end()) list.push_back(id);
+  }
 }
 
 Frame AllHitsCaster::render(const Camera& camera, AllHitsStats* stats, MemoryLedger* ledger) const {

@@ -49,6 +49,11 @@ class AllHitsCaster {
   // component 1: t is the depth), nearest first.
   std::vector<LayerHit> hits(const ViewTransform& view, const glm::dvec3& direction, double t_near, double t_far) const;
 
+  // Sixteen rays at once (a 4x4 tile's, as one rtcIntersect16): for each ray k with valid[k], the
+  // ids of every triangle hit with t_near[k] <= t <= t_far[k] (float32), each once, into ids[k].
+  void ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
+                        const double (&t_far)[16], const bool (&valid)[16], std::vector<std::uint32_t> (&ids)[16]) const;
+
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.
   Frame render(const Camera& camera, AllHitsStats* stats = nullptr, MemoryLedger* ledger = nullptr) const;

@@ -140,11 +140,11 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
   }
 }
 
-Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger* ledger) const {
+Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger* ledger, bool color) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
   MemoryLedger own(0);
-  Frame frame = make_frame(camera.width, camera.height, ledger ? *ledger : own);
+  Frame frame = make_frame(camera.width, camera.height, ledger ? *ledger : own, color);
   const TileShape shape = tile_shape(m.options.packet_size);
   const int tiles_x = (camera.width + shape.width - 1) / shape.width;
   const int tiles_y = (camera.height + shape.height - 1) / shape.height;
@@ -194,7 +194,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
   const double trace_ms = elapsed_ms(start);
 
   const auto resolve_start = Clock::now();
-  resolve_colors(*m.source, camera, frame);
+  if (color) resolve_colors_parallel(*m.source, camera, frame);
   if (stats) {
     stats->build_ms = m.build_ms;
     stats->trace_ms = trace_ms;

@@ -49,8 +49,9 @@ class RayCaster {
   RayCaster& operator=(const RayCaster&) = delete;
 
   // One ray per pixel centre, over 4x4 tiles on all threads (TBB). Deterministic: each pixel's
-  // result depends on its own ray only. Precondition: validate_camera(camera) passed.
-  Frame render(const Camera& camera, RayCastStats* stats = nullptr, MemoryLedger* ledger = nullptr) const;
+  // result depends on its own ray only. Without `color` the frame's colour is left empty.
+  // Precondition: validate_camera(camera) passed.
+  Frame render(const Camera& camera, RayCastStats* stats = nullptr, MemoryLedger* ledger = nullptr, bool color = true) const;
 
   // Nearest hit of one ray (world space) with t in [t_near, t_far].
   std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,

@@ -127,10 +127,12 @@ class SL_API Checker {
 
   // The reference frame: one Embree ray per pixel centre, depth refined in double, then certified:
   // wherever float32 could be wrong, decided exactly (check/certified_reference.hpp), so every
-  // pixel holds the exact answer at its centre; `stats` says where. Throws Error(BudgetExceeded,
+  // pixel holds the exact answer at its centre; `stats` says where. Without `color` the frame's
+  // colour is left empty (only difference images show it). Throws Error(BudgetExceeded,
   // "image" or "memory budget", ...) when the frame (and the BVHs, on first use) would pass the budget
   // (0: the default budget, sightline/memory.hpp).
-  Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0, ReferenceStats* stats = nullptr) const;
+  Frame reference(const Camera& camera, std::uint64_t memory_budget_bytes = 0, ReferenceStats* stats = nullptr,
+                  bool color = true) const;
 
   // Classifies `frame` (rendered from `camera` with `subpixel_bits` of snapping) against
   // `reference`, or against the reference frame rendered now when it is null.
