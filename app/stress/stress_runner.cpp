@@ -31,7 +31,7 @@ CaseOutcome run_case(const StressCase& c, const std::vector<Method>& methods) {
   for (const Method method : methods) out.methods.push_back({std::string(method_name(method)), {}, {}, {}});
   for (const Camera& camera : c.cameras) {
     ReferenceStats reference_stats;
-    const Frame reference = checker.reference(camera, 0, &reference_stats);
+    const Frame reference = checker.reference(camera, 0, &reference_stats, false);
     out.reference_decided += reference_stats.decided;
     out.reference_corrected += reference_stats.corrected;
     for (std::size_t k = 0; k < methods.size(); ++k) {
