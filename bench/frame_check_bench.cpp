@@ -60,6 +60,8 @@ void check_frame(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(c.classes.data());
   }
   state.counters["decided_px"] = double(c.reference.decided);
+  state.counters["near_edge_px"] = double(c.reference.near_edge);
+  state.counters["near_tie_px"] = double(c.reference.near_tie);
   state.counters["corrected_px"] = double(c.reference.corrected);
   state.counters["trace_ms"] = c.reference.trace_ms;
   state.counters["certify_ms"] = c.reference.certify_ms;

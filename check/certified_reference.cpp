@@ -77,25 +77,41 @@ double squared_distance_to_segment(double px, double py, const ScreenPoint& a, c
   return dx * dx + dy * dy;
 }
 
-// Every pixel centre within `radius` of segment ab, along its major axis (a few centres per step).
+// Every pixel centre within reach of segment ab, along its major axis (a few centres per step). The
+// reach at a point of the segment is scale / w + extra: a float32 error in world space grows on
+// screen as one over the depth, and 1 / w is affine along the projected segment, so the reach of the
+// part of the segment near a column is its larger value at either end of that part.
 template <class Mark>
-void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double radius, int width, int height, Mark&& mark) {
+void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, double extra, int width, int height, Mark&& mark) {
   const bool x_major = std::abs(b.x - a.x) >= std::abs(b.y - a.y);
   const double a_major = x_major ? a.x : a.y, b_major = x_major ? b.x : b.y;
   const double a_minor = x_major ? a.y : a.x, b_minor = x_major ? b.y : b.x;
   const int major_size = x_major ? width : height, minor_size = x_major ? height : width;
   const double lo = std::min(a_major, b_major), hi = std::max(a_major, b_major);
-  // Centres i + 0.5 within [lo - radius, hi + radius] along the major axis; across it, those within
-  // reach of the line there (radius sec(angle)), plus radius for the end caps, where the minor
-  // position is the end point's rather than the extended line's.
-  const int first = std::max(0, static_cast<int>(std::ceil(lo - radius - 0.5)));
-  const int last = std::min(major_size - 1, static_cast<int>(std::floor(hi + radius - 0.5)));
-  const double slope = hi > lo ? (b_minor - a_minor) / (b_major - a_major) : 0.0;  // |slope| <= 1
-  const double reach = radius * (std::sqrt(1.0 + slope * slope) + 1.0) + 1e-9;
+  const double inv_a = 1.0 / a.w, inv_b = 1.0 / b.w;
+  const double widest = scale * std::max(inv_a, inv_b) + extra;
+  // Centres i + 0.5 within [lo - widest, hi + widest] along the major axis; across it, those within
+  // reach of the line there (reach sec(angle)), plus the reach again for the end caps, where the
+  // minor position is the end point's rather than the extended line's.
+  const int first = std::max(0, static_cast<int>(std::ceil(lo - widest - 0.5)));
+  const int last = std::min(major_size - 1, static_cast<int>(std::floor(hi + widest - 0.5)));
+  const double span = b_major - a_major;
+  const double slope = hi > lo ? (b_minor - a_minor) / span : 0.0;  // |slope| <= 1
+  const double secant = std::sqrt(1.0 + slope * slope) + 1.0;
+  // The segment's parameter within (1 + widest) pixels of a column (the part whose points can be
+  // nearest to one of its centres), and the reach there.
+  const double window = hi > lo ? (1.0 + widest) / std::abs(span) : 1.0;
+  const auto reach_near = [&](double u) {
+    const double u0 = std::clamp(u - window, 0.0, 1.0), u1 = std::clamp(u + window, 0.0, 1.0);
+    return scale * std::max(inv_a + u0 * (inv_b - inv_a), inv_a + u1 * (inv_b - inv_a)) + extra;
+  };
   for (int i = first; i <= last; ++i) {
     const double centre = i + 0.5;
     const double along = std::clamp(centre, lo, hi);
+    const double u = hi > lo ? (along - a_major) / span : 0.0;
     const double minor = hi > lo ? a_minor + (along - a_major) * slope : a_minor;
+    const double radius = hi > lo ? reach_near(u) : widest;
+    const double reach = radius * secant + 1e-9;
     const int j0 = std::max(0, static_cast<int>(std::ceil(minor - reach - 0.5)));
     const int j1 = std::min(minor_size - 1, static_cast<int>(std::floor(minor + reach - 0.5)));
     for (int j = j0; j <= j1; ++j) {
@@ -189,17 +205,18 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       const double extent = std::max({extent_of[t[0]], extent_of[t[1]], extent_of[t[2]]});
       const ScreenPolygon polygon = clipped_projection(view, clip);
       if (polygon.size == 0) continue;
-      double nearest = view.far, lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+      double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300, nearest = view.far;
       for (int k = 0; k < polygon.size; ++k) {
         const ScreenPoint& p = polygon.points[k];
         nearest = std::min(nearest, p.w);
         lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
       }
-      nearest = std::max(nearest, view.near);
-      const double radius = focal_px * kFloatRelative * (1.0 + (extent + eye_offset) / nearest) + 1e-7;
-      if (hi_x < -radius || lo_x > width + radius || hi_y < -radius || lo_y > height + radius) continue;  // off the image
+      // The float32 reach at a point of depth w: focal 2^-21 (1 + (max_v |v - o| + |eye - o|) / w).
+      const double scale = focal_px * kFloatRelative * (extent + eye_offset), extra = focal_px * kFloatRelative + 1e-7;
+      const double widest = scale / std::max(nearest, view.near) + extra;
+      if (hi_x < -widest || lo_x > width + widest || hi_y < -widest || lo_y > height + widest) continue;  // off the image
       for (int k = 0; k < polygon.size; ++k)
-        sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], radius, width, height, [&](int x, int y) {
+        sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, width, height, [&](int x, int y) {
           pairs.push_back({static_cast<std::uint32_t>(frame.index(x, y)), static_cast<std::uint32_t>(id)});
         });
     }

@@ -4,9 +4,10 @@
 // pixel-centre ray passes within float32 reach of an edge of some triangle (coverage), or meets two
 // surfaces within float32 reach of each other in depth (order). Both sets are found conservatively:
 // - edges: every edge of every triangle, clipped to [near, far], is swept across the image; a centre
-//   within the triangle's float32 bound of it is uncertain, with that triangle as a candidate. The
-//   bound is the check's (check/pixel_classifier.hpp's ray term) doubled:
-//   f 2^-21 (1 + max_v |v - o| / depth + |eye - o| / depth), f the focal length in pixels;
+//   within the float32 bound of it is uncertain, with that triangle as a candidate. The bound at a
+//   point of the edge at depth w is the check's (check/pixel_classifier.hpp's ray term) doubled:
+//   f 2^-21 (1 + (max_v |v - o| + |eye - o|) / w), f the focal length in pixels, o the caster's
+//   local origin;
 // - ties: at every hit, the ray segment within 2^-19 t + 2^-21 (R + |eye - o|) of the hit depth t
 //   (R the scene's radius) is searched for other triangles; any found makes the pixel uncertain,
 //   as does a hit that close to the near or far plane.

@@ -478,9 +478,50 @@ bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const gl
   return distance2 <= tolerance * tolerance;
 }
 
+namespace {
+
+// pixel_ray_coverage in plain double, for the clear cases: Inside or Outside when every sign it
+// needs is beyond a generous bound on its rounding error (32 ulps of the products' magnitudes,
+// with the inputs' own rounding in a - eye and in the double ray direction), else kUndecided.
+int pixel_ray_coverage_in_double(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
+                                 const glm::dvec3& c) {
+  constexpr int kInside = 0, kOutside = 2;
+  if (view.distortion) return kUndecided;  // the exact predicates use the pinhole ray
+  const glm::dvec3 d = view.pixel_ray_direction(x, y);
+  const glm::dvec3 ea = a - view.eye, eb = b - view.eye, ec = c - view.eye;
+  const double eye = glm::length(view.eye);
+  const double m = std::max({glm::length(a), glm::length(b), glm::length(c)}) + eye;  // bounds |v - eye| and its error's scale
+  const double length_d = glm::length(d);
+  const double bound = 32.0 * 0x1p-53 * m * m * length_d;
+  const double s[3] = {glm::dot(glm::cross(ea, eb), d), glm::dot(glm::cross(eb, ec), d), glm::dot(glm::cross(ec, ea), d)};
+  bool positive = false, negative = false, unclear = false;
+  for (const double v : s) {
+    positive = positive || v > bound;
+    negative = negative || v < -bound;
+    unclear = unclear || std::abs(v) <= bound;
+  }
+  if (positive && negative) return kOutside;
+  if (unclear) return kUndecided;
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double denominator = glm::dot(n, d), numerator = glm::dot(n, ea);
+  const double bound_n = 32.0 * 0x1p-53 * 4.0 * m * m;  // on n's components' error, n ~ (2m)^2
+  const double error_den = bound_n * length_d, error_num = bound_n * m;
+  if (!(std::abs(denominator) > 4.0 * error_den)) return kUndecided;
+  const double depth = numerator / denominator * glm::dot(d, view.forward);
+  const double error_depth = std::abs(depth) * (error_num / std::max(std::abs(numerator), 1e-300) + 2.0 * error_den / std::abs(denominator)) +
+                             8.0 * 0x1p-53 * std::abs(depth);
+  if (!std::isfinite(depth) || !std::isfinite(error_depth)) return kUndecided;
+  if (depth < view.near - error_depth || depth > view.far + error_depth) return kOutside;
+  if (depth > view.near + error_depth && depth < view.far - error_depth) return kInside;
+  return kUndecided;
+}
+
+}  // namespace
+
 RayCoverage pixel_ray_coverage(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, const glm::dvec3& c) {
   static constexpr RayCoverage kCodes[] = {RayCoverage::Inside, RayCoverage::OnBoundary, RayCoverage::Outside};
+  if (const int filtered = pixel_ray_coverage_in_double(view, x, y, a, b, c); filtered != kUndecided) return kCodes[filtered];
   {
     const UpwardRounding rounding;
     if (const int extended = pixel_ray_coverage_in<Extended>(view, x, y, a, b, c); extended != kUndecided)
