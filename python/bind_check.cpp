@@ -33,11 +33,12 @@ struct ViewReport {
   std::string name;
   Camera camera;
   double reference_ms = 0.0;
+  ReferenceStats reference_stats;
   std::vector<std::shared_ptr<MethodReport>> methods;
 };
 
 ViewReport report_of(ViewCheck&& view) {
-  ViewReport r{view.name, view.camera, view.reference_ms, {}};
+  ViewReport r{view.name, view.camera, view.reference_ms, view.reference_stats, {}};
   for (MethodCheck& m : view.methods)
     r.methods.push_back(std::make_shared<MethodReport>(MethodReport{std::move(m), view.camera.width, view.camera.height}));
   return r;
@@ -68,6 +69,22 @@ py::object check(const Renderer& renderer, py::handle cameras, py::handle method
   for (ViewCheck& v : checked) reports.append(report_of(std::move(v)));
   return single ? reports[0] : py::object(reports);
 }
+
+}  // namespace
+
+py::dict reference_dict(const ReferenceStats& r) {
+  py::dict d;
+  d["decided"] = r.decided;
+  d["corrected"] = r.corrected;
+  d["near_edge"] = r.near_edge;
+  d["near_tie"] = r.near_tie;
+  d["candidates"] = r.candidates;
+  d["trace_ms"] = r.trace_ms;
+  d["certify_ms"] = r.certify_ms;
+  return d;
+}
+
+namespace {
 
 void bind_counts(py::module_& m) {
   py::class_<ClassCounts>(m, "ClassCounts", "Disagreeing pixels by class: edge, depth_tie, error.")
@@ -155,6 +172,10 @@ void bind_reports(py::module_& m) {
       .def_readonly("name", &ViewReport::name, "The view's name (names=..., else 'view<i>').")
       .def_readonly("camera", &ViewReport::camera, "The camera.")
       .def_readonly("reference_ms", &ViewReport::reference_ms, "The reference frame's time, ms.")
+      .def_property_readonly(
+          "reference", [](const ViewReport& v) { return reference_dict(v.reference_stats); },
+          "The certified reference: {'decided': pixels decided exactly, 'corrected': where Embree alone was wrong, "
+          "'near_edge', 'near_tie', 'candidates', 'trace_ms', 'certify_ms'}.")
       .def_property_readonly(
           "methods",
           [](const ViewReport& v) {

@@ -135,6 +135,8 @@ void bind_check_frame(py::module_& m) {
                              "The first wrong pixels (depth, coverage, error), row-major, as FramePixel.")
       .def_property_readonly("wrong_pixels", [](const FrameReport& r) { return r.check.wrong_pixels(); },
                              "Pixels classed depth, coverage or error.")
+      .def_property_readonly("reference", [](const FrameReport& r) { return reference_dict(r.check.reference); },
+                             "The certified reference's work, as ViewReport.reference.")
       .def_property_readonly("diagnosis", [](const FrameReport& r) { return r.check.diagnosis; },
                              "A likely cause of many wrong pixels (a frame flipped vertically), or ''.")
       .def("__repr__", [](const FrameReport& r) {

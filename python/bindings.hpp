@@ -10,6 +10,7 @@
 #include <sightline/bsp.hpp>
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
+#include <sightline/stats.hpp>
 
 namespace sightline::python {
 
@@ -25,6 +26,9 @@ struct BspHandle {
 // A list (or any sequence) of Camera, at least one; with same_size, all of one image size (a
 // batch's arrays are [B, H, W]). Error(InvalidArgument) naming the first camera that differs.
 std::vector<Camera> cameras_from(py::handle cameras, bool same_size);
+
+// The certified reference's statistics (ReferenceStats) as a dict: ViewReport and FrameReport.
+py::dict reference_dict(const ReferenceStats& stats);
 
 void bind_errors(py::module_& m);      // errors.cpp: sightline.Error, its kinds' classes, ErrorKind
 void bind_scene(py::module_& m);       // bind_scene.cpp: Scene, Mesh, MeshInfo

@@ -53,6 +53,7 @@ def test_the_engines_own_frame_agrees_in_every_form(default_renderer, view):
         assert sum(report.counts.values()) == camera.width * camera.height
         assert report.classes.shape == (camera.height, camera.width) and report.classes.dtype == np.uint8
         assert report.counts["agree"] == int(np.count_nonzero(report.classes == sightline.PixelClass.agree.value))
+        assert report.reference["corrected"] <= report.reference["decided"] == report.reference["near_edge"] + report.reference["near_tie"]
 
 
 def test_corruptions_are_counted_to_the_pixel(default_renderer, view):
