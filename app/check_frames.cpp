@@ -89,13 +89,16 @@ nlohmann::json frame_json(const std::string& view, const fs::path& path, const F
                       {"reason", p.reason}});
   return {{"view", view},       {"frame", path.string()}, {"width", check.width},       {"height", check.height},
           {"counts", counts_json(check)}, {"wrong_pixels", check.wrong_pixels()}, {"listed", listed},
-          {"diagnosis", check.diagnosis}};
+          {"diagnosis", check.diagnosis},
+          {"reference", {{"decided", check.reference.decided}, {"corrected", check.reference.corrected}}}};
 }
 
 std::string summary_line(const fs::path& path, const FrameCheck& c) {
-  return fmt::format("{}: {}x{}: agree {}, edge {}, depth_tie {}, depth {}, coverage {}, error {}\n", path.string(), c.width,
-                     c.height, c.count(PixelClass::Agree), c.count(PixelClass::Edge), c.count(PixelClass::DepthTie),
-                     c.count(PixelClass::Depth), c.count(PixelClass::Coverage), c.count(PixelClass::Error));
+  return fmt::format("{}: {}x{}: agree {}, edge {}, depth_tie {}, depth {}, coverage {}, error {} (reference: {} pixels "
+                     "decided exactly, {} corrected)\n",
+                     path.string(), c.width, c.height, c.count(PixelClass::Agree), c.count(PixelClass::Edge),
+                     c.count(PixelClass::DepthTie), c.count(PixelClass::Depth), c.count(PixelClass::Coverage),
+                     c.count(PixelClass::Error), c.reference.decided, c.reference.corrected);
 }
 
 std::string listed_lines(const FrameCheck& c, std::size_t most) {

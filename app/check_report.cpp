@@ -140,6 +140,13 @@ std::string check_summary(const std::vector<ViewCheck>& views) {
                        fmt::format("{:.0f}/{:.0f}/{:.0f}", c.max_levels[0], c.max_levels[1], c.max_levels[2]),
                        fmt::format("{:.3f}/{:.3f}/{:.3f}", c.rms_levels(0), c.rms_levels(1), c.rms_levels(2)),
                        c.above_one_level, c.explained, c.unexplained());
+  std::uint64_t decided = 0, corrected = 0;
+  for (const ViewCheck& v : views) {
+    decided += v.reference_stats.decided;
+    corrected += v.reference_stats.corrected;
+  }
+  out += fmt::format("reference: {} pixels decided exactly, {} of them corrected from Embree's float32 answer\n", decided,
+                     corrected);
   for (const ViewCheck& v : views)
     for (const MethodCheck& m : v.methods)
       for (std::size_t k = 0; k < std::min<std::size_t>(m.comparison.errors.size(), 5); ++k) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <glm/geometric.hpp>
 
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
@@ -170,6 +171,17 @@ TEST(FrameCheck, AFrameFlippedUpsideDownIsDiagnosedAsSuch) {
     EXPECT_GT(c.wrong_pixels(), 100u);
     EXPECT_NE(c.diagnosis.find("flipped vertically"), std::string::npos) << c.diagnosis;
   }
+}
+
+TEST(FrameCheck, AFrameOfACameraMovedSidewaysIsWrongAtMostPixels) {
+  Fixture& f = fixture();
+  Camera other = f.camera;
+  other.eye += 0.05 * glm::length(f.camera.target - f.camera.eye) * glm::normalize(glm::cross(f.camera.target - f.camera.eye, f.camera.up));
+  const Frame moved = f.renderer.render(other, Method::ZBuffer).frame;
+  ExternalFrame e{moved.width, moved.height, std::vector<double>(moved.depth.begin(), moved.depth.end()), moved.id};
+  const FrameCheck c = f.checker.check_frame(f.camera, e, {});
+  EXPECT_GT(c.wrong_pixels(), covered_pixels(f.frame) / 2);
+  EXPECT_TRUE(c.diagnosis.empty());  // not a flip
 }
 
 TEST(FrameCheck, IdOffsetAndNoHitIdFollowTheRenderersConvention) {
