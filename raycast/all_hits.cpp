@@ -126,20 +126,7 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
     ids[k].clear();
-    packet.ray.org_x[k] = static_cast<float>(o.x);
-    packet.ray.org_y[k] = static_cast<float>(o.y);
-    packet.ray.org_z[k] = static_cast<float>(o.z);
-    packet.ray.dir_x[k] = static_cast<float>(directions[k].x);
-    packet.ray.dir_y[k] = static_cast<float>(directions[k].y);
-    packet.ray.dir_z[k] = static_cast<float>(directions[k].z);
-    packet.ray.tnear[k] = static_cast<float>(t_near[k]);
-    packet.ray.tfar[k] = static_cast<float>(t_far[k]);
-    packet.ray.time[k] = 0.0f;
-    packet.ray.mask[k] = 0xFFFFFFFFu;
-    packet.ray.id[k] = static_cast<unsigned>(k);
-    packet.ray.flags[k] = 0;
-    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    set_packet_lane(packet, k, o, directions[k], t_near[k], t_far[k]);
   }
   rtcIntersect16(mask, m.scene.scene, &gather.context, &packet);
   for (const RawHit& h : raw) {

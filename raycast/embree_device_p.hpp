@@ -70,4 +70,25 @@ void build_embree_scene(const Scene& scene, const glm::dvec3& local_origin, RTCB
                         SceneHandle& out, std::vector<std::uint32_t>& first_id_of_geometry, MemoryLedger* ledger,
                         BuildMonitor* monitor = nullptr);
 
+// Lane k of a ray packet (RTCRayHit4, 8 or 16): origin (already relative to the local origin) and
+// direction rounded to float32, [t_near, t_far], ray id k, no hit yet.
+template <class RayHitN>
+void set_packet_lane(RayHitN& packet, int k, const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
+                     double t_far) {
+  packet.ray.org_x[k] = static_cast<float>(origin.x);
+  packet.ray.org_y[k] = static_cast<float>(origin.y);
+  packet.ray.org_z[k] = static_cast<float>(origin.z);
+  packet.ray.dir_x[k] = static_cast<float>(direction.x);
+  packet.ray.dir_y[k] = static_cast<float>(direction.y);
+  packet.ray.dir_z[k] = static_cast<float>(direction.z);
+  packet.ray.tnear[k] = static_cast<float>(t_near);
+  packet.ray.tfar[k] = static_cast<float>(t_far);
+  packet.ray.time[k] = 0.0f;
+  packet.ray.mask[k] = 0xFFFFFFFFu;
+  packet.ray.id[k] = static_cast<unsigned>(k);
+  packet.ray.flags[k] = 0;
+  packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+  packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+}
+
 }  // namespace sightline::raycast

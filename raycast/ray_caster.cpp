@@ -112,20 +112,7 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
     valid[k] = (x < frame.width && y < frame.height) ? -1 : 0;
     const glm::dvec3 d = directions[k] =
         view.pixel_ray_direction(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
-    packet.ray.org_x[k] = static_cast<float>(origin.x);
-    packet.ray.org_y[k] = static_cast<float>(origin.y);
-    packet.ray.org_z[k] = static_cast<float>(origin.z);
-    packet.ray.dir_x[k] = static_cast<float>(d.x);
-    packet.ray.dir_y[k] = static_cast<float>(d.y);
-    packet.ray.dir_z[k] = static_cast<float>(d.z);
-    packet.ray.tnear[k] = static_cast<float>(view.near);
-    packet.ray.tfar[k] = static_cast<float>(view.far);
-    packet.ray.time[k] = 0.0f;
-    packet.ray.mask[k] = 0xFFFFFFFFu;
-    packet.ray.id[k] = static_cast<unsigned>(k);
-    packet.ray.flags[k] = 0;
-    packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    set_packet_lane(packet, k, origin, d, view.near, view.far);
   }
   intersect_n(valid, packet);
   for (int k = 0; k < N; ++k) {
