@@ -245,6 +245,30 @@ void validate(const ExternalFrameInputs& in, const ExternalFrame& frame, const F
   }
 }
 
+// Which of two wrong pixels the report lists first: error, then coverage, then depth; among errors
+// and coverage the one farther from every edge, among depth pixels the larger relative depth
+// error; then row-major.
+bool worse(const FramePixel& a, const FramePixel& b) {
+  const auto rank = [](PixelClass c) { return c == PixelClass::Error ? 0 : c == PixelClass::Coverage ? 1 : 2; };
+  if (rank(a.cls) != rank(b.cls)) return rank(a.cls) < rank(b.cls);
+  const auto badness = [](const FramePixel& p) {
+    if (p.cls != PixelClass::Depth) return p.edge_distance_px;
+    return std::abs(p.frame_depth - p.reference_depth) / std::max(p.reference_depth, 1e-300);
+  };
+  const double ba = badness(a), bb = badness(b);
+  if (ba != bb) return ba > bb;
+  return a.y != b.y ? a.y < b.y : a.x < b.x;
+}
+
+// The `most` worst of `pixels`, worst first.
+void keep_worst(std::vector<FramePixel>& pixels, std::size_t most) {
+  if (pixels.size() > most) {
+    std::nth_element(pixels.begin(), pixels.begin() + static_cast<std::ptrdiff_t>(most), pixels.end(), worse);
+    pixels.resize(most);
+  }
+  std::sort(pixels.begin(), pixels.end(), worse);
+}
+
 // How many pixels disagree with the reference in the crudest sense (another id, or hit against
 // background, or a depth 1% off), with the frame as given or flipped upside down.
 std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& frame, const Frame& reference, bool flipped) {
@@ -314,19 +338,20 @@ FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFra
       result.classes[i] = v.cls;
       ++row.counts[static_cast<std::size_t>(v.cls)];
       const bool wrong = v.cls == PixelClass::Depth || v.cls == PixelClass::Coverage || v.cls == PixelClass::Error;
-      if (!wrong || row.listed.size() >= max_listed) continue;
+      if (!wrong || max_listed == 0) continue;
       const std::uint32_t r = in.reference.id[i];
       const double edge = std::min(edge_distance_px(in.scene, judge.view(), x, y, v.frame_id),
                                    edge_distance_px(in.scene, judge.view(), x, y, r));
       row.listed.push_back({x, y, v.cls, v.frame_id, r, v.frame_depth, double(in.reference.depth[i]), v.tolerance, edge,
                             std::move(v.reason)});
+      if (row.listed.size() >= 2 * max_listed) keep_worst(row.listed, max_listed);
     }
   });
   for (Row& row : rows) {
     for (std::size_t c = 0; c < kPixelClassCount; ++c) result.counts[c] += row.counts[c];
-    for (FramePixel& p : row.listed)
-      if (result.listed.size() < max_listed) result.listed.push_back(std::move(p));
+    for (FramePixel& p : row.listed) result.listed.push_back(std::move(p));
   }
+  keep_worst(result.listed, max_listed);
 
   if (result.wrong_pixels() * 100 >= result.classes.size() && frame.height > 1) {
     const std::uint64_t as_given = crude_mismatches(judge, frame, in.reference, false);

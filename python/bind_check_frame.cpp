@@ -132,7 +132,7 @@ void bind_check_frame(py::module_& m) {
           },
           "uint8 [H, W]: each pixel's sightline.PixelClass value (a read-only view).")
       .def_property_readonly("listed", [](const FrameReport& r) { return r.check.listed; },
-                             "The first wrong pixels (depth, coverage, error), row-major, as FramePixel.")
+                             "The worst wrong pixels, worst first (error, coverage, then depth), as FramePixel.")
       .def_property_readonly("wrong_pixels", [](const FrameReport& r) { return r.check.wrong_pixels(); },
                              "Pixels classed depth, coverage or error.")
       .def_property_readonly("reference", [](const FrameReport& r) { return reference_dict(r.check.reference); },

@@ -153,7 +153,7 @@ class SL_API Checker {
                                      const CheckOptions& options = {}, const Progress& progress = {}) const;
 
   // Classifies a frame made by another renderer (sightline/frame_check.hpp) from `camera` against
-  // the reference rendered now: every pixel gets a class, the first max_listed wrong ones are
+  // the reference rendered now: every pixel gets a class, the max_listed worst wrong ones are
   // listed. Throws Error(InvalidArgument, subject, ...) naming the problem: a frame of another size
   // than the camera's, neither depth nor ids, a NaN or negative depth, an id beyond the scene's
   // triangles, window or reversed depth without near and far; and for the camera what

@@ -103,7 +103,9 @@ struct SL_API FrameCheck {
   int width = 0, height = 0;
   std::array<std::uint64_t, kPixelClassCount> counts{};  // pixels per PixelClass
   std::vector<PixelClass> classes;                       // per pixel, row-major
-  std::vector<FramePixel> listed;  // the first max_listed wrong pixels, row-major
+  // The max_listed worst wrong pixels, worst first: error, then coverage (each farthest from an edge
+  // first), then depth (largest relative error first); ties row-major.
+  std::vector<FramePixel> listed;
   // A likely cause of many wrong pixels, when one explains them: the frame flipped vertically
   // (row 0 at the bottom, as glReadPixels returns it). Empty otherwise.
   std::string diagnosis;

@@ -115,10 +115,12 @@ TEST(FrameCheck, IdsSwappedToATriangleFarAwayAreEachAnError) {
   EXPECT_EQ(c.wrong_pixels(), 36u);
   for (int y = by; y < by + 6; ++y)
     for (int x = bx; x < bx + 6; ++x) EXPECT_EQ(c.classes[f.frame.index(x, y)], PixelClass::Error);
-  ASSERT_FALSE(c.listed.empty());
-  EXPECT_EQ(c.listed[0].frame_id, other);
-  EXPECT_EQ(c.listed[0].x, bx);
-  EXPECT_EQ(c.listed[0].y, by);
+  ASSERT_EQ(c.listed.size(), 32u);  // the 32 worst of the 36
+  for (std::size_t k = 0; k < c.listed.size(); ++k) {
+    EXPECT_EQ(c.listed[k].frame_id, other);
+    EXPECT_TRUE(c.listed[k].x >= bx && c.listed[k].x < bx + 6 && c.listed[k].y >= by && c.listed[k].y < by + 6);
+    if (k > 0) EXPECT_GE(c.listed[k - 1].edge_distance_px, c.listed[k].edge_distance_px);  // farthest from an edge first
+  }
   for (const FramePixel& p : c.listed)  // not edges: beyond 8-bit snapping from every edge of both
     EXPECT_GT(p.edge_distance_px, Checker::snap_tolerance_px(8)) << p.x << ", " << p.y;
 }
