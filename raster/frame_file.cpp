@@ -15,6 +15,7 @@
 #include <sightline/camera.hpp>
 #include <sightline/error.hpp>
 
+#include "raster/frame_file_p.hpp"
 #include "raster/image_io.hpp"
 
 namespace sightline {
@@ -49,10 +50,13 @@ T load(const char* p, bool big_endian) {
   return v;
 }
 
+}  // namespace
+
+namespace raster::detail {
+
 // PFM: "Pf" (one channel), width height, scale (negative: little-endian), then float32 rows from
 // the bottom of the image up.
-ExternalFrame read_pfm(const fs::path& path) {
-  const std::string bytes = read_whole_file(path);
+ExternalFrame parse_pfm(const std::string& bytes, const fs::path& path) {
   std::size_t at = 0;
   const auto token = [&]() {
     while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at]))) ++at;
@@ -92,8 +96,7 @@ ExternalFrame read_pfm(const fs::path& path) {
 }
 
 // NumPy .npy (versions 1 to 3): a dict header with descr, fortran_order and shape (H, W).
-ExternalFrame read_npy(const fs::path& path, bool* integer) {
-  const std::string bytes = read_whole_file(path);
+ExternalFrame parse_npy(const std::string& bytes, const fs::path& path, bool* integer) {
   if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) bad(path, "not a .npy file (no NUMPY magic)");
   const int major = static_cast<unsigned char>(bytes[6]);
   const std::size_t length_bytes = major == 1 ? 2 : 4;
@@ -137,6 +140,10 @@ ExternalFrame read_npy(const fs::path& path, bool* integer) {
   return frame;
 }
 
+}  // namespace raster::detail
+
+namespace {
+
 ExternalFrame read_exr(const fs::path& path) {
   raster::AovChannels present;
   Frame aov = raster::read_aov_exr(path, &present);
@@ -161,8 +168,8 @@ ExternalFrame read_frame_file(const std::filesystem::path& path, bool* integer_d
   if (integer_depth) *integer_depth = false;
   const std::string ext = lower_extension(path);
   if (ext == ".exr") return read_exr(path);
-  if (ext == ".pfm") return read_pfm(path);
-  if (ext == ".npy") return read_npy(path, integer_depth);
+  if (ext == ".pfm") return raster::detail::parse_pfm(read_whole_file(path), path);
+  if (ext == ".npy") return raster::detail::parse_npy(read_whole_file(path), path, integer_depth);
   if (ext == ".png" || ext == ".tif" || ext == ".tiff") {
     ExternalFrame frame;
     bool integer = false;
