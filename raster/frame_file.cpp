@@ -105,17 +105,20 @@ ExternalFrame parse_npy(const std::string& bytes, const fs::path& path, bool* in
   for (std::size_t k = 0; k < length_bytes; ++k)
     header_length |= static_cast<std::size_t>(static_cast<unsigned char>(bytes[8 + k])) << (8 * k);
   const std::size_t data_at = 8 + length_bytes + header_length;
+  // Real headers are a line of a hundred bytes; a huge one is not a depth map (and would make the
+  // regular expressions below slow).
+  if (header_length > 65536) bad(path, fmt::format("a .npy header of {} bytes; a depth map's is under 64 KiB", header_length));
   if (bytes.size() < data_at) bad(path, "truncated .npy header");
   const std::string header = bytes.substr(8 + length_bytes, header_length);
   std::smatch m;
-  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([<>|=])([a-z])(\d+)')")))
+  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([<>|=])([a-z])(\d{1,3})')")))
     bad(path, "the .npy header has no dtype ('descr')");
   const bool big = m[1] == ">";
   const std::string kind = m[2];
   const int size = std::stoi(m[3]);
   if (std::regex_search(header, std::regex(R"('fortran_order'\s*:\s*True)")))
     bad(path, "a Fortran-ordered array; save it C-ordered (np.ascontiguousarray)");
-  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(\s*(\d+)\s*,\s*(\d+)\s*,?\s*\))")))
+  if (!std::regex_search(header, m, std::regex(R"('shape'\s*:\s*\(\s*(\d{1,15})\s*,\s*(\d{1,15})\s*,?\s*\))")))
     bad(path, "a depth map .npy has shape (height, width)");
   const long long height = std::stoll(m[1]), width = std::stoll(m[2]);
   check_size(path, width, height);

@@ -124,6 +124,8 @@ TEST_F(FrameFile, BrokenFramesAreRefusedNamingTheFileAndTheProblem) {
   refused("cube.npy", npy("<f4", "(2, 2, 3)", std::string(48, '\0')), "shape (height, width)");
   refused("fortran.npy", npy("<f4", "(2, 2)", std::string(16, '\0'), true), "Fortran-ordered");
   refused("complex.npy", npy("<c8", "(1, 1)", std::string(8, '\0')), "dtype c8");
+  refused("itemsize.npy", npy("<f4777777777777777777777", "(1, 1)", std::string(8, '\0')), "no dtype");
+  refused("bigshape.npy", npy("<f4", "(99999999999999999999999, 2)", std::string(8, '\0')), "shape (height, width)");
   refused("frame.jpg", "x", "unknown frame format");
   const fs::path missing = dir_ / "missing.pfm";
   expect_error(ErrorKind::FileIo, missing, [&] { read_frame_file(missing); }, "cannot open");
