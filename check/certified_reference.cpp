@@ -228,8 +228,9 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
 
   // 2. Ties, a 4x4 tile of rays at a time: another surface within float32 reach of the hit in depth
   //    (or a clip plane that close). 3. Every uncertain pixel decided exactly among its candidates.
-  std::vector<std::uint8_t> uncertain(frame.pixel_count(), 0);
-  for (const EdgePair& p : pairs) uncertain[p.pixel] = 1;
+  enum : std::uint8_t { kCertain = 0, kNearEdge = 1, kNearTie = 2, kAtClip = 3 };
+  std::vector<std::uint8_t> uncertain(frame.pixel_count(), kCertain);
+  for (const EdgePair& p : pairs) uncertain[p.pixel] = kNearEdge;
   const double radius_term = kFloatRelative * (glm::length(scene.bounds.max - scene.bounds.min) * 0.5 + eye_offset);
   const auto reach_at = [&](double depth) { return kTieRelative * depth + radius_term; };
   struct BandResult {
@@ -280,7 +281,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
         if (frame.id[i] == kNoHit || uncertain[i]) continue;
         const double t = frame.depth[i], reach = reach_at(t);
         if (t - view.near <= reach || view.far - t <= reach) {
-          uncertain[i] = 3;  // at a clip plane: decided below with exact coverage
+          uncertain[i] = kAtClip;  // decided below with exact coverage
           continue;
         }
         valid[k] = true;
@@ -299,10 +300,10 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           // triangles within reach of the hit in depth are all the candidates.
           const std::uint32_t hit = frame.id[i];
           if (std::none_of(window_ids[k].begin(), window_ids[k].end(), [&](std::uint32_t id) { return id != hit; })) continue;
-          uncertain[i] = 2;
+          uncertain[i] = kNearTie;
           candidates = window_ids[k];
           decide(x, y, directions[k], false);
-        } else if (uncertain[i] == 1 || uncertain[i] == 3) {
+        } else if (uncertain[i] == kNearEdge || uncertain[i] == kAtClip) {
           // Near an edge or a clip plane: every triangle whose edge is near, and every triangle on
           // the ray (behind a hit whose own coverage is in doubt, too), their coverage decided exactly.
           auto p = std::lower_bound(pairs.begin(), pairs.end(), EdgePair{static_cast<std::uint32_t>(i), 0});
@@ -319,8 +320,8 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
     stats.candidates += r.candidates;
   }
   for (const std::uint8_t u : uncertain) {
-    stats.near_edge += u == 1;
-    stats.near_tie += u >= 2;
+    stats.near_edge += u == kNearEdge;
+    stats.near_tie += u == kNearTie || u == kAtClip;
   }
   if (stats.corrected > 0 && !frame.color.empty()) resolve_colors_parallel(scene, camera, frame);
   stats.certify_ms = elapsed_ms(start);

@@ -317,10 +317,6 @@ FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFra
   // build's own parallel tasks on the lock its row holds).
   const raycast::AllHitsCaster* all_hits = frame.id.empty() ? &in.all_hits() : nullptr;
   const PixelJudge judge(in, frame, convention, subject, all_hits);
-  // Unreadable depth is refused before any work, at the first such pixel in row order.
-  for (int y = 0; y < frame.height; ++y)
-    for (int x = 0; x < frame.width && !frame.depth.empty(); ++x) judge.depth().read(frame.depth[in.reference.index(x, y)], x, y);
-
   FrameCheck result;
   result.width = frame.width;
   result.height = frame.height;
@@ -330,23 +326,30 @@ FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFra
     std::vector<FramePixel> listed;
   };
   std::vector<Row> rows(static_cast<std::size_t>(frame.height));
-  tbb::parallel_for(0, frame.height, [&](int y) {
-    Row& row = rows[static_cast<std::size_t>(y)];
-    for (int x = 0; x < frame.width; ++x) {
-      const std::size_t i = in.reference.index(x, y);
-      Verdict v = judge.judge(x, y);
-      result.classes[i] = v.cls;
-      ++row.counts[static_cast<std::size_t>(v.cls)];
-      const bool wrong = v.cls == PixelClass::Depth || v.cls == PixelClass::Coverage || v.cls == PixelClass::Error;
-      if (!wrong || max_listed == 0) continue;
-      const std::uint32_t r = in.reference.id[i];
-      const double edge = std::min(edge_distance_px(in.scene, judge.view(), x, y, v.frame_id),
-                                   edge_distance_px(in.scene, judge.view(), x, y, r));
-      row.listed.push_back({x, y, v.cls, v.frame_id, r, v.frame_depth, double(in.reference.depth[i]), v.tolerance, edge,
-                            std::move(v.reason)});
-      if (row.listed.size() >= 2 * max_listed) keep_worst(row.listed, max_listed);
-    }
-  });
+  try {
+    tbb::parallel_for(0, frame.height, [&](int y) {
+      Row& row = rows[static_cast<std::size_t>(y)];
+      for (int x = 0; x < frame.width; ++x) {
+        const std::size_t i = in.reference.index(x, y);
+        Verdict v = judge.judge(x, y);
+        result.classes[i] = v.cls;
+        ++row.counts[static_cast<std::size_t>(v.cls)];
+        const bool wrong = v.cls == PixelClass::Depth || v.cls == PixelClass::Coverage || v.cls == PixelClass::Error;
+        if (!wrong || max_listed == 0) continue;
+        const std::uint32_t r = in.reference.id[i];
+        const double edge = std::min(edge_distance_px(in.scene, judge.view(), x, y, v.frame_id),
+                                     edge_distance_px(in.scene, judge.view(), x, y, r));
+        row.listed.push_back({x, y, v.cls, v.frame_id, r, v.frame_depth, double(in.reference.depth[i]), v.tolerance, edge,
+                              std::move(v.reason)});
+        if (row.listed.size() >= 2 * max_listed) keep_worst(row.listed, max_listed);
+      }
+    });
+  } catch (const Error&) {
+    // Unreadable depth: refused at the first such pixel in row order, whichever row threw first.
+    for (int y = 0; y < frame.height; ++y)
+      for (int x = 0; x < frame.width && !frame.depth.empty(); ++x) judge.depth().read(frame.depth[in.reference.index(x, y)], x, y);
+    throw;
+  }
   for (Row& row : rows) {
     for (std::size_t c = 0; c < kPixelClassCount; ++c) result.counts[c] += row.counts[c];
     for (FramePixel& p : row.listed) result.listed.push_back(std::move(p));
