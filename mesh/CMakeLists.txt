@@ -29,6 +29,7 @@ sightline_layer(mesh
     read_ply.cpp
     read_stl.cpp
     scene_builder.cpp
+    scene_faces.cpp
     scene_bytes.cpp
     scene_hash.cpp
     scene_limits.cpp

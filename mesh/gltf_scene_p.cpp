@@ -288,6 +288,7 @@ void SceneBuilder::place_mesh(int n, const glm::dmat4& world) {
     placed.name =
         fmt::format("{}/{}/primitive {}", node_label(n), mesh.name.empty() ? fmt::format("mesh#{}", m) : mesh.name, k);
     placed.data = mirrored ? reversed(m, ki) : primitive(m, ki).data;
+    placed.node = n, placed.mesh = m, placed.primitive = ki;
     placed.world = world;
     placed.winding_flipped = mirrored;
     apply_material(m, ki, placed);

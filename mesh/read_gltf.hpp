@@ -28,6 +28,7 @@ namespace sightline {
 struct GltfMesh {
   std::string name;                      // "<node name or node#i>/<mesh name or mesh#j>/primitive k"
   std::shared_ptr<const MeshData> data;  // object space, triangles only; shared by instances alike in winding
+  int node = 0, mesh = 0, primitive = 0;  // indices into the file's nodes, meshes and the mesh's primitives
   glm::dmat4 world{1.0};                 // object to world: the node's world matrix
   bool winding_flipped = false;          // world has a negative determinant, so data's triangles are
                                          // reversed (a, c, b): counter-clockwise stays the front in world space

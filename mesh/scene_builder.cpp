@@ -6,6 +6,7 @@
 #include <sightline/error.hpp>
 #include "mesh/mesh_file.hpp"
 #include "mesh/mesh_report.hpp"
+#include "mesh/scene_faces_p.hpp"
 #include "mesh/scene_limits.hpp"
 #include "mesh/transform_check.hpp"
 
@@ -41,6 +42,7 @@ std::uint32_t append_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices,
     scene.triangles.push_back({t[0] + mesh.first_vertex, t[1] + mesh.first_vertex, t[2] + mesh.first_vertex});
     scene.triangle_mesh.push_back(mesh_index);
   }
+  append_face_ids(scene, triangles.size());
   scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
   scene.bounds.extend(mesh.bounds);
   scene.meshes.push_back(std::move(mesh));

@@ -1,5 +1,5 @@
 // Scenes as bytes: an explicit little-endian encoding, field by field, with a checksum, for
-// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 2:
+// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 3:
 //   magic "SLSCENE\x1a", u32 version, then the fields of Scene in declaration order (strings as u64
 //   length + bytes, vectors as u64 count + elements), then u64 checksum (ContentHasher) of every
 //   byte before it.
@@ -17,7 +17,7 @@ namespace sightline {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'S', 'C', 'E', 'N', 'E', 0x1a};
-constexpr std::uint32_t kVersion = 2;  // 2: cameras carry an optional calibrated K
+constexpr std::uint32_t kVersion = 3;  // 2: cameras carry an optional calibrated K; 3: file face ids, glTF sources
 
 class Writer {
  public:
@@ -33,6 +33,7 @@ class Writer {
   void u64(std::uint64_t v) {
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   }
+  void i32(std::int32_t v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void vec(const glm::dvec3& v) { f64(v.x), f64(v.y), f64(v.z); }
@@ -65,6 +66,7 @@ class Reader {
     for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
     return v;
   }
+  std::int32_t i32() { return std::bit_cast<std::int32_t>(u32()); }
   float f32() { return std::bit_cast<float>(u32()); }
   double f64() { return std::bit_cast<double>(u64()); }
   glm::dvec3 vec() {
@@ -178,6 +180,8 @@ std::vector<std::uint8_t> scene_to_bytes(const Scene& scene) {
   for (const Triangle& t : scene.triangles) w.u32(t[0]), w.u32(t[1]), w.u32(t[2]);
   w.u64(scene.triangle_mesh.size());
   for (const std::uint32_t m : scene.triangle_mesh) w.u32(m);
+  w.u64(scene.triangle_face.size());
+  for (const std::uint32_t f : scene.triangle_face) w.u32(f);
   w.u64(scene.meshes.size());
   for (const SceneMesh& m : scene.meshes) {
     w.str(m.name);
@@ -186,6 +190,7 @@ std::vector<std::uint8_t> scene_to_bytes(const Scene& scene) {
       for (int r = 0; r < 4; ++r) w.f64(m.transform[c][r]);
     w.f32(m.color.x), w.f32(m.color.y), w.f32(m.color.z), w.f32(m.opacity);
     w.u32(m.first_vertex), w.u32(m.vertex_count), w.u32(m.first_triangle), w.u32(m.triangle_count);
+    w.i32(m.gltf_node), w.i32(m.gltf_mesh), w.i32(m.gltf_primitive);
     write_bounds(w, m.bounds);
     write_report(w, m.report);
   }
@@ -228,7 +233,9 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
   for (Triangle& t : scene.triangles) t = {body.u32(), body.u32(), body.u32()};
   scene.triangle_mesh.resize(body.count(4, "triangle meshes"));
   for (std::uint32_t& m : scene.triangle_mesh) m = body.u32();
-  scene.meshes.resize(body.count(64, "meshes"));
+  scene.triangle_face.resize(body.count(4, "triangle faces"));
+  for (std::uint32_t& f : scene.triangle_face) f = body.u32();
+  scene.meshes.resize(body.count(76, "meshes"));
   for (SceneMesh& m : scene.meshes) {
     m.name = body.str();
     m.file = body.str();
@@ -236,6 +243,7 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
       for (int row = 0; row < 4; ++row) m.transform[c][row] = body.f64();
     m.color.x = body.f32(), m.color.y = body.f32(), m.color.z = body.f32(), m.opacity = body.f32();
     m.first_vertex = body.u32(), m.vertex_count = body.u32(), m.first_triangle = body.u32(), m.triangle_count = body.u32();
+    m.gltf_node = body.i32(), m.gltf_mesh = body.i32(), m.gltf_primitive = body.i32();
     m.bounds = read_bounds(body);
     m.report = read_report(body);
   }

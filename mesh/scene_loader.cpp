@@ -20,6 +20,7 @@
 #include "mesh/read_file_p.hpp"
 #include "mesh/transform_check.hpp"
 #include "mesh/read_gltf.hpp"
+#include "mesh/scene_faces_p.hpp"
 
 namespace sightline {
 namespace {
@@ -178,6 +179,7 @@ void append_mesh_data(Scene& scene, const MeshEntry& entry, const MeshData& data
     scene.triangle_mesh.push_back(mesh_index);
     for (const std::uint32_t v : t) mesh.bounds.extend(world[v]);
   }
+  append_face_ids(scene, local.size(), data.face_starts);
 
   // Report: file facts plus the analysis of the world-space triangles.
   mesh.report = analyze_mesh(world, local);
@@ -206,6 +208,8 @@ void append_gltf(Scene& scene, const MeshEntry& entry, const std::string& scene_
     if (!entry.color_given) part.color = m.color;
     if (!entry.opacity_given) part.opacity = m.opacity;
     append_mesh_data(scene, part, *m.data, scene_subject);
+    SceneMesh& placed = scene.meshes.back();
+    placed.gltf_node = m.node, placed.gltf_mesh = m.mesh, placed.gltf_primitive = m.primitive;
   }
   for (const std::string& note : gltf.notes) scene.notes.push_back(entry.file.string() + ": " + note);
   if (take_cameras) scene.cameras = gltf.cameras;

@@ -4,6 +4,7 @@
 
 #include <sightline/error.hpp>
 #include <sightline/scene.hpp>
+#include "mesh/scene_faces_p.hpp"
 
 namespace sightline {
 
@@ -31,6 +32,7 @@ void validate_scene(const Scene& scene) {
                   fmt::format("triangle {} belongs to mesh {} (the scene has {})", t, scene.triangle_mesh[t],
                               scene.meshes.size()));
   }
+  validate_face_ids(scene, subject);
   for (const SceneMesh& m : scene.meshes) {
     if (std::uint64_t{m.first_triangle} + m.triangle_count > scene.triangles.size() ||
         std::uint64_t{m.first_vertex} + m.vertex_count > scene.vertices.size())

@@ -141,6 +141,11 @@ void bind_mesh_info(py::module_& m) {
       .def_readonly("vertex_count", &SceneMesh::vertex_count, "Number of its vertices.")
       .def_readonly("first_triangle", &SceneMesh::first_triangle, "Primitive id of its first triangle.")
       .def_readonly("triangle_count", &SceneMesh::triangle_count, "Number of its triangles (ids first_triangle ...).")
+      .def_readonly("gltf_node", &SceneMesh::gltf_node, "From a glTF file: the node that places it (-1 otherwise).")
+      .def_readonly("gltf_mesh", &SceneMesh::gltf_mesh, "From a glTF file: its glTF mesh index (-1 otherwise).")
+      .def_readonly("gltf_primitive", &SceneMesh::gltf_primitive,
+                    "From a glTF file: the primitive of that mesh (-1 otherwise); its triangle k is primitive id "
+                    "first_triangle + k.")
       .def_property_readonly(
           "bounds", [](const SceneMesh& s) { return bounds_of(s.bounds); }, "(min, max) corners in world space.")
       .def_property_readonly(
@@ -216,6 +221,17 @@ void bind_scene_class(py::module_& m) {
             return view_of(s.triangle_mesh.data(), {static_cast<py::ssize_t>(s.triangle_mesh.size())}, self, false);
           },
           "The mesh index of each triangle, uint32 [M] (a read-only view).")
+      .def_property_readonly(
+          "triangle_face",
+          [](const Scene& s) {
+            py::array_t<std::uint32_t> faces(static_cast<py::ssize_t>(s.triangles.size()));
+            std::uint32_t* out = faces.mutable_data();
+            for (std::size_t t = 0; t < s.triangles.size(); ++t) out[t] = s.face_of(static_cast<std::uint32_t>(t));
+            return faces;
+          },
+          "The file face of each triangle, uint32 [M] (a new array): faces as the mesh files hold them, meshes in "
+          "order; a polygon of degree d is d - 2 consecutive triangles.")
+      .def_property_readonly("face_count", &Scene::face_count, "Faces in all the mesh files (polygons of any degree).")
       .def_property_readonly(
           "triangle_count", [](const Scene& s) { return s.triangles.size(); }, "Number of triangles (ids 0 .. M-1).")
       .def_property_readonly(

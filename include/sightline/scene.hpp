@@ -3,6 +3,10 @@
 // Primitive id = index into Scene::triangles: meshes in scene order, triangles in file order,
 // polygons fanned in order (v0 v1 v2, v0 v2 v3, ...). Every input face keeps its id, including
 // degenerate ones (they simply never win a pixel). kNoHit is never a valid id.
+//
+// File face id: the faces as the mesh files hold them, meshes in scene order and faces in file
+// order. A polygon of degree d is d - 2 consecutive triangles, so a face id names a run of
+// primitive ids (Scene::face_of, face_triangles); where every face is a triangle the two agree.
 #pragma once
 
 #include <array>
@@ -52,6 +56,10 @@ struct SceneMesh {
   float opacity = 1.0f;                     // 1 = opaque
   std::uint32_t first_vertex = 0, vertex_count = 0;
   std::uint32_t first_triangle = 0, triangle_count = 0;
+  // A mesh placed from a glTF file: the node, mesh and primitive it places (-1 otherwise).
+  // Triangle k of that primitive (index order; strips and fans as decoded, one triangle per
+  // gl_PrimitiveID) is primitive id first_triangle + k.
+  int gltf_node = -1, gltf_mesh = -1, gltf_primitive = -1;
   Bounds bounds;                            // world space
   MeshReport report;
 };
@@ -68,6 +76,9 @@ struct Scene {
   std::vector<glm::dvec3> vertices;              // world space
   std::vector<Triangle> triangles;               // index == primitive id
   std::vector<std::uint32_t> triangle_mesh;      // mesh index of each triangle
+  // The file face of each triangle, non-decreasing from 0 in steps of at most 1; empty when every
+  // face is a triangle (then a triangle's face id is its primitive id). Use face_of.
+  std::vector<std::uint32_t> triangle_face;
   std::vector<SceneMesh> meshes;
   std::vector<NamedCamera> cameras;              // in file order; the first is the default
   std::vector<std::string> notes;                // "<file>: <what was ignored or skipped>" (glTF input)
@@ -79,7 +90,16 @@ struct Scene {
   Camera camera(const std::string& name = "", std::optional<int> width = std::nullopt,
                 std::optional<int> height = std::nullopt) const;
   const SceneMesh& mesh_of(std::uint32_t primitive_id) const { return meshes[triangle_mesh[primitive_id]]; }
+  // The file face that triangle `primitive_id` comes from.
+  std::uint32_t face_of(std::uint32_t primitive_id) const {
+    return triangle_face.empty() ? primitive_id : triangle_face[primitive_id];
+  }
+  // Faces in all the mesh files (the triangle count when every face is a triangle).
+  std::size_t face_count() const { return triangle_face.empty() ? triangles.size() : std::size_t{triangle_face.back()} + 1; }
 };
+
+// The primitive ids [first, end) of file face `face` (< scene.face_count()).
+SL_API std::pair<std::uint32_t, std::uint32_t> face_triangles(const Scene& scene, std::uint32_t face);
 
 // Loads a scene: a scene JSON file, or a bare mesh file (.obj .off .ply .stl: one mesh, identity
 // transform). Scene JSON (paths relative to the scene file):

@@ -21,6 +21,7 @@ sightline_test_executable(mesh
     scene_arrays_test.cpp
     scene_bytes_test.cpp
     scene_camera_test.cpp
+    scene_faces_test.cpp
     scene_hash_test.cpp
     scene_loader_gltf_test.cpp
     scene_loader_test.cpp

@@ -2,6 +2,7 @@
 // cameras, notes), and a scene JSON entry naming one adds all its meshes under its transform.
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <tuple>
 
 #include <sightline/scene.hpp>
 #include "tests/support/gltf_builder.hpp"
@@ -60,6 +61,10 @@ TEST(SceneLoaderGltf, BareGlbIsAWholeSceneWithMaterialsCamerasAndNotes) {
   EXPECT_EQ(scene.meshes[0].first_triangle, 0u);
   EXPECT_EQ(scene.meshes[1].first_triangle, 2u);
   EXPECT_EQ(scene.triangle_count(), 4u);
+  // Where each came from in the file: (node, mesh, primitive), for renderers that write those.
+  EXPECT_EQ(std::tuple(scene.meshes[0].gltf_node, scene.meshes[0].gltf_mesh, scene.meshes[0].gltf_primitive), std::tuple(0, 0, 0));
+  EXPECT_EQ(std::tuple(scene.meshes[1].gltf_node, scene.meshes[1].gltf_mesh, scene.meshes[1].gltf_primitive), std::tuple(1, 0, 0));
+  EXPECT_TRUE(scene.triangle_face.empty());  // glTF faces are triangles: face id == primitive id
   EXPECT_EQ(scene.vertices[scene.meshes[1].first_vertex + 1], glm::dvec3(4, 0, 0));
   for (std::uint32_t id = 0; id < 4; ++id) EXPECT_GT(normal_of(scene, id).z, 0.0) << id;
   // The camera by name; the skipped line primitive as a note naming the file.
