@@ -39,6 +39,7 @@ FrameConvention convention_for(const FrameCheckArgs& args, int subpixel_bits, Ex
   c.near = args.near;
   c.far = args.far;
   c.no_hit_depth = args.no_hit_depth;
+  c.ids = *frame_ids_from_name(args.ids);
   c.id_offset = args.id_offset;
   if (args.no_hit_id) c.no_hit_id = *args.no_hit_id;
   c.subpixel_bits = subpixel_bits;
@@ -129,7 +130,12 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
   command.add_option("--depth-bits", args.depth_bits, "Stored depth resolution: 16, 24 or 32 bits fixed point (default: float)")
       ->check(CLI::Range(8, 32));
   command.add_option("--no-hit-depth", args.no_hit_depth, "A stored depth meaning no hit, besides inf, 0 (and 1 for window)");
-  command.add_option("--id-offset", args.id_offset, "The frame's id of triangle 0 (1 for renderers counting from 1)")
+  command.add_option("--ids", args.ids,
+                     "What the frame's ids count: triangle (the scene's primitive ids) or face (the mesh files' faces, "
+                     "before polygons are split into triangles)")
+      ->check(CLI::IsMember({"triangle", "face"}))
+      ->capture_default_str();
+  command.add_option("--id-offset", args.id_offset, "The frame's id of triangle (or face) 0 (1 for renderers counting from 1)")
       ->capture_default_str();
   command.add_option("--no-hit-id", args.no_hit_id, "The frame's id for no hit (default 4294967295)");
   command.add_option("--edge-px", args.edge_px, "Edge tolerance in pixels, in place of --subpixel-bits' snapping")

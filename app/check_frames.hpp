@@ -23,6 +23,7 @@ struct FrameCheckArgs {
   std::string depth_kind = "z";
   std::optional<double> depth_scale, near, far, no_hit_depth;
   std::optional<int> depth_bits;
+  std::string ids = "triangle";  // what the frame's ids count: triangle or face
   std::uint32_t id_offset = 0;
   std::optional<std::uint32_t> no_hit_id;
   double edge_px = 0.0;

@@ -34,6 +34,14 @@ std::optional<DepthKind> depth_kind_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+const char* frame_ids_name(FrameIds ids) { return ids == FrameIds::Faces ? "face" : "triangle"; }
+
+std::optional<FrameIds> frame_ids_from_name(const std::string& name) {
+  for (FrameIds ids : {FrameIds::Triangles, FrameIds::Faces})
+    if (name == frame_ids_name(ids)) return ids;
+  return std::nullopt;
+}
+
 ComparisonStats& ComparisonStats::operator+=(const ComparisonStats& o) {
   pixels += o.pixels;
   covered_reference += o.covered_reference;

@@ -19,6 +19,31 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Triangle `id` projected to pixel coordinates; false when a corner is not in front of the near plane.
+bool project_triangle(const Scene& scene, const ViewTransform& view, std::uint32_t id, glm::dvec2 (&p)[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const ClipPoint c = view.to_clip(scene.vertices[scene.triangles[id][k]]);
+    if (!(c.w >= view.near)) return false;
+    p[k] = {(c.x / c.w + 1.0) * 0.5 * view.width, (1.0 - c.y / c.w) * 0.5 * view.height};
+  }
+  return true;
+}
+
+// From pixel (x, y)'s centre to the nearest point of the projected triangle: 0 inside it, +inf
+// when the triangle is not wholly in front of the near plane.
+double distance_outside_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
+  glm::dvec2 p[3];
+  if (!project_triangle(scene, view, id, p)) return kInf;
+  const glm::dvec2 centre{x + 0.5, y + 0.5};
+  const auto side = [&](int k) {
+    const glm::dvec2 a = p[k], b = p[(k + 1) % 3];
+    return (b.x - a.x) * (centre.y - a.y) - (b.y - a.y) * (centre.x - a.x);
+  };
+  const double s0 = side(0), s1 = side(1), s2 = side(2);
+  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0.0;
+  return edge_distance_px(scene, view, x, y, id);
+}
+
 std::string describe(std::uint32_t id) { return id == kNoHit ? "background" : fmt::format("triangle {}", id); }
 
 struct Verdict {
@@ -41,13 +66,33 @@ class PixelJudge {
         depth_(convention, view_, subject) {
     classifier_.use_external_renderer(convention.edge_tolerance_px > 0.0 ? convention.edge_tolerance_px
                                                                           : Checker::snap_tolerance_px(convention.subpixel_bits));
+    if (convention.ids == FrameIds::Faces) classifier_.use_face_edges();
   }
 
   const ViewTransform& view() const { return view_; }
   const StoredDepth& depth() const { return depth_; }
 
+  // The frame's id without its offset: a triangle, or a file face (kNoHit: none).
   std::uint32_t scene_id(std::uint32_t stored) const {
     return stored == convention_.no_hit_id ? kNoHit : stored - convention_.id_offset;
+  }
+  // Triangle `id` as the frame counts surfaces.
+  std::uint32_t frame_key(std::uint32_t id) const {
+    return id == kNoHit || convention_.ids == FrameIds::Triangles ? id : in_.scene.face_of(id);
+  }
+  // The frame's surface at (x, y) as a primitive id. A face id names the face; its triangle here
+  // is the reference's when the reference shows that face, else the one under (or nearest to) the
+  // pixel centre. Scans the face's triangles: linear in a polygon's degree, for such pixels only.
+  std::uint32_t frame_triangle(int x, int y, std::uint32_t stored, std::uint32_t r) const {
+    const std::uint32_t id = scene_id(stored);
+    if (id == kNoHit || convention_.ids == FrameIds::Triangles) return id;
+    if (r != kNoHit && in_.scene.face_of(r) == id) return r;
+    const auto [first, end] = face_triangles(in_.scene, id);
+    std::uint32_t best = first;
+    double best_distance = kInf;
+    for (std::uint32_t t = first; t < end; ++t)
+      if (const double d = distance_outside_px(in_.scene, view_, x, y, t); d < best_distance) best = t, best_distance = d;
+    return best;
   }
 
   Verdict judge(int x, int y) const {
@@ -59,7 +104,7 @@ class PixelJudge {
     v.frame_depth = reading.hit ? reading.depth : kInf;
     v.tolerance = reading.tolerance;
     if (has_ids) {
-      v.frame_id = scene_id(frame_.id[i]);
+      v.frame_id = frame_triangle(x, y, frame_.id[i], r);
       if (v.frame_id != r) classify(x, y, r, v);
       if (has_depth && v.cls != PixelClass::Error && v.cls != PixelClass::Coverage) check_depth(x, y, reading, v);
       return v;
@@ -233,15 +278,16 @@ void validate(const ExternalFrameInputs& in, const ExternalFrame& frame, const F
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("{} depth values for {} pixels", frame.depth.size(), pixels));
   if (!frame.id.empty() && frame.id.size() != pixels)
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("{} ids for {} pixels", frame.id.size(), pixels));
-  const std::uint64_t triangles = in.scene.triangles.size();
+  const bool faces = convention.ids == FrameIds::Faces;
+  const std::uint64_t surfaces = faces ? in.scene.face_count() : in.scene.triangles.size();
   for (std::size_t i = 0; i < frame.id.size(); ++i) {
     const std::uint32_t id = frame.id[i];
     if (id == convention.no_hit_id) continue;
-    if (id < convention.id_offset || id - convention.id_offset >= triangles)
+    if (id < convention.id_offset || id - convention.id_offset >= surfaces)
       throw Error(ErrorKind::InvalidArgument, subject,
-                  fmt::format("pixel ({}, {}) holds id {}: the scene's triangles are ids {}..{} (id offset {})",
-                              i % frame.width, i / frame.width, id, convention.id_offset,
-                              convention.id_offset + triangles - 1, convention.id_offset));
+                  fmt::format("pixel ({}, {}) holds id {}: the scene's {} are ids {}..{} (id offset {})",
+                              i % frame.width, i / frame.width, id, faces ? "faces" : "triangles", convention.id_offset,
+                              convention.id_offset + surfaces - 1, convention.id_offset));
   }
 }
 
@@ -279,7 +325,7 @@ std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& fra
       const std::size_t at = static_cast<std::size_t>(fy) * frame.width + x, i = reference.index(x, y);
       const std::uint32_t r = reference.id[i];
       if (!frame.id.empty()) {
-        mismatches += judge.scene_id(frame.id[at]) != r;
+        mismatches += judge.scene_id(frame.id[at]) != judge.frame_key(r);
         continue;
       }
       const DepthReading d = judge.depth().read(frame.depth[at], x, fy);
@@ -292,13 +338,8 @@ std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& fra
 }  // namespace
 
 double edge_distance_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
-  if (id == kNoHit) return kInf;
   glm::dvec2 p[3];
-  for (int k = 0; k < 3; ++k) {
-    const ClipPoint c = view.to_clip(scene.vertices[scene.triangles[id][k]]);
-    if (!(c.w >= view.near)) return kInf;
-    p[k] = {(c.x / c.w + 1.0) * 0.5 * view.width, (1.0 - c.y / c.w) * 0.5 * view.height};
-  }
+  if (id == kNoHit || !project_triangle(scene, view, id, p)) return kInf;
   const glm::dvec2 centre{x + 0.5, y + 0.5};
   double best = kInf;
   for (int k = 0; k < 3; ++k) {

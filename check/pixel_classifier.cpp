@@ -53,9 +53,25 @@ void PixelClassifier::use_external_renderer(double snap_px) {
 bool PixelClassifier::near_an_edge(int x, int y, std::uint32_t id) const {
   const Triangle& t = scene_.triangles[id];
   const double tolerance = triangle_tolerance_px(id);
-  for (int e = 0; e < 3; ++e)
-    if (pixel_centre_near_segment(view_, x, y, scene_.vertices[t[e]], scene_.vertices[t[(e + 1) % 3]], tolerance))
-      return true;
+  for (int e = 0; e < 3; ++e) {
+    const std::uint32_t a = t[e], b = t[(e + 1) % 3];
+    if (face_edges_ && inside_its_face(id, a, b)) continue;
+    if (pixel_centre_near_segment(view_, x, y, scene_.vertices[a], scene_.vertices[b], tolerance)) return true;
+  }
+  return false;
+}
+
+// Whether another triangle of triangle `id`'s file face also has the edge (a, b): linear in the
+// polygon's degree.
+bool PixelClassifier::inside_its_face(std::uint32_t id, std::uint32_t a, std::uint32_t b) const {
+  if (scene_.triangle_face.empty()) return false;
+  const auto [first, end] = face_triangles(scene_, scene_.face_of(id));
+  for (std::uint32_t other = first; other < end; ++other) {
+    if (other == id) continue;
+    const Triangle& t = scene_.triangles[other];
+    const auto has = [&](std::uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; };
+    if (has(a) && has(b)) return true;
+  }
   return false;
 }
 

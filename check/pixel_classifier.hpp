@@ -58,6 +58,10 @@ class PixelClassifier {
   // origin) added to the ray caster's.
   void use_external_renderer(double snap_px);
 
+  // For frames whose ids are file faces: the edges a polygon's triangles share among themselves
+  // (the diagonals Sightline added) are no edges of the frame's surfaces.
+  void use_face_edges() { face_edges_ = true; }
+
   double snap_tolerance_px() const { return tolerance_.snap_px; }
   double triangle_tolerance_px(std::uint32_t id) const;
   bool near_an_edge(int x, int y, std::uint32_t id) const;
@@ -68,12 +72,14 @@ class PixelClassifier {
 
  private:
   bool on_clip_boundary(int x, int y, std::uint32_t id) const;
+  bool inside_its_face(std::uint32_t id, std::uint32_t a, std::uint32_t b) const;
 
   const Scene& scene_;
   ViewTransform view_;
   glm::dvec3 local_origin_;
   EdgeTolerance tolerance_;
   bool external_ = false;
+  bool face_edges_ = false;
   const char* renderer_ = "method";  // who drew the frame, in reasons
 };
 

@@ -52,10 +52,12 @@ struct FrameReport {
 
 py::object check_frame(const Renderer& renderer, const Camera& camera, py::handle depth, py::handle id,
                        const std::string& depth_kind, double depth_scale, std::optional<double> near, std::optional<double> far,
-                       int depth_bits, std::optional<double> no_hit_depth, std::uint32_t id_offset, std::uint32_t no_hit_id,
-                       int subpixel_bits, double edge_px, std::size_t max_listed) {
+                       int depth_bits, std::optional<double> no_hit_depth, const std::string& ids, std::uint32_t id_offset,
+                       std::uint32_t no_hit_id, int subpixel_bits, double edge_px, std::size_t max_listed) {
   const std::optional<DepthKind> kind = depth_kind_from_name(depth_kind);
   if (!kind) raise_invalid_argument("depth_kind", "must be 'z', 'distance', 'window' or 'reversed', got '" + depth_kind + "'");
+  const std::optional<FrameIds> id_kind = frame_ids_from_name(ids);
+  if (!id_kind) raise_invalid_argument("ids", "must be 'triangle' or 'face', got '" + ids + "'");
   ExternalFrame frame;
   frame.width = camera.width;
   frame.height = camera.height;
@@ -68,6 +70,7 @@ py::object check_frame(const Renderer& renderer, const Camera& camera, py::handl
   convention.far = far;
   convention.depth_bits = depth_bits;
   convention.no_hit_depth = no_hit_depth;
+  convention.ids = *id_kind;
   convention.id_offset = id_offset;
   convention.no_hit_id = no_hit_id;
   convention.subpixel_bits = subpixel_bits;
@@ -148,14 +151,15 @@ void bind_check_frame(py::module_& m) {
   renderer.def("check_frame", &check_frame, py::arg("camera"), py::arg("depth") = py::none(), py::arg("id") = py::none(),
                py::arg("depth_kind") = "z", py::kw_only(), py::arg("depth_scale") = 1.0, py::arg("near") = py::none(),
                py::arg("far") = py::none(), py::arg("depth_bits") = 0, py::arg("no_hit_depth") = py::none(),
-               py::arg("id_offset") = 0, py::arg("no_hit_id") = 0xFFFFFFFFu, py::arg("subpixel_bits") = 8,
+               py::arg("ids") = "triangle", py::arg("id_offset") = 0, py::arg("no_hit_id") = 0xFFFFFFFFu, py::arg("subpixel_bits") = 8,
                py::arg("edge_px") = 0.0, py::arg("max_listed") = 32,
                "Checks a frame made by another renderer from `camera` against the reference, pixel by pixel: `depth` "
                "and/or `id`, numpy [H, W] arrays (row 0 at the top). depth_kind: 'z' (linear along the optical axis, "
                "times depth_scale), 'distance' (along the pixel's ray), 'window' (OpenGL's [0, 1] buffer) or "
                "'reversed' (reversed-Z), the last two with the near and far they were made with; depth_bits: 16 or 24 "
                "for fixed-point depth (0: float); no_hit_depth: a stored depth meaning no hit besides inf and 0 (1 for "
-               "window); id_offset: the frame's id of triangle 0; no_hit_id: its id for no hit; subpixel_bits or "
+               "window); ids: what the ids count, 'triangle' (primitive ids) or 'face' (the mesh files' faces, "
+               "Scene.face_of); id_offset: the frame's id of triangle (or face) 0; no_hit_id: its id for no hit; subpixel_bits or "
                "edge_px: the edge tolerance. Returns a FrameReport.");
 }
 

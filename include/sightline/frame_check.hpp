@@ -2,7 +2,8 @@
 // the check says about each pixel (Checker::check_frame).
 //
 // A frame is a depth map, an id map, or both, row-major with row 0 at the top, of the camera's size.
-// Depth is stored in one of the DepthKinds; ids are the scene's triangle ids plus `id_offset`. The
+// Depth is stored in one of the DepthKinds; ids are the scene's triangle ids (or its file face ids,
+// FrameIds::Faces) plus `id_offset`. The
 // check turns the stored depth into linear view depth, with the interval of depths the stored
 // value stands for (its precision: the quantum of the format and the float32 arithmetic that made
 // it), and classifies every pixel against the ray-cast reference with exact predicates:
@@ -45,6 +46,20 @@ SL_API const char* depth_kind_name(DepthKind kind);
 // The inverse of depth_kind_name; nullopt for any other text.
 SL_API std::optional<DepthKind> depth_kind_from_name(const std::string& name);
 
+// What a frame's ids count.
+enum class FrameIds : std::uint8_t {
+  Triangles,  // the scene's primitive ids (sightline/scene.hpp)
+  // The mesh files' faces (Scene::face_of): for renderers that drew the polygons themselves. A
+  // face's triangle at a pixel is the reference's when it shows that face, else the one under (or
+  // nearest to) the pixel centre, so the diagonals Sightline adds inside a polygon are no edges.
+  Faces,
+};
+
+// "triangle", "face".
+SL_API const char* frame_ids_name(FrameIds ids);
+// The inverse of frame_ids_name; nullopt for any other text.
+SL_API std::optional<FrameIds> frame_ids_from_name(const std::string& name);
+
 // How a frame writes what it saw.
 struct FrameConvention {
   DepthKind depth_kind = DepthKind::Z;
@@ -57,7 +72,8 @@ struct FrameConvention {
   int depth_bits = 0;
   // A stored depth that means "no hit", besides +inf, 0 (Z, Distance), 1 (Window) and 0 (Reversed).
   std::optional<double> no_hit_depth;
-  std::uint32_t id_offset = 0;             // the frame's id of triangle 0 (1 for nvdiffrast)
+  FrameIds ids = FrameIds::Triangles;
+  std::uint32_t id_offset = 0;             // the frame's id of triangle (or face) 0 (1 for nvdiffrast)
   std::uint32_t no_hit_id = 0xFFFFFFFFu;   // the frame's id for "no hit"
   // Edge tolerance: the renderer's sub-pixel snapping (8 bits for OpenGL), or a distance in pixels
   // when edge_tolerance_px > 0.
@@ -92,7 +108,8 @@ SL_API const char* pixel_class_name(PixelClass c);
 struct FramePixel {
   int x = 0, y = 0;
   PixelClass cls = PixelClass::Error;
-  std::uint32_t frame_id = kNoHit, reference_id = kNoHit;  // scene ids (kNoHit: none, or depth only)
+  // Primitive ids (kNoHit: none, or depth only); for a face-id frame, its face's triangle there.
+  std::uint32_t frame_id = kNoHit, reference_id = kNoHit;
   double frame_depth = 0.0, reference_depth = 0.0;         // linear view depth (+inf: no hit)
   double depth_tolerance = 0.0;                            // the frame depth's precision there
   double edge_distance_px = 0.0;  // from the centre to the nearest edge of either triangle (+inf: none)

@@ -165,3 +165,48 @@ def test_the_command_checks_one_frame_per_camera_of_a_colmap_model(command, tmp_
     (tmp_path / "side.npy").unlink()
     missing = run(command, "check", DEFAULT_SCENE, "--camera", model, "--frames", tmp_path)
     assert missing.returncode == 1 and "no frame for camera 'side.jpg'" in missing.stderr
+
+
+def quad_grid_obj(start, side=6):
+    """Planar quads on a tilted plane, each written from corner `start` on: starts 0 and 1 split
+    every quad along opposite diagonals."""
+    lines = []
+    for j in range(side + 1):
+        for i in range(side + 1):
+            x, y = i + 0.2 * ((i * 7 + j * 3) % 5 - 2) * (0 < i < side), j + 0.1 * ((i * 2 + j * 5) % 7 - 3) * (0 < j < side)
+            lines.append(f"v {x} {y} {0.3 * x - 0.2 * y}")
+    at = lambda i, j: j * (side + 1) + i + 1  # noqa: E731
+    for j in range(side):
+        for i in range(side):
+            corners = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+            lines.append("f " + " ".join(str(corners[(start + k) % 4]) for k in range(4)))
+    return "\n".join(lines) + "\n"
+
+
+def test_face_id_frames_from_a_renderer_that_split_the_quads_its_own_way(tmp_path):
+    (tmp_path / "ours.obj").write_text(quad_grid_obj(0))
+    (tmp_path / "theirs.obj").write_text(quad_grid_obj(1))
+    ours = sightline.Renderer(sightline.Scene.load(tmp_path / "ours.obj"))
+    theirs = sightline.Renderer(sightline.Scene.load(tmp_path / "theirs.obj"))
+    assert ours.scene.face_count == 36 and ours.scene.triangle_count == 72
+    assert list(ours.scene.triangle_face[:4]) == [0, 0, 1, 1]
+    assert all(m.gltf_node == m.gltf_mesh == m.gltf_primitive == -1 for m in ours.scene.meshes)
+    camera = sightline.Camera.framing(ours.scene, 200, 150)
+    ids = np.array(theirs.render(camera, "zbuffer").id)
+    faces = np.where(ids == NO_HIT, NO_HIT, theirs.scene.triangle_face[np.minimum(ids, 71)]).astype(np.uint32)
+    good = ours.check_frame(camera, id=faces, ids="face")
+    assert good.counts["error"] == good.counts["coverage"] == 0
+    as_triangles = ours.check_frame(camera, id=faces)
+    assert as_triangles.counts["error"] > 0.9 * np.count_nonzero(ids != NO_HIT)
+    with pytest.raises(sightline.InvalidArgumentError, match="ids"):
+        ours.check_frame(camera, id=faces, ids="polygon")
+
+
+def test_the_command_reads_face_ids(command, tmp_path):
+    (tmp_path / "quads.obj").write_text(quad_grid_obj(0))
+    scene, size = tmp_path / "quads.obj", ("--width", 120, "--height", 90)
+    assert run(command, "render", scene, "--aov", tmp_path / "f.exr", *size).returncode == 0
+    assert run(command, "check", scene, "--frame", tmp_path / "f.exr", "--ids", "triangle", *size).returncode == 0
+    # The frame's ids are triangles 0..71; read as faces, those past face 35 name no face.
+    as_faces = run(command, "check", scene, "--frame", tmp_path / "f.exr", "--ids", "face", *size)
+    assert as_faces.returncode == 1 and "the scene's faces are ids 0..35" in as_faces.stderr, as_faces.stderr
