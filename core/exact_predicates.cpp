@@ -312,11 +312,64 @@ int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& 
   return sv == kUndecided ? kUndecided : sv * sa * sb;
 }
 
+// nearer_plane_in in double with a running error bound, for the common case of planes that are
+// clearly apart along the ray: kUndecided unless every sign it needs is beyond its bound.
+//   - the ray d = pixel_ray_direction = forward + right s + up t (u = 2^-53): s = (ndc_x -
+//     shift_x) / scale_x is within 8 u (2 + |shift_x|) / scale_x of its exact value (ndc_x in
+//     [-1, 1] carries two roundings, the difference and the quotient one each, the last relative
+//     to |s| <= |d|), t likewise, so each component of d is within e_d = 8 u ((2 + |shift_x|) /
+//     scale_x + (2 + |shift_y|) / scale_y) + 12 u |d|_1 of the exact pixel-centre ray with forward
+//     component 1 (the axes are orthonormal, so each component's permanent |forward_i| +
+//     |right_i s| + |up_i t| is at most 3 |d|);
+//   - the normal n = (p1 - p0) x (p2 - p0): component i within 5 u P_i, P_i the permanent
+//     |u_j v_k| + |u_k v_j| of the computed differences (each carries one rounding);
+//   - Dn = n . d within 8 u sum_i P_i |d_i| + e_d sum_i P_i (the dot's own rounding included);
+//     N = n . (p0 - eye) within 9 u sum_i P_i |w_i| (w = p0 - eye carries one rounding);
+//   - the value N_b Dn_a - N_a Dn_b within the first-order propagation of those, plus the
+//     rounding of its two products and difference; every bound doubled for the rounding of
+//     computing it.
+// Inputs whose magnitudes could under- or overflow those products are left to the intervals.
+int nearer_plane_in_double(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
+  constexpr double u = 0x1p-53;
+  if (view.distortion) return kUndecided;  // the exact predicates use the pinhole ray
+  const glm::dvec3 d = view.pixel_ray_direction(x, y);
+  const double ray_error = 8.0 * u * ((2.0 + std::abs(view.shift_x)) / view.scale_x + (2.0 + std::abs(view.shift_y)) / view.scale_y) +
+                           12.0 * u * (std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
+  struct Terms {
+    double dn, dn_error, n_eye, n_eye_error;
+  };
+  const auto terms = [&](const PlanePoints& p) {
+    const glm::dvec3 e0 = p[1] - p[0], e1 = p[2] - p[0], w = p[0] - view.eye;
+    const glm::dvec3 n = glm::cross(e0, e1);
+    const glm::dvec3 permanent{std::abs(e0.y * e1.z) + std::abs(e0.z * e1.y), std::abs(e0.z * e1.x) + std::abs(e0.x * e1.z),
+                               std::abs(e0.x * e1.y) + std::abs(e0.y * e1.x)};
+    const double sum = permanent.x + permanent.y + permanent.z;
+    const double along = permanent.x * std::abs(d.x) + permanent.y * std::abs(d.y) + permanent.z * std::abs(d.z);
+    const double weighted = permanent.x * std::abs(w.x) + permanent.y * std::abs(w.y) + permanent.z * std::abs(w.z);
+    return Terms{glm::dot(n, d), 2.0 * (8.0 * u * along + 1.01 * ray_error * sum), glm::dot(n, w), 2.0 * 9.0 * u * weighted};
+  };
+  const Terms ta = terms(a), tb = terms(b);
+  for (const Terms& t : {ta, tb}) {
+    const double big = std::max({t.dn_error, t.n_eye_error, std::abs(t.dn), std::abs(t.n_eye)});
+    if (!(big < 1e100) || !(t.dn_error > 1e-100) || !(t.n_eye_error > 1e-100)) return kUndecided;
+    if (!(std::abs(t.dn) > t.dn_error)) return kUndecided;  // the sign of Dn (or Dn = 0) is the intervals' to decide
+  }
+  const double p0 = tb.n_eye * ta.dn, p1 = ta.n_eye * tb.dn;
+  const double value = p0 - p1;
+  const double error = 2.0 * ((std::abs(tb.n_eye) + tb.n_eye_error) * ta.dn_error + std::abs(ta.dn) * tb.n_eye_error +
+                              (std::abs(ta.n_eye) + ta.n_eye_error) * tb.dn_error + std::abs(tb.dn) * ta.n_eye_error +
+                              4.0 * u * (std::abs(p0) + std::abs(p1)));
+  if (!(std::abs(value) > error)) return kUndecided;
+  const int sv = value > 0.0 ? 1 : -1, sa = ta.dn > 0.0 ? 1 : -1, sb = tb.dn > 0.0 ? 1 : -1;
+  return sv * sa * sb;
+}
+
 }  // namespace
 
 int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
                                  PredicateStats* stats) {
   if (stats) ++stats->calls;
+  if (const int filtered = nearer_plane_in_double(view, x, y, a, b); filtered != kUndecided) return filtered;
   {
     const UpwardRounding rounding;
     if (const int extended = nearer_plane_in<Extended>(view, x, y, a, b); extended != kUndecided) return extended;

@@ -127,7 +127,8 @@ bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const gl
 // point (the planes coincide there) or when the ray is parallel to either plane. The ray
 // direction is scaled by the positive W * H * scale_x * scale_y so that it is a polynomial in the
 // inputs; the comparison is then sign((N_b Dn_a - N_a Dn_b) Dn_a Dn_b) with N = n . (p - eye),
-// Dn = n . dir: extended-precision intervals first, then Mpzf (counted in stats->multiprecision).
+// Dn = n . dir: a double filter first, then extended-precision intervals, then Mpzf (counted in
+// stats->multiprecision).
 int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
                                  PredicateStats* stats = nullptr);
 

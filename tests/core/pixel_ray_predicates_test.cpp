@@ -177,5 +177,86 @@ TEST(PixelRayPredicates, NearSegmentMatchesRationalsAtAndAroundTheTolerance) {
   EXPECT_GT(far, 200);
 }
 
+
+// sign(t_b - t_a) along the exact centre ray; 0 when the ray is parallel to either plane.
+int oracle_nearer(const ViewTransform& v, int x, int y, const PlanePoints& a, const PlanePoints& b) {
+  const QV d = centre_ray(v, x, y), e = qv(v.eye);
+  const auto parameter = [&](const PlanePoints& p, Q& t) {
+    const QV n = cross(qv(p[1]) - qv(p[0]), qv(p[2]) - qv(p[0]));
+    const Q dn = dot(n, d);
+    if (dn == 0) return false;
+    t = dot(n, qv(p[0]) - e) / dn;
+    return true;
+  };
+  Q ta, tb;
+  if (!parameter(a, ta) || !parameter(b, tb)) return 0;
+  return sgn(Q(tb - ta));
+}
+
+TEST(PixelRayPredicates, NearerPlaneMatchesRationalsOnTiesNearTiesAndFarFromTheOrigin) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pixel(0, 15);
+  // A level-like camera far from the origin, calibrated off-centre, beside the dyadic ones.
+  Camera far_camera;
+  far_camera.eye = {1335.25, 212.5, -803.75};
+  far_camera.target = far_camera.eye + glm::dvec3{0.3, -0.1, 1.0};
+  far_camera.width = far_camera.height = 16;
+  far_camera.near = 0.5;
+  far_camera.far = 4000;
+  far_camera.pinhole = Pinhole{9.5, 8.25, 7.0, 9.0, PixelCenters::Integer};
+  int ties = 0, a_first = 0, b_first = 0;
+  const Camera cameras[] = {dyadic_camera(0.0), dyadic_camera(2.0), far_camera};
+  for (int which = 0; which < 3; ++which) {
+    const ViewTransform view = make_view_transform(cameras[which]);
+    const bool dyadic = which < 2;
+    for (int i = 0; i < 1500 * testing::test_scale(); ++i) {
+      const int x = pixel(rng), y = pixel(rng);
+      const glm::dvec3 d = view.pixel_ray_direction(x, y);
+      const auto around = [&](double t, double size) {
+        const glm::dvec3 c = view.eye + d * t;
+        return PlanePoints{c + size * glm::dvec3{unit(rng), unit(rng), unit(rng)}, c + size * glm::dvec3{unit(rng), unit(rng), unit(rng)},
+                           c + size * glm::dvec3{unit(rng), unit(rng), unit(rng)}};
+      };
+      PlanePoints a, b;
+      switch (i % 5) {
+        case 0:  // two small triangles near the ray at similar depths
+          a = around(3.0, 0.3), b = around(3.0 + 0.01 * unit(rng), 0.3);
+          break;
+        case 1:  // the same plane through other points of it
+          a = around(2.0, 1.0);
+          b = {a[1], a[2], a[0]};
+          if (i % 2) b = {a[0], a[0] + (a[1] - a[0]) * 0.5, a[0] + (a[2] - a[0]) * 0.25};
+          break;
+        case 2:  // both through one point of the (dyadic) centre ray: a tie at the centre
+          if (!dyadic) {
+            a = around(10.0, 1.0), b = around(10.0, 1.0);
+            break;
+          }
+          {
+            const glm::dvec3 p = on_centre_ray(view, x, y, 4.0);
+            a = {p, p + glm::dvec3{unit(rng), unit(rng), unit(rng)}, p + glm::dvec3{unit(rng), unit(rng), unit(rng)}};
+            b = {p, p + glm::dvec3{unit(rng), unit(rng), unit(rng)}, p + glm::dvec3{unit(rng), unit(rng), unit(rng)}};
+          }
+          break;
+        case 3: {  // ... then one vertex a few ulps off
+          a = around(4.0, 0.5);
+          b = {a[0], a[1], a[2]};
+          b[2].z = std::nextafter(std::nextafter(b[2].z, 1e9), 1e9);
+          break;
+        }
+        default:  // anywhere, large and small
+          a = around(1.0 + 5.0 * std::abs(unit(rng)), 3.0), b = around(1.0 + 5.0 * std::abs(unit(rng)), 0.01);
+      }
+      const int expected = oracle_nearer(view, x, y, a, b);
+      ASSERT_EQ(nearer_plane_along_pixel_ray(view, x, y, a, b), expected) << "case " << i;
+      (expected == 0 ? ties : expected > 0 ? a_first : b_first) += 1;
+    }
+  }
+  EXPECT_GT(ties, 300);
+  EXPECT_GT(a_first, 300);
+  EXPECT_GT(b_first, 300);
+}
+
 }  // namespace
 }  // namespace sightline
