@@ -12,6 +12,7 @@
 
 #include "core/clock.hpp"
 #include "core/exact_predicates.hpp"
+#include "core/pixel_ray_table.hpp"
 #include "core/shading.hpp"
 
 namespace sightline::check {
@@ -238,6 +239,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   };
   tbb::enumerable_thread_specific<BandResult> results;
   const int bands = (height + 3) / 4;
+  const PixelRayTable rays(view);
   tbb::parallel_for(0, bands, [&](int band) {
     BandResult& r = results.local();
     CoplanarMemo coplanar(scene);
@@ -275,9 +277,12 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       for (int k = 0; k < 16; ++k) {
         const int x = x0 + k % 4, y = band * 4 + k / 4;
         valid[k] = false;
+        directions[k] = view.forward, t_near[k] = t_far[k] = 0.0;  // masked lanes still pass through the packet
         if (x >= width || y >= height) continue;
         const std::size_t i = frame.index(x, y);
-        directions[k] = view.pixel_ray_direction(x, y);
+        // Only the rays traced below or decided need a direction (most of a frame is certain background).
+        if (frame.id[i] == kNoHit && !uncertain[i]) continue;
+        directions[k] = rays(x, y);
         if (frame.id[i] == kNoHit || uncertain[i]) continue;
         const double t = frame.depth[i], reach = reach_at(t);
         if (t - view.near <= reach || view.far - t <= reach) {

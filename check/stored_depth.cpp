@@ -42,7 +42,6 @@ DepthReading StoredDepth::read(double stored, int x, int y) const {
   if (std::isnan(stored))
     throw Error(ErrorKind::InvalidArgument, subject_, fmt::format("pixel ({}, {}) has a NaN depth", x, y));
   if (c.no_hit_depth && stored == *c.no_hit_depth) return {};
-  const double quantum = c.depth_bits > 0 ? std::ldexp(1.0, -c.depth_bits) : 0.0;
   switch (c.depth_kind) {
     case DepthKind::Z:
     case DepthKind::Distance: {
@@ -67,6 +66,7 @@ DepthReading StoredDepth::read(double stored, int x, int y) const {
                     fmt::format("pixel ({}, {}) has {} depth {}, outside [0, 1]", x, y, depth_kind_name(c.depth_kind), stored));
       if (reversed ? stored == 0.0 : stored == 1.0) return {};
       const double n = *c.near, f = *c.far;
+      const double quantum = c.depth_bits > 0 ? std::ldexp(1.0, -c.depth_bits) : 0.0;
       const double depth = reversed ? n * f / (n + stored * (f - n)) : n * f / (f - stored * (f - n));
       const double window_error = reversed ? quantum + 0x1p-21 * stored
                                            : (quantum > 0.0 ? quantum : 0x1p-23 * std::max(stored, 0x1p-10)) + 0x1p-22;

@@ -20,6 +20,7 @@ sightline_layer(core
     shading.cpp
     version.cpp
     view_transform.cpp
+    pixel_ray_table.cpp
   DEPS fmt::fmt TBB::tbb CGAL::CGAL)
 # Interval arithmetic changes the rounding mode: keep the compiler from moving arithmetic across it.
 set_source_files_properties(exact_predicates.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)

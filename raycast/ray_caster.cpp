@@ -13,6 +13,7 @@
 
 #include "core/invariant.hpp"
 #include "core/shading.hpp"
+#include "core/pixel_ray_table.hpp"
 #include "core/view_transform.hpp"
 #include "raycast/embree_device_p.hpp"
 
@@ -74,7 +75,7 @@ struct RayCaster::Impl {
   }
 
   template <int N, class RayHitN, class IntersectN>
-  void trace_tile(const ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
+  void trace_tile(const ViewTransform& view, const PixelRayTable& rays, int x0, int y0, TileShape shape, Frame& frame,
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
 
@@ -100,8 +101,8 @@ double RayCaster::build_ms() const { return impl_->build_ms; }
 glm::dvec3 RayCaster::local_origin() const { return impl_->local_origin; }
 
 template <int N, class RayHitN, class IntersectN>
-void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, TileShape shape, Frame& frame,
-                                 std::uint64_t& hits, IntersectN&& intersect_n) const {
+void RayCaster::Impl::trace_tile(const ViewTransform& view, const PixelRayTable& rays, int x0, int y0, TileShape shape,
+                                 Frame& frame, std::uint64_t& hits, IntersectN&& intersect_n) const {
   alignas(64) RayHitN packet;
   alignas(64) int valid[N];
   // Kept for the depth refinement: a distorted camera's direction costs a Newton solve.
@@ -110,8 +111,7 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, int x0, int y0, Tile
   for (int k = 0; k < N; ++k) {
     const int x = x0 + k % shape.width, y = y0 + k / shape.width;
     valid[k] = (x < frame.width && y < frame.height) ? -1 : 0;
-    const glm::dvec3 d = directions[k] =
-        view.pixel_ray_direction(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
+    const glm::dvec3 d = directions[k] = rays(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
     set_packet_lane(packet, k, origin, d, view.near, view.far);
   }
   intersect_n(valid, packet);
@@ -139,6 +139,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
 
   // Trace: tile rows in parallel; each pixel is written by the one task that owns its tile.
   const auto start = Clock::now();
+  const PixelRayTable rays(view);
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -149,22 +150,22 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
         const int x0 = tx * shape.width, y0 = ty * shape.height;
         switch (m.options.packet_size) {
           case 16:
-            m.trace_tile<16, RTCRayHit16>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit16& p) {
+            m.trace_tile<16, RTCRayHit16>(view, rays, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit16& p) {
               rtcIntersect16(valid, m.scene.scene, &context, &p);
             });
             break;
           case 8:
-            m.trace_tile<8, RTCRayHit8>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit8& p) {
+            m.trace_tile<8, RTCRayHit8>(view, rays, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit8& p) {
               rtcIntersect8(valid, m.scene.scene, &context, &p);
             });
             break;
           case 4:
-            m.trace_tile<4, RTCRayHit4>(view, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit4& p) {
+            m.trace_tile<4, RTCRayHit4>(view, rays, x0, y0, shape, frame, hits, [&](int* valid, RTCRayHit4& p) {
               rtcIntersect4(valid, m.scene.scene, &context, &p);
             });
             break;
           default:
-            m.trace_tile<1, RTCRayHit16>(view, x0, y0, shape, frame, hits, [&](int*, RTCRayHit16& p) {
+            m.trace_tile<1, RTCRayHit16>(view, rays, x0, y0, shape, frame, hits, [&](int*, RTCRayHit16& p) {
               RTCRayHit single{};
               single.ray = {p.ray.org_x[0], p.ray.org_y[0], p.ray.org_z[0], p.ray.tnear[0], p.ray.dir_x[0],
                             p.ray.dir_y[0], p.ray.dir_z[0], 0.0f, p.ray.tfar[0], 0xFFFFFFFFu, 0, 0};

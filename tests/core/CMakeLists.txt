@@ -5,6 +5,7 @@ sightline_test_executable(core
     cgroup_memory_test.cpp
     exact_orient_test.cpp
     pixel_ray_predicates_test.cpp
+    pixel_ray_table_test.cpp
     exact_predicates_test.cpp
     frame_test.cpp
     large_buffer_test.cpp
