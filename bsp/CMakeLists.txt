@@ -10,5 +10,6 @@ sightline_layer(bsp
     exact_coverage.cpp
     hull_support.cpp
     render_painter.cpp
+    screen_fragments.cpp
     traversal.cpp
   DEPS CGAL::CGAL fmt::fmt TBB::tbb)

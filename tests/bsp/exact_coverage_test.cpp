@@ -11,37 +11,19 @@
 #include "raster/render_zbuffer.hpp"
 #include "core/shading.hpp"
 #include "core/view_transform.hpp"
+#include "tests/bsp/screen_scene.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
 namespace sightline::bsp {
 namespace {
 
-// A 4 x 4 image with a 90 degree field of view looking down -Z from the origin.
-Camera small_camera() {
-  Camera c;
-  c.eye = {0, 0, 0};
-  c.target = {0, 0, -1};
-  c.fov_y_deg = 90.0;
-  c.width = c.height = 4;
-  c.near = 0.01;
-  c.far = 100.0;
-  return c;
-}
+using testing::screen_camera;
 
-// The world point at linear depth w that projects to pixel coordinates (sx, sy).
-glm::dvec3 at_pixel(double sx, double sy, double w) {
-  const ViewTransform view = make_view_transform(small_camera());
-  return {(2.0 * sx / view.width - 1.0) * w / view.scale_x, (1.0 - 2.0 * sy / view.height) * w / view.scale_y, -w};
-}
+Camera small_camera() { return screen_camera(); }
 
-// Appends the screen polygon (sx, sy) at depth w as a fan of triangles.
 void append_screen_polygon(Scene& scene, const std::vector<glm::dvec2>& screen, double w, glm::vec3 color, const std::string& name) {
-  std::vector<glm::dvec3> vertices;
-  std::vector<Triangle> triangles;
-  for (const glm::dvec2& p : screen) vertices.push_back(at_pixel(p.x, p.y, w));
-  for (std::uint32_t k = 1; k + 1 < screen.size(); ++k) triangles.push_back({0, k, k + 1});
-  append_mesh(scene, vertices, triangles, name, color);
+  testing::append_screen_polygon(scene, small_camera(), screen, w, color, name);
 }
 
 CoverageImage exact(const Scene& scene, const Camera& camera, PixelFilter filter = {}) {
