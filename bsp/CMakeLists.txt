@@ -12,4 +12,5 @@ sightline_layer(bsp
     render_painter.cpp
     screen_fragments.cpp
     traversal.cpp
+    visible_area.cpp
   DEPS CGAL::CGAL fmt::fmt TBB::tbb)
