@@ -7,4 +7,5 @@ sightline_test_executable(bsp
     hull_support_test.cpp
     render_painter_test.cpp
     traversal_test.cpp
+    visible_area_test.cpp
   DEPS CGAL::CGAL TBB::tbb)
