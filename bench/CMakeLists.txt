@@ -39,6 +39,10 @@ sightline_bench(bsp_bench bsp_bench.cpp)
 # aa_bench: exact area sampling per filter and every supersampling pattern, error beside speed.
 sightline_bench(aa_bench aa_bench.cpp)
 
+# visible_area_bench: exact visible area per triangle at 640x480 on a 100k scan, beside exact coverage.
+sightline_bench(visible_area_bench visible_area_bench.cpp)
+target_link_libraries(visible_area_bench PRIVATE nlohmann_json::nlohmann_json)
+
 # resolve_bench: the colour resolve against the write floor, and frames with and without colour.
 sightline_bench(resolve_bench resolve_bench.cpp)
 target_link_libraries(resolve_bench PRIVATE TBB::tbb)
