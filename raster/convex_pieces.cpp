@@ -33,6 +33,27 @@ ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool
   return out;
 }
 
+// How a convex polygon meets a piece, from the piece's vertices alone: wholly outside one edge,
+// strictly inside every edge, or anything else. The first two are what peeling would find (its
+// clips keep every vertex of a covered piece as it is, and reach an empty part at the edge that
+// misses the piece), decided without copying the piece through 2 m clips.
+enum class Overlap { Missed, Covered, Crossed };
+
+Overlap classify_piece(const ConvexPiece& piece, const glm::dvec2* polygon, std::size_t m) {
+  bool covered = true;
+  for (std::size_t i = 0; i < m; ++i) {
+    const glm::dvec2 a = polygon[i], d = polygon[(i + 1) % m] - a;
+    std::uint32_t outside = 0;
+    for (std::uint32_t k = 0; k < piece.n; ++k) {
+      const double distance = d.x * (piece.v[k].y - a.y) - d.y * (piece.v[k].x - a.x);  // clip_to_edge's, left side
+      outside += distance < 0.0;
+      covered &= distance > 0.0;
+    }
+    if (outside == piece.n) return Overlap::Missed;
+  }
+  return covered ? Overlap::Covered : Overlap::Crossed;
+}
+
 }  // namespace
 
 double ConvexPiece::area() const { return polygon_area(v.data(), n); }
@@ -56,12 +77,15 @@ ConvexPiece intersect_convex(const ConvexPiece& piece, const glm::dvec2* polygon
 
 ConvexPiece subtract_convex(const ConvexPiece& piece, const glm::dvec2* polygon, std::size_t m, double min_area,
                             std::vector<ConvexPiece>& out) {
-  // A piece the polygon misses stays whole (peeling would cut it up for nothing).
-  if (const ConvexPiece overlap = intersect_convex(piece, polygon, m); overlap.n == 0 || !(overlap.area() > min_area)) {
-    out.push_back(piece);
-    return {};
+  // Peel off the part outside each edge in turn; what is left inside every edge is the
+  // intersection. Its clips are the very ones intersect_convex would make, so it is computed once
+  // here rather than first tested and then peeled (a third of the clipping).
+  switch (classify_piece(piece, polygon, m)) {
+    case Overlap::Missed: out.push_back(piece); return {};
+    case Overlap::Covered: if (piece.area() > min_area) return piece; break;
+    case Overlap::Crossed: break;
   }
-  // Peel off the part outside each edge in turn; what is left inside every edge is the intersection.
+  const std::size_t kept = out.size();
   ConvexPiece inside = piece;
   for (std::size_t i = 0; i < m && inside.n >= 3; ++i) {
     const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % m];
@@ -69,7 +93,12 @@ ConvexPiece subtract_convex(const ConvexPiece& piece, const glm::dvec2* polygon,
     if (outside.n >= 3 && outside.area() > min_area) out.push_back(outside);
     inside = clip_to_edge(inside, a, b, true);
   }
-  if (inside.n < 3) inside.n = 0;
+  // A piece the polygon misses stays whole (peeling would cut it up for nothing).
+  if (inside.n < 3 || !(inside.area() > min_area)) {
+    out.resize(kept);
+    out.push_back(piece);
+    return {};
+  }
   return inside;
 }
 

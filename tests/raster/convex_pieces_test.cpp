@@ -79,5 +79,46 @@ TEST(ConvexPieces, FanOfManyTrianglesAroundOneVertexKeepsPiecesSmall) {
   EXPECT_TRUE(pieces.empty());
 }
 
+TEST(ConvexPieces, SubtractReturnsExactlyTheIntersectionOnRandomPiecesAndTriangles) {
+  // The covered and missed shortcuts must give what the clips give: the visible part is
+  // intersect_convex's, vertex for vertex, and a missed piece comes back whole.
+  std::mt19937 rng(33);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  int covered = 0, missed = 0, crossed = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    // A piece: the unit square cut by a random triangle (its first peeled part), or the square.
+    const ConvexPiece square = square_piece(0.0, 0.0, 1.0);
+    std::vector<glm::dvec2> cut{{u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}};
+    if (polygon_area(cut.data(), 3) < 0.0) std::swap(cut[1], cut[2]);
+    std::vector<ConvexPiece> parts;
+    subtract_convex(square, cut.data(), 3, 1e-15, parts);
+    const ConvexPiece piece = trial % 3 == 0 || parts.empty() ? square : parts.front();
+    // A triangle of any size: small ones miss or cross, large ones cover.
+    const double scale = std::pow(10.0, 2.0 * (u(rng) - 0.5));
+    const glm::dvec2 c{u(rng), u(rng)};
+    std::vector<glm::dvec2> tri{c + scale * glm::dvec2(u(rng), u(rng)), c + scale * glm::dvec2(u(rng), u(rng)),
+                                c + scale * glm::dvec2(u(rng), u(rng))};
+    if (polygon_area(tri.data(), 3) < 0.0) std::swap(tri[1], tri[2]);
+    if (!(polygon_area(tri.data(), 3) > 0.0)) continue;
+    std::vector<ConvexPiece> rest;
+    const ConvexPiece visible = subtract_convex(piece, tri.data(), 3, 1e-15, rest);
+    const ConvexPiece expected = intersect_convex(piece, tri.data(), 3);
+    if (expected.n == 0 || !(expected.area() > 1e-15)) {
+      ++missed;
+      EXPECT_EQ(visible.n, 0u);
+      ASSERT_EQ(rest.size(), 1u);
+      EXPECT_EQ(rest[0].n, piece.n);
+      for (std::uint32_t k = 0; k < piece.n; ++k) EXPECT_EQ(rest[0].v[k], piece.v[k]);
+      continue;
+    }
+    rest.empty() ? ++covered : ++crossed;
+    ASSERT_EQ(visible.n, expected.n) << trial;
+    for (std::uint32_t k = 0; k < visible.n; ++k) EXPECT_EQ(visible.v[k], expected.v[k]) << trial;
+  }
+  EXPECT_GT(covered, 50);
+  EXPECT_GT(missed, 50);
+  EXPECT_GT(crossed, 50);
+}
+
 }  // namespace
 }  // namespace sightline::raster
