@@ -40,7 +40,11 @@
 // B is a bound for the whole view, returned as error_bound_px2. Consequences: every triangle with
 // A_t > B is listed (the threshold is 0: every computed area > 0 is reported); a listed triangle
 // with Â_t > B (1 + 4u) is truly visible; ones listed with Â_t <= B may be rounding ghosts.
-// Typical B: 1e-12 .. 1e-9 px^2 on small test scenes (see tests/bsp/visible_area_test.cpp).
+// B sums the edges of the whole view, so it is loose for any one triangle (whose error comes from
+// its own visible boundary only, about d_f times its length: ~1e-11 px^2), but it holds for every
+// triangle, listed or not. Measured B: 2e-10 .. 9e-10 px^2 on 40 x 30 views of small soups, 1e-6
+// with the near plane at 0.05 inside one, 4.4e-6 px^2 on a 100k-triangle scan at 640 x 480 (the
+// 32 u (M_f + W + H) term dominates; tests/bsp/visible_area_test.cpp, bench/visible_area_bench.cpp).
 //
 // Solid angle: each part's exact solid angle as seen from the eye (the Van Oosterom-Strackee
 // formula on the fan of the part's vertices mapped onto the view plane at depth 1), summed
