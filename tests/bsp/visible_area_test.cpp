@@ -7,15 +7,20 @@
 #include <gtest/gtest.h>
 #include <limits>
 #include <map>
+#include <set>
 #include <tbb/global_control.h>
 
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
 #include "bsp/visible_area.hpp"
+#include "check/check_views.hpp"
+#include "mesh/camera_fit.hpp"
 #include "mesh/generated_scenes.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/bsp/screen_scene.hpp"
 #include "tests/support/random_scenes.hpp"
+#include "tests/support/shared_meshes.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace sightline::bsp {
 namespace {
@@ -159,6 +164,42 @@ TEST(VisibleArea, FindsEverySubPixelTriangleBetweenPixelCentres) {
   for (const std::uint32_t id : frame.id) EXPECT_LT(id, 2u);
 }
 
+TEST(VisibleArea, FanOfNeedlesFindsEveryNeedleWithItsArea) {
+  // 360 needles meeting off a pixel centre, 12 pixels long and a fifth of a pixel wide at the
+  // rim, in front of a wall: each one's visible area is its shoelace area.
+  const Camera camera = screen_camera(32, 32);
+  Scene scene;
+  append_wall(scene, camera, 5.0);
+  const glm::dvec2 centre{16.3, 15.8};
+  constexpr int n = 360;
+  std::vector<double> expected;
+  for (int i = 0; i < n; ++i) {
+    const double a0 = 2.0 * 3.141592653589793 * i / n, a1 = 2.0 * 3.141592653589793 * (i + 1) / n;
+    const std::vector<glm::dvec2> needle = {centre, centre + 12.0 * glm::dvec2(std::cos(a0), std::sin(a0)),
+                                            centre + 12.0 * glm::dvec2(std::cos(a1), std::sin(a1))};
+    append_screen_polygon(scene, camera, needle, 2.0, kGrey, "needle");
+    expected.push_back(shoelace({needle[0], needle[1], needle[2]}));
+  }
+  const VisibleAreas v = visible(scene, camera);
+  const std::map<std::uint32_t, double> area = by_id(v);
+  double fan = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto id = static_cast<std::uint32_t>(i + 2);
+    ASSERT_TRUE(area.count(id)) << "needle " << i;
+    EXPECT_NEAR(area.at(id), expected[static_cast<std::size_t>(i)], v.error_bound_px2 + 1e-12) << i;
+    fan += area.at(id);
+  }
+  EXPECT_NEAR(area.at(0) + area.at(1) + fan, camera.width * camera.height, v.error_bound_px2 + 1e-10);
+  // Sampling at pixel centres finds only some of them.
+  raster::ZBufferOptions options;
+  options.cull = CullMode::Off;
+  const Frame frame = raster::render_zbuffer(scene, camera, options);
+  std::set<std::uint32_t> seen(frame.id.begin(), frame.id.end());
+  seen.erase(0), seen.erase(1);
+  EXPECT_LT(seen.size(), static_cast<std::size_t>(n));
+  std::printf("pixel centres see %zu of %d needles\n", seen.size(), n);
+}
+
 TEST(VisibleArea, TotalEqualsExactCoverageAndFullImageOnRandomSoups) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Scene scene = testing::random_soup(seed, 40);
@@ -227,11 +268,50 @@ TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
   }
 }
 
+// Real meshes from several views (the manifest's and three around the bounds), back faces culled:
+// every triangle the 16 x 16 sampler sees is in the exact set, and the areas agree within the
+// sampler's resolution. A triangle's visible boundary is its own edges plus the occluding ones
+// across it, which the projected perimeter does not count, so the per-triangle check allows a
+// few exceptions and the sum is checked against the summed perimeters. Skipped without the corpus.
+TEST(VisibleArea, AgreesWithTheDenseSamplerOnSharedMeshes) {
+  SL_REQUIRE_SHARED_MESHES();
+  constexpr int k = 16;
+  for (const testing::SharedMeshView& view : testing::shared_mesh_views(testing::shared_meshes_dir())) {
+    if (view.file != "objects/spot.ply" && view.file != "objects/fandisk.ply") continue;
+    const Scene scene = load_scene(testing::shared_meshes_dir() / view.file);
+    const Tree tree = build_tree(scene, {});
+    std::vector<Camera> cameras = check::sphere_views(scene.bounds, 3, 80, 60);
+    cameras.push_back(resolve_camera(view.spec, scene.bounds, view.file, 80, 60));
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      const std::string name = view.file + " camera " + std::to_string(c);
+      const VisibleAreas v = compute_visible_areas(scene, tree, cameras[c], {CullMode::Auto});
+      const std::map<std::uint32_t, double> exact = by_id(v), sampled = sampled_areas(scene, cameras[c], CullMode::Auto, k);
+      std::size_t over = 0;
+      double difference = 0.0, allowed = 0.0;
+      for (const auto& [id, area] : sampled) {
+        ASSERT_TRUE(exact.count(id)) << name << ": sampled triangle " << id << " missing from the exact set";
+        const double tolerance = std::sqrt(2.0) * perimeter(project(scene, cameras[c], id)) / k + 2.0 / (k * k);
+        over += std::abs(exact.at(id) - area) > tolerance;
+        difference += std::abs(exact.at(id) - area);
+        allowed += tolerance;
+      }
+      std::printf("%s: %zu sampled, %zu exact, %zu over the perimeter tolerance, sum |diff| %.3f of %.3f px^2\n", name.c_str(),
+                  sampled.size(), exact.size(), over, difference, allowed);
+      EXPECT_LE(over, sampled.size() / 50 + 1) << name;
+      EXPECT_LE(difference, allowed) << name;
+      EXPECT_GE(exact.size(), sampled.size()) << name;
+    }
+  }
+}
+
 TEST(VisibleArea, SameResultAtOneAndTwoThreads) {
   const Scene scene = make_soup_scene(400, 3);
   const Camera camera = generated_scene_camera(160, 120);
   const Tree tree = build_tree(scene, {});
-  const VisibleAreas two = compute_visible_areas(scene, tree, camera, {});
+  const VisibleAreas two = [&] {
+    tbb::global_control two_threads(tbb::global_control::max_allowed_parallelism, 2);
+    return compute_visible_areas(scene, tree, camera, {});
+  }();
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const VisibleAreas one = compute_visible_areas(scene, tree, camera, {});
   ASSERT_EQ(one.triangles.size(), two.triangles.size());
