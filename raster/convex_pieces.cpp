@@ -12,9 +12,10 @@ namespace {
 // Vertices closer than this (pixel units, per axis) are one: far below any area that matters.
 constexpr double kSameVertex = 1e-14;
 
-// The part of `in` on the left of the directed line a -> b (left = true) or on its right.
-ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool left) {
-  ConvexPiece out;
+// The part of `in` on the left of the directed line a -> b (left = true) or on its right, into
+// `out` (not `in`): written in place, as a piece is 776 bytes and clearing one costs more than
+// clipping its few vertices.
+void clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool left, ConvexPiece& out) {
   SL_CHECK(in.n < kMaxPieceVertices);  // room for one more vertex (a convex polygon gains at most one)
   const glm::dvec2 d = b - a;
   const double sign = left ? 1.0 : -1.0;
@@ -30,6 +31,11 @@ ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool
     out.v[kept++] = out.v[i];
   }
   out.n = kept;
+}
+
+ConvexPiece clip_to_edge(const ConvexPiece& in, glm::dvec2 a, glm::dvec2 b, bool left) {
+  ConvexPiece out;
+  clip_to_edge(in, a, b, left, out);
   return out;
 }
 
@@ -77,29 +83,34 @@ ConvexPiece intersect_convex(const ConvexPiece& piece, const glm::dvec2* polygon
 
 ConvexPiece subtract_convex(const ConvexPiece& piece, const glm::dvec2* polygon, std::size_t m, double min_area,
                             std::vector<ConvexPiece>& out) {
-  // Peel off the part outside each edge in turn; what is left inside every edge is the
-  // intersection. Its clips are the very ones intersect_convex would make, so it is computed once
-  // here rather than first tested and then peeled (a third of the clipping).
-  switch (classify_piece(piece, polygon, m)) {
+  switch (classify_piece(piece, polygon, m)) {  // decided from the vertices alone
     case Overlap::Missed: out.push_back(piece); return {};
     case Overlap::Covered: if (piece.area() > min_area) return piece; break;
     case Overlap::Crossed: break;
   }
+  // Peel off the part outside each edge in turn; what is left inside every edge is the
+  // intersection (the very clips intersect_convex makes, so it is not computed twice). The part
+  // inside goes back and forth between two buffers kept per thread.
+  thread_local ConvexPiece buffers[3];
+  ConvexPiece& outside = buffers[2];
+  const ConvexPiece* inside = &piece;
+  ConvexPiece* next = &buffers[0];
   const std::size_t kept = out.size();
-  ConvexPiece inside = piece;
-  for (std::size_t i = 0; i < m && inside.n >= 3; ++i) {
+  for (std::size_t i = 0; i < m && inside->n >= 3; ++i) {
     const glm::dvec2 a = polygon[i], b = polygon[(i + 1) % m];
-    const ConvexPiece outside = clip_to_edge(inside, a, b, false);
+    clip_to_edge(*inside, a, b, false, outside);
     if (outside.n >= 3 && outside.area() > min_area) out.push_back(outside);
-    inside = clip_to_edge(inside, a, b, true);
+    clip_to_edge(*inside, a, b, true, *next);
+    inside = next;
+    next = next == &buffers[0] ? &buffers[1] : &buffers[0];
   }
   // A piece the polygon misses stays whole (peeling would cut it up for nothing).
-  if (inside.n < 3 || !(inside.area() > min_area)) {
+  if (inside->n < 3 || !(inside->area() > min_area)) {
     out.resize(kept);
     out.push_back(piece);
     return {};
   }
-  return inside;
+  return *inside;
 }
 
 }  // namespace sightline::raster
