@@ -1,4 +1,4 @@
-// The BSP fragments of one view on the screen, front to back, and the rows bands that split the
+// The BSP fragments of one view on the screen, front to back, and the bands of rows that split the
 // work of the exact area methods (bsp/exact_coverage.hpp, bsp/visible_area.hpp) over threads.
 //
 // Every fragment the traversal visits (bsp/traversal.hpp) that back-face culling keeps is clipped

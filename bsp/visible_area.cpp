@@ -1,5 +1,6 @@
 #include "bsp/visible_area.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tbb/parallel_for.h>

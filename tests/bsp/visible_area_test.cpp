@@ -157,6 +157,12 @@ TEST(VisibleArea, FindsEverySubPixelTriangleBetweenPixelCentres) {
   }
   EXPECT_NEAR(area.at(0) + area.at(1), camera.width * camera.height - specks, v.error_bound_px2 + 1e-10);
   EXPECT_NEAR(v.covered_px2, camera.width * camera.height, v.error_bound_px2 + 1e-10);
+  // The solid angles add up to the image's: 4 asin(sin a sin b) for a pyramid of half-angles a, b.
+  double solid = 0.0;
+  for (const VisibleTriangle& t : v.triangles) solid += t.solid_angle_sr;
+  const ViewTransform view = make_view_transform(camera);
+  const double a = std::atan(1.0 / view.scale_x), b = std::atan(1.0 / view.scale_y);
+  EXPECT_NEAR(solid, 4.0 * std::asin(std::sin(a) * std::sin(b)), 1e-12);
   // The sampled method misses every speck.
   raster::ZBufferOptions options;
   options.cull = CullMode::Off;
