@@ -10,5 +10,7 @@ sightline_layer(bsp
     exact_coverage.cpp
     hull_support.cpp
     render_painter.cpp
+    screen_fragments.cpp
     traversal.cpp
+    visible_area.cpp
   DEPS CGAL::CGAL fmt::fmt TBB::tbb)
