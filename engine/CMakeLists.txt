@@ -9,4 +9,5 @@ sightline_layer(engine
     renderer.cpp
     stats.cpp
     visibility.cpp
+    exact_visibility.cpp
   DEPS fmt::fmt TBB::tbb)

@@ -77,6 +77,8 @@ Renderer::Renderer(std::shared_ptr<const Scene> scene, const RendererOptions& op
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
+
+const RendererState& engine::state_of(const Renderer& renderer) { return *renderer.state_; }
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const Scene& Renderer::scene() const { return *state_->scene; }

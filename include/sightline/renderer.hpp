@@ -29,8 +29,11 @@
 
 namespace sightline {
 
+class Renderer;
+
 namespace engine {
 struct RendererState;  // what a Renderer keeps between calls (private to the library)
+const RendererState& state_of(const Renderer& renderer);  // for the library's own layers
 }
 
 struct RendererOptions {
@@ -133,6 +136,7 @@ class SL_API Renderer {
 
  private:
   friend class Checker;  // the check's reference is this renderer's ray caster
+  friend const engine::RendererState& engine::state_of(const Renderer& renderer);
   std::unique_ptr<engine::RendererState> state_;
 };
 

@@ -484,6 +484,8 @@ class Renderer:
         *,
         per_view: Literal[False] = False,
         progress: _Progress | None = None,
+        mode: Literal["sampled", "exact"] = "sampled",
+        solid_angle: bool = False,
         **options: Any,
     ) -> npt.NDArray[np.uint32]: ...
     @overload
@@ -494,6 +496,20 @@ class Renderer:
         *,
         per_view: Literal[True],
         progress: _Progress | None = None,
+        mode: Literal["sampled"] = "sampled",
+        solid_angle: Literal[False] = False,
         **options: Any,
     ) -> tuple[npt.NDArray[np.uint32], list[npt.NDArray[np.uint32]]]: ...
+    @overload
+    def visible_faces(
+        self,
+        cameras: Camera | Sequence[Camera],
+        method: _MethodName = "zbuffer",
+        *,
+        per_view: Literal[True],
+        progress: _Progress | None = None,
+        mode: Literal["exact"],
+        solid_angle: bool = False,
+        **options: Any,
+    ) -> dict[str, Any]: ...
     def cast_rays(self, rays: _ArrayLike) -> dict[str, npt.NDArray[Any]]: ...

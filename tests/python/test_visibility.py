@@ -61,6 +61,29 @@ def test_visible_faces_releases_the_gil(default_scene, default_renderer):
     assert runs_without_gil(lasting(visible_faces_of))
 
 
+def test_exact_mode_finds_every_sampled_triangle_with_its_area(default_scene, default_renderer):
+    cameras = orbit(default_scene, 3, 96, 72)
+    sampled, sets = default_renderer.visible_faces(cameras, per_view=True)
+    counts = default_renderer.visible_faces(cameras, mode="exact")
+    assert counts.dtype == np.uint32 and np.all(counts >= sampled) and counts.sum() > sampled.sum()
+    exact = default_renderer.visible_faces(cameras, mode="exact", per_view=True, solid_angle=True, threads=1)
+    np.testing.assert_array_equal(exact["counts"], counts)
+    for v, seen in enumerate(sets):
+        ids, areas, solid = exact["ids"][v], exact["area_px2"][v], exact["solid_angle_sr"][v]
+        assert np.all(np.isin(seen, ids)) and ids.shape == areas.shape == solid.shape
+        assert np.all(areas > 0) and areas.sum() <= 96 * 72 * (1 + 1e-12) + exact["error_bound_px2"][v]
+    summed = np.zeros(default_scene.triangle_count)
+    for ids, areas in zip(exact["ids"], exact["area_px2"]):
+        summed[ids] += areas
+    np.testing.assert_allclose(exact["area_sum_px2"], summed, rtol=1e-12)
+    never = exact["counts"] == 0
+    assert np.all(exact["area_max_view"][never] == sightline.NO_HIT) and np.all(exact["area_max_view"][~never] < 3)
+    with pytest.raises(sightline.InvalidArgumentError, match="mode"):
+        default_renderer.visible_faces(cameras, mode="analytic")
+    with pytest.raises(sightline.InvalidArgumentError, match="solid_angle"):
+        default_renderer.visible_faces(cameras, solid_angle=True)
+
+
 def test_cast_rays_has_open3ds_shape_and_sentinels():
     # The unit square in z = 0 as two triangles: 0 = (0,0) (1,0) (1,1), 1 = (0,0) (1,1) (0,1).
     square = sightline.Scene.from_arrays([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2], [0, 2, 3]])
