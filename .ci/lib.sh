@@ -13,6 +13,7 @@ PACKAGES=(cmake ninja-build g++ pkg-config ccache
   libosmesa6-dev clang libclang-rt-14-dev libfftw3-dev libtinygltf-dev gltfpack
   gnuplot-nox pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
   libopenmpi-dev openmpi-bin
+  python3-dask python3-distributed  # examples/python/dask_survey.py and its test
   python3-opencv colmap)  # test oracles only: OpenCV's projection, COLMAP's model_converter
 
 as_root() {
