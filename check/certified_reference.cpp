@@ -216,6 +216,11 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       const double scale = focal_px * kFloatRelative * (extent + eye_offset), extra = focal_px * kFloatRelative + 1e-7;
       const double widest = scale / std::max(nearest, view.near) + extra;
       if (hi_x < -widest || lo_x > width + widest || hi_y < -widest || lo_y > height + widest) continue;  // off the image
+      // Every edge lies in the box, so no centre is within reach of one unless a centre column and
+      // a centre row (i + 0.5) cross the box grown by the reach: most small triangles fall between.
+      if (std::ceil(lo_x - widest - 0.5) > std::floor(hi_x + widest - 0.5) ||
+          std::ceil(lo_y - widest - 0.5) > std::floor(hi_y + widest - 0.5))
+        continue;
       for (int k = 0; k < polygon.size; ++k)
         sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, width, height, [&](int x, int y) {
           pairs.push_back({static_cast<std::uint32_t>(frame.index(x, y)), static_cast<std::uint32_t>(id)});
