@@ -3,14 +3,22 @@
 // and without the solid angles, beside exact coverage of the same view (the same sweep with a
 // colour splat). BSP build not timed. Issue 33's goal: 0.5 s on two cores.
 //
+// Beside them, visible_faces over many views of the scan (views on a Fibonacci sphere, as `sightline
+// check --views`), exact against sampled (the z-buffer), through the public API as a user calls it.
+//
 // Run: build/bench/visible_area_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//      build/bench/visible_area_bench --benchmark_filter=Survey   (1,000 views each, once)
 // (set SIGHTLINE_SHARED_MESHES, or keep ../shared/meshes next to the checkout, for the scan).
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <memory>
 
+#include <sightline/renderer.hpp>
+#include <sightline/visibility.hpp>
+
 #include "bench/bench_scenes.hpp"
+#include "check/check_views.hpp"
 #include "bsp/build_tree.hpp"
 #include "bsp/exact_coverage.hpp"
 #include "bsp/visible_area.hpp"
@@ -70,6 +78,30 @@ void BM_ExactCoverageSameView(benchmark::State& state, const std::string& name) 
   for (auto _ : state) benchmark::DoNotOptimize(bsp::render_exact_coverage(f->view.scene, f->tree, f->view.camera, {}, &stats));
   report(state, *f, stats);
 }
+
+// visible_faces over `views` views of the scan, exact or sampled; the BSP tree and BVH are built
+// before the clock starts.
+void BM_Survey(benchmark::State& state, FaceMode mode) {
+  const Fixture* f = fixture("nefertiti");
+  if (!f) return state.SkipWithError("../shared/meshes not found");
+  const Renderer renderer(f->view.scene);
+  const std::vector<Camera> cameras = check::sphere_views(f->view.scene.bounds, static_cast<int>(state.range(0)), 640, 480);
+  FaceVisibilityOptions options;
+  options.mode = mode;
+  renderer.prepare(mode == FaceMode::Exact ? Method::Bsp : Method::ZBuffer);
+  FaceVisibility result;
+  for (auto _ : state) result = visible_faces(renderer, cameras, options);
+  std::uint64_t seen = 0, pairs = 0;
+  for (const std::uint32_t n : result.views_seeing) seen += n > 0, pairs += n;
+  state.counters["views"] = double(cameras.size());
+  state.counters["triangles_seen"] = double(seen);
+  state.counters["view_triangle_pairs"] = double(pairs);
+  state.counters["s_per_view"] = benchmark::Counter(double(cameras.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                                                benchmark::Counter::kInvert);
+}
+
+BENCHMARK_CAPTURE(BM_Survey, exact, FaceMode::Exact)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Survey, sampled, FaceMode::Sampled)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 BENCHMARK_CAPTURE(BM_VisibleArea, nefertiti, std::string("nefertiti"), true)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_VisibleArea, nefertiti_area_only, std::string("nefertiti"), false)->Unit(benchmark::kMillisecond)->UseRealTime();

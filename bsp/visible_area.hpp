@@ -1,5 +1,5 @@
 // The exact visible area of every triangle in one view: object-precision face visibility, sub-pixel
-// triangles and slivers between pixel centres included (issue 33).
+// triangles and slivers between pixel centres included.
 //
 // The sweep is exact coverage's (bsp/exact_coverage.hpp): the BSP fragments front to back, each
 // clipped in homogeneous space to near <= w <= far and projected, every pixel keeping its
