@@ -7,12 +7,6 @@
 #include <sightline/error.hpp>
 
 namespace sightline::check {
-namespace {
-
-constexpr double kRendererRelative = 0x1p-20;  // the float32 arithmetic that made a depth
-
-}  // namespace
-
 StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform& view, const std::string& subject)
     : convention_(convention), view_(view), subject_(subject) {
   const FrameConvention& c = convention_;
@@ -29,6 +23,7 @@ StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform&
       throw Error(ErrorKind::InvalidArgument, subject,
                   fmt::format("{} depth needs 0 < near < far (finite), got near {} and far {}", kind, *c.near, *c.far));
   }
+  plain_float_z_ = c.depth_kind == DepthKind::Z && c.depth_bits == 0 && !c.no_hit_depth;
 }
 
 double StoredDepth::transform_gain(double depth) const {
@@ -37,7 +32,7 @@ double StoredDepth::transform_gain(double depth) const {
   return std::max(1.0, depth * (f - n) / (n * f));
 }
 
-DepthReading StoredDepth::read(double stored, int x, int y) const {
+DepthReading StoredDepth::read_any(double stored, int x, int y) const {
   const FrameConvention& c = convention_;
   if (std::isnan(stored))
     throw Error(ErrorKind::InvalidArgument, subject_, fmt::format("pixel ({}, {}) has a NaN depth", x, y));

@@ -9,6 +9,7 @@
 // (window = f (z - n) / (z (f - n)), so dz/dw = z^2 (f - n) / (n f); reversed = 1 - window.)
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include <sightline/frame_check.hpp>
@@ -31,7 +32,14 @@ class StoredDepth {
 
   // The stored value at pixel (x, y). Throws Error(InvalidArgument, subject, ...) naming the pixel for
   // a NaN, a negative value, or a window value beyond [0, 1].
-  DepthReading read(double stored, int x, int y) const;
+  DepthReading read(double stored, int x, int y) const {
+    // Float linear z, the common frame, inline: every pixel of a frame is read once.
+    if (plain_float_z_ && stored > 0.0 && stored < kInfinity) {
+      const double depth = stored * convention_.depth_scale;
+      return {true, depth, 0x1p-22 * depth + kRendererRelative * depth};
+    }
+    return read_any(stored, x, y);
+  }
 
   // How much an error in a renderer's clip-space z (relative to w) grows on its way to this kind's
   // depth at linear depth `depth`: z (f - n) / (n f) for window depth, whose stored value is
@@ -39,7 +47,12 @@ class StoredDepth {
   double transform_gain(double depth) const;
 
  private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  static constexpr double kRendererRelative = 0x1p-20;  // the float32 arithmetic that made a depth
+  DepthReading read_any(double stored, int x, int y) const;
+
   FrameConvention convention_;
+  bool plain_float_z_ = false;  // Z, float, no no-hit value but 0 and inf
   const ViewTransform& view_;
   std::string subject_;
 };
