@@ -41,6 +41,10 @@ sightline_bench(aa_bench aa_bench.cpp)
 
 # visible_area_bench: exact visible area per triangle at 640x480 on a 100k scan, beside exact coverage.
 sightline_bench(visible_area_bench visible_area_bench.cpp)
+
+# cliff_bench: scenes made to hurt (needle fans, degenerate floods, stacked coplanar faces, slivers,
+# giants through the near plane), every method beside a compact sphere of as many triangles.
+sightline_bench(cliff_bench cliff_bench.cpp)
 target_link_libraries(visible_area_bench PRIVATE nlohmann_json::nlohmann_json)
 
 # resolve_bench: the colour resolve against the write floor, and frames with and without colour.
