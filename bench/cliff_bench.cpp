@@ -20,6 +20,7 @@
 #include <numbers>
 #include <random>
 
+#include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
 #include "bench/bench_scenes.hpp"
@@ -149,9 +150,13 @@ void frame(benchmark::State& state, const std::string& name, Method method) {
   RenderOptions options;
   options.color = false;
   options.cull = CullMode::Off;
-  e.renderer->prepare(method);  // BVH, BSP tree and clusters before the clock
   RenderResult result;
-  e.renderer->render(e.view.camera, method, options, result);
+  try {
+    e.renderer->prepare(method);  // BVH, BSP tree and clusters before the clock
+    e.renderer->render(e.view.camera, method, options, result);
+  } catch (const Error& error) {  // a refusal is a result of the suite (the BSP build's fragment bound, say)
+    return state.SkipWithError(error.what());
+  }
   for (auto _ : state) {
     e.renderer->render(e.view.camera, method, options, result);
     benchmark::DoNotOptimize(result.frame.id.data());
