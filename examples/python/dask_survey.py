@@ -4,11 +4,11 @@
         ../shared/meshes/objects/nefertiti.ply --views 1000 --workers 2 --out out/dask_survey.npy
 
 Places cameras on a sphere around the mesh (as face_visibility.py does), splits them into chunks of
---chunk views (one task each) and counts, for every triangle, how many views see it
-(Renderer.visible_faces; --mode sampled: it wins a pixel centre, --mode exact: it has any visible
-area, from the BSP tree). The Renderer is sent once to every worker (Client.scatter with
-broadcast=True) and stays in the worker's memory, so each worker builds its BVH or BSP tree once,
-on its first chunk, and every later chunk reuses it. The chunks' uint32 counts are added on the
+--chunk views (one task each; by default four per worker) and counts, for every triangle, how many
+views see it (Renderer.visible_faces; --mode sampled: it wins a pixel centre, --mode exact: it has
+any visible area, from the BSP tree). The Renderer is sent once to every worker (Client.scatter
+with broadcast=True) and stays in the worker's memory, so each worker builds its BVH or BSP tree
+once, on its first chunk, and every later chunk reuses it. The chunks' uint32 counts are added on the
 workers, a few at a time, and only the total comes back: exact integers, so the result is the same
 for any split and any number of workers, and equals one process's visible_faces. With
 --scheduler ADDRESS the work goes to a running cluster (`dask scheduler`, `dask worker ADDRESS
@@ -70,16 +70,22 @@ def ship_renderer(client, renderer, build_bsp=False):
     return client.scatter(renderer, broadcast=True, hash=False)
 
 
-def survey(client, renderer, cameras, mode="sampled", chunk=25, method="zbuffer", fan_in=8, timeout=None,
+def survey(client, renderer, cameras, mode="sampled", chunk=None, method="zbuffer", fan_in=8, timeout=None,
            **options):
     """For every triangle, how many of `cameras` see it: uint32 [M], equal to
     renderer.visible_faces(cameras, method, mode=mode, **options) in one process.
 
     renderer: a sightline.Renderer (sent to the workers for this call) or the Future of ship_renderer.
-    chunk: views per task. fan_in: chunks' counts added per reduction task. options: render options of
-    visible_faces (threads=1 suits a worker with one thread per core). timeout: seconds to wait for the
-    result (None: no limit); raises TimeoutError when exceeded, and a worker's exception as is.
+    chunk: views per task; None: four tasks per worker, enough to even out a slower worker. Tasks cost
+    milliseconds each: 1,000 sampled 640x480 views of a 100k-triangle mesh on two workers took 3.5 s in
+    chunks of 10 against 2.7 s in chunks of 250. fan_in: chunks' counts added per reduction task.
+    options: render options of visible_faces (threads=1 suits a worker with one thread per core).
+    timeout: seconds to wait for the result (None: no limit); raises TimeoutError when exceeded, and
+    a worker's exception as is.
     """
+    if chunk is None:
+        workers = max(1, len(client.scheduler_info()["workers"]))
+        chunk = max(1, -(-len(cameras) // (4 * workers)))
     if chunk < 1 or fan_in < 2:
         raise ValueError(f"survey: chunk must be >= 1 and fan_in >= 2, got chunk={chunk}, fan_in={fan_in}")
     if not cameras:
@@ -122,7 +128,7 @@ def main():
     parser.add_argument("--size", default="640x480", help="WIDTHxHEIGHT of each view")
     parser.add_argument("--mode", default="sampled", choices=["sampled", "exact"])
     parser.add_argument("--method", default="zbuffer", choices=sightline.methods(), help="sampled mode's renderer")
-    parser.add_argument("--chunk", type=int, default=25, help="views per task")
+    parser.add_argument("--chunk", type=int, help="views per task (default: four tasks per worker)")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="LocalCluster worker processes, one thread each (default: one per core)")

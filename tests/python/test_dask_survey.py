@@ -25,17 +25,13 @@ pytestmark = pytest.mark.filterwarnings("ignore:make_current is deprecated:Depre
 TIMEOUT = 120  # seconds for any one call to the cluster: a hung worker fails the test, not the CI job
 
 
-def load_example():
-    # Not registered in sys.modules, so cloudpickle sends the example's functions to the workers by value.
-    spec = importlib.util.spec_from_file_location("dask_survey", EXAMPLE)
-    example = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(example)
-    return example
-
-
 @pytest.fixture(scope="module")
 def example():
-    return load_example()
+    # Not registered in sys.modules, so cloudpickle sends the example's functions to the workers by value.
+    spec = importlib.util.spec_from_file_location("dask_survey", EXAMPLE)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.fixture(scope="module")
@@ -86,6 +82,7 @@ def test_a_split_into_uneven_chunks_gives_the_same_counts(example, client, shipp
     whole = example.survey(client, shipped, cameras, chunk=len(cameras), timeout=TIMEOUT)
     uneven = example.survey(client, shipped, cameras, chunk=7, fan_in=2, timeout=TIMEOUT)
     np.testing.assert_array_equal(whole, uneven)
+    np.testing.assert_array_equal(whole, example.survey(client, shipped, cameras, timeout=TIMEOUT))  # 4 per worker
     with pytest.raises(ValueError, match="chunk must be >= 1"):
         example.survey(client, shipped, cameras, chunk=0)
 
