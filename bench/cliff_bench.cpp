@@ -14,6 +14,7 @@
 //      (or --benchmark_filter=zbuffer for one method)
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -83,40 +84,42 @@ BenchScene stacked_coplanar(int side, int copies) {
   return b;
 }
 
-BenchScene slivers(int count) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+// `count` separate triangles, each from `corners(unit)` (unit: uniform in [-1, 1] from `seed`),
+// seen by `camera`.
+template <class Corners>
+BenchScene soup(const std::string& name, int count, unsigned seed, const Camera& camera, Corners&& corners) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const auto unit = [&] { return uniform(rng); };
   std::vector<glm::dvec3> v;
   std::vector<Triangle> t;
   for (int k = 0; k < count; ++k) {
-    const glm::dvec3 c{unit(rng), unit(rng), 0.3 * unit(rng)};
-    const double a = std::numbers::pi * unit(rng);
-    const glm::dvec3 along{std::cos(a), std::sin(a), 0.2 * unit(rng)}, across{-std::sin(a), std::cos(a), 0};
     const auto first = static_cast<std::uint32_t>(v.size());
-    v.insert(v.end(), {c - 0.8 * along, c + 0.8 * along, c + 2e-4 * across});
+    const std::array<glm::dvec3, 3> c = corners(unit);
+    v.insert(v.end(), c.begin(), c.end());
     t.push_back({first, first + 1, first + 2});
   }
-  BenchScene b{"slivers", {}, look_at({0, 0, 3}, {0, 0, 0}, 1920, 1080, 0.1, 10)};
-  append_mesh(b.scene, v, t, "slivers");
+  BenchScene b{name, {}, camera};
+  append_mesh(b.scene, v, t, name);
   return b;
 }
 
+BenchScene slivers(int count) {
+  return soup("slivers", count, 9, look_at({0, 0, 3}, {0, 0, 0}, 1920, 1080, 0.1, 10), [](auto&& unit) {
+    const glm::dvec3 c{unit(), unit(), 0.3 * unit()};
+    const double a = std::numbers::pi * unit();
+    const glm::dvec3 along{std::cos(a), std::sin(a), 0.2 * unit()}, across{-std::sin(a), std::cos(a), 0};
+    return std::array<glm::dvec3, 3>{c - 0.8 * along, c + 0.8 * along, c + 2e-4 * across};
+  });
+}
+
+// Reaching from far behind the eye to far ahead of it: every one is cut by the near plane.
 BenchScene near_giants(int count) {
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<glm::dvec3> v;
-  std::vector<Triangle> t;
-  for (int k = 0; k < count; ++k) {
-    const glm::dvec3 c{unit(rng), unit(rng), -2.0 + unit(rng)};
-    const auto first = static_cast<std::uint32_t>(v.size());
-    // Reaching from far behind the eye to far ahead of it: every one is cut by the near plane.
-    v.insert(v.end(), {c + glm::dvec3{-3e4, unit(rng), 4e4}, c + glm::dvec3{3e4, unit(rng), 4e4},
-                       c + glm::dvec3{unit(rng), 2e4 * unit(rng), -4e4}});
-    t.push_back({first, first + 1, first + 2});
-  }
-  BenchScene b{"near_giants", {}, look_at({0, 0, 3}, {0, 0, 0}, 1920, 1080, 0.1, 1e5)};
-  append_mesh(b.scene, v, t, "giants");
-  return b;
+  return soup("near_giants", count, 13, look_at({0, 0, 3}, {0, 0, 0}, 1920, 1080, 0.1, 1e5), [](auto&& unit) {
+    const glm::dvec3 c{unit(), unit(), -2.0 + unit()};
+    const double y0 = unit(), y1 = unit(), x2 = unit(), y2 = 2e4 * unit();
+    return std::array<glm::dvec3, 3>{c + glm::dvec3{-3e4, y0, 4e4}, c + glm::dvec3{3e4, y1, 4e4}, c + glm::dvec3{x2, y2, -4e4}};
+  });
 }
 
 struct Entry {
