@@ -11,11 +11,12 @@ with broadcast=True) and stays in the worker's memory, so each worker builds its
 once, on its first chunk, and every later chunk reuses it. The chunks' uint32 counts are added on the
 workers, a few at a time, and only the total comes back: exact integers, so the result is the same
 for any split and any number of workers, and equals one process's visible_faces. With
---scheduler ADDRESS the work goes to a running cluster (`dask scheduler`, `dask worker ADDRESS
---nthreads 1` on each machine, every one able to import sightline); else a LocalCluster of
---workers processes on 127.0.0.1 is started for the run. The counts are written as .npy (or as
-CSV, triangle,views, when --out ends in .csv); --compare also runs one process's visible_faces
-and checks that the counts are equal.
+--scheduler ADDRESS the work goes to a running cluster (`dask scheduler`, then `dask worker ADDRESS
+--nthreads 1 --no-nanny` on each machine, every one able to import sightline: without the nanny's
+MALLOC_TRIM_THRESHOLD_, see local_cluster); else a LocalCluster of --workers processes on
+127.0.0.1 is started for the run. The counts are written as .npy (or as CSV, triangle,views, when
+--out ends in .csv); --compare also runs one process's visible_faces and checks that the counts
+are equal.
 
 Needs Debian's python3-dask and python3-distributed (2022.12).
 """
@@ -110,14 +111,30 @@ def write_counts(path, counts):
         np.save(path, counts)
 
 
+def local_cluster(workers):
+    """A LocalCluster of `workers` processes of one thread each on 127.0.0.1, without a dashboard.
+
+    Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (glibc hands freed memory back
+    to the system eagerly); exact mode allocates as it clips fragments and ran 40% slower with it (48
+    exact 640x480 views of nefertiti on two workers: 11.0 s against 7.8 s), so these workers keep
+    glibc's default."""
+    import dask
+    from distributed import LocalCluster
+
+    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ"))
+    environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):  # read when the nannies are made
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                            dashboard_address=None)
+
+
 def connect(args):
-    """(client, cluster or None): a Client of the scheduler at --scheduler, else of a new LocalCluster."""
-    from distributed import Client, LocalCluster
+    """(client, cluster or None): a Client of the scheduler at --scheduler, else of a new local_cluster."""
+    from distributed import Client
 
     if args.scheduler:
         return Client(args.scheduler, timeout=60), None
-    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None)
+    cluster = local_cluster(args.workers)
     return Client(cluster, timeout=60), cluster
 
 

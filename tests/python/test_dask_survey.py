@@ -35,15 +35,22 @@ def example():
 
 
 @pytest.fixture(scope="module")
-def client():
-    cluster = distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
-                                       dashboard_address=None, death_timeout=TIMEOUT)
+def client(example):
+    cluster = example.local_cluster(2)  # two processes of one thread each, on 127.0.0.1
     try:
         with distributed.Client(cluster, timeout=TIMEOUT) as client:
             client.wait_for_workers(2, timeout=TIMEOUT)
             yield client
     finally:
         cluster.close(timeout=TIMEOUT)
+
+
+def test_the_local_cluster_is_two_one_thread_processes_without_the_nannys_trim_threshold(client):
+    workers = client.scheduler_info()["workers"].values()
+    assert [w["nthreads"] for w in workers] == [1, 1] and all(w["host"] == "127.0.0.1" for w in workers)
+    assert len(set(client.run(os.getpid).values())) == 2
+    trim = client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_"))
+    assert "65536" not in trim.values(), trim  # it slows exact mode by 40% (see local_cluster)
 
 
 @pytest.fixture(scope="module")
