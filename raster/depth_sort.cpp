@@ -44,8 +44,9 @@ struct Item {
 
 class DepthSorter {
  public:
-  DepthSorter(std::vector<ViewPolygon>& polygons, const ViewTransform& view, DepthSortStats& stats)
-      : polygons_(polygons), view_(view), stats_(stats) {}
+  DepthSorter(std::vector<ViewPolygon>& polygons, const ViewTransform& view, DepthSortStats& stats,
+              std::uint64_t max_pair_tests)
+      : polygons_(polygons), view_(view), stats_(stats), max_pair_tests_(max_pair_tests) {}
 
   std::vector<std::size_t> run();
 
@@ -90,6 +91,7 @@ class DepthSorter {
   std::vector<ViewPolygon>& polygons_;
   const ViewTransform& view_;
   DepthSortStats& stats_;
+  std::uint64_t max_pair_tests_;
   std::vector<Item> items_;
   std::list<std::size_t> sorted_;    // not yet painted, farthest zmax first
   std::vector<std::size_t> pending_;  // moved in front: the top is painted next
@@ -354,7 +356,12 @@ std::vector<std::size_t> DepthSorter::run() {
     }
     bool painted_now = true;
     for (const std::size_t q : candidates) {
-      ++stats_.pairs_examined;
+      if (++stats_.pairs_examined > max_pair_tests_)
+        throw Error(ErrorKind::BudgetExceeded, "depth sort",
+                    fmt::format("more than {} overlap tests for {} polygons: depth sort tests every pair whose depth "
+                                "ranges overlap, which here grows with the square of the polygons; render this scene "
+                                "with zbuffer or bsp",
+                                max_pair_tests_, initial.size()));
       if (const int test = proof_p_cannot_hide_q(items_[p], items_[q])) {
         ++proof_counter(stats_.proved_by, test);
         continue;
@@ -401,8 +408,8 @@ std::vector<std::size_t> DepthSorter::run() {
 }  // namespace
 
 std::vector<std::size_t> depth_sort_order(std::vector<ViewPolygon>& polygons, const ViewTransform& view,
-                                          DepthSortStats& stats) {
-  return DepthSorter(polygons, view, stats).run();
+                                          DepthSortStats& stats, std::uint64_t max_pair_tests) {
+  return DepthSorter(polygons, view, stats, max_pair_tests).run();
 }
 
 Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceOptions& options, DepthSortStats* stats) {

@@ -28,13 +28,20 @@
 
 namespace sightline::raster {
 
+// The overlap tests depth sort may make before it gives up: 9 s of them on this machine (a fan of
+// 200,000 needles around one vertex, slightly wavy, stops there), where a frame of a scene of
+// 20,000 triangles makes a few million.
+inline constexpr std::uint64_t kDepthSortMaxPairTests = std::uint64_t{1} << 28;
+
 // Renders by depth sort. Throws Error(BudgetExceeded, "depth sort", ...) when splitting runs away
-// (more than 16x the input polygons plus 4096), which only a pathological scene can cause.
+// (more than 16x the input polygons plus 4096), which only a pathological scene can cause, and
+// when it would make more than kDepthSortMaxPairTests overlap tests (a fan of 200,000 needles
+// around one vertex: every pair overlaps in depth), naming the bound, instead of running for minutes.
 Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceOptions& options,
                         DepthSortStats* stats = nullptr);
 
 // The painting order alone (indices into polygons, which may grow by splitting), for tests.
 std::vector<std::size_t> depth_sort_order(std::vector<ViewPolygon>& polygons, const ViewTransform& view,
-                                          DepthSortStats& stats);
+                                          DepthSortStats& stats, std::uint64_t max_pair_tests = kDepthSortMaxPairTests);
 
 }  // namespace sightline::raster

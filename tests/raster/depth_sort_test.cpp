@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <set>
+#include <string>
+
+#include <sightline/error.hpp>
 
 #include "mesh/generated_scenes.hpp"
 #include "check/frame_comparison.hpp"
@@ -184,6 +187,44 @@ TEST(DepthSort, EveryPiecePaintsOnlyWithinItsOwnBoundingBox) {
   }
   EXPECT_EQ(outside, 0u);
   EXPECT_EQ(std::count(ids.begin(), ids.end(), kNoHit), static_cast<std::ptrdiff_t>(ids.size()));  // the scan saw every pixel
+}
+
+
+// A fan of needles around one vertex, seen face on: every pair overlaps in depth, so the overlap
+// tests grow with the square of the needles. Past its bound the sort stops naming it (the 200,000
+// needle fan ran for minutes before the bound).
+TEST(DepthSort, AFanOfNeedlesStopsAtTheOverlapTestBoundNamingIt) {
+  std::vector<glm::dvec3> v{{0, 0, 0}};
+  std::vector<Triangle> t;
+  constexpr int kNeedles = 2000;
+  for (int k = 0; k <= kNeedles; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kNeedles;
+    v.push_back({std::cos(a), std::sin(a), 0.01 * std::sin(7.0 * a)});
+  }
+  for (int k = 0; k < kNeedles; ++k) t.push_back({0, static_cast<std::uint32_t>(k + 1), static_cast<std::uint32_t>(k + 2)});
+  Scene scene;
+  append_mesh(scene, v, t, "fan");
+  Camera camera;
+  camera.eye = {0.1, 0.2, 3};
+  camera.target = {0, 0, 0};
+  camera.width = camera.height = 64;
+  camera.near = 0.1;
+  camera.far = 10;
+  const PreparedView prepared = prepare_view(scene, camera, kDefaultSubpixelBits, CullMode::Off);
+  ViewPolygonStats vs;
+  std::vector<ViewPolygon> polygons = make_view_polygons(scene, prepared, vs);
+  std::vector<ViewPolygon> copy = polygons;
+  DepthSortStats unbounded;
+  (void)depth_sort_order(copy, prepared.view, unbounded);
+  ASSERT_GT(unbounded.pairs_examined, 100'000u);
+  DepthSortStats bounded;
+  try {
+    (void)depth_sort_order(polygons, prepared.view, bounded, 100'000);
+    FAIL() << "the sort went past its bound of overlap tests";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded);
+    EXPECT_NE(std::string(e.what()).find("more than 100000 overlap tests for 2000 polygons"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
