@@ -112,7 +112,8 @@ def write_counts(path, counts):
 
 
 def local_cluster(workers):
-    """A LocalCluster of `workers` processes of one thread each on 127.0.0.1, without a dashboard.
+    """A LocalCluster of `workers` processes of one thread each on 127.0.0.1, without a dashboard and with
+    no fixed port (two at once on a machine do not collide).
 
     Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (glibc hands freed memory back
     to the system eagerly); exact mode allocates as it clips fragments and ran 40% slower with it (48
@@ -124,8 +125,9 @@ def local_cluster(workers):
     environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ"))
     environ.pop("MALLOC_TRIM_THRESHOLD_", None)
     with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):  # read when the nannies are made
+        # No dashboard; the scheduler's HTTP server (health checks) on a free loopback port, not on 8787.
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                            dashboard_address=None)
+                            dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
 
 
 def connect(args):

@@ -51,6 +51,8 @@ def test_the_local_cluster_is_two_one_thread_processes_without_the_nannys_trim_t
     assert len(set(client.run(os.getpid).values())) == 2
     trim = client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_"))
     assert "65536" not in trim.values(), trim  # it slows exact mode by 40% (see local_cluster)
+    http_port = client.scheduler_info()["services"]["dashboard"]
+    assert http_port != 8787 and client.scheduler_info()["address"].startswith("tcp://127.0.0.1:")
 
 
 @pytest.fixture(scope="module")
