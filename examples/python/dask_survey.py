@@ -11,9 +11,9 @@ with broadcast=True) and stays in the worker's memory, so each worker builds its
 once, on its first chunk, and every later chunk reuses it. The chunks' uint32 counts are added on the
 workers, a few at a time, and only the total comes back: exact integers, so the result is the same
 for any split and any number of workers, and equals one process's visible_faces. With
---scheduler ADDRESS the work goes to a running cluster (`dask scheduler`, then `dask worker ADDRESS
---nthreads 1 --no-nanny` on each machine, every one able to import sightline: without the nanny's
-MALLOC_TRIM_THRESHOLD_, see local_cluster); else a LocalCluster of --workers processes on
+--scheduler ADDRESS the work goes to a running cluster (`dask scheduler`, then one `dask worker
+ADDRESS --nthreads 1 --no-nanny` per core on each machine, every one able to import sightline:
+without a nanny for its MALLOC_TRIM_THRESHOLD_, see local_cluster); else a LocalCluster of --workers processes on
 127.0.0.1 is started for the run. The counts are written as .npy (or as CSV, triangle,views, when
 --out ends in .csv); --compare also runs one process's visible_faces and checks that the counts
 are equal.
@@ -135,7 +135,9 @@ def connect(args):
     from distributed import Client
 
     if args.scheduler:
-        return Client(args.scheduler, timeout=60), None
+        client = Client(args.scheduler, timeout=60)
+        client.wait_for_workers(1, timeout=60)  # a clear TimeoutError rather than scatter's "No valid workers"
+        return client, None
     cluster = local_cluster(args.workers)
     return Client(cluster, timeout=60), cluster
 
