@@ -31,20 +31,8 @@ import numpy as np
 
 import sightline
 
-
-def sphere_cameras(scene, n, width, height):
-    """n cameras on a Fibonacci sphere around the scene, each looking at its centre (face_visibility.py's)."""
-    low, high = scene.bounds
-    centre, diagonal = (low + high) / 2, float(np.linalg.norm(high - low))
-    cameras = []
-    for i in range(n):
-        z = 1 - 2 * (i + 0.5) / n
-        phi = i * np.pi * (3 - np.sqrt(5))
-        direction = np.array([np.sqrt(1 - z * z) * np.cos(phi), z, np.sqrt(1 - z * z) * np.sin(phi)])
-        up = (0, 1, 0) if abs(z) < 0.99 else (1, 0, 0)
-        cameras.append(sightline.Camera(centre + 1.2 * diagonal * direction, centre, up, 45.0, width, height,
-                                        0.05 * diagonal, 3 * diagonal))
-    return cameras
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from face_visibility import sphere_cameras  # noqa: E402  (the same views as the one-process example)
 
 
 def count_chunk(renderer, cameras, mode, method, options):
