@@ -29,6 +29,18 @@ bool project_triangle(const Scene& scene, const ViewTransform& view, std::uint32
   return true;
 }
 
+// From `centre` to the nearest point of the projected triangle's edges.
+double distance_to_edges(const glm::dvec2 (&p)[3], const glm::dvec2& centre) {
+  double best = kInf;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec2 a = p[k], ab = p[(k + 1) % 3] - a;
+    const double length2 = glm::dot(ab, ab);
+    const double t = length2 > 0.0 ? std::clamp(glm::dot(centre - a, ab) / length2, 0.0, 1.0) : 0.0;
+    best = std::min(best, glm::length(centre - (a + t * ab)));
+  }
+  return best;
+}
+
 // From pixel (x, y)'s centre to the nearest point of the projected triangle: 0 inside it, +inf
 // when the triangle is not wholly in front of the near plane.
 double distance_outside_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
@@ -41,7 +53,7 @@ double distance_outside_px(const Scene& scene, const ViewTransform& view, int x,
   };
   const double s0 = side(0), s1 = side(1), s2 = side(2);
   if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0.0;
-  return edge_distance_px(scene, view, x, y, id);
+  return distance_to_edges(p, centre);
 }
 
 std::string describe(std::uint32_t id) { return id == kNoHit ? "background" : fmt::format("triangle {}", id); }
@@ -340,15 +352,7 @@ std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& fra
 double edge_distance_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
   glm::dvec2 p[3];
   if (id == kNoHit || !project_triangle(scene, view, id, p)) return kInf;
-  const glm::dvec2 centre{x + 0.5, y + 0.5};
-  double best = kInf;
-  for (int k = 0; k < 3; ++k) {
-    const glm::dvec2 a = p[k], ab = p[(k + 1) % 3] - a;
-    const double length2 = glm::dot(ab, ab);
-    const double t = length2 > 0.0 ? std::clamp(glm::dot(centre - a, ab) / length2, 0.0, 1.0) : 0.0;
-    best = std::min(best, glm::length(centre - (a + t * ab)));
-  }
-  return best;
+  return distance_to_edges(p, {x + 0.5, y + 0.5});
 }
 
 FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFrame& frame, const FrameConvention& convention,
