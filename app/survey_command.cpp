@@ -1,6 +1,6 @@
 // sightline survey SCENE --out DIR (--views N | --cameras FILE | --cells NX,NY,NZ [--region ...]
 //                  --samples-per-cell K [--test-points T] [--seed S]) [--methods zbuffer,...] [--check]
-//                  [--bsp FILE] [--width W --height H] [--threads N]: what many views see, per face and
+//                  [--exact] [--bsp FILE] [--width W --height H] [--threads N]: what many views see, per face and
 //                  per cell, resumable; under mpirun across processes (app/survey_mpi.hpp).
 #include <CLI/CLI.hpp>
 #include <memory>
@@ -63,7 +63,11 @@ void add_survey_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--seed", args->seed, "Seed of the sample and test points")->capture_default_str();
   cmd->add_option("--methods", args->methods, "Comma-separated methods, or 'all'; the first makes faces and pvs")->capture_default_str();
   cmd->add_flag("--check", args->check, "Also classify every method against the ray caster, per view");
-  cmd->add_option("--bsp", args->bsp_file, "BSP tree file for the bsp method (must be up to date; default: next to the scene)");
+  cmd->add_flag("--exact", args->exact,
+                "Exact visible sets make faces and pvs: every triangle with visible area in a view, however small, with "
+                "its area (from the BSP tree; the methods are still rendered and compared with them)");
+  cmd->add_option("--bsp", args->bsp_file,
+                  "BSP tree file for the bsp method and --exact (must be up to date; default: next to the scene)");
   cmd->add_option("--width", args->width, "Image width (default 640, cube faces 256)")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--height", args->height, "Image height (default 480, cube faces 256)")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--threads", args->threads, "Worker threads per process (default: the cores, shared among the processes "

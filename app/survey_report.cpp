@@ -48,9 +48,13 @@ std::string run_section(const survey::SurveyResult& r) {
   return out + "\n";
 }
 
-std::string methods_section(const survey::SurveySummary& s) {
+std::string methods_section(const survey::SurveySummary& s, bool exact) {
   std::string out = "## Totals per method\n\n";
-  out += "| method | views | covered px / view | visible triangles / view | ids only here / only in the first | ms / view |";
+  if (exact)
+    out += "Each method's visible set (pixel centres) against the exact one: ids only in the method's set should be 0; ids "
+           "only in the exact set are the triangles with visible area that win no pixel centre.\n\n";
+  out += fmt::format("| method | views | covered px / view | visible triangles / view | ids only here / only in the {} | ms / view |",
+                     exact ? "exact set" : "first");
   bool checked = false;
   for (const survey::MethodTotals& m : s.methods) checked = checked || m.checked;
   out += checked ? " edge px | depth_tie px | error px | max rel. depth diff |\n" : "\n";
@@ -59,7 +63,7 @@ std::string methods_section(const survey::SurveySummary& s) {
     const survey::MethodTotals& m = s.methods[i];
     out += fmt::format("| {} | {} | {:.0f} | {:.0f} | {} | {:.2f} |", method_name(m.method), m.views,
                        per(static_cast<double>(m.covered_pixels), m.views), per(static_cast<double>(m.visible_triangles), m.views),
-                       i == 0 ? std::string("(first)") : fmt::format("{} / {}", m.only_here, m.only_first), per(m.ms, m.views));
+                       i == 0 && !exact ? std::string("(first)") : fmt::format("{} / {}", m.only_here, m.only_first), per(m.ms, m.views));
     out += checked ? fmt::format(" {} | {} | {} | {:.2e} |\n", m.check.edge, m.check.depth_tie, m.check.error, m.check.depth_rel_max)
                    : "\n";
   }
@@ -70,11 +74,23 @@ std::string methods_section(const survey::SurveySummary& s) {
   return out + "\n";
 }
 
-std::string faces_section(const std::filesystem::path& dir, const survey::SurveySummary& s, Method first, bool* plotted) {
+std::string exact_section(const survey::SurveySummary& s) {
+  const survey::ExactTotals& e = s.exact;
+  std::string out = "## Exact visible sets\n\n";
+  out += fmt::format("Every triangle with visible area in a view, however small, from the BSP tree (object precision). Over "
+                     "the {} counted views: {:.0f} visible triangles and {:.1f} px^2 of visible area per view; the largest "
+                     "view error bound on an area is {:.3g} px^2; {:.2f} ms per view. Per triangle, area summed and "
+                     "largest in `face_areas.csv`.\n\n",
+                     e.views, per(static_cast<double>(e.visible_triangles), e.views), per(e.visible_px2, e.views),
+                     e.error_bound_px2_max, per(e.ms, e.views));
+  return out;
+}
+
+std::string faces_section(const std::filesystem::path& dir, const survey::SurveySummary& s, const std::string& source, bool* plotted) {
   std::string out = "## Per-face visibility\n\n";
   out += fmt::format("{} of {} triangles are seen by at least one of the {} counted views ({}; per-triangle counts in "
                      "`faces`, per mesh in `faces.csv`).\n\n",
-                     s.faces_seen, s.face_counts.size(), s.counted_views, method_name(first));
+                     s.faces_seen, s.face_counts.size(), s.counted_views, source);
   // Histogram of the views seeing a triangle: never, then up to 20 equal bins from 1 to the most.
   std::uint32_t most = 0;
   for (const std::uint32_t c : s.face_counts) most = std::max(most, c);
@@ -141,12 +157,14 @@ void write_survey_report(const std::filesystem::path& dir, const PreparedSurvey&
   out += fmt::format("- views: {}\n", source_line(plan));
   std::string methods;
   for (const Method m : plan.methods) methods += (methods.empty() ? "" : ", ") + std::string(method_name(m));
+  const std::string source = plan.exact ? "the exact visible sets" : std::string(method_name(plan.methods.front()));
   out += fmt::format("- methods: {}{}; faces and pvs from {}\n\n", methods, plan.check ? ", each checked against the ray caster" : "",
-                     method_name(plan.methods.front()));
+                     source);
   out += run_section(result);
-  out += methods_section(s);
+  if (plan.exact) out += exact_section(s);
+  out += methods_section(s, plan.exact);
   bool faces_plotted = false, pvs_plotted = true;
-  out += faces_section(dir, s, plan.methods.front(), &faces_plotted);
+  out += faces_section(dir, s, source, &faces_plotted);
   if (plan.source == survey::ViewSource::Cells) out += pvs_section(dir, s, &pvs_plotted);
   if (!faces_plotted || !pvs_plotted) {
     out += "(No plots: gnuplot is not installed.)\n\n";
@@ -154,6 +172,7 @@ void write_survey_report(const std::filesystem::path& dir, const PreparedSurvey&
   }
   out += "## Files\n\n"
          "Canonical (byte-identical whatever the processes, threads or interruptions): `survey.json`, `faces`, `faces.csv`, "
+         "`face_areas.csv` (exact), "
          "`pvs`, `pvs.csv`, and `views.jsonl` without its `timing` fields (sorted by view index). Not canonical: this "
          "report and its plots (wall-clock figures). Formats: README, \"Surveys\".\n";
   write_text_file(dir / "report.md", out);

@@ -70,6 +70,7 @@ survey::SurveyPlan plan_from_args(const SurveyArgs& args) {
   survey::SurveyPlan plan;
   plan.methods = survey_methods(args.methods);
   plan.check = args.check;
+  plan.exact = args.exact;
   plan.render = args.options;
   plan.render.color = false;
   plan.size_given = args.width.has_value();
@@ -113,12 +114,12 @@ PreparedSurvey prepare_survey(const SurveyArgs& args) {
   auto scene = std::make_shared<Scene>(load_input_scene(args.scene));
   if (p.plan.source == survey::ViewSource::Cameras)
     p.plan.camera_lines = survey::read_camera_lines(args.cameras, &p.plan.cameras_hash);
-  if (std::find(p.plan.methods.begin(), p.plan.methods.end(), Method::Bsp) != p.plan.methods.end()) {
+  if (p.plan.exact || std::find(p.plan.methods.begin(), p.plan.methods.end(), Method::Bsp) != p.plan.methods.end()) {
     // An explicit file must be this scene's: a stale one is refused rather than rebuilt behind the
     // user's back (the cache next to the scene is rebuilt when stale, as render does).
     p.bsp = args.bsp_file.empty() ? BspCache().tree_for(*scene) : BspTree::load(args.bsp_file, *scene);
   } else if (!args.bsp_file.empty()) {
-    throw UsageError("--bsp goes with the bsp method (--methods ...,bsp)");
+    throw UsageError("--bsp goes with the bsp method (--methods ...,bsp) or --exact");
   }
   survey::bind_plan_to_scene(p.plan, *scene, survey::bsp_digest(p.bsp));
   survey::validate_plan(p.plan);

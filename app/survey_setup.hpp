@@ -27,6 +27,7 @@ struct SurveyArgs {
   std::uint64_t seed = 1;
   std::string methods = "zbuffer";
   bool check = false;
+  bool exact = false;
   std::string bsp_file;
   std::optional<int> width, height;
   int threads = 0;  // per process; 0: the cores (shared among the processes of one machine under MPI)
@@ -35,7 +36,7 @@ struct SurveyArgs {
 
 struct PreparedSurvey {
   std::shared_ptr<const Scene> scene;
-  BspTree bsp;  // empty unless bsp is a method
+  BspTree bsp;  // empty unless bsp is a method or the sets are exact
   survey::SurveyPlan plan;
 };
 
@@ -43,7 +44,7 @@ struct PreparedSurvey {
 // together (two view sources, --region without --cells, ...).
 survey::SurveyPlan plan_from_args(const SurveyArgs& args);
 
-// Reads the scene (and camera file), gets the BSP tree when bsp is a method (the --bsp file, which
+// Reads the scene (and camera file), gets the BSP tree when bsp is a method or with --exact (the --bsp file, which
 // must be up to date: a stale one is an error, not silently rebuilt; else the cache next to the
 // scene) and binds the plan. Throws Error naming the file for an unreadable scene, camera file or
 // BSP file (FileIo or FileFormat; FileStale for a stale --bsp file).

@@ -85,7 +85,7 @@ class CellFold {
   void add_sample(const ViewRecord& r) {
     sample_views_ += 1;
     ms_by_point_[r.point] += r.ms;
-    for (const std::uint32_t id : r.methods.front().ids)
+    for (const std::uint32_t id : counted_ids(r))
       if (first_[id] == kNever) {
         first_[id] = r.point;  // records come in point order: the first is the smallest
         touched_.push_back(id);
@@ -95,7 +95,7 @@ class CellFold {
   void add_test_face(const ViewRecord& r) {
     if (r.point != test_point_) finish_test_point();
     test_point_ = r.point;
-    for (const std::uint32_t id : r.methods.front().ids)
+    for (const std::uint32_t id : counted_ids(r))
       if (test_stamp_[id] != stamp_) {
         test_stamp_[id] = stamp_;
         test_seen_.push_back(id);
@@ -188,6 +188,34 @@ class CellFold {
   double cell_missed_sum_ = 0.0, cell_missed_max_ = 0.0;
 };
 
+// Per triangle, over the counted views of an exact survey: its visible area summed and largest.
+std::string face_areas_csv(const SurveySummary& s) {
+  std::string out = "triangle,views,area_sum_px2,area_max_px2,area_max_view\n";
+  for (std::size_t t = 0; t < s.face_counts.size(); ++t)
+    if (s.face_counts[t] > 0)
+      out += fmt::format("{},{},{:.9g},{:.9g},{}\n", t, s.face_counts[t], s.area_sum[t], s.area_max[t], s.area_max_view[t]);
+  return out;
+}
+
+void add_exact_areas(SurveySummary& s, const ViewRecord& r, const std::string& subject) {
+  const ExactResult& e = *r.exact;
+  if (e.areas_px2.size() != e.ids.size()) throw Error(ErrorKind::FileFormat, subject, "the exact set's areas do not match its ids");
+  ExactTotals& t = s.exact;
+  ++t.views;
+  t.visible_triangles += e.visible_triangles;
+  t.visible_px2 += e.visible_px2;
+  t.error_bound_px2_max = std::max(t.error_bound_px2_max, e.error_bound_px2);
+  t.ms += e.ms;
+  for (std::size_t i = 0; i < e.ids.size(); ++i) {
+    const std::uint32_t id = e.ids[i];
+    s.area_sum[id] += e.areas_px2[i];
+    if (e.areas_px2[i] > s.area_max[id]) {
+      s.area_max[id] = e.areas_px2[i];
+      s.area_max_view[id] = r.index;  // records come in index order: the first of equals
+    }
+  }
+}
+
 void add_totals(SurveySummary& s, const ViewRecord& r, const SurveyPlan& plan, const std::string& subject) {
   s.view_ms += r.ms;
   s.reference_ms += r.reference_ms;
@@ -197,6 +225,8 @@ void add_totals(SurveySummary& s, const ViewRecord& r, const SurveyPlan& plan, c
     return;
   }
   if (r.methods.size() != plan.methods.size()) throw Error(ErrorKind::FileFormat, subject, "the record's methods are not the survey's");
+  if (r.exact.has_value() != plan.exact)
+    throw Error(ErrorKind::FileFormat, subject, plan.exact ? "the record has no exact set" : "the record has an exact set");
   for (std::size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];
     MethodTotals& t = s.methods[i];
@@ -234,6 +264,11 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
     s.methods.push_back(t);
   }
   s.face_counts.assign(triangles, 0);
+  if (plan.exact) {
+    s.area_sum.assign(triangles, 0.0);
+    s.area_max.assign(triangles, 0.0f);
+    s.area_max_view.assign(triangles, 0);
+  }
   const bool cells = plan.source == ViewSource::Cells;
   CellFold fold(plan, cells ? triangles : 0);
   PvsFile pvs;
@@ -276,11 +311,12 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
       if (r.index != i) throw Error(ErrorKind::FileFormat, subject, "the record's index moved");
       add_totals(s, r, plan, subject);
       if (!r.failed()) {
-        for (const std::uint32_t id : r.methods.front().ids) {
+        for (const std::uint32_t id : counted_ids(r)) {
           if (id >= triangles)
             throw Error(ErrorKind::FileFormat, subject, fmt::format("triangle id {} is beyond the scene's {}", id, triangles));
           if (r.kind != ViewKind::Test) ++s.face_counts[id];
         }
+        if (r.exact && r.kind != ViewKind::Test) add_exact_areas(s, r, subject);
         if (r.kind == ViewKind::Test) {
           s.test_views += 1;
           fold.add_test_face(r);
@@ -299,9 +335,10 @@ SurveySummary finalize_survey(const fs::path& dir, const ViewSet& views, const S
   // The outputs, each written whole and renamed into place; the sorted journal last (both orders
   // are valid journals, so an interruption anywhere here is resumed by finalizing again).
   write_file_atomically(dir / kFacesFile,
-                        faces_to_bytes({std::string(method_name(plan.methods.front())), s.counted_views, plan.scene_hash,
-                                        s.face_counts}));
+                        faces_to_bytes({plan.exact ? std::string("exact") : std::string(method_name(plan.methods.front())),
+                                        s.counted_views, plan.scene_hash, s.face_counts}));
   write_file_atomically(dir / kFacesCsvFile, faces_csv(scene, s.face_counts));
+  if (plan.exact) write_file_atomically(dir / kFaceAreasCsvFile, face_areas_csv(s));
   if (cells) {
     const std::vector<std::uint8_t> bytes = pvs_to_bytes(pvs);
     s.pvs_bytes = bytes.size();

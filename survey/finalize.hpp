@@ -3,7 +3,7 @@
 // exactly the files of an uninterrupted one.
 //
 // Canonical (byte-identical whatever the processes, threads, chunking or interruptions): faces,
-// faces.csv, pvs, pvs.csv, survey.json, and views.jsonl once its "timing" fields are removed (the
+// faces.csv, face_areas.csv (exact surveys), pvs, pvs.csv, survey.json, and views.jsonl once its "timing" fields are removed (the
 // lines are sorted by view index; timing is wall clock and differs from run to run).
 #pragma once
 
@@ -42,6 +42,14 @@ struct AccuracyRow {
   double sample_view_ms = 0.0;         // timing: the sample views' time, summed over cells
 };
 
+// An exact survey's sets, over the counted views.
+struct ExactTotals {
+  std::uint64_t views = 0, visible_triangles = 0;
+  double visible_px2 = 0.0;          // summed over views
+  double error_bound_px2_max = 0.0;  // the largest view bound
+  double ms = 0.0;                   // timing, summed over views
+};
+
 struct SurveySummary {
   std::uint64_t views = 0, failed = 0;
   std::uint64_t counted_views = 0;  // views in the faces counts (ran; not test points)
@@ -55,6 +63,13 @@ struct SurveySummary {
   std::vector<std::uint32_t> face_counts;  // per triangle: views seeing it (the faces file)
   std::uint64_t faces_seen = 0;            // triangles seen by at least one counted view
 
+  // Exact surveys (else empty): per triangle, its visible area (pixels^2) summed over the counted
+  // views and its largest in one, with the first view of that largest (face_areas.csv).
+  ExactTotals exact;
+  std::vector<double> area_sum;
+  std::vector<float> area_max;
+  std::vector<std::uint64_t> area_max_view;
+
   std::uint64_t cells = 0;
   std::uint64_t pvs_bytes = 0;
   double mean_pvs_triangles = 0.0;
@@ -62,8 +77,8 @@ struct SurveySummary {
   std::vector<AccuracyRow> accuracy;  // samples = 1..K (cells with test points)
 };
 
-// Sorts views.jsonl of `dir` by view index (atomically) and writes faces, faces.csv and, for cells,
-// pvs and pvs.csv. Precondition: every view of `views` is recorded. Throws Error(FileFormat, ...)
+// Sorts views.jsonl of `dir` by view index (atomically) and writes faces, faces.csv, for exact
+// surveys face_areas.csv, and for cells pvs and pvs.csv. Precondition: every view of `views` is recorded. Throws Error(FileFormat, ...)
 // naming the journal line for a record that does not decode (or the journal, for a view not
 // recorded), and Error(FileIo, path, ...) for a file it cannot write.
 SurveySummary finalize_survey(const std::filesystem::path& dir, const ViewSet& views, const Scene& scene);

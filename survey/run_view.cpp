@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <iterator>
+#include <limits>
+#include <span>
 
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
@@ -40,6 +42,27 @@ ViewRecord record_head(const ViewSpec& view) {
   return r;
 }
 
+ExactResult exact_set(const Renderer& renderer, const Camera& camera, const RenderOptions& options) {
+  const auto start = StageClock::now();
+  FaceVisibilityOptions exact;
+  exact.mode = FaceMode::Exact;
+  exact.render = options;
+  exact.per_view = true;
+  const FaceVisibility seen = visible_faces(renderer, std::span<const Camera>(&camera, 1), exact);
+  ExactResult e;
+  e.ids = seen.per_view.front();
+  e.visible_triangles = e.ids.size();
+  e.error_bound_px2 = seen.error_bound_px2.front();
+  e.areas_px2.reserve(e.ids.size());
+  for (const double a : seen.per_view_area.front()) {
+    e.visible_px2 += a;
+    // float32 in the record; a positive area stays positive (no area comes near float's range).
+    e.areas_px2.push_back(std::max(static_cast<float>(a), std::numeric_limits<float>::denorm_min()));
+  }
+  e.ms = elapsed_ms(start);
+  return e;
+}
+
 }  // namespace
 
 ViewRecord run_view(const Renderer& renderer, const SurveyPlan& plan, const ViewSpec& view, int threads) {
@@ -62,7 +85,12 @@ ViewRecord run_view(const Renderer& renderer, const SurveyPlan& plan, const View
       reference = checker.reference(view.camera);
       r.reference_ms = elapsed_ms(t);
     }
+    // The ids every other set is compared with: the exact set, or the first method's.
     std::vector<std::uint32_t> first_ids;
+    if (plan.exact) {
+      r.exact = exact_set(renderer, view.camera, options);
+      first_ids = r.exact->ids;
+    }
     for (std::size_t i = 0; i < plan.methods.size(); ++i) {
       const auto t = StageClock::now();
       MethodResult m;
@@ -77,7 +105,7 @@ ViewRecord run_view(const Renderer& renderer, const SurveyPlan& plan, const View
       if (plan.check)
         m.check = check_counts(
             checker.compare(view.camera, rendered.frame, options.subpixel_bits, &reference, 0).stats);
-      if (i == 0) {
+      if (i == 0 && !plan.exact) {
         first_ids = ids;
         m.ids = std::move(ids);
       } else {

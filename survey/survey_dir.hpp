@@ -20,6 +20,7 @@ inline constexpr const char* kPlanFile = "survey.json";
 inline constexpr const char* kJournalFile = "views.jsonl";
 inline constexpr const char* kFacesFile = "faces";
 inline constexpr const char* kFacesCsvFile = "faces.csv";
+inline constexpr const char* kFaceAreasCsvFile = "face_areas.csv";  // exact surveys
 inline constexpr const char* kPvsFile = "pvs";
 inline constexpr const char* kPvsCsvFile = "pvs.csv";
 

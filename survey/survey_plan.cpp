@@ -111,7 +111,7 @@ std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std
     ++number;
     std::string line = text.substr(at, end - at);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") != std::string::npos) lines.push_back({number, std::move(line)});
+    if (line.find_first_not_of(" \t") != std::string::npos) lines.push_back({number, std::move(line), {}});
     at = end + 1;
   }
   if (lines.empty()) throw Error(ErrorKind::FileFormat, path.string(), "no camera lines (one camera JSON per line)");
@@ -176,6 +176,7 @@ Json plan_to_json(const SurveyPlan& plan, bool with_lines) {
   for (const Method m : plan.methods) methods.push_back(std::string(method_name(m)));
   j["methods"] = std::move(methods);
   j["check"] = plan.check;
+  if (plan.exact) j["exact"] = true;
   j["subpixel_bits"] = plan.render.subpixel_bits;
   j["cull"] = cull_name(plan.render.cull);
   j["raster"] = plan.render.experimental.raster == RasterPath::Fast ? "fast" : "reference";
@@ -223,6 +224,7 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
       p.methods.push_back(*method);
     }
     p.check = j.at("check").get<bool>();
+    p.exact = j.contains("exact") && j.at("exact").get<bool>();
     p.render.subpixel_bits = j.at("subpixel_bits").get<int>();
     const std::string cull = j.at("cull").get<std::string>();
     p.render.cull = cull == "on" ? CullMode::On : cull == "off" ? CullMode::Off : CullMode::Auto;
@@ -238,6 +240,8 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
 }
 
 std::string plan_difference(const SurveyPlan& before, const SurveyPlan& now) {
+  // Exact or not first: it changes the BSP tree's digest too, and is the difference to name.
+  if (before.exact != now.exact) return fmt::format("exact: {} before, {} now", before.exact, now.exact);
   const Json a = plan_to_json(before, false), b = plan_to_json(now, false);
   // Keys in the order plan_to_json writes them: the first difference is the most telling one.
   for (const auto& [key, value] : b.items()) {

@@ -56,10 +56,15 @@ struct SurveyPlan {
 
   std::vector<Method> methods{Method::ZBuffer};  // the first one's visible sets make faces and pvs
   bool check = false;                            // classify each method against the ray caster
+  // Exact per-view sets (every triangle with visible area, from the BSP tree, with its area) make
+  // faces and pvs instead of the first method's pixel centres; the methods are still rendered and
+  // compared with them. survey.json has "exact" only when true (older surveys stay readable).
+  bool exact = false;
   RenderOptions render;  // subpixel_bits, cull, raster and depth_format are used; color is always off
 
   // The scene the survey is of: its geometry digest (scene_content_hash), triangle count and bounds
-  // (sphere cameras and clip planes are fitted to them); the BSP tree's digest when bsp is a method.
+  // (sphere cameras and clip planes are fitted to them); the BSP tree's digest when bsp is a method
+  // or the sets are exact.
   std::uint64_t scene_hash = 0;
   std::uint64_t triangles = 0;
   Bounds scene_bounds;
@@ -80,7 +85,7 @@ std::vector<CameraLine> read_camera_lines(const std::filesystem::path& path, std
 
 // Binds a plan to its scene: the geometry digest, triangle count and bounds, the region of the
 // cells (the scene's bounds unless one was given: an empty plan.region), and the BSP tree's
-// identity when bsp is a method (bsp_digest(tree), else 0).
+// identity when bsp is a method or the plan is exact (bsp_digest(tree), else 0).
 void bind_plan_to_scene(SurveyPlan& plan, const Scene& scene, std::uint64_t bsp_digest);
 
 // Throws Error(InvalidArgument, "survey", ...) naming the field when the plan cannot run: no

@@ -1,6 +1,8 @@
 #include "survey/view_record.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -82,6 +84,62 @@ int face_from(const std::string& s, const std::string& subject) {
   throw Error(ErrorKind::FileFormat, subject, fmt::format("unknown cube face '{}'", s));
 }
 
+// Areas as float32, little-endian, base64: 4 bytes an id (a double's digits in JSON would be ~20).
+std::string encode_areas(const std::vector<float>& areas) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(areas.size() * 4);
+  for (const float a : areas) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(a);
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<std::uint8_t>(bits >> (8 * k)));
+  }
+  return base64_encode(bytes);
+}
+
+std::vector<float> decode_areas(std::string_view text, std::size_t count, const std::string& subject) {
+  const std::vector<std::uint8_t> bytes = base64_decode(text, subject);
+  if (bytes.size() != count * 4)
+    throw Error(ErrorKind::FileFormat, subject, fmt::format("{} bytes of areas for {} visible triangles", bytes.size(), count));
+  std::vector<float> areas(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    std::uint32_t bits = 0;
+    for (int k = 0; k < 4; ++k) bits |= std::uint32_t{bytes[4 * i + static_cast<std::size_t>(k)]} << (8 * k);
+    areas[i] = std::bit_cast<float>(bits);
+    if (!(std::isfinite(areas[i]) && areas[i] > 0.0f))
+      throw Error(ErrorKind::FileFormat, subject, fmt::format("visible area {} of id {} is not a positive number", areas[i], i));
+  }
+  return areas;
+}
+
+// Cuts `"key":"<value>"`'s value out of the line (into *value; the line keeps `"key":""`): the id
+// and area strings are most of a record's bytes, and the JSON parser need not read them. A base64
+// string holds no quote or escape, so it ends at the next quote; the key cannot occur inside
+// another string, where its quotes would be escaped.
+// `storage` holds the shortened line, which `value` of a later cut may point into: one each.
+void cut_string_value(std::string_view& line, std::string_view name, std::string& storage, std::string_view* value,
+                      const std::string& subject) {
+  const std::string key = fmt::format("\"{}\":\"", name);
+  const std::size_t at = line.find(key);
+  if (at == std::string_view::npos) return;
+  const std::size_t begin = at + key.size(), end = line.find('"', begin);
+  if (end == std::string_view::npos) throw Error(ErrorKind::FileFormat, subject, fmt::format("not a JSON record: the {} string does not end", name));
+  *value = line.substr(begin, end - begin);
+  std::string cut;
+  cut.reserve(line.size() - value->size());
+  cut.append(line.substr(0, begin)).append(line.substr(end));
+  storage = std::move(cut);
+  line = storage;
+}
+
+Json exact_json(const ExactResult& e) {
+  Json j;
+  j["visible_triangles"] = e.visible_triangles;
+  j["visible_px2"] = e.visible_px2;
+  j["error_bound_px2"] = e.error_bound_px2;
+  j["ids"] = base64_encode(encode_ids(e.ids));
+  j["areas"] = encode_areas(e.areas_px2);
+  return j;
+}
+
 Json method_json(const MethodResult& m, bool first) {
   Json j;
   j["method"] = std::string(method_name(m.method));
@@ -117,34 +175,25 @@ std::string record_to_line(const ViewRecord& r) {
     j["error"] = r.error;
   } else {
     j["camera"] = camera_json(r.camera);
+    if (r.exact) j["exact"] = exact_json(*r.exact);
     Json methods = Json::array();
-    for (std::size_t i = 0; i < r.methods.size(); ++i) methods.push_back(method_json(r.methods[i], i == 0));
+    for (std::size_t i = 0; i < r.methods.size(); ++i) methods.push_back(method_json(r.methods[i], i == 0 && !r.exact));
     j["methods"] = std::move(methods);
   }
   Json timing;
   timing["ms"] = r.ms;
   if (r.reference_ms > 0.0) timing["reference_ms"] = r.reference_ms;
+  if (r.exact) timing["exact_ms"] = r.exact->ms;
   for (const MethodResult& m : r.methods) timing[std::string(method_name(m.method)) + "_ms"] = m.ms;
   j["timing"] = std::move(timing);
   return j.dump();
 }
 
 ViewRecord record_from_line(std::string_view line, const std::string& subject, bool decode_ids) {
-  // The ids are most of a record's bytes (20 of 21 kB a view at 640x480 of a 100k-triangle mesh):
-  // they are cut out before the JSON parser sees the line, which then reads the rest only. A
-  // base64 string holds no quote or escape, so it ends at the next quote; the key cannot occur
-  // inside another string, where its quotes would be escaped.
-  constexpr std::string_view kIdsKey = "\"ids\":\"";
-  std::string_view ids_text;
-  std::string rest;
-  if (const std::size_t key = line.find(kIdsKey); key != std::string_view::npos) {
-    const std::size_t begin = key + kIdsKey.size(), end = line.find('"', begin);
-    if (end == std::string_view::npos) throw Error(ErrorKind::FileFormat, subject, "not a JSON record: the ids string does not end");
-    ids_text = line.substr(begin, end - begin);
-    rest.reserve(line.size() - ids_text.size());
-    rest.append(line.substr(0, begin)).append(line.substr(end));
-    line = rest;
-  }
+  std::string_view ids_text, areas_text;
+  std::string storage_ids, storage_areas;
+  cut_string_value(line, "ids", storage_ids, &ids_text, subject);
+  cut_string_value(line, "areas", storage_areas, &areas_text, subject);
   Json j;
   try {
     j = Json::parse(line);
@@ -167,6 +216,25 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
       if (r.error.empty()) throw Error(ErrorKind::FileFormat, subject, "an empty error message");
     } else {
       r.camera = camera_from(j.at("camera"));
+      if (j.contains("exact")) {
+        const Json& ej = j.at("exact");
+        ExactResult e;
+        e.visible_triangles = ej.at("visible_triangles").get<std::uint64_t>();
+        e.visible_px2 = ej.at("visible_px2").get<double>();
+        e.error_bound_px2 = ej.at("error_bound_px2").get<double>();
+        if (!ej.at("ids").get_ref<const std::string&>().empty() || !ej.at("areas").get_ref<const std::string&>().empty() ||
+            ids_text.empty() != (e.visible_triangles == 0) || areas_text.empty() != (e.visible_triangles == 0))
+          throw Error(ErrorKind::FileFormat, subject, "the exact set's ids and areas are not where a record keeps them");
+        if (decode_ids) {
+          e.ids = survey::decode_ids(base64_decode(ids_text, subject), subject);
+          if (e.ids.size() != e.visible_triangles)
+            throw Error(ErrorKind::FileFormat, subject, fmt::format("{} ids for {} visible triangles", e.ids.size(), e.visible_triangles));
+          e.areas_px2 = decode_areas(areas_text, e.ids.size(), subject);
+        }
+        r.exact = std::move(e);
+      } else if (!areas_text.empty()) {
+        throw Error(ErrorKind::FileFormat, subject, "areas without an exact set");
+      }
       const Json& methods = j.at("methods");
       if (!methods.is_array() || methods.empty()) throw Error(ErrorKind::FileFormat, subject, "no methods");
       for (std::size_t i = 0; i < methods.size(); ++i) {
@@ -177,7 +245,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
         m.method = *method;
         m.covered_pixels = mj.at("covered_pixels").get<std::uint64_t>();
         m.visible_triangles = mj.at("visible_triangles").get<std::uint64_t>();
-        if (i == 0) {
+        if (i == 0 && !r.exact) {
           if (!mj.at("ids").get_ref<const std::string&>().empty() || ids_text.empty() != (m.visible_triangles == 0))
             throw Error(ErrorKind::FileFormat, subject, "the first method's ids are not where a record keeps them");
           if (decode_ids) {
@@ -201,11 +269,17 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
     const Json& timing = j.at("timing");
     r.ms = timing.at("ms").get<double>();
     r.reference_ms = timing.value("reference_ms", 0.0);
+    if (r.exact) r.exact->ms = timing.value("exact_ms", 0.0);
     for (MethodResult& m : r.methods) m.ms = timing.value(std::string(method_name(m.method)) + "_ms", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorKind::FileFormat, subject, std::string("not a complete view record: ") + e.what());
   }
   return r;
+}
+
+const std::vector<std::uint32_t>& counted_ids(const ViewRecord& record) {
+  if (record.exact) return record.exact->ids;
+  return record.methods.front().ids;
 }
 
 std::optional<std::uint64_t> record_index(std::string_view line) {

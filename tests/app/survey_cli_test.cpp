@@ -11,6 +11,7 @@
 #include "survey/id_codec.hpp"
 #include "survey/survey_files.hpp"
 #include "tests/support/run_cli.hpp"
+#include "tests/support/subprocess.hpp"
 #include "tests/support/survey_outputs.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -204,6 +205,35 @@ TEST_F(SurveyCli, StaleBspIsAClearError) {
   EXPECT_NE(r.err.find(path("tri.bsp")), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("stale"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "s"));
+  const CliResult exact = run({"survey", kScene, "--out", path("s"), "--views", "3", "--exact", "--bsp", path("tri.bsp")});
+  EXPECT_EQ(exact.status, 1);
+  EXPECT_NE(exact.err.find("stale"), std::string::npos) << exact.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s"));
+}
+
+TEST_F(SurveyCli, ExactSurveyWritesTheExactSetsAndTheirAreas) {
+  ASSERT_EQ(run({"bsp", "build", kScene, "-o", path("scene.bsp")}).status, 0);
+  const CliResult r = run({"survey", kScene, "--out", path("e"), "--views", "6", "--width", "40", "--height", "30", "--exact",
+                           "--bsp", path("scene.bsp")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"survey.json", "views.jsonl", "faces", "faces.csv", "face_areas.csv", "report.md"})
+    EXPECT_TRUE(fs::exists(dir_ / "e" / f)) << f;
+  EXPECT_EQ(survey::read_faces_file(dir_ / "e" / "faces").method, "exact");
+  std::uint64_t exact_ids = 0, pixel_ids = 0;
+  for (const auto& rec : records("e")) {
+    ASSERT_TRUE(rec.contains("exact"));
+    exact_ids += rec.at("exact").at("visible_triangles").get<std::uint64_t>();
+    pixel_ids += rec.at("methods")[0].at("visible_triangles").get<std::uint64_t>();
+    EXPECT_EQ(rec.at("methods")[0].at("only_here"), 0);
+  }
+  EXPECT_GT(exact_ids, pixel_ids);  // at 40x30, many triangles with visible area win no pixel centre
+  const std::string report = sightline::testing::read_whole_file(dir_ / "e" / "report.md");
+  EXPECT_NE(report.find("## Exact visible sets"), std::string::npos);
+  EXPECT_NE(report.find("faces and pvs from the exact visible sets"), std::string::npos);
+  // The same survey without --exact in this directory is another survey.
+  const CliResult sampled = run({"survey", kScene, "--out", path("e"), "--views", "6", "--width", "40", "--height", "30"});
+  EXPECT_EQ(sampled.status, 1);
+  EXPECT_NE(sampled.err.find("exact"), std::string::npos) << sampled.err;
 }
 
 TEST_F(SurveyCli, FlagsThatDoNotGoTogetherAreUsageErrors) {

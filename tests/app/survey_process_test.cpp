@@ -159,6 +159,21 @@ TEST_F(SurveyProcess, TwoMpiProcessesWriteTheFilesOfOne) {
   EXPECT_NE(report.find("bytes between processes"), std::string::npos);
 }
 
+TEST_F(SurveyProcess, TwoMpiProcessesWriteTheExactFilesOfOne) {
+  SL_REQUIRE_MPIRUN();
+  const std::vector<std::string> args{"survey", kScene, "--out", path("mpi").string(), "--views", "8", "--width", "32",
+                                      "--height", "24", "--exact"};
+  std::vector<std::string> local = args;
+  local[3] = path("one").string();
+  const sightline::testing::CliResult one = sightline::testing::run_sightline(local);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const ProcessResult two = sightline::testing::run_process(mpirun(2, args), dir_, 120s);
+  ASSERT_FALSE(two.timed_out);
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_TRUE(fs::exists(path("mpi") / "face_areas.csv"));
+  EXPECT_EQ(survey_differences(path("one"), path("mpi")), "");
+}
+
 TEST_F(SurveyProcess, KilledWorkerRankStartedAgainEndsAsAnUninterruptedRun) {
   SL_REQUIRE_MPIRUN();
   kill_rank_and_resume(1);

@@ -13,7 +13,7 @@ namespace sightline::testing {
 
 inline std::map<std::string, std::string> canonical_survey_files(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
-  for (const char* name : {"survey.json", "faces", "faces.csv", "pvs", "pvs.csv"}) {
+  for (const char* name : {"survey.json", "faces", "faces.csv", "face_areas.csv", "pvs", "pvs.csv"}) {
     if (!std::filesystem::exists(dir / name)) continue;
     std::stringstream s;
     s << std::ifstream(dir / name, std::ios::binary).rdbuf();

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <span>
 #include <sstream>
 
 #include <sightline/error.hpp>
@@ -178,6 +179,111 @@ TEST_F(RunSurvey, CheckedSurveyCountsTheClasses) {
     EXPECT_EQ(m.check.error, 0u);
     EXPECT_GT(m.check.agree, 0u);
     EXPECT_EQ(m.check.agree + m.check.edge + m.check.depth_tie + m.check.error, 4u * 48 * 36);
+  }
+}
+
+// Exact sets: each record holds what the exact visible_faces gives its camera (ids, and areas to
+// float32), the pixel-centre set of every method is inside it, and the files do not depend on
+// the thread count.
+TEST_F(RunSurvey, ExactSurveyRecordsTheExactSetsAndTheirAreas) {
+  SurveyPlan plan = sphere_plan();
+  plan.sphere_views = 8;
+  plan.exact = true;
+  plan.methods = {Method::ZBuffer, Method::Scanline};
+  const SurveyResult result = run_survey(default_renderer(), plan, dir("e"), 2);
+  const ViewSet views(plan);
+  std::ifstream in(dir("e") / kJournalFile);
+  std::vector<std::uint32_t> counts(plan.triangles, 0);
+  std::vector<double> sums(plan.triangles, 0.0);
+  std::uint64_t i = 0, only_exact = 0;
+  for (std::string line; std::getline(in, line); ++i) {
+    const ViewRecord r = record_from_line(line, "t");
+    ASSERT_TRUE(r.exact) << "view " << i;
+    const Camera camera = views.view(i).camera;
+    FaceVisibilityOptions exact;
+    exact.mode = FaceMode::Exact;
+    exact.per_view = true;
+    const FaceVisibility truth = visible_faces(default_renderer(), std::span<const Camera>(&camera, 1), exact);
+    ASSERT_EQ(r.exact->ids, truth.per_view[0]) << "view " << i;
+    double covered = 0.0;
+    for (std::size_t k = 0; k < r.exact->ids.size(); ++k) {
+      EXPECT_EQ(r.exact->areas_px2[k], static_cast<float>(truth.per_view_area[0][k]));
+      covered += truth.per_view_area[0][k];
+      ++counts[r.exact->ids[k]];
+      sums[r.exact->ids[k]] += r.exact->areas_px2[k];
+    }
+    EXPECT_EQ(r.exact->visible_px2, covered);
+    EXPECT_EQ(r.exact->error_bound_px2, truth.error_bound_px2[0]);
+    // Total visible area is the covered image area (the frame's pixel count, to within its edges).
+    EXPECT_NEAR(r.exact->visible_px2, static_cast<double>(r.methods[0].covered_pixels), 0.1 * r.exact->visible_px2 + 20);
+    for (const MethodResult& m : r.methods) {
+      EXPECT_EQ(m.only_here, 0u) << method_name(m.method) << " shows an id with no visible area, view " << i;
+      EXPECT_EQ(m.only_first, r.exact->ids.size() - m.visible_triangles);
+    }
+    only_exact += r.methods[0].only_first;
+  }
+  EXPECT_EQ(i, plan.sphere_views);
+  EXPECT_GT(only_exact, 0u);  // at 48x36 many triangles with visible area win no pixel centre
+  const FacesFile faces = read_faces_file(dir("e") / kFacesFile);
+  EXPECT_EQ(faces.method, "exact");
+  EXPECT_EQ(faces.counts, counts);
+  EXPECT_EQ(result.summary.area_sum, sums);
+  EXPECT_EQ(result.summary.exact.views, plan.sphere_views);
+  // face_areas.csv: one row per triangle seen, its views and summed area.
+  std::ifstream csv(dir("e") / kFaceAreasCsvFile);
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "triangle,views,area_sum_px2,area_max_px2,area_max_view");
+  std::uint64_t rows = 0;
+  while (std::getline(csv, row)) {
+    std::stringstream fields(row);
+    std::uint64_t t = 0, n = 0;
+    double sum = 0;
+    char comma = 0;
+    fields >> t >> comma >> n >> comma >> sum;
+    ASSERT_LT(t, counts.size());
+    EXPECT_EQ(n, counts[t]);
+    EXPECT_NEAR(sum, sums[t], 1e-8 * sums[t]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, result.summary.faces_seen);
+
+  run_survey(default_renderer(), plan, dir("one"), 1);
+  EXPECT_EQ(canonical_survey_files(dir("one")), canonical_survey_files(dir("e")));
+}
+
+// Cells with exact sets: each cell's PVS holds its sampled PVS (an exact set holds every id that
+// wins a pixel centre), and a survey cut off midway resumes to the same files.
+TEST_F(RunSurvey, ExactPvsHoldsTheSampledOneAndResumes) {
+  const SurveyPlan sampled = cells_plan();
+  SurveyPlan exact = sampled;
+  exact.exact = true;
+  run_survey(default_renderer(), sampled, dir("sampled"), 2);
+  const SurveyResult whole = run_survey(default_renderer(), exact, dir("exact"), 2);
+  const PvsFile a = read_pvs_file(dir("sampled") / kPvsFile), b = read_pvs_file(dir("exact") / kPvsFile);
+  ASSERT_EQ(a.sets.size(), b.sets.size());
+  std::uint64_t larger = 0;
+  for (std::size_t c = 0; c < a.sets.size(); ++c) {
+    EXPECT_TRUE(std::includes(b.sets[c].begin(), b.sets[c].end(), a.sets[c].begin(), a.sets[c].end())) << "cell " << c;
+    larger += b.sets[c].size() > a.sets[c].size();
+  }
+  EXPECT_GT(larger, 0u);
+  EXPECT_FALSE(whole.summary.accuracy.empty());
+
+  const std::string journal = read_text(dir("exact") / kJournalFile);
+  const std::size_t cut = journal.size() / 2;
+  fs::create_directories(dir("cut"));
+  fs::copy_file(dir("exact") / kPlanFile, dir("cut") / kPlanFile);
+  std::ofstream(dir("cut") / kJournalFile, std::ios::binary) << journal.substr(0, cut);
+  const SurveyResult resumed = run_survey(default_renderer(), exact, dir("cut"), 2);
+  EXPECT_GT(resumed.run.recorded_before, 0u);
+  EXPECT_EQ(canonical_survey_files(dir("cut")), canonical_survey_files(dir("exact")));
+  // The sampled survey's directory refuses the exact plan, naming the field.
+  try {
+    run_survey(default_renderer(), exact, dir("sampled"), 1);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(e.detail().find("exact"), std::string::npos) << e.detail();
   }
 }
 

@@ -39,7 +39,7 @@ TEST(SurveyPlan, CountsViewsOfEverySource) {
   p.sphere_views = 17;
   EXPECT_EQ(view_count(p), 17u);
   p.source = ViewSource::Cameras;
-  p.camera_lines = {{1, "{}"}, {3, "{}"}};
+  p.camera_lines = {{1, "{}", ""}, {3, "{}", ""}};
   EXPECT_EQ(view_count(p), 2u);
 }
 
@@ -51,6 +51,22 @@ TEST(SurveyPlan, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(q.region.max.z, 0.5);
   EXPECT_EQ(q.render.cull, CullMode::Off);
   EXPECT_EQ(q.methods, p.methods);
+}
+
+TEST(SurveyPlan, ExactIsWrittenOnlyWhenTrueAndOlderPlansReadAsSampled) {
+  SurveyPlan p = cells_plan();
+  EXPECT_FALSE(plan_to_json(p, false).contains("exact"));  // survey.json of a sampled survey is as before
+  EXPECT_FALSE(plan_from_json(plan_to_json(p, false), "t").exact);
+  SurveyPlan q = p;
+  q.exact = true;
+  EXPECT_EQ(plan_to_json(q, false).at("exact"), true);
+  EXPECT_TRUE(plan_from_json(plan_to_json(q, false), "t").exact);
+  EXPECT_EQ(plan_difference(p, q), "exact: false before, true now");
+  q.bsp_hash = 77;  // an exact plan has the BSP tree's digest: exact is still the difference named
+  EXPECT_EQ(plan_difference(q, p), "exact: true before, false now");
+  nlohmann::ordered_json j = plan_to_json(q, false);
+  j["exact"] = "yes";
+  EXPECT_THROW(plan_from_json(j, "t"), Error);
 }
 
 TEST(SurveyPlan, DifferenceNamesTheFirstChangedField) {
@@ -74,10 +90,10 @@ TEST(SurveyPlan, CameraLinesAreComparedByTheirDigest) {
   SurveyPlan p;
   p.source = ViewSource::Cameras;
   p.cameras_file = "c.jsonl";
-  p.camera_lines = {{1, "a"}};
+  p.camera_lines = {{1, "a", ""}};
   p.cameras_hash = 5;
   SurveyPlan q = p;
-  q.camera_lines = {{1, "b"}};  // same digest (as if): the lines themselves are not in survey.json
+  q.camera_lines = {{1, "b", ""}};  // same digest (as if): the lines themselves are not in survey.json
   EXPECT_EQ(plan_difference(p, q), "");
   q.cameras_hash = 6;
   EXPECT_NE(plan_difference(p, q).find("cameras_hash"), std::string::npos);

@@ -1,6 +1,7 @@
 #include "survey/view_record.hpp"
 
 #include <gtest/gtest.h>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include <sightline/error.hpp>
@@ -115,6 +116,70 @@ TEST(ViewRecord, TornOrInconsistentLinesAreErrors) {
   j["methods"][0]["ids"] = "!!!!";
   EXPECT_THROW(record_from_line(j.dump(), "t"), Error);
   EXPECT_NO_THROW(record_from_line(j.dump(), "t", false));  // the ids are only decoded when asked for
+}
+
+ViewRecord exact_record() {
+  ViewRecord r = sample_record();
+  ExactResult e;
+  e.ids = {0, 1, 2, 10, 11, 12, 4000000};
+  e.areas_px2 = {0.5f, 1e-12f, 3.25f, 1.0f, 7e-30f, 2.0f, 0.125f};
+  e.visible_triangles = e.ids.size();
+  e.visible_px2 = 6.875000000001;
+  e.error_bound_px2 = 4.4e-6;
+  e.ms = 12.5;
+  r.exact = e;
+  r.methods[0].only_here = 0;
+  r.methods[0].only_first = 1;  // 12 has area but wins no pixel centre
+  return r;
+}
+
+TEST(ViewRecord, ExactSetRoundTripsWithItsAreasBitForBit) {
+  const ViewRecord r = exact_record();
+  const std::string line = record_to_line(r);
+  const nlohmann::json j = nlohmann::json::parse(line);
+  ASSERT_TRUE(j.contains("exact"));
+  EXPECT_FALSE(j.at("methods")[0].contains("ids"));  // the exact set is the one faces and pvs count
+  EXPECT_EQ(j.at("methods")[0].at("only_first"), 1);
+  EXPECT_EQ(j.at("timing").at("exact_ms"), 12.5);
+  const ViewRecord back = record_from_line(line, "t");
+  ASSERT_TRUE(back.exact);
+  EXPECT_EQ(back.exact->ids, r.exact->ids);
+  EXPECT_EQ(back.exact->areas_px2, r.exact->areas_px2);
+  EXPECT_EQ(back.exact->visible_px2, r.exact->visible_px2);
+  EXPECT_EQ(back.exact->error_bound_px2, 4.4e-6);
+  EXPECT_EQ(counted_ids(back), r.exact->ids);
+  EXPECT_TRUE(back.methods[0].ids.empty());
+  EXPECT_EQ(record_to_line(back), line);
+  EXPECT_EQ(counted_ids(sample_record()), sample_record().methods[0].ids);
+  const ViewRecord counts_only = record_from_line(line, "t", false);
+  EXPECT_TRUE(counts_only.exact->ids.empty() && counts_only.exact->areas_px2.empty());
+  EXPECT_EQ(counts_only.exact->visible_triangles, 7u);
+}
+
+TEST(ViewRecord, BrokenExactSetsAreErrors) {
+  // The writer does not validate, so it makes the broken lines: an area short, a negative area, a NaN.
+  ViewRecord r = exact_record();
+  r.exact->areas_px2.pop_back();
+  EXPECT_THROW(record_from_line(record_to_line(r), "t"), Error);
+  for (const float bad : {-1.0f, 0.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    r = exact_record();
+    r.exact->areas_px2[2] = bad;
+    try {
+      record_from_line(record_to_line(r), "views.jsonl:3");
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.subject(), "views.jsonl:3");
+      EXPECT_NE(e.detail().find("not a positive number"), std::string::npos) << e.detail();
+    }
+  }
+  const nlohmann::ordered_json good = nlohmann::ordered_json::parse(record_to_line(exact_record()));
+  nlohmann::ordered_json j = good;
+  j["exact"]["visible_triangles"] = 8;
+  EXPECT_THROW(record_from_line(j.dump(), "t"), Error);
+  j = nlohmann::ordered_json::parse(record_to_line(sample_record()));
+  j["methods"][0]["areas"] = "AACAPw==";
+  EXPECT_NO_THROW(record_from_line(record_to_line(sample_record()), "t"));
+  EXPECT_THROW(record_from_line(j.dump(), "t"), Error);  // areas without an exact set
 }
 
 }  // namespace

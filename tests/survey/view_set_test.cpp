@@ -101,11 +101,11 @@ TEST(ViewSet, BadCameraLinesCarryAnErrorNamingTheLine) {
   p.cameras_file = "cams.jsonl";
   p.scene_bounds.min = {-1, -1, -1};
   p.scene_bounds.max = {1, 1, 1};
-  p.camera_lines = {{1, R"({"eye":[0,0,5],"target":[0,0,0],"width":20,"height":10})"},
-                    {2, R"({"eye":[0,0,5],"target":[0,0,0]})"},
-                    {4, R"({"eye":[0,0,5]})"},
-                    {5, R"({"eye":[0,0,5],"target":[0,0,5]})"},
-                    {7, R"({"eye":[0,0,5], nonsense)"}};
+  p.camera_lines = {{1, R"({"eye":[0,0,5],"target":[0,0,0],"width":20,"height":10})", ""},
+                    {2, R"({"eye":[0,0,5],"target":[0,0,0]})", ""},
+                    {4, R"({"eye":[0,0,5]})", ""},
+                    {5, R"({"eye":[0,0,5],"target":[0,0,5]})", ""},
+                    {7, R"({"eye":[0,0,5], nonsense)", ""}};
   const ViewSet views(p);
   EXPECT_TRUE(views.view(0).error.empty());
   EXPECT_EQ(views.view(0).camera.width, 20);  // the line's size, as no --width was given
