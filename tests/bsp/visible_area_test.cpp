@@ -259,6 +259,11 @@ TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
     const double tolerance = std::sqrt(2.0) * perimeter(project(sphere, camera, id)) / k + 2.0 / (k * k);
     EXPECT_NEAR(exact.at(id), area, tolerance) << id;
   }
+  for (const auto& [id, area] : exact) {  // not sampled: small enough to fall between the samples
+    if (!sampled.count(id)) {
+      EXPECT_LE(area, std::sqrt(2.0) * perimeter(project(sphere, camera, id)) / k + 2.0 / (k * k)) << id;
+    }
+  }
   // Soups with occlusion: every sampled triangle is in the exact set and the totals agree.
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Scene scene = testing::random_soup(seed, 60);
@@ -301,9 +306,20 @@ TEST(VisibleArea, AgreesWithTheDenseSamplerOnSharedMeshes) {
         difference += std::abs(exact.at(id) - area);
         allowed += tolerance;
       }
-      std::printf("%s: %zu sampled, %zu exact, %zu over the perimeter tolerance, sum |diff| %.3f of %.3f px^2\n", name.c_str(),
-                  sampled.size(), exact.size(), over, difference, allowed);
-      EXPECT_LE(over, sampled.size() / 50 + 1) << name;
+      // The exact set's extra triangles win no sample: their visible regions hold no sample point,
+      // so each must fit between samples, within the same resolution as a sampled area of 0.
+      std::size_t extra = 0;
+      for (const auto& [id, area] : exact) {
+        if (sampled.count(id)) continue;
+        ++extra;
+        const double tolerance = std::sqrt(2.0) * perimeter(project(scene, cameras[c], id)) / k + 2.0 / (k * k);
+        over += area > tolerance;
+        difference += area;
+        allowed += tolerance;
+      }
+      std::printf("%s: %zu sampled, %zu exact (%zu not sampled), %zu over the perimeter tolerance, sum |diff| %.3f of %.3f px^2\n",
+                  name.c_str(), sampled.size(), exact.size(), extra, over, difference, allowed);
+      EXPECT_LE(over, exact.size() / 50 + 1) << name;
       EXPECT_LE(difference, allowed) << name;
       EXPECT_GE(exact.size(), sampled.size()) << name;
     }
