@@ -51,8 +51,10 @@ std::string run_section(const survey::SurveyResult& r) {
 std::string methods_section(const survey::SurveySummary& s, bool exact) {
   std::string out = "## Totals per method\n\n";
   if (exact)
-    out += "Each method's visible set (pixel centres) against the exact one: ids only in the method's set should be 0; ids "
-           "only in the exact set are the triangles with visible area that win no pixel centre.\n\n";
+    out += "Each method's visible set (pixel centres) against the exact one. Ids only in the method's set are few: pixel "
+           "centres its vertex snapping (subpixel bits) hands to a triangle with no exact visible area, within the snap of "
+           "an edge (the check's `edge` class). Ids only in the exact set are the triangles with visible area that win no "
+           "pixel centre.\n\n";
   out += fmt::format("| method | views | covered px / view | visible triangles / view | ids only here / only in the {} | ms / view |",
                      exact ? "exact set" : "first");
   bool checked = false;

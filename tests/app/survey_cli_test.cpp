@@ -214,7 +214,7 @@ TEST_F(SurveyCli, StaleBspIsAClearError) {
 TEST_F(SurveyCli, ExactSurveyWritesTheExactSetsAndTheirAreas) {
   ASSERT_EQ(run({"bsp", "build", kScene, "-o", path("scene.bsp")}).status, 0);
   const CliResult r = run({"survey", kScene, "--out", path("e"), "--views", "6", "--width", "40", "--height", "30", "--exact",
-                           "--bsp", path("scene.bsp")});
+                           "--check", "--bsp", path("scene.bsp")});
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"survey.json", "views.jsonl", "faces", "faces.csv", "face_areas.csv", "report.md"})
     EXPECT_TRUE(fs::exists(dir_ / "e" / f)) << f;
@@ -224,7 +224,10 @@ TEST_F(SurveyCli, ExactSurveyWritesTheExactSetsAndTheirAreas) {
     ASSERT_TRUE(rec.contains("exact"));
     exact_ids += rec.at("exact").at("visible_triangles").get<std::uint64_t>();
     pixel_ids += rec.at("methods")[0].at("visible_triangles").get<std::uint64_t>();
-    EXPECT_EQ(rec.at("methods")[0].at("only_here"), 0);
+    // Ids without visible area only where the z-buffer's vertex snap hands it a pixel centre: `edge` pixels.
+    EXPECT_LE(rec.at("methods")[0].at("only_here").get<std::uint64_t>(),
+              rec.at("methods")[0].at("check").at("edge").get<std::uint64_t>());
+    EXPECT_EQ(rec.at("methods")[0].at("check").at("error"), 0);
   }
   EXPECT_GT(exact_ids, pixel_ids);  // at 40x30, many triangles with visible area win no pixel centre
   const std::string report = sightline::testing::read_whole_file(dir_ / "e" / "report.md");

@@ -189,6 +189,7 @@ TEST_F(RunSurvey, ExactSurveyRecordsTheExactSetsAndTheirAreas) {
   SurveyPlan plan = sphere_plan();
   plan.sphere_views = 8;
   plan.exact = true;
+  plan.check = true;
   plan.methods = {Method::ZBuffer, Method::Scanline};
   const SurveyResult result = run_survey(default_renderer(), plan, dir("e"), 2);
   const ViewSet views(plan);
@@ -217,7 +218,11 @@ TEST_F(RunSurvey, ExactSurveyRecordsTheExactSetsAndTheirAreas) {
     // Total visible area is the covered image area (the frame's pixel count, to within its edges).
     EXPECT_NEAR(r.exact->visible_px2, static_cast<double>(r.methods[0].covered_pixels), 0.1 * r.exact->visible_px2 + 20);
     for (const MethodResult& m : r.methods) {
-      EXPECT_EQ(m.only_here, 0u) << method_name(m.method) << " shows an id with no visible area, view " << i;
+      // An id a method shows that has no visible area comes from its vertex snapping (subpixel
+      // bits) handing it a pixel centre within the snap of an edge: the check's `edge` class.
+      ASSERT_TRUE(m.check);
+      EXPECT_EQ(m.check->error, 0u);
+      EXPECT_LE(m.only_here, m.check->edge) << method_name(m.method) << " shows an id with no visible area, view " << i;
       EXPECT_EQ(m.only_first, r.exact->ids.size() - m.visible_triangles);
     }
     only_exact += r.methods[0].only_first;
@@ -253,9 +258,13 @@ TEST_F(RunSurvey, ExactSurveyRecordsTheExactSetsAndTheirAreas) {
 }
 
 // Cells with exact sets: each cell's PVS holds its sampled PVS (an exact set holds every id that
-// wins a pixel centre), and a survey cut off midway resumes to the same files.
+// wins an exact pixel centre), and a survey cut off midway resumes to the same files. With 16
+// subpixel bits the z-buffer's vertex snap is 1/65536 px; at the default 8 a pixel centre within
+// the snap of an edge can go to a triangle with no exact visible area (q3_20kdm2, 64 samples in
+// 192 cells: 1,431 such ids of 352k; each disappears at 12 bits).
 TEST_F(RunSurvey, ExactPvsHoldsTheSampledOneAndResumes) {
-  const SurveyPlan sampled = cells_plan();
+  SurveyPlan sampled = cells_plan();
+  sampled.render.subpixel_bits = 16;
   SurveyPlan exact = sampled;
   exact.exact = true;
   run_survey(default_renderer(), sampled, dir("sampled"), 2);
