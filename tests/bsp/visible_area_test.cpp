@@ -206,6 +206,48 @@ TEST(VisibleArea, FanOfNeedlesFindsEveryNeedleWithItsArea) {
   std::printf("pixel centres see %zu of %d needles\n", seen.size(), n);
 }
 
+TEST(VisibleArea, FindsEverySliverBetweenPixelCentresInEveryDirection) {
+  // Slivers a twentieth of a pixel wide and up to 30 pixels long, along the lines between rows and
+  // columns of pixel centres and along diagonals between them (x - y = k + 1/2 passes 0.35 px from
+  // every centre), in front of a wall: pixel centres see none, the exact method every one.
+  const Camera camera = screen_camera(48, 40);
+  Scene scene;
+  append_wall(scene, camera, 5.0);
+  std::vector<std::vector<glm::dvec2>> slivers;
+  for (int j = 2; j < 38; j += 4) slivers.push_back({{3.0, j - 0.02}, {33.0, j + 0.03}, {3.0, j + 0.02}});     // along a row gap
+  for (int i = 2; i < 46; i += 5) slivers.push_back({{i + 0.02, 4.0}, {i - 0.02, 4.0}, {i + 0.01, 35.0}});     // along a column gap
+  for (int k = -4; k < 30; k += 7) {  // diagonals, inside the image
+    const double c = k + 0.5;  // x - y = c, from y = 6 to y = 16
+    slivers.push_back({{6 + c - 0.03, 6.0}, {16 + c + 0.03, 16.0}, {6 + c + 0.03, 6.0}});
+  }
+  std::vector<double> expected;
+  double depth = 2.0;
+  for (const auto& s : slivers) {
+    append_screen_polygon(scene, camera, s, depth, kGrey, "sliver");
+    depth += 0.01;  // crossing slivers: the nearer (earlier) one hides the later where they cross
+    expected.push_back(shoelace({s[0], s[1], s[2]}));
+  }
+  const VisibleAreas v = visible(scene, camera);
+  const std::map<std::uint32_t, double> area = by_id(v);
+  double total = area.count(0) ? area.at(0) : 0.0;
+  total += area.count(1) ? area.at(1) : 0.0;
+  for (std::size_t k = 0; k < slivers.size(); ++k) {
+    const auto id = static_cast<std::uint32_t>(k + 2);
+    ASSERT_TRUE(area.count(id)) << "sliver " << k << " not found";
+    EXPECT_LE(area.at(id), expected[k] + v.error_bound_px2) << k;  // crossings hide a little of some
+    EXPECT_GT(area.at(id), 0.5 * expected[k]) << k;
+    total += area.at(id);
+  }
+  EXPECT_NEAR(total, camera.width * camera.height, v.error_bound_px2 + 1e-10);
+  raster::ZBufferOptions options;
+  options.cull = CullMode::Off;
+  const Frame frame = raster::render_zbuffer(scene, camera, options);
+  std::set<std::uint32_t> seen(frame.id.begin(), frame.id.end());
+  seen.erase(0), seen.erase(1);
+  EXPECT_TRUE(seen.empty()) << seen.size() << " slivers won a pixel centre";
+  std::printf("%zu slivers: exact finds %zu, pixel centres %zu\n", slivers.size(), area.size() - 2, seen.size());
+}
+
 TEST(VisibleArea, TotalEqualsExactCoverageAndFullImageOnRandomSoups) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Scene scene = testing::random_soup(seed, 40);
