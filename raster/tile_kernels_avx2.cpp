@@ -123,15 +123,20 @@ struct Lanes53 {
     BlockResult r;
     for (int row = r0; row <= r1; ++row) {
       unsigned inside = static_cast<unsigned>(lanes >> (8 * row)) & 0xFFu;
-      __m256 f[3];
+      __m256d lo[3], hi[3];
       for (int i = 0; i < 3; ++i) {
         // An edge value in the block: |.| < 2^53, so the conversion and the sums are exact.
         const __m256d base = _mm256_set1_pd(static_cast<double>(e[i] + row * p.row_step[i]));
-        const __m256d lo = _mm256_add_pd(base, p.offset[i][0]), hi = _mm256_add_pd(base, p.offset[i][1]);
-        inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo, p.bias[i], _CMP_GE_OQ))) |
-                  static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(hi, p.bias[i], _CMP_GE_OQ))) << 4;
-        f[i] = _mm256_set_m128(_mm256_cvtpd_ps(hi), _mm256_cvtpd_ps(lo));
+        lo[i] = _mm256_add_pd(base, p.offset[i][0]);
+        hi[i] = _mm256_add_pd(base, p.offset[i][1]);
+        inside &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo[i], p.bias[i], _CMP_GE_OQ))) |
+                  static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(hi[i], p.bias[i], _CMP_GE_OQ))) << 4;
       }
+      // Tier 53 holds large triangles: a row is mostly all in or all out (a needle misses nearly
+      // every row of the blocks it crosses), so the branch predicts and skips the depth.
+      if (inside == 0) continue;
+      __m256 f[3];
+      for (int i = 0; i < 3; ++i) f[i] = _mm256_set_m128(_mm256_cvtpd_ps(hi[i]), _mm256_cvtpd_ps(lo[i]));
       depth_test_row(depth_of(p.dw, f[0], f[1], f[2]), lanes_of(inside), p.ids, z, id, row, ties, r);
     }
     return r;

@@ -118,6 +118,9 @@ struct Lanes64 {
       m = _mm512_mask_cmpge_epi64_mask(m, v0, p.bias[0]);
       m = _mm512_mask_cmpge_epi64_mask(m, v1, p.bias[1]);
       m = _mm512_mask_cmpge_epi64_mask(m, v2, p.bias[2]);
+      // Tiers 53 and 64 are large triangles: a row is mostly all in or all out (a needle misses
+      // nearly every row of the blocks it crosses), so the branch predicts and skips the depth.
+      if (m == 0) continue;
       const __m256 depth = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(p.dw[0], _mm512_cvtepi64_ps(v0)),
                                                        _mm256_mul_ps(p.dw[1], _mm512_cvtepi64_ps(v1))),
                                          _mm256_mul_ps(p.dw[2], _mm512_cvtepi64_ps(v2)));

@@ -18,6 +18,8 @@
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "raster/binned_edges_p.hpp"
@@ -226,6 +228,31 @@ void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScr
   }
 }
 
+// Narrows [*bx0, *bx1] to the blocks of a block row (tile pixel rows y0..y1) where every edge may
+// reach its bias: block bx (columns 8 bx .. 8 bx + 7) is left out only when some edge i has
+// E_i < bias_i at all of its samples, that is when max over the block of E_i = E_i(row where b_i y
+// is largest, column where a_i x is largest) is below it. Worked in doubles (|E| < 2^62: an error
+// far below one pixel) and widened by a block on each side, so the span only ever holds more
+// blocks than the exact one; classify_rect still decides each block in it.
+inline void block_row_span(const Edges& t, const std::int64_t e0[3], std::int64_t step, int y0, int y1, int* bx0, int* bx1) {
+  constexpr double kLimit = 1 << 20;  // beyond any tile: keeps the casts defined
+  double lo = *bx0, hi = *bx1;
+  for (int i = 0; i < 3; ++i) {
+    if (t.a[i] == 0) continue;  // constant along the row: classify_rect decides
+    const double b_step = static_cast<double>(t.b[i]) * static_cast<double>(step);
+    const double base = static_cast<double>(e0[i]) + b_step * (t.b[i] > 0 ? y1 : y0);
+    const double need = static_cast<double>((t.bias >> i) & 1) - base;  // a_i step x must reach this
+    const double x = need / (static_cast<double>(t.a[i]) * static_cast<double>(step));
+    if (t.a[i] > 0) {
+      lo = std::max(lo, std::floor(std::max(std::min((x - (kBlockSize - 1)) / kBlockSize, kLimit), -kLimit)) - 1.0);
+    } else {
+      hi = std::min(hi, std::floor(std::max(std::min(x / kBlockSize, kLimit), -kLimit)) + 1.0);
+    }
+  }
+  *bx0 = static_cast<int>(lo);
+  *bx1 = static_cast<int>(hi);
+}
+
 // A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
 // by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
 template <class K, class T>
@@ -249,12 +276,21 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
     fate.mark(kHidden);
     return;
   }
-  for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by)
-    for (int bx = rx0 / kBlockSize; bx <= rx1 / kBlockSize; ++bx) {
+  const int bx_first = rx0 / kBlockSize, bx_last = rx1 / kBlockSize;
+  for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by) {
+    const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
+    // Only the blocks of this row the edges let through are visited (a needle crossing the tile
+    // touches one or two of each row); the ones skipped are counted as edge-rejected, which
+    // classify_rect below would also have found.
+    int bx0 = bx_first, bx1 = bx_last;
+    block_row_span(t, e0, step, by * kBlockSize + r0, by * kBlockSize + r1, &bx0, &bx1);
+    const int row_blocks = bx_last - bx_first + 1, spanned = bx1 >= bx0 ? bx1 - bx0 + 1 : 0;
+    n.blocks_visited += static_cast<std::uint64_t>(row_blocks - spanned);
+    n.blocks_edge_rejected += static_cast<std::uint64_t>(row_blocks - spanned);
+    for (int bx = bx0; bx <= bx1; ++bx) {
       ++n.blocks_visited;
       const int b = by * kBlocksPerTileSide + bx;
       const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
-      const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
       std::int64_t e_block[3], e_sub[3];
       for (int i = 0; i < 3; ++i) {
         e_block[i] = e0[i] + t.a[i] * step * (bx * kBlockSize) + t.b[i] * step * (by * kBlockSize);
@@ -274,6 +310,7 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
       fate.mark(kDrawn);
       raster_block<K, T>(job, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
+  }
 }
 
 // One triangle in the tile: [rx0, rx1] x [ry0, ry1] its bounds there, e0[i] = E_i at the tile's
