@@ -27,6 +27,7 @@ raster::ZBufferOptions zbuffer_options(const RenderOptions& o, MemoryLedger& led
   z.cull = o.cull;
   z.path = o.experimental.raster;
   z.isa = o.experimental.isa;
+  z.exact_depth_ties = o.experimental.exact_depth_ties;
   z.resolve_colors = o.color;
   z.depth_format = o.depth_format;
   z.ledger = &ledger;
@@ -38,10 +39,13 @@ raster::SurfaceOptions surface_options(const RenderOptions& o, MemoryLedger& led
 ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, const RenderOptions& o, Frame& frame,
                             MemoryLedger& ledger) {
   raster::ZBufferOptions z = zbuffer_options(o, ledger);
+  const std::shared_ptr<const raster::PlaneGroups> planes = impl.plane_groups();
+  z.planes = planes.get();
   ZBufferStats s;
   if (o.experimental.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
     frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
     if (!o.color) frame.color.clear();
+    if (!planes) impl.note_depth_ties(s.exact_depth_ties);
     return s;
   }
   // The fast path keeps its buffers between frames: one z-buffer per concurrent call, pooled.
@@ -54,6 +58,7 @@ ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, con
     throw;
   }
   impl.give_back(std::move(renderer));
+  if (!planes) impl.note_depth_ties(s.exact_depth_ties);
   return s;
 }
 

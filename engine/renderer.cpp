@@ -50,6 +50,21 @@ const raster::ClusterSet& RendererState::clusters() const {
   return *cluster_set;
 }
 
+std::shared_ptr<const raster::PlaneGroups> RendererState::plane_groups() const {
+  const std::lock_guard lock(planes_mutex);
+  return planes;
+}
+
+void RendererState::note_depth_ties(std::uint64_t ties) const {
+  // A frame of exact ties costs a few nanoseconds each with the groups and up to ~100 without
+  // (a coplanarity test per new pair): past this many, building the groups (a sort of the
+  // triangles' rounded planes) pays for itself within a frame or two.
+  constexpr std::uint64_t kTiesWorthGroups = 16384;
+  if (ties < kTiesWorthGroups) return;
+  const std::lock_guard lock(planes_mutex);
+  if (!planes) planes = std::make_shared<const raster::PlaneGroups>(raster::build_plane_groups(*scene));
+}
+
 std::unique_ptr<raster::ZBufferRenderer> RendererState::take_zbuffer() const {
   const std::lock_guard lock(pool_mutex);
   if (pool.empty()) return std::make_unique<raster::ZBufferRenderer>();

@@ -10,6 +10,7 @@
 #include <sightline/renderer.hpp>
 
 #include "raster/clusters.hpp"
+#include "raster/plane_groups.hpp"
 #include "raster/zbuffer_renderer.hpp"
 #include "raycast/all_hits.hpp"
 #include "raycast/ray_caster.hpp"
@@ -35,15 +36,22 @@ struct RendererState {
   // The scene's clusters for the fast z-buffer, built on first use.
   const raster::ClusterSet& clusters() const;
 
+  // The scene's plane groups for the z-buffer's depth ties (raster/plane_groups.hpp): null until
+  // a frame has met many ties, then built once (note_depth_ties), so that scenes without
+  // coplanar overlaps never pay for them.
+  std::shared_ptr<const raster::PlaneGroups> plane_groups() const;
+  void note_depth_ties(std::uint64_t ties) const;
+
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
   std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;
   void give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const;
 
-  mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex, clusters_mutex;
+  mutable std::mutex caster_mutex, all_hits_mutex, bsp_mutex, pool_mutex, clusters_mutex, planes_mutex;
   mutable std::unique_ptr<raycast::RayCaster> caster;
   mutable std::unique_ptr<raycast::AllHitsCaster> all_hits;
   mutable std::shared_ptr<const bsp::Tree> bsp;
   mutable std::unique_ptr<raster::ClusterSet> cluster_set;
+  mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
 };
 

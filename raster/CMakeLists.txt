@@ -13,6 +13,7 @@ sightline_layer(raster
     depth_format.cpp
     depth_sort.cpp
     depth_tie.cpp
+    plane_groups.cpp
     fast_setup.cpp
     convex_pieces.cpp
     fixed_point.cpp

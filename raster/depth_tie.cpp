@@ -7,6 +7,7 @@
 #include <sightline/stats.hpp>
 
 #include "core/exact_predicates.hpp"
+#include "raster/plane_groups.hpp"
 
 namespace sightline::raster {
 namespace {
@@ -27,33 +28,27 @@ std::size_t memo_slot(std::uint32_t low, std::uint32_t high) {
   return ((low * 0x9E3779B1u) ^ (high * 0x85EBCA77u)) & (kPairMemoSize - 1);
 }
 
-// Exactly one plane: neither triangle degenerate, and every vertex of `b` on the plane of `a`.
-bool in_one_plane(const Scene& scene, std::uint32_t a, std::uint32_t b) {
-  const Triangle& ta = scene.triangles[a];
-  const Triangle& tb = scene.triangles[b];
-  const glm::dvec3 &a0 = scene.vertices[ta[0]], &a1 = scene.vertices[ta[1]], &a2 = scene.vertices[ta[2]];
-  const glm::dvec3 &b0 = scene.vertices[tb[0]], &b1 = scene.vertices[tb[1]], &b2 = scene.vertices[tb[2]];
-  if (collinear(a0, a1, a2) || collinear(b0, b1, b2)) return false;
-  return orient3d(a0, a1, a2, b0) == 0 && orient3d(a0, a1, a2, b1) == 0 && orient3d(a0, a1, a2, b2) == 0;
-}
-
 }  // namespace
 
-DepthTieResolver::DepthTieResolver(const Scene& scene, const ViewTransform& view)
-    : scene_(&scene), view_(view), serial_(next_serial.fetch_add(1, std::memory_order_relaxed)) {}
+DepthTieResolver::DepthTieResolver(const Scene& scene, const ViewTransform& view, bool exact, const PlaneGroups* planes)
+    : scene_(&scene), view_(view), serial_(next_serial.fetch_add(1, std::memory_order_relaxed)), exact_(exact),
+      planes_(planes && planes->group.size() == scene.triangles.size() ? planes : nullptr) {}
+
+const std::uint32_t* DepthTieResolver::group_table() const { return exact_ && planes_ ? planes_->group.data() : nullptr; }
 
 bool DepthTieResolver::coplanar(std::uint32_t a, std::uint32_t b) const {
   const std::uint32_t low = std::min(a, b), high = std::max(a, b);
   PairEntry& entry = pair_memo[memo_slot(low, high)];
   if (entry.resolver == serial_ && entry.low == low && entry.high == high) return entry.coplanar;
-  const bool same = in_one_plane(*scene_, low, high);
+  const bool same = exactly_coplanar(*scene_, low, high);
   entry = {serial_, low, high, same};
   return same;
 }
 
 bool DepthTieResolver::candidate_wins(std::uint32_t candidate, std::uint32_t stored, int x, int y) const {
-  // One plane: the ray meets both at the same point wherever it meets them, so the id rule.
-  if (coplanar(candidate, stored)) return candidate < stored;
+  // One plane: the ray meets both at the same point wherever it meets them, so the id rule. A
+  // shared plane group says so at once; other pairs are tested (and memoised) here.
+  if ((planes_ && planes_->group[candidate] == planes_->group[stored]) || coplanar(candidate, stored)) return candidate < stored;
   const auto plane = [&](std::uint32_t id) {
     const Triangle& t = scene_->triangles[id];
     return PlanePoints{scene_->vertices[t[0]], scene_->vertices[t[1]], scene_->vertices[t[2]]};

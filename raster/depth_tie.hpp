@@ -18,6 +18,8 @@
 
 namespace sightline::raster {
 
+struct PlaneGroups;  // raster/plane_groups.hpp
+
 inline constexpr float kDepthTieRelative = 0x1p-20f;
 
 // True when 1/w values a and b (both > 0) are too close for float32 to order them. Exact in
@@ -35,7 +37,10 @@ inline constexpr float kCoarseTieMargin = 1.0f + 0x1p-18f;
 // Safe to share between threads (each keeps its own memo of coplanar pairs, see candidate_wins).
 class DepthTieResolver {
  public:
-  DepthTieResolver(const Scene& scene, const ViewTransform& view);
+  // exact false: every tie goes to float32's > (a benchmark's measure of what exactness costs).
+  // planes: the scene's plane groups, when built (raster/plane_groups.hpp): a tie within a group
+  // is decided by the id rule at once. The decisions are the same with or without them.
+  DepthTieResolver(const Scene& scene, const ViewTransform& view, bool exact = true, const PlaneGroups* planes = nullptr);
   DepthTieResolver(const DepthTieResolver&) = delete;
   DepthTieResolver& operator=(const DepthTieResolver&) = delete;
 
@@ -56,10 +61,18 @@ class DepthTieResolver {
   // Ray tests that needed multiprecision (Mpzf) so far: the cost coplanar pairs no longer pay.
   std::uint64_t multiprecision_evaluations() const { return multiprecision_.load(std::memory_order_relaxed); }
 
+  bool exact() const { return exact_; }
+
+  // Per triangle, its plane group when the groups were given and ties are exact, else null: two
+  // triangles of one group tie by the id rule (what candidate_wins decides for them).
+  const std::uint32_t* group_table() const;
+
  private:
   const Scene* scene_;
   ViewTransform view_;
   std::uint64_t serial_;  // tags this resolver's entries in the per-thread memo
+  bool exact_ = true;
+  const PlaneGroups* planes_ = nullptr;
   mutable std::atomic<std::uint64_t> multiprecision_{0};
 };
 
@@ -68,7 +81,7 @@ class DepthTieResolver {
 // *exact_ties counts the tests decided exactly.
 inline bool depth_test_wins(float z, float z_stored, std::uint32_t candidate, std::uint32_t stored, int x, int y,
                             const DepthTieResolver& resolver, std::uint64_t* exact_ties) {
-  if (stored == kNoHit || !within_depth_tie(z, z_stored)) return z > z_stored;
+  if (stored == kNoHit || !within_depth_tie(z, z_stored) || !resolver.exact()) return z > z_stored;
   ++*exact_ties;
   return resolver.candidate_wins(candidate, stored, x, y);
 }

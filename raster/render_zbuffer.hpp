@@ -30,7 +30,8 @@
 
 namespace sightline::raster {
 
-struct ClusterSet;  // raster/clusters.hpp
+struct ClusterSet;   // raster/clusters.hpp
+struct PlaneGroups;  // raster/plane_groups.hpp
 
 // Occlusion culling of clusters (raster/occlusion.hpp): never; when the drawn clusters overlap
 // enough for the occluders' pass to pay; always (tests).
@@ -51,6 +52,8 @@ struct ZBufferOptions {
   const ClusterSet* clusters = nullptr;
   // With clusters: drawn clusters hidden behind the nearest ones are skipped too (raster/occlusion.hpp).
   OcclusionMode occlusion = OcclusionMode::Auto;
+  bool exact_depth_ties = true;  // false: ties by float32's > alone (benchmarks; ExperimentalRenderOptions)
+  const PlaneGroups* planes = nullptr;  // the scene's plane groups, when built: faster ties, the same frame
 };
 
 // Renders scene from camera with options.path (the fast path by default) into a new frame.

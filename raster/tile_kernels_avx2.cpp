@@ -29,13 +29,31 @@ inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z,
   // within_depth_tie, lane by lane: |depth - old| <= max(depth, old) * 2^-20.
   const __m256 gap = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(depth, old));
   const __m256 tie_bound = _mm256_mul_ps(_mm256_max_ps(depth, old), _mm256_set1_ps(kDepthTieRelative));
-  const __m256 tie = _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(gap, tie_bound, _CMP_LE_OQ));
+  const __m256 tie = ties.exact ? _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(gap, tie_bound, _CMP_LE_OQ))
+                                : _mm256_setzero_ps();
   __m256 w = _mm256_andnot_ps(tie, _mm256_and_ps(_mm256_castsi256_ps(covered), _mm256_cmp_ps(depth, old, _CMP_GT_OQ)));
-  if (const auto tie_lanes = static_cast<unsigned>(_mm256_movemask_ps(tie)); tie_lanes != 0) {
-    alignas(32) float lanes[8];
-    _mm256_store_ps(lanes, depth);
-    const std::uint32_t won = decide_ties(tie_lanes, lanes, z, id, 8 * row, static_cast<std::uint32_t>(_mm256_extract_epi32(ids, 0)), ties, r);
-    w = _mm256_or_ps(w, _mm256_castsi256_ps(lanes_of(won)));
+  if (auto tie_lanes = static_cast<unsigned>(_mm256_movemask_ps(tie)); tie_lanes != 0) {
+    const auto candidate = static_cast<std::uint32_t>(_mm256_extract_epi32(ids, 0));
+    if (ties.groups) {  // ties within one plane group: the id rule (ids < 2^31, so the gather's indices are right)
+      const __m256i stored = _mm256_load_si256(ip);
+      const __m256i drawn = _mm256_andnot_si256(_mm256_cmpeq_epi32(stored, _mm256_set1_epi32(-1)), _mm256_castps_si256(tie));
+      const __m256i group = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(ties.groups), stored,
+                                                        drawn, 4);
+      const __m256i same =
+          _mm256_and_si256(drawn, _mm256_cmpeq_epi32(group, _mm256_set1_epi32(static_cast<int>(ties.groups[candidate]))));
+      const __m256i flip = _mm256_set1_epi32(static_cast<int>(0x80000000u));  // unsigned < as signed <
+      const __m256i smaller = _mm256_cmpgt_epi32(_mm256_xor_si256(stored, flip), _mm256_xor_si256(ids, flip));
+      w = _mm256_or_ps(w, _mm256_castsi256_ps(_mm256_and_si256(same, smaller)));
+      const auto same_lanes = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(same)));
+      r.exact_ties += static_cast<std::uint64_t>(__builtin_popcount(same_lanes));
+      tie_lanes &= ~same_lanes;
+    }
+    if (tie_lanes != 0) {
+      alignas(32) float lanes[8];
+      _mm256_store_ps(lanes, depth);
+      const std::uint32_t won = decide_ties(tie_lanes, lanes, z, id, 8 * row, candidate, ties, r);
+      w = _mm256_or_ps(w, _mm256_castsi256_ps(lanes_of(won)));
+    }
   }
   const auto written = static_cast<unsigned>(_mm256_movemask_ps(w));
   r.tested += static_cast<std::uint32_t>(__builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(covered)))));

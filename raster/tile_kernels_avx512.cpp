@@ -64,13 +64,26 @@ struct Lanes32 {
       const __m512 old = _mm512_load_ps(zp);
       // Lanes within float32's tie bound (within_depth_tie) are decided exactly, the rest by >.
       const __mmask16 tie = _mm512_mask_cmp_ps_mask(
-          m, _mm512_abs_ps(_mm512_sub_ps(depth, old)),
+          ties.exact ? m : 0, _mm512_abs_ps(_mm512_sub_ps(depth, old)),
           _mm512_mul_ps(_mm512_max_ps(depth, old), _mm512_set1_ps(kDepthTieRelative)), _CMP_LE_OQ);
       __mmask16 w = _mm512_mask_cmp_ps_mask(static_cast<__mmask16>(m & ~tie), depth, old, _CMP_GT_OQ);
       if (tie != 0) {
-        alignas(64) float depth_lanes[16];
-        _mm512_store_ps(depth_lanes, depth);
-        w = static_cast<__mmask16>(w | decide_ties(tie, depth_lanes, z, id, 16 * pair, p.id, ties, r));
+        __mmask16 rest = tie;
+        if (ties.groups) {  // ties within one plane group: the id rule (ids < 2^31, so the gather's indices are right)
+          const __m512i stored = _mm512_load_si512(id + 16 * pair);
+          const __mmask16 drawn = _mm512_mask_cmpneq_epi32_mask(tie, stored, _mm512_set1_epi32(-1));
+          const __m512i group = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), drawn, stored, ties.groups, 4);
+          const __mmask16 same =
+              _mm512_mask_cmpeq_epi32_mask(drawn, group, _mm512_set1_epi32(static_cast<int>(ties.groups[p.id])));
+          w = static_cast<__mmask16>(w | _mm512_mask_cmplt_epu32_mask(same, p.ids, stored));
+          r.exact_ties += static_cast<std::uint64_t>(__builtin_popcount(same));
+          rest = static_cast<__mmask16>(tie & ~same);
+        }
+        if (rest != 0) {
+          alignas(64) float depth_lanes[16];
+          _mm512_store_ps(depth_lanes, depth);
+          w = static_cast<__mmask16>(w | decide_ties(rest, depth_lanes, z, id, 16 * pair, p.id, ties, r));
+        }
       }
       _mm512_mask_store_ps(zp, w, depth);
       _mm512_mask_store_epi32(id + 16 * pair, w, p.ids);
@@ -127,13 +140,26 @@ struct Lanes64 {
       float* zp = z + 8 * row;
       const __m256 old = _mm256_load_ps(zp);
       const __mmask8 tie = _mm256_mask_cmp_ps_mask(
-          m, _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(depth, old)),
+          ties.exact ? m : 0, _mm256_andnot_ps(_mm256_set1_ps(-0.0f), _mm256_sub_ps(depth, old)),
           _mm256_mul_ps(_mm256_max_ps(depth, old), _mm256_set1_ps(kDepthTieRelative)), _CMP_LE_OQ);
       __mmask8 w = _mm256_mask_cmp_ps_mask(static_cast<__mmask8>(m & ~tie), depth, old, _CMP_GT_OQ);
       if (tie != 0) {
-        alignas(32) float depth_lanes[8];
-        _mm256_store_ps(depth_lanes, depth);
-        w = static_cast<__mmask8>(w | decide_ties(tie, depth_lanes, z, id, 8 * row, p.id, ties, r));
+        __mmask8 rest = tie;
+        if (ties.groups) {  // ties within one plane group: the id rule
+          const __m256i stored = _mm256_load_si256(reinterpret_cast<const __m256i*>(id + 8 * row));
+          const __mmask8 drawn = _mm256_mask_cmpneq_epi32_mask(tie, stored, _mm256_set1_epi32(-1));
+          const __m256i group = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), drawn, stored, ties.groups, 4);
+          const __mmask8 same =
+              _mm256_mask_cmpeq_epi32_mask(drawn, group, _mm256_set1_epi32(static_cast<int>(ties.groups[p.id])));
+          w = static_cast<__mmask8>(w | _mm256_mask_cmplt_epu32_mask(same, p.ids, stored));
+          r.exact_ties += static_cast<std::uint64_t>(__builtin_popcount(same));
+          rest = static_cast<__mmask8>(tie & ~same);
+        }
+        if (rest != 0) {
+          alignas(32) float depth_lanes[8];
+          _mm256_store_ps(depth_lanes, depth);
+          w = static_cast<__mmask8>(w | decide_ties(rest, depth_lanes, z, id, 8 * row, p.id, ties, r));
+        }
       }
       _mm256_mask_store_ps(zp, w, depth);
       _mm256_mask_store_epi32(id + 8 * row, w, p.ids);

@@ -39,6 +39,10 @@ struct BlockResult {
 struct TieContext {
   const DepthTieResolver* resolver = nullptr;
   int x = 0, y = 0;  // frame pixel of the block's first sample
+  // The scene's plane groups (DepthTieResolver::group_table), or null: the vector kernels give a
+  // tie within one group to the id rule themselves, as candidate_wins would, and count it.
+  const std::uint32_t* groups = nullptr;
+  bool exact = true;  // false (a benchmark's switch): no tie lanes at all, float32's > decides everywhere
 };
 
 // The reference's depth test (depth_test_wins) for the lanes set in `tie`, one sample at a time:
@@ -179,7 +183,8 @@ inline void raster_block(const TileJob& job, const typename T::Prepared& prepare
     state.ready |= std::uint64_t{1} << b;
   }
   ++state.n.blocks_rasterized;
-  const TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize};
+  const TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize,
+                        job.ties->group_table(), job.ties->exact()};
   const BlockResult r =
       T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock, ties);
   state.n.pixels_tested += r.tested;

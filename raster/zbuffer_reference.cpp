@@ -76,7 +76,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
     std::vector<float> inv_w(frame.pixel_count(), 0.0f);  // 0 = infinitely far
     // Float32 decides unless two depths are within its error of each other; then the planes are
     // compared exactly along the pixel-centre ray (raster/depth_tie.hpp).
-    const DepthTieResolver resolver(scene, prepared.view);
+    const DepthTieResolver resolver(scene, prepared.view, options.exact_depth_ties, options.planes);
     draw_primitives(scene, prepared, frame, inv_w,
                     [](const TriangleSetup& t, std::int64_t e0, std::int64_t e1, std::int64_t e2) { return t.inv_w_at(e0, e1, e2); },
                     [&](float z, float stored, std::uint32_t id, std::uint32_t stored_id, int x, int y) {

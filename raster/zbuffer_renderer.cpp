@@ -383,7 +383,7 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   ledger.reserve(scene.triangles.size() * (sizeof(binned::Triangle) + 2) + chunk_count * grid.count() * sizeof(std::uint32_t),
                  fmt::format("the z-buffer's set-up of {} triangles", scene.triangles.size()));
   // Depth ties within float32's bound are decided exactly, as in the reference (raster/depth_tie.hpp).
-  const DepthTieResolver ties(scene, m.front.prepared.view);
+  const DepthTieResolver ties(scene, m.front.prepared.view, options.exact_depth_ties, options.planes);
   if (use_clusters && options.occlusion != OcclusionMode::Off)
     m.cull_hidden_clusters(scene, *options.clusters, grid, tile_function(isa), ties, options.occlusion, ledger);
   if (use_clusters) m.transform_clusters(scene, *options.clusters, [&](std::size_t k) { return is_drawn(m.fates[k]); });

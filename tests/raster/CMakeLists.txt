@@ -4,6 +4,7 @@ sightline_test_executable(raster
     circle_midpoint_test.cpp
     clusters_test.cpp
     occlusion_test.cpp
+    plane_groups_test.cpp
     convex_pieces_test.cpp
     clip_homogeneous_test.cpp
     clip_line_test.cpp
