@@ -32,9 +32,8 @@ std::size_t memo_slot(std::uint32_t low, std::uint32_t high) {
 
 DepthTieResolver::DepthTieResolver(const Scene& scene, const ViewTransform& view, bool exact, const PlaneGroups* planes)
     : scene_(&scene), view_(view), serial_(next_serial.fetch_add(1, std::memory_order_relaxed)), exact_(exact),
-      planes_(planes && planes->group.size() == scene.triangles.size() ? planes : nullptr) {}
-
-const std::uint32_t* DepthTieResolver::group_table() const { return exact_ && planes_ ? planes_->group.data() : nullptr; }
+      planes_(planes && planes->group.size() == scene.triangles.size() ? planes : nullptr),
+      groups_(exact && planes_ ? planes_->group.data() : nullptr) {}
 
 bool DepthTieResolver::coplanar(std::uint32_t a, std::uint32_t b) const {
   const std::uint32_t low = std::min(a, b), high = std::max(a, b);

@@ -65,7 +65,7 @@ class DepthTieResolver {
 
   // Per triangle, its plane group when the groups were given and ties are exact, else null: two
   // triangles of one group tie by the id rule (what candidate_wins decides for them).
-  const std::uint32_t* group_table() const;
+  const std::uint32_t* group_table() const { return groups_; }
 
  private:
   const Scene* scene_;
@@ -73,6 +73,7 @@ class DepthTieResolver {
   std::uint64_t serial_;  // tags this resolver's entries in the per-thread memo
   bool exact_ = true;
   const PlaneGroups* planes_ = nullptr;
+  const std::uint32_t* groups_ = nullptr;  // planes_'s table when ties are exact
   mutable std::atomic<std::uint64_t> multiprecision_{0};
 };
 
