@@ -66,12 +66,12 @@ struct FrameConvention {
   // Z and Distance: scene units per stored unit (0.001 for a millimetre PNG in metres).
   double depth_scale = 1.0;
   // Window and Reversed: the projection's clip planes, in scene units.
-  std::optional<double> near, far;
+  std::optional<double> near = std::nullopt, far = std::nullopt;  // (initialized: designated initializers may leave them out)
   // The stored depth's resolution: 16 or 24 for fixed-point window depth (and integer images such
   // as 16-bit PNG, whose quantum is one stored unit), 0 for float32 (the default).
   int depth_bits = 0;
   // A stored depth that means "no hit", besides +inf, 0 (Z, Distance), 1 (Window) and 0 (Reversed).
-  std::optional<double> no_hit_depth;
+  std::optional<double> no_hit_depth = std::nullopt;
   FrameIds ids = FrameIds::Triangles;
   std::uint32_t id_offset = 0;             // the frame's id of triangle (or face) 0 (1 for nvdiffrast)
   std::uint32_t no_hit_id = 0xFFFFFFFFu;   // the frame's id for "no hit"

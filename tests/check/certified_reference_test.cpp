@@ -99,7 +99,9 @@ TEST(CertifiedReference, AGridWhoseDiagonalsPassThroughPixelCentresMatchesBruteF
     ReferenceStats stats;
     const Scene grid = testing::triangle_grid(5, 32, jitter);
     expect_exact_everywhere(grid, camera, "grid, jitter " + std::to_string(jitter), &stats);
-    if (jitter == 0.0) EXPECT_GT(stats.near_edge, 32u * 32u / 2) << "most centres lie on a diagonal";
+    if (jitter == 0.0) {
+      EXPECT_GT(stats.near_edge, 32u * 32u / 2) << "most centres lie on a diagonal";
+    }
   }
 }
 

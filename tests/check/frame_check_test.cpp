@@ -119,7 +119,9 @@ TEST(FrameCheck, IdsSwappedToATriangleFarAwayAreEachAnError) {
   for (std::size_t k = 0; k < c.listed.size(); ++k) {
     EXPECT_EQ(c.listed[k].frame_id, other);
     EXPECT_TRUE(c.listed[k].x >= bx && c.listed[k].x < bx + 6 && c.listed[k].y >= by && c.listed[k].y < by + 6);
-    if (k > 0) EXPECT_GE(c.listed[k - 1].edge_distance_px, c.listed[k].edge_distance_px);  // farthest from an edge first
+    if (k > 0) {
+      EXPECT_GE(c.listed[k - 1].edge_distance_px, c.listed[k].edge_distance_px);  // farthest from an edge first
+    }
   }
   for (const FramePixel& p : c.listed)  // not edges: beyond 8-bit snapping from every edge of both
     EXPECT_GT(p.edge_distance_px, Checker::snap_tolerance_px(8)) << p.x << ", " << p.y;

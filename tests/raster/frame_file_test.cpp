@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <gtest/gtest.h>
+#include <initializer_list>
 
 #include <sightline/error.hpp>
 
@@ -67,7 +68,7 @@ TEST_F(FrameFile, NpyTakesFloatAndUnsignedDepthInEitherByteOrder) {
   std::string f4, f8, u2;
   for (float v : {0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f}) f4 += raw(v, false);
   for (double v : {0.25, 1.25, 2.25, 3.25, 4.25, 5.25}) f8 += raw(v, true);
-  for (std::uint16_t v : {1000, 2000, 0, 65535, 7, 8}) u2 += raw(v, false);
+  for (const std::uint16_t v : std::initializer_list<std::uint16_t>{1000, 2000, 0, 65535, 7, 8}) u2 += raw(v, false);
   bool integer = true;
   const ExternalFrame a = read_frame_file(write("a.npy", npy("<f4", "(2, 3)", f4)), &integer);
   EXPECT_FALSE(integer);
@@ -94,8 +95,12 @@ TEST_F(FrameFile, ExrHoldsDepthIdsOrBoth) {
     EXPECT_EQ(f.width, 3);
     EXPECT_EQ(f.depth.empty(), !depth);
     EXPECT_EQ(f.id.empty(), !ids);
-    if (depth) EXPECT_EQ(f.depth, (std::vector<double>{1, 2, kNoDepth, 4, 5, 6}));
-    if (ids) EXPECT_EQ(f.id, frame.id);
+    if (depth) {
+      EXPECT_EQ(f.depth, (std::vector<double>{1, 2, kNoDepth, 4, 5, 6}));
+    }
+    if (ids) {
+      EXPECT_EQ(f.id, frame.id);
+    }
   }
 }
 
