@@ -115,7 +115,8 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
                                      const double (&t_far)[16], const bool (&valid)[16],
                                      std::vector<std::uint32_t> (&ids)[16]) const {
   const Impl& m = *impl_;
-  std::vector<RawHit> raw;
+  thread_local std::vector<RawHit> raw;  // one packet per 4x4 pixels of a frame: kept, not allocated each time
+  raw.clear();
   GatherContext gather;
   rtcInitIntersectContext(&gather.context);
   gather.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
