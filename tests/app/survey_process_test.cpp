@@ -64,6 +64,21 @@ class SurveyProcess : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   fs::path path(const std::string& name) const { return dir_ / name; }
 
+  // The same survey of the default scene (`flags` after --out) in this process into "one" and
+  // under mpirun -np 2 into "mpi"; expects both to succeed with the same canonical files.
+  ProcessResult survey_across_two_processes(const std::vector<std::string>& flags) {
+    std::vector<std::string> local{"survey", kScene, "--out", path("one").string()}, mpi{"survey", kScene, "--out", path("mpi").string()};
+    local.insert(local.end(), flags.begin(), flags.end());
+    mpi.insert(mpi.end(), flags.begin(), flags.end());
+    const sightline::testing::CliResult one = sightline::testing::run_sightline(local);
+    EXPECT_EQ(one.status, 0) << one.err;
+    const ProcessResult two = sightline::testing::run_process(mpirun(2, mpi), dir_, 120s);
+    EXPECT_FALSE(two.timed_out);
+    EXPECT_EQ(two.status, 0) << two.err;
+    EXPECT_EQ(survey_differences(path("one"), path("mpi")), "");
+    return two;
+  }
+
   // The survey the kill tests interrupt: slow enough per view (a check each) to be caught midway.
   static std::vector<std::string> slow_survey(const fs::path& out) {
     return {"survey", kScene, "--out", out.string(), "--cells", "2,1,2", "--samples-per-cell", "6", "--test-points", "1",
@@ -144,34 +159,17 @@ TEST_F(SurveyProcess, KilledSurveyStartedAgainEndsAsAnUninterruptedOne) {
 
 TEST_F(SurveyProcess, TwoMpiProcessesWriteTheFilesOfOne) {
   SL_REQUIRE_MPIRUN();
-  const std::vector<std::string> args{"survey", kScene, "--out", path("mpi").string(), "--cells", "2,2,1", "--samples-per-cell", "3",
-                                      "--width", "24", "--height", "24", "--methods", "zbuffer,bsp"};
-  std::vector<std::string> local = args;
-  local[3] = path("one").string();
-  const sightline::testing::CliResult one = sightline::testing::run_sightline(local);
-  ASSERT_EQ(one.status, 0) << one.err;
-  const ProcessResult two = sightline::testing::run_process(mpirun(2, args), dir_, 120s);
-  ASSERT_FALSE(two.timed_out);
-  ASSERT_EQ(two.status, 0) << two.err;
+  const ProcessResult two = survey_across_two_processes({"--cells", "2,2,1", "--samples-per-cell", "3", "--width", "24", "--height",
+                                                         "24", "--methods", "zbuffer,bsp"});
   EXPECT_NE(two.out.find("on 2 processes"), std::string::npos) << two.out;
-  EXPECT_EQ(survey_differences(path("one"), path("mpi")), "");
   const std::string report = sightline::testing::read_whole_file(path("mpi") / "report.md");
   EXPECT_NE(report.find("bytes between processes"), std::string::npos);
 }
 
 TEST_F(SurveyProcess, TwoMpiProcessesWriteTheExactFilesOfOne) {
   SL_REQUIRE_MPIRUN();
-  const std::vector<std::string> args{"survey", kScene, "--out", path("mpi").string(), "--views", "8", "--width", "32",
-                                      "--height", "24", "--exact"};
-  std::vector<std::string> local = args;
-  local[3] = path("one").string();
-  const sightline::testing::CliResult one = sightline::testing::run_sightline(local);
-  ASSERT_EQ(one.status, 0) << one.err;
-  const ProcessResult two = sightline::testing::run_process(mpirun(2, args), dir_, 120s);
-  ASSERT_FALSE(two.timed_out);
-  ASSERT_EQ(two.status, 0) << two.err;
+  survey_across_two_processes({"--views", "8", "--width", "32", "--height", "24", "--exact"});
   EXPECT_TRUE(fs::exists(path("mpi") / "face_areas.csv"));
-  EXPECT_EQ(survey_differences(path("one"), path("mpi")), "");
 }
 
 TEST_F(SurveyProcess, KilledWorkerRankStartedAgainEndsAsAnUninterruptedRun) {
