@@ -62,6 +62,14 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
   sum.exact_depth_ties += c.exact_depth_ties;
 }
 
+// The Auto occlusion test pays when it hides this many times the triangles its occluders' pass
+// draws (each hidden triangle saves its set-up; the pass costs the occluders' set-up and raster and
+// a block bound over the image); after a test that did not, the next kOcclusionRest frames skip it.
+// Measured at 640x480 on one thread: nefertiti, igea, the bunny, armadillo paid 10-22% of their
+// frame for it (0-17 clusters hidden of ~700), the 4M-triangle city gains.
+constexpr std::uint64_t kOcclusionPayback = 2;
+constexpr int kOcclusionRest = 15;
+
 }  // namespace
 
 struct ZBufferRenderer::Impl {
@@ -87,6 +95,10 @@ struct ZBufferRenderer::Impl {
   std::vector<binned::TileContents> kept_tiles;  // ... and their tiles, where the frame's pass resumes
   OccluderDepth occluder_depth;
   OcclusionPlan plan;
+  // Frames of this renderer that skip the Auto occlusion test because the last one did not pay:
+  // it hid fewer triangles than kOcclusionPayback times the occluders it drew first (a lone scan
+  // from outside, whose box-based estimate says otherwise). Frames are the same either way.
+  int occlusion_rest = 0;
   // What the occluders' pass counted (the frame's pass adds the rest).
   PrimitiveStats occluder_primitives;
   binned::TileCounters occluder_counters;
@@ -120,6 +132,11 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
                                                  binned::TileFunction tile, const DepthTieResolver& ties,
                                                  OcclusionMode mode, MemoryLedger& ledger) {
   const auto start = Clock::now();
+  if (mode == OcclusionMode::Auto && occlusion_rest > 0) {
+    --occlusion_rest;
+    occlusion.occlusion_ms = elapsed_ms(start);
+    return;
+  }
   plan_occlusion(set, fates, front.prepared.view, mode, plan);
   occlusion.hidden_estimate = plan.hidden_share;
   if (!plan.run) {
@@ -150,6 +167,10 @@ void ZBufferRenderer::Impl::cull_hidden_clusters(const Scene& scene, const Clust
   for (const binned::TileCounters& c : tile_counters) add(occluder_counters, c);
   occlusion.occluders = plan.occluders.size();
   occlusion.occlusion_culled = cull_occluded(set, plan, occluder_depth, fates, &occlusion.occluded_triangles);
+  std::uint64_t occluder_triangles = 0;
+  for (const std::uint32_t k : plan.occluders) occluder_triangles += set.clusters[k].triangle_count;
+  if (mode == OcclusionMode::Auto && occlusion.occluded_triangles < kOcclusionPayback * occluder_triangles)
+    occlusion_rest = kOcclusionRest;
   mark_clusters(set, [&](std::size_t k) { return is_drawn(fates[k]) && !is_occluder[k]; }, drawn_bits);
   occlusion.occlusion_ms = elapsed_ms(start);
 }
