@@ -60,7 +60,10 @@ void RendererState::note_depth_ties(std::uint64_t ties) const {
   // (a coplanarity test per new pair): past this many, building the groups (a sort of the
   // triangles' rounded planes) pays for itself within a frame or two.
   constexpr std::uint64_t kTiesWorthGroups = 16384;
-  if (ties < kTiesWorthGroups) return;
+  // The build holds 16 bytes a triangle while it sorts: past 4M triangles (64 MB, not counted in
+  // any memory budget) the ties keep the per-pair path, correct and slower.
+  constexpr std::size_t kMostGroupedTriangles = std::size_t{1} << 22;
+  if (ties < kTiesWorthGroups || scene->triangles.size() > kMostGroupedTriangles) return;
   const std::lock_guard lock(planes_mutex);
   if (!planes) planes = std::make_shared<const raster::PlaneGroups>(raster::build_plane_groups(*scene));
 }

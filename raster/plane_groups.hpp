@@ -22,7 +22,9 @@ struct PlaneGroups {
 };
 
 // O(n log n) plus one exact coplanarity test per triangle and group tried (at most kMaxGroupsTried
-// in a bucket). Deterministic: the same groups at any thread count.
+// in a bucket), 16 bytes a triangle while it sorts. Deterministic: the same groups at any thread
+// count. The engine builds them once a frame meets 16,384 ties, for scenes up to 4M triangles
+// (engine/renderer.cpp: note_depth_ties).
 PlaneGroups build_plane_groups(const Scene& scene);
 
 inline constexpr int kMaxGroupsTried = 8;
