@@ -49,6 +49,7 @@ sightline_bench(cliff_bench cliff_bench.cpp)
 # depth_tie_bench: what exact depth ties cost, each frame with them and with float32's > alone:
 #   build/bench/depth_tie_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 sightline_bench(depth_tie_bench depth_tie_bench.cpp bench_registry.cpp)
+target_link_libraries(depth_tie_bench PRIVATE sightline::app_commands)
 target_link_libraries(visible_area_bench PRIVATE nlohmann_json::nlohmann_json)
 
 # resolve_bench: the colour resolve against the write floor, and frames with and without colour.

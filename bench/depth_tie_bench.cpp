@@ -17,9 +17,7 @@
 //      (SIGHTLINE_RASTER_ISA=avx2 or scalar for the other kernels, as for the command)
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <map>
-#include <optional>
 #include <memory>
 #include <random>
 #include <variant>
@@ -28,8 +26,8 @@
 #include <sightline/renderer.hpp>
 
 #include "bench/bench_registry.hpp"
+#include "app/render_flags.hpp"
 #include "bench/bench_scenes.hpp"
-#include "raster/raster_isa.hpp"
 
 namespace sightline::bench {
 namespace {
@@ -117,10 +115,10 @@ void frame(benchmark::State& state, const std::string& name, bool exact) {
   options.color = false;
   options.cull = e->cull;
   options.experimental.exact_depth_ties = exact;
-  if (const char* isa = std::getenv("SIGHTLINE_RASTER_ISA"); isa && *isa) {  // as the command reads it
-    const std::optional<RasterIsa> parsed = raster::parse_isa(isa);
-    if (!parsed || !raster::isa_supported(*parsed)) return state.SkipWithError("SIGHTLINE_RASTER_ISA: not an instruction set this CPU runs");
-    options.experimental.isa = *parsed;
+  try {
+    app::apply_environment(options);  // SIGHTLINE_RASTER_ISA, as the command reads it
+  } catch (const Error& error) {
+    return state.SkipWithError(error.what());
   }
   RenderResult result;
   e->renderer->render(e->view.camera, Method::ZBuffer, options, result);  // buffers and clusters before the clock

@@ -32,8 +32,7 @@ std::size_t memo_slot(std::uint32_t low, std::uint32_t high) {
 
 DepthTieResolver::DepthTieResolver(const Scene& scene, const ViewTransform& view, bool exact, const PlaneGroups* planes)
     : scene_(&scene), view_(view), serial_(next_serial.fetch_add(1, std::memory_order_relaxed)), exact_(exact),
-      planes_(planes && planes->group.size() == scene.triangles.size() ? planes : nullptr),
-      groups_(exact && planes_ ? planes_->group.data() : nullptr) {}
+      groups_(exact && planes && planes->group.size() == scene.triangles.size() ? planes->group.data() : nullptr) {}
 
 bool DepthTieResolver::coplanar(std::uint32_t a, std::uint32_t b) const {
   const std::uint32_t low = std::min(a, b), high = std::max(a, b);
@@ -47,7 +46,7 @@ bool DepthTieResolver::coplanar(std::uint32_t a, std::uint32_t b) const {
 bool DepthTieResolver::candidate_wins(std::uint32_t candidate, std::uint32_t stored, int x, int y) const {
   // One plane: the ray meets both at the same point wherever it meets them, so the id rule. A
   // shared plane group says so at once; other pairs are tested (and memoised) here.
-  if ((planes_ && planes_->group[candidate] == planes_->group[stored]) || coplanar(candidate, stored)) return candidate < stored;
+  if ((groups_ && groups_[candidate] == groups_[stored]) || coplanar(candidate, stored)) return candidate < stored;
   const auto plane = [&](std::uint32_t id) {
     const Triangle& t = scene_->triangles[id];
     return PlanePoints{scene_->vertices[t[0]], scene_->vertices[t[1]], scene_->vertices[t[2]]};

@@ -72,8 +72,7 @@ class DepthTieResolver {
   ViewTransform view_;
   std::uint64_t serial_;  // tags this resolver's entries in the per-thread memo
   bool exact_ = true;
-  const PlaneGroups* planes_ = nullptr;
-  const std::uint32_t* groups_ = nullptr;  // planes_'s table when ties are exact
+  const std::uint32_t* groups_ = nullptr;  // the plane groups' table, when given and ties are exact
   mutable std::atomic<std::uint64_t> multiprecision_{0};
 };
 
