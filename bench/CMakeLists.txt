@@ -58,3 +58,8 @@ target_link_libraries(resolve_bench PRIVATE TBB::tbb)
 
 # batch_bench: Renderer::render over a batch of cameras against a loop of single renders.
 sightline_bench(batch_bench batch_bench.cpp)
+
+# first_frame_bench: a library user's first frame against its steady ones, one process per run
+# (a plain program: a first frame happens once per process), with and without prepare's typical view.
+add_executable(first_frame_bench first_frame_bench.cpp)
+target_link_libraries(first_frame_bench PRIVATE sightline_internal sightline_build_settings)

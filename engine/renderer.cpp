@@ -81,6 +81,18 @@ void RendererState::give_back(std::unique_ptr<raster::ZBufferRenderer> renderer)
   pool.push_back(std::move(renderer));
 }
 
+std::optional<RenderResult> RendererState::take_spare_result() const {
+  const std::lock_guard lock(spare_mutex);
+  std::optional<RenderResult> taken = std::move(spare_result);
+  spare_result.reset();
+  return taken;
+}
+
+void RendererState::keep_spare_result(RenderResult result) const {
+  const std::lock_guard lock(spare_mutex);
+  spare_result = std::move(result);
+}
+
 // ---- Renderer ----
 
 Renderer::Renderer(Scene scene, const RendererOptions& options)
@@ -142,8 +154,17 @@ void Renderer::prepare(Method method, const Progress& progress) const {
   if (method == Method::ZBuffer) (void)state_->clusters();
 }
 
-RenderResult Renderer::render(const Camera& camera, Method method, const RenderOptions& options) const {
+void Renderer::prepare(Method method, const Camera& typical_view, const RenderOptions& options,
+                       const Progress& progress) const {
+  prepare(method, progress);
   RenderResult result;
+  render(typical_view, method, options, result);
+  state_->keep_spare_result(std::move(result));
+}
+
+RenderResult Renderer::render(const Camera& camera, Method method, const RenderOptions& options) const {
+  // render() below replaces all of the result, so prepare's spare frame only lends its buffers.
+  RenderResult result = state_->take_spare_result().value_or(RenderResult{});
   render(camera, method, options, result);
   return result;
 }

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include <sightline/renderer.hpp>
@@ -53,6 +54,13 @@ struct RendererState {
   mutable std::unique_ptr<raster::ClusterSet> cluster_set;
   mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
+
+  // The frame of prepare's typical view, handed to the next render() that returns a new result
+  // (its buffers are already faulted in). Empty otherwise.
+  std::optional<RenderResult> take_spare_result() const;
+  void keep_spare_result(RenderResult result) const;
+  mutable std::mutex spare_mutex;
+  mutable std::optional<RenderResult> spare_result;
 };
 
 // Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)

@@ -53,9 +53,15 @@ py::object render(const Renderer& renderer, py::handle cameras, const std::strin
   if (py::isinstance<Camera>(cameras)) {
     const Camera camera = cameras.cast<Camera>();
     RenderResult result;
+    Frame buffers = take_recycled_frame();
     {
       py::gil_scoped_release release;
-      result = renderer.render(camera, method, options);
+      if (buffers.depth.empty()) {
+        result = renderer.render(camera, method, options);  // prepare's spare frame, if any
+      } else {
+        result.frame = std::move(buffers);
+        renderer.render(camera, method, options, result);
+      }
     }
     return py::cast(PyFrame{frame_arrays(std::move(result.frame)), camera, stats_dict(result.stats), result.composited});
   }
@@ -196,17 +202,40 @@ void bind_renderer(py::module_& m) {
           "The BSP tree: the one given, else built now with the bsp_* options (progress as build_bsp).")
       .def(
           "prepare",
-          [](const Renderer& r, const std::string& method, py::object progress) {
+          [](const Renderer& r, const std::string& method, py::object progress, py::object typical_view,
+             const py::kwargs& kwargs) {
             const Method which = method_from(method);
+            const RenderOptions options = render_options_from(kwargs, "prepare");
+            std::optional<Camera> view;
+            if (!typical_view.is_none()) {
+              if (!py::isinstance<Camera>(typical_view))
+                throw py::type_error("prepare: typical_view must be a sightline.Camera, not " +
+                                     py::str(py::type::of(typical_view).attr("__name__")).cast<std::string>());
+              view = typical_view.cast<Camera>();
+              // Frames become numpy arrays, and numpy is imported on first use (`import sightline`
+              // stays light): import it now, not in the first frame (about 100 ms here).
+              (void)py::module_::import("numpy");
+            }
             ProgressBridge bridge(std::move(progress));
             bridge.run([&](const Progress& p) {
-              r.prepare(which, p);
+              if (!view) {
+                r.prepare(which, p);
+                return 0;
+              }
+              r.prepare(which, *view, options, p);
+              // The engine keeps that frame for the first render; one more, kept here, serves the
+              // second (Python still holds the first then), after which frames take turns.
+              RenderResult second;
+              r.render(*view, which, options, second);
+              offer_recycled_frame(std::move(second.frame));
               return 0;
             });
           },
-          py::arg("method"), py::arg("progress") = py::none(),
+          py::arg("method"), py::arg("progress") = py::none(), py::kw_only(), py::arg("typical_view") = py::none(),
           "Builds what `method` needs before its first frame (the BVH for raycast and check, the BSP tree for bsp), "
-          "so that frames can be timed alone; progress as build_bsp.")
+          "so that frames can be timed alone; progress as build_bsp. With `typical_view` (a Camera, and render's "
+          "options as keywords), also renders one frame from it and keeps its buffers for the next render, so the "
+          "first frame costs what later ones do.")
       .def("render", &render, py::arg("cameras"), py::arg("method") = "zbuffer", render_doc.c_str())
       .def("__repr__",
            [](const Renderer& r) {

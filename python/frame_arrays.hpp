@@ -34,6 +34,12 @@ struct FrameArrays {
 // "sightline.Frame".
 FrameArrays frame_arrays(Frame&& frame);
 
+// The buffers of the last frame whose arrays Python freed (an empty frame when there is none), to
+// render the next frame into: its pages are already faulted in. Its contents are stale.
+Frame take_recycled_frame();
+// Keeps `frame`'s buffers for take_recycled_frame, when none are kept yet (and they are not too large).
+void offer_recycled_frame(Frame&& frame);
+
 // Frames of one size written one by one into [B, H, W] buffers (capsule "sightline.FrameBatch").
 class FrameBatchBuffers {
  public:

@@ -93,6 +93,13 @@ class SL_API Renderer {
   // so that frames can be timed alone. `progress` reports the BVH build (in thousandths) and the
   // BSP build (fragments placed); returning false stops either (throws Cancelled).
   void prepare(Method method, const Progress& progress = {}) const;
+  // The same, then one frame of `method` from `typical_view` with `options`, not returned: the
+  // frame's internal buffers are sized and faulted in, the threads started, and the frame's own
+  // buffers kept for the next render() that returns a new result. So a program's first frame
+  // costs what its later ones do (on these virtual machines a first 1080p frame otherwise costs
+  // several steady ones). Throws what prepare and render throw.
+  void prepare(Method method, const Camera& typical_view, const RenderOptions& options = {},
+               const Progress& progress = {}) const;
 
   // One frame of `method` from `camera`. Throws Error(InvalidArgument, "camera", ...) for an invalid
   // camera, Error(InvalidArgument, "RenderOptions::<field>", ...) for options out of range,

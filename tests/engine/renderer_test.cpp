@@ -246,6 +246,30 @@ TEST(Renderer, PrepareReportsTheBvhBuildAndStopsItOnRequest) {
   EXPECT_LE(last_done, 1000u);
 }
 
+TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
+  const Renderer plain(default_scene());
+  RenderOptions ids_only;
+  ids_only.color = false;
+  for (const Method method : {Method::ZBuffer, Method::RayCast}) {
+    const Renderer prepared(default_scene());
+    // A typical view of another size and with colour: the spare frame it leaves only lends its
+    // buffers; the next frames are what a renderer without it gives, colour left out as asked.
+    prepared.prepare(method, default_camera("top", 320, 180));
+    for (const char* name : {"main", "grazing"}) {
+      const RenderResult got = prepared.render(default_camera(name), method, ids_only);
+      const RenderResult want = plain.render(default_camera(name), method, ids_only);
+      EXPECT_TRUE(same_ids_and_depths(got.frame, want.frame)) << name;
+      EXPECT_TRUE(got.frame.color.empty()) << name;
+    }
+    const RenderResult coloured = prepared.render(default_camera("main"), method);
+    EXPECT_EQ(coloured.frame.color, plain.render(default_camera("main"), method).frame.color);
+  }
+  const Renderer renderer(default_scene());
+  Camera impossible = default_camera("main");
+  impossible.near = -1.0;
+  EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
+}
+
 TEST(Renderer, SceneCamerasComeComplete) {
   const Scene& scene = default_scene();
   const Camera main = scene.camera("main", 160, 90);

@@ -127,3 +127,34 @@ def test_a_renderer_takes_a_tree_of_its_scene_only(default_scene, small_scene):
     assert renderer.scene is small_scene  # shared, not copied
     with pytest.raises(ValueError, match="^BspTree: the tree was built from another scene"):
         sightline.Renderer(default_scene, tree)
+
+
+def test_prepare_with_a_typical_view_changes_no_frame(default_scene, default_renderer):
+    renderer = sightline.Renderer(default_scene)
+    renderer.prepare("zbuffer", typical_view=default_scene.cameras["top"], color=False)
+    for name in ("main", "grazing"):
+        for got, want in zip(frame_arrays(renderer, default_scene.cameras[name]),
+                             frame_arrays(default_renderer, default_scene.cameras[name])):
+            np.testing.assert_array_equal(got, want)
+    with pytest.raises(TypeError):
+        renderer.prepare("zbuffer", typical_view="not a camera")
+    with pytest.raises(sightline.InvalidArgumentError):
+        renderer.prepare("zbuffer", typical_view=default_scene.cameras["top"], subpixel_bits=40)
+
+
+def test_frames_rendered_into_the_buffers_of_freed_ones_are_whole(default_scene, default_renderer):
+    # Each single render reuses the buffers of the last frame Python freed: whatever that frame's
+    # size, method and colour, the new one equals a batch's copy of the same view.
+    views = [("main", "zbuffer", True, 320, 180), ("top", "raycast", False, 160, 90),
+             ("grazing", "bsp", True, 200, 120), ("main", "zbuffer", False, 160, 90)]
+    for name, method, color, width, height in views:
+        c = default_scene.cameras[name]
+        camera = sightline.Camera(c.eye, c.target, c.up, c.fov_y_deg, width, height, c.near, c.far)
+        frame = default_renderer.render(camera, method, color=color)
+        batch = default_renderer.render([camera], method, color=color)
+        np.testing.assert_array_equal(frame.id, batch.id[0])
+        np.testing.assert_array_equal(frame.depth, batch.depth[0])
+        assert (frame.color is None) == (not color)
+        if color:
+            np.testing.assert_array_equal(frame.color, batch.color[0])
+        del frame, batch
