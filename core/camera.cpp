@@ -36,7 +36,20 @@ void validate_camera(const Camera& camera, const std::string& subject) {
   const double sin_angle = glm::length(glm::cross(view / view_length, camera.up / up_length));
   if (sin_angle < 1e-9)
     throw Error(ErrorKind::InvalidArgument, subject, "camera up vector is parallel to the view direction");
-  if (camera.pinhole) {
+  if (camera.orthographic) {
+    if (camera.pinhole || camera.distortion)
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  "an orthographic camera takes no calibrated K or lens distortion (both are a pinhole's)");
+    const double size = camera.orthographic->pixel_size;
+    // The rays start across the image's extent: past 1e30 scene units their origins leave what
+    // float32 ray casting (and any scene) holds, below 1e-290 the pixel offsets underflow.
+    const double smallest = size * std::min(camera.width, camera.height), largest = size * std::max(camera.width, camera.height);
+    if (!std::isfinite(size) || !(size > 0.0) || !(smallest >= 1e-290) || !(largest <= 1e30))
+      throw Error(ErrorKind::InvalidArgument, subject,
+                  fmt::format("orthographic pixel_size must be a positive finite number, with the image's extent "
+                              "(pixel_size x side) within 1e-290..1e30 scene units; got {} for {}x{}",
+                              size, camera.width, camera.height));
+  } else if (camera.pinhole) {
     const Pinhole& k = *camera.pinhole;
     if (!std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) || !std::isfinite(k.cy))
       throw Error(ErrorKind::InvalidArgument, subject,
@@ -62,6 +75,21 @@ void validate_camera(const Camera& camera, const std::string& subject) {
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("image size {}x{} is outside 1..{} per side", camera.width, camera.height, kMaxImageSide));
   if (camera.distortion) validate_distortion(camera, subject);
+}
+
+Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up, double pixel_size,
+                           int width, int height, double near, double far) {
+  Camera c;
+  c.eye = eye;
+  c.target = target;
+  c.up = up;
+  c.width = width;
+  c.height = height;
+  c.near = near;
+  c.far = far;
+  c.orthographic = Orthographic{pixel_size};
+  validate_camera(c, "camera");
+  return c;
 }
 
 }  // namespace sightline

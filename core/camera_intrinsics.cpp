@@ -107,6 +107,9 @@ Camera camera_from_pose(const glm::dmat4& camera_to_world, const Pinhole& k, int
 }
 
 Pinhole pinhole_of(const Camera& camera, PixelCenters centers) {
+  if (camera.orthographic)
+    throw Error(ErrorKind::InvalidArgument, "camera",
+                "an orthographic camera has no K (intrinsics are a pinhole's): use its pixel_size");
   if (camera.pinhole) {
     Pinhole k = *camera.pinhole;
     k.cx = convert_centre(k.cx, k.pixel_centers, centers);
@@ -143,12 +146,22 @@ CameraIntrinsics intrinsics_of(const Camera& camera) {
 }
 
 std::vector<glm::dvec2> project_points(const Camera& camera, std::span<const glm::dvec3> points) {
+  std::vector<glm::dvec2> out;
+  out.reserve(points.size());
+  if (camera.orthographic) {
+    const ViewTransform view = make_view_transform(camera);
+    const double size = camera.orthographic->pixel_size;
+    for (const glm::dvec3& p : points) {
+      const glm::dvec3 d = p - view.eye;
+      out.emplace_back(glm::dot(d, view.right) / size + 0.5 * (camera.width - 1),
+                       -glm::dot(d, view.up) / size + 0.5 * (camera.height - 1));
+    }
+    return out;
+  }
   const CameraIntrinsics in = intrinsics_of(camera);
   const glm::dmat3 r(in.world_to_camera);
   const glm::dvec3 t(in.world_to_camera[3]);
   const double fx = in.k[0][0], fy = in.k[1][1], cx = in.k[2][0], cy = in.k[2][1];
-  std::vector<glm::dvec2> out;
-  out.reserve(points.size());
   for (const glm::dvec3& p : points) {
     const glm::dvec3 c = r * p + t;
     // As cv2.projectPoints: divided by Z whatever its sign, and not divided at Z = 0.

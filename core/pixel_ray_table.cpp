@@ -3,7 +3,7 @@
 namespace sightline {
 
 PixelRayTable::PixelRayTable(const ViewTransform& view) : view_(view) {
-  if (view.distortion) return;
+  if (view.distortion || view.orthographic) return;  // each direction a Newton solve, or all forward
   // The same expressions, in the same order, as pixel_ray_direction and ndc_ray_direction (the
   // build has no floating-point contraction, so each rounds the same way).
   columns_.resize(static_cast<std::size_t>(view.width));

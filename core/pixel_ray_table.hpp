@@ -1,7 +1,8 @@
 // The pixel-centre ray directions of a view, bit for bit as ViewTransform::pixel_ray_direction
 // computes them, for one vector sum per pixel instead of four divisions: pixel_ray_direction is
 // forward + right s(x) + up t(y) evaluated left to right, so forward + right s(x) is kept per
-// column and up t(y) per row. A distorted view keeps no table (each direction is a Newton solve).
+// column and up t(y) per row. A distorted view keeps no table (each direction is a Newton solve),
+// nor does an orthographic one (every direction is forward).
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -15,7 +15,11 @@ ViewTransform make_view_transform(const Camera& camera) {
   t.right = glm::normalize(glm::cross(t.forward, camera.up));
   t.up = glm::cross(t.right, t.forward);
   const double width = camera.width, height = camera.height;
-  if (camera.pinhole) {
+  if (camera.orthographic) {
+    t.orthographic = true;
+    t.scale_x = 2.0 / (width * camera.orthographic->pixel_size);
+    t.scale_y = 2.0 / (height * camera.orthographic->pixel_size);
+  } else if (camera.pinhole) {
     const Pinhole k = pinhole_of(camera, PixelCenters::Half);
     t.scale_x = 2.0 * k.fx / width;
     t.scale_y = 2.0 * k.fy / height;
@@ -38,6 +42,7 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
   // Inverse of the screen mapping in raster/fixed_point.hpp: pixel centre -> NDC -> view.
   const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
   const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
+  if (orthographic) return forward;
   if (distortion) {
     // (ndc - shift) / scale is (X / Z, -Y / Z) of the distorted image point: OpenCV's y is down.
     const glm::dvec2 distorted((ndc_x - shift_x) / scale_x, -(ndc_y - shift_y) / scale_y);
@@ -45,6 +50,13 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
     return forward + right * p.x - up * p.y;
   }
   return ndc_ray_direction(ndc_x, ndc_y);
+}
+
+glm::dvec3 ViewTransform::pixel_ray_origin(int x, int y) const {
+  if (!orthographic) return eye;
+  const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
+  const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
+  return eye + right * (ndc_x / scale_x) + up * (ndc_y / scale_y);
 }
 
 glm::dmat4 view_matrix(const Camera& camera) { return glm::lookAt(camera.eye, camera.target, camera.up); }

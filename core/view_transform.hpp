@@ -35,6 +35,10 @@ struct ViewTransform {
   // A distorted camera's lens: pixel_ray_direction undistorts each pixel's centre. Every other
   // projection here is the pinhole's, which only the ray caster's callers may rely on with it.
   std::optional<Distortion> distortion;
+  // An orthographic camera: rays parallel to `forward`, from pixel_ray_origin. scale_x and scale_y
+  // are then 2 / (width pixel_size) and 2 / (height pixel_size), the shifts 0, and to_clip,
+  // ndc_ray_direction and the clip axes (a pinhole's) are not to be used.
+  bool orthographic = false;
 
   ClipPoint to_clip(const glm::dvec3& world) const {
     const glm::dvec3 d = world - eye;
@@ -56,6 +60,9 @@ struct ViewTransform {
   // 1: a ray eye + t * dir reaches linear depth t. For a distorted camera, the undistorted ray of
   // the centre (the forward direction where the inverse fails, which validate_camera excludes).
   glm::dvec3 pixel_ray_direction(int x, int y) const;
+  // Where that ray starts: the eye, or for an orthographic camera the centre of pixel (x, y) on
+  // the plane through the eye perpendicular to `forward`.
+  glm::dvec3 pixel_ray_origin(int x, int y) const;
 };
 
 // Builds the transform. Precondition: validate_camera(camera) passed.

@@ -30,7 +30,7 @@ FaceVisibility exact_visible_faces(const Renderer& renderer, std::span<const Cam
   engine::validate_render_options(options.render);
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     validate_camera(cameras[i], fmt::format("cameras[{}]", i));
-    engine::refuse_distortion(cameras[i], "exact face visibility");
+    engine::refuse_ray_caster_cameras(cameras[i], "exact face visibility");
   }
   const Scene& scene = renderer.scene();
   const std::size_t triangles = scene.triangles.size();

@@ -92,7 +92,12 @@ void validate_render_options(const RenderOptions& o) {
                 fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
-void refuse_distortion(const Camera& camera, const std::string& what) {
+void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
+  if (camera.orthographic)
+    throw Error(ErrorKind::InvalidArgument, "camera",
+                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast) renders "
+                            "parallel rays so far",
+                            what));
   if (!camera.distortion) return;
   throw Error(ErrorKind::InvalidArgument, "camera",
               fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
@@ -101,7 +106,7 @@ void refuse_distortion(const Camera& camera, const std::string& what) {
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method != Method::RayCast) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
+  if (method != Method::RayCast) refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);
@@ -148,7 +153,7 @@ void render_method(const RendererState& impl, const Camera& camera, Method metho
 
 AntialiasResult render_antialiased(const RendererState& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& o) {
-  refuse_distortion(camera, "anti-aliasing");
+  refuse_ray_caster_cameras(camera, "anti-aliasing");
   validate_filter(aa.filter);
   if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
   const auto start = StageClock::now();

@@ -64,8 +64,8 @@ struct RendererState {
 };
 
 // Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)
-// when the camera has a lens distortion, which only the ray caster renders.
-void refuse_distortion(const Camera& camera, const std::string& what);
+// when the camera has a lens distortion or is orthographic, which only the ray caster renders.
+void refuse_ray_caster_cameras(const Camera& camera, const std::string& what);
 
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
 // Renders into `result`, whose frame buffers are reused where the method allows (the z-buffer).

@@ -93,7 +93,7 @@ Distortion parse_distortion(const JsonField& field) {
 
 CameraSpec parse_camera_fields(const JsonField& field) {
   field.expect_object({"eye", "target", "up", "world_to_camera", "camera_to_world", "fov_y_deg", "fx", "fy", "cx", "cy",
-                       "pixel_centers", "distortion", "width", "height", "near", "far"});
+                       "pixel_centers", "distortion", "orthographic", "width", "height", "near", "far"});
   CameraSpec spec;
   Camera& c = spec.camera;
   // The pose: eye and target (and up), or one matrix.
@@ -134,6 +134,13 @@ CameraSpec parse_camera_fields(const JsonField& field) {
     if (!c.pinhole) field["distortion"].fail("a lens distortion needs fx and fy");
     c.distortion = parse_distortion(field["distortion"]);
   }
+  if (field.has("orthographic")) {
+    const JsonField ortho = field["orthographic"];
+    for (const char* key : {"fov_y_deg", "fx", "fy", "distortion"})
+      if (field.has(key)) field[key].fail("given with \"orthographic\": an orthographic camera has no pinhole");
+    ortho.expect_object({"pixel_size"});
+    c.orthographic = Orthographic{ortho.required("pixel_size").number()};
+  }
   return spec;
 }
 
@@ -154,6 +161,7 @@ std::string camera_to_json(const Camera& camera) {
   if (const auto& k = camera.pinhole)
     projection = fmt::format("  \"fx\": {},\n  \"fy\": {},\n  \"cx\": {},\n  \"cy\": {},\n  \"pixel_centers\": \"{}\",\n",
                              number(k->fx), number(k->fy), number(k->cx), number(k->cy), pixel_centers_name(k->pixel_centers));
+  if (const auto& o = camera.orthographic) projection = fmt::format("  \"orthographic\": {{\"pixel_size\": {}}},\n", number(o->pixel_size));
   if (const auto& d = camera.distortion) {
     std::string coefficients = fmt::format("\"model\": \"{}\"", distortion_model_name(d->model));
     const double values[] = {d->k1, d->k2, d->k3, d->k4, d->k5, d->k6, d->p1, d->p2};

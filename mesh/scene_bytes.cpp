@@ -1,5 +1,5 @@
 // Scenes as bytes: an explicit little-endian encoding, field by field, with a checksum, for
-// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 3:
+// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 4:
 //   magic "SLSCENE\x1a", u32 version, then the fields of Scene in declaration order (strings as u64
 //   length + bytes, vectors as u64 count + elements), then u64 checksum (ContentHasher) of every
 //   byte before it.
@@ -17,7 +17,8 @@ namespace sightline {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'S', 'C', 'E', 'N', 'E', 0x1a};
-constexpr std::uint32_t kVersion = 3;  // 2: cameras carry an optional calibrated K; 3: file face ids, glTF sources
+// 2: cameras carry an optional calibrated K; 3: file face ids, glTF sources; 4: orthographic cameras
+constexpr std::uint32_t kVersion = 4;
 
 class Writer {
  public:
@@ -120,6 +121,8 @@ void write_camera(Writer& w, const CameraSpec& spec) {
     w.u8(static_cast<std::uint8_t>(d->model));
     for (const double v : {d->k1, d->k2, d->k3, d->k4, d->k5, d->k6, d->p1, d->p2}) w.f64(v);
   }
+  w.u8(c.orthographic.has_value());
+  if (const auto& o = c.orthographic) w.f64(o->pixel_size);
 }
 
 CameraSpec read_camera(Reader& r) {
@@ -142,6 +145,7 @@ CameraSpec read_camera(Reader& r) {
     for (double* v : {&d.k1, &d.k2, &d.k3, &d.k4, &d.k5, &d.k6, &d.p1, &d.p2}) *v = r.f64();
     c.distortion = d;
   }
+  if (r.u8() != 0) c.orthographic = Orthographic{r.f64()};
   return spec;
 }
 
@@ -265,7 +269,8 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
       const Camera& cam = c.spec.camera;
       if (!std::isfinite(cam.eye.x + cam.eye.y + cam.eye.z + cam.target.x + cam.target.y + cam.target.z + cam.up.x +
                          cam.up.y + cam.up.z + cam.fov_y_deg + cam.near + cam.far) ||
-          (cam.pinhole && !std::isfinite(cam.pinhole->fx + cam.pinhole->fy + cam.pinhole->cx + cam.pinhole->cy)))
+          (cam.pinhole && !std::isfinite(cam.pinhole->fx + cam.pinhole->fy + cam.pinhole->cx + cam.pinhole->cy)) ||
+          (cam.orthographic && !std::isfinite(cam.orthographic->pixel_size)))
         throw Error(ErrorKind::FileFormat, c.name, "camera with a non-finite value");
     }
   } catch (const Error& e) {

@@ -123,8 +123,14 @@ Camera from_pose(py::handle camera_to_world, py::handle k, int width, int height
 }
 
 // The OpenGL camera-to-world pose (x right, y up, looking down -z) of a camera.
+// The pose alone, which an orthographic camera has too (intrinsics_of refuses it: it has no K).
+glm::dmat4 world_to_camera_of(Camera c) {
+  c.orthographic.reset();
+  return intrinsics_of(c).world_to_camera;
+}
+
 glm::dmat4 camera_to_world_of(const Camera& c) {
-  const glm::dmat4 e = intrinsics_of(c).world_to_camera;
+  const glm::dmat4 e = world_to_camera_of(c);
   const glm::dmat3 rt = glm::transpose(glm::dmat3(e));
   glm::dmat4 m(1.0);
   m[0] = glm::dvec4(rt[0], 0.0);
@@ -151,16 +157,20 @@ std::string vec_text(const glm::dvec3& v) {
          ", " + py::repr(py::float_(v.z)).cast<std::string>() + ")";
 }
 
+py::object pixel_size_of(const Camera& c) {
+  return c.orthographic ? py::object(py::float_(c.orthographic->pixel_size)) : py::object(py::none());
+}
+
 py::tuple state_of(const Camera& c) {
   py::object k = py::none();
   if (c.pinhole)
     k = py::make_tuple(c.pinhole->fx, c.pinhole->fy, c.pinhole->cx, c.pinhole->cy, pixel_centers_name(c.pinhole->pixel_centers));
   return py::make_tuple(to_numpy(c.eye), to_numpy(c.target), to_numpy(c.up), c.fov_y_deg, c.width, c.height, c.near, c.far,
-                        k, distortion_dict(c));
+                        k, distortion_dict(c), pixel_size_of(c));
 }
 
 Camera camera_of_state(const py::tuple& s) {
-  if (s.size() != 10) raise_invalid_argument("Camera", "bad pickle state");
+  if (s.size() != 10 && s.size() != 11) raise_invalid_argument("Camera", "bad pickle state");  // 10: before orthographic
   Camera c;
   c.eye = vec3_from(s[0], "eye");
   c.target = vec3_from(s[1], "target");
@@ -176,13 +186,14 @@ Camera camera_of_state(const py::tuple& s) {
                         centers_from(k[4].cast<std::string>())};
   }
   c.distortion = distortion_from(s[9]);
+  if (s.size() == 11 && !s[10].is_none()) c.orthographic = Orthographic{s[10].cast<double>()};
   validate_camera(c, "camera");
   return c;
 }
 
 std::string number_text(double v) { return py::repr(py::float_(v)).cast<std::string>(); }
 
-const char* const kCameraDoc = R"(A pinhole camera: a look-at camera, or a calibrated K with a pose.
+const char* const kCameraDoc = R"(A camera: a look-at pinhole, a calibrated K with a pose, or orthographic.
 
 Camera(eye, target, ...) looks from `eye` towards `target` with vertical field of view `fov_y_deg`,
 square pixels and the principal point at the image centre. Camera.from_intrinsics and
@@ -191,7 +202,9 @@ Camera.from_pose take a calibrated K (any fx, fy, cx, cy) in either pixel-centre
 it is (0.5, 0.5)). Pixel (x, y): x right, y down, row 0 at the top, sampled at its centre. Depth is
 linear view depth; near/far clip in view depth. Raises InvalidArgumentError (a ValueError) when it
 cannot make an image (eye == target, up parallel to the view, fov outside (0, 180), fx or fy not
-positive, near <= 0, far <= near, a side outside [1, 16384], non-finite values).)";
+positive, near <= 0, far <= near, a side outside [1, 16384], non-finite values). Camera.orthographic
+makes parallel rays along the view direction, each pixel pixel_size scene units wide; only method
+"raycast" renders it so far.)";
 
 }  // namespace
 
@@ -261,6 +274,19 @@ void bind_camera(py::module_& m) {
                   "pyrender), a rigid 4x4 numpy matrix as written, with intrinsics K as in from_intrinsics. Those "
                   "tools state K with pixel centres at (x + 0.5, y + 0.5), hence the default \"half\".")
       .def_static(
+          "orthographic",
+          [](py::handle eye, py::handle target, py::handle up, double pixel_size, int width, int height, double near,
+             double far) {
+            return orthographic_camera(vec3_from(eye, "eye"), vec3_from(target, "target"), vec3_from(up, "up"), pixel_size,
+                                       width, height, near, far);
+          },
+          py::arg("eye"), py::arg("target"), py::arg("up") = py::make_tuple(0.0, 1.0, 0.0), py::kw_only(), py::arg("pixel_size"),
+          py::arg("width") = 1024, py::arg("height") = 768, py::arg("near") = 0.01, py::arg("far") = 100.0,
+          "An orthographic camera looking from `eye` towards `target`: parallel rays along the view direction, "
+          "starting on the plane through `eye` perpendicular to it, the image centred on the line of sight, each "
+          "pixel `pixel_size` scene units wide and high. Depth is the distance along the view direction from that "
+          "plane. It has no K (K and intrinsics() raise); only method \"raycast\" renders it so far.")
+      .def_static(
           "framing",
           [](const Scene& scene, int width, int height, double fov_y_deg) { return frame_scene(scene, width, height, fov_y_deg); },
           py::arg("scene"), py::arg("width") = 1024, py::arg("height") = 768, py::arg("fov_y_deg") = 45.0,
@@ -278,7 +304,7 @@ void bind_camera(py::module_& m) {
           "K", [](const Camera& c) { return to_numpy(intrinsics_of(c).k); },
           "3x3 float64 K in the camera's pixel_centers convention (a look-at camera's too).")
       .def_property_readonly(
-          "world_to_camera", [](const Camera& c) { return to_numpy(intrinsics_of(c).world_to_camera); },
+          "world_to_camera", [](const Camera& c) { return to_numpy(world_to_camera_of(c)); },
           "4x4 float64 world-to-camera [R | t] in OpenCV axes (x right, y down, z forward).")
       .def_property_readonly(
           "camera_to_world", [](const Camera& c) { return to_numpy(camera_to_world_of(c)); },
@@ -289,6 +315,8 @@ void bind_camera(py::module_& m) {
           "\"integer\" or \"half\": the convention K is stated in (\"integer\" for look-at cameras).")
       .def_property_readonly("distortion", &distortion_dict,
                              "The lens distortion as a dict ({\"model\": \"opencv\" or \"fisheye\", coefficients}), or None.")
+      .def_property_readonly("pixel_size", &pixel_size_of,
+                             "An orthographic camera's pixel size in scene units, None for a pinhole.")
       .def_property_readonly(
           "calibrated", [](const Camera& c) { return c.pinhole.has_value(); },
           "True when the camera holds a calibrated K (from_intrinsics, from_pose, camera files), False for look-at.")
@@ -316,7 +344,8 @@ void bind_camera(py::module_& m) {
       .def("__repr__",
            [](const Camera& c) {
              const std::string projection =
-                 c.pinhole ? ", fx=" + number_text(c.pinhole->fx) + ", fy=" + number_text(c.pinhole->fy) +
+                 c.orthographic ? ", pixel_size=" + number_text(c.orthographic->pixel_size)
+                 : c.pinhole ? ", fx=" + number_text(c.pinhole->fx) + ", fy=" + number_text(c.pinhole->fy) +
                                  ", cx=" + number_text(c.pinhole->cx) + ", cy=" + number_text(c.pinhole->cy) +
                                  ", pixel_centers='" + pixel_centers_name(c.pinhole->pixel_centers) + "'"
                            : ", fov_y_deg=" + number_text(c.fov_y_deg);

@@ -65,13 +65,13 @@ struct RayCaster::Impl {
 
   // Depth of the pixel ray's intersection with the plane of triangle id, in double; the float32
   // distance from Embree when the ray is parallel to the plane.
-  float refined_depth(std::uint32_t id, const glm::dvec3& eye, const glm::dvec3& direction, float embree_t) const {
+  float refined_depth(std::uint32_t id, const glm::dvec3& origin, const glm::dvec3& direction, float embree_t) const {
     const Triangle& t = source->triangles[id];
     const glm::dvec3 a = source->vertices[t[0]], b = source->vertices[t[1]], c = source->vertices[t[2]];
     const glm::dvec3 n = glm::cross(b - a, c - a);
     const double denominator = glm::dot(n, direction);
     if (denominator == 0.0) return embree_t;
-    return static_cast<float>(glm::dot(n, a - eye) / denominator);
+    return static_cast<float>(glm::dot(n, a - origin) / denominator);
   }
 
   template <int N, class RayHitN, class IntersectN>
@@ -106,13 +106,14 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, const PixelRayTable&
   alignas(64) RayHitN packet;
   alignas(64) int valid[N];
   // Kept for the depth refinement: a distorted camera's direction costs a Newton solve.
-  glm::dvec3 directions[N];
-  const glm::dvec3 origin = view.eye - local_origin;
+  glm::dvec3 directions[N], origins[N];
   for (int k = 0; k < N; ++k) {
     const int x = x0 + k % shape.width, y = y0 + k / shape.width;
     valid[k] = (x < frame.width && y < frame.height) ? -1 : 0;
-    const glm::dvec3 d = directions[k] = rays(std::min(x, frame.width - 1), std::min(y, frame.height - 1));
-    set_packet_lane(packet, k, origin, d, view.near, view.far);
+    const int cx = std::min(x, frame.width - 1), cy = std::min(y, frame.height - 1);
+    const glm::dvec3 d = directions[k] = rays(cx, cy);
+    origins[k] = view.orthographic ? view.pixel_ray_origin(cx, cy) : view.eye;  // parallel rays start per pixel
+    set_packet_lane(packet, k, origins[k] - local_origin, d, view.near, view.far);
   }
   intersect_n(valid, packet);
   for (int k = 0; k < N; ++k) {
@@ -121,7 +122,7 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, const PixelRayTable&
     const std::size_t i = frame.index(x, y);
     frame.id[i] = global_id(packet.hit.geomID[k], packet.hit.primID[k]);
     // The direction's forward component is 1, so the ray parameter is the linear depth.
-    frame.depth[i] = options.refine_depth ? refined_depth(frame.id[i], view.eye, directions[k], packet.ray.tfar[k])
+    frame.depth[i] = options.refine_depth ? refined_depth(frame.id[i], origins[k], directions[k], packet.ray.tfar[k])
                                           : packet.ray.tfar[k];
     ++hits;
   }

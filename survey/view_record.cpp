@@ -38,6 +38,7 @@ Json camera_json(const Camera& c) {
   if (const auto& d = c.distortion)
     j["distortion"] = {{"model", distortion_model_name(d->model)}, {"k1", d->k1}, {"k2", d->k2}, {"k3", d->k3}, {"k4", d->k4},
                        {"k5", d->k5}, {"k6", d->k6}, {"p1", d->p1}, {"p2", d->p2}};
+  if (const auto& o = c.orthographic) j["orthographic"] = {{"pixel_size", o->pixel_size}};
   return j;
 }
 
@@ -69,6 +70,7 @@ Camera camera_from(const Json& j) {
     lens.p1 = d.at("p1").get<double>(), lens.p2 = d.at("p2").get<double>();
     c.distortion = lens;
   }
+  if (j.contains("orthographic")) c.orthographic = Orthographic{j.at("orthographic").at("pixel_size").get<double>()};
   return c;
 }
 

@@ -67,6 +67,17 @@ struct Distortion {
 // "opencv" or "fisheye".
 SL_API const char* distortion_model_name(Distortion::Model model);
 
+// An orthographic projection (CAD and map views): every pixel's ray is parallel to the view
+// direction, starting on the plane through the eye perpendicular to it; the image is centred on
+// the eye's line of sight and each pixel is `pixel_size` scene units wide and high. Pixel (x, y)'s
+// ray starts at eye + right ((x + 0.5) - width / 2) pixel_size - up ((y + 0.5) - height / 2)
+// pixel_size; depth is its distance along the view direction, clipped to [near, far] as for the
+// pinhole. The ray caster renders it; the other methods refuse it, naming the method.
+struct Orthographic {
+  double pixel_size = 0.0;
+  bool operator==(const Orthographic&) const = default;
+};
+
 struct Camera {
   glm::dvec3 eye{0.0, 0.0, 1.0};
   glm::dvec3 target{0.0, 0.0, 0.0};
@@ -81,6 +92,8 @@ struct Camera {
   std::optional<Pinhole> pinhole;
   // Lens distortion of the calibrated K (needs `pinhole`).
   std::optional<Distortion> distortion;
+  // An orthographic projection, in place of fov_y_deg and without `pinhole` or `distortion`.
+  std::optional<Orthographic> orthographic;
   bool operator==(const Camera&) const = default;
 };
 
@@ -101,7 +114,8 @@ inline constexpr int kMaxImageSide = 16384;
 // degrees), near <= 0, far <= near, or a width/height outside [1, kMaxImageSide]; and for a
 // distortion: non-finite coefficients, a distortion without a pinhole, one that folds the image
 // (its radial function not increasing out to the image's corners) or cannot be inverted at a
-// border pixel, and a fisheye whose image reaches 90 degrees off axis.
+// border pixel, and a fisheye whose image reaches 90 degrees off axis; for an orthographic camera,
+// a pixel size that is not a positive finite number, or one given with a K or a distortion.
 SL_API void validate_camera(const Camera& camera, const std::string& subject);
 
 // Pinhole intrinsics and extrinsics in the OpenCV convention:
@@ -128,8 +142,14 @@ SL_API Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int wid
 SL_API Camera camera_from_pose(const glm::dmat4& camera_to_world, const Pinhole& k, int width, int height, double near,
                                double far);
 
+// The camera looking from `eye` towards `target` with parallel rays, each pixel `pixel_size` scene
+// units wide and high. Throws what validate_camera throws (subject "camera").
+SL_API Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                                  double pixel_size, int width, int height, double near, double far);
+
 // The intrinsics and extrinsics of a camera (the inverse of camera_from_intrinsics), K stated in
 // `centers` (a look-at camera's K has fx = fy and its principal point at the image centre).
+// Throws Error(InvalidArgument, "camera", ...) for an orthographic camera, which has no K.
 // Precondition: validate_camera(camera) passed.
 SL_API CameraIntrinsics intrinsics_of(const Camera& camera, PixelCenters centers);
 // The same in the camera's own convention: its pinhole's, or Integer for a look-at camera.
@@ -141,8 +161,9 @@ SL_API Pinhole pinhole_of(const Camera& camera, PixelCenters centers);
 // Projects world points to (u, v) pixel positions in the camera's own convention, as
 // cv2.projectPoints (cv2.fisheye.projectPoints for a fisheye) does with intrinsics_of(camera) and
 // the camera's distortion: points behind the camera are projected through
-// the eye the same way, and a point in the eye's plane is not divided by its zero Z (OpenCV's rule). Precondition:
-// validate_camera(camera) passed.
+// the eye the same way, and a point in the eye's plane is not divided by its zero Z (OpenCV's rule).
+// An orthographic camera's (u, v) are in the Integer convention: the top-left pixel's centre is
+// (0, 0). Precondition: validate_camera(camera) passed.
 SL_API std::vector<glm::dvec2> project_points(const Camera& camera, std::span<const glm::dvec3> points);
 
 }  // namespace sightline

@@ -2,6 +2,7 @@
 // boundary (bad cameras, options and scenes are errors naming what is wrong).
 #include <sightline/renderer.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -268,6 +269,25 @@ TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
   Camera impossible = default_camera("main");
   impossible.near = -1.0;
   EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
+}
+
+TEST(Renderer, OnlyTheRayCasterRendersAnOrthographicCameraSoFar) {
+  const Renderer renderer(default_scene());
+  const Camera main = default_camera("main");
+  const Camera ortho = orthographic_camera(main.eye, main.target, main.up, 0.05, main.width, main.height, main.near, main.far);
+  const RenderResult cast = renderer.render(ortho, Method::RayCast);
+  EXPECT_GT(std::count_if(cast.frame.id.begin(), cast.frame.id.end(), [](std::uint32_t id) { return id != kNoHit; }), 100);
+  for (const Method method : {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock}) {
+    try {
+      (void)renderer.render(ortho, method);
+      FAIL() << method_name(method);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+      EXPECT_NE(std::string(e.what()).find("method " + std::string(method_name(method)) + " cannot take an orthographic camera"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Renderer, SceneCamerasComeComplete) {

@@ -95,7 +95,7 @@ TEST(CameraJson, RejectsMissingAndUnknownKeys) {
   SL_EXPECT_ERROR_KIND(
       parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov":40})", "c.json"), ErrorKind::FileFormat,
       "c.json: unknown top-level key 'fov' (expected eye, target, up, world_to_camera, camera_to_world, fov_y_deg, fx, "
-      "fy, cx, cy, pixel_centers, distortion, width, height, near or far)");
+      "fy, cx, cy, pixel_centers, distortion, orthographic, width, height, near or far)");
 }
 
 TEST(CameraJson, ParsesACalibratedKWithItsConventionAndDefaultCentre) {
@@ -172,6 +172,24 @@ TEST(CameraJson, ACalibratedCameraRoundTripsThroughCameraToJson) {
   EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
   c.distortion = Distortion{Distortion::Model::Fisheye, 0.01, -0.002, 0.0003, 1e-5};
   EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
+}
+
+TEST(CameraJson, AnOrthographicCameraParsesRoundTripsAndRefusesAPinholeBesideIt) {
+  const CameraSpec spec =
+      parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"orthographic":{"pixel_size":0.125},"width":64,"height":48})",
+                        "c.json");
+  ASSERT_TRUE(spec.camera.orthographic.has_value());
+  EXPECT_EQ(spec.camera.orthographic->pixel_size, 0.125);
+  Camera c = spec.camera;
+  c.orthographic->pixel_size = 1.0 / 3.0;
+  EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov_y_deg":40,"orthographic":{"pixel_size":1}})",
+                                         "c.json"),
+                       ErrorKind::FileFormat, "c.json: fov_y_deg: given with \"orthographic\"");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"orthographic":{"size":1}})", "c.json"),
+                       ErrorKind::FileFormat, "size");
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"orthographic":{"pixel_size":"1"}})", "c.json"),
+                       ErrorKind::FileFormat, "pixel_size");
 }
 
 TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {

@@ -1,5 +1,6 @@
 #include <sightline/camera.hpp>
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "mesh/camera_fit.hpp"
@@ -69,6 +70,37 @@ TEST(Camera, RejectsNonFiniteEye) {
   Camera c = valid_camera();
   c.eye.x = std::numeric_limits<double>::quiet_NaN();
   expect_rejected(c, "finite");
+}
+
+TEST(Camera, AnOrthographicCameraNeedsAPositiveFinitePixelSizeAndNoPinhole) {
+  Camera camera = valid_camera();
+  camera.orthographic = Orthographic{0.01};
+  EXPECT_NO_THROW(validate_camera(camera, "cam.json"));
+  camera.fov_y_deg = 500.0;  // unused by an orthographic camera
+  EXPECT_NO_THROW(validate_camera(camera, "cam.json"));
+  for (const double bad : {0.0, -0.5, std::nan(""), HUGE_VAL, 1e-320, 1e306}) {
+    camera.orthographic = Orthographic{bad};
+    expect_rejected(camera, "orthographic pixel_size must be a positive finite number");
+  }
+  camera.orthographic = Orthographic{0.01};
+  camera.pinhole = Pinhole{50.0, 50.0, 31.5, 23.5, PixelCenters::Integer};
+  expect_rejected(camera, "an orthographic camera takes no calibrated K");
+  EXPECT_NO_THROW(orthographic_camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.5, 8, 8, 0.1, 10.0));
+  EXPECT_THROW(orthographic_camera({0, 0, 5}, {0, 0, 5}, {0, 1, 0}, 0.5, 8, 8, 0.1, 10.0), Error);
+}
+
+TEST(Camera, AnOrthographicCameraProjectsAlongTheViewAndHasNoK) {
+  // Looking down -Z from (1, 2, 5), pixels of 0.5: a point 1.5 right and 0.5 up of the eye's line
+  // of sight lands 3 pixels right and 1 up of the image centre, whatever its depth.
+  const Camera camera = orthographic_camera({1, 2, 5}, {1, 2, 0}, {0, 1, 0}, 0.5, 8, 6, 0.1, 10.0);
+  const std::vector<glm::dvec3> points{{2.5, 2.5, 3.0}, {2.5, 2.5, -40.0}, {1, 2, 0}};
+  const std::vector<glm::dvec2> uv = project_points(camera, points);
+  ASSERT_EQ(uv.size(), 3u);
+  EXPECT_EQ(uv[0], glm::dvec2(3.5 + 3.0, 2.5 - 1.0));
+  EXPECT_EQ(uv[1], uv[0]);
+  EXPECT_EQ(uv[2], glm::dvec2(3.5, 2.5));
+  EXPECT_THROW((void)intrinsics_of(camera), Error);
+  EXPECT_THROW((void)pinhole_of(camera, PixelCenters::Half), Error);
 }
 
 TEST(CameraFit, FramedCameraSeesTheWholeBoxWithinClipPlanes) {

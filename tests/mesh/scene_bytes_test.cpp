@@ -44,6 +44,20 @@ TEST(SceneBytes, TheRoundTripKeepsEveryField) {
   EXPECT_EQ(scene_to_bytes(b), scene_to_bytes(a));
 }
 
+TEST(SceneBytes, EveryKindOfCameraRoundTrips) {
+  Scene a = default_scene();
+  Camera look_at = a.cameras.front().spec.camera;
+  Camera calibrated = look_at, orthographic = look_at;
+  calibrated.pinhole = Pinhole{400.5, 401.25, 300.0, 200.0, PixelCenters::Half};
+  calibrated.distortion = Distortion{Distortion::Model::Fisheye, 0.01, -0.002, 0.0003, 1e-5};
+  orthographic.orthographic = Orthographic{0.0625};
+  a.cameras.clear();
+  for (const Camera& c : {look_at, calibrated, orthographic}) a.cameras.push_back({"c" + std::to_string(a.cameras.size()), {c, true, true}});
+  const Scene b = scene_from_bytes(scene_to_bytes(a));
+  ASSERT_EQ(b.cameras.size(), 3u);
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(b.cameras[c].spec.camera, a.cameras[c].spec.camera) << c;
+}
+
 TEST(SceneBytes, DamagedBytesAreRefusedWithTheReason) {
   const std::vector<std::uint8_t> bytes = scene_to_bytes(default_scene());
   const auto refused_with = [](const std::vector<std::uint8_t>& b, const std::string& reason) {

@@ -179,3 +179,24 @@ def test_read_cameras_errors_name_the_file_and_what_is_missing():
         sightline.read_cameras(CAMERA_FIXTURES / "bad" / "colmap_distorted", near=0.1, far=10.0)
     with pytest.raises(sightline.FileIoError):
         sightline.read_cameras(CAMERA_FIXTURES / "no_such_model", near=0.1, far=10.0)
+
+
+def test_an_orthographic_camera_has_a_pixel_size_a_pose_and_no_k(default_scene):
+    c = sightline.Camera.orthographic((1.0, 2.0, 5.0), (1.0, 2.0, 0.0), pixel_size=0.5, width=8, height=6, near=0.1, far=10.0)
+    assert c.pixel_size == 0.5 and sightline.Camera((0, 0, 5), (0, 0, 0)).pixel_size is None
+    np.testing.assert_array_equal(c.project(np.array([[2.5, 2.5, 3.0], [2.5, 2.5, -40.0]])), [[6.5, 1.5], [6.5, 1.5]])
+    np.testing.assert_array_equal(c.camera_to_world[:3, 3], [1.0, 2.0, 5.0])
+    with pytest.raises(ValueError, match="orthographic camera has no K"):
+        c.K
+    assert pickle.loads(pickle.dumps(c)) == c
+    with pytest.raises(ValueError, match="pixel_size must be a positive finite number"):
+        sightline.Camera.orthographic((0, 0, 5), (0, 0, 0), pixel_size=0.0)
+    renderer = sightline.Renderer(default_scene)
+    main = default_scene.cameras["main"]
+    ortho = sightline.Camera.orthographic(main.eye, main.target, main.up, pixel_size=0.02, width=96, height=54,
+                                          near=main.near, far=main.far)
+    frame = renderer.render(ortho, "raycast")
+    assert (frame.id != sightline.NO_HIT).sum() > 100
+    for method in ("zbuffer", "bsp", "depthsort", "scanline", "warnock"):
+        with pytest.raises(ValueError, match=f"method {method} cannot take an orthographic camera"):
+            renderer.render(ortho, method)

@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 
 #include <sightline/error.hpp>
+#include "core/view_transform.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
@@ -73,6 +74,100 @@ TEST(RayCaster, DepthAndIdMatchTheZBufferOnAFrontoParallelQuad) {
     ASSERT_NE(f.id[i], kNoHit);
     EXPECT_NEAR(f.depth[i], 4.0f, 4.0f * 1e-6f);
   }
+}
+
+// The nearest hit of the ray o + t d (t in [near, far]) over every triangle, in double: Moller and
+// Trumbore with a margin, so that pixels whose answer float32 could flip are reported as unsure.
+struct BruteHit {
+  std::uint32_t id = kNoHit;
+  double t = 0.0;
+  bool unsure = false;
+};
+
+BruteHit brute_force_hit(const Scene& scene, const glm::dvec3& o, const glm::dvec3& d, double near, double far) {
+  constexpr double kEdgeMargin = 1e-4, kDepthMargin = 1e-4;
+  BruteHit best;
+  best.t = far;
+  double second = far;
+  for (std::uint32_t i = 0; i < scene.triangles.size(); ++i) {
+    const Triangle& tri = scene.triangles[i];
+    const glm::dvec3 a = scene.vertices[tri[0]], b = scene.vertices[tri[1]], c = scene.vertices[tri[2]];
+    const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
+    const double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-14) continue;
+    const glm::dvec3 s = o - a;
+    const double u = glm::dot(s, p) / det;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+    const double w = 1.0 - u - v;
+    if (u < -kEdgeMargin || v < -kEdgeMargin || w < -kEdgeMargin || t < near - kDepthMargin || t > far + kDepthMargin)
+      continue;
+    const bool near_edge = u < kEdgeMargin || v < kEdgeMargin || w < kEdgeMargin || t < near + kDepthMargin ||
+                           t > far - kDepthMargin;
+    if (near_edge) {
+      best.unsure = true;
+      continue;
+    }
+    if (t < best.t) {
+      second = best.t;
+      best.t = t;
+      best.id = i;
+    } else {
+      second = std::min(second, t);
+    }
+  }
+  if (second - best.t < kDepthMargin) best.unsure = true;
+  return best;
+}
+
+TEST(RayCaster, OrthographicRaysAreParallelAndStartOnTheEyePlane) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Scene scene = testing::random_soup(seed, 300);
+    const RayCaster caster(scene);
+    const Camera perspective = testing::random_camera(seed, 64, 48);
+    // Far enough back that the soup is in front; each pixel 3/64 wide: the image spans the box.
+    const glm::dvec3 forward = glm::normalize(perspective.target - perspective.eye);
+    const Camera camera = orthographic_camera(perspective.target - 4.0 * forward, perspective.target, perspective.up,
+                                              3.0 / 64.0, 64, 48, 1.0, 7.0);
+    const Frame frame = caster.render(camera);
+    const ViewTransform view = make_view_transform(camera);
+    int compared = 0, hits = 0;
+    for (int y = 0; y < camera.height; ++y)
+      for (int x = 0; x < camera.width; ++x) {
+        const BruteHit want = brute_force_hit(scene, view.pixel_ray_origin(x, y), view.forward, camera.near, camera.far);
+        if (want.unsure) continue;
+        ++compared;
+        const std::size_t i = frame.index(x, y);
+        ASSERT_EQ(frame.id[i], want.id) << "seed " << seed << " pixel " << x << ", " << y;
+        if (want.id == kNoHit) continue;
+        ++hits;
+        EXPECT_NEAR(frame.depth[i], want.t, 1e-5 * want.t) << "seed " << seed << " pixel " << x << ", " << y;
+      }
+    EXPECT_GT(compared, 64 * 48 / 2) << seed;
+    EXPECT_GT(hits, 200) << seed;
+  }
+}
+
+TEST(RayCaster, AnOrthographicViewOfAFrontoParallelQuadHasOneDepthAndExactExtent) {
+  // A quad 2 x 2 units at depth 3 seen with pixels of 0.1: exactly the 20 x 20 pixels around the
+  // image centre, every one at depth 3 (perspective would shrink it with distance).
+  Scene scene;
+  scene.source = "test";
+  append_mesh(scene, {{-1, -1, -3}, {1, -1, -3}, {1, 1, -3}, {-1, 1, -3}}, {{0, 1, 2}, {0, 2, 3}}, "quad");
+  const Camera camera = orthographic_camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 0.1, 40, 30, 0.5, 10.0);
+  const Frame frame = RayCaster(scene).render(camera);
+  int covered = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const std::size_t i = frame.index(x, y);
+      const bool inside = x >= 10 && x < 30 && y >= 5 && y < 25;
+      ASSERT_EQ(frame.id[i] != kNoHit, inside) << x << ", " << y;
+      if (inside) {
+        ++covered;
+        EXPECT_FLOAT_EQ(frame.depth[i], 3.0f);
+      }
+    }
+  EXPECT_EQ(covered, 400);
 }
 
 TEST(RayCaster, PacketSizesAndThreadCountsGiveIdenticalFrames) {
