@@ -21,7 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 std::size_t clip_and_project(std::vector<ClipPoint>& a, std::vector<ClipPoint>& b,
                              const ViewTransform& view, std::vector<glm::dvec2>& out) {
   const auto lerp = [](const ClipPoint& u, const ClipPoint& v, double t) {
-    return ClipPoint{u.x + t * (v.x - u.x), u.y + t * (v.y - u.y), u.w + t * (v.w - u.w)};
+    return ClipPoint{u.x + t * (v.x - u.x), u.y + t * (v.y - u.y), u.w + t * (v.w - u.w), u.depth + t * (v.depth - u.depth)};
   };
   b.resize(a.size() + 1);
   std::size_t n = clip_to_half_space(a.data(), a.size(), b.data(), [&](const ClipPoint& p) { return p.w - view.near; }, lerp);

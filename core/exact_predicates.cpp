@@ -297,11 +297,41 @@ int pixel_ray_coverage_in(const ViewTransform& view, int x, int y, const glm::dv
 }
 
 // See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
+// An orthographic view's pixel-centre ray, without division: it starts at
+// o = eye + right (2x + 1 - W) / (W scale_x) + up (H - 2y - 1) / (H scale_y) and runs along
+// forward; `origin` is k o with k = scale_x scale_y W H (> 0), and `scale` is k.
+template <class NT>
+struct ScaledOrthoRay {
+  Vec<NT> origin;
+  NT scale;
+};
+
+template <class NT>
+ScaledOrthoRay<NT> scaled_ortho_ray(const ViewTransform& view, int x, int y) {
+  const NT sx(view.scale_x), sy(view.scale_y), w(static_cast<double>(view.width)), h(static_cast<double>(view.height));
+  const NT cx = NT(static_cast<double>(2 * x + 1 - view.width)) * sy * h;
+  const NT cy = NT(static_cast<double>(view.height - 2 * y - 1)) * sx * w;
+  const NT k = sx * sy * w * h;
+  return {add(scale(vec<NT>(view.eye), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy))), k};
+}
+
 template <class NT>
 int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
+  const PlaneNT<NT> pa = plane_nt<NT>(a), pb = plane_nt<NT>(b);
+  if (view.orthographic) {
+    // t = n . (p - o) / (n . forward); both numerators scaled by the same k > 0.
+    const ScaledOrthoRay<NT> ray = scaled_ortho_ray<NT>(view, x, y);
+    const Vec<NT> forward = vec<NT>(view.forward);
+    const int sa = sign_of(NT(dot(pa.normal, forward))), sb = sign_of(NT(dot(pb.normal, forward)));
+    if (sa == kUndecided || sb == kUndecided) return kUndecided;
+    if (sa == 0 || sb == 0) return 0;
+    const NT value = dot(pb.normal, sub(scale(pb.point, ray.scale), ray.origin)) * dot(pa.normal, forward) -
+                     dot(pa.normal, sub(scale(pa.point, ray.scale), ray.origin)) * dot(pb.normal, forward);
+    const int sv = sign_of(value);
+    return sv == kUndecided ? kUndecided : sv * sa * sb;
+  }
   const Vec<NT> dir = scaled_pixel_ray<NT>(view, x, y);
   const Vec<NT> eye = vec<NT>(view.eye);
-  const PlaneNT<NT> pa = plane_nt<NT>(a), pb = plane_nt<NT>(b);
   const int sa = sign_of(NT(dot(pa.normal, dir))), sb = sign_of(NT(dot(pb.normal, dir)));
   if (sa == kUndecided || sb == kUndecided) return kUndecided;
   if (sa == 0 || sb == 0) return 0;
@@ -331,7 +361,8 @@ int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& 
 // Inputs whose magnitudes could under- or overflow those products are left to the intervals.
 int nearer_plane_in_double(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
   constexpr double u = 0x1p-53;
-  if (view.distortion) return kUndecided;  // the exact predicates use the pinhole ray
+  // The exact predicates use the pinhole ray; an orthographic view's goes to the intervals.
+  if (view.distortion || view.orthographic) return kUndecided;
   const glm::dvec3 d = view.pixel_ray_direction(x, y);
   const double ray_error = 8.0 * u * ((2.0 + std::abs(view.shift_x)) / view.scale_x + (2.0 + std::abs(view.shift_y)) / view.scale_y) +
                            12.0 * u * (std::abs(d.x) + std::abs(d.y) + std::abs(d.z));

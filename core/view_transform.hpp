@@ -15,9 +15,12 @@
 namespace sightline {
 
 // Homogeneous clip-space point without z: x_c = x_v * scale_x + shift_x * w,
-// y_c = y_v * scale_y + shift_y * w, w = -z_v. The image is -w <= x_c, y_c <= w.
+// y_c = y_v * scale_y + shift_y * w, w = -z_v. The image is -w <= x_c, y_c <= w. For an
+// orthographic view x_c = x_v * scale_x, y_c = y_v * scale_y and w = 1; `depth` is the linear view
+// depth -z_v either way (w itself for a pinhole).
 struct ClipPoint {
   double x = 0.0, y = 0.0, w = 0.0;
+  double depth = 0.0;
 };
 
 struct ViewTransform {
@@ -36,14 +39,15 @@ struct ViewTransform {
   // projection here is the pinhole's, which only the ray caster's callers may rely on with it.
   std::optional<Distortion> distortion;
   // An orthographic camera: rays parallel to `forward`, from pixel_ray_origin. scale_x and scale_y
-  // are then 2 / (width pixel_size) and 2 / (height pixel_size), the shifts 0, and to_clip,
-  // ndc_ray_direction and the clip axes (a pinhole's) are not to be used.
+  // are then 2 / (width pixel_size) and 2 / (height pixel_size), the shifts 0; to_clip gives w = 1,
+  // and ndc_ray_direction and the clip axes (a pinhole's) are not to be used.
   bool orthographic = false;
 
   ClipPoint to_clip(const glm::dvec3& world) const {
     const glm::dvec3 d = world - eye;
     const double w = glm::dot(d, forward);
-    return {glm::dot(d, right) * scale_x + shift_x * w, glm::dot(d, up) * scale_y + shift_y * w, w};
+    if (orthographic) return {glm::dot(d, right) * scale_x, glm::dot(d, up) * scale_y, 1.0, w};
+    return {glm::dot(d, right) * scale_x + shift_x * w, glm::dot(d, up) * scale_y + shift_y * w, w, w};
   }
   // The world-space direction of the view ray through NDC position (ndc_x, ndc_y) (x right, y up,
   // the image is [-1, 1]^2), scaled so its forward component is 1.

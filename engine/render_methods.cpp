@@ -92,12 +92,16 @@ void validate_render_options(const RenderOptions& o) {
                 fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
-void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
+void refuse_orthographic(const Camera& camera, const std::string& what) {
   if (camera.orthographic)
     throw Error(ErrorKind::InvalidArgument, "camera",
-                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast) renders "
-                            "parallel rays so far",
+                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast) and the "
+                            "z-buffer (method zbuffer) render parallel rays so far",
                             what));
+}
+
+void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
+  refuse_orthographic(camera, what);
   if (!camera.distortion) return;
   throw Error(ErrorKind::InvalidArgument, "camera",
               fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
@@ -106,7 +110,9 @@ void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method != Method::RayCast) refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
+  if (method == Method::ZBuffer && camera.distortion) refuse_ray_caster_cameras(camera, "method zbuffer");
+  if (method != Method::RayCast && method != Method::ZBuffer)
+    refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);

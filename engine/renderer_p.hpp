@@ -64,7 +64,8 @@ struct RendererState {
 };
 
 // Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)
-// when the camera has a lens distortion or is orthographic, which only the ray caster renders.
+// when the camera has a lens distortion (which only the ray caster renders) or is orthographic
+// (the ray caster and the z-buffer).
 void refuse_ray_caster_cameras(const Camera& camera, const std::string& what);
 
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).

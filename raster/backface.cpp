@@ -15,8 +15,13 @@ namespace {
 // Distance from the eye to the farthest point of the near-plane rectangle: any point of the near
 // plane inside the frustum is at most this far from the eye.
 double near_rectangle_radius(const Camera& camera) {
-  // The rectangle's corners are at NDC (+-1, +-1); an off-centre principal point moves the farthest.
   const ViewTransform view = make_view_transform(camera);
+  if (view.orthographic) {
+    // The rays start on the eye's plane across the image's extent and are clipped at depth near.
+    const double half_x = 1.0 / view.scale_x, half_y = 1.0 / view.scale_y;
+    return std::sqrt(camera.near * camera.near + half_x * half_x + half_y * half_y) * (1.0 + 1e-12);
+  }
+  // The rectangle's corners are at NDC (+-1, +-1); an off-centre principal point moves the farthest.
   const double tan_x = (1.0 + std::abs(view.shift_x)) / view.scale_x;
   const double tan_y = (1.0 + std::abs(view.shift_y)) / view.scale_y;
   return camera.near * std::sqrt(1.0 + tan_x * tan_x + tan_y * tan_y) * (1.0 + 1e-12);
@@ -56,6 +61,12 @@ std::vector<std::uint8_t> meshes_before_near(const Scene& scene, std::span<const
 
 double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye) {
   return glm::dot(glm::cross(p1 - p0, p2 - p0), eye - p0);
+}
+
+double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const ViewTransform& view) {
+  // setup_lanes_impl_p.hpp cull_lanes computes the same, operation for operation.
+  if (view.orthographic) return glm::dot(glm::cross(p1 - p0, p2 - p0), -view.forward);
+  return facing(p0, p1, p2, view.eye);
 }
 
 namespace {

@@ -19,6 +19,7 @@
 #include <sightline/camera.hpp>
 #include <sightline/scene.hpp>
 #include <sightline/options.hpp>
+#include "core/view_transform.hpp"
 
 namespace sightline::raster {
 
@@ -38,6 +39,9 @@ bool culling_needs_outcodes(const Scene& scene, const Camera& camera, CullMode m
 // Facing of world triangle (p0, p1, p2) from `eye`: > 0 when its counter-clockwise side faces the
 // eye, < 0 when it faces away, 0 edge-on.
 double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const glm::dvec3& eye);
+// The same from a view: from its eye, or for an orthographic view towards -forward (every ray
+// runs along forward, so a face turned to the viewer has dot(normal, -forward) > 0).
+double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, const ViewTransform& view);
 
 // True when a triangle with facing f is skipped under decision d (edge-on triangles are skipped
 // whenever culling is on: they cover no area).

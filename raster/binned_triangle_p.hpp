@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "raster/depth_readout_p.hpp"
+
 namespace sightline::raster {
 class DepthTieResolver;  // raster/depth_tie.hpp
 }  // namespace sightline::raster
@@ -87,6 +89,7 @@ struct TileJob {
   std::uint8_t* const* chunk_flags = nullptr;  // per record: kDrawn | kHidden bits, one byte each (see below)
   int width = 1, height = 1, subpixel_bits = 8;  // the screen mapping (raster/fixed_point.hpp)
   float* depth = nullptr;                      // frame buffers, row-major, width * height
+  DepthReadout readout;                        // stored value -> the frame's linear depth
   std::uint32_t* id = nullptr;
   const DepthTieResolver* ties = nullptr;      // exact decisions of depth ties (raster/depth_tie.hpp); required
   // Occluders' pass (raster/occlusion.hpp): when set, depth and id are not written; instead

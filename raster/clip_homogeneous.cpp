@@ -6,8 +6,8 @@ namespace sightline::raster {
 
 double plane_distance(const ClipPoint& p, std::uint32_t bit, const ClipVolume& volume) {
   switch (bit) {
-    case kClipNear: return p.w - volume.near;
-    case kClipFar: return volume.far - p.w;
+    case kClipNear: return (volume.orthographic ? p.depth : p.w) - volume.near;
+    case kClipFar: return volume.far - (volume.orthographic ? p.depth : p.w);
     case kClipLeft: return volume.guard_x * p.w + p.x;
     case kClipRight: return volume.guard_x * p.w - p.x;
     case kClipBottom: return volume.guard_y * p.w + p.y;
@@ -33,7 +33,7 @@ std::size_t clip_triangle(const std::array<ClipPoint, 3>& tri, std::uint32_t pla
   src[2] = tri[2];
   std::size_t count = 3;
   const auto lerp = [](const ClipPoint& a, const ClipPoint& b, double t) {
-    return ClipPoint{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w)};
+    return ClipPoint{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w), a.depth + t * (b.depth - a.depth)};
   };
   for (std::uint32_t bit = kClipNear; bit <= kClipTop; bit <<= 1) {
     if (!(planes & bit)) continue;

@@ -1,7 +1,8 @@
 // Clipping triangles in homogeneous clip space against the near/far planes and the x/y guard band.
 //
 // Planes are tested on w (= linear view depth) directly: near w >= near, far w <= far, and the
-// guard band |x| <= guard_x * w, |y| <= guard_y * w. The guard band is as large as the fixed-point
+// guard band |x| <= guard_x * w, |y| <= guard_y * w. An orthographic view (w = 1) tests near and
+// far on the clip point's depth instead. The guard band is as large as the fixed-point
 // format allows (raster/fixed_point.hpp), so only triangles reaching far beyond the screen, or
 // crossing the near/far planes, are clipped at all; triangles wholly inside skip clipping and
 // triangles wholly outside one plane are rejected by their outcodes.
@@ -27,6 +28,7 @@ enum ClipPlaneBit : std::uint32_t {
 struct ClipVolume {
   double near = 0.01, far = 100.0;
   double guard_x = 1.0, guard_y = 1.0;  // in NDC units (the screen spans [-1, 1])
+  bool orthographic = false;            // near and far bound ClipPoint::depth (w is 1), not w
 };
 
 // Signed distance of p to plane `bit` (>= 0 inside), the one definition used by outcodes and clipping.

@@ -26,6 +26,8 @@ lanes::ViewConstants view_constants(const PreparedView& p) {
   k.guard_y = p.volume.guard_y;
   k.fixed_per_ndc_x = p.mapping.fixed_per_ndc_x;
   k.fixed_per_ndc_y = p.mapping.fixed_per_ndc_y;
+  k.orthographic = p.mapping.orthographic;
+  k.inverse_depth_range = p.mapping.inverse_depth_range;
   return k;
 }
 
@@ -40,6 +42,8 @@ lanes::Constants lane_constants(const PreparedView& p) {
   k.max_x = p.mapping.width - 1;
   k.max_y = p.mapping.height - 1;
   for (int i = 0; i < 3; ++i) k.eye[i] = p.view.eye[i];
+  k.orthographic = p.view.orthographic;
+  for (int i = 0; i < 3; ++i) k.toward_viewer[i] = -p.view.forward[i];
   return k;
 }
 
@@ -75,6 +79,7 @@ void prepare_front_end_view(const Scene& scene, const Camera& camera, int subpix
   PreparedView& p = front.prepared;
   p.view = make_view_transform(camera);
   p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
+  set_depth_mapping(p.view, p.mapping);
   p.volume = make_clip_volume(p.view, p.mapping);
   front.kernels = kernels;
   front.screen.resize(scene.vertices.size());

@@ -18,6 +18,7 @@ ClipVolume make_clip_volume(const ViewTransform& view, const ScreenMapping& mapp
   ClipVolume volume;
   volume.near = view.near;
   volume.far = view.far;
+  volume.orthographic = view.orthographic;
   // |ndc| * fixed_per_ndc <= 7/8 * kMaxFixedCoordinate, leaving room for clipping round-off.
   const double limit = 0.875 * static_cast<double>(kMaxFixedCoordinate);
   volume.guard_x = limit / mapping.fixed_per_ndc_x;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "raster/clip_homogeneous.hpp"
+#include "raster/depth_readout_p.hpp"
 #include "core/view_transform.hpp"
 #include <sightline/options.hpp>
 
@@ -23,6 +24,9 @@ struct ScreenMapping {
   int subpixel_bits = kDefaultSubpixelBits;
   double fixed_per_ndc_x = 1.0;  // W * 2^(S-1): NDC x -> fixed units
   double fixed_per_ndc_y = 1.0;  // H * 2^(S-1)
+  // An orthographic view stores depth affinely (set_depth_mapping).
+  bool orthographic = false;
+  double far = 1.0, inverse_depth_range = 1.0;  // 1 / (far - near)
 };
 
 struct FixedPoint {
@@ -35,6 +39,36 @@ ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits);
 // The clip volume whose guard band keeps snapped coordinates within kMaxFixedCoordinate (with a
 // 1/8 margin for rounding in clipping).
 ClipVolume make_clip_volume(const ViewTransform& view, const ScreenMapping& mapping);
+
+// Makes `m` store the depth of `view` (orthographic or not).
+inline void set_depth_mapping(const ViewTransform& view, ScreenMapping& m) {
+  m.orthographic = view.orthographic;
+  m.far = view.far;
+  m.inverse_depth_range = 1.0 / (view.far - view.near);
+}
+
+// What the depth buffer stores for a clip point, larger = nearer, a function that is affine in
+// screen space across a triangle: 1 / w for a pinhole; for an orthographic view (w = 1, view depth
+// itself affine) 1 + (far - depth) / (far - near), from 2 at the near plane to 1 at the far plane,
+// so that it stays positive (0 is "nothing drawn") with float32's 2^-23 resolution of the clip range.
+inline double stored_depth(const ClipPoint& p, const ScreenMapping& m) {
+  return m.orthographic ? 1.0 + (m.far - p.depth) * m.inverse_depth_range : 1.0 / p.w;
+}
+
+// The linear view depth of a stored value (the inverse of stored_depth).
+inline double linear_depth_of_stored(double stored, const ScreenMapping& m) {
+  return m.orthographic ? m.far - (stored - 1.0) / m.inverse_depth_range : 1.0 / stored;
+}
+
+// How a stored float value q > 0 becomes the Frame's linear depth, the same on every path: 1 / q,
+// or for an orthographic view far - (q - 1) (far - near) in float32 (q - 1 is exact near [1, 2]).
+inline DepthReadout depth_readout(const ScreenMapping& m) {
+  return {m.orthographic, static_cast<float>(m.far), static_cast<float>(1.0 / m.inverse_depth_range)};
+}
+
+inline float linear_depth(float stored, const DepthReadout& r) {
+  return r.orthographic ? r.far - (stored - 1.0f) * r.range : 1.0f / stored;
+}
 
 // Perspective divide and snap to the nearest fixed-point position (ties to even). Precondition: w > 0.
 inline FixedPoint snap_to_fixed(const ClipPoint& p, const ScreenMapping& m) {

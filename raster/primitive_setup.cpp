@@ -11,6 +11,7 @@ PreparedView prepare_view(const Scene& scene, const Camera& camera, int subpixel
   PreparedView p;
   p.view = make_view_transform(camera);
   p.mapping = make_screen_mapping(camera.width, camera.height, subpixel_bits);
+  set_depth_mapping(p.view, p.mapping);
   p.volume = make_clip_volume(p.view, p.mapping);
   p.clip.resize(scene.vertices.size());
   p.outcodes.resize(scene.vertices.size());
@@ -57,7 +58,7 @@ std::size_t setup_primitive(const Scene& scene, const PreparedView& prepared, st
   const Triangle& t = scene.triangles[id];
   const CulledFaces culling = prepared.culling[scene.triangle_mesh[id]];
   if (culling != CulledFaces::None &&
-      is_culled(culling, facing(scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]], prepared.view.eye))) {
+      is_culled(culling, facing(scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]], prepared.view))) {
     ++stats.culled_backface;
     return 0;
   }

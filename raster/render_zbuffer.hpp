@@ -69,7 +69,8 @@ Frame render_zbuffer(const Scene& scene, const Camera& camera, const ZBufferOpti
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats = nullptr);
 
-// Converts a reversed 1/w buffer into linear depth (+inf where nothing was drawn).
-void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth);
+// Converts a reversed 1/w buffer (or an orthographic view's stored depth, `readout`) into linear
+// depth (+inf where nothing was drawn).
+void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth, const DepthReadout& readout = {});
 
 }  // namespace sightline::raster

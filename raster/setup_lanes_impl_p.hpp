@@ -54,7 +54,10 @@ inline void cull_lanes(SetupLanes& l, int i, const Constants& k) {
   const D e1x = load<D>(&l.px[1][i]) - x0, e1y = load<D>(&l.py[1][i]) - y0, e1z = load<D>(&l.pz[1][i]) - z0;
   const D e2x = load<D>(&l.px[2][i]) - x0, e2y = load<D>(&l.py[2][i]) - y0, e2z = load<D>(&l.pz[2][i]) - z0;
   const D nx = e1y * e2z - e2y * e1z, ny = e1z * e2x - e2z * e1x, nz = e1x * e2y - e2x * e1y;
-  const D dx = k.eye[0] - x0, dy = k.eye[1] - y0, dz = k.eye[2] - z0;
+  // backface.cpp's view facing: towards the viewer for an orthographic view, else the eye.
+  const D dx = k.orthographic ? D{} + k.toward_viewer[0] : k.eye[0] - x0;
+  const D dy = k.orthographic ? D{} + k.toward_viewer[1] : k.eye[1] - y0;
+  const D dz = k.orthographic ? D{} + k.toward_viewer[2] : k.eye[2] - z0;
   const D f = nx * dx + ny * dy + nz * dz;
   const I cull = load<I>(&l.cull[i]);
   const I back = __builtin_convertvector(L(f <= 0.0), I), front = __builtin_convertvector(L(f >= 0.0), I);
@@ -243,9 +246,22 @@ inline void transform_lanes(D dx, D dy, D dz, const ViewConstants& k, D& ux, D& 
   dy = dy - k.eye[1];
   dz = dz - k.eye[2];
   const D w = dx * k.forward[0] + dy * k.forward[1] + dz * k.forward[2];
+  const auto bit = [](auto outside, int b) { return outside ? L{} + b : L{}; };
+  if (k.orthographic) {
+    // to_clip's orthographic point (x, y, 1, depth w); near and far bound the depth; the stored
+    // value is fixed_point.hpp's stored_depth.
+    const D x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x;
+    const D y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y;
+    code = bit(w - k.near < 0.0, 1) | bit(k.far - w < 0.0, 2) | bit(k.guard_x * 1.0 + x < 0.0, 4) |
+           bit(k.guard_x * 1.0 - x < 0.0, 8) | bit(k.guard_y * 1.0 + y < 0.0, 16) | bit(k.guard_y * 1.0 - y < 0.0, 32);
+    const auto inside = code == 0;
+    ux = inside ? (x / 1.0) * k.fixed_per_ndc_x : D{} + 0.0;
+    uy = inside ? -(y / 1.0) * k.fixed_per_ndc_y : D{} + 0.0;
+    iw = inside ? 1.0 + (k.far - w) * k.inverse_depth_range : D{} + 1.0;
+    return;
+  }
   const D x = (dx * k.right[0] + dy * k.right[1] + dz * k.right[2]) * k.scale_x + k.shift_x * w;
   const D y = (dx * k.up[0] + dy * k.up[1] + dz * k.up[2]) * k.scale_y + k.shift_y * w;
-  const auto bit = [](auto outside, int b) { return outside ? L{} + b : L{}; };
   code = bit(w - k.near < 0.0, 1) | bit(k.far - w < 0.0, 2) | bit(k.guard_x * w + x < 0.0, 4) |
          bit(k.guard_x * w - x < 0.0, 8) | bit(k.guard_y * w + y < 0.0, 16) | bit(k.guard_y * w - y < 0.0, 32);
   const auto inside = code == 0;

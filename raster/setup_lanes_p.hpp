@@ -21,6 +21,9 @@ struct Constants {
   std::int32_t width_px = 1, height_px = 1;     // clamp bounds of first/last pixel
   std::int32_t max_x = 0, max_y = 0;            // width - 1, height - 1
   double eye[3] = {0.0, 0.0, 0.0};              // world space
+  // An orthographic view: facing is measured towards `toward_viewer` (-forward), not the eye.
+  bool orthographic = false;
+  double toward_viewer[3] = {0.0, 0.0, 0.0};
 };
 
 // Inputs per lane: the triangle's vertices in the caller's (scene) order.
@@ -57,6 +60,10 @@ struct ViewConstants {
   double scale_x = 1.0, scale_y = 1.0, shift_x = 0.0, shift_y = 0.0;
   double near = 0.01, far = 100.0, guard_x = 1.0, guard_y = 1.0;
   double fixed_per_ndc_x = 1.0, fixed_per_ndc_y = 1.0;
+  // An orthographic view (ViewTransform::to_clip's w = 1): near and far bound the depth, and the
+  // stored value is fixed_point.hpp's stored_depth.
+  bool orthographic = false;
+  double inverse_depth_range = 1.0;
 };
 
 // One vertex on screen, as triangle setup gathers it: one load of 32 bytes.

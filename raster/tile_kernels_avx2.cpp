@@ -188,6 +188,7 @@ struct Avx2Kernels {
 
   static void write_tile(const TileJob& job, const TileScratch& s, std::uint64_t ready) {
     const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps(), inf = _mm256_set1_ps(__builtin_inff());
+    const __m256 far = _mm256_set1_ps(job.readout.far), range = _mm256_set1_ps(job.readout.range);
     const __m256i no_hit = _mm256_set1_epi32(-1);
     for (int y = job.y0; y < job.y1; ++y) {
       const int ty = y - job.y0;
@@ -199,7 +200,11 @@ struct Avx2Kernels {
         if ((ready >> b) & 1) {
           const int p = b * kPixelsPerBlock + (ty % kBlockSize) * kBlockSize;
           const __m256 inv_w = _mm256_load_ps(s.z + p);
-          depth = _mm256_blendv_ps(inf, _mm256_div_ps(one, inv_w), _mm256_cmp_ps(inv_w, zero, _CMP_GT_OQ));
+          // fixed_point.hpp linear_depth, lane by lane.
+          const __m256 linear = job.readout.orthographic
+                                    ? _mm256_sub_ps(far, _mm256_mul_ps(_mm256_sub_ps(inv_w, one), range))
+                                    : _mm256_div_ps(one, inv_w);
+          depth = _mm256_blendv_ps(inf, linear, _mm256_cmp_ps(inv_w, zero, _CMP_GT_OQ));
           ids = _mm256_load_si256(reinterpret_cast<const __m256i*>(s.id + p));
         }
         if (job.x1 - x >= 8) {

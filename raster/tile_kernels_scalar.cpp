@@ -35,7 +35,9 @@ struct ScalarKernels {
         if ((ready >> b) & 1) {
           const int p = b * kPixelsPerBlock + (ty % kBlockSize) * kBlockSize + tx % kBlockSize;
           const float inv_w = s.z[p];
-          depth[x] = inv_w > 0.0f ? 1.0f / inv_w : __builtin_inff();
+          // fixed_point.hpp linear_depth (not called: this unit keeps to plain data headers).
+          const float linear = job.readout.orthographic ? job.readout.far - (inv_w - 1.0f) * job.readout.range : 1.0f / inv_w;
+          depth[x] = inv_w > 0.0f ? linear : __builtin_inff();
           id[x] = s.id[p];
         } else {
           depth[x] = __builtin_inff();

@@ -55,7 +55,7 @@ bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& m
   // Snap.
   std::array<FixedPoint, 3> v{snap_to_fixed(clip[0], mapping), snap_to_fixed(clip[1], mapping),
                               snap_to_fixed(clip[2], mapping)};
-  std::array<double, 3> inv_w{1.0 / clip[0].w, 1.0 / clip[1].w, 1.0 / clip[2].w};
+  std::array<double, 3> inv_w{stored_depth(clip[0], mapping), stored_depth(clip[1], mapping), stored_depth(clip[2], mapping)};
   std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
   if (area2 == 0) return false;
   out.mirrored = area2 < 0;

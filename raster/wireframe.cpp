@@ -29,7 +29,8 @@ std::optional<ClipSegment> clip_to_near(const ClipPoint& a, const ClipPoint& b, 
   ++stats.near_clipped;
   const auto cut = [](const ClipPoint& in, const ClipPoint& out, double d_in, double d_out) {
     const double t = d_in / (d_in - d_out);
-    return ClipPoint{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y), in.w + t * (out.w - in.w)};
+    return ClipPoint{in.x + t * (out.x - in.x), in.y + t * (out.y - in.y), in.w + t * (out.w - in.w),
+                     in.depth + t * (out.depth - in.depth)};
   };
   if (da >= 0.0) return ClipSegment{a, cut(a, b, da, db)};
   return ClipSegment{cut(b, a, db, da), b};
@@ -54,6 +55,7 @@ WireframeStats draw_wireframe(const Scene& scene, const Camera& camera, Frame& f
   ClipVolume volume;
   volume.near = view.near;
   volume.far = view.far;
+  volume.orthographic = view.orthographic;
   const ClipRect viewport{0.0, 0.0, frame.width - 1.0, frame.height - 1.0};
   const auto row = static_cast<std::size_t>(frame.width);
   for (std::uint32_t id = 0; id < won.size(); ++id) {

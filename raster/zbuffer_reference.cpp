@@ -43,9 +43,9 @@ void draw_primitives(const Scene& scene, const PreparedView& prepared, Frame& fr
 
 }  // namespace
 
-void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth) {
+void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth, const DepthReadout& readout) {
   depth.resize(inv_w.size());
-  for (std::size_t i = 0; i < inv_w.size(); ++i) depth[i] = inv_w[i] > 0.0f ? 1.0f / inv_w[i] : kNoDepth;
+  for (std::size_t i = 0; i < inv_w.size(); ++i) depth[i] = inv_w[i] > 0.0f ? linear_depth(inv_w[i], readout) : kNoDepth;
 }
 
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
@@ -53,6 +53,11 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
   if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
                 fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  if (camera.orthographic && options.depth_format != DepthFormat::InverseW)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
+                fmt::format("the depth-format experiments encode a pinhole's 1/w; an orthographic camera takes the "
+                            "engine's own format only, got {}",
+                            depth_format_name(options.depth_format)));
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
   s = {};
@@ -86,7 +91,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
     s.exact_tie_multiprecision = resolver.multiprecision_evaluations();
     s.raster_ms = elapsed_ms(start);
     start = Clock::now();
-    inverse_depth_to_linear(inv_w, frame.depth);
+    inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
   } else {
     const DepthEncoder encoder(options.depth_format, prepared.view.near, prepared.view.far);
     ledger.reserve(pixels * sizeof(double), "the reference z-buffer's depth keys");

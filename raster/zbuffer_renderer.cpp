@@ -260,6 +260,7 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
     block_bound->assign(static_cast<std::size_t>(block_columns) * ((grid.height + binned::kBlockSize - 1) / binned::kBlockSize), 0.0f);
   const auto tiles = static_cast<std::size_t>(grid.count());
   tile_counters.assign(tiles, {});
+  const DepthReadout readout = depth_readout(front.prepared.mapping);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles, 1), [&](const tbb::blocked_range<std::size_t>& range) {
     std::unique_ptr<binned::TileScratch>& s = scratch.local();
     if (!s) s = std::make_unique<binned::TileScratch>();
@@ -278,6 +279,7 @@ void ZBufferRenderer::Impl::rasterize(const TileGrid& grid, binned::TileFunction
       job.height = grid.height;
       job.subpixel_bits = grid.subpixel_bits;
       job.depth = frame.depth.data();
+      job.readout = readout;
       job.id = frame.id.data();
       job.ties = &ties;
       if (block_bound) {
@@ -369,7 +371,10 @@ void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBu
   ledger.reserve(scene.vertices.size() * (sizeof(lanes::ScreenVertex) + 1),
                  fmt::format("the z-buffer's {} transformed vertices", scene.vertices.size()));
   // Whole clusters that cannot write a pixel.
-  const bool use_clusters = options.clusters && options.clusters->triangle_count == scene.triangles.size() &&
+  // The cluster tests (frustum planes and facing cones from the eye) are a pinhole's: an
+  // orthographic view sets up every triangle, for the same frame.
+  const bool use_clusters = !camera.orthographic && options.clusters &&
+                            options.clusters->triangle_count == scene.triangles.size() &&
                             options.clusters->mesh_count == scene.meshes.size() &&
                             !options.clusters->clusters.empty();
   m.partial_vertices = use_clusters && options.clusters->vertex_count == scene.vertices.size() &&

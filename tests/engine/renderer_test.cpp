@@ -271,13 +271,20 @@ TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
   EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
 }
 
-TEST(Renderer, OnlyTheRayCasterRendersAnOrthographicCameraSoFar) {
+TEST(Renderer, TheRayCasterAndTheZBufferRenderAnOrthographicCameraTheOthersRefuseIt) {
   const Renderer renderer(default_scene());
   const Camera main = default_camera("main");
   const Camera ortho = orthographic_camera(main.eye, main.target, main.up, 0.05, main.width, main.height, main.near, main.far);
   const RenderResult cast = renderer.render(ortho, Method::RayCast);
-  EXPECT_GT(std::count_if(cast.frame.id.begin(), cast.frame.id.end(), [](std::uint32_t id) { return id != kNoHit; }), 100);
-  for (const Method method : {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock}) {
+  const RenderResult z = renderer.render(ortho, Method::ZBuffer);
+  const auto hits = [](const Frame& f) { return std::count_if(f.id.begin(), f.id.end(), [](std::uint32_t id) { return id != kNoHit; }); };
+  EXPECT_GT(hits(cast.frame), 100);
+  // Per pixel the two agree away from edges (tests/raster/zbuffer_orthographic_test.cpp); here, as
+  // a whole: the same pixels covered to within the silhouette's edge pixels.
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < z.frame.pixel_count(); ++i) same += z.frame.id[i] == cast.frame.id[i];
+  EXPECT_GT(same, z.frame.pixel_count() * 97 / 100);
+  for (const Method method : {Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock}) {
     try {
       (void)renderer.render(ortho, method);
       FAIL() << method_name(method);

@@ -197,6 +197,8 @@ def test_an_orthographic_camera_has_a_pixel_size_a_pose_and_no_k(default_scene):
                                           near=main.near, far=main.far)
     frame = renderer.render(ortho, "raycast")
     assert (frame.id != sightline.NO_HIT).sum() > 100
-    for method in ("zbuffer", "bsp", "depthsort", "scanline", "warnock"):
+    zbuffer = renderer.render(ortho, "zbuffer")
+    assert (zbuffer.id == frame.id).mean() > 0.97
+    for method in ("bsp", "depthsort", "scanline", "warnock"):
         with pytest.raises(ValueError, match=f"method {method} cannot take an orthographic camera"):
             renderer.render(ortho, method)

@@ -23,6 +23,7 @@ sightline_test_executable(raster
     fast_setup_test.cpp
     wireframe_test.cpp
     zbuffer_fast_test.cpp
+    zbuffer_orthographic_test.cpp
     zbuffer_reference_test.cpp
   DEPS sightline::app_commands PkgConfig::GMP TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 

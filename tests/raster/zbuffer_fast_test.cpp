@@ -96,7 +96,8 @@ std::size_t expect_fast_equals_reference(const Scene& scene, const Camera& camer
       EXPECT_EQ(clustered_stats.primitives.triangles_in, reference_stats.primitives.triangles_in) << where;
       EXPECT_EQ(clustered_stats.primitives.rasterized, reference_stats.primitives.rasterized) << where;
       EXPECT_LE(clustered_stats.primitives.culled_backface, reference_stats.primitives.culled_backface) << where;
-      EXPECT_EQ(clustered_stats.clusters.clusters, clusters.clusters.size()) << where;
+      // (An orthographic view does not test clusters: it sets up every triangle.)
+      EXPECT_EQ(clustered_stats.clusters.clusters, camera.orthographic ? 0 : clusters.clusters.size()) << where;
       // And when the clusters hidden behind the nearest ones are skipped as well (the test forced
       // to run): the same frame; fewer pixel writes and triangles rasterized, each still counted.
       options.occlusion = OcclusionMode::Always;
@@ -187,6 +188,46 @@ TEST(ZBufferFast, EqualsTheReferenceOnSubPixelGridsAndExactTies) {
                                    fmt::format("grid {} twice", n));
     }
   }
+}
+
+TEST(ZBufferFast, EqualsTheReferenceWithOrthographicCameras) {
+  // Random soups seen along random directions (some eyes inside the soup: the near plane cuts),
+  // huge triangles (clipping and the guard band), duplicated grids (exact ties along parallel
+  // rays) and the data scenes' closed meshes (back faces culled towards -forward).
+  std::size_t covered = 0;
+  std::uint64_t clipped = 0;
+  for (int seed = 1; seed <= 4 * sightline::testing::test_scale(); ++seed) {
+    const Camera camera = sightline::testing::orthographic_variant(
+        sightline::testing::random_camera(static_cast<unsigned>(seed), 203 + 16 * seed, 117 + 9 * seed));
+    const Scene soup = sightline::testing::random_soup(static_cast<unsigned>(seed), 400);
+    for (int s : {4, 8, 16}) covered += expect_fast_equals_reference(soup, camera, s, CullMode::Off, fmt::format("orthographic soup {}", seed));
+    const Scene huge = sightline::testing::huge_triangle_soup(static_cast<unsigned>(seed), 60, seed % 2 ? 1e3 : 1e7);
+    expect_fast_equals_reference(huge, camera, 8, CullMode::Off, fmt::format("orthographic huge {}", seed));
+    ZBufferStats stats;
+    ZBufferOptions options;
+    options.cull = CullMode::Off;
+    render_zbuffer(huge, camera, options, &stats);
+    clipped += stats.primitives.clipped;
+  }
+  const Scene grid = sightline::testing::with_duplicates(sightline::testing::triangle_grid(60, 60, 0.02));
+  Camera look;
+  look.eye = {0.3, -0.4, 2.2};
+  look.width = 173;
+  look.height = 131;
+  look.near = 0.5;
+  look.far = 10;
+  covered += expect_fast_equals_reference(grid, sightline::testing::orthographic_variant(look), 8, CullMode::Off, "orthographic grid twice");
+  for (const auto& entry : fs::recursive_directory_iterator(sightline::testing::data_dir())) {
+    if (entry.path().filename() != "scene.json") continue;
+    const Scene scene = load_scene(entry.path());
+    for (const NamedCamera& named : scene.cameras) {
+      const Camera camera = sightline::testing::orthographic_variant(resolve_camera(named.spec, scene.bounds, named.name));
+      for (const CullMode cull : {CullMode::Auto, CullMode::On})
+        covered += expect_fast_equals_reference(scene, camera, 8, cull, entry.path().string() + " " + named.name + " orthographic");
+    }
+  }
+  EXPECT_GT(covered, 10000u);
+  EXPECT_GT(clipped, 0u);
 }
 
 TEST(ZBufferFast, TiesGoToTheTriangleDrawnFirstAcrossTileBoundaries) {

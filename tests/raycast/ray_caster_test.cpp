@@ -7,6 +7,7 @@
 #include <sightline/error.hpp>
 #include "core/view_transform.hpp"
 #include "raster/render_zbuffer.hpp"
+#include "tests/support/brute_force_ray.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
@@ -76,50 +77,6 @@ TEST(RayCaster, DepthAndIdMatchTheZBufferOnAFrontoParallelQuad) {
   }
 }
 
-// The nearest hit of the ray o + t d (t in [near, far]) over every triangle, in double: Moller and
-// Trumbore with a margin, so that pixels whose answer float32 could flip are reported as unsure.
-struct BruteHit {
-  std::uint32_t id = kNoHit;
-  double t = 0.0;
-  bool unsure = false;
-};
-
-BruteHit brute_force_hit(const Scene& scene, const glm::dvec3& o, const glm::dvec3& d, double near, double far) {
-  constexpr double kEdgeMargin = 1e-4, kDepthMargin = 1e-4;
-  BruteHit best;
-  best.t = far;
-  double second = far;
-  for (std::uint32_t i = 0; i < scene.triangles.size(); ++i) {
-    const Triangle& tri = scene.triangles[i];
-    const glm::dvec3 a = scene.vertices[tri[0]], b = scene.vertices[tri[1]], c = scene.vertices[tri[2]];
-    const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
-    const double det = glm::dot(e1, p);
-    if (std::abs(det) < 1e-14) continue;
-    const glm::dvec3 s = o - a;
-    const double u = glm::dot(s, p) / det;
-    const glm::dvec3 q = glm::cross(s, e1);
-    const double v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
-    const double w = 1.0 - u - v;
-    if (u < -kEdgeMargin || v < -kEdgeMargin || w < -kEdgeMargin || t < near - kDepthMargin || t > far + kDepthMargin)
-      continue;
-    const bool near_edge = u < kEdgeMargin || v < kEdgeMargin || w < kEdgeMargin || t < near + kDepthMargin ||
-                           t > far - kDepthMargin;
-    if (near_edge) {
-      best.unsure = true;
-      continue;
-    }
-    if (t < best.t) {
-      second = best.t;
-      best.t = t;
-      best.id = i;
-    } else {
-      second = std::min(second, t);
-    }
-  }
-  if (second - best.t < kDepthMargin) best.unsure = true;
-  return best;
-}
-
 TEST(RayCaster, OrthographicRaysAreParallelAndStartOnTheEyePlane) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Scene scene = testing::random_soup(seed, 300);
@@ -134,7 +91,7 @@ TEST(RayCaster, OrthographicRaysAreParallelAndStartOnTheEyePlane) {
     int compared = 0, hits = 0;
     for (int y = 0; y < camera.height; ++y)
       for (int x = 0; x < camera.width; ++x) {
-        const BruteHit want = brute_force_hit(scene, view.pixel_ray_origin(x, y), view.forward, camera.near, camera.far);
+        const testing::BruteHit want = testing::brute_force_hit(scene, view.pixel_ray_origin(x, y), view.forward, camera.near, camera.far);
         if (want.unsure) continue;
         ++compared;
         const std::size_t i = frame.index(x, y);
