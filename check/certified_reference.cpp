@@ -43,7 +43,8 @@ ScreenPolygon clipped_projection(const ViewTransform& view, const std::array<Cli
   std::array<ClipPoint, 5> polygon{clip[0], clip[1], clip[2]}, next;
   int size = 3;
   for (const int side : {0, 1}) {
-    const auto distance = [&](const ClipPoint& p) { return side == 0 ? p.w - view.near : view.far - p.w; };
+    // On depth: w itself for a pinhole; an orthographic view's w is 1.
+    const auto distance = [&](const ClipPoint& p) { return side == 0 ? p.depth - view.near : view.far - p.depth; };
     bool all_inside = true;
     for (int i = 0; i < size; ++i) all_inside = all_inside && distance(polygon[i]) >= 0.0;
     if (all_inside) continue;
@@ -55,7 +56,7 @@ ScreenPolygon clipped_projection(const ViewTransform& view, const std::array<Cli
       if (da >= 0.0) next[count++] = a;
       if ((da >= 0.0) != (db >= 0.0)) {
         const double t = da / (da - db);
-        next[count++] = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w)};
+        next[count++] = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.w + t * (b.w - a.w), a.depth + t * (b.depth - a.depth)};
       }
     }
     polygon = next;
@@ -159,10 +160,11 @@ class CoplanarMemo {
   std::vector<std::pair<std::uint64_t, bool>> memo_;  // the row's recent pairs
 };
 
-double plane_depth(const Scene& scene, const ViewTransform& view, std::uint32_t id, const glm::dvec3& direction) {
+// Depth of triangle id's plane on the ray origin + t direction (direction's forward component 1).
+double plane_depth(const Scene& scene, std::uint32_t id, const glm::dvec3& origin, const glm::dvec3& direction) {
   const PlanePoints p = plane_of(scene, id);
   const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-  return glm::dot(n, p[0] - view.eye) / glm::dot(n, direction);
+  return glm::dot(n, p[0] - origin) / glm::dot(n, direction);
 }
 
 }  // namespace
@@ -174,7 +176,11 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   const ViewTransform view = make_view_transform(camera);
   const int width = frame.width, height = frame.height;
   const double focal_px = std::max(0.5 * width * view.scale_x, 0.5 * height * view.scale_y);
-  const double eye_offset = glm::length(view.eye - local_origin);
+  // An orthographic view's rays start across the image's extent (up to its half diagonal from the
+  // eye), and its float32 reach on screen does not shrink with depth: every depth divisor is 1.
+  const bool ortho = view.orthographic;
+  const double eye_offset = glm::length(view.eye - local_origin) + (ortho ? std::hypot(1.0 / view.scale_x, 1.0 / view.scale_y) : 0.0);
+  const double depth_floor = ortho ? 1.0 : view.near;
 
   // 1. Edges: (pixel, triangle) wherever a centre is within the triangle's float32 reach of an edge.
   std::vector<ClipPoint> clip_of(scene.vertices.size());
@@ -187,7 +193,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   });
   double largest_extent = 0.0;
   for (const double e : extent_of) largest_extent = std::max(largest_extent, e);
-  const bool cull_beside = focal_px * kFloatRelative * (1.0 + (largest_extent + eye_offset) / view.near) < 0.25;
+  const bool cull_beside = focal_px * kFloatRelative * (1.0 + (largest_extent + eye_offset) / depth_floor) < 0.25;
   tbb::enumerable_thread_specific<std::vector<EdgePair>> local_pairs;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.triangles.size(), 4096), [&](const auto& range) {
     std::vector<EdgePair>& pairs = local_pairs.local();
@@ -214,7 +220,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       }
       // The float32 reach at a point of depth w: focal 2^-21 (1 + (max_v |v - o| + |eye - o|) / w).
       const double scale = focal_px * kFloatRelative * (extent + eye_offset), extra = focal_px * kFloatRelative + 1e-7;
-      const double widest = scale / std::max(nearest, view.near) + extra;
+      const double widest = scale / (ortho ? 1.0 : std::max(nearest, view.near)) + extra;
       if (hi_x < -widest || lo_x > width + widest || hi_y < -widest || lo_y > height + widest) continue;  // off the image
       // Every edge lies in the box, so no centre is within reach of one unless a centre column and
       // a centre row (i + 0.5) cross the box grown by the reach: most small triangles fall between.
@@ -250,12 +256,12 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
     CoplanarMemo coplanar(scene);
     std::vector<std::uint32_t> candidates;
     std::vector<std::uint32_t> window_ids[16];
-    glm::dvec3 directions[16];
+    glm::dvec3 directions[16], origins[16];
     double t_near[16], t_far[16];
     bool valid[16];
     // The exact winner at pixel (x, y) among `candidates` (their coverage decided exactly when
     // `exact_coverage`; else float32's is exact there), written into the frame.
-    const auto decide = [&](int x, int y, const glm::dvec3& direction, bool exact_coverage) {
+    const auto decide = [&](int x, int y, const glm::dvec3& origin, const glm::dvec3& direction, bool exact_coverage) {
       const std::size_t i = frame.index(x, y);
       const std::uint32_t embree = frame.id[i];
       if (embree != kNoHit) candidates.push_back(embree);
@@ -276,18 +282,20 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       r.candidates += candidates.size();
       if (best != embree) ++r.corrected;
       frame.id[i] = best;
-      frame.depth[i] = best == kNoHit ? kNoDepth : static_cast<float>(plane_depth(scene, view, best, direction));
+      frame.depth[i] = best == kNoHit ? kNoDepth : static_cast<float>(plane_depth(scene, best, origin, direction));
     };
     for (int x0 = 0; x0 < width; x0 += 4) {
       for (int k = 0; k < 16; ++k) {
         const int x = x0 + k % 4, y = band * 4 + k / 4;
         valid[k] = false;
         directions[k] = view.forward, t_near[k] = t_far[k] = 0.0;  // masked lanes still pass through the packet
+        origins[k] = view.eye;
         if (x >= width || y >= height) continue;
         const std::size_t i = frame.index(x, y);
         // Only the rays traced below or decided need a direction (most of a frame is certain background).
         if (frame.id[i] == kNoHit && !uncertain[i]) continue;
         directions[k] = rays(x, y);
+        if (ortho) origins[k] = view.pixel_ray_origin(x, y);
         if (frame.id[i] == kNoHit || uncertain[i]) continue;
         const double t = frame.depth[i], reach = reach_at(t);
         if (t - view.near <= reach || view.far - t <= reach) {
@@ -299,7 +307,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
         t_far[k] = t + reach;
       }
       if (std::find(std::begin(valid), std::end(valid), true) != std::end(valid))
-        all_hits.ids_in_windows16(view, directions, t_near, t_far, valid, window_ids);
+        all_hits.ids_in_windows16(view, directions, t_near, t_far, valid, window_ids, ortho ? origins : nullptr);
       for (int k = 0; k < 16; ++k) {
         const int x = x0 + k % 4, y = band * 4 + k / 4;
         if (x >= width || y >= height) continue;
@@ -312,14 +320,15 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           if (std::none_of(window_ids[k].begin(), window_ids[k].end(), [&](std::uint32_t id) { return id != hit; })) continue;
           uncertain[i] = kNearTie;
           candidates = window_ids[k];
-          decide(x, y, directions[k], false);
+          decide(x, y, origins[k], directions[k], false);
         } else if (uncertain[i] == kNearEdge || uncertain[i] == kAtClip) {
           // Near an edge or a clip plane: every triangle whose edge is near, and every triangle on
           // the ray (behind a hit whose own coverage is in doubt, too), their coverage decided exactly.
           auto p = std::lower_bound(pairs.begin(), pairs.end(), EdgePair{static_cast<std::uint32_t>(i), 0});
           for (; p != pairs.end() && p->pixel == i; ++p) candidates.push_back(p->triangle);
-          for (const raycast::LayerHit& h : all_hits.hits(view, directions[k], view.near, view.far)) candidates.push_back(h.id);
-          decide(x, y, directions[k], true);
+          for (const raycast::LayerHit& h : all_hits.hits(view, origins[k], directions[k], view.near, view.far))
+            candidates.push_back(h.id);
+          decide(x, y, origins[k], directions[k], true);
         }
       }
     }

@@ -27,14 +27,19 @@ PixelClassifier::PixelClassifier(const Scene& scene, const ViewTransform& view, 
 
 double PixelClassifier::triangle_tolerance_px(std::uint32_t id) const {
   const Triangle& t = scene_.triangles[id];
-  double worst = 0.0, min_depth = view_.far;
+  // A world-space error e is e focal / depth pixels on screen for a pinhole; for an orthographic
+  // view it is e / pixel_size whatever the depth (every depth below is 1), and its rays start up
+  // to the image's half diagonal away from the eye.
+  const bool ortho = view_.orthographic;
+  double worst = 0.0, min_depth = ortho ? 1.0 : view_.far;
   for (std::uint32_t v : t) {
     const glm::dvec3& p = scene_.vertices[v];
-    const double depth = std::max(view_.depth_of(p), view_.near);
+    const double depth = ortho ? 1.0 : std::max(view_.depth_of(p), view_.near);
     min_depth = std::min(min_depth, depth);
     worst = std::max(worst, glm::length(p - local_origin_) / depth);
   }
-  const double eye_term = glm::length(view_.eye - local_origin_) / min_depth;
+  const double origin_spread = ortho ? std::hypot(1.0 / view_.scale_x, 1.0 / view_.scale_y) : 0.0;
+  const double eye_term = (glm::length(view_.eye - local_origin_) + origin_spread) / min_depth;
   double tolerance = tolerance_.snap_px + tolerance_.ray_scale * (1.0 + worst + eye_term);
   if (external_) {
     double world = 0.0;
@@ -79,12 +84,16 @@ double PixelClassifier::plane_depth(int x, int y, std::uint32_t id, double* grad
   const Triangle& t = scene_.triangles[id];
   const glm::dvec3 a = scene_.vertices[t[0]], b = scene_.vertices[t[1]], c = scene_.vertices[t[2]];
   const glm::dvec3 n = glm::cross(b - a, c - a);
+  // The ray through the image point (x + dx, y + dy) in pixels: from the eye along an interpolated
+  // direction, or for an orthographic view from an interpolated origin along forward.
   const auto depth = [&](double dx, double dy) {
     const glm::dvec3 d = view_.pixel_ray_direction(x, y) + dx * (view_.pixel_ray_direction(x + 1, y) - view_.pixel_ray_direction(x, y)) +
                          dy * (view_.pixel_ray_direction(x, y + 1) - view_.pixel_ray_direction(x, y));
+    const glm::dvec3 o = view_.pixel_ray_origin(x, y) + dx * (view_.pixel_ray_origin(x + 1, y) - view_.pixel_ray_origin(x, y)) +
+                         dy * (view_.pixel_ray_origin(x, y + 1) - view_.pixel_ray_origin(x, y));
     const double denominator = glm::dot(n, d);
     return denominator == 0.0 ? std::numeric_limits<double>::infinity()
-                              : glm::dot(n, a - view_.eye) / denominator * glm::dot(d, view_.forward);
+                              : glm::dot(n, a - o) / denominator * glm::dot(d, view_.forward);
   };
   const double d0 = depth(0, 0);
   if (gradient_px) {

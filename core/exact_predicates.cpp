@@ -263,40 +263,6 @@ Vec<NT> scaled_pixel_ray(const ViewTransform& view, int x, int y) {
   return add(scale(vec<NT>(view.forward), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy)));
 }
 
-// See pixel_ray_coverage: the same decision without division (so exact in Mpzf), kUndecided when
-// NT cannot tell a sign. Returns 0 Inside, 1 OnBoundary, 2 Outside.
-template <class NT>
-int pixel_ray_coverage_in(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
-                          const glm::dvec3& c) {
-  constexpr int kInside = 0, kOnBoundary = 1, kOutside = 2;
-  const Vec<NT> dir = scaled_pixel_ray<NT>(view, x, y);
-  const Vec<NT> eye = vec<NT>(view.eye), qa = vec<NT>(a), qb = vec<NT>(b), qc = vec<NT>(c);
-  const Vec<NT> ea = sub(qa, eye), eb = sub(qb, eye), ec = sub(qc, eye);
-  // Which side of each edge's plane through the eye the ray passes.
-  const int s0 = sign_of(NT(dot(cross(ea, eb), dir))), s1 = sign_of(NT(dot(cross(eb, ec), dir))),
-            s2 = sign_of(NT(dot(cross(ec, ea), dir)));
-  const auto strictly = [](int s, int want) { return s != kUndecided && s == want; };
-  // Some edge strictly on each side: outside, whatever the others are.
-  if ((strictly(s0, 1) || strictly(s1, 1) || strictly(s2, 1)) && (strictly(s0, -1) || strictly(s1, -1) || strictly(s2, -1)))
-    return kOutside;
-  if (s0 == kUndecided || s1 == kUndecided || s2 == kUndecided) return kUndecided;
-  const Vec<NT> normal = cross(sub(qb, qa), sub(qc, qa));
-  const NT denominator = dot(normal, dir);
-  const int sd = sign_of(denominator);
-  if (sd == kUndecided) return kUndecided;
-  if (sd == 0) return kOutside;  // degenerate triangle, or the ray lies in its plane
-  // depth = (dir . forward) (n . ea) / (n . dir); compared with near and far times (n . dir).
-  const NT scaled_depth = dot(dir, vec<NT>(view.forward)) * dot(normal, ea);
-  const int below_near = sign_of(NT(scaled_depth - NT(view.near) * denominator));
-  const int above_far = sign_of(NT(scaled_depth - NT(view.far) * denominator));
-  if (below_near == kUndecided || above_far == kUndecided) return kUndecided;
-  const int near_side = below_near * sd, far_side = above_far * sd;  // signs of depth - near, depth - far
-  if (near_side < 0 || far_side > 0) return kOutside;
-  const bool touching = s0 == 0 || s1 == 0 || s2 == 0 || near_side == 0 || far_side == 0;
-  return touching ? kOnBoundary : kInside;
-}
-
-// See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
 // An orthographic view's pixel-centre ray, without division: it starts at
 // o = eye + right (2x + 1 - W) / (W scale_x) + up (H - 2y - 1) / (H scale_y) and runs along
 // forward; `origin` is k o with k = scale_x scale_y W H (> 0), and `scale` is k.
@@ -315,6 +281,51 @@ ScaledOrthoRay<NT> scaled_ortho_ray(const ViewTransform& view, int x, int y) {
   return {add(scale(vec<NT>(view.eye), k), add(scale(vec<NT>(view.right), cx), scale(vec<NT>(view.up), cy))), k};
 }
 
+// See pixel_ray_coverage: the same decision without division (so exact in Mpzf), kUndecided when
+// NT cannot tell a sign. Returns 0 Inside, 1 OnBoundary, 2 Outside.
+template <class NT>
+int pixel_ray_coverage_in(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
+                          const glm::dvec3& c) {
+  constexpr int kInside = 0, kOnBoundary = 1, kOutside = 2;
+  // A pinhole's rays leave the eye along the scaled pixel ray; an orthographic view's leave the
+  // scaled origin k o along forward, with every point scaled by the same k > 0 (signs unchanged).
+  const bool ortho = view.orthographic;
+  const ScaledOrthoRay<NT> ortho_ray = ortho ? scaled_ortho_ray<NT>(view, x, y) : ScaledOrthoRay<NT>{};
+  const NT k = ortho ? ortho_ray.scale : NT(1.0);
+  const Vec<NT> dir = ortho ? vec<NT>(view.forward) : scaled_pixel_ray<NT>(view, x, y);
+  const Vec<NT> eye = ortho ? ortho_ray.origin : vec<NT>(view.eye);
+  const Vec<NT> qa = scale(vec<NT>(a), k), qb = scale(vec<NT>(b), k), qc = scale(vec<NT>(c), k);
+  const Vec<NT> ea = sub(qa, eye), eb = sub(qb, eye), ec = sub(qc, eye);
+  // Which side of each edge's plane through the eye the ray passes.
+  const int s0 = sign_of(NT(dot(cross(ea, eb), dir))), s1 = sign_of(NT(dot(cross(eb, ec), dir))),
+            s2 = sign_of(NT(dot(cross(ec, ea), dir)));
+  const auto strictly = [](int s, int want) { return s != kUndecided && s == want; };
+  // Some edge strictly on each side: outside, whatever the others are.
+  if ((strictly(s0, 1) || strictly(s1, 1) || strictly(s2, 1)) && (strictly(s0, -1) || strictly(s1, -1) || strictly(s2, -1)))
+    return kOutside;
+  if (s0 == kUndecided || s1 == kUndecided || s2 == kUndecided) return kUndecided;
+  const Vec<NT> normal = cross(sub(qb, qa), sub(qc, qa));
+  const NT denominator = dot(normal, dir);
+  const int sd = sign_of(denominator);
+  if (sd == kUndecided) return kUndecided;
+  if (sd == 0) return kOutside;  // degenerate triangle, or the ray lies in its plane
+  // depth = (dir . forward) (n . ea) / (n . dir); compared with near and far times (n . dir).
+  // Orthographic: the hit o + t f with t = (n . ea) / (n . f) has depth (o - eye) . f + t (f . f),
+  // times k (n . f): ((k o - k eye) . f) (n . f) + (n . ea) (f . f), against k near (n . f).
+  const Vec<NT> forward = vec<NT>(view.forward);
+  const NT scaled_depth = ortho ? NT(dot(sub(eye, scale(vec<NT>(view.eye), k)), forward) * denominator +
+                                     dot(normal, ea) * dot(forward, forward))
+                                : NT(dot(dir, forward) * dot(normal, ea));
+  const int below_near = sign_of(NT(scaled_depth - NT(view.near) * k * denominator));
+  const int above_far = sign_of(NT(scaled_depth - NT(view.far) * k * denominator));
+  if (below_near == kUndecided || above_far == kUndecided) return kUndecided;
+  const int near_side = below_near * sd, far_side = above_far * sd;  // signs of depth - near, depth - far
+  if (near_side < 0 || far_side > 0) return kOutside;
+  const bool touching = s0 == 0 || s1 == 0 || s2 == 0 || near_side == 0 || far_side == 0;
+  return touching ? kOnBoundary : kInside;
+}
+
+// See nearer_plane_along_pixel_ray. kUndecided when NT cannot tell a sign.
 template <class NT>
 int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
   const PlaneNT<NT> pa = plane_nt<NT>(a), pb = plane_nt<NT>(b);
@@ -457,11 +468,12 @@ int sign(const Q& v) { return sign_of(v); }
 struct ExactView {
   QVec eye, right, up, forward;
   Q scale_x, scale_y, shift_x, shift_y, half_width, half_height, near, far;
+  bool orthographic = false;
 
   explicit ExactView(const ViewTransform& v)
       : eye(q(v.eye)), right(q(v.right)), up(q(v.up)), forward(q(v.forward)), scale_x(v.scale_x),
         scale_y(v.scale_y), shift_x(v.shift_x), shift_y(v.shift_y), half_width(Q(v.width) / 2),
-        half_height(Q(v.height) / 2), near(v.near), far(v.far) {}
+        half_height(Q(v.height) / 2), near(v.near), far(v.far), orthographic(v.orthographic) {}
 
   QVec ray_direction(int x, int y) const {
     const Q ndc_x = (Q(2 * x + 1) / 2) / half_width - 1;
@@ -472,6 +484,7 @@ struct ExactView {
   // Screen position in pixels (x right, y down from the top-left corner). Precondition: depth > 0.
   std::array<Q, 2> project(const QVec& p) const {
     const QVec v = sub(p, eye);
+    if (orthographic) return {(dot(v, right) * scale_x + 1) * half_width, (1 - dot(v, up) * scale_y) * half_height};
     const Q w = dot(v, forward);
     return {(dot(v, right) * scale_x / w + shift_x + 1) * half_width,
             (1 - dot(v, up) * scale_y / w - shift_y) * half_height};
@@ -487,13 +500,15 @@ namespace {
 // of the world coordinates' size seen at the nearest depth), else kUndecided.
 int near_segment_in_double(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
                            double tolerance_px) {
+  // Clipped on depth (w itself for a pinhole; an orthographic view's w is 1), divided by w.
   const ClipPoint ca = view.to_clip(a), cb = view.to_clip(b);
-  const double reach = 1e-9 * (std::abs(ca.w) + std::abs(cb.w) + view.far);
-  for (const double w : {ca.w, cb.w})
+  const double reach = 1e-9 * (std::abs(ca.depth) + std::abs(cb.depth) + view.far);
+  for (const double w : {ca.depth, cb.depth})
     if (std::abs(w - view.near) <= reach || std::abs(w - view.far) <= reach || !std::isfinite(w)) return kUndecided;
   double t_lo = 0.0, t_hi = 1.0;
   for (const auto& [plane, inside_is_above] : {std::pair{view.near, true}, std::pair{view.far, false}}) {
-    const double s0 = inside_is_above ? ca.w - plane : plane - ca.w, s1 = inside_is_above ? cb.w - plane : plane - cb.w;
+    const double s0 = inside_is_above ? ca.depth - plane : plane - ca.depth,
+                 s1 = inside_is_above ? cb.depth - plane : plane - cb.depth;
     if (s0 < 0 && s1 < 0) return 0;
     if (s0 < 0) t_lo = std::max(t_lo, s0 / (s0 - s1));
     if (s1 < 0) t_hi = std::min(t_hi, s0 / (s0 - s1));
@@ -570,7 +585,8 @@ namespace {
 int pixel_ray_coverage_in_double(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
                                  const glm::dvec3& c) {
   constexpr int kInside = 0, kOutside = 2;
-  if (view.distortion) return kUndecided;  // the exact predicates use the pinhole ray
+  // The exact predicates use the pinhole ray; an orthographic view's goes to the intervals.
+  if (view.distortion || view.orthographic) return kUndecided;
   const glm::dvec3 d = view.pixel_ray_direction(x, y);
   const glm::dvec3 ea = a - view.eye, eb = b - view.eye, ec = c - view.eye;
   const double eye = glm::length(view.eye);

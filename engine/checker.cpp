@@ -23,7 +23,7 @@ Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 
 Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes, ReferenceStats* stats, bool color) const {
   validate_camera(camera, "camera");
-  engine::refuse_ray_caster_cameras(camera, "the check");
+  engine::refuse_distortion(camera, "the check");
   MemoryLedger ledger(memory_budget_bytes);
   const engine::RendererState& impl = *renderer_->state_;
   const raycast::RayCaster& caster = impl.ray_caster(&ledger);
@@ -40,7 +40,7 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
                                  std::size_t max_listed_errors) const {
   validate_camera(camera, "camera");
-  engine::refuse_ray_caster_cameras(camera, "the check");
+  engine::refuse_distortion(camera, "the check");
   if (subpixel_bits < 1 || subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "subpixel_bits",
                 fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
@@ -62,7 +62,7 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
 FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame, const FrameConvention& convention,
                                 const std::string& subject, std::size_t max_listed, Frame* reference_out) const {
   validate_camera(camera, "camera");
-  engine::refuse_ray_caster_cameras(camera, "the check");
+  engine::refuse_ray_caster_cameras(camera, "the check of an outside frame");
   if (convention.subpixel_bits < 1 || convention.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("subpixel bits must be in 1..{}, got {}", kMaxSubpixelBits, convention.subpixel_bits));
@@ -110,7 +110,7 @@ MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptio
 ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std::span<const Method> methods,
                               const CheckOptions& options) const {
   validate_camera(camera, name);
-  engine::refuse_ray_caster_cameras(camera, "the check");
+  engine::refuse_distortion(camera, "the check");
   ViewCheck view;
   view.name = name;
   view.camera = camera;

@@ -100,8 +100,7 @@ void refuse_orthographic(const Camera& camera, const std::string& what) {
                             what));
 }
 
-void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
-  refuse_orthographic(camera, what);
+void refuse_distortion(const Camera& camera, const std::string& what) {
   if (!camera.distortion) return;
   throw Error(ErrorKind::InvalidArgument, "camera",
               fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
@@ -109,8 +108,13 @@ void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
                           what, distortion_model_name(camera.distortion->model)));
 }
 
+void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
+  refuse_orthographic(camera, what);
+  refuse_distortion(camera, what);
+}
+
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method == Method::ZBuffer && camera.distortion) refuse_ray_caster_cameras(camera, "method zbuffer");
+  if (method == Method::ZBuffer) refuse_distortion(camera, "method zbuffer");
   if (method != Method::RayCast && method != Method::ZBuffer)
     refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();

@@ -55,13 +55,14 @@ struct AllHitsCaster::Impl {
   double build_ms = 0.0;
 
   // Depth where the ray meets the triangle's plane, in double (as the primary caster refines it).
-  double depth_of(std::uint32_t id, const ViewTransform& view, const glm::dvec3& direction, float embree_t) const {
+  double depth_of(std::uint32_t id, const ViewTransform& view, const glm::dvec3& origin, const glm::dvec3& direction,
+                  float embree_t) const {
     const Triangle& t = source->triangles[id];
     const glm::dvec3 a = source->vertices[t[0]], b = source->vertices[t[1]], c = source->vertices[t[2]];
     const glm::dvec3 n = glm::cross(b - a, c - a);
     const double denominator = glm::dot(n, direction);
     if (denominator == 0.0) return embree_t;
-    return glm::dot(n, a - view.eye) / denominator * glm::dot(direction, view.forward);
+    return glm::dot(n, a - origin) / denominator * glm::dot(direction, view.forward);
   }
 };
 
@@ -79,16 +80,21 @@ AllHitsCaster::AllHitsCaster(const Scene& scene, MemoryLedger* ledger) : impl_(s
 AllHitsCaster::~AllHitsCaster() = default;
 
 std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, int x, int y) const {
-  return hits(view, view.pixel_ray_direction(x, y), view.near, view.far);
+  return hits(view, view.pixel_ray_origin(x, y), view.pixel_ray_direction(x, y), view.near, view.far);
 }
 
 std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::dvec3& d, double t_near, double t_far) const {
+  return hits(view, view.eye, d, t_near, t_far);
+}
+
+std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::dvec3& origin, const glm::dvec3& d,
+                                          double t_near, double t_far) const {
   const Impl& m = *impl_;
   std::vector<RawHit> raw;
   GatherContext gather;
   rtcInitIntersectContext(&gather.context);
   gather.hits = &raw;
-  const glm::dvec3 o = view.eye - m.local_origin;
+  const glm::dvec3 o = origin - m.local_origin;
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,
@@ -102,7 +108,7 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
   layers.reserve(raw.size());
   for (const RawHit& h : raw) {
     const std::uint32_t id = m.first_id_of_geometry[h.geom_id] + h.prim_id;
-    layers.push_back({id, m.depth_of(id, view, d, h.t)});
+    layers.push_back({id, m.depth_of(id, view, origin, d, h.t)});
   }
   std::sort(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.id < b.id; });
   layers.erase(std::unique(layers.begin(), layers.end(), [](const LayerHit& a, const LayerHit& b) { return a.id == b.id; }),
@@ -113,7 +119,7 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
 
 void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
                                      const double (&t_far)[16], const bool (&valid)[16],
-                                     std::vector<std::uint32_t> (&ids)[16]) const {
+                                     std::vector<std::uint32_t> (&ids)[16], const glm::dvec3* origins) const {
   const Impl& m = *impl_;
   thread_local std::vector<RawHit> raw;  // one packet per 4x4 pixels of a frame: kept, not allocated each time
   raw.clear();
@@ -127,7 +133,7 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
     ids[k].clear();
-    set_packet_lane(packet, k, o, directions[k], t_near[k], t_far[k]);
+    set_packet_lane(packet, k, origins ? origins[k] - m.local_origin : o, directions[k], t_near[k], t_far[k]);
   }
   rtcIntersect16(mask, m.scene.scene, &gather.context, &packet);
   for (const RawHit& h : raw) {

@@ -48,11 +48,16 @@ class AllHitsCaster {
   // Every hit with t_near <= t <= t_far (float32) on the ray eye + t * direction (its forward
   // component 1: t is the depth), nearest first.
   std::vector<LayerHit> hits(const ViewTransform& view, const glm::dvec3& direction, double t_near, double t_far) const;
+  // The same on the ray origin + t * direction (an orthographic view's pixel ray starts off the eye).
+  std::vector<LayerHit> hits(const ViewTransform& view, const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
+                             double t_far) const;
 
   // Sixteen rays at once (a 4x4 tile's, as one rtcIntersect16): for each ray k with valid[k], the
   // ids of every triangle hit with t_near[k] <= t <= t_far[k] (float32), each once, into ids[k].
+  // `origins`: each ray's start, or null for the eye.
   void ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
-                        const double (&t_far)[16], const bool (&valid)[16], std::vector<std::uint32_t> (&ids)[16]) const;
+                        const double (&t_far)[16], const bool (&valid)[16], std::vector<std::uint32_t> (&ids)[16],
+                        const glm::dvec3* origins = nullptr) const;
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.

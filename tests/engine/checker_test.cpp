@@ -62,6 +62,31 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughCalibratedCameras) {
     }
 }
 
+TEST(Checker, TheZBufferAgreesWithTheRayCasterThroughOrthographicCameras) {
+  // Parallel rays: the certified reference, the pixel classes and the z-buffer all take them.
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  const std::vector<Method> methods{Method::ZBuffer};
+  for (const char* name : {"main", "grazing", "inside_sphere", "top"}) {
+    const Camera camera = testing::orthographic_variant(default_camera(name, 240, 135));
+    const ViewCheck view = checker.check_view(name, camera, methods);
+    EXPECT_EQ(view.error_pixels(), 0u) << name;
+    ASSERT_EQ(view.methods.size(), 1u);
+    EXPECT_GT(view.methods[0].comparison.stats.covered_reference, 1000u) << name;
+  }
+  // A wrong frame is still caught.
+  const Camera camera = testing::orthographic_variant(default_camera("main"));
+  Frame frame = renderer.render(camera, Method::ZBuffer).frame;
+  ASSERT_EQ(checker.compare(camera, frame).stats.all().error, 0u);
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < frame.pixel_count(); i += 7)
+    if (frame.id[i] != kNoHit && frame.id[i] != 0) frame.id[i] = 0, ++changed;
+  ASSERT_GT(changed, 100u);
+  EXPECT_GE(checker.compare(camera, frame).stats.all().error, changed * 9 / 10);
+  // The painter and the other methods still refuse such a camera, naming themselves.
+  EXPECT_THROW(checker.check_view("main", camera, std::vector<Method>{Method::Bsp}), Error);
+}
+
 TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {
   const Renderer renderer(default_scene());
   const Checker checker(renderer);
