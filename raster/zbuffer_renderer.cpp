@@ -223,6 +223,10 @@ void ZBufferRenderer::Impl::bin(const TileGrid& grid, MemoryLedger& ledger) {
   });
   // The bins' size is known exactly here, before they are allocated.
   ledger.reserve(running * sizeof(binned::Triangle), fmt::format("the z-buffer's bins ({} triangle-tile pairs)", running));
+  // Grown with a quarter to spare: the next view of a scene bins about as many pairs, and growing
+  // by exactly what it needs would move (and fault in afresh) the whole bin array for a few more
+  // (igea at 1080p: 13.8 MB again for 0.1% more pairs, 17 ms of a 7 ms frame).
+  if (running > slots.capacity()) slots.reserve(running + running / 4);
   slots.resize(running);
   // A triangle within one tile is copied into its slot, one over several tiles is referenced.
   tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
