@@ -79,15 +79,8 @@ void validate_camera(const Camera& camera, const std::string& subject) {
 
 Camera orthographic_camera(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up, double pixel_size,
                            int width, int height, double near, double far) {
-  Camera c;
-  c.eye = eye;
-  c.target = target;
-  c.up = up;
-  c.width = width;
-  c.height = height;
-  c.near = near;
-  c.far = far;
-  c.orthographic = Orthographic{pixel_size};
+  const Camera c{.eye = eye, .target = target, .up = up, .width = width, .height = height, .near = near, .far = far,
+                 .orthographic = Orthographic{pixel_size}};
   validate_camera(c, "camera");
   return c;
 }
