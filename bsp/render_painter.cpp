@@ -36,6 +36,16 @@ struct ChordTest {
 // pixel centre, and the coefficients depend on (chord, triangle, view) only, so every fragment of
 // t on either side of the cut computes bit-identical values.
 ChordTest chord_test(const Chord& chord, bool front, double sigma, const ViewTransform& view) {
+  if (view.orthographic) {
+    // Parallel rays o + t forward: the plane through the chord's line parallel to them, normal
+    // N = forward x direction (the limit of the eye's plane as the eye recedes along -forward),
+    // separates the rays by their origin: front exactly when -sigma N . (o - point) >= 0, with
+    // o(px, py) = eye + right (2 px / W - 1) / scale_x + up (1 - 2 py / H) / scale_y.
+    const glm::dvec3 m = glm::cross(view.forward, chord.direction) * -sigma;
+    const double across = glm::dot(m, view.right) / view.scale_x, upward = glm::dot(m, view.up) / view.scale_y;
+    return {glm::dot(m, view.eye - chord.point) - across + upward, 2.0 * across / view.width, -2.0 * upward / view.height,
+            front};
+  }
   const glm::dvec3 n = glm::cross(chord.point - view.eye, chord.direction) * -sigma;
   // d(px, py) = forward + right * (u - shift_x) / scale_x + up * (v - shift_y) / scale_y,
   // u = 2 px / W - 1, v = 1 - 2 py / H.
@@ -59,7 +69,7 @@ bool fragment_pixel_box(const Tree& tree, const Fragment& f, const ViewTransform
   for (std::uint32_t k = f.first_corner; k < f.first_corner + f.corner_count; ++k) {
     const FragmentCorner& c = tree.corners[k];
     const ClipPoint p = view.to_clip(c.point);
-    if (!(p.w > 0.5 * view.near)) return false;
+    if (!(p.depth > 0.5 * view.near)) return false;  // depth is w itself for a pinhole
     // A loose corner (nearly parallel planes) could sit noticeably off its centre on screen.
     if (static_cast<double>(c.radius) * 4.0 * focal > 0.25 * p.w) return false;
     const double x = (p.x / p.w + 1.0) * 0.5 * view.width, y = (1.0 - p.y / p.w) * 0.5 * view.height;
@@ -93,7 +103,10 @@ void draw_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, co
   // The lineage's chords as pixel tests.
   const ViewTransform& view = prepared.view;
   const Triangle& tri = scene.triangles[f.triangle];
-  const int facing = orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
+  // The side of t's plane the rays come from: the eye's, or the viewer's direction (orthographic).
+  const int facing = view.orthographic
+                         ? orient3d_direction_exact(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], -view.forward)
+                         : orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
   const double sigma = facing < 0 ? -1.0 : 1.0;
   boost::container::small_vector<ChordTest, 8> tests;
   for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
@@ -164,13 +177,13 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
                                        background_linear()),
                 make_frame(camera.width, camera.height, ledger), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
-  visit_fragments(tree, camera.eye, VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
+  visit_fragments(tree, view_point(camera), VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
                   [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);
   s.draw_ms = elapsed_ms(start);
 
   // Depth and colour.
   start = Clock::now();
-  raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth);
+  raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth, raster::depth_readout(prepared.mapping));
   for (std::size_t i = 0; i < canvas.frame.pixel_count(); ++i)
     if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = canvas.color[i];
   s.resolve_ms = elapsed_ms(start);

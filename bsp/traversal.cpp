@@ -8,8 +8,25 @@
 
 namespace sightline::bsp {
 
+ViewPoint view_point(const Camera& camera) {
+  if (!camera.orthographic) return ViewPoint(camera.eye);
+  return ViewPoint(-make_view_transform(camera).forward, true);
+}
+
 ViewFrustum make_view_frustum(const Camera& camera) {
   const ViewTransform v = make_view_transform(camera);
+  if (v.orthographic) {
+    // depth in [near, far], |x_clip| <= 1 and |y_clip| <= 1 with x_clip = scale_x right . (p - eye).
+    const glm::dvec3 ax = v.right * v.scale_x, ay = v.up * v.scale_y;
+    ViewFrustum f;
+    f.planes[0] = glm::dvec4(v.forward, -glm::dot(v.forward, v.eye) - v.near);
+    f.planes[1] = glm::dvec4(-v.forward, glm::dot(v.forward, v.eye) + v.far);
+    f.planes[2] = glm::dvec4(ax, 1.0 - glm::dot(ax, v.eye));
+    f.planes[3] = glm::dvec4(-ax, 1.0 + glm::dot(ax, v.eye));
+    f.planes[4] = glm::dvec4(ay, 1.0 - glm::dot(ay, v.eye));
+    f.planes[5] = glm::dvec4(-ay, 1.0 + glm::dot(ay, v.eye));
+    return f;
+  }
   // A plane through the eye with normal n: dot(n, p - eye) >= 0.
   const auto through_eye = [&](const glm::dvec3& n) { return glm::dvec4(n, -glm::dot(n, v.eye)); };
   ViewFrustum f;
@@ -42,7 +59,7 @@ std::uint32_t classify_box(const ViewFrustum& frustum, const std::array<float, 3
   return mask;
 }
 
-void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void compute_order(const Tree& tree, const ViewPoint& eye, VisitOrder order, const ViewFrustum* frustum,
                    TraversalScratch& scratch, TraversalStats& stats) {
   const std::size_t n = tree.traversal.size();
   SL_CHECK(tree.nodes.size() == n);
@@ -53,7 +70,7 @@ void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, co
   scratch.start[0] = 0;
   scratch.planes[0] = static_cast<std::uint8_t>(frustum ? kAllPlanes : 0u);
   const bool back_to_front = order == VisitOrder::BackToFront;
-  const double eye_l1 = std::abs(eye.x) + std::abs(eye.y) + std::abs(eye.z);
+  const double eye_l1 = std::abs(eye.point.x) + std::abs(eye.point.y) + std::abs(eye.point.z);
   std::uint32_t* out = scratch.order.data();
   std::uint64_t visited = 0, culled = 0, fragments = 0;  // in registers, added to stats at the end
   for (std::uint32_t i = 0; i < n;) {
@@ -94,7 +111,7 @@ void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, co
   stats.fragments_visited += fragments;
 }
 
-std::vector<std::uint32_t> fragment_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order,
+std::vector<std::uint32_t> fragment_order(const Tree& tree, const ViewPoint& eye, VisitOrder order,
                                           const ViewFrustum* frustum, TraversalStats& stats) {
   std::vector<std::uint32_t> result;
   result.reserve(tree.fragments.size());

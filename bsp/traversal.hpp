@@ -29,6 +29,20 @@
 
 namespace sightline::bsp {
 
+// Where a view's rays come from: the eye, or for an orthographic view the point at infinity
+// towards the viewer (direction -forward): every ray then runs from that side of a plane to the
+// other, so the plane's side of it orders the two halves as an eye's side does.
+struct ViewPoint {
+  glm::dvec3 point{0.0};      // the eye, or the direction towards the viewer
+  bool at_infinity = false;
+  ViewPoint() = default;
+  ViewPoint(const glm::dvec3& eye) : point(eye) {}  // NOLINT: an eye is a view point
+  ViewPoint(const glm::dvec3& p, bool infinite) : point(p), at_infinity(infinite) {}
+};
+
+// The camera's: its eye, or -forward for an orthographic camera.
+ViewPoint view_point(const Camera& camera);
+
 // The six planes of a camera's view volume (near, far, left, right, bottom, top), each as
 // (normal, offset) with dot(normal, p) + offset >= 0 inside.
 struct ViewFrustum {
@@ -55,19 +69,23 @@ inline bool box_outside_frustum(const ViewFrustum& frustum, const std::array<flo
 enum class VisitOrder { BackToFront, FrontToBack };
 
 // Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
-// float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1.
-inline int eye_side(const Tree& tree, std::uint32_t n, const glm::dvec3& eye, double eye_l1, TraversalStats& stats) {
+// float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1. A view
+// point at infinity has the side of its direction: normal . v within slack |v|_1 of u . v (the
+// filter's offset terms vanish with the homogeneous coordinate), else the exact sign.
+inline int eye_side(const Tree& tree, std::uint32_t n, const ViewPoint& eye, double eye_l1, TraversalStats& stats) {
   const TraversalNode& t = tree.traversal[n];
   ++stats.predicates.calls;
+  const glm::dvec3& e = eye.point;
   const double value =
-      (static_cast<double>(t.normal[0]) * eye.x + static_cast<double>(t.normal[1]) * eye.y) + static_cast<double>(t.normal[2]) * eye.z;
-  const double distance = value - t.offset;
-  const double bound = static_cast<double>(t.slack) * eye_l1 + static_cast<double>(t.slack_offset);
+      (static_cast<double>(t.normal[0]) * e.x + static_cast<double>(t.normal[1]) * e.y) + static_cast<double>(t.normal[2]) * e.z;
+  const double distance = eye.at_infinity ? value : value - t.offset;
+  const double bound = static_cast<double>(t.slack) * eye_l1 + (eye.at_infinity ? 0.0 : static_cast<double>(t.slack_offset));
   if (distance > bound) return 1;
   if (distance < -bound) return -1;  // NaN or an infinite bound fall through to the exact test
   ++stats.predicates.exact;
   const PlanePoints& p = tree.node_planes[n].points;
-  const int side = orient3d_exact(p[0], p[1], p[2], eye, &stats.predicates);
+  const int side = eye.at_infinity ? orient3d_direction_exact(p[0], p[1], p[2], e, &stats.predicates)
+                                   : orient3d_exact(p[0], p[1], p[2], e, &stats.predicates);
   if (side == 0) ++stats.eye_on_plane;
   return side >= 0 ? 1 : -1;
 }
@@ -81,13 +99,13 @@ struct TraversalScratch {
 
 // Fills scratch.order with every fragment in the given order (kNone in the places of culled
 // subtrees; frustum may be null). Precondition: attach_scene_planes was called on the tree.
-void compute_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void compute_order(const Tree& tree, const ViewPoint& eye, VisitOrder order, const ViewFrustum* frustum,
                    TraversalScratch& scratch, TraversalStats& stats);
 
 // Calls visit(fragment index) for every fragment of the tree in the given order (frustum may be
 // null: nothing is culled). Precondition: attach_scene_planes was called on the tree.
 template <class Visit>
-void visit_fragments(const Tree& tree, const glm::dvec3& eye, VisitOrder order, const ViewFrustum* frustum,
+void visit_fragments(const Tree& tree, const ViewPoint& eye, VisitOrder order, const ViewFrustum* frustum,
                      Visit&& visit, TraversalStats& stats) {
   thread_local TraversalScratch scratch;
   compute_order(tree, eye, order, frustum, scratch, stats);
@@ -96,7 +114,7 @@ void visit_fragments(const Tree& tree, const glm::dvec3& eye, VisitOrder order, 
 }
 
 // The fragment indices in visit order, for callers that want a list (and for benchmarks).
-std::vector<std::uint32_t> fragment_order(const Tree& tree, const glm::dvec3& eye, VisitOrder order,
+std::vector<std::uint32_t> fragment_order(const Tree& tree, const ViewPoint& eye, VisitOrder order,
                                           const ViewFrustum* frustum, TraversalStats& stats);
 
 }  // namespace sightline::bsp

@@ -45,7 +45,9 @@ ColorStats compare_colors(const Scene& scene, const Camera& camera, const Frame&
       if (method.id[i] != kNoHit) candidates.push_back(method.id[i]);
       const std::vector<raycast::LayerHit> layers = caster.hits(view, x, y);
       for (const raycast::LayerHit& layer : layers) candidates.push_back(layer.id);
-      bool explained = std::any_of(candidates.begin(), candidates.end(), [&](std::uint32_t id) { return on_an_edge(x, y, id); });
+      // (A near or far plane's cut through a triangle is an edge of what is drawn, as in the ids' classes.)
+      bool explained = std::any_of(candidates.begin(), candidates.end(),
+                                   [&](std::uint32_t id) { return on_an_edge(x, y, id) || classifier.on_clip_boundary(x, y, id); });
       for (std::size_t k = 1; k < layers.size() && !explained; ++k)
         explained = classifier.classify(x, y, layers[k - 1].id, layers[k].id).cls == PixelClass::DepthTie;
       if (explained) {

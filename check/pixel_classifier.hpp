@@ -69,9 +69,10 @@ class PixelClassifier {
   // Depth where the pixel-centre ray meets the triangle's plane (double: a bound, not a decision),
   // and its change per pixel (gradient_px); +inf when the ray is parallel to the plane.
   double plane_depth(int x, int y, std::uint32_t id, double* gradient_px) const;
+  // True when the pixel centre is within tolerance of where the near or far plane cuts the triangle.
+  bool on_clip_boundary(int x, int y, std::uint32_t id) const;
 
  private:
-  bool on_clip_boundary(int x, int y, std::uint32_t id) const;
   bool inside_its_face(std::uint32_t id, std::uint32_t a, std::uint32_t b) const;
 
   const Scene& scene_;

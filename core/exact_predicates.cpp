@@ -408,6 +408,26 @@ int nearer_plane_in_double(const ViewTransform& view, int x, int y, const PlaneP
 
 }  // namespace
 
+namespace {
+
+template <class NT>
+int direction_side_in(const PlanePoints& p, const glm::dvec3& v) {
+  return sign_of(NT(dot(plane_nt<NT>(p).normal, vec<NT>(v))));
+}
+
+}  // namespace
+
+int orient3d_direction_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& v,
+                             PredicateStats* stats) {
+  const PlanePoints p{a, b, c};
+  {
+    const UpwardRounding rounding;
+    if (const int extended = direction_side_in<Extended>(p, v); extended != kUndecided) return extended;
+  }
+  if (stats) ++stats->multiprecision;
+  return direction_side_in<CGAL::Mpzf>(p, v);
+}
+
 int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
                                  PredicateStats* stats) {
   if (stats) ++stats->calls;

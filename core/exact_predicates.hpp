@@ -40,6 +40,12 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
 int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
                    PredicateStats* stats = nullptr);
 
+// Sign of ((b - a) x (c - a)) . v, exactly: which side of plane (a, b, c) the point at infinity in
+// direction v lies on (an orthographic view's viewer, v = -forward). Extended-precision
+// intervals, then Mpzf (counted in stats->multiprecision when given); callers filter first.
+int orient3d_direction_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& v,
+                             PredicateStats* stats = nullptr);
+
 // The extended-precision stage alone: the exact sign, or kUndecided (for ranking heuristics).
 int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 

@@ -95,8 +95,8 @@ void validate_render_options(const RenderOptions& o) {
 void refuse_orthographic(const Camera& camera, const std::string& what) {
   if (camera.orthographic)
     throw Error(ErrorKind::InvalidArgument, "camera",
-                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast) and the "
-                            "z-buffer (method zbuffer) render parallel rays so far",
+                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast), the "
+                            "z-buffer (method zbuffer) and the BSP painter (method bsp) render parallel rays so far",
                             what));
 }
 
@@ -114,8 +114,8 @@ void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method == Method::ZBuffer) refuse_distortion(camera, "method zbuffer");
-  if (method != Method::RayCast && method != Method::ZBuffer)
+  if (method == Method::ZBuffer || method == Method::Bsp) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
+  if (method != Method::RayCast && method != Method::ZBuffer && method != Method::Bsp)
     refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;

@@ -212,7 +212,7 @@ TEST(Traversal, VisitsEveryFragmentOnceAndCountsPredicates) {
   const Scene scene = testing::shared_edges_scene();
   const Tree tree = build_tree(scene, {});
   TraversalStats stats;
-  std::vector<std::uint32_t> order = fragment_order(tree, {5, 4, 3}, VisitOrder::BackToFront, nullptr, stats);
+  std::vector<std::uint32_t> order = fragment_order(tree, glm::dvec3(5, 4, 3), VisitOrder::BackToFront, nullptr, stats);
   std::sort(order.begin(), order.end());
   for (std::uint32_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], i);
   EXPECT_EQ(stats.nodes_visited, tree.nodes.size());
@@ -247,7 +247,7 @@ TEST(Traversal, DeepTreeNeedsNoRecursion) {
   }
   attach_scene_planes(tree, scene);
   TraversalStats stats;
-  const std::vector<std::uint32_t> order = fragment_order(tree, {0.2, 0.2, -1.0}, VisitOrder::BackToFront, nullptr, stats);
+  const std::vector<std::uint32_t> order = fragment_order(tree, glm::dvec3(0.2, 0.2, -1.0), VisitOrder::BackToFront, nullptr, stats);
   ASSERT_EQ(order.size(), kDepth);
   EXPECT_EQ(order.front(), kDepth - 1);  // farthest from an eye below the stack
   EXPECT_EQ(order.back(), 0u);

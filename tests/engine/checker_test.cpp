@@ -62,17 +62,25 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughCalibratedCameras) {
     }
 }
 
-TEST(Checker, TheZBufferAgreesWithTheRayCasterThroughOrthographicCameras) {
-  // Parallel rays: the certified reference, the pixel classes and the z-buffer all take them.
+TEST(Checker, TheZBufferAndThePainterAgreeWithTheRayCasterThroughOrthographicCameras) {
+  // Parallel rays: the certified reference, the pixel classes, the z-buffer and the BSP painter
+  // (its order from the viewer's direction, its chords' planes parallel to the rays, its
+  // translucent veil's colour against the all-hits reference) all take them.
   const Renderer renderer(default_scene());
   const Checker checker(renderer);
-  const std::vector<Method> methods{Method::ZBuffer};
+  const std::vector<Method> methods{Method::ZBuffer, Method::Bsp};
   for (const char* name : {"main", "grazing", "inside_sphere", "top"}) {
     const Camera camera = testing::orthographic_variant(default_camera(name, 240, 135));
     const ViewCheck view = checker.check_view(name, camera, methods);
     EXPECT_EQ(view.error_pixels(), 0u) << name;
-    ASSERT_EQ(view.methods.size(), 1u);
-    EXPECT_GT(view.methods[0].comparison.stats.covered_reference, 1000u) << name;
+    ASSERT_EQ(view.methods.size(), 2u);
+    for (const MethodCheck& m : view.methods) {
+      EXPECT_GT(m.comparison.stats.covered_reference, 1000u) << name;
+      if (m.color) {
+        EXPECT_EQ(m.color->unexplained(), 0u) << name << " first at " << m.color->unexplained_x << ", " << m.color->unexplained_y;
+      }
+    }
+    EXPECT_TRUE(view.methods[1].color.has_value()) << name;
   }
   // A wrong frame is still caught.
   const Camera camera = testing::orthographic_variant(default_camera("main"));
@@ -83,8 +91,8 @@ TEST(Checker, TheZBufferAgreesWithTheRayCasterThroughOrthographicCameras) {
     if (frame.id[i] != kNoHit && frame.id[i] != 0) frame.id[i] = 0, ++changed;
   ASSERT_GT(changed, 100u);
   EXPECT_GE(checker.compare(camera, frame).stats.all().error, changed * 9 / 10);
-  // The painter and the other methods still refuse such a camera, naming themselves.
-  EXPECT_THROW(checker.check_view("main", camera, std::vector<Method>{Method::Bsp}), Error);
+  // The other methods still refuse such a camera, naming themselves.
+  EXPECT_THROW(checker.check_view("main", camera, std::vector<Method>{Method::Warnock}), Error);
 }
 
 TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {

@@ -271,7 +271,7 @@ TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
   EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
 }
 
-TEST(Renderer, TheRayCasterAndTheZBufferRenderAnOrthographicCameraTheOthersRefuseIt) {
+TEST(Renderer, TheRayCasterZBufferAndPainterRenderAnOrthographicCameraTheOthersRefuseIt) {
   const Renderer renderer(default_scene());
   const Camera main = default_camera("main");
   const Camera ortho = orthographic_camera(main.eye, main.target, main.up, 0.05, main.width, main.height, main.near, main.far);
@@ -284,7 +284,11 @@ TEST(Renderer, TheRayCasterAndTheZBufferRenderAnOrthographicCameraTheOthersRefus
   std::size_t same = 0;
   for (std::size_t i = 0; i < z.frame.pixel_count(); ++i) same += z.frame.id[i] == cast.frame.id[i];
   EXPECT_GT(same, z.frame.pixel_count() * 97 / 100);
-  for (const Method method : {Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock}) {
+  const RenderResult painted = renderer.render(ortho, Method::Bsp);
+  same = 0;
+  for (std::size_t i = 0; i < z.frame.pixel_count(); ++i) same += z.frame.id[i] == painted.frame.id[i];
+  EXPECT_GT(same, z.frame.pixel_count() * 97 / 100);
+  for (const Method method : {Method::DepthSort, Method::Scanline, Method::Warnock}) {
     try {
       (void)renderer.render(ortho, method);
       FAIL() << method_name(method);

@@ -33,7 +33,7 @@ const std::filesystem::path& input_path() {
 void traverse(const sightline::bsp::Tree& tree) {
   sightline::TraversalStats stats;
   std::size_t visited = 0;
-  sightline::bsp::visit_fragments(tree, {3.0, 2.0, 5.0}, sightline::bsp::VisitOrder::BackToFront, nullptr,
+  sightline::bsp::visit_fragments(tree, glm::dvec3(3.0, 2.0, 5.0), sightline::bsp::VisitOrder::BackToFront, nullptr,
                                   [&](std::uint32_t) { ++visited; }, stats);
   if (visited > tree.fragments.size()) __builtin_trap();
 }
