@@ -204,7 +204,7 @@ linear view depth; near/far clip in view depth. Raises InvalidArgumentError (a V
 cannot make an image (eye == target, up parallel to the view, fov outside (0, 180), fx or fy not
 positive, near <= 0, far <= near, a side outside [1, 16384], non-finite values). Camera.orthographic
 makes parallel rays along the view direction, each pixel pixel_size scene units wide; methods
-"raycast" and "zbuffer" render it so far.)";
+"raycast", "zbuffer" and "bsp" render it so far.)";
 
 }  // namespace
 
@@ -285,7 +285,7 @@ void bind_camera(py::module_& m) {
           "An orthographic camera looking from `eye` towards `target`: parallel rays along the view direction, "
           "starting on the plane through `eye` perpendicular to it, the image centred on the line of sight, each "
           "pixel `pixel_size` scene units wide and high. Depth is the distance along the view direction from that "
-          "plane. It has no K (K and intrinsics() raise); methods \"raycast\" and \"zbuffer\" render it so far.")
+          "plane. It has no K (K and intrinsics() raise); methods \"raycast\", \"zbuffer\" and \"bsp\" render it so far.")
       .def_static(
           "framing",
           [](const Scene& scene, int width, int height, double fov_y_deg) { return frame_scene(scene, width, height, fov_y_deg); },
