@@ -65,7 +65,7 @@ struct RendererState {
 
 // Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)
 // when the camera has a lens distortion (which only the ray caster renders) or is orthographic
-// (the ray caster and the z-buffer).
+// (the ray caster, the z-buffer and the BSP painter).
 void refuse_ray_caster_cameras(const Camera& camera, const std::string& what);
 // Each half of it: a lens distortion, an orthographic camera.
 void refuse_distortion(const Camera& camera, const std::string& what);
