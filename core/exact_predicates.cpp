@@ -428,6 +428,23 @@ int orient3d_direction_exact(const glm::dvec3& a, const glm::dvec3& b, const glm
   return direction_side_in<CGAL::Mpzf>(p, v);
 }
 
+int orient3d_direction(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& v,
+                       PredicateStats* stats) {
+  if (stats) ++stats->calls;
+  const FilteredPlane plane = make_filtered_plane({a, b, c});
+  const glm::dvec3 av = glm::abs(v);
+  const auto in_range = [](double x) { return x == 0.0 || (x >= 0x1p-300 && x <= 0x1p300); };
+  if (plane.filter_usable && in_range(av.x) && in_range(av.y) && in_range(av.z)) {
+    // As filtered_side with p - a replaced by v: no difference to round, so no offset terms.
+    const double value = (plane.normal.x * v.x + plane.normal.y * v.y) + plane.normal.z * v.z;
+    const double bound = 12.0 * 0x1p-53 * ((plane.permanent.x * av.x + plane.permanent.y * av.y) + plane.permanent.z * av.z);
+    if (value > bound) return 1;
+    if (-value > bound) return -1;
+  }
+  if (stats) ++stats->exact;
+  return orient3d_direction_exact(a, b, c, v, stats);
+}
+
 int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
                                  PredicateStats* stats) {
   if (stats) ++stats->calls;

@@ -46,6 +46,11 @@ int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c
 int orient3d_direction_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& v,
                              PredicateStats* stats = nullptr);
 
+// The same with a double filter first (the bound of filtered_side with the point at infinity:
+// 12 eps * sum(permanent_i |v_i|)), counted in stats (calls; exact: the filter could not decide).
+int orient3d_direction(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& v,
+                       PredicateStats* stats = nullptr);
+
 // The extended-precision stage alone: the exact sign, or kUndecided (for ranking heuristics).
 int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 

@@ -95,8 +95,8 @@ void validate_render_options(const RenderOptions& o) {
 void refuse_orthographic(const Camera& camera, const std::string& what) {
   if (camera.orthographic)
     throw Error(ErrorKind::InvalidArgument, "camera",
-                fmt::format("{} cannot take an orthographic camera: only the ray caster (method raycast), the "
-                            "z-buffer (method zbuffer) and the BSP painter (method bsp) render parallel rays so far",
+                fmt::format("{} cannot take an orthographic camera: only the render methods (raycast, zbuffer, "
+                            "bsp, depthsort, scanline, warnock) and the check of their frames take parallel rays so far",
                             what));
 }
 
@@ -114,9 +114,7 @@ void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method == Method::ZBuffer || method == Method::Bsp) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
-  if (method != Method::RayCast && method != Method::ZBuffer && method != Method::Bsp)
-    refuse_ray_caster_cameras(camera, fmt::format("method {}", method_name(method)));
+  if (method != Method::RayCast) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);

@@ -1,6 +1,7 @@
 #include "raster/depth_sort.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -34,7 +35,7 @@ struct Item {
   std::size_t polygon = 0;
   double zmin = 0.0, zmax = 0.0;                 // view depth range
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;  // projected bounding box (NDC)
-  int eye_side = 0;                              // side of the plane the eye is on
+  int eye_side = 0;                              // side of the plane the viewer is on (viewer_side)
   bool moved = false;                            // moved in front once already
   // Its vertices were computed (split or near clipping): rounded, they lie a hair off the plane.
   bool rounded = false;
@@ -55,6 +56,19 @@ class DepthSorter {
   int side(const Item& plane_of, const glm::dvec3& p) {
     const auto& pl = polygons_[plane_of.polygon].plane;
     return orient3d(pl[0], pl[1], pl[2], p, &stats_.orient);
+  }
+  // The side of the item's plane the rays come from: the eye's, or for an orthographic view the
+  // side -forward points to.
+  int viewer_side(const Item& plane_of) {
+    const auto& pl = polygons_[plane_of.polygon].plane;
+    return view_.orthographic ? orient3d_direction(pl[0], pl[1], pl[2], -view_.forward, &stats_.orient)
+                              : orient3d(pl[0], pl[1], pl[2], view_.eye, &stats_.orient);
+  }
+  // The side of q on the plane through edge ab and the viewer (the eye, or for an orthographic view
+  // the direction of the rays): a plane of rays, so its two sides project to two half-planes.
+  int ray_plane_side(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& q) {
+    return view_.orthographic ? orient3d_direction(a, b, q, view_.forward, &stats_.orient)
+                              : orient3d(view_.eye, a, b, q, &stats_.orient);
   }
   const std::vector<glm::dvec3>& vertices(const Item& item) const { return polygons_[item.polygon].vertices; }
   bool wholly_behind(const Item& p, const Item& q);    // p on the far side of q's plane (or on it)
@@ -106,14 +120,14 @@ Item DepthSorter::make_item(std::size_t polygon) {
   item.x1 = item.y1 = item.zmax;
   for (const glm::dvec3& v : polygons_[polygon].vertices) {
     const ClipPoint c = view_.to_clip(v);
-    item.zmin = std::min(item.zmin, c.w);
-    item.zmax = std::max(item.zmax, c.w);
+    item.zmin = std::min(item.zmin, c.depth);
+    item.zmax = std::max(item.zmax, c.depth);
     item.x0 = std::min(item.x0, c.x / c.w);
     item.x1 = std::max(item.x1, c.x / c.w);
     item.y0 = std::min(item.y0, c.y / c.w);
     item.y1 = std::max(item.y1, c.y / c.w);
   }
-  item.eye_side = side(item, view_.eye);
+  item.eye_side = viewer_side(item);
   const ViewPolygon& source = polygons_[polygon];
   item.rounded = !source.cuts.empty() ||
                  !std::equal(source.vertices.begin(), source.vertices.end(), source.plane.begin(), source.plane.end());
@@ -155,8 +169,8 @@ bool DepthSorter::same_plane(const Item& a, const Item& b) {
 }
 
 bool DepthSorter::separated_by_edge_of(const Item& owner, const Item& other) {
-  // A plane through the eye and an edge of `owner` with all of `other` on the outer side (or on
-  // it) separates the two projections: they overlap in no interior point.
+  // A plane of rays through an edge of `owner` with all of `other` on the outer side (or on it)
+  // separates the two projections: they overlap in no interior point.
   const auto& v = vertices(owner);
   const std::size_t n = v.size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -164,11 +178,11 @@ bool DepthSorter::separated_by_edge_of(const Item& owner, const Item& other) {
     const glm::dvec3& b = v[(k + 1) % n];
     int inner = 0;
     for (std::size_t j = 0; j < n && inner == 0; ++j)
-      if (j != k && j != (k + 1) % n) inner = orient3d(view_.eye, a, b, v[j], &stats_.orient);
+      if (j != k && j != (k + 1) % n) inner = ray_plane_side(a, b, v[j]);
     if (inner == 0) continue;
     bool separated = true;
     for (const glm::dvec3& q : vertices(other))
-      if (orient3d(view_.eye, a, b, q, &stats_.orient) == inner) {
+      if (ray_plane_side(a, b, q) == inner) {
         separated = false;
         break;
       }
@@ -229,6 +243,20 @@ bool DepthSorter::behind_over_overlap(const Item& p, const Item& q) {
     overlap.swap(scratch);
   }
   if (overlap.size() < 3) return true;
+  if (view_.orthographic) {
+    // Parallel rays from o(ndc) on the eye's plane: plane n through a is at depth n . (a - o) / n . f.
+    const auto depth = [&](const Item& item, const Point& ndc) {
+      const auto& pl = polygons_[item.polygon].plane;
+      const glm::dvec3 n = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
+      const glm::dvec3 o = view_.eye + view_.right * (ndc[0] / view_.scale_x) + view_.up * (ndc[1] / view_.scale_y);
+      return glm::dot(n, pl[0] - o) / glm::dot(n, view_.forward);
+    };
+    for (const Point& v : overlap) {
+      const double dp = depth(p, v), dq = depth(q, v);
+      if (dp < dq - 1e-12 * std::max(std::abs(dp), std::abs(dq))) return false;
+    }
+    return true;
+  }
   const auto inv_w = [&](const Item& item, const Point& ndc) {
     const auto& pl = polygons_[item.polygon].plane;
     const glm::dvec3 n = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
@@ -435,7 +463,7 @@ Frame render_depth_sort(const Scene& scene, const Camera& camera, const SurfaceO
   s.paint_ms = elapsed_ms(start);
 
   start = Clock::now();
-  inverse_depth_to_linear(inv_w, frame.depth);
+  inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
   resolve_colors(scene, camera, frame);
   s.resolve_ms = elapsed_ms(start);
   return frame;

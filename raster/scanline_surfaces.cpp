@@ -181,7 +181,7 @@ Frame render_scanline(const Scene& scene, const Camera& camera, const SurfaceOpt
   s.scan_ms = elapsed_ms(start);
 
   start = Clock::now();
-  inverse_depth_to_linear(inv_w, frame.depth);
+  inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
   resolve_colors(scene, camera, frame);
   s.resolve_ms = elapsed_ms(start);
   return frame;

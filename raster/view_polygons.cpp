@@ -17,7 +17,7 @@ std::vector<ViewPolygon> make_view_polygons(const Scene& scene, const PreparedVi
     ++stats.triangles_in;
     const Triangle& t = scene.triangles[id];
     const std::array<glm::dvec3, 3> p{scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]};
-    const double f = facing(p[0], p[1], p[2], view.eye);
+    const double f = facing(p[0], p[1], p[2], view);
     const CulledFaces culling = prepared.culling[scene.triangle_mesh[id]];
     if (culling != CulledFaces::None && is_culled(culling, f)) {
       ++stats.culled_backface;
@@ -64,6 +64,17 @@ struct CutTest {
 CutTest make_cut_test(const ViewPolygon& polygon, const Cut& cut, const ViewTransform& view) {
   const glm::dvec3 n = glm::cross(polygon.plane[1] - polygon.plane[0], polygon.plane[2] - polygon.plane[0]);
   const glm::dvec3 m = glm::cross(cut.plane[1] - cut.plane[0], cut.plane[2] - cut.plane[0]);
+  if (view.orthographic) {
+    // The ray o + t f (o(x, y) affine, f = forward) meets the triangle's plane at
+    // t = n . (a - o) / (n . f), on the cut's side sign(m . (o - c) + t (m . f)), that is of
+    // g = [(m . (o - c)) (n . f) + (n . (a - o)) (m . f)] (n . f): affine in (x, y).
+    const double nf = glm::dot(n, view.forward), mf = glm::dot(m, view.forward);
+    const glm::dvec3 o0 = view.pixel_ray_origin(0, 0);
+    const glm::dvec3 ox = view.pixel_ray_origin(1, 0) - o0, oy = view.pixel_ray_origin(0, 1) - o0;
+    const auto slope = [&](const glm::dvec3& step) { return (glm::dot(m, step) * nf - glm::dot(n, step) * mf) * nf; };
+    const double g0 = (glm::dot(m, o0 - cut.plane[0]) * nf + glm::dot(n, polygon.plane[0] - o0) * mf) * nf;
+    return {g0, slope(ox), slope(oy), cut.side};
+  }
   const double k = glm::dot(n, polygon.plane[0] - view.eye);
   const double h = glm::dot(m, view.eye - cut.plane[0]);
   // d(x, y) = d0 + x dx + y dy for pixel centres.

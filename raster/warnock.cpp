@@ -189,7 +189,7 @@ Frame render_warnock(const Scene& scene, const Camera& camera, const SurfaceOpti
   s.subdivide_ms = elapsed_ms(start);
 
   start = Clock::now();
-  inverse_depth_to_linear(inv_w, frame.depth);
+  inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
   resolve_colors(scene, camera, frame);
   s.resolve_ms = elapsed_ms(start);
   return frame;

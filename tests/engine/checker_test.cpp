@@ -62,18 +62,19 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughCalibratedCameras) {
     }
 }
 
-TEST(Checker, TheZBufferAndThePainterAgreeWithTheRayCasterThroughOrthographicCameras) {
-  // Parallel rays: the certified reference, the pixel classes, the z-buffer and the BSP painter
-  // (its order from the viewer's direction, its chords' planes parallel to the rays, its
-  // translucent veil's colour against the all-hits reference) all take them.
+TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughOrthographicCameras) {
+  // Parallel rays: the certified reference, the pixel classes, the z-buffer, the BSP painter (its
+  // order from the viewer's direction, its chords' planes parallel to the rays, its translucent
+  // veil's colour against the all-hits reference), depth sort (its plane sides from the viewer's
+  // direction, its projections separated by planes of parallel rays), scanline and Warnock.
   const Renderer renderer(default_scene());
   const Checker checker(renderer);
-  const std::vector<Method> methods{Method::ZBuffer, Method::Bsp};
+  const std::vector<Method> methods{Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock};
   for (const char* name : {"main", "grazing", "inside_sphere", "top"}) {
     const Camera camera = testing::orthographic_variant(default_camera(name, 240, 135));
     const ViewCheck view = checker.check_view(name, camera, methods);
     EXPECT_EQ(view.error_pixels(), 0u) << name;
-    ASSERT_EQ(view.methods.size(), 2u);
+    ASSERT_EQ(view.methods.size(), methods.size());
     for (const MethodCheck& m : view.methods) {
       EXPECT_GT(m.comparison.stats.covered_reference, 1000u) << name;
       if (m.color) {
@@ -91,8 +92,6 @@ TEST(Checker, TheZBufferAndThePainterAgreeWithTheRayCasterThroughOrthographicCam
     if (frame.id[i] != kNoHit && frame.id[i] != 0) frame.id[i] = 0, ++changed;
   ASSERT_GT(changed, 100u);
   EXPECT_GE(checker.compare(camera, frame).stats.all().error, changed * 9 / 10);
-  // The other methods still refuse such a camera, naming themselves.
-  EXPECT_THROW(checker.check_view("main", camera, std::vector<Method>{Method::Warnock}), Error);
 }
 
 TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {

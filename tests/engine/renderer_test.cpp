@@ -271,33 +271,32 @@ TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
   EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
 }
 
-TEST(Renderer, TheRayCasterZBufferAndPainterRenderAnOrthographicCameraTheOthersRefuseIt) {
+TEST(Renderer, EveryMethodRendersAnOrthographicCameraAntiAliasingRefusesIt) {
   const Renderer renderer(default_scene());
   const Camera main = default_camera("main");
   const Camera ortho = orthographic_camera(main.eye, main.target, main.up, 0.05, main.width, main.height, main.near, main.far);
   const RenderResult cast = renderer.render(ortho, Method::RayCast);
-  const RenderResult z = renderer.render(ortho, Method::ZBuffer);
   const auto hits = [](const Frame& f) { return std::count_if(f.id.begin(), f.id.end(), [](std::uint32_t id) { return id != kNoHit; }); };
   EXPECT_GT(hits(cast.frame), 100);
-  // Per pixel the two agree away from edges (tests/raster/zbuffer_orthographic_test.cpp); here, as
-  // a whole: the same pixels covered to within the silhouette's edge pixels.
-  std::size_t same = 0;
-  for (std::size_t i = 0; i < z.frame.pixel_count(); ++i) same += z.frame.id[i] == cast.frame.id[i];
-  EXPECT_GT(same, z.frame.pixel_count() * 97 / 100);
-  const RenderResult painted = renderer.render(ortho, Method::Bsp);
-  same = 0;
-  for (std::size_t i = 0; i < z.frame.pixel_count(); ++i) same += z.frame.id[i] == painted.frame.id[i];
-  EXPECT_GT(same, z.frame.pixel_count() * 97 / 100);
-  for (const Method method : {Method::DepthSort, Method::Scanline, Method::Warnock}) {
-    try {
-      (void)renderer.render(ortho, method);
-      FAIL() << method_name(method);
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
-      EXPECT_NE(std::string(e.what()).find("method " + std::string(method_name(method)) + " cannot take an orthographic camera"),
-                std::string::npos)
-          << e.what();
+  // Per pixel each agrees with the ray caster away from edges (the stress suite's orthographic
+  // test, tests/app/stress/); here, as a whole: the same pixels to within the edge pixels, and
+  // the rasterizing methods exactly the z-buffer's frame (the same snapping, fill rule and ties).
+  const RenderResult z = renderer.render(ortho, Method::ZBuffer);
+  for (const Method method : {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock}) {
+    const RenderResult r = renderer.render(ortho, method);
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < r.frame.pixel_count(); ++i) same += r.frame.id[i] == cast.frame.id[i];
+    EXPECT_GT(same, r.frame.pixel_count() * 97 / 100) << method_name(method);
+    if (method != Method::Bsp) {
+      EXPECT_EQ(r.frame.id, z.frame.id) << method_name(method);
     }
+  }
+  try {
+    (void)renderer.antialias(ortho, AntiAliasing{});
+    FAIL() << "anti-aliasing took an orthographic camera";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("anti-aliasing cannot take an orthographic camera"), std::string::npos) << e.what();
   }
 }
 

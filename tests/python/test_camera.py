@@ -199,7 +199,6 @@ def test_an_orthographic_camera_has_a_pixel_size_a_pose_and_no_k(default_scene):
     assert (frame.id != sightline.NO_HIT).sum() > 100
     zbuffer = renderer.render(ortho, "zbuffer")
     assert (zbuffer.id == frame.id).mean() > 0.97
-    assert renderer.check(ortho, ["zbuffer", "bsp"]).error_pixels == 0
+    assert renderer.check(ortho, ["zbuffer", "bsp", "depthsort", "scanline", "warnock"]).error_pixels == 0
     for method in ("depthsort", "scanline", "warnock"):
-        with pytest.raises(ValueError, match=f"method {method} cannot take an orthographic camera"):
-            renderer.render(ortho, method)
+        assert (renderer.render(ortho, method).id == zbuffer.id).all(), method

@@ -62,18 +62,17 @@ TEST(StressSuite, EveryFamilyPassesThroughCalibratedCameras) {
   }
 }
 
-TEST(StressSuite, EveryFamilyPassesThroughOrthographicCamerasInTheZBufferAndThePainter) {
-  // The same families along the same lines of sight with parallel rays (the z-buffer and the BSP
-  // painter are the methods that take them besides the reference; the run also audits each
-  // family's BSP tree).
+TEST(StressSuite, EveryFamilyPassesThroughOrthographicCamerasInEveryMethod) {
+  // The same families along the same lines of sight with parallel rays, every method against the
+  // reference per pixel (the run also audits each family's BSP tree).
   auto cases = make_stress_cases(13, 96);
   for (StressCase& c : cases)
     for (Camera& camera : c.cameras) camera = testing::orthographic_variant(camera);
-  const auto outcomes = run_stress(std::move(cases), {Method::ZBuffer, Method::Bsp});
+  const auto outcomes = run_stress(std::move(cases), {Method::ZBuffer, Method::Bsp, Method::DepthSort, Method::Scanline, Method::Warnock});
   for (const CaseOutcome& o : outcomes) {
     EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
     if (o.refusal.empty()) {
-      EXPECT_EQ(o.methods.size(), 2u) << o.family << " " << o.severity;
+      EXPECT_EQ(o.methods.size(), 5u) << o.family << " " << o.severity;
     }
     for (const MethodOutcome& m : o.methods) {
       EXPECT_GT(m.stats.covered_reference, 0u) << o.family << " " << o.severity;
