@@ -16,17 +16,17 @@ namespace {
 constexpr double kUlp = std::numeric_limits<double>::epsilon() / 2;
 constexpr double kPi = 3.14159265358979323846;
 
-// Clips fragment corners (clip space) to near <= w <= far and projects them to pixel coordinates;
-// the clipped corners are left in a[0, n).
+// Clips fragment corners (clip space) to near <= depth <= far (w for a pinhole, which equals its
+// depth) and projects them to pixel coordinates; the clipped corners are left in a[0, n).
 std::size_t clip_and_project(std::vector<ClipPoint>& a, std::vector<ClipPoint>& b,
                              const ViewTransform& view, std::vector<glm::dvec2>& out) {
   const auto lerp = [](const ClipPoint& u, const ClipPoint& v, double t) {
     return ClipPoint{u.x + t * (v.x - u.x), u.y + t * (v.y - u.y), u.w + t * (v.w - u.w), u.depth + t * (v.depth - u.depth)};
   };
   b.resize(a.size() + 1);
-  std::size_t n = clip_to_half_space(a.data(), a.size(), b.data(), [&](const ClipPoint& p) { return p.w - view.near; }, lerp);
+  std::size_t n = clip_to_half_space(a.data(), a.size(), b.data(), [&](const ClipPoint& p) { return p.depth - view.near; }, lerp);
   a.resize(n + 1);
-  n = clip_to_half_space(b.data(), n, a.data(), [&](const ClipPoint& p) { return view.far - p.w; }, lerp);
+  n = clip_to_half_space(b.data(), n, a.data(), [&](const ClipPoint& p) { return view.far - p.depth; }, lerp);
   out.clear();
   for (std::size_t i = 0; i < n; ++i)  // the z-buffer's mapping: pixel centres at i + 0.5
     out.push_back({(a[i].x / a[i].w + 1.0) * 0.5 * view.width, (1.0 - a[i].y / a[i].w) * 0.5 * view.height});
@@ -39,8 +39,14 @@ std::size_t clip_and_project(std::vector<ClipPoint>& a, std::vector<ClipPoint>& 
 // largest value over the clipped corners (both factors are extreme at corners: ndc and 1 / w
 // are affine on the screen polygon); plus 32 ulps of the largest coordinate for the double
 // clipping, division and pixel-local translation (a first-order count, with margin).
+// An orthographic projection's derivative is constant: scale / 2 pixels per NDC unit on each axis.
 double edge_error(const ViewTransform& view, const ClipPoint* clipped, const glm::dvec2* screen, std::size_t n, double radius) {
   double ndc_x = 0.0, ndc_y = 0.0, inv_w = 0.0, largest = 0.0;
+  if (view.orthographic) {
+    for (std::size_t i = 0; i < n; ++i) largest = std::max({largest, std::abs(screen[i].x), std::abs(screen[i].y)});
+    const double gain = 0.5 * (view.width * view.scale_x + view.height * view.scale_y);
+    return std::sqrt(3.0) * radius * gain + 32.0 * kUlp * (largest + view.width + view.height);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     ndc_x = std::max(ndc_x, std::abs(clipped[i].x / clipped[i].w));
     ndc_y = std::max(ndc_y, std::abs(clipped[i].y / clipped[i].w));
@@ -63,12 +69,12 @@ ScreenFragments project_fragments(const Scene& scene, const Tree& tree, const Ca
   std::vector<ClipPoint> a, b;
   std::vector<glm::dvec2> screen;
   const double eye_extent = std::max({std::abs(camera.eye.x), std::abs(camera.eye.y), std::abs(camera.eye.z)});
-  for (const std::uint32_t f : fragment_order(tree, camera.eye, VisitOrder::FrontToBack, &frustum, s.traversal)) {
+  for (const std::uint32_t f : fragment_order(tree, view_point(camera), VisitOrder::FrontToBack, &frustum, s.traversal)) {
     if (f == kNone) continue;
     ++s.fragments;
     const Fragment& fragment = tree.fragments[f];
     const Triangle& tri = scene.triangles[fragment.triangle];
-    const double facing = raster::facing(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], camera.eye);
+    const double facing = raster::facing(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view);
     if (raster::is_culled(culling[scene.triangle_mesh[fragment.triangle]], facing)) {
       ++s.fragments_culled;
       continue;

@@ -23,7 +23,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 bool project_triangle(const Scene& scene, const ViewTransform& view, std::uint32_t id, glm::dvec2 (&p)[3]) {
   for (int k = 0; k < 3; ++k) {
     const ClipPoint c = view.to_clip(scene.vertices[scene.triangles[id][k]]);
-    if (!(c.w >= view.near)) return false;
+    if (!(c.depth >= view.near)) return false;
     p[k] = {(c.x / c.w + 1.0) * 0.5 * view.width, (1.0 - c.y / c.w) * 0.5 * view.height};
   }
   return true;
@@ -155,9 +155,9 @@ class PixelJudge {
       const glm::dvec3& v = in_.scene.vertices[t[k]];
       extent = std::max(extent, glm::length(v) + eye);
       const ClipPoint c = view_.to_clip(v);
-      lo = std::min(lo, c.w);
-      hi = std::max(hi, c.w);
-      projectable = projectable && c.w > 0.5 * view_.near;
+      lo = std::min(lo, c.depth);
+      hi = std::max(hi, c.depth);
+      projectable = projectable && (view_.orthographic || c.w > 0.5 * view_.near);
       if (projectable) p[k] = {(c.x / c.w + 1.0) * 0.5 * view_.width, (1.0 - c.y / c.w) * 0.5 * view_.height};
     }
     double slack = depth_.transform_gain(depth) * 0x1p-23 * extent;
@@ -230,7 +230,11 @@ class PixelJudge {
     for (int k = -1; k < 8; ++k) {
       const double a = k * std::numbers::pi / 4.0, dx = k < 0 ? 0.0 : radius * std::cos(a), dy = k < 0 ? 0.0 : radius * std::sin(a);
       const double ndc_x = 2.0 * (x + 0.5 + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5 + dy) / view_.height;
-      for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y), view_.near, view_.far)) candidates.push_back(hit.id);
+      const std::vector<raycast::LayerHit> hits =
+          view_.orthographic ? all_hits_->hits(view_, view_.eye + view_.right * (ndc_x / view_.scale_x) + view_.up * (ndc_y / view_.scale_y),
+                                               view_.forward, view_.near, view_.far)
+                             : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y), view_.near, view_.far);
+      for (const raycast::LayerHit& hit : hits) candidates.push_back(hit.id);
     }
     const Frame& ref = in_.reference;
     for (int dy = -1; dy <= 1; ++dy)

@@ -27,7 +27,7 @@ StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform&
 }
 
 double StoredDepth::transform_gain(double depth) const {
-  if (convention_.depth_kind != DepthKind::Window) return 1.0;
+  if (convention_.depth_kind != DepthKind::Window || view_.orthographic) return 1.0;
   const double n = *convention_.near, f = *convention_.far;
   return std::max(1.0, depth * (f - n) / (n * f));
 }
@@ -62,9 +62,13 @@ DepthReading StoredDepth::read_any(double stored, int x, int y) const {
       if (reversed ? stored == 0.0 : stored == 1.0) return {};
       const double n = *c.near, f = *c.far;
       const double quantum = c.depth_bits > 0 ? std::ldexp(1.0, -c.depth_bits) : 0.0;
-      const double depth = reversed ? n * f / (n + stored * (f - n)) : n * f / (f - stored * (f - n));
       const double window_error = reversed ? quantum + 0x1p-21 * stored
                                            : (quantum > 0.0 ? quantum : 0x1p-23 * std::max(stored, 0x1p-10)) + 0x1p-22;
+      if (view_.orthographic) {
+        const double depth = reversed ? f - stored * (f - n) : n + stored * (f - n);
+        return {true, depth, (f - n) * window_error + kRendererRelative * depth};
+      }
+      const double depth = reversed ? n * f / (n + stored * (f - n)) : n * f / (f - stored * (f - n));
       const double slope = depth * depth * (f - n) / (n * f);
       return {true, depth, slope * window_error + kRendererRelative * depth};
     }

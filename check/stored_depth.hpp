@@ -7,6 +7,8 @@
 //   window:      z^2 (f - n) / (n f) (2^-bits or 2^-23 max(w, 2^-10), + 2^-22) + 2^-20 z
 //   reversed:    z^2 (f - n) / (n f) (2^-bits + 2^-21 w_r) + 2^-20 z
 // (window = f (z - n) / (z (f - n)), so dz/dw = z^2 (f - n) / (n f); reversed = 1 - window.)
+// An orthographic view's window depth is affine, (z - n) / (f - n) as glOrtho's, so dz/dw = f - n
+// takes the place of z^2 (f - n) / (n f) in both.
 #pragma once
 
 #include <limits>
@@ -42,8 +44,8 @@ class StoredDepth {
   }
 
   // How much an error in a renderer's clip-space z (relative to w) grows on its way to this kind's
-  // depth at linear depth `depth`: z (f - n) / (n f) for window depth, whose stored value is
-  // f (z - n) / (z (f - n)); 1 for the others.
+  // depth at linear depth `depth`: z (f - n) / (n f) for a pinhole's window depth, whose stored
+  // value is f (z - n) / (z (f - n)); 1 for the others (an orthographic window depth is affine).
   double transform_gain(double depth) const;
 
  private:

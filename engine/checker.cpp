@@ -62,7 +62,7 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
 FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame, const FrameConvention& convention,
                                 const std::string& subject, std::size_t max_listed, Frame* reference_out) const {
   validate_camera(camera, "camera");
-  engine::refuse_ray_caster_cameras(camera, "the check of an outside frame");
+  engine::refuse_distortion(camera, "the check of an outside frame");
   if (convention.subpixel_bits < 1 || convention.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("subpixel bits must be in 1..{}, got {}", kMaxSubpixelBits, convention.subpixel_bits));

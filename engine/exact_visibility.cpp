@@ -30,7 +30,10 @@ FaceVisibility exact_visible_faces(const Renderer& renderer, std::span<const Cam
   engine::validate_render_options(options.render);
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     validate_camera(cameras[i], fmt::format("cameras[{}]", i));
-    engine::refuse_ray_caster_cameras(cameras[i], "exact face visibility");
+    engine::refuse_distortion(cameras[i], "exact face visibility");
+    if (options.solid_angle && cameras[i].orthographic)
+      throw Error(ErrorKind::InvalidArgument, fmt::format("cameras[{}]", i),
+                  "an orthographic camera's parallel rays span no solid angle: ask for areas only (solid_angle off)");
   }
   const Scene& scene = renderer.scene();
   const std::size_t triangles = scene.triangles.size();

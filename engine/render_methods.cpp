@@ -92,25 +92,12 @@ void validate_render_options(const RenderOptions& o) {
                 fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
 }
 
-void refuse_orthographic(const Camera& camera, const std::string& what) {
-  if (camera.orthographic)
-    throw Error(ErrorKind::InvalidArgument, "camera",
-                fmt::format("{} cannot take an orthographic camera: only the render methods (raycast, zbuffer, "
-                            "bsp, depthsort, scanline, warnock) and the check of their frames take parallel rays so far",
-                            what));
-}
-
 void refuse_distortion(const Camera& camera, const std::string& what) {
   if (!camera.distortion) return;
   throw Error(ErrorKind::InvalidArgument, "camera",
               fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
                           "raycast) samples each pixel's undistorted ray so far",
                           what, distortion_model_name(camera.distortion->model)));
-}
-
-void refuse_ray_caster_cameras(const Camera& camera, const std::string& what) {
-  refuse_orthographic(camera, what);
-  refuse_distortion(camera, what);
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
@@ -161,7 +148,7 @@ void render_method(const RendererState& impl, const Camera& camera, Method metho
 
 AntialiasResult render_antialiased(const RendererState& impl, const Camera& camera, const AntiAliasing& aa,
                                    const RenderOptions& o) {
-  refuse_ray_caster_cameras(camera, "anti-aliasing");
+  refuse_distortion(camera, "anti-aliasing");
   validate_filter(aa.filter);
   if (!aa.exact) validate_sampling(aa.sampling, "AntiAliasing::sampling");
   const auto start = StageClock::now();

@@ -64,12 +64,8 @@ struct RendererState {
 };
 
 // Throws Error(InvalidArgument, "camera", ...) naming `what` (a method, anti-aliasing, the check)
-// when the camera has a lens distortion (which only the ray caster renders) or is orthographic
-// (the ray caster, the z-buffer and the BSP painter).
-void refuse_ray_caster_cameras(const Camera& camera, const std::string& what);
-// Each half of it: a lens distortion, an orthographic camera.
+// when the camera has a lens distortion, which only the ray caster renders.
 void refuse_distortion(const Camera& camera, const std::string& what);
-void refuse_orthographic(const Camera& camera, const std::string& what);
 
 // The renderers behind Renderer::render and Renderer::antialias (engine/render_methods.cpp).
 // Renders into `result`, whose frame buffers are reused where the method allows (the z-buffer).

@@ -21,12 +21,14 @@ using Clock = StageClock;
 
 // The scene sheared so that the image moves by -shift pixels: what lay at pixel position
 // c + shift is drawn at c. x_c / w shifts by -2 shift.x / W, y_c / w by +2 shift.y / H; linear
-// depth is unchanged (the shear is along right and up).
+// depth is unchanged (the shear is along right and up). An orthographic image (w = 1) moves with
+// a translation.
 void shear_vertices(const Scene& scene, const ViewTransform& view, glm::dvec2 shift, Scene& out) {
   const double a = -2.0 * shift.x / (view.width * view.scale_x), b = 2.0 * shift.y / (view.height * view.scale_y);
   const glm::dvec3 direction = a * view.right + b * view.up;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.vertices.size(), 1 << 14), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) out.vertices[i] = scene.vertices[i] + view.depth_of(scene.vertices[i]) * direction;
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      out.vertices[i] = scene.vertices[i] + (view.orthographic ? 1.0 : view.depth_of(scene.vertices[i])) * direction;
   });
 }
 

@@ -16,10 +16,16 @@ using Clock = StageClock;
 
 constexpr int kBandRows = 16;
 
-// The ray direction through image position (sx, sy), forward component 1 (t = linear depth).
-glm::dvec3 ray_direction(const ViewTransform& view, double sx, double sy) {
+struct SampleRay {
+  glm::dvec3 origin, direction;
+};
+
+// The ray through image position (sx, sy), forward component 1 (t = linear depth): from the eye,
+// or for an orthographic view from that position on the eye's plane, along forward.
+SampleRay sample_ray(const ViewTransform& view, double sx, double sy) {
   const double u = 2.0 * sx / view.width - 1.0, v = 1.0 - 2.0 * sy / view.height;
-  return view.ndc_ray_direction(u, v);
+  if (view.orthographic) return {view.eye + view.right * (u / view.scale_x) + view.up * (v / view.scale_y), view.forward};
+  return {view.eye, view.ndc_ray_direction(u, v)};
 }
 
 }  // namespace
@@ -62,7 +68,8 @@ LinearImage render_supersampled_raycast(const Scene& scene, const RayCaster& cas
       for (int x = 0; x < width; ++x)
         for (int k = 0; k < n; ++k) {
           const glm::dvec2 o = sample_offset(spec, x, y, k);
-          const auto hit = caster.intersect(camera.eye, ray_direction(view, x + o.x, y + o.y), camera.near, camera.far);
+          const SampleRay ray = sample_ray(view, x + o.x, y + o.y);
+          const auto hit = caster.intersect(ray.origin, ray.direction, camera.near, camera.far);
           const std::size_t i = static_cast<std::size_t>(y - r0) * row_samples + static_cast<std::size_t>(x) * static_cast<std::size_t>(n) +
                                 static_cast<std::size_t>(k);
           sample_color[i] = hit ? shades[hit->id] : background;

@@ -72,8 +72,8 @@ SL_API const char* distortion_model_name(Distortion::Model model);
 // the eye's line of sight and each pixel is `pixel_size` scene units wide and high. Pixel (x, y)'s
 // ray starts at eye + right ((x + 0.5) - width / 2) pixel_size - up ((y + 0.5) - height / 2)
 // pixel_size; depth is its distance along the view direction, clipped to [near, far] as for the
-// pinhole. Every render method renders it and the check of their frames takes it; anti-aliasing,
-// exact visibility and the check of an outside frame refuse it, naming themselves.
+// pinhole. Every method, anti-aliasing, exact visibility (areas, not solid angles) and the check
+// of any frame take it.
 struct Orthographic {
   double pixel_size = 0.0;
   bool operator==(const Orthographic&) const = default;

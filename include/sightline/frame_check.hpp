@@ -37,8 +37,9 @@ namespace sightline {
 enum class DepthKind : std::uint8_t {
   Z,         // linear view depth along the optical axis, in scene units (times depth_scale)
   Distance,  // distance from the eye along the pixel-centre ray (Open3D's t_hit for unit rays)
-  Window,    // OpenGL's depth buffer: 0 at near, 1 at far, perspective (needs near and far)
-  Reversed,  // reversed-Z: 1 at near, 0 at far, perspective (needs near and far)
+  Window,    // OpenGL's depth buffer: 0 at near, 1 at far, perspective (glOrtho's affine one for an
+             // orthographic camera; needs near and far)
+  Reversed,  // reversed-Z: 1 - Window (needs near and far)
 };
 
 // "z", "distance", "window", "reversed".

@@ -57,7 +57,7 @@ struct FaceVisibilityOptions {
   Method method = Method::ZBuffer;  // the sampled mode's renderer
   RenderOptions render;             // threads, culling and the memory budget
   bool per_view = false;            // keep each view's set (and, exact, its areas)
-  bool solid_angle = false;         // exact: each part's solid angle too (about two atan2 per pixel part)
+  bool solid_angle = false;         // exact: each part's solid angle too (about two atan2 per pixel part); not with an orthographic camera
 };
 
 // Renders every camera with `method` (ids and depth only) and counts, per triangle, the views that

@@ -18,6 +18,7 @@
 #include "mesh/generated_scenes.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "tests/bsp/screen_scene.hpp"
+#include "tests/support/calibrated_camera.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/shared_meshes.hpp"
 #include "tests/support/test_paths.hpp"
@@ -278,6 +279,7 @@ std::map<std::uint32_t, double> sampled_areas(const Scene& scene, const Camera& 
   Camera big = camera;
   big.width *= k;
   big.height *= k;
+  if (big.orthographic) big.orthographic->pixel_size /= k;
   raster::ZBufferOptions options;
   options.cull = cull;
   const Frame frame = raster::render_zbuffer(scene, big, options);
@@ -287,11 +289,12 @@ std::map<std::uint32_t, double> sampled_areas(const Scene& scene, const Camera& 
   return area;
 }
 
-TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
+// `lens` turns each look-at camera into the camera tested (itself, or an orthographic one).
+void expect_agreement_with_the_sampler(Camera (*lens)(const Camera&)) {
   // On a closed sphere with back faces culled, a front face's visible region is its projection,
   // so the sampler's error is at most the cells its edges cross: perimeter x spacing x sqrt(2).
   const Scene sphere = make_sphere_scene(3000);
-  const Camera camera = generated_scene_camera(64, 48);
+  const Camera camera = lens(generated_scene_camera(64, 48));
   constexpr int k = 16;
   const VisibleAreas v = visible(sphere, camera, CullMode::Auto);
   const std::map<std::uint32_t, double> exact = by_id(v), sampled = sampled_areas(sphere, camera, CullMode::Auto, k);
@@ -309,7 +312,7 @@ TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
   // Soups with occlusion: every sampled triangle is in the exact set and the totals agree.
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Scene scene = testing::random_soup(seed, 60);
-    const Camera soup_camera = testing::random_camera(seed, 40, 30);
+    const Camera soup_camera = lens(testing::random_camera(seed, 40, 30));
     const VisibleAreas e = visible(scene, soup_camera);
     const std::map<std::uint32_t, double> ex = by_id(e), sa = sampled_areas(scene, soup_camera, CullMode::Off, k);
     double sampled_total = 0.0;
@@ -319,6 +322,16 @@ TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
     }
     EXPECT_NEAR(e.covered_px2, sampled_total, 0.02 * soup_camera.width * soup_camera.height) << "seed " << seed;
   }
+}
+
+TEST(VisibleArea, AgreesWithTheZBufferAtSixteenBySixteenSamplesPerPixel) {
+  expect_agreement_with_the_sampler([](const Camera& c) { return c; });
+}
+
+TEST(VisibleArea, AgreesWithTheZBufferThroughOrthographicCameras) {
+  // Parallel rays: the tree ordered from the viewer's direction, fragments clipped on depth and
+  // projected without a divide, the same sampler with pixels k times smaller.
+  expect_agreement_with_the_sampler([](const Camera& c) { return testing::orthographic_variant(c); });
 }
 
 // Real meshes from several views (the manifest's and three around the bounds), back faces culled:

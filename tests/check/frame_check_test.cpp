@@ -4,12 +4,14 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
 #include <glm/geometric.hpp>
 
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
+#include "tests/support/calibrated_camera.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace sightline {
@@ -95,6 +97,59 @@ TEST(FrameCheck, EveryDepthKindOfTheSameFrameAgrees) {
   // Read in the wrong kind they are wrong nearly everywhere the frame hits.
   EXPECT_GT(f.checker.check_frame(f.camera, w, {}).wrong_pixels(), covered_pixels(f.frame) * 9 / 10);
   EXPECT_GT(f.checker.check_frame(f.camera, t, {}).count(PixelClass::Depth), covered_pixels(f.frame) / 4);
+}
+
+TEST(FrameCheck, AnOrthographicFrameInEveryDepthKindAgreesAndItsCorruptionsAreCaught) {
+  // Parallel rays: glOrtho's window depth is affine in the depth, distance along a ray is depth.
+  Fixture& f = fixture();
+  const Camera ortho = testing::orthographic_variant(f.camera);
+  const Frame frame = f.renderer.render(ortho, Method::ZBuffer).frame;
+  ASSERT_GT(covered_pixels(frame), frame.pixel_count() / 10);
+  const double n = 0.05, fa = 200.0;
+  const FrameConvention window{.depth_kind = DepthKind::Window, .near = n, .far = fa};
+  const FrameConvention window24{.depth_kind = DepthKind::Window, .near = n, .far = fa, .depth_bits = 24};
+  const FrameConvention reversed{.depth_kind = DepthKind::Reversed, .near = n, .far = fa};
+  const FrameConvention distance{.depth_kind = DepthKind::Distance};
+  ExternalFrame z{frame.width, frame.height, std::vector<double>(frame.depth.begin(), frame.depth.end()), frame.id};
+  ExternalFrame w = z, w24 = z, r = z;
+  for (std::size_t i = 0; i < z.depth.size(); ++i) {
+    const double d = z.depth[i];
+    const bool hit = std::isfinite(d);
+    const double window_value = (d - n) / (fa - n);
+    w.depth[i] = hit ? double(float(window_value)) : 1.0;
+    w24.depth[i] = hit ? std::round(window_value * 16777215.0) / 16777215.0 : 1.0;
+    r.depth[i] = hit ? double(float(1.0 - window_value)) : 0.0;
+  }
+  ExternalFrame ids_only = z, depth_only = z;
+  ids_only.depth.clear();
+  depth_only.id.clear();
+  for (const auto& [name, e, convention] :
+       {std::tuple{"z", &z, FrameConvention{}}, std::tuple{"ids", &ids_only, FrameConvention{}},
+        std::tuple{"depth", &depth_only, FrameConvention{}}, std::tuple{"distance", &z, distance},
+        std::tuple{"window", &w, window}, std::tuple{"window24", &w24, window24}, std::tuple{"reversed", &r, reversed}}) {
+    const FrameCheck c = f.checker.check_frame(ortho, *e, convention);
+    EXPECT_EQ(c.wrong_pixels(), 0u) << name;
+    EXPECT_GT(c.count(PixelClass::Agree), frame.pixel_count() * 9 / 10) << name;
+  }
+  EXPECT_GT(f.checker.check_frame(ortho, w, {}).wrong_pixels(), covered_pixels(frame) * 9 / 10);  // window read as z
+  // A 1% depth offset on a block, with and without ids: exactly the block.
+  int bx = -1, by = -1;
+  for (int y = frame.height / 3; y + 10 < frame.height && bx < 0; ++y)
+    for (int x = frame.width / 3; x + 10 < frame.width && bx < 0; ++x) {
+      bool all = true;
+      for (int dy = 0; dy < 10 && all; ++dy)
+        for (int dx = 0; dx < 10 && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
+      if (all) bx = x, by = y;
+    }
+  ASSERT_GE(bx, 0);
+  for (ExternalFrame* e : {&z, &depth_only}) {
+    ExternalFrame off = *e;
+    for (int y = by; y < by + 10; ++y)
+      for (int x = bx; x < bx + 10; ++x) off.depth[frame.index(x, y)] *= 1.01;
+    const FrameCheck c = f.checker.check_frame(ortho, off, {});
+    EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty();
+    EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty();
+  }
 }
 
 TEST(FrameCheck, IdsSwappedToATriangleFarAwayAreEachAnError) {

@@ -59,6 +59,32 @@ TEST(StoredDepth, EveryKindReadsBackTheDepthItWasWrittenFromWithinItsPrecision) 
   EXPECT_GT(std::abs(off.depth - z), off.tolerance);
 }
 
+TEST(StoredDepth, AnOrthographicWindowDepthIsAffineInTheDepth) {
+  Camera c;
+  c.eye = {0, 0, 0};
+  c.target = {0, 0, -1};
+  c.orthographic = Orthographic{0.01};
+  c.width = 64;
+  c.height = 48;
+  const ViewTransform view = make_view_transform(c);
+  const double n = 0.1, f = 100.0;
+  for (const double z : {0.1, 0.37, 1.0, 7.5, 42.0, 99.0}) {
+    const double w = (z - n) / (f - n);  // glOrtho's
+    for (const auto& [convention, stored] : {std::pair{window(DepthKind::Window, n, f), double(float(w))},
+                                             std::pair{window(DepthKind::Window, n, f, 24), std::round(w * 16777215.0) / 16777215.0},
+                                             std::pair{window(DepthKind::Reversed, n, f), double(float(1.0 - w))}}) {
+      const DepthReading r = StoredDepth(convention, view, "frame").read(stored, 10, 7);
+      ASSERT_TRUE(r.hit);
+      EXPECT_LE(std::abs(r.depth - z), r.tolerance) << depth_kind_name(convention.depth_kind) << " z=" << z;
+      // A few quanta of the whole range, at every depth (a pinhole's grows with z^2).
+      EXPECT_LT(r.tolerance, 1e-5 * (f - n) + 1e-5 * z) << depth_kind_name(convention.depth_kind) << " z=" << z;
+    }
+  }
+  // A pinhole's formula would put the value 0.5 at 2 n f / (f + n), not at the middle of the range.
+  const DepthReading middle = StoredDepth(window(DepthKind::Window, n, f, 24), view, "frame").read(0.5, 0, 0);
+  EXPECT_NEAR(middle.depth, 0.5 * (n + f), middle.tolerance);
+}
+
 TEST(StoredDepth, DistanceIsAlongThePixelRayAndZAlongTheAxis) {
   const ViewTransform view = view_of(64, 48);
   FrameConvention distance;

@@ -14,6 +14,7 @@
 #include "core/view_transform.hpp"
 #include "mesh/scene_builder.hpp"
 #include "tests/engine/test_scenes.hpp"
+#include "tests/support/calibrated_camera.hpp"
 
 namespace sightline {
 namespace {
@@ -35,9 +36,8 @@ std::vector<Camera> default_views() {
   return cameras;
 }
 
-TEST(ExactVisibility, EveryTriangleAPixelCentreSeesIsInTheExactSetWithItsArea) {
+void expect_a_superset_of_the_sampled_faces(const std::vector<Camera>& cameras) {
   const Renderer renderer(default_scene());
-  const std::vector<Camera> cameras = default_views();
   const FaceVisibility e = visible_faces(renderer, cameras, exact());
   const FaceVisibility s = visible_faces(renderer, cameras, Method::ZBuffer, {}, true);
   ASSERT_EQ(e.per_view.size(), cameras.size());
@@ -69,6 +69,16 @@ TEST(ExactVisibility, EveryTriangleAPixelCentreSeesIsInTheExactSetWithItsArea) {
     EXPECT_EQ(e.area_max[t], largest) << t;
     EXPECT_EQ(e.area_max_view[t], at) << t;
   }
+}
+
+TEST(ExactVisibility, EveryTriangleAPixelCentreSeesIsInTheExactSetWithItsArea) {
+  expect_a_superset_of_the_sampled_faces(default_views());
+}
+
+TEST(ExactVisibility, TheSameThroughOrthographicCameras) {
+  std::vector<Camera> cameras = default_views();
+  for (Camera& c : cameras) c = testing::orthographic_variant(c);
+  expect_a_superset_of_the_sampled_faces(cameras);
 }
 
 TEST(ExactVisibility, AWallFillingTheViewHasTheWholeImageAndSubPixelTrianglesBeforeItAreAllFound) {
@@ -132,6 +142,12 @@ TEST(ExactVisibility, BadCamerasAreRefusedAndProgressCancels) {
   distorted.distortion = Distortion{.k1 = 0.1};
   const std::vector<Camera> with_lens{cameras[0], distorted};
   EXPECT_THROW(visible_faces(renderer, with_lens, exact()), Error);
+  // Parallel rays span no solid angle: areas only.
+  const std::vector<Camera> parallel{testing::orthographic_variant(cameras[0])};
+  FaceVisibilityOptions solid = exact();
+  solid.solid_angle = true;
+  EXPECT_THROW(visible_faces(renderer, parallel, solid), Error);
+  EXPECT_NO_THROW(visible_faces(renderer, parallel, exact()));
   Camera broken = cameras[0];
   broken.width = 0;
   const std::vector<Camera> with_broken{broken};

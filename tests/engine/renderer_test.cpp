@@ -271,7 +271,7 @@ TEST(Renderer, PrepareWithATypicalViewLeavesLaterFramesUnchanged) {
   EXPECT_THROW(renderer.prepare(Method::ZBuffer, impossible), Error);
 }
 
-TEST(Renderer, EveryMethodRendersAnOrthographicCameraAntiAliasingRefusesIt) {
+TEST(Renderer, EveryMethodAndAntiAliasingRenderAnOrthographicCamera) {
   const Renderer renderer(default_scene());
   const Camera main = default_camera("main");
   const Camera ortho = orthographic_camera(main.eye, main.target, main.up, 0.05, main.width, main.height, main.near, main.far);
@@ -291,13 +291,14 @@ TEST(Renderer, EveryMethodRendersAnOrthographicCameraAntiAliasingRefusesIt) {
       EXPECT_EQ(r.frame.id, z.frame.id) << method_name(method);
     }
   }
-  try {
-    (void)renderer.antialias(ortho, AntiAliasing{});
-    FAIL() << "anti-aliasing took an orthographic camera";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
-    EXPECT_NE(std::string(e.what()).find("anti-aliasing cannot take an orthographic camera"), std::string::npos) << e.what();
-  }
+  // Anti-aliasing too: one centre sample through the z-buffer is the aliased frame's colour.
+  const AntialiasResult aa = renderer.antialias(ortho, AntiAliasing{});  // the centre, a box filter
+  ASSERT_EQ(aa.image.color.size(), z.frame.pixel_count());
+  const RenderResult shaded = renderer.render(ortho, Method::ZBuffer, RenderOptions{});
+  std::size_t equal = 0;
+  for (std::size_t i = 0; i < z.frame.pixel_count(); ++i)
+    equal += glm::all(glm::lessThan(glm::abs(glm::vec3(aa.image.color[i]) - shaded.frame.color[i]), glm::vec3(1e-6f)));
+  EXPECT_EQ(equal, z.frame.pixel_count());
 }
 
 TEST(Renderer, SceneCamerasComeComplete) {

@@ -11,6 +11,7 @@
 #include "raster/render_zbuffer.hpp"
 #include "raster/supersample.hpp"
 #include "raycast/supersample_raycast.hpp"
+#include "tests/support/calibrated_camera.hpp"
 #include "tests/support/random_scenes.hpp"
 
 namespace sightline::raster {
@@ -83,9 +84,8 @@ double rmse(const LinearImage& a, const std::vector<glm::dvec3>& b) {
   return std::sqrt(sum / (3.0 * static_cast<double>(b.size())));
 }
 
-TEST(Supersample, EveryMethodConvergesToTheExactCoverage) {
+void expect_convergence_to_the_exact_coverage(const Camera& camera) {
   const Scene scene = testing::random_soup(11, 40);
-  const Camera camera = testing::random_camera(11, 64, 48);
   bsp::Tree tree = bsp::build_tree(scene, {});
   const raycast::RayCaster caster(scene);
   for (const FilterKind kind : {FilterKind::Box, FilterKind::Tent, FilterKind::Gaussian}) {
@@ -112,6 +112,14 @@ TEST(Supersample, EveryMethodConvergesToTheExactCoverage) {
       EXPECT_LT(errors[2], (random ? 0.1 : 0.05) * errors[0]) << pattern << " " << filter_name(kind);
     }
   }
+}
+
+TEST(Supersample, EveryMethodConvergesToTheExactCoverage) { expect_convergence_to_the_exact_coverage(testing::random_camera(11, 64, 48)); }
+
+TEST(Supersample, EveryMethodConvergesToTheExactCoverageThroughAnOrthographicCamera) {
+  // Parallel rays: the z-buffer's samples by translating the scene, the ray caster's from each
+  // sample's own origin, the exact coverage from the tree ordered by the viewer's direction.
+  expect_convergence_to_the_exact_coverage(testing::orthographic_variant(testing::random_camera(11, 64, 48)));
 }
 
 }  // namespace
