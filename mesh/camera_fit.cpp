@@ -60,6 +60,10 @@ Camera resolve_camera(const CameraSpec& spec, const Bounds& bounds, const std::s
     camera.pinhole = k;
     camera.pinhole = pinhole_of(camera, stated);
   }
+  if (camera.orthographic && camera.height != given_height && camera.height >= 1 && given_height >= 1)
+    // The same view with pixels of another size, as a look-at camera keeps its vertical field of
+    // view: the image's height in scene units is kept (pixels stay square).
+    camera.orthographic->pixel_size *= double(given_height) / camera.height;
   if (!spec.has_clip) {
     if (bounds.empty())
       throw Error(ErrorKind::InvalidArgument, subject, "camera has no near/far and the scene is empty");

@@ -21,7 +21,8 @@ Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_de
 void fit_clip_planes(Camera& camera, const Bounds& bounds);
 
 // Completes a spec: size from the override or the spec or the default 1024x768 (a calibrated K
-// given for another size is scaled to the new one: the same view, other pixels), clip planes from
+// given for another size is scaled to the new one: the same view, other pixels; an orthographic
+// pixel size too, keeping the image's height in scene units), clip planes from
 // the spec or fitted to the bounds; then validates. Throws Error(FileFormat, subject, ...) for a
 // fault of the spec (it was read from a file), InvalidArgument for a bad width/height override or
 // empty bounds when the spec has no clip planes.

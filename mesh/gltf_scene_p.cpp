@@ -65,6 +65,9 @@ class SceneBuilder {
   glm::dmat4 local_matrix(int node_index) const;
   void place_mesh(int node_index, const glm::dmat4& world);
   void place_camera(int node_index, const glm::dmat4& world);
+  void place_orthographic(const tinygltf::OrthographicCamera& camera, const std::string& where, const std::string& name,
+                          CameraSpec& spec);
+  void add_camera(const std::string& where, const std::string& name, const CameraSpec& spec);  // validated
   const PrimitiveTriangles& primitive(int mesh_index, int primitive_index);
   std::shared_ptr<const MeshData> reversed(int mesh_index, int primitive_index);
   void apply_material(int mesh_index, int primitive_index, GltfMesh& out);
@@ -296,15 +299,16 @@ void SceneBuilder::place_mesh(int n, const glm::dmat4& world) {
   }
 }
 
-// glTF 2.0 §3.10: the camera looks down its node's -Z with +Y up; yfov is vertical, in radians.
+// glTF 2.0 §3.10: the camera looks down its node's -Z with +Y up; yfov is vertical, in radians;
+// an orthographic camera's xmag and ymag are half the view's width and height in scene units.
 void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
   const int c = model_.nodes[static_cast<std::size_t>(n)].camera;
   if (static_cast<std::size_t>(c) >= model_.cameras.size())
     fail(fmt::format("nodes[{}].camera: camera {} does not exist (the file has {})", n, c, model_.cameras.size()));
   const tinygltf::Camera& camera = model_.cameras[static_cast<std::size_t>(c)];
   const std::string where = fmt::format("cameras[{}]", c);
-  if (camera.type != "perspective") {
-    notes_.add(fmt::format("{}: {} camera skipped (only perspective cameras are read)", where, camera.type));
+  if (camera.type != "perspective" && camera.type != "orthographic") {
+    notes_.add(fmt::format("{}: {} camera skipped (only perspective and orthographic cameras are read)", where, camera.type));
     return;
   }
   // Name: the camera's, or camera#i; a second placement of one camera gets its node added.
@@ -328,6 +332,10 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
   // The target's distance only sets a direction; scale it with the eye so it stays resolvable.
   spec.camera.target = eye + std::max(1.0, glm::length(eye)) * glm::normalize(forward);
   spec.camera.up = glm::normalize(up);
+  if (camera.type == "orthographic") {
+    place_orthographic(camera.orthographic, where, name, spec);
+    return;
+  }
   if (!(p.yfov > 0.0 && p.yfov < std::numbers::pi))
     fail(fmt::format("{}.perspective.yfov: {} is not in (0, pi)", where, p.yfov));
   spec.camera.fov_y_deg = p.yfov * 180.0 / std::numbers::pi;
@@ -348,6 +356,32 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
     spec.camera.height = static_cast<int>(std::clamp(std::round(kGltfCameraWidth / p.aspectRatio), 1.0, 1e9));
     spec.has_size = true;
   }
+  add_camera(where, name, spec);
+}
+
+void SceneBuilder::place_orthographic(const tinygltf::OrthographicCamera& o, const std::string& where,
+                                      const std::string& name, CameraSpec& spec) {
+  if (!(o.xmag > 0.0) || !std::isfinite(o.xmag) || !(o.ymag > 0.0) || !std::isfinite(o.ymag))
+    fail(fmt::format("{}.orthographic: xmag {} and ymag {} must be positive (half the view's width and height)", where,
+                     o.xmag, o.ymag));
+  if (!(o.znear >= 0.0) || !std::isfinite(o.znear) || !(o.zfar > o.znear) || !std::isfinite(o.zfar))
+    fail(fmt::format("{}.orthographic: znear {} and zfar {} must satisfy 0 <= znear < zfar", where, o.znear, o.zfar));
+  // The image keeps the view's aspect at kGltfCameraWidth pixels across; square pixels.
+  spec.camera.width = kGltfCameraWidth;
+  spec.camera.height = static_cast<int>(std::clamp(std::round(kGltfCameraWidth * o.ymag / o.xmag), 1.0, 1e9));
+  spec.camera.orthographic = Orthographic{2.0 * o.ymag / spec.camera.height};
+  spec.has_size = true;
+  spec.camera.near = o.znear, spec.camera.far = o.zfar;
+  if (o.znear == 0.0) {
+    // Sightline's clip range starts after the eye's plane.
+    spec.camera.near = 1e-9 * o.zfar;
+    notes_.add(fmt::format("camera '{}' has znear 0: its near plane is taken at {:g} (1e-9 of zfar)", name, spec.camera.near));
+  }
+  spec.has_clip = true;
+  add_camera(where, name, spec);
+}
+
+void SceneBuilder::add_camera(const std::string& where, const std::string& name, const CameraSpec& spec) {
   try {
     validate_camera(spec.camera, source_.subject + ": " + where);
   } catch (const Error& e) {

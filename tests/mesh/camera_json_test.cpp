@@ -1,6 +1,7 @@
 // Camera JSON: fields, defaults, the width/height and near/far pairs, type errors with their
 // JSON path, and writing a camera back out.
 #include "mesh/camera_json.hpp"
+#include "mesh/camera_fit.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -183,6 +184,12 @@ TEST(CameraJson, AnOrthographicCameraParsesRoundTripsAndRefusesAPinholeBesideIt)
   Camera c = spec.camera;
   c.orthographic->pixel_size = 1.0 / 3.0;
   EXPECT_EQ(parse_camera_json(camera_to_json(c), "round trip").camera, c);
+  // Rendered at another size it shows the same view: 6 units high at 48 or at 96 pixels.
+  const Bounds bounds{glm::dvec3(-1.0), glm::dvec3(1.0)};
+  EXPECT_EQ(resolve_camera(spec, bounds, "c.json").orthographic->pixel_size, 0.125);
+  const Camera twice = resolve_camera(spec, bounds, "c.json", 128, 96);
+  EXPECT_EQ(twice.orthographic->pixel_size, 0.0625);
+  EXPECT_EQ(twice.width, 128);
   SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye":[0,0,5],"target":[0,0,0],"fov_y_deg":40,"orthographic":{"pixel_size":1}})",
                                          "c.json"),
                        ErrorKind::FileFormat, "c.json: fov_y_deg: given with \"orthographic\"");

@@ -324,16 +324,18 @@ TEST(ReadGltf, PerspectiveCamerasBecomeNamedCamerasPlacedByTheirNodes) {
        {"name", "front"},
        {"perspective", {{"yfov", std::numbers::pi / 3}, {"znear", 0.5}, {"zfar", 50.0}, {"aspectRatio", 1.5}}}},
       {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}},
-      {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}};
+      {{"type", "orthographic"}, {"name", "plan"}, {"orthographic", {{"xmag", 2}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
+      {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}}}};
   const double h = std::sqrt(0.5);
   // "front" at (1, 2, 3) turned 90 degrees about +y: it looks down -x, up stays +y.
   const int front = b.add_node({{"camera", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}});
   const int side = b.add_node({{"name", "rig"}, {"camera", 1}, {"translation", {0, 0, 9}}});
   const int again = b.add_node({{"name", "rig2"}, {"camera", 0}});
-  const int ortho = b.add_node({{"camera", 2}});
-  b.doc["scenes"][0]["nodes"] = {0, front, side, again, ortho};
+  const int ortho = b.add_node({{"camera", 2}, {"translation", {0, 5, 0}}, {"rotation", {-h, 0, 0, h}}});
+  const int flush = b.add_node({{"camera", 3}});
+  b.doc["scenes"][0]["nodes"] = {0, front, side, again, ortho, flush};
   const GltfScene scene = read_text(dir, b);
-  ASSERT_EQ(scene.cameras.size(), 3u);
+  ASSERT_EQ(scene.cameras.size(), 5u);
 
   const NamedCamera& c = scene.cameras[0];
   EXPECT_EQ(c.name, "front");
@@ -356,9 +358,25 @@ TEST(ReadGltf, PerspectiveCamerasBecomeNamedCamerasPlacedByTheirNodes) {
   EXPECT_FALSE(scene.cameras[1].spec.has_clip);
   EXPECT_FALSE(scene.cameras[1].spec.has_size);
   EXPECT_TRUE(has_note_containing(scene, "camera 'camera#1' has no zfar"));
-  // The same camera on a second node, and the orthographic one skipped.
+  // The same camera on a second node.
   EXPECT_EQ(scene.cameras[2].name, "front@rig2");
-  EXPECT_TRUE(has_note_containing(scene, "cameras[2]: orthographic camera skipped"));
+  // Orthographic: at (0, 5, 0) turned -90 degrees about +x it looks straight down; 4 x 2 units
+  // across, so 1024 x 512 pixels of 4/1024 units.
+  const NamedCamera& plan = scene.cameras[3];
+  EXPECT_EQ(plan.name, "plan");
+  ASSERT_TRUE(plan.spec.camera.orthographic.has_value());
+  EXPECT_LT(glm::length(glm::normalize(plan.spec.camera.target - plan.spec.camera.eye) - glm::dvec3(0, -1, 0)), 1e-12);
+  EXPECT_EQ(plan.spec.camera.width, kGltfCameraWidth);
+  EXPECT_EQ(plan.spec.camera.height, 512);
+  EXPECT_DOUBLE_EQ(plan.spec.camera.orthographic->pixel_size, 4.0 / 1024.0);
+  EXPECT_TRUE(plan.spec.has_clip);
+  EXPECT_EQ(plan.spec.camera.near, 0.1);
+  EXPECT_EQ(plan.spec.camera.far, 10.0);
+  // znear 0 (allowed for orthographic cameras): the near plane a hair after the eye's, noted.
+  ASSERT_TRUE(scene.cameras[4].spec.camera.orthographic.has_value());
+  EXPECT_GT(scene.cameras[4].spec.camera.near, 0.0);
+  EXPECT_LT(scene.cameras[4].spec.camera.near, 1e-6);
+  EXPECT_TRUE(has_note_containing(scene, "camera 'camera#3' has znear 0"));
 }
 
 TEST(ReadGltf, PointsAndLinesAreSkippedWithANoteAndTheTrianglesKept) {
