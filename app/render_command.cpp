@@ -5,6 +5,8 @@
 //                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fmt/format.h>
 #include <future>
 #include <malloc.h>
@@ -116,14 +118,32 @@ void run_render(const RenderArgs& args) {
   // reads the mesh: the first frame then writes into memory already touched (1080p nefertiti: a
   // first frame of 30 ms against 5 ms steady becomes 11 ms). Only for frames far inside the memory
   // budget: a larger one is refused by the renderer's ledger before anything is allocated.
+  // Likewise the heap the loader and the first frame's set-up allocate from: grown once by about
+  // 24 bytes per byte of the mesh file (a 100k-triangle binary PLY: 1.9 MB of file, 40 MB of mesh,
+  // its analysis and the frame's set-up), advised onto huge pages, and faulted in by the other core
+  // while this one reads the file.
+  std::error_code size_error;
+  const std::uint64_t file_bytes = std::filesystem::is_regular_file(args.scene, size_error)
+                                       ? std::filesystem::file_size(args.scene, size_error) : 0;
+  const std::uint64_t heap_bytes = std::min<std::uint64_t>(24 * (size_error ? 0 : file_bytes), std::uint64_t{256} << 20);
+  void* heap = nullptr;
+  if (heap_bytes >= kLargeBufferBytes && (!options.memory_budget_bytes || heap_bytes * 4 <= options.memory_budget_bytes)) {
+    heap = std::malloc(heap_bytes);
+    advise_huge_pages(heap, heap_bytes);
+    std::free(heap);  // kept at the heap's top (no trimming, no mmap): what the loader allocates next
+  }
   RenderResult result;
   std::future<void> warm;
   const std::size_t pixels = args.width && args.height ? static_cast<std::size_t>(*args.width) * static_cast<std::size_t>(*args.height) : 0;
   const std::uint64_t frame_bytes = pixels * (sizeof(float) + sizeof(std::uint32_t) + sizeof(glm::vec3));
   constexpr std::uint64_t kWarmFrameBytes = std::uint64_t{256} << 20;
   const std::uint64_t budget = options.memory_budget_bytes ? options.memory_budget_bytes : kWarmFrameBytes * 4;
-  if (pixels && !antialiased && frame_bytes <= kWarmFrameBytes && frame_bytes * 4 <= budget)
-    warm = std::async(std::launch::async, [&result, n = pixels, color = options.color] {
+  const bool warm_frame = pixels && !antialiased && frame_bytes <= kWarmFrameBytes && frame_bytes * 4 <= budget;
+  if (warm_frame || heap)
+    warm = std::async(std::launch::async, [&result, n = warm_frame ? pixels : 0, color = options.color, heap, heap_bytes] {
+      // Not a write: the pages are free heap, which this core only faults in.
+      if (heap) prefault_pages_here(heap, heap_bytes);
+      if (n == 0) return;
       resize_large(result.frame.depth, n);
       resize_large(result.frame.id, n);
       if (color) resize_large(result.frame.color, n);
@@ -141,6 +161,9 @@ void run_render(const RenderArgs& args) {
   // Render --repeat times; frame_ms is the median of whole frames (file I/O excluded). With
   // anti-aliasing the colour comes from the AA method; depth and ids stay the method's pixel-centre
   // ones (rendered once, untimed).
+  // The scene's own structures for the method (the z-buffer's clusters, the ray caster's BVH) are
+  // built before the frames are timed too, as the tree is: prepare_ms in --stats.
+  const double prepare_ms = bench::time_ms([&] { renderer.prepare(method); });
   std::vector<double> frame_ms;
   AntialiasResult aa_result;
   if (antialiased) renderer.render(chosen.camera, method, options, result);
@@ -173,6 +196,7 @@ void run_render(const RenderArgs& args) {
     if (antialiased) stats["antialiasing"] = antialias_stats_json(aa_result.stats, aa);
     stats["frame_ms"] = median_ms;
     stats["frame_ms_runs"] = frame_ms;
+    stats["prepare_ms"] = prepare_ms;
     stats["method"] = args.method;
     stats["camera"] = chosen.name;
     stats["width"] = frame.width;

@@ -44,4 +44,9 @@ void prefault_pages(const void* data, std::size_t bytes) {
   });
 }
 
+void prefault_pages_here(const void* data, std::size_t bytes) {
+  const auto [begin, end] = whole_pages(data, bytes);
+  if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+}
+
 }  // namespace sightline

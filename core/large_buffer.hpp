@@ -23,6 +23,8 @@ void advise_huge_pages(const void* data, std::size_t bytes);
 // thread alone does it at a fraction of the machine's bandwidth. Advisory like the above (kernels
 // before 5.14 leave the faults to the first write).
 void prefault_pages(const void* data, std::size_t bytes);
+// The same on the calling thread alone (one that runs beside the work it prepares for).
+void prefault_pages_here(const void* data, std::size_t bytes);
 
 // v.resize(n, value), with fresh storage of kLargeBufferBytes or more advised onto huge pages and
 // faulted in on every thread before the new elements are first written. Elements kept from v's old

@@ -12,10 +12,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
 #include <fmt/format.h>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <sightline/error.hpp>
 
@@ -34,21 +36,39 @@ void use_all_cores_once() {
   std::call_once(once, [] { Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))); });
 }
 
-// A slice over one float (or uint) of every pixel of an interleaved row-major buffer.
-Imf::Slice slice(Imf::PixelType type, const void* first, std::size_t pixel_stride, int width) {
-  char* base = const_cast<char*>(static_cast<const char*>(first));
-  return Imf::Slice(type, base, pixel_stride, pixel_stride * static_cast<std::size_t>(width));
+// Rows per strip of a colour AOV: its halves are converted a strip at a time into one buffer
+// reused by every strip (a whole 1080p frame's would be 12 MB of fresh pages, most of a one-shot
+// write's first-touch cost). A multiple of ZIP's 16-line blocks, so the threads still compress
+// whole blocks in parallel and the file's bytes do not depend on the strips.
+constexpr int kStripRows = 128;
+
+// A slice over one float (or uint) of every pixel of an interleaved row-major buffer whose first
+// element is pixel (0, first_row): the base is moved back by the rows before it, as OpenEXR
+// addresses slices by absolute pixel coordinates (computed on integers: no out-of-range pointer).
+Imf::Slice slice(Imf::PixelType type, const void* first, std::size_t pixel_stride, int width, int first_row = 0) {
+  const std::size_t row_stride = pixel_stride * static_cast<std::size_t>(width);
+  const std::uintptr_t base = reinterpret_cast<std::uintptr_t>(first) - static_cast<std::uintptr_t>(first_row) * row_stride;
+  return Imf::Slice(type, reinterpret_cast<char*>(base), pixel_stride, row_stride);
 }
 
-// Writes header + frame buffer to a temporary beside `path`, renamed into place when complete.
-void write_exr(const fs::path& path, const Imf::Header& header, const Imf::FrameBuffer& buffer, int height) {
+// Writes the header's rows to a temporary beside `path`, renamed into place when complete:
+// strip(y0, y1, buffer) fills the frame buffer for rows [y0, y1), written in strips of
+// `strip_rows` (all rows at once when 0).
+template <class Strip>
+void write_exr(const fs::path& path, const Imf::Header& header, int height, int strip_rows, Strip&& strip) {
   create_parent_directory(path);
   use_all_cores_once();
   TemporaryOutput temp(path);
   try {
     Imf::OutputFile file(temp.path().c_str(), header);
-    file.setFrameBuffer(buffer);
-    file.writePixels(height);
+    const int step = strip_rows > 0 ? strip_rows : height;
+    for (int y0 = 0; y0 < height; y0 += step) {
+      const int y1 = std::min(height, y0 + step);
+      Imf::FrameBuffer buffer;
+      strip(y0, y1, buffer);
+      file.setFrameBuffer(buffer);
+      file.writePixels(y1 - y0);
+    }
   } catch (const std::exception& e) {
     throw Error(ErrorKind::FileIo, path.string(), fmt::format("cannot write the EXR file: {}", e.what()));
   }
@@ -69,13 +89,11 @@ Imf::Header header_for(const Frame& frame) {
 
 void write_linear_exr(const Frame& frame, const fs::path& path) {
   Imf::Header header = header_for(frame);
-  Imf::FrameBuffer buffer;
   const char* names[3] = {"R", "G", "B"};
-  for (int c = 0; c < 3; ++c) {
-    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-    buffer.insert(names[c], slice(Imf::FLOAT, &frame.color[0][c], sizeof(glm::vec3), frame.width));
-  }
-  write_exr(path, header, buffer, frame.height);
+  for (int c = 0; c < 3; ++c) header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+  write_exr(path, header, frame.height, 0, [&](int, int, Imf::FrameBuffer& buffer) {
+    for (int c = 0; c < 3; ++c) buffer.insert(names[c], slice(Imf::FLOAT, &frame.color[0][c], sizeof(glm::vec3), frame.width));
+  });
 }
 
 void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat color, AovChannels channels) {
@@ -84,46 +102,45 @@ void write_aov_exr_file(const Frame& frame, const fs::path& path, AovColorFormat
   if (!channels.color && !channels.depth && !channels.id)
     throw Error(ErrorKind::InvalidArgument, path.string(), "an AOV file needs at least one of R,G,B, Z and id");
   Imf::Header header = header_for(frame);
-  Imf::FrameBuffer buffer;
   // Colour as linear light (OpenEXR writes a channel from a buffer of its own type). A frame
   // rendered without colour gets the background everywhere.
   const bool has_color = frame.color.size() == frame.pixel_count();
   const auto rgb = [&](std::size_t i) { return has_color ? frame.color[i] : kBackground; };
-  std::vector<Imath::half> halves;
-  std::vector<glm::vec3> background;
-  const void* first = frame.color.data();
-  std::size_t stride = sizeof(glm::vec3);
-  if (channels.color && color == AovColorFormat::Half) {
-    halves.resize(3 * frame.pixel_count());
-    // On every core: a third of a one-shot 1080p render's EXR write was this loop on one.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frame.pixel_count(), 1 << 15),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i)
-                          for (int c = 0; c < 3; ++c) halves[3 * i + static_cast<std::size_t>(c)] = Imath::half(rgb(i)[c]);
-                      });
-    first = halves.data();
-    stride = 3 * sizeof(Imath::half);
-  } else if (channels.color && !has_color) {
-    background.assign(frame.pixel_count(), kBackground);
-    first = background.data();
-  }
-  const Imf::PixelType color_type = color == AovColorFormat::Half ? Imf::HALF : Imf::FLOAT;
-  const std::size_t channel_bytes = color == AovColorFormat::Half ? sizeof(Imath::half) : sizeof(float);
+  const bool half = channels.color && color == AovColorFormat::Half;
+  const Imf::PixelType color_type = half ? Imf::HALF : Imf::FLOAT;
   const char* names[3] = {"R", "G", "B"};
-  for (int c = 0; c < 3 && channels.color; ++c) {
-    header.channels().insert(names[c], Imf::Channel(color_type));
-    buffer.insert(names[c], slice(color_type, static_cast<const char*>(first) + static_cast<std::size_t>(c) * channel_bytes, stride,
-                                  frame.width));
-  }
-  if (channels.depth) {
-    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
-    buffer.insert("Z", slice(Imf::FLOAT, frame.depth.data(), sizeof(float), frame.width));
-  }
-  if (channels.id) {
-    header.channels().insert("id", Imf::Channel(Imf::UINT));
-    buffer.insert("id", slice(Imf::UINT, frame.id.data(), sizeof(std::uint32_t), frame.width));
-  }
-  write_exr(path, header, buffer, frame.height);
+  for (int c = 0; c < 3 && channels.color; ++c) header.channels().insert(names[c], Imf::Channel(color_type));
+  if (channels.depth) header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+  if (channels.id) header.channels().insert("id", Imf::Channel(Imf::UINT));
+  const std::size_t width = static_cast<std::size_t>(frame.width);
+  std::vector<Imath::half> halves;   // one strip's
+  std::vector<glm::vec3> background;  // one strip's, for float colour of a frame without colour
+  if (half) halves.resize(3 * width * static_cast<std::size_t>(std::min(frame.height, kStripRows)));
+  if (channels.color && !half && !has_color) background.assign(width * static_cast<std::size_t>(std::min(frame.height, kStripRows)), kBackground);
+  const int strip_rows = half || !background.empty() ? kStripRows : 0;
+  write_exr(path, header, frame.height, strip_rows, [&](int y0, int y1, Imf::FrameBuffer& buffer) {
+    if (channels.color) {
+      const void* first = frame.color.data();
+      int first_row = 0;
+      std::size_t stride = sizeof(glm::vec3), channel_bytes = sizeof(float);
+      if (half) {
+        const std::size_t begin = static_cast<std::size_t>(y0) * width, end = static_cast<std::size_t>(y1) * width;
+        // On every core: converting on one was a third of a one-shot 1080p write.
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 1 << 14), [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i)
+            for (int c = 0; c < 3; ++c) halves[3 * (i - begin) + static_cast<std::size_t>(c)] = Imath::half(rgb(i)[c]);
+        });
+        first = halves.data(), first_row = y0, stride = 3 * sizeof(Imath::half), channel_bytes = sizeof(Imath::half);
+      } else if (!background.empty()) {
+        first = background.data(), first_row = y0;
+      }
+      for (int c = 0; c < 3; ++c)
+        buffer.insert(names[c], slice(color_type, static_cast<const char*>(first) + static_cast<std::size_t>(c) * channel_bytes, stride,
+                                      frame.width, first_row));
+    }
+    if (channels.depth) buffer.insert("Z", slice(Imf::FLOAT, frame.depth.data(), sizeof(float), frame.width));
+    if (channels.id) buffer.insert("id", slice(Imf::UINT, frame.id.data(), sizeof(std::uint32_t), frame.width));
+  });
 }
 
 Frame read_aov_exr_file(const fs::path& path, AovChannels* present) {

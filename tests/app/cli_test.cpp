@@ -46,6 +46,7 @@ TEST_F(Cli, RenderWritesImageAovAndStats) {
   const nlohmann::json stats = nlohmann::json::parse(std::ifstream(path("s.json")));
   EXPECT_GT(stats.at("frame_ms").get<double>(), 0.0);
   EXPECT_EQ(stats.at("frame_ms_runs").size(), 3u);
+  EXPECT_GE(stats.at("prepare_ms").get<double>(), 0.0);
   EXPECT_GT(stats.at("triangles").at("in").get<int>(), 0);
   EXPECT_GT(stats.at("pixels").at("covered").get<int>(), 0);
   EXPECT_TRUE(stats.at("color").get<bool>());  // the PNG and the AOV's R,G,B show it
