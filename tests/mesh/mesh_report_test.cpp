@@ -80,6 +80,23 @@ TEST(MeshReport, CountsDuplicateTriangleWhateverItsWinding) {
   EXPECT_FALSE(r.closed);
 }
 
+TEST(MeshReport, CountsDuplicatesOnMeshesBeyondThePackedKeysVertexRange) {
+  // Above 2^21 vertices a sorted index triple no longer packs into 64 bits: the triples are
+  // sorted as they are. The same cube, moved to the top of such a vertex array.
+  constexpr std::uint32_t kBase = (std::uint32_t{1} << 21) + 5;
+  std::vector<glm::dvec3> positions(kBase, glm::dvec3(0.0));
+  for (const glm::dvec3& p : cube_positions(1.0)) positions.push_back(p);
+  std::vector<Triangle> t = cube_triangles();
+  t.push_back({2, 0, 1});
+  t.push_back({1, 2, 0});
+  t.push_back({0, 1, 3});  // no duplicate: another vertex set
+  for (Triangle& tri : t)
+    for (std::uint32_t& v : tri) v += kBase;
+  const MeshReport r = analyze_mesh(positions, t);
+  EXPECT_EQ(r.duplicate_triangles, 2u);
+  EXPECT_EQ(r.unreferenced_vertices, kBase);
+}
+
 TEST(MeshReport, OpenSquareIsNotClosed) {
   const std::vector<glm::dvec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   const MeshReport r = analyze_mesh(p, std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}});
