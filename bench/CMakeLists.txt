@@ -63,3 +63,9 @@ sightline_bench(batch_bench batch_bench.cpp)
 # (a plain program: a first frame happens once per process), with and without prepare's typical view.
 add_executable(first_frame_bench first_frame_bench.cpp)
 target_link_libraries(first_frame_bench PRIVATE sightline_internal sightline_build_settings)
+
+# plain_embree_oneshot: the one-shot peer of `render --aov` (load, BVH, one frame, the EXR), a
+# plain program with no Sightline code; timed as a whole process by bench/startup_bench.sh.
+add_executable(plain_embree_oneshot peers/plain_embree_oneshot.cpp)
+target_link_libraries(plain_embree_oneshot PRIVATE OpenMeshCore embree TBB::tbb PkgConfig::OPENEXR nlohmann_json::nlohmann_json
+  sightline_build_settings)

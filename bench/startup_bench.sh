@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Start-up and one-shot commands, whole process (issue 15): `--version`, `info`, a one-shot
+# Start-up and one-shot commands, whole process: `--version`, `info`, a one-shot
 # 1920x1080 `render --aov` (OpenEXR only, so OpenImageIO is never loaded), the same with a PNG
 # (which opens the OpenImageIO module), and the same render with the ray caster (the Embree peer:
-# load, BVH build, one frame, the EXR). "OpenImageIO preloaded" rows run the same command with
+# load, BVH build, one frame, the EXR), and beside the command's Z and id file the plain Embree
+# program bench/peers/plain_embree_oneshot.cpp writing the same. "OpenImageIO preloaded" rows run the same command with
 # Debian's libOpenImageIO preloaded, which is what every process paid before image I/O moved into
 # a module opened on first use. Wall time median and peak resident memory over RUNS runs
 # (hyperfine), in a Markdown table on stdout.
@@ -44,6 +45,17 @@ row "render --aov f.exr, OpenImageIO preloaded" env LD_PRELOAD="$OIIO" "$BIN" "$
 row "render --out f.png (opens the OpenImageIO module)" "$BIN" "${RENDER[@]}" --out "$OUT/f.png"
 row "render --method raycast --aov f.exr (Embree peer)" "$BIN" "${RENDER[@]}" --method raycast --aov "$OUT/f.exr"
 PYDIR=${SIGHTLINE_PYTHON_DIR:-$ROOT/build/python}
+PEER=${SIGHTLINE_ONESHOT_PEER:-$(dirname "$BIN")/../bench/plain_embree_oneshot}
+if [ -d "$PYDIR/sightline" ] && [ -x "$PEER" ]; then
+  # The automatic camera as a camera file, so that the plain Embree program sees the same view.
+  PYTHONPATH="$PYDIR" /usr/bin/python3 -c '
+import json, sys, sightline as sl
+c = sl.Camera.framing(sl.Scene.load(sys.argv[1]), 1920, 1080)
+json.dump({"eye": list(c.eye), "target": list(c.target), "up": list(c.up), "fov_y_deg": c.fov_y_deg,
+           "width": c.width, "height": c.height, "near": c.near, "far": c.far}, open(sys.argv[2], "w"))' "$MESH" "$OUT/camera.json"
+  row "render --camera c.json --aov f.exr --aov-channels Z,id" "$BIN" render "$MESH" --camera "$OUT/camera.json" --aov "$OUT/f.exr" --aov-channels Z,id
+  row "plain Embree program: OpenMesh load, BVH, one frame, Z and id EXR" "$PEER" "$MESH" "$OUT/camera.json" "$OUT/p.exr"
+fi
 if [ -d "$PYDIR/sightline" ]; then
   row "python3 -c pass (the interpreter alone)" /usr/bin/python3 -c pass
   row "python3 -c 'import sightline'" env PYTHONPATH="$PYDIR" /usr/bin/python3 -c 'import sightline'
