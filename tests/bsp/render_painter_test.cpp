@@ -34,14 +34,17 @@ std::vector<fs::path> data_scenes() {
   return scenes;
 }
 
+// Depth agrees to 1e-6 of itself; an orthographic view stores depth affinely in float32, to
+// 2^-23 of the clip range (docs/cameras.md), so there to a few of those steps at the near plane.
 void expect_no_errors(const Scene& scene, const Tree& tree, const raycast::RayCaster& caster, const Camera& camera,
                       const std::string& what) {
+  const double depth_bound = camera.orthographic ? std::max(1e-6, 0x1p-21 * (camera.far - camera.near) / camera.near) : 1e-6;
   const Frame reference = caster.render(camera);
   const Frame method = render_painter(scene, tree, camera, {});
   const FrameComparison c =
       check::compare_frames(scene, camera, method, reference, kDefaultSubpixelBits, caster.local_origin());
   EXPECT_EQ(c.stats.all().error, 0u) << what << (c.errors.empty() ? "" : ": " + c.errors[0].reason);
-  EXPECT_LT(c.stats.depth_rel_max, 1e-6) << what;
+  EXPECT_LT(c.stats.depth_rel_max, depth_bound) << what;
   EXPECT_GT(c.stats.covered_reference, 0u) << what;
 }
 
@@ -187,6 +190,8 @@ TEST(RenderPainter, NoErrorPixelsOnSharedMeshes) {
       expect_no_errors(scene, tree, caster, cameras[k], std::string(id) + " camera " + std::to_string(k));
       expect_no_errors(scene, tree, caster, testing::calibrated_variant(cameras[k], static_cast<int>(k)),
                        std::string(id) + " calibrated camera " + std::to_string(k));
+      expect_no_errors(scene, tree, caster, testing::orthographic_variant(cameras[k]),
+                       std::string(id) + " orthographic camera " + std::to_string(k));
     }
   }
 }

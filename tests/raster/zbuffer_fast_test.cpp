@@ -267,6 +267,8 @@ TEST(ZBufferFast, EqualsTheReferenceOnEveryRealMeshAndSuggestedCamera) {
     // The same view through a calibrated K: fx != fy, the principal point off centre.
     const Camera calibrated = sightline::testing::calibrated_variant(camera, views);
     expect_fast_equals_reference(scene, calibrated, 8, CullMode::Auto, what + " calibrated");
+    // And along the same line of sight with parallel rays.
+    expect_fast_equals_reference(scene, sightline::testing::orthographic_variant(camera), 8, CullMode::Auto, what + " orthographic");
     ++views;
   }
   EXPECT_GE(views, 60);
