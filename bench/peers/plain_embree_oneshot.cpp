@@ -22,88 +22,28 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <limits>
-#include <numbers>
 #include <thread>
 #include <vector>
+
+#include "bench/peers/plain_embree_packets.hpp"
 
 namespace {
 
 using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
-constexpr std::uint32_t kMiss = 0xFFFFFFFFu;
-
-struct Camera {
-  glm::vec3 eye, forward, corner, du, dv;
-  float near = 0.0f, far = 0.0f;
-  int width = 0, height = 0;
-};
+using sightline::bench::plain::PacketCamera;
 
 glm::dvec3 vec(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
-Camera read_camera(const char* path) {
+PacketCamera read_camera(const char* path) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
-  const glm::dvec3 eye = vec(j.at("eye")), target = vec(j.at("target")), up = j.contains("up") ? vec(j.at("up")) : glm::dvec3(0, 1, 0);
-  Camera c;
-  c.width = j.at("width").get<int>();
-  c.height = j.at("height").get<int>();
-  const glm::dvec3 f = glm::normalize(target - eye), r = glm::normalize(glm::cross(f, up)), u = glm::cross(r, f);
-  const double half_h = std::tan(0.5 * j.at("fov_y_deg").get<double>() * std::numbers::pi / 180.0);
-  const double half_w = half_h * c.width / c.height;
-  c.eye = glm::vec3(eye);
-  c.forward = glm::vec3(f);
-  c.corner = glm::vec3(f - half_w * r + half_h * u);
-  c.du = glm::vec3(r * (2.0 * half_w / c.width));
-  c.dv = glm::vec3(u * (-2.0 * half_h / c.height));
-  c.near = j.at("near").get<float>();
-  c.far = j.at("far").get<float>();
-  return c;
-}
-
-void trace(RTCScene scene, const Camera& cam, std::vector<std::uint32_t>& ids, std::vector<float>& depths) {
-  const int packets_x = (cam.width + 3) / 4, packets_y = (cam.height + 3) / 4;
-  tbb::parallel_for(tbb::blocked_range<int>(0, packets_y), [&](const tbb::blocked_range<int>& rows) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[16];
-    for (int py = rows.begin(); py != rows.end(); ++py)
-      for (int px = 0; px < packets_x; ++px) {
-        for (int k = 0; k < 16; ++k) {
-          const int x = 4 * px + (k & 3), y = 4 * py + (k >> 2);
-          valid[k] = x < cam.width && y < cam.height ? -1 : 0;
-          const glm::vec3 d = cam.corner + (static_cast<float>(x) + 0.5f) * cam.du + (static_cast<float>(y) + 0.5f) * cam.dv;
-          rh.ray.org_x[k] = cam.eye.x, rh.ray.org_y[k] = cam.eye.y, rh.ray.org_z[k] = cam.eye.z;
-          rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
-          rh.ray.tnear[k] = cam.near;
-          rh.ray.tfar[k] = cam.far;
-          rh.ray.time[k] = 0.0f;
-          rh.ray.mask[k] = 0xFFFFFFFFu;
-          rh.ray.id[k] = static_cast<unsigned>(k);
-          rh.ray.flags[k] = 0;
-          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect16(valid, scene, &context, &rh);
-        for (int k = 0; k < 16; ++k) {
-          if (!valid[k]) continue;
-          const int x = 4 * px + (k & 3), y = 4 * py + (k >> 2);
-          const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(cam.width) + static_cast<std::size_t>(x);
-          const bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-          ids[i] = hit ? rh.hit.primID[k] : kMiss;
-          const float along = rh.ray.dir_x[k] * cam.forward.x + rh.ray.dir_y[k] * cam.forward.y + rh.ray.dir_z[k] * cam.forward.z;
-          depths[i] = hit ? rh.ray.tfar[k] * along : std::numeric_limits<float>::infinity();
-        }
-      }
-  });
+  return sightline::bench::plain::packet_camera(vec(j.at("eye")), vec(j.at("target")), j.contains("up") ? vec(j.at("up")) : glm::dvec3(0, 1, 0),
+                                                j.at("fov_y_deg").get<double>(), j.at("width").get<int>(), j.at("height").get<int>(),
+                                                j.at("near").get<double>(), j.at("far").get<double>());
 }
 
 }  // namespace
@@ -118,7 +58,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
     return 1;
   }
-  const Camera cam = read_camera(argv[2]);
+  const PacketCamera cam = read_camera(argv[2]);
 
   RTCDevice device = rtcNewDevice(nullptr);
   RTCScene scene = rtcNewScene(device);
@@ -143,7 +83,8 @@ int main(int argc, char** argv) {
   const std::size_t pixels = static_cast<std::size_t>(cam.width) * static_cast<std::size_t>(cam.height);
   std::vector<std::uint32_t> ids(pixels);
   std::vector<float> depths(pixels);
-  trace(scene, cam, ids, depths);
+  const std::uint32_t first_id = 0;  // one geometry: ids are its primitive ids
+  sightline::bench::plain::trace_packets(scene, cam, &first_id, ids.data(), depths.data());
 
   Imf::setGlobalThreadCount(static_cast<int>(std::thread::hardware_concurrency()));
   Imf::Header header(cam.width, cam.height);
