@@ -114,14 +114,10 @@ void run_render(const RenderArgs& args) {
   // what the last frame freed).
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
-  // With the size known up front, the other core faults in the frame's buffers while this one
-  // reads the mesh: the first frame then writes into memory already touched (1080p nefertiti: a
-  // first frame of 30 ms against 5 ms steady becomes 11 ms). Only for frames far inside the memory
-  // budget: a larger one is refused by the renderer's ledger before anything is allocated.
-  // Likewise the heap the loader and the first frame's set-up allocate from: grown once by about
-  // 24 bytes per byte of the mesh file (a 100k-triangle binary PLY: 1.9 MB of file, 40 MB of mesh,
-  // its analysis and the frame's set-up), advised onto huge pages, and faulted in by the other core
-  // while this one reads the file.
+  // The heap the loader and the first frame's set-up allocate from is grown once by about 24 bytes
+  // per byte of the mesh file (a 100k-triangle binary PLY: 1.9 MB of file, 40 MB of mesh, its
+  // analysis and the frame's set-up), advised onto huge pages, and faulted in by the other core
+  // while this one reads the file (1080p nefertiti's one-shot render: 199 to 128 ms).
   std::error_code size_error;
   const std::uint64_t file_bytes = std::filesystem::is_regular_file(args.scene, size_error)
                                        ? std::filesystem::file_size(args.scene, size_error) : 0;
@@ -129,9 +125,15 @@ void run_render(const RenderArgs& args) {
   void* heap = nullptr;
   if (heap_bytes >= kLargeBufferBytes && (!options.memory_budget_bytes || heap_bytes * 4 <= options.memory_budget_bytes)) {
     heap = std::malloc(heap_bytes);
-    advise_huge_pages(heap, heap_bytes);
-    std::free(heap);  // kept at the heap's top (no trimming, no mmap): what the loader allocates next
+    if (heap) {
+      advise_huge_pages(heap, heap_bytes);
+      std::free(heap);  // kept at the heap's top (no trimming, no mmap): what the loader allocates next
+    }
   }
+  // With the size known up front, the other core also faults in the frame's buffers while this
+  // one reads the mesh: the first frame then writes into memory already touched (1080p nefertiti:
+  // a first frame of 30 ms against 5 ms steady became 11 ms). Only for frames far inside the
+  // memory budget: a larger one is refused by the renderer's ledger before anything is allocated.
   RenderResult result;
   std::future<void> warm;
   const std::size_t pixels = args.width && args.height ? static_cast<std::size_t>(*args.width) * static_cast<std::size_t>(*args.height) : 0;

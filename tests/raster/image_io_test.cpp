@@ -80,6 +80,32 @@ TEST_F(ImageIo, AovFloatColourRoundTrips) {
   EXPECT_EQ(read_aov_exr(dir_ / "frame.exr").color, f.color);
 }
 
+TEST_F(ImageIo, AovOfManyRowsRoundTripsStripByStripInEveryColourFormat) {
+  // Half colour is converted a strip of rows at a time (and a frame without colour is written as
+  // the background): 300 rows are two whole strips and a partial one.
+  Frame f = make_frame(33, 300);
+  for (std::size_t i = 0; i < f.pixel_count(); ++i) {
+    f.id[i] = static_cast<std::uint32_t>(i * 7919u % 100003u);
+    f.depth[i] = 0.5f + static_cast<float>(i % 977) * 0.25f;
+    f.color[i] = {static_cast<float>(i % 64) / 64.0f, static_cast<float>((i / 64) % 64) / 64.0f, static_cast<float>(i % 3) / 4.0f};
+  }
+  for (const AovColorFormat format : {AovColorFormat::Half, AovColorFormat::Float}) {
+    write_aov_exr(f, dir_ / "frame.exr", format);
+    const Frame back = read_aov_exr(dir_ / "frame.exr");
+    EXPECT_EQ(back.id, f.id);
+    EXPECT_EQ(back.depth, f.depth);
+    EXPECT_EQ(back.color, f.color);  // exact in half: multiples of 1/64 in [0, 1]
+    Frame dark = f;
+    dark.color.clear();
+    write_aov_exr(dark, dir_ / "dark.exr", format);
+    const Frame background = read_aov_exr(dir_ / "dark.exr");
+    EXPECT_EQ(background.id, f.id);
+    ASSERT_EQ(background.color.size(), f.pixel_count());
+    for (const glm::vec3& c : background.color)
+      ASSERT_NEAR(c.z, kBackground.z, format == AovColorFormat::Half ? 1e-5 : 0.0);
+  }
+}
+
 TEST_F(ImageIo, PngRoundTripIsExact) {
   const Frame f = sample_frame();
   write_color_image(f, dir_ / "frame.png");
