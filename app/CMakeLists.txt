@@ -23,6 +23,7 @@ add_library(sightline_app_commands STATIC
     draw/drawing_json.cpp
     draw/render_drawing.cpp
     draw_command.cpp
+    heap_warm_up.cpp
     info_command.cpp
     output_file.cpp
     progress_bar.cpp

@@ -1,8 +1,10 @@
 // sightline info SCENE: the per-mesh report (counts, defects, topology) and the scene's cameras.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <future>
 #include <memory>
 
+#include "app/heap_warm_up.hpp"
 #include "app/scene_input.hpp"
 #include "app/commands.hpp"
 #include <sightline/method.hpp>
@@ -59,7 +61,12 @@ void add_info_command(CLI::App& root, CommandContext& /*context*/) {
   auto scene_path = std::make_shared<std::string>();
   CLI::App* cmd = root.add_subcommand("info", "Print the mesh report of a scene");
   cmd->add_option("scene", *scene_path, "Scene JSON or mesh file")->required();
-  cmd->callback([scene_path] { print_report(load_input_scene(*scene_path)); });
+  cmd->callback([scene_path] {
+    std::future<void> warm = warm_heap_for_loading(*scene_path, 0);
+    const Scene scene = load_input_scene(*scene_path);
+    if (warm.valid()) warm.get();
+    print_report(scene);
+  });
 }
 
 }  // namespace sightline::app

@@ -5,11 +5,8 @@
 //                  [--filter-radius R] [--seed S]
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
 #include <fmt/format.h>
 #include <future>
-#include <malloc.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +20,7 @@
 #include "app/bench/measure.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
+#include "app/heap_warm_up.hpp"
 #include "app/output_file.hpp"
 #include "app/render_flags.hpp"
 #include "app/scene_input.hpp"
@@ -108,28 +106,10 @@ void run_render(const RenderArgs& args) {
   if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
 
-  // Keep freed memory in the heap, from the mesh reader's buffers on: in a VM, first touching
-  // fresh pages of a multi-megabyte frame costs more than rendering it, and glibc would return
-  // freed pages to the system (a frame then reuses what loading touched, and the next repeat
-  // what the last frame freed).
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, -1);
-  // The heap the loader and the first frame's set-up allocate from is grown once by about 24 bytes
-  // per byte of the mesh file (a 100k-triangle binary PLY: 1.9 MB of file, 40 MB of mesh, its
-  // analysis and the frame's set-up), advised onto huge pages, and faulted in by the other core
-  // while this one reads the file (1080p nefertiti's one-shot render: 199 to 128 ms).
-  std::error_code size_error;
-  const std::uint64_t file_bytes = std::filesystem::is_regular_file(args.scene, size_error)
-                                       ? std::filesystem::file_size(args.scene, size_error) : 0;
-  const std::uint64_t heap_bytes = std::min<std::uint64_t>(24 * (size_error ? 0 : file_bytes), std::uint64_t{256} << 20);
-  void* heap = nullptr;
-  if (heap_bytes >= kLargeBufferBytes && (!options.memory_budget_bytes || heap_bytes * 4 <= options.memory_budget_bytes)) {
-    heap = std::malloc(heap_bytes);
-    if (heap) {
-      advise_huge_pages(heap, heap_bytes);
-      std::free(heap);  // kept at the heap's top (no trimming, no mmap): what the loader allocates next
-    }
-  }
+  // The heap the loader and the first frame's set-up allocate from, grown once and faulted in by
+  // the other core while this one reads the file (app/heap_warm_up.hpp; 1080p nefertiti's one-shot
+  // render: 199 to 128 ms).
+  const HeapSpan heap = grow_heap_for_loading(args.scene, options.memory_budget_bytes);
   // With the size known up front, the other core also faults in the frame's buffers while this
   // one reads the mesh: the first frame then writes into memory already touched (1080p nefertiti:
   // a first frame of 30 ms against 5 ms steady became 11 ms). Only for frames far inside the
@@ -141,10 +121,9 @@ void run_render(const RenderArgs& args) {
   constexpr std::uint64_t kWarmFrameBytes = std::uint64_t{256} << 20;
   const std::uint64_t budget = options.memory_budget_bytes ? options.memory_budget_bytes : kWarmFrameBytes * 4;
   const bool warm_frame = pixels && !antialiased && frame_bytes <= kWarmFrameBytes && frame_bytes * 4 <= budget;
-  if (warm_frame || heap)
-    warm = std::async(std::launch::async, [&result, n = warm_frame ? pixels : 0, color = options.color, heap, heap_bytes] {
-      // Not a write: the pages are free heap, which this core only faults in.
-      if (heap) prefault_pages_here(heap, heap_bytes);
+  if (warm_frame || heap.data)
+    warm = std::async(std::launch::async, [&result, n = warm_frame ? pixels : 0, color = options.color, heap] {
+      if (heap.data) prefault_pages_here(heap.data, heap.bytes);
       if (n == 0) return;
       resize_large(result.frame.depth, n);
       resize_large(result.frame.id, n);
