@@ -202,3 +202,14 @@ def test_an_orthographic_camera_has_a_pixel_size_a_pose_and_no_k(default_scene):
     assert renderer.check(ortho, ["zbuffer", "bsp", "depthsort", "scanline", "warnock"]).error_pixels == 0
     for method in ("depthsort", "scanline", "warnock"):
         assert (renderer.render(ortho, method).id == zbuffer.id).all(), method
+    # A frame of parallel rays made elsewhere: linear depth, or glOrtho's affine window depth.
+    z, ids = np.array(zbuffer.depth), np.array(zbuffer.id)
+    assert renderer.check_frame(ortho, depth=z, id=ids).wrong_pixels == 0
+    window = np.where(np.isfinite(z), (z - main.near) / (main.far - main.near), 1.0).astype(np.float32)
+    assert renderer.check_frame(ortho, depth=window, depth_kind="window", near=main.near, far=main.far).wrong_pixels == 0
+    assert renderer.check_frame(ortho, depth=z * 1.01, id=ids).wrong_pixels > 100
+    # Exact visibility: areas, but no solid angle for parallel rays.
+    exact = renderer.visible_faces([ortho], mode="exact")
+    assert (exact >= renderer.visible_faces([ortho])).all() and exact.sum() > 0
+    with pytest.raises(ValueError, match="parallel rays span no solid angle"):
+        renderer.visible_faces([ortho], mode="exact", per_view=True, solid_angle=True)
