@@ -105,7 +105,7 @@ void draw_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, co
   const Triangle& tri = scene.triangles[f.triangle];
   // The side of t's plane the rays come from: the eye's, or the viewer's direction (orthographic).
   const int facing = view.orthographic
-                         ? orient3d_direction_exact(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], -view.forward)
+                         ? orient3d_direction(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], -view.forward)
                          : orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
   const double sigma = facing < 0 ? -1.0 : 1.0;
   boost::container::small_vector<ChordTest, 8> tests;

@@ -230,11 +230,9 @@ class PixelJudge {
     for (int k = -1; k < 8; ++k) {
       const double a = k * std::numbers::pi / 4.0, dx = k < 0 ? 0.0 : radius * std::cos(a), dy = k < 0 ? 0.0 : radius * std::sin(a);
       const double ndc_x = 2.0 * (x + 0.5 + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5 + dy) / view_.height;
-      const std::vector<raycast::LayerHit> hits =
-          view_.orthographic ? all_hits_->hits(view_, view_.eye + view_.right * (ndc_x / view_.scale_x) + view_.up * (ndc_y / view_.scale_y),
-                                               view_.forward, view_.near, view_.far)
-                             : all_hits_->hits(view_, view_.ndc_ray_direction(ndc_x, ndc_y), view_.near, view_.far);
-      for (const raycast::LayerHit& hit : hits) candidates.push_back(hit.id);
+      const glm::dvec3 direction = view_.orthographic ? view_.forward : view_.ndc_ray_direction(ndc_x, ndc_y);
+      for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_origin(ndc_x, ndc_y), direction, view_.near, view_.far))
+        candidates.push_back(hit.id);
     }
     const Frame& ref = in_.reference;
     for (int dy = -1; dy <= 1; ++dy)

@@ -499,7 +499,6 @@ namespace {
 using QVec = Vec<Q>;
 
 QVec q(const glm::dvec3& v) { return vec<Q>(v); }
-int sign(const Q& v) { return sign_of(v); }
 
 // The exact camera: eye, basis and the pixel-centre ray direction.
 struct ExactView {

@@ -54,9 +54,7 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
 
 glm::dvec3 ViewTransform::pixel_ray_origin(int x, int y) const {
   if (!orthographic) return eye;
-  const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
-  const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
-  return eye + right * (ndc_x / scale_x) + up * (ndc_y / scale_y);
+  return ndc_ray_origin((2.0 * (x + 0.5)) / width - 1.0, 1.0 - (2.0 * (y + 0.5)) / height);
 }
 
 glm::dmat4 view_matrix(const Camera& camera) { return glm::lookAt(camera.eye, camera.target, camera.up); }

@@ -54,6 +54,11 @@ struct ViewTransform {
   glm::dvec3 ndc_ray_direction(double ndc_x, double ndc_y) const {
     return forward + right * ((ndc_x - shift_x) / scale_x) + up * ((ndc_y - shift_y) / scale_y);
   }
+  // Where the ray through NDC position (ndc_x, ndc_y) starts: the eye, or for an orthographic view
+  // that position on the plane through the eye perpendicular to `forward`.
+  glm::dvec3 ndc_ray_origin(double ndc_x, double ndc_y) const {
+    return orthographic ? eye + right * (ndc_x / scale_x) + up * (ndc_y / scale_y) : eye;
+  }
   // The world vectors a, b with x_c = dot(a, p - eye) and y_c = dot(b, p - eye): the frustum's side
   // planes are dot(forward +- a, p - eye) >= 0 and dot(forward +- b, p - eye) >= 0.
   glm::dvec3 clip_x_axis() const { return right * scale_x + forward * shift_x; }

@@ -248,8 +248,7 @@ bool DepthSorter::behind_over_overlap(const Item& p, const Item& q) {
     const auto depth = [&](const Item& item, const Point& ndc) {
       const auto& pl = polygons_[item.polygon].plane;
       const glm::dvec3 n = glm::cross(pl[1] - pl[0], pl[2] - pl[0]);
-      const glm::dvec3 o = view_.eye + view_.right * (ndc[0] / view_.scale_x) + view_.up * (ndc[1] / view_.scale_y);
-      return glm::dot(n, pl[0] - o) / glm::dot(n, view_.forward);
+      return glm::dot(n, pl[0] - view_.ndc_ray_origin(ndc[0], ndc[1])) / glm::dot(n, view_.forward);
     };
     for (const Point& v : overlap) {
       const double dp = depth(p, v), dq = depth(q, v);

@@ -24,8 +24,7 @@ struct SampleRay {
 // or for an orthographic view from that position on the eye's plane, along forward.
 SampleRay sample_ray(const ViewTransform& view, double sx, double sy) {
   const double u = 2.0 * sx / view.width - 1.0, v = 1.0 - 2.0 * sy / view.height;
-  if (view.orthographic) return {view.eye + view.right * (u / view.scale_x) + view.up * (v / view.scale_y), view.forward};
-  return {view.eye, view.ndc_ray_direction(u, v)};
+  return {view.ndc_ray_origin(u, v), view.orthographic ? view.forward : view.ndc_ray_direction(u, v)};
 }
 
 }  // namespace
