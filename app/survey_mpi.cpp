@@ -299,17 +299,13 @@ struct Setup {
   PreparedSurvey prepared;
   survey::OpenedSurvey opened;
   std::exception_ptr error;
-  int error_status = 1;
 };
 
 Shared share_inputs(Setup& setup, int rank) {
   // The outcome first, so that every rank stops when rank 0 could not start.
-  std::vector<std::uint8_t> status = to_bytes(setup.error ? std::to_string(setup.error_status) : "0");
-  broadcast_bytes(status, rank);
-  if (to_string(status) != "0") {
-    setup.error_status = std::stoi(to_string(status));
-    return {};
-  }
+  std::vector<std::uint8_t> failed = to_bytes(setup.error ? "1" : "0");
+  broadcast_bytes(failed, rank);
+  if (to_string(failed) != "0") return {};
   Shared shared;
   std::vector<std::uint8_t> scene_bytes, bsp_bytes, plan_bytes;
   if (rank == 0) {
@@ -378,9 +374,6 @@ int run_survey_mpi(const SurveyArgs& args) {
     try {
       setup.prepared = prepare_survey(args);
       setup.opened = survey::open_survey_dir(args.out, setup.prepared.plan);
-    } catch (const UsageError&) {
-      setup.error = std::current_exception();
-      setup.error_status = 2;
     } catch (const std::exception&) {
       setup.error = std::current_exception();
     }
@@ -390,7 +383,9 @@ int run_survey_mpi(const SurveyArgs& args) {
     const Shared shared = share_inputs(setup, rank);
     if (!shared.scene) {
       if (rank == 0) std::rethrow_exception(setup.error);  // printed by the command, once
-      return setup.error_status;
+      // The other ranks end cleanly: mpirun kills every rank as soon as one exits non-zero, which
+      // could be before rank 0 has printed the error. Rank 0's status is the job's.
+      return 0;
     }
     Renderer renderer(shared.scene);
     if (!shared.bsp.empty()) renderer.set_bsp(shared.bsp);
