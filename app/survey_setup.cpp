@@ -76,7 +76,8 @@ survey::SurveyPlan plan_from_args(const SurveyArgs& args) {
   plan.size_given = args.width.has_value();
   if (args.views) {
     plan.source = ViewSource::Sphere;
-    if (*args.views == 0) throw UsageError("--views: give at least one view");
+    if (*args.views == 0 || *args.views > survey::kMaxSurveyViews)
+      throw UsageError(fmt::format("--views: give 1 to {} views", survey::kMaxSurveyViews));
     plan.sphere_views = *args.views;
   } else if (!args.cameras.empty()) {
     plan.source = ViewSource::Cameras;

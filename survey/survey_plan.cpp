@@ -141,6 +141,15 @@ void validate_plan(const SurveyPlan& plan) {
       throw Error(ErrorKind::InvalidArgument, "survey",
                   fmt::format("image size: cube faces are square, got {}x{}", plan.width, plan.height));
   }
+  // In floating point: cells and samples are each up to a million, and their product overflows.
+  const double views = plan.source == ViewSource::Cells
+                           ? static_cast<double>(cell_count(plan)) *
+                                 (static_cast<double>(plan.samples_per_cell) + static_cast<double>(plan.test_points)) * kCubeFaces
+                           : static_cast<double>(view_count(plan));
+  if (views > static_cast<double>(kMaxSurveyViews))
+    throw Error(ErrorKind::InvalidArgument, "survey",
+                fmt::format("{:.4g} views: more than the {} one survey runs; split it into several (by region or camera file)",
+                            views, kMaxSurveyViews));
   if (view_count(plan) == 0) throw Error(ErrorKind::InvalidArgument, "survey", "no views to survey");
 }
 

@@ -73,6 +73,10 @@ struct SurveyPlan {
 
 inline constexpr int kCubeFaces = 6;
 
+// The most views one survey runs: its journal keeps a bit and its queue an index per view, and at
+// a few hundred views a second a larger one is better split (by --region, or camera files).
+inline constexpr std::uint64_t kMaxSurveyViews = 100'000'000;
+
 // Views in the plan: sphere_views; camera lines; cells * (samples + test points) * 6.
 std::uint64_t view_count(const SurveyPlan& plan);
 std::uint64_t cell_count(const SurveyPlan& plan);

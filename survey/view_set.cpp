@@ -57,10 +57,7 @@ Camera cube_face_camera(const glm::dvec3& eye, int face, int size, const Bounds&
   return c;
 }
 
-ViewSet::ViewSet(const SurveyPlan& plan) : plan_(plan), count_(view_count(plan)) {
-  if (plan_.source == ViewSource::Sphere)
-    sphere_ = check::sphere_views(plan_.scene_bounds, static_cast<int>(plan_.sphere_views), plan_.width, plan_.height);
-}
+ViewSet::ViewSet(const SurveyPlan& plan) : plan_(plan), count_(view_count(plan)) {}
 
 std::array<std::uint32_t, 3> ViewSet::cell_coordinates(std::uint64_t cell) const {
   const std::uint64_t nx = plan_.cells[0], ny = plan_.cells[1];
@@ -92,7 +89,7 @@ ViewSpec ViewSet::view(std::uint64_t i) const {
     case ViewSource::Sphere:
       v.kind = ViewKind::Sphere;
       v.name = fmt::format("sphere{:05}", i);
-      v.camera = sphere_[i];
+      v.camera = check::sphere_view(plan_.scene_bounds, i, count_, plan_.width, plan_.height);
       break;
     case ViewSource::Cameras: {
       const CameraLine& line = plan_.camera_lines[i];

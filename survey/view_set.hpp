@@ -44,7 +44,7 @@ struct ViewSpec {
 
 class ViewSet {
  public:
-  // Precondition: validate_plan(plan) passed. Sphere cameras are computed here, once.
+  // Precondition: validate_plan(plan) passed.
   explicit ViewSet(const SurveyPlan& plan);
 
   std::uint64_t size() const { return count_; }
@@ -63,7 +63,6 @@ class ViewSet {
  private:
   SurveyPlan plan_;
   std::uint64_t count_ = 0;
-  std::vector<Camera> sphere_;
 };
 
 // The six 90-degree square views of a cube around `eye`, with clip planes fitted to the bounds.

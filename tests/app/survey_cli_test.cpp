@@ -251,5 +251,18 @@ TEST_F(SurveyCli, FlagsThatDoNotGoTogetherAreUsageErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "s"));
 }
 
+TEST_F(SurveyCli, ImpossibleViewCountsAreClearErrorsNotAllocations) {
+  for (const char* views : {"-3", "0", "100000001", "18446744073709551615"}) {
+    const CliResult r = run({"survey", kScene, "--out", path("s"), "--views", views});
+    EXPECT_EQ(r.status, 2) << views;
+    EXPECT_NE(r.err.find("--views"), std::string::npos) << views << ": " << r.err;
+  }
+  const CliResult cells =
+      run({"survey", kScene, "--out", path("s"), "--cells", "1000000,1000000,1000000", "--samples-per-cell", "1000000"});
+  EXPECT_EQ(cells.status, 1);
+  EXPECT_NE(cells.err.find("more than the 100000000 one survey runs"), std::string::npos) << cells.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s"));
+}
+
 }  // namespace
 }  // namespace sightline::app

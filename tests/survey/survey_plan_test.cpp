@@ -121,6 +121,25 @@ TEST(SurveyPlan, ValidationNamesTheField) {
   EXPECT_NO_THROW(validate_plan(cells_plan()));
 }
 
+TEST(SurveyPlan, MoreViewsThanOneSurveyRunsAreRefusedWithoutOverflow) {
+  SurveyPlan p = cells_plan();
+  p.cells = {1000000, 1000000, 1000000};  // 10^18 cells: times the samples, past 2^64
+  p.samples_per_cell = 1000000;
+  try {
+    validate_plan(p);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("6e+24 views"), std::string::npos) << e.what();
+  }
+  p = cells_plan();
+  p.cells = {1, 1, 1};
+  p.samples_per_cell = static_cast<std::uint32_t>(kMaxSurveyViews / kCubeFaces);
+  p.test_points = 0;
+  EXPECT_NO_THROW(validate_plan(p));
+  p.test_points = 1;
+  EXPECT_THROW(validate_plan(p), Error);
+}
+
 TEST(SurveyPlan, BadJsonIsAnErrorNamingTheSubject) {
   nlohmann::ordered_json j = plan_to_json(cells_plan(), false);
   j.erase("methods");
