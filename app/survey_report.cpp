@@ -110,6 +110,10 @@ std::string faces_section(const std::filesystem::path& dir, const survey::Survey
     series.x.push_back(0.5 * static_cast<double>(lo + hi));
     series.y.push_back(static_cast<double>(bins[b]));
   }
+  if (series.x.empty()) {  // no view saw a triangle (every view failed, say): nothing to plot, nothing missing
+    *plotted = true;
+    return out + "\nNo view saw a triangle: no histogram.\n\n";
+  }
   *plotted = bench::plot_png({"Per-face visibility", "views seeing the triangle", "triangles", false, false, {series}},
                              dir / "faces.png");
   if (*plotted) out += "\n![per-face visibility](faces.png)\n";

@@ -1,5 +1,6 @@
 #include "app/bench/plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -90,6 +91,8 @@ std::string csv_field(const std::string& text) {
 
 bool plot_png(const PlotSpec& spec, const std::filesystem::path& png) {
   write_plot_csv(spec, plot_csv_path(png));
+  // No points (a survey whose every view failed): gnuplot would fail on an empty range.
+  if (std::all_of(spec.series.begin(), spec.series.end(), [](const PlotSeries& s) { return s.x.empty(); })) return false;
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     // Said once per run, so a report with many plots does not repeat it.
     static std::once_flag said;

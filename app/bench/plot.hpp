@@ -21,7 +21,7 @@ struct PlotSpec {
 // A plot is its PNG with its data beside it as CSV (plot_csv_path: series, x, y). The CSV is always
 // written; the PNG is drawn by gnuplot, whose script, data and log go to a temporary folder (or
 // to SIGHTLINE_PLOT_SCRIPTS when that names a folder, and are kept there). Returns false (and says
-// so on stderr once per run) when gnuplot is not installed; throws Error(FileIo, png, ...) when
+// so on stderr once per run) when gnuplot is not installed or no series has a point; throws Error(FileIo, png, ...) when
 // gnuplot fails, with the end of its log.
 bool plot_png(const PlotSpec& spec, const std::filesystem::path& png);
 

@@ -251,6 +251,16 @@ TEST_F(SurveyCli, FlagsThatDoNotGoTogetherAreUsageErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "s"));
 }
 
+TEST_F(SurveyCli, ASurveyWhoseEveryViewFailsStillWritesItsReport) {
+  std::ofstream(path("bad.jsonl")) << R"({"eye":[1,1,1],"target":[1,1,1],"width":40,"height":30})" "\n";
+  const CliResult r = run({"survey", kScene, "--out", path("s"), "--cameras", path("bad.jsonl")});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("1 of 1 views failed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("gnuplot"), std::string::npos) << r.err;  // no empty plot for it to fail on
+  const std::string report = sightline::testing::read_whole_file(dir_ / "s" / "report.md");
+  EXPECT_NE(report.find("No view saw a triangle"), std::string::npos) << report;
+}
+
 TEST_F(SurveyCli, ImpossibleViewCountsAreClearErrorsNotAllocations) {
   for (const char* views : {"-3", "0", "100000001", "18446744073709551615"}) {
     const CliResult r = run({"survey", kScene, "--out", path("s"), "--views", views});
