@@ -341,7 +341,8 @@ int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& 
     const int sv = sign_of(value);
     return sv == kUndecided ? kUndecided : sv * sa * sb;
   }
-  const Vec<NT> dir = scaled_pixel_ray<NT>(view, x, y);
+  // A distorted camera's ray is the double undistorted one (a pinhole's is exact in the inputs).
+  const Vec<NT> dir = view.distortion ? vec<NT>(view.pixel_ray_direction(x, y)) : scaled_pixel_ray<NT>(view, x, y);
   const Vec<NT> eye = vec<NT>(view.eye);
   const int sa = sign_of(NT(dot(pa.normal, dir))), sb = sign_of(NT(dot(pb.normal, dir)));
   if (sa == kUndecided || sb == kUndecided) return kUndecided;
@@ -372,11 +373,14 @@ int nearer_plane_in(const ViewTransform& view, int x, int y, const PlanePoints& 
 // Inputs whose magnitudes could under- or overflow those products are left to the intervals.
 int nearer_plane_in_double(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b) {
   constexpr double u = 0x1p-53;
-  // The exact predicates use the pinhole ray; an orthographic view's goes to the intervals.
-  if (view.distortion || view.orthographic) return kUndecided;
+  // An orthographic view's goes to the intervals.
+  if (view.orthographic) return kUndecided;
   const glm::dvec3 d = view.pixel_ray_direction(x, y);
-  const double ray_error = 8.0 * u * ((2.0 + std::abs(view.shift_x)) / view.scale_x + (2.0 + std::abs(view.shift_y)) / view.scale_y) +
-                           12.0 * u * (std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
+  // A distorted camera's ray is the computed double one itself, so it carries no error.
+  const double ray_error =
+      view.distortion ? 0.0
+                      : 8.0 * u * ((2.0 + std::abs(view.shift_x)) / view.scale_x + (2.0 + std::abs(view.shift_y)) / view.scale_y) +
+                            12.0 * u * (std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
   struct Terms {
     double dn, dn_error, n_eye, n_eye_error;
   };

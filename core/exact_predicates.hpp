@@ -139,7 +139,8 @@ bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const gl
 // direction is scaled by the positive W * H * scale_x * scale_y so that it is a polynomial in the
 // inputs; the comparison is then sign((N_b Dn_a - N_a Dn_b) Dn_a Dn_b) with N = n . (p - eye),
 // Dn = n . dir: a double filter first, then extended-precision intervals, then Mpzf (counted in
-// stats->multiprecision).
+// stats->multiprecision). A distorted camera's ray is its double undistorted ray
+// (ViewTransform::pixel_ray_direction), taken as exact.
 int nearer_plane_along_pixel_ray(const ViewTransform& view, int x, int y, const PlanePoints& a, const PlanePoints& b,
                                  PredicateStats* stats = nullptr);
 
