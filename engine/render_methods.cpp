@@ -12,6 +12,7 @@
 #include "core/sample_pattern.hpp"
 #include "engine/renderer_p.hpp"
 #include "raster/depth_sort.hpp"
+#include "raster/irregular_zbuffer.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/scanline_surfaces.hpp"
 #include "raster/supersample.hpp"
@@ -42,6 +43,13 @@ ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, con
   const std::shared_ptr<const raster::PlaneGroups> planes = impl.plane_groups();
   z.planes = planes.get();
   ZBufferStats s;
+  if (camera.distortion) {
+    if (o.depth_format != DepthFormat::InverseW) raster::render_zbuffer_irregular(*impl.scene, camera, z, &s);  // says why not
+    const std::shared_ptr<const raster::DistortedSamples> samples = impl.distorted_samples(camera, o.subpixel_bits);
+    frame = raster::render_zbuffer_irregular(*impl.scene, camera, z, &s, samples.get());
+    if (!planes) impl.note_depth_ties(s.exact_depth_ties);
+    return s;
+  }
   if (o.experimental.raster == RasterPath::Reference || o.depth_format != DepthFormat::InverseW) {
     frame = raster::render_zbuffer_reference(*impl.scene, camera, z, &s);
     if (!o.color) frame.color.clear();
@@ -96,12 +104,12 @@ void refuse_distortion(const Camera& camera, const std::string& what) {
   if (!camera.distortion) return;
   throw Error(ErrorKind::InvalidArgument, "camera",
               fmt::format("{} cannot take a camera with lens distortion ({} model): only the ray caster (method "
-                          "raycast) samples each pixel's undistorted ray so far",
+                          "raycast) and the z-buffer (method zbuffer) sample each pixel's undistorted ray so far",
                           what, distortion_model_name(camera.distortion->model)));
 }
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
-  if (method != Method::RayCast) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
+  if (method != Method::RayCast && method != Method::ZBuffer) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);

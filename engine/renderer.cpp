@@ -50,6 +50,18 @@ const raster::ClusterSet& RendererState::clusters() const {
   return *cluster_set;
 }
 
+std::shared_ptr<const raster::DistortedSamples> RendererState::distorted_samples(const Camera& camera, int subpixel_bits) const {
+  {
+    const std::lock_guard lock(lens_mutex);
+    if (lens_samples && lens_samples->fit(camera, subpixel_bits)) return lens_samples;
+  }
+  // Computed outside the lock (on all threads): two views of a new lens at once may both compute it.
+  auto computed = std::make_shared<const raster::DistortedSamples>(raster::make_distorted_samples(camera, subpixel_bits));
+  const std::lock_guard lock(lens_mutex);
+  lens_samples = computed;
+  return computed;
+}
+
 std::shared_ptr<const raster::PlaneGroups> RendererState::plane_groups() const {
   const std::lock_guard lock(planes_mutex);
   return planes;

@@ -11,6 +11,7 @@
 #include <sightline/renderer.hpp>
 
 #include "raster/clusters.hpp"
+#include "raster/irregular_zbuffer.hpp"
 #include "raster/plane_groups.hpp"
 #include "raster/zbuffer_renderer.hpp"
 #include "raycast/all_hits.hpp"
@@ -43,6 +44,10 @@ struct RendererState {
   std::shared_ptr<const raster::PlaneGroups> plane_groups() const;
   void note_depth_ties(std::uint64_t ties) const;
 
+  // The z-buffer's samples of a distorted lens (raster/irregular_zbuffer.hpp), kept for the last
+  // lens rendered: the views of one calibrated camera compute them once.
+  std::shared_ptr<const raster::DistortedSamples> distorted_samples(const Camera& camera, int subpixel_bits) const;
+
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
   std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;
   void give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const;
@@ -54,6 +59,8 @@ struct RendererState {
   mutable std::unique_ptr<raster::ClusterSet> cluster_set;
   mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
+  mutable std::mutex lens_mutex;
+  mutable std::shared_ptr<const raster::DistortedSamples> lens_samples;
 
   // The frame of prepare's typical view, handed to the next render() that returns a new result
   // (its buffers are already faulted in). Empty otherwise.

@@ -20,6 +20,7 @@ sightline_layer(raster
     exr_io.cpp
     frame_file.cpp
     image_io.cpp
+    irregular_zbuffer.cpp
     line_dda.cpp
     line_midpoint.cpp
     occlusion.cpp

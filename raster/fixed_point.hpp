@@ -27,6 +27,9 @@ struct ScreenMapping {
   // An orthographic view stores depth affinely (set_depth_mapping).
   bool orthographic = false;
   double far = 1.0, inverse_depth_range = 1.0;  // 1 / (far - near)
+  // The irregular z-buffer's samples lie anywhere on the grid (raster/irregular_zbuffer.hpp): set
+  // up triangles whose bounds hold no pixel centre too.
+  bool samples_anywhere = false;
 };
 
 struct FixedPoint {

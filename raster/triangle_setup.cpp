@@ -73,7 +73,7 @@ bool setup_triangle(const std::array<ClipPoint, 3>& clip, const ScreenMapping& m
   out.max_x = std::min(last_pixel_at_or_before(max_fx, mapping.width, s), mapping.width - 1);
   out.min_y = std::max(first_pixel_at_or_after(min_fy, mapping.height, s), 0);
   out.max_y = std::min(last_pixel_at_or_before(max_fy, mapping.height, s), mapping.height - 1);
-  if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
+  if (!mapping.samples_anywhere && (out.min_x > out.max_x || out.min_y > out.max_y)) return false;
 
   // Edge functions and the top-left rule.
   for (int i = 0; i < 3; ++i) {

@@ -148,13 +148,20 @@ def check_distorted_frame(scene, camera, frame):
 
 @pytest.mark.parametrize("mesh", ["objects/stanford_bunny.ply", "data"])
 @pytest.mark.parametrize("model", ["opencv", "fisheye"])
-def test_the_ray_caster_samples_each_pixels_undistorted_ray(mesh, model, default_scene):
+def test_the_ray_caster_and_the_z_buffer_sample_each_pixels_undistorted_ray(mesh, model, default_scene):
     scene = default_scene if mesh == "data" else sightline.Scene.load(shared_mesh(mesh))
     renderer = sightline.Renderer(scene)
     rng = np.random.default_rng(len(mesh) + len(model))
     for view in range(3):
         camera = distorted_camera(scene, rng, model, "half" if view % 2 else "integer")
-        check_distorted_frame(scene, camera, renderer.render(camera, "raycast"))
+        ray_cast = renderer.render(camera, "raycast")
+        check_distorted_frame(scene, camera, ray_cast)
+        z_buffer = renderer.render(camera, "zbuffer", cull="off")
+        check_distorted_frame(scene, camera, z_buffer)
+        # The same surfaces, but where a pixel's ray passes within the z-buffer's 1/256-pixel
+        # snapping of an edge.
+        differ = z_buffer.id != ray_cast.id
+        assert differ.sum() <= 0.01 * differ.size, f"{differ.sum()} pixels differ"
 
 
 @pytest.mark.parametrize("model", ["opencv", "fisheye"])
@@ -176,7 +183,7 @@ def test_project_with_distortion_is_cv2s(model, default_scene):
 def test_methods_that_cannot_sample_per_pixel_rays_refuse_a_distorted_camera(default_scene):
     camera = distorted_camera(default_scene, np.random.default_rng(2), "opencv", "integer")
     renderer = sightline.Renderer(default_scene)
-    for method in ("zbuffer", "bsp", "depthsort", "scanline", "warnock"):
+    for method in ("bsp", "depthsort", "scanline", "warnock"):
         with pytest.raises(ValueError, match=f"method {method} cannot take a camera with lens distortion"):
             renderer.render(camera, method)
 

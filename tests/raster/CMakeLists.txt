@@ -14,6 +14,7 @@ sightline_test_executable(raster
     frame_file_test.cpp
     image_io_test.cpp
     image_space_methods_test.cpp
+    irregular_zbuffer_test.cpp
     line_midpoint_test.cpp
     polygon_fill_test.cpp
     row_span_test.cpp

@@ -1,0 +1,285 @@
+#include "raster/irregular_zbuffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <optional>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <sightline/error.hpp>
+
+#include "core/clock.hpp"
+#include "core/shading.hpp"
+#include "core/view_transform.hpp"
+#include "raster/depth_tie.hpp"
+#include "raster/primitive_setup.hpp"
+
+namespace sightline::raster {
+namespace {
+
+constexpr int kBinShiftPixels = 3;      // bins of 8x8 plane pixels
+constexpr std::uint32_t kChunk = 4096;  // primitives set up together before they are drawn
+
+// Where each pixel's undistorted ray meets the pinhole image plane of the camera's own K, in that
+// image's pixel units from its top-left corner (x right, y down), row by row. Computed in a
+// canonical pose (view axes along the world's, so the projection adds no rounding), so the
+// samples are the same for every pose.
+std::vector<glm::dvec2> undistorted_positions(const Camera& camera) {
+  Camera canonical = camera;
+  canonical.eye = glm::dvec3(0.0);
+  canonical.target = glm::dvec3(0.0, 0.0, -1.0);
+  canonical.up = glm::dvec3(0.0, 1.0, 0.0);
+  const ViewTransform view = make_view_transform(canonical);
+  const auto width = static_cast<std::size_t>(camera.width);
+  std::vector<glm::dvec2> positions(width * static_cast<std::size_t>(camera.height));
+  tbb::parallel_for(tbb::blocked_range<int>(0, camera.height, 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < camera.width; ++x) {
+        const glm::dvec3 d = view.pixel_ray_direction(x, y);  // forward component 1: -d.z = 1
+        const double ndc_x = d.x * view.scale_x + view.shift_x;
+        const double ndc_y = d.y * view.scale_y + view.shift_y;
+        positions[static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)] =
+            glm::dvec2((ndc_x + 1.0) * 0.5 * camera.width, (1.0 - ndc_y) * 0.5 * camera.height);
+      }
+  });
+  return positions;
+}
+
+struct PlaneBox {
+  glm::dvec2 min{INFINITY}, max{-INFINITY};
+};
+
+PlaneBox enclose(const std::vector<glm::dvec2>& positions) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, positions.size(), 1 << 14), PlaneBox{},
+      [&](const tbb::blocked_range<std::size_t>& r, PlaneBox box) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          box.min = glm::min(box.min, positions[i]);
+          box.max = glm::max(box.max, positions[i]);
+        }
+        return box;
+      },
+      [](PlaneBox a, const PlaneBox& b) {
+        a.min = glm::min(a.min, b.min);
+        a.max = glm::max(a.max, b.max);
+        return a;
+      });
+}
+
+// The residual of snapping, on a grid of 2^-20 fixed units: far below the undistortion's own
+// error, and exactly 0 for a sample at a pixel centre (a lens with zero coefficients), so that such
+// a frame equals the pinhole z-buffer's bit for bit.
+float snap_residual(double exact, std::int64_t snapped) {
+  return static_cast<float>(std::ldexp(std::nearbyint(std::ldexp(exact - static_cast<double>(snapped), 20)), -20));
+}
+
+// The edge function at the unsnapped sample: affine, so E(snapped) plus the residual's share.
+float edge_at_exact(const TriangleSetup& t, int i, std::int64_t e, const DistortedSample& s) {
+  if (s.dx == 0.0f && s.dy == 0.0f) return static_cast<float>(e);
+  return static_cast<float>(static_cast<double>(e) + static_cast<double>(t.a[i]) * s.dx + static_cast<double>(t.b[i]) * s.dy);
+}
+
+int clamp_index(std::int64_t offset, int shift, int count) {
+  return static_cast<int>(std::clamp<std::int64_t>(offset >> shift, 0, count - 1));
+}
+
+struct FixedBounds {
+  std::int64_t min_x, max_x, min_y, max_y;
+};
+
+FixedBounds fixed_bounds(const TriangleSetup& t) {
+  const auto& v = t.vertex;
+  return {std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
+          std::max({v[0].y, v[1].y, v[2].y})};
+}
+
+struct DrawCounts {
+  std::uint64_t tested = 0, written = 0, ties = 0;
+};
+
+}  // namespace
+
+bool DistortedSamples::fit(const Camera& camera, int bits) const {
+  return camera.pinhole && camera.distortion && *camera.pinhole == pinhole && *camera.distortion == distortion &&
+         camera.width == width && camera.height == height && bits == subpixel_bits;
+}
+
+DistortedSamples make_distorted_samples(const Camera& camera, int subpixel_bits) {
+  if (!camera.distortion || !camera.pinhole) throw InternalError("make_distorted_samples: a camera without lens distortion");
+  DistortedSamples d;
+  d.pinhole = *camera.pinhole;
+  d.distortion = *camera.distortion;
+  d.width = camera.width;
+  d.height = camera.height;
+  d.subpixel_bits = subpixel_bits;
+
+  const std::vector<glm::dvec2> positions = undistorted_positions(camera);
+  const PlaneBox box = enclose(positions);
+  const double plane_width = std::ceil(box.max.x) - std::floor(box.min.x) + 2.0;
+  const double plane_height = std::ceil(box.max.y) - std::floor(box.min.y) + 2.0;
+  if (!(plane_width <= kMaxImageSide && plane_height <= kMaxImageSide))
+    throw Error(ErrorKind::InvalidArgument, "camera",
+                fmt::format("the z-buffer samples a distorted camera on its undistorted image plane, which spans "
+                            "{:.0f}x{:.0f} pixels for this {}x{} lens, more than {} on a side: render it with method "
+                            "raycast",
+                            plane_width, plane_height, camera.width, camera.height, kMaxImageSide));
+  d.offset_x = static_cast<int>(std::floor(box.min.x)) - 1;
+  d.offset_y = static_cast<int>(std::floor(box.min.y)) - 1;
+  d.plane_width = static_cast<int>(plane_width);
+  d.plane_height = static_cast<int>(plane_height);
+
+  d.origin_x = -(static_cast<std::int64_t>(d.plane_width) << (subpixel_bits - 1));
+  d.origin_y = -(static_cast<std::int64_t>(d.plane_height) << (subpixel_bits - 1));
+  d.shift = subpixel_bits + kBinShiftPixels;
+  d.columns = (d.plane_width + (1 << kBinShiftPixels) - 1) >> kBinShiftPixels;
+  d.rows = (d.plane_height + (1 << kBinShiftPixels) - 1) >> kBinShiftPixels;
+  const double unit = std::ldexp(1.0, subpixel_bits);
+  std::vector<DistortedSample> unsorted(positions.size());
+  std::vector<std::uint32_t> bin_of(positions.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      // As snap_to_fixed places a vertex: the nearest fixed position, measured from the image centre.
+      const double x = (positions[i].x - d.offset_x - 0.5 * d.plane_width) * unit;
+      const double y = (positions[i].y - d.offset_y - 0.5 * d.plane_height) * unit;
+      const std::int64_t sx = std::llrint(x), sy = std::llrint(y);
+      DistortedSample& s = unsorted[i];
+      s.x = static_cast<std::int32_t>(sx);
+      s.y = static_cast<std::int32_t>(sy);
+      s.dx = snap_residual(x, sx);
+      s.dy = snap_residual(y, sy);
+      s.pixel = static_cast<std::uint32_t>(i);
+      bin_of[i] = static_cast<std::uint32_t>(clamp_index(sy - d.origin_y, d.shift, d.rows)) * static_cast<std::uint32_t>(d.columns) +
+                  static_cast<std::uint32_t>(clamp_index(sx - d.origin_x, d.shift, d.columns));
+    }
+  });
+  const std::size_t bin_count = static_cast<std::size_t>(d.columns) * static_cast<std::size_t>(d.rows);
+  d.start.assign(bin_count + 1, 0);
+  for (const std::uint32_t b : bin_of) ++d.start[b + 1];
+  for (std::size_t b = 0; b < bin_count; ++b) d.start[b + 1] += d.start[b];
+  std::vector<std::uint32_t> fill(d.start.begin(), d.start.end() - 1);
+  d.samples.resize(unsorted.size());
+  for (std::size_t i = 0; i < unsorted.size(); ++i) d.samples[fill[bin_of[i]]++] = unsorted[i];
+  return d;
+}
+
+Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& samples) {
+  Camera plane = camera;
+  plane.distortion.reset();
+  plane.pinhole->cx -= samples.offset_x;
+  plane.pinhole->cy -= samples.offset_y;
+  plane.width = samples.plane_width;
+  plane.height = samples.plane_height;
+  return plane;
+}
+
+Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, ZBufferStats* stats,
+                               const DistortedSamples* given) {
+  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
+                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  if (options.depth_format != DepthFormat::InverseW)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
+                fmt::format("a distorted camera's z-buffer stores the engine's own depth (inverse-w) only, got {}",
+                            depth_format_name(options.depth_format)));
+  ZBufferStats local;
+  ZBufferStats& s = stats ? *stats : local;
+  s = {};
+  MemoryLedger own(0);
+  MemoryLedger& ledger = options.ledger ? *options.ledger : own;
+  Frame frame = make_frame(camera.width, camera.height, ledger, options.resolve_colors);
+  const std::uint64_t pixels = frame.pixel_count();
+  ledger.reserve(pixels * sizeof(float), "the distorted z-buffer's 1/w buffer");
+
+  // The samples (given, or computed for this frame), and the plane's view of the scene.
+  auto start = StageClock::now();
+  std::optional<DistortedSamples> own_samples;
+  if (!given || !given->fit(camera, options.subpixel_bits)) {
+    ledger.reserve(pixels * (sizeof(glm::dvec2) + 2 * sizeof(DistortedSample) + sizeof(std::uint32_t)),
+                   fmt::format("the distorted z-buffer's {} samples", pixels));
+    own_samples = make_distorted_samples(camera, options.subpixel_bits);
+  }
+  const DistortedSamples& bins = own_samples ? *own_samples : *given;
+  PreparedView prepared = prepare_view(scene, undistorted_plane_camera(camera, bins), options.subpixel_bits, options.cull, &ledger);
+  prepared.mapping.samples_anywhere = true;
+  s.transform_ms = elapsed_ms(start);
+
+  // Triangles in id order, a chunk at a time: set up in parallel, then drawn by bands of bin rows
+  // in parallel. Each sample sees the triangles in id order whatever the threads, so the frame is
+  // the same at any thread count.
+  start = StageClock::now();
+  std::vector<float> inv_w(pixels, 0.0f);
+  const DepthTieResolver resolver(scene, make_view_transform(camera), options.exact_depth_ties, options.planes);
+  const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
+  std::vector<SetupBatch> batches(std::min(kChunk, primitive_count));
+  std::vector<std::uint8_t> batch_size(batches.size());
+  tbb::enumerable_thread_specific<PrimitiveStats> primitive_stats;
+  tbb::enumerable_thread_specific<DrawCounts> draw_counts;
+  const auto width = static_cast<std::uint32_t>(camera.width);
+  for (std::uint32_t first = 0; first < primitive_count; first += kChunk) {
+    const std::uint32_t count = std::min(kChunk, primitive_count - first);
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 64), [&](const tbb::blocked_range<std::uint32_t>& r) {
+      PrimitiveStats& ps = primitive_stats.local();
+      for (std::uint32_t k = r.begin(); k < r.end(); ++k)
+        batch_size[k] = static_cast<std::uint8_t>(setup_primitive(scene, prepared, first + k, batches[k], ps));
+    });
+    tbb::parallel_for(tbb::blocked_range<int>(0, bins.rows, 2), [&](const tbb::blocked_range<int>& band) {
+      DrawCounts& dc = draw_counts.local();
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t id = first + k;
+        for (std::uint8_t j = 0; j < batch_size[k]; ++j) {
+          const TriangleSetup& t = batches[k][j];
+          const FixedBounds b = fixed_bounds(t);
+          const int row0 = std::max(clamp_index(b.min_y - bins.origin_y, bins.shift, bins.rows), band.begin());
+          const int row1 = std::min(clamp_index(b.max_y - bins.origin_y, bins.shift, bins.rows), band.end() - 1);
+          if (row0 > row1) continue;
+          const int column0 = clamp_index(b.min_x - bins.origin_x, bins.shift, bins.columns);
+          const int column1 = clamp_index(b.max_x - bins.origin_x, bins.shift, bins.columns);
+          for (int row = row0; row <= row1; ++row) {
+            const std::size_t row_start = static_cast<std::size_t>(row) * static_cast<std::size_t>(bins.columns);
+            // The bins of a row are contiguous in the sample array.
+            const std::uint32_t end = bins.start[row_start + static_cast<std::size_t>(column1) + 1];
+            for (std::uint32_t i = bins.start[row_start + static_cast<std::size_t>(column0)]; i < end; ++i) {
+              const DistortedSample& sample = bins.samples[i];
+              if (sample.x < b.min_x || sample.x > b.max_x || sample.y < b.min_y || sample.y > b.max_y) continue;
+              const std::int64_t e0 = t.edge(0, sample.x, sample.y), e1 = t.edge(1, sample.x, sample.y),
+                                 e2 = t.edge(2, sample.x, sample.y);
+              if (!t.covers(e0, e1, e2)) continue;
+              ++dc.tested;
+              // inv_w_at's expression, at the unsnapped sample.
+              const float z = (t.depth_weight[0] * edge_at_exact(t, 0, e0, sample) +
+                               t.depth_weight[1] * edge_at_exact(t, 1, e1, sample)) +
+                              t.depth_weight[2] * edge_at_exact(t, 2, e2, sample);
+              const std::uint32_t p = sample.pixel;
+              if (depth_test_wins(z, inv_w[p], id, frame.id[p], static_cast<int>(p % width), static_cast<int>(p / width), resolver,
+                                  &dc.ties)) {
+                inv_w[p] = z;
+                frame.id[p] = id;
+                ++dc.written;
+              }
+            }
+          }
+        }
+      }
+    });
+  }
+  for (const PrimitiveStats& ps : primitive_stats) s.primitives += ps;
+  for (const DrawCounts& dc : draw_counts) {
+    s.pixels_tested += dc.tested;
+    s.pixels_written += dc.written;
+    s.exact_depth_ties += dc.ties;
+  }
+  s.exact_tie_multiprecision = resolver.multiprecision_evaluations();
+  s.raster_ms = elapsed_ms(start);
+
+  start = StageClock::now();
+  inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
+  if (options.resolve_colors) resolve_colors_parallel(scene, camera, frame);
+  s.resolve_ms = elapsed_ms(start);
+  return frame;
+}
+
+}  // namespace sightline::raster
