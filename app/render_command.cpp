@@ -21,6 +21,7 @@
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
 #include "app/heap_warm_up.hpp"
+#include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include "app/render_flags.hpp"
 #include "app/scene_input.hpp"
@@ -100,8 +101,9 @@ void run_render(const RenderArgs& args) {
   const bool antialiased = is_antialiased(aa);
   const raster::AovChannels aov_channels = parse_aov_channels(args.aov_channels);
   // Colour is shaded only when an output shows it: --out, the AOV's R,G,B, the wireframe overlay
-  // (ids and depth alone, or --stats alone, skip the resolve).
-  if (args.out.empty() && (args.aov.empty() || !aov_channels.color) && !args.wireframe) options.color = false;
+  // (ids and depth alone, or --stats alone, skip the resolve). Anti-aliasing makes colour only,
+  // so it keeps it (--aa with --stats alone times it).
+  if (args.out.empty() && (args.aov.empty() || !aov_channels.color) && !args.wireframe && !antialiased) options.color = false;
   // A depth format is the z-buffer's storage: refused where it would be silently ignored.
   if (options.depth_format != DepthFormat::InverseW && (method != Method::ZBuffer || antialiased))
     throw UsageError("--depth-format applies to the plain z-buffer (--method zbuffer, no --aa or --filter)");
@@ -238,7 +240,9 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
                                             "gaussian (radius 1.5, sigma = radius / 3)")
       ->capture_default_str();
   cmd->add_option("--filter-radius", args->filter_radius, "Support radius of the tent or Gaussian, in pixels");
-  cmd->add_option("--seed", args->seed, "Seed of the jitter, random and halton patterns")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the jitter, random and halton patterns")
+      ->check(whole_number(0, UINT64_MAX))
+      ->capture_default_str();
   add_memory_flag(*cmd, args->memory_mib);
   cmd->callback([args] { run_render(*args); });
 }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "raster/image_io.hpp"
 #include "tests/support/run_cli.hpp"
@@ -38,6 +40,25 @@ TEST(RenderAntialias, ExactAndSupersampledImagesKeepIdsAndChangeEdgeColoursOnly)
     EXPECT_GT(changed, 100u) << aa;
     const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
     EXPECT_EQ(stats.at("antialiasing").at("filter").at("kind"), "tent") << aa;
+  }
+  fs::remove_all(dir);
+}
+
+// Anti-aliasing makes colour, so it runs (and is timed) when nothing shows the colour: --stats
+// alone, or an AOV of depth alone.
+TEST(RenderAntialias, RunsWithoutAColourOutput) {
+  const fs::path dir = sightline::testing::process_temp_path("sightline_render_aa_no_colour");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::vector<std::string>& output :
+       {std::vector<std::string>{}, std::vector<std::string>{"--aov", (dir / "z.exr").string(), "--aov-channels", "Z"}}) {
+    std::vector<std::string> args{"render", default_scene(), "--width", "64", "--height", "48", "--aa", "jitter:4", "--stats",
+                                  (dir / "stats.json").string()};
+    args.insert(args.end(), output.begin(), output.end());
+    const auto run = sightline::testing::run_sightline(args);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir / "stats.json"));
+    EXPECT_TRUE(stats.contains("antialiasing"));
   }
   fs::remove_all(dir);
 }
