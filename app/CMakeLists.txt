@@ -25,6 +25,7 @@ add_library(sightline_app_commands STATIC
     draw_command.cpp
     heap_warm_up.cpp
     info_command.cpp
+    number_checks.cpp
     output_file.cpp
     progress_bar.cpp
     render_command.cpp

@@ -18,6 +18,7 @@
 #include "app/aliasing/spectrum.hpp"
 #include "app/antialias.hpp"
 #include "app/commands.hpp"
+#include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
@@ -83,6 +84,9 @@ void write_side_by_side(const LinearImage& image, const Spectrum& spectrum, cons
 
 void run_aliasing(const AliasingArgs& args) {
   if (args.size % 2 != 0) throw UsageError("--size must be even");
+  const int side = static_cast<int>(std::lround(std::sqrt(args.samples)));
+  if (side * side != args.samples)  // the grid pattern's, checked here so the message names this flag
+    throw UsageError(fmt::format("--samples: the grid pattern needs a square sample count, got {}", args.samples));
   fs::create_directories(args.out);
   const std::string n = std::to_string(args.samples);
   const std::vector<AliasingMethod> methods{
@@ -150,7 +154,7 @@ void add_aliasing_command(CLI::App& root, CommandContext& /*context*/) {
   cmd->add_option("--size", args->size, "Image side in pixels (even)")->check(CLI::Range(16, 2048))->capture_default_str();
   cmd->add_option("--scale", args->scale, "Resolution factor of the reference")->check(CLI::Range(2, 16))->capture_default_str();
   cmd->add_option("--edge-frequency", args->edge_frequency, "Zone plate frequency at the image sides, cycles per pixel")
-      ->check(CLI::Range(0.05, 4.0))
+      ->check(finite_in(0.05, 4.0))
       ->capture_default_str();
   cmd->add_option("--samples", args->samples, "Samples per pixel of the supersampling methods (a square)")
       ->check(CLI::Range(1, 1024))

@@ -12,6 +12,7 @@
 #include "app/bench/methods_bench.hpp"
 #include "app/bench/umbrella_report.hpp"
 #include "app/commands.hpp"
+#include "app/number_checks.hpp"
 #include "app/render_flags.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
@@ -99,12 +100,17 @@ void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
   CLI::App* methods = bench->add_subcommand("methods", "Every renderer on scenes of rising size: time, error pixels, growth");
   methods->add_option("--out", args->out, "Output folder")->capture_default_str();
   methods->add_option("--methods", args->methods, "Comma-separated methods (default: all, and zbuffer-reference for the scalar z-buffer)");
-  methods->add_option("--min-triangles", args->options.min_triangles, "Smallest scene")->capture_default_str();
-  methods->add_option("--max-triangles", args->options.max_triangles, "Largest scene")->capture_default_str();
+  methods->add_option("--min-triangles", args->options.min_triangles, "Smallest scene")
+      ->check(whole_number(1, 100'000'000))
+      ->capture_default_str();
+  methods->add_option("--max-triangles", args->options.max_triangles, "Largest scene")
+      ->check(whole_number(1, 100'000'000))
+      ->capture_default_str();
   methods->add_option("--width", args->options.width, "Image width")->check(CLI::Range(16, 8192))->capture_default_str();
   methods->add_option("--height", args->options.height, "Image height")->check(CLI::Range(16, 8192))->capture_default_str();
   methods->add_option("--repeat", args->options.repeat, "Frames per measurement (median)")->check(CLI::Range(1, 1000))->capture_default_str();
   methods->add_option("--budget", args->options.budget_s, "Seconds a method may take at one size before it stops")
+      ->check(finite_above(0.0))
       ->capture_default_str();
   methods->callback([args] { run_methods(*args); });
 
@@ -121,7 +127,9 @@ void add_bench_command(CLI::App& root, CommandContext& /*context*/) {
   aa_cmd->add_option("--width", aa->options.width, "Image width (overrides the camera)")->check(CLI::Range(1, 8192));
   aa_cmd->add_option("--height", aa->options.height, "Image height (overrides the camera)")->check(CLI::Range(1, 8192));
   aa_cmd->add_option("--repeat", aa->options.repeat, "Frames per measurement (median)")->check(CLI::Range(1, 1000))->capture_default_str();
-  aa_cmd->add_option("--seed", aa->options.seed, "Seed of the jitter, random and halton patterns")->capture_default_str();
+  aa_cmd->add_option("--seed", aa->options.seed, "Seed of the jitter, random and halton patterns")
+      ->check(whole_number(0, UINT64_MAX))
+      ->capture_default_str();
   aa_cmd->callback([aa] { run_aa(*aa); });
 }
 

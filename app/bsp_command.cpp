@@ -7,11 +7,12 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
-#include "app/scene_input.hpp"
 #include "app/bsp_cache.hpp"
 #include "app/commands.hpp"
+#include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include "app/render_flags.hpp"
+#include "app/scene_input.hpp"
 #include <sightline/bsp.hpp>
 #include <sightline/error.hpp>
 #include <sightline/scene.hpp>
@@ -90,10 +91,10 @@ void add_bsp_command(CLI::App& root, CommandContext& /*context*/) {
   b->add_option("--candidates", build->parameters.candidates, "Candidate planes sampled per node (K)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  b->add_option("--seed", build->parameters.seed, "Seed of the candidate sampling")->capture_default_str();
+  b->add_option("--seed", build->parameters.seed, "Seed of the candidate sampling")->check(whole_number(0, UINT64_MAX))->capture_default_str();
   b->add_option("--max-fragment-ratio", build->parameters.max_fragment_ratio,
                 "Give up when fragments exceed this many per input triangle")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(finite_in(1.0, 1e6))
       ->capture_default_str();
   b->add_option("--threads", build->threads, "Worker threads (default: all cores; the tree is the same)")
       ->check(CLI::Range(1, 4096));

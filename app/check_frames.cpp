@@ -8,6 +8,7 @@
 #include <sightline/checker.hpp>
 #include <sightline/error.hpp>
 
+#include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include "app/usage_error.hpp"
 #include "check/diff_image.hpp"
@@ -124,7 +125,7 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
       ->check(CLI::IsMember({"z", "distance", "window", "reversed"}))
       ->capture_default_str();
   command.add_option("--depth-scale", args.depth_scale, "Scene units per stored depth unit (0.001: millimetres)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_above(0.0));
   command.add_option("--near", args.near, "Window or reversed depth: the near plane it was made with");
   command.add_option("--far", args.far, "Window or reversed depth: the far plane it was made with");
   command.add_option("--depth-bits", args.depth_bits, "Stored depth resolution: 16, 24 or 32 bits fixed point (default: float)")
@@ -139,7 +140,7 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
       ->capture_default_str();
   command.add_option("--no-hit-id", args.no_hit_id, "The frame's id for no hit (default 4294967295)");
   command.add_option("--edge-px", args.edge_px, "Edge tolerance in pixels, in place of --subpixel-bits' snapping")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_above(0.0));
 }
 
 int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& cameras, const FrameCheckArgs& args,

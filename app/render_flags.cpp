@@ -1,6 +1,7 @@
 #include "app/render_flags.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <fmt/format.h>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include <sightline/error.hpp>
 
+#include "app/number_checks.hpp"
 #include "app/usage_error.hpp"
 #include "raster/depth_format.hpp"
 #include "raster/raster_isa.hpp"
@@ -75,7 +77,9 @@ std::vector<Method> methods_to_check(const std::string& list, const std::string&
   for (std::string name; std::getline(in, name, ',');) {
     if (name.empty()) continue;
     if (name == "raycast") throw UsageError(flag + ": raycast is the reference every method is checked against");
-    methods.push_back(method_from_name(name, flag));
+    const Method m = method_from_name(name, flag);
+    // Each once, in the order given: a method named twice would count its pixels twice.
+    if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
   }
   if (methods.empty()) throw UsageError(flag + ": give at least one method");
   return methods;
@@ -83,7 +87,7 @@ std::vector<Method> methods_to_check(const std::string& list, const std::string&
 
 void add_memory_flag(CLI::App& command, double& mib) {
   command.add_option("--memory-limit", mib, "Memory budget in MiB (default: SIGHTLINE_MEMORY_LIMIT_MB, else 80% of RAM)")
-      ->check(CLI::Range(1.0, 1e9));
+      ->check(finite_in(1.0, 1e9));
 }
 
 std::uint64_t memory_budget_bytes(double flag_mib) {

@@ -27,7 +27,8 @@ std::vector<std::string> method_names();
 // A method by name; throws UsageError naming `flag` and the known names.
 Method method_from_name(const std::string& name, const std::string& flag);
 
-// "zbuffer,bsp" or "all" (every method but raycast, the check's reference); throws UsageError.
+// "zbuffer,bsp" (each once, in the order given) or "all" (every method but raycast, the check's
+// reference); throws UsageError.
 std::vector<Method> methods_to_check(const std::string& list, const std::string& flag);
 
 // The environment's settings applied to options: SIGHTLINE_MEMORY_LIMIT_MB (memory budget),

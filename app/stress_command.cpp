@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include "app/render_flags.hpp"
 #include "app/stress/stress_runner.hpp"
@@ -42,7 +43,7 @@ void add_stress_command(CLI::App& root, CommandContext& context) {
   auto args = std::make_shared<StressArgs>();
   CLI::App* cmd = root.add_subcommand("stress", "Adversarial scenes through every method and the check (exit 1 on failure)");
   cmd->add_option("--out", args->out, "Output folder for report.json and report.md")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the random families")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the random families")->check(whole_number(0, UINT32_MAX))->capture_default_str();
   cmd->add_option("--size", args->size, "Image side in pixels")->check(CLI::Range(16, 4096))->capture_default_str();
   cmd->add_option("--methods", args->methods, "Comma-separated methods (default: all but raycast, the reference)");
   cmd->callback([args, &context] { context.exit_status = run_stress_command(*args); });

@@ -8,6 +8,7 @@
 #include <sightline/renderer.hpp>
 
 #include "app/commands.hpp"
+#include "app/number_checks.hpp"
 #include "app/progress_bar.hpp"
 #include "app/render_flags.hpp"
 #include "app/survey_mpi.hpp"
@@ -50,7 +51,8 @@ void add_survey_command(CLI::App& root, CommandContext& context) {
       "survey", "Survey what many views see: per-face visibility and sampled PVS, resumable, across processes with mpirun");
   cmd->add_option("scene", args->scene, "Scene JSON or mesh file")->required();
   cmd->add_option("--out", args->out, "Output directory (views.jsonl, faces, faces.csv, pvs, pvs.csv, report.md)")->required();
-  cmd->add_option("--views", args->views, "N views on a sphere around the scene (as check --views)");
+  cmd->add_option("--views", args->views, "N views on a sphere around the scene (as check --views)")
+      ->check(whole_number(1, survey::kMaxSurveyViews));
   cmd->add_option("--cameras", args->cameras,
                   "One camera JSON per line (a .jsonl file; blank lines skipped), or a camera file: a COLMAP model, "
                   "transforms.json, Open3D JSON (every camera it holds is a view)");
@@ -60,7 +62,7 @@ void add_survey_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--test-points", args->test_points, "Test points per cell measuring the PVS's accuracy (0: none)")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the sample and test points")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the sample and test points")->check(whole_number(0, UINT64_MAX))->capture_default_str();
   cmd->add_option("--methods", args->methods, "Comma-separated methods, or 'all'; the first makes faces and pvs")->capture_default_str();
   cmd->add_flag("--check", args->check, "Also classify every method against the ray caster, per view");
   cmd->add_flag("--exact", args->exact,

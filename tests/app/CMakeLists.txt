@@ -9,6 +9,7 @@ sightline_test_executable(app
     cli_test.cpp
     draw/drawing_test.cpp
     gltf_cli_test.cpp
+    number_checks_test.cpp
     render_wireframe_test.cpp
     survey_cli_test.cpp
   DEPS sightline::app_commands)

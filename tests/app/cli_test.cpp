@@ -171,6 +171,17 @@ TEST_F(Cli, CheckAcceptsEitherRasterPath) {
         << raster;
 }
 
+TEST_F(Cli, AMethodNamedTwiceIsCheckedOnce) {
+  const auto covered = [&](const char* methods) {
+    const CliResult r = run({"check", kDefaultScene, "--width", "64", "--height", "48", "--methods", methods, "--report", path("r.json")});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const nlohmann::json report = nlohmann::json::parse(std::ifstream(path("r.json")));
+    EXPECT_EQ(report.at("totals").size(), 1u) << methods;
+    return report.at("totals").at("zbuffer").at("covered_reference").get<std::uint64_t>();
+  };
+  EXPECT_EQ(covered("zbuffer,zbuffer"), covered("zbuffer"));
+}
+
 TEST_F(Cli, DepthFormatIsChosenByNameRunsOnTheReferenceAndUnknownNamesAreUsageErrors) {
   const CliResult r = run({"render", kDefaultScene, "--width", "160", "--height", "90", "--depth-format", "fixed16", "--stats",
                            path("s.json"), "--aov", path("f.exr")});
