@@ -46,6 +46,10 @@ DepthReading StoredDepth::read_any(double stored, int x, int y) const {
       // Integer images: one stored unit (rounded or truncated); float32: a half ulp and change.
       const double unit = c.depth_bits > 0 ? c.depth_scale : 0x1p-22 * stored * c.depth_scale;
       double depth = stored * c.depth_scale, tolerance = unit;
+      if (!std::isfinite(depth))  // an infinite depth would pass any comparison
+        throw Error(ErrorKind::InvalidArgument, subject_,
+                    fmt::format("pixel ({}, {}) has depth {} times the depth scale {}: not a finite depth", x, y, stored,
+                                c.depth_scale));
       if (c.depth_kind == DepthKind::Distance) {
         const double length = glm::length(view_.pixel_ray_direction(x, y));  // forward component 1
         depth /= length;

@@ -38,7 +38,7 @@ class StoredDepth {
     // Float linear z, the common frame, inline: every pixel of a frame is read once.
     if (plain_float_z_ && stored > 0.0 && stored < kInfinity) {
       const double depth = stored * convention_.depth_scale;
-      return {true, depth, 0x1p-22 * depth + kRendererRelative * depth};
+      if (depth < kInfinity) return {true, depth, 0x1p-22 * depth + kRendererRelative * depth};  // else read_any says why
     }
     return read_any(stored, x, y);
   }

@@ -145,6 +145,10 @@ TEST(StoredDepth, BadValuesAndConventionsAreRefusedNamingTheFrameAndPixel) {
   FrameConvention zero_scale;
   zero_scale.depth_scale = 0.0;
   expect_invalid([&] { StoredDepth(zero_scale, view, "depth.exr"); }, "depth scale");
+  // A scale that overflows a stored depth to infinity would pass every comparison.
+  FrameConvention huge_scale;
+  huge_scale.depth_scale = 1e308;
+  expect_invalid([&] { StoredDepth(huge_scale, view, "depth.exr").read(5.0, 1, 2); }, "pixel (1, 2) has depth 5 times the depth scale");
 }
 
 }  // namespace
