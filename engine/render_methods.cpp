@@ -46,7 +46,7 @@ ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, con
   if (camera.distortion) {
     if (o.depth_format != DepthFormat::InverseW) raster::render_zbuffer_irregular(*impl.scene, camera, z, &s);  // says why not
     const std::shared_ptr<const raster::DistortedSamples> samples = impl.distorted_samples(camera, o.subpixel_bits);
-    frame = raster::render_zbuffer_irregular(*impl.scene, camera, z, &s, samples.get());
+    raster::render_zbuffer_irregular(*impl.scene, camera, z, frame, &s, samples.get());
     if (!planes) impl.note_depth_ties(s.exact_depth_ties);
     return s;
   }

@@ -1,6 +1,7 @@
 #include "raster/irregular_zbuffer.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -13,6 +14,8 @@
 #include <sightline/error.hpp>
 
 #include "core/clock.hpp"
+#include "core/large_buffer.hpp"
+#include "core/memory_budget.hpp"
 #include "core/shading.hpp"
 #include "core/view_transform.hpp"
 #include "raster/depth_tie.hpp"
@@ -21,8 +24,9 @@
 namespace sightline::raster {
 namespace {
 
-constexpr int kBinShiftPixels = 3;      // bins of 8x8 plane pixels
+constexpr int kBinShiftPixels = 2;      // bins of 4x4 plane pixels: a small triangle's few samples are found among few
 constexpr std::uint32_t kChunk = 4096;  // primitives set up together before they are drawn
+constexpr int kBands = 32;              // horizontal bands of bins drawn in parallel
 
 // Where each pixel's undistorted ray meets the pinhole image plane of the camera's own K, in that
 // image's pixel units from its top-left corner (x right, y down), row by row. Computed in a
@@ -77,10 +81,19 @@ float snap_residual(double exact, std::int64_t snapped) {
   return static_cast<float>(std::ldexp(std::nearbyint(std::ldexp(exact - static_cast<double>(snapped), 20)), -20));
 }
 
-// The edge function at the unsnapped sample: affine, so E(snapped) plus the residual's share.
-float edge_at_exact(const TriangleSetup& t, int i, std::int64_t e, const DistortedSample& s) {
-  if (s.dx == 0.0f && s.dy == 0.0f) return static_cast<float>(e);
-  return static_cast<float>(static_cast<double>(e) + static_cast<double>(t.a[i]) * s.dx + static_cast<double>(t.b[i]) * s.dy);
+// The gradient of a triangle's stored 1/w per fixed unit: 1/w is sum_i w_i E_i, so moving the
+// sample by (dx, dy) adds sum_i w_i (a_i dx + b_i dy).
+struct DepthGradient {
+  float x = 0.0f, y = 0.0f;
+};
+
+DepthGradient depth_gradient(const TriangleSetup& t) {
+  double gx = 0.0, gy = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    gx += static_cast<double>(t.depth_weight[i]) * static_cast<double>(t.a[i]);
+    gy += static_cast<double>(t.depth_weight[i]) * static_cast<double>(t.b[i]);
+  }
+  return {static_cast<float>(gx), static_cast<float>(gy)};
 }
 
 int clamp_index(std::int64_t offset, int shift, int count) {
@@ -95,6 +108,23 @@ FixedBounds fixed_bounds(const TriangleSetup& t) {
   const auto& v = t.vertex;
   return {std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
           std::max({v[0].y, v[1].y, v[2].y})};
+}
+
+// A set-up triangle of the chunk and the bins its bounds cross.
+struct Placed {
+  const TriangleSetup* setup;
+  std::uint32_t id;
+  FixedBounds bounds;
+  DepthGradient gradient;
+  int row0, row1, column0, column1;
+};
+
+// depth_test_wins with the pixel's coordinates, which only an exact tie needs, found only then.
+inline bool depth_test_wins_at(float z, float z_stored, std::uint32_t candidate, std::uint32_t stored, std::uint32_t pixel,
+                               std::uint32_t width, const DepthTieResolver& resolver, std::uint64_t* exact_ties) {
+  if (stored == kNoHit || !within_depth_tie(z, z_stored)) return z > z_stored;
+  return depth_test_wins(z, z_stored, candidate, stored, static_cast<int>(pixel % width), static_cast<int>(pixel / width), resolver,
+                         exact_ties);
 }
 
 struct DrawCounts {
@@ -163,6 +193,17 @@ DistortedSamples make_distorted_samples(const Camera& camera, int subpixel_bits)
   std::vector<std::uint32_t> fill(d.start.begin(), d.start.end() - 1);
   d.samples.resize(unsorted.size());
   for (std::size_t i = 0; i < unsorted.size(); ++i) d.samples[fill[bin_of[i]]++] = unsorted[i];
+  d.boxes.resize(bin_count);
+  for (std::size_t b = 0; b < bin_count; ++b) {
+    SampleBox bounds{INT32_MAX, INT32_MIN, INT32_MAX, INT32_MIN};
+    for (std::uint32_t i = d.start[b]; i < d.start[b + 1]; ++i) {
+      bounds.min_x = std::min(bounds.min_x, d.samples[i].x);
+      bounds.max_x = std::max(bounds.max_x, d.samples[i].x);
+      bounds.min_y = std::min(bounds.min_y, d.samples[i].y);
+      bounds.max_y = std::max(bounds.max_y, d.samples[i].y);
+    }
+    d.boxes[b] = bounds;
+  }
   return d;
 }
 
@@ -176,8 +217,8 @@ Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& sa
   return plane;
 }
 
-Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, ZBufferStats* stats,
-                               const DistortedSamples* given) {
+void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
+                              ZBufferStats* stats, const DistortedSamples* given) {
   if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
                 fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
@@ -190,9 +231,12 @@ Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const Z
   s = {};
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
-  Frame frame = make_frame(camera.width, camera.height, ledger, options.resolve_colors);
-  const std::uint64_t pixels = frame.pixel_count();
-  ledger.reserve(pixels * sizeof(float), "the distorted z-buffer's 1/w buffer");
+  // The frame's buffers are reused when they have the room.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
+  ledger.reserve(frame_bytes(camera.width, camera.height, options.resolve_colors),
+                 fmt::format("the {}x{} frame", camera.width, camera.height));
+  frame.width = camera.width;
+  frame.height = camera.height;
 
   // The samples (given, or computed for this frame), and the plane's view of the scene.
   auto start = StageClock::now();
@@ -211,11 +255,18 @@ Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const Z
   // in parallel. Each sample sees the triangles in id order whatever the threads, so the frame is
   // the same at any thread count.
   start = StageClock::now();
-  std::vector<float> inv_w(pixels, 0.0f);
+  // frame.depth holds 1/w (0: nothing drawn) until the end.
+  resize_large(frame.depth, pixels);
+  resize_large(frame.id, pixels);
+  std::fill(frame.depth.begin(), frame.depth.end(), 0.0f);
+  std::fill(frame.id.begin(), frame.id.end(), kNoHit);
+  float* const inv_w = frame.depth.data();
+  std::uint32_t* const ids = frame.id.data();
   const DepthTieResolver resolver(scene, make_view_transform(camera), options.exact_depth_ties, options.planes);
   const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
   std::vector<SetupBatch> batches(std::min(kChunk, primitive_count));
   std::vector<std::uint8_t> batch_size(batches.size());
+  std::vector<Placed> placed;
   tbb::enumerable_thread_specific<PrimitiveStats> primitive_stats;
   tbb::enumerable_thread_specific<DrawCounts> draw_counts;
   const auto width = static_cast<std::uint32_t>(camera.width);
@@ -226,43 +277,58 @@ Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const Z
       for (std::uint32_t k = r.begin(); k < r.end(); ++k)
         batch_size[k] = static_cast<std::uint8_t>(setup_primitive(scene, prepared, first + k, batches[k], ps));
     });
-    tbb::parallel_for(tbb::blocked_range<int>(0, bins.rows, 2), [&](const tbb::blocked_range<int>& band) {
+    // Where each set-up triangle falls among the bins, once, in id order.
+    placed.clear();
+    for (std::uint32_t k = 0; k < count; ++k)
+      for (std::uint8_t j = 0; j < batch_size[k]; ++j) {
+        const TriangleSetup& t = batches[k][j];
+        const FixedBounds b = fixed_bounds(t);
+        placed.push_back({&t, first + k, b, depth_gradient(t), clamp_index(b.min_y - bins.origin_y, bins.shift, bins.rows),
+                          clamp_index(b.max_y - bins.origin_y, bins.shift, bins.rows),
+                          clamp_index(b.min_x - bins.origin_x, bins.shift, bins.columns),
+                          clamp_index(b.max_x - bins.origin_x, bins.shift, bins.columns)});
+      }
+    tbb::parallel_for(0, kBands, [&](int band) {
+      const int band_begin = bins.rows * band / kBands, band_end = bins.rows * (band + 1) / kBands;
       DrawCounts& dc = draw_counts.local();
-      for (std::uint32_t k = 0; k < count; ++k) {
-        const std::uint32_t id = first + k;
-        for (std::uint8_t j = 0; j < batch_size[k]; ++j) {
-          const TriangleSetup& t = batches[k][j];
-          const FixedBounds b = fixed_bounds(t);
-          const int row0 = std::max(clamp_index(b.min_y - bins.origin_y, bins.shift, bins.rows), band.begin());
-          const int row1 = std::min(clamp_index(b.max_y - bins.origin_y, bins.shift, bins.rows), band.end() - 1);
-          if (row0 > row1) continue;
-          const int column0 = clamp_index(b.min_x - bins.origin_x, bins.shift, bins.columns);
-          const int column1 = clamp_index(b.max_x - bins.origin_x, bins.shift, bins.columns);
-          for (int row = row0; row <= row1; ++row) {
-            const std::size_t row_start = static_cast<std::size_t>(row) * static_cast<std::size_t>(bins.columns);
-            // The bins of a row are contiguous in the sample array.
-            const std::uint32_t end = bins.start[row_start + static_cast<std::size_t>(column1) + 1];
-            for (std::uint32_t i = bins.start[row_start + static_cast<std::size_t>(column0)]; i < end; ++i) {
+      for (const Placed& placement : placed) {
+        const int row0 = std::max(placement.row0, band_begin), row1 = std::min(placement.row1, band_end - 1);
+        if (row0 > row1) continue;
+        const TriangleSetup& t = *placement.setup;
+        const FixedBounds& b = placement.bounds;
+        for (int row = row0; row <= row1; ++row)
+          for (int column = placement.column0; column <= placement.column1; ++column) {
+            const std::size_t bin =
+                static_cast<std::size_t>(row) * static_cast<std::size_t>(bins.columns) + static_cast<std::size_t>(column);
+            const SampleBox& near = bins.boxes[bin];
+            if (near.max_x < b.min_x || near.min_x > b.max_x || near.max_y < b.min_y || near.min_y > b.max_y) continue;
+            // Each edge function over the bin's box: affine, so its extremes are at corners.
+            bool inside = true;
+            bool outside = false;
+            for (int e = 0; e < 3 && !outside; ++e) {
+              const std::int64_t largest = t.edge(e, t.a[e] > 0 ? near.max_x : near.min_x, t.b[e] > 0 ? near.max_y : near.min_y);
+              const std::int64_t smallest = t.edge(e, t.a[e] > 0 ? near.min_x : near.max_x, t.b[e] > 0 ? near.min_y : near.max_y);
+              outside = largest < t.bias[e];
+              inside = inside && smallest >= t.bias[e];
+            }
+            if (outside) continue;
+            for (std::uint32_t i = bins.start[bin]; i < bins.start[bin + 1]; ++i) {
               const DistortedSample& sample = bins.samples[i];
-              if (sample.x < b.min_x || sample.x > b.max_x || sample.y < b.min_y || sample.y > b.max_y) continue;
               const std::int64_t e0 = t.edge(0, sample.x, sample.y), e1 = t.edge(1, sample.x, sample.y),
                                  e2 = t.edge(2, sample.x, sample.y);
-              if (!t.covers(e0, e1, e2)) continue;
+              if (!inside && !t.covers(e0, e1, e2)) continue;
               ++dc.tested;
-              // inv_w_at's expression, at the unsnapped sample.
-              const float z = (t.depth_weight[0] * edge_at_exact(t, 0, e0, sample) +
-                               t.depth_weight[1] * edge_at_exact(t, 1, e1, sample)) +
-                              t.depth_weight[2] * edge_at_exact(t, 2, e2, sample);
+              // The depth at the snapped sample, moved to the unsnapped one (exactly the pinhole's
+              // value when the sample is a pixel centre: the residual is then 0).
+              const float z = t.inv_w_at(e0, e1, e2) + (placement.gradient.x * sample.dx + placement.gradient.y * sample.dy);
               const std::uint32_t p = sample.pixel;
-              if (depth_test_wins(z, inv_w[p], id, frame.id[p], static_cast<int>(p % width), static_cast<int>(p / width), resolver,
-                                  &dc.ties)) {
+              if (depth_test_wins_at(z, inv_w[p], placement.id, ids[p], p, width, resolver, &dc.ties)) {
                 inv_w[p] = z;
-                frame.id[p] = id;
+                ids[p] = placement.id;
                 ++dc.written;
               }
             }
           }
-        }
       }
     });
   }
@@ -276,9 +342,23 @@ Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const Z
   s.raster_ms = elapsed_ms(start);
 
   start = StageClock::now();
-  inverse_depth_to_linear(inv_w, frame.depth, depth_readout(prepared.mapping));
-  if (options.resolve_colors) resolve_colors_parallel(scene, camera, frame);
+  const DepthReadout readout = depth_readout(prepared.mapping);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) inv_w[i] = inv_w[i] > 0.0f ? linear_depth(inv_w[i], readout) : kNoDepth;
+  });
+  if (options.resolve_colors) {
+    resize_large(frame.color, pixels);
+    resolve_colors_parallel(scene, camera, frame);
+  } else {
+    frame.color.clear();
+  }
   s.resolve_ms = elapsed_ms(start);
+}
+
+Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, ZBufferStats* stats,
+                               const DistortedSamples* samples) {
+  Frame frame;
+  render_zbuffer_irregular(scene, camera, options, frame, stats, samples);
   return frame;
 }
 

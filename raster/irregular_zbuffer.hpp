@@ -2,7 +2,7 @@
 //
 // A distorted pixel's sample is the exact undistorted ray of its centre, which meets the
 // undistorted (pinhole) image plane at a point of its own, not on a grid. So the samples are
-// snapped to that plane's fixed-point grid and binned into tiles of 8x8 plane pixels, and every
+// snapped to that plane's fixed-point grid and binned into tiles of 4x4 plane pixels, and every
 // triangle is set up once on the plane by the pinhole pipeline (clip, snap, top-left edge
 // functions, perspective-correct 1/w) and tested at the samples of the tiles its bounds cross,
 // with the pinhole z-buffer's depth test and exact ties along each pixel's own ray. Coverage is
@@ -29,6 +29,11 @@ struct DistortedSample {
   float dx = 0.0f, dy = 0.0f;   // the unsnapped position minus the snapped one, fixed units
 };
 
+// The bounds of a bin's samples, fixed units (empty: min > max).
+struct SampleBox {
+  std::int32_t min_x = 1, max_x = 0, min_y = 1, max_y = 0;
+};
+
 // The samples of one lens, sorted by bin: bin b holds samples[start[b] .. start[b + 1]). They
 // depend on the intrinsics, the lens, the image size and the sub-pixel bits, not on the pose, so a
 // renderer keeps them from frame to frame.
@@ -42,11 +47,14 @@ struct DistortedSamples {
   int shift = 0;                            // a bin is 2^shift fixed units on a side
   int columns = 1, rows = 1;
   std::vector<std::uint32_t> start;
+  std::vector<SampleBox> boxes;  // per bin
   std::vector<DistortedSample> samples;
 
   // True when these are the samples of `camera` at `subpixel_bits`.
   bool fit(const Camera& camera, int subpixel_bits) const;
-  std::uint64_t bytes() const { return start.size() * sizeof(std::uint32_t) + samples.size() * sizeof(DistortedSample); }
+  std::uint64_t bytes() const {
+    return start.size() * sizeof(std::uint32_t) + boxes.size() * sizeof(SampleBox) + samples.size() * sizeof(DistortedSample);
+  }
 };
 
 // Computes the samples. Throws Error(InvalidArgument, "camera") when the plane's image would be
@@ -64,5 +72,8 @@ Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& sa
 // (inverse-w). Deterministic at any thread count.
 Frame render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats = nullptr, const DistortedSamples* samples = nullptr);
+// The same into `frame`, whose buffers are reused when they have the room.
+void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
+                              ZBufferStats* stats = nullptr, const DistortedSamples* samples = nullptr);
 
 }  // namespace sightline::raster
