@@ -69,3 +69,6 @@ target_link_libraries(first_frame_bench PRIVATE sightline_internal sightline_bui
 add_executable(plain_embree_oneshot peers/plain_embree_oneshot.cpp)
 target_link_libraries(plain_embree_oneshot PRIVATE OpenMeshCore embree TBB::tbb PkgConfig::OPENEXR nlohmann_json::nlohmann_json
   sightline_build_settings)
+
+# distorted_bench: the z-buffer through lens distortion beside the pinhole z-buffer and the ray caster.
+sightline_bench(distorted_bench distorted_bench.cpp)

@@ -243,4 +243,18 @@ inline const BenchScene* shared_bench_scene(const std::string& id, int width, in
   return cache.emplace(key, std::move(s)).first->second.get();
 }
 
+// The default scene ("default", its first camera) or a shared mesh by manifest id, at width x
+// height, loaded once per process; nullptr when the shared meshes are absent.
+inline const BenchScene* default_or_shared_bench_scene(const std::string& id, int width, int height) {
+  if (id != "default") return shared_bench_scene(id, width, height);
+  static std::map<std::string, std::unique_ptr<BenchScene>> cache;
+  const std::string key = std::to_string(width) + "x" + std::to_string(height);
+  if (auto it = cache.find(key); it != cache.end()) return it->second.get();
+  auto b = std::make_unique<BenchScene>();
+  b->name = "default";
+  b->scene = load_scene(std::filesystem::path(SIGHTLINE_SOURCE_DIR) / "data/default/scene.json");
+  b->camera = resolve_camera(b->scene.cameras.front().spec, b->scene.bounds, "default", width, height);
+  return cache.emplace(key, std::move(b)).first->second.get();
+}
+
 }  // namespace sightline::bench

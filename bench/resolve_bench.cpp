@@ -34,17 +34,7 @@ void fill_floor(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * color.size() * sizeof(glm::vec3)));
 }
 
-const BenchScene* scene_named(const std::string& id) {
-  if (id == "default") {
-    static const BenchScene* scene = [] {
-      auto* b = new BenchScene{"default", load_scene(std::filesystem::path(SIGHTLINE_SOURCE_DIR) / "data/default/scene.json"), {}};
-      b->camera = resolve_camera(b->scene.cameras.front().spec, b->scene.bounds, "default", kWidth, kHeight);
-      return b;
-    }();
-    return scene;
-  }
-  return shared_bench_scene(id, kWidth, kHeight);
-}
+const BenchScene* scene_named(const std::string& id) { return default_or_shared_bench_scene(id, kWidth, kHeight); }
 
 void resolve(benchmark::State& state, const std::string& id) {
   const BenchScene* b = scene_named(id);

@@ -45,7 +45,7 @@ struct RendererState {
   void note_depth_ties(std::uint64_t ties) const;
 
   // The z-buffer's samples of a distorted lens (raster/irregular_zbuffer.hpp), kept for the last
-  // lens rendered: the views of one calibrated camera compute them once.
+  // four lenses rendered: the views of one calibrated camera (or of a rig's) compute them once.
   std::shared_ptr<const raster::DistortedSamples> distorted_samples(const Camera& camera, int subpixel_bits) const;
 
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
@@ -60,7 +60,7 @@ struct RendererState {
   mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
   mutable std::mutex lens_mutex;
-  mutable std::shared_ptr<const raster::DistortedSamples> lens_samples;
+  mutable std::vector<std::shared_ptr<const raster::DistortedSamples>> lens_samples;
 
   // The frame of prepare's typical view, handed to the next render() that returns a new result
   // (its buffers are already faulted in). Empty otherwise.

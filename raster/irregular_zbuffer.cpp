@@ -1,6 +1,7 @@
 #include "raster/irregular_zbuffer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <fmt/format.h>
@@ -24,7 +25,13 @@
 namespace sightline::raster {
 namespace {
 
-constexpr int kBinShiftPixels = 2;      // bins of 4x4 plane pixels: a small triangle's few samples are found among few
+// Bins of about 16 samples (4x4 plane pixels where the plane is as dense as the image, larger
+// where a wide lens spreads the samples over a larger plane): a small triangle's samples are found
+// among few, and a large one's bins are not mostly empty.
+int bin_shift_pixels(double plane_area, double samples) {
+  const double side = std::sqrt(16.0 * plane_area / samples);
+  return std::clamp(static_cast<int>(std::lround(std::log2(side))), 2, 6);
+}
 constexpr std::uint32_t kChunk = 4096;  // primitives set up together before they are drawn
 constexpr int kBands = 32;              // horizontal bands of bins drawn in parallel
 
@@ -116,8 +123,18 @@ struct Placed {
   std::uint32_t id;
   FixedBounds bounds;
   DepthGradient gradient;
+  float depth_bound;  // >= every stored depth it computes for a covered sample
   int row0, row1, column0, column1;
 };
+
+// As the fast path's coarse bound (setup_lanes_impl_p.hpp): inv_w_at is at most max_i w_i times
+// area2 inside the triangle, plus the residual's move of at most half a fixed unit on each axis.
+float depth_bound(const TriangleSetup& t, const DepthGradient& g) {
+  const float weight = std::max({t.depth_weight[0], t.depth_weight[1], t.depth_weight[2]});
+  const double bound = static_cast<double>(weight) * static_cast<double>(t.area2) * (1.0 + 0x1p-18) +
+                       0.5 * (std::abs(static_cast<double>(g.x)) + std::abs(static_cast<double>(g.y))) + 0x1p-125;
+  return std::nextafter(static_cast<float>(bound), INFINITY);
+}
 
 // depth_test_wins with the pixel's coordinates, which only an exact tie needs, found only then.
 inline bool depth_test_wins_at(float z, float z_stored, std::uint32_t candidate, std::uint32_t stored, std::uint32_t pixel,
@@ -164,9 +181,10 @@ DistortedSamples make_distorted_samples(const Camera& camera, int subpixel_bits)
 
   d.origin_x = -(static_cast<std::int64_t>(d.plane_width) << (subpixel_bits - 1));
   d.origin_y = -(static_cast<std::int64_t>(d.plane_height) << (subpixel_bits - 1));
-  d.shift = subpixel_bits + kBinShiftPixels;
-  d.columns = (d.plane_width + (1 << kBinShiftPixels) - 1) >> kBinShiftPixels;
-  d.rows = (d.plane_height + (1 << kBinShiftPixels) - 1) >> kBinShiftPixels;
+  const int bin_shift = bin_shift_pixels(plane_width * plane_height, static_cast<double>(positions.size()));
+  d.shift = subpixel_bits + bin_shift;
+  d.columns = (d.plane_width + (1 << bin_shift) - 1) >> bin_shift;
+  d.rows = (d.plane_height + (1 << bin_shift) - 1) >> bin_shift;
   const double unit = std::ldexp(1.0, subpixel_bits);
   std::vector<DistortedSample> unsorted(positions.size());
   std::vector<std::uint32_t> bin_of(positions.size());
@@ -261,39 +279,60 @@ void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZB
   std::fill(frame.depth.begin(), frame.depth.end(), 0.0f);
   std::fill(frame.id.begin(), frame.id.end(), kNoHit);
   float* const inv_w = frame.depth.data();
+  // Per bin, the farthest depth stored at its samples (0 while one has nothing): the coarse test.
+  std::vector<float> bin_farthest(bins.boxes.size(), 0.0f);
   std::uint32_t* const ids = frame.id.data();
   const DepthTieResolver resolver(scene, make_view_transform(camera), options.exact_depth_ties, options.planes);
   const auto primitive_count = static_cast<std::uint32_t>(scene.triangles.size());
   std::vector<SetupBatch> batches(std::min(kChunk, primitive_count));
   std::vector<std::uint8_t> batch_size(batches.size());
-  std::vector<Placed> placed;
+  constexpr std::uint32_t kBatch = std::tuple_size_v<SetupBatch>;
+  std::vector<Placed> placed(batches.size() * kBatch);
+  std::array<std::vector<std::uint32_t>, kBands> band_lists;
+  std::vector<int> band_of_row(static_cast<std::size_t>(bins.rows));
+  for (int band = 0; band < kBands; ++band)
+    for (int row = bins.rows * band / kBands; row < bins.rows * (band + 1) / kBands; ++row)
+      band_of_row[static_cast<std::size_t>(row)] = band;
   tbb::enumerable_thread_specific<PrimitiveStats> primitive_stats;
   tbb::enumerable_thread_specific<DrawCounts> draw_counts;
   const auto width = static_cast<std::uint32_t>(camera.width);
   for (std::uint32_t first = 0; first < primitive_count; first += kChunk) {
     const std::uint32_t count = std::min(kChunk, primitive_count - first);
+    // Set up and placed among the bins in parallel; then listed, in id order, in each band they cross.
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 64), [&](const tbb::blocked_range<std::uint32_t>& r) {
       PrimitiveStats& ps = primitive_stats.local();
-      for (std::uint32_t k = r.begin(); k < r.end(); ++k)
+      for (std::uint32_t k = r.begin(); k < r.end(); ++k) {
         batch_size[k] = static_cast<std::uint8_t>(setup_primitive(scene, prepared, first + k, batches[k], ps));
+        for (std::uint8_t j = 0; j < batch_size[k]; ++j) {
+          const TriangleSetup& t = batches[k][j];
+          const FixedBounds b = fixed_bounds(t);
+          const DepthGradient g = depth_gradient(t);
+          placed[k * kBatch + j] = {&t,
+                                    first + k,
+                                    b,
+                                    g,
+                                    depth_bound(t, g),
+                                    clamp_index(b.min_y - bins.origin_y, bins.shift, bins.rows),
+                                    clamp_index(b.max_y - bins.origin_y, bins.shift, bins.rows),
+                                    clamp_index(b.min_x - bins.origin_x, bins.shift, bins.columns),
+                                    clamp_index(b.max_x - bins.origin_x, bins.shift, bins.columns)};
+        }
+      }
     });
-    // Where each set-up triangle falls among the bins, once, in id order.
-    placed.clear();
+    for (std::vector<std::uint32_t>& list : band_lists) list.clear();
     for (std::uint32_t k = 0; k < count; ++k)
       for (std::uint8_t j = 0; j < batch_size[k]; ++j) {
-        const TriangleSetup& t = batches[k][j];
-        const FixedBounds b = fixed_bounds(t);
-        placed.push_back({&t, first + k, b, depth_gradient(t), clamp_index(b.min_y - bins.origin_y, bins.shift, bins.rows),
-                          clamp_index(b.max_y - bins.origin_y, bins.shift, bins.rows),
-                          clamp_index(b.min_x - bins.origin_x, bins.shift, bins.columns),
-                          clamp_index(b.max_x - bins.origin_x, bins.shift, bins.columns)});
+        const std::uint32_t i = k * kBatch + j;
+        for (int band = band_of_row[static_cast<std::size_t>(placed[i].row0)]; band <= band_of_row[static_cast<std::size_t>(placed[i].row1)];
+             ++band)
+          band_lists[static_cast<std::size_t>(band)].push_back(i);
       }
     tbb::parallel_for(0, kBands, [&](int band) {
       const int band_begin = bins.rows * band / kBands, band_end = bins.rows * (band + 1) / kBands;
       DrawCounts& dc = draw_counts.local();
-      for (const Placed& placement : placed) {
+      for (const std::uint32_t index : band_lists[static_cast<std::size_t>(band)]) {
+        const Placed& placement = placed[index];
         const int row0 = std::max(placement.row0, band_begin), row1 = std::min(placement.row1, band_end - 1);
-        if (row0 > row1) continue;
         const TriangleSetup& t = *placement.setup;
         const FixedBounds& b = placement.bounds;
         for (int row = row0; row <= row1; ++row)
@@ -302,6 +341,8 @@ void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZB
                 static_cast<std::size_t>(row) * static_cast<std::size_t>(bins.columns) + static_cast<std::size_t>(column);
             const SampleBox& near = bins.boxes[bin];
             if (near.max_x < b.min_x || near.min_x > b.max_x || near.max_y < b.min_y || near.min_y > b.max_y) continue;
+            // Hidden in the whole bin: nearer than nothing stored there (the margin leaves ties to the test).
+            if (placement.depth_bound * kCoarseTieMargin <= bin_farthest[bin]) continue;
             // Each edge function over the bin's box: affine, so its extremes are at corners.
             bool inside = true;
             bool outside = false;
@@ -312,11 +353,15 @@ void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZB
               inside = inside && smallest >= t.bias[e];
             }
             if (outside) continue;
+            float farthest = INFINITY;  // the bin's farthest stored depth after this triangle
             for (std::uint32_t i = bins.start[bin]; i < bins.start[bin + 1]; ++i) {
               const DistortedSample& sample = bins.samples[i];
               const std::int64_t e0 = t.edge(0, sample.x, sample.y), e1 = t.edge(1, sample.x, sample.y),
                                  e2 = t.edge(2, sample.x, sample.y);
-              if (!inside && !t.covers(e0, e1, e2)) continue;
+              if (!inside && !t.covers(e0, e1, e2)) {
+                farthest = std::min(farthest, inv_w[sample.pixel]);
+                continue;
+              }
               ++dc.tested;
               // The depth at the snapped sample, moved to the unsnapped one (exactly the pinhole's
               // value when the sample is a pixel centre: the residual is then 0).
@@ -327,7 +372,9 @@ void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZB
                 ids[p] = placement.id;
                 ++dc.written;
               }
+              farthest = std::min(farthest, inv_w[p]);
             }
+            bin_farthest[bin] = farthest;
           }
       }
     });
