@@ -1,9 +1,33 @@
 #include "core/pixel_ray_table.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace sightline {
 
-PixelRayTable::PixelRayTable(const ViewTransform& view) : view_(view) {
-  if (view.distortion || view.orthographic) return;  // each direction a Newton solve, or all forward
+bool LensPoints::fit(const ViewTransform& view) const {
+  return view.distortion && *view.distortion == distortion && view.scale_x == scale_x && view.scale_y == scale_y &&
+         view.shift_x == shift_x && view.shift_y == shift_y && view.width == width && view.height == height;
+}
+
+LensPoints make_lens_points(const ViewTransform& view) {
+  LensPoints lens{*view.distortion, view.scale_x, view.scale_y, view.shift_x, view.shift_y, view.width, view.height, {}};
+  lens.points.resize(static_cast<std::size_t>(view.width) * static_cast<std::size_t>(view.height));
+  tbb::parallel_for(tbb::blocked_range<int>(0, view.height, 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < view.width; ++x)
+        lens.points[static_cast<std::size_t>(y) * static_cast<std::size_t>(view.width) + static_cast<std::size_t>(x)] =
+            view.undistorted_point(x, y);
+  });
+  return lens;
+}
+
+PixelRayTable::PixelRayTable(const ViewTransform& view, const LensPoints* lens) : view_(view) {
+  if (view.distortion) {
+    if (lens && lens->fit(view)) lens_ = lens;
+    return;
+  }
+  if (view.orthographic) return;  // every direction is forward
   // The same expressions, in the same order, as pixel_ray_direction and ndc_ray_direction (the
   // build has no floating-point contraction, so each rounds the same way).
   columns_.resize(static_cast<std::size_t>(view.width));

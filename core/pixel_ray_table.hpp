@@ -1,10 +1,12 @@
 // The pixel-centre ray directions of a view, bit for bit as ViewTransform::pixel_ray_direction
 // computes them, for one vector sum per pixel instead of four divisions: pixel_ray_direction is
 // forward + right s(x) + up t(y) evaluated left to right, so forward + right s(x) is kept per
-// column and up t(y) per row. A distorted view keeps no table (each direction is a Newton solve),
-// nor does an orthographic one (every direction is forward).
+// column and up t(y) per row. A distorted view reads each pixel's undistorted point from a
+// LensPoints when one is given (each is otherwise a Newton solve); an orthographic one keeps no
+// table (every direction is forward).
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -12,17 +14,38 @@
 
 namespace sightline {
 
+// A distorted view's ViewTransform::undistorted_point for every pixel, row by row. They depend on
+// the lens, the intrinsics and the image size, not on the pose, so a caster keeps them between
+// the frames of one calibrated camera.
+struct LensPoints {
+  Distortion distortion;
+  double scale_x = 0.0, scale_y = 0.0, shift_x = 0.0, shift_y = 0.0;
+  int width = 0, height = 0;
+  std::vector<glm::dvec2> points;
+
+  bool fit(const ViewTransform& view) const;
+};
+
+// Precondition: view.distortion set. Computed on all threads.
+LensPoints make_lens_points(const ViewTransform& view);
+
 class PixelRayTable {
  public:
-  explicit PixelRayTable(const ViewTransform& view);
+  // `lens`: the view's points, when they fit it (else a distorted view solves per pixel).
+  explicit PixelRayTable(const ViewTransform& view, const LensPoints* lens = nullptr);
 
   // Pixel (x, y) inside the view's image.
   glm::dvec3 operator()(int x, int y) const {
+    if (lens_) {
+      const glm::dvec2 p = lens_->points[static_cast<std::size_t>(y) * static_cast<std::size_t>(view_.width) + static_cast<std::size_t>(x)];
+      return view_.forward + view_.right * p.x - view_.up * p.y;  // pixel_ray_direction's expression
+    }
     return columns_.empty() ? view_.pixel_ray_direction(x, y) : columns_[static_cast<std::size_t>(x)] + rows_[static_cast<std::size_t>(y)];
   }
 
  private:
   ViewTransform view_;
+  const LensPoints* lens_ = nullptr;
   std::vector<glm::dvec3> columns_, rows_;
 };
 

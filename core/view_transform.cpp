@@ -44,12 +44,18 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
   const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
   if (orthographic) return forward;
   if (distortion) {
-    // (ndc - shift) / scale is (X / Z, -Y / Z) of the distorted image point: OpenCV's y is down.
-    const glm::dvec2 distorted((ndc_x - shift_x) / scale_x, -(ndc_y - shift_y) / scale_y);
-    const glm::dvec2 p = undistort_normalized(*distortion, distorted).value_or(glm::dvec2(0.0));
+    const glm::dvec2 p = undistorted_point(x, y);
     return forward + right * p.x - up * p.y;
   }
   return ndc_ray_direction(ndc_x, ndc_y);
+}
+
+glm::dvec2 ViewTransform::undistorted_point(int x, int y) const {
+  const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
+  const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
+  // (ndc - shift) / scale is (X / Z, -Y / Z) of the distorted image point: OpenCV's y is down.
+  const glm::dvec2 distorted((ndc_x - shift_x) / scale_x, -(ndc_y - shift_y) / scale_y);
+  return undistort_normalized(*distortion, distorted).value_or(glm::dvec2(0.0));
 }
 
 glm::dvec3 ViewTransform::pixel_ray_origin(int x, int y) const {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 
@@ -69,6 +70,9 @@ struct ViewTransform {
   // 1: a ray eye + t * dir reaches linear depth t. For a distorted camera, the undistorted ray of
   // the centre (the forward direction where the inverse fails, which validate_camera excludes).
   glm::dvec3 pixel_ray_direction(int x, int y) const;
+  // A distorted camera's undistorted (X / Z, Y / Z) of the centre of pixel (x, y), OpenCV's axes
+  // (y down): pixel_ray_direction is forward + right p.x - up p.y. Precondition: distortion set.
+  glm::dvec2 undistorted_point(int x, int y) const;
   // Where that ray starts: the eye, or for an orthographic camera the centre of pixel (x, y) on
   // the plane through the eye perpendicular to `forward`.
   glm::dvec3 pixel_ray_origin(int x, int y) const;
