@@ -2,7 +2,7 @@
 //
 // A distorted pixel's sample is the exact undistorted ray of its centre, which meets the
 // undistorted (pinhole) image plane at a point of its own, not on a grid. So the samples are
-// snapped to that plane's fixed-point grid and binned into tiles of 4x4 plane pixels, and every
+// snapped to that plane's fixed-point grid and binned into tiles of about 16 samples, and every
 // triangle is set up once on the plane by the pinhole pipeline (clip, snap, top-left edge
 // functions, perspective-correct 1/w) and tested at the samples of the tiles its bounds cross,
 // with the pinhole z-buffer's depth test and exact ties along each pixel's own ray. Coverage is
