@@ -294,6 +294,10 @@ void validate(const ExternalFrameInputs& in, const ExternalFrame& frame, const F
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("{} ids for {} pixels", frame.id.size(), pixels));
   const bool faces = convention.ids == FrameIds::Faces;
   const std::uint64_t surfaces = faces ? in.scene.face_count() : in.scene.triangles.size();
+  if (!frame.id.empty() && std::uint64_t{convention.id_offset} + surfaces - 1 > UINT32_MAX)
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("id offset {}: the scene's {} {} do not fit in 32-bit ids after it", convention.id_offset, surfaces,
+                            faces ? "faces" : "triangles"));
   for (std::size_t i = 0; i < frame.id.size(); ++i) {
     const std::uint32_t id = frame.id[i];
     if (id == convention.no_hit_id) continue;

@@ -275,6 +275,7 @@ TEST(FrameCheck, BadFramesAreRefusedNamingTheFrameAndTheProblem) {
   ExternalFrame beyond = f.external(false, true);
   beyond.id[f.frame.index(3, 2)] = static_cast<std::uint32_t>(f.renderer.scene().triangles.size());
   expect_invalid([&] { check(beyond); }, "pixel (3, 2) holds id");
+  expect_invalid([&] { check(f.external(false, true), {.id_offset = UINT32_MAX - 5}); }, "do not fit in 32-bit ids");
   expect_invalid([&] { check(f.external(true, false), {.depth_kind = DepthKind::Window}); }, "near and far");
   expect_invalid([&] { check(f.external(true, false), {.subpixel_bits = 0}); }, "subpixel bits");
 }
