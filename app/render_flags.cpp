@@ -95,9 +95,10 @@ std::uint64_t memory_budget_bytes(double flag_mib) {
   if (const char* env = std::getenv("SIGHTLINE_MEMORY_LIMIT_MB"); env && *env) {
     char* end = nullptr;
     const double mb = std::strtod(env, &end);
-    if (end == env || *end != '\0' || !(mb > 0.0) || mb > 1e12)
+    // The range of --memory-limit.
+    if (end == env || *end != '\0' || !(mb >= 1.0) || mb > 1e9)
       throw Error(ErrorKind::InvalidArgument, "SIGHTLINE_MEMORY_LIMIT_MB",
-                  fmt::format("'{}' is not a positive number of MiB", env));
+                  fmt::format("'{}' is not a number of MiB from 1 to 1000000000", env));
     return static_cast<std::uint64_t>(mb * 1024.0 * 1024.0);
   }
   return 0;

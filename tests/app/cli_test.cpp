@@ -283,5 +283,16 @@ TEST_F(Cli, AMemoryLimitBelowTheFrameRefusesTheRenderAndWritesNothing) {
   EXPECT_TRUE(fs::exists(path("f.png")));
 }
 
+// The environment's budget takes what --memory-limit takes, and says so otherwise.
+TEST_F(Cli, AnEnvironmentBudgetOutsideTheFlagsRangeIsAnError) {
+  for (const char* mib : {"0.5", "1e30", "nan", "12MB"}) {
+    ::setenv("SIGHTLINE_MEMORY_LIMIT_MB", mib, 1);
+    const CliResult r = run({"render", kDefaultScene, "--width", "64", "--height", "48"});
+    ::unsetenv("SIGHTLINE_MEMORY_LIMIT_MB");
+    EXPECT_EQ(r.status, 1) << mib;
+    EXPECT_NE(r.err.find("is not a number of MiB from 1 to 1000000000"), std::string::npos) << mib << ": " << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace sightline::app
