@@ -1,5 +1,7 @@
 #include "survey/view_set.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include <sightline/error.hpp>
@@ -48,7 +50,9 @@ Camera cube_face_camera(const glm::dvec3& eye, int face, int size, const Bounds&
   const glm::dvec3 direction = kFaceDirections[static_cast<std::size_t>(face)];
   Camera c;
   c.eye = eye;
-  c.target = eye + direction;
+  // A step as long as the eye's largest coordinate (exact: the direction is an axis), so that the
+  // target differs from an eye far from the origin; the view direction is the axis either way.
+  c.target = eye + direction * std::max({1.0, std::abs(eye.x), std::abs(eye.y), std::abs(eye.z)});
   // Up must not be parallel to the view: +Z for the two faces looking along Y.
   c.up = direction.y != 0.0 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
   c.fov_y_deg = 90.0;  // with a square image the six faces tile the sphere of directions

@@ -95,6 +95,21 @@ TEST(ViewSet, SixCubeFacesSeeEveryDirection) {
   }
 }
 
+// An eye far from the origin (a region of +-1e30) still has a view direction along each axis.
+TEST(ViewSet, CubeFacesFarFromTheOriginLookAlongTheirAxes) {
+  Bounds bounds;
+  bounds.min = {-1, -1, -1};
+  bounds.max = {1, 1, 1};
+  for (const glm::dvec3& eye : {glm::dvec3(-8.6e29, 8.9e29, 9.2e29), glm::dvec3(3e15, 0.5, -1.0)})
+    for (int f = 0; f < kCubeFaces; ++f) {
+      const Camera c = cube_face_camera(eye, f, 16, bounds);
+      EXPECT_NO_THROW(validate_camera(c, "face")) << f;
+      const glm::dvec3 forward = make_view_transform(c).forward;
+      EXPECT_EQ((forward.x == 0.0) + (forward.y == 0.0) + (forward.z == 0.0), 2) << f;  // along one axis
+      EXPECT_NEAR(glm::length(forward), 1.0, 1e-15) << f;
+    }
+}
+
 TEST(ViewSet, BadCameraLinesCarryAnErrorNamingTheLine) {
   SurveyPlan p;
   p.source = ViewSource::Cameras;
