@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <map>
 #include <sstream>
 
@@ -54,7 +55,7 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
   const Camera& camera = chosen.camera;
   app::BspCache cache(options.bsp_file);
   renderer.set_bsp(cache.tree_for(scene));
-  AaBenchResult result{{}, camera.width, camera.height, 0, scene.triangles.size(), chosen.name};
+  AaBenchResult result{{}, camera.width, camera.height, 0, scene.triangles.size(), chosen.name, {}};
 
   // The ground truth, timed like the others (its edge mask is the exact coverage's own).
   // The exact coverage is the layer's own function (for its edge mask), so it takes the layer's
@@ -72,7 +73,10 @@ AaBenchResult run_aa_bench(const AaBenchOptions& options) {
 
   for (const std::string& pattern : options.patterns)
     for (const int n : options.samples) {
-      if ((pattern == "grid" || pattern == "jitter") && !is_square(n)) continue;
+      if ((pattern == "grid" || pattern == "jitter") && !is_square(n)) {
+        result.skipped.push_back(fmt::format("{}:{}", pattern, n));
+        continue;
+      }
       AntiAliasing aa = app::parse_aa_method(fmt::format("{}:{}", pattern, n));
       aa.sampling.seed = options.seed;
       aa.filter = options.filter;
@@ -105,6 +109,9 @@ std::string write_aa_report(const AaBenchResult& result, const AaBenchOptions& o
   for (const AaPoint& p : result.points)
     md += fmt::format("| {} | {} | {} | {:.2f} | {:.3e} | {:.3e} | {:.3e} |\n", p.pattern, p.samples, p.visibility, p.frame_ms,
                       p.rmse, p.max_error, p.rmse_edge);
+
+  if (!result.skipped.empty())
+    md += fmt::format("\nNot run (grid and jitter need a square sample count): {}.\n", fmt::join(result.skipped, ", "));
 
   // Slopes over N >= 4 (one sample per pixel is before any asymptotic regime).
   std::map<std::string, PlotSeries> by_samples, by_samples_edge, by_time;

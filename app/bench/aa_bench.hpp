@@ -38,6 +38,7 @@ struct AaBenchResult {
   int width = 0, height = 0;
   std::size_t edge_pixels = 0, triangles = 0;
   std::string camera;
+  std::vector<std::string> skipped;  // pattern:N pairs that do not exist (grid and jitter need a square N)
 };
 
 AaBenchResult run_aa_bench(const AaBenchOptions& options);

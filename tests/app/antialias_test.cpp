@@ -120,5 +120,17 @@ TEST(BenchAa, WritesEveryMethodAndTheSlopes) {
   fs::remove_all(dir);
 }
 
+TEST(BenchAa, SaysWhichPatternsItCouldNotRun) {
+  const fs::path dir = sightline::testing::process_temp_path("sightline_bench_aa_skipped");
+  fs::remove_all(dir);
+  const auto run = sightline::testing::run_sightline({"bench", "aa", default_scene(), "--width", "16", "--height", "12", "--samples",
+                                                      "3", "--patterns", "grid,random", "--repeat", "1", "--out", dir.string(),
+                                                      "--bsp", (dir / "scene.bsp").string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("Not run (grid and jitter need a square sample count): grid:3."), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("| random | 3 |"), std::string::npos) << run.out;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sightline::app
