@@ -20,10 +20,12 @@
 #include "app/commands.hpp"
 #include "app/number_checks.hpp"
 #include "app/output_file.hpp"
+#include "app/render_flags.hpp"
 #include <sightline/error.hpp>
 #include "app/usage_error.hpp"
 #include "core/clock.hpp"
 #include "core/composite.hpp"
+#include "core/memory_budget.hpp"
 #include "core/reconstruction.hpp"
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -84,6 +86,15 @@ void write_side_by_side(const LinearImage& image, const Spectrum& spectrum, cons
 
 void run_aliasing(const AliasingArgs& args) {
   if (args.size % 2 != 0) throw UsageError("--size must be even");
+  const int fine_side = args.size * args.scale;
+  if (fine_side > kMaxImageSide)
+    throw UsageError(fmt::format("--size x --scale: the reference would be {}x{}, more than {} on a side", fine_side, fine_side,
+                                 kMaxImageSide));
+  // The reference's frame and luminance, and the spectrum of each filtered copy: about 64 bytes a
+  // reference pixel at once, said before the render rather than as an allocation failure.
+  MemoryLedger ledger(memory_budget_bytes(0.0));
+  ledger.reserve(static_cast<std::uint64_t>(fine_side) * static_cast<std::uint64_t>(fine_side) * 64,
+                 fmt::format("the {}x{} reference and its spectra", fine_side, fine_side), "aliasing");
   const int side = static_cast<int>(std::lround(std::sqrt(args.samples)));
   if (side * side != args.samples)  // the grid pattern's, checked here so the message names this flag
     throw UsageError(fmt::format("--samples: the grid pattern needs a square sample count, got {}", args.samples));

@@ -283,6 +283,18 @@ TEST_F(Cli, AMemoryLimitBelowTheFrameRefusesTheRenderAndWritesNothing) {
   EXPECT_TRUE(fs::exists(path("f.png")));
 }
 
+// The aliasing study's reference is said to be too large before it is rendered.
+TEST_F(Cli, AliasingRefusesAReferenceBeyondTheBudgetOrTheImageSide) {
+  ::setenv("SIGHTLINE_MEMORY_LIMIT_MB", "100", 1);
+  const CliResult budget = run({"aliasing", "--size", "1024", "--scale", "8", "--out", path("a")});
+  ::unsetenv("SIGHTLINE_MEMORY_LIMIT_MB");
+  EXPECT_EQ(budget.status, 1);
+  EXPECT_NE(budget.err.find("needs about 4096 MiB for the 8192x8192 reference"), std::string::npos) << budget.err;
+  const CliResult side = run({"aliasing", "--size", "2048", "--scale", "16", "--out", path("a")});
+  EXPECT_EQ(side.status, 2);
+  EXPECT_NE(side.err.find("--size x --scale: the reference would be 32768x32768"), std::string::npos) << side.err;
+}
+
 // The environment's budget takes what --memory-limit takes, and says so otherwise.
 TEST_F(Cli, AnEnvironmentBudgetOutsideTheFlagsRangeIsAnError) {
   for (const char* mib : {"0.5", "1e30", "nan", "12MB"}) {
