@@ -147,9 +147,7 @@ bool has_translucency(const Scene& scene) {
 
 Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
                      PainterStats* stats, PixelLayers* layers) {
-  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
-                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  raster::validate_subpixel_bits(options.subpixel_bits);
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());
   PainterStats local;
   PainterStats& s = stats ? *stats : local;

@@ -92,9 +92,7 @@ PainterStats render_bsp(const RendererState& impl, const Camera& camera, const R
 }  // namespace
 
 void validate_render_options(const RenderOptions& o) {
-  if (o.subpixel_bits < 1 || o.subpixel_bits > kMaxSubpixelBits)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
-                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, o.subpixel_bits));
+  raster::validate_subpixel_bits(o.subpixel_bits);
   if (o.threads < 0)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::threads",
                 fmt::format("must be >= 0 (0: all cores), got {}", o.threads));

@@ -1,8 +1,16 @@
 #include "raster/fixed_point.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
+
+#include <sightline/error.hpp>
 
 namespace sightline::raster {
+
+void validate_subpixel_bits(int bits) {
+  if (bits < 1 || bits > kMaxSubpixelBits)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, bits));
+}
 
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits) {
   ScreenMapping m;

@@ -36,6 +36,9 @@ struct FixedPoint {
   std::int64_t x = 0, y = 0;
 };
 
+// Throws Error(InvalidArgument, "RenderOptions::subpixel_bits") unless 1 <= bits <= kMaxSubpixelBits.
+void validate_subpixel_bits(int bits);
+
 // Precondition: 1 <= subpixel_bits <= kMaxSubpixelBits, image sides <= kMaxImageSide.
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits);
 

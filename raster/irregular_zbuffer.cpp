@@ -32,6 +32,7 @@ int bin_shift_pixels(double plane_area, double samples) {
   const double side = std::sqrt(16.0 * plane_area / samples);
   return std::clamp(static_cast<int>(std::lround(std::log2(side))), 2, 6);
 }
+
 constexpr std::uint32_t kChunk = 4096;  // primitives set up together before they are drawn
 constexpr int kBands = 32;              // horizontal bands of bins drawn in parallel
 
@@ -128,11 +129,13 @@ struct Placed {
 };
 
 // As the fast path's coarse bound (setup_lanes_impl_p.hpp): inv_w_at is at most max_i w_i times
-// area2 inside the triangle, plus the residual's move of at most half a fixed unit on each axis.
+// area2 inside the triangle, plus the residual's move of at most half a fixed unit on each axis
+// (and its 2^-20 grid).
 float depth_bound(const TriangleSetup& t, const DepthGradient& g) {
   const float weight = std::max({t.depth_weight[0], t.depth_weight[1], t.depth_weight[2]});
   const double bound = static_cast<double>(weight) * static_cast<double>(t.area2) * (1.0 + 0x1p-18) +
-                       0.5 * (std::abs(static_cast<double>(g.x)) + std::abs(static_cast<double>(g.y))) + 0x1p-125;
+                       (0.5 + 0x1p-20) * (std::abs(static_cast<double>(g.x)) + std::abs(static_cast<double>(g.y))) * (1.0 + 0x1p-18) +
+                       0x1p-125;
   return std::nextafter(static_cast<float>(bound), INFINITY);
 }
 
@@ -237,9 +240,7 @@ Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& sa
 
 void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
                               ZBufferStats* stats, const DistortedSamples* given) {
-  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
-                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  validate_subpixel_bits(options.subpixel_bits);
   if (options.depth_format != DepthFormat::InverseW)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
                 fmt::format("a distorted camera's z-buffer stores the engine's own depth (inverse-w) only, got {}",

@@ -50,9 +50,7 @@ void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>
 
 Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const ZBufferOptions& options,
                                ZBufferStats* stats) {
-  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
-                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  validate_subpixel_bits(options.subpixel_bits);
   if (camera.orthographic && options.depth_format != DepthFormat::InverseW)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
                 fmt::format("the depth-format experiments encode a pinhole's 1/w; an orthographic camera takes the "

@@ -352,9 +352,7 @@ ZBufferRenderer::~ZBufferRenderer() = default;
 
 void ZBufferRenderer::render(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
                              ZBufferStats* stats) {
-  if (options.subpixel_bits < 1 || options.subpixel_bits > kMaxSubpixelBits)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
-                fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, options.subpixel_bits));
+  validate_subpixel_bits(options.subpixel_bits);
   const RasterIsa isa = resolve_isa(options.isa);
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
