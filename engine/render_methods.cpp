@@ -44,7 +44,7 @@ ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, con
   z.planes = planes.get();
   ZBufferStats s;
   if (camera.distortion) {
-    if (o.depth_format != DepthFormat::InverseW) raster::render_zbuffer_irregular(*impl.scene, camera, z, &s);  // says why not
+    raster::validate_irregular_options(z);  // before the lens's samples are made
     const std::shared_ptr<const raster::DistortedSamples> samples = impl.distorted_samples(camera, o.subpixel_bits);
     raster::render_zbuffer_irregular(*impl.scene, camera, z, frame, &s, samples.get());
     if (!planes) impl.note_depth_ties(s.exact_depth_ties);

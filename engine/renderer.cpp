@@ -51,23 +51,8 @@ const raster::ClusterSet& RendererState::clusters() const {
 }
 
 std::shared_ptr<const raster::DistortedSamples> RendererState::distorted_samples(const Camera& camera, int subpixel_bits) const {
-  // A few lenses (a stereo pair, a rig), the most recently used first.
-  constexpr std::size_t kLenses = 4;
-  {
-    const std::lock_guard lock(lens_mutex);
-    for (std::size_t i = 0; i < lens_samples.size(); ++i)
-      if (lens_samples[i]->fit(camera, subpixel_bits)) {
-        std::rotate(lens_samples.begin(), lens_samples.begin() + static_cast<std::ptrdiff_t>(i),
-                    lens_samples.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-        return lens_samples.front();
-      }
-  }
-  // Computed outside the lock (on all threads): two views of a new lens at once may both compute it.
-  auto computed = std::make_shared<const raster::DistortedSamples>(raster::make_distorted_samples(camera, subpixel_bits));
-  const std::lock_guard lock(lens_mutex);
-  lens_samples.insert(lens_samples.begin(), computed);
-  if (lens_samples.size() > kLenses) lens_samples.pop_back();
-  return computed;
+  return lens_samples.find_or_make([&](const raster::DistortedSamples& s) { return s.fit(camera, subpixel_bits); },
+                                   [&] { return raster::make_distorted_samples(camera, subpixel_bits); });
 }
 
 std::shared_ptr<const raster::PlaneGroups> RendererState::plane_groups() const {

@@ -10,6 +10,7 @@
 
 #include <sightline/renderer.hpp>
 
+#include "core/recent_values.hpp"
 #include "raster/clusters.hpp"
 #include "raster/irregular_zbuffer.hpp"
 #include "raster/plane_groups.hpp"
@@ -59,8 +60,7 @@ struct RendererState {
   mutable std::unique_ptr<raster::ClusterSet> cluster_set;
   mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
-  mutable std::mutex lens_mutex;
-  mutable std::vector<std::shared_ptr<const raster::DistortedSamples>> lens_samples;
+  RecentValues<raster::DistortedSamples> lens_samples{4};  // a stereo pair, a rig
 
   // The frame of prepare's typical view, handed to the next render() that returns a new result
   // (its buffers are already faulted in). Empty otherwise.

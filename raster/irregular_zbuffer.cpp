@@ -153,6 +153,14 @@ struct DrawCounts {
 
 }  // namespace
 
+void validate_irregular_options(const ZBufferOptions& options) {
+  validate_subpixel_bits(options.subpixel_bits);
+  if (options.depth_format != DepthFormat::InverseW)
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
+                fmt::format("a distorted camera's z-buffer stores the engine's own depth (inverse-w) only, got {}",
+                            depth_format_name(options.depth_format)));
+}
+
 bool DistortedSamples::fit(const Camera& camera, int bits) const {
   return camera.pinhole && camera.distortion && *camera.pinhole == pinhole && *camera.distortion == distortion &&
          camera.width == width && camera.height == height && bits == subpixel_bits;
@@ -240,11 +248,7 @@ Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& sa
 
 void render_zbuffer_irregular(const Scene& scene, const Camera& camera, const ZBufferOptions& options, Frame& frame,
                               ZBufferStats* stats, const DistortedSamples* given) {
-  validate_subpixel_bits(options.subpixel_bits);
-  if (options.depth_format != DepthFormat::InverseW)
-    throw Error(ErrorKind::InvalidArgument, "RenderOptions::depth_format",
-                fmt::format("a distorted camera's z-buffer stores the engine's own depth (inverse-w) only, got {}",
-                            depth_format_name(options.depth_format)));
+  validate_irregular_options(options);
   ZBufferStats local;
   ZBufferStats& s = stats ? *stats : local;
   s = {};

@@ -66,6 +66,10 @@ DistortedSamples make_distorted_samples(const Camera& camera, int subpixel_bits)
 // principal point moved by whole pixels.
 Camera undistorted_plane_camera(const Camera& camera, const DistortedSamples& samples);
 
+// Throws Error(InvalidArgument, ...) for options the distorted z-buffer cannot take: sub-pixel bits
+// out of range, a depth format other than the engine's.
+void validate_irregular_options(const ZBufferOptions& options);
+
 // Renders a distorted camera's id and depth (linear view depth along the optical axis) and, with
 // options.resolve_colors, colour, from `samples` when they fit the camera (else computed here).
 // options.path, isa, clusters and occlusion do not apply; the depth format must be the engine's

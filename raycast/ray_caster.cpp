@@ -16,6 +16,7 @@
 #include "core/invariant.hpp"
 #include "core/shading.hpp"
 #include "core/pixel_ray_table.hpp"
+#include "core/recent_values.hpp"
 #include "core/view_transform.hpp"
 #include "raycast/embree_device_p.hpp"
 
@@ -64,10 +65,7 @@ struct RayCaster::Impl {
   double build_ms = 0.0;
   // The undistorted points of the last few lenses cast through (a calibrated camera's frames, a
   // rig's): a Newton solve per pixel otherwise, about the cost of the whole trace.
-  mutable std::mutex lens_mutex;
-  mutable std::vector<std::shared_ptr<const LensPoints>> lenses;
-
-  std::shared_ptr<const LensPoints> lens_points(const ViewTransform& view) const;
+  RecentValues<LensPoints> lenses{4};
 
   std::uint32_t global_id(unsigned geom_id, unsigned prim_id) const { return first_id_of_geometry[geom_id] + prim_id; }
 
@@ -86,23 +84,6 @@ struct RayCaster::Impl {
   void trace_tile(const ViewTransform& view, const PixelRayTable& rays, int x0, int y0, TileShape shape, Frame& frame,
                   std::uint64_t& hits, IntersectN&& intersect_n) const;
 };
-
-std::shared_ptr<const LensPoints> RayCaster::Impl::lens_points(const ViewTransform& view) const {
-  constexpr std::size_t kLenses = 4;
-  {
-    const std::lock_guard lock(lens_mutex);
-    for (std::size_t i = 0; i < lenses.size(); ++i)
-      if (lenses[i]->fit(view)) {
-        std::rotate(lenses.begin(), lenses.begin() + static_cast<std::ptrdiff_t>(i), lenses.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-        return lenses.front();
-      }
-  }
-  auto computed = std::make_shared<const LensPoints>(make_lens_points(view));  // outside the lock, on all threads
-  const std::lock_guard lock(lens_mutex);
-  lenses.insert(lenses.begin(), computed);
-  if (lenses.size() > kLenses) lenses.pop_back();
-  return computed;
-}
 
 RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLedger* ledger, BuildMonitor* monitor)
     : impl_(std::make_unique<Impl>()) {
@@ -165,7 +146,9 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
 
   // Trace: tile rows in parallel; each pixel is written by the one task that owns its tile.
   const auto start = Clock::now();
-  const std::shared_ptr<const LensPoints> lens = view.distortion ? m.lens_points(view) : nullptr;
+  const std::shared_ptr<const LensPoints> lens =
+      view.distortion ? m.lenses.find_or_make([&](const LensPoints& l) { return l.fit(view); }, [&] { return make_lens_points(view); })
+                      : nullptr;
   const PixelRayTable rays(view, lens.get());
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext context;
