@@ -17,6 +17,7 @@
 #include "core/clock.hpp"
 #include "core/large_buffer.hpp"
 #include "core/memory_budget.hpp"
+#include "core/pixel_ray_table.hpp"
 #include "core/shading.hpp"
 #include "core/view_transform.hpp"
 #include "raster/depth_tie.hpp"
@@ -37,26 +38,19 @@ constexpr std::uint32_t kChunk = 4096;  // primitives set up together before the
 constexpr int kBands = 32;              // horizontal bands of bins drawn in parallel
 
 // Where each pixel's undistorted ray meets the pinhole image plane of the camera's own K, in that
-// image's pixel units from its top-left corner (x right, y down), row by row. Computed in a
-// canonical pose (view axes along the world's, so the projection adds no rounding), so the
-// samples are the same for every pose.
+// image's pixel units from its top-left corner (x right, y down), row by row: the lens's points
+// (core/pixel_ray_table.hpp), which do not depend on the pose, through the pinhole projection.
 std::vector<glm::dvec2> undistorted_positions(const Camera& camera) {
-  Camera canonical = camera;
-  canonical.eye = glm::dvec3(0.0);
-  canonical.target = glm::dvec3(0.0, 0.0, -1.0);
-  canonical.up = glm::dvec3(0.0, 1.0, 0.0);
-  const ViewTransform view = make_view_transform(canonical);
-  const auto width = static_cast<std::size_t>(camera.width);
-  std::vector<glm::dvec2> positions(width * static_cast<std::size_t>(camera.height));
-  tbb::parallel_for(tbb::blocked_range<int>(0, camera.height, 4), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y < rows.end(); ++y)
-      for (int x = 0; x < camera.width; ++x) {
-        const glm::dvec3 d = view.pixel_ray_direction(x, y);  // forward component 1: -d.z = 1
-        const double ndc_x = d.x * view.scale_x + view.shift_x;
-        const double ndc_y = d.y * view.scale_y + view.shift_y;
-        positions[static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)] =
-            glm::dvec2((ndc_x + 1.0) * 0.5 * camera.width, (1.0 - ndc_y) * 0.5 * camera.height);
-      }
+  const ViewTransform view = make_view_transform(camera);
+  const LensPoints lens = make_lens_points(view);
+  std::vector<glm::dvec2> positions(lens.points.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const glm::dvec2 p = lens.points[i];  // (X / Z, Y / Z), y down
+      const double ndc_x = p.x * view.scale_x + view.shift_x;
+      const double ndc_y = -p.y * view.scale_y + view.shift_y;
+      positions[i] = glm::dvec2((ndc_x + 1.0) * 0.5 * camera.width, (1.0 - ndc_y) * 0.5 * camera.height);
+    }
   });
   return positions;
 }
