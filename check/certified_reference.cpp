@@ -1,9 +1,12 @@
 #include "check/certified_reference.hpp"
+#include "check/pixel_classifier.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <memory>
+#include <optional>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -123,6 +126,70 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, dou
   }
 }
 
+// A distorted view's pixel samples on the pinhole plane (ViewTransform::pixel_sample), which are no
+// grid of centres there, binned into square cells of `cell` plane pixels for the edge sweep.
+struct PlaneSamples {
+  std::vector<glm::dvec2> position;               // per pixel, in frame order
+  double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;  // their bounds
+  double cell = 1.0;
+  int columns = 1, rows = 1;
+  std::vector<std::uint32_t> start, pixels;  // cell c holds pixels[start[c] .. start[c + 1])
+};
+
+PlaneSamples bin_plane_samples(const ViewTransform& view) {
+  PlaneSamples s;
+  const std::size_t width = static_cast<std::size_t>(view.width), count = width * static_cast<std::size_t>(view.height);
+  s.position.resize(count);
+  tbb::parallel_for(0, view.height, [&](int y) {
+    for (int x = 0; x < view.width; ++x) s.position[static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)] = view.pixel_sample(x, y);
+  });
+  s.lo_x = s.hi_x = s.position[0].x, s.lo_y = s.hi_y = s.position[0].y;
+  for (const glm::dvec2& p : s.position) {
+    s.lo_x = std::min(s.lo_x, p.x), s.hi_x = std::max(s.hi_x, p.x);
+    s.lo_y = std::min(s.lo_y, p.y), s.hi_y = std::max(s.hi_y, p.y);
+  }
+  // Cells of a power-of-two size with at most two per sample: a wide lens spreads its samples out.
+  const auto cells = [&] { return (std::floor((s.hi_x - s.lo_x) / s.cell) + 1.0) * (std::floor((s.hi_y - s.lo_y) / s.cell) + 1.0); };
+  while (cells() > 2.0 * static_cast<double>(count)) s.cell *= 2.0;
+  s.columns = static_cast<int>(std::floor((s.hi_x - s.lo_x) / s.cell)) + 1;
+  s.rows = static_cast<int>(std::floor((s.hi_y - s.lo_y) / s.cell)) + 1;
+  const auto cell_of = [&](const glm::dvec2& p) {
+    const int i = std::min(s.columns - 1, static_cast<int>((p.x - s.lo_x) / s.cell));
+    const int j = std::min(s.rows - 1, static_cast<int>((p.y - s.lo_y) / s.cell));
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(s.columns) + static_cast<std::size_t>(i);
+  };
+  s.start.assign(static_cast<std::size_t>(s.columns) * static_cast<std::size_t>(s.rows) + 1, 0);
+  for (const glm::dvec2& p : s.position) ++s.start[cell_of(p) + 1];
+  for (std::size_t c = 1; c < s.start.size(); ++c) s.start[c] += s.start[c - 1];
+  s.pixels.resize(count);
+  std::vector<std::uint32_t> next(s.start.begin(), s.start.end() - 1);
+  for (std::size_t i = 0; i < count; ++i) s.pixels[next[cell_of(s.position[i])]++] = static_cast<std::uint32_t>(i);
+  return s;
+}
+
+// Every sample within reach of segment ab (as sweep_segment's, in plane pixels): the cells within
+// reach plus their half diagonal are swept, and each of their samples is measured.
+template <class Mark>
+void sweep_segment_samples(const PlaneSamples& s, const ScreenPoint& a, const ScreenPoint& b, double scale, double extra,
+                           Mark&& mark) {
+  const auto in_cells = [&](const ScreenPoint& p) { return ScreenPoint{(p.x - s.lo_x) / s.cell, (p.y - s.lo_y) / s.cell, p.w}; };
+  const double ex = b.x - a.x, ey = b.y - a.y, length2 = ex * ex + ey * ey;
+  const double inv_a = 1.0 / a.w, inv_b = 1.0 / b.w;
+  const double widest = scale * std::max(inv_a, inv_b) + extra;
+  const double window = length2 > 0.0 ? (1.0 + widest) / std::sqrt(length2) : 1.0;
+  const auto inv_at = [&](double u) { return inv_a + std::clamp(u, 0.0, 1.0) * (inv_b - inv_a); };
+  sweep_segment(in_cells(a), in_cells(b), scale / s.cell, extra / s.cell + 0.7072, s.columns, s.rows, [&](int i, int j) {
+    const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(s.columns) + static_cast<std::size_t>(i);
+    for (std::uint32_t k = s.start[c]; k < s.start[c + 1]; ++k) {
+      const std::uint32_t pixel = s.pixels[k];
+      const glm::dvec2 p = s.position[pixel];
+      const double u = length2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / length2 : 0.0;
+      const double radius = scale * std::max(inv_at(u - window), inv_at(u + window)) + extra;
+      if (squared_distance_to_segment(p.x, p.y, a, b) <= radius * radius) mark(pixel);
+    }
+  });
+}
+
 PlanePoints plane_of(const Scene& scene, std::uint32_t id) {
   const Triangle& t = scene.triangles[id];
   return {scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]};
@@ -170,12 +237,17 @@ double plane_depth(const Scene& scene, std::uint32_t id, const glm::dvec3& origi
 }  // namespace
 
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
-                                 const glm::dvec3& local_origin, Frame& frame) {
+                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens) {
   const auto start = StageClock::now();
   ReferenceStats stats;
-  const ViewTransform view = make_view_transform(camera);
+  ViewTransform view = make_view_transform(camera);
+  if (view.distortion && !(lens && lens->fit(view))) lens = std::make_shared<const LensPoints>(make_lens_points(view));
+  view = with_lens(std::move(view), std::move(lens));
   const int width = frame.width, height = frame.height;
-  const double focal_px = std::max(0.5 * width * view.scale_x, 0.5 * height * view.scale_y);
+  // A distorted view's centres are samples on the pinhole plane, where its edges are swept.
+  const std::optional<PlaneSamples> plane_samples = view.distortion ? std::optional(bin_plane_samples(view)) : std::nullopt;
+  // The focal length in pixels, times how much more a float32 error moves the widest ray's image.
+  const double focal_px = std::max(0.5 * width * view.scale_x, 0.5 * height * view.scale_y) * float_reach_spread(view);
   // An orthographic view's rays start across the image's extent (up to its half diagonal from the
   // eye), and its float32 reach on screen does not shrink with depth: every depth divisor is 1.
   const bool ortho = view.orthographic;
@@ -193,7 +265,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   });
   double largest_extent = 0.0;
   for (const double e : extent_of) largest_extent = std::max(largest_extent, e);
-  const bool cull_beside = focal_px * kFloatRelative * (1.0 + (largest_extent + eye_offset) / depth_floor) < 0.25;
+  const bool cull_beside = !view.distortion && focal_px * kFloatRelative * (1.0 + (largest_extent + eye_offset) / depth_floor) < 0.25;
   tbb::enumerable_thread_specific<std::vector<EdgePair>> local_pairs;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.triangles.size(), 4096), [&](const auto& range) {
     std::vector<EdgePair>& pairs = local_pairs.local();
@@ -221,6 +293,16 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       // The float32 reach at a point of depth w: focal 2^-21 (1 + (max_v |v - o| + |eye - o|) / w).
       const double scale = focal_px * kFloatRelative * (extent + eye_offset), extra = focal_px * kFloatRelative + 1e-7;
       const double widest = scale / (ortho ? 1.0 : std::max(nearest, view.near)) + extra;
+      const auto pair_with = [&](std::size_t pixel) {
+        pairs.push_back({static_cast<std::uint32_t>(pixel), static_cast<std::uint32_t>(id)});
+      };
+      if (plane_samples) {
+        const PlaneSamples& s = *plane_samples;
+        if (hi_x < s.lo_x - widest || lo_x > s.hi_x + widest || hi_y < s.lo_y - widest || lo_y > s.hi_y + widest) continue;
+        for (int k = 0; k < polygon.size; ++k)
+          sweep_segment_samples(s, polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, pair_with);
+        continue;
+      }
       if (hi_x < -widest || lo_x > width + widest || hi_y < -widest || lo_y > height + widest) continue;  // off the image
       // Every edge lies in the box, so no centre is within reach of one unless a centre column and
       // a centre row (i + 0.5) cross the box grown by the reach: most small triangles fall between.
@@ -228,9 +310,8 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           std::ceil(lo_y - widest - 0.5) > std::floor(hi_y + widest - 0.5))
         continue;
       for (int k = 0; k < polygon.size; ++k)
-        sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, width, height, [&](int x, int y) {
-          pairs.push_back({static_cast<std::uint32_t>(frame.index(x, y)), static_cast<std::uint32_t>(id)});
-        });
+        sweep_segment(polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, width, height,
+                      [&](int x, int y) { pair_with(frame.index(x, y)); });
     }
   });
   std::vector<EdgePair> pairs;

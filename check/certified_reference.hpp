@@ -11,6 +11,9 @@
 // - ties: at every hit, the ray segment within 2^-19 t + 2^-21 (R + |eye - o|) of the hit depth t
 //   (R the scene's radius) is searched for other triangles; any found makes the pixel uncertain,
 //   as does a hit that close to the near or far plane.
+// A distorted camera's centres are its samples on the pinhole plane (ViewTransform::pixel_sample),
+// binned into cells for the edge sweep, and the bound grows with the widest ray
+// (float_reach_spread in check/pixel_classifier.hpp).
 // At an uncertain pixel the candidates (those triangles, every hit on the centre ray, Embree's own)
 // are decided with the core's exact predicates on the input doubles: the covering candidate
 // (pixel_ray_coverage not Outside) met first along the pixel-centre ray (nearer_plane_along_pixel_ray)
@@ -19,19 +22,22 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <sightline/frame.hpp>
 #include <sightline/scene.hpp>
 #include <sightline/stats.hpp>
 
+#include "core/pixel_ray_table.hpp"
 #include "core/view_transform.hpp"
 #include "raycast/all_hits.hpp"
 
 namespace sightline::check {
 
-// Corrects `frame` (the ray caster's, of `camera`) in place; `local_origin` is the ray caster's.
-// Returns what was done (sightline/stats.hpp ReferenceStats).
+// Corrects `frame` (the ray caster's, of `camera`) in place; `local_origin` is the ray caster's,
+// `lens` its points for a distorted camera (computed here when they do not fit). Returns what was
+// done (sightline/stats.hpp ReferenceStats).
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
-                                 const glm::dvec3& local_origin, Frame& frame);
+                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens = nullptr);
 
 }  // namespace sightline::check

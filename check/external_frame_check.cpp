@@ -46,7 +46,7 @@ double distance_to_edges(const glm::dvec2 (&p)[3], const glm::dvec2& centre) {
 double distance_outside_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
   glm::dvec2 p[3];
   if (!project_triangle(scene, view, id, p)) return kInf;
-  const glm::dvec2 centre{x + 0.5, y + 0.5};
+  const glm::dvec2 centre = view.pixel_sample(x, y);
   const auto side = [&](int k) {
     const glm::dvec2 a = p[k], b = p[(k + 1) % 3];
     return (b.x - a.x) * (centre.y - a.y) - (b.y - a.y) * (centre.x - a.x);
@@ -54,6 +54,27 @@ double distance_outside_px(const Scene& scene, const ViewTransform& view, int x,
   const double s0 = side(0), s1 = side(1), s2 = side(2);
   if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0.0;
   return distance_to_edges(p, centre);
+}
+
+// How far a distorted view's lens stretches one pixel of its image on the pinhole plane, at most
+// (1 without a lens): the largest spectral norm of the map's Jacobian, from the steps between
+// neighbouring samples, with 1% to spare for its change within a pixel.
+double lens_stretch(const ViewTransform& view) {
+  if (!view.distortion || view.width < 2 || view.height < 2) return 1.0;
+  std::vector<double> rows(static_cast<std::size_t>(view.height), 0.0);
+  tbb::parallel_for(0, view.height, [&](int y) {
+    const int y0 = std::min(y, view.height - 2);
+    double widest = 0.0;
+    for (int x = 0; x < view.width; ++x) {
+      const int x0 = std::min(x, view.width - 2);
+      const glm::dvec2 s = view.pixel_sample(x0, y0);
+      const glm::dvec2 a = view.pixel_sample(x0 + 1, y0) - s, b = view.pixel_sample(x0, y0 + 1) - s;
+      const double sum = glm::dot(a, a) + glm::dot(b, b), det = a.x * b.y - a.y * b.x;
+      widest = std::max(widest, std::sqrt(0.5 * (sum + std::sqrt(std::max(0.0, sum * sum - 4.0 * det * det)))));
+    }
+    rows[static_cast<std::size_t>(y)] = widest;
+  });
+  return std::max(1.0, 1.01 * *std::max_element(rows.begin(), rows.end()));
 }
 
 std::string describe(std::uint32_t id) { return id == kNoHit ? "background" : fmt::format("triangle {}", id); }
@@ -73,11 +94,14 @@ class PixelJudge {
         all_hits_(all_hits),
         frame_(frame),
         convention_(convention),
-        view_(make_view_transform(in.camera)),
+        view_(with_lens(make_view_transform(in.camera), in.lens)),
         classifier_(in.scene, view_, convention.subpixel_bits, in.local_origin),
         depth_(convention, view_, subject) {
-    classifier_.use_external_renderer(convention.edge_tolerance_px > 0.0 ? convention.edge_tolerance_px
-                                                                          : Checker::snap_tolerance_px(convention.subpixel_bits));
+    // The frame's tolerance is in its own pixels; through a lens the classes measure on the
+    // pinhole plane, where a pixel is up to lens_stretch plane pixels long.
+    const double tolerance_px = convention.edge_tolerance_px > 0.0 ? convention.edge_tolerance_px
+                                                                   : Checker::snap_tolerance_px(convention.subpixel_bits);
+    classifier_.use_external_renderer(tolerance_px * lens_stretch(view_));
     if (convention.ids == FrameIds::Faces) classifier_.use_face_edges();
   }
 
@@ -226,10 +250,12 @@ class PixelJudge {
     // Every triangle on the pixel-centre ray and on eight rays around it, on a circle wider than
     // the edge tolerance (so a triangle whose edge passes within the tolerance of the centre
     // covers one of them, unless only a corner of it pokes in).
+    // (Around a distorted pixel's sample, on the pinhole plane.)
     const double radius = 2.0 * classifier_.snap_tolerance_px() + 1e-3;
+    const glm::dvec2 sample = view_.pixel_sample(x, y);
     for (int k = -1; k < 8; ++k) {
       const double a = k * std::numbers::pi / 4.0, dx = k < 0 ? 0.0 : radius * std::cos(a), dy = k < 0 ? 0.0 : radius * std::sin(a);
-      const double ndc_x = 2.0 * (x + 0.5 + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (y + 0.5 + dy) / view_.height;
+      const double ndc_x = 2.0 * (sample.x + dx) / view_.width - 1.0, ndc_y = 1.0 - 2.0 * (sample.y + dy) / view_.height;
       const glm::dvec3 direction = view_.orthographic ? view_.forward : view_.ndc_ray_direction(ndc_x, ndc_y);
       for (const raycast::LayerHit& hit : all_hits_->hits(view_, view_.ndc_ray_origin(ndc_x, ndc_y), direction, view_.near, view_.far))
         candidates.push_back(hit.id);
@@ -358,7 +384,7 @@ std::uint64_t crude_mismatches(const PixelJudge& judge, const ExternalFrame& fra
 double edge_distance_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id) {
   glm::dvec2 p[3];
   if (id == kNoHit || !project_triangle(scene, view, id, p)) return kInf;
-  return distance_to_edges(p, {x + 0.5, y + 0.5});
+  return distance_to_edges(p, view.pixel_sample(x, y));
 }
 
 FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFrame& frame, const FrameConvention& convention,

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <sightline/camera.hpp>
@@ -12,6 +13,7 @@
 #include <sightline/frame_check.hpp>
 #include <sightline/scene.hpp>
 
+#include "core/pixel_ray_table.hpp"
 #include "raycast/all_hits.hpp"
 
 namespace sightline::check {
@@ -23,6 +25,8 @@ struct ExternalFrameInputs {
   glm::dvec3 local_origin{0.0};    // the reference ray caster's
   // Every triangle on a pixel-centre ray, for depth-only frames (called once, for them only).
   std::function<const raycast::AllHitsCaster&()> all_hits;
+  // A distorted camera's undistorted points (else each judged pixel is undistorted on its own).
+  std::shared_ptr<const LensPoints> lens = nullptr;
 };
 
 // Throws Error(InvalidArgument, subject, ...) for a frame of the wrong size, without depth or ids,
@@ -31,7 +35,8 @@ FrameCheck check_external_frame(const ExternalFrameInputs& inputs, const Externa
                                 const FrameConvention& convention, const std::string& subject, std::size_t max_listed);
 
 // Distance in pixels from the centre of pixel (x, y) to the nearest edge of the triangle's
-// projection; +inf when a vertex is not in front of the near plane.
+// projection; +inf when a vertex is not in front of the near plane. Through a lens, from the
+// pixel's sample on the pinhole plane (ViewTransform::pixel_sample), in that plane's pixels.
 double edge_distance_px(const Scene& scene, const ViewTransform& view, int x, int y, std::uint32_t id);
 
 }  // namespace sightline::check

@@ -7,10 +7,11 @@
 namespace sightline::check {
 
 FrameComparison compare_frames(const Scene& scene, const Camera& camera, const Frame& method, const Frame& reference,
-                               int subpixel_bits, const glm::dvec3& local_origin, std::size_t max_listed_errors) {
+                               int subpixel_bits, const glm::dvec3& local_origin, std::size_t max_listed_errors,
+                               std::shared_ptr<const LensPoints> lens) {
   SL_CHECK(method.width == reference.width && method.height == reference.height);
   SL_CHECK(method.width == camera.width && method.height == camera.height);
-  const ViewTransform view = make_view_transform(camera);
+  const ViewTransform view = with_lens(make_view_transform(camera), std::move(lens));
   const PixelClassifier classifier(scene, view, subpixel_bits, local_origin);
   FrameComparison result;
   ComparisonStats& s = result.stats;

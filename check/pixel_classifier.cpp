@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/exact_predicates.hpp"
+#include "core/pixel_ray_table.hpp"
 
 namespace sightline::check {
 namespace {
@@ -20,9 +21,15 @@ std::string describe(std::uint32_t id) { return id == kNoHit ? "miss" : fmt::for
 PixelClassifier::PixelClassifier(const Scene& scene, const ViewTransform& view, int subpixel_bits,
                                  const glm::dvec3& local_origin)
     : scene_(scene), view_(view), local_origin_(local_origin) {
-  tolerance_.snap_px = std::sqrt(2.0) * std::ldexp(1.0, -(subpixel_bits + 1)) * (1.0 + 0x1p-10);
+  // A distorted view's samples are snapped to the grid as well as the vertices.
+  tolerance_.snap_px = (view.distortion ? 2.0 : 1.0) * std::sqrt(2.0) * std::ldexp(1.0, -(subpixel_bits + 1)) * (1.0 + 0x1p-10);
   const double focal_px = 0.5 * view.height * view.scale_y;
-  tolerance_.ray_scale = focal_px * 0x1p-22;
+  tolerance_.ray_scale = focal_px * 0x1p-22 * float_reach_spread(view);
+}
+
+double float_reach_spread(const ViewTransform& view) {
+  const double tangent = widest_ray_tangent(view);
+  return std::max(1.0, 0.25 * (1.0 + tangent) * (1.0 + tangent));
 }
 
 double PixelClassifier::triangle_tolerance_px(std::uint32_t id) const {
@@ -86,9 +93,14 @@ double PixelClassifier::plane_depth(int x, int y, std::uint32_t id, double* grad
   const glm::dvec3 n = glm::cross(b - a, c - a);
   // The ray through the image point (x + dx, y + dy) in pixels: from the eye along an interpolated
   // direction, or for an orthographic view from an interpolated origin along forward.
+  // A distorted view's steps are one pixel of the pinhole plane, where its samples are snapped.
+  const glm::dvec3 centre = view_.pixel_ray_direction(x, y);
+  const glm::dvec3 step_x = view_.distortion ? view_.right * (2.0 / (view_.width * view_.scale_x))
+                                             : view_.pixel_ray_direction(x + 1, y) - centre;
+  const glm::dvec3 step_y = view_.distortion ? -view_.up * (2.0 / (view_.height * view_.scale_y))
+                                             : view_.pixel_ray_direction(x, y + 1) - centre;
   const auto depth = [&](double dx, double dy) {
-    const glm::dvec3 d = view_.pixel_ray_direction(x, y) + dx * (view_.pixel_ray_direction(x + 1, y) - view_.pixel_ray_direction(x, y)) +
-                         dy * (view_.pixel_ray_direction(x, y + 1) - view_.pixel_ray_direction(x, y));
+    const glm::dvec3 d = centre + dx * step_x + dy * step_y;
     const glm::dvec3 o = view_.pixel_ray_origin(x, y) + dx * (view_.pixel_ray_origin(x + 1, y) - view_.pixel_ray_origin(x, y)) +
                          dy * (view_.pixel_ray_origin(x, y + 1) - view_.pixel_ray_origin(x, y));
     const double denominator = glm::dot(n, d);

@@ -30,7 +30,9 @@ namespace sightline::check {
 //          projection itself;
 //   ray  = f * 2^-22 * (1 + max_v |v - o| / depth_v + |eye - o| / depth_min): the screen-space
 //          effect of handing the ray caster float32 vertices and rays relative to its local origin o
-//          (four half-ulps of float32), f = focal length in pixels.
+//          (four half-ulps of float32), f = focal length in pixels, times float_reach_spread.
+// A distorted view's snap term is doubled (its samples are snapped too), and its distances are in
+// pixels of the pinhole plane, where it is rasterized.
 struct EdgeTolerance {
   double snap_px = 0.0;
   double ray_scale = 0.0;  // f * 2^-22
@@ -43,6 +45,12 @@ struct Classification {
   PixelClass cls = PixelClass::Agree;
   std::string reason;  // for errors and in reports: what was found
 };
+
+// How much farther a float32 error moves the image of the view's widest ray on the pinhole plane
+// than the image of a ray 45 degrees off axis, at least 1: max(1, (1 + t)^2 / 4), t the widest ray's
+// tangent (widest_ray_tangent). A direction's error e |d| moves its image by up to e (1 + t)^2
+// focal pixels; the ray terms below hold to 45 degrees and grow by this past it.
+double float_reach_spread(const ViewTransform& view);
 
 class PixelClassifier {
  public:

@@ -292,7 +292,9 @@ int pixel_ray_coverage_in(const ViewTransform& view, int x, int y, const glm::dv
   const bool ortho = view.orthographic;
   const ScaledOrthoRay<NT> ortho_ray = ortho ? scaled_ortho_ray<NT>(view, x, y) : ScaledOrthoRay<NT>{};
   const NT k = ortho ? ortho_ray.scale : NT(1.0);
-  const Vec<NT> dir = ortho ? vec<NT>(view.forward) : scaled_pixel_ray<NT>(view, x, y);
+  // A distorted camera's ray is the double undistorted one (a pinhole's is exact in the inputs).
+  const Vec<NT> dir = ortho ? vec<NT>(view.forward)
+                            : view.distortion ? vec<NT>(view.pixel_ray_direction(x, y)) : scaled_pixel_ray<NT>(view, x, y);
   const Vec<NT> eye = ortho ? ortho_ray.origin : vec<NT>(view.eye);
   const Vec<NT> qa = scale(vec<NT>(a), k), qb = scale(vec<NT>(b), k), qc = scale(vec<NT>(c), k);
   const Vec<NT> ea = sub(qa, eye), eb = sub(qb, eye), ec = sub(qc, eye);
@@ -563,7 +565,8 @@ int near_segment_in_double(const ViewTransform& view, int x, int y, const glm::d
   double x0, y0, w0, x1, y1, w1;
   screen(t_lo, x0, y0, w0);
   screen(t_hi, x1, y1, w1);
-  const double px = x + 0.5, py = y + 0.5, ex = x1 - x0, ey = y1 - y0, length2 = ex * ex + ey * ey;
+  const glm::dvec2 sample = view.pixel_sample(x, y);
+  const double px = sample.x, py = sample.y, ex = x1 - x0, ey = y1 - y0, length2 = ex * ex + ey * ey;
   const double t = length2 > 0.0 ? std::clamp(((px - x0) * ex + (py - y0) * ey) / length2, 0.0, 1.0) : 0.0;
   const double distance = std::hypot(px - (x0 + t * ex), py - (y0 + t * ey));
   const double world = glm::length(a) + glm::length(b) + glm::length(view.eye);
@@ -598,7 +601,9 @@ bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const gl
   const QVec c0 = add(p0, scale(direction, t_lo)), c1 = add(p0, scale(direction, t_hi));
   // Squared distance from the pixel centre to the projected segment.
   const auto s0 = v.project(c0), s1 = v.project(c1);
-  const Q px = Q(2 * x + 1) / 2, py = Q(2 * y + 1) / 2;
+  // A distorted view's sample is its double undistorted point, taken as exact.
+  const glm::dvec2 sample = view.pixel_sample(x, y);
+  const Q px = view.distortion ? Q(sample.x) : Q(2 * x + 1) / 2, py = view.distortion ? Q(sample.y) : Q(2 * y + 1) / 2;
   const Q ex = s1[0] - s0[0], ey = s1[1] - s0[1];
   const Q fx = px - s0[0], fy = py - s0[1];
   const Q length2 = ex * ex + ey * ey;
@@ -625,8 +630,9 @@ namespace {
 int pixel_ray_coverage_in_double(const ViewTransform& view, int x, int y, const glm::dvec3& a, const glm::dvec3& b,
                                  const glm::dvec3& c) {
   constexpr int kInside = 0, kOutside = 2;
-  // The exact predicates use the pinhole ray; an orthographic view's goes to the intervals.
-  if (view.distortion || view.orthographic) return kUndecided;
+  // The exact predicates use the pinhole ray, or a distorted view's double ray, as this does; an
+  // orthographic view's goes to the intervals.
+  if (view.orthographic) return kUndecided;
   const glm::dvec3 d = view.pixel_ray_direction(x, y);
   const glm::dvec3 ea = a - view.eye, eb = b - view.eye, ec = c - view.eye;
   const double eye = glm::length(view.eye);

@@ -129,7 +129,9 @@ VertexBox enclose_plane_intersection(const PlanePoints& p0, const PlanePoints& p
 
 // True when the centre of pixel (x, y) lies within `tolerance_px` (screen pixels, Euclidean) of
 // the projection of the part of segment ab with near <= depth <= far. Decided exactly against
-// tolerance_px^2 (which must be a double; its square is taken exactly).
+// tolerance_px^2 (which must be a double; its square is taken exactly). For a distorted view the
+// centre is its sample on the pinhole plane (ViewTransform::pixel_sample, taken as exact) and the
+// distance is in that plane's pixels.
 bool pixel_centre_near_segment(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, double tolerance_px);
 
@@ -149,7 +151,8 @@ enum class RayCoverage { Inside, OnBoundary, Outside };
 // How the ray through the centre of pixel (x, y) meets triangle abc, exactly: Inside when it
 // crosses the interior at a depth within [near, far], OnBoundary when it touches an edge or a
 // vertex there (or the hit is exactly at near or far), Outside otherwise (including degenerate
-// triangles and rays in the triangle's plane).
+// triangles and rays in the triangle's plane). A distorted view's ray is its double undistorted
+// one, taken as exact.
 RayCoverage pixel_ray_coverage(const ViewTransform& view, int x, int y, const glm::dvec3& a,
                                const glm::dvec3& b, const glm::dvec3& c);
 

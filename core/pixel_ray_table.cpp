@@ -1,5 +1,8 @@
 #include "core/pixel_ray_table.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -22,9 +25,27 @@ LensPoints make_lens_points(const ViewTransform& view) {
   return lens;
 }
 
+ViewTransform with_lens(ViewTransform view, std::shared_ptr<const LensPoints> lens) {
+  if (lens && lens->fit(view)) view.lens = std::move(lens);
+  return view;
+}
+
+double widest_ray_tangent(const ViewTransform& view) {
+  if (view.orthographic) return 0.0;
+  double widest = 0.0;
+  const auto look = [&](int x, int y) {
+    const glm::dvec3 d = view.pixel_ray_direction(x, y);  // forward component 1
+    widest = std::max(widest, std::hypot(glm::dot(d, view.right), glm::dot(d, view.up)));
+  };
+  for (int x = 0; x < view.width; ++x) look(x, 0), look(x, view.height - 1);
+  for (int y = 0; y < view.height; ++y) look(0, y), look(view.width - 1, y);
+  return widest;
+}
+
 PixelRayTable::PixelRayTable(const ViewTransform& view, const LensPoints* lens) : view_(view) {
   if (view.distortion) {
     if (lens && lens->fit(view)) lens_ = lens;
+    else if (view.lens) lens_ = view.lens.get();
     return;
   }
   if (view.orthographic) return;  // every direction is forward

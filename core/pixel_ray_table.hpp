@@ -8,6 +8,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <vector>
 
 #include "core/view_transform.hpp"
@@ -29,9 +30,19 @@ struct LensPoints {
 // Precondition: view.distortion set. Computed on all threads.
 LensPoints make_lens_points(const ViewTransform& view);
 
+// `view` with `lens` attached (ViewTransform::lens), so that every undistorted point is read, not
+// solved; a lens that does not fit the view (or none) leaves it as it is.
+ViewTransform with_lens(ViewTransform view, std::shared_ptr<const LensPoints> lens);
+
+// The largest |(X / Z, Y / Z)| of a pixel-centre ray of a pinhole or distorted view (0 for an
+// orthographic one): the tangent of the widest ray's angle off axis. A validated lens maps the
+// image one to one, so the largest is on its border, where this looks.
+double widest_ray_tangent(const ViewTransform& view);
+
 class PixelRayTable {
  public:
-  // `lens`: the view's points, when they fit it (else a distorted view solves per pixel).
+  // `lens`: the view's points, when they fit it (else the view's own attached ones, else a
+  // distorted view solves per pixel).
   explicit PixelRayTable(const ViewTransform& view, const LensPoints* lens = nullptr);
 
   // Pixel (x, y) inside the view's image.

@@ -1,5 +1,6 @@
 #include "core/view_transform.hpp"
 #include "core/lens_distortion.hpp"
+#include "core/pixel_ray_table.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -51,11 +52,19 @@ glm::dvec3 ViewTransform::pixel_ray_direction(int x, int y) const {
 }
 
 glm::dvec2 ViewTransform::undistorted_point(int x, int y) const {
+  if (lens) return lens->points[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
   const double ndc_x = (2.0 * (x + 0.5)) / width - 1.0;
   const double ndc_y = 1.0 - (2.0 * (y + 0.5)) / height;
   // (ndc - shift) / scale is (X / Z, -Y / Z) of the distorted image point: OpenCV's y is down.
   const glm::dvec2 distorted((ndc_x - shift_x) / scale_x, -(ndc_y - shift_y) / scale_y);
   return undistort_normalized(*distortion, distorted).value_or(glm::dvec2(0.0));
+}
+
+glm::dvec2 ViewTransform::pixel_sample(int x, int y) const {
+  if (!distortion) return {x + 0.5, y + 0.5};
+  // to_clip's screen mapping of the direction forward + right p.x - up p.y.
+  const glm::dvec2 p = undistorted_point(x, y);
+  return {(p.x * scale_x + shift_x + 1.0) * 0.5 * width, (1.0 + p.y * scale_y - shift_y) * 0.5 * height};
 }
 
 glm::dvec3 ViewTransform::pixel_ray_origin(int x, int y) const {

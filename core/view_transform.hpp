@@ -9,11 +9,14 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <optional>
 
 #include <sightline/camera.hpp>
 
 namespace sightline {
+
+struct LensPoints;  // core/pixel_ray_table.hpp
 
 // Homogeneous clip-space point without z: x_c = x_v * scale_x + shift_x * w,
 // y_c = y_v * scale_y + shift_y * w, w = -z_v. The image is -w <= x_c, y_c <= w. For an
@@ -39,6 +42,9 @@ struct ViewTransform {
   // A distorted camera's lens: pixel_ray_direction undistorts each pixel's centre. Every other
   // projection here is the pinhole's, which only the ray caster's callers may rely on with it.
   std::optional<Distortion> distortion;
+  // A distorted view's undistorted points, when attached (with_lens in core/pixel_ray_table.hpp):
+  // undistorted_point reads them, the same values, instead of solving for each call.
+  std::shared_ptr<const LensPoints> lens;
   // An orthographic camera: rays parallel to `forward`, from pixel_ray_origin. scale_x and scale_y
   // are then 2 / (width pixel_size) and 2 / (height pixel_size), the shifts 0; to_clip gives w = 1,
   // and ndc_ray_direction and the clip axes (a pinhole's) are not to be used.
@@ -73,6 +79,10 @@ struct ViewTransform {
   // A distorted camera's undistorted (X / Z, Y / Z) of the centre of pixel (x, y), OpenCV's axes
   // (y down): pixel_ray_direction is forward + right p.x - up p.y. Precondition: distortion set.
   glm::dvec2 undistorted_point(int x, int y) const;
+  // Where the pixel-centre ray of (x, y) meets the pinhole image plane, in the screen pixels of
+  // to_clip's projection (x right, y down, the centre of pixel (i, j) at (i + 0.5, j + 0.5)): the
+  // centre itself, or for a distorted view its undistorted point there.
+  glm::dvec2 pixel_sample(int x, int y) const;
   // Where that ray starts: the eye, or for an orthographic camera the centre of pixel (x, y) on
   // the plane through the eye perpendicular to `forward`.
   glm::dvec3 pixel_ray_origin(int x, int y) const;

@@ -15,6 +15,7 @@
 #include "check/frame_comparison.hpp"
 #include "core/clock.hpp"
 #include "core/memory_budget.hpp"
+#include "core/view_transform.hpp"
 #include "engine/renderer_p.hpp"
 
 namespace sightline {
@@ -23,7 +24,6 @@ Checker::Checker(const Renderer& renderer) : renderer_(&renderer) {}
 
 Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes, ReferenceStats* stats, bool color) const {
   validate_camera(camera, "camera");
-  engine::refuse_distortion(camera, "the check");
   MemoryLedger ledger(memory_budget_bytes);
   const engine::RendererState& impl = *renderer_->state_;
   const raycast::RayCaster& caster = impl.ray_caster(&ledger);
@@ -31,7 +31,8 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
   Frame frame = caster.render(camera, nullptr, &ledger, color);
   const double trace_ms = elapsed_ms(start);
   ReferenceStats certified = check::certify_reference(renderer_->scene(), camera, impl.all_hits_caster(&ledger),
-                                                      caster.local_origin(), frame);
+                                                      caster.local_origin(), frame,
+                                                      caster.lens_points(make_view_transform(camera)));
   certified.trace_ms = trace_ms;
   if (stats) *stats = certified;
   return frame;
@@ -40,7 +41,6 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
 FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int subpixel_bits, const Frame* reference,
                                  std::size_t max_listed_errors) const {
   validate_camera(camera, "camera");
-  engine::refuse_distortion(camera, "the check");
   if (subpixel_bits < 1 || subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "subpixel_bits",
                 fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, subpixel_bits));
@@ -56,13 +56,12 @@ FrameComparison Checker::compare(const Camera& camera, const Frame& frame, int s
     reference = &own;
   }
   return check::compare_frames(renderer_->scene(), camera, frame, *reference, subpixel_bits, caster.local_origin(),
-                               max_listed_errors);
+                               max_listed_errors, caster.lens_points(make_view_transform(camera)));
 }
 
 FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame, const FrameConvention& convention,
                                 const std::string& subject, std::size_t max_listed, Frame* reference_out) const {
   validate_camera(camera, "camera");
-  engine::refuse_distortion(camera, "the check of an outside frame");
   if (convention.subpixel_bits < 1 || convention.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("subpixel bits must be in 1..{}, got {}", kMaxSubpixelBits, convention.subpixel_bits));
@@ -73,7 +72,8 @@ FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame
   ReferenceStats reference_stats;
   Frame reference = this->reference(camera, 0, &reference_stats, reference_out != nullptr);
   const check::ExternalFrameInputs inputs{renderer_->scene(), camera, reference, impl.ray_caster().local_origin(),
-                                          [&impl]() -> const raycast::AllHitsCaster& { return impl.all_hits_caster(); }};
+                                          [&impl]() -> const raycast::AllHitsCaster& { return impl.all_hits_caster(); },
+                                          impl.ray_caster().lens_points(make_view_transform(camera))};
   FrameCheck result = check::check_external_frame(inputs, frame, convention, subject, max_listed);
   result.reference = reference_stats;
   if (reference_out) *reference_out = std::move(reference);
@@ -110,7 +110,6 @@ MethodCheck Checker::check(const Camera& camera, Method method, const CheckOptio
 ViewCheck Checker::check_view(const std::string& name, const Camera& camera, std::span<const Method> methods,
                               const CheckOptions& options) const {
   validate_camera(camera, name);
-  engine::refuse_distortion(camera, "the check");
   ViewCheck view;
   view.name = name;
   view.camera = camera;

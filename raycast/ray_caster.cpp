@@ -134,6 +134,11 @@ void RayCaster::Impl::trace_tile(const ViewTransform& view, const PixelRayTable&
   }
 }
 
+std::shared_ptr<const LensPoints> RayCaster::lens_points(const ViewTransform& view) const {
+  if (!view.distortion) return nullptr;
+  return impl_->lenses.find_or_make([&](const LensPoints& l) { return l.fit(view); }, [&] { return make_lens_points(view); });
+}
+
 Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger* ledger, bool color) const {
   const Impl& m = *impl_;
   const ViewTransform view = make_view_transform(camera);
@@ -146,9 +151,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
 
   // Trace: tile rows in parallel; each pixel is written by the one task that owns its tile.
   const auto start = Clock::now();
-  const std::shared_ptr<const LensPoints> lens =
-      view.distortion ? m.lenses.find_or_make([&](const LensPoints& l) { return l.fit(view); }, [&] { return make_lens_points(view); })
-                      : nullptr;
+  const std::shared_ptr<const LensPoints> lens = lens_points(view);
   const PixelRayTable rays(view, lens.get());
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext context;

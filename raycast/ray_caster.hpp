@@ -18,6 +18,7 @@
 #include <sightline/stats.hpp>
 
 #include "core/memory_budget.hpp"
+#include "core/pixel_ray_table.hpp"
 
 namespace sightline::raycast {
 
@@ -56,6 +57,10 @@ class RayCaster {
   // Nearest hit of one ray (world space) with t in [t_near, t_far].
   std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction, double t_near,
                                   double t_far) const;
+
+  // The undistorted pixel points of a distorted view's lens, kept for the last few lenses cast
+  // through (computed here when new); nullptr for a view without distortion. Thread-safe.
+  std::shared_ptr<const LensPoints> lens_points(const ViewTransform& view) const;
 
   double build_ms() const;
   // The point vertices and rays are made relative to before conversion to float32.

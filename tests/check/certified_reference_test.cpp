@@ -4,12 +4,17 @@
 // interpenetration, duplicated triangles, and stacks of layers 1e-7 .. 1e-12 apart.
 #include "check/certified_reference.hpp"
 
+#include <climits>
+#include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <random>
 
 #include <sightline/checker.hpp>
 #include <sightline/renderer.hpp>
 
 #include "core/exact_predicates.hpp"
+#include "core/pixel_ray_table.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
@@ -17,7 +22,8 @@ namespace sightline::check {
 namespace {
 
 // The pixels a triangle may cover: its projection's bounding box and a pixel more when every
-// vertex is in front of the eye (a sound filter: the exact test decides), else the whole image.
+// vertex is in front of the eye (a sound filter: the exact test decides), else the whole plane.
+// Pixel (x, y) is tested when its sample lies in [x0, x1 + 1] x [y0, y1 + 1].
 struct PixelBox {
   int x0, y0, x1, y1;
 };
@@ -25,17 +31,18 @@ PixelBox pixel_box(const ViewTransform& view, const PlanePoints& plane) {
   double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
   for (const glm::dvec3& p : plane) {
     const ClipPoint c = view.to_clip(p);
-    if (!(c.w > 1e-9)) return {0, 0, view.width - 1, view.height - 1};
+    if (!(c.w > 1e-9)) return {INT_MIN / 2, INT_MIN / 2, INT_MAX / 2, INT_MAX / 2};
     const double x = (c.x / c.w + 1.0) * 0.5 * view.width, y = (1.0 - c.y / c.w) * 0.5 * view.height;
     lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
   }
-  const auto clamp = [](double v, int n) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(n))); };
-  return {clamp(lo_x - 1.5, view.width), clamp(lo_y - 1.5, view.height), clamp(hi_x + 1.5, view.width), clamp(hi_y + 1.5, view.height)};
+  return {static_cast<int>(std::floor(lo_x - 1.5)), static_cast<int>(std::floor(lo_y - 1.5)), static_cast<int>(std::ceil(hi_x + 1.5)),
+          static_cast<int>(std::ceil(hi_y + 1.5))};
 }
 
 // The exact answer at every pixel centre, by testing every triangle.
 std::vector<std::uint32_t> brute_force_ids(const Scene& scene, const Camera& camera) {
-  const ViewTransform view = make_view_transform(camera);
+  ViewTransform view = make_view_transform(camera);
+  if (view.distortion) view = with_lens(view, std::make_shared<const LensPoints>(make_lens_points(view)));
   std::vector<PixelBox> boxes;
   for (const Triangle& t : scene.triangles)
     boxes.push_back(pixel_box(view, {scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]}));
@@ -45,8 +52,10 @@ std::vector<std::uint32_t> brute_force_ids(const Scene& scene, const Camera& cam
       std::uint32_t best = kNoHit;
       PlanePoints best_plane{};
       for (std::uint32_t id = 0; id < scene.triangles.size(); ++id) {
+        // The box is on the pinhole plane, where a distorted pixel's centre is its sample.
         const PixelBox& b = boxes[id];
-        if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) continue;
+        const glm::dvec2 sample = view.pixel_sample(x, y);
+        if (sample.x < b.x0 || sample.x > b.x1 + 1 || sample.y < b.y0 || sample.y > b.y1 + 1) continue;
         const Triangle& t = scene.triangles[id];
         const PlanePoints plane{scene.vertices[t[0]], scene.vertices[t[1]], scene.vertices[t[2]]};
         if (pixel_ray_coverage(view, x, y, plane[0], plane[1], plane[2]) == RayCoverage::Outside) continue;
@@ -83,6 +92,74 @@ TEST(CertifiedReference, RandomSoupsMatchBruteForceAtEveryPixel) {
   for (unsigned seed = 1; seed <= 6; ++seed)
     expect_exact_everywhere(testing::random_soup(seed, 200), testing::random_camera(seed, 72, 54),
                             "soup " + std::to_string(seed));
+}
+
+// A calibrated camera with the look-at camera's pose and about its field of view, through a lens.
+Camera through_a_lens(Camera camera, const Distortion& lens) {
+  camera.fov_y_deg = std::min(camera.fov_y_deg, 70.0);  // the fisheye's corners stay short of 90 degrees
+  const double f = 0.5 * camera.height / std::tan(0.5 * camera.fov_y_deg * 3.141592653589793 / 180.0);
+  camera.pinhole = Pinhole{f * 1.02, f, 0.53 * camera.width, 0.47 * camera.height, PixelCenters::Half};
+  camera.distortion = lens;
+  return camera;
+}
+
+TEST(CertifiedReference, RandomSoupsThroughALensMatchBruteForceAtEveryPixel) {
+  const Distortion barrel{.k1 = -0.28, .k2 = 0.09, .p1 = 0.002, .p2 = -0.001};
+  const Distortion pincushion{.k1 = 0.2, .k2 = 0.05, .k3 = 0.01};
+  const Distortion fisheye{.model = Distortion::Model::Fisheye, .k1 = 0.05, .k2 = -0.01, .k3 = 0.002};
+  for (unsigned seed = 1; seed <= 3; ++seed)
+    for (const auto& [lens, name] : {std::pair{barrel, "barrel"}, std::pair{pincushion, "pincushion"}, std::pair{fisheye, "fisheye"}})
+      expect_exact_everywhere(testing::random_soup(seed, 200), through_a_lens(testing::random_camera(seed, 72, 54), lens),
+                              std::string(name) + " soup " + std::to_string(seed));
+  expect_exact_everywhere(testing::with_duplicates(testing::random_soup(21, 60)), through_a_lens(testing::random_camera(5, 40, 30), barrel),
+                          "duplicated soup through a lens");
+}
+
+// A grid whose vertex (i, j) lies on the pixel-centre ray of pixel (2i, 2j), at depth 3 plus up
+// to `jitter`: every other pixel's sample is a vertex of the grid, to within the double rounding.
+Scene grid_on_the_pixel_rays(const Camera& camera, double jitter) {
+  ViewTransform view = make_view_transform(camera);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int columns = (camera.width - 1) / 2, rows = (camera.height - 1) / 2;
+  std::vector<glm::dvec3> vertices;
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i <= columns; ++i) vertices.push_back(view.eye + (3.0 + jitter * unit(rng)) * view.pixel_ray_direction(2 * i, 2 * j));
+  std::vector<Triangle> triangles;
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * (columns + 1) + i); };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      if (rng() & 1) {
+        triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+        triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      } else {
+        triangles.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+    }
+  Scene scene;
+  scene.source = "grid on the pixel rays";
+  testing::append_mesh(scene, vertices, triangles, "grid");
+  return scene;
+}
+
+TEST(CertifiedReference, AGridWithAVertexOnEveryOtherPixelRayThroughALensMatchesBruteForce) {
+  Camera camera;
+  camera.eye = {0.1, 0.2, 4};
+  camera.target = {0, 0, 0};
+  camera.fov_y_deg = 60;
+  camera.width = 33;
+  camera.height = 25;
+  camera.near = 1;
+  camera.far = 10;
+  for (const Distortion& lens : {Distortion{.k1 = -0.3, .k2 = 0.1, .p1 = 0.003}, Distortion{.model = Distortion::Model::Fisheye, .k1 = 0.08}})
+    for (const double jitter : {0.0, 0.5}) {
+      const Camera lensed = through_a_lens(camera, lens);
+      ReferenceStats stats;
+      expect_exact_everywhere(grid_on_the_pixel_rays(lensed, jitter), lensed,
+                              fmt::format("{} grid, jitter {}", distortion_model_name(lens.model), jitter), &stats);
+      EXPECT_GE(stats.near_edge, 16u * 12u) << "every vertex is on a sample";
+    }
 }
 
 TEST(CertifiedReference, AGridWhoseDiagonalsPassThroughPixelCentresMatchesBruteForce) {

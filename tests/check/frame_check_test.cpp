@@ -11,6 +11,7 @@
 #include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
+#include "core/view_transform.hpp"
 #include "tests/support/calibrated_camera.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -149,6 +150,55 @@ TEST(FrameCheck, AnOrthographicFrameInEveryDepthKindAgreesAndItsCorruptionsAreCa
     const FrameCheck c = f.checker.check_frame(ortho, off, {});
     EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty();
     EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty();
+  }
+}
+
+TEST(FrameCheck, AFrameThroughALensIsJudgedOnEachPixelsOwnRay) {
+  // The distorted z-buffer's frame as another renderer's: ids and depth, either alone, depth along
+  // the ray; a 1% depth offset on a block is exactly the block; the unlensed frame is wrong. At the
+  // tolerance of 7 sub-pixel bits: that z-buffer snaps its samples as well as the vertices to 8.
+  Fixture& f = fixture();
+  const FrameConvention seven{.subpixel_bits = 7};
+  for (int variant = 0; variant < 3; ++variant) {
+    const Camera lensed = testing::lens_variant(f.camera, variant);
+    const Frame frame = f.renderer.render(lensed, Method::ZBuffer).frame;
+    ASSERT_GT(covered_pixels(frame), frame.pixel_count() / 10);
+    const ViewTransform view = make_view_transform(lensed);
+    ExternalFrame z{frame.width, frame.height, std::vector<double>(frame.depth.begin(), frame.depth.end()), frame.id};
+    ExternalFrame ids_only = z, depth_only = z, distance = z;
+    ids_only.depth.clear();
+    depth_only.id.clear();
+    for (std::size_t i = 0; i < z.depth.size(); ++i)
+      distance.depth[i] = double(float(z.depth[i] * glm::length(view.pixel_ray_direction(int(i % z.width), int(i / z.width)))));
+    for (const auto& [name, e, convention] :
+         {std::tuple{"z", &z, seven}, std::tuple{"ids", &ids_only, seven}, std::tuple{"depth", &depth_only, seven},
+          std::tuple{"distance", &distance, FrameConvention{.depth_kind = DepthKind::Distance, .subpixel_bits = 7}}}) {
+      const FrameCheck c = f.checker.check_frame(lensed, *e, convention);
+      EXPECT_EQ(c.wrong_pixels(), 0u) << name << " through lens " << variant;
+      EXPECT_GT(c.count(PixelClass::Agree), frame.pixel_count() * 9 / 10) << name;
+    }
+    int bx = -1, by = -1;
+    for (int y = frame.height / 3; y + 10 < frame.height && bx < 0; ++y)
+      for (int x = frame.width / 3; x + 10 < frame.width && bx < 0; ++x) {
+        bool all = true;
+        for (int dy = 0; dy < 10 && all; ++dy)
+          for (int dx = 0; dx < 10 && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
+        if (all) bx = x, by = y;
+      }
+    ASSERT_GE(bx, 0);
+    for (ExternalFrame* e : {&z, &depth_only}) {
+      ExternalFrame off = *e;
+      for (int y = by; y < by + 10; ++y)
+        for (int x = bx; x < bx + 10; ++x) off.depth[frame.index(x, y)] *= 1.01;
+      const FrameCheck c = f.checker.check_frame(lensed, off, seven);
+      EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty() << " lens " << variant;
+      EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty() << " lens " << variant;
+    }
+    Camera pinhole = lensed;
+    pinhole.distortion.reset();
+    const Frame unlensed = f.renderer.render(pinhole, Method::ZBuffer).frame;
+    const ExternalFrame wrong{unlensed.width, unlensed.height, std::vector<double>(unlensed.depth.begin(), unlensed.depth.end()), unlensed.id};
+    EXPECT_GT(f.checker.check_frame(lensed, wrong, seven).wrong_pixels(), covered_pixels(frame) / 20) << "lens " << variant;
   }
 }
 

@@ -94,6 +94,35 @@ TEST(Checker, EveryMethodAgreesWithTheRayCasterThroughOrthographicCameras) {
   EXPECT_GE(checker.compare(camera, frame).stats.all().error, changed * 9 / 10);
 }
 
+TEST(Checker, TheZBufferAgreesWithTheRayCasterThroughALens) {
+  // The certified reference through a lens, the classes on the undistorted plane, the irregular
+  // z-buffer: zero error pixels on every view through three lenses.
+  const Renderer renderer(default_scene());
+  const Checker checker(renderer);
+  int variant = 0;
+  for (const char* name : {"main", "grazing", "inside_sphere"})
+    for (int k = 0; k < 3; ++k, ++variant) {
+      const Camera camera = testing::lens_variant(default_camera(name, 240, 135), variant);
+      const ViewCheck view = checker.check_view(name, camera, std::vector<Method>{Method::ZBuffer});
+      ASSERT_EQ(view.methods.size(), 1u);
+      EXPECT_EQ(view.error_pixels(), 0u) << name << " through lens " << variant;
+      EXPECT_GT(view.methods[0].comparison.stats.covered_reference, 1000u) << name;
+    }
+  // What a lens does is seen: the pinhole frame of the same K is full of errors through the lens.
+  const Camera lensed = testing::lens_variant(default_camera("main", 240, 135), 0);
+  Camera pinhole = lensed;
+  pinhole.distortion.reset();
+  const Frame unlensed = renderer.render(pinhole, Method::ZBuffer).frame;
+  EXPECT_GT(checker.compare(lensed, unlensed).stats.all().error, 1000u);
+  // The other methods refuse it, naming themselves.
+  try {
+    (void)checker.check_view("main", lensed, std::vector<Method>{Method::Bsp});
+    ADD_FAILURE() << "the BSP painter took a distorted camera";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("method bsp"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Checker, AFrameShowingTheWrongTriangleHasErrorPixels) {
   const Renderer renderer(default_scene());
   const Checker checker(renderer);

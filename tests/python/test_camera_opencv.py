@@ -162,6 +162,11 @@ def test_the_ray_caster_and_the_z_buffer_sample_each_pixels_undistorted_ray(mesh
         # snapping of an edge.
         differ = z_buffer.id != ray_cast.id
         assert differ.sum() <= 0.01 * differ.size, f"{differ.sum()} pixels differ"
+        # The check through the lens: those pixels are all edges, and the frame checks clean as an
+        # outside frame too, at the tolerance of 7 bits: the distorted z-buffer snaps its samples
+        # as well as the vertices to 8 bits, twice the snapping.
+        assert renderer.check(camera, ["zbuffer"]).error_pixels == 0
+        assert renderer.check_frame(camera, depth=z_buffer.depth, id=z_buffer.id, subpixel_bits=7).wrong_pixels == 0
 
 
 @pytest.mark.parametrize("model", ["opencv", "fisheye"])

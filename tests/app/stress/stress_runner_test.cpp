@@ -62,6 +62,25 @@ TEST(StressSuite, EveryFamilyPassesThroughCalibratedCameras) {
   }
 }
 
+TEST(StressSuite, EveryFamilyPassesThroughALensInTheZBuffer) {
+  // The same families through three lenses: the irregular-sample z-buffer against the certified
+  // reference through the lens (the other methods refuse distorted cameras).
+  auto cases = make_stress_cases(17, 96);
+  int variant = 0;
+  for (StressCase& c : cases)
+    for (Camera& camera : c.cameras) camera = testing::lens_variant(camera, variant++);
+  const auto outcomes = run_stress(std::move(cases), {Method::ZBuffer});
+  EXPECT_GT(outcomes.size(), 10u);
+  for (const CaseOutcome& o : outcomes) {
+    EXPECT_TRUE(o.passed) << o.family << " " << o.severity << (o.refusal.empty() ? "" : ": " + o.refusal);
+    for (const MethodOutcome& m : o.methods) {
+      EXPECT_GT(m.stats.covered_reference, 0u) << o.family << " " << o.severity;
+      EXPECT_EQ(m.stats.all().error, 0u) << o.family << " " << o.severity << " " << m.method << ": " << m.first_error << m.failure;
+      EXPECT_TRUE(m.failure.empty()) << o.family << " " << o.severity << ": " << m.failure;
+    }
+  }
+}
+
 TEST(StressSuite, EveryFamilyPassesThroughOrthographicCamerasInEveryMethod) {
   // The same families along the same lines of sight with parallel rays, every method against the
   // reference per pixel (the run also audits each family's BSP tree).
