@@ -10,5 +10,6 @@ sightline_layer(check
     external_frame_check.cpp
     frame_comparison.cpp
     pixel_classifier.cpp
+    plane_samples.cpp
     stored_depth.cpp
   DEPS fmt::fmt TBB::tbb)

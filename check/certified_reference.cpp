@@ -1,5 +1,6 @@
 #include "check/certified_reference.hpp"
 #include "check/pixel_classifier.hpp"
+#include "check/plane_samples.hpp"
 
 #include <algorithm>
 #include <array>
@@ -126,45 +127,31 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, dou
   }
 }
 
-// A distorted view's pixel samples on the pinhole plane (ViewTransform::pixel_sample), which are no
-// grid of centres there, binned into square cells of `cell` plane pixels for the edge sweep.
-struct PlaneSamples {
-  std::vector<glm::dvec2> position;               // per pixel, in frame order
-  double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;  // their bounds
-  double cell = 1.0;
-  int columns = 1, rows = 1;
-  std::vector<std::uint32_t> start, pixels;  // cell c holds pixels[start[c] .. start[c + 1])
-};
+// Calls visit(pixel) for every sample in the box [lo_x, hi_x] x [lo_y, hi_y] and returns true, when
+// the box covers at most 16 cells; else returns false without a call (a large box is swept).
+template <class Visit>
+bool visit_samples_in_small_box(const PlaneSamples& s, double lo_x, double hi_x, double lo_y, double hi_y, Visit&& visit) {
+  const auto cell = [&](double v, double lo, int n) { return static_cast<int>(std::clamp(std::floor((v - lo) / s.cell), -1.0, double(n))); };
+  const int i0 = std::max(0, cell(lo_x, s.lo_x, s.columns)), i1 = std::min(s.columns - 1, cell(hi_x, s.lo_x, s.columns));
+  const int j0 = std::max(0, cell(lo_y, s.lo_y, s.rows)), j1 = std::min(s.rows - 1, cell(hi_y, s.lo_y, s.rows));
+  if (i0 > i1 || j0 > j1) return true;
+  if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16) return false;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(s.columns) + static_cast<std::size_t>(i);
+      for (std::uint32_t k = s.start[c]; k < s.start[c + 1]; ++k) {
+        const std::uint32_t pixel = s.pixels[k];
+        const glm::dvec2 p = s.position[pixel];
+        if (p.x >= lo_x && p.x <= hi_x && p.y >= lo_y && p.y <= hi_y) visit(pixel);
+      }
+    }
+  return true;
+}
 
-PlaneSamples bin_plane_samples(const ViewTransform& view) {
-  PlaneSamples s;
-  const std::size_t width = static_cast<std::size_t>(view.width), count = width * static_cast<std::size_t>(view.height);
-  s.position.resize(count);
-  tbb::parallel_for(0, view.height, [&](int y) {
-    for (int x = 0; x < view.width; ++x) s.position[static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)] = view.pixel_sample(x, y);
-  });
-  s.lo_x = s.hi_x = s.position[0].x, s.lo_y = s.hi_y = s.position[0].y;
-  for (const glm::dvec2& p : s.position) {
-    s.lo_x = std::min(s.lo_x, p.x), s.hi_x = std::max(s.hi_x, p.x);
-    s.lo_y = std::min(s.lo_y, p.y), s.hi_y = std::max(s.hi_y, p.y);
-  }
-  // Cells of a power-of-two size with at most two per sample: a wide lens spreads its samples out.
-  const auto cells = [&] { return (std::floor((s.hi_x - s.lo_x) / s.cell) + 1.0) * (std::floor((s.hi_y - s.lo_y) / s.cell) + 1.0); };
-  while (cells() > 2.0 * static_cast<double>(count)) s.cell *= 2.0;
-  s.columns = static_cast<int>(std::floor((s.hi_x - s.lo_x) / s.cell)) + 1;
-  s.rows = static_cast<int>(std::floor((s.hi_y - s.lo_y) / s.cell)) + 1;
-  const auto cell_of = [&](const glm::dvec2& p) {
-    const int i = std::min(s.columns - 1, static_cast<int>((p.x - s.lo_x) / s.cell));
-    const int j = std::min(s.rows - 1, static_cast<int>((p.y - s.lo_y) / s.cell));
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(s.columns) + static_cast<std::size_t>(i);
-  };
-  s.start.assign(static_cast<std::size_t>(s.columns) * static_cast<std::size_t>(s.rows) + 1, 0);
-  for (const glm::dvec2& p : s.position) ++s.start[cell_of(p) + 1];
-  for (std::size_t c = 1; c < s.start.size(); ++c) s.start[c] += s.start[c - 1];
-  s.pixels.resize(count);
-  std::vector<std::uint32_t> next(s.start.begin(), s.start.end() - 1);
-  for (std::size_t i = 0; i < count; ++i) s.pixels[next[cell_of(s.position[i])]++] = static_cast<std::uint32_t>(i);
-  return s;
+// Whether some sample lies in the box (true, without looking, for a box over more than 16 cells).
+bool any_sample_in(const PlaneSamples& s, double lo_x, double hi_x, double lo_y, double hi_y) {
+  bool any = false;
+  return !visit_samples_in_small_box(s, lo_x, hi_x, lo_y, hi_y, [&](std::uint32_t) { any = true; }) || any;
 }
 
 // Every sample within reach of segment ab (as sweep_segment's, in plane pixels): the cells within
@@ -178,15 +165,19 @@ void sweep_segment_samples(const PlaneSamples& s, const ScreenPoint& a, const Sc
   const double widest = scale * std::max(inv_a, inv_b) + extra;
   const double window = length2 > 0.0 ? (1.0 + widest) / std::sqrt(length2) : 1.0;
   const auto inv_at = [&](double u) { return inv_a + std::clamp(u, 0.0, 1.0) * (inv_b - inv_a); };
+  const auto measure = [&](std::uint32_t pixel) {
+    const glm::dvec2 p = s.position[pixel];
+    const double u = length2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / length2 : 0.0;
+    const double radius = scale * std::max(inv_at(u - window), inv_at(u + window)) + extra;
+    if (squared_distance_to_segment(p.x, p.y, a, b) <= radius * radius) mark(pixel);
+  };
+  // A short segment: the samples in its box grown by the reach (most are not, and cost a compare).
+  if (visit_samples_in_small_box(s, std::min(a.x, b.x) - widest, std::max(a.x, b.x) + widest, std::min(a.y, b.y) - widest,
+                                 std::max(a.y, b.y) + widest, measure))
+    return;
   sweep_segment(in_cells(a), in_cells(b), scale / s.cell, extra / s.cell + 0.7072, s.columns, s.rows, [&](int i, int j) {
     const std::size_t c = static_cast<std::size_t>(j) * static_cast<std::size_t>(s.columns) + static_cast<std::size_t>(i);
-    for (std::uint32_t k = s.start[c]; k < s.start[c + 1]; ++k) {
-      const std::uint32_t pixel = s.pixels[k];
-      const glm::dvec2 p = s.position[pixel];
-      const double u = length2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / length2 : 0.0;
-      const double radius = scale * std::max(inv_at(u - window), inv_at(u + window)) + extra;
-      if (squared_distance_to_segment(p.x, p.y, a, b) <= radius * radius) mark(pixel);
-    }
+    for (std::uint32_t k = s.start[c]; k < s.start[c + 1]; ++k) measure(s.pixels[k]);
   });
 }
 
@@ -237,7 +228,8 @@ double plane_depth(const Scene& scene, std::uint32_t id, const glm::dvec3& origi
 }  // namespace
 
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
-                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens) {
+                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens,
+                                 std::shared_ptr<const PlaneSamples> samples) {
   const auto start = StageClock::now();
   ReferenceStats stats;
   ViewTransform view = make_view_transform(camera);
@@ -245,7 +237,8 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   view = with_lens(std::move(view), std::move(lens));
   const int width = frame.width, height = frame.height;
   // A distorted view's centres are samples on the pinhole plane, where its edges are swept.
-  const std::optional<PlaneSamples> plane_samples = view.distortion ? std::optional(bin_plane_samples(view)) : std::nullopt;
+  if (view.distortion && !(samples && samples->fit(view))) samples = std::make_shared<const PlaneSamples>(bin_plane_samples(view));
+  const PlaneSamples* plane_samples = view.distortion ? samples.get() : nullptr;
   // The focal length in pixels, times how much more a float32 error moves the widest ray's image.
   const double focal_px = std::max(0.5 * width * view.scale_x, 0.5 * height * view.scale_y) * float_reach_spread(view);
   // An orthographic view's rays start across the image's extent (up to its half diagonal from the
@@ -298,7 +291,9 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       };
       if (plane_samples) {
         const PlaneSamples& s = *plane_samples;
-        if (hi_x < s.lo_x - widest || lo_x > s.hi_x + widest || hi_y < s.lo_y - widest || lo_y > s.hi_y + widest) continue;
+        // As below: every edge lies in the box, so no sample is within reach unless one is in the
+        // box grown by the reach.
+        if (!any_sample_in(s, lo_x - widest, hi_x + widest, lo_y - widest, hi_y + widest)) continue;
         for (int k = 0; k < polygon.size; ++k)
           sweep_segment_samples(s, polygon.points[k], polygon.points[(k + 1) % polygon.size], scale, extra, pair_with);
         continue;

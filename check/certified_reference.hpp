@@ -28,6 +28,7 @@
 #include <sightline/scene.hpp>
 #include <sightline/stats.hpp>
 
+#include "check/plane_samples.hpp"
 #include "core/pixel_ray_table.hpp"
 #include "core/view_transform.hpp"
 #include "raycast/all_hits.hpp"
@@ -35,9 +36,10 @@
 namespace sightline::check {
 
 // Corrects `frame` (the ray caster's, of `camera`) in place; `local_origin` is the ray caster's,
-// `lens` its points for a distorted camera (computed here when they do not fit). Returns what was
-// done (sightline/stats.hpp ReferenceStats).
+// `lens` its points for a distorted camera and `samples` their places on the plane (each computed
+// here when it does not fit). Returns what was done (sightline/stats.hpp ReferenceStats).
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
-                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens = nullptr);
+                                 const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens = nullptr,
+                                 std::shared_ptr<const PlaneSamples> samples = nullptr);
 
 }  // namespace sightline::check

@@ -30,9 +30,11 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
   const auto start = StageClock::now();
   Frame frame = caster.render(camera, nullptr, &ledger, color);
   const double trace_ms = elapsed_ms(start);
+  const ViewTransform view = make_view_transform(camera);
+  const std::shared_ptr<const LensPoints> lens = caster.lens_points(view);
   ReferenceStats certified = check::certify_reference(renderer_->scene(), camera, impl.all_hits_caster(&ledger),
-                                                      caster.local_origin(), frame,
-                                                      caster.lens_points(make_view_transform(camera)));
+                                                      caster.local_origin(), frame, lens,
+                                                      lens ? impl.plane_samples(with_lens(view, lens)) : nullptr);
   certified.trace_ms = trace_ms;
   if (stats) *stats = certified;
   return frame;

@@ -55,6 +55,11 @@ std::shared_ptr<const raster::DistortedSamples> RendererState::distorted_samples
                                    [&] { return raster::make_distorted_samples(camera, subpixel_bits); });
 }
 
+std::shared_ptr<const check::PlaneSamples> RendererState::plane_samples(const ViewTransform& view) const {
+  return check_samples.find_or_make([&](const check::PlaneSamples& s) { return s.fit(view); },
+                                    [&] { return check::bin_plane_samples(view); });
+}
+
 std::shared_ptr<const raster::PlaneGroups> RendererState::plane_groups() const {
   const std::lock_guard lock(planes_mutex);
   return planes;

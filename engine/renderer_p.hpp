@@ -10,6 +10,7 @@
 
 #include <sightline/renderer.hpp>
 
+#include "check/plane_samples.hpp"
 #include "core/recent_values.hpp"
 #include "raster/clusters.hpp"
 #include "raster/irregular_zbuffer.hpp"
@@ -49,6 +50,10 @@ struct RendererState {
   // four lenses rendered: the views of one calibrated camera (or of a rig's) compute them once.
   std::shared_ptr<const raster::DistortedSamples> distorted_samples(const Camera& camera, int subpixel_bits) const;
 
+  // The check's samples of a distorted lens on the pinhole plane (check/plane_samples.hpp), kept
+  // like the z-buffer's; `view` has its lens attached.
+  std::shared_ptr<const check::PlaneSamples> plane_samples(const ViewTransform& view) const;
+
   // A fast z-buffer for one frame, taken from the pool (or made) and given back afterwards.
   std::unique_ptr<raster::ZBufferRenderer> take_zbuffer() const;
   void give_back(std::unique_ptr<raster::ZBufferRenderer> renderer) const;
@@ -61,6 +66,7 @@ struct RendererState {
   mutable std::shared_ptr<const raster::PlaneGroups> planes;
   mutable std::vector<std::unique_ptr<raster::ZBufferRenderer>> pool;
   RecentValues<raster::DistortedSamples> lens_samples{4};  // a stereo pair, a rig
+  RecentValues<check::PlaneSamples> check_samples{4};
 
   // The frame of prepare's typical view, handed to the next render() that returns a new result
   // (its buffers are already faulted in). Empty otherwise.
