@@ -2,9 +2,11 @@
 // against the pinhole z-buffer of the same K and pose, and against the ray caster of the same
 // lens, at 1920x1080, ids and depth, through Renderer (samples and clusters ready, as in a
 // trajectory of one calibrated camera):
+// and the check of that frame through each lens:
 //   build/bench/distorted_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <sightline/checker.hpp>
 #include <sightline/renderer.hpp>
 
 #include "bench/bench_scenes.hpp"
@@ -59,12 +61,33 @@ void frame(benchmark::State& state, const std::string& id, const std::string& le
   state.counters["triangles"] = static_cast<double>(b->scene.triangles.size());
 }
 
+// The check of the z-buffer's frame (the certified reference, the frame, the classes), the lens's
+// points and plane samples already made.
+void check(benchmark::State& state, const std::string& id, const std::string& lens) {
+  const BenchScene* b = scene_named(id);
+  if (!b) return state.SkipWithError("../shared/meshes not found");
+  static std::map<std::string, std::unique_ptr<Renderer>> renderers;
+  std::unique_ptr<Renderer>& renderer = renderers[id];
+  if (!renderer) renderer = std::make_unique<Renderer>(b->scene);
+  const Checker checker(*renderer);
+  const Camera camera = calibrated(b->camera, lens_named(lens));
+  const std::vector<Method> methods{Method::ZBuffer};
+  std::uint64_t errors = checker.check_view(id, camera, methods).error_pixels();
+  for (auto _ : state) errors += checker.check_view(id, camera, methods).error_pixels();
+  state.counters["error_pixels"] = static_cast<double>(errors);
+}
+
 const int kRegistered = [] {
   for (const char* id : {"default", "stanford_bunny", "nefertiti", "igea", "oa_dm1"})
     for (const auto& [lens, method] : std::vector<std::pair<std::string, Method>>{
              {"pinhole", Method::ZBuffer}, {"opencv", Method::ZBuffer}, {"fisheye", Method::ZBuffer}, {"opencv", Method::RayCast}})
       benchmark::RegisterBenchmark(("Distorted/" + std::string(id) + "/" + lens + "/" + std::string(method_name(method))).c_str(), frame, id, lens,
                                    method)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+  for (const char* id : {"default", "nefertiti", "igea", "oa_dm1"})
+    for (const char* lens : {"pinhole", "opencv", "fisheye"})
+      benchmark::RegisterBenchmark(("DistortedCheck/" + std::string(id) + "/" + lens).c_str(), check, id, std::string(lens))
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
   return 0;
