@@ -125,21 +125,9 @@ Scene grid_on_the_pixel_rays(const Camera& camera, double jitter) {
   std::vector<glm::dvec3> vertices;
   for (int j = 0; j <= rows; ++j)
     for (int i = 0; i <= columns; ++i) vertices.push_back(view.eye + (3.0 + jitter * unit(rng)) * view.pixel_ray_direction(2 * i, 2 * j));
-  std::vector<Triangle> triangles;
-  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * (columns + 1) + i); };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < columns; ++i) {
-      if (rng() & 1) {
-        triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-        triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-      } else {
-        triangles.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
-        triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
-      }
-    }
   Scene scene;
   scene.source = "grid on the pixel rays";
-  testing::append_mesh(scene, vertices, triangles, "grid");
+  testing::append_mesh(scene, vertices, testing::grid_triangles(columns, rows, rng), "grid");
   return scene;
 }
 

@@ -32,18 +32,23 @@ struct Fixture {
     if (ids) f.id = frame.id;
     return f;
   }
-  // A block of `side` pixels inside the frame's coverage, away from its border.
-  std::pair<int, int> covered_block(int side) const {
-    for (int y = frame.height / 3; y + side < frame.height; ++y)
-      for (int x = frame.width / 3; x + side < frame.width; ++x) {
-        bool all = true;
-        for (int dy = 0; dy < side && all; ++dy)
-          for (int dx = 0; dx < side && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
-        if (all) return {x, y};
-      }
-    return {-1, -1};
-  }
+  std::pair<int, int> covered_block(int side) const;
 };
+
+// The top-left corner of a block of side x side pixels inside the frame's coverage, away from its
+// border; (-1, -1) when there is none.
+std::pair<int, int> covered_block(const Frame& frame, int side) {
+  for (int y = frame.height / 3; y + side < frame.height; ++y)
+    for (int x = frame.width / 3; x + side < frame.width; ++x) {
+      bool all = true;
+      for (int dy = 0; dy < side && all; ++dy)
+        for (int dx = 0; dx < side && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
+      if (all) return {x, y};
+    }
+  return {-1, -1};
+}
+
+std::pair<int, int> Fixture::covered_block(int side) const { return sightline::covered_block(frame, side); }
 
 Fixture& fixture() {
   static Fixture f;
@@ -134,14 +139,7 @@ TEST(FrameCheck, AnOrthographicFrameInEveryDepthKindAgreesAndItsCorruptionsAreCa
   }
   EXPECT_GT(f.checker.check_frame(ortho, w, {}).wrong_pixels(), covered_pixels(frame) * 9 / 10);  // window read as z
   // A 1% depth offset on a block, with and without ids: exactly the block.
-  int bx = -1, by = -1;
-  for (int y = frame.height / 3; y + 10 < frame.height && bx < 0; ++y)
-    for (int x = frame.width / 3; x + 10 < frame.width && bx < 0; ++x) {
-      bool all = true;
-      for (int dy = 0; dy < 10 && all; ++dy)
-        for (int dx = 0; dx < 10 && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
-      if (all) bx = x, by = y;
-    }
+  const auto [bx, by] = covered_block(frame, 10);
   ASSERT_GE(bx, 0);
   for (ExternalFrame* e : {&z, &depth_only}) {
     ExternalFrame off = *e;
@@ -177,14 +175,7 @@ TEST(FrameCheck, AFrameThroughALensIsJudgedOnEachPixelsOwnRay) {
       EXPECT_EQ(c.wrong_pixels(), 0u) << name << " through lens " << variant;
       EXPECT_GT(c.count(PixelClass::Agree), frame.pixel_count() * 9 / 10) << name;
     }
-    int bx = -1, by = -1;
-    for (int y = frame.height / 3; y + 10 < frame.height && bx < 0; ++y)
-      for (int x = frame.width / 3; x + 10 < frame.width && bx < 0; ++x) {
-        bool all = true;
-        for (int dy = 0; dy < 10 && all; ++dy)
-          for (int dx = 0; dx < 10 && all; ++dx) all = frame.hit(frame.index(x + dx, y + dy));
-        if (all) bx = x, by = y;
-      }
+    const auto [bx, by] = covered_block(frame, 10);
     ASSERT_GE(bx, 0);
     for (ExternalFrame* e : {&z, &depth_only}) {
       ExternalFrame off = *e;

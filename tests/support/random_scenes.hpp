@@ -60,17 +60,13 @@ inline Scene huge_triangle_soup(unsigned seed, int count, double reach = 1e4) {
 // An n x n grid of quads (2 n^2 triangles, shared vertices, random diagonals) over [-1, 1]^2 in
 // the plane z = 0, heights jittered by `jitter`: watertight, so every covered pixel is decided by
 // the top-left rule on a shared edge. With a large n its triangles are smaller than a pixel.
-inline Scene triangle_grid(unsigned seed, int n, double jitter) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<glm::dvec3> vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      vertices.push_back({-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, jitter * unit(rng)});
+// Two triangles per cell of a grid of (columns + 1) x (rows + 1) vertices numbered row by row,
+// each cell split along a diagonal picked by `rng`.
+inline std::vector<Triangle> grid_triangles(int columns, int rows, std::mt19937& rng) {
   std::vector<Triangle> triangles;
-  const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
+  const auto at = [columns](int i, int j) { return static_cast<std::uint32_t>(j * (columns + 1) + i); };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
       if (rng() & 1) {
         triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
         triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
@@ -79,6 +75,17 @@ inline Scene triangle_grid(unsigned seed, int n, double jitter) {
         triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
       }
     }
+  return triangles;
+}
+
+inline Scene triangle_grid(unsigned seed, int n, double jitter) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<glm::dvec3> vertices;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      vertices.push_back({-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, jitter * unit(rng)});
+  const std::vector<Triangle> triangles = grid_triangles(n, n, rng);
   Scene scene;
   scene.source = "grid-" + std::to_string(seed);
   append_mesh(scene, vertices, triangles, "grid");
