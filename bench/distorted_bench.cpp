@@ -5,6 +5,9 @@
 // and the check of that frame through each lens:
 //   build/bench/distorted_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <map>
+#include <memory>
+#include <string>
 
 #include <sightline/checker.hpp>
 #include <sightline/renderer.hpp>
@@ -46,18 +49,24 @@ std::optional<Distortion> lens_named(const std::string& name) {
   return d;
 }
 
+// One renderer per scene for every benchmark of this program (its lenses, clusters and BVH kept).
+Renderer& renderer_of(const std::string& id, const Scene& scene) {
+  static std::map<std::string, std::unique_ptr<Renderer>> renderers;
+  std::unique_ptr<Renderer>& renderer = renderers[id];
+  if (!renderer) renderer = std::make_unique<Renderer>(scene);
+  return *renderer;
+}
+
 void frame(benchmark::State& state, const std::string& id, const std::string& lens, Method method) {
   const BenchScene* b = scene_named(id);
   if (!b) return state.SkipWithError("../shared/meshes not found");
-  static std::map<std::string, std::unique_ptr<Renderer>> renderers;
-  std::unique_ptr<Renderer>& renderer = renderers[id];
-  if (!renderer) renderer = std::make_unique<Renderer>(b->scene);
+  Renderer& renderer = renderer_of(id, b->scene);
   const Camera camera = calibrated(b->camera, lens_named(lens));
   RenderOptions options;
   options.color = false;
   RenderResult result;
-  renderer->render(camera, method, options, result);  // the lens's samples, the clusters, the BVH
-  for (auto _ : state) renderer->render(camera, method, options, result);
+  renderer.render(camera, method, options, result);  // the lens's samples, the clusters, the BVH
+  for (auto _ : state) renderer.render(camera, method, options, result);
   state.counters["triangles"] = static_cast<double>(b->scene.triangles.size());
 }
 
@@ -66,10 +75,7 @@ void frame(benchmark::State& state, const std::string& id, const std::string& le
 void check(benchmark::State& state, const std::string& id, const std::string& lens) {
   const BenchScene* b = scene_named(id);
   if (!b) return state.SkipWithError("../shared/meshes not found");
-  static std::map<std::string, std::unique_ptr<Renderer>> renderers;
-  std::unique_ptr<Renderer>& renderer = renderers[id];
-  if (!renderer) renderer = std::make_unique<Renderer>(b->scene);
-  const Checker checker(*renderer);
+  const Checker checker(renderer_of(id, b->scene));
   const Camera camera = calibrated(b->camera, lens_named(lens));
   const std::vector<Method> methods{Method::ZBuffer};
   std::uint64_t errors = checker.check_view(id, camera, methods).error_pixels();

@@ -7,13 +7,8 @@
 
 namespace sightline::check {
 
-bool PlaneSamples::fit(const ViewTransform& view) const {
-  return view.distortion && *view.distortion == distortion && view.scale_x == scale_x && view.scale_y == scale_y &&
-         view.shift_x == shift_x && view.shift_y == shift_y && view.width == width && view.height == height;
-}
-
 PlaneSamples bin_plane_samples(const ViewTransform& view) {
-  PlaneSamples s{*view.distortion, view.scale_x, view.scale_y, view.shift_x, view.shift_y, view.width, view.height};
+  PlaneSamples s{LensKey::of(view)};
   const std::size_t width = static_cast<std::size_t>(view.width), count = width * static_cast<std::size_t>(view.height);
   s.position.resize(count);
   std::vector<glm::dvec4> row_bounds(static_cast<std::size_t>(view.height));  // lo_x, hi_x, lo_y, hi_y

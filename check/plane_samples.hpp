@@ -10,14 +10,13 @@
 
 #include <sightline/camera.hpp>
 
+#include "core/pixel_ray_table.hpp"
 #include "core/view_transform.hpp"
 
 namespace sightline::check {
 
 struct PlaneSamples {
-  Distortion distortion;
-  double scale_x = 0.0, scale_y = 0.0, shift_x = 0.0, shift_y = 0.0;
-  int width = 0, height = 0;
+  LensKey key;
   std::vector<glm::dvec2> position;                       // per pixel, in frame order
   double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;  // their bounds
   double cell = 1.0;                                      // a cell's side, in plane pixels (a power of two)
@@ -25,7 +24,7 @@ struct PlaneSamples {
   std::vector<std::uint32_t> start, pixels;  // cell c holds pixels[start[c] .. start[c + 1])
 
   // True when these are the samples of `view`.
-  bool fit(const ViewTransform& view) const;
+  bool fit(const ViewTransform& view) const { return key.fit(view); }
   std::uint64_t bytes() const {
     return position.size() * sizeof(glm::dvec2) + (start.size() + pixels.size()) * sizeof(std::uint32_t);
   }

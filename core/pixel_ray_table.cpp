@@ -8,13 +8,17 @@
 
 namespace sightline {
 
-bool LensPoints::fit(const ViewTransform& view) const {
+LensKey LensKey::of(const ViewTransform& view) {
+  return {*view.distortion, view.scale_x, view.scale_y, view.shift_x, view.shift_y, view.width, view.height};
+}
+
+bool LensKey::fit(const ViewTransform& view) const {
   return view.distortion && *view.distortion == distortion && view.scale_x == scale_x && view.scale_y == scale_y &&
          view.shift_x == shift_x && view.shift_y == shift_y && view.width == width && view.height == height;
 }
 
 LensPoints make_lens_points(const ViewTransform& view) {
-  LensPoints lens{*view.distortion, view.scale_x, view.scale_y, view.shift_x, view.shift_y, view.width, view.height, {}};
+  LensPoints lens{LensKey::of(view), {}};
   lens.points.resize(static_cast<std::size_t>(view.width) * static_cast<std::size_t>(view.height));
   tbb::parallel_for(tbb::blocked_range<int>(0, view.height, 4), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)

@@ -15,16 +15,25 @@
 
 namespace sightline {
 
-// A distorted view's ViewTransform::undistorted_point for every pixel, row by row. They depend on
-// the lens, the intrinsics and the image size, not on the pose, so a caster keeps them between
-// the frames of one calibrated camera.
-struct LensPoints {
+// What a distorted view's per-pixel rays depend on: the lens, the intrinsics and the image size,
+// not the pose. Whatever is made from them is kept between the frames of one calibrated camera.
+struct LensKey {
   Distortion distortion;
   double scale_x = 0.0, scale_y = 0.0, shift_x = 0.0, shift_y = 0.0;
   int width = 0, height = 0;
+
+  // Precondition: view.distortion set.
+  static LensKey of(const ViewTransform& view);
+  // True when `view` has a lens and this is its key.
+  bool fit(const ViewTransform& view) const;
+};
+
+// A distorted view's ViewTransform::undistorted_point for every pixel, row by row.
+struct LensPoints {
+  LensKey key;
   std::vector<glm::dvec2> points;
 
-  bool fit(const ViewTransform& view) const;
+  bool fit(const ViewTransform& view) const { return key.fit(view); }
 };
 
 // Precondition: view.distortion set. Computed on all threads.

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <functional>
+#include <initializer_list>
+#include <string>
 #include <tuple>
 #include <glm/geometric.hpp>
 
@@ -49,6 +51,23 @@ std::pair<int, int> covered_block(const Frame& frame, int side) {
 }
 
 std::pair<int, int> Fixture::covered_block(int side) const { return sightline::covered_block(frame, side); }
+
+// Each of `frames` (the frame of `camera`, with or without ids) with its depth 1% off on a 10x10
+// block inside the coverage has exactly that block's 100 pixels wrong, all of class depth.
+void expect_an_offset_block_is_depth(const Checker& checker, const Camera& camera, const Frame& frame,
+                                     std::initializer_list<const ExternalFrame*> frames, const FrameConvention& convention,
+                                     const std::string& what) {
+  const auto [bx, by] = covered_block(frame, 10);
+  ASSERT_GE(bx, 0) << what;
+  for (const ExternalFrame* e : frames) {
+    ExternalFrame off = *e;
+    for (int y = by; y < by + 10; ++y)
+      for (int x = bx; x < bx + 10; ++x) off.depth[frame.index(x, y)] *= 1.01;
+    const FrameCheck c = checker.check_frame(camera, off, convention);
+    EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty() << ", " << what;
+    EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty() << ", " << what;
+  }
+}
 
 Fixture& fixture() {
   static Fixture f;
@@ -139,16 +158,7 @@ TEST(FrameCheck, AnOrthographicFrameInEveryDepthKindAgreesAndItsCorruptionsAreCa
   }
   EXPECT_GT(f.checker.check_frame(ortho, w, {}).wrong_pixels(), covered_pixels(frame) * 9 / 10);  // window read as z
   // A 1% depth offset on a block, with and without ids: exactly the block.
-  const auto [bx, by] = covered_block(frame, 10);
-  ASSERT_GE(bx, 0);
-  for (ExternalFrame* e : {&z, &depth_only}) {
-    ExternalFrame off = *e;
-    for (int y = by; y < by + 10; ++y)
-      for (int x = bx; x < bx + 10; ++x) off.depth[frame.index(x, y)] *= 1.01;
-    const FrameCheck c = f.checker.check_frame(ortho, off, {});
-    EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty();
-    EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty();
-  }
+  expect_an_offset_block_is_depth(f.checker, ortho, frame, {&z, &depth_only}, {}, "orthographic");
 }
 
 TEST(FrameCheck, AFrameThroughALensIsJudgedOnEachPixelsOwnRay) {
@@ -175,16 +185,7 @@ TEST(FrameCheck, AFrameThroughALensIsJudgedOnEachPixelsOwnRay) {
       EXPECT_EQ(c.wrong_pixels(), 0u) << name << " through lens " << variant;
       EXPECT_GT(c.count(PixelClass::Agree), frame.pixel_count() * 9 / 10) << name;
     }
-    const auto [bx, by] = covered_block(frame, 10);
-    ASSERT_GE(bx, 0);
-    for (ExternalFrame* e : {&z, &depth_only}) {
-      ExternalFrame off = *e;
-      for (int y = by; y < by + 10; ++y)
-        for (int x = bx; x < bx + 10; ++x) off.depth[frame.index(x, y)] *= 1.01;
-      const FrameCheck c = f.checker.check_frame(lensed, off, seven);
-      EXPECT_EQ(c.count(PixelClass::Depth), 100u) << "ids " << !e->id.empty() << " lens " << variant;
-      EXPECT_EQ(c.wrong_pixels(), 100u) << "ids " << !e->id.empty() << " lens " << variant;
-    }
+    expect_an_offset_block_is_depth(f.checker, lensed, frame, {&z, &depth_only}, seven, "lens " + std::to_string(variant));
     Camera pinhole = lensed;
     pinhole.distortion.reset();
     const Frame unlensed = f.renderer.render(pinhole, Method::ZBuffer).frame;
