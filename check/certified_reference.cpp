@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <tbb/blocked_range.h>
@@ -43,6 +44,14 @@ struct ScreenPolygon {
   int size = 0;
 };
 
+ScreenPoint projected(const ViewTransform& view, const ClipPoint& p) {
+  return {(p.x / p.w + 1.0) * 0.5 * view.width, (1.0 - p.y / p.w) * 0.5 * view.height, p.w};
+}
+
+bool within_depth_range(const ViewTransform& view, const ClipPoint& p) {
+  return p.depth - view.near >= 0.0 && view.far - p.depth >= 0.0;  // as clipped_projection's tests
+}
+
 ScreenPolygon clipped_projection(const ViewTransform& view, const std::array<ClipPoint, 3>& clip) {
   std::array<ClipPoint, 5> polygon{clip[0], clip[1], clip[2]}, next;
   int size = 3;
@@ -69,10 +78,7 @@ ScreenPolygon clipped_projection(const ViewTransform& view, const std::array<Cli
   }
   ScreenPolygon out;
   out.size = size;
-  for (int i = 0; i < size; ++i) {
-    const ClipPoint& p = polygon[i];
-    out.points[i] = {(p.x / p.w + 1.0) * 0.5 * view.width, (1.0 - p.y / p.w) * 0.5 * view.height, p.w};
-  }
+  for (int i = 0; i < size; ++i) out.points[i] = projected(view, polygon[i]);
   return out;
 }
 
@@ -111,11 +117,17 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, dou
     const double u0 = std::clamp(u - window, 0.0, 1.0), u1 = std::clamp(u + window, 0.0, 1.0);
     return scale * std::max(inv_a + u0 * (inv_b - inv_a), inv_a + u1 * (inv_b - inv_a)) + extra;
   };
+  // No radius exceeds the widest, so a column none of whose centres is within widest * secant of
+  // the line there has no centre within reach: most columns of most edges (the reach is a small
+  // fraction of a pixel), dismissed before the reach near them is worked out.
+  const double column_bound = widest * secant * (1.0 + 0x1p-40) + 2e-9;
   for (int i = first; i <= last; ++i) {
     const double centre = i + 0.5;
     const double along = std::clamp(centre, lo, hi);
-    const double u = hi > lo ? (along - a_major) / span : 0.0;
     const double minor = hi > lo ? a_minor + (along - a_major) * slope : a_minor;
+    const double row = minor - 0.5;  // centres j + 0.5: the nearest is at j = round(row)
+    if (std::abs(row - std::floor(row + 0.5)) > column_bound) continue;
+    const double u = hi > lo ? (along - a_major) / span : 0.0;
     const double radius = hi > lo ? reach_near(u) : widest;
     const double reach = radius * secant + 1e-9;
     const int j0 = std::max(0, static_cast<int>(std::ceil(minor - reach - 0.5)));
@@ -250,10 +262,15 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   // 1. Edges: (pixel, triangle) wherever a centre is within the triangle's float32 reach of an edge.
   std::vector<ClipPoint> clip_of(scene.vertices.size());
   std::vector<double> extent_of(scene.vertices.size());  // |v - o|
+  // Each vertex projected once where it lies within the depth range (a NaN w marks the rest): a
+  // triangle of three such vertices needs no clipping, and most triangles are one.
+  std::vector<ScreenPoint> screen_of(scene.vertices.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.vertices.size(), 8192), [&](const auto& range) {
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       clip_of[v] = view.to_clip(scene.vertices[v]);
       extent_of[v] = glm::length(scene.vertices[v] - local_origin);
+      screen_of[v] = within_depth_range(view, clip_of[v]) ? projected(view, clip_of[v])
+                                                           : ScreenPoint{0.0, 0.0, std::numeric_limits<double>::quiet_NaN()};
     }
   });
   double largest_extent = 0.0;
@@ -275,8 +292,14 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           beyond([&](const ClipPoint& c) { return c.y < -c.w * (1 + margin) - margin; })))
         continue;
       const double extent = std::max({extent_of[t[0]], extent_of[t[1]], extent_of[t[2]]});
-      const ScreenPolygon polygon = clipped_projection(view, clip);
-      if (polygon.size == 0) continue;
+      ScreenPolygon polygon;
+      if (!std::isnan(screen_of[t[0]].w) && !std::isnan(screen_of[t[1]].w) && !std::isnan(screen_of[t[2]].w)) {
+        polygon.points = {screen_of[t[0]], screen_of[t[1]], screen_of[t[2]]};
+        polygon.size = 3;
+      } else {
+        polygon = clipped_projection(view, clip);
+        if (polygon.size == 0) continue;
+      }
       double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300, nearest = view.far;
       for (int k = 0; k < polygon.size; ++k) {
         const ScreenPoint& p = polygon.points[k];
@@ -402,7 +425,17 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           // the ray (behind a hit whose own coverage is in doubt, too), their coverage decided exactly.
           auto p = std::lower_bound(pairs.begin(), pairs.end(), EdgePair{static_cast<std::uint32_t>(i), 0});
           for (; p != pairs.end() && p->pixel == i; ++p) candidates.push_back(p->triangle);
-          for (const raycast::LayerHit& h : all_hits.hits(view, origins[k], directions[k], view.near, view.far))
+          const std::uint32_t hit = frame.id[i];
+          double farthest = view.far;
+          if (uncertain[i] == kNearEdge && hit != kNoHit && std::find(candidates.begin(), candidates.end(), hit) == candidates.end()) {
+            // The hit is no edge's: float32's coverage of it is exact, so the ray meets it, at its
+            // depth d (from its plane in double). The winner is then no farther than d; if it is
+            // not an edge's, float32 covers it too, and Embree's distance to it is within the tie
+            // reach of its depth: at most d + 2 reach(d). Twice that bounds the layers to gather.
+            const double d = frame.depth[i];
+            farthest = std::min(view.far, d + 4.0 * reach_at(d));
+          }
+          for (const raycast::LayerHit& h : all_hits.hits(view, origins[k], directions[k], view.near, farthest))
             candidates.push_back(h.id);
           decide(x, y, origins[k], directions[k], true);
         }

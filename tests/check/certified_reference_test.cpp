@@ -170,6 +170,27 @@ TEST(CertifiedReference, AGridWhoseDiagonalsPassThroughPixelCentresMatchesBruteF
   }
 }
 
+TEST(CertifiedReference, CoincidentSquaresBeforeAGridOfHiddenEdgesGoToTheSmallerIdAtEveryPixel) {
+  // The grid's diagonals pass through most pixel centres, so those pixels are decided exactly,
+  // though the grid is hidden behind a square drawn twice in one plane (split both ways): the
+  // pixel's hit is no edge's, and the decision must still gather the square's other copy, a tie
+  // at the hit's own depth, to give it the smaller id.
+  Camera camera;
+  camera.eye = {0, 0, 4};
+  camera.target = {0, 0, 0};
+  camera.fov_y_deg = 2.0 * std::atan(0.25) * 180.0 / 3.141592653589793;
+  camera.width = camera.height = 32;
+  camera.near = 1;
+  camera.far = 10;
+  Scene scene = testing::triangle_grid(5, 32, 0.0);
+  const std::vector<glm::dvec3> square{{-3, -3, 0.5}, {3, -3, 0.5}, {3, 3, 0.5}, {-3, 3, 0.5}};
+  testing::append_mesh(scene, square, {{0, 1, 2}, {0, 2, 3}}, "square");
+  testing::append_mesh(scene, square, {{0, 1, 3}, {1, 2, 3}}, "square again");
+  ReferenceStats stats;
+  expect_exact_everywhere(scene, camera, "coincident squares before a grid", &stats);
+  EXPECT_GT(stats.near_edge, 32u * 32u / 2) << "most centres lie on a hidden diagonal";
+}
+
 TEST(CertifiedReference, DuplicatedTrianglesGoToTheSmallerIdAtEveryPixel) {
   for (unsigned seed = 1; seed <= 3; ++seed)
     expect_exact_everywhere(testing::with_duplicates(testing::random_soup(seed + 10, 60)), testing::random_camera(seed, 40, 30),
