@@ -358,6 +358,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
     glm::dvec3 directions[16], origins[16];
     double t_near[16], t_far[16];
     bool valid[16];
+    std::uint32_t hits[16];  // each ray's own hit, left out of its window's ids
     // The exact winner at pixel (x, y) among `candidates` (their coverage decided exactly when
     // `exact_coverage`; else float32's is exact there), written into the frame.
     const auto decide = [&](int x, int y, const glm::dvec3& origin, const glm::dvec3& direction, bool exact_coverage) {
@@ -387,6 +388,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       for (int k = 0; k < 16; ++k) {
         const int x = x0 + k % 4, y = band * 4 + k / 4;
         valid[k] = false;
+        hits[k] = kNoHit;
         directions[k] = view.forward, t_near[k] = t_far[k] = 0.0;  // masked lanes still pass through the packet
         origins[k] = view.eye;
         if (x >= width || y >= height) continue;
@@ -402,11 +404,12 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           continue;
         }
         valid[k] = true;
+        hits[k] = frame.id[i];
         t_near[k] = t - reach;
         t_far[k] = t + reach;
       }
       if (std::find(std::begin(valid), std::end(valid), true) != std::end(valid))
-        all_hits.ids_in_windows16(view, directions, t_near, t_far, valid, window_ids, ortho ? origins : nullptr);
+        all_hits.ids_in_windows16(view, directions, t_near, t_far, valid, window_ids, ortho ? origins : nullptr, hits);
       for (int k = 0; k < 16; ++k) {
         const int x = x0 + k % 4, y = band * 4 + k / 4;
         if (x >= width || y >= height) continue;
@@ -415,8 +418,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
         if (valid[k]) {
           // Near a tie only: no edge is within float32 reach, so float32 coverage is exact, and the
           // triangles within reach of the hit in depth are all the candidates.
-          const std::uint32_t hit = frame.id[i];
-          if (std::none_of(window_ids[k].begin(), window_ids[k].end(), [&](std::uint32_t id) { return id != hit; })) continue;
+          if (window_ids[k].empty()) continue;  // the hit alone (decide adds it back)
           uncertain[i] = kNearTie;
           candidates = window_ids[k];
           decide(x, y, origins[k], directions[k], false);

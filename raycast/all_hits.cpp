@@ -30,15 +30,20 @@ struct RawHit {
 struct GatherContext {
   RTCIntersectContext context;
   std::vector<RawHit>* hits;
+  // With `skipped`: per ray (by its id), the one primitive not to record (given as a global id).
+  const std::uint32_t* skipped = nullptr;
+  const std::uint32_t* first_id_of_geometry = nullptr;
 };
 
 void record_and_reject(const RTCFilterFunctionNArguments* args) {
   auto* gather = reinterpret_cast<GatherContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] == 0) continue;
-    gather->hits->push_back({RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i),
-                             RTCRayN_tfar(args->ray, args->N, i), RTCRayN_id(args->ray, args->N, i)});
     args->valid[i] = 0;  // reject: traversal continues past this hit
+    const unsigned geom = RTCHitN_geomID(args->hit, args->N, i), prim = RTCHitN_primID(args->hit, args->N, i);
+    const unsigned ray = RTCRayN_id(args->ray, args->N, i);
+    if (gather->skipped && gather->first_id_of_geometry[geom] + prim == gather->skipped[ray]) continue;
+    gather->hits->push_back({geom, prim, RTCRayN_tfar(args->ray, args->N, i), ray});
   }
 }
 
@@ -119,7 +124,8 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
 
 void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
                                      const double (&t_far)[16], const bool (&valid)[16],
-                                     std::vector<std::uint32_t> (&ids)[16], const glm::dvec3* origins) const {
+                                     std::vector<std::uint32_t> (&ids)[16], const glm::dvec3* origins,
+                                     const std::uint32_t* skipped) const {
   const Impl& m = *impl_;
   thread_local std::vector<RawHit> raw;  // one packet per 4x4 pixels of a frame: kept, not allocated each time
   raw.clear();
@@ -127,6 +133,8 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
   rtcInitIntersectContext(&gather.context);
   gather.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   gather.hits = &raw;
+  gather.skipped = skipped;
+  gather.first_id_of_geometry = m.first_id_of_geometry.data();
   const glm::dvec3 o = view.eye - m.local_origin;
   alignas(64) RTCRayHit16 packet;
   alignas(64) int mask[16];

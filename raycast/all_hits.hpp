@@ -54,10 +54,11 @@ class AllHitsCaster {
 
   // Sixteen rays at once (a 4x4 tile's, as one rtcIntersect16): for each ray k with valid[k], the
   // ids of every triangle hit with t_near[k] <= t <= t_far[k] (float32), each once, into ids[k].
-  // `origins`: each ray's start, or null for the eye.
+  // `origins`: each ray's start, or null for the eye. `skipped`: for each ray, a triangle left out
+  // of its ids (the hit whose window it is: most windows hold nothing else), or null.
   void ids_in_windows16(const ViewTransform& view, const glm::dvec3 (&directions)[16], const double (&t_near)[16],
                         const double (&t_far)[16], const bool (&valid)[16], std::vector<std::uint32_t> (&ids)[16],
-                        const glm::dvec3* origins = nullptr) const;
+                        const glm::dvec3* origins = nullptr, const std::uint32_t* skipped = nullptr) const;
 
   // The composited frame: colour from all layers, id and depth of the nearest hit. Rows run in
   // parallel; each pixel depends on its own ray only. Precondition: validate_camera(camera) passed.
