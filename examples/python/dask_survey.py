@@ -53,7 +53,12 @@ def ship_renderer(client, renderer, build_bsp=False):
     """The renderer sent once to every worker of `client`: a Future to pass to survey() (as many times as
     wanted). build_bsp=True builds the BSP tree here first and sends it with the scene (one build for the
     whole cluster, tens of MB sent per worker); by default each worker builds its own on its first exact
-    chunk (the same tree: the build is deterministic)."""
+    chunk (the same tree: the build is deterministic).
+
+    On a cluster whose active memory manager runs (distributed's default), the copies no task waits
+    for are dropped between surveys, and survey() sends the renderer again where it was dropped: the
+    counts are the same, the sending and any BSP build are repeated. local_cluster() turns it off; for
+    a scheduler of your own, start it with distributed.scheduler.active-memory-manager.start: false."""
     if build_bsp:
         renderer.bsp()
     return client.scatter(renderer, broadcast=True, hash=False)
@@ -106,13 +111,19 @@ def local_cluster(workers):
     Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (glibc hands freed memory back
     to the system eagerly); exact mode allocates as it clips fragments and ran 40% slower with it (48
     exact 640x480 views of nefertiti on two workers: 11.0 s against 7.8 s), so these workers keep
-    glibc's default."""
+    glibc's default.
+
+    The scheduler's active memory manager is off: it drops every replica but one of a key no task is
+    waiting for, every 2 s, so between surveys it would take the renderer ship_renderer broadcast from
+    all workers but one, and the next survey would send it again (and rebuild its BSP tree)."""
     import dask
     from distributed import LocalCluster
 
     environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ"))
     environ.pop("MALLOC_TRIM_THRESHOLD_", None)
-    with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):  # read when the nannies are made
+    config = {"distributed.nanny.pre-spawn-environ": environ,  # read when the nannies are made
+              "distributed.scheduler.active-memory-manager.start": False}  # read when the scheduler is
+    with dask.config.set(config):
         # No dashboard; the scheduler's HTTP server (health checks) on a free loopback port, not on 8787.
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                             dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})

@@ -6,6 +6,7 @@ import importlib.util
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -51,6 +52,7 @@ def test_the_local_cluster_is_two_one_thread_processes_without_the_nannys_trim_t
     assert len(set(client.run(os.getpid).values())) == 2
     trim = client.run(lambda: os.environ.get("MALLOC_TRIM_THRESHOLD_"))
     assert "65536" not in trim.values(), trim  # it slows exact mode by 40% (see local_cluster)
+    assert not client.amm.running()  # it would drop the shipped renderer's copies between surveys
     http_port = client.scheduler_info()["services"]["dashboard"]
     assert http_port != 8787 and client.scheduler_info()["address"].startswith("tcp://127.0.0.1:")
 
@@ -82,6 +84,7 @@ def test_each_worker_keeps_the_one_renderer_it_was_sent(example, client, shipped
     # After an exact survey every worker's stored Renderer has its BSP tree: the chunks ran on that
     # object (a copy per task would have built its tree and dropped it), so the tree was built once.
     example.survey(client, shipped, cameras[:4], mode="exact", chunk=1, timeout=TIMEOUT, threads=1)
+    time.sleep(2.5)  # past the interval at which a running active memory manager would drop a copy
     key = shipped.key
     has_bsp = client.run(lambda dask_worker: dask_worker.data[key].has_bsp)
     assert sorted(has_bsp.values()) == [True, True]
