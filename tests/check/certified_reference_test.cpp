@@ -150,17 +150,23 @@ TEST(CertifiedReference, AGridWithAVertexOnEveryOtherPixelRayThroughALensMatches
     }
 }
 
+// Straight down onto triangle_grid(_, 32, _) over [-1, 1]^2 from 4 units: one grid cell per pixel.
+Camera one_pixel_per_grid_cell() {
+  Camera camera;
+  camera.eye = {0, 0, 4};
+  camera.target = {0, 0, 0};
+  camera.fov_y_deg = 2.0 * std::atan(0.25) * 180.0 / 3.141592653589793;
+  camera.width = camera.height = 32;
+  camera.near = 1;
+  camera.far = 10;
+  return camera;
+}
+
 TEST(CertifiedReference, AGridWhoseDiagonalsPassThroughPixelCentresMatchesBruteForce) {
   // One grid cell per pixel, seen straight from above: each cell's diagonal runs through its
   // pixel's centre, to within the double rounding of the camera, so float32 cannot decide it.
   for (const double jitter : {0.0, 1e-3}) {
-    Camera camera;
-    camera.eye = {0, 0, 4};
-    camera.target = {0, 0, 0};
-    camera.fov_y_deg = 2.0 * std::atan(0.25) * 180.0 / 3.141592653589793;
-    camera.width = camera.height = 32;
-    camera.near = 1;
-    camera.far = 10;
+    const Camera camera = one_pixel_per_grid_cell();
     ReferenceStats stats;
     const Scene grid = testing::triangle_grid(5, 32, jitter);
     expect_exact_everywhere(grid, camera, "grid, jitter " + std::to_string(jitter), &stats);
@@ -175,13 +181,7 @@ TEST(CertifiedReference, CoincidentSquaresBeforeAGridOfHiddenEdgesGoToTheSmaller
   // though the grid is hidden behind a square drawn twice in one plane (split both ways): the
   // pixel's hit is no edge's, and the decision must still gather the square's other copy, a tie
   // at the hit's own depth, to give it the smaller id.
-  Camera camera;
-  camera.eye = {0, 0, 4};
-  camera.target = {0, 0, 0};
-  camera.fov_y_deg = 2.0 * std::atan(0.25) * 180.0 / 3.141592653589793;
-  camera.width = camera.height = 32;
-  camera.near = 1;
-  camera.far = 10;
+  const Camera camera = one_pixel_per_grid_cell();
   Scene scene = testing::triangle_grid(5, 32, 0.0);
   const std::vector<glm::dvec3> square{{-3, -3, 0.5}, {3, -3, 0.5}, {3, 3, 0.5}, {-3, 3, 0.5}};
   testing::append_mesh(scene, square, {{0, 1, 2}, {0, 2, 3}}, "square");
