@@ -24,6 +24,7 @@ nlohmann::json binning_stats_json(const BinningStats& b) {
           {"blocks_edge_rejected", b.blocks_edge_rejected},
           {"blocks_depth_rejected", b.blocks_depth_rejected},
           {"blocks_rasterized", b.blocks_rasterized},
+          {"thin_rows", b.thin_rows},
           {"triangles_depth_rejected", b.triangles_depth_rejected}};
 }
 

@@ -51,6 +51,7 @@ py::dict dict_of(const BinningStats& s) {
   SL_FIELD(d, s, blocks_edge_rejected);
   SL_FIELD(d, s, blocks_depth_rejected);
   SL_FIELD(d, s, blocks_rasterized);
+  SL_FIELD(d, s, thin_rows);
   SL_FIELD(d, s, triangles_depth_rejected);
   SL_FIELD(d, s, binning_bytes);
   SL_FIELD(d, s, isa);

@@ -67,6 +67,7 @@ struct TileCounters {
   std::uint64_t triangles_depth_rejected = 0;  // copied slots whose every block failed the coarse depth test
   std::uint64_t point_samples = 0;             // covered samples of point records depth-tested
   std::uint64_t exact_depth_ties = 0;          // depth tests within float32's tie bound, decided exactly
+  std::uint64_t thin_rows = 0;                 // tile rows of thin triangles walked sample by sample (tile_loop_p.hpp)
 };
 
 // One tile's work: its bin, the triangles binned to it in drawing order as 64-byte slots. A

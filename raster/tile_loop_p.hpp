@@ -200,6 +200,30 @@ inline void raster_block(const TileJob& job, const typename T::Prepared& prepare
   }
 }
 
+// Depth-tests one covered sample, tile pixel (x, y), of triangle `id` at `depth`, as a kernel's
+// lane would, and keeps the coarse depth up to date.
+template <class K>
+inline void depth_test_sample(const TileJob& job, int x, int y, float depth, std::uint32_t id, TileScratch& s,
+                              TileState& state) {
+  const int b = (y / kBlockSize) * kBlocksPerTileSide + x / kBlockSize, p = (y % kBlockSize) * kBlockSize + x % kBlockSize;
+  if (!((state.ready >> b) & 1)) {
+    K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
+    state.ready |= std::uint64_t{1} << b;
+  }
+  ++state.n.pixels_tested;
+  float& z = s.z[b * kPixelsPerBlock + p];
+  std::uint32_t& stored = s.id[b * kPixelsPerBlock + p];
+  if (!depth_test_wins(depth, z, id, stored, job.x0 + x, job.y0 + y, *job.ties, &state.n.exact_depth_ties)) return;
+  z = depth;
+  stored = id;
+  ++state.n.pixels_written;
+  s.block_written[b] |= std::uint64_t{1} << p;
+  if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
+    s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
+    state.tile_min_stale = true;
+  }
+}
+
 // A point record (binned_triangle_p.hpp): depth-test its covered samples inside the tile.
 template <class K>
 void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScratch& s, TileState& state) {
@@ -208,28 +232,11 @@ void draw_points(const TileJob& job, const Triangle& record, Fate& fate, TileScr
   for (int k = 0; k < 4; ++k) {
     const int x = x0 + k % 2, y = y0 + k / 2;
     if (!((covered >> k) & 1) || x < 0 || y < 0 || x >= job.x1 - job.x0 || y >= job.y1 - job.y0) continue;
-    const int b = (y / kBlockSize) * kBlocksPerTileSide + x / kBlockSize, p = (y % kBlockSize) * kBlockSize + x % kBlockSize;
-    if (!((state.ready >> b) & 1)) {
-      K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
-      state.ready |= std::uint64_t{1} << b;
-    }
     fate.mark(kDrawn);
     float depth;
     __builtin_memcpy(&depth, &record.head[k], sizeof depth);
     ++state.n.point_samples;
-    ++state.n.pixels_tested;
-    float& z = s.z[b * kPixelsPerBlock + p];
-    if (!depth_test_wins(depth, z, record.id, s.id[b * kPixelsPerBlock + p], job.x0 + x, job.y0 + y, *job.ties,
-                         &state.n.exact_depth_ties))
-      continue;
-    z = depth;
-    s.id[b * kPixelsPerBlock + p] = record.id;
-    ++state.n.pixels_written;
-    s.block_written[b] |= std::uint64_t{1} << p;
-    if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
-      s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
-      state.tile_min_stale = true;
-    }
+    depth_test_sample<K>(job, x, y, depth, record.id, s, state);
   }
 }
 
@@ -258,13 +265,12 @@ inline void block_row_span(const Edges& t, const std::int64_t e0[3], std::int64_
   *bx1 = static_cast<int>(hi);
 }
 
-// A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
-// by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
-template <class K, class T>
-void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typename T::Prepared& prepared,
-                   const std::int64_t e0[3], int rx0, int rx1, int ry0, int ry1, TileScratch& s, TileState& state) {
-  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
-  TileCounters& n = state.n;
+// The tile-level tests of a triangle over several blocks: false when its bounds in the tile,
+// [rx0, rx1] x [ry0, ry1], hold no sample it covers or when everything drawn there is nearer
+// than it can be. e0[i] is E_i at tile pixel (0, 0).
+template <class K>
+bool passes_tile_tests(Fate& fate, const Edges& t, const std::int64_t e0[3], std::int64_t step, int rx0, int rx1,
+                       int ry0, int ry1, TileScratch& s, TileState& state) {
   if (state.tile_min_stale) {
     state.tile_min = K::block_min(s.block_min, ~std::uint64_t{0});
     state.tile_min_stale = false;
@@ -273,14 +279,105 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
   for (int i = 0; i < 3; ++i) e_rect[i] = e0[i] + t.a[i] * step * rx0 + t.b[i] * step * ry0;
   double rect_bound = 0.0;
   if (!classify_rect(t, e_rect, step * (rx1 - rx0), step * (ry1 - ry0), &rect_bound)) {
-    ++n.tile_edge_rejected;
-    return;
+    ++state.n.tile_edge_rejected;
+    return false;
   }
   if (rect_bound * kCoarseTieMargin <= static_cast<double>(state.tile_min)) {  // margin: ties are decided exactly
-    ++n.tile_depth_rejected;
+    ++state.n.tile_depth_rejected;
     fate.mark(kHidden);
-    return;
+    return false;
   }
+  return true;
+}
+
+// At most a pixel across (twice its area at most its longest edge's extent along x or y, in
+// pixels): a needle or a sliver. Crossing a tile it passes through blocks where it covers few
+// samples or none, so it is drawn row by row instead.
+inline bool is_thin(const Edges& t, std::int64_t step) {
+  std::int64_t extent = 0;
+  for (int i = 0; i < 3; ++i) extent = max_i64(extent, max_i64(t.a[i] < 0 ? -t.a[i] : t.a[i], t.b[i] < 0 ? -t.b[i] : t.b[i]));
+  return t.area2 <= extent * step;  // area2 / extent: the height over that edge, in fixed units
+}
+
+inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
+  const std::int64_t q = n / d;
+  return q - (n % d < 0 ? 1 : 0);
+}
+
+// A thin triangle over several blocks, row by row: in each tile row only the samples between its
+// edges are tested. Those columns are bounded in doubles, with a slack that leaves no covered
+// sample out, and each is then decided on the integer edge values, with the kernels' float depth,
+// so the frame is the same bit for bit.
+template <class K>
+void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int64_t e0[3], int rx0, int rx1, int ry0,
+                 int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  if (!passes_tile_tests<K>(fate, t, e0, step, rx0, rx1, ry0, ry1, s, state)) return;
+  fate.mark(kDrawn);
+  std::int64_t across[3], down[3], bias[3], first_e[3];
+  // Edge i holds in row ry0 + k where across_i x >= need_i - down_i k, need_i = bias_i - E_i(0, ry0):
+  // x >= x0_i + slope_i k when across_i > 0 (a lower bound), x <= it when across_i < 0.
+  double x0[3], slope[3], slack[3];
+  bool lower[3];
+  int k_first = 0, k_last = ry1 - ry0;
+  for (int i = 0; i < 3; ++i) {
+    across[i] = t.a[i] * step;
+    down[i] = t.b[i] * step;
+    bias[i] = (t.bias >> i) & 1;
+    first_e[i] = e0[i] + down[i] * ry0;
+    const std::int64_t need = bias[i] - first_e[i];
+    if (across[i] == 0) {
+      // Constant along rows: the rows where it holds, exactly (down_i != 0: no edge is a point).
+      // The bound is clamped to the tile first, so that the casts stay defined.
+      if (down[i] > 0)
+        k_first = max_int(k_first, static_cast<int>(std::min<std::int64_t>(-floor_div(-need, down[i]), k_last + 1)));
+      else
+        k_last = min_int(k_last, static_cast<int>(std::max<std::int64_t>(floor_div(-need, -down[i]), -1)));
+      x0[i] = -1e300;  // a lower bound far below the tile: no bound on x
+      slope[i] = slack[i] = 0.0;
+      lower[i] = true;
+      continue;
+    }
+    const double inverse = 1.0 / static_cast<double>(across[i]);
+    x0[i] = static_cast<double>(need) * inverse;
+    slope[i] = -static_cast<double>(down[i]) * inverse;
+    lower[i] = across[i] > 0;
+    // x0 and slope are within 2^-51 of themselves (two roundings each), x0 + slope k within 2^-53
+    // |x| more, so within 2^-49 (|x0| + 64 |slope|) of the exact bound: 4x under the slack.
+    slack[i] = 0x1p-47 * (std::fabs(x0[i]) + kTileSize * std::fabs(slope[i])) + 0x1p-40;
+  }
+  constexpr double kLimit = 1 << 20;  // beyond any tile: keeps the casts defined
+  for (int k = k_first; k <= k_last; ++k) {
+    double lo = rx0, hi = rx1;
+    for (int i = 0; i < 3; ++i) {
+      const double x = x0[i] + slope[i] * k;
+      if (lower[i])
+        lo = std::max(lo, std::ceil(x - slack[i]));
+      else
+        hi = std::min(hi, std::floor(x + slack[i]));
+    }
+    if (lo > hi) continue;
+    const int y = ry0 + k;
+    for (int x = static_cast<int>(std::min(lo, kLimit)); x <= static_cast<int>(std::max(hi, -kLimit)); ++x) {
+      std::int64_t e[3];
+      for (int i = 0; i < 3; ++i) e[i] = first_e[i] + down[i] * k + across[i] * x;
+      if (e[0] < bias[0] || e[1] < bias[1] || e[2] < bias[2]) continue;
+      const float depth = (t.dw[0] * static_cast<float>(e[0]) + t.dw[1] * static_cast<float>(e[1])) +
+                          t.dw[2] * static_cast<float>(e[2]);
+      depth_test_sample<K>(job, x, y, depth, t.id, s, state);
+    }
+  }
+  state.n.thin_rows += static_cast<std::uint64_t>(max_int(k_last - k_first + 1, 0));
+}
+
+// A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
+// by block. e0[i] is E_i at tile pixel (0, 0); [rx0, rx1] x [ry0, ry1] its bounds in the tile.
+template <class K, class T>
+void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typename T::Prepared& prepared,
+                   const std::int64_t e0[3], int rx0, int rx1, int ry0, int ry1, TileScratch& s, TileState& state) {
+  const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
+  TileCounters& n = state.n;
+  if (!passes_tile_tests<K>(fate, t, e0, step, rx0, rx1, ry0, ry1, s, state)) return;
   const int bx_first = rx0 / kBlockSize, bx_last = rx1 / kBlockSize;
   for (int by = ry0 / kBlockSize; by <= ry1 / kBlockSize; ++by) {
     const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
@@ -324,9 +421,14 @@ template <class K, class T>
 void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::int64_t e0[3], int rx0, int rx1, int ry0,
                    int ry1, TileScratch& s, TileState& state) {
   const std::int64_t step = std::int64_t{1} << job.subpixel_bits;
-  const typename T::Prepared prepared = T::prepare(t, step);
   const int bx0 = rx0 / kBlockSize, bx1 = rx1 / kBlockSize, by0 = ry0 / kBlockSize, by1 = ry1 / kBlockSize;
-  if ((bx1 - bx0 + 1) * (by1 - by0 + 1) > kSmallBlocks) {
+  const bool small = (bx1 - bx0 + 1) * (by1 - by0 + 1) <= kSmallBlocks;
+  if (!small && is_thin(t, step)) {
+    raster_thin<K>(job, fate, t, e0, rx0, rx1, ry0, ry1, s, state);
+    return;
+  }
+  const typename T::Prepared prepared = T::prepare(t, step);
+  if (!small) {
     raster_blocks<K, T>(job, fate, t, prepared, e0, rx0, rx1, ry0, ry1, s, state);
     return;
   }

@@ -59,6 +59,7 @@ void add(binned::TileCounters& sum, const binned::TileCounters& c) {
   sum.pixels_written += c.pixels_written;
   sum.triangles_depth_rejected += c.triangles_depth_rejected;
   sum.point_samples += c.point_samples;
+  sum.thin_rows += c.thin_rows;
   sum.exact_depth_ties += c.exact_depth_ties;
 }
 
@@ -312,6 +313,7 @@ void ZBufferRenderer::Impl::collect_stats(const TileGrid& grid, ZBufferStats& s)
   b.tile_edge_rejected = sum.tile_edge_rejected;
   b.triangles_depth_rejected = sum.triangles_depth_rejected;  // within one tile
   b.point_samples = sum.point_samples;
+  b.thin_rows = sum.thin_rows;
   std::uint64_t records = occluder_records;
   s.primitives += occluder_primitives;
   b.point_triangles += occluder_points;

@@ -57,6 +57,7 @@ struct BinningStats {
   std::uint64_t blocks_edge_rejected = 0;   // ... wholly outside one edge
   std::uint64_t blocks_depth_rejected = 0;  // ... behind everything drawn in the block (coarse depth)
   std::uint64_t blocks_rasterized = 0;
+  std::uint64_t thin_rows = 0;              // tile rows of thin triangles (at most a pixel across) walked sample by sample, in place of blocks
   std::uint64_t triangles_depth_rejected = 0;  // set-up triangles whose every block failed the coarse depth test
   std::uint64_t binning_bytes = 0;          // set-up records, bins and per-tile counts in use this frame
   std::string isa;                          // kernels used: "scalar", "avx2", "avx512"

@@ -190,6 +190,45 @@ TEST(ZBufferFast, EqualsTheReferenceOnSubPixelGridsAndExactTies) {
   }
 }
 
+TEST(ZBufferFast, EqualsTheReferenceOnNeedlesDrawnRowByRow) {
+  // Needles and fans cross tiles at a pixel or less across: drawn row by row, not by blocks, and
+  // still the reference's frame (fans from their axis and aslant, soups from random directions,
+  // once more duplicated for exact ties; every edge tier through the sub-pixel precisions).
+  Camera axial;
+  axial.eye = {0.05, -0.02, 3};
+  axial.target = {0, 0, 0};
+  axial.width = 320;
+  axial.height = 200;
+  axial.near = 0.1;
+  axial.far = 10;
+  Camera aslant = axial;
+  aslant.eye = {1.2, -2.1, 1.4};
+  std::uint64_t thin_rows = 0;
+  const auto check = [&](const Scene& scene, const Camera& camera, const std::string& what) {
+    for (int s : {4, 8, 16}) {
+      EXPECT_GT(expect_fast_equals_reference(scene, camera, s, CullMode::Off, what), 0u) << what;
+      ZBufferOptions options;
+      options.subpixel_bits = s;
+      options.cull = CullMode::Off;
+      ZBufferStats stats;
+      render_zbuffer(scene, camera, options, &stats);
+      thin_rows += stats.binning.thin_rows;
+    }
+  };
+  for (const double wave : {0.0, 0.05}) {
+    const Scene fan = sightline::testing::needle_fan(4000, wave);
+    check(fan, axial, fmt::format("fan, wave {}, axial", wave));
+    check(fan, aslant, fmt::format("fan, wave {}, aslant", wave));
+  }
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Scene needles = sightline::testing::needle_soup(seed, 400);
+    const Camera camera = sightline::testing::random_camera(seed + 40, 320, 200);
+    check(needles, camera, fmt::format("needles {}", seed));
+    check(sightline::testing::with_duplicates(needles), camera, fmt::format("needles {} twice", seed));
+  }
+  EXPECT_GT(thin_rows, 0u);
+}
+
 TEST(ZBufferFast, EqualsTheReferenceWithOrthographicCameras) {
   // Random soups seen along random directions (some eyes inside the soup: the near plane cuts),
   // huge triangles (clipping and the guard band), duplicated grids (exact ties along parallel

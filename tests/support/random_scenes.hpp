@@ -92,6 +92,47 @@ inline Scene triangle_grid(unsigned seed, int n, double jitter) {
   return scene;
 }
 
+// `count` needles: long (0.5 .. 3) and thin (1e-6 .. 1e-2 across) triangles through the box in
+// every direction, crossing many tiles with a footprint of a pixel or less.
+inline Scene needle_soup(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
+  std::vector<glm::dvec3> vertices;
+  std::vector<Triangle> triangles;
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
+    glm::dvec3 axis{unit(rng), unit(rng), unit(rng)}, side{unit(rng), unit(rng), unit(rng)};
+    if (glm::length(axis) < 0.1) axis = {1, 0.3, 0.1};
+    axis = glm::normalize(axis) * (0.25 + 1.25 * size01(rng));
+    const double width = std::pow(10.0, -6.0 + 4.0 * size01(rng));
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    vertices.push_back(centre - axis);
+    vertices.push_back(centre + axis);
+    vertices.push_back(centre + axis * (2.0 * size01(rng) - 1.0) + width * side);
+    triangles.push_back({base, base + 1, base + 2});
+  }
+  Scene scene;
+  scene.source = "needle-soup-" + std::to_string(seed);
+  append_mesh(scene, vertices, triangles, "needles");
+  return scene;
+}
+
+// A fan of `needles` triangles around one shared vertex, the unit disc in z = 0 with its rim
+// moved up to `wave` along z (a CAD export's disc or cone).
+inline Scene needle_fan(int needles, double wave) {
+  std::vector<glm::dvec3> vertices{{0, 0, 0}};
+  std::vector<Triangle> triangles;
+  for (int k = 0; k < needles; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / needles;
+    vertices.push_back({std::cos(a), std::sin(a), wave * std::sin(7.0 * a)});
+    triangles.push_back({0, static_cast<std::uint32_t>(k + 1), static_cast<std::uint32_t>((k + 1) % needles + 1)});
+  }
+  Scene scene;
+  scene.source = "needle-fan-" + std::to_string(needles);
+  append_mesh(scene, vertices, triangles, "fan");
+  return scene;
+}
+
 // `base` followed by a second copy of all its triangles (same vertices, later ids): every pixel
 // is an exact depth tie, which the first-drawn triangle must win.
 inline Scene with_duplicates(const Scene& base) {
