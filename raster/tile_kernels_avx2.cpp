@@ -166,6 +166,24 @@ struct Avx2Kernels {
   using Tier53 = Lanes53;
   using Tier64 = ScalarTier;  // AVX2 has no int64 -> float: the exact scalar kernel
 
+  // thin_rows_scalar four rows at a time (the same operations lane by lane).
+  static std::uint64_t thin_rows(const ThinEdges& t, int k_first, int k_last, int rx0, int rx1) {
+    std::uint64_t rows = 0;
+    for (int k = k_first; k <= k_last; k += 4) {
+      const __m256d row = _mm256_add_pd(_mm256_set1_pd(k), _mm256_setr_pd(0, 1, 2, 3));
+      __m256d lo = _mm256_set1_pd(rx0), hi = _mm256_set1_pd(rx1);
+      for (int i = 0; i < 3; ++i) {
+        const __m256d x = _mm256_add_pd(_mm256_set1_pd(t.x0[i]), _mm256_mul_pd(_mm256_set1_pd(t.slope[i]), row));
+        if (t.lower[i])
+          lo = _mm256_max_pd(lo, _mm256_round_pd(_mm256_sub_pd(x, _mm256_set1_pd(t.slack[i])), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
+        else
+          hi = _mm256_min_pd(hi, _mm256_round_pd(_mm256_add_pd(x, _mm256_set1_pd(t.slack[i])), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+      }
+      rows |= std::uint64_t(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ))) << k;
+    }
+    return rows & (~std::uint64_t{0} >> (63 - k_last));
+  }
+
   static void clear_block(float* z, std::uint32_t* id) {
     for (int q = 0; q < 8; ++q) {
       _mm256_store_ps(z + 8 * q, _mm256_setzero_ps());

@@ -176,6 +176,24 @@ struct Avx512Kernels {
   using Tier53 = Lanes64;
   using Tier64 = Lanes64;
 
+  // thin_rows_scalar eight rows at a time (the same operations lane by lane).
+  static std::uint64_t thin_rows(const ThinEdges& t, int k_first, int k_last, int rx0, int rx1) {
+    std::uint64_t rows = 0;
+    for (int k = k_first; k <= k_last; k += 8) {
+      const __m512d row = _mm512_add_pd(_mm512_set1_pd(k), _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7));
+      __m512d lo = _mm512_set1_pd(rx0), hi = _mm512_set1_pd(rx1);
+      for (int i = 0; i < 3; ++i) {
+        const __m512d x = _mm512_add_pd(_mm512_set1_pd(t.x0[i]), _mm512_mul_pd(_mm512_set1_pd(t.slope[i]), row));
+        if (t.lower[i])
+          lo = _mm512_max_pd(lo, _mm512_roundscale_pd(_mm512_sub_pd(x, _mm512_set1_pd(t.slack[i])), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
+        else
+          hi = _mm512_min_pd(hi, _mm512_roundscale_pd(_mm512_add_pd(x, _mm512_set1_pd(t.slack[i])), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+      }
+      rows |= std::uint64_t{_mm512_cmp_pd_mask(lo, hi, _CMP_LE_OQ)} << k;
+    }
+    return rows & (~std::uint64_t{0} >> (63 - k_last));
+  }
+
   static void clear_block(float* z, std::uint32_t* id) {
     for (int q = 0; q < 4; ++q) {
       _mm512_store_ps(z + 16 * q, _mm512_setzero_ps());

@@ -10,6 +10,10 @@ struct ScalarKernels {
   using Tier53 = ScalarTier;
   using Tier64 = ScalarTier;
 
+  static std::uint64_t thin_rows(const ThinEdges& t, int k_first, int k_last, int rx0, int rx1) {
+    return thin_rows_scalar(t, k_first, k_last, rx0, rx1);
+  }
+
   static void clear_block(float* z, std::uint32_t* id) {
     for (int p = 0; p < kPixelsPerBlock; ++p) {
       z[p] = 0.0f;  // reversed depth: 0 is infinitely far

@@ -16,6 +16,7 @@
 //   K::clear_block(z, id)
 //   K::block_min(z, valid)            min of z over the pixels set in `valid`
 //   K::write_tile(job, scratch, ready)  linear depth and id of the tile into the frame
+//   K::thin_rows(edges, k_first, k_last, rx0, rx1)  thin_rows_scalar's rows, as it computes them
 #pragma once
 
 #include <algorithm>
@@ -299,15 +300,50 @@ inline bool is_thin(const Edges& t, std::int64_t step) {
   return t.area2 <= extent * step;  // area2 / extent: the height over that edge, in fixed units
 }
 
+// A thin triangle in one tile, row by row: edge i bounds the columns x of tile row ry0 + k by
+// x0[i] + slope[i] k, from below where lower[i] (else from above), give or take slack[i]. The
+// kernels' thin_rows and thin_row_columns below do the same arithmetic, so they agree on every
+// row; either one only ever holds more columns than the exact ones.
+struct ThinEdges {
+  double x0[3], slope[3], slack[3];
+  bool lower[3];
+};
+
+// The columns [*lo, *hi] of row k that may hold covered samples (none when *lo > *hi).
+inline void thin_row_columns(const ThinEdges& t, int k, int rx0, int rx1, double* lo, double* hi) {
+  double l = rx0, h = rx1;
+  for (int i = 0; i < 3; ++i) {
+    const double x = t.x0[i] + t.slope[i] * k;
+    if (t.lower[i])
+      l = std::max(l, std::ceil(x - t.slack[i]));
+    else
+      h = std::min(h, std::floor(x + t.slack[i]));
+  }
+  *lo = l;
+  *hi = h;
+}
+
+// Bit k set for each row k in [k_first, k_last] (<= 63) where thin_row_columns finds columns.
+inline std::uint64_t thin_rows_scalar(const ThinEdges& t, int k_first, int k_last, int rx0, int rx1) {
+  std::uint64_t rows = 0;
+  for (int k = k_first; k <= k_last; ++k) {
+    double lo, hi;
+    thin_row_columns(t, k, rx0, rx1, &lo, &hi);
+    if (lo <= hi) rows |= std::uint64_t{1} << k;
+  }
+  return rows;
+}
+
 inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
   const std::int64_t q = n / d;
   return q - (n % d < 0 ? 1 : 0);
 }
 
-// A thin triangle over several blocks, row by row: in each tile row only the samples between its
-// edges are tested. Those columns are bounded in doubles, with a slack that leaves no covered
-// sample out, and each is then decided on the integer edge values, with the kernels' float depth,
-// so the frame is the same bit for bit.
+// A thin triangle over several blocks, row by row: in each tile row only the columns between its
+// edges are tested (K::thin_rows finds the rows that have any, several rows at a time). Those
+// columns are bounded in doubles, with a slack that leaves no covered sample out, and each is then
+// decided on the integer edge values, with the kernels' float depth, so the frame is the same bit
+// for bit.
 template <class K>
 void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int64_t e0[3], int rx0, int rx1, int ry0,
                  int ry1, TileScratch& s, TileState& state) {
@@ -316,9 +352,8 @@ void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int6
   fate.mark(kDrawn);
   std::int64_t across[3], down[3], bias[3], first_e[3];
   // Edge i holds in row ry0 + k where across_i x >= need_i - down_i k, need_i = bias_i - E_i(0, ry0):
-  // x >= x0_i + slope_i k when across_i > 0 (a lower bound), x <= it when across_i < 0.
-  double x0[3], slope[3], slack[3];
-  bool lower[3];
+  // x >= (need_i - down_i k) / across_i when across_i > 0 (a lower bound), x <= it when across_i < 0.
+  ThinEdges edges;
   int k_first = 0, k_last = ry1 - ry0;
   for (int i = 0; i < 3; ++i) {
     across[i] = t.a[i] * step;
@@ -327,37 +362,33 @@ void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int6
     first_e[i] = e0[i] + down[i] * ry0;
     const std::int64_t need = bias[i] - first_e[i];
     if (across[i] == 0) {
-      // Constant along rows: the rows where it holds, exactly (down_i != 0: no edge is a point).
-      // The bound is clamped to the tile first, so that the casts stay defined.
+      // Constant along rows: the rows where it holds, exactly (down_i != 0: no edge is a point),
+      // clamped to the tile first so that the casts stay defined.
       if (down[i] > 0)
         k_first = max_int(k_first, static_cast<int>(std::min<std::int64_t>(-floor_div(-need, down[i]), k_last + 1)));
       else
         k_last = min_int(k_last, static_cast<int>(std::max<std::int64_t>(floor_div(-need, -down[i]), -1)));
-      x0[i] = -1e300;  // a lower bound far below the tile: no bound on x
-      slope[i] = slack[i] = 0.0;
-      lower[i] = true;
+      edges.x0[i] = -1e300;  // a lower bound far below the tile: no bound on x
+      edges.slope[i] = edges.slack[i] = 0.0;
+      edges.lower[i] = true;
       continue;
     }
     const double inverse = 1.0 / static_cast<double>(across[i]);
-    x0[i] = static_cast<double>(need) * inverse;
-    slope[i] = -static_cast<double>(down[i]) * inverse;
-    lower[i] = across[i] > 0;
-    // x0 and slope are within 2^-51 of themselves (two roundings each), x0 + slope k within 2^-53
-    // |x| more, so within 2^-49 (|x0| + 64 |slope|) of the exact bound: 4x under the slack.
-    slack[i] = 0x1p-47 * (std::fabs(x0[i]) + kTileSize * std::fabs(slope[i])) + 0x1p-40;
+    edges.x0[i] = static_cast<double>(need) * inverse;
+    edges.slope[i] = -static_cast<double>(down[i]) * inverse;
+    edges.lower[i] = across[i] > 0;
+    // x0 and slope are within 2^-51 of themselves (three roundings each), x0 + slope k within
+    // 2^-53 |x| more, so within 2^-49 (|x0| + 64 |slope|) of the exact bound: 4x under the slack,
+    // which is also more than 32 ulps of x, so x -+ slack moves x.
+    edges.slack[i] = 0x1p-47 * (std::fabs(edges.x0[i]) + kTileSize * std::fabs(edges.slope[i])) + 0x1p-40;
   }
+  if (k_first > k_last) return;
+  state.n.thin_rows += static_cast<std::uint64_t>(k_last - k_first + 1);
   constexpr double kLimit = 1 << 20;  // beyond any tile: keeps the casts defined
-  for (int k = k_first; k <= k_last; ++k) {
-    double lo = rx0, hi = rx1;
-    for (int i = 0; i < 3; ++i) {
-      const double x = x0[i] + slope[i] * k;
-      if (lower[i])
-        lo = std::max(lo, std::ceil(x - slack[i]));
-      else
-        hi = std::min(hi, std::floor(x + slack[i]));
-    }
-    if (lo > hi) continue;
-    const int y = ry0 + k;
+  for (std::uint64_t rows = K::thin_rows(edges, k_first, k_last, rx0, rx1); rows != 0; rows &= rows - 1) {
+    const int k = __builtin_ctzll(rows), y = ry0 + k;
+    double lo, hi;
+    thin_row_columns(edges, k, rx0, rx1, &lo, &hi);
     for (int x = static_cast<int>(std::min(lo, kLimit)); x <= static_cast<int>(std::max(hi, -kLimit)); ++x) {
       std::int64_t e[3];
       for (int i = 0; i < 3; ++i) e[i] = first_e[i] + down[i] * k + across[i] * x;
@@ -367,7 +398,6 @@ void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int6
       depth_test_sample<K>(job, x, y, depth, t.id, s, state);
     }
   }
-  state.n.thin_rows += static_cast<std::uint64_t>(max_int(k_last - k_first + 1, 0));
 }
 
 // A triangle whose pixel bounds in the tile span several blocks: tile-level reject, then block
