@@ -26,6 +26,7 @@
 #include "raster/binned_edges_p.hpp"
 #include "raster/binned_triangle_p.hpp"
 #include "raster/depth_tie.hpp"
+#include "raster/row_span.hpp"
 
 namespace sightline::raster::binned {
 namespace {
@@ -334,11 +335,6 @@ inline std::uint64_t thin_rows_scalar(const ThinEdges& t, int k_first, int k_las
   return rows;
 }
 
-inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
-  const std::int64_t q = n / d;
-  return q - (n % d < 0 ? 1 : 0);
-}
-
 // A thin triangle over several blocks, row by row: in each tile row only the columns between its
 // edges are tested (K::thin_rows finds the rows that have any, several rows at a time). Those
 // columns are bounded in doubles, with a slack that leaves no covered sample out, and each is then
@@ -365,7 +361,7 @@ void raster_thin(const TileJob& job, Fate& fate, const Edges& t, const std::int6
       // Constant along rows: the rows where it holds, exactly (down_i != 0: no edge is a point),
       // clamped to the tile first so that the casts stay defined.
       if (down[i] > 0)
-        k_first = max_int(k_first, static_cast<int>(std::min<std::int64_t>(-floor_div(-need, down[i]), k_last + 1)));
+        k_first = max_int(k_first, static_cast<int>(std::min<std::int64_t>(ceil_div(need, down[i]), k_last + 1)));
       else
         k_last = min_int(k_last, static_cast<int>(std::max<std::int64_t>(floor_div(-need, -down[i]), -1)));
       edges.x0[i] = -1e300;  // a lower bound far below the tile: no bound on x

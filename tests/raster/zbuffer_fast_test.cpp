@@ -220,6 +220,26 @@ TEST(ZBufferFast, EqualsTheReferenceOnNeedlesDrawnRowByRow) {
     check(fan, axial, fmt::format("fan, wave {}, axial", wave));
     check(fan, aslant, fmt::format("fan, wave {}, aslant", wave));
   }
+  {
+    // Needles along the image's axes seen straight on: long edges exactly horizontal or vertical
+    // after snapping (rows where such an edge holds or not, exactly), some through sample rows.
+    Camera straight = axial;
+    straight.eye = {0, 0, 3};
+    std::vector<glm::dvec3> v;
+    std::vector<Triangle> t;
+    for (int k = 0; k < 24; ++k) {
+      const double at = -0.9 + 0.075 * k, width = std::pow(10.0, -1.0 - 0.2 * k), skew = 0.05 * (k % 5);
+      const auto base = static_cast<std::uint32_t>(v.size());
+      v.insert(v.end(), {{-1.2, at, 0}, {1.2, at, 0}, {skew, at + (k % 2 ? width : -width), 0}});    // horizontal
+      v.insert(v.end(), {{at, -1.2, 0.01}, {at, 1.2, 0.01}, {at + (k % 2 ? width : -width), skew, 0.01}});  // vertical
+      t.push_back({base, base + 1, base + 2});
+      t.push_back({base + 3, base + 4, base + 5});
+    }
+    Scene axes;
+    axes.source = "axis-aligned needles";
+    append_mesh(axes, v, t, "needles");
+    check(axes, straight, "axis-aligned needles");
+  }
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Scene needles = sightline::testing::needle_soup(seed, 400);
     const Camera camera = sightline::testing::random_camera(seed + 40, 320, 200);
