@@ -1,11 +1,11 @@
 #include "bsp/render_painter.hpp"
 #include "core/clock.hpp"
 
-#include <boost/container/small_vector.hpp>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "core/invariant.hpp"
 #include "core/composite.hpp"
@@ -92,12 +92,32 @@ struct Canvas {
   PixelLayers* layers = nullptr;
 };
 
-// Draws fragment f of the tree (already known visible-side and in order) into the canvas.
-void draw_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, const raster::PreparedView& prepared,
-                   Canvas& canvas, PainterStats& s) {
+// A fragment ready to draw: its triangle's set-up pieces (clamped to the fragment's pixel box),
+// its chord tests and its shade, in a chunk of consecutive fragments of the drawing order.
+struct DrawItem {
+  std::uint32_t triangle = 0;
+  std::uint32_t first_piece = 0, piece_count = 0;  // in PreparedChunk::pieces
+  std::uint32_t first_test = 0, test_count = 0;    // in PreparedChunk::tests
+  int min_y = 0, max_y = -1;                       // rows its pieces may cover
+  glm::vec3 shade{};
+  float opacity = 1.0f;  // < 1: composited over what is behind
+};
+
+inline constexpr std::size_t kPreparedWindow = 16 * 1024;  // fragments set up at a time
+
+struct PreparedChunk {
+  std::vector<DrawItem> items;
+  std::vector<raster::TriangleSetup> pieces;
+  std::vector<ChordTest> tests;
+  PrimitiveStats primitives;
+};
+
+// Sets up fragment `index` of the tree (already known visible-side and in order) into the chunk.
+void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, const raster::PreparedView& prepared,
+                      PreparedChunk& chunk) {
   const Fragment& f = tree.fragments[index];
   raster::SetupBatch batch;
-  const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, s.primitives);
+  const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, chunk.primitives);
   if (n == 0) return;
 
   // The lineage's chords as pixel tests.
@@ -108,34 +128,100 @@ void draw_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, co
                          ? orient3d_direction(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], -view.forward)
                          : orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
   const double sigma = facing < 0 ? -1.0 : 1.0;
-  boost::container::small_vector<ChordTest, 8> tests;
+  DrawItem item;
+  item.triangle = f.triangle;
+  item.first_test = static_cast<std::uint32_t>(chunk.tests.size());
   for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
-    tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
+    chunk.tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
+  item.test_count = static_cast<std::uint32_t>(chunk.tests.size()) - item.first_test;
   PixelBox box{0, view.width - 1, 0, view.height - 1};
-  if (!tests.empty() && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
+  if (item.test_count != 0 && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
 
-  const SceneMesh& mesh = scene.mesh_of(f.triangle);
-  const glm::vec3 shade = shade_primitive(scene, f.triangle, view.eye);
-  const bool translucent = mesh.opacity < 1.0f;
+  item.first_piece = static_cast<std::uint32_t>(chunk.pieces.size());
+  item.min_y = view.height;
   for (std::size_t k = 0; k < n; ++k) {
     raster::TriangleSetup t = batch[k];
     t.min_x = std::max(t.min_x, box.min_x);
     t.max_x = std::min(t.max_x, box.max_x);
     t.min_y = std::max(t.min_y, box.min_y);
     t.max_y = std::min(t.max_y, box.max_y);
-    raster::for_each_covered_pixel(t, prepared.mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-      ++s.pixels_tested;
+    if (t.min_x > t.max_x || t.min_y > t.max_y) continue;
+    item.min_y = std::min(item.min_y, t.min_y);
+    item.max_y = std::max(item.max_y, t.max_y);
+    chunk.pieces.push_back(t);
+  }
+  item.piece_count = static_cast<std::uint32_t>(chunk.pieces.size()) - item.first_piece;
+  item.shade = shade_primitive(scene, f.triangle, view.eye);
+  item.opacity = scene.mesh_of(f.triangle).opacity;
+  chunk.items.push_back(item);
+}
+
+struct PixelCounts {
+  std::uint64_t tested = 0, written = 0, blended = 0;
+};
+
+// Draws the rows [y0, y1] of a prepared fragment into the canvas.
+void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const raster::ScreenMapping& mapping, int y0, int y1,
+               Canvas& canvas, PixelCounts& counts) {
+  const ChordTest* tests = chunk.tests.data() + item.first_test;
+  const bool translucent = item.opacity < 1.0f;
+  for (std::uint32_t k = 0; k < item.piece_count; ++k) {
+    raster::TriangleSetup t = chunk.pieces[item.first_piece + k];
+    t.min_y = std::max(t.min_y, y0);
+    t.max_y = std::min(t.max_y, y1);
+    raster::for_each_covered_run(t, mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
+      ++counts.tested;
       const double px = x + 0.5, py = y + 0.5;
-      for (const ChordTest& test : tests)
-        if (!test.keeps(px, py)) return;
+      for (std::uint32_t c = 0; c < item.test_count; ++c)
+        if (!tests[c].keeps(px, py)) return;
       const std::size_t i = canvas.frame.index(x, y);
       canvas.inv_w[i] = t.inv_w_at(e0, e1, e2);
-      canvas.frame.id[i] = f.triangle;
-      canvas.color[i] = translucent ? composite_over(canvas.color[i], shade, mesh.opacity) : shade;
-      if (canvas.layers) (*canvas.layers)[i].push_back(f.triangle);
-      ++s.pixels_written;
-      if (translucent) ++s.pixels_blended;
+      canvas.frame.id[i] = item.triangle;
+      canvas.color[i] = translucent ? composite_over(canvas.color[i], item.shade, item.opacity) : item.shade;
+      if (canvas.layers) (*canvas.layers)[i].push_back(item.triangle);
+      ++counts.written;
+      if (translucent) ++counts.blended;
     });
+  }
+}
+
+// Draws the fragments in `order` back to front, a window of them at a time: the window's
+// fragments are set up in parallel (chunks of consecutive fragments), then drawn in parallel over
+// bands of rows, each band taking every fragment in order. Each pixel lies in one band and sees
+// its fragments in drawing order, so the frame is the same at any thread count.
+void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::uint32_t>& order,
+                   const raster::PreparedView& prepared, Canvas& canvas, PainterStats& s) {
+  constexpr std::size_t kChunk = 1024, kWindow = kPreparedWindow;
+  constexpr int kBandRows = 32;
+  const int height = prepared.view.height, bands = (height + kBandRows - 1) / kBandRows;
+  std::vector<PreparedChunk> chunks(kWindow / kChunk);
+  std::vector<PixelCounts> band_counts(static_cast<std::size_t>(bands));
+  for (std::size_t first = 0; first < order.size(); first += kWindow) {
+    const std::size_t count = std::min(kWindow, order.size() - first), used = (count + kChunk - 1) / kChunk;
+    tbb::parallel_for(std::size_t{0}, used, [&](std::size_t c) {
+      PreparedChunk& chunk = chunks[c];
+      chunk.items.clear();
+      chunk.pieces.clear();
+      chunk.tests.clear();
+      for (std::size_t k = first + c * kChunk; k < std::min(first + (c + 1) * kChunk, first + count); ++k)
+        prepare_fragment(scene, tree, order[k], prepared, chunk);
+    });
+    tbb::parallel_for(0, bands, [&](int band) {
+      const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height) - 1;
+      for (std::size_t c = 0; c < used; ++c)
+        for (const DrawItem& item : chunks[c].items)
+          if (item.max_y >= y0 && item.min_y <= y1)
+            draw_rows(chunks[c], item, prepared.mapping, y0, y1, canvas, band_counts[static_cast<std::size_t>(band)]);
+    });
+    for (std::size_t c = 0; c < used; ++c) {
+      s.primitives += chunks[c].primitives;
+      chunks[c].primitives = {};
+    }
+  }
+  for (const PixelCounts& c : band_counts) {
+    s.pixels_tested += c.tested;
+    s.pixels_written += c.written;
+    s.pixels_blended += c.blended;
   }
 }
 
@@ -155,8 +241,10 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
   const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
-  // The painter's canvas (1/w and linear colour) and traversal order, beside the frame.
-  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 4,
+  // The painter's canvas (1/w and linear colour), the traversal order and its copy, and a window
+  // of set-up fragments (about one piece each), beside the frame.
+  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 8 +
+                     kPreparedWindow * (sizeof(raster::TriangleSetup) + sizeof(DrawItem)),
                  fmt::format("the painter's {}x{} canvas", camera.width, camera.height));
   if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
 
@@ -175,8 +263,10 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
                                        background_linear()),
                 make_frame(camera.width, camera.height, ledger), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
+  std::vector<std::uint32_t> order;
   visit_fragments(tree, view_point(camera), VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
-                  [&](std::uint32_t f) { draw_fragment(scene, tree, f, prepared, canvas, s); }, s.traversal);
+                  [&](std::uint32_t f) { order.push_back(f); }, s.traversal);
+  draw_in_order(scene, tree, order, prepared, canvas, s);
   s.draw_ms = elapsed_ms(start);
 
   // Depth and colour.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 
 #include "check/check_views.hpp"
 #include "check/color_comparison.hpp"
@@ -140,6 +141,31 @@ TEST(RenderPainter, FrustumCullingSkipsSubtreesAndChangesNoPixel) {
     culled += with.traversal.subtrees_culled;
   }
   EXPECT_GT(culled, 0u) << "the near_cut and top cameras see part of the scene only";
+}
+
+TEST(RenderPainter, SameFrameLayersAndCountsAtOneAndTwoThreads) {
+  // The fragments are set up in parallel chunks and drawn in parallel bands of rows: every pixel
+  // must still see its fragments in drawing order (the veil blends, so order shows in colour).
+  const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
+  const Tree tree = build_tree(scene, {});
+  for (const NamedCamera& named : scene.cameras) {
+    const Camera camera = resolve_camera(named.spec, scene.bounds, named.name);
+    Frame frames[2];
+    PixelLayers layers[2];
+    PainterStats stats[2];
+    for (int threads : {1, 2}) {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+      frames[threads - 1] = render_painter(scene, tree, camera, {}, &stats[threads - 1], &layers[threads - 1]);
+    }
+    EXPECT_EQ(frames[0].id, frames[1].id) << named.name;
+    EXPECT_EQ(frames[0].depth, frames[1].depth) << named.name;
+    EXPECT_EQ(frames[0].color, frames[1].color) << named.name;
+    EXPECT_EQ(layers[0], layers[1]) << named.name;
+    EXPECT_EQ(stats[0].pixels_written, stats[1].pixels_written) << named.name;
+    EXPECT_EQ(stats[0].pixels_blended, stats[1].pixels_blended) << named.name;
+    EXPECT_EQ(stats[0].primitives.rasterized, stats[1].primitives.rasterized) << named.name;
+    EXPECT_GT(stats[0].pixels_written, 0u) << named.name;
+  }
 }
 
 TEST(RenderPainter, TranslucentMeshesBlendLikeTheAllHitsReference) {

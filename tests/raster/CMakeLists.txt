@@ -17,6 +17,7 @@ sightline_test_executable(raster
     irregular_zbuffer_test.cpp
     line_midpoint_test.cpp
     polygon_fill_test.cpp
+    rasterize_triangle_test.cpp
     row_span_test.cpp
     span_fill_test.cpp
     supersample_test.cpp
