@@ -56,6 +56,18 @@ void expect_same_primitive_stats(const PrimitiveStats& f, const PrimitiveStats& 
   EXPECT_EQ(f.rasterized, r.rasterized) << what;
 }
 
+// A pinhole camera at `eye` looking at the origin, far plane at 10.
+Camera looking_at_origin(const glm::dvec3& eye, int width, int height, double near) {
+  Camera camera;
+  camera.eye = eye;
+  camera.target = {0, 0, 0};
+  camera.width = width;
+  camera.height = height;
+  camera.near = near;
+  camera.far = 10;
+  return camera;
+}
+
 // Renders with the reference, then with the fast path on every instruction set at 1 and 2
 // threads, and expects identical ids, depth bits, colours and counters. Returns the number of
 // covered pixels (so callers can check the view shows something).
@@ -175,13 +187,7 @@ TEST(ZBufferFast, EqualsTheReferenceOnHugeTrianglesThatCrossTheNearPlaneAndTheGu
 TEST(ZBufferFast, EqualsTheReferenceOnSubPixelGridsAndExactTies) {
   for (int n : {8, 60, 300}) {
     const Scene grid = sightline::testing::triangle_grid(static_cast<unsigned>(n), n, 0.02);
-    Camera camera;
-    camera.eye = {0.3, -0.4, 2.2};
-    camera.target = {0, 0, 0};
-    camera.width = 173;
-    camera.height = 131;
-    camera.near = 0.5;
-    camera.far = 10;
+    const Camera camera = looking_at_origin({0.3, -0.4, 2.2}, 173, 131, 0.5);
     for (int s : {4, 8, 16}) {
       EXPECT_GT(expect_fast_equals_reference(grid, camera, s, CullMode::Off, fmt::format("grid {}", n)), 0u);
       expect_fast_equals_reference(sightline::testing::with_duplicates(grid), camera, s, CullMode::Off,
@@ -194,15 +200,8 @@ TEST(ZBufferFast, EqualsTheReferenceOnNeedlesDrawnRowByRow) {
   // Needles and fans cross tiles at a pixel or less across: drawn row by row, not by blocks, and
   // still the reference's frame (fans from their axis and aslant, soups from random directions,
   // once more duplicated for exact ties; every edge tier through the sub-pixel precisions).
-  Camera axial;
-  axial.eye = {0.05, -0.02, 3};
-  axial.target = {0, 0, 0};
-  axial.width = 320;
-  axial.height = 200;
-  axial.near = 0.1;
-  axial.far = 10;
-  Camera aslant = axial;
-  aslant.eye = {1.2, -2.1, 1.4};
+  const Camera axial = looking_at_origin({0.05, -0.02, 3}, 320, 200, 0.1);
+  const Camera aslant = looking_at_origin({1.2, -2.1, 1.4}, 320, 200, 0.1);
   std::uint64_t thin_rows = 0;
   const auto check = [&](const Scene& scene, const Camera& camera, const std::string& what) {
     for (int s : {4, 8, 16}) {
@@ -223,8 +222,7 @@ TEST(ZBufferFast, EqualsTheReferenceOnNeedlesDrawnRowByRow) {
   {
     // Needles along the image's axes seen straight on: long edges exactly horizontal or vertical
     // after snapping (rows where such an edge holds or not, exactly), some through sample rows.
-    Camera straight = axial;
-    straight.eye = {0, 0, 3};
+    const Camera straight = looking_at_origin({0, 0, 3}, 320, 200, 0.1);
     std::vector<glm::dvec3> v;
     std::vector<Triangle> t;
     for (int k = 0; k < 24; ++k) {

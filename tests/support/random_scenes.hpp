@@ -2,6 +2,7 @@
 // slivers, sub-pixel and huge triangles.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <random>
@@ -11,50 +12,51 @@
 
 namespace sightline::testing {
 
-// `count` random triangles inside the box [-1, 1]^3 (sizes from tiny to the whole box, some
-// slivers), as one open mesh. Interpenetration is everywhere.
-inline Scene random_soup(unsigned seed, int count) {
+// `count` triangles as one open mesh: make(i, unit, size01) gives triangle i's three corners,
+// drawn with unit() and size01(), seeded uniform draws on [-1, 1] and [0, 1].
+template <class Make>
+Scene seeded_soup(unsigned seed, int count, const std::string& source, const std::string& mesh, Make&& make) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
+  std::uniform_real_distribution<double> unit_draw(-1.0, 1.0), size_draw(0.0, 1.0);
+  const auto unit = [&] { return unit_draw(rng); };
+  const auto size01 = [&] { return size_draw(rng); };
   std::vector<glm::dvec3> vertices;
   std::vector<Triangle> triangles;
   for (int i = 0; i < count; ++i) {
-    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
-    const double scale = std::pow(10.0, -3.0 + 3.3 * size01(rng));  // 1e-3 .. 2
-    glm::dvec3 a{unit(rng), unit(rng), unit(rng)}, b{unit(rng), unit(rng), unit(rng)};
-    glm::dvec3 c{unit(rng), unit(rng), unit(rng)};
-    if (i % 7 == 0) c = a + (b - a) * size01(rng) + 1e-4 * c;  // a sliver
     const auto base = static_cast<std::uint32_t>(vertices.size());
-    vertices.push_back(centre + scale * a);
-    vertices.push_back(centre + scale * b);
-    vertices.push_back(centre + scale * c);
+    for (const glm::dvec3& corner : make(i, unit, size01)) vertices.push_back(corner);
     triangles.push_back({base, base + 1, base + 2});
   }
   Scene scene;
-  scene.source = "random-soup-" + std::to_string(seed);
-  append_mesh(scene, vertices, triangles, "soup");
+  scene.source = source + "-" + std::to_string(seed);
+  append_mesh(scene, vertices, triangles, mesh);
   return scene;
+}
+
+// `count` random triangles inside the box [-1, 1]^3 (sizes from tiny to the whole box, some
+// slivers), as one open mesh. Interpenetration is everywhere.
+inline Scene random_soup(unsigned seed, int count) {
+  return seeded_soup(seed, count, "random-soup", "soup", [](int i, auto& unit, auto& size01) {
+    const glm::dvec3 centre{unit(), unit(), unit()};
+    const double scale = std::pow(10.0, -3.0 + 3.3 * size01());  // 1e-3 .. 2
+    glm::dvec3 a{unit(), unit(), unit()}, b{unit(), unit(), unit()};
+    glm::dvec3 c{unit(), unit(), unit()};
+    if (i % 7 == 0) c = a + (b - a) * size01() + 1e-4 * c;  // a sliver
+    return std::array<glm::dvec3, 3>{centre + scale * a, centre + scale * b, centre + scale * c};
+  });
 }
 
 // `count` triangles much larger than the view: vertices up to `reach` from the origin in every
 // direction, so most cross the near plane, leave the guard band or cover the whole screen. Seen
 // from random_camera they exercise clipping, the int64 edge tiers and the huge-triangle paths.
 inline Scene huge_triangle_soup(unsigned seed, int count, double reach = 1e4) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
-  std::vector<glm::dvec3> vertices;
-  std::vector<Triangle> triangles;
-  for (int i = 0; i < count; ++i) {
-    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
-    const double scale = std::pow(reach, size01(rng));  // 1 .. reach
-    const auto base = static_cast<std::uint32_t>(vertices.size());
-    for (int k = 0; k < 3; ++k) vertices.push_back(centre + scale * glm::dvec3{unit(rng), unit(rng), unit(rng)});
-    triangles.push_back({base, base + 1, base + 2});
-  }
-  Scene scene;
-  scene.source = "huge-soup-" + std::to_string(seed);
-  append_mesh(scene, vertices, triangles, "huge");
-  return scene;
+  return seeded_soup(seed, count, "huge-soup", "huge", [reach](int, auto& unit, auto& size01) {
+    const glm::dvec3 centre{unit(), unit(), unit()};
+    const double scale = std::pow(reach, size01());  // 1 .. reach
+    std::array<glm::dvec3, 3> corners;
+    for (glm::dvec3& corner : corners) corner = centre + scale * glm::dvec3{unit(), unit(), unit()};
+    return corners;
+  });
 }
 
 // An n x n grid of quads (2 n^2 triangles, shared vertices, random diagonals) over [-1, 1]^2 in
@@ -95,26 +97,14 @@ inline Scene triangle_grid(unsigned seed, int n, double jitter) {
 // `count` needles: long (0.5 .. 3) and thin (1e-6 .. 1e-2 across) triangles through the box in
 // every direction, crossing many tiles with a footprint of a pixel or less.
 inline Scene needle_soup(unsigned seed, int count) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), size01(0.0, 1.0);
-  std::vector<glm::dvec3> vertices;
-  std::vector<Triangle> triangles;
-  for (int i = 0; i < count; ++i) {
-    const glm::dvec3 centre{unit(rng), unit(rng), unit(rng)};
-    glm::dvec3 axis{unit(rng), unit(rng), unit(rng)}, side{unit(rng), unit(rng), unit(rng)};
+  return seeded_soup(seed, count, "needle-soup", "needles", [](int, auto& unit, auto& size01) {
+    const glm::dvec3 centre{unit(), unit(), unit()};
+    glm::dvec3 axis{unit(), unit(), unit()}, side{unit(), unit(), unit()};
     if (glm::length(axis) < 0.1) axis = {1, 0.3, 0.1};
-    axis = glm::normalize(axis) * (0.25 + 1.25 * size01(rng));
-    const double width = std::pow(10.0, -6.0 + 4.0 * size01(rng));
-    const auto base = static_cast<std::uint32_t>(vertices.size());
-    vertices.push_back(centre - axis);
-    vertices.push_back(centre + axis);
-    vertices.push_back(centre + axis * (2.0 * size01(rng) - 1.0) + width * side);
-    triangles.push_back({base, base + 1, base + 2});
-  }
-  Scene scene;
-  scene.source = "needle-soup-" + std::to_string(seed);
-  append_mesh(scene, vertices, triangles, "needles");
-  return scene;
+    axis = glm::normalize(axis) * (0.25 + 1.25 * size01());
+    const double width = std::pow(10.0, -6.0 + 4.0 * size01());
+    return std::array<glm::dvec3, 3>{centre - axis, centre + axis, centre + axis * (2.0 * size01() - 1.0) + width * side};
+  });
 }
 
 // A fan of `needles` triangles around one shared vertex, the unit disc in z = 0 with its rim
