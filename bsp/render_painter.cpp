@@ -151,6 +151,10 @@ void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index,
     chunk.pieces.push_back(t);
   }
   item.piece_count = static_cast<std::uint32_t>(chunk.pieces.size()) - item.first_piece;
+  if (item.piece_count == 0) {  // outside its fragment's box: nothing to draw
+    chunk.tests.resize(item.first_test);
+    return;
+  }
   item.shade = shade_primitive(scene, f.triangle, view.eye);
   item.opacity = scene.mesh_of(f.triangle).opacity;
   chunk.items.push_back(item);
@@ -185,9 +189,9 @@ void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const raster::S
   }
 }
 
-// Draws the fragments in `order` back to front, a window of them at a time: the window's
-// fragments are set up in parallel (chunks of consecutive fragments), then drawn in parallel over
-// bands of rows, each band taking every fragment in order. Each pixel lies in one band and sees
+// Draws the fragments in `order` (compute_order's: kNone where culled) back to front, a window
+// of them at a time: the window's fragments are set up in parallel (chunks of consecutive
+// fragments), then drawn in parallel over bands of rows, each band taking every fragment in order. Each pixel lies in one band and sees
 // its fragments in drawing order, so the frame is the same at any thread count.
 void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::uint32_t>& order,
                    const raster::PreparedView& prepared, Canvas& canvas, PainterStats& s) {
@@ -204,7 +208,7 @@ void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::
       chunk.pieces.clear();
       chunk.tests.clear();
       for (std::size_t k = first + c * kChunk; k < std::min(first + (c + 1) * kChunk, first + count); ++k)
-        prepare_fragment(scene, tree, order[k], prepared, chunk);
+        if (order[k] != kNone) prepare_fragment(scene, tree, order[k], prepared, chunk);
     });
     tbb::parallel_for(0, bands, [&](int band) {
       const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height) - 1;
@@ -241,9 +245,9 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
   const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
-  // The painter's canvas (1/w and linear colour), the traversal order and its copy, and a window
-  // of set-up fragments (about one piece each), beside the frame.
-  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 8 +
+  // The painter's canvas (1/w and linear colour), the traversal order and a window of set-up
+  // fragments (about one piece each), beside the frame.
+  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 4 +
                      kPreparedWindow * (sizeof(raster::TriangleSetup) + sizeof(DrawItem)),
                  fmt::format("the painter's {}x{} canvas", camera.width, camera.height));
   if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
@@ -263,10 +267,12 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
                                        background_linear()),
                 make_frame(camera.width, camera.height, ledger), layers};
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
-  std::vector<std::uint32_t> order;
-  visit_fragments(tree, view_point(camera), VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
-                  [&](std::uint32_t f) { order.push_back(f); }, s.traversal);
-  draw_in_order(scene, tree, order, prepared, canvas, s);
+  // Not thread_local: while this thread waits on the drawing's parallel loops it may run another
+  // frame's tasks.
+  TraversalScratch traversal;
+  compute_order(tree, view_point(camera), VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
+                traversal, s.traversal);
+  draw_in_order(scene, tree, traversal.order, prepared, canvas, s);
   s.draw_ms = elapsed_ms(start);
 
   // Depth and colour.
