@@ -48,34 +48,48 @@ PlanePoints plane_points(const Scene& scene, std::uint32_t own, PlaneRef ref, co
 
 namespace {
 
-// The float eye filter of a splitter. Error terms (eps = 2^-53), with n the double normal and P
-// its permanent (bsp/exact_geometry.hpp: |n - N| <= 5 eps P per component, N exact):
-// - n / |n| is within 10 eps |P| / (|n| - 5 eps |P|) of N / |N|, rounding to float adds 2^-24
-//   per component: delta bounds |normal - u| per component;
+// The float eye filter of a splitter whose double normal n is within `error` (2-norm) of its
+// exact normal N. Error terms (eps = 2^-53):
+// - n / |n| is within 2 error / (|n| - error) of N / |N| = u, rounding to float adds 2^-24 per
+//   component: delta bounds |normal - u| per component;
 // - normal . (e - a) = u . (e - a) + (normal - u) . (e - a), and |e - a|_1 <= |e|_1 + |a|_1;
 // - computing normal . e and normal . a in double adds 3 eps (|e|_1 + |a|_1) each (|normal_i| <= 1 + delta).
 // So slack = 1.25 (delta + 8 eps) (the 1.25 absorbs the rounding of these bounds themselves).
-void fill_filter(const FilteredPlane& p, TraversalNode& out) {
+// Returns false (the node stays always exact) when n does not fix the normal's direction.
+bool fill_filter(const glm::dvec3& a, const glm::dvec3& n, double error, EyeFilter& out) {
   constexpr double kEps = 0x1p-53;
-  const double length = glm::length(p.normal), scale = glm::length(p.permanent);
-  const double denominator = length - 5.0 * kEps * scale;
-  if (!p.filter_usable || !(denominator > 0.0) || !std::isfinite(length)) {
-    out.slack = out.slack_offset = std::numeric_limits<float>::infinity();
-    return;
-  }
-  const glm::dvec3 unit = p.normal / length;
+  const double length = glm::length(n), denominator = length - error;
+  if (!(denominator > 0.0) || !std::isfinite(length)) return false;
+  const glm::dvec3 unit = n / length;
   for (int i = 0; i < 3; ++i) out.normal[i] = static_cast<float>(unit[i]);
-  const double delta = 10.0 * kEps * scale / denominator + 0x1p-24;
+  const double delta = 2.0 * error / denominator + 0x1p-24;
   const double slack = 1.25 * (delta + 8.0 * kEps);
-  const glm::dvec3 a = p.points[0];
-  const glm::dvec3 n(out.normal[0], out.normal[1], out.normal[2]);
-  out.offset = glm::dot(n, a);
+  const glm::dvec3 rounded(out.normal[0], out.normal[1], out.normal[2]);
+  out.offset = glm::dot(rounded, a);
   const auto up = [](double x) {
     float f = static_cast<float>(x);
     return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
   };
   out.slack = up(slack);
   out.slack_offset = up(slack * (std::abs(a.x) + std::abs(a.y) + std::abs(a.z)));
+  return std::isfinite(out.offset) && std::isfinite(out.slack_offset);
+}
+
+// The filter from the double normal (within 5 eps |permanent| of the exact one) when that fixes
+// the unit normal to 2^-30; else from the exact normal, so that a near-collinear sliver, whose
+// double normal is mostly rounding error, still gets a float eye test as tight as any plane's.
+EyeFilter eye_filter(const PlanePoints& points) {
+  const FilteredPlane p = make_filtered_plane(points);
+  constexpr double kEps = 0x1p-53;
+  const glm::dvec3& a = p.points[0];
+  const double float_error = 5.0 * kEps * glm::length(p.permanent);
+  EyeFilter out;
+  if (p.filter_usable && float_error < 0x1p-32 * glm::length(p.normal) && fill_filter(a, p.normal, float_error, out))
+    return out;
+  const NormalBounds exact = exact_normal_bounds(p.points);
+  const glm::dvec3 width = exact.hi - exact.lo;  // rounded: the factor below covers it and the length
+  if (fill_filter(a, exact.lo, glm::length(width) * (1.0 + 0x1p-50), out)) return out;
+  return EyeFilter{};
 }
 
 }  // namespace
@@ -83,6 +97,17 @@ void fill_filter(const FilteredPlane& p, TraversalNode& out) {
 void attach_scene_planes(Tree& tree, const Scene& scene) {
   tree.node_planes.resize(tree.nodes.size());
   tree.traversal.resize(tree.nodes.size());
+  // One filter per triangle that splits a node or owns a fragment; nodes copy their splitter's.
+  tree.triangle_filters.assign(scene.triangles.size(), EyeFilter{});
+  std::vector<bool> filtered(scene.triangles.size(), false);
+  const auto filter_of = [&](std::uint32_t t) -> const EyeFilter& {
+    if (!filtered[t]) {
+      tree.triangle_filters[t] = eye_filter(triangle_plane(scene, t));
+      filtered[t] = true;
+    }
+    return tree.triangle_filters[t];
+  };
+  for (const Fragment& f : tree.fragments) filter_of(f.triangle);
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     const Node& node = tree.nodes[i];
     tree.node_planes[i] = make_filtered_plane(triangle_plane(scene, node.splitter));
@@ -92,7 +117,11 @@ void attach_scene_planes(Tree& tree, const Scene& scene) {
     t.has_back = node.child[0] != kNone;
     t.first_fragment = node.first_fragment;
     t.fragment_count = node.fragment_count & 0x7FFFFFFFu;
-    fill_filter(tree.node_planes[i], t);
+    const EyeFilter& f = filter_of(node.splitter);
+    t.normal = f.normal;
+    t.slack = f.slack;
+    t.slack_offset = f.slack_offset;
+    t.offset = f.offset;
   }
   // Subtree extents, children (numbered after their parent) first.
   for (std::size_t i = tree.nodes.size(); i-- > 0;) {

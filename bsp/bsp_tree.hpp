@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -92,6 +93,16 @@ struct Node {
   std::array<float, 3> lo{}, hi{};                     // bounds of the subtree's geometry, rounded outward
 };
 
+// A float eye test for one plane: with u the exact unit normal of the plane and a its first
+// point, normal . eye - offset is within slack * |eye|_1 + slack_offset of u . (eye - a) (see
+// attach_scene_planes); an infinite slack leaves every eye to the exact test.
+struct EyeFilter {
+  std::array<float, 3> normal{};
+  float slack = std::numeric_limits<float>::infinity();
+  float slack_offset = std::numeric_limits<float>::infinity();
+  double offset = 0.0;
+};
+
 // What the traversal reads per node, packed in a 48-byte record in preorder (derived from the
 // tree and the scene by attach_scene_planes; the bounds, read only while a subtree straddles the
 // frustum, stay in Node). In preorder a subtree is the range [node, subtree_end) and the back
@@ -127,6 +138,7 @@ struct Tree {
   // (for exact eye tests) and the traversal's packed copy of the nodes.
   std::vector<FilteredPlane> node_planes;
   std::vector<TraversalNode> traversal;
+  std::vector<EyeFilter> triangle_filters;  // per scene triangle, for those that are splitters or own fragments
 };
 
 // The point that, with the two vertices of each edge of triangle T, defines T's edge planes: off
@@ -141,7 +153,7 @@ PlanePoints plane_points(const Scene& scene, std::uint32_t own, PlaneRef ref, co
 // The supporting plane of triangle t.
 PlanePoints triangle_plane(const Scene& scene, std::uint32_t t);
 
-// Fills tree.node_planes and tree.traversal from the scene. Precondition: the tree was built
+// Fills tree.node_planes, tree.traversal and tree.triangle_filters from the scene. Precondition: the tree was built
 // from this scene.
 void attach_scene_planes(Tree& tree, const Scene& scene);
 

@@ -68,26 +68,46 @@ inline bool box_outside_frustum(const ViewFrustum& frustum, const std::array<flo
 
 enum class VisitOrder { BackToFront, FrontToBack };
 
-// Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
-// float filter of TraversalNode, else orient3d on the splitter's points. eye_l1 = |eye|_1. A view
-// point at infinity has the side of its direction: normal . v within slack |v|_1 of u . v (the
-// filter's offset terms vanish with the homogeneous coordinate), else the exact sign.
-inline int eye_side(const Tree& tree, std::uint32_t n, const ViewPoint& eye, double eye_l1, TraversalStats& stats) {
-  const TraversalNode& t = tree.traversal[n];
-  ++stats.predicates.calls;
+// The float test of a filter (an EyeFilter, or a TraversalNode's copy of one): +1 when the view
+// point is surely in front of the plane, -1 when surely behind, 0 when only the exact test can
+// tell (also for an infinite slack). eye_l1 = |eye|_1. A view point at infinity has the side of
+// its direction: normal . v within slack |v|_1 of u . v (the offset terms vanish with the
+// homogeneous coordinate).
+template <class Filter>
+int filtered_eye_side(const Filter& f, const ViewPoint& eye, double eye_l1) {
   const glm::dvec3& e = eye.point;
   const double value =
-      (static_cast<double>(t.normal[0]) * e.x + static_cast<double>(t.normal[1]) * e.y) + static_cast<double>(t.normal[2]) * e.z;
-  const double distance = eye.at_infinity ? value : value - t.offset;
-  const double bound = static_cast<double>(t.slack) * eye_l1 + (eye.at_infinity ? 0.0 : static_cast<double>(t.slack_offset));
+      (static_cast<double>(f.normal[0]) * e.x + static_cast<double>(f.normal[1]) * e.y) + static_cast<double>(f.normal[2]) * e.z;
+  const double distance = eye.at_infinity ? value : value - f.offset;
+  const double bound = static_cast<double>(f.slack) * eye_l1 + (eye.at_infinity ? 0.0 : static_cast<double>(f.slack_offset));
   if (distance > bound) return 1;
-  if (distance < -bound) return -1;  // NaN or an infinite bound fall through to the exact test
+  if (distance < -bound) return -1;
+  return 0;  // NaN or an infinite bound too
+}
+
+// The exact side of plane p the view point is on: +1 (front, also when on the plane) or -1.
+inline int exact_eye_side(const PlanePoints& p, const ViewPoint& eye, TraversalStats& stats) {
   ++stats.predicates.exact;
-  const PlanePoints& p = tree.node_planes[n].points;
-  const int side = eye.at_infinity ? orient3d_direction_exact(p[0], p[1], p[2], e, &stats.predicates)
-                                   : orient3d_exact(p[0], p[1], p[2], e, &stats.predicates);
+  const int side = eye.at_infinity ? orient3d_direction_exact(p[0], p[1], p[2], eye.point, &stats.predicates)
+                                   : orient3d_exact(p[0], p[1], p[2], eye.point, &stats.predicates);
   if (side == 0) ++stats.eye_on_plane;
   return side >= 0 ? 1 : -1;
+}
+
+// Side of node n's plane the eye is on: +1 (front, also when on the plane) or -1, exactly: the
+// float filter of TraversalNode, else orient3d on the splitter's points.
+inline int eye_side(const Tree& tree, std::uint32_t n, const ViewPoint& eye, double eye_l1, TraversalStats& stats) {
+  ++stats.predicates.calls;
+  if (const int side = filtered_eye_side(tree.traversal[n], eye, eye_l1)) return side;
+  return exact_eye_side(tree.node_planes[n].points, eye, stats);
+}
+
+// The same for the plane of triangle t (a splitter or a fragment's triangle of the tree).
+inline int triangle_eye_side(const Scene& scene, const Tree& tree, std::uint32_t t, const ViewPoint& eye,
+                             double eye_l1, TraversalStats& stats) {
+  ++stats.predicates.calls;
+  if (const int side = filtered_eye_side(tree.triangle_filters[t], eye, eye_l1)) return side;
+  return exact_eye_side(triangle_plane(scene, t), eye, stats);
 }
 
 // Memory a traversal reuses from one view to the next.

@@ -184,6 +184,22 @@ FilteredPlane make_filtered_plane(const PlanePoints& points) {
   return s;
 }
 
+NormalBounds exact_normal_bounds(const PlanePoints& points) {
+  using CGAL::Mpzf;
+  const Vec<Mpzf> a = vec<Mpzf>(points[0]);
+  const Vec<Mpzf> n = cross(sub(vec<Mpzf>(points[1]), a), sub(vec<Mpzf>(points[2]), a));
+  NormalBounds bounds;
+  const auto enclose = [&](const Mpzf& value, int i) {
+    const std::pair<double, double> range = CGAL::to_interval(value);
+    bounds.lo[i] = range.first;
+    bounds.hi[i] = range.second;
+  };
+  enclose(n.x, 0);
+  enclose(n.y, 1);
+  enclose(n.z, 2);
+  return bounds;
+}
+
 int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStats& stats) {
   ++stats.calls;
   const int filtered = filtered_side(plane, p, 0.0);

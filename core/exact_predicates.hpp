@@ -74,6 +74,14 @@ struct FilteredPlane {
 
 FilteredPlane make_filtered_plane(const PlanePoints& points);
 
+// The exact normal (b - a) x (c - a) of a plane, each component enclosed in [lo, hi] (Mpzf, then
+// rounded outward to doubles): for planes whose double normal (FilteredPlane::normal) is mostly
+// rounding error, as a near-collinear sliver's is. About a microsecond; callers cache it.
+struct NormalBounds {
+  glm::dvec3 lo{0.0}, hi{0.0};
+};
+NormalBounds exact_normal_bounds(const PlanePoints& points);
+
 // The filter's verdict when it cannot decide.
 inline constexpr int kUndecided = 2;
 

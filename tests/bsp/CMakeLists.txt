@@ -2,6 +2,7 @@ sightline_test_executable(bsp
   SOURCES
     audit_tree_test.cpp
     bsp_file_test.cpp
+    bsp_tree_test.cpp
     build_tree_test.cpp
     exact_coverage_test.cpp
     hull_support_test.cpp

@@ -1,0 +1,94 @@
+// The float eye filters of nodes and triangles (attach_scene_planes) against the exact orient3d: on ordinary
+// triangles and on near-collinear slivers, whose double normal is mostly rounding error, it never
+// disagrees with the exact side, and it decides almost every eye without the exact test.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "bsp/bsp_tree.hpp"
+#include "bsp/traversal.hpp"
+#include "core/exact_predicates.hpp"
+#include "tests/support/scene_builder.hpp"
+
+namespace sightline::bsp {
+namespace {
+
+// One node per triangle, in a chain: enough for eye_side, which reads one node at a time.
+Tree chain_of_nodes(const Scene& scene) {
+  Tree tree;
+  for (std::uint32_t i = 0; i < scene.triangles.size(); ++i) {
+    Node node;
+    node.splitter = i;
+    node.child[1] = i + 1 < scene.triangles.size() ? i + 1 : kNone;
+    node.first_fragment = i;
+    node.fragment_count = 1;
+    tree.nodes.push_back(node);
+    Fragment f;
+    f.triangle = i;
+    tree.fragments.push_back(f);
+  }
+  attach_scene_planes(tree, scene);
+  return tree;
+}
+
+// Triangles meant to be collinear (p, p + 0.1 d, p + 0.05 d): rounding leaves most of them slivers
+// a few ulps wide, with exact normals in arbitrary directions. Exactly collinear ones are skipped.
+Scene rounded_collinear_slivers(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<glm::dvec3> v;
+  std::vector<Triangle> t;
+  while (static_cast<int>(t.size()) < count) {
+    const glm::dvec3 p{unit(rng), unit(rng), 0.5 * unit(rng)}, d{unit(rng), unit(rng), unit(rng)};
+    const glm::dvec3 b = p + 0.1 * d, c = p + 0.05 * d;
+    if (collinear(p, b, c)) continue;
+    const auto first = static_cast<std::uint32_t>(v.size());
+    v.insert(v.end(), {p, b, c});
+    t.push_back({first, first + 1, first + 2});
+  }
+  return testing::scene_from_triangles(v, t);
+}
+
+// Eyes at random, some far, some within a few ulps of a plane (where only the exact test can tell).
+void expect_filter_agrees_with_orient3d(const Scene& scene, double max_exact_share, std::mt19937& rng) {
+  const Tree tree = chain_of_nodes(scene);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  TraversalStats far_stats, near_stats;
+  for (std::uint32_t n = 0; n < tree.nodes.size(); ++n) {
+    const PlanePoints& p = tree.node_planes[n].points;
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec3 far{3.0 * unit(rng), 3.0 * unit(rng), 3.0 + unit(rng)};
+      const glm::dvec3 near = p[0] + 0.5 * (unit(rng) + 1.0) * (p[1] - p[0]) + 0.5 * (unit(rng) + 1.0) * (p[2] - p[0]);
+      for (const auto& [eye, stats] : {std::pair{far, &far_stats}, std::pair{near, &near_stats}}) {
+        const int exact = orient3d(p[0], p[1], p[2], eye);
+        const double l1 = std::abs(eye.x) + std::abs(eye.y) + std::abs(eye.z);
+        ASSERT_EQ(eye_side(tree, n, ViewPoint(eye), l1, *stats), exact >= 0 ? 1 : -1)
+            << "node " << n << " eye " << eye.x << " " << eye.y << " " << eye.z;
+        TraversalStats unused;  // the triangle's own filter (node n splits by triangle n)
+        ASSERT_EQ(triangle_eye_side(scene, tree, n, ViewPoint(eye), l1, unused), exact >= 0 ? 1 : -1);
+      }
+    }
+  }
+  EXPECT_LE(far_stats.predicates.exact, max_exact_share * far_stats.predicates.calls);
+  EXPECT_GT(near_stats.predicates.exact, 0u);  // the near eyes do reach the exact test
+}
+
+TEST(BspTree, EyeFilterAgreesWithTheExactSideOnOrdinaryTriangles) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<glm::dvec3> v;
+  std::vector<Triangle> t;
+  for (std::uint32_t k = 0; k < 2000; ++k) {
+    for (int i = 0; i < 3; ++i) v.push_back({unit(rng), unit(rng), unit(rng)});
+    t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
+  }
+  expect_filter_agrees_with_orient3d(testing::scene_from_triangles(v, t), 0.001, rng);
+}
+
+// Before the exact normal, every sliver's filter had an infinite slack: all its eye tests went exact.
+TEST(BspTree, EyeFilterOfNearCollinearSliversIsAsTightAsAnyPlanes) {
+  std::mt19937 rng(12);
+  expect_filter_agrees_with_orient3d(rounded_collinear_slivers(2000, rng), 0.01, rng);
+}
+
+}  // namespace
+}  // namespace sightline::bsp
