@@ -110,6 +110,7 @@ struct PreparedChunk {
   std::vector<raster::TriangleSetup> pieces;
   std::vector<ChordTest> tests;
   PrimitiveStats primitives;
+  TraversalStats facing_tests;  // not reported: the traversal's counters are per node
 };
 
 // Sets up fragment `index` of the tree (already known visible-side and in order) into the chunk.
@@ -120,23 +121,13 @@ void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index,
   const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, chunk.primitives);
   if (n == 0) return;
 
-  // The lineage's chords as pixel tests.
+  // The pieces clamped to the fragment's pixel box first: most fragments of a deep tree keep
+  // none, and then need neither their chord tests nor their facing.
   const ViewTransform& view = prepared.view;
-  const Triangle& tri = scene.triangles[f.triangle];
-  // The side of t's plane the rays come from: the eye's, or the viewer's direction (orthographic).
-  const int facing = view.orthographic
-                         ? orient3d_direction(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], -view.forward)
-                         : orient3d(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
-  const double sigma = facing < 0 ? -1.0 : 1.0;
+  PixelBox box{0, view.width - 1, 0, view.height - 1};
+  if (f.lineage != kNone && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
   DrawItem item;
   item.triangle = f.triangle;
-  item.first_test = static_cast<std::uint32_t>(chunk.tests.size());
-  for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
-    chunk.tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
-  item.test_count = static_cast<std::uint32_t>(chunk.tests.size()) - item.first_test;
-  PixelBox box{0, view.width - 1, 0, view.height - 1};
-  if (item.test_count != 0 && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
-
   item.first_piece = static_cast<std::uint32_t>(chunk.pieces.size());
   item.min_y = view.height;
   for (std::size_t k = 0; k < n; ++k) {
@@ -151,10 +142,17 @@ void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index,
     chunk.pieces.push_back(t);
   }
   item.piece_count = static_cast<std::uint32_t>(chunk.pieces.size()) - item.first_piece;
-  if (item.piece_count == 0) {  // outside its fragment's box: nothing to draw
-    chunk.tests.resize(item.first_test);
-    return;
-  }
+  if (item.piece_count == 0) return;  // outside its fragment's box: nothing to draw
+
+  // The lineage's chords as pixel tests, on the side of t's plane the rays come from: the eye's,
+  // or the viewer's direction (orthographic).
+  const ViewPoint eye = view.orthographic ? ViewPoint(-view.forward, true) : ViewPoint(view.eye);
+  const double eye_l1 = std::abs(eye.point.x) + std::abs(eye.point.y) + std::abs(eye.point.z);
+  const double sigma = triangle_eye_side(scene, tree, f.triangle, eye, eye_l1, chunk.facing_tests) < 0 ? -1.0 : 1.0;
+  item.first_test = static_cast<std::uint32_t>(chunk.tests.size());
+  for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
+    chunk.tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
+  item.test_count = static_cast<std::uint32_t>(chunk.tests.size()) - item.first_test;
   item.shade = shade_primitive(scene, f.triangle, view.eye);
   item.opacity = scene.mesh_of(f.triangle).opacity;
   chunk.items.push_back(item);
@@ -189,10 +187,40 @@ void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const raster::S
   }
 }
 
+// Each band's prepared items in drawing order: band b's are items[start[b], start[b + 1]).
+struct ItemRef {
+  std::uint32_t chunk, item;
+};
+struct BandLists {
+  std::vector<std::uint32_t> start;  // bands + 1 entries
+  std::vector<ItemRef> items;
+};
+
+// Lists every item of chunks [0, used) under each band of `band_rows` rows it may cover (a
+// counting sort: the bands' lists keep the drawing order), so that a band visits only its own.
+void list_items_by_band(const std::vector<PreparedChunk>& chunks, std::size_t used, int band_rows, BandLists& lists) {
+  std::fill(lists.start.begin(), lists.start.end(), 0u);
+  const int last_band = static_cast<int>(lists.start.size()) - 2;
+  const auto for_each_band = [&](auto&& visit) {
+    for (std::size_t c = 0; c < used; ++c)
+      for (std::size_t i = 0; i < chunks[c].items.size(); ++i) {
+        const DrawItem& item = chunks[c].items[i];
+        for (int b = std::max(item.min_y / band_rows, 0); b <= std::min(item.max_y / band_rows, last_band); ++b)
+          visit(b, ItemRef{static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(i)});
+      }
+  };
+  for_each_band([&](int b, ItemRef) { ++lists.start[b + 1]; });
+  for (std::size_t b = 1; b < lists.start.size(); ++b) lists.start[b] += lists.start[b - 1];
+  lists.items.resize(lists.start.back());
+  std::vector<std::uint32_t> next(lists.start.begin(), lists.start.end() - 1);
+  for_each_band([&](int b, ItemRef ref) { lists.items[next[b]++] = ref; });
+}
+
 // Draws the fragments in `order` (compute_order's: kNone where culled) back to front, a window
 // of them at a time: the window's fragments are set up in parallel (chunks of consecutive
-// fragments), then drawn in parallel over bands of rows, each band taking every fragment in order. Each pixel lies in one band and sees
-// its fragments in drawing order, so the frame is the same at any thread count.
+// fragments), then drawn in parallel over bands of rows, each band taking its fragments in order.
+// Each pixel lies in one band and sees its fragments in drawing order, so the frame is the same
+// at any thread count.
 void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::uint32_t>& order,
                    const raster::PreparedView& prepared, Canvas& canvas, PainterStats& s) {
   constexpr std::size_t kChunk = 1024, kWindow = kPreparedWindow;
@@ -200,6 +228,8 @@ void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::
   const int height = prepared.view.height, bands = (height + kBandRows - 1) / kBandRows;
   std::vector<PreparedChunk> chunks(kWindow / kChunk);
   std::vector<PixelCounts> band_counts(static_cast<std::size_t>(bands));
+  BandLists lists;
+  lists.start.resize(static_cast<std::size_t>(bands) + 1);
   for (std::size_t first = 0; first < order.size(); first += kWindow) {
     const std::size_t count = std::min(kWindow, order.size() - first), used = (count + kChunk - 1) / kChunk;
     tbb::parallel_for(std::size_t{0}, used, [&](std::size_t c) {
@@ -210,12 +240,14 @@ void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::
       for (std::size_t k = first + c * kChunk; k < std::min(first + (c + 1) * kChunk, first + count); ++k)
         if (order[k] != kNone) prepare_fragment(scene, tree, order[k], prepared, chunk);
     });
+    list_items_by_band(chunks, used, kBandRows, lists);
     tbb::parallel_for(0, bands, [&](int band) {
       const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height) - 1;
-      for (std::size_t c = 0; c < used; ++c)
-        for (const DrawItem& item : chunks[c].items)
-          if (item.max_y >= y0 && item.min_y <= y1)
-            draw_rows(chunks[c], item, prepared.mapping, y0, y1, canvas, band_counts[static_cast<std::size_t>(band)]);
+      for (std::uint32_t k = lists.start[band]; k < lists.start[band + 1]; ++k) {
+        const ItemRef ref = lists.items[k];
+        const PreparedChunk& chunk = chunks[ref.chunk];
+        draw_rows(chunk, chunk.items[ref.item], prepared.mapping, y0, y1, canvas, band_counts[static_cast<std::size_t>(band)]);
+      }
     });
     for (std::size_t c = 0; c < used; ++c) {
       s.primitives += chunks[c].primitives;
