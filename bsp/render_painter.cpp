@@ -111,13 +111,27 @@ struct PreparedChunk {
   std::vector<ChordTest> tests;
   PrimitiveStats primitives;
   TraversalStats facing_tests;  // not reported: the traversal's counters are per node
+  raster::SetupBatch batch;     // scratch for one fragment's set-up (reused: it is large)
 };
+
+// The side of triangle t's plane the rays come from (+1 also on the plane): the eye's, or the
+// viewer's direction (orthographic). Shewchuk's filter on the vertices first (the set-up has just
+// read them), then the triangle's eye filter (as tight for a sliver as for any plane), then exact.
+int facing_side(const Scene& scene, const Tree& tree, std::uint32_t t, const ViewTransform& view, TraversalStats& stats) {
+  if (!view.orthographic) {
+    const Triangle& tri = scene.triangles[t];
+    const int side = orient3d_filtered(scene.vertices[tri[0]], scene.vertices[tri[1]], scene.vertices[tri[2]], view.eye);
+    if (side != kUndecided) return side < 0 ? -1 : 1;
+  }
+  const ViewPoint eye = view.orthographic ? ViewPoint(-view.forward, true) : ViewPoint(view.eye);
+  return triangle_eye_side(scene, tree, t, eye, std::abs(eye.point.x) + std::abs(eye.point.y) + std::abs(eye.point.z), stats);
+}
 
 // Sets up fragment `index` of the tree (already known visible-side and in order) into the chunk.
 void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, const raster::PreparedView& prepared,
                       PreparedChunk& chunk) {
   const Fragment& f = tree.fragments[index];
-  raster::SetupBatch batch;
+  raster::SetupBatch& batch = chunk.batch;
   const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, chunk.primitives);
   if (n == 0) return;
 
@@ -144,11 +158,8 @@ void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index,
   item.piece_count = static_cast<std::uint32_t>(chunk.pieces.size()) - item.first_piece;
   if (item.piece_count == 0) return;  // outside its fragment's box: nothing to draw
 
-  // The lineage's chords as pixel tests, on the side of t's plane the rays come from: the eye's,
-  // or the viewer's direction (orthographic).
-  const ViewPoint eye = view.orthographic ? ViewPoint(-view.forward, true) : ViewPoint(view.eye);
-  const double eye_l1 = std::abs(eye.point.x) + std::abs(eye.point.y) + std::abs(eye.point.z);
-  const double sigma = triangle_eye_side(scene, tree, f.triangle, eye, eye_l1, chunk.facing_tests) < 0 ? -1.0 : 1.0;
+  // The lineage's chords as pixel tests, on the side of t's plane the rays come from.
+  const double sigma = facing_side(scene, tree, f.triangle, view, chunk.facing_tests) < 0 ? -1.0 : 1.0;
   item.first_test = static_cast<std::uint32_t>(chunk.tests.size());
   for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
     chunk.tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));

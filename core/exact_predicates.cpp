@@ -208,8 +208,7 @@ int side_of_point(const FilteredPlane& plane, const glm::dvec3& p, PredicateStat
   return orient3d_exact(plane.points[0], plane.points[1], plane.points[2], p, &stats);
 }
 
-int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d, PredicateStats* stats) {
-  if (stats) ++stats->calls;
+int orient3d_filtered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
   // A repeated point makes the determinant exactly zero: common (shared vertices), and no filter
   // could decide it.
   if (d == a || d == b || d == c || a == b || a == c || b == c) return 0;
@@ -224,8 +223,14 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
   const double permanent = std::abs(ux) * (std::abs(m0) + std::abs(m1)) + std::abs(uy) * (std::abs(m2) + std::abs(m3)) +
                            std::abs(uz) * (std::abs(m4) + std::abs(m5));
   const double bound = kErrorBound * permanent;
-  if (det > bound) return 1;  // also false for NaN: those go on to the exact stages below
+  if (det > bound) return 1;  // also false for NaN: those are left undecided
   if (det < -bound) return -1;
+  return kUndecided;
+}
+
+int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d, PredicateStats* stats) {
+  if (stats) ++stats->calls;
+  if (const int filtered = orient3d_filtered(a, b, c, d); filtered != kUndecided) return filtered;
   if (stats) ++stats->exact;
   // The exact stages take every double as the rational it is; NaN or infinity is a caller's bug.
   for (const glm::dvec3* p : {&a, &b, &c, &d})

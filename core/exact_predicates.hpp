@@ -35,6 +35,9 @@ struct PredicateStats;
 int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
              PredicateStats* stats = nullptr);
 
+// The double filter of orient3d alone: its sign, or kUndecided (also for NaN input).
+int orient3d_filtered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
+
 // The same without the double filter, for callers that ran it themselves: the extended-precision
 // stage, then Mpzf (counted in stats->multiprecision when stats is given).
 int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
