@@ -76,7 +76,7 @@ bool fill_filter(const glm::dvec3& a, const glm::dvec3& n, double error, EyeFilt
 }
 
 // The filter from the double normal (within 5 eps |permanent| of the exact one) when that fixes
-// the unit normal to 2^-30; else from the exact normal, so that a near-collinear sliver, whose
+// the unit normal to 2^-31; else from the exact normal, so that a near-collinear sliver, whose
 // double normal is mostly rounding error, still gets a float eye test as tight as any plane's.
 EyeFilter eye_filter(const PlanePoints& points) {
   const FilteredPlane p = make_filtered_plane(points);

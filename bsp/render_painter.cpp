@@ -135,8 +135,8 @@ void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index,
   const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, chunk.primitives);
   if (n == 0) return;
 
-  // The pieces clamped to the fragment's pixel box first: most fragments of a deep tree keep
-  // none, and then need neither their chord tests nor their facing.
+  // The pieces clamped to the fragment's pixel box first: a fragment that keeps none (many, in a
+  // tree cut into small pieces) needs neither its chord tests nor its facing.
   const ViewTransform& view = prepared.view;
   PixelBox box{0, view.width - 1, 0, view.height - 1};
   if (f.lineage != kNone && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};

@@ -8,28 +8,11 @@
 #include "bsp/bsp_tree.hpp"
 #include "bsp/traversal.hpp"
 #include "core/exact_predicates.hpp"
+#include "tests/bsp/chain_tree.hpp"
 #include "tests/support/scene_builder.hpp"
 
 namespace sightline::bsp {
 namespace {
-
-// One node per triangle, in a chain: enough for eye_side, which reads one node at a time.
-Tree chain_of_nodes(const Scene& scene) {
-  Tree tree;
-  for (std::uint32_t i = 0; i < scene.triangles.size(); ++i) {
-    Node node;
-    node.splitter = i;
-    node.child[1] = i + 1 < scene.triangles.size() ? i + 1 : kNone;
-    node.first_fragment = i;
-    node.fragment_count = 1;
-    tree.nodes.push_back(node);
-    Fragment f;
-    f.triangle = i;
-    tree.fragments.push_back(f);
-  }
-  attach_scene_planes(tree, scene);
-  return tree;
-}
 
 // Triangles meant to be collinear (p, p + 0.1 d, p + 0.05 d): rounding leaves most of them slivers
 // a few ulps wide, with exact normals in arbitrary directions. Exactly collinear ones are skipped.
@@ -50,7 +33,7 @@ Scene rounded_collinear_slivers(int count, std::mt19937& rng) {
 
 // Eyes at random, some far, some within a few ulps of a plane (where only the exact test can tell).
 void expect_filter_agrees_with_orient3d(const Scene& scene, double max_exact_share, std::mt19937& rng) {
-  const Tree tree = chain_of_nodes(scene);
+  const Tree tree = testing::chain_of_nodes(scene);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   TraversalStats far_stats, near_stats;
   for (std::uint32_t n = 0; n < tree.nodes.size(); ++n) {

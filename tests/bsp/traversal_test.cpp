@@ -8,6 +8,7 @@
 
 #include "bsp/build_tree.hpp"
 #include "bsp/traversal.hpp"
+#include "tests/bsp/chain_tree.hpp"
 #include "tests/bsp/exact_oracle.hpp"
 #include "tests/bsp/stress_scenes.hpp"
 #include "tests/support/test_paths.hpp"
@@ -233,19 +234,7 @@ TEST(Traversal, DeepTreeNeedsNoRecursion) {
     t.push_back({3 * i, 3 * i + 1, 3 * i + 2});
   }
   testing::append_mesh(scene, v, t);
-  Tree tree;
-  for (std::uint32_t i = 0; i < kDepth; ++i) {
-    Node node;
-    node.splitter = i;
-    node.child[1] = i + 1 < kDepth ? i + 1 : kNone;  // the rest is in front (higher z)
-    node.first_fragment = i;
-    node.fragment_count = 1;
-    tree.nodes.push_back(node);
-    Fragment f;
-    f.triangle = i;
-    tree.fragments.push_back(f);
-  }
-  attach_scene_planes(tree, scene);
+  const Tree tree = testing::chain_of_nodes(scene);  // the rest is in front (higher z)
   TraversalStats stats;
   const std::vector<std::uint32_t> order = fragment_order(tree, glm::dvec3(0.2, 0.2, -1.0), VisitOrder::BackToFront, nullptr, stats);
   ASSERT_EQ(order.size(), kDepth);
