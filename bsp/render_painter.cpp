@@ -85,9 +85,9 @@ bool fragment_pixel_box(const Tree& tree, const Fragment& f, const ViewTransform
   return true;
 }
 
+// The frame drawn in place: its colour (linear RGB, the background where nothing is drawn) is
+// composited there, and its depth holds 1/w (0: nothing drawn) until the frame is resolved.
 struct Canvas {
-  std::vector<float> inv_w;
-  std::vector<glm::vec3> color;  // linear RGB
   Frame frame;
   PixelLayers* layers = nullptr;
 };
@@ -188,9 +188,9 @@ void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const raster::S
       for (std::uint32_t c = 0; c < item.test_count; ++c)
         if (!tests[c].keeps(px, py)) return;
       const std::size_t i = canvas.frame.index(x, y);
-      canvas.inv_w[i] = t.inv_w_at(e0, e1, e2);
+      canvas.frame.depth[i] = t.inv_w_at(e0, e1, e2);
       canvas.frame.id[i] = item.triangle;
-      canvas.color[i] = translucent ? composite_over(canvas.color[i], item.shade, item.opacity) : item.shade;
+      canvas.frame.color[i] = translucent ? composite_over(canvas.frame.color[i], item.shade, item.opacity) : item.shade;
       if (canvas.layers) (*canvas.layers)[i].push_back(item.triangle);
       ++counts.written;
       if (translucent) ++counts.blended;
@@ -288,9 +288,8 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
   const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
-  // The painter's canvas (1/w and linear colour), the traversal order and a window of set-up
-  // fragments (about one piece each), beside the frame.
-  ledger.reserve(pixels * (sizeof(float) + sizeof(glm::vec3)) + tree.nodes.size() * 5 + tree.fragments.size() * 4 +
+  // The traversal order and a window of set-up fragments (about one piece each), beside the frame.
+  ledger.reserve(tree.nodes.size() * 5 + tree.fragments.size() * 4 +
                      kPreparedWindow * (sizeof(raster::TriangleSetup) + sizeof(DrawItem)),
                  fmt::format("the painter's {}x{} canvas", camera.width, camera.height));
   if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
@@ -305,10 +304,8 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
 
   // Back to front, no depth test.
   start = Clock::now();
-  Canvas canvas{std::vector<float>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0.0f),
-                std::vector<glm::vec3>(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height),
-                                       background_linear()),
-                make_frame(camera.width, camera.height, ledger), layers};
+  Canvas canvas{make_frame(camera.width, camera.height, ledger), layers};  // colour: background_linear()
+  std::fill(canvas.frame.depth.begin(), canvas.frame.depth.end(), 0.0f);
   if (layers) layers->assign(canvas.frame.pixel_count(), {});
   // Not thread_local: while this thread waits on the drawing's parallel loops it may run another
   // frame's tasks.
@@ -318,11 +315,9 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   draw_in_order(scene, tree, traversal.order, prepared, canvas, s);
   s.draw_ms = elapsed_ms(start);
 
-  // Depth and colour.
+  // Depth.
   start = Clock::now();
-  raster::inverse_depth_to_linear(canvas.inv_w, canvas.frame.depth, raster::depth_readout(prepared.mapping));
-  for (std::size_t i = 0; i < canvas.frame.pixel_count(); ++i)
-    if (canvas.frame.id[i] != kNoHit) canvas.frame.color[i] = canvas.color[i];
+  raster::inverse_depth_to_linear(canvas.frame.depth, canvas.frame.depth, raster::depth_readout(prepared.mapping));
   s.resolve_ms = elapsed_ms(start);
   return std::move(canvas.frame);
 }

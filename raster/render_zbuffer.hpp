@@ -70,7 +70,7 @@ Frame render_zbuffer_reference(const Scene& scene, const Camera& camera, const Z
                                ZBufferStats* stats = nullptr);
 
 // Converts a reversed 1/w buffer (or an orthographic view's stored depth, `readout`) into linear
-// depth (+inf where nothing was drawn).
+// depth (+inf where nothing was drawn). inv_w and depth may be one vector: it is converted in place.
 void inverse_depth_to_linear(const std::vector<float>& inv_w, std::vector<float>& depth, const DepthReadout& readout = {});
 
 }  // namespace sightline::raster
