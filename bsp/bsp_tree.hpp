@@ -153,8 +153,8 @@ PlanePoints plane_points(const Scene& scene, std::uint32_t own, PlaneRef ref, co
 // The supporting plane of triangle t.
 PlanePoints triangle_plane(const Scene& scene, std::uint32_t t);
 
-// Fills tree.node_planes, tree.traversal and tree.triangle_filters from the scene. Precondition: the tree was built
-// from this scene.
+// Fills tree.node_planes, tree.traversal and tree.triangle_filters from the scene.
+// Precondition: the tree was built from this scene.
 void attach_scene_planes(Tree& tree, const Scene& scene);
 
 }  // namespace sightline::bsp

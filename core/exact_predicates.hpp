@@ -35,10 +35,10 @@ struct PredicateStats;
 int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
              PredicateStats* stats = nullptr);
 
-// The double filter of orient3d alone: its sign, or kUndecided (also for NaN input).
+// orient3d's double filter alone: its sign, or kUndecided (also for NaN input).
 int orient3d_filtered(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
-// The same without the double filter, for callers that ran it themselves: the extended-precision
+// orient3d without the double filter, for callers that ran it themselves: the extended-precision
 // stage, then Mpzf (counted in stats->multiprecision when stats is given).
 int orient3d_exact(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
                    PredicateStats* stats = nullptr);
@@ -79,7 +79,7 @@ FilteredPlane make_filtered_plane(const PlanePoints& points);
 
 // The exact normal (b - a) x (c - a) of a plane, each component enclosed in [lo, hi] (Mpzf, then
 // rounded outward to doubles): for planes whose double normal (FilteredPlane::normal) is mostly
-// rounding error, as a near-collinear sliver's is. About a microsecond; callers cache it.
+// rounding error, as a near-collinear sliver's is. Multiprecision: callers cache it.
 struct NormalBounds {
   glm::dvec3 lo{0.0}, hi{0.0};
 };
