@@ -51,7 +51,7 @@ void expect_filter_agrees_with_orient3d(const Scene& scene, double max_exact_sha
       }
     }
   }
-  EXPECT_LE(far_stats.predicates.exact, max_exact_share * far_stats.predicates.calls);
+  EXPECT_LE(static_cast<double>(far_stats.predicates.exact), max_exact_share * static_cast<double>(far_stats.predicates.calls));
   EXPECT_GT(near_stats.predicates.exact, 0u);  // the near eyes do reach the exact test
 }
 
