@@ -44,6 +44,10 @@ struct TieContext {
   // The scene's plane groups (DepthTieResolver::group_table), or null: the vector kernels give a
   // tie within one group to the id rule themselves, as candidate_wins would, and count it.
   const std::uint32_t* groups = nullptr;
+  // With groups: the candidate's group, and what the block's record (TileScratch::block_group)
+  // says of the stored triangles' groups, so the kernels look them up only in mixed blocks.
+  std::uint32_t candidate_group = 0;
+  enum class Stored : std::uint8_t { look_up, all_in_group, none_in_group } stored = Stored::look_up;
   bool exact = true;  // false (a benchmark's switch): no tie lanes at all, float32's > decides everywhere
 };
 
@@ -164,6 +168,7 @@ inline void begin_tile(int tw, int th, TileScratch& s) {
     s.block_valid[b] = inside ? rect_mask(0, columns - 1, 0, rows - 1) : 0;
     s.block_min[b] = inside ? 0.0f : __builtin_inff();  // outside blocks never hold anything back
     s.block_written[b] = 0;
+    s.block_group[b] = kNoGroupYet;
   }
 }
 
@@ -177,22 +182,37 @@ struct TileState {
 
 // Depth-tests one block of a triangle (the pixels set in `lanes`, in rows r0..r1) and keeps the
 // coarse depth up to date.
+// The block's group record after triangle group `group` has written into it.
+inline std::uint32_t merged_group(std::uint32_t record, std::uint32_t group) {
+  return record == kNoGroupYet || record == group ? group : kMixedGroups;
+}
+
 template <class K, class T>
-inline void raster_block(const TileJob& job, const typename T::Prepared& prepared, const std::int64_t e_block[3],
-                         std::uint64_t lanes, int r0, int r1, int b, TileScratch& s, TileState& state) {
+inline void raster_block(const TileJob& job, const typename T::Prepared& prepared, std::uint32_t candidate,
+                         const std::int64_t e_block[3], std::uint64_t lanes, int r0, int r1, int b, TileScratch& s,
+                         TileState& state) {
   if (!((state.ready >> b) & 1)) {
     K::clear_block(s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock);
     state.ready |= std::uint64_t{1} << b;
   }
   ++state.n.blocks_rasterized;
-  const TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize,
-                        job.ties->group_table(), job.ties->exact()};
+  TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize,
+                  job.ties->group_table()};
+  ties.exact = job.ties->exact();
+  if (ties.groups) {
+    ties.candidate_group = ties.groups[candidate];
+    const std::uint32_t record = s.block_group[b];
+    ties.stored = record == ties.candidate_group ? TieContext::Stored::all_in_group
+                  : record == kMixedGroups       ? TieContext::Stored::look_up
+                                                 : TieContext::Stored::none_in_group;
+  }
   const BlockResult r =
       T::raster(prepared, e_block, lanes, r0, r1, s.z + b * kPixelsPerBlock, s.id + b * kPixelsPerBlock, ties);
   state.n.pixels_tested += r.tested;
   state.n.exact_depth_ties += r.exact_ties;
   state.n.pixels_written += r.written;
   if (r.written == 0) return;
+  if (ties.groups) s.block_group[b] = merged_group(s.block_group[b], ties.candidate_group);
   // Depths only grow, so a stale block_min stays a valid lower bound; refresh it once the block
   // is full (before that it is 0).
   s.block_written[b] |= r.written_mask;
@@ -219,6 +239,7 @@ inline void depth_test_sample(const TileJob& job, int x, int y, float depth, std
   z = depth;
   stored = id;
   ++state.n.pixels_written;
+  if (const std::uint32_t* groups = job.ties->group_table()) s.block_group[b] = merged_group(s.block_group[b], groups[id]);
   s.block_written[b] |= std::uint64_t{1} << p;
   if ((s.block_written[b] & s.block_valid[b]) == s.block_valid[b]) {
     s.block_min[b] = K::block_min(s.z + b * kPixelsPerBlock, s.block_valid[b]);
@@ -436,7 +457,7 @@ void raster_blocks(const TileJob& job, Fate& fate, const Edges& t, const typenam
         continue;
       }
       fate.mark(kDrawn);
-      raster_block<K, T>(job, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+      raster_block<K, T>(job, prepared, t.id, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
   }
 }
@@ -479,7 +500,7 @@ void draw_triangle(const TileJob& job, Fate& fate, const Edges& t, const std::in
                                        e0[2] + across[2] * bx + down[2] * by};
       const int c0 = max_int(rx0 - bx * kBlockSize, 0), c1 = min_int(rx1 - bx * kBlockSize, kBlockSize - 1);
       const int r0 = max_int(ry0 - by * kBlockSize, 0), r1 = min_int(ry1 - by * kBlockSize, kBlockSize - 1);
-      raster_block<K, T>(job, prepared, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
+      raster_block<K, T>(job, prepared, t.id, e_block, rect_mask(c0, c1, r0, r1), r0, r1, b, s, state);
     }
 }
 
@@ -501,6 +522,7 @@ void rasterize_tile(const TileJob& job, TileScratch& s, TileCounters& counters) 
       std::uint64_t written = 0;
       for (int p = 0; p < kPixelsPerBlock; ++p) written |= std::uint64_t{kept.id[first + p] != kNoHitId} << p;
       s.block_written[b] = written;
+      s.block_group[b] = kMixedGroups;  // not recorded between passes: the kernels look the groups up
       if ((written & s.block_valid[b]) == s.block_valid[b]) s.block_min[b] = K::block_min(s.z + first, s.block_valid[b]);
     }
     state.tile_min_stale = true;
