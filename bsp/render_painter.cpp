@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
@@ -291,7 +290,7 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   // The traversal order and a window of set-up fragments (about one piece each), beside the frame.
   ledger.reserve(tree.nodes.size() * 5 + tree.fragments.size() * 4 +
                      kPreparedWindow * (sizeof(raster::TriangleSetup) + sizeof(DrawItem)),
-                 fmt::format("the painter's {}x{} canvas", camera.width, camera.height));
+                 "the painter's traversal order and set-up window");
   if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
 
   // Transform every vertex once; translucent meshes are never culled.

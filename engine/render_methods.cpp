@@ -72,11 +72,11 @@ ZBufferStats render_zbuffer(const RendererState& impl, const Camera& camera, con
 
 PainterStats render_bsp(const RendererState& impl, const Camera& camera, const RenderOptions& o, RenderResult& result,
                         MemoryLedger& ledger) {
-  // The frame and canvas are held back while the tree is (perhaps) built, so that a budget too
-  // small for the picture is said before seconds of building, not after.
-  const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
-  const std::uint64_t picture = frame_bytes(camera.width, camera.height) + pixels * (sizeof(float) + sizeof(glm::vec3));
-  ledger.reserve(picture, fmt::format("the painter's {}x{} frame and canvas", camera.width, camera.height));
+  // The frame (the painter draws into it, no canvas beside it) is held back while the tree is
+  // (perhaps) built, so that a budget too small for the picture is said before seconds of
+  // building, not after.
+  const std::uint64_t picture = frame_bytes(camera.width, camera.height);
+  ledger.reserve(picture, fmt::format("the painter's {}x{} frame", camera.width, camera.height));
   const std::shared_ptr<const bsp::Tree> tree = impl.bsp_tree({}, &ledger);
   ledger.try_add(-static_cast<std::int64_t>(picture));  // render_painter counts them itself
   bsp::PainterOptions p;

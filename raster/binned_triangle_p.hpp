@@ -120,8 +120,8 @@ struct alignas(64) TileScratch {
   std::uint64_t block_written[kBlocksPerTile];  // pixels written at least once
   std::uint64_t block_valid[kBlocksPerTile];    // pixels inside the image
   // The plane group (raster/plane_groups.hpp) of every triangle ever written in the block, when
-  // they share one: kNoGroupYet before any, kMixedGroups once two differ (kept while the frame's
-  // ties have no groups). Lets a tie skip looking up the groups of the stored ids.
+  // they share one: kNoGroupYet before any, kMixedGroups once two differ (left at kNoGroupYet when
+  // the frame's ties have no groups). Lets a tie skip looking up the groups of the stored ids.
   std::uint32_t block_group[kBlocksPerTile];
 };
 inline constexpr std::uint32_t kNoGroupYet = 0xFFFFFFFFu, kMixedGroups = 0xFFFFFFFEu;

@@ -46,9 +46,9 @@ struct TieContext {
   const std::uint32_t* groups = nullptr;
   // With groups: the candidate's group, and what the block's record (TileScratch::block_group)
   // says of the stored triangles' groups, so the kernels look them up only in mixed blocks.
+  bool exact = true;  // false (a benchmark's switch): no tie lanes at all, float32's > decides everywhere
   std::uint32_t candidate_group = 0;
   enum class Stored : std::uint8_t { look_up, all_in_group, none_in_group } stored = Stored::look_up;
-  bool exact = true;  // false (a benchmark's switch): no tie lanes at all, float32's > decides everywhere
 };
 
 // The reference's depth test (depth_test_wins) for the lanes set in `tie`, one sample at a time:
@@ -180,13 +180,13 @@ struct TileState {
   TileCounters n;
 };
 
-// Depth-tests one block of a triangle (the pixels set in `lanes`, in rows r0..r1) and keeps the
-// coarse depth up to date.
-// The block's group record after triangle group `group` has written into it.
+// The block's group record after a triangle of group `group` has written into it.
 inline std::uint32_t merged_group(std::uint32_t record, std::uint32_t group) {
   return record == kNoGroupYet || record == group ? group : kMixedGroups;
 }
 
+// Depth-tests one block of triangle `candidate` (the pixels set in `lanes`, in rows r0..r1) and
+// keeps the coarse depth and the block's group record up to date.
 template <class K, class T>
 inline void raster_block(const TileJob& job, const typename T::Prepared& prepared, std::uint32_t candidate,
                          const std::int64_t e_block[3], std::uint64_t lanes, int r0, int r1, int b, TileScratch& s,
@@ -197,8 +197,7 @@ inline void raster_block(const TileJob& job, const typename T::Prepared& prepare
   }
   ++state.n.blocks_rasterized;
   TieContext ties{job.ties, job.x0 + (b % kBlocksPerTileSide) * kBlockSize, job.y0 + (b / kBlocksPerTileSide) * kBlockSize,
-                  job.ties->group_table()};
-  ties.exact = job.ties->exact();
+                  job.ties->group_table(), job.ties->exact()};
   if (ties.groups) {
     ties.candidate_group = ties.groups[candidate];
     const std::uint32_t record = s.block_group[b];

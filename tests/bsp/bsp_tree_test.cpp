@@ -9,6 +9,7 @@
 #include "bsp/traversal.hpp"
 #include "core/exact_predicates.hpp"
 #include "tests/bsp/chain_tree.hpp"
+#include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
 namespace sightline::bsp {
@@ -56,15 +57,12 @@ void expect_filter_agrees_with_orient3d(const Scene& scene, double max_exact_sha
 }
 
 TEST(BspTree, EyeFilterAgreesWithTheExactSideOnOrdinaryTriangles) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<glm::dvec3> v;
-  std::vector<Triangle> t;
-  for (std::uint32_t k = 0; k < 2000; ++k) {
-    for (int i = 0; i < 3; ++i) v.push_back({unit(rng), unit(rng), unit(rng)});
-    t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
-  }
-  expect_filter_agrees_with_orient3d(testing::scene_from_triangles(v, t), 0.001, rng);
+  const Scene scene = testing::seeded_soup(11, 2000, "ordinary", "soup", [](int, auto& unit, auto&) {
+    return std::array<glm::dvec3, 3>{glm::dvec3{unit(), unit(), unit()}, glm::dvec3{unit(), unit(), unit()},
+                                     glm::dvec3{unit(), unit(), unit()}};
+  });
+  std::mt19937 rng(11);  // the eyes
+  expect_filter_agrees_with_orient3d(scene, 0.001, rng);
 }
 
 // Before the exact normal, every sliver's filter had an infinite slack: all its eye tests went exact.

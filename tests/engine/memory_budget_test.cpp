@@ -90,7 +90,7 @@ TEST(MemoryBudget, ThePaintersPictureIsRefusedBeforeTheTreeIsBuilt) {
     FAIL() << "painted a 4096x4096 picture within 100 MiB";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
-    EXPECT_NE(e.detail().find("the painter's 4096x4096 frame and canvas"), std::string::npos) << e.what();
+    EXPECT_NE(e.detail().find("the painter's 4096x4096 frame"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(renderer.has_bsp());
 }
