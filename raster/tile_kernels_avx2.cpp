@@ -37,14 +37,11 @@ inline void depth_test_row(__m256 depth, __m256i covered, __m256i ids, float* z,
     if (ties.groups) {  // ties within one plane group: the id rule (ids < 2^31, so the gather's indices are right)
       const __m256i stored = _mm256_load_si256(ip);
       const __m256i drawn = _mm256_andnot_si256(_mm256_cmpeq_epi32(stored, _mm256_set1_epi32(-1)), _mm256_castps_si256(tie));
-      __m256i same = _mm256_setzero_si256();
-      if (ties.stored == TieContext::Stored::all_in_group) {
-        same = drawn;
-      } else if (ties.stored == TieContext::Stored::look_up) {
+      const __m256i same = same_group_lanes(ties, drawn, [&] {
         const __m256i group = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(ties.groups),
                                                           stored, drawn, 4);
-        same = _mm256_and_si256(drawn, _mm256_cmpeq_epi32(group, _mm256_set1_epi32(static_cast<int>(ties.candidate_group))));
-      }
+        return _mm256_and_si256(drawn, _mm256_cmpeq_epi32(group, _mm256_set1_epi32(static_cast<int>(ties.candidate_group))));
+      });
       const __m256i flip = _mm256_set1_epi32(static_cast<int>(0x80000000u));  // unsigned < as signed <
       const __m256i smaller = _mm256_cmpgt_epi32(_mm256_xor_si256(stored, flip), _mm256_xor_si256(ids, flip));
       w = _mm256_or_ps(w, _mm256_castsi256_ps(_mm256_and_si256(same, smaller)));

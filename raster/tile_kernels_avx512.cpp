@@ -72,13 +72,10 @@ struct Lanes32 {
         if (ties.groups) {  // ties within one plane group: the id rule (ids < 2^31, so the gather's indices are right)
           const __m512i stored = _mm512_load_si512(id + 16 * pair);
           const __mmask16 drawn = _mm512_mask_cmpneq_epi32_mask(tie, stored, _mm512_set1_epi32(-1));
-          __mmask16 same = 0;
-          if (ties.stored == TieContext::Stored::all_in_group) {
-            same = drawn;
-          } else if (ties.stored == TieContext::Stored::look_up) {
+          const __mmask16 same = same_group_lanes(ties, drawn, [&] {
             const __m512i group = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), drawn, stored, ties.groups, 4);
-            same = _mm512_mask_cmpeq_epi32_mask(drawn, group, _mm512_set1_epi32(static_cast<int>(ties.candidate_group)));
-          }
+            return _mm512_mask_cmpeq_epi32_mask(drawn, group, _mm512_set1_epi32(static_cast<int>(ties.candidate_group)));
+          });
           w = static_cast<__mmask16>(w | _mm512_mask_cmplt_epu32_mask(same, p.ids, stored));
           r.exact_ties += static_cast<std::uint64_t>(__builtin_popcount(same));
           rest = static_cast<__mmask16>(tie & ~same);
@@ -152,13 +149,10 @@ struct Lanes64 {
         if (ties.groups) {  // ties within one plane group: the id rule
           const __m256i stored = _mm256_load_si256(reinterpret_cast<const __m256i*>(id + 8 * row));
           const __mmask8 drawn = _mm256_mask_cmpneq_epi32_mask(tie, stored, _mm256_set1_epi32(-1));
-          __mmask8 same = 0;
-          if (ties.stored == TieContext::Stored::all_in_group) {
-            same = drawn;
-          } else if (ties.stored == TieContext::Stored::look_up) {
+          const __mmask8 same = same_group_lanes(ties, drawn, [&] {
             const __m256i group = _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), drawn, stored, ties.groups, 4);
-            same = _mm256_mask_cmpeq_epi32_mask(drawn, group, _mm256_set1_epi32(static_cast<int>(ties.candidate_group)));
-          }
+            return _mm256_mask_cmpeq_epi32_mask(drawn, group, _mm256_set1_epi32(static_cast<int>(ties.candidate_group)));
+          });
           w = static_cast<__mmask8>(w | _mm256_mask_cmplt_epu32_mask(same, p.ids, stored));
           r.exact_ties += static_cast<std::uint64_t>(__builtin_popcount(same));
           rest = static_cast<__mmask8>(tie & ~same);

@@ -51,6 +51,20 @@ struct TieContext {
   enum class Stored : std::uint8_t { look_up, all_in_group, none_in_group } stored = Stored::look_up;
 };
 
+// Of the tie lanes whose stored sample holds a triangle (`drawn`), those whose stored triangle is
+// in the candidate's plane group: all or none of them as the block's record says, or in a mixed
+// block what `look_up` (the kernel's gather of the stored ids' groups) finds. Every kernel's mask
+// type (a bit mask, or a vector of all-ones lanes; Mask{} is no lane).
+template <class Mask, class LookUp>
+Mask same_group_lanes(const TieContext& ties, Mask drawn, LookUp&& look_up) {
+  switch (ties.stored) {
+    case TieContext::Stored::all_in_group: return drawn;
+    case TieContext::Stored::look_up: return look_up();
+    case TieContext::Stored::none_in_group: break;
+  }
+  return Mask{};
+}
+
 // The reference's depth test (depth_test_wins) for the lanes set in `tie`, one sample at a time:
 // lane l is block pixel first_p + l, depth[l] its candidate depth. Returns the lanes it wins.
 // Only lanes whose depth is within the tie bound of the stored one come here (rare), so the
