@@ -7,16 +7,21 @@
 namespace sightline::raster {
 namespace {
 
+// fixed * 2^-S, exactly (a power of two scales without rounding): ldexp's value without its call.
+double to_pixels(std::int64_t fixed, int subpixel_bits) {
+  return static_cast<double>(fixed) * (1.0 / static_cast<double>(std::int64_t{1} << subpixel_bits));
+}
+
 // Smallest pixel index whose sample coordinate is >= fixed (axis of `size` pixels).
 int first_pixel_at_or_after(std::int64_t fixed, int size, int subpixel_bits) {
   // Sample of pixel i is (i + 0.5 - size / 2) * 2^S; all terms are exact dyadic doubles.
-  const double i = std::ceil(std::ldexp(static_cast<double>(fixed), -subpixel_bits) + 0.5 * size - 0.5);
+  const double i = std::ceil(to_pixels(fixed, subpixel_bits) + 0.5 * size - 0.5);
   return static_cast<int>(std::clamp(i, -1.0, static_cast<double>(size)));
 }
 
 // Largest pixel index whose sample coordinate is <= fixed.
 int last_pixel_at_or_before(std::int64_t fixed, int size, int subpixel_bits) {
-  const double i = std::floor(std::ldexp(static_cast<double>(fixed), -subpixel_bits) + 0.5 * size - 0.5);
+  const double i = std::floor(to_pixels(fixed, subpixel_bits) + 0.5 * size - 0.5);
   return static_cast<int>(std::clamp(i, -1.0, static_cast<double>(size)));
 }
 
