@@ -152,7 +152,7 @@ void paint(benchmark::State& state, const std::string& name) {
   Frame frame;
   for (auto _ : state) frame = bsp::render_painter(*scene, *tree, camera, {}, &stats);
   state.counters["draw_ms"] = stats.draw_ms;
-  state.counters["fragments_drawn"] = double(stats.primitives.rasterized);
+  state.counters["triangles_drawn"] = double(stats.primitives.rasterized);
   state.counters["pixels_written"] = double(stats.pixels_written);
   const Renderer renderer(*scene);
   state.counters["error_px"] = double(Checker(renderer).compare(camera, frame, kDefaultSubpixelBits, nullptr, 0).stats.all().error);

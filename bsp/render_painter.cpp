@@ -1,121 +1,88 @@
 #include "bsp/render_painter.hpp"
-#include "core/clock.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <glm/geometric.hpp>
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
-#include "core/invariant.hpp"
+#include "bsp/fragment_pixels_p.hpp"
+#include "core/clock.hpp"
 #include "core/composite.hpp"
-#include "raster/rasterize_triangle.hpp"
-#include "raster/render_zbuffer.hpp"
+#include "core/invariant.hpp"
+#include "core/large_buffer.hpp"
+#include "core/memory_budget.hpp"
 #include "core/shading.hpp"
+#include "raster/render_zbuffer.hpp"
 
 namespace sightline::bsp {
 namespace {
 
 using Clock = StageClock;
+using detail::BoxVerdict;
+using detail::ChordTest;
+using detail::PixelBox;
 
-
-// One chord of a lineage as a screen-space test: the pixel is on the fragment's side when
-// (a + b * px + c * py >= 0) == front, with (px, py) the pixel centre.
-struct ChordTest {
-  double a = 0.0, b = 0.0, c = 0.0;
-  bool front = false;
-
-  bool keeps(double px, double py) const { return ((a + b * px) + c * py >= 0.0) == front; }
-};
-
-// The test of a chord for the fragments of triangle t seen from the view. The plane through the
-// eye and the chord's line, with normal N = (point - eye) x direction, separates the rays that hit
-// t's plane on the front side of the splitter from those that hit the back side: front exactly
-// when -sigma * N . d >= 0, where d is the pixel ray direction and sigma the side of t's plane the
-// eye is on (the chord has the front on its left seen from t's front). N . d is affine in the
-// pixel centre, and the coefficients depend on (chord, triangle, view) only, so every fragment of
-// t on either side of the cut computes bit-identical values.
-ChordTest chord_test(const Chord& chord, bool front, double sigma, const ViewTransform& view) {
-  if (view.orthographic) {
-    // Parallel rays o + t forward: the plane through the chord's line parallel to them, normal
-    // N = forward x direction (the limit of the eye's plane as the eye recedes along -forward),
-    // separates the rays by their origin: front exactly when -sigma N . (o - point) >= 0, with
-    // o(px, py) = eye + right (2 px / W - 1) / scale_x + up (1 - 2 py / H) / scale_y.
-    const glm::dvec3 m = glm::cross(view.forward, chord.direction) * -sigma;
-    const double across = glm::dot(m, view.right) / view.scale_x, upward = glm::dot(m, view.up) / view.scale_y;
-    return {glm::dot(m, view.eye - chord.point) - across + upward, 2.0 * across / view.width, -2.0 * upward / view.height,
-            front};
-  }
-  const glm::dvec3 n = glm::cross(chord.point - view.eye, chord.direction) * -sigma;
-  // d(px, py) = forward + right * (u - shift_x) / scale_x + up * (v - shift_y) / scale_y,
-  // u = 2 px / W - 1, v = 1 - 2 py / H.
-  const double along = glm::dot(n, view.forward), across = glm::dot(n, view.right) / view.scale_x,
-               upward = glm::dot(n, view.up) / view.scale_y;
-  return {along - across * (1.0 + view.shift_x) + upward * (1.0 - view.shift_y), 2.0 * across / view.width,
-          -2.0 * upward / view.height, front};
-}
-
-// The pixel rectangle a fragment can cover: its corners projected, one pixel of margin (far more
-// than the chord tests and snapping can move a boundary). Returns false when that cannot be
-// trusted (a corner at or behind the eye plane, or a loose corner), and the triangle's own
-// bounds should be used.
-struct PixelBox {
-  int min_x, max_x, min_y, max_y;
-};
-
-bool fragment_pixel_box(const Tree& tree, const Fragment& f, const ViewTransform& view, PixelBox& box) {
-  double lo_x = HUGE_VAL, hi_x = -HUGE_VAL, lo_y = HUGE_VAL, hi_y = -HUGE_VAL;
-  const double focal = 0.5 * std::max(view.width * view.scale_x, view.height * view.scale_y);
-  for (std::uint32_t k = f.first_corner; k < f.first_corner + f.corner_count; ++k) {
-    const FragmentCorner& c = tree.corners[k];
-    const ClipPoint p = view.to_clip(c.point);
-    if (!(p.depth > 0.5 * view.near)) return false;  // depth is w itself for a pinhole
-    // A loose corner (nearly parallel planes) could sit noticeably off its centre on screen.
-    if (static_cast<double>(c.radius) * 4.0 * focal > 0.25 * p.w) return false;
-    const double x = (p.x / p.w + 1.0) * 0.5 * view.width, y = (1.0 - p.y / p.w) * 0.5 * view.height;
-    lo_x = std::min(lo_x, x);
-    hi_x = std::max(hi_x, x);
-    lo_y = std::min(lo_y, y);
-    hi_y = std::max(hi_y, y);
-  }
-  // Pixel i's centre is i + 0.5.
-  const auto clamp_index = [](double v) { return static_cast<int>(std::clamp(v, -2.0, double(kMaxImageSide) + 2.0)); };
-  box = {clamp_index(std::floor(lo_x - 1.5)), clamp_index(std::ceil(hi_x + 0.5)), clamp_index(std::floor(lo_y - 1.5)),
-         clamp_index(std::ceil(hi_y + 0.5))};
-  return true;
-}
-
-// The frame drawn in place: its colour (linear RGB, the background where nothing is drawn) is
-// composited there, and its depth holds 1/w (0: nothing drawn) until the frame is resolved.
+// The frame drawn in place: its colour (linear RGB, the background where nothing is drawn; empty
+// when no colour is wanted) is composited there, and its depth holds 1/w (0: nothing drawn) until
+// the frame is resolved.
 struct Canvas {
-  Frame frame;
+  Frame& frame;
   PixelLayers* layers = nullptr;
 };
 
-// A fragment ready to draw: its triangle's set-up pieces (clamped to the fragment's pixel box),
-// its chord tests and its shade, in a chunk of consecutive fragments of the drawing order.
-struct DrawItem {
-  std::uint32_t triangle = 0;
-  std::uint32_t first_piece = 0, piece_count = 0;  // in PreparedChunk::pieces
-  std::uint32_t first_test = 0, test_count = 0;    // in PreparedChunk::tests
-  int min_y = 0, max_y = -1;                       // rows its pieces may cover
+// What a triangle's fragments share in one frame: its set-up pieces and their pixel bounds, the
+// side of its plane the rays come from, its shade and opacity. Set up once per frame, not once per
+// fragment (a tree cuts a triangle into two or three fragments on average, and often many more),
+// and stored in the order the drawing first meets the triangles, so that the drawing reads them
+// mostly in sequence.
+struct TriangleDraw {
+  std::uint32_t first_piece = 0;  // in SharedSetups::pieces of its block
+  std::uint16_t piece_count = 0;  // 0: culled, rejected or degenerate
+  std::int16_t sigma = 1;         // read by chord tests only, so set for cut triangles only
+  std::array<std::int16_t, 4> bounds{};  // the pieces' pixel bounds: min x, max x, min y, max y
   glm::vec3 shade{};
   float opacity = 1.0f;  // < 1: composited over what is behind
 };
+static_assert(sizeof(TriangleDraw) == 32);
+static_assert(kMaxImageSide <= 32767);
 
-inline constexpr std::size_t kPreparedWindow = 16 * 1024;  // fragments set up at a time
+inline constexpr std::size_t kTriangleBlock = 1024;  // triangles set up by one task
 
-struct PreparedChunk {
-  std::vector<DrawItem> items;
-  std::vector<raster::TriangleSetup> pieces;
-  std::vector<ChordTest> tests;
-  PrimitiveStats primitives;
-  TraversalStats facing_tests;  // not reported: the traversal's counters are per node
-  raster::SetupBatch batch;     // scratch for one fragment's set-up (reused: it is large)
+// The part of a set-up triangle that drawing reads (edges, fill-rule bias, depth, bounds): half of
+// raster::TriangleSetup, so the table of a frame's triangles is half the memory and the misses.
+struct Piece {
+  std::array<std::int64_t, 3> a{}, b{}, c{}, bias{};
+  std::array<float, 3> depth_weight{};
+  std::array<std::int16_t, 4> bounds{};  // min x, max x, min y, max y
+
+  static Piece of(const raster::TriangleSetup& t) {
+    return {t.a, t.b, t.c, t.bias, t.depth_weight,
+            {static_cast<std::int16_t>(t.min_x), static_cast<std::int16_t>(t.max_x), static_cast<std::int16_t>(t.min_y),
+             static_cast<std::int16_t>(t.max_y)}};
+  }
+  raster::TriangleSetup setup() const {
+    raster::TriangleSetup t;
+    t.a = a, t.b = b, t.c = c, t.bias = bias, t.depth_weight = depth_weight;
+    t.min_x = bounds[0], t.max_x = bounds[1], t.min_y = bounds[2], t.max_y = bounds[3];
+    return t;
+  }
+};
+static_assert(sizeof(Piece) == 120);
+
+struct SharedSetups {
+  std::vector<std::uint32_t> slot;                         // per scene triangle: its place below, or kNone
+  std::vector<std::uint32_t> triangle_of;                  // per place: the scene triangle
+  std::vector<TriangleDraw> draws;                         // per place
+  std::vector<std::vector<Piece>> pieces;                  // per block of kTriangleBlock places
+
+  const Piece* pieces_of(std::uint32_t place) const {
+    return pieces[place / kTriangleBlock].data() + draws[place].first_piece;
+  }
 };
 
 // The side of triangle t's plane the rays come from (+1 also on the plane): the eye's, or the
-// viewer's direction (orthographic). Shewchuk's filter on the vertices first (the set-up has just
-// read them), then the triangle's eye filter (as tight for a sliver as for any plane), then exact.
+// viewer's direction (orthographic). Shewchuk's filter on the vertices first, then the triangle's
+// eye filter (as tight for a sliver as for any plane), then exact.
 int facing_side(const Scene& scene, const Tree& tree, std::uint32_t t, const ViewTransform& view, TraversalStats& stats) {
   if (!view.orthographic) {
     const Triangle& tri = scene.triangles[t];
@@ -126,45 +93,100 @@ int facing_side(const Scene& scene, const Tree& tree, std::uint32_t t, const Vie
   return triangle_eye_side(scene, tree, t, eye, std::abs(eye.point.x) + std::abs(eye.point.y) + std::abs(eye.point.z), stats);
 }
 
-// Sets up fragment `index` of the tree (already known visible-side and in order) into the chunk.
-void prepare_fragment(const Scene& scene, const Tree& tree, std::uint32_t index, const raster::PreparedView& prepared,
-                      PreparedChunk& chunk) {
-  const Fragment& f = tree.fragments[index];
-  raster::SetupBatch& batch = chunk.batch;
-  const std::size_t n = raster::setup_primitive(scene, prepared, f.triangle, batch, chunk.primitives);
-  if (n == 0) return;
+// Sets up every triangle with a fragment in `order`, in the order of their first fragments, in
+// parallel blocks of triangles.
+void set_up_triangles(const Scene& scene, const Tree& tree, const std::vector<std::uint32_t>& order,
+                      const raster::PreparedView& prepared, bool color, SharedSetups& shared, PrimitiveStats& primitives) {
+  shared.slot.assign(scene.triangles.size(), kNone);
+  shared.triangle_of.clear();
+  std::vector<std::uint8_t> cut;  // per place: the triangle was cut, so its chord tests need its facing
+  for (const std::uint32_t f : order) {
+    if (f == kNone) continue;
+    const std::uint32_t t = tree.fragments[f].triangle;
+    if (shared.slot[t] != kNone) continue;
+    shared.slot[t] = static_cast<std::uint32_t>(shared.triangle_of.size());
+    shared.triangle_of.push_back(t);
+    cut.push_back(tree.fragments[f].lineage != kNone);  // a cut triangle's fragments all have lineages
+  }
+  const std::size_t count = shared.triangle_of.size(), blocks = (count + kTriangleBlock - 1) / kTriangleBlock;
+  shared.draws.assign(count, {});
+  shared.pieces.resize(blocks);
+  std::vector<PrimitiveStats> block_stats(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::vector<Piece>& pieces = shared.pieces[b];
+    pieces.clear();
+    raster::SetupBatch batch;
+    TraversalStats facing_tests;  // not reported: the traversal's counters are per node
+    for (std::size_t place = b * kTriangleBlock; place < std::min(count, (b + 1) * kTriangleBlock); ++place) {
+      const std::uint32_t t = shared.triangle_of[place];
+      const std::size_t n = raster::setup_primitive(scene, prepared, t, batch, block_stats[b]);
+      if (n == 0) continue;
+      TriangleDraw& draw = shared.draws[place];
+      draw.first_piece = static_cast<std::uint32_t>(pieces.size());
+      draw.piece_count = static_cast<std::uint16_t>(n);
+      int lo_x = batch[0].min_x, hi_x = batch[0].max_x, lo_y = batch[0].min_y, hi_y = batch[0].max_y;
+      for (std::size_t k = 0; k < n; ++k) {
+        pieces.push_back(Piece::of(batch[k]));
+        lo_x = std::min(lo_x, batch[k].min_x), hi_x = std::max(hi_x, batch[k].max_x);
+        lo_y = std::min(lo_y, batch[k].min_y), hi_y = std::max(hi_y, batch[k].max_y);
+      }
+      draw.bounds = {static_cast<std::int16_t>(lo_x), static_cast<std::int16_t>(hi_x), static_cast<std::int16_t>(lo_y),
+                     static_cast<std::int16_t>(hi_y)};
+      if (cut[place])
+        draw.sigma = static_cast<std::int16_t>(facing_side(scene, tree, t, prepared.view, facing_tests) < 0 ? -1 : 1);
+      if (color) draw.shade = shade_primitive(scene, t, prepared.view.eye);
+      draw.opacity = scene.mesh_of(t).opacity;
+    }
+  });
+  for (const PrimitiveStats& s : block_stats) primitives += s;
+}
 
-  // The pieces clamped to the fragment's pixel box first: a fragment that keeps none (many, in a
-  // tree cut into small pieces) needs neither its chord tests nor its facing.
+// A fragment ready to draw: its triangle's place in SharedSetups, the pixel box its pieces are
+// clamped to and its chord tests, in a chunk of consecutive fragments of the drawing order.
+struct DrawItem {
+  std::uint32_t place = 0;
+  std::uint32_t first_test = 0, test_count = 0;  // in PreparedChunk::tests
+  PixelBox box{};                                // within the image and the pieces' bounds
+};
+
+inline constexpr std::size_t kPreparedWindow = 16 * 1024;  // fragments prepared at a time
+
+struct PreparedChunk {
+  std::vector<DrawItem> items;
+  std::vector<ChordTest> tests;
+};
+
+// Prepares fragment `index` of the tree (already known visible-side and in order) into the chunk.
+void prepare_fragment(const Tree& tree, std::uint32_t index, const SharedSetups& shared,
+                      const raster::PreparedView& prepared, PreparedChunk& chunk) {
+  const Fragment& f = tree.fragments[index];
+  DrawItem item;
+  item.place = shared.slot[f.triangle];
+  const TriangleDraw& draw = shared.draws[item.place];
+  if (draw.piece_count == 0) return;  // culled, rejected or degenerate
+
+  // The fragment's pixel box within its pieces' bounds first: a fragment that keeps no pixel of
+  // them (many, in a tree cut into small pieces) needs no chord tests.
   const ViewTransform& view = prepared.view;
   PixelBox box{0, view.width - 1, 0, view.height - 1};
-  if (f.lineage != kNone && !fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
-  DrawItem item;
-  item.triangle = f.triangle;
-  item.first_piece = static_cast<std::uint32_t>(chunk.pieces.size());
-  item.min_y = view.height;
-  for (std::size_t k = 0; k < n; ++k) {
-    raster::TriangleSetup t = batch[k];
-    t.min_x = std::max(t.min_x, box.min_x);
-    t.max_x = std::min(t.max_x, box.max_x);
-    t.min_y = std::max(t.min_y, box.min_y);
-    t.max_y = std::min(t.max_y, box.max_y);
-    if (t.min_x > t.max_x || t.min_y > t.max_y) continue;
-    item.min_y = std::min(item.min_y, t.min_y);
-    item.max_y = std::max(item.max_y, t.max_y);
-    chunk.pieces.push_back(t);
-  }
-  item.piece_count = static_cast<std::uint32_t>(chunk.pieces.size()) - item.first_piece;
-  if (item.piece_count == 0) return;  // outside its fragment's box: nothing to draw
+  if (f.lineage != kNone && !detail::fragment_pixel_box(tree, f, view, box)) box = {0, view.width - 1, 0, view.height - 1};
+  item.box = {std::max<int>(box.min_x, draw.bounds[0]), std::min<int>(box.max_x, draw.bounds[1]),
+              std::max<int>(box.min_y, draw.bounds[2]), std::min<int>(box.max_y, draw.bounds[3])};
+  if (item.box.min_x > item.box.max_x || item.box.min_y > item.box.max_y) return;
 
-  // The lineage's chords as pixel tests, on the side of t's plane the rays come from.
-  const double sigma = facing_side(scene, tree, f.triangle, view, chunk.facing_tests) < 0 ? -1.0 : 1.0;
+  // The lineage's chords as pixel tests, on the side of t's plane the rays come from; those that
+  // say the same over the whole box are decided here (most: a cut far from the fragment).
   item.first_test = static_cast<std::uint32_t>(chunk.tests.size());
-  for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent)
-    chunk.tests.push_back(chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, sigma, view));
+  for (std::uint32_t step = f.lineage; step != kNone; step = tree.lineage[step].parent) {
+    const ChordTest test = detail::chord_test(tree.chords[tree.lineage[step].chord], tree.lineage[step].front, draw.sigma, view);
+    const BoxVerdict verdict = detail::test_over_box(test, item.box);
+    if (verdict == BoxVerdict::NoPixel) {
+      chunk.tests.resize(item.first_test);
+      return;
+    }
+    if (verdict == BoxVerdict::PerPixel) chunk.tests.push_back(test);
+  }
   item.test_count = static_cast<std::uint32_t>(chunk.tests.size()) - item.first_test;
-  item.shade = shade_primitive(scene, f.triangle, view.eye);
-  item.opacity = scene.mesh_of(f.triangle).opacity;
   chunk.items.push_back(item);
 }
 
@@ -173,24 +195,27 @@ struct PixelCounts {
 };
 
 // Draws the rows [y0, y1] of a prepared fragment into the canvas.
-void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const raster::ScreenMapping& mapping, int y0, int y1,
-               Canvas& canvas, PixelCounts& counts) {
+void draw_rows(const PreparedChunk& chunk, const DrawItem& item, const SharedSetups& shared,
+               const raster::ScreenMapping& mapping, int y0, int y1, Canvas& canvas, PixelCounts& counts) {
   const ChordTest* tests = chunk.tests.data() + item.first_test;
-  const bool translucent = item.opacity < 1.0f;
-  for (std::uint32_t k = 0; k < item.piece_count; ++k) {
-    raster::TriangleSetup t = chunk.pieces[item.first_piece + k];
-    t.min_y = std::max(t.min_y, y0);
-    t.max_y = std::min(t.max_y, y1);
-    raster::for_each_covered_run(t, mapping, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
-      ++counts.tested;
-      const double px = x + 0.5, py = y + 0.5;
-      for (std::uint32_t c = 0; c < item.test_count; ++c)
-        if (!tests[c].keeps(px, py)) return;
+  const TriangleDraw& draw = shared.draws[item.place];
+  const Piece* pieces = shared.pieces_of(item.place);
+  const std::uint32_t id = shared.triangle_of[item.place];
+  const bool translucent = draw.opacity < 1.0f, color = !canvas.frame.color.empty();
+  for (std::uint32_t k = 0; k < draw.piece_count; ++k) {
+    raster::TriangleSetup t = pieces[k].setup();
+    t.min_x = std::max(t.min_x, item.box.min_x);
+    t.max_x = std::min(t.max_x, item.box.max_x);
+    t.min_y = std::max({t.min_y, item.box.min_y, y0});
+    t.max_y = std::min({t.max_y, item.box.max_y, y1});
+    if (t.min_x > t.max_x) continue;
+    detail::for_each_kept_pixel(t, mapping, tests, item.test_count, counts.tested, [&](int x, int y, std::int64_t e0, std::int64_t e1, std::int64_t e2) {
       const std::size_t i = canvas.frame.index(x, y);
       canvas.frame.depth[i] = t.inv_w_at(e0, e1, e2);
-      canvas.frame.id[i] = item.triangle;
-      canvas.frame.color[i] = translucent ? composite_over(canvas.frame.color[i], item.shade, item.opacity) : item.shade;
-      if (canvas.layers) (*canvas.layers)[i].push_back(item.triangle);
+      canvas.frame.id[i] = id;
+      if (color)
+        canvas.frame.color[i] = translucent ? composite_over(canvas.frame.color[i], draw.shade, draw.opacity) : draw.shade;
+      if (canvas.layers) (*canvas.layers)[i].push_back(id);
       ++counts.written;
       if (translucent) ++counts.blended;
     });
@@ -215,7 +240,7 @@ void list_items_by_band(const std::vector<PreparedChunk>& chunks, std::size_t us
     for (std::size_t c = 0; c < used; ++c)
       for (std::size_t i = 0; i < chunks[c].items.size(); ++i) {
         const DrawItem& item = chunks[c].items[i];
-        for (int b = std::max(item.min_y / band_rows, 0); b <= std::min(item.max_y / band_rows, last_band); ++b)
+        for (int b = item.box.min_y / band_rows; b <= std::min(item.box.max_y / band_rows, last_band); ++b)
           visit(b, ItemRef{static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(i)});
       }
   };
@@ -226,12 +251,19 @@ void list_items_by_band(const std::vector<PreparedChunk>& chunks, std::size_t us
   for_each_band([&](int b, ItemRef ref) { lists.items[next[b]++] = ref; });
 }
 
+// The records a fragment is prepared from lie where the build put them, not in drawing order: its
+// corners and chords are a cache miss each, and the set-ups of its triangle are another. Fetched
+// a few fragments ahead (in dependent steps: the fragment record, then what it points to), the
+// misses overlap instead of following one another. (Written out in the loops: a function of
+// prefetches alone has no effect GCC keeps, so it drops the call.)
+constexpr std::size_t kPrepareAhead = 8, kDrawAhead = 4;
+
 // Draws the fragments in `order` (compute_order's: kNone where culled) back to front, a window
-// of them at a time: the window's fragments are set up in parallel (chunks of consecutive
+// of them at a time: the window's fragments are prepared in parallel (chunks of consecutive
 // fragments), then drawn in parallel over bands of rows, each band taking its fragments in order.
 // Each pixel lies in one band and sees its fragments in drawing order, so the frame is the same
 // at any thread count.
-void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::uint32_t>& order,
+void draw_in_order(const Tree& tree, const std::vector<std::uint32_t>& order, const SharedSetups& shared,
                    const raster::PreparedView& prepared, Canvas& canvas, PainterStats& s) {
   constexpr std::size_t kChunk = 1024, kWindow = kPreparedWindow;
   constexpr int kBandRows = 32;
@@ -245,24 +277,40 @@ void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::
     tbb::parallel_for(std::size_t{0}, used, [&](std::size_t c) {
       PreparedChunk& chunk = chunks[c];
       chunk.items.clear();
-      chunk.pieces.clear();
       chunk.tests.clear();
-      for (std::size_t k = first + c * kChunk; k < std::min(first + (c + 1) * kChunk, first + count); ++k)
-        if (order[k] != kNone) prepare_fragment(scene, tree, order[k], prepared, chunk);
+      const std::size_t end = std::min(first + (c + 1) * kChunk, first + count);
+      for (std::size_t k = first + c * kChunk; k < end; ++k) {
+        if (k + 2 * kPrepareAhead < end && order[k + 2 * kPrepareAhead] != kNone)
+          __builtin_prefetch(&tree.fragments[order[k + 2 * kPrepareAhead]]);
+        if (k + kPrepareAhead < end && order[k + kPrepareAhead] != kNone) {
+          const Fragment& f = tree.fragments[order[k + kPrepareAhead]];
+          __builtin_prefetch(&tree.corners[f.first_corner]);
+          __builtin_prefetch(&tree.corners[f.first_corner + f.corner_count - 1]);
+          __builtin_prefetch(&shared.slot[f.triangle]);
+          if (f.lineage != kNone) __builtin_prefetch(&tree.lineage[f.lineage]);
+        }
+        if (k + kPrepareAhead / 2 < end && order[k + kPrepareAhead / 2] != kNone) {
+          const Fragment& f = tree.fragments[order[k + kPrepareAhead / 2]];
+          __builtin_prefetch(&shared.draws[shared.slot[f.triangle]]);
+          if (f.lineage != kNone) __builtin_prefetch(&tree.chords[tree.lineage[f.lineage].chord]);
+        }
+        if (order[k] != kNone) prepare_fragment(tree, order[k], shared, prepared, chunk);
+      }
     });
     list_items_by_band(chunks, used, kBandRows, lists);
     tbb::parallel_for(0, bands, [&](int band) {
       const int y0 = band * kBandRows, y1 = std::min(y0 + kBandRows, height) - 1;
       for (std::uint32_t k = lists.start[band]; k < lists.start[band + 1]; ++k) {
+        if (k + kDrawAhead < lists.start[band + 1]) {  // its set-up is a miss: fetch it a few items ahead
+          const ItemRef ahead = lists.items[k + kDrawAhead];
+          __builtin_prefetch(shared.pieces_of(chunks[ahead.chunk].items[ahead.item].place));
+        }
         const ItemRef ref = lists.items[k];
         const PreparedChunk& chunk = chunks[ref.chunk];
-        draw_rows(chunk, chunk.items[ref.item], prepared.mapping, y0, y1, canvas, band_counts[static_cast<std::size_t>(band)]);
+        draw_rows(chunk, chunk.items[ref.item], shared, prepared.mapping, y0, y1, canvas,
+                  band_counts[static_cast<std::size_t>(band)]);
       }
     });
-    for (std::size_t c = 0; c < used; ++c) {
-      s.primitives += chunks[c].primitives;
-      chunks[c].primitives = {};
-    }
   }
   for (const PixelCounts& c : band_counts) {
     s.pixels_tested += c.tested;
@@ -271,14 +319,37 @@ void draw_in_order(const Scene& scene, const Tree& tree, const std::vector<std::
   }
 }
 
+// Sizes the frame for the camera, keeping its buffers, and clears it in parallel rows: nothing
+// drawn (depth 0 as 1/w, no id), the background colour, or no colour at all.
+void clear_canvas(Frame& frame, const Camera& camera, bool color, MemoryLedger& ledger) {
+  ledger.reserve(frame_bytes(camera.width, camera.height, color),
+                 fmt::format("the painter's {}x{} frame", camera.width, camera.height), "image");
+  frame.width = camera.width;
+  frame.height = camera.height;
+  const std::size_t n = frame.pixel_count(), row = static_cast<std::size_t>(camera.width);
+  resize_large(frame.depth, n);
+  resize_large(frame.id, n);
+  if (color) {
+    resize_large(frame.color, n);
+  } else {
+    frame.color.clear();
+  }
+  tbb::parallel_for(0, camera.height, [&](int y) {
+    const std::size_t from = static_cast<std::size_t>(y) * row;
+    std::fill_n(frame.depth.begin() + static_cast<std::ptrdiff_t>(from), row, 0.0f);
+    std::fill_n(frame.id.begin() + static_cast<std::ptrdiff_t>(from), row, kNoHit);
+    if (color) std::fill_n(frame.color.begin() + static_cast<std::ptrdiff_t>(from), row, kBackground);
+  });
+}
+
 }  // namespace
 
 bool has_translucency(const Scene& scene) {
   return std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const SceneMesh& m) { return m.opacity < 1.0f; });
 }
 
-Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
-                     PainterStats* stats, PixelLayers* layers) {
+void render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options, Frame& frame,
+                    PainterStats* stats, PixelLayers* layers) {
   raster::validate_subpixel_bits(options.subpixel_bits);
   SL_CHECK(tree.node_planes.size() == tree.nodes.size());
   PainterStats local;
@@ -287,10 +358,12 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
   MemoryLedger own(0);
   MemoryLedger& ledger = options.ledger ? *options.ledger : own;
   const std::uint64_t pixels = static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height);
-  // The traversal order and a window of set-up fragments (about one piece each), beside the frame.
+  // The traversal order, every triangle's set-up (about one piece each) and a window of prepared
+  // fragments, beside the frame.
   ledger.reserve(tree.nodes.size() * 5 + tree.fragments.size() * 4 +
-                     kPreparedWindow * (sizeof(raster::TriangleSetup) + sizeof(DrawItem)),
-                 "the painter's traversal order and set-up window");
+                     scene.triangles.size() * (sizeof(TriangleDraw) + sizeof(Piece) + 12) +
+                     kPreparedWindow * sizeof(DrawItem),
+                 "the painter's traversal order and triangle set-ups");
   if (layers) ledger.reserve(pixels * sizeof(std::vector<std::uint32_t>), "the painter's per-pixel layer lists");
 
   // Transform every vertex once; translucent meshes are never culled.
@@ -303,22 +376,30 @@ Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera,
 
   // Back to front, no depth test.
   start = Clock::now();
-  Canvas canvas{make_frame(camera.width, camera.height, ledger), layers};  // colour: background_linear()
-  std::fill(canvas.frame.depth.begin(), canvas.frame.depth.end(), 0.0f);
-  if (layers) layers->assign(canvas.frame.pixel_count(), {});
+  clear_canvas(frame, camera, options.color, ledger);
+  Canvas canvas{frame, layers};
+  if (layers) layers->assign(frame.pixel_count(), {});
   // Not thread_local: while this thread waits on the drawing's parallel loops it may run another
   // frame's tasks.
   TraversalScratch traversal;
   compute_order(tree, view_point(camera), VisitOrder::BackToFront, options.frustum_culling ? &frustum : nullptr,
                 traversal, s.traversal);
-  draw_in_order(scene, tree, traversal.order, prepared, canvas, s);
+  SharedSetups shared;
+  set_up_triangles(scene, tree, traversal.order, prepared, options.color, shared, s.primitives);
+  draw_in_order(tree, traversal.order, shared, prepared, canvas, s);
   s.draw_ms = elapsed_ms(start);
 
   // Depth.
   start = Clock::now();
-  raster::inverse_depth_to_linear(canvas.frame.depth, canvas.frame.depth, raster::depth_readout(prepared.mapping));
+  raster::inverse_depth_to_linear(frame.depth, frame.depth, raster::depth_readout(prepared.mapping));
   s.resolve_ms = elapsed_ms(start);
-  return std::move(canvas.frame);
+}
+
+Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
+                     PainterStats* stats, PixelLayers* layers) {
+  Frame frame;
+  render_painter(scene, tree, camera, options, frame, stats, layers);
+  return frame;
 }
 
 }  // namespace sightline::bsp

@@ -35,6 +35,7 @@ struct PainterOptions {
   int subpixel_bits = kDefaultSubpixelBits;
   CullMode cull = CullMode::Auto;
   bool frustum_culling = true;
+  bool color = true;               // false: ids and depth only (Frame::color left empty, no shading)
   MemoryLedger* ledger = nullptr;  // counts what the frame allocates (null: its own, default budget)
 };
 
@@ -48,6 +49,10 @@ using PixelLayers = std::vector<std::vector<std::uint32_t>>;
 // called.
 Frame render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options,
                      PainterStats* stats = nullptr, PixelLayers* layers = nullptr);
+// The same into `frame`, whose buffers are kept when large enough (a caller drawing many frames
+// pays for the memory once).
+void render_painter(const Scene& scene, const Tree& tree, const Camera& camera, const PainterOptions& options, Frame& frame,
+                    PainterStats* stats = nullptr, PixelLayers* layers = nullptr);
 
 // True when some mesh of the scene has opacity < 1.
 bool has_translucency(const Scene& scene);

@@ -75,16 +75,17 @@ PainterStats render_bsp(const RendererState& impl, const Camera& camera, const R
   // The frame (the painter draws into it, no canvas beside it) is held back while the tree is
   // (perhaps) built, so that a budget too small for the picture is said before seconds of
   // building, not after.
-  const std::uint64_t picture = frame_bytes(camera.width, camera.height);
+  const std::uint64_t picture = frame_bytes(camera.width, camera.height, o.color);
   ledger.reserve(picture, fmt::format("the painter's {}x{} frame", camera.width, camera.height));
   const std::shared_ptr<const bsp::Tree> tree = impl.bsp_tree({}, &ledger);
   ledger.try_add(-static_cast<std::int64_t>(picture));  // render_painter counts them itself
   bsp::PainterOptions p;
   p.subpixel_bits = o.subpixel_bits;
   p.cull = o.cull;
+  p.color = o.color;
   p.ledger = &ledger;
   PainterStats s;
-  result.frame = bsp::render_painter(*impl.scene, *tree, camera, p, &s, o.record_layers ? &result.layers : nullptr);
+  bsp::render_painter(*impl.scene, *tree, camera, p, result.frame, &s, o.record_layers ? &result.layers : nullptr);
   result.composited = true;
   return s;
 }
@@ -111,7 +112,8 @@ void render_method(const RendererState& impl, const Camera& camera, Method metho
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);
-  // Only the frame's buffers are kept from the last result (the z-buffer renders into them).
+  // Only the frame's buffers are kept from the last result (the z-buffer and the painter render
+  // into them).
   r.stats = {};
   r.composited = false;
   r.layers.clear();
@@ -146,7 +148,7 @@ void render_method(const RendererState& impl, const Camera& camera, Method metho
       break;
     }
   }
-  // Every method honours `color`; only the z-buffer can skip the work itself so far.
+  // Every method honours `color`; the z-buffer and the painter skip the work itself.
   if (!o.color) r.frame.color.clear();
   r.stats.ms = elapsed_ms(start);
   r.stats.memory_bytes = ledger.peak();

@@ -124,7 +124,7 @@ struct SL_API TraversalStats {
 
 struct PainterStats {
   TraversalStats traversal;
-  PrimitiveStats primitives;          // per drawn fragment: the set-up of its triangle
+  PrimitiveStats primitives;          // per triangle with a fragment to draw: its set-up, once a frame
   std::uint64_t pixels_tested = 0;    // covered by a fragment's triangle inside its bounds
   std::uint64_t pixels_written = 0;   // ... and on the fragment's side of every chord
   std::uint64_t pixels_blended = 0;   // written by a translucent fragment

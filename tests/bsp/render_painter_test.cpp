@@ -168,6 +168,34 @@ TEST(RenderPainter, SameFrameLayersAndCountsAtOneAndTwoThreads) {
   }
 }
 
+TEST(RenderPainter, AKeptFrameAndNoColourChangeNoIdOrDepth) {
+  // A caller's frame is drawn into as it is (larger or smaller than the camera's image, colour or
+  // none): the ids and depth must be those of a fresh frame, and no colour is made when none is
+  // asked for.
+  const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
+  const Tree tree = build_tree(scene, {});
+  ASSERT_GE(scene.cameras.size(), 2u);
+  const Camera first = resolve_camera(scene.cameras[0].spec, scene.bounds, scene.cameras[0].name);
+  Camera large = resolve_camera(scene.cameras[1].spec, scene.bounds, scene.cameras[1].name);
+  large.width = first.width * 2;
+  large.height = first.height + 7;
+  const Frame fresh = render_painter(scene, tree, first, {});
+  PainterOptions no_color;
+  no_color.color = false;
+  Frame kept;
+  render_painter(scene, tree, large, {}, kept);
+  render_painter(scene, tree, first, no_color, kept);
+  EXPECT_EQ(kept.width, first.width);
+  EXPECT_EQ(kept.height, first.height);
+  EXPECT_EQ(kept.id, fresh.id);
+  EXPECT_EQ(kept.depth, fresh.depth);
+  EXPECT_TRUE(kept.color.empty());
+  render_painter(scene, tree, first, {}, kept);
+  EXPECT_EQ(kept.id, fresh.id);
+  EXPECT_EQ(kept.color, fresh.color);
+  EXPECT_GT(covered_pixels(fresh), fresh.pixel_count() / 10);
+}
+
 TEST(RenderPainter, TranslucentMeshesBlendLikeTheAllHitsReference) {
   const Scene scene = load_scene(testing::data_dir() / "default" / "scene.json");
   ASSERT_TRUE(has_translucency(scene));  // the veil
