@@ -97,7 +97,7 @@ void add_bsp_command(CLI::App& root, CommandContext& /*context*/) {
       ->check(finite_in(1.0, 1e6))
       ->capture_default_str();
   b->add_option("--threads", build->threads, "Worker threads (default: all cores; the tree is the same)")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, kMaxThreads));
   b->add_option("--stats", build->stats, "Write the build statistics as JSON");
   add_memory_flag(*b, build->memory_mib);
   b->callback([build] { run_build(*build); });

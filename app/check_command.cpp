@@ -129,7 +129,7 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--methods", args->methods, "Comma-separated methods to check, or 'all'")->capture_default_str();
   cmd->add_option("--report", args->report, "Write the JSON report here");
   cmd->add_option("--diff-dir", args->diff_dir, "Write one PNG per view and method with disagreements coloured by class");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--subpixel-bits", args->options.subpixel_bits, "Rasterizer sub-pixel precision (1..16)")

@@ -224,7 +224,7 @@ void add_render_command(CLI::App& root, CommandContext& /*context*/) {
       ->capture_default_str();
   cmd->add_option("--repeat", args->repeat, "Render N times; frame_ms is the median")->check(CLI::Range(1, 100000));
   cmd->add_option("--stats", args->stats, "Write timings and counters as JSON");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--width", args->width, "Image width (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--height", args->height, "Image height (overrides the camera)")->check(CLI::Range(1, kMaxImageSide));
   add_render_flags(*cmd, args->options);

@@ -74,7 +74,7 @@ void add_survey_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--height", args->height, "Image height (default 480, cube faces 256)")->check(CLI::Range(1, kMaxImageSide));
   cmd->add_option("--threads", args->threads, "Worker threads per process (default: the cores, shared among the processes "
                                               "of a machine)")
-      ->check(CLI::Range(1, 4096));
+      ->check(CLI::Range(1, kMaxThreads));
   add_render_flags(*cmd, args->options);
   cmd->callback([args, &context] { context.exit_status = run_survey_command(*args); });
 }

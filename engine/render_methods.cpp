@@ -94,9 +94,9 @@ PainterStats render_bsp(const RendererState& impl, const Camera& camera, const R
 
 void validate_render_options(const RenderOptions& o) {
   raster::validate_subpixel_bits(o.subpixel_bits);
-  if (o.threads < 0)
+  if (o.threads < 0 || o.threads > kMaxThreads)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::threads",
-                fmt::format("must be >= 0 (0: all cores), got {}", o.threads));
+                fmt::format("must be 0..{} (0: all cores), got {}", kMaxThreads, o.threads));
 }
 
 void refuse_distortion(const Camera& camera, const std::string& what) {

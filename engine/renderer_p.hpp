@@ -97,10 +97,16 @@ auto run_on_threads(int threads, F&& f);
 
 }  // namespace sightline::engine
 
+#include <fmt/format.h>
 #include <tbb/task_arena.h>
+
+#include <sightline/error.hpp>
 
 template <class F>
 auto sightline::engine::run_on_threads(int threads, F&& f) {
+  if (threads > kMaxThreads)  // every entry point validates first; this keeps an arena of millions from being made
+    throw Error(ErrorKind::InvalidArgument, "RenderOptions::threads",
+                fmt::format("must be 0..{} (0: all cores), got {}", kMaxThreads, threads));
   if (threads <= 0) return f();
   tbb::task_arena arena(threads);
   return arena.execute(std::forward<F>(f));

@@ -50,6 +50,9 @@ struct AntiAliasing {
   PixelFilter filter;
 };
 
+// The most worker threads any option may ask for (each costs a stack and per-thread buffers).
+inline constexpr int kMaxThreads = 4096;
+
 // How a frame is rendered. One struct for every method; a method ignores what it has no use for.
 struct RenderOptions {
   int subpixel_bits = kDefaultSubpixelBits;         // 1..16: fixed-point snapping of the rasterizers
@@ -57,7 +60,7 @@ struct RenderOptions {
   DepthFormat depth_format = DepthFormat::InverseW;  // z-buffer
   bool color = true;                                // false: ids and depth only (Frame::color left empty)
   bool record_layers = false;                       // bsp: every primitive drawn at each pixel, in order
-  int threads = 0;                                  // worker threads; 0: all cores
+  int threads = 0;                                  // worker threads, 0..kMaxThreads; 0: all cores
   std::uint64_t memory_budget_bytes = 0;            // what the work may allocate; 0: the default budget (sightline/memory.hpp)
   ExperimentalRenderOptions experimental;           // benchmark and test knobs: never change a frame
 };

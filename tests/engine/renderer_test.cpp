@@ -337,8 +337,18 @@ TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
     EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
   }
   options = {};
-  options.threads = -1;
-  EXPECT_THROW((void)renderer.render(default_camera("main"), Method::ZBuffer, options), Error);
+  for (const int threads : {-1, kMaxThreads + 1, 1000000}) {
+    options.threads = threads;
+    for (const Method method : {Method::ZBuffer, Method::RayCast}) {
+      try {
+        (void)renderer.render(default_camera("main"), method, options);
+        FAIL() << "accepted " << threads << " threads";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), "RenderOptions::threads");
+        EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+      }
+    }
+  }
 }
 
 TEST(Renderer, AMemoryBudgetBelowTheFrameIsRefusedBeforeRendering) {
