@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
-#include <fstream>
 #include <regex>
 
 #include <sightline/camera.hpp>
 #include <sightline/error.hpp>
 
+#include "mesh/read_file_p.hpp"
 #include "raster/frame_file_p.hpp"
 #include "raster/image_io.hpp"
 
@@ -22,14 +22,6 @@ namespace sightline {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_whole_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::FileIo, path.string(), "cannot open the frame file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(ErrorKind::FileIo, path.string(), "cannot read the frame file");
-  return bytes;
-}
 
 [[noreturn]] void bad(const fs::path& path, const std::string& what) {
   throw Error(ErrorKind::FileFormat, path.string(), what);
@@ -169,10 +161,11 @@ std::string lower_extension(const fs::path& path) {
 
 ExternalFrame read_frame_file(const std::filesystem::path& path, bool* integer_depth) {
   if (integer_depth) *integer_depth = false;
+  (void)input_file_size(path);  // a clear error for a missing file, a folder or a device, before any reader opens it
   const std::string ext = lower_extension(path);
   if (ext == ".exr") return read_exr(path);
-  if (ext == ".pfm") return raster::detail::parse_pfm(read_whole_file(path), path);
-  if (ext == ".npy") return raster::detail::parse_npy(read_whole_file(path), path, integer_depth);
+  if (ext == ".pfm") return raster::detail::parse_pfm(read_file_bytes(path), path);
+  if (ext == ".npy") return raster::detail::parse_npy(read_file_bytes(path), path, integer_depth);
   if (ext == ".png" || ext == ".tif" || ext == ".tiff") {
     ExternalFrame frame;
     bool integer = false;

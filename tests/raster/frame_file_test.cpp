@@ -133,7 +133,14 @@ TEST_F(FrameFile, BrokenFramesAreRefusedNamingTheFileAndTheProblem) {
   refused("bigshape.npy", npy("<f4", "(99999999999999999999999, 2)", std::string(8, '\0')), "shape (height, width)");
   refused("frame.jpg", "x", "unknown frame format");
   const fs::path missing = dir_ / "missing.pfm";
-  expect_error(ErrorKind::FileIo, missing, [&] { read_frame_file(missing); }, "cannot open");
+  expect_error(ErrorKind::FileIo, missing, [&] { read_frame_file(missing); }, "file not found");
+  expect_error(ErrorKind::FileIo, dir_, [&] { read_frame_file(dir_); }, "is a directory");
+  // A device reads forever: refused before any reader opens it, whatever the format.
+  for (const char* name : {"zero.npy", "zero.pfm", "zero.png", "zero.exr", "zero.tif"}) {
+    const fs::path device = dir_ / name;
+    fs::create_symlink("/dev/zero", device);
+    expect_error(ErrorKind::FileIo, device, [&] { read_frame_file(device); }, "not a regular file");
+  }
 }
 
 }  // namespace
