@@ -4,5 +4,6 @@ sightline_layer(raycast
     all_hits.cpp
     embree_device.cpp
     ray_caster.cpp
+    ray_range.cpp
     supersample_raycast.cpp
   DEPS embree fmt::fmt TBB::tbb)

@@ -12,6 +12,7 @@
 #include "core/composite.hpp"
 #include "core/shading.hpp"
 #include "raycast/embree_device_p.hpp"
+#include "raycast/ray_range_p.hpp"
 
 namespace sightline::raycast {
 namespace {
@@ -100,6 +101,7 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
   rtcInitIntersectContext(&gather.context);
   gather.hits = &raw;
   const glm::dvec3 o = origin - m.local_origin;
+  require_ray_in_range(o, d);
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,
@@ -141,7 +143,9 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
     ids[k].clear();
-    set_packet_lane(packet, k, origins ? origins[k] - m.local_origin : o, directions[k], t_near[k], t_far[k]);
+    const glm::dvec3 origin = origins ? origins[k] - m.local_origin : o;
+    if (valid[k]) require_ray_in_range(origin, directions[k]);
+    set_packet_lane(packet, k, origin, directions[k], t_near[k], t_far[k]);
   }
   rtcIntersect16(mask, m.scene.scene, &gather.context, &packet);
   for (const RawHit& h : raw) {

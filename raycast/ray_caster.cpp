@@ -19,6 +19,7 @@
 #include "core/recent_values.hpp"
 #include "core/view_transform.hpp"
 #include "raycast/embree_device_p.hpp"
+#include "raycast/ray_range_p.hpp"
 
 namespace sightline::raycast {
 namespace {
@@ -153,6 +154,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
   const auto start = Clock::now();
   const std::shared_ptr<const LensPoints> lens = lens_points(view);
   const PixelRayTable rays(view, lens.get());
+  require_view_in_range(view, rays, m.local_origin);
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -212,6 +214,7 @@ std::optional<RayHit> RayCaster::intersect(const glm::dvec3& origin, const glm::
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   const glm::dvec3 o = origin - m.local_origin;
+  require_ray_in_range(o, direction);
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(direction.x), static_cast<float>(direction.y), static_cast<float>(direction.z), 0.0f,
