@@ -23,7 +23,8 @@ def main(default_scene):
         ({"raster": "slow"}, ValueError, r"^raster: unknown value 'slow' \(known: fast, reference\)$"),
         ({"isa": "neon"}, ValueError, r"^isa: unknown value 'neon'"),
         ({"depth_format": "fixed32"}, ValueError, r"^depth_format: unknown value 'fixed32' \(known: inverse-w, fixed16"),
-        ({"threads": -1}, ValueError, "^RenderOptions::threads: must be >= 0"),
+        ({"threads": -1}, ValueError, r"^RenderOptions::threads: must be 0\.\.4096 \(0: all cores\), got -1$"),
+        ({"threads": 10**6}, ValueError, r"^RenderOptions::threads: must be 0\.\.4096 \(0: all cores\), got 1000000$"),
         ({"memory_budget_bytes": -1}, ValueError, "^memory_budget_bytes: expected int >= 0, got int$"),
         # (The fast z-buffer path does not check the budget yet: the reference path does.)
         ({"memory_budget_bytes": 1000, "raster": "reference"}, sightline.BudgetExceededError, "^image: needs about 10 MiB for a 960x540 frame"),
