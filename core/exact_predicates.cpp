@@ -239,6 +239,11 @@ int orient3d(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
 }
 
 int orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
+  // Shewchuk's filter (ccwerrboundA, 1997): the double determinant's sign holds when its size
+  // passes (3 + 16 eps) eps times the permanent. NaN fails the test and goes to Mpzf as before.
+  const double left = (bx - ax) * (cy - ay), right = (by - ay) * (cx - ax), det = left - right;
+  constexpr double kBound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53;
+  if (std::abs(det) > kBound * (std::abs(left) + std::abs(right))) return det > 0.0 ? 1 : -1;
   using M = CGAL::Mpzf;
   return sign_of((M(bx) - M(ax)) * (M(cy) - M(ay)) - (M(by) - M(ay)) * (M(cx) - M(ax)));
 }

@@ -57,7 +57,7 @@ int orient3d_direction(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec
 // The extended-precision stage alone: the exact sign, or kUndecided (for ranking heuristics).
 int orient3d_estimate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
-// Sign of det[b - a, c - a] in 2D.
+// Sign of det[b - a, c - a] in 2D, exactly (a double filter, then Mpzf).
 int orient2d(double ax, double ay, double bx, double by, double cx, double cy);
 
 // True when a, b and c lie on one line (or coincide), decided exactly.
