@@ -31,10 +31,15 @@ void print_report(const Scene& scene) {
                "{} inconsistent edges, {} unreferenced vertices\n",
                r.degenerate_triangles, r.duplicate_triangles, r.boundary_edges, r.nonmanifold_edges,
                r.inconsistent_edges, r.unreferenced_vertices);
+    const bool solid = r.closed && r.consistently_oriented && r.signed_volume != 0.0;
+    if (solid) fmt::print("  self-intersections: {}\n", self_intersection_name(r.self_intersection));
     fmt::print("  back-face culling: {}\n",
-               (r.closed && r.consistently_oriented && r.signed_volume != 0.0)
+               !solid ? "never automatic (not a closed, oriented solid)"
+               : r.self_intersection == SelfIntersection::None
                    ? "automatic when the eye is outside the mesh"
-                   : "never automatic (not a closed, oriented solid)");
+                   : r.self_intersection == SelfIntersection::Found
+                         ? "never automatic (the surface passes through itself, so back faces can be nearest)"
+                         : "never automatic (too many overlapping triangles to prove the surface embedded)");
   }
   if (!scene.notes.empty()) {  // what the input had that Sightline ignored or skipped (glTF)
     fmt::print("\nnotes:\n");

@@ -28,6 +28,7 @@ sightline_layer(mesh
     read_off.cpp
     read_ply.cpp
     read_stl.cpp
+    self_intersection.cpp
     scene_builder.cpp
     scene_faces.cpp
     scene_bytes.cpp

@@ -4,6 +4,7 @@
 // 64-bit keys (smaller index << 32 | larger index << 1 | direction bit); after one sort, equal
 // edges are adjacent and their direction bits tell how they are traversed.
 #include "mesh/mesh_report.hpp"
+#include "mesh/self_intersection.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +166,9 @@ MeshReport analyze_mesh(std::span<const glm::dvec3> positions, std::span<const T
   // Closed and consistently oriented: the area vectors sum to zero exactly, so only their
   // rounding noise would be added.
   if (!(report.closed && report.consistently_oriented)) report.signed_volume += glm::dot(centre, area_vectors) / 6.0;
+  // Only a solid can be culled, and only an embedded one exactly.
+  if (report.closed && report.consistently_oriented && report.signed_volume != 0.0)
+    report.self_intersection = find_self_intersection(positions, triangles);
   return report;
 }
 

@@ -1,5 +1,5 @@
 // Scenes as bytes: an explicit little-endian encoding, field by field, with a checksum, for
-// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 4:
+// sending a scene to other processes (MPI ranks, Python workers) and pickling it. Format version 5:
 //   magic "SLSCENE\x1a", u32 version, then the fields of Scene in declaration order (strings as u64
 //   length + bytes, vectors as u64 count + elements), then u64 checksum (ContentHasher) of every
 //   byte before it.
@@ -18,7 +18,7 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'L', 'S', 'C', 'E', 'N', 'E', 0x1a};
 // 2: cameras carry an optional calibrated K; 3: file face ids, glTF sources; 4: orthographic cameras
-constexpr std::uint32_t kVersion = 4;
+constexpr std::uint32_t kVersion = 5;
 
 class Writer {
  public:
@@ -55,6 +55,9 @@ class Reader {
     return p;
   }
   std::uint8_t u8() { return *take(1); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error(ErrorKind::FileFormat, subject_, fmt::format("{} at offset {}", what, at_));
+  }
   std::uint32_t u32() {
     const std::uint8_t* p = take(4);
     std::uint32_t v = 0;
@@ -157,6 +160,7 @@ void write_report(Writer& w, const MeshReport& m) {
     w.u64(v);
   w.u8(m.closed), w.u8(m.consistently_oriented);
   w.f64(m.signed_volume);
+  w.u8(static_cast<std::uint8_t>(m.self_intersection));
 }
 
 MeshReport read_report(Reader& r) {
@@ -168,6 +172,9 @@ MeshReport read_report(Reader& r) {
     *v = static_cast<std::size_t>(r.u64());
   m.closed = r.u8() != 0, m.consistently_oriented = r.u8() != 0;
   m.signed_volume = r.f64();
+  const std::uint8_t embedding = r.u8();
+  if (embedding > static_cast<std::uint8_t>(SelfIntersection::Undecided)) r.fail("a mesh report's self-intersection value out of range");
+  m.self_intersection = static_cast<SelfIntersection>(embedding);
   return m;
 }
 

@@ -98,6 +98,7 @@ py::dict report_of(const MeshReport& r) {
   d["closed"] = r.closed;
   d["consistently_oriented"] = r.consistently_oriented;
   d["signed_volume"] = r.signed_volume;
+  d["self_intersection"] = self_intersection_name(r.self_intersection);
   return d;
 }
 

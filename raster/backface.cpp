@@ -72,7 +72,8 @@ double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, 
 namespace {
 
 bool is_solid(const SceneMesh& mesh) {
-  return mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0;
+  return mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0 &&
+         mesh.report.self_intersection == SelfIntersection::None;
 }
 
 // Either the whole box lies beyond the near plane, or no point of the near rectangle reaches it;

@@ -30,6 +30,26 @@ inline constexpr std::uint32_t kNoHit = 0xFFFFFFFFu;
 
 using Triangle = std::array<std::uint32_t, 3>;  // indices into Scene::vertices
 
+// Whether a mesh passes through itself: tested, exactly, for closed and consistently oriented
+// meshes only, the ones back-face culling needs embedded (mesh/self_intersection.hpp says why).
+enum class SelfIntersection : std::uint8_t {
+  NotTested,
+  None,       // no two triangles meet beyond the vertices and edges they share
+  Found,      // two triangles cross, overlap or touch beyond what they share
+  Undecided,  // the test would pass its work bound (boxes overlapping in too many places)
+};
+
+// "not_tested", "none", "found" or "undecided" (reports, Python).
+inline const char* self_intersection_name(SelfIntersection s) {
+  switch (s) {
+    case SelfIntersection::None: return "none";
+    case SelfIntersection::Found: return "found";
+    case SelfIntersection::Undecided: return "undecided";
+    case SelfIntersection::NotTested: break;
+  }
+  return "not_tested";
+}
+
 // What was found in one mesh file; reported, never silently repaired.
 struct MeshReport {
   std::string format;                       // "obj", "off", "ply-ascii", "ply-binary-le", "stl-binary", ...
@@ -46,6 +66,7 @@ struct MeshReport {
   bool closed = false;                      // every edge has exactly two incident triangles
   bool consistently_oriented = false;       // every two-triangle edge is traversed both ways
   double signed_volume = 0.0;               // world space; > 0: faces point outward
+  SelfIntersection self_intersection = SelfIntersection::NotTested;
 };
 
 struct SceneMesh {

@@ -3,12 +3,20 @@
 #include <gtest/gtest.h>
 
 #include "mesh/generated_scenes.hpp"
+#include "mesh/scene_builder.hpp"
 #include "raster/backface.hpp"
 #include "raster/primitive_setup.hpp"
 #include "raster/render_zbuffer.hpp"
 
 namespace sightline::raster {
 namespace {
+
+Scene testing_scene(const std::vector<glm::dvec3>& vertices, const std::vector<Triangle>& triangles) {
+  Scene scene;
+  scene.source = "test";
+  append_mesh(scene, vertices, triangles, "pierced sphere");
+  return scene;
+}
 
 // A unit sphere seen along the diagonal from 3 units: its box's corner (1, 1, 1) is 1.27 units
 // away, the sphere itself 2.
@@ -53,6 +61,31 @@ TEST(BackFace, AClosedMeshTheNearPlaneCutsIsNotCulled) {
   EXPECT_EQ(view.culling[0], CulledFaces::None);
   EXPECT_EQ(decide_culling(sphere, camera, CullMode::On, view.outcodes)[0], CulledFaces::Back);  // asserted by the user
   EXPECT_EQ(decide_culling(sphere, camera, CullMode::Off, view.outcodes)[0], CulledFaces::None);
+}
+
+TEST(BackFace, AClosedMeshThatPassesThroughItselfIsNotCulled) {
+  // The north pole pulled down through the sphere and out below it: the cone of triangles around
+  // it pokes out of the bottom, and from below it shows its back faces, nearer than anything else.
+  Scene sphere = make_uv_sphere(24, 48);
+  std::vector<glm::dvec3> v = sphere.vertices;
+  v[0] = {0.0, -1.6, 0.0};
+  const Scene pierced = testing_scene(v, sphere.triangles);
+  ASSERT_TRUE(pierced.meshes[0].report.closed && pierced.meshes[0].report.consistently_oriented);
+  ASSERT_EQ(pierced.meshes[0].report.self_intersection, SelfIntersection::Found);
+  Camera below = diagonal_camera(0.5);
+  below.eye = {0.3, -4.0, 0.2};
+  const PreparedView view = prepare_view(pierced, below, 8, CullMode::Auto);
+  EXPECT_EQ(view.culling[0], CulledFaces::None);
+
+  ZBufferOptions options;
+  options.path = RasterPath::Reference;
+  const Frame automatic = render_zbuffer(pierced, below, options);
+  options.cull = CullMode::Off;
+  const Frame all_faces = render_zbuffer(pierced, below, options);
+  options.cull = CullMode::On;
+  const Frame culled = render_zbuffer(pierced, below, options);
+  EXPECT_EQ(automatic.id, all_faces.id);
+  EXPECT_NE(culled.id, all_faces.id);  // culling would show what lies behind the cone's back faces
 }
 
 }  // namespace

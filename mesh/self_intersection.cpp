@@ -1,0 +1,378 @@
+// find_self_intersection: a uniform grid of the triangles' boxes finds the pairs that may meet,
+// then every pair is decided with exact orientations, by what its triangles share: nothing (they
+// meet when an edge of one meets the other, or, in one plane, when they overlap there), a vertex
+// (they meet beyond it when an edge of one meets the other, or an edge from the vertex runs into
+// the other's corner there), or an edge (only in one plane, folded onto each other).
+#include "mesh/self_intersection.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <vector>
+
+#include "core/exact_predicates.hpp"
+
+namespace sightline {
+namespace {
+
+using Point = glm::dvec3;
+
+struct Point2 {
+  double x, y;
+};
+
+// The point seen along coordinate axis k (dropped).
+Point2 drop(const Point& p, int k) {
+  if (k == 0) return {p.y, p.z};
+  if (k == 1) return {p.z, p.x};
+  return {p.x, p.y};
+}
+
+int orient(const Point2& a, const Point2& b, const Point2& c) { return orient2d(a.x, a.y, b.x, b.y, c.x, c.y); }
+
+// orient3d (the sign of ((b - a) x (c - a)) . (d - a)) with its double filter inline: most of
+// this file's calls are decided by it, and a call per test was most of the time. The bound is
+// filtered_side's (core/exact_predicates.hpp): 12 eps * sum(permanent_i |w_i|), valid while every
+// nonzero difference lies within [2^-300, 2^300]; anything else goes to the exact predicate.
+int side(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const Point u = b - a, v = c - a, w = d - a;
+  const double nx = u.y * v.z - u.z * v.y, ny = u.z * v.x - u.x * v.z, nz = u.x * v.y - u.y * v.x;
+  const double px = std::abs(u.y * v.z) + std::abs(u.z * v.y), py = std::abs(u.z * v.x) + std::abs(u.x * v.z),
+               pz = std::abs(u.x * v.y) + std::abs(u.y * v.x);
+  const double value = (nx * w.x + ny * w.y) + nz * w.z;
+  const double bound = 12.0 * 0x1p-53 * ((px * std::abs(w.x) + py * std::abs(w.y)) + pz * std::abs(w.z));
+  const double largest = std::max({std::abs(u.x), std::abs(u.y), std::abs(u.z), std::abs(v.x), std::abs(v.y), std::abs(v.z),
+                                   std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+  // In range when no difference is huge and the bound is far above the underflow threshold (an
+  // underflowed product's error is then far inside the bound's slack); NaN fails both tests.
+  const bool in_range = largest <= 0x1p300 && bound >= 0x1p-700;
+  if (in_range && value > bound) return 1;
+  if (in_range && -value > bound) return -1;
+  return orient3d(a, b, c, d);
+}
+
+// An axis along which the plane of the non-degenerate triangle abc is seen without collapsing:
+// the projection keeps every orientation of points in that plane.
+int projection_axis(const Point& a, const Point& b, const Point& c) {
+  for (int k = 0; k < 3; ++k)
+    if (orient(drop(a, k), drop(b, k), drop(c, k)) != 0) return k;
+  return 2;  // unreachable for a non-degenerate triangle
+}
+
+// Closed segments pq and rs of one plane.
+bool segments_meet(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
+  const int o1 = orient(p, q, r), o2 = orient(p, q, s);
+  if (o1 != 0 && o1 == o2) return false;
+  const int o3 = orient(r, s, p), o4 = orient(r, s, q);
+  if (o3 != 0 && o3 == o4) return false;
+  if (o1 == 0 && o2 == 0)  // on one line: they meet when their boxes do
+    return std::max(std::min(p.x, q.x), std::min(r.x, s.x)) <= std::min(std::max(p.x, q.x), std::max(r.x, s.x)) &&
+           std::max(std::min(p.y, q.y), std::min(r.y, s.y)) <= std::min(std::max(p.y, q.y), std::max(r.y, s.y));
+  return true;
+}
+
+// p in the closed (non-degenerate) triangle abc.
+bool inside(const Point2& p, const Point2& a, const Point2& b, const Point2& c) {
+  const int o = orient(a, b, c);
+  return orient(a, b, p) * o >= 0 && orient(b, c, p) * o >= 0 && orient(c, a, p) * o >= 0;
+}
+
+// The ray from the apex u towards d against the closed corner of triangle (u, a, b) at u (an angle
+// under 180 degrees): d on a's side of ub and on b's side of ua, or on either.
+bool ray_in_corner(const Point2& u, const Point2& a, const Point2& b, const Point2& d) {
+  const int o = orient(u, a, b);
+  return orient(u, a, d) * o >= 0 && orient(u, d, b) * o >= 0;
+}
+
+bool segment_meets_triangle_in_plane(const Point2& p, const Point2& q, const Point2& a, const Point2& b, const Point2& c) {
+  return inside(p, a, b, c) || inside(q, a, b, c) || segments_meet(p, q, a, b) || segments_meet(p, q, b, c) ||
+         segments_meet(p, q, c, a);
+}
+
+using Corners = std::array<Point, 3>;
+
+// A triangle with its plane's double filter made once: the normal (b - a) x (c - a) as computed
+// and the permanent that bounds its error (filtered_side's, core/exact_predicates.hpp).
+struct Facet {
+  Corners corner;
+  Point normal, permanent;
+  bool usable = false;  // every edge difference within 2^300: the filter's range
+};
+
+Facet facet_of(const Corners& c) {
+  Facet f;
+  f.corner = c;
+  const Point u = c[1] - c[0], v = c[2] - c[0];
+  f.normal = {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  f.permanent = {std::abs(u.y * v.z) + std::abs(u.z * v.y), std::abs(u.z * v.x) + std::abs(u.x * v.z),
+                 std::abs(u.x * v.y) + std::abs(u.y * v.x)};
+  const Point m = glm::max(glm::abs(u), glm::abs(v));
+  f.usable = std::max(m.x, std::max(m.y, m.z)) <= 0x1p300;
+  return f;
+}
+
+// orient3d(corner 0, 1, 2, p): the filter of filtered_side (12 eps * sum(permanent_i |w_i|)),
+// decided unless the bound is out of range (huge, or so small that an underflowed product could
+// matter; NaN fails both tests), then exactly.
+int side_of(const Facet& f, const Point& p) {
+  const Point w = p - f.corner[0];
+  const double value = (f.normal.x * w.x + f.normal.y * w.y) + f.normal.z * w.z;
+  const double bound =
+      12.0 * 0x1p-53 * ((f.permanent.x * std::abs(w.x) + f.permanent.y * std::abs(w.y)) + f.permanent.z * std::abs(w.z));
+  if (f.usable && bound >= 0x1p-700 && bound <= 0x1p900) {
+    if (value > bound) return 1;
+    if (-value > bound) return -1;
+  }
+  return orient3d(f.corner[0], f.corner[1], f.corner[2], p);
+}
+
+// Closed segment pq against the closed non-degenerate triangle f.
+bool segment_meets_triangle(const Point& p, const Point& q, const Facet& f) {
+  const int sp = side_of(f, p), sq = side_of(f, q);
+  if (sp != 0 && sp == sq) return false;
+  const Point &a = f.corner[0], &b = f.corner[1], &c = f.corner[2];
+  if (sp == 0 && sq == 0) {
+    const int k = projection_axis(a, b, c);
+    return segment_meets_triangle_in_plane(drop(p, k), drop(q, k), drop(a, k), drop(b, k), drop(c, k));
+  }
+  // The segment reaches the plane: its line passes through the triangle when it passes each
+  // directed edge on the same side (or on it).
+  const int o1 = side(p, q, a, b), o2 = side(p, q, b, c), o3 = side(p, q, c, a);
+  return (o1 >= 0 && o2 >= 0 && o3 >= 0) || (o1 <= 0 && o2 <= 0 && o3 <= 0);
+}
+
+// Each triangle's corners on one side of the other's plane, strictly: they cannot meet.
+bool separated_by_a_plane(const Facet& t, const Facet& u, int (&t_sides)[3]) {
+  for (int i = 0; i < 3; ++i) t_sides[i] = side_of(u, t.corner[i]);
+  if (t_sides[0] != 0 && t_sides[0] == t_sides[1] && t_sides[1] == t_sides[2]) return true;
+  int u_sides[3];
+  for (int i = 0; i < 3; ++i) u_sides[i] = side_of(t, u.corner[i]);
+  return u_sides[0] != 0 && u_sides[0] == u_sides[1] && u_sides[1] == u_sides[2];
+}
+
+bool disjoint_triangles_meet(const Facet& t, const Facet& u) {
+  int sides[3];
+  if (separated_by_a_plane(t, u, sides)) return false;
+  if (sides[0] == 0 && sides[1] == 0 && sides[2] == 0) {
+    // One plane: they overlap when edges cross, or when one holds the other (then it holds a corner).
+    const int k = projection_axis(u.corner[0], u.corner[1], u.corner[2]);
+    Point2 a[3], b[3];
+    for (int i = 0; i < 3; ++i) a[i] = drop(t.corner[i], k), b[i] = drop(u.corner[i], k);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (segments_meet(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3])) return true;
+    return inside(a[0], b[0], b[1], b[2]) || inside(b[0], a[0], a[1], a[2]);
+  }
+  // Otherwise their intersection is a segment whose ends lie on edges of one or the other.
+  for (int i = 0; i < 3; ++i)
+    if (segment_meets_triangle(t.corner[i], t.corner[(i + 1) % 3], u) ||
+        segment_meets_triangle(u.corner[i], u.corner[(i + 1) % 3], t))
+      return true;
+  return false;
+}
+
+// Triangles t = (v, a1, b1) and u = (v, a2, b2) (corners rotated so) sharing the vertex v: do
+// they meet elsewhere?
+bool meet_beyond_vertex(const Facet& t, const Facet& u, const Point& v, const Point& a1, const Point& b1,
+                        const Point& a2, const Point& b2) {
+  const int sa1 = side_of(u, a1), sb1 = side_of(u, b1);
+  if (sa1 != 0 && sa1 == sb1) return false;  // t touches u's plane at v alone
+  const int sa2 = side_of(t, a2), sb2 = side_of(t, b2);
+  if (sa2 != 0 && sa2 == sb2) return false;
+  const auto in_corner = [](const Point& apex, const Point& a, const Point& b, const Point& d) {
+    const int k = projection_axis(apex, a, b);
+    return ray_in_corner(drop(apex, k), drop(a, k), drop(b, k), drop(d, k));
+  };
+  if (sa1 == 0 && sb1 == 0)  // one plane: near v they overlap when either corner holds a side of the other
+    return in_corner(v, a1, b1, a2) || in_corner(v, a1, b1, b2) || in_corner(v, a2, b2, a1) || in_corner(v, a2, b2, b1);
+  // Their intersection is a segment from v along the planes' line; its far end lies on an edge
+  // opposite v, or on an edge from v that lies in the other's plane and runs into its corner.
+  if (segment_meets_triangle(a1, b1, u) || segment_meets_triangle(a2, b2, t)) return true;
+  return (sa1 == 0 && in_corner(v, a2, b2, a1)) || (sb1 == 0 && in_corner(v, a2, b2, b1)) ||
+         (sa2 == 0 && in_corner(v, a1, b1, a2)) || (sb2 == 0 && in_corner(v, a1, b1, b2));
+}
+
+// Triangles t = (u, w, a) and (u, w, b) sharing the edge uw: they meet beyond it only folded
+// onto each other, in one plane with a and b on one side of the edge.
+bool meet_beyond_edge(const Facet& t, const Point& u, const Point& w, const Point& a, const Point& b) {
+  if (side_of(t, b) != 0) return false;
+  const int k = projection_axis(u, w, a);
+  return orient(drop(u, k), drop(w, k), drop(a, k)) == orient(drop(u, k), drop(w, k), drop(b, k));
+}
+
+// Distinct non-degenerate triangles with vertex indices t and u: do they meet beyond the
+// vertices they share?
+bool pair_meets(const Triangle& t, const Facet& ft, const Triangle& u, const Facet& fu) {
+  int shared = 0, in_t[3], in_u[3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (t[i] == u[j]) in_t[shared] = i, in_u[shared] = j, ++shared;
+  const Corners &ct = ft.corner, &cu = fu.corner;
+  if (shared == 0) return disjoint_triangles_meet(ft, fu);
+  if (shared == 1) {
+    const int i = in_t[0], j = in_u[0];
+    return meet_beyond_vertex(ft, fu, ct[i], ct[(i + 1) % 3], ct[(i + 2) % 3], cu[(j + 1) % 3], cu[(j + 2) % 3]);
+  }
+  if (shared == 2)
+    return meet_beyond_edge(ft, ct[in_t[0]], ct[in_t[1]], ct[3 - in_t[0] - in_t[1]], cu[3 - in_u[0] - in_u[1]]);
+  return true;  // the same three corners
+}
+
+struct Box {
+  Point lo, hi;
+};
+
+// A triangle's cells: [lo, hi] on each axis of the grid.
+struct CellRange {
+  std::array<std::int64_t, 3> lo, hi;
+};
+
+// The bits of the low 21 bits of v, two zero bits after each.
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0x1FFFFF;
+  v = (v | v << 32) & 0x1F00000000FFFFull;
+  v = (v | v << 16) & 0x1F0000FF0000FFull;
+  v = (v | v << 8) & 0x100F00F00F00F00Full;
+  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+// The Morton code of a cell key (x | y << 21 | z << 42): its coordinates' bits interleaved.
+std::uint64_t morton(std::uint64_t cell_key) {
+  return spread_bits(cell_key) | spread_bits(cell_key >> 21) << 1 | spread_bits(cell_key >> 42) << 2;
+}
+
+}  // namespace
+
+SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles) {
+  // The triangles that take part, with their boxes.
+  std::vector<std::uint32_t> kept;
+  std::vector<Box> boxes;
+  kept.reserve(triangles.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    const Triangle& tri = triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    const Point &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
+    if (collinear(a, b, c)) continue;
+    kept.push_back(t);
+    boxes.push_back({glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))});
+  }
+  const std::size_t n = kept.size();
+  if (n < 2) return SelfIntersection::None;
+  Box all = boxes[0];
+  std::vector<double> extents(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all.lo = glm::min(all.lo, boxes[i].lo);
+    all.hi = glm::max(all.hi, boxes[i].hi);
+    const Point e = boxes[i].hi - boxes[i].lo;
+    extents[i] = std::max(e.x, std::max(e.y, e.z));
+  }
+
+  // Cells as wide as three triangles in four, so that most boxes reach a few cells and a cell
+  // holds a few triangles; the grid is hashed, so only the cells reached cost memory.
+  std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(3 * n / 4), extents.end());
+  const Point span = all.hi - all.lo;
+  const double largest = std::max(span.x, std::max(span.y, span.z));
+  const double cell = std::max(extents[3 * n / 4], largest * 0x1p-20);  // at most 2^20 cells an axis
+  const auto coordinate = [&](double value, double origin) {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((value - origin) / cell)), 0, (1 << 21) - 1);
+  };
+  std::vector<CellRange> ranges(n);
+  std::uint64_t entry_count = 0;
+  const std::uint64_t max_entries = 64 * static_cast<std::uint64_t>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    CellRange& r = ranges[i];
+    for (int k = 0; k < 3; ++k) r.lo[k] = coordinate(boxes[i].lo[k], all.lo[k]), r.hi[k] = coordinate(boxes[i].hi[k], all.lo[k]);
+    entry_count += static_cast<std::uint64_t>((r.hi[0] - r.lo[0] + 1) * (r.hi[1] - r.lo[1] + 1) * (r.hi[2] - r.lo[2] + 1));
+    if (entry_count > max_entries) return SelfIntersection::Undecided;
+  }
+  const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<std::uint64_t>(x) | static_cast<std::uint64_t>(y) << 21 | static_cast<std::uint64_t>(z) << 42;
+  };
+  const auto for_each_cell = [&](const CellRange& r, auto&& visit) {
+    for (std::int64_t z = r.lo[2]; z <= r.hi[2]; ++z)
+      for (std::int64_t y = r.lo[1]; y <= r.hi[1]; ++y)
+        for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) visit(key(x, y, z));
+  };
+
+  // The triangles in the Morton order of their low cells, each with its corners and indices at
+  // hand: the pairs below then read neighbours near each other in memory, whatever the file's order.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = {morton(key(ranges[i].lo[0], ranges[i].lo[1], ranges[i].lo[2])), i};
+  tbb::parallel_sort(order.begin(), order.end());
+  std::vector<Triangle> indices(n);
+  std::vector<Facet> facets(n);
+  {
+    std::vector<Box> sorted_boxes(n);
+    std::vector<CellRange> sorted_ranges(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = order[k].second;
+      const Triangle& tri = triangles[kept[i]];
+      indices[k] = tri;
+      facets[k] = facet_of({positions[tri[0]], positions[tri[1]], positions[tri[2]]});
+      sorted_boxes[k] = boxes[i];
+      sorted_ranges[k] = ranges[i];
+    }
+    boxes.swap(sorted_boxes);
+    ranges.swap(sorted_ranges);
+  }
+
+  // Each triangle listed under the bucket of every cell its box reaches (a counting sort, as many
+  // buckets as entries). A bucket holds its triangles in order; cells sharing a bucket only cost
+  // box tests below, which tell them apart.
+  int bucket_bits = 1;
+  while ((std::uint64_t{1} << bucket_bits) < entry_count) ++bucket_bits;
+  const auto bucket_of = [&](std::uint64_t cell_key) {  // Fibonacci hashing
+    return static_cast<std::size_t>((cell_key * 0x9E3779B97F4A7C15ull) >> (64 - bucket_bits));
+  };
+  const std::size_t bucket_count = std::size_t{1} << bucket_bits;
+  std::vector<std::uint32_t> start(bucket_count + 1, 0);
+  for (const CellRange& r : ranges) for_each_cell(r, [&](std::uint64_t c) { ++start[bucket_of(c)]; });
+  for (std::size_t b = 1; b <= bucket_count; ++b) start[b] += start[b - 1];  // start[b]: the end of bucket b
+  std::vector<std::uint32_t> entries(entry_count);
+  for (std::uint32_t i = static_cast<std::uint32_t>(n); i-- > 0;)
+    for_each_cell(ranges[i], [&](std::uint64_t c) { entries[--start[bucket_of(c)]] = i; });  // now its beginning
+  std::uint64_t pair_work = 0;
+  for (std::size_t b = 0; b < bucket_count; ++b) {
+    const std::uint64_t m = start[b + 1] - start[b];
+    pair_work += m * (m - (m > 0)) / 2;
+  }
+  if (pair_work > 1024 * static_cast<std::uint64_t>(n) + 1000000) return SelfIntersection::Undecided;
+
+  // Every pair of triangles whose boxes overlap, tested once: from its first triangle, in the cell
+  // that holds the low corner of the overlap (the larger of their low cells on each axis: floor
+  // is monotonic). Triangle by triangle, so that a mesh stored in spatial order reads its
+  // neighbours from cache.
+  std::atomic<bool> found{false};
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 512), [&](const tbb::blocked_range<std::uint32_t>& block) {
+    for (std::uint32_t i = block.begin(); i != block.end() && !found.load(std::memory_order_relaxed); ++i) {
+      const Box& bi = boxes[i];
+      const CellRange& ri = ranges[i];
+      for_each_cell(ri, [&](std::uint64_t c) {
+        // A bucket lists its triangles in order: only those after i are paired with it here.
+        const std::size_t b = bucket_of(c);
+        const std::uint32_t* end = entries.data() + start[b + 1];
+        const std::uint32_t* later = std::upper_bound(static_cast<const std::uint32_t*>(entries.data() + start[b]), end, i);
+        for (const std::uint32_t* pj = later; pj != end; ++pj) {
+          const std::uint32_t j = *pj;
+          const Box& bj = boxes[j];
+          if (std::max(bi.lo.x, bj.lo.x) > std::min(bi.hi.x, bj.hi.x) || std::max(bi.lo.y, bj.lo.y) > std::min(bi.hi.y, bj.hi.y) ||
+              std::max(bi.lo.z, bj.lo.z) > std::min(bi.hi.z, bj.hi.z))
+            continue;
+          const CellRange& rj = ranges[j];
+          if (key(std::max(ri.lo[0], rj.lo[0]), std::max(ri.lo[1], rj.lo[1]), std::max(ri.lo[2], rj.lo[2])) != c) continue;
+          if (pair_meets(indices[i], facets[i], indices[j], facets[j])) found.store(true, std::memory_order_relaxed);
+        }
+      });
+    }
+  });
+  return found.load() ? SelfIntersection::Found : SelfIntersection::None;
+}
+
+}  // namespace sightline

@@ -1,0 +1,128 @@
+// find_self_intersection against CGAL's does_self_intersect (exact predicates; faces sharing a
+// vertex or an edge are judged by what else they share) on closed meshes bent until they pass
+// through themselves, and on hand-made cases of every kind of contact.
+#include "mesh/self_intersection.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <random>
+
+#include "mesh/generated_scenes.hpp"
+#include "mesh/mesh_report.hpp"
+
+namespace sightline {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+bool cgal_self_intersects(const std::vector<glm::dvec3>& v, const std::vector<Triangle>& t) {
+  SurfaceMesh mesh;
+  std::vector<SurfaceMesh::Vertex_index> ids;
+  for (const glm::dvec3& p : v) ids.push_back(mesh.add_vertex({p.x, p.y, p.z}));
+  for (const Triangle& f : t) EXPECT_NE(mesh.add_face(ids[f[0]], ids[f[1]], ids[f[2]]), SurfaceMesh::null_face());
+  return CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
+}
+
+SelfIntersection ours(const std::vector<glm::dvec3>& v, const std::vector<Triangle>& t) {
+  return find_self_intersection(v, t);
+}
+
+// A UV sphere whose vertices are moved in random directions by up to `amount` times its ring
+// spacing (seeded): small amounts leave it embedded, larger ones fold it through itself.
+std::pair<std::vector<glm::dvec3>, std::vector<Triangle>> bumpy_sphere(int rings, double amount, unsigned seed) {
+  const Scene sphere = make_uv_sphere(rings, 2 * rings);
+  std::vector<glm::dvec3> v = sphere.vertices;
+  std::mt19937 random(seed);
+  const double reach = amount * 3.14159 / rings;
+  std::uniform_real_distribution<double> noise(-reach, reach);
+  for (glm::dvec3& p : v) p += glm::dvec3(noise(random), noise(random), noise(random));
+  return {v, sphere.triangles};
+}
+
+TEST(SelfIntersection, AgreesWithCgalOnSpheresBentThroughThemselves) {
+  int found = 0, none = 0;
+  for (unsigned seed = 1; seed <= 24; ++seed) {
+    const double amount = 0.04 * seed;  // from a gentle ripple to folds everywhere
+    const auto [v, t] = bumpy_sphere(12 + static_cast<int>(seed % 5), amount, seed);
+    const bool expected = cgal_self_intersects(v, t);
+    EXPECT_EQ(ours(v, t), expected ? SelfIntersection::Found : SelfIntersection::None) << "seed " << seed;
+    (expected ? found : none) += 1;
+  }
+  EXPECT_GT(found, 4);  // both answers are exercised
+  EXPECT_GT(none, 4);
+}
+
+TEST(SelfIntersection, AClosedMeshInAnyTriangleOrderIsEmbedded) {
+  const Scene sphere = make_uv_sphere(40, 80);
+  std::vector<Triangle> shuffled = sphere.triangles;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(7));
+  EXPECT_EQ(ours(sphere.vertices, sphere.triangles), SelfIntersection::None);
+  EXPECT_EQ(ours(sphere.vertices, shuffled), SelfIntersection::None);
+}
+
+// A tetrahedron (outward) with corners p[0..3] starting at index `first`.
+void append_tetrahedron(std::vector<glm::dvec3>& v, std::vector<Triangle>& t, const std::array<glm::dvec3, 4>& p) {
+  const auto first = static_cast<std::uint32_t>(v.size());
+  v.insert(v.end(), p.begin(), p.end());
+  for (const Triangle& f : std::vector<Triangle>{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}})
+    t.push_back({first + f[0], first + f[1], first + f[2]});
+}
+
+TEST(SelfIntersection, EveryKindOfContactIsFound) {
+  const std::array<glm::dvec3, 4> unit{glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)};
+  const auto moved = [&](glm::dvec3 by) {
+    std::array<glm::dvec3, 4> p = unit;
+    for (glm::dvec3& q : p) q += by;
+    return p;
+  };
+  const auto two = [&](const std::array<glm::dvec3, 4>& second) {
+    std::vector<glm::dvec3> v;
+    std::vector<Triangle> t;
+    append_tetrahedron(v, t, unit);
+    append_tetrahedron(v, t, second);
+    return ours(v, t);
+  };
+  EXPECT_EQ(two(moved({3, 0, 0})), SelfIntersection::None);           // apart
+  EXPECT_EQ(two(moved({0.2, 0.2, 0.2})), SelfIntersection::Found);    // interpenetrating
+  EXPECT_EQ(two(moved({1, 0, 0})), SelfIntersection::Found);          // touching at one point, by position
+  EXPECT_EQ(two(moved({0, 0, 1})), SelfIntersection::Found);          // a corner on the other's vertex
+  EXPECT_EQ(two(moved({0.1, 0.1, -1})), SelfIntersection::Found);     // a corner through a face
+  EXPECT_EQ(two(moved({1e-9, 0, 0})), SelfIntersection::Found);       // nearly coincident
+  std::vector<glm::dvec3> v;
+  std::vector<Triangle> t;
+  append_tetrahedron(v, t, unit);
+  EXPECT_EQ(ours(v, t), SelfIntersection::None);  // one tetrahedron: every pair shares an edge
+  // Two faces folded flat onto each other across their shared edge (coplanar, same side).
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0.3, 1, 0}, {0.6, 1, 0}}, {{0, 1, 2}, {1, 0, 3}}), SelfIntersection::Found);
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0.3, 1, 0}, {0.6, -1, 0}}, {{0, 1, 2}, {1, 0, 3}}), SelfIntersection::None);
+  // Sharing a vertex: coplanar corners overlapping or not, and a fold that crosses the other.
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0.2, 0}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::Found);
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {-1, -1, 0}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::None);
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {0.3, 0.3, -1}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::Found);
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {-0.3, 0.3, 1}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::None);
+  // An edge from the shared vertex lying in the other's plane, inside its corner.
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::Found);
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.2, 0.2, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::None);
+  // Degenerate triangles take no part.
+  EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 0, 0}}, {{0, 1, 2}, {0, 3, 1}}), SelfIntersection::None);
+}
+
+TEST(SelfIntersection, TheMeshReportTestsSolidsOnly) {
+  const auto [bent_v, bent_t] = bumpy_sphere(16, 0.9, 3);
+  ASSERT_TRUE(cgal_self_intersects(bent_v, bent_t));
+  const MeshReport bent = analyze_mesh(bent_v, bent_t);
+  ASSERT_TRUE(bent.closed && bent.consistently_oriented);
+  EXPECT_EQ(bent.self_intersection, SelfIntersection::Found);
+  const Scene sphere = make_uv_sphere(16, 32);
+  EXPECT_EQ(sphere.meshes[0].report.self_intersection, SelfIntersection::None);
+  std::vector<Triangle> open = sphere.triangles;
+  open.pop_back();
+  EXPECT_EQ(analyze_mesh(sphere.vertices, open).self_intersection, SelfIntersection::NotTested);
+}
+
+}  // namespace
+}  // namespace sightline
