@@ -42,6 +42,9 @@ sightline_bench(aa_bench aa_bench.cpp)
 # visible_area_bench: exact visible area per triangle at 640x480 on a 100k scan, beside exact coverage.
 sightline_bench(visible_area_bench visible_area_bench.cpp)
 
+# mesh_report_bench: the mesh report at load, and its exact self-intersection test alone.
+sightline_bench(mesh_report_bench mesh_report_bench.cpp)
+
 # cliff_bench: scenes made to hurt (needle fans, degenerate floods, stacked coplanar faces, slivers,
 # giants through the near plane), every method beside a compact sphere of as many triangles.
 sightline_bench(cliff_bench cliff_bench.cpp)

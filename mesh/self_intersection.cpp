@@ -10,9 +10,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 #include <vector>
 
 #include "core/exact_predicates.hpp"
@@ -223,104 +223,119 @@ bool pair_meets(const Triangle& t, const Facet& ft, const Triangle& u, const Fac
   return true;  // the same three corners
 }
 
+// A triangle's box in floats rounded outward (half the memory of doubles; the broad phase only
+// has to keep every pair whose boxes meet).
 struct Box {
-  Point lo, hi;
+  std::array<float, 3> lo, hi;
 };
 
-// A triangle's cells: [lo, hi] on each axis of the grid.
-struct CellRange {
-  std::array<std::int64_t, 3> lo, hi;
+float float_below(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+
+float float_above(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+
+bool boxes_meet(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (std::max(a.lo[k], b.lo[k]) > std::min(a.hi[k], b.hi[k])) return false;
+  return true;
+}
+
+// The grid: cells of side 1 / per_cell from `origin`, at most 2^21 an axis, keyed x | y << 21 | z << 42.
+struct Grid {
+  glm::dvec3 origin{0.0};
+  double per_cell = 1.0;  // 1 / the cells' side
+
+  // Every cell decision goes through here, so they all agree however the product rounds.
+  std::int64_t coordinate(float value, int k) const {
+    const double c = (static_cast<double>(value) - origin[k]) * per_cell;  // truncation is floor for c >= 0
+    return c <= 0.0 ? 0 : std::min<std::int64_t>(static_cast<std::int64_t>(c), (1 << 21) - 1);
+  }
+  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<std::uint64_t>(x) | static_cast<std::uint64_t>(y) << 21 | static_cast<std::uint64_t>(z) << 42;
+  }
+  template <class Visit>
+  void for_each_cell(const Box& b, Visit&& visit) const {
+    const std::int64_t x0 = coordinate(b.lo[0], 0), x1 = coordinate(b.hi[0], 0), y0 = coordinate(b.lo[1], 1),
+                       y1 = coordinate(b.hi[1], 1), z0 = coordinate(b.lo[2], 2), z1 = coordinate(b.hi[2], 2);
+    for (std::int64_t z = z0; z <= z1; ++z)
+      for (std::int64_t y = y0; y <= y1; ++y)
+        for (std::int64_t x = x0; x <= x1; ++x) visit(key(x, y, z));
+  }
+  std::uint64_t cells_of(const Box& b) const {
+    std::uint64_t count = 1;
+    for (int k = 0; k < 3; ++k) count *= static_cast<std::uint64_t>(coordinate(b.hi[k], k) - coordinate(b.lo[k], k) + 1);
+    return count;
+  }
+  // The cell holding the low corner of where two meeting boxes overlap: the one cell in which
+  // their pair is tested.
+  std::uint64_t home_of(const Box& a, const Box& b) const {
+    return key(coordinate(std::max(a.lo[0], b.lo[0]), 0), coordinate(std::max(a.lo[1], b.lo[1]), 1),
+               coordinate(std::max(a.lo[2], b.lo[2]), 2));
+  }
 };
-
-// The bits of the low 21 bits of v, two zero bits after each.
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1FFFFF;
-  v = (v | v << 32) & 0x1F00000000FFFFull;
-  v = (v | v << 16) & 0x1F0000FF0000FFull;
-  v = (v | v << 8) & 0x100F00F00F00F00Full;
-  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
-}
-
-// The Morton code of a cell key (x | y << 21 | z << 42): its coordinates' bits interleaved.
-std::uint64_t morton(std::uint64_t cell_key) {
-  return spread_bits(cell_key) | spread_bits(cell_key >> 21) << 1 | spread_bits(cell_key >> 42) << 2;
-}
 
 }  // namespace
 
 SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles) {
-  // The triangles that take part, with their boxes.
+  // The triangles that take part (in parallel: the collinearity test is most of this pass), with
+  // their boxes.
+  std::vector<std::uint8_t> takes_part(triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t t = r.begin(); t != r.end(); ++t) {
+      const Triangle& tri = triangles[t];
+      takes_part[t] = tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2] &&
+                      !collinear(positions[tri[0]], positions[tri[1]], positions[tri[2]]);
+    }
+  });
   std::vector<std::uint32_t> kept;
   std::vector<Box> boxes;
   kept.reserve(triangles.size());
+  boxes.reserve(triangles.size());
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    if (!takes_part[t]) continue;
     const Triangle& tri = triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
     const Point &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
-    if (collinear(a, b, c)) continue;
+    const Point box_lo = glm::min(a, glm::min(b, c)), box_hi = glm::max(a, glm::max(b, c));
+    lo = glm::min(lo, box_lo);
+    hi = glm::max(hi, box_hi);
     kept.push_back(t);
-    boxes.push_back({glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))});
+    boxes.push_back({{float_below(box_lo.x), float_below(box_lo.y), float_below(box_lo.z)},
+                     {float_above(box_hi.x), float_above(box_hi.y), float_above(box_hi.z)}});
   }
   const std::size_t n = kept.size();
   if (n < 2) return SelfIntersection::None;
-  Box all = boxes[0];
-  std::vector<double> extents(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    all.lo = glm::min(all.lo, boxes[i].lo);
-    all.hi = glm::max(all.hi, boxes[i].hi);
-    const Point e = boxes[i].hi - boxes[i].lo;
-    extents[i] = std::max(e.x, std::max(e.y, e.z));
-  }
+  if (!(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) < 1e30)) return SelfIntersection::Undecided;  // beyond float boxes
 
-  // Cells as wide as three triangles in four, so that most boxes reach a few cells and a cell
-  // holds a few triangles; the grid is hashed, so only the cells reached cost memory.
-  std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(3 * n / 4), extents.end());
-  const Point span = all.hi - all.lo;
-  const double largest = std::max(span.x, std::max(span.y, span.z));
-  const double cell = std::max(extents[3 * n / 4], largest * 0x1p-20);  // at most 2^20 cells an axis
-  const auto coordinate = [&](double value, double origin) {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((value - origin) / cell)), 0, (1 << 21) - 1);
+  // Cells as wide as three triangles in four (from a sample of them), so that most boxes reach a
+  // few cells and a cell holds a few triangles; hashed, so only the cells reached cost memory.
+  std::vector<double> extents;
+  const std::size_t stride = std::max<std::size_t>(1, n / 4096);
+  for (std::size_t i = 0; i < n; i += stride) {
+    const Box& b = boxes[i];
+    extents.push_back(std::max({double(b.hi[0]) - b.lo[0], double(b.hi[1]) - b.lo[1], double(b.hi[2]) - b.lo[2]}));
+  }
+  std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(3 * extents.size() / 4), extents.end());
+  Grid grid;
+  grid.origin = lo;
+  grid.per_cell = 1.0 / std::max({extents[3 * extents.size() / 4], std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) * 0x1p-20, 1e-300});
+  // Meshes of very unequal triangles (CAD: long strips beside small fillets) reach many such cells
+  // a triangle: cells grow until the sample reaches at most 8 a triangle on average.
+  const auto mean_cells = [&] {
+    std::uint64_t cells = 0, count = 0;
+    for (std::size_t i = 0; i < n; i += stride, ++count) cells += grid.cells_of(boxes[i]);
+    return static_cast<double>(cells) / static_cast<double>(count);
   };
-  std::vector<CellRange> ranges(n);
+  for (int grow = 0; grow < 16 && mean_cells() > 8.0; ++grow) grid.per_cell /= 1.5;
   std::uint64_t entry_count = 0;
-  const std::uint64_t max_entries = 64 * static_cast<std::uint64_t>(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    CellRange& r = ranges[i];
-    for (int k = 0; k < 3; ++k) r.lo[k] = coordinate(boxes[i].lo[k], all.lo[k]), r.hi[k] = coordinate(boxes[i].hi[k], all.lo[k]);
-    entry_count += static_cast<std::uint64_t>((r.hi[0] - r.lo[0] + 1) * (r.hi[1] - r.lo[1] + 1) * (r.hi[2] - r.lo[2] + 1));
-    if (entry_count > max_entries) return SelfIntersection::Undecided;
-  }
-  const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<std::uint64_t>(x) | static_cast<std::uint64_t>(y) << 21 | static_cast<std::uint64_t>(z) << 42;
-  };
-  const auto for_each_cell = [&](const CellRange& r, auto&& visit) {
-    for (std::int64_t z = r.lo[2]; z <= r.hi[2]; ++z)
-      for (std::int64_t y = r.lo[1]; y <= r.hi[1]; ++y)
-        for (std::int64_t x = r.lo[0]; x <= r.hi[0]; ++x) visit(key(x, y, z));
-  };
-
-  // The triangles in the Morton order of their low cells, each with its corners and indices at
-  // hand: the pairs below then read neighbours near each other in memory, whatever the file's order.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
-  for (std::uint32_t i = 0; i < n; ++i) order[i] = {morton(key(ranges[i].lo[0], ranges[i].lo[1], ranges[i].lo[2])), i};
-  tbb::parallel_sort(order.begin(), order.end());
-  std::vector<Triangle> indices(n);
-  std::vector<Facet> facets(n);
-  {
-    std::vector<Box> sorted_boxes(n);
-    std::vector<CellRange> sorted_ranges(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = order[k].second;
-      const Triangle& tri = triangles[kept[i]];
-      indices[k] = tri;
-      facets[k] = facet_of({positions[tri[0]], positions[tri[1]], positions[tri[2]]});
-      sorted_boxes[k] = boxes[i];
-      sorted_ranges[k] = ranges[i];
-    }
-    boxes.swap(sorted_boxes);
-    ranges.swap(sorted_ranges);
+  for (const Box& b : boxes) {
+    entry_count += grid.cells_of(b);
+    if (entry_count > 64 * static_cast<std::uint64_t>(n)) return SelfIntersection::Undecided;
   }
 
   // Each triangle listed under the bucket of every cell its box reaches (a counting sort, as many
@@ -333,41 +348,36 @@ SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, s
   };
   const std::size_t bucket_count = std::size_t{1} << bucket_bits;
   std::vector<std::uint32_t> start(bucket_count + 1, 0);
-  for (const CellRange& r : ranges) for_each_cell(r, [&](std::uint64_t c) { ++start[bucket_of(c)]; });
+  for (const Box& b : boxes) grid.for_each_cell(b, [&](std::uint64_t c) { ++start[bucket_of(c)]; });
+  std::uint64_t pair_work = 0;
+  for (std::size_t b = 0; b < bucket_count; ++b) pair_work += std::uint64_t{start[b]} * start[b] / 2;
+  if (pair_work > 1024 * static_cast<std::uint64_t>(n) + 1000000) return SelfIntersection::Undecided;
   for (std::size_t b = 1; b <= bucket_count; ++b) start[b] += start[b - 1];  // start[b]: the end of bucket b
   std::vector<std::uint32_t> entries(entry_count);
   for (std::uint32_t i = static_cast<std::uint32_t>(n); i-- > 0;)
-    for_each_cell(ranges[i], [&](std::uint64_t c) { entries[--start[bucket_of(c)]] = i; });  // now its beginning
-  std::uint64_t pair_work = 0;
-  for (std::size_t b = 0; b < bucket_count; ++b) {
-    const std::uint64_t m = start[b + 1] - start[b];
-    pair_work += m * (m - (m > 0)) / 2;
-  }
-  if (pair_work > 1024 * static_cast<std::uint64_t>(n) + 1000000) return SelfIntersection::Undecided;
+    grid.for_each_cell(boxes[i], [&](std::uint64_t c) { entries[--start[bucket_of(c)]] = i; });  // now its beginning
 
-  // Every pair of triangles whose boxes overlap, tested once: from its first triangle, in the cell
-  // that holds the low corner of the overlap (the larger of their low cells on each axis: floor
-  // is monotonic). Triangle by triangle, so that a mesh stored in spatial order reads its
-  // neighbours from cache.
+  // Every pair of triangles whose boxes meet, tested once: from its first triangle, in its home
+  // cell. Triangle by triangle, so that a mesh stored in spatial order reads its neighbours from
+  // cache.
   std::atomic<bool> found{false};
+  const auto corners_of = [&](std::uint32_t i) {
+    const Triangle& tri = triangles[kept[i]];
+    return Corners{positions[tri[0]], positions[tri[1]], positions[tri[2]]};
+  };
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 512), [&](const tbb::blocked_range<std::uint32_t>& block) {
     for (std::uint32_t i = block.begin(); i != block.end() && !found.load(std::memory_order_relaxed); ++i) {
       const Box& bi = boxes[i];
-      const CellRange& ri = ranges[i];
-      for_each_cell(ri, [&](std::uint64_t c) {
+      const Facet fi = facet_of(corners_of(i));
+      grid.for_each_cell(bi, [&](std::uint64_t c) {
         // A bucket lists its triangles in order: only those after i are paired with it here.
         const std::size_t b = bucket_of(c);
         const std::uint32_t* end = entries.data() + start[b + 1];
-        const std::uint32_t* later = std::upper_bound(static_cast<const std::uint32_t*>(entries.data() + start[b]), end, i);
-        for (const std::uint32_t* pj = later; pj != end; ++pj) {
+        for (const std::uint32_t* pj = std::upper_bound(static_cast<const std::uint32_t*>(entries.data() + start[b]), end, i);
+             pj != end; ++pj) {
           const std::uint32_t j = *pj;
-          const Box& bj = boxes[j];
-          if (std::max(bi.lo.x, bj.lo.x) > std::min(bi.hi.x, bj.hi.x) || std::max(bi.lo.y, bj.lo.y) > std::min(bi.hi.y, bj.hi.y) ||
-              std::max(bi.lo.z, bj.lo.z) > std::min(bi.hi.z, bj.hi.z))
-            continue;
-          const CellRange& rj = ranges[j];
-          if (key(std::max(ri.lo[0], rj.lo[0]), std::max(ri.lo[1], rj.lo[1]), std::max(ri.lo[2], rj.lo[2])) != c) continue;
-          if (pair_meets(indices[i], facets[i], indices[j], facets[j])) found.store(true, std::memory_order_relaxed);
+          if (!boxes_meet(bi, boxes[j]) || grid.home_of(bi, boxes[j]) != c) continue;
+          if (pair_meets(triangles[kept[i]], fi, triangles[kept[j]], facet_of(corners_of(j)))) found.store(true, std::memory_order_relaxed);
         }
       });
     }
