@@ -29,16 +29,19 @@ void add_scene_load_flags(CLI::App& command) {
 
 namespace {
 
-// The cameras of file `path` (one when `camera_name` is given), completed for the scene. A file
-// of one camera keeps the path as the view's name, as camera JSON files always have.
+// The cameras of file `path` (one when `camera_name` is given), completed for the scene. A camera
+// named after its file (a camera JSON) keeps the path as the view's name, as it always has; the
+// cameras of a model (COLMAP's images, transforms.json's frames) keep their own names even when
+// it holds one, so that --frames finds a frame by the image's name.
 std::vector<ChosenCamera> file_cameras(const Scene& scene, const std::string& path, const std::string& camera_name,
                                        std::optional<int> width, std::optional<int> height) {
   const std::vector<NamedCamera> named = read_camera_file(path);
   std::vector<ChosenCamera> out;
   for (const NamedCamera& c : named) {
     if (!camera_name.empty() && c.name != camera_name) continue;
-    const std::string subject = named.size() == 1 ? path : fmt::format("{}: camera '{}'", path, c.name);
-    out.push_back({resolve_camera(c.spec, scene.bounds, subject, width, height), named.size() == 1 ? path : c.name});
+    const bool named_after_file = named.size() == 1 && c.name == std::filesystem::path(path).stem().string();
+    const std::string subject = named_after_file ? path : fmt::format("{}: camera '{}'", path, c.name);
+    out.push_back({resolve_camera(c.spec, scene.bounds, subject, width, height), named_after_file ? path : c.name});
   }
   if (out.empty()) {
     std::string names;

@@ -1,6 +1,7 @@
 // The command with the camera files real pipelines write: render picks one camera by name, check
 // takes every camera of the file, and a bad file stops it naming the file and the image.
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
@@ -37,6 +38,26 @@ TEST_F(CameraFilesCli, RenderPicksOneCameraOfAColmapModelByImageName) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(path("front.png")));
   EXPECT_NE(r.out.find("640x480"), std::string::npos) << r.out;  // the COLMAP camera's own size
+}
+
+TEST_F(CameraFilesCli, AModelOfOneImageNamesTheViewAfterTheImage) {
+  // --frames finds a frame by its camera's name: a model of one image names it after the image,
+  // not after the model's folder (whose stem is empty).
+  const fs::path model = dir_ / "one_image";
+  fs::create_directories(model);
+  fs::copy_file(kCameras / "colmap" / "cameras.txt", model / "cameras.txt");
+  {
+    std::ofstream images(model / "images.txt");
+    images << "1 1 0 0 0 0 0 5 1 front.jpg\n\n";
+  }
+  const CliResult rendered = run({"render", kScene, "--camera", model.string() + "/", "--aov", path("front.exr")});
+  ASSERT_EQ(rendered.status, 0) << rendered.err;
+  EXPECT_NE(rendered.out.find("from camera 'front.jpg'"), std::string::npos) << rendered.out;
+  fs::create_directories(dir_ / "frames");
+  fs::rename(path("front.exr"), dir_ / "frames" / "front.exr");
+  const CliResult checked = run({"check", kScene, "--camera", model.string() + "/", "--frames", path("frames")});
+  EXPECT_EQ(checked.status, 0) << checked.err;
+  EXPECT_NE(checked.out.find("front.exr"), std::string::npos) << checked.out;
 }
 
 TEST_F(CameraFilesCli, AFileOfManyCamerasNeedsANameAndAnAbsentNameIsListed) {
