@@ -56,15 +56,20 @@ void validate_camera(const Camera& camera, const std::string& subject) {
                   fmt::format("K has a non-finite entry (fx {}, fy {}, cx {}, cy {})", k.fx, k.fy, k.cx, k.cy));
     // Below 1e-6 of the image side the field of view exceeds 179.9999 degrees and the pixel rays'
     // sideways components (side / f) stop being numbers a renderer can use.
-    if (!(k.fx > 1e-6 * camera.width) || !(k.fy > 1e-6 * camera.height))
+    // Above 1e12 times the side a pixel spans under 1e-12 radians: its ray differs from its
+    // neighbour's in the last few digits of a double, and no renderer can tell them apart.
+    if (!(k.fx > 1e-6 * camera.width) || !(k.fy > 1e-6 * camera.height) || !(k.fx <= 1e12 * camera.width) ||
+        !(k.fy <= 1e12 * camera.height))
       throw Error(ErrorKind::InvalidArgument, subject,
-                  fmt::format("fx and fy must be positive and above 1e-6 of the image's width and height, got {} and {}",
-                              k.fx, k.fy));
+                  fmt::format("fx and fy must be within 1e-6..1e12 times the image's width and height, got {} and {} "
+                              "for {}x{}",
+                              k.fx, k.fy, camera.width, camera.height));
   } else if (camera.distortion) {
     throw Error(ErrorKind::InvalidArgument, subject, "a lens distortion needs a calibrated K (fx, fy, cx, cy)");
-  } else if (!std::isfinite(camera.fov_y_deg) || camera.fov_y_deg <= 0.0 || camera.fov_y_deg >= 180.0) {
+  } else if (!std::isfinite(camera.fov_y_deg) || camera.fov_y_deg < 1e-10 || camera.fov_y_deg >= 180.0) {
+    // The same bound as fx's above 1e12 times the side, in degrees.
     throw Error(ErrorKind::InvalidArgument, subject,
-                fmt::format("fov_y_deg must be in (0, 180), got {}", camera.fov_y_deg));
+                fmt::format("fov_y_deg must be in [1e-10, 180), got {}", camera.fov_y_deg));
   }
   if (!std::isfinite(camera.near) || camera.near <= 0.0)
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("near must be > 0, got {}", camera.near));

@@ -110,9 +110,9 @@ struct CameraSpec {
 inline constexpr int kMaxImageSide = 16384;
 
 // Throws Error(InvalidArgument, subject, ...) when the camera cannot produce an image: non-finite values,
-// eye == target, up parallel to the view direction, fov outside (0, 180) (without a pinhole),
+// eye == target, up parallel to the view direction, fov outside [1e-10, 180) (without a pinhole),
 // fx or fy not above 1e-6 of the image's width or height (a field of view beyond 179.9999
-// degrees), near <= 0, far <= near, or a width/height outside [1, kMaxImageSide]; and for a
+// degrees) or above 1e12 of it (a pixel under 1e-12 radians), near <= 0, far <= near, or a width/height outside [1, kMaxImageSide]; and for a
 // distortion: non-finite coefficients, a distortion without a pinhole, one that folds the image
 // (its radial function not increasing out to the image's corners) or cannot be inverted at a
 // border pixel, and a fisheye whose image reaches 90 degrees off axis; for an orthographic camera,

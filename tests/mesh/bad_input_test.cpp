@@ -26,7 +26,7 @@ const std::map<std::string, std::string>& expected_problems() {
       {"camera_absurd_size.json", "image size 100000x100000 is outside 1..16384 per side"},
       {"camera_eye_equals_target.json", "camera eye equals target"},
       {"camera_far_before_near.json", "far must be > near (1), got 0.5"},
-      {"camera_fov_out_of_range.json", "fov_y_deg must be in (0, 180), got 180"},
+      {"camera_fov_out_of_range.json", "fov_y_deg must be in [1e-10, 180), got 180"},
       {"camera_missing_eye.json", "missing required key 'eye'"},
       {"camera_near_zero.json", "near must be > 0, got 0"},
       {"camera_non_integer_size.json", "width: expected an integer, got 640.5"},

@@ -66,6 +66,21 @@ TEST(Camera, RejectsZeroAndAbsurdImageSizes) {
   expect_rejected(c, "image size");
 }
 
+TEST(Camera, RejectsFieldsOfViewTooNarrowForADoubleToResolveAPixel) {
+  // A pixel under 1e-12 radians: its ray differs from its neighbour's in a double's last digits.
+  Camera c = valid_camera();
+  c.fov_y_deg = 1e-300;
+  expect_rejected(c, "fov_y_deg must be in [1e-10, 180)");
+  c.fov_y_deg = 1e-9;
+  EXPECT_NO_THROW(validate_camera(c, "cam.json"));
+  c.pinhole = Pinhole{1e30, 1e30, 32.0, 24.0};
+  expect_rejected(c, "fx and fy must be within 1e-6..1e12 times the image's width and height");
+  c.pinhole = Pinhole{64e12, 48e12, 32.0, 24.0};
+  EXPECT_NO_THROW(validate_camera(c, "cam.json"));
+  c.pinhole->fy = 48e12 * 1.01;
+  expect_rejected(c, "fx and fy must be within");
+}
+
 TEST(Camera, RejectsNonFiniteEye) {
   Camera c = valid_camera();
   c.eye.x = std::numeric_limits<double>::quiet_NaN();
