@@ -35,27 +35,6 @@ Point2 drop(const Point& p, int k) {
 
 int orient(const Point2& a, const Point2& b, const Point2& c) { return orient2d(a.x, a.y, b.x, b.y, c.x, c.y); }
 
-// orient3d (the sign of ((b - a) x (c - a)) . (d - a)) with its double filter inline: most of
-// this file's calls are decided by it, and a call per test was most of the time. The bound is
-// filtered_side's (core/exact_predicates.hpp): 12 eps * sum(permanent_i |w_i|), valid while every
-// nonzero difference lies within [2^-300, 2^300]; anything else goes to the exact predicate.
-int side(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const Point u = b - a, v = c - a, w = d - a;
-  const double nx = u.y * v.z - u.z * v.y, ny = u.z * v.x - u.x * v.z, nz = u.x * v.y - u.y * v.x;
-  const double px = std::abs(u.y * v.z) + std::abs(u.z * v.y), py = std::abs(u.z * v.x) + std::abs(u.x * v.z),
-               pz = std::abs(u.x * v.y) + std::abs(u.y * v.x);
-  const double value = (nx * w.x + ny * w.y) + nz * w.z;
-  const double bound = 12.0 * 0x1p-53 * ((px * std::abs(w.x) + py * std::abs(w.y)) + pz * std::abs(w.z));
-  const double largest = std::max({std::abs(u.x), std::abs(u.y), std::abs(u.z), std::abs(v.x), std::abs(v.y), std::abs(v.z),
-                                   std::abs(w.x), std::abs(w.y), std::abs(w.z)});
-  // In range when no difference is huge and the bound is far above the underflow threshold (an
-  // underflowed product's error is then far inside the bound's slack); NaN fails both tests.
-  const bool in_range = largest <= 0x1p300 && bound >= 0x1p-700;
-  if (in_range && value > bound) return 1;
-  if (in_range && -value > bound) return -1;
-  return orient3d(a, b, c, d);
-}
-
 // An axis along which the plane of the non-degenerate triangle abc is seen without collapsing:
 // the projection keeps every orientation of points in that plane.
 int projection_axis(const Point& a, const Point& b, const Point& c) {
@@ -130,6 +109,9 @@ int side_of(const Facet& f, const Point& p) {
   }
   return orient3d(f.corner[0], f.corner[1], f.corner[2], p);
 }
+
+// orient3d(a, b, c, d) through the same filter, for the tests whose plane is no triangle's.
+int side(const Point& a, const Point& b, const Point& c, const Point& d) { return side_of(facet_of({a, b, c}), d); }
 
 // Closed segment pq against the closed non-degenerate triangle f.
 bool segment_meets_triangle(const Point& p, const Point& q, const Facet& f) {
