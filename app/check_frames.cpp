@@ -146,6 +146,9 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
 int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& cameras, const FrameCheckArgs& args,
                      const FrameCheckOutputs& outputs) {
   if (!args.frame.empty() && !args.frames_dir.empty()) throw UsageError("--frame and --frames exclude each other");
+  if (std::error_code ignored; !args.frames_dir.empty() && !fs::is_directory(args.frames_dir, ignored))
+    throw Error(ErrorKind::FileIo, args.frames_dir,
+                "is not a folder: --frames takes a folder holding one frame per camera, named after the camera");
   if (!args.frame.empty() && cameras.size() != 1)
     throw UsageError(fmt::format("--frame checks one camera, the camera file holds {}: use --frames DIR or --camera-name",
                                  cameras.size()));

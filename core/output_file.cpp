@@ -12,6 +12,9 @@ namespace sightline {
 namespace fs = std::filesystem;
 
 TemporaryOutput::TemporaryOutput(const fs::path& target) : target_(target), temp_(target) {
+  std::error_code ignored;
+  if (fs::is_directory(target, ignored))
+    throw Error(ErrorKind::FileIo, target.string(), "is a directory: give the name of a file to write");
   temp_.replace_filename(fmt::format(".{}.tmp{}{}", target.stem().string(), static_cast<long>(::getpid()),
                                      target.extension().string()));
 }

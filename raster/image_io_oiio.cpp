@@ -31,7 +31,12 @@ void write_image(const fs::path& path, const ImageSpec& spec, TypeDesc format, c
   create_parent_directory(path);
   TemporaryOutput temp(path);
   auto out = OIIO::ImageOutput::create(temp.path().string());
-  if (!out) throw Error(ErrorKind::FileFormat, path.string(), "no image writer for this extension: " + OIIO::geterror());
+  if (!out) {
+    (void)OIIO::geterror();  // it names the temporary file, not the one asked for
+    throw Error(ErrorKind::FileFormat, path.string(),
+                fmt::format("no image writer for the extension '{}' (images are written as .png, .exr, .tif, .jpg, ...)",
+                            path.extension().string()));
+  }
   if (!out->open(temp.path().string(), spec))
     throw Error(ErrorKind::FileIo, path.string(), "cannot open for writing: " + out->geterror());
   const bool written = out->write_image(format, data);

@@ -118,6 +118,24 @@ TEST_F(Cli, MissingSceneIsAnErrorNamingTheFile) {
   EXPECT_FALSE(fs::exists(path("f.png")));
 }
 
+TEST_F(Cli, OutputsThatCannotBeWrittenAreNamedAsGiven) {
+  // A folder given as the image, and an extension no writer takes: the error names the path asked
+  // for (not the temporary file beside it) and what is wrong.
+  fs::create_directories(path("folder.png"));
+  const CliResult folder = run({"render", kDefaultScene, "--width", "32", "--height", "24", "--out", path("folder.png")});
+  EXPECT_EQ(folder.status, 1);
+  EXPECT_NE(folder.err.find(path("folder.png") + ": is a directory"), std::string::npos) << folder.err;
+  const CliResult unknown = run({"render", kDefaultScene, "--width", "32", "--height", "24", "--out", path("f.xyz")});
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_NE(unknown.err.find(path("f.xyz") + ": no image writer for the extension '.xyz'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(unknown.err.find(".tmp"), std::string::npos) << unknown.err;
+  // --frames takes a folder.
+  std::ofstream(path("frame.npy")) << "x";
+  const CliResult frames = run({"check", kDefaultScene, "--width", "32", "--height", "24", "--frames", path("frame.npy")});
+  EXPECT_EQ(frames.status, 1);
+  EXPECT_NE(frames.err.find(path("frame.npy") + ": is not a folder"), std::string::npos) << frames.err;
+}
+
 TEST_F(Cli, EveryBadFixtureFailsCleanlyAndWritesNothing) {
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(data_dir() / "bad")) {
