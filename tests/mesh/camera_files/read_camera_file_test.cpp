@@ -25,6 +25,14 @@ TEST(ReadCameraFile, SightlineCameraJsonIsOneCameraNamedByTheStem) {
   EXPECT_FALSE(cameras[0].spec.has_clip);
 }
 
+TEST(ReadCameraFile, AByteOrderMarkBeforeTheJsonIsSkipped) {
+  TempDir dir;
+  const auto file = dir.write("bom.json", "\xEF\xBB\xBF{\"eye\": [0, 0, 5], \"target\": [0, 0, 0]}");
+  const std::vector<NamedCamera> cameras = read_camera_file(file);
+  ASSERT_EQ(cameras.size(), 1u);
+  EXPECT_EQ(cameras[0].spec.camera.eye, glm::dvec3(0, 0, 5));
+}
+
 TEST(ReadCameraFile, MissingFilesAreFileIoErrors) {
   TempDir dir;
   SL_EXPECT_ERROR_KIND(read_camera_file(dir.path() / "absent.json"), ErrorKind::FileIo,
