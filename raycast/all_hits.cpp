@@ -56,6 +56,7 @@ struct AllHitsCaster::Impl {
   DeviceHandle device;
   SceneHandle scene;
   glm::dvec3 local_origin{0.0};
+  EmbreeRange range;  // what Embree's float32 can take of this scene's rays
   std::vector<std::uint32_t> first_id_of_geometry;
   const Scene* source = nullptr;
   double build_ms = 0.0;
@@ -77,7 +78,8 @@ AllHitsCaster::AllHitsCaster(const Scene& scene, MemoryLedger* ledger) : impl_(s
   m.source = &scene;
   create_device(m.device, m.errors, m.memory);
   const auto start = Clock::now();
-  m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
+  m.range = measure_scene_range(scene);  // refused before a BVH is built for it
+  m.local_origin = m.range.origin;
   build_embree_scene(scene, m.local_origin, RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST, &record_and_reject, m.device,
                      m.errors, m.memory, m.scene, m.first_id_of_geometry, ledger);
   m.build_ms = elapsed_ms(start);
@@ -100,8 +102,8 @@ std::vector<LayerHit> AllHitsCaster::hits(const ViewTransform& view, const glm::
   GatherContext gather;
   rtcInitIntersectContext(&gather.context);
   gather.hits = &raw;
+  require_ray_in_range(m.range, origin, d);
   const glm::dvec3 o = origin - m.local_origin;
-  require_ray_in_range(o, d);
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f,
@@ -143,9 +145,8 @@ void AllHitsCaster::ids_in_windows16(const ViewTransform& view, const glm::dvec3
   for (int k = 0; k < 16; ++k) {
     mask[k] = valid[k] ? -1 : 0;
     ids[k].clear();
-    const glm::dvec3 origin = origins ? origins[k] - m.local_origin : o;
-    if (valid[k]) require_ray_in_range(origin, directions[k]);
-    set_packet_lane(packet, k, origin, directions[k], t_near[k], t_far[k]);
+    if (valid[k]) require_ray_in_range(m.range, origins ? origins[k] : view.eye, directions[k]);
+    set_packet_lane(packet, k, origins ? origins[k] - m.local_origin : o, directions[k], t_near[k], t_far[k]);
   }
   rtcIntersect16(mask, m.scene.scene, &gather.context, &packet);
   for (const RawHit& h : raw) {

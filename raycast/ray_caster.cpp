@@ -60,6 +60,7 @@ struct RayCaster::Impl {
   DeviceHandle device;
   SceneHandle scene;
   glm::dvec3 local_origin{0.0};
+  EmbreeRange range;  // what Embree's float32 can take of this scene's rays
   std::vector<std::uint32_t> first_id_of_geometry;  // geomID -> first global primitive id
   RayCastOptions options;
   const Scene* source = nullptr;
@@ -94,7 +95,8 @@ RayCaster::RayCaster(const Scene& scene, const RayCastOptions& options, MemoryLe
   tile_shape(options.packet_size);  // validates
   create_device(m.device, m.errors, m.memory);
   const auto start = Clock::now();
-  m.local_origin = scene.bounds.empty() ? glm::dvec3(0.0) : scene.bounds.center();
+  m.range = measure_scene_range(scene);  // refused before a BVH is built for it
+  m.local_origin = m.range.origin;
   build_embree_scene(scene, m.local_origin, embree_quality(options.quality),
                      options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE, nullptr, m.device, m.errors, m.memory,
                      m.scene, m.first_id_of_geometry, ledger, monitor);
@@ -154,7 +156,7 @@ Frame RayCaster::render(const Camera& camera, RayCastStats* stats, MemoryLedger*
   const auto start = Clock::now();
   const std::shared_ptr<const LensPoints> lens = lens_points(view);
   const PixelRayTable rays(view, lens.get());
-  require_view_in_range(view, rays, m.local_origin);
+  require_view_in_range(m.range, view, rays);
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -213,8 +215,8 @@ std::optional<RayHit> RayCaster::intersect(const glm::dvec3& origin, const glm::
   const Impl& m = *impl_;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
+  require_ray_in_range(m.range, origin, direction);
   const glm::dvec3 o = origin - m.local_origin;
-  require_ray_in_range(o, direction);
   RTCRayHit rh{};
   rh.ray = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z), static_cast<float>(t_near),
             static_cast<float>(direction.x), static_cast<float>(direction.y), static_cast<float>(direction.z), 0.0f,

@@ -1,42 +1,72 @@
 #include "raycast/ray_range_p.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <glm/geometric.hpp>
+#include <glm/common.hpp>
+#include <limits>
 
 #include <sightline/error.hpp>
 
 namespace sightline::raycast {
 namespace {
 
-bool in_range(const glm::dvec3& v) {
-  // Written so that NaN fails: !(|x| <= limit).
-  return std::abs(v.x) <= kLargestRayComponent && std::abs(v.y) <= kLargestRayComponent &&
-         std::abs(v.z) <= kLargestRayComponent;
+// The largest |component|, or NaN when any component is NaN (std::max would pass it over).
+double largest_component(const glm::dvec3& v) {
+  if (std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// Written so that NaN fails every test.
+bool ray_in_range(const EmbreeRange& range, const glm::dvec3& offset, const glm::dvec3& direction) {
+  const double from_centre = largest_component(offset), reach = std::max(range.reach, from_centre);
+  return largest_component(direction) <= kLargestDirectionComponent && from_centre <= kLargestDirectionComponent &&
+         range.largest_edge * range.largest_edge * (2.0 * reach) <= kLargestProduct;
 }
 
 }  // namespace
 
-void require_ray_in_range(const glm::dvec3& origin, const glm::dvec3& direction) {
-  if (in_range(origin) && in_range(direction)) return;
-  throw Error(ErrorKind::InvalidArgument, "ray",
-              fmt::format("origin ({:g}, {:g}, {:g}) relative to the scene's centre and direction ({:g}, {:g}, {:g}) must be finite "
-                          "and at most {:g} a component for the ray caster (Embree, float32)",
-                          origin.x, origin.y, origin.z, direction.x, direction.y, direction.z, kLargestRayComponent));
+EmbreeRange measure_scene_range(const Scene& scene) {
+  EmbreeRange range;
+  if (scene.bounds.empty()) return range;
+  range.origin = scene.bounds.center();
+  range.reach = std::max(largest_component(scene.bounds.max - range.origin), largest_component(scene.bounds.min - range.origin));
+  for (const Triangle& t : scene.triangles) {
+    const glm::dvec3 &a = scene.vertices[t[0]], &b = scene.vertices[t[1]], &c = scene.vertices[t[2]];
+    range.largest_edge = std::max(range.largest_edge, largest_component(glm::max(a, glm::max(b, c)) - glm::min(a, glm::min(b, c))));
+  }
+  if (range.largest_edge * range.largest_edge * (2.0 * range.reach) > kLargestProduct)
+    throw Error(ErrorKind::InvalidArgument, scene.source.string(),
+                fmt::format("the ray caster (Embree, float32) cannot take this scene: a triangle {:g} across in a scene "
+                            "reaching {:g} from its centre overflows its float products (their product must stay under "
+                            "{:g}); scale it down (the other methods take it as it is)",
+                            range.largest_edge, range.reach, kLargestProduct));
+  return range;
 }
 
-void require_view_in_range(const ViewTransform& view, const PixelRayTable& rays, const glm::dvec3& local_origin) {
+void require_ray_in_range(const EmbreeRange& range, const glm::dvec3& origin, const glm::dvec3& direction) {
+  const glm::dvec3 offset = origin - range.origin;
+  if (ray_in_range(range, offset, direction)) return;
+  throw Error(ErrorKind::InvalidArgument, "ray",
+              fmt::format("origin ({:g}, {:g}, {:g}) and direction ({:g}, {:g}, {:g}) are out of the ray caster's "
+                          "range (Embree, float32): finite, the direction at most {:g} a component, the origin near "
+                          "enough to the scene's centre that its float products do not overflow",
+                          origin.x, origin.y, origin.z, direction.x, direction.y, direction.z, kLargestDirectionComponent));
+}
+
+void require_view_in_range(const EmbreeRange& range, const ViewTransform& view, const PixelRayTable& rays) {
   const int corners[4][2] = {{0, 0}, {view.width - 1, 0}, {0, view.height - 1}, {view.width - 1, view.height - 1}};
   for (const auto& [x, y] : corners) {
-    const glm::dvec3 origin = (view.orthographic ? view.pixel_ray_origin(x, y) : view.eye) - local_origin;
+    const glm::dvec3 origin = view.orthographic ? view.pixel_ray_origin(x, y) : view.eye;
     const glm::dvec3 direction = rays(x, y);
-    if (in_range(origin) && in_range(direction)) continue;
+    if (ray_in_range(range, origin - range.origin, direction)) continue;
     throw Error(ErrorKind::InvalidArgument, "camera",
-                fmt::format("the ray caster (Embree, float32) takes ray origins (relative to the scene's centre) and "
-                            "directions of at most {:g} a component; pixel ({}, {})'s ray starts at ({:g}, {:g}, {:g}) "
-                            "with direction ({:g}, {:g}, {:g}): place the eye nearer the scene, the principal point nearer "
-                            "the image, or make an orthographic image smaller",
-                            kLargestRayComponent, x, y, origin.x, origin.y, origin.z, direction.x, direction.y, direction.z));
+                fmt::format("pixel ({}, {})'s ray, from ({:g}, {:g}, {:g}) in direction ({:g}, {:g}, {:g}), is out of "
+                            "the ray caster's range (Embree, float32: a direction of at most {:g} a component, an origin "
+                            "near enough to the scene that its float products do not overflow): place the eye nearer "
+                            "the scene, the principal point nearer the image, or make an orthographic image smaller",
+                            x, y, origin.x, origin.y, origin.z, direction.x, direction.y, direction.z,
+                            kLargestDirectionComponent));
   }
 }
 

@@ -1,6 +1,7 @@
-// Rays beyond Embree's range are refused with an error, not handed to Embree (whose assertion
-// aborts the process): a principal point far off, an eye far from the scene, a huge orthographic
-// image, and single rays with huge or non-finite components.
+// Rays and scenes beyond Embree's range are refused with an error, not handed to Embree (whose
+// assertion aborts the process, and whose float32 products overflow into misses): a principal
+// point far off, an eye far from the scene, a huge orthographic image, single rays with huge or
+// non-finite components, and a scene scaled past 1e12.
 #include "raycast/ray_range_p.hpp"
 
 #include <cmath>
@@ -61,6 +62,42 @@ TEST(RayRange, CamerasWhoseRaysEmbreeCannotTakeAreRefused) {
   Camera just_inside = small_view();
   just_inside.pinhole = Pinhole{50.0, 50.0, 1e10, 12.0};
   EXPECT_NO_THROW((void)caster.render(just_inside));
+}
+
+TEST(RayRange, ScenesBeyondEmbreesRangeAreRefusedNamingThem) {
+  // A square 1e14 across: Embree's float products overflow and every ray missed it.
+  Scene huge;
+  huge.source = "huge.obj";
+  testing::append_mesh(huge, {{-1e14, -1e14, 0}, {1e14, -1e14, 0}, {1e14, 1e14, 0}, {-1e14, 1e14, 0}}, {{0, 1, 2}, {0, 2, 3}},
+                       "square");
+  for (int caster = 0; caster < 2; ++caster) {
+    try {
+      if (caster == 0) (void)RayCaster(huge);
+      else (void)AllHitsCaster(huge);
+      FAIL() << "the scene was not refused";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::InvalidArgument);
+      EXPECT_EQ(e.subject(), "huge.obj");
+      EXPECT_NE(std::string(e.what()).find("scale it down"), std::string::npos) << e.what();
+    }
+  }
+  // Triangles 2e10 across seen from 1e17: edge^2 x distance overflows Embree's float products.
+  Scene large;
+  large.source = "large.obj";
+  testing::append_mesh(large, {{-1e10, -1e10, 0}, {1e10, -1e10, 0}, {1e10, 1e10, 0}}, {{0, 1, 2}}, "triangle");
+  const RayCaster large_caster(large);
+  Camera near_it = small_view(), far_from_it = small_view();
+  near_it.eye = {0.0, 0.0, 5e10};
+  near_it.far = 1e11;
+  far_from_it.eye = {0.0, 0.0, 1e17};
+  far_from_it.far = 2e17;
+  EXPECT_GT(covered_pixels(large_caster.render(near_it)), 0u);
+  expect_refused(large_caster, far_from_it);
+  // Far from the origin but small: the casters work relative to its centre.
+  Scene far_away;
+  far_away.source = "far.obj";
+  testing::append_mesh(far_away, {{1e15, 0, 0}, {1e15 + 1, 0, 0}, {1e15, 1, 0}}, {{0, 1, 2}}, "triangle");
+  EXPECT_NO_THROW((void)RayCaster(far_away));
 }
 
 TEST(RayRange, SingleRaysOutOfRangeAreRefusedByBothCasters) {
