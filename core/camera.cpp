@@ -29,7 +29,9 @@ void validate_camera(const Camera& camera, const std::string& subject) {
     throw Error(ErrorKind::InvalidArgument, subject, "camera eye, target and up must be finite numbers");
   const glm::dvec3 view = camera.target - camera.eye;
   const double view_length = glm::length(view);
-  if (!(view_length > 0.0) || view_length <= 1e-12 * std::max(glm::length(camera.eye), 1.0))
+  // Relative to how far the eye is from the origin (no absolute floor, so a scene 1e-20 across
+  // can be looked at), and above where squaring its components would underflow.
+  if (!(view_length > 0.0) || view_length <= std::max(1e-12 * glm::length(camera.eye), 1e-100))
     throw Error(ErrorKind::InvalidArgument, subject, "camera eye equals target: there is no view direction");
   const double up_length = glm::length(camera.up);
   if (!(up_length > 0.0)) throw Error(ErrorKind::InvalidArgument, subject, "camera up vector is zero");

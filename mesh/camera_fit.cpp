@@ -30,7 +30,11 @@ Camera frame_bounds(const Bounds& bounds, int width, int height, double fov_y_de
   camera.fov_y_deg = fov_y_deg;
   camera.up = {0.0, 1.0, 0.0};
   camera.target = bounds.center();
-  const double radius = std::max(0.5 * bounds.diagonal(), 1e-9 * std::max(1.0, glm::length(camera.target)));
+  // The bounding sphere, kept above a billionth of its distance from the origin (the eye must be
+  // distinguishable from the target in doubles); a scene of one point gets a radius of its own.
+  // No absolute floor for a scene of size: a mesh 1e-10 across is framed as one 1 across is.
+  const double half_diagonal = 0.5 * bounds.diagonal(), floor = 1e-9 * glm::length(camera.target);
+  const double radius = half_diagonal > 0.0 ? std::max(half_diagonal, floor) : std::max(floor, 1e-9);
   // Fit the bounding sphere into the narrower of the two fields of view.
   const double half_fov_y = 0.5 * fov_y_deg * std::numbers::pi / 180.0;
   const double aspect = static_cast<double>(width) / static_cast<double>(height);

@@ -1,6 +1,7 @@
 #include <sightline/camera.hpp>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "mesh/camera_fit.hpp"
@@ -116,6 +117,21 @@ TEST(Camera, AnOrthographicCameraProjectsAlongTheViewAndHasNoK) {
   EXPECT_EQ(uv[2], glm::dvec2(3.5, 2.5));
   EXPECT_THROW((void)intrinsics_of(camera), Error);
   EXPECT_THROW((void)pinhole_of(camera, PixelCenters::Half), Error);
+}
+
+TEST(CameraFit, ABoxIsFramedTheSameAtAnyScale) {
+  // A scene 1e-10 across at the origin is framed as one 1 across (an absolute floor on the radius
+  // once put its camera five times too far), down to 1e-40 across.
+  const auto framed_distance = [](double scale) {
+    Bounds box;
+    box.extend(glm::dvec3(-1, -0.5, -2) * scale);
+    box.extend(glm::dvec3(1, 0.5, 2) * scale);
+    const Camera c = frame_bounds(box, 320, 200);
+    validate_camera(c, "auto");
+    return glm::length(c.eye - c.target) / scale;
+  };
+  const double unit = framed_distance(1.0);
+  for (const double scale : {1e-10, 1e-20, 1e-40, 1e10}) EXPECT_NEAR(framed_distance(scale), unit, 1e-9 * unit) << scale;
 }
 
 TEST(CameraFit, FramedCameraSeesTheWholeBoxWithinClipPlanes) {
