@@ -35,7 +35,15 @@ EmbreeRange measure_scene_range(const Scene& scene) {
     const glm::dvec3 &a = scene.vertices[t[0]], &b = scene.vertices[t[1]], &c = scene.vertices[t[2]];
     range.largest_edge = std::max(range.largest_edge, largest_component(glm::max(a, glm::max(b, c)) - glm::min(a, glm::min(b, c))));
   }
-  if (range.largest_edge * range.largest_edge * (2.0 * range.reach) > kLargestProduct)
+  const double product = range.largest_edge * range.largest_edge * (2.0 * range.reach);
+  const double normal_size = range.largest_edge * range.largest_edge;  // the triangle test's denominator
+  if (normal_size > 0.0 && normal_size < kSmallestProduct)
+    throw Error(ErrorKind::InvalidArgument, scene.source.string(),
+                fmt::format("the ray caster (Embree, float32) cannot take this scene: its triangles (at most {:g} across, "
+                            "reaching {:g} from its centre) are so small that its float products underflow (the "
+                            "square of the largest must stay above {:g}); scale it up (the other methods take it as it is)",
+                            range.largest_edge, range.reach, kSmallestProduct));
+  if (product > kLargestProduct)
     throw Error(ErrorKind::InvalidArgument, scene.source.string(),
                 fmt::format("the ray caster (Embree, float32) cannot take this scene: a triangle {:g} across in a scene "
                             "reaching {:g} from its centre overflows its float products (their product must stay under "

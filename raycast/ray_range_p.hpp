@@ -5,7 +5,9 @@
 // - Its watertight triangle test multiplies a triangle's edge vectors with each other and with
 //   the ray origin's offset from the triangle: with edges e and offsets d, about e^2 d, which
 //   past FLT_MAX (3.4e38) overflows and the ray misses. A torus scaled by 1e14 drew nothing, and
-//   the check counted every covered pixel an error. Kept under 1e37.
+//   the check counted every covered pixel an error. Kept under 1e37; and the square of the
+//   largest triangle's extent (the test's denominator) above 1e-28, float32's smallest normal
+//   number being 1.2e-38 (a scene 1e-20 across underflowed into misses).
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -18,6 +20,7 @@ namespace sightline::raycast {
 
 inline constexpr double kLargestDirectionComponent = 1.8e18;  // under Embree's FLT_LARGE, 1.844e18
 inline constexpr double kLargestProduct = 1e37;               // e^2 d, under FLT_MAX
+inline constexpr double kSmallestProduct = 1e-28;             // e^2, above FLT_MIN (1e-30 still lost hits)
 
 // A caster's scene as Embree holds it: relative to `origin` (the scene's centre), the largest
 // coordinate of a vertex and the largest extent of a triangle along an axis.

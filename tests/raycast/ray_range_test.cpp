@@ -93,6 +93,17 @@ TEST(RayRange, ScenesBeyondEmbreesRangeAreRefusedNamingThem) {
   far_from_it.far = 2e17;
   EXPECT_GT(covered_pixels(large_caster.render(near_it)), 0u);
   expect_refused(large_caster, far_from_it);
+  // A square 2e-20 across: the products underflow.
+  Scene tiny;
+  tiny.source = "tiny.obj";
+  testing::append_mesh(tiny, {{-1e-20, -1e-20, 0}, {1e-20, -1e-20, 0}, {1e-20, 1e-20, 0}}, {{0, 1, 2}}, "triangle");
+  try {
+    (void)RayCaster(tiny);
+    FAIL() << "the tiny scene was not refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), "tiny.obj");
+    EXPECT_NE(std::string(e.what()).find("scale it up"), std::string::npos) << e.what();
+  }
   // Far from the origin but small: the casters work relative to its centre.
   Scene far_away;
   far_away.source = "far.obj";
