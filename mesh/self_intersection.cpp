@@ -235,7 +235,9 @@ struct Grid {
   // Every cell decision goes through here, so they all agree however the product rounds.
   std::int64_t coordinate(float value, int k) const {
     const double c = (static_cast<double>(value) - origin[k]) * per_cell;  // truncation is floor for c >= 0
-    return c <= 0.0 ? 0 : std::min<std::int64_t>(static_cast<std::int64_t>(c), (1 << 21) - 1);
+    if (c <= 0.0) return 0;
+    if (!(c < double((1 << 21) - 1))) return (1 << 21) - 1;  // also an infinite box of a vertex beyond float's range
+    return static_cast<std::int64_t>(c);
   }
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
     return static_cast<std::uint64_t>(x) | static_cast<std::uint64_t>(y) << 21 | static_cast<std::uint64_t>(z) << 42;

@@ -87,6 +87,16 @@ TEST(SelfIntersection, EveryKindOfContactIsFound) {
     return ours(v, t);
   };
   EXPECT_EQ(two(moved({3, 0, 0})), SelfIntersection::None);           // apart
+  {
+    // Beyond float's range (the boxes are infinite there): no crash and no false contact; the
+    // grid cannot sort them, so the answer may be Undecided (which culls nothing).
+    std::vector<glm::dvec3> v;
+    std::vector<Triangle> t;
+    std::array<glm::dvec3, 4> far_first = moved({1e39, 0, 0}), far_second = moved({1e39 + 1e24, 0, 0});
+    append_tetrahedron(v, t, far_first);
+    append_tetrahedron(v, t, far_second);
+    EXPECT_NE(ours(v, t), SelfIntersection::Found);
+  }
   EXPECT_EQ(two(moved({0.2, 0.2, 0.2})), SelfIntersection::Found);    // interpenetrating
   EXPECT_EQ(two(moved({1, 0, 0})), SelfIntersection::Found);          // touching at one point, by position
   EXPECT_EQ(two(moved({0, 0, 1})), SelfIntersection::Found);          // a corner on the other's vertex
