@@ -211,15 +211,17 @@ struct Box {
   std::array<float, 3> lo, hi;
 };
 
+// Beyond float's range the conversion itself is undefined: the bounds are float's largest or an
+// infinity there.
 float float_below(double v) {
+  constexpr double kLargest = std::numeric_limits<float>::max();
+  if (v >= kLargest) return std::numeric_limits<float>::max();
+  if (v < -kLargest) return -std::numeric_limits<float>::infinity();
   const float f = static_cast<float>(v);
   return static_cast<double>(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
 }
 
-float float_above(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
-}
+float float_above(double v) { return -float_below(-v); }
 
 bool boxes_meet(const Box& a, const Box& b) {
   for (int k = 0; k < 3; ++k)
