@@ -7,6 +7,7 @@
 #include "app/heap_warm_up.hpp"
 #include "app/scene_input.hpp"
 #include "app/commands.hpp"
+#include "mesh/mesh_report.hpp"
 #include <sightline/method.hpp>
 #include <sightline/scene.hpp>
 
@@ -31,7 +32,7 @@ void print_report(const Scene& scene) {
                "{} inconsistent edges, {} unreferenced vertices\n",
                r.degenerate_triangles, r.duplicate_triangles, r.boundary_edges, r.nonmanifold_edges,
                r.inconsistent_edges, r.unreferenced_vertices);
-    const bool solid = r.closed && r.consistently_oriented && r.signed_volume != 0.0;
+    const bool solid = is_solid(r);
     if (solid) fmt::print("  self-intersections: {}\n", self_intersection_name(r.self_intersection));
     fmt::print("  back-face culling: {}\n",
                !solid ? "never automatic (not a closed, oriented solid)"

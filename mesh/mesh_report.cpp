@@ -167,7 +167,7 @@ MeshReport analyze_mesh(std::span<const glm::dvec3> positions, std::span<const T
   // rounding noise would be added.
   if (!(report.closed && report.consistently_oriented)) report.signed_volume += glm::dot(centre, area_vectors) / 6.0;
   // Only a solid can be culled, and only an embedded one exactly.
-  if (report.closed && report.consistently_oriented && report.signed_volume != 0.0)
+  if (is_solid(report))
     report.self_intersection = find_self_intersection(positions, triangles);
   return report;
 }

@@ -14,4 +14,8 @@ namespace sightline {
 // polygons and max_polygon_degree.
 MeshReport analyze_mesh(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles);
 
+// A solid: closed, consistently oriented, with a volume whose sign survives rounding. Only a
+// solid may be culled, and only one whose self_intersection is None (raster/backface.cpp).
+inline bool is_solid(const MeshReport& r) { return r.closed && r.consistently_oriented && r.signed_volume != 0.0; }
+
 }  // namespace sightline

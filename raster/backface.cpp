@@ -1,6 +1,7 @@
 #include "raster/backface.hpp"
 #include "raster/clip_homogeneous.hpp"
 #include "core/view_transform.hpp"
+#include "mesh/mesh_report.hpp"
 
 #include <cmath>
 #include <limits>
@@ -71,9 +72,9 @@ double facing(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, 
 
 namespace {
 
-bool is_solid(const SceneMesh& mesh) {
-  return mesh.report.closed && mesh.report.consistently_oriented && mesh.report.signed_volume != 0.0 &&
-         mesh.report.self_intersection == SelfIntersection::None;
+// A solid that does not pass through itself: seen from outside, its nearest faces face the eye.
+bool is_cullable(const SceneMesh& mesh) {
+  return is_solid(mesh.report) && mesh.report.self_intersection == SelfIntersection::None;
 }
 
 // Either the whole box lies beyond the near plane, or no point of the near rectangle reaches it;
@@ -100,7 +101,7 @@ std::vector<CulledFaces> decide_culling(const Scene& scene, const Camera& camera
       decisions[m] = oriented;
       continue;
     }
-    if (!is_solid(mesh)) continue;
+    if (!is_cullable(mesh)) continue;
     if (box_leaves_eye_outside(mesh, camera, near_radius)) {
       decisions[m] = oriented;
     } else if (!outcodes.empty()) {
@@ -115,7 +116,7 @@ bool culling_needs_outcodes(const Scene& scene, const Camera& camera, CullMode m
   if (mode != CullMode::Auto) return false;
   const double near_radius = near_rectangle_radius(camera);
   for (const SceneMesh& mesh : scene.meshes)
-    if (is_solid(mesh) && !box_leaves_eye_outside(mesh, camera, near_radius)) return true;
+    if (is_cullable(mesh) && !box_leaves_eye_outside(mesh, camera, near_radius)) return true;
   return false;
 }
 

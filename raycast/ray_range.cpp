@@ -37,12 +37,12 @@ EmbreeRange measure_scene_range(const Scene& scene) {
   }
   const double product = range.largest_edge * range.largest_edge * (2.0 * range.reach);
   const double normal_size = range.largest_edge * range.largest_edge;  // the triangle test's denominator
-  if (normal_size > 0.0 && normal_size < kSmallestProduct)
+  if (normal_size > 0.0 && normal_size < kSmallestNormalSize)
     throw Error(ErrorKind::InvalidArgument, scene.source.string(),
                 fmt::format("the ray caster (Embree, float32) cannot take this scene: its triangles (at most {:g} across, "
                             "reaching {:g} from its centre) are so small that its float products underflow (the "
                             "square of the largest must stay above {:g}); scale it up (the other methods take it as it is)",
-                            range.largest_edge, range.reach, kSmallestProduct));
+                            range.largest_edge, range.reach, kSmallestNormalSize));
   if (product > kLargestProduct)
     throw Error(ErrorKind::InvalidArgument, scene.source.string(),
                 fmt::format("the ray caster (Embree, float32) cannot take this scene: a triangle {:g} across in a scene "

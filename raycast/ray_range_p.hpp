@@ -20,7 +20,7 @@ namespace sightline::raycast {
 
 inline constexpr double kLargestDirectionComponent = 1.8e18;  // under Embree's FLT_LARGE, 1.844e18
 inline constexpr double kLargestProduct = 1e37;               // e^2 d, under FLT_MAX
-inline constexpr double kSmallestProduct = 1e-28;             // e^2, above FLT_MIN (1e-30 still lost hits)
+inline constexpr double kSmallestNormalSize = 1e-28;          // e^2, above FLT_MIN (1e-30 still lost hits)
 
 // A caster's scene as Embree holds it: relative to `origin` (the scene's centre), the largest
 // coordinate of a vertex and the largest extent of a triangle along an axis.
