@@ -10,9 +10,12 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <vector>
 
 #include "core/exact_predicates.hpp"
@@ -128,19 +131,19 @@ bool segment_meets_triangle(const Point& p, const Point& q, const Facet& f) {
   return (o1 >= 0 && o2 >= 0 && o3 >= 0) || (o1 <= 0 && o2 <= 0 && o3 <= 0);
 }
 
-// Each triangle's corners on one side of the other's plane, strictly: they cannot meet.
-bool separated_by_a_plane(const Facet& t, const Facet& u, int (&t_sides)[3]) {
-  for (int i = 0; i < 3; ++i) t_sides[i] = side_of(u, t.corner[i]);
-  if (t_sides[0] != 0 && t_sides[0] == t_sides[1] && t_sides[1] == t_sides[2]) return true;
-  int u_sides[3];
-  for (int i = 0; i < 3; ++i) u_sides[i] = side_of(t, u.corner[i]);
-  return u_sides[0] != 0 && u_sides[0] == u_sides[1] && u_sides[1] == u_sides[2];
-}
+// The corners all strictly on one side of the plane: the triangle cannot meet it.
+bool on_one_side(const int (&sides)[3]) { return sides[0] != 0 && sides[0] == sides[1] && sides[1] == sides[2]; }
 
-bool disjoint_triangles_meet(const Facet& t, const Facet& u) {
-  int sides[3];
-  if (separated_by_a_plane(t, u, sides)) return false;
-  if (sides[0] == 0 && sides[1] == 0 && sides[2] == 0) {
+// The second triangle's facet is made only when its corners do not all lie on one side of the
+// first's plane (most pairs of a mesh are told apart there).
+bool disjoint_triangles_meet(const Facet& t, const Corners& u_corners) {
+  int u_sides[3], t_sides[3];
+  for (int i = 0; i < 3; ++i) u_sides[i] = side_of(t, u_corners[i]);
+  if (on_one_side(u_sides)) return false;
+  const Facet u = facet_of(u_corners);
+  for (int i = 0; i < 3; ++i) t_sides[i] = side_of(u, t.corner[i]);
+  if (on_one_side(t_sides)) return false;
+  if (t_sides[0] == 0 && t_sides[1] == 0 && t_sides[2] == 0) {
     // One plane: they overlap when edges cross, or when one holds the other (then it holds a corner).
     const int k = projection_axis(u.corner[0], u.corner[1], u.corner[2]);
     Point2 a[3], b[3];
@@ -159,13 +162,14 @@ bool disjoint_triangles_meet(const Facet& t, const Facet& u) {
 }
 
 // Triangles t = (v, a1, b1) and u = (v, a2, b2) (corners rotated so) sharing the vertex v: do
-// they meet elsewhere?
-bool meet_beyond_vertex(const Facet& t, const Facet& u, const Point& v, const Point& a1, const Point& b1,
+// they meet elsewhere? u's facet is made only past the first test, as above.
+bool meet_beyond_vertex(const Facet& t, const Corners& u_corners, const Point& v, const Point& a1, const Point& b1,
                         const Point& a2, const Point& b2) {
-  const int sa1 = side_of(u, a1), sb1 = side_of(u, b1);
-  if (sa1 != 0 && sa1 == sb1) return false;  // t touches u's plane at v alone
   const int sa2 = side_of(t, a2), sb2 = side_of(t, b2);
-  if (sa2 != 0 && sa2 == sb2) return false;
+  if (sa2 != 0 && sa2 == sb2) return false;  // u touches t's plane at v alone
+  const Facet u = facet_of(u_corners);
+  const int sa1 = side_of(u, a1), sb1 = side_of(u, b1);
+  if (sa1 != 0 && sa1 == sb1) return false;
   const auto in_corner = [](const Point& apex, const Point& a, const Point& b, const Point& d) {
     const int k = projection_axis(apex, a, b);
     return ray_in_corner(drop(apex, k), drop(a, k), drop(b, k), drop(d, k));
@@ -187,18 +191,18 @@ bool meet_beyond_edge(const Facet& t, const Point& u, const Point& w, const Poin
   return orient(drop(u, k), drop(w, k), drop(a, k)) == orient(drop(u, k), drop(w, k), drop(b, k));
 }
 
-// Distinct non-degenerate triangles with vertex indices t and u: do they meet beyond the
-// vertices they share?
-bool pair_meets(const Triangle& t, const Facet& ft, const Triangle& u, const Facet& fu) {
+// Distinct non-degenerate triangles with vertex indices t and u (its corners cu): do they meet
+// beyond the vertices they share?
+bool pair_meets(const Triangle& t, const Facet& ft, const Triangle& u, const Corners& cu) {
   int shared = 0, in_t[3], in_u[3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (t[i] == u[j]) in_t[shared] = i, in_u[shared] = j, ++shared;
-  const Corners &ct = ft.corner, &cu = fu.corner;
-  if (shared == 0) return disjoint_triangles_meet(ft, fu);
+  const Corners& ct = ft.corner;
+  if (shared == 0) return disjoint_triangles_meet(ft, cu);
   if (shared == 1) {
     const int i = in_t[0], j = in_u[0];
-    return meet_beyond_vertex(ft, fu, ct[i], ct[(i + 1) % 3], ct[(i + 2) % 3], cu[(j + 1) % 3], cu[(j + 2) % 3]);
+    return meet_beyond_vertex(ft, cu, ct[i], ct[(i + 1) % 3], ct[(i + 2) % 3], cu[(j + 1) % 3], cu[(j + 2) % 3]);
   }
   if (shared == 2)
     return meet_beyond_edge(ft, ct[in_t[0]], ct[in_t[1]], ct[3 - in_t[0] - in_t[1]], cu[3 - in_u[0] - in_u[1]]);
@@ -222,6 +226,12 @@ float float_below(double v) {
 }
 
 float float_above(double v) { return -float_below(-v); }
+
+// What a triangle that takes no part gets: it meets no box, and reaches no cell.
+constexpr Box kEmptyBox{{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()},
+                        {-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()}};
+
+bool is_empty(const Box& b) { return b.lo[0] > b.hi[0]; }
 
 bool boxes_meet(const Box& a, const Box& b) {
   for (int k = 0; k < 3; ++k)
@@ -265,47 +275,77 @@ struct Grid {
   }
 };
 
+// The 21 low bits of v spread to every third bit.
+std::uint64_t spread_bits(std::uint64_t v) {
+  v &= 0x1FFFFF;
+  v = (v | v << 32) & 0x1F00000000FFFFull;
+  v = (v | v << 16) & 0x1F0000FF0000FFull;
+  v = (v | v << 8) & 0x100F00F00F00F00Full;
+  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+// A cell's bucket among 2^bits: the low bits of its Morton code, so that cells near each other
+// share cache lines of the bucket arrays (the pair loop is bound by their misses), with the high
+// bits hashed into all but the lowest four, so that far blocks of cells with the same low bits
+// (a floor crossing many) spread over the buckets in groups of 16 that stay together.
+std::uint64_t local_bucket(std::uint64_t cell_key, int bits, std::uint64_t mask) {
+  const std::uint64_t morton =
+      spread_bits(cell_key) | spread_bits(cell_key >> 21) << 1 | spread_bits(cell_key >> 42) << 2;
+  const std::uint64_t high = bits < 64 ? morton >> bits : 0;
+  return (morton ^ ((high * 0x9E3779B97F4A7C15ull) >> 20 & ~std::uint64_t{15})) & mask;
+}
+
 }  // namespace
 
 SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles) {
-  // The triangles that take part (in parallel: the collinearity test is most of this pass), with
-  // their boxes.
-  std::vector<std::uint8_t> takes_part(triangles.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      const Triangle& tri = triangles[t];
-      takes_part[t] = tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2] &&
-                      !collinear(positions[tri[0]], positions[tri[1]], positions[tri[2]]);
-    }
-  });
-  std::vector<std::uint32_t> kept;
-  std::vector<Box> boxes;
-  kept.reserve(triangles.size());
-  boxes.reserve(triangles.size());
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
-    if (!takes_part[t]) continue;
-    const Triangle& tri = triangles[t];
-    const Point &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
-    const Point box_lo = glm::min(a, glm::min(b, c)), box_hi = glm::max(a, glm::max(b, c));
-    lo = glm::min(lo, box_lo);
-    hi = glm::max(hi, box_hi);
-    kept.push_back(t);
-    boxes.push_back({{float_below(box_lo.x), float_below(box_lo.y), float_below(box_lo.z)},
-                     {float_above(box_hi.x), float_above(box_hi.y), float_above(box_hi.z)}});
-  }
-  const std::size_t n = kept.size();
-  if (n < 2) return SelfIntersection::None;
-  if (!(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) < 1e30)) return SelfIntersection::Undecided;  // beyond float boxes
+  // Every triangle's box, in parallel (the collinearity test is most of this pass); those that take
+  // no part keep an empty one, which meets nothing and reaches no cell.
+  const std::uint32_t n = static_cast<std::uint32_t>(triangles.size());
+  std::unique_ptr<Box[]> boxes(new Box[n]);  // not zeroed: every box is written below
+  struct Extent {
+    glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+    std::size_t taking_part = 0;
+    bool finite = true;
+  };
+  const Extent extent = tbb::parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 4096), Extent{},
+      [&](const tbb::blocked_range<std::uint32_t>& r, Extent e) {
+        for (std::uint32_t t = r.begin(); t != r.end(); ++t) {
+          const Triangle& tri = triangles[t];
+          const Point &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
+          if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || collinear(a, b, c)) {
+            boxes[t] = kEmptyBox;
+            continue;
+          }
+          const Point box_lo = glm::min(a, glm::min(b, c)), box_hi = glm::max(a, glm::max(b, c));
+          e.finite = e.finite && std::isfinite(box_lo.x + box_lo.y + box_lo.z + box_hi.x + box_hi.y + box_hi.z);
+          e.lo = glm::min(e.lo, box_lo);
+          e.hi = glm::max(e.hi, box_hi);
+          ++e.taking_part;
+          boxes[t] = {{float_below(box_lo.x), float_below(box_lo.y), float_below(box_lo.z)},
+                      {float_above(box_hi.x), float_above(box_hi.y), float_above(box_hi.z)}};
+        }
+        return e;
+      },
+      [](Extent a, const Extent& b) {
+        return Extent{glm::min(a.lo, b.lo), glm::max(a.hi, b.hi), a.taking_part + b.taking_part, a.finite && b.finite};
+      });
+  if (extent.taking_part < 2) return SelfIntersection::None;
+  const glm::dvec3 lo = extent.lo, hi = extent.hi;
+  if (!extent.finite || !(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) < 1e30))
+    return SelfIntersection::Undecided;  // beyond float boxes
 
   // Cells as wide as three triangles in four (from a sample of them), so that most boxes reach a
   // few cells and a cell holds a few triangles; hashed, so only the cells reached cost memory.
   std::vector<double> extents;
-  const std::size_t stride = std::max<std::size_t>(1, n / 4096);
-  for (std::size_t i = 0; i < n; i += stride) {
+  const std::uint32_t stride = std::max<std::uint32_t>(1, n / 4096);
+  for (std::uint32_t i = 0; i < n; i += stride) {
     const Box& b = boxes[i];
-    extents.push_back(std::max({double(b.hi[0]) - b.lo[0], double(b.hi[1]) - b.lo[1], double(b.hi[2]) - b.lo[2]}));
+    if (!is_empty(b)) extents.push_back(std::max({double(b.hi[0]) - b.lo[0], double(b.hi[1]) - b.lo[1], double(b.hi[2]) - b.lo[2]}));
   }
+  if (extents.empty()) extents.push_back(0.0);
   std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(3 * extents.size() / 4), extents.end());
   Grid grid;
   grid.origin = lo;
@@ -314,56 +354,70 @@ SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, s
   // a triangle: cells grow until the sample reaches at most 8 a triangle on average.
   const auto mean_cells = [&] {
     std::uint64_t cells = 0, count = 0;
-    for (std::size_t i = 0; i < n; i += stride, ++count) cells += grid.cells_of(boxes[i]);
-    return static_cast<double>(cells) / static_cast<double>(count);
+    for (std::uint32_t i = 0; i < n; i += stride)
+      if (!is_empty(boxes[i])) cells += grid.cells_of(boxes[i]), ++count;
+    return static_cast<double>(cells) / static_cast<double>(std::max<std::uint64_t>(count, 1));
   };
   for (int grow = 0; grow < 16 && mean_cells() > 8.0; ++grow) grid.per_cell /= 1.5;
-  std::uint64_t entry_count = 0;
-  for (const Box& b : boxes) {
-    entry_count += grid.cells_of(b);
-    if (entry_count > 64 * static_cast<std::uint64_t>(n)) return SelfIntersection::Undecided;
-  }
+  const std::uint64_t entry_limit = 64 * static_cast<std::uint64_t>(extent.taking_part);
+  const std::uint64_t entry_count = tbb::parallel_reduce(
+      tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint64_t{0},
+      [&](const tbb::blocked_range<std::uint32_t>& r, std::uint64_t count) {
+        for (std::uint32_t t = r.begin(); t != r.end() && count <= entry_limit; ++t)
+          if (!is_empty(boxes[t])) count += grid.cells_of(boxes[t]);
+        return count;
+      },
+      std::plus<>());
+  if (entry_count > entry_limit) return SelfIntersection::Undecided;
 
-  // Each triangle listed under the bucket of every cell its box reaches (a counting sort, as many
-  // buckets as entries). A bucket holds its triangles in order; cells sharing a bucket only cost
-  // box tests below, which tell them apart.
+  // Each triangle listed under the bucket of every cell its box reaches (a counting sort, a bucket
+  // for every two entries; in parallel, so each bucket is put in order after). A bucket holds its
+  // triangles in order; cells sharing a bucket only cost box tests below, which tell them apart.
   int bucket_bits = 1;
-  while ((std::uint64_t{1} << bucket_bits) < entry_count) ++bucket_bits;
-  const auto bucket_of = [&](std::uint64_t cell_key) {  // Fibonacci hashing
-    return static_cast<std::size_t>((cell_key * 0x9E3779B97F4A7C15ull) >> (64 - bucket_bits));
-  };
+  while ((std::uint64_t{2} << bucket_bits) < entry_count) ++bucket_bits;
+  const std::uint64_t bucket_mask = (std::uint64_t{1} << bucket_bits) - 1;
+  const auto bucket_of = [&](std::uint64_t cell_key) { return static_cast<std::size_t>(local_bucket(cell_key, bucket_bits, bucket_mask)); };
   const std::size_t bucket_count = std::size_t{1} << bucket_bits;
   std::vector<std::uint32_t> start(bucket_count + 1, 0);
-  for (const Box& b : boxes) grid.for_each_cell(b, [&](std::uint64_t c) { ++start[bucket_of(c)]; });
+  const auto each_listing = [&](auto&& list) {
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const tbb::blocked_range<std::uint32_t>& r) {
+      for (std::uint32_t t = r.begin(); t != r.end(); ++t)
+        if (!is_empty(boxes[t])) grid.for_each_cell(boxes[t], [&](std::uint64_t c) { list(t, std::atomic_ref<std::uint32_t>(start[bucket_of(c)])); });
+    });
+  };
+  each_listing([](std::uint32_t, std::atomic_ref<std::uint32_t> size) { size.fetch_add(1, std::memory_order_relaxed); });
   std::uint64_t pair_work = 0;
   for (std::size_t b = 0; b < bucket_count; ++b) pair_work += std::uint64_t{start[b]} * start[b] / 2;
-  if (pair_work > 1024 * static_cast<std::uint64_t>(n) + 1000000) return SelfIntersection::Undecided;
+  if (pair_work > 1024 * static_cast<std::uint64_t>(extent.taking_part) + 1000000) return SelfIntersection::Undecided;
   for (std::size_t b = 1; b <= bucket_count; ++b) start[b] += start[b - 1];  // start[b]: the end of bucket b
-  std::vector<std::uint32_t> entries(entry_count);
-  for (std::uint32_t i = static_cast<std::uint32_t>(n); i-- > 0;)
-    grid.for_each_cell(boxes[i], [&](std::uint64_t c) { entries[--start[bucket_of(c)]] = i; });  // now its beginning
+  std::unique_ptr<std::uint32_t[]> entries(new std::uint32_t[entry_count]);
+  each_listing([&](std::uint32_t t, std::atomic_ref<std::uint32_t> end) { entries[end.fetch_sub(1, std::memory_order_relaxed) - 1] = t; });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bucket_count, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t b = r.begin(); b != r.end(); ++b) std::sort(entries.get() + start[b], entries.get() + start[b + 1]);
+  });
 
   // Every pair of triangles whose boxes meet, tested once: from its first triangle, in its home
   // cell. Triangle by triangle, so that a mesh stored in spatial order reads its neighbours from
   // cache.
   std::atomic<bool> found{false};
-  const auto corners_of = [&](std::uint32_t i) {
-    const Triangle& tri = triangles[kept[i]];
+  const auto corners_of = [&](std::uint32_t t) {
+    const Triangle& tri = triangles[t];
     return Corners{positions[tri[0]], positions[tri[1]], positions[tri[2]]};
   };
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 512), [&](const tbb::blocked_range<std::uint32_t>& block) {
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 512), [&](const tbb::blocked_range<std::uint32_t>& block) {
     for (std::uint32_t i = block.begin(); i != block.end() && !found.load(std::memory_order_relaxed); ++i) {
       const Box& bi = boxes[i];
+      if (is_empty(bi)) continue;
       const Facet fi = facet_of(corners_of(i));
       grid.for_each_cell(bi, [&](std::uint64_t c) {
         // A bucket lists its triangles in order: only those after i are paired with it here.
         const std::size_t b = bucket_of(c);
-        const std::uint32_t* end = entries.data() + start[b + 1];
-        for (const std::uint32_t* pj = std::upper_bound(static_cast<const std::uint32_t*>(entries.data() + start[b]), end, i);
+        const std::uint32_t* end = entries.get() + start[b + 1];
+        for (const std::uint32_t* pj = std::upper_bound(static_cast<const std::uint32_t*>(entries.get() + start[b]), end, i);
              pj != end; ++pj) {
           const std::uint32_t j = *pj;
           if (!boxes_meet(bi, boxes[j]) || grid.home_of(bi, boxes[j]) != c) continue;
-          if (pair_meets(triangles[kept[i]], fi, triangles[kept[j]], facet_of(corners_of(j)))) found.store(true, std::memory_order_relaxed);
+          if (pair_meets(triangles[i], fi, triangles[j], corners_of(j))) found.store(true, std::memory_order_relaxed);
         }
       });
     }
