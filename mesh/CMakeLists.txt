@@ -2,6 +2,7 @@
 # JSON, reports.
 sightline_layer(mesh
   SOURCES
+    box_pairs.cpp
     camera_files/calibrated_camera.cpp
     camera_files/colmap_binary.cpp
     camera_files/colmap_camera_models.cpp

@@ -1,6 +1,7 @@
 sightline_test_executable(mesh
   SOURCES
     bad_input_test.cpp
+    box_pairs_test.cpp
     camera_files/camera_files_agreement_test.cpp
     camera_files/colmap_model_test.cpp
     camera_files/colmap_program_test.cpp
