@@ -40,4 +40,5 @@ sightline_layer(mesh
     tinygltf_impl.cpp
     transform_check.cpp
     triangulate.cpp
+    vertex_stars.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json OpenMeshCore sightline_tinygltf_headers)

@@ -1,5 +1,5 @@
-// find_self_intersection: a uniform grid of the triangles' boxes finds the pairs that may meet,
-// then every pair is decided with exact orientations, by what its triangles share: nothing (they
+// find_self_intersection: the pairs of triangles whose boxes meet (mesh/box_pairs_p.hpp), each
+// pair is decided with exact orientations, by what its triangles share: nothing (they
 // meet when an edge of one meets the other, or, in one plane, when they overlap there), a vertex
 // (they meet beyond it when an edge of one meets the other, or an edge from the vertex runs into
 // the other's corner there), or an edge (only in one plane, folded onto each other).
@@ -13,12 +13,14 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <vector>
 
 #include "core/exact_predicates.hpp"
+#include "mesh/box_pairs_p.hpp"
+#include "mesh/vertex_stars_p.hpp"
 
 namespace sightline {
 namespace {
@@ -209,101 +211,13 @@ bool pair_meets(const Triangle& t, const Facet& ft, const Triangle& u, const Cor
   return true;  // the same three corners
 }
 
-// A triangle's box in floats rounded outward (half the memory of doubles; the broad phase only
-// has to keep every pair whose boxes meet).
-struct Box {
-  std::array<float, 3> lo, hi;
-};
-
-// Beyond float's range the conversion itself is undefined: the bounds are float's largest or an
-// infinity there.
-float float_below(double v) {
-  constexpr double kLargest = std::numeric_limits<float>::max();
-  if (v >= kLargest) return std::numeric_limits<float>::max();
-  if (v < -kLargest) return -std::numeric_limits<float>::infinity();
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
-}
-
-float float_above(double v) { return -float_below(-v); }
-
-// What a triangle that takes no part gets: it meets no box, and reaches no cell.
-constexpr Box kEmptyBox{{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()},
-                        {-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()}};
-
-bool is_empty(const Box& b) { return b.lo[0] > b.hi[0]; }
-
-bool boxes_meet(const Box& a, const Box& b) {
-  for (int k = 0; k < 3; ++k)
-    if (std::max(a.lo[k], b.lo[k]) > std::min(a.hi[k], b.hi[k])) return false;
-  return true;
-}
-
-// The grid: cells of side 1 / per_cell from `origin`, at most 2^21 an axis, keyed x | y << 21 | z << 42.
-struct Grid {
-  glm::dvec3 origin{0.0};
-  double per_cell = 1.0;  // 1 / the cells' side
-
-  // Every cell decision goes through here, so they all agree however the product rounds.
-  std::int64_t coordinate(float value, int k) const {
-    const double c = (static_cast<double>(value) - origin[k]) * per_cell;  // truncation is floor for c >= 0
-    if (c <= 0.0) return 0;
-    if (!(c < double((1 << 21) - 1))) return (1 << 21) - 1;  // also an infinite box of a vertex beyond float's range
-    return static_cast<std::int64_t>(c);
-  }
-  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<std::uint64_t>(x) | static_cast<std::uint64_t>(y) << 21 | static_cast<std::uint64_t>(z) << 42;
-  }
-  template <class Visit>
-  void for_each_cell(const Box& b, Visit&& visit) const {
-    const std::int64_t x0 = coordinate(b.lo[0], 0), x1 = coordinate(b.hi[0], 0), y0 = coordinate(b.lo[1], 1),
-                       y1 = coordinate(b.hi[1], 1), z0 = coordinate(b.lo[2], 2), z1 = coordinate(b.hi[2], 2);
-    for (std::int64_t z = z0; z <= z1; ++z)
-      for (std::int64_t y = y0; y <= y1; ++y)
-        for (std::int64_t x = x0; x <= x1; ++x) visit(key(x, y, z));
-  }
-  std::uint64_t cells_of(const Box& b) const {
-    std::uint64_t count = 1;
-    for (int k = 0; k < 3; ++k) count *= static_cast<std::uint64_t>(coordinate(b.hi[k], k) - coordinate(b.lo[k], k) + 1);
-    return count;
-  }
-  // The cell holding the low corner of where two meeting boxes overlap: the one cell in which
-  // their pair is tested.
-  std::uint64_t home_of(const Box& a, const Box& b) const {
-    return key(coordinate(std::max(a.lo[0], b.lo[0]), 0), coordinate(std::max(a.lo[1], b.lo[1]), 1),
-               coordinate(std::max(a.lo[2], b.lo[2]), 2));
-  }
-};
-
-// The 21 low bits of v spread to every third bit.
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1FFFFF;
-  v = (v | v << 32) & 0x1F00000000FFFFull;
-  v = (v | v << 16) & 0x1F0000FF0000FFull;
-  v = (v | v << 8) & 0x100F00F00F00F00Full;
-  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
-}
-
-// A cell's bucket among 2^bits: the low bits of its Morton code, so that cells near each other
-// share cache lines of the bucket arrays (the pair loop is bound by their misses), with the high
-// bits hashed into all but the lowest four, so that far blocks of cells with the same low bits
-// (a floor crossing many) spread over the buckets in groups of 16 that stay together.
-std::uint64_t local_bucket(std::uint64_t cell_key, int bits, std::uint64_t mask) {
-  const std::uint64_t morton =
-      spread_bits(cell_key) | spread_bits(cell_key >> 21) << 1 | spread_bits(cell_key >> 42) << 2;
-  const std::uint64_t high = bits < 64 ? morton >> bits : 0;
-  return (morton ^ ((high * 0x9E3779B97F4A7C15ull) >> 20 & ~std::uint64_t{15})) & mask;
-}
-
 }  // namespace
 
 SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles) {
   // Every triangle's box, in parallel (the collinearity test is most of this pass); those that take
-  // no part keep an empty one, which meets nothing and reaches no cell.
+  // no part keep an empty one, which meets nothing.
   const std::uint32_t n = static_cast<std::uint32_t>(triangles.size());
-  std::unique_ptr<Box[]> boxes(new Box[n]);  // not zeroed: every box is written below
+  std::unique_ptr<FloatBox[]> boxes(new FloatBox[n]);  // not zeroed: every box is written below
   struct Extent {
     glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
     std::size_t taking_part = 0;
@@ -316,7 +230,7 @@ SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, s
           const Triangle& tri = triangles[t];
           const Point &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
           if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] || collinear(a, b, c)) {
-            boxes[t] = kEmptyBox;
+            boxes[t] = kEmptyFloatBox;
             continue;
           }
           const Point box_lo = glm::min(a, glm::min(b, c)), box_hi = glm::max(a, glm::max(b, c));
@@ -324,8 +238,7 @@ SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, s
           e.lo = glm::min(e.lo, box_lo);
           e.hi = glm::max(e.hi, box_hi);
           ++e.taking_part;
-          boxes[t] = {{float_below(box_lo.x), float_below(box_lo.y), float_below(box_lo.z)},
-                      {float_above(box_hi.x), float_above(box_hi.y), float_above(box_hi.z)}};
+          boxes[t] = float_box_around(box_lo, box_hi);
         }
         return e;
       },
@@ -337,92 +250,35 @@ SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, s
   if (!extent.finite || !(std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) < 1e30))
     return SelfIntersection::Undecided;  // beyond float boxes
 
-  // Cells as wide as three triangles in four (from a sample of them), so that most boxes reach a
-  // few cells and a cell holds a few triangles; hashed, so only the cells reached cost memory.
-  std::vector<double> extents;
-  const std::uint32_t stride = std::max<std::uint32_t>(1, n / 4096);
-  for (std::uint32_t i = 0; i < n; i += stride) {
-    const Box& b = boxes[i];
-    if (!is_empty(b)) extents.push_back(std::max({double(b.hi[0]) - b.lo[0], double(b.hi[1]) - b.lo[1], double(b.hi[2]) - b.lo[2]}));
-  }
-  if (extents.empty()) extents.push_back(0.0);
-  std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(3 * extents.size() / 4), extents.end());
-  Grid grid;
-  grid.origin = lo;
-  grid.per_cell = 1.0 / std::max({extents[3 * extents.size() / 4], std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) * 0x1p-20, 1e-300});
-  // Meshes of very unequal triangles (CAD: long strips beside small fillets) reach many such cells
-  // a triangle: cells grow until the sample reaches at most 8 a triangle on average.
-  const auto mean_cells = [&] {
-    std::uint64_t cells = 0, count = 0;
-    for (std::uint32_t i = 0; i < n; i += stride)
-      if (!is_empty(boxes[i])) cells += grid.cells_of(boxes[i]), ++count;
-    return static_cast<double>(cells) / static_cast<double>(std::max<std::uint64_t>(count, 1));
+  // Every pair whose boxes meet, decided exactly, but for those sharing a vertex whose star is
+  // certified embedded (on a mesh nearly all of them); the first triangle's facet made once for
+  // all its partners in a call, when one needs it.
+  const std::vector<std::uint8_t> certified = certified_vertex_stars(positions, triangles);
+  const auto share_a_certified_vertex = [&](const Triangle& t, const Triangle& u) {
+    for (const std::uint32_t v : t)
+      if (certified[v] && (v == u[0] || v == u[1] || v == u[2])) return true;
+    return false;
   };
-  for (int grow = 0; grow < 16 && mean_cells() > 8.0; ++grow) grid.per_cell /= 1.5;
-  const std::uint64_t entry_limit = 64 * static_cast<std::uint64_t>(extent.taking_part);
-  const std::uint64_t entry_count = tbb::parallel_reduce(
-      tbb::blocked_range<std::uint32_t>(0, n, 4096), std::uint64_t{0},
-      [&](const tbb::blocked_range<std::uint32_t>& r, std::uint64_t count) {
-        for (std::uint32_t t = r.begin(); t != r.end() && count <= entry_limit; ++t)
-          if (!is_empty(boxes[t])) count += grid.cells_of(boxes[t]);
-        return count;
-      },
-      std::plus<>());
-  if (entry_count > entry_limit) return SelfIntersection::Undecided;
-
-  // Each triangle listed under the bucket of every cell its box reaches (a counting sort, a bucket
-  // for every two entries; in parallel, so each bucket is put in order after). A bucket holds its
-  // triangles in order; cells sharing a bucket only cost box tests below, which tell them apart.
-  int bucket_bits = 1;
-  while ((std::uint64_t{2} << bucket_bits) < entry_count) ++bucket_bits;
-  const std::uint64_t bucket_mask = (std::uint64_t{1} << bucket_bits) - 1;
-  const auto bucket_of = [&](std::uint64_t cell_key) { return static_cast<std::size_t>(local_bucket(cell_key, bucket_bits, bucket_mask)); };
-  const std::size_t bucket_count = std::size_t{1} << bucket_bits;
-  std::vector<std::uint32_t> start(bucket_count + 1, 0);
-  const auto each_listing = [&](auto&& list) {
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 4096), [&](const tbb::blocked_range<std::uint32_t>& r) {
-      for (std::uint32_t t = r.begin(); t != r.end(); ++t)
-        if (!is_empty(boxes[t])) grid.for_each_cell(boxes[t], [&](std::uint64_t c) { list(t, std::atomic_ref<std::uint32_t>(start[bucket_of(c)])); });
-    });
-  };
-  each_listing([](std::uint32_t, std::atomic_ref<std::uint32_t> size) { size.fetch_add(1, std::memory_order_relaxed); });
-  std::uint64_t pair_work = 0;
-  for (std::size_t b = 0; b < bucket_count; ++b) pair_work += std::uint64_t{start[b]} * start[b] / 2;
-  if (pair_work > 1024 * static_cast<std::uint64_t>(extent.taking_part) + 1000000) return SelfIntersection::Undecided;
-  for (std::size_t b = 1; b <= bucket_count; ++b) start[b] += start[b - 1];  // start[b]: the end of bucket b
-  std::unique_ptr<std::uint32_t[]> entries(new std::uint32_t[entry_count]);
-  each_listing([&](std::uint32_t t, std::atomic_ref<std::uint32_t> end) { entries[end.fetch_sub(1, std::memory_order_relaxed) - 1] = t; });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bucket_count, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t b = r.begin(); b != r.end(); ++b) std::sort(entries.get() + start[b], entries.get() + start[b + 1]);
-  });
-
-  // Every pair of triangles whose boxes meet, tested once: from its first triangle, in its home
-  // cell. Triangle by triangle, so that a mesh stored in spatial order reads its neighbours from
-  // cache.
   std::atomic<bool> found{false};
   const auto corners_of = [&](std::uint32_t t) {
     const Triangle& tri = triangles[t];
     return Corners{positions[tri[0]], positions[tri[1]], positions[tri[2]]};
   };
-  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 512), [&](const tbb::blocked_range<std::uint32_t>& block) {
-    for (std::uint32_t i = block.begin(); i != block.end() && !found.load(std::memory_order_relaxed); ++i) {
-      const Box& bi = boxes[i];
-      if (is_empty(bi)) continue;
-      const Facet fi = facet_of(corners_of(i));
-      grid.for_each_cell(bi, [&](std::uint64_t c) {
-        // A bucket lists its triangles in order: only those after i are paired with it here.
-        const std::size_t b = bucket_of(c);
-        const std::uint32_t* end = entries.get() + start[b + 1];
-        for (const std::uint32_t* pj = std::upper_bound(static_cast<const std::uint32_t*>(entries.get() + start[b]), end, i);
-             pj != end; ++pj) {
-          const std::uint32_t j = *pj;
-          if (!boxes_meet(bi, boxes[j]) || grid.home_of(bi, boxes[j]) != c) continue;
-          if (pair_meets(triangles[i], fi, triangles[j], corners_of(j))) found.store(true, std::memory_order_relaxed);
+  const PairSearch search = for_each_meeting_pair(
+      std::span<const FloatBox>(boxes.get(), n), lo, hi, [&](std::uint32_t i, std::span<const std::uint32_t> partners) {
+        std::optional<Facet> fi;
+        for (const std::uint32_t j : partners) {
+          if (share_a_certified_vertex(triangles[i], triangles[j])) continue;
+          if (!fi) fi = facet_of(corners_of(i));
+          if (pair_meets(triangles[i], *fi, triangles[j], corners_of(j))) {
+            found.store(true, std::memory_order_relaxed);
+            return false;
+          }
         }
+        return true;
       });
-    }
-  });
-  return found.load() ? SelfIntersection::Found : SelfIntersection::None;
+  if (found.load()) return SelfIntersection::Found;  // exact, even where the search then gave up
+  return search == PairSearch::TooMuchWork ? SelfIntersection::Undecided : SelfIntersection::None;
 }
 
 }  // namespace sightline

@@ -17,7 +17,8 @@ namespace sightline {
 // Triangles indexing `positions`; degenerate ones (a repeated index, or collinear corners) take
 // no part. Two triangles sharing vertex indices meet at those by construction; triangles whose
 // corners coincide only in position count as meeting there. In parallel; bounded work: when the
-// broad phase would pass 64 box-cell entries a triangle, it gives up (Undecided). Never NotTested.
+// triangles crowd into one place (a fan of needles through one point), the broad phase gives up
+// (Undecided) unless a meeting pair was found first (Found). Never NotTested.
 SelfIntersection find_self_intersection(std::span<const glm::dvec3> positions, std::span<const Triangle> triangles);
 
 }  // namespace sightline

@@ -38,9 +38,10 @@ sightline_test_executable(gltfpack
     gltfpack_roundtrip_test.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
 
-# find_self_intersection against CGAL's does_self_intersect: its own executable, since CGAL is
-# slow to compile and the mesh library itself never sees it.
+# find_self_intersection and its vertex-star certificate against CGAL's does_self_intersect: its
+# own executable, since CGAL is slow to compile and the mesh library itself never sees it.
 sightline_test_executable(self_intersection
   SOURCES
     self_intersection_test.cpp
+    vertex_stars_test.cpp
   DEPS CGAL::CGAL TBB::tbb)

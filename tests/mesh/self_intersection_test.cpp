@@ -12,6 +12,8 @@
 
 #include "mesh/generated_scenes.hpp"
 #include "mesh/mesh_report.hpp"
+#include "tests/support/shared_manifest.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace sightline {
 namespace {
@@ -119,6 +121,36 @@ TEST(SelfIntersection, EveryKindOfContactIsFound) {
   EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.2, 0.2, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 3, 4}}), SelfIntersection::None);
   // Degenerate triangles take no part.
   EXPECT_EQ(ours({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 0, 0}}, {{0, 1, 2}, {0, 3, 1}}), SelfIntersection::None);
+}
+
+// Every shared solid (closed and consistently oriented), as the mesh report
+// decides it at load, against CGAL on the same triangles (meshes CGAL's halfedge structure cannot
+// hold, with a vertex where two fans meet, are left out).
+TEST(SelfIntersection, AgreesWithCgalOnEverySharedSolid) {
+  SL_REQUIRE_SHARED_MESHES();
+  int compared = 0, found = 0;
+  for (const testing::SharedMesh& shared : testing::shared_meshes()) {
+    const Scene scene = load_scene(shared.file);
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+      const MeshReport& report = scene.meshes[m].report;
+      if (!is_solid(report)) continue;
+      std::vector<Triangle> triangles;
+      for (std::size_t t = 0; t < scene.triangles.size(); ++t)
+        if (scene.triangle_mesh[t] == m) triangles.push_back(scene.triangles[t]);
+      SurfaceMesh mesh;
+      std::vector<SurfaceMesh::Vertex_index> ids;
+      for (const glm::dvec3& p : scene.vertices) ids.push_back(mesh.add_vertex({p.x, p.y, p.z}));
+      bool held = true;
+      for (const Triangle& f : triangles) held = held && mesh.add_face(ids[f[0]], ids[f[1]], ids[f[2]]) != SurfaceMesh::null_face();
+      if (!held) continue;
+      const bool expected = CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
+      EXPECT_EQ(report.self_intersection, expected ? SelfIntersection::Found : SelfIntersection::None) << shared.id << " mesh " << m;
+      ++compared;
+      found += expected;
+    }
+  }
+  EXPECT_GE(compared, 10);
+  EXPECT_GE(found, 2);  // cow and horse pass through themselves
 }
 
 TEST(SelfIntersection, TheMeshReportTestsSolidsOnly) {
