@@ -75,6 +75,10 @@ ExternalFrame parse_pfm(const std::string& bytes, const fs::path& path) {
   if (bytes.size() < at + count * 4)
     bad(path, fmt::format("truncated: {} bytes of samples where a {}x{} PFM needs {}", bytes.size() - std::min(at, bytes.size()),
                           width, height, count * 4));
+  // More bytes than the header's size holds: the size (or the file) is not what it says.
+  if (bytes.size() > at + count * 4)
+    bad(path, fmt::format("{} bytes after the samples of a {}x{} PFM: its header's size does not match its data",
+                          bytes.size() - at - count * 4, width, height));
   ExternalFrame frame;
   frame.width = static_cast<int>(width);
   frame.height = static_cast<int>(height);
@@ -122,6 +126,9 @@ ExternalFrame parse_npy(const std::string& bytes, const fs::path& path, bool* in
   if (bytes.size() < data_at + count * static_cast<std::size_t>(size))
     bad(path, fmt::format("truncated: {} bytes of samples where a {}x{} array needs {}", bytes.size() - data_at, height, width,
                           count * static_cast<std::size_t>(size)));
+  if (bytes.size() > data_at + count * static_cast<std::size_t>(size))
+    bad(path, fmt::format("{} bytes after the samples of a ({}, {}) array: not one array as numpy.save writes it",
+                          bytes.size() - data_at - count * static_cast<std::size_t>(size), height, width));
   ExternalFrame frame;
   frame.width = static_cast<int>(width);
   frame.height = static_cast<int>(height);

@@ -123,9 +123,11 @@ TEST_F(FrameFile, BrokenFramesAreRefusedNamingTheFileAndTheProblem) {
   refused("colour.pfm", "PF\n1 1\n-1.0\n" + std::string(12, '\0'), "colour PFM");
   refused("short.pfm", "Pf\n4 4\n-1.0\n" + std::string(20, '\0'), "truncated");
   refused("header.pfm", "Pf\nfour four\n-1.0\n", "three numbers");
+  refused("long.pfm", "Pf\n2 2\n-1.0\n" + std::string(20, '\0'), "4 bytes after the samples of a 2x2 PFM");
   refused("huge.pfm", "Pf\n100000 2\n-1.0\n", "each side must be");
   refused("text.npy", "not numpy at all", "no NUMPY magic");
   refused("short.npy", npy("<f4", "(4, 4)", std::string(12, '\0')), "truncated");
+  refused("long.npy", npy("<f4", "(2, 2)", std::string(24, '\0')), "8 bytes after the samples of a (2, 2) array");
   refused("cube.npy", npy("<f4", "(2, 2, 3)", std::string(48, '\0')), "shape (height, width)");
   refused("fortran.npy", npy("<f4", "(2, 2)", std::string(16, '\0'), true), "Fortran-ordered");
   refused("complex.npy", npy("<c8", "(1, 1)", std::string(8, '\0')), "dtype c8");
