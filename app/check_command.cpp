@@ -139,7 +139,10 @@ void add_check_command(CLI::App& root, CommandContext& context) {
   cmd->add_option("--bsp", args->bsp_file, "BSP tree file for the bsp method (default: next to the scene)");
   add_memory_flag(*cmd, args->memory_mib);
   add_frame_check_flags(*cmd, args->frames);
-  cmd->callback([args, &context] { context.exit_status = run_check(*args); });
+  cmd->callback([cmd, args, &context] {
+    reject_flags_without_effect(*cmd, args->frames);
+    context.exit_status = run_check(*args);
+  });
 }
 
 }  // namespace sightline::app

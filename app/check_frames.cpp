@@ -143,6 +143,23 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
       ->check(finite_above(0.0));
 }
 
+void reject_flags_without_effect(const CLI::App& command, const FrameCheckArgs& args) {
+  const auto given = [&](const char* flag) { return command.get_option(flag)->count() > 0; };
+  if (!args.given()) {
+    for (const char* flag : {"--depth-kind", "--depth-scale", "--near", "--far", "--depth-bits", "--no-hit-depth", "--ids",
+                             "--id-offset", "--no-hit-id", "--edge-px"})
+      if (given(flag)) throw UsageError(fmt::format("{} describes a frame made elsewhere: it goes with --frame or --frames", flag));
+    return;
+  }
+  for (const char* flag : {"--methods", "--bsp", "--raster", "--depth-format"})
+    if (given(flag))
+      throw UsageError(fmt::format("{} is for checking Sightline's own methods; --frame and --frames check the frame instead", flag));
+  const bool window = args.depth_kind == "window" || args.depth_kind == "reversed";
+  for (const char* flag : {"--near", "--far"})
+    if (given(flag) && !window)
+      throw UsageError(fmt::format("{} goes with --depth-kind window or reversed ({} depth needs no clip planes)", flag, args.depth_kind));
+}
+
 int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& cameras, const FrameCheckArgs& args,
                      const FrameCheckOutputs& outputs) {
   if (!args.frame.empty() && !args.frames_dir.empty()) throw UsageError("--frame and --frames exclude each other");

@@ -32,6 +32,10 @@ struct FrameCheckArgs {
 
 void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args);
 
+// Flags that would change nothing are refused (UsageError) rather than ignored: a frame's flags
+// without a frame, the methods' flags with one, clip planes for depth that has none.
+void reject_flags_without_effect(const CLI::App& command, const FrameCheckArgs& args);
+
 struct FrameCheckOutputs {
   std::string scene, report, diff_dir;
   int subpixel_bits = 8;

@@ -136,6 +136,21 @@ TEST_F(Cli, OutputsThatCannotBeWrittenAreNamedAsGiven) {
   EXPECT_NE(frames.err.find(path("frame.npy") + ": is not a folder"), std::string::npos) << frames.err;
 }
 
+TEST_F(Cli, CheckRefusesFlagsThatWouldChangeNothing) {
+  const auto refused = [&](const std::vector<std::string>& flags, const std::string& needle) {
+    std::vector<std::string> args{"check", kDefaultScene, "--width", "32", "--height", "24"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  };
+  refused({"--depth-kind", "window"}, "--depth-kind describes a frame made elsewhere: it goes with --frame or --frames");
+  refused({"--id-offset", "1"}, "--id-offset describes a frame made elsewhere");
+  refused({"--frame", path("f.npy"), "--methods", "bsp"}, "--methods is for checking Sightline's own methods");
+  refused({"--frame", path("f.npy"), "--near", "0.1", "--far", "10"}, "--near goes with --depth-kind window or reversed (z depth");
+  refused({"--frame", path("f.npy"), "--depth-kind", "distance", "--far", "10"}, "--far goes with --depth-kind window or reversed");
+}
+
 TEST_F(Cli, EveryBadFixtureFailsCleanlyAndWritesNothing) {
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(data_dir() / "bad")) {
