@@ -22,6 +22,9 @@ StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform&
     if (!(*c.near > 0.0) || !(*c.far > *c.near) || !std::isfinite(*c.far))
       throw Error(ErrorKind::InvalidArgument, subject,
                   fmt::format("{} depth needs 0 < near < far (finite), got near {} and far {}", kind, *c.near, *c.far));
+  } else if (c.near || c.far) {  // a caller who thinks z or distance depth needs them has misread it
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("{} depth has no clip planes: near and far go with window or reversed depth", depth_kind_name(c.depth_kind)));
   }
   plain_float_z_ = c.depth_kind == DepthKind::Z && c.depth_bits == 0 && !c.no_hit_depth;
 }

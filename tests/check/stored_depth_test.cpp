@@ -142,6 +142,12 @@ TEST(StoredDepth, BadValuesAndConventionsAreRefusedNamingTheFrameAndPixel) {
   no_planes.depth_kind = DepthKind::Window;
   expect_invalid([&] { StoredDepth(no_planes, view, "depth.exr"); }, "needs the near and far");
   expect_invalid([&] { StoredDepth(window(DepthKind::Reversed, 1.0, 0.5), view, "depth.exr"); }, "0 < near < far");
+  FrameConvention z_with_planes = window(DepthKind::Window, 0.1, 10);
+  z_with_planes.depth_kind = DepthKind::Z;
+  expect_invalid([&] { StoredDepth(z_with_planes, view, "depth.exr"); }, "z depth has no clip planes");
+  z_with_planes.depth_kind = DepthKind::Distance;
+  z_with_planes.near.reset();
+  expect_invalid([&] { StoredDepth(z_with_planes, view, "depth.exr"); }, "distance depth has no clip planes");
   FrameConvention zero_scale;
   zero_scale.depth_scale = 0.0;
   expect_invalid([&] { StoredDepth(zero_scale, view, "depth.exr"); }, "depth scale");
