@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <set>
+#include <vector>
 
 #include <sightline/error.hpp>
 
@@ -16,11 +18,64 @@ std::string describe(const Json& value) {
   return type_of(value);
 }
 
+// Where the parser is, for naming a repeated key: each open object (with its keys so far) or
+// array (with its elements so far).
+class KeyTracker {
+ public:
+  explicit KeyTracker(const std::string& subject) : subject_(subject) {}
+
+  // nlohmann keeps one value of a key written twice and drops the other without a word: a scene
+  // or camera file with two "eye"s would be read as whichever came last.
+  bool operator()(int, nlohmann::detail::parse_event_t event, const Json& parsed) {
+    using Event = nlohmann::detail::parse_event_t;
+    switch (event) {
+      case Event::object_start: open_.push_back({false, 0, {}, {}}); break;
+      case Event::array_start: open_.push_back({true, 0, {}, {}}); break;
+      case Event::key: {
+        Open& object = open_.back();
+        object.key = parsed.get<std::string>();
+        if (!object.keys.insert(object.key).second)
+          throw Error(ErrorKind::FileFormat, subject_,
+                      fmt::format("{}the key '{}' appears twice in one object (JSON keeps only one of them)",
+                                  open_.size() > 1 ? enclosing_path() + ": " : "", object.key));
+        break;
+      }
+      case Event::object_end:
+      case Event::array_end:
+        open_.pop_back();
+        [[fallthrough]];
+      case Event::value:
+        if (!open_.empty() && open_.back().is_array) ++open_.back().elements;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    bool is_array;
+    std::size_t elements;
+    std::set<std::string> keys;
+    std::string key;  // the latest key of an object
+  };
+
+  // The path of the innermost open object, as JsonField writes paths ("meshes[1].transform").
+  std::string enclosing_path() const {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i)
+      out += open_[i].is_array ? fmt::format("[{}]", open_[i].elements) : (out.empty() ? "" : ".") + open_[i].key;
+    return out;
+  }
+
+  const std::string& subject_;
+  std::vector<Open> open_;
+};
+
 }  // namespace
 
 Json parse_json_text(const std::string& text, const std::string& subject) {
   try {
-    return Json::parse(text);
+    return Json::parse(text, KeyTracker(subject));
   } catch (const Json::parse_error& e) {
     // Line and column of the byte where parsing stopped (e.byte counts from 1).
     const std::size_t stop = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());

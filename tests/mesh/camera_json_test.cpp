@@ -204,6 +204,11 @@ TEST(CameraJson, ReportsSyntaxErrorsWithLineAndColumn) {
                        ErrorKind::FileFormat, "c.json: line 3, column 19: JSON syntax error");
 }
 
+TEST(CameraJson, RejectsAKeyWrittenTwice) {
+  SL_EXPECT_ERROR_KIND(parse_camera_json(R"({"eye": [0, 0, 5], "target": [0, 0, 0], "fov_y_deg": 40, "fov_y_deg": 60})", "c.json"),
+                       ErrorKind::FileFormat, "c.json: the key 'fov_y_deg' appears twice in one object");
+}
+
 TEST(CameraJson, LoadCameraFileNamesTheFile) {
   TempDir dir;
   const auto path = dir.write("view.json", R"({"eye":[0,0,5],"target":[0,0,0],"near":0.1,"far":10})");

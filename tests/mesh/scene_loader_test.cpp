@@ -202,6 +202,20 @@ TEST(SceneLoader, RejectsUnknownKeysAtEveryLevel) {
                        "meshes[0].transform: unknown key 'rotate' (expected translate, rotate_deg or scale)");
 }
 
+TEST(SceneLoader, RejectsAKeyWrittenTwice) {
+  TempDir dir;
+  dir.write("tri.obj", kTriangleObj);
+  SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj"}, {"file": "tri.obj", "opacity": 0.5, "opacity": 1})"),
+                       ErrorKind::FileFormat, "scene.json: meshes[1]: the key 'opacity' appears twice in one object");
+  SL_EXPECT_ERROR_KIND(
+      load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "cameras": {"top": {"eye": [0, 0, 1], "eye": [0, 0, 2]}}})")),
+      ErrorKind::FileFormat, "s.json: cameras.top: the key 'eye' appears twice");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}], "meshes": []})")),
+                       ErrorKind::FileFormat, "s.json: the key 'meshes' appears twice");
+  // The same key in different objects is fine.
+  EXPECT_EQ(load_scene(dir.write("s.json", R"({"meshes": [{"file": "tri.obj"}, {"file": "tri.obj"}]})")).meshes.size(), 2u);
+}
+
 TEST(SceneLoader, RejectsSingularNonAffineAndNonFiniteTransforms) {
   TempDir dir;
   SL_EXPECT_ERROR_KIND(load_one(dir, R"({"file": "tri.obj", "transform": {"scale": [1, 0, 1]}})"),
