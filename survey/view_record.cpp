@@ -200,7 +200,13 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
   try {
     j = Json::parse(line);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorKind::FileFormat, subject, std::string("not a JSON record: ") + e.what());
+    // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 14: ..." without
+    // its tag and the line (a record is one line, named by the subject).
+    std::string what = e.what();
+    if (const std::size_t tag = what.find("] "); tag != std::string::npos) what = what.substr(tag + 2);
+    if (const std::size_t column = what.find("column "); what.rfind("parse error at line 1, ", 0) == 0 && column != std::string::npos)
+      what = what.substr(column);
+    throw Error(ErrorKind::FileFormat, subject, "not a JSON record: " + what);
   }
   ViewRecord r;
   try {

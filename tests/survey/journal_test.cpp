@@ -78,6 +78,16 @@ TEST_F(Journal, DamageInsideIsAnErrorNamingTheLine) {
     EXPECT_EQ(e.subject(), path_.string() + ":2");
     EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
   }
+  // A line that is no JSON: the parser's column, without its internal tag.
+  write(line_of(0) + "{\"view\": 1, garbage\n");
+  try {
+    scan_journal(path_, 3);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), path_.string() + ":2");
+    EXPECT_NE(std::string(e.what()).find("not a JSON record: column 13: syntax error"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+  }
   write(line_of(0) + line_of(0));
   EXPECT_THROW(scan_journal(path_, 3), Error);  // recorded twice
   write(line_of(7));
