@@ -11,6 +11,8 @@
 #include <tbb/parallel_for.h>
 #include <vector>
 
+#include "core/morton.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -52,27 +54,6 @@ double quantile(std::vector<double> sides, double fraction) {
   const auto at = sides.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(sides.size() - 1));
   std::nth_element(sides.begin(), at, sides.end());
   return *at;
-}
-
-// The 10 low bits of v spread to every third bit.
-std::uint64_t spread_10_bits(std::uint64_t v) {
-  v &= 0x3FF;
-  v = (v | v << 16) & 0x030000FF;
-  v = (v | v << 8) & 0x0300F00F;
-  v = (v | v << 4) & 0x030C30C3;
-  v = (v | v << 2) & 0x09249249;
-  return v;
-}
-
-// The 21 low bits of v spread to every third bit.
-std::uint64_t spread_21_bits(std::uint64_t v) {
-  v &= 0x1FFFFF;
-  v = (v | v << 32) & 0x1F00000000FFFFull;
-  v = (v | v << 16) & 0x1F0000FF0000FFull;
-  v = (v | v << 8) & 0x100F00F00F00F00Full;
-  v = (v | v << 4) & 0x10C30C30C30C30C3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
 }
 
 // The non-empty boxes in Morton order of their centres on a 1024^3 lattice over [lo, hi]: each

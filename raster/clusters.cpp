@@ -8,6 +8,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
+#include "core/morton.hpp"
+
 namespace sightline::raster {
 namespace {
 
@@ -26,15 +28,6 @@ float round_down(double x) {
 float round_up(double x) {
   float f = static_cast<float>(x);
   return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
-
-std::uint32_t spread_bits(std::uint32_t v) {  // 10 bits to every third of 30
-  v &= 0x3ff;
-  v = (v | v << 16) & 0x030000ff;
-  v = (v | v << 8) & 0x0300f00f;
-  v = (v | v << 4) & 0x030c30c3;
-  v = (v | v << 2) & 0x09249249;
-  return v;
 }
 
 glm::dvec3 centroid(const Scene& scene, const Triangle& t) {
@@ -71,7 +64,7 @@ std::vector<std::uint32_t> curve_order(const Scene& scene, std::vector<std::uint
     const auto key_of = [&](std::uint32_t i) {
       const glm::dvec3 q = (centroid(scene, scene.triangles[ids[i]]) - lo) * per_cell;
       const auto quantize = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1023.0)); };
-      const std::uint64_t code = spread_bits(quantize(q.x)) | spread_bits(quantize(q.y)) << 1 | spread_bits(quantize(q.z)) << 2;
+      const std::uint64_t code = morton_30(quantize(q.x), quantize(q.y), quantize(q.z));
       keys[i] = code << 32 | ids[i];  // unique keys: the order does not depend on the sort
     };
     if (n < kSmallMesh) {

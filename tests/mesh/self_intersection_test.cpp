@@ -3,14 +3,12 @@
 // through themselves, and on hand-made cases of every kind of contact.
 #include "mesh/self_intersection.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
 
 #include "mesh/generated_scenes.hpp"
+#include "tests/mesh/cgal_self_intersection.hpp"
 #include "mesh/mesh_report.hpp"
 #include "tests/support/shared_manifest.hpp"
 #include "tests/support/test_paths.hpp"
@@ -18,16 +16,7 @@
 namespace sightline {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-
-bool cgal_self_intersects(const std::vector<glm::dvec3>& v, const std::vector<Triangle>& t) {
-  SurfaceMesh mesh;
-  std::vector<SurfaceMesh::Vertex_index> ids;
-  for (const glm::dvec3& p : v) ids.push_back(mesh.add_vertex({p.x, p.y, p.z}));
-  for (const Triangle& f : t) EXPECT_NE(mesh.add_face(ids[f[0]], ids[f[1]], ids[f[2]]), SurfaceMesh::null_face());
-  return CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
-}
+using testing::cgal_self_intersects;
 
 SelfIntersection ours(const std::vector<glm::dvec3>& v, const std::vector<Triangle>& t) {
   return find_self_intersection(v, t);
@@ -137,13 +126,9 @@ TEST(SelfIntersection, AgreesWithCgalOnEverySharedSolid) {
       std::vector<Triangle> triangles;
       for (std::size_t t = 0; t < scene.triangles.size(); ++t)
         if (scene.triangle_mesh[t] == m) triangles.push_back(scene.triangles[t]);
-      SurfaceMesh mesh;
-      std::vector<SurfaceMesh::Vertex_index> ids;
-      for (const glm::dvec3& p : scene.vertices) ids.push_back(mesh.add_vertex({p.x, p.y, p.z}));
-      bool held = true;
-      for (const Triangle& f : triangles) held = held && mesh.add_face(ids[f[0]], ids[f[1]], ids[f[2]]) != SurfaceMesh::null_face();
+      const std::optional<bool> held = testing::cgal_self_intersects_if_held(scene.vertices, triangles);
       if (!held) continue;
-      const bool expected = CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
+      const bool expected = *held;
       EXPECT_EQ(report.self_intersection, expected ? SelfIntersection::Found : SelfIntersection::None) << shared.id << " mesh " << m;
       ++compared;
       found += expected;

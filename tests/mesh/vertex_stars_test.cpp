@@ -3,28 +3,17 @@
 // smooth closed meshes are certified, and open, pinched or twice-wound stars are not.
 #include "mesh/vertex_stars_p.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
 
 #include "mesh/generated_scenes.hpp"
+#include "tests/mesh/cgal_self_intersection.hpp"
 
 namespace sightline {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-
-bool cgal_self_intersects(const std::vector<glm::dvec3>& v, const std::vector<Triangle>& t) {
-  SurfaceMesh mesh;
-  std::vector<SurfaceMesh::Vertex_index> ids;
-  for (const glm::dvec3& p : v) ids.push_back(mesh.add_vertex({p.x, p.y, p.z}));
-  for (const Triangle& f : t) EXPECT_NE(mesh.add_face(ids[f[0]], ids[f[1]], ids[f[2]]), SurfaceMesh::null_face());
-  return CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
-}
+using testing::cgal_self_intersects;
 
 struct Star {
   std::vector<glm::dvec3> vertices;  // the centre first, then the ring
