@@ -193,9 +193,11 @@ SL_API void add_mesh(Scene& scene, const MeshArrays& mesh);
 SL_API Scene scene_from_meshes(std::span<const MeshArrays> meshes, const std::string& name = "arrays");
 
 // Throws Error(InvalidArgument, scene source, ...) unless the scene holds together: at least one triangle, finite
-// vertices, indices in range, a mesh for every triangle, mesh ranges inside the scene, opacities
-// in [0, 1], non-empty bounds. Scenes from load_scene and add_mesh always do; a program that fills
-// a Scene's vectors itself gets this check from the Renderer.
+// vertices within +-1e100, indices in range, a mesh for every triangle, each mesh's triangles
+// exactly its range of them and using only its range of vertices, colours and opacities in
+// [0, 1], finite transforms, and bounds (each mesh's and the scene's) that hold the vertices in
+// use. Scenes from load_scene and add_mesh always do; a program that fills a Scene's vectors
+// itself gets this check from the Renderer.
 SL_API void validate_scene(const Scene& scene);
 
 // The whole scene as bytes (versioned little-endian with a checksum), for other processes and

@@ -26,6 +26,7 @@ sightline_test_executable(mesh
     scene_hash_test.cpp
     scene_loader_gltf_test.cpp
     scene_loader_test.cpp
+    scene_validate_test.cpp
     shared_meshes_test.cpp
     triangulate_test.cpp
   DEPS fmt::fmt nlohmann_json::nlohmann_json)
