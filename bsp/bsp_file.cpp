@@ -230,23 +230,30 @@ bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 // Every index in range, every count consistent, children numbered after their parent and each
 // referenced once (so the nodes form one tree), every value the renderer divides by sane.
 void validate_tree(const Tree& tree, std::uint64_t triangles, const std::string& subject) {
-  std::vector<std::uint8_t> referenced(tree.nodes.size(), 0);
   std::uint64_t fragments = 0;
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     const Node& n = tree.nodes[i];
     if (n.splitter >= triangles) corrupted(subject, fmt::format("node {} names triangle {}", i, n.splitter));
-    for (const std::uint32_t c : n.child) {
-      if (c == kNone) continue;
-      if (c <= i || c >= tree.nodes.size() || referenced[c]++)
-        corrupted(subject, fmt::format("node {} has child {} (children come after their parent, once)", i, c));
-    }
+    for (const std::uint32_t c : n.child)
+      if (c != kNone && (c <= i || c >= tree.nodes.size()))
+        corrupted(subject, fmt::format("node {} has child {} (children come after their parent)", i, c));
     if (n.fragment_count == 0) corrupted(subject, fmt::format("node {} has no fragment", i));
     for (int a = 0; a < 3; ++a)
       if (std::isnan(n.lo[a]) || std::isnan(n.hi[a])) corrupted(subject, fmt::format("node {} has NaN bounds", i));
     fragments += n.fragment_count;
   }
-  for (std::size_t i = 1; i < tree.nodes.size(); ++i)
-    if (!referenced[i]) corrupted(subject, fmt::format("node {} is not in the tree", i));
+  // Preorder, which the traversal and the exact coverage rely on: a node's back subtree starts
+  // right after it, its front subtree right after that, and the root's subtree is every node.
+  std::vector<std::uint32_t> subtree_end(tree.nodes.size());
+  for (std::size_t i = tree.nodes.size(); i-- > 0;) {
+    const auto [back, front] = tree.nodes[i].child;
+    const std::size_t after_back = back == kNone ? i + 1 : subtree_end[back];
+    if ((back != kNone && back != i + 1) || (front != kNone && front != after_back))
+      corrupted(subject, fmt::format("node {} has children {} and {} out of preorder", i, back, front));
+    subtree_end[i] = static_cast<std::uint32_t>(front == kNone ? after_back : subtree_end[front]);
+  }
+  if (!tree.nodes.empty() && subtree_end[0] != tree.nodes.size())
+    corrupted(subject, fmt::format("node {} is not in the tree", subtree_end[0]));
   if (fragments != tree.fragments.size()) corrupted(subject, "the nodes' fragment counts do not add up");
   std::uint64_t corners = 0;
   for (std::size_t i = 0; i < tree.fragments.size(); ++i) {
@@ -270,7 +277,9 @@ void validate_tree(const Tree& tree, std::uint64_t triangles, const std::string&
   }
   for (std::size_t i = 0; i < tree.chords.size(); ++i) {
     const Chord& c = tree.chords[i];
-    if (c.splitter >= triangles || !finite(c.point) || !finite(c.direction)) corrupted(subject, fmt::format("chord {}", i));
+    // A chord is where two planes meet: its direction is never zero.
+    const bool direction_ok = finite(c.direction) && (c.direction.x != 0.0 || c.direction.y != 0.0 || c.direction.z != 0.0);
+    if (c.splitter >= triangles || !finite(c.point) || !direction_ok) corrupted(subject, fmt::format("chord {}", i));
   }
 }
 

@@ -2,6 +2,7 @@
 // wrong-version, foreign and stale files each give their documented error — never a crash.
 #include <filesystem>
 #include <fstream>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "bsp/bsp_file.hpp"
@@ -177,6 +178,29 @@ TEST_F(BspFile, ValidChecksumButBadIndicesIsCorrupted) {
   bad.corners[1].edge = PlaneRef::make(bad.fragments[0].triangle + 1, PlaneKind::Edge1);
   write_bsp_file(bad, scene_, dir_ / "edge.bsp");
   EXPECT_TRUE(starts_with(load_error(dir_ / "edge.bsp", &scene_), "corrupted: corner 1"));
+  bad = tree_;
+  ASSERT_FALSE(bad.chords.empty()) << "the test scene's tree splits triangles";
+  bad.chords[0].direction = glm::dvec3(0.0);  // where two planes meet, a line: never a point
+  write_bsp_file(bad, scene_, dir_ / "chord.bsp");
+  EXPECT_TRUE(starts_with(load_error(dir_ / "chord.bsp", &scene_), "corrupted: chord 0"));
+}
+
+TEST_F(BspFile, ValidChecksumButNodesOutOfPreorderIsCorrupted) {
+  // The traversal and the exact coverage take a subtree to be the range [node, its end): the
+  // root's children swapped, or a front subtree moved after another, are refused, not drawn wrong.
+  std::size_t node = 0;
+  while (node < tree_.nodes.size() && (tree_.nodes[node].child[0] == kNone || tree_.nodes[node].child[1] == kNone)) ++node;
+  ASSERT_LT(node, tree_.nodes.size()) << "the test scene's tree has a node with two children";
+  Tree bad = tree_;
+  std::swap(bad.nodes[node].child[0], bad.nodes[node].child[1]);
+  write_bsp_file(bad, scene_, dir_ / "swapped.bsp");
+  EXPECT_TRUE(starts_with(load_error(dir_ / "swapped.bsp", &scene_), fmt::format("corrupted: node {} has children", node)));
+  // Renumbered so that the back child is no longer next: every child still after its parent.
+  bad = tree_;
+  bad.nodes.push_back(bad.nodes[node + 1]);  // the back child's copy at the end, the original left in place
+  bad.nodes[node].child[0] = static_cast<std::uint32_t>(bad.nodes.size() - 1);
+  write_bsp_file(bad, scene_, dir_ / "moved.bsp");
+  EXPECT_TRUE(starts_with(load_error(dir_ / "moved.bsp", &scene_), "corrupted: node"));
 }
 
 }  // namespace
