@@ -100,6 +100,8 @@ struct ObjParser {
 }  // namespace
 
 MeshData read_obj(std::string_view text, const std::string& subject) {
+  if (const char* why = encoding_error(text); *why) throw Error(ErrorKind::FileFormat, subject, why);
+  text = without_utf8_bom(text);
   ObjParser parser{TextScanner(text, {.comment = '#', .line_continuation = true}), subject, {}, {}, 0};
   parser.mesh.format = "obj";
   parser.mesh.face_starts.push_back(0);

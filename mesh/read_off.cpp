@@ -150,6 +150,9 @@ class OffParser {
 
 }  // namespace
 
-MeshData read_off(std::string_view text, const std::string& subject) { return OffParser(text, subject).parse(); }
+MeshData read_off(std::string_view text, const std::string& subject) {
+  if (const char* why = encoding_error(text); *why) throw Error(ErrorKind::FileFormat, subject, why);
+  return OffParser(without_utf8_bom(text), subject).parse();
+}
 
 }  // namespace sightline

@@ -9,6 +9,21 @@
 
 namespace sightline {
 
+// A text mesh file without its UTF-8 byte order mark (editors on Windows write one): read with it,
+// the mark would be taken for the first keyword and that line skipped. Text in UTF-16 or UTF-32
+// (its mark, or a zero byte among the first) is refused by the caller through `encoding_error`.
+inline std::string_view without_utf8_bom(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
+// Why the text cannot be read as ASCII or UTF-8, or empty when it can.
+inline const char* encoding_error(std::string_view text) {
+  if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF")
+    return "the file is UTF-16 (or UTF-32) text; save it as ASCII or UTF-8";
+  if (text.substr(0, 64).find('\0') != std::string_view::npos) return "the file holds zero bytes: it is not a text file";
+  return "";
+}
+
 class TextScanner {
  public:
   struct Options {

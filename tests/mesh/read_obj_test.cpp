@@ -107,6 +107,17 @@ TEST(ObjReader, RejectsNonFiniteCoordinate) {
                        "line 1: non-finite coordinate '1e999'");
 }
 
+TEST(ObjReader, ReadsPastAUtf8ByteOrderMarkAndRefusesUtf16) {
+  TempDir dir;
+  // With the mark taken for a keyword, the first vertex was skipped and every index shifted.
+  const MeshData marked = read_obj_text(dir, "\xEF\xBB\xBFv 5 5 5\nv 0 0 0\nv 1 0 0\nf 1 2 3\n");
+  ASSERT_EQ(marked.positions.size(), 3u);
+  EXPECT_EQ(marked.positions[0], glm::dvec3(5, 5, 5));
+  EXPECT_EQ(faces_of(marked), (Faces{{0, 1, 2}}));
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, std::string("\xFF\xFEv\0 \0" "0\0", 8)), ErrorKind::FileFormat, "UTF-16");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, std::string("v\0 \0" "0\0 \0", 8)), ErrorKind::FileFormat, "not a text file");
+}
+
 TEST(ObjReader, RejectsFileWithoutFaces) {
   TempDir dir;
   SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), ErrorKind::FileFormat,

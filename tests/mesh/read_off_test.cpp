@@ -26,6 +26,12 @@ TEST(OffReader, ReadsExactlyKeepingDegenerateAndNonManifoldFaces) {
   EXPECT_EQ(faces_of(mesh), kFaces);
 }
 
+TEST(OffReader, ReadsPastAUtf8ByteOrderMark) {
+  TempDir dir;
+  EXPECT_EQ(faces_of(read_mesh_file(dir.write("bom.off", "\xEF\xBB\xBF" + kOff))), kFaces);
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("wide.off", "\xFF\xFEO\0F\0F\0")), ErrorKind::FileFormat, "UTF-16");
+}
+
 TEST(OffReader, KeepsDoublePrecisionCoordinates) {
   TempDir dir;
   const MeshData mesh = read_mesh_file(dir.write("m.off", "OFF\n3 1 0\n0.1 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
