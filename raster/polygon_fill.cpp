@@ -135,9 +135,13 @@ PolygonFillStats for_each_polygon_span(std::span<const glm::dvec2> points, FillR
       y = table[next].first_row;  // skip empty rows
       continue;
     }
-    // Insertion sort: the order changes only where edges cross, so this is nearly linear.
-    for (std::size_t i = 1; i < active.size(); ++i)
-      for (std::size_t k = i; k > 0 && active[k].x < active[k - 1].x; --k) std::swap(active[k], active[k - 1]);
+    // Insertion sort: the order changes only where edges cross, so this is nearly linear; past a
+    // budget of swaps (a star whose edges all cross each other made it quadratic a row), a stable
+    // sort finishes it. Both keep equal crossings in their order: the same order either way.
+    std::size_t budget = 4 * active.size() + 64;
+    for (std::size_t i = 1; i < active.size() && budget > 0; ++i)
+      for (std::size_t k = i; k > 0 && active[k].x < active[k - 1].x && budget > 0; --k, --budget) std::swap(active[k], active[k - 1]);
+    if (budget == 0) std::stable_sort(active.begin(), active.end(), [](const Edge& a, const Edge& b) { return a.x < b.x; });
     stats.max_active = std::max<std::uint64_t>(stats.max_active, active.size());
     emit_row(y, active, rule, width, span, stats);
     for (Edge& e : active) e.next_row();

@@ -122,6 +122,18 @@ TEST(PolygonFill, EqualsExactPointInPolygonOnRandomSubpixelPolygons) {
   }
 }
 
+TEST(PolygonFill, EqualsExactPointInPolygonWhenEveryEdgeCrossesMany) {
+  // Hundreds of random vertices: each row's crossings change order everywhere, past the insertion
+  // sort's budget, so the stable sort finishes the rows (the fill stays linear-logarithmic a row).
+  std::mt19937 rng(73);
+  std::uniform_int_distribution<int> fixed(-4 * 256, 44 * 256);
+  for (int i = 0; i < 6; ++i) {
+    std::vector<glm::dvec2> points(300 + 100 * static_cast<std::size_t>(i));
+    for (glm::dvec2& p : points) p = {fixed(rng) / 256.0, fixed(rng) / 256.0};
+    expect_fill(points, 40, 36, "crossing polygon " + std::to_string(i));
+  }
+}
+
 TEST(PolygonFill, HandlesCollinearRunsSpikesAndRectilinearPolygons) {
   std::mt19937 rng(73);
   std::uniform_int_distribution<int> grid(0, 12);
