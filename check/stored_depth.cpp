@@ -12,6 +12,8 @@ StoredDepth::StoredDepth(const FrameConvention& convention, const ViewTransform&
   const FrameConvention& c = convention_;
   if (!(c.depth_scale > 0.0) || !std::isfinite(c.depth_scale))
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("depth scale must be positive, got {}", c.depth_scale));
+  if (c.no_hit_depth && std::isnan(*c.no_hit_depth))
+    throw Error(ErrorKind::InvalidArgument, subject, "the no-hit depth is NaN, which equals no stored value (NaN depths are refused)");
   if (c.depth_bits != 0 && (c.depth_bits < 8 || c.depth_bits > 32))
     throw Error(ErrorKind::InvalidArgument, subject, fmt::format("depth bits must be 0 (float) or 8..32, got {}", c.depth_bits));
   if (c.depth_kind == DepthKind::Window || c.depth_kind == DepthKind::Reversed) {

@@ -67,9 +67,10 @@ FrameCheck Checker::check_frame(const Camera& camera, const ExternalFrame& frame
   if (convention.subpixel_bits < 1 || convention.subpixel_bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("subpixel bits must be in 1..{}, got {}", kMaxSubpixelBits, convention.subpixel_bits));
-  if (!(convention.edge_tolerance_px >= 0.0) || !std::isfinite(convention.edge_tolerance_px))
+  if (!(convention.edge_tolerance_px >= 0.0 && convention.edge_tolerance_px <= kMaxImageSide))
     throw Error(ErrorKind::InvalidArgument, subject,
-                fmt::format("the edge tolerance must be a distance in pixels >= 0, got {}", convention.edge_tolerance_px));
+                fmt::format("the edge tolerance must be a distance in pixels from 0 to {} (the largest image side), got {}",
+                            kMaxImageSide, convention.edge_tolerance_px));
   const engine::RendererState& impl = *renderer_->state_;
   ReferenceStats reference_stats;
   Frame reference = this->reference(camera, 0, &reference_stats, reference_out != nullptr);

@@ -39,6 +39,9 @@ T value_of(py::handle value, const char* key, const char* type) {
   try {
     return value.cast<T>();
   } catch (const py::cast_error&) {
+    // An int that does not fit says so, not "expected int, got int".
+    if (py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value))
+      raise_invalid_argument(key, std::string("expected ") + type + ", got " + py::repr(value).cast<std::string>() + ", out of range");
     raise_invalid_argument(key, std::string("expected ") + type + ", got " +
                                     py::str(py::type::of(value).attr("__name__")).cast<std::string>());
   }

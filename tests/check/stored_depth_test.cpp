@@ -142,6 +142,9 @@ TEST(StoredDepth, BadValuesAndConventionsAreRefusedNamingTheFrameAndPixel) {
   no_planes.depth_kind = DepthKind::Window;
   expect_invalid([&] { StoredDepth(no_planes, view, "depth.exr"); }, "needs the near and far");
   expect_invalid([&] { StoredDepth(window(DepthKind::Reversed, 1.0, 0.5), view, "depth.exr"); }, "0 < near < far");
+  FrameConvention nan_no_hit;
+  nan_no_hit.no_hit_depth = std::nan("");
+  expect_invalid([&] { StoredDepth(nan_no_hit, view, "depth.exr"); }, "no-hit depth is NaN");
   FrameConvention z_with_planes = window(DepthKind::Window, 0.1, 10);
   z_with_planes.depth_kind = DepthKind::Z;
   expect_invalid([&] { StoredDepth(z_with_planes, view, "depth.exr"); }, "z depth has no clip planes");

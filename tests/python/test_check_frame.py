@@ -93,6 +93,13 @@ def test_bad_frames_are_refused_naming_the_problem(default_renderer, view):
         default_renderer.check_frame(camera, depth=z, depth_kind="linear")
     with pytest.raises(sightline.InvalidArgumentError, match="near and far"):
         default_renderer.check_frame(camera, depth=z, depth_kind="reversed")
+    # Arguments that would change nothing, or silently break the check, are refused too.
+    with pytest.raises(sightline.InvalidArgumentError, match="z depth has no clip planes"):
+        default_renderer.check_frame(camera, depth=z, near=0.1, far=10.0)
+    with pytest.raises(sightline.InvalidArgumentError, match="no-hit depth is NaN"):
+        default_renderer.check_frame(camera, depth=z, no_hit_depth=float("nan"))
+    with pytest.raises(sightline.InvalidArgumentError, match="edge tolerance must be a distance in pixels from 0 to 16384"):
+        default_renderer.check_frame(camera, depth=z, edge_px=1e30)
 
 
 @pytest.mark.parametrize("centers", ["integer", "half"])

@@ -25,7 +25,8 @@ def main(default_scene):
         ({"depth_format": "fixed32"}, ValueError, r"^depth_format: unknown value 'fixed32' \(known: inverse-w, fixed16"),
         ({"threads": -1}, ValueError, r"^RenderOptions::threads: must be 0\.\.4096 \(0: all cores\), got -1$"),
         ({"threads": 10**6}, ValueError, r"^RenderOptions::threads: must be 0\.\.4096 \(0: all cores\), got 1000000$"),
-        ({"memory_budget_bytes": -1}, ValueError, "^memory_budget_bytes: expected int >= 0, got int$"),
+        ({"memory_budget_bytes": -1}, ValueError, "^memory_budget_bytes: expected int >= 0, got -1, out of range$"),
+        ({"threads": 2**40}, ValueError, "^threads: expected int, got 1099511627776, out of range$"),
         # (The fast z-buffer path does not check the budget yet: the reference path does.)
         ({"memory_budget_bytes": 1000, "raster": "reference"}, sightline.BudgetExceededError, "^image: needs about 10 MiB for a 960x540 frame"),
     ],
