@@ -38,6 +38,9 @@ class OffParser {
       triangles += mesh.face_starts[f + 1] - mesh.face_starts[f] - 2;
       if (triangles > kMaxTrianglesPerScene) fail(fmt::format("more than {} triangles", kMaxTrianglesPerScene));
     }
+    // More records than the header declares: its counts are wrong, and the faces past them lost.
+    if (!scan_.at_end())
+      fail(fmt::format("more data after the {} faces the header declares (its counts do not match the file)", face_count_));
     return mesh;
   }
 

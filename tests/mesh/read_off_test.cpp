@@ -32,6 +32,14 @@ TEST(OffReader, ReadsPastAUtf8ByteOrderMark) {
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("wide.off", "\xFF\xFEO\0F\0F\0")), ErrorKind::FileFormat, "UTF-16");
 }
 
+TEST(OffReader, RefusesMoreFacesThanTheHeaderDeclares) {
+  TempDir dir;
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("more.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n")),
+                       ErrorKind::FileFormat, "line 7: more data after the 1 faces the header declares");
+  // Comments and blank lines after the last face are fine.
+  EXPECT_EQ(read_mesh_file(dir.write("tail.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n# end\n\n")).face_count(), 1u);
+}
+
 TEST(OffReader, KeepsDoublePrecisionCoordinates) {
   TempDir dir;
   const MeshData mesh = read_mesh_file(dir.write("m.off", "OFF\n3 1 0\n0.1 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
