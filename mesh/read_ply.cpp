@@ -510,6 +510,12 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
       }
     }
   }
+  // When the faces are the last element, anything but blanks after them means the header's
+  // counts are wrong (the faces past them would be lost).
+  if (header.face_element + 1 == header.elements.size() && !scan.at_end())
+    throw Error(ErrorKind::FileFormat, subject,
+                where() + fmt::format("more data after the {} faces the header declares (its counts do not match the file)",
+                                      header.elements[header.face_element].count));
   return result;
 }
 

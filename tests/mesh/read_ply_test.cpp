@@ -68,6 +68,13 @@ TEST(PlyReader, ReadsAsciiExactlyKeepingDegenerateAndNonManifoldFaces) {
   expect_known_mesh(mesh);
 }
 
+TEST(PlyReader, RefusesAsciiFacesBeyondTheHeadersCount) {
+  TempDir dir;
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("more.ply", ascii_ply() + "3 0 1 2\n")), ErrorKind::FileFormat,
+                       "more data after the 4 faces the header declares");
+  expect_known_mesh(read_mesh_file(dir.write("blank.ply", ascii_ply() + "\n  \n")));  // trailing blanks are fine
+}
+
 TEST(PlyReader, ReadsBinaryLittleEndianExactly) {
   TempDir dir;
   const MeshData mesh = read_mesh_file(dir.write("m.ply", binary_ply(false)));
