@@ -9,7 +9,7 @@
 
 namespace sightline {
 
-// A text mesh file without its UTF-8 byte order mark (editors on Windows write one): read with it,
+// A text file (a mesh, a camera file) without its UTF-8 byte order mark (editors on Windows write one): read with it,
 // the mark would be taken for the first keyword and that line skipped. Text in UTF-16 or UTF-32
 // (its mark, or a zero byte among the first) is refused by the caller through `encoding_error`.
 inline std::string_view without_utf8_bom(std::string_view text) {

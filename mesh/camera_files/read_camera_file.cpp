@@ -8,6 +8,7 @@
 #include "mesh/camera_files/camera_files_p.hpp"
 #include "mesh/camera_json.hpp"
 #include "mesh/read_file_p.hpp"
+#include "mesh/text_scan_p.hpp"
 
 namespace sightline {
 namespace {
@@ -19,9 +20,9 @@ std::vector<NamedCamera> read_json_camera_file(const fs::path& path) {
   const std::string text = read_file_bytes(path);
   // A text file that is not JSON is most likely a COLMAP file under another name: say so rather
   // than report a JSON syntax error at line 1.
-  const std::size_t bom = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;  // a UTF-8 byte order mark, as editors on Windows write
-  const std::size_t first = text.find_first_not_of(" \t\r\n", bom);
-  if (first == std::string::npos || text[first] != '{')
+  const std::string_view body = without_utf8_bom(text);
+  const std::size_t first = body.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos || body[first] != '{')
     throw Error(ErrorKind::FileFormat, subject,
                 "not a camera file: expected a JSON object (transforms.json, Open3D or Sightline camera JSON), or "
                 "a COLMAP model (its folder, or a file named cameras.txt, images.txt, cameras.bin or images.bin)");
