@@ -202,8 +202,9 @@ PlanePoints plane_of(const Scene& scene, std::uint32_t id) {
 // expensive kind).
 class CoplanarMemo {
  public:
-  explicit CoplanarMemo(const Scene& scene) : scene_(scene) {}
+  CoplanarMemo(const Scene& scene, const raster::PlaneGroups* planes) : scene_(scene), planes_(planes) {}
   bool operator()(std::uint32_t a, std::uint32_t b) {
+    if (planes_ && planes_->group[a] == planes_->group[b]) return true;  // one exact plane, known once per scene
     const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
     for (const auto& [k, v] : memo_)
       if (k == key) return v;
@@ -226,21 +227,40 @@ class CoplanarMemo {
 
  private:
   const Scene& scene_;
+  const raster::PlaneGroups* planes_;
   std::vector<std::pair<std::uint64_t, bool>> memo_;  // the row's recent pairs
 };
 
-// Depth of triangle id's plane on the ray origin + t direction (direction's forward component 1).
-double plane_depth(const Scene& scene, std::uint32_t id, const glm::dvec3& origin, const glm::dvec3& direction) {
-  const PlanePoints p = plane_of(scene, id);
-  const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
-  return glm::dot(n, p[0] - origin) / glm::dot(n, direction);
-}
+// Depth of a triangle's plane on the ray origin + t direction (direction's forward component 1),
+// from its normal and first vertex, kept for the last few triangles asked: a band of pixels meets
+// the same few again and again.
+class PlaneDepths {
+ public:
+  explicit PlaneDepths(const Scene& scene) : scene_(scene) {}
+  double operator()(std::uint32_t id, const glm::dvec3& origin, const glm::dvec3& direction) {
+    Entry& e = entries_[id % kEntries];
+    if (e.id != id) {
+      const PlanePoints p = plane_of(scene_, id);
+      e = {id, glm::cross(p[1] - p[0], p[2] - p[0]), p[0]};
+    }
+    return glm::dot(e.normal, e.point - origin) / glm::dot(e.normal, direction);
+  }
+
+ private:
+  static constexpr std::uint32_t kEntries = 16;
+  struct Entry {
+    std::uint32_t id = kNoHit;
+    glm::dvec3 normal{0.0}, point{0.0};
+  };
+  const Scene& scene_;
+  std::array<Entry, kEntries> entries_{};
+};
 
 }  // namespace
 
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
                                  const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens,
-                                 std::shared_ptr<const PlaneSamples> samples) {
+                                 std::shared_ptr<const PlaneSamples> samples, const raster::PlaneGroups* planes) {
   const auto start = StageClock::now();
   ReferenceStats stats;
   ViewTransform view = make_view_transform(camera);
@@ -351,7 +371,8 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
   const PixelRayTable rays(view);
   tbb::parallel_for(0, bands, [&](int band) {
     BandResult& r = results.local();
-    CoplanarMemo coplanar(scene);
+    CoplanarMemo coplanar(scene, planes);
+    PlaneDepths plane_depth(scene);
     std::vector<std::uint32_t> candidates;
     std::vector<std::uint32_t> window_ids[16];
     glm::dvec3 directions[16], origins[16];
@@ -381,7 +402,27 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
       r.candidates += candidates.size();
       if (best != embree) ++r.corrected;
       frame.id[i] = best;
-      frame.depth[i] = best == kNoHit ? kNoDepth : static_cast<float>(plane_depth(scene, best, origin, direction));
+      frame.depth[i] = best == kNoHit ? kNoDepth : static_cast<float>(plane_depth(best, origin, direction));
+    };
+    // A tie whose candidates all lie in the hit's plane group: float32's coverage is exact there
+    // (no edge is near) and the planes are one, so the smallest id wins without a test. False
+    // (nothing written) when some candidate lies in another plane.
+    const auto decide_in_one_plane = [&](std::size_t i, const std::vector<std::uint32_t>& window, const glm::dvec3& origin,
+                                         const glm::dvec3& direction) {
+      const std::uint32_t embree = frame.id[i], group = planes->group[embree];
+      std::uint32_t best = embree;
+      for (const std::uint32_t c : window) {
+        if (planes->group[c] != group) return false;
+        best = std::min(best, c);
+      }
+      ++r.decided;
+      r.candidates += window.size() + 1;  // the window's ids are distinct and leave the hit out
+      if (best != embree) {
+        ++r.corrected;
+        frame.id[i] = best;
+      }
+      frame.depth[i] = static_cast<float>(plane_depth(best, origin, direction));
+      return true;
     };
     for (int x0 = 0; x0 < width; x0 += 4) {
       for (int k = 0; k < 16; ++k) {
@@ -419,6 +460,7 @@ ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const
           // triangles within reach of the hit in depth are all the candidates.
           if (window_ids[k].empty()) continue;  // the hit alone (decide adds it back)
           uncertain[i] = kNearTie;
+          if (planes && decide_in_one_plane(i, window_ids[k], origins[k], directions[k])) continue;
           candidates = window_ids[k];
           decide(x, y, origins[k], directions[k], false);
         } else if (uncertain[i] == kNearEdge || uncertain[i] == kAtClip) {

@@ -18,7 +18,9 @@
 // are decided with the core's exact predicates on the input doubles: the covering candidate
 // (pixel_ray_coverage not Outside) met first along the pixel-centre ray (nearer_plane_along_pixel_ray)
 // wins; where planes coincide at the centre, the smaller id. Depth is then the winner's plane depth
-// in double and colour is shaded again.
+// in double and colour is shaded again. With the scene's plane groups (raster/plane_groups.hpp), a
+// tie among members of one group (duplicated faces, coplanar quads split two ways) is the id rule
+// at once: an integer compare instead of a coplanarity test per candidate.
 #pragma once
 
 #include <cstdint>
@@ -31,15 +33,18 @@
 #include "check/plane_samples.hpp"
 #include "core/pixel_ray_table.hpp"
 #include "core/view_transform.hpp"
+#include "raster/plane_groups.hpp"
 #include "raycast/all_hits.hpp"
 
 namespace sightline::check {
 
 // Corrects `frame` (the ray caster's, of `camera`) in place; `local_origin` is the ray caster's,
 // `lens` its points for a distorted camera and `samples` their places on the plane (each computed
-// here when it does not fit). Returns what was done (sightline/stats.hpp ReferenceStats).
+// here when it does not fit); `planes` the scene's plane groups when built (null: every tie is
+// tested). Returns what was done (sightline/stats.hpp ReferenceStats).
 ReferenceStats certify_reference(const Scene& scene, const Camera& camera, const raycast::AllHitsCaster& all_hits,
                                  const glm::dvec3& local_origin, Frame& frame, std::shared_ptr<const LensPoints> lens = nullptr,
-                                 std::shared_ptr<const PlaneSamples> samples = nullptr);
+                                 std::shared_ptr<const PlaneSamples> samples = nullptr,
+                                 const raster::PlaneGroups* planes = nullptr);
 
 }  // namespace sightline::check

@@ -32,9 +32,11 @@ Frame Checker::reference(const Camera& camera, std::uint64_t memory_budget_bytes
   const double trace_ms = elapsed_ms(start);
   const ViewTransform view = make_view_transform(camera);
   const std::shared_ptr<const LensPoints> lens = caster.lens_points(view);
+  const std::shared_ptr<const raster::PlaneGroups> planes = impl.plane_groups();
   ReferenceStats certified = check::certify_reference(renderer_->scene(), camera, impl.all_hits_caster(&ledger),
                                                       caster.local_origin(), frame, lens,
-                                                      lens ? impl.plane_samples(with_lens(view, lens)) : nullptr);
+                                                      lens ? impl.plane_samples(with_lens(view, lens)) : nullptr, planes.get());
+  impl.note_depth_ties(certified.near_tie);  // many: the plane groups, for the next frame's ties
   certified.trace_ms = trace_ms;
   if (stats) *stats = certified;
   return frame;

@@ -9,12 +9,15 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <random>
+#include <set>
 
 #include <sightline/checker.hpp>
 #include <sightline/renderer.hpp>
 
 #include "core/exact_predicates.hpp"
 #include "core/pixel_ray_table.hpp"
+#include "raster/plane_groups.hpp"
+#include "raycast/ray_caster.hpp"
 #include "tests/support/random_scenes.hpp"
 #include "tests/support/scene_builder.hpp"
 
@@ -195,6 +198,46 @@ TEST(CertifiedReference, DuplicatedTrianglesGoToTheSmallerIdAtEveryPixel) {
   for (unsigned seed = 1; seed <= 3; ++seed)
     expect_exact_everywhere(testing::with_duplicates(testing::random_soup(seed + 10, 60)), testing::random_camera(seed, 40, 30),
                             "duplicated soup " + std::to_string(seed));
+}
+
+// A square drawn three times in one plane (split along either diagonal, and as a fan about its
+// centre), a tilted square cutting through it (the windows along the cut mix planes) and a small
+// square just in front: with the scene's plane groups each tie among the copies is the id rule at
+// once, without them it is tested; both give the brute-force answer, bit for bit the same frame.
+TEST(CertifiedReference, PlaneGroupsGiveTheSameFrameAsTestingEveryTie) {
+  Scene scene;
+  scene.source = "coplanar copies";
+  const std::vector<glm::dvec3> square{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {0, 0, 0}};
+  testing::append_mesh(scene, square, {{0, 1, 2}, {0, 2, 3}}, "first");
+  testing::append_mesh(scene, square, {{0, 1, 3}, {1, 2, 3}}, "second");
+  testing::append_mesh(scene, square, {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}, "fan");
+  testing::append_mesh(scene, {{-0.6, -0.2, -0.3}, {0.6, -0.2, 0.3}, {0.6, 0.4, 0.3}, {-0.6, 0.4, -0.3}}, {{0, 1, 2}, {0, 2, 3}}, "tilted");
+  testing::append_mesh(scene, {{0.3, -0.8, 1e-9}, {0.7, -0.8, 1e-9}, {0.7, -0.4, 1e-9}, {0.3, -0.4, 1e-9}}, {{0, 1, 2}, {0, 2, 3}},
+                       "just in front");
+  Camera camera;
+  camera.eye = {0.13, 0.07, 3.1};
+  camera.target = {0, 0, 0};
+  camera.width = 96;
+  camera.height = 80;
+  camera.near = 0.5;
+  camera.far = 10;
+
+  const raster::PlaneGroups planes = raster::build_plane_groups(scene);
+  ASSERT_EQ(planes.group[0], planes.group[7]) << "the copies form one group";
+  const raycast::RayCaster caster(scene);
+  const raycast::AllHitsCaster all_hits(scene);
+  Frame tested = caster.render(camera, nullptr, nullptr, false), grouped = tested;
+  const ReferenceStats without = certify_reference(scene, camera, all_hits, caster.local_origin(), tested);
+  const ReferenceStats with = certify_reference(scene, camera, all_hits, caster.local_origin(), grouped, nullptr, nullptr, &planes);
+  EXPECT_GT(with.near_tie, std::uint64_t(camera.width * camera.height / 4));
+  EXPECT_EQ(with.decided, without.decided);
+  EXPECT_EQ(with.corrected, without.corrected);
+  EXPECT_EQ(grouped.id, tested.id);
+  EXPECT_EQ(grouped.depth, tested.depth);
+  const std::vector<std::uint32_t> exact = brute_force_ids(scene, camera);
+  EXPECT_EQ(grouped.id, exact);
+  std::set<std::uint32_t> shown(exact.begin(), exact.end());
+  for (const std::uint32_t id : {0u, 8u, 10u}) EXPECT_TRUE(shown.count(id)) << "triangle " << id << " is seen somewhere";
 }
 
 // Four layers `gap` apart (relative to their depth), tilted, the front one drawn last so that ids
