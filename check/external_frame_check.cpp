@@ -131,6 +131,21 @@ class PixelJudge {
     return best;
   }
 
+  // The common pixel, without a Verdict: the frame's triangle id is the reference's and its float
+  // linear z within its precision of the reference's (as depth_excess's first test).
+  bool plainly_agrees(std::size_t i) const {
+    const std::uint32_t r = in_.reference.id[i];
+    if (frame_.id.empty() || convention_.ids != FrameIds::Triangles || r == kNoHit || frame_.id[i] != r + convention_.id_offset ||
+        frame_.id[i] == convention_.no_hit_id)
+      return false;
+    if (frame_.depth.empty()) return true;
+    const double stored = frame_.depth[i];
+    if (!depth_.plain_float_z(stored)) return false;
+    const DepthReading reading = depth_.read(stored, 0, 0);  // a plain float z: no pixel to name
+    const double reference = in_.reference.depth[i];
+    return std::abs(reading.depth - reference) + 0x1p-23 * reference <= reading.tolerance;
+  }
+
   Verdict judge(int x, int y) const {
     const std::size_t i = in_.reference.index(x, y);
     const std::uint32_t r = in_.reference.id[i];
@@ -408,6 +423,10 @@ FrameCheck check_external_frame(const ExternalFrameInputs& in, const ExternalFra
       Row& row = rows[static_cast<std::size_t>(y)];
       for (int x = 0; x < frame.width; ++x) {
         const std::size_t i = in.reference.index(x, y);
+        if (judge.plainly_agrees(i)) {  // result.classes[i] is Agree already
+          ++row.counts[static_cast<std::size_t>(PixelClass::Agree)];
+          continue;
+        }
         Verdict v = judge.judge(x, y);
         result.classes[i] = v.cls;
         ++row.counts[static_cast<std::size_t>(v.cls)];

@@ -43,6 +43,9 @@ class StoredDepth {
     return read_any(stored, x, y);
   }
 
+  // Whether `stored` is plain float linear z (a hit, read inline by `read`).
+  bool plain_float_z(double stored) const { return plain_float_z_ && stored > 0.0 && stored < kInfinity; }
+
   // How much an error in a renderer's clip-space z (relative to w) grows on its way to this kind's
   // depth at linear depth `depth`: z (f - n) / (n f) for a pinhole's window depth, whose stored
   // value is f (z - n) / (z (f - n)); 1 for the others (an orthographic window depth is affine).
