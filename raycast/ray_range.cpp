@@ -9,22 +9,6 @@
 #include <sightline/error.hpp>
 
 namespace sightline::raycast {
-namespace {
-
-// The largest |component|, or NaN when any component is NaN (std::max would pass it over).
-double largest_component(const glm::dvec3& v) {
-  if (std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z)) return std::numeric_limits<double>::quiet_NaN();
-  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-}
-
-// Written so that NaN fails every test.
-bool ray_in_range(const EmbreeRange& range, const glm::dvec3& offset, const glm::dvec3& direction) {
-  const double from_centre = largest_component(offset), reach = std::max(range.reach, from_centre);
-  return largest_component(direction) <= kLargestDirectionComponent && from_centre <= kLargestDirectionComponent &&
-         range.largest_edge * range.largest_edge * (2.0 * reach) <= kLargestProduct;
-}
-
-}  // namespace
 
 EmbreeRange measure_scene_range(const Scene& scene) {
   EmbreeRange range;
@@ -52,9 +36,7 @@ EmbreeRange measure_scene_range(const Scene& scene) {
   return range;
 }
 
-void require_ray_in_range(const EmbreeRange& range, const glm::dvec3& origin, const glm::dvec3& direction) {
-  const glm::dvec3 offset = origin - range.origin;
-  if (ray_in_range(range, offset, direction)) return;
+void throw_ray_out_of_range(const glm::dvec3& origin, const glm::dvec3& direction) {
   throw Error(ErrorKind::InvalidArgument, "ray",
               fmt::format("origin ({:g}, {:g}, {:g}) and direction ({:g}, {:g}, {:g}) are out of the ray caster's "
                           "range (Embree, float32): finite, the direction at most {:g} a component, the origin near "

@@ -10,7 +10,10 @@
 //   number being 1.2e-38 (a scene 1e-20 across underflowed into misses).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <glm/vec3.hpp>
+#include <limits>
 
 #include <sightline/scene.hpp>
 #include "core/pixel_ray_table.hpp"
@@ -33,9 +36,27 @@ struct EmbreeRange {
 // rays from inside it would overflow (its triangles too large for how far the scene reaches).
 EmbreeRange measure_scene_range(const Scene& scene);
 
+// The largest |component|, or NaN when any component is NaN (std::max would pass it over).
+inline double largest_component(const glm::dvec3& v) {
+  if (std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+// Whether a ray from `offset` (from the range's origin) is within the range; NaN fails every test.
+inline bool ray_in_range(const EmbreeRange& range, const glm::dvec3& offset, const glm::dvec3& direction) {
+  const double from_centre = largest_component(offset), reach = std::max(range.reach, from_centre);
+  return largest_component(direction) <= kLargestDirectionComponent && from_centre <= kLargestDirectionComponent &&
+         range.largest_edge * range.largest_edge * (2.0 * reach) <= kLargestProduct;
+}
+
+// Throws Error(InvalidArgument, "ray", ...) naming the ray.
+[[noreturn]] void throw_ray_out_of_range(const glm::dvec3& origin, const glm::dvec3& direction);
+
 // Throws Error(InvalidArgument, "ray", ...) when the ray (origin in world space) is outside
-// Embree's range for the scene.
-void require_ray_in_range(const EmbreeRange& range, const glm::dvec3& origin, const glm::dvec3& direction);
+// Embree's range for the scene. Inline: every ray a caster traces one by one passes it.
+inline void require_ray_in_range(const EmbreeRange& range, const glm::dvec3& origin, const glm::dvec3& direction) {
+  if (!ray_in_range(range, origin - range.origin, direction)) throw_ray_out_of_range(origin, direction);
+}
 
 // The same for every pixel ray of a view, from its four corners (each pixel's direction, and an
 // orthographic view's origin, lies between theirs); throws Error(InvalidArgument, "camera", ...).
