@@ -172,7 +172,7 @@ class PixelJudge {
   // The classes of a pixel whose surface differs from the reference's; a hit against background,
   // away from edges, is coverage.
   void classify(int x, int y, std::uint32_t r, Verdict& v) const {
-    Classification c = classifier_.classify(x, y, v.frame_id, r);
+    Classification c = classifier_.classify(x, y, v.frame_id, r, tie_slack(x, y, v.frame_id, r));
     if (c.cls == PixelClass::Error && (v.frame_id == kNoHit || r == kNoHit)) c.cls = PixelClass::Coverage;
     v.cls = c.cls;
     v.reason = std::move(c.reason);
@@ -181,9 +181,12 @@ class PixelJudge {
   // What a renderer's own float32 arithmetic adds to the depth it writes for triangle `id`:
   // - its vertex transform of world coordinates: 2^-23 (max_v |v| + |eye|) in clip z, grown by
   //   the depth kind's transform_gain;
-  // - its plane set-up, an interpolation whose barycentric weights carry a relative error of about
-  //   2^-23 L^2 / 2A (L the longest projected edge, 2A twice the projected area, both in pixels):
-  //   large for slivers, times the triangle's depth range.
+  // - its plane set-up: the depth's gradient is a quotient of two differences of products
+  //   (dz1 dy2 - dz2 dy1 over dx1 dy2 - dx2 dy1), each of terms up to L^2 (L the longest projected
+  //   edge, in pixels) and carrying three float32 roundings of 2^-24 of them, so a relative error
+  //   of up to 6 2^-24 L^2 / 2A (2A twice the projected area) each, 3 2^-22 L^2 / 2A together:
+  //   large for slivers, times the triangle's depth range. (llvmpipe measured at 3.6 2^-23 on a
+  //   skybox sliver of oa_sago2 a quarter pixel wide.)
   double renderer_float_slack(std::uint32_t id, double depth) const {
     const Triangle& t = in_.scene.triangles[id];
     const double eye = glm::length(view_.eye);
@@ -204,9 +207,19 @@ class PixelJudge {
       const glm::dvec2 e0 = p[1] - p[0], e1 = p[2] - p[0], e2 = p[2] - p[1];
       const double twice_area = std::abs(e0.x * e1.y - e0.y * e1.x);
       const double longest2 = std::max({glm::dot(e0, e0), glm::dot(e1, e1), glm::dot(e2, e2)});
-      if (twice_area > 0.0) slack += 0x1p-23 * (longest2 / twice_area) * (hi - lo);
+      if (twice_area > 0.0) slack += 3.0 * 0x1p-22 * (longest2 / twice_area) * (hi - lo);
     }
     return slack;
+  }
+
+  // How far apart the frame's surface and the reference's can be at (x, y) and still tie in the
+  // renderer's own depth test: the precision of its depth kind at the farther of the two (for a frame
+  // of ids alone, the convention's depth buffer), and its float32 arithmetic for each.
+  double tie_slack(int x, int y, std::uint32_t frame_id, std::uint32_t r) const {
+    if (frame_id == kNoHit || r == kNoHit) return 0.0;
+    const double dm = classifier_.plane_depth(x, y, frame_id, nullptr), dr = classifier_.plane_depth(x, y, r, nullptr);
+    if (!std::isfinite(dm) || !std::isfinite(dr) || !(dm > 0.0) || !(dr > 0.0)) return 0.0;
+    return depth_.precision_at(std::max(dm, dr), x, y) + renderer_float_slack(frame_id, dm) + renderer_float_slack(r, dr);
   }
 
   // How far the frame's depth is outside the precision of triangle `id`'s plane depth at the centre

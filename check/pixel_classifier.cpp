@@ -124,7 +124,8 @@ bool PixelClassifier::on_clip_boundary(int x, int y, std::uint32_t id) const {
   return std::abs(d - view_.near) <= slack || std::abs(d - view_.far) <= slack;
 }
 
-Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id) const {
+Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id,
+                                         double frame_tie_slack) const {
   // Edge: the centre is within tolerance of an edge (or clip boundary) of either triangle.
   for (std::uint32_t id : {method_id, reference_id})
     if (id != kNoHit && (near_an_edge(x, y, id) || on_clip_boundary(x, y, id))) return {PixelClass::Edge, ""};
@@ -156,6 +157,8 @@ Classification PixelClassifier::classify(int x, int y, std::uint32_t method_id, 
     for (std::uint32_t v : scene_.triangles[id]) vertex_extent = std::max(vertex_extent, glm::length(scene_.vertices[v] - local_origin_));
   const double bound = kDepthRelativeBound * std::max(dm, dr) + (gradient_m + gradient_r) * tolerance_.snap_px +
                        kFloatVertexBound * vertex_extent;
+  // The renderer's own depth test could not tell the two apart: either is its answer.
+  if (frame_tie_slack > 0.0 && std::abs(dm - dr) <= bound + frame_tie_slack) return {PixelClass::DepthTie, ""};
   if (std::abs(dm - dr) <= bound) {
     // Within float32's reach of a tie: the exact order along the pixel-centre ray decides. The
     // method showing the farther surface is an error; coincident surfaces stay a tie, and so does

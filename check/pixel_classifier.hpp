@@ -9,7 +9,9 @@
 //   more than the float32 bound of DepthTieBound, and the method's plane is not exactly farther
 //   along the pixel-centre ray (nearer_plane_along_pixel_ray): coincident surfaces, the centre
 //   exactly on an intersection line, or the method exactly right where the float32 ray caster
-//   could not separate the two.
+//   could not separate the two. For a frame made elsewhere, also any two surfaces within that
+//   bound plus the precision of the renderer's own depth test (a 24-bit window depth buffer ties
+//   surfaces centimetres apart at a level's far end).
 // - error: anything else; a bug in one of the two renderers. Inside the tie bound that is the
 //   method showing the exactly farther surface.
 // A hit against a miss is classified the same way, with only one triangle to examine.
@@ -58,8 +60,11 @@ class PixelClassifier {
   PixelClassifier(const Scene& scene, const ViewTransform& view, int subpixel_bits, const glm::dvec3& local_origin);
 
   // Classifies pixel (x, y) where the method chose `method_id` and the reference `reference_id`
-  // (either may be kNoHit; they differ).
-  Classification classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id) const;
+  // (either may be kNoHit; they differ). `frame_tie_slack` (depth units, for frames made
+  // elsewhere): how far apart two surfaces can be and still tie in the renderer's own depth test
+  // (its depth buffer's precision and its float32 arithmetic); within the tie bound plus that,
+  // either surface is the renderer's to choose, and the pixel is a depth tie.
+  Classification classify(int x, int y, std::uint32_t method_id, std::uint32_t reference_id, double frame_tie_slack = 0.0) const;
 
   // For frames made by another renderer: `snap_px` in place of the rasterizer's snapping term, and
   // the float32 error of a renderer transforming world-space vertices (relative to the world

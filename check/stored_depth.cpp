@@ -1,5 +1,6 @@
 #include "check/stored_depth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -35,6 +36,23 @@ double StoredDepth::transform_gain(double depth) const {
   if (convention_.depth_kind != DepthKind::Window || view_.orthographic) return 1.0;
   const double n = *convention_.near, f = *convention_.far;
   return std::max(1.0, depth * (f - n) / (n * f));
+}
+
+double StoredDepth::precision_at(double depth, int x, int y) const {
+  const FrameConvention& c = convention_;
+  double stored = depth / c.depth_scale;
+  if (c.depth_kind == DepthKind::Distance) stored *= glm::length(view_.pixel_ray_direction(x, y));
+  if (c.depth_kind == DepthKind::Window || c.depth_kind == DepthKind::Reversed) {
+    const double n = *c.near, f = *c.far;
+    const double window = view_.orthographic ? (depth - n) / (f - n) : f * (depth - n) / (depth * (f - n));
+    stored = std::clamp(c.depth_kind == DepthKind::Reversed ? 1.0 - window : window, 0.0, 1.0);
+  }
+  // A value the convention reads as no hit (or a depth off the range) still had its surface tested
+  // at float32's precision.
+  if ((c.no_hit_depth && stored == *c.no_hit_depth) || !(stored > 0.0) || !std::isfinite(stored) ||
+      (c.depth_kind == DepthKind::Window && stored == 1.0) || (c.depth_kind == DepthKind::Reversed && stored == 0.0))
+    return (0x1p-22 + kRendererRelative) * depth;
+  return read_any(stored, x, y).tolerance;
 }
 
 DepthReading StoredDepth::read_any(double stored, int x, int y) const {

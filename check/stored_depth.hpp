@@ -43,6 +43,11 @@ class StoredDepth {
     return read_any(stored, x, y);
   }
 
+  // The precision of a hit at linear depth `depth` on pixel (x, y) stored in this kind: how far apart
+  // two surfaces there can be and still be one value to a depth test at this precision. For frames
+  // without depth too, their convention naming the buffer the renderer tested depth with.
+  double precision_at(double depth, int x, int y) const;
+
   // Whether `stored` is plain float linear z (a hit, read inline by `read`).
   bool plain_float_z(double stored) const { return plain_float_z_ && stored > 0.0 && stored < kInfinity; }
 

@@ -15,6 +15,7 @@
 
 #include "core/view_transform.hpp"
 #include "tests/support/calibrated_camera.hpp"
+#include "tests/support/scene_builder.hpp"
 #include "tests/support/test_paths.hpp"
 
 namespace sightline {
@@ -239,6 +240,63 @@ TEST(FrameCheck, ADepthOffsetOfOnePercentIsDepthAtEveryPixelOfTheRegionWithOrWit
     EXPECT_EQ(c.listed[0].cls, PixelClass::Depth);
     EXPECT_NEAR(c.listed[0].frame_depth, 1.01 * c.listed[0].reference_depth, 1e-4 * c.listed[0].reference_depth);
   }
+}
+
+// Two squares facing the eye at depth 300, `gap` apart, the farther one larger; a frame of ids that
+// shows the farther square everywhere (as a renderer whose depth test cannot tell them apart).
+struct StackedSquares {
+  explicit StackedSquares(double gap) {
+    scene.source = "stacked squares";
+    const auto square = [](double half, double z) {
+      return std::vector<glm::dvec3>{{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
+    };
+    Scene farther_alone;
+    farther_alone.source = "farther square";
+    for (Scene* s : {&scene, &farther_alone}) testing::append_mesh(*s, square(60, -300 - gap), {{0, 1, 2}, {0, 2, 3}}, "farther");
+    testing::append_mesh(scene, square(40, -300), {{0, 1, 2}, {0, 2, 3}}, "nearer");  // triangles 2, 3
+    camera.eye = {0.3, 0.2, 0};
+    camera.target = {0.3, 0.2, -1};
+    camera.fov_y_deg = 25;
+    camera.width = 64;
+    camera.height = 48;
+    camera.near = 0.4;
+    camera.far = 3000;
+    const Frame f = Renderer(farther_alone).render(camera, Method::ZBuffer).frame;
+    frame = {f.width, f.height, {}, f.id};
+  }
+  Scene scene;
+  Camera camera;
+  ExternalFrame frame;
+};
+
+FrameConvention window_24(const Camera& camera) {
+  FrameConvention c;
+  c.depth_kind = DepthKind::Window;
+  c.near = camera.near;
+  c.far = camera.far;
+  c.depth_bits = 24;
+  return c;
+}
+
+// A 24-bit window depth buffer with near 0.4 resolves about 0.067 at depth 300 (z^2 / n 2^-22 and
+// change): squares 0.02 apart are one depth to it, and either is its answer; 1.0 apart they are not.
+// Float z (the default convention) resolves 2^-20 z, 0.0003: the farther square is wrong.
+TEST(FrameCheck, SurfacesWithinTheRenderersDepthPrecisionTieAndFartherApartAreErrors) {
+  const StackedSquares close(0.02);
+  const Renderer renderer(close.scene);
+  const Checker checker(renderer);
+  const FrameCheck tie = checker.check_frame(close.camera, close.frame, window_24(close.camera));
+  EXPECT_EQ(tie.wrong_pixels(), 0u);
+  EXPECT_GT(tie.count(PixelClass::DepthTie), std::uint64_t(close.camera.width * close.camera.height / 4));
+  const FrameCheck as_float_z = checker.check_frame(close.camera, close.frame, {});
+  EXPECT_EQ(as_float_z.count(PixelClass::Error), tie.count(PixelClass::DepthTie));
+  EXPECT_EQ(as_float_z.count(PixelClass::DepthTie), 0u);
+
+  const StackedSquares apart(1.0);
+  const Renderer apart_renderer(apart.scene);
+  const FrameCheck wrong = Checker(apart_renderer).check_frame(apart.camera, apart.frame, window_24(apart.camera));
+  EXPECT_EQ(wrong.count(PixelClass::Error), tie.count(PixelClass::DepthTie));
+  EXPECT_EQ(wrong.count(PixelClass::DepthTie), 0u);
 }
 
 TEST(FrameCheck, BackgroundWhereTheSceneIsAndHitsOnBackgroundAreCoverage) {

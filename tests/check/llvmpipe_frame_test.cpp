@@ -149,6 +149,20 @@ TEST(LlvmpipeFrame, OpenArenaLevelHasNoWrongPixelsFromOutsideAndFromItsSpawnPoin
   expect_no_wrong_pixels(s, "oa_dm1 inside_spawn", *spawn);
 }
 
+// From inside a level, a 24-bit (or float32) window depth buffer with a near plane of 0.4 cannot
+// tell apart surfaces a few centimetres apart 300 units off: llvmpipe showed the farther of two
+// overlapping brush faces at 8 pixels of oa_dm4 (0.025 apart at depth 304, the buffer resolving
+// 0.07 there) and at 20 of the Irrlicht room. Either is its answer: depth ties, not errors.
+TEST(LlvmpipeFrame, LevelsFromInsideHaveNoWrongPixelsWhereTheDepthBufferTiesTwoSurfaces) {
+  SL_REQUIRE_SHARED_MESHES();
+  for (const auto& [file, name] : {std::pair{"scenes/oa_dm4.ply", "inside_spawn"}, std::pair{"scenes/irrlicht_room.ply", "inside"}}) {
+    GlScene s(testing::shared_meshes_dir() / file);
+    const std::optional<Camera> camera = manifest_camera(s.scene(), file, name, 640, 480);
+    ASSERT_TRUE(camera) << file << " has no camera " << name;
+    expect_no_wrong_pixels(s, std::string(file) + " " + name, *camera);
+  }
+}
+
 // Corrupted frames ---------------------------------------------------------------------------
 
 // The top-left corner of a side x side block of covered pixels, from the frame's middle third on;
@@ -327,6 +341,18 @@ TEST(LlvmpipeFrame, AnEdgeOnSliverOfTheOpenArenaLevelIsWithinTheDepthPrecision) 
   // Pixel (251, 255), triangle 3725, glm float matrices: 2474.55098 for 2474.52445 (off 0.0265, slack 0.0243).
   const Camera camera = check::sphere_views(s.scene().bounds, 2, 640, 480)[1];
   expect_no_wrong_pixels(s, "oa_dm1 float sphere 1 of 2", camera, testing::glm_float_clip_from_world(camera));
+}
+
+// oa_sago2's overview sees a skybox sliver (triangle 41157) a quarter of a pixel wide and 274 long,
+// its depth running from 7150 to 10222: llvmpipe's depth on it is off from the exact plane by 1.43
+// near one end, 3.6 times 2^-23 L^2 / 2A times the depth range; its float32 plane set-up allows
+// up to 3 2^-22 of that (external_frame_check.cpp: renderer_float_slack).
+TEST(LlvmpipeFrame, ASkyboxSliverOfOaSago2IsWithinTheFloat32PlaneSetUp) {
+  SL_REQUIRE_SHARED_MESHES();
+  GlScene s(testing::shared_meshes_dir() / "scenes" / "oa_sago2.ply");
+  const std::optional<Camera> camera = manifest_camera(s.scene(), "scenes/oa_sago2.ply", "overview", 640, 480);
+  ASSERT_TRUE(camera);
+  expect_no_wrong_pixels(s, "oa_sago2 overview", *camera);
 }
 
 // q3_20kdm2 from its spawn point (eye 1335 units from the origin, near 0.39, far 2723) with glm

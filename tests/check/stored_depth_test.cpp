@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 #include <limits>
 
 #include <sightline/error.hpp>
@@ -107,6 +108,31 @@ TEST(StoredDepth, IntegerDepthHasOneStoredUnitOfPrecision) {
   EXPECT_DOUBLE_EQ(r.depth, 1.234);
   EXPECT_GE(r.tolerance, 0.001);
   EXPECT_LT(r.tolerance, 0.0011);
+}
+
+// The precision of a depth in each kind is the tolerance of reading the value that depth is
+// stored as; a window buffer's grows as z^2 / n, so at depth 40 (near 0.1) 24 bits resolve some
+// 0.005 where float z resolves 2^-22 z + 2^-20 z. A depth past the far plane keeps float32's.
+TEST(StoredDepth, ThePrecisionAtADepthIsTheToleranceOfItsStoredValue) {
+  const ViewTransform view = view_of(64, 48);
+  const double n = 0.1, f = 100.0;
+  const StoredDepth w24(window(DepthKind::Window, n, f, 24), view, "frame");
+  const StoredDepth reversed(window(DepthKind::Reversed, n, f), view, "frame");
+  FrameConvention distance;
+  distance.depth_kind = DepthKind::Distance;
+  const StoredDepth z({}, view, "frame"), along_ray(distance, view, "frame");
+  for (const double depth : {0.2, 3.0, 40.0}) {
+    const double w = f * (depth - n) / (depth * (f - n));
+    EXPECT_DOUBLE_EQ(w24.precision_at(depth, 5, 7), w24.read(w, 5, 7).tolerance) << depth;
+    EXPECT_DOUBLE_EQ(reversed.precision_at(depth, 5, 7), reversed.read(1.0 - w, 5, 7).tolerance) << depth;
+    EXPECT_DOUBLE_EQ(z.precision_at(depth, 5, 7), z.read(depth, 5, 7).tolerance) << depth;
+    const double length = std::sqrt(glm::dot(view.pixel_ray_direction(5, 7), view.pixel_ray_direction(5, 7)));
+    EXPECT_NEAR(along_ray.precision_at(depth, 5, 7), along_ray.read(depth * length, 5, 7).tolerance, 1e-15 * depth) << depth;
+  }
+  EXPECT_GT(w24.precision_at(40.0, 5, 7), 0.004);
+  EXPECT_LT(w24.precision_at(40.0, 5, 7), 0.01);
+  EXPECT_LT(z.precision_at(40.0, 5, 7), 1e-4);
+  EXPECT_DOUBLE_EQ(w24.precision_at(150.0, 5, 7), (0x1p-22 + 0x1p-20) * 150.0);
 }
 
 TEST(StoredDepth, NoHitValuesAreMisses) {
