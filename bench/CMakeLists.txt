@@ -75,3 +75,9 @@ target_link_libraries(plain_embree_oneshot PRIVATE OpenMeshCore embree TBB::tbb 
 
 # distorted_bench: the z-buffer through lens distortion beside the pinhole z-buffer and the ray caster.
 sightline_bench(distorted_bench distorted_bench.cpp)
+
+# llvmpipe_check: every shared mesh drawn by Mesa's llvmpipe through OSMesa, its frames checked
+# against the certified reference (a plain program, a couple of minutes).
+add_executable(llvmpipe_check llvmpipe_check.cpp ${PROJECT_SOURCE_DIR}/tests/support/osmesa_frame.cpp)
+target_link_libraries(llvmpipe_check PRIVATE sightline_internal sightline_build_settings PkgConfig::OSMESA nlohmann_json::nlohmann_json)
+target_compile_definitions(llvmpipe_check PRIVATE SIGHTLINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
