@@ -280,6 +280,72 @@ TEST(LlvmpipeFrame, IdsSwappedInABlockAreErrorsAwayFromEdgesAndNothingOutsideThe
               other, static_cast<unsigned long long>(errors), static_cast<unsigned long long>(kSide * kSide - errors));
 }
 
+// A stride bug: one row of the frame written 3 pixels to the right (its first 3 pixels empty). Only
+// that row's pixels can be wrong, and each of them is accounted for: a pixel whose value did not
+// change keeps its class; a changed one is wrong (another surface away from every edge of both
+// triangles, or the reference's surface, or one tying with it, at a depth beyond its precision), or
+// an edge within the tolerance, or the reference's surface at a depth within it.
+TEST(LlvmpipeFrame, ARowShiftedSidewaysIsWrongInThatRowOnlyAndEveryChangedPixelIsAccountedFor) {
+  GlScene s(default_scene());
+  const Camera camera = s.scene().camera("", 320, 240);
+  const FrameConvention convention = testing::gl_frame_convention(camera, GlDepthBuffer::Fixed24);
+  const ExternalFrame gl_frame = s.gl.render(camera, {});
+  Frame reference;
+  const FrameCheck base = s.checker.check_frame(camera, gl_frame, convention, "as drawn", 0, &reference);
+  ASSERT_EQ(base.wrong_pixels(), 0u);
+  const int row = camera.height / 2, shift = 3, width = camera.width;
+  ExternalFrame shifted = gl_frame;
+  for (int x = 0; x < width; ++x) {
+    const std::size_t to = std::size_t(row) * width + x;
+    const bool empty = x < shift;
+    shifted.id[to] = empty ? kNoHit : gl_frame.id[to - shift];
+    shifted.depth[to] = empty ? 1.0 : gl_frame.depth[to - shift];
+  }
+  const FrameCheck c = s.checker.check_frame(camera, shifted, convention, "shifted row", 0);
+  for (std::size_t i = 0; i < c.classes.size(); ++i)
+    if (i / width != std::size_t(row)) ASSERT_EQ(c.classes[i], base.classes[i]) << "pixel " << i % width << ", " << i / width;
+
+  const double snap = Checker::snap_tolerance_px(8);
+  std::uint64_t changed = 0, wrong = 0, edge = 0, within = 0;
+  for (int x = 0; x < width; ++x) {
+    const std::size_t i = std::size_t(row) * width + x;
+    const PixelClass cls = c.classes[i];
+    if (shifted.id[i] == gl_frame.id[i] && shifted.depth[i] == gl_frame.depth[i]) {
+      EXPECT_EQ(cls, base.classes[i]) << x;
+      continue;
+    }
+    ++changed;
+    const std::uint32_t id = shifted.id[i], r = reference.id[i];
+    if (cls == PixelClass::Error || cls == PixelClass::Coverage) {
+      ++wrong;
+      EXPECT_NE(id, r) << x;
+      for (const std::uint32_t t : {id, r})
+        if (t != kNoHit) EXPECT_GT(edge_distance_px(s.scene(), camera, x, row, t), snap) << x << ": triangle " << t;
+    } else if (cls == PixelClass::Depth) {
+      ++wrong;  // the reference's surface (or one tying with it) at the depth of another pixel
+      EXPECT_NE(shifted.depth[i], gl_frame.depth[i]) << x;
+    } else if (cls == PixelClass::Edge) {
+      ++edge;
+      double nearest = 1e300;
+      for (const std::uint32_t t : {id, r})
+        if (t != kNoHit) nearest = std::min(nearest, edge_distance_px(s.scene(), camera, x, row, t));
+      EXPECT_LE(nearest, snap + 1e-3) << x;
+    } else {
+      ++within;  // the same surface at a depth its precision cannot tell from the exact one, or a tie
+      EXPECT_TRUE(cls == PixelClass::Agree || cls == PixelClass::DepthTie) << x;
+      if (cls == PixelClass::Agree) EXPECT_EQ(id, r) << x;
+    }
+  }
+  EXPECT_EQ(c.wrong_pixels(), wrong);
+  EXPECT_GT(changed, std::uint64_t(width / 2)) << "the row crosses the scene";
+  EXPECT_GE(wrong, changed * 3 / 4);
+  std::printf("[llvmpipe] row %d shifted by %d: %llu pixels changed, %llu wrong (%llu error, %llu coverage, %llu depth), %llu edge, "
+              "%llu within the precision\n",
+              row, shift, (unsigned long long)changed, (unsigned long long)wrong, (unsigned long long)c.count(PixelClass::Error),
+              (unsigned long long)c.count(PixelClass::Coverage), (unsigned long long)c.count(PixelClass::Depth),
+              (unsigned long long)edge, (unsigned long long)within);
+}
+
 // Small, since nearly every pixel of such a frame is wrong and each costs the exact tests.
 TEST(LlvmpipeFrame, AFrameReadBackWithoutTheRowFlipIsDiagnosedAsFlippedVertically) {
   GlScene s(default_scene());
