@@ -131,11 +131,14 @@ class PixelJudge {
     return best;
   }
 
-  // The common pixel, without a Verdict: the frame's triangle id is the reference's and its float
-  // linear z within its precision of the reference's (as depth_excess's first test).
+  // The common pixels, without a Verdict: background in both (float linear z's no hit), or the
+  // frame's triangle id the reference's and its float linear z within its precision of the
+  // reference's (as depth_excess's first test).
   bool plainly_agrees(std::size_t i) const {
     const std::uint32_t r = in_.reference.id[i];
-    if (frame_.id.empty() || convention_.ids != FrameIds::Triangles || r == kNoHit || frame_.id[i] != r + convention_.id_offset ||
+    if (r == kNoHit)
+      return (frame_.id.empty() || frame_.id[i] == convention_.no_hit_id) && (frame_.depth.empty() || depth_.plain_no_hit(frame_.depth[i]));
+    if (frame_.id.empty() || convention_.ids != FrameIds::Triangles || frame_.id[i] != r + convention_.id_offset ||
         frame_.id[i] == convention_.no_hit_id)
       return false;
     if (frame_.depth.empty()) return true;

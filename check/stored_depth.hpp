@@ -50,6 +50,8 @@ class StoredDepth {
 
   // Whether `stored` is plain float linear z (a hit, read inline by `read`).
   bool plain_float_z(double stored) const { return plain_float_z_ && stored > 0.0 && stored < kInfinity; }
+  // Whether `stored` is plain float linear z's no hit (+inf or 0).
+  bool plain_no_hit(double stored) const { return plain_float_z_ && (stored == kInfinity || stored == 0.0); }
 
   // How much an error in a renderer's clip-space z (relative to w) grows on its way to this kind's
   // depth at linear depth `depth`: z (f - n) / (n f) for a pinhole's window depth, whose stored
