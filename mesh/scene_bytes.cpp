@@ -232,7 +232,8 @@ Scene scene_from_bytes(std::span<const std::uint8_t> bytes, const std::string& s
   hasher.add_bytes(bytes.data(), bytes.size() - 8);
   Reader trailer(bytes.subspan(bytes.size() - 8), subject);
   if (trailer.u64() != hasher.digest())
-    throw Error(ErrorKind::FileFormat, subject, "corrupted: the checksum does not match");
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("corrupted or truncated: the checksum over its {} bytes does not match", bytes.size()));
   Reader body(bytes.first(bytes.size() - 8), subject);
   body.take(sizeof kMagic + 4);
 

@@ -82,7 +82,9 @@ Reader open_checked(std::span<const std::uint8_t> bytes, const std::string& subj
   ContentHasher h;
   h.add_bytes(bytes.data(), bytes.size() - 8);
   Reader trailer{bytes, subject, bytes.size() - 8};
-  if (trailer.u64() != h.digest()) throw Error(ErrorKind::FileFormat, subject, "corrupted: the checksum does not match");
+  if (trailer.u64() != h.digest())
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("corrupted or truncated: the checksum over its {} bytes does not match", bytes.size()));
   return Reader{bytes.first(bytes.size() - 8), subject, 12};
 }
 

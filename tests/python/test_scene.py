@@ -101,7 +101,7 @@ def test_corrupted_bytes_are_a_value_error_with_the_engines_message(default_scen
     with pytest.raises(ValueError, match="corrupted"):
         sightline.Scene.from_bytes(bytes(data))
     # Cut bytes fail the checksum before any field is read.
-    with pytest.raises(ValueError, match="corrupted: the checksum does not match"):
+    with pytest.raises(ValueError, match="corrupted or truncated: the checksum over its 100 bytes does not match"):
         sightline.Scene.from_bytes(default_scene.to_bytes()[:100])
     with pytest.raises(ValueError, match="^scene bytes: not a Sightline scene"):
         sightline.Scene.from_bytes(b"hello world, this is not a scene at all")

@@ -1,6 +1,7 @@
 #include "survey/survey_files.hpp"
 
 #include <filesystem>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sightline/error.hpp>
@@ -50,10 +51,11 @@ TEST(FacesFile, RoundTripsAndHasTheDocumentedLayout) {
 TEST(FacesFile, DamageIsNamed) {
   std::vector<std::uint8_t> bytes = faces_to_bytes(faces());
   EXPECT_EQ(message_of([&] { faces_from_bytes(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 1), "f"); }),
-            "corrupted: the checksum does not match");
+            fmt::format("corrupted or truncated: the checksum over its {} bytes does not match", bytes.size() - 1));
   std::vector<std::uint8_t> flipped = bytes;
   flipped[30] ^= 1;
-  EXPECT_EQ(message_of([&] { faces_from_bytes(flipped, "f"); }), "corrupted: the checksum does not match");
+  EXPECT_EQ(message_of([&] { faces_from_bytes(flipped, "f"); }),
+            fmt::format("corrupted or truncated: the checksum over its {} bytes does not match", bytes.size()));
   std::vector<std::uint8_t> other = bytes;
   other[0] = 'X';
   EXPECT_EQ(message_of([&] { faces_from_bytes(other, "f"); }), "not a Sightline faces file");
