@@ -124,6 +124,11 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+bool starts_with_solid(std::string_view bytes) {
+  TextScanner scan(bytes.substr(0, 4096));
+  return iequals(scan.next_on_line(), "solid");
+}
+
 // True for "solid <name>" followed by a facet or the end of the solid.
 bool looks_like_ascii(std::string_view bytes) {
   TextScanner scan(bytes.substr(0, 4096));
@@ -231,9 +236,13 @@ MeshData read_stl(std::string_view bytes, const std::string& subject) {
     }
   } else if (!looks_like_ascii(bytes)) {
     throw Error(ErrorKind::FileFormat, subject,
-                fmt::format("not an STL file: {} bytes is too short for binary STL and it does not "
-                            "start with 'solid'",
-                            bytes.size()));
+                starts_with_solid(bytes)
+                    ? fmt::format("not an STL file: it starts with 'solid' but no 'facet' or 'endsolid' follows the first "
+                                  "line, and {} bytes is too short for binary STL",
+                                  bytes.size())
+                    : fmt::format("not an STL file: {} bytes is too short for binary STL and it does not "
+                                  "start with 'solid'",
+                                  bytes.size()));
   }
   return AsciiParser(bytes, subject).parse();
 }

@@ -139,6 +139,13 @@ TEST(StlReader, RejectsShortFileThatIsNotAscii) {
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "hello")), ErrorKind::FileFormat, "not an STL file");
 }
 
+TEST(StlReader, AShortFileStartingWithSolidButNoFacetsSaysSo) {
+  TempDir dir;
+  for (const char* text : {"solid", "solid x\n", "solid x\nvertex 1 2 3\n"})
+    SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", text)), ErrorKind::FileFormat,
+                         "it starts with 'solid' but no 'facet' or 'endsolid' follows the first line");
+}
+
 TEST(StlReader, RejectsEmptyAsciiSolid) {
   TempDir dir;
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("m.stl", "solid x\nendsolid x\n")), ErrorKind::FileFormat,
