@@ -124,6 +124,12 @@ bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const s
     if (!files.failure) files.failure = std::move(failure);
     return false;
   };
+  // A data URI reaches here only when tinygltf does not decode it (not base64, or another type).
+  if (uri.starts_with("data:"))
+    return refuse({ErrorKind::FileFormat,
+                   fmt::format("buffer {}'s uri '{}' is a data URI that is not read: embedded buffers are "
+                               "'data:application/octet-stream;base64,...' or 'data:application/gltf-buffer;base64,...'",
+                               files.model->buffers.size(), shortened(uri))});
   // Containment first: a file outside the folder is refused whether or not it exists.
   if (!files.allow_outside)
     if (auto refusal = outside_folder(files, uri, target, files.model->buffers.size())) return refuse(*refusal);

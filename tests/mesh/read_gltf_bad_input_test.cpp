@@ -88,6 +88,18 @@ TEST(ReadGltfBadInput, MegabyteUrisGiveShortMessages) {
   EXPECT_LT(bad_uri.size(), 1000u);
 }
 
+// Data URIs that are not base64 of a buffer type are named as such, not looked for as files.
+TEST(ReadGltfBadInput, DataUrisThatAreNotBase64AreNamedAsSuch) {
+  TempDir dir;
+  GltfBuilder b = triangle_builder();
+  json text = json::parse(b.gltf());
+  for (const char* uri : {"data:application/octet-stream,AAAA", "data:application/x-foo;base64,AAAA", "data:,AAAA"}) {
+    text["buffers"][0]["uri"] = uri;
+    SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, text.dump()), "m.gltf",
+                               "buffer 0's uri '" + std::string(uri) + "' is a data URI that is not read");
+  }
+}
+
 // A glTF in dir/scene naming buffer files elsewhere: dir/outside.bin exists, beside the folder.
 TEST(ReadGltfBadInput, BufferUrisLeavingTheGltfsFolderAreRefusedNamingBufferAndUri) {
   TempDir dir;
