@@ -12,6 +12,7 @@
 #include "core/sample_pattern.hpp"
 #include "engine/renderer_p.hpp"
 #include "raster/depth_sort.hpp"
+#include "raster/fixed_point.hpp"
 #include "raster/irregular_zbuffer.hpp"
 #include "raster/render_zbuffer.hpp"
 #include "raster/scanline_surfaces.hpp"
@@ -109,6 +110,7 @@ void refuse_distortion(const Camera& camera, const std::string& what) {
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
   if (method != Method::RayCast && method != Method::ZBuffer) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
+  if (method != Method::RayCast) raster::validate_fixed_point_range(camera.width, camera.height, o.subpixel_bits);
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);

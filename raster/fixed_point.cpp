@@ -1,5 +1,6 @@
 #include "raster/fixed_point.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -10,6 +11,24 @@ namespace sightline::raster {
 void validate_subpixel_bits(int bits) {
   if (bits < 1 || bits > kMaxSubpixelBits)
     throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits", fmt::format("must be in 1..{}, got {}", kMaxSubpixelBits, bits));
+}
+
+namespace {
+// |ndc| * fixed_per_ndc <= 7/8 * kMaxFixedCoordinate, leaving room for clipping round-off.
+constexpr double kGuardLimit = 0.875 * static_cast<double>(kMaxFixedCoordinate);
+}  // namespace
+
+void validate_fixed_point_range(int width, int height, int subpixel_bits) {
+  const int side = std::max(width, height);
+  // The guard band (make_clip_volume) must hold the image: side * 2^(bits - 1) <= the limit.
+  if (std::ldexp(static_cast<double>(side), subpixel_bits - 1) <= kGuardLimit) return;
+  int bits = subpixel_bits;
+  while (bits > 1 && std::ldexp(static_cast<double>(side), bits - 1) > kGuardLimit) --bits;
+  throw Error(ErrorKind::InvalidArgument, "RenderOptions::subpixel_bits",
+              fmt::format("{} sub-pixel bits do not fit an image {} pixels across in the rasterizer's fixed point "
+                          "(a side times 2^bits must stay within {}): use at most {} bits, or a side of at most {}",
+                          subpixel_bits, side, static_cast<std::int64_t>(2 * kGuardLimit), bits,
+                          static_cast<std::int64_t>(std::ldexp(kGuardLimit, 1 - subpixel_bits))));
 }
 
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits) {
@@ -27,10 +46,8 @@ ClipVolume make_clip_volume(const ViewTransform& view, const ScreenMapping& mapp
   volume.near = view.near;
   volume.far = view.far;
   volume.orthographic = view.orthographic;
-  // |ndc| * fixed_per_ndc <= 7/8 * kMaxFixedCoordinate, leaving room for clipping round-off.
-  const double limit = 0.875 * static_cast<double>(kMaxFixedCoordinate);
-  volume.guard_x = limit / mapping.fixed_per_ndc_x;
-  volume.guard_y = limit / mapping.fixed_per_ndc_y;
+  volume.guard_x = kGuardLimit / mapping.fixed_per_ndc_x;
+  volume.guard_y = kGuardLimit / mapping.fixed_per_ndc_y;
   return volume;
 }
 

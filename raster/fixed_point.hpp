@@ -39,6 +39,11 @@ struct FixedPoint {
 // Throws Error(InvalidArgument, "RenderOptions::subpixel_bits") unless 1 <= bits <= kMaxSubpixelBits.
 void validate_subpixel_bits(int bits);
 
+// Throws Error(InvalidArgument, "RenderOptions::subpixel_bits") when an image side times 2^bits
+// leaves the fixed-point range: the guard band would be narrower than the image (at 16 bits, a side
+// over 14,336 pixels), and triangles near its border would be clipped away.
+void validate_fixed_point_range(int width, int height, int subpixel_bits);
+
 // Precondition: 1 <= subpixel_bits <= kMaxSubpixelBits, image sides <= kMaxImageSide.
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits);
 

@@ -179,6 +179,7 @@ DistortedSamples make_distorted_samples(const Camera& camera, int subpixel_bits)
                             "{:.0f}x{:.0f} pixels for this {}x{} lens, more than {} on a side: render it with method "
                             "raycast",
                             plane_width, plane_height, camera.width, camera.height, kMaxImageSide));
+  validate_fixed_point_range(static_cast<int>(plane_width), static_cast<int>(plane_height), subpixel_bits);
   d.offset_x = static_cast<int>(std::floor(box.min.x)) - 1;
   d.offset_y = static_cast<int>(std::floor(box.min.y)) - 1;
   d.plane_width = static_cast<int>(plane_width);

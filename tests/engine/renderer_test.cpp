@@ -351,6 +351,43 @@ TEST(Renderer, BadCamerasAndOptionsAreErrorsNamingTheField) {
   }
 }
 
+// At 16 sub-pixel bits an image side over 14,336 pixels leaves the fixed-point range (the guard
+// band would be narrower than the image, and triangles near its border were clipped away): every
+// raster method refuses it, naming the limit; at the limit a triangle near the border is drawn
+// where the ray caster sees it.
+TEST(Renderer, SubpixelBitsThatOverflowTheFixedPointRangeOfAnImageAreRefused) {
+  Scene scene = testing::scene_from_triangles({{-0.3, 0.9, 0}, {0.3, 0.9, 0}, {0, 0.98, 0}}, {{0, 1, 2}});
+  Camera camera;
+  camera.eye = {0, 0, 2};
+  camera.target = {0, 0, 0};
+  camera.fov_y_deg = 60;
+  camera.width = 2;
+  camera.height = 16384;
+  camera.near = 0.1;
+  camera.far = 10;
+  const Renderer renderer(scene);
+  RenderOptions options;
+  options.subpixel_bits = 16;
+  for (const Method method : {Method::ZBuffer, Method::Bsp, Method::Scanline, Method::DepthSort, Method::Warnock}) {
+    try {
+      (void)renderer.render(camera, method, options);
+      ADD_FAILURE() << method_name(method) << " rendered 16 bits on a side of 16384";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.subject(), "RenderOptions::subpixel_bits");
+      EXPECT_NE(std::string(e.what()).find("use at most 15 bits, or a side of at most 14336"), std::string::npos) << e.what();
+    }
+  }
+  camera.height = 14336;
+  const Frame raycast = renderer.render(camera, Method::RayCast).frame;
+  const Frame zbuffer = renderer.render(camera, Method::ZBuffer, options).frame;
+  const auto covered = [](const Frame& f) { return std::count_if(f.id.begin(), f.id.end(), [](std::uint32_t id) { return id != kNoHit; }); };
+  EXPECT_GT(covered(raycast), 100);
+  EXPECT_NEAR(double(covered(zbuffer)), double(covered(raycast)), 8.0);
+  options.subpixel_bits = 15;
+  camera.height = 16384;
+  EXPECT_GT(covered(renderer.render(camera, Method::ZBuffer, options).frame), 100);
+}
+
 TEST(Renderer, AMemoryBudgetBelowTheFrameIsRefusedBeforeRendering) {
   const Renderer renderer(default_scene());
   RenderOptions options;
