@@ -128,7 +128,7 @@ void add_frame_check_flags(CLI::App& command, FrameCheckArgs& args) {
       ->check(finite_above(0.0));
   command.add_option("--near", args.near, "Window or reversed depth: the near plane it was made with");
   command.add_option("--far", args.far, "Window or reversed depth: the far plane it was made with");
-  command.add_option("--depth-bits", args.depth_bits, "Stored depth resolution: 16, 24 or 32 bits fixed point (default: float)")
+  command.add_option("--depth-bits", args.depth_bits, "Stored depth resolution in bits (8..32): fixed-point window depth, or integer images (default: float)")
       ->check(CLI::Range(8, 32));
   command.add_option("--no-hit-depth", args.no_hit_depth, "A stored depth meaning no hit, besides inf, 0 (and 1 for window)");
   command.add_option("--ids", args.ids,

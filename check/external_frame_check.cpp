@@ -355,6 +355,17 @@ void validate(const ExternalFrameInputs& in, const ExternalFrame& frame, const F
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("id offset {}: the scene's {} {} do not fit in 32-bit ids after it", convention.id_offset, surfaces,
                             faces ? "faces" : "triangles"));
+  // Linear depth with bits is an integer image (one stored unit of precision): a value between
+  // integers means the bits were given for float depth, whose precision they would loosen to a unit.
+  if (convention.depth_bits > 0 && (convention.depth_kind == DepthKind::Z || convention.depth_kind == DepthKind::Distance))
+    for (std::size_t i = 0; i < frame.depth.size(); ++i) {
+      const double d = frame.depth[i];
+      if (std::isfinite(d) && d != std::floor(d))
+        throw Error(ErrorKind::InvalidArgument, subject,
+                    fmt::format("depth bits {} say the {} depth holds integers (one stored unit each), but pixel ({}, {}) "
+                                "holds {}: depth bits go with integer images (and window depth); float depth takes none",
+                                convention.depth_bits, depth_kind_name(convention.depth_kind), i % frame.width, i / frame.width, d));
+    }
   for (std::size_t i = 0; i < frame.id.size(); ++i) {
     const std::uint32_t id = frame.id[i];
     if (id == convention.no_hit_id) continue;

@@ -40,6 +40,8 @@ std::vector<T> pixels_from(py::handle obj, const char* name, const Camera& camer
   } else {
     if (array.dtype().kind() != 'f' && array.dtype().kind() != 'u' && array.dtype().kind() != 'i')
       raise_invalid_argument(name, "must be a real array (the frame's stored depth)");
+    if (array.dtype().kind() == 'f' && array.dtype().itemsize() < 4)
+      raise_invalid_argument(name, "is float16, whose 11 bits the check would take for float32's: pass float32 or float64");
     const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
     return std::vector<T>(values.data(), values.data() + values.size());
   }
@@ -51,7 +53,7 @@ struct FrameReport {
 };
 
 py::object check_frame(const Renderer& renderer, const Camera& camera, py::handle depth, py::handle id,
-                       const std::string& depth_kind, double depth_scale, std::optional<double> near, std::optional<double> far,
+                       const std::string& depth_kind, std::optional<double> depth_scale, std::optional<double> near, std::optional<double> far,
                        int depth_bits, std::optional<double> no_hit_depth, const std::string& ids, std::uint32_t id_offset,
                        std::uint32_t no_hit_id, int subpixel_bits, double edge_px, std::size_t max_listed) {
   const std::optional<DepthKind> kind = depth_kind_from_name(depth_kind);
@@ -65,7 +67,7 @@ py::object check_frame(const Renderer& renderer, const Camera& camera, py::handl
   frame.id = pixels_from<std::uint32_t>(id, "id", camera);
   FrameConvention convention;
   convention.depth_kind = *kind;
-  convention.depth_scale = depth_scale;
+  convention.depth_scale = depth_scale.value_or(1.0);
   convention.near = near;
   convention.far = far;
   convention.depth_bits = depth_bits;
@@ -75,6 +77,24 @@ py::object check_frame(const Renderer& renderer, const Camera& camera, py::handl
   convention.no_hit_id = no_hit_id;
   convention.subpixel_bits = subpixel_bits;
   convention.edge_tolerance_px = edge_px;
+  // Integer depth as the command reads integer images: z and distance need their scale (the
+  // quantum is one stored unit), window and reversed their bits (the integers are normalized).
+  if (!depth.is_none() && (as_array(depth).dtype().kind() == 'u' || as_array(depth).dtype().kind() == 'i')) {
+    if (*kind == DepthKind::Window || *kind == DepthKind::Reversed) {
+      if (depth_bits == 0)
+        raise_invalid_argument("depth_bits", "integer window depth needs depth_bits (16, 24 or 32: the integers are divided by 2^bits - 1)");
+      if (depth_bits >= 8 && depth_bits <= 32) {
+        const double full = std::ldexp(1.0, depth_bits) - 1.0;
+        for (double& d : frame.depth)
+          if (!(no_hit_depth && d == *no_hit_depth)) d /= full;
+        if (convention.no_hit_depth) convention.no_hit_depth = *convention.no_hit_depth / full;
+      }
+    } else {
+      if (!depth_scale)
+        raise_invalid_argument("depth_scale", "integer depth needs depth_scale (scene units per stored unit: 0.001 for millimetres in metres)");
+      if (depth_bits == 0) convention.depth_bits = 16;  // any bits > 0: the quantum is one stored unit
+    }
+  }
   FrameCheck result;
   {
     py::gil_scoped_release release;
@@ -149,15 +169,16 @@ void bind_check_frame(py::module_& m) {
 
   auto renderer = py::reinterpret_borrow<py::class_<Renderer>>(m.attr("Renderer"));
   renderer.def("check_frame", &check_frame, py::arg("camera"), py::arg("depth") = py::none(), py::arg("id") = py::none(),
-               py::arg("depth_kind") = "z", py::kw_only(), py::arg("depth_scale") = 1.0, py::arg("near") = py::none(),
+               py::arg("depth_kind") = "z", py::kw_only(), py::arg("depth_scale") = py::none(), py::arg("near") = py::none(),
                py::arg("far") = py::none(), py::arg("depth_bits") = 0, py::arg("no_hit_depth") = py::none(),
                py::arg("ids") = "triangle", py::arg("id_offset") = 0, py::arg("no_hit_id") = 0xFFFFFFFFu, py::arg("subpixel_bits") = 8,
                py::arg("edge_px") = 0.0, py::arg("max_listed") = 32,
                "Checks a frame made by another renderer from `camera` against the reference, pixel by pixel: `depth` "
                "and/or `id`, numpy [H, W] arrays (row 0 at the top). depth_kind: 'z' (linear along the optical axis, "
-               "times depth_scale), 'distance' (along the pixel's ray), 'window' (OpenGL's [0, 1] buffer) or "
-               "'reversed' (reversed-Z), the last two with the near and far they were made with; depth_bits: 16 or 24 "
-               "for fixed-point depth (0: float); no_hit_depth: a stored depth meaning no hit besides inf and 0 (1 for "
+               "times depth_scale, default 1; integer arrays must give it), 'distance' (along the pixel's ray), 'window' "
+               "(OpenGL's [0, 1] buffer) or 'reversed' (reversed-Z), the last two with the near and far they were made "
+               "with; depth_bits: 16 or 24 for fixed-point window depth (integer arrays are divided by 2^bits - 1), "
+               "or an integer array's bits (0: float); no_hit_depth: a stored depth meaning no hit besides inf and 0 (1 for "
                "window); ids: what the ids count, 'triangle' (primitive ids) or 'face' (the mesh files' faces, "
                "Scene.face_of); id_offset: the frame's id of triangle (or face) 0; no_hit_id: its id for no hit; subpixel_bits or "
                "edge_px: the edge tolerance. Returns a FrameReport.");

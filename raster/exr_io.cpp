@@ -157,10 +157,21 @@ Frame read_aov_exr_file(const fs::path& path, AovChannels* present) {
     if (color_channels != 0 && color_channels != 3)
       throw Error(ErrorKind::FileFormat, path.string(), "AOV file has only some of the R, G, B channels");
     const AovChannels found{color_channels == 3, has("Z"), has("id")};
-    if (!found.color && !found.depth && !found.id)
-      throw Error(ErrorKind::FileFormat, path.string(), "AOV file has none of the channels R, G, B, Z and id");
+    if (!found.color && !found.depth && !found.id) {
+      std::string names;
+      for (auto c = header.channels().begin(); c != header.channels().end(); ++c)
+        names += (names.empty() ? "" : ", ") + std::string(c.name());
+      throw Error(ErrorKind::FileFormat, path.string(),
+                  fmt::format("AOV file has none of the channels R, G, B, Z and id (it has {})", names.empty() ? "none" : names));
+    }
+    const auto type_name = [](Imf::PixelType t) { return t == Imf::HALF ? "half" : t == Imf::UINT ? "uint32" : "float32"; };
     if (found.id && header.channels().findChannel("id")->type != Imf::UINT)
-      throw Error(ErrorKind::FileFormat, path.string(), "AOV 'id' channel is not uint32");
+      throw Error(ErrorKind::FileFormat, path.string(),
+                  fmt::format("AOV 'id' channel is {}, not uint32", type_name(header.channels().findChannel("id")->type)));
+    // A half Z has 11 significant bits (and uint32 no scale): read as float32 its precision would be misjudged.
+    if (found.depth && header.channels().findChannel("Z")->type != Imf::FLOAT)
+      throw Error(ErrorKind::FileFormat, path.string(),
+                  fmt::format("AOV 'Z' channel is {}, not float32: store depth as FLOAT", type_name(header.channels().findChannel("Z")->type)));
     if (present) *present = found;
     MemoryLedger ledger;
     Frame frame = make_frame(static_cast<int>(width), static_cast<int>(height), ledger, found.color);

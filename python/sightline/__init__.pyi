@@ -479,7 +479,7 @@ class Renderer:
         id: _ArrayLike | None = None,
         depth_kind: Literal["z", "distance", "window", "reversed"] = "z",
         *,
-        depth_scale: float = 1.0,
+        depth_scale: float | None = None,
         near: float | None = None,
         far: float | None = None,
         depth_bits: int = 0,

@@ -378,6 +378,8 @@ TEST(FrameCheck, BadFramesAreRefusedNamingTheFrameAndTheProblem) {
   expect_invalid([&] { check(f.external(false, true), {.id_offset = UINT32_MAX - 5}); }, "do not fit in 32-bit ids");
   expect_invalid([&] { check(f.external(true, false), {.depth_kind = DepthKind::Window}); }, "near and far");
   expect_invalid([&] { check(f.external(true, false), {.subpixel_bits = 0}); }, "subpixel bits");
+  // Bits on float linear depth: the precision would be a whole stored unit (a depth 10% off passed).
+  expect_invalid([&] { check(f.external(true, false), {.depth_bits = 16}); }, "depth bits 16 say the z depth holds integers");
 }
 
 }  // namespace

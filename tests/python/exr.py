@@ -95,3 +95,34 @@ def read_exr(path):
                 images[name][row] = np.frombuffer(block, dtype, width, at)
                 at += count
     return images
+
+
+def _attribute(name, kind, value):
+    return name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(value)) + value
+
+
+def write_exr(path, channels):
+    """Writes an uncompressed single-part scanline file of `channels`, {name: array [H, W]} whose
+    dtypes pick the pixel types (uint32 UINT, float16 HALF, float32 FLOAT): for frames of channel
+    types and names the engine does not write itself."""
+    kinds = {np.dtype("<u4"): 0, np.dtype("<f2"): 1, np.dtype("<f4"): 2}
+    names = sorted(channels)  # the file's channel order
+    arrays = [np.ascontiguousarray(channels[n], dtype=channels[n].dtype.newbyteorder("<")) for n in names]
+    height, width = arrays[0].shape
+    chlist = b"".join(n.encode() + b"\0" + struct.pack("<iB3xii", kinds[a.dtype], 0, 1, 1) for n, a in zip(names, arrays)) + b"\0"
+    box = struct.pack("<iiii", 0, 0, width - 1, height - 1)
+    header = (struct.pack("<ii", _MAGIC, 2) + _attribute("channels", "chlist", chlist)
+              + _attribute("compression", "compression", b"\0") + _attribute("dataWindow", "box2i", box)
+              + _attribute("displayWindow", "box2i", box) + _attribute("lineOrder", "lineOrder", b"\0")
+              + _attribute("pixelAspectRatio", "float", struct.pack("<f", 1.0))
+              + _attribute("screenWindowCenter", "v2f", struct.pack("<ff", 0.0, 0.0))
+              + _attribute("screenWindowWidth", "float", struct.pack("<f", 1.0)) + b"\0")
+    rows = [b"".join(a[y].tobytes() for a in arrays) for y in range(height)]
+    offsets, pos = [], len(header) + 8 * height
+    for row in rows:
+        offsets.append(pos)
+        pos += 8 + len(row)
+    with open(path, "wb") as f:
+        f.write(header + struct.pack(f"<{height}Q", *offsets))
+        for y, row in enumerate(rows):
+            f.write(struct.pack("<ii", y, len(row)) + row)

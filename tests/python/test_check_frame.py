@@ -102,6 +102,43 @@ def test_bad_frames_are_refused_naming_the_problem(default_renderer, view):
         default_renderer.check_frame(camera, depth=z, edge_px=1e30)
 
 
+def test_integer_depth_arrays_are_read_as_the_command_reads_integer_images(default_renderer, view):
+    camera, z, _ = view
+    millimetres = np.where(np.isfinite(z), np.round(z * 1000), 0).astype(np.uint16)
+    # One stored unit of precision, as `check --frame depth.png --depth-scale 0.001` takes it.
+    assert default_renderer.check_frame(camera, depth=millimetres, depth_scale=0.001).wrong_pixels == 0
+    with pytest.raises(sightline.InvalidArgumentError, match="integer depth needs depth_scale"):
+        default_renderer.check_frame(camera, depth=millimetres)
+    window = np.round(window_depth(z, 0.01, 500) * (2**24 - 1)).astype(np.uint32)
+    assert default_renderer.check_frame(camera, depth=window, depth_kind="window", near=0.01, far=500,
+                                        depth_bits=24).wrong_pixels == 0
+    with pytest.raises(sightline.InvalidArgumentError, match="integer window depth needs depth_bits"):
+        default_renderer.check_frame(camera, depth=window, depth_kind="window", near=0.01, far=500)
+    # Bits on float depth would loosen its precision to a whole unit: a depth 10% off passed.
+    with pytest.raises(sightline.InvalidArgumentError, match="depth bits 16 say the z depth holds integers"):
+        default_renderer.check_frame(camera, depth=(z * 1.1).astype(np.float32), depth_bits=16)
+    with pytest.raises(sightline.InvalidArgumentError, match="float16"):
+        default_renderer.check_frame(camera, depth=z.astype(np.float16))
+
+
+def test_the_command_refuses_exr_depth_that_is_not_float32_and_names_the_channels_it_found(command, tmp_path, default_renderer):
+    from exr import write_exr
+    camera = scene_camera(default_renderer.scene, 16, 12)
+    z = np.array(default_renderer.render(camera, "zbuffer").depth)
+    cases = {"half.exr": ({"Z": z.astype(np.float16)}, "'Z' channel is half, not float32"),
+             "uint.exr": ({"Z": np.where(np.isfinite(z), z * 1000, 0).astype(np.uint32)}, "'Z' channel is uint32, not float32"),
+             "layers.exr": ({"depth.Z": z.astype(np.float32), "obj.id": np.zeros(z.shape, np.uint32)},
+                            "none of the channels R, G, B, Z and id (it has depth.Z, obj.id)")}
+    float_frame = tmp_path / "float.exr"
+    write_exr(float_frame, {"Z": z.astype(np.float32)})
+    ok = run(command, "check", DEFAULT_SCENE, "--width", "16", "--height", "12", "--frame", float_frame)
+    assert ok.returncode == 0, ok.stdout + ok.stderr  # the writer's own file is read
+    for name, (channels, message) in cases.items():
+        write_exr(tmp_path / name, channels)
+        r = run(command, "check", DEFAULT_SCENE, "--width", "16", "--height", "12", "--frame", tmp_path / name)
+        assert r.returncode == 1 and message in r.stderr, r.stderr
+
+
 @pytest.mark.parametrize("centers", ["integer", "half"])
 def test_calibrated_views_of_a_scan_agree(centers):
     scene = sightline.Scene.load(shared_mesh("objects/stanford_bunny.ply"))
