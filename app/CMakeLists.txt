@@ -38,6 +38,7 @@ add_library(sightline_app_commands STATIC
     survey_command.cpp
     survey_mpi_launch.cpp
     survey_report.cpp
+    view_file_names.cpp
     survey_setup.cpp
 )
 add_library(sightline::app_commands ALIAS sightline_app_commands)

@@ -24,6 +24,7 @@
 #include "app/render_flags.hpp"
 #include "app/scene_input.hpp"
 #include "app/usage_error.hpp"
+#include "app/view_file_names.hpp"
 #include "check/check_views.hpp"
 #include "check/diff_image.hpp"
 #include "raster/image_io.hpp"
@@ -41,18 +42,6 @@ struct CheckArgs {
   double memory_mib = 0.0;
   FrameCheckArgs frames;
 };
-
-// The difference image of a view and method: always a file directly inside --diff-dir, named
-// from the view's name (a camera file's base name, a scene camera's name, sphereNN), with any
-// character that could leave the folder or upset a shell replaced.
-std::string diff_image_name(const std::string& view, Method method) {
-  std::string base = std::filesystem::path(view).stem().string();
-  if (base.empty()) base = "view";
-  for (char& c : base)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
-  if (base.front() == '.') base.front() = '_';
-  return fmt::format("{}_{}.png", base, method_name(method));
-}
 
 int run_check(const CheckArgs& args) {
   if (args.width.has_value() != args.height.has_value()) throw UsageError("--width and --height go together");
@@ -92,12 +81,17 @@ int run_check(const CheckArgs& args) {
   ProgressBar bar("checking views");
   const Progress progress = bar.callback();
   std::vector<ViewCheck> results;
+  // The difference images: files directly inside --diff-dir, one per view and method.
+  std::vector<std::string> view_names;
+  for (const auto& [name, camera] : cameras) view_names.push_back(name);
+  const std::vector<std::string> file_names = distinct_view_file_names(view_names);
   for (const auto& [name, camera] : cameras) {
     ViewCheck view = checker.check_view(name, camera, methods, options);
     for (MethodCheck& m : view.methods) {
       if (!args.diff_dir.empty())
         raster::write_rgba8_image(camera.width, camera.height, check::make_diff_image(view.reference, m.comparison.classes),
-                                  std::filesystem::path(args.diff_dir) / diff_image_name(name, m.method));
+                                  std::filesystem::path(args.diff_dir) /
+                                      fmt::format("{}_{}.png", file_names[results.size()], method_name(m.method)));
       m.comparison.classes = {};  // the report keeps counts and the listed pixels, not the image
     }
     view.reference = {};

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <sightline/checker.hpp>
@@ -11,6 +12,7 @@
 #include "app/number_checks.hpp"
 #include "app/output_file.hpp"
 #include "app/usage_error.hpp"
+#include "app/view_file_names.hpp"
 #include "check/diff_image.hpp"
 #include "raster/image_io.hpp"
 
@@ -19,16 +21,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The frame of a camera in --frames DIR: the file named after the camera (its stem) with a frame
-// extension, the first that exists in this order.
+// The frame of a camera in --frames DIR: the file named after the camera with a frame extension,
+// the first that exists in this order, by its whole name first (a COLMAP image "left/0001.jpg":
+// DIR/left/0001.exr, ...), then by its base name (DIR/0001.exr, ...).
 fs::path frame_in_dir(const fs::path& dir, const std::string& camera_name) {
-  const std::string stem = fs::path(camera_name).stem().string();
-  for (const char* ext : {".exr", ".pfm", ".npy", ".png", ".tif", ".tiff"}) {
-    const fs::path candidate = dir / (stem + ext);
-    if (fs::exists(candidate)) return candidate;
-  }
+  const fs::path name(camera_name);
+  std::vector<std::string> stems;
+  if (name.is_relative() && name.has_parent_path()) stems.push_back((name.parent_path() / name.stem()).string());
+  stems.push_back(name.stem().string());
+  for (const std::string& stem : stems)
+    for (const char* ext : {".exr", ".pfm", ".npy", ".png", ".tif", ".tiff"}) {
+      const fs::path candidate = dir / (stem + ext);
+      if (fs::exists(candidate)) return candidate;
+    }
   throw Error(ErrorKind::FileIo, dir.string(),
-              fmt::format("no frame for camera '{}' (looked for {}.exr, .pfm, .npy, .png, .tif, .tiff)", camera_name, stem));
+              fmt::format("no frame for camera '{}' (looked for {}.exr, .pfm, .npy, .png, .tif, .tiff)", camera_name,
+                          fmt::join(stems, " and ")));
 }
 
 // The convention of one frame file: integer-valued depth needs its scale (z, distance) or its
@@ -169,11 +177,27 @@ int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& 
   if (!args.frame.empty() && cameras.size() != 1)
     throw UsageError(fmt::format("--frame checks one camera, the camera file holds {}: use --frames DIR or --camera-name",
                                  cameras.size()));
+  // Every camera's frame found first: two cameras finding one file would check one against the
+  // other's view.
+  std::vector<fs::path> paths;
+  std::vector<std::string> relative;  // as the difference images are named
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    paths.push_back(args.frame.empty() ? frame_in_dir(args.frames_dir, cameras[i].name) : fs::path(args.frame));
+    relative.push_back(args.frame.empty() ? paths.back().lexically_relative(args.frames_dir).string() : paths.back().string());
+    for (std::size_t j = 0; j < i; ++j)
+      if (paths[j] == paths[i])
+        throw Error(ErrorKind::InvalidArgument, paths[i].string(),
+                    fmt::format("cameras '{}' and '{}' both find this frame: put each camera's frame at its whole name "
+                                "inside {} (its folders included)",
+                                cameras[j].name, cameras[i].name, args.frames_dir));
+  }
+  const std::vector<std::string> diff_names = distinct_view_file_names(relative);
   const Checker checker(renderer);
   nlohmann::json frames = nlohmann::json::array();
   std::uint64_t wrong = 0;
-  for (const ChosenCamera& chosen : cameras) {
-    const fs::path path = args.frame.empty() ? frame_in_dir(args.frames_dir, chosen.name) : fs::path(args.frame);
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const ChosenCamera& chosen = cameras[i];
+    const fs::path& path = paths[i];
     bool integer = false;
     ExternalFrame frame = read_frame_file(path, &integer);
     const FrameConvention convention = convention_for(args, outputs.subpixel_bits, frame, integer, path);
@@ -182,7 +206,7 @@ int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& 
                                                  outputs.diff_dir.empty() ? nullptr : &reference);
     if (!outputs.diff_dir.empty())
       raster::write_rgba8_image(check.width, check.height, check::make_diff_image(reference, check.classes),
-                                fs::path(outputs.diff_dir) / (path.stem().string() + "_diff.png"));
+                                fs::path(outputs.diff_dir) / (diff_names[i] + "_diff.png"));
     fmt::print("{}{}", summary_line(path, check), listed_lines(check, 5));
     frames.push_back(frame_json(chosen.name, path, check));
     wrong += check.wrong_pixels();

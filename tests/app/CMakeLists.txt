@@ -12,6 +12,7 @@ sightline_test_executable(app
     number_checks_test.cpp
     render_wireframe_test.cpp
     survey_cli_test.cpp
+    view_file_names_test.cpp
   DEPS sightline::app_commands)
 
 sightline_test_executable(stress

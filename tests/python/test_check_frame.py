@@ -211,6 +211,35 @@ def test_the_command_checks_one_frame_per_camera_of_a_colmap_model(command, tmp_
     assert missing.returncode == 1 and "no frame for camera 'side.jpg'" in missing.stderr
 
 
+def test_cameras_of_one_base_name_find_their_frames_in_subfolders_and_never_share_one(command, tmp_path):
+    # A COLMAP model of a stereo rig: left/0001.jpg and right/0001.jpg. One frame for both was
+    # checked twice, once against the wrong view; their difference images overwrote each other.
+    model = tmp_path / "rig"
+    model.mkdir()
+    (model / "cameras.txt").write_text("1 PINHOLE 32 24 30 30 16 12\n")
+    (model / "images.txt").write_text("1 1 0 0 0 -0.3 -0.5 5 1 left/0001.jpg\n\n"
+                                      "2 0.92387953 0 0.38268343 0 0.3 -0.5 5 1 right/0001.jpg\n\n")
+    scene = sightline.Scene.load(DEFAULT_SCENE)
+    renderer = sightline.Renderer(scene)
+    cameras = sightline.read_cameras(model, scene)
+    frames = tmp_path / "frames"
+    for name, camera in cameras.items():
+        (frames / name).parent.mkdir(parents=True, exist_ok=True)
+        np.save(frames / (name.rsplit(".", 1)[0] + ".npy"), np.array(renderer.render(camera, "zbuffer").depth))
+    good = run(command, "check", DEFAULT_SCENE, "--camera", model, "--frames", frames, "--diff-dir", tmp_path / "diff")
+    assert good.returncode == 0, good.stdout + good.stderr
+    assert sorted(p.name for p in (tmp_path / "diff").iterdir()) == ["left_0001_diff.png", "right_0001_diff.png"]
+    flat = tmp_path / "flat"
+    flat.mkdir()
+    (frames / "left" / "0001.npy").rename(flat / "0001.npy")
+    shared = run(command, "check", DEFAULT_SCENE, "--camera", model, "--frames", flat)
+    assert shared.returncode == 1
+    assert "cameras 'left/0001.jpg' and 'right/0001.jpg' both find this frame" in shared.stderr, shared.stderr
+    views = run(command, "check", DEFAULT_SCENE, "--camera", model, "--diff-dir", tmp_path / "views")
+    assert views.returncode == 0, views.stdout + views.stderr
+    assert sorted(p.name for p in (tmp_path / "views").iterdir()) == ["left_0001_zbuffer.png", "right_0001_zbuffer.png"]
+
+
 def quad_grid_obj(start, side=6):
     """Planar quads on a tilted plane, each written from corner `start` on: starts 0 and 1 split
     every quad along opposite diagonals."""
