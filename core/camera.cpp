@@ -26,7 +26,11 @@ std::optional<PixelCenters> pixel_centers_from_name(const std::string& name) {
 void validate_camera(const Camera& camera, const std::string& subject) {
   // Check every value once here, so renderers can trust the camera.
   if (!is_finite(camera.eye) || !is_finite(camera.target) || !is_finite(camera.up))
-    throw Error(ErrorKind::InvalidArgument, subject, "camera eye, target and up must be finite numbers");
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("camera eye ({}, {}, {}), target ({}, {}, {}) and up ({}, {}, {}) must be finite numbers "
+                            "(a pose's translation past the range of doubles gives such)",
+                            camera.eye.x, camera.eye.y, camera.eye.z, camera.target.x, camera.target.y, camera.target.z,
+                            camera.up.x, camera.up.y, camera.up.z));
   const glm::dvec3 view = camera.target - camera.eye;
   const double view_length = glm::length(view);
   // Relative to how far the eye is from the origin (no absolute floor, so a scene 1e-20 across
@@ -38,6 +42,10 @@ void validate_camera(const Camera& camera, const std::string& subject) {
   const double sin_angle = glm::length(glm::cross(view / view_length, camera.up / up_length));
   if (sin_angle < 1e-9)
     throw Error(ErrorKind::InvalidArgument, subject, "camera up vector is parallel to the view direction");
+  // The size first: the checks of K and of an orthographic extent are relative to it.
+  if (camera.width < 1 || camera.width > kMaxImageSide || camera.height < 1 || camera.height > kMaxImageSide)
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("image size {}x{} is outside 1..{} per side", camera.width, camera.height, kMaxImageSide));
   if (camera.orthographic) {
     if (camera.pinhole || camera.distortion)
       throw Error(ErrorKind::InvalidArgument, subject,
@@ -78,9 +86,6 @@ void validate_camera(const Camera& camera, const std::string& subject) {
   if (!std::isfinite(camera.far) || camera.far <= camera.near)
     throw Error(ErrorKind::InvalidArgument, subject,
                 fmt::format("far must be > near ({}), got {}", camera.near, camera.far));
-  if (camera.width < 1 || camera.width > kMaxImageSide || camera.height < 1 || camera.height > kMaxImageSide)
-    throw Error(ErrorKind::InvalidArgument, subject,
-                fmt::format("image size {}x{} is outside 1..{} per side", camera.width, camera.height, kMaxImageSide));
   if (camera.distortion) validate_distortion(camera, subject);
 }
 

@@ -30,6 +30,14 @@ double convert_centre(double c, PixelCenters from, PixelCenters to) {
   return to == PixelCenters::Half ? c + 0.5 : c - 0.5;
 }
 
+// Before K: fx and fy are judged against the image's size, and an unset size (Open3D's -1 x -1)
+// is the fault to name.
+void check_image_size(int width, int height, const char* subject) {
+  if (width < 1 || width > kMaxImageSide || height < 1 || height > kMaxImageSide)
+    throw Error(ErrorKind::InvalidArgument, subject,
+                fmt::format("image size {}x{} is outside 1..{} per side", width, height, kMaxImageSide));
+}
+
 void check_extrinsic(const glm::dmat4& e, const char* subject, const char* name) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -84,6 +92,7 @@ Camera camera_from_intrinsics(const CameraIntrinsics& intrinsics, int width, int
   if (k[0][1] != 0.0 || k[0][2] != 0.0 || k[1][2] != 0.0 || k[2][2] != 1.0)
     throw Error(ErrorKind::InvalidArgument, kSubject, "K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]");
   const Pinhole pinhole{k[0][0], k[1][1], k[2][0], k[2][1], intrinsics.pixel_centers};
+  check_image_size(width, height, kSubject);
   if (!(pinhole.fx > 0.0) || !(pinhole.fy > 0.0))
     throw Error(ErrorKind::InvalidArgument, kSubject,
                 fmt::format("fx and fy must be > 0, got {} and {}", pinhole.fx, pinhole.fy));
@@ -101,6 +110,7 @@ Camera camera_from_pose(const glm::dmat4& camera_to_world, const Pinhole& k, int
   const glm::dmat3 r = flip * glm::transpose(r_c2w);
   glm::dmat4 world_to_camera(r);
   world_to_camera[3] = glm::dvec4(-(r * glm::dvec3(camera_to_world[3])), 1.0);
+  check_image_size(width, height, kSubject);
   if (!(k.fx > 0.0) || !(k.fy > 0.0))
     throw Error(ErrorKind::InvalidArgument, kSubject, fmt::format("fx and fy must be > 0, got {} and {}", k.fx, k.fy));
   return posed_camera(world_to_camera, k, width, height, near, far, kSubject);

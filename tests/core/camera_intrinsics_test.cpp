@@ -105,6 +105,12 @@ TEST(CameraIntrinsics, WhatIsNotAPinholeIsRefusedByName) {
   CameraIntrinsics negative = good;
   negative.k[0][0] = -500.0;
   expect_refused(negative, "fx and fy must be > 0");
+  try {  // an unset size (Open3D's default intrinsic is -1 x -1) is named before K
+    (void)camera_from_intrinsics(good, -1, -1, 0.1, 10.0);
+    ADD_FAILURE() << "accepted a -1 x -1 image";
+  } catch (const Error& e) {
+    EXPECT_NE(e.detail().find("image size -1x-1 is outside 1..16384 per side"), std::string::npos) << e.what();
+  }
   CameraIntrinsics nan_k = good;
   nan_k.k[2][0] = std::nan("");
   expect_refused(nan_k, "K has a non-finite entry");

@@ -65,6 +65,11 @@ TEST(Camera, RejectsZeroAndAbsurdImageSizes) {
   c.width = 64;
   c.height = kMaxImageSide + 1;
   expect_rejected(c, "image size");
+  // With a calibrated K too: the size is the fault, not fx and fy (judged against it).
+  c.pinhole = Pinhole{500.0, 500.0, 32.0, 24.0};
+  c.width = 0;
+  c.height = 480;
+  expect_rejected(c, "image size 0x480 is outside 1..16384 per side");
 }
 
 TEST(Camera, RejectsFieldsOfViewTooNarrowForADoubleToResolveAPixel) {
