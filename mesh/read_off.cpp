@@ -154,6 +154,10 @@ class OffParser {
 }  // namespace
 
 MeshData read_off(std::string_view text, const std::string& subject) {
+  // Binary OFF's data would be taken for bad text: its header says what it is.
+  const std::string_view first_line = text.substr(0, std::min(text.find('\n'), std::size_t{256}));
+  if (first_line.find("OFF") != std::string_view::npos && first_line.find("BINARY") != std::string_view::npos)
+    throw Error(ErrorKind::FileFormat, subject, "binary OFF ('OFF BINARY') is not supported; save it as text OFF");
   if (const char* why = encoding_error(text); *why) throw Error(ErrorKind::FileFormat, subject, why);
   return OffParser(without_utf8_bom(text), subject).parse();
 }

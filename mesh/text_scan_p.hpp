@@ -16,11 +16,15 @@ inline std::string_view without_utf8_bom(std::string_view text) {
   return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
 }
 
-// Why the text cannot be read as ASCII or UTF-8, or empty when it can.
+// Why the text cannot be read as ASCII or UTF-8 lines, or empty when it can.
 inline const char* encoding_error(std::string_view text) {
   if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF")
     return "the file is UTF-16 (or UTF-32) text; save it as ASCII or UTF-8";
-  if (text.substr(0, 64).find('\0') != std::string_view::npos) return "the file holds zero bytes: it is not a text file";
+  if (text.substr(0, 64).find('\0') != std::string_view::npos) return "the file holds NUL (0x00) bytes: it is binary, not text";
+  // Lines ended by CR alone (classic Mac OS) would read as one line.
+  const std::string_view head = text.substr(0, 4096);
+  if (head.find('\n') == std::string_view::npos && head.find('\r') != std::string_view::npos && head.find('\r') + 1 < head.size())
+    return "the file's lines end in CR alone (classic Mac OS); save it with LF or CRLF line ends";
   return "";
 }
 

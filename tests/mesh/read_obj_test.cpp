@@ -115,7 +115,12 @@ TEST(ObjReader, ReadsPastAUtf8ByteOrderMarkAndRefusesUtf16) {
   EXPECT_EQ(marked.positions[0], glm::dvec3(5, 5, 5));
   EXPECT_EQ(faces_of(marked), (Faces{{0, 1, 2}}));
   SL_EXPECT_ERROR_KIND(read_obj_text(dir, std::string("\xFF\xFEv\0 \0" "0\0", 8)), ErrorKind::FileFormat, "UTF-16");
-  SL_EXPECT_ERROR_KIND(read_obj_text(dir, std::string("v\0 \0" "0\0 \0", 8)), ErrorKind::FileFormat, "not a text file");
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, std::string("v\0 \0" "0\0 \0", 8)), ErrorKind::FileFormat,
+                       "the file holds NUL (0x00) bytes: it is binary, not text");
+  // Lines ended by CR alone read as one line (its first token then "v", not a number, in the next).
+  SL_EXPECT_ERROR_KIND(read_obj_text(dir, "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r"), ErrorKind::FileFormat,
+                       "the file's lines end in CR alone (classic Mac OS)");
+  EXPECT_EQ(faces_of(read_obj_text(dir, "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n")), (Faces{{0, 1, 2}}));  // CRLF is fine
 }
 
 TEST(ObjReader, RejectsFileWithoutFaces) {

@@ -113,7 +113,10 @@ TEST(OffReader, RejectsOtherHeaders) {
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.off", "4OFF\n3 1 0\n")), ErrorKind::FileFormat,
                        "(vertices of dimension other than 3) is not supported");
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.off", "OFF BINARY\n")), ErrorKind::FileFormat,
-                       "binary OFF is not supported");
+                       "binary OFF ('OFF BINARY') is not supported");
+  // Its binary data is no reason to call it "not text": the header says what it is.
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c2.off", std::string("OFF BINARY\n\0\0\0\3", 15))), ErrorKind::FileFormat,
+                       "binary OFF ('OFF BINARY') is not supported");
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.off", "OFF\nthree 1 0\n")), ErrorKind::FileFormat,
                        "line 2: expected the number of vertices, got 'three'");
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("e.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")), ErrorKind::FileFormat,
