@@ -107,8 +107,13 @@ ExternalFrame parse_npy(const std::string& bytes, const fs::path& path, bool* in
   if (bytes.size() < data_at) bad(path, "truncated .npy header");
   const std::string header = bytes.substr(8 + length_bytes, header_length);
   std::smatch m;
-  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([<>|=])([a-z])(\d{1,3})')")))
+  if (!std::regex_search(header, m, std::regex(R"('descr'\s*:\s*'([<>|=])([a-z])(\d{1,3})')"))) {
+    // A dtype of another form: a record (a list of fields), objects ('|O'), strings.
+    if (std::regex_search(header, m, std::regex(R"('descr'\s*:\s*(\[|'[^']{0,32}'))")))
+      bad(path, fmt::format("dtype {}: a depth map .npy is float32, float64, uint16 or uint32",
+                            m[1] == "[" ? std::string("a record of fields") : m[1].str()));
     bad(path, "the .npy header has no dtype ('descr')");
+  }
   const bool big = m[1] == ">";
   const std::string kind = m[2];
   const int size = std::stoi(m[3]);

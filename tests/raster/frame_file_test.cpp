@@ -131,7 +131,13 @@ TEST_F(FrameFile, BrokenFramesAreRefusedNamingTheFileAndTheProblem) {
   refused("cube.npy", npy("<f4", "(2, 2, 3)", std::string(48, '\0')), "shape (height, width)");
   refused("fortran.npy", npy("<f4", "(2, 2)", std::string(16, '\0'), true), "Fortran-ordered");
   refused("complex.npy", npy("<c8", "(1, 1)", std::string(8, '\0')), "dtype c8");
-  refused("itemsize.npy", npy("<f4777777777777777777777", "(1, 1)", std::string(8, '\0')), "no dtype");
+  refused("itemsize.npy", npy("<f4777777777777777777777", "(1, 1)", std::string(8, '\0')),
+          "dtype '<f4777777777777777777777': a depth map .npy is float32, float64, uint16 or uint32");
+  refused("object.npy", npy("|O", "(1, 1)", std::string(8, '\0')), "dtype '|O': a depth map .npy is float32");
+  std::string record = npy("<f4", "(1, 1)", std::string(4, '\0'));
+  record.replace(record.find("'<f4'"), 5, "[('z','<f4')]");
+  refused("record.npy", record, "dtype a record of fields: a depth map .npy is float32");
+  refused("nodtype.npy", npy("<f4", "(1, 1)", std::string(4, '\0')).replace(11, 7, "'kind':"), "no dtype ('descr')");
   refused("bigshape.npy", npy("<f4", "(99999999999999999999999, 2)", std::string(8, '\0')), "shape (height, width)");
   refused("frame.jpg", "x", "unknown frame format");
   const fs::path missing = dir_ / "missing.pfm";
