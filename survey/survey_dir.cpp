@@ -5,6 +5,7 @@
 
 #include <sightline/error.hpp>
 
+#include "survey/json_message.hpp"
 #include "survey/survey_files.hpp"
 
 namespace sightline::survey {
@@ -24,7 +25,7 @@ OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan&
     try {
       json = nlohmann::ordered_json::parse(std::ifstream(plan_path));
     } catch (const nlohmann::json::exception& e) {
-      throw Error(ErrorKind::FileFormat, plan_subject, std::string("not a survey plan: ") + e.what());
+      throw Error(ErrorKind::FileFormat, plan_subject, "not a survey plan: " + without_json_tag(e));
     }
     const std::string difference = plan_difference(plan_from_json(json, plan_subject), plan);
     if (!difference.empty())

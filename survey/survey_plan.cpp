@@ -8,6 +8,7 @@
 
 #include "mesh/camera_json.hpp"
 #include "mesh/scene_hash.hpp"
+#include "survey/json_message.hpp"
 #include <sightline/camera_files.hpp>
 
 namespace sightline::survey {
@@ -243,7 +244,7 @@ SurveyPlan plan_from_json(const Json& j, const std::string& subject) {
     p.scene_bounds = bounds_from(j.at("scene_bounds"));
     p.bsp_hash = parse_hex64(j.at("bsp_hash"), subject, "bsp_hash");
   } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorKind::FileFormat, subject, std::string("not a survey plan: ") + e.what());
+    throw Error(ErrorKind::FileFormat, subject, "not a survey plan: " + without_json_tag(e));
   }
   return p;
 }

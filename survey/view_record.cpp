@@ -9,6 +9,7 @@
 #include <sightline/error.hpp>
 
 #include "survey/id_codec.hpp"
+#include "survey/json_message.hpp"
 
 namespace sightline::survey {
 namespace {
@@ -202,8 +203,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
   } catch (const nlohmann::json::exception& e) {
     // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 14: ..." without
     // its tag and the line (a record is one line, named by the subject).
-    std::string what = e.what();
-    if (const std::size_t tag = what.find("] "); tag != std::string::npos) what = what.substr(tag + 2);
+    std::string what = without_json_tag(e);
     if (const std::size_t column = what.find("column "); what.rfind("parse error at line 1, ", 0) == 0 && column != std::string::npos)
       what = what.substr(column);
     throw Error(ErrorKind::FileFormat, subject, "not a JSON record: " + what);
@@ -280,7 +280,7 @@ ViewRecord record_from_line(std::string_view line, const std::string& subject, b
     if (r.exact) r.exact->ms = timing.value("exact_ms", 0.0);
     for (MethodResult& m : r.methods) m.ms = timing.value(std::string(method_name(m.method)) + "_ms", 0.0);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorKind::FileFormat, subject, std::string("not a complete view record: ") + e.what());
+    throw Error(ErrorKind::FileFormat, subject, "not a complete view record: " + without_json_tag(e));
   }
   return r;
 }

@@ -149,6 +149,7 @@ TEST(SurveyPlan, BadJsonIsAnErrorNamingTheSubject) {
   } catch (const Error& e) {
     EXPECT_EQ(e.subject(), "dir/survey.json");
     EXPECT_EQ(e.kind(), ErrorKind::FileFormat);
+    EXPECT_EQ(e.detail(), "not a survey plan: key 'methods' not found");  // without nlohmann's "[json.exception...]" tag
   }
   j = plan_to_json(cells_plan(), false);
   j["methods"] = {"zbuffer", "magic"};
