@@ -63,7 +63,13 @@ std::vector<glm::dvec2> clip_polygon_to_convex(std::span<const glm::dvec2> polyg
   if (m < 3)
     throw Error(ErrorKind::InvalidArgument, "window", fmt::format("a convex window needs at least 3 vertices, got {}", m));
   const double area2 = twice_signed_area(window);
-  if (!(std::abs(area2) > 0.0)) throw Error(ErrorKind::InvalidArgument, "window", "the window has no area");
+  if (!(std::abs(area2) > 0.0)) {
+    // Zero area from points off one line: a polygon crossing itself, whose lobes cancel (a bowtie).
+    for (std::size_t j = 2; j < m; ++j)
+      if (cross(window[1] - window[0], window[j] - window[0]) != 0.0)
+        throw Error(ErrorKind::InvalidArgument, "window", "the window is not convex (its edges cross, and its lobes' areas cancel)");
+    throw Error(ErrorKind::InvalidArgument, "window", "the window has no area");
+  }
   const double orientation = area2 > 0.0 ? 1.0 : -1.0;
   // Convex (and simple): every vertex is on the inner side of every edge (windows are small).
   // The relative slack accepts windows that are convex up to rounding, such as points on a circle.

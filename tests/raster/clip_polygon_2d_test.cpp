@@ -179,6 +179,17 @@ TEST(ClipPolygon2d, RejectsWindowsThatAreNotConvexOrHaveNoArea) {
   Points star;
   for (int k = 0; k < 5; ++k) star.push_back({std::cos(4 * std::numbers::pi * k / 5), std::sin(4 * std::numbers::pi * k / 5)});
   EXPECT_THROW(clip_polygon_to_convex(subject, star), Error);
+  // A bowtie's lobes cancel to zero area: named for crossing, not for having no area.
+  const auto message = [&](const Points& window) {
+    try {
+      (void)clip_polygon_to_convex(subject, window);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message({{0, 0}, {10, 10}, {0, 10}, {10, 0}}).find("not convex (its edges cross"), std::string::npos);
+  EXPECT_NE(message({{0, 0}, {1, 1}, {2, 2}}).find("the window has no area"), std::string::npos);
 }
 
 TEST(ClipPolygon2d, MatchesCgalOnRandomPolygonsAgainstRectangles) {
