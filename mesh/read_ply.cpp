@@ -461,6 +461,18 @@ BodyScan walk_binary(const PlyHeader& header, std::string_view bytes, const std:
   return scan;
 }
 
+bool fits_integer_type(std::int64_t v, PlyType t) {
+  switch (t) {
+    case PlyType::Int8: return v >= INT8_MIN && v <= INT8_MAX;
+    case PlyType::UInt8: return v >= 0 && v <= UINT8_MAX;
+    case PlyType::Int16: return v >= INT16_MIN && v <= INT16_MAX;
+    case PlyType::UInt16: return v >= 0 && v <= UINT16_MAX;
+    case PlyType::Int32: return v >= INT32_MIN && v <= INT32_MAX;
+    case PlyType::UInt32: return v >= 0 && v <= UINT32_MAX;
+    default: return true;
+  }
+}
+
 // Walks the ascii body token by token up to the end of the face element, as OpenMesh reads it.
 BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::string& subject) {
   TextScanner scan(bytes.substr(header.body_offset));
@@ -485,6 +497,10 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
           if (!parse_int64(count_token, degree))
             throw Error(ErrorKind::FileFormat, subject,
                         where() + fmt::format("face {}: expected a vertex count, got {}", r, quote_token(count_token)));
+          if (!fits_integer_type(degree, property.count_type))
+            throw Error(ErrorKind::FileFormat, subject,
+                        where() + fmt::format("face {}: vertex count {} does not fit the list's count type {}", r, degree,
+                                              type_name(property.count_type)));
           check_face_degree(degree, r, subject, where());
           for (std::int64_t k = 0; k < degree; ++k) {
             const std::string_view token = next();
@@ -508,6 +524,12 @@ BodyScan walk_ascii(const PlyHeader& header, std::string_view bytes, const std::
         if (e == header.vertex_element && (p == header.xyz[0] || p == header.xyz[1] || p == header.xyz[2]))
           check_coordinate(value, r, subject, where());
       }
+      // A record is a line: values left on it mean the header's properties do not match the file
+      // (read on, they would shift into the next records).
+      if (const std::string_view extra = scan.next_on_line(); !extra.empty())
+        throw Error(ErrorKind::FileFormat, subject,
+                    where() + fmt::format("{} {} has more values than the {} properties the header declares (next: {})",
+                                          record_noun(header, e), r, element.properties.size(), quote_token(extra)));
     }
   }
   // When the faces are the last element, anything but blanks after them means the header's

@@ -259,6 +259,21 @@ TEST(PlyReader, RejectsAsciiRecordsWithWrongTokens) {
   text.replace(text.find("\n3 0 1 1\n"), 9, "\n2 0 1\n");
   SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("b.ply", text)), ErrorKind::FileFormat,
                        "line 17: face 1 has 2 vertices (at least 3 needed)");
+  // A value too many on a vertex line (it would shift into the next records and, read on, make
+  // face 0 look empty) is named on its own line.
+  text = ascii_ply();
+  text.replace(text.find("\n0 1 0\n"), 7, "\n0 1 0 7\n");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("c.ply", text)), ErrorKind::FileFormat,
+                       "line 14: vertex 3 has more values than the 3 properties the header declares (next: '7')");
+  // A list count beyond its type (uchar) is named as such, not as the file ending in the face.
+  text = ascii_ply();
+  text.replace(text.find("\n3 0 1 1\n"), 9, "\n259 0 1 1\n");
+  SL_EXPECT_ERROR_KIND(read_mesh_file(dir.write("d.ply", text)), ErrorKind::FileFormat,
+                       "line 17: face 1: vertex count 259 does not fit the list's count type uchar");
+  // A record written across lines is still read.
+  text = ascii_ply();
+  text.replace(text.find("\n0 1 0\n"), 7, "\n0 1\n0\n");
+  EXPECT_NO_THROW(read_mesh_file(dir.write("e.ply", text)));
 }
 
 // When OpenMesh itself fails, its own messages (captured from its error stream, not printed)
