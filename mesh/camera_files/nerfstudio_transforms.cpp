@@ -36,6 +36,7 @@
 //   or p2 has no fisheye counterpart and is refused. It is a fisheye even with k1..k4 = 0.
 // - Where both a frame and the top level state a distortion, the frame's set is taken whole, as for
 //   the intrinsics (nerfstudio takes the top level's; ns-process-data writes only one of the two).
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
@@ -85,6 +86,17 @@ glm::dmat4 original_from_saved(const JsonField& root) {
   const glm::dmat4 applied = matrix_of_rows(field, true);
   const double det = glm::determinant(glm::dmat3(applied));
   if (!(std::abs(det) > 1e-12)) field.fail(fmt::format("the matrix is singular (determinant {})", det));
+  // nerfstudio writes a rotation and translation here (its scale goes to applied_scale): a scaled
+  // or sheared matrix would make every frame's pose look non-rigid, blamed on the frame.
+  const glm::dmat3 r(applied);
+  const glm::dmat3 gram = glm::transpose(r) * r;
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(gram[i][j] - (i == j ? 1.0 : 0.0)));
+  if (worst > 1e-6)
+    field.fail(fmt::format("the matrix is not rigid (its 3x3 part scales lengths by up to {:.6g}): only a rotation and a "
+                           "translation are supported",
+                           std::sqrt(std::max({gram[0][0], gram[1][1], gram[2][2]}))));
   return glm::inverse(applied);
 }
 

@@ -239,6 +239,9 @@ TEST(NerfstudioTransforms, RefusesMalformedFramesAndTransforms) {
       {R"({"fl_x": 1, "w": 4, "h": 4, "applied_transform": [[0,0,0,0],[0,0,0,0],[0,0,0,0]], "frames": [{"file_path": "a.png", "transform_matrix": )" +
            pose + "}]}",
        "applied_transform: the matrix is singular"},
+      {R"({"fl_x": 1, "w": 4, "h": 4, "applied_transform": [[2,0,0,0],[0,2,0,0],[0,0,2,0]], "frames": [{"file_path": "a.png", "transform_matrix": )" +
+           pose + "}]}",
+       "applied_transform: the matrix is not rigid (its 3x3 part scales lengths by up to 2)"},
       {R"({"fl_x": 1, "w": 4, "h": 4, "frames": [{"transform_matrix": )" + pose + "}]}",
        "frames[0]: missing required key 'file_path'"},
   };
