@@ -1,5 +1,6 @@
 #include "survey/survey_plan.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -138,6 +139,12 @@ void validate_plan(const SurveyPlan& plan) {
     const Bounds& r = plan.region;
     if (r.empty() || !(r.min.x < r.max.x && r.min.y < r.max.y && r.min.z < r.max.z))
       throw Error(ErrorKind::InvalidArgument, "survey", "region: needs xmin < xmax, ymin < ymax and zmin < zmax");
+    // As a scene's coordinates: past that, the cube views' eyes and clip planes lose their meaning.
+    for (const glm::dvec3& corner : {r.min, r.max})
+      for (int k = 0; k < 3; ++k)
+        if (!(std::abs(corner[k]) <= 1e100))
+          throw Error(ErrorKind::InvalidArgument, "survey",
+                      fmt::format("region: coordinates must be within +-1e100 (as a scene's), got {}", corner[k]));
     if (plan.width != plan.height)
       throw Error(ErrorKind::InvalidArgument, "survey",
                   fmt::format("image size: cube faces are square, got {}x{}", plan.width, plan.height));

@@ -118,6 +118,16 @@ TEST(SurveyPlan, ValidationNamesTheField) {
   p = cells_plan();
   p.methods.clear();
   EXPECT_THROW(validate_plan(p), Error);
+  // A region out where no scene can be (its views all failed one by one, "eye equals target").
+  p = cells_plan();
+  p.region.min = {1e300, 1e300, 1e300};
+  p.region.max = {1e301, 1e301, 1e301};
+  try {
+    validate_plan(p);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("region: coordinates must be within +-1e100"), std::string::npos) << e.what();
+  }
   EXPECT_NO_THROW(validate_plan(cells_plan()));
 }
 
