@@ -2,6 +2,7 @@
 // per pixel against the reference (Checker::check_frame, sightline/frame_check.hpp); and
 // sightline.PixelClass, the classes' codes.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -47,6 +48,21 @@ std::vector<T> pixels_from(py::handle obj, const char* name, const Camera& camer
   }
 }
 
+// A non-negative int argument that must fit T: InvalidArgumentError naming it otherwise (pybind
+// would raise a TypeError listing the whole signature).
+template <class T>
+T unsigned_arg(py::handle value, const char* name) {
+  // Python ints and what stands for one (numpy's integers: __index__); not bools, not floats.
+  if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
+    raise_invalid_argument(name, "expected an int, got " + py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+  const py::int_ v = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!v) throw py::error_already_set();
+  if (v < py::int_(0) || v > py::int_(std::numeric_limits<T>::max()))
+    raise_invalid_argument(name, "expected an int in 0.." + std::to_string(std::numeric_limits<T>::max()) + ", got " +
+                                     py::repr(value).cast<std::string>());
+  return v.cast<T>();
+}
+
 // sightline.FrameReport: the check of one frame.
 struct FrameReport {
   FrameCheck check;
@@ -54,8 +70,11 @@ struct FrameReport {
 
 py::object check_frame(const Renderer& renderer, const Camera& camera, py::handle depth, py::handle id,
                        const std::string& depth_kind, std::optional<double> depth_scale, std::optional<double> near, std::optional<double> far,
-                       int depth_bits, std::optional<double> no_hit_depth, const std::string& ids, std::uint32_t id_offset,
-                       std::uint32_t no_hit_id, int subpixel_bits, double edge_px, std::size_t max_listed) {
+                       int depth_bits, std::optional<double> no_hit_depth, const std::string& ids, py::handle id_offset_arg,
+                       py::handle no_hit_id_arg, int subpixel_bits, double edge_px, py::handle max_listed_arg) {
+  const auto id_offset = unsigned_arg<std::uint32_t>(id_offset_arg, "id_offset");
+  const auto no_hit_id = unsigned_arg<std::uint32_t>(no_hit_id_arg, "no_hit_id");
+  const auto max_listed = unsigned_arg<std::uint32_t>(max_listed_arg, "max_listed");
   const std::optional<DepthKind> kind = depth_kind_from_name(depth_kind);
   if (!kind) raise_invalid_argument("depth_kind", "must be 'z', 'distance', 'window' or 'reversed', got '" + depth_kind + "'");
   const std::optional<FrameIds> id_kind = frame_ids_from_name(ids);

@@ -100,6 +100,13 @@ def test_bad_frames_are_refused_naming_the_problem(default_renderer, view):
         default_renderer.check_frame(camera, depth=z, no_hit_depth=float("nan"))
     with pytest.raises(sightline.InvalidArgumentError, match="edge tolerance must be a distance in pixels from 0 to 16384"):
         default_renderer.check_frame(camera, depth=z, edge_px=1e30)
+    # Unsigned arguments out of range name themselves (pybind's TypeError listed the signature).
+    for key, value in (("no_hit_id", -1), ("no_hit_id", 2**32), ("id_offset", -1), ("max_listed", -1)):
+        with pytest.raises(sightline.InvalidArgumentError, match=f"^{key}: expected an int in 0..4294967295, got {value}$"):
+            default_renderer.check_frame(camera, id=ids, **{key: value})
+    with pytest.raises(sightline.InvalidArgumentError, match="^max_listed: expected an int, got float$"):
+        default_renderer.check_frame(camera, id=ids, max_listed=1.5)
+    assert default_renderer.check_frame(camera, id=ids, no_hit_id=np.uint32(NO_HIT), max_listed=np.int64(3)).wrong_pixels == 0
 
 
 def test_integer_depth_arrays_are_read_as_the_command_reads_integer_images(default_renderer, view):
