@@ -351,9 +351,15 @@ void SceneBuilder::place_camera(int n, const glm::dmat4& world) {
     notes_.add(fmt::format(
         "camera '{}' has no zfar (an infinite projection): its near and far planes are fitted to the scene", name));
   }
-  if (p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)) {
+  // tinygltf leaves 0 when aspectRatio is absent (so an explicit 0 reads as absent too).
+  if (p.aspectRatio != 0.0) {
+    const double height = std::round(kGltfCameraWidth / p.aspectRatio);
+    if (!(p.aspectRatio > 0.0) || !std::isfinite(p.aspectRatio) || !(height >= 1.0 && height <= kMaxImageSide))
+      fail(fmt::format("{}.perspective.aspectRatio: {} is not a ratio of image sides (positive, {} pixels across "
+                       "giving 1..{} down)",
+                       where, p.aspectRatio, kGltfCameraWidth, kMaxImageSide));
     spec.camera.width = kGltfCameraWidth;
-    spec.camera.height = static_cast<int>(std::clamp(std::round(kGltfCameraWidth / p.aspectRatio), 1.0, 1e9));
+    spec.camera.height = static_cast<int>(height);
     spec.has_size = true;
   }
   add_camera(where, name, spec);

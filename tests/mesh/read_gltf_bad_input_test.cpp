@@ -326,6 +326,11 @@ TEST(ReadGltfBadInput, MaterialAndCameraValuesOutsideTheirRangesAreRefused) {
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "cameras[0].perspective.yfov: 4 is not in (0, pi)");
   b.doc["cameras"][0]["perspective"] = {{"yfov", 1.0}, {"znear", 2.0}, {"zfar", 1.0}};
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "cameras[0].perspective.zfar: 1 is not > znear (2)");
+  // Negative, and so wide the image would be one row (it became 1024x1 silently).
+  for (const double aspect : {-1.5, 1e9}) {
+    b.doc["cameras"][0]["perspective"] = {{"yfov", 1.0}, {"znear", 0.1}, {"aspectRatio", aspect}};
+    SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, b.gltf()), "m.gltf", "cameras[0].perspective.aspectRatio: ");
+  }
 }
 
 }  // namespace
