@@ -11,12 +11,42 @@ namespace sightline {
 
 namespace fs = std::filesystem;
 
-TemporaryOutput::TemporaryOutput(const fs::path& target) : target_(target), temp_(target) {
-  std::error_code ignored;
-  if (fs::is_directory(target, ignored))
-    throw Error(ErrorKind::FileIo, target.string(), "is a directory: give the name of a file to write");
-  temp_.replace_filename(fmt::format(".{}.tmp{}{}", target.stem().string(), static_cast<long>(::getpid()),
-                                     target.extension().string()));
+namespace {
+
+const char* kind_of(fs::file_type t) {
+  switch (t) {
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO (named pipe)";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+// The file an output replaces: a symbolic link's target (renaming onto the link would replace the
+// link, not the file it names). Refuses what a rename would destroy rather than write: a device
+// (as root, --stats /dev/full replaced the device with a file), a FIFO, a socket, a directory.
+fs::path output_target(const fs::path& target) {
+  std::error_code error;
+  fs::path resolved = target;
+  if (fs::is_symlink(fs::symlink_status(target, error))) {
+    resolved = fs::weakly_canonical(target, error);
+    if (error) throw Error(ErrorKind::FileIo, target.string(), "cannot follow the symbolic link: " + error.message());
+  }
+  const fs::file_status status = fs::status(resolved, error);
+  if (fs::is_directory(status)) throw Error(ErrorKind::FileIo, target.string(), "is a directory: give the name of a file to write");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw Error(ErrorKind::FileIo, target.string(),
+                fmt::format("is {}, not a regular file: outputs are written whole to a file (give a file's path)",
+                            kind_of(status.type())));
+  return resolved;
+}
+
+}  // namespace
+
+TemporaryOutput::TemporaryOutput(const fs::path& target) : target_(output_target(target)), temp_(target_) {
+  temp_.replace_filename(fmt::format(".{}.tmp{}{}", target_.stem().string(), static_cast<long>(::getpid()),
+                                     target_.extension().string()));
 }
 
 TemporaryOutput::~TemporaryOutput() {

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -65,6 +66,29 @@ TEST(OutputFile, AnImpossibleTargetIsAnErrorNamingIt) {
   }
   EXPECT_TRUE(fs::is_directory(dir / "a_directory"));
   EXPECT_EQ(entries(dir), 1u);
+  fs::remove_all(dir);
+}
+
+// A rename replaces whatever the name holds: a FIFO (or, as root, a device such as /dev/full)
+// became a regular file, and a symbolic link a file beside the one it names.
+TEST(OutputFile, AFifoIsRefusedAndASymbolicLinkIsWrittenThrough) {
+  const fs::path dir = fresh_dir("special");
+  fs::create_directories(dir);
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  try {
+    write_file_atomically(dir / "pipe", std::string_view("x"));
+    FAIL() << "replaced a FIFO";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), (dir / "pipe").string());
+    EXPECT_NE(std::string(e.what()).find("is a FIFO (named pipe), not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(fs::status(dir / "pipe").type(), fs::file_type::fifo);
+  write_file_atomically(dir / "target.txt", std::string_view("old"));
+  fs::create_symlink("target.txt", dir / "link.txt");
+  write_file_atomically(dir / "link.txt", std::string_view("new"));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.txt")));
+  EXPECT_EQ(contents(dir / "target.txt"), "new");
+  EXPECT_EQ(entries(dir), 3u);  // no temporary left behind
   fs::remove_all(dir);
 }
 
