@@ -110,7 +110,10 @@ void refuse_distortion(const Camera& camera, const std::string& what) {
 
 void render_method(const RendererState& impl, const Camera& camera, Method method, const RenderOptions& o, RenderResult& r) {
   if (method != Method::RayCast && method != Method::ZBuffer) refuse_distortion(camera, fmt::format("method {}", method_name(method)));
-  if (method != Method::RayCast) raster::validate_fixed_point_range(camera.width, camera.height, o.subpixel_bits);
+  if (method != Method::RayCast) {
+    raster::validate_fixed_point_range(camera.width, camera.height, o.subpixel_bits);
+    raster::validate_orthographic_magnification(camera, impl.scene->bounds);
+  }
   const auto start = StageClock::now();
   const Scene& scene = *impl.scene;
   MemoryLedger ledger(o.memory_budget_bytes);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 
 #include <sightline/error.hpp>
 
@@ -29,6 +30,19 @@ void validate_fixed_point_range(int width, int height, int subpixel_bits) {
                           "(a side times 2^bits must stay within {}): use at most {} bits, or a side of at most {}",
                           subpixel_bits, side, static_cast<std::int64_t>(2 * kGuardLimit), bits,
                           static_cast<std::int64_t>(std::ldexp(kGuardLimit, 1 - subpixel_bits))));
+}
+
+void validate_orthographic_magnification(const Camera& camera, const Bounds& scene_bounds) {
+  if (!camera.orthographic || scene_bounds.empty()) return;
+  const double reach = glm::length(camera.eye - scene_bounds.center()) + 0.5 * glm::length(scene_bounds.extent());
+  const int side = std::max(camera.width, camera.height);
+  const double half_extent = 0.5 * camera.orthographic->pixel_size * std::min(camera.width, camera.height);
+  if (reach / half_extent * side <= 0x1p40) return;
+  throw Error(ErrorKind::InvalidArgument, "camera",
+              fmt::format("an orthographic image {:.3g} scene units across sees a scene reaching {:.3g} from its eye: "
+                          "the rasterizers cannot place its vertices to a pixel (reach / half extent x side must stay "
+                          "within 2^40); use a pixel_size of at least {:.3g}, or the ray caster",
+                          2.0 * half_extent, reach, camera.orthographic->pixel_size * (reach / half_extent * side) / 0x1p40));
 }
 
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits) {

@@ -13,6 +13,8 @@
 #include "raster/clip_homogeneous.hpp"
 #include "raster/depth_readout_p.hpp"
 #include "core/view_transform.hpp"
+#include <sightline/bounds.hpp>
+#include <sightline/camera.hpp>
 #include <sightline/options.hpp>
 
 namespace sightline::raster {
@@ -43,6 +45,13 @@ void validate_subpixel_bits(int bits);
 // leaves the fixed-point range: the guard band would be narrower than the image (at 16 bits, a side
 // over 14,336 pixels), and triangles near its border would be clipped away.
 void validate_fixed_point_range(int width, int height, int subpixel_bits);
+
+// Throws Error(InvalidArgument, "camera") when an orthographic image is so small against the scene
+// that the clipper's doubles cannot place vertices to a pixel: a vertex r from the view's centre
+// is r / half-extent in NDC, carrying 2^-53 of that, times half the image's side in pixels; past
+// (reach / half-extent) x side = 2^40 that error nears 2^-13 px. (A view 1e-50 units across of a
+// triangle 1 unit off drew a quarter of its pixels.)
+void validate_orthographic_magnification(const Camera& camera, const Bounds& scene_bounds);
 
 // Precondition: 1 <= subpixel_bits <= kMaxSubpixelBits, image sides <= kMaxImageSide.
 ScreenMapping make_screen_mapping(int width, int height, int subpixel_bits);

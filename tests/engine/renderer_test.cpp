@@ -388,6 +388,29 @@ TEST(Renderer, SubpixelBitsThatOverflowTheFixedPointRangeOfAnImageAreRefused) {
   EXPECT_GT(covered(renderer.render(camera, Method::ZBuffer, options).frame), 100);
 }
 
+// An orthographic view 1e-50 units across of a triangle a unit off: the clipper's doubles lost
+// the vertices and every raster method drew a quarter of the pixels. Refused, naming a pixel size
+// that works; at that size the frame is the ray caster's.
+TEST(Renderer, AnOrthographicImageTooSmallForTheScenesReachIsRefused) {
+  const Scene scene = testing::scene_from_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+  const Renderer renderer(scene);
+  Camera camera = orthographic_camera({0.3, 0.3, 3}, {0.3, 0.3, 0}, {0, 1, 0}, 1e-50, 32, 24, 0.1, 10);
+  for (const Method method : {Method::ZBuffer, Method::Bsp, Method::Scanline, Method::DepthSort, Method::Warnock}) {
+    try {
+      (void)renderer.render(camera, method);
+      ADD_FAILURE() << method_name(method) << " rendered a view 2.4e-49 across";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.subject(), "camera");
+      EXPECT_NE(std::string(e.what()).find("cannot place its vertices to a pixel"), std::string::npos) << e.what();
+    }
+  }
+  const Frame ray = renderer.render(camera, Method::RayCast).frame;
+  EXPECT_EQ(std::count(ray.id.begin(), ray.id.end(), 0u), 32 * 24);
+  camera = orthographic_camera({0.3, 0.3, 3}, {0.3, 0.3, 0}, {0, 1, 0}, 1e-11, 32, 24, 0.1, 10);
+  const Frame z = renderer.render(camera, Method::ZBuffer).frame;
+  EXPECT_EQ(std::count(z.id.begin(), z.id.end(), 0u), 32 * 24);
+}
+
 TEST(Renderer, AMemoryBudgetBelowTheFrameIsRefusedBeforeRendering) {
   const Renderer renderer(default_scene());
   RenderOptions options;
