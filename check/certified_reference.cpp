@@ -104,8 +104,10 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, dou
   // Centres i + 0.5 within [lo - widest, hi + widest] along the major axis; across it, those within
   // reach of the line there (reach sec(angle)), plus the reach again for the end caps, where the
   // minor position is the end point's rather than the extended line's.
-  const int first = std::max(0, static_cast<int>(std::ceil(lo - widest - 0.5)));
-  const int last = std::min(major_size - 1, static_cast<int>(std::floor(hi + widest - 0.5)));
+  // Clamped as doubles: a far-projected end (a focal length of 1e12 pixels) is past any int.
+  const auto index = [](double v, int size) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size))); };
+  const int first = std::max(0, index(std::ceil(lo - widest - 0.5), major_size));
+  const int last = std::min(major_size - 1, index(std::floor(hi + widest - 0.5), major_size));
   const double span = b_major - a_major;
   const double slope = hi > lo ? (b_minor - a_minor) / span : 0.0;  // |slope| <= 1
   const double secant = std::sqrt(1.0 + slope * slope) + 1.0;
@@ -129,8 +131,8 @@ void sweep_segment(const ScreenPoint& a, const ScreenPoint& b, double scale, dou
     const double u = hi > lo ? (along - a_major) / span : 0.0;
     const double radius = hi > lo ? reach_near(u) : widest;
     const double reach = radius * secant + 1e-9;
-    const int j0 = std::max(0, static_cast<int>(std::ceil(minor - reach - 0.5)));
-    const int j1 = std::min(minor_size - 1, static_cast<int>(std::floor(minor + reach - 0.5)));
+    const int j0 = std::max(0, index(std::ceil(minor - reach - 0.5), minor_size));
+    const int j1 = std::min(minor_size - 1, index(std::floor(minor + reach - 0.5), minor_size));
     for (int j = j0; j <= j1; ++j) {
       const int x = x_major ? i : j, y = x_major ? j : i;
       if (squared_distance_to_segment(x + 0.5, y + 0.5, a, b) <= radius * radius) mark(x, y);

@@ -38,8 +38,9 @@ PixelBox pixel_box(const ViewTransform& view, const PlanePoints& plane) {
     const double x = (c.x / c.w + 1.0) * 0.5 * view.width, y = (1.0 - c.y / c.w) * 0.5 * view.height;
     lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
   }
-  return {static_cast<int>(std::floor(lo_x - 1.5)), static_cast<int>(std::floor(lo_y - 1.5)), static_cast<int>(std::ceil(hi_x + 1.5)),
-          static_cast<int>(std::ceil(hi_y + 1.5))};
+  // Clamped as doubles: a far-projected corner (a huge focal length) is past any int.
+  const auto to_int = [](double v) { return static_cast<int>(std::clamp(v, double(INT_MIN / 2), double(INT_MAX / 2))); };
+  return {to_int(std::floor(lo_x - 1.5)), to_int(std::floor(lo_y - 1.5)), to_int(std::ceil(hi_x + 1.5)), to_int(std::ceil(hi_y + 1.5))};
 }
 
 // The exact answer at every pixel centre, by testing every triangle.
@@ -198,6 +199,24 @@ TEST(CertifiedReference, DuplicatedTrianglesGoToTheSmallerIdAtEveryPixel) {
   for (unsigned seed = 1; seed <= 3; ++seed)
     expect_exact_everywhere(testing::with_duplicates(testing::random_soup(seed + 10, 60)), testing::random_camera(seed, 40, 30),
                             "duplicated soup " + std::to_string(seed));
+}
+
+// A focal length of 5e12 pixels (within the camera's limits) projects the triangle's far corners
+// past any int: the edge sweep lost every column, decided nothing, and the float32 answer (every
+// pixel covered) stood. Now the pixels near the corner in view are decided exactly.
+TEST(CertifiedReference, AHugeFocalLengthIsStillDecidedExactly) {
+  const Scene scene = testing::scene_from_triangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+  Camera camera;
+  camera.eye = {0, 0, 3};
+  camera.target = {0, 0, 0};
+  camera.width = 8;
+  camera.height = 6;
+  camera.near = 0.1;
+  camera.far = 10;
+  camera.pinhole = Pinhole{5e12, 5e12, 4, 3};
+  ReferenceStats stats;
+  expect_exact_everywhere(scene, camera, "focal 5e12", &stats);
+  EXPECT_GT(stats.decided, 0u);
 }
 
 // A square drawn three times in one plane (split along either diagonal, and as a fan about its
