@@ -39,7 +39,8 @@ MappedFile::~MappedFile() {
   if (data_) ::munmap(const_cast<char*>(data_), size_);
 }
 
-JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_count) {
+JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_count,
+                         const std::function<void(const ViewRecord&, const std::string&)>& check_record) {
   JournalScan scan;
   scan.done.assign(view_count, false);
   if (!std::filesystem::exists(path)) return scan;
@@ -59,6 +60,7 @@ JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_c
     if (r.index >= view_count)
       throw Error(ErrorKind::FileFormat, subject, fmt::format("view {} is beyond this survey's {} views", r.index, view_count));
     if (scan.done[r.index]) throw Error(ErrorKind::FileFormat, subject, fmt::format("view {} is recorded twice", r.index));
+    if (check_record) check_record(r, subject);
     scan.done[r.index] = true;
     ++scan.records;
     if (r.failed()) ++scan.failed;

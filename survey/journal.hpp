@@ -6,9 +6,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "survey/view_record.hpp"
 
 namespace sightline::survey {
 
@@ -24,7 +27,9 @@ struct JournalScan {
 // record of an index below view_count, each index once; throws Error(FileFormat, "<path>:<line>",
 // ...) naming the first line that is not (a damaged journal is never silently dropped), and
 // FileIo errors when the file cannot be read.
-JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_count);
+// `check_record`, when given, sees each record (and its "<path>:<line>") and may throw to refuse it.
+JournalScan scan_journal(const std::filesystem::path& path, std::uint64_t view_count,
+                         const std::function<void(const ViewRecord&, const std::string&)>& check_record = {});
 
 // Appends records to the journal. Each append is one write(2) of whole lines, so a record is in the
 // file (the kernel's page cache) as soon as append returns, whatever happens to the process later.

@@ -7,6 +7,7 @@
 
 #include "survey/json_message.hpp"
 #include "survey/survey_files.hpp"
+#include "survey/view_set.hpp"
 
 namespace sightline::survey {
 
@@ -52,7 +53,19 @@ OpenedSurvey open_survey_dir(const std::filesystem::path& dir, const SurveyPlan&
   }
 
   const std::uint64_t views = view_count(plan);
-  opened.journal = scan_journal(journal_path, views);
+  // Each record's camera must be its view's: a record spliced in from another survey of this
+  // scene (the plan matches) would otherwise be counted as this one's.
+  const ViewSet set(plan);
+  opened.journal = scan_journal(journal_path, views, [&](const ViewRecord& r, const std::string& subject) {
+    if (r.failed()) return;
+    const ViewSpec spec = set.view(r.index);
+    if (!spec.error.empty() || r.camera == spec.camera) return;
+    throw Error(ErrorKind::FileFormat, subject,
+                fmt::format("view {}'s camera (eye {:.9g}, {:.9g}, {:.9g}) is not this survey's view {} (eye {:.9g}, {:.9g}, "
+                            "{:.9g}): a record of another survey?",
+                            r.index, r.camera.eye.x, r.camera.eye.y, r.camera.eye.z, r.index, spec.camera.eye.x, spec.camera.eye.y,
+                            spec.camera.eye.z));
+  });
   opened.pending.reserve(views - opened.journal.records);
   for (std::uint64_t i = 0; i < views; ++i)
     if (!opened.journal.done[i]) opened.pending.push_back(i);

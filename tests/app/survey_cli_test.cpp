@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -170,6 +171,26 @@ TEST_F(SurveyCli, ChangedCommandIsRefusedAndNothingIsMixed) {
   std::ofstream(path("tri.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   refused({"survey", path("tri.obj"), "--out", path("s"), "--views", "5", "--width", "32", "--height", "24"}, "scene_hash");
   EXPECT_EQ(sightline::testing::canonical_survey_files(dir_ / "s"), before);
+}
+
+// A record spliced in from another survey (same command, another scene's views) was counted as
+// this one's view: each record's camera must be its view's.
+TEST_F(SurveyCli, ARecordWhoseCameraIsNotItsViewsIsRefusedOnResume) {
+  const std::vector<std::string> args{"survey", kScene, "--out", path("s"), "--views", "4", "--width", "16", "--height", "16"};
+  ASSERT_EQ(run(args).status, 0);
+  std::string journal;
+  {
+    std::ifstream in(dir_ / "s" / "views.jsonl");
+    journal.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t eye = journal.find("\"eye\":[");
+  ASSERT_NE(eye, std::string::npos);
+  journal.insert(eye + 7, "1");  // the first coordinate gains a leading digit: another eye
+  std::ofstream(dir_ / "s" / "views.jsonl", std::ios::trunc) << journal;
+  const CliResult r = run(args);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("views.jsonl:1: view "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a record of another survey?"), std::string::npos) << r.err;
 }
 
 TEST_F(SurveyCli, FinishedSurveyRunAgainChangesNothing) {
