@@ -17,6 +17,14 @@ constexpr auto kDefaultBudgetFreshFor = std::chrono::milliseconds(100);
 
 std::uint64_t mib_up(std::uint64_t bytes) { return (bytes + (std::uint64_t{1} << 20) - 1) >> 20; }
 
+// A size in messages: whole MiB (rounded up for a need, down for a limit) from 1 MiB on, below
+// that KiB or bytes (a budget of 1 byte read "0 MiB", a need of 1 kB "1 MiB").
+std::string size_text(std::uint64_t bytes, bool round_up) {
+  if (bytes >= (std::uint64_t{1} << 20)) return fmt::format("{} MiB", round_up ? mib_up(bytes) : bytes >> 20);
+  if (bytes >= 1024) return fmt::format("{} KiB", round_up ? (bytes + 1023) >> 10 : bytes >> 10);
+  return fmt::format("{} byte{}", bytes, bytes == 1 ? "" : "s");
+}
+
 std::uint64_t add_saturating(std::uint64_t a, std::uint64_t b) { return a > ~std::uint64_t{0} - b ? ~std::uint64_t{0} : a + b; }
 
 // The pool every default ledger draws on: what they have counted together, and the default budget
@@ -110,11 +118,11 @@ void MemoryLedger::reserve(std::uint64_t bytes, const std::string& what, const s
     if (bytes > limit_ || counted > limit_ - bytes) {
       const std::uint64_t mine = used_.load(), others = shared_ ? counted - std::min(counted, mine) : 0;
       std::string already;
-      if (mine > 0) already = fmt::format("{} MiB already counted", mib_up(mine));
+      if (mine > 0) already = fmt::format("{} already counted", size_text(mine, true));
       if (others > 0)
-        already += fmt::format("{}{} MiB held by other work sharing the default budget", already.empty() ? "" : "; ", mib_up(others));
+        already += fmt::format("{}{} held by other work sharing the default budget", already.empty() ? "" : "; ", size_text(others, true));
       throw Error(ErrorKind::BudgetExceeded, subject,
-                  fmt::format("needs about {} MiB for {}, more than the {} MiB budget{}", mib_up(bytes), what, limit_ >> 20,
+                  fmt::format("needs about {} for {}, more than the {} budget{}", size_text(bytes, true), what, size_text(limit_, false),
                               already.empty() ? std::string{} : " (" + already + ")"));
     }
     if (total.compare_exchange_weak(counted, counted + bytes)) break;

@@ -33,7 +33,7 @@ void expect_refused(const std::function<void()>& call, const std::string& what) 
     ADD_FAILURE() << what << ": ran past its budget";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
-    EXPECT_NE(std::string(e.what()).find("MiB budget"), std::string::npos) << what << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(" budget"), std::string::npos) << what << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find("needs"), std::string::npos) << what << ": " << e.what();
   }
 }
@@ -163,7 +163,8 @@ TEST(MemoryBudget, LoadingAScenePastTheBudgetNamesTheMeshFile) {
     FAIL() << "loaded the default scene within 4 KiB";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::BudgetExceeded) << e.what();
-    EXPECT_NE(std::string(e.what()).find("MiB budget"), std::string::npos) << e.what();
+    // A budget under a MiB is given in KiB (it read "0 MiB").
+    EXPECT_NE(std::string(e.what()).find("more than the 4 KiB budget"), std::string::npos) << e.what();
     EXPECT_NE(e.subject().find("data/default/"), std::string::npos) << e.what();
   }
 }
