@@ -14,6 +14,8 @@ std::uintmax_t input_file_size(const std::filesystem::path& path) {
   const std::string subject = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)  // a link loop, a folder without search permission
+    throw Error(ErrorKind::FileIo, subject, "cannot open: " + ec.message());
   if (!std::filesystem::exists(status)) throw Error(ErrorKind::FileIo, subject, "file not found");
   if (std::filesystem::is_directory(status)) throw Error(ErrorKind::FileIo, subject, "is a directory, not a file");
   if (!std::filesystem::is_regular_file(status))

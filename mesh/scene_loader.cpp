@@ -121,11 +121,18 @@ SceneFile parse_scene_json(const std::filesystem::path& path) {
   const std::filesystem::path dir = path.parent_path();
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     scene.meshes.push_back(parse_mesh_entry(meshes.at(i), dir));
-    // A missing mesh file is an I/O error, as reading it would report.
-    if (!std::filesystem::exists(scene.meshes.back().file))
+    // A missing mesh file (or a folder, or a link loop) is an I/O error, as reading it would report.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(scene.meshes.back().file, error);
+    const std::string entry = fmt::format("{}: mesh file '{}'", meshes.at(i)["file"].path(), json["meshes"][i]["file"].get<std::string>());
+    if (error && error != std::errc::no_such_file_or_directory)
       throw Error(ErrorKind::FileIo, subject,
-                  fmt::format("{}: mesh file '{}' not found (looked for {})", meshes.at(i)["file"].path(),
-                              json["meshes"][i]["file"].get<std::string>(), scene.meshes.back().file.string()));
+                  fmt::format("{} cannot be opened ({}): {}", entry, scene.meshes.back().file.string(), error.message()));
+    if (!std::filesystem::exists(status))
+      throw Error(ErrorKind::FileIo, subject, fmt::format("{} not found (looked for {})", entry, scene.meshes.back().file.string()));
+    if (std::filesystem::is_directory(status))
+      throw Error(ErrorKind::FileIo, subject,
+                  fmt::format("{} is a directory, not a mesh file ({})", entry, scene.meshes.back().file.string()));
   }
   if (root.has("cameras")) {
     const JsonField cameras = root["cameras"];

@@ -246,6 +246,19 @@ TEST(SceneLoader, MissingMeshNamesBothSceneAndMesh) {
                            (dir.path() / "gone.ply").string() + ")");
 }
 
+// A folder, and a symbolic link loop, are named as such (they were "no extension" and a raw
+// filesystem_error without the scene's name).
+TEST(SceneLoader, AMeshThatIsAFolderOrALinkLoopIsNamedAsSuch) {
+  TempDir dir;
+  const auto folder = dir.write("folder.json", R"({"meshes": [{"file": "."}]})");
+  SL_EXPECT_ERROR_KIND(load_scene(folder), ErrorKind::FileIo, folder.string() + ": meshes[0].file: mesh file '.' is a directory");
+  std::filesystem::create_symlink("l2.obj", dir.path() / "l1.obj");
+  std::filesystem::create_symlink("l1.obj", dir.path() / "l2.obj");
+  const auto loop = dir.write("loop.json", R"({"meshes": [{"file": "l1.obj"}]})");
+  SL_EXPECT_ERROR_KIND(load_scene(loop), ErrorKind::FileIo, loop.string() + ": meshes[0].file: mesh file 'l1.obj' cannot be opened");
+  SL_EXPECT_ERROR_KIND(load_scene(dir.path() / "l1.obj"), ErrorKind::FileIo, "cannot open: Too many levels of symbolic links");
+}
+
 TEST(SceneLoader, MeshErrorsNameTheMeshFile) {
   TempDir dir;
   const auto mesh = dir.write("broken.obj", "v 0 0 0\nf 1 1\n");
