@@ -26,6 +26,7 @@
 #include "core/clock.hpp"
 #include "core/composite.hpp"
 #include "core/memory_budget.hpp"
+#include "core/output_file.hpp"
 #include "core/reconstruction.hpp"
 #include "raster/image_io.hpp"
 #include "raster/render_zbuffer.hpp"
@@ -98,7 +99,7 @@ void run_aliasing(const AliasingArgs& args) {
   const int side = static_cast<int>(std::lround(std::sqrt(args.samples)));
   if (side * side != args.samples)  // the grid pattern's, checked here so the message names this flag
     throw UsageError(fmt::format("--samples: the grid pattern needs a square sample count, got {}", args.samples));
-  fs::create_directories(args.out);
+  create_output_directory(args.out);
   const std::string n = std::to_string(args.samples);
   const std::vector<AliasingMethod> methods{
       {"none", FilterKind::Box},          {"grid:" + n, FilterKind::Box},

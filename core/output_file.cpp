@@ -64,10 +64,24 @@ void TemporaryOutput::commit() {
   committed_ = true;
 }
 
-void create_parent_directory(const fs::path& path) {
+void create_output_directory(const fs::path& dir) {
   std::error_code error;
-  if (!path.parent_path().empty()) fs::create_directories(path.parent_path(), error);
-  if (error) throw Error(ErrorKind::FileIo, path.string(), "cannot create the output directory: " + error.message());
+  fs::create_directories(dir, error);
+  if (!error) return;
+  // Name the part of the path in the way: a file where a folder should be is the common mistake.
+  for (fs::path part = dir; !part.empty() && part != part.root_path(); part = part.parent_path())
+    if (std::error_code e; fs::exists(fs::symlink_status(part, e)) && !fs::is_directory(part, e))
+      throw Error(ErrorKind::FileIo, dir.string(), fmt::format("cannot create the output directory: {} is a file", part.string()));
+  throw Error(ErrorKind::FileIo, dir.string(), "cannot create the output directory: " + error.message());
+}
+
+void create_parent_directory(const fs::path& path) {
+  if (path.parent_path().empty()) return;
+  try {
+    create_output_directory(path.parent_path());
+  } catch (const Error& e) {
+    throw Error(ErrorKind::FileIo, path.string(), e.detail());
+  }
 }
 
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {

@@ -29,6 +29,10 @@ class TemporaryOutput {
   bool committed_ = false;
 };
 
+// Creates the directory `dir` (and its parents). Throws Error(FileIo, dir, why) when it cannot,
+// naming a file that stands where one of the folders should be.
+void create_output_directory(const std::filesystem::path& dir);
+
 // Creates the directory `path` goes in, when it has one. Throws Error(FileIo, path, why) when
 // it cannot.
 void create_parent_directory(const std::filesystem::path& path);

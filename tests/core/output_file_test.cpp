@@ -69,6 +69,19 @@ TEST(OutputFile, AnImpossibleTargetIsAnErrorNamingIt) {
   fs::remove_all(dir);
 }
 
+TEST(OutputFile, AFileWhereAFolderShouldBeIsNamed) {
+  const fs::path dir = fresh_dir("file_in_the_way");
+  write_file_atomically(dir / "scene.obj", std::string_view("v 0 0 0\n"));
+  try {
+    write_file_atomically(dir / "scene.obj" / "out" / "report.json", std::string_view("{}"));
+    FAIL() << "wrote under a file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.subject(), (dir / "scene.obj" / "out" / "report.json").string());
+    EXPECT_EQ(e.detail(), "cannot create the output directory: " + (dir / "scene.obj").string() + " is a file");
+  }
+  fs::remove_all(dir);
+}
+
 // A rename replaces whatever the name holds: a FIFO (or, as root, a device such as /dev/full)
 // became a regular file, and a symbolic link a file beside the one it names.
 TEST(OutputFile, AFifoIsRefusedAndASymbolicLinkIsWrittenThrough) {
