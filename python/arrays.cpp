@@ -35,12 +35,19 @@ void require_real(const py::array& a, const char* name) {
 
 }  // namespace
 
-py::array as_array(py::handle obj) {
-  return py::module_::import("numpy").attr("asarray")(obj).cast<py::array>();
+py::array as_array(py::handle obj, const char* name) {
+  try {
+    return py::module_::import("numpy").attr("asarray")(obj).cast<py::array>();
+  } catch (py::error_already_set& e) {
+    // numpy's "inhomogeneous shape" for lists of rows of different lengths (polygons of mixed
+    // degree), said as this call's error about its argument.
+    if (!e.matches(PyExc_ValueError)) throw;
+    raise_invalid_argument(name, std::string("is not a rectangular array (rows of different lengths?): ") + e.what());
+  }
 }
 
 std::vector<glm::dvec3> points_from(py::handle obj, const char* name) {
-  const py::array a = as_array(obj);
+  const py::array a = as_array(obj, name);
   require_shape(a, name, {-1, 3}, "[N, 3]");
   require_real(a, name);
   const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -51,7 +58,7 @@ std::vector<glm::dvec3> points_from(py::handle obj, const char* name) {
 }
 
 std::vector<Triangle> triangles_from(py::handle obj, const char* name) {
-  const py::array a = as_array(obj);
+  const py::array a = as_array(obj, name);
   require_shape(a, name, {-1, 3}, "[M, 3]");
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u')
@@ -79,7 +86,7 @@ std::vector<Triangle> triangles_from(py::handle obj, const char* name) {
 }
 
 std::vector<double> floats_from(py::handle obj, const char* name, std::size_t n) {
-  const py::array a = as_array(obj);
+  const py::array a = as_array(obj, name);
   if (a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(n))
     raise_invalid_argument(name, "expected " + std::to_string(n) + " values (shape [" + std::to_string(n) + "]), got shape " +
                                      shape_text(a));
@@ -97,7 +104,7 @@ namespace {
 
 template <int N>
 glm::mat<N, N, double> matrix_from(py::handle obj, const char* name) {
-  const py::array a = as_array(obj);
+  const py::array a = as_array(obj, name);
   const std::string wanted = "[" + std::to_string(N) + ", " + std::to_string(N) + "]";
   require_shape(a, name, {N, N}, wanted.c_str());
   require_real(a, name);

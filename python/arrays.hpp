@@ -21,7 +21,7 @@ namespace sightline::python {
 namespace py = pybind11;
 
 // numpy.asarray(obj), so lists and tuples are accepted too.
-py::array as_array(py::handle obj);
+py::array as_array(py::handle obj, const char* name = "array");
 
 // A real array (float32, float64 or any float or integer dtype, read as float64) of shape [N, 3]
 // (N may be 0). Error(InvalidArgument, name, ...) otherwise.

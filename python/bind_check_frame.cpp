@@ -23,7 +23,7 @@ namespace {
 template <class T>
 std::vector<T> pixels_from(py::handle obj, const char* name, const Camera& camera) {
   if (obj.is_none()) return {};
-  const py::array array = as_array(obj);
+  const py::array array = as_array(obj, name);
   if (array.ndim() != 2 || array.shape(0) != camera.height || array.shape(1) != camera.width)
     raise_invalid_argument(name, "must have shape [" + std::to_string(camera.height) + ", " + std::to_string(camera.width) +
                                      "] (the camera's height and width)");

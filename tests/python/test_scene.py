@@ -184,3 +184,9 @@ def test_the_old_name_faces_still_works_with_a_deprecation_warning():
         sightline.Scene.from_arrays(vertices)
     report = old.meshes[0].report
     assert report["polygons"] == report["faces"] == 1
+
+
+def test_from_arrays_names_ragged_faces_instead_of_numpys_shape_error():
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    with pytest.raises(sightline.InvalidArgumentError, match=r"^triangles: is not a rectangular array \(rows of different lengths\?\)"):
+        sightline.Scene.from_arrays(vertices, [[0, 1, 2, 3], [0, 1, 2]])
