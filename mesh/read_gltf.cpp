@@ -170,6 +170,9 @@ std::string describe_parse_failure(const std::string& err) {
                        text_after(err, "binary size = ").value_or("?"));
   if (err.find("GLB with empty BIN chunk") != std::string::npos)
     return "a buffer has no uri but the .glb has no BIN chunk";
+  // tinygltf refuses JSON under 4 bytes before parsing it ("{}" is valid JSON, and no glTF).
+  if (err.find("JSON string too short") != std::string::npos)
+    return "invalid glTF: \"asset\" object not found (the JSON is under 4 bytes)";
   if (const auto place = text_after(err, "parse error at ", ": "))
     return fmt::format("{}: JSON {}", *place, one_line(text_after(err, *place + ": ").value_or("")));
   return "invalid glTF: " + one_line(err);

@@ -242,6 +242,8 @@ TEST(ReadGltfBadInput, JsonThatIsNotGltfIsRefusedWithItsPlace) {
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, "{\"asset\": {\"version\": \"2.0\"},\n \"nodes\": [}"), "m.gltf",
                              "line 2, column 12: JSON syntax error");
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, ""), "m.gltf", "the file is empty");
+  // Valid JSON, and no glTF: tinygltf's "JSON string too short" said otherwise.
+  SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, "{}"), "m.gltf", "\"asset\" object not found");
   SL_EXPECT_FILE_AND_PROBLEM(gltf_error(dir, R"({"asset": {"version": "1.0"}})"), "m.gltf",
                              "asset.version is '1.0' (only glTF 2.x is read)");
   // Deep nesting would overflow tinygltf's recursive copy of "extras": refused before parsing.
