@@ -14,6 +14,7 @@
 #include <tbb/info.h>
 #include <vector>
 
+#include <sightline/error.hpp>
 #include <sightline/renderer.hpp>
 
 #include "app/antialias.hpp"
@@ -79,14 +80,21 @@ raster::AovChannels parse_aov_channels(const std::string& list) {
   return c;
 }
 
-// The anti-aliasing the flags ask for (none when they ask for nothing).
+// The anti-aliasing the flags ask for (none when they ask for nothing). A value the flags cannot
+// take is a usage error (exit 2), as CLI11's own range checks are.
 AntiAliasing aa_of(const RenderArgs& args) {
-  AntiAliasing aa = parse_aa_method(args.aa);
-  aa.sampling.seed = args.seed;
-  aa.filter = default_filter(parse_filter_kind(args.filter, "--filter"));
-  if (args.filter_radius) aa.filter.radius = *args.filter_radius;
-  validate_filter(aa.filter);
-  return aa;
+  try {
+    AntiAliasing aa = parse_aa_method(args.aa);
+    aa.sampling.seed = args.seed;
+    aa.filter = default_filter(parse_filter_kind(args.filter, "--filter"));
+    if (args.filter_radius) aa.filter.radius = *args.filter_radius;
+    validate_filter(aa.filter);
+    return aa;
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::InvalidArgument) throw;
+    const std::string flag = flag_of_field(e.subject());
+    throw UsageError((flag.empty() ? e.subject() : flag) + ": " + e.detail());
+  }
 }
 
 void run_render(const RenderArgs& args) {

@@ -97,7 +97,7 @@ TEST(RenderAntialias, BadOptionsAreErrorsNamingTheOption) {
     std::vector<std::string> args{"render", default_scene(), "--width", "32", "--height", "18"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto run = sightline::testing::run_sightline(args);
-    EXPECT_NE(run.status, 0) << extra[1];
+    EXPECT_EQ(run.status, 2) << extra[1];  // a usage error, as CLI11's own range checks
     EXPECT_NE(run.err.find(extra[0]), std::string::npos) << run.err;
   }
 }
