@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include <sightline/checker.hpp>
@@ -181,15 +182,15 @@ int run_frame_checks(const Renderer& renderer, const std::vector<ChosenCamera>& 
   // other's view.
   std::vector<fs::path> paths;
   std::vector<std::string> relative;  // as the difference images are named
+  std::map<std::string, std::size_t> camera_of_frame;  // a model may hold thousands of cameras
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     paths.push_back(args.frame.empty() ? frame_in_dir(args.frames_dir, cameras[i].name) : fs::path(args.frame));
     relative.push_back(args.frame.empty() ? paths.back().lexically_relative(args.frames_dir).string() : paths.back().string());
-    for (std::size_t j = 0; j < i; ++j)
-      if (paths[j] == paths[i])
-        throw Error(ErrorKind::InvalidArgument, paths[i].string(),
-                    fmt::format("cameras '{}' and '{}' both find this frame: put each camera's frame at its whole name "
-                                "inside {} (its folders included)",
-                                cameras[j].name, cameras[i].name, args.frames_dir));
+    if (const auto [at, fresh] = camera_of_frame.emplace(paths.back().string(), i); !fresh)
+      throw Error(ErrorKind::InvalidArgument, paths.back().string(),
+                  fmt::format("cameras '{}' and '{}' both find this frame: put each camera's frame at its whole name "
+                              "inside {} (its folders included)",
+                              cameras[at->second].name, cameras[i].name, args.frames_dir));
   }
   const std::vector<std::string> diff_names = distinct_view_file_names(relative);
   const Checker checker(renderer);
